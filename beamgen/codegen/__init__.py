@@ -1,0 +1,1 @@
+"""Code generation: SymPy expressions -> NumPy/mpmath modules through Jinja2 templates."""

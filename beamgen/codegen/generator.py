@@ -1,0 +1,116 @@
+"""The one code generator: renders derived expressions through Jinja2 templates.
+
+``ModuleGenerator`` holds what every backend shares (cse in canonical order, the
+template environment, the header); its subclasses pick a printer and a template.
+The output depends only on the expressions and the templates: no dates, no versions.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import jinja2
+import sympy as sp
+
+from .printers import GeneratedMpmathPrinter, GeneratedNumPyPrinter
+
+
+@dataclass(frozen=True)
+class GeneratedFunction:
+    """One function of a generated module: a matrix- or scalar-valued expression."""
+
+    name: str
+    doc: str
+    value: sp.Expr | sp.MatrixBase
+
+
+@dataclass(frozen=True)
+class ModuleSpec:
+    """What a generated module contains, independent of the backend."""
+
+    name: str
+    title: str
+    arguments: tuple[sp.Symbol, ...]  # signature, after omega and n
+    derived: tuple[tuple[sp.Symbol, sp.Expr], ...]  # assigned first, in this order
+    functions: tuple[GeneratedFunction, ...]
+
+
+@dataclass(frozen=True)
+class RenderedFunction:
+    name: str
+    doc: str
+    assignments: tuple[tuple[str, str], ...]
+    entries: tuple[tuple[tuple[int, ...], str], ...]  # (index, code); index () for scalars
+    shape: tuple[int, ...]
+    operations: int
+
+
+class ModuleGenerator:
+    """Base generator: subclasses set ``template`` and ``printer_class``."""
+
+    template: str = ""
+    printer_class: type = GeneratedNumPyPrinter
+    suffix: str = ""
+
+    def __init__(self, template_dir: Path) -> None:
+        self.environment = jinja2.Environment(
+            loader=jinja2.FileSystemLoader(str(template_dir)),
+            undefined=jinja2.StrictUndefined,
+            keep_trailing_newline=True,
+            trim_blocks=True,
+            lstrip_blocks=True,
+            autoescape=False,
+        )
+
+    def filename(self, spec: ModuleSpec) -> str:
+        return f"{spec.name}{self.suffix}.py"
+
+    def render_function(self, function: GeneratedFunction) -> RenderedFunction:
+        printer = self.printer_class()
+        value = function.value
+        if isinstance(value, sp.MatrixBase):
+            shape = tuple(value.shape)
+            indexed = [((i, j), value[i, j]) for i in range(shape[0]) for j in range(shape[1])]
+        else:
+            shape = ()
+            indexed = [((), value)]
+        nonzero = [(index, expr) for index, expr in indexed if expr != 0]
+        replacements, reduced = sp.cse(
+            [expr for _, expr in nonzero],
+            symbols=sp.numbered_symbols("_c"),
+            order="canonical",
+        )
+        operations = sum(sp.count_ops(e) for _, e in replacements) + sum(sp.count_ops(e) for e in reduced)
+        assignments = tuple((printer.doprint(sym), printer.doprint(expr)) for sym, expr in replacements)
+        entries = tuple((index, printer.doprint(expr)) for (index, _), expr in zip(nonzero, reduced))
+        return RenderedFunction(function.name, function.doc, assignments, entries, shape, operations)
+
+    def render(self, spec: ModuleSpec) -> tuple[str, dict[str, int]]:
+        """The module's source, and the operation count of each function after cse."""
+        printer = self.printer_class()
+        functions = [self.render_function(f) for f in spec.functions]
+        source = self.environment.get_template(self.template).render(
+            title=spec.title,
+            template=self.template,
+            arguments=[printer.doprint(a) for a in spec.arguments],
+            derived=[(printer.doprint(sym), printer.doprint(expr)) for sym, expr in spec.derived],
+            functions=functions,
+        )
+        return source, {f.name: f.operations for f in functions}
+
+
+class NumpyModuleGenerator(ModuleGenerator):
+    """Vectorised NumPy module: every function broadcasts over omega and the parameters."""
+
+    template = "numpy_module.py.jinja"
+    printer_class = GeneratedNumPyPrinter
+    suffix = ""
+
+
+class MpmathModuleGenerator(ModuleGenerator):
+    """Scalar mpmath twin, for high-precision verification of roots and of the NumPy code."""
+
+    template = "mpmath_module.py.jinja"
+    printer_class = GeneratedMpmathPrinter
+    suffix = "_mp"

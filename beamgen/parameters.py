@@ -1,0 +1,98 @@
+"""Model parameters: names, units, the paper's case as defaults, and validation.
+
+Names follow the project-wide contract (CLI ``--set NAME=VALUE``, TOML, Python API).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields, replace
+from typing import Any, Mapping
+
+
+class ParameterError(ValueError):
+    """A parameter value that a user supplied and that the model cannot accept."""
+
+
+# name: (unit, meaning). Defaults are the validation case of Abassi et al. (2016), Sec. 3.
+UNITS = {
+    "E": ("Pa", "Young's modulus"),
+    "rho_beam": ("kg/m^3", "beam density"),
+    "width": ("m", "beam width"),
+    "thickness": ("m", "beam thickness"),
+    "length": ("m", "beam length, clamp to free tip"),
+    "rho_fluid": ("kg/m^3", "fluid density"),
+    "viscosity": ("Pa s", "dynamic viscosity"),
+    "immersion": ("m", "submerged length, from the free tip"),
+    "tank_width": ("m", "tank width (L of the paper)"),
+    "tank_depth": ("m", "fluid depth"),
+    "position": ("m", "x of the beam axis in the tank"),
+    "load_width": ("m", "length turning sigma_xx into a load per unit length (default: width)"),
+}
+
+
+@dataclass(frozen=True)
+class TankParameters:
+    """Parameters of the tank model (SI). ``load_width`` None means ``width``."""
+
+    E: float = 200e9
+    rho_beam: float = 9450.0
+    width: float = 4.6e-3
+    thickness: float = 1.27e-4
+    length: float = 3.06e-2
+    rho_fluid: float = 965.0
+    viscosity: float = 0.1
+    immersion: float = 1.02e-2
+    tank_width: float = 2.04e-2
+    tank_depth: float = 2.04e-2
+    position: float = 1.02e-2
+    load_width: float | None = None
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if value is None and f.name == "load_width":
+                continue
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ParameterError(f"{f.name} must be a number, got {value!r}")
+            if not math.isfinite(value):
+                raise ParameterError(f"{f.name} must be finite, got {value}")
+        positive = ["E", "rho_beam", "width", "thickness", "length", "tank_width", "tank_depth",
+                    "rho_fluid", "viscosity"]
+        for name in positive:
+            if getattr(self, name) <= 0:
+                unit = UNITS[name][0]
+                raise ParameterError(f"{name} must be > 0 {unit}, got {getattr(self, name)}")
+        if self.load_width is not None and self.load_width <= 0:
+            raise ParameterError(f"load_width must be > 0 m, got {self.load_width}")
+        if not 0 < self.immersion <= min(self.length, self.tank_depth):
+            raise ParameterError(
+                f"immersion must be in (0, min(length, tank_depth)] = (0, {min(self.length, self.tank_depth)}] m, "
+                f"got {self.immersion}")
+        if not 0 < self.position < self.tank_width:
+            raise ParameterError(
+                f"position must be in (0, tank_width) = (0, {self.tank_width}) m, got {self.position}")
+
+    @classmethod
+    def from_mapping(cls, values: Mapping[str, Any], base: "TankParameters | None" = None) -> "TankParameters":
+        """Override ``base`` (default: the paper's case) with ``values``; names are checked."""
+        known = {f.name for f in fields(cls)}
+        unknown = sorted(set(values) - known)
+        if unknown:
+            raise ParameterError(f"unknown parameter {unknown[0]!r}; known: {', '.join(sorted(known))}")
+        return replace(base or cls(), **dict(values))
+
+    @property
+    def effective_load_width(self) -> float:
+        return self.width if self.load_width is None else self.load_width
+
+    def as_arguments(self) -> tuple[float, ...]:
+        """Positional arguments of the generated functions, after omega and n."""
+        d = asdict(self)
+        d["load_width"] = self.effective_load_width
+        return tuple(d[name] for name in UNITS)
+
+    def to_dict(self) -> dict[str, float]:
+        d = asdict(self)
+        d["load_width"] = self.effective_load_width
+        return d
