@@ -1,0 +1,82 @@
+"""generated/ is reproducible, deterministic, and the runtime never needs SymPy."""
+
+from __future__ import annotations
+
+import filecmp
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+from beamgen.codegen.printers import GeneratedNumPyPrinter
+from beamgen.codegen.regenerate import SYMPY_VERSION
+from beamgen.paths import generated_dir
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def regenerate_into(target: Path, seed: str) -> None:
+    env = dict(os.environ, PYTHONHASHSEED=seed, PYTHONPATH=str(ROOT))
+    code = (
+        "import sys; from pathlib import Path; from beamgen.codegen.regenerate import main; "
+        "sys.exit(main(Path(sys.argv[1])))"
+    )
+    subprocess.run([sys.executable, "-c", code, str(target)], check=True, env=env, capture_output=True)
+
+
+@pytest.fixture(scope="module")
+def fresh(tmp_path_factory) -> Path:
+    target = tmp_path_factory.mktemp("regen") / "generated"
+    regenerate_into(target, "0")
+    return target
+
+
+def test_committed_generated_matches_templates_and_derivation(fresh):
+    """CI drift check: regenerating must reproduce generated/ exactly, file for file."""
+    committed = generated_dir()
+    comparison = filecmp.dircmp(fresh, committed, ignore=["__pycache__"])
+    problems = comparison.left_only + comparison.right_only + comparison.diff_files
+    mismatched = [n for n in comparison.common_files if (fresh / n).read_bytes() != (committed / n).read_bytes()]
+    assert not problems and not mismatched, (
+        f"generated/ drifts from the derivation and templates ({problems + mismatched}); "
+        f"run `make regenerate` and commit the result")
+
+
+def test_regeneration_is_deterministic_across_hash_seeds(fresh, tmp_path):
+    """Identical bytes whatever PYTHONHASHSEED is."""
+    other = tmp_path / "generated"
+    regenerate_into(other, "12345")
+    for path in sorted(fresh.iterdir()):
+        assert path.read_bytes() == (other / path.name).read_bytes(), path.name
+
+
+def test_header_names_template_and_command_without_dates():
+    text = (generated_dir() / "tank.py").read_text()
+    first = text.splitlines()[0]
+    assert "templates/numpy_module.py.jinja" in first and "make regenerate" in first and "Do not edit" in first
+    assert SYMPY_VERSION not in text and "20" + "26" not in text
+
+
+def test_regeneration_uses_the_pinned_sympy():
+    assert sp.__version__ == SYMPY_VERSION
+
+
+def test_printer_is_strict():
+    """An expression the NumPy printer cannot express is an error, not silent Python code."""
+    with pytest.raises(Exception):
+        GeneratedNumPyPrinter().doprint(sp.Function("unknown_f")(sp.Symbol("x")))
+
+
+def test_runtime_does_not_import_sympy():
+    """`import beamgen` and evaluating the generated solver leave SymPy unimported."""
+    code = (
+        "import sys, beamgen; m = beamgen.TankModel(); m.log_characteristic(100+1j, 2); "
+        "m.log_derivative(100+1j, 2); from beamgen.generated_modules import load; load('tank_mp'); "
+        "print('sympy' in sys.modules, 'jinja2' in sys.modules)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True,
+                         env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    assert out.stdout.split() == ["False", "False"]

@@ -1,0 +1,153 @@
+"""The generated NumPy module against lambdify, against its mpmath twin, and its safety."""
+
+from __future__ import annotations
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+from beamgen import TankModel, TankParameters
+from beamgen.cantilever import angular_frequency
+from beamgen.derive import symbols as s
+from beamgen.derive import tank
+from beamgen.generated_modules import load
+
+ARGS = (s.omega, s.n) + s.TANK_PARAMETERS
+
+
+@pytest.fixture(scope="module")
+def module():
+    return load("tank")
+
+
+@pytest.fixture(scope="module")
+def mp_module():
+    return load("tank_mp")
+
+
+def _numpy_phi(k, x):
+    """phi_1 and phi_2 from their definitions (the sample points keep |x| away from 0)."""
+    x = np.asarray(x, dtype=complex)
+    return {1: np.expm1(x) / x, 2: (np.expm1(x) - x) / x**2}[int(k)]
+
+
+def lambdified(expr):
+    """A plain lambdify of the derived expression (no cse), with the auxiliaries computed
+    here independently of the generated code."""
+    aux = [s.beta, s.nu, s.EI, s.mass, s.Omega, s.q, s.dOmega, s.dq]
+    f = sp.lambdify(list(ARGS) + aux, expr, modules=[{"Phi": _numpy_phi}, "numpy"])
+
+    def call(omega, n, *params):
+        values = dict(zip(ARGS, (omega, n) + tuple(params)))
+        beta = n * np.pi / values[s.tank_width]
+        nu = values[s.viscosity] / values[s.rho_fluid]
+        EI = values[s.E] * values[s.width] * values[s.thickness] ** 3 / 12
+        mass = values[s.rho_beam] * values[s.width] * values[s.thickness]
+        Omega = (mass * omega**2 / EI + 0j) ** 0.25
+        Omega = Omega * 1j ** np.mod(-np.floor(np.angle(Omega) / (np.pi / 2)), 4)  # into [0, pi/2)
+        q = np.sqrt(beta**2 + 1j * omega / nu)
+        return f(omega, n, *params, beta, nu, EI, mass, Omega, q, Omega / (2 * omega), 1j / (2 * nu * q))
+
+    return call
+
+
+def sample_points(rng, count):
+    params = TankParameters().as_arguments()
+    omegas = rng.uniform(-900, 900, count) + 1j * rng.uniform(-50, 300, count)
+    return omegas, params
+
+
+def relative_difference(a, b):
+    a, b = np.asarray(a), np.asarray(b)
+    return np.max(np.abs(a - b)) / np.max(np.abs(b))
+
+
+@pytest.mark.parametrize("name", ["augmented_matrix", "augmented_matrix_domega", "frequency_matrix", "log_scale"])
+def test_generated_equals_lambdify(module, name):
+    """Generated (cse'd) code agrees with a plain lambdify of the same expressions to 1e-10."""
+    system = tank.safe_system()
+    expr = {"augmented_matrix": system.matrix,
+            "augmented_matrix_domega": system.matrix.applyfunc(tank.d_domega),
+            "frequency_matrix": system.frequency_matrix,
+            "log_scale": system.log_scale}[name]
+    reference = lambdified(expr)
+    omegas, params = sample_points(np.random.default_rng(1), 6)
+    worst = 0.0
+    for omega in omegas:
+        for n in (1, 2, 3):
+            ours = getattr(module, name)(omega, n, *params)
+            theirs = np.asarray(reference(omega, n, *params), dtype=complex)
+            worst = max(worst, relative_difference(ours, theirs))
+    assert worst <= 1e-10
+
+
+def test_broadcasting(module):
+    """Functions broadcast over omega, n and every parameter."""
+    params = list(TankParameters().as_arguments())
+    omega = np.array([[100 + 10j], [300 + 1j]])
+    params[6] = np.array([0.01, 0.1, 1.0])  # viscosity
+    M = module.augmented_matrix(omega, 2, *params)
+    assert M.shape == (2, 3, 9, 9) and M.dtype == np.complex128
+    single = module.augmented_matrix(omega[1, 0], 2, *[p if np.ndim(p) == 0 else p[2] for p in params])
+    assert np.allclose(M[1, 2], single, rtol=1e-14, atol=0)
+
+
+def vacuum_mode(k: int, p: TankParameters) -> float:
+    return angular_frequency(k, p.E, p.width, p.thickness, p.rho_beam, p.length)
+
+
+def scan_points():
+    """Viscosity 1e-3..10 Pa s; |omega| up to the 30th in-vacuo mode; upper half plane."""
+    p = TankParameters()
+    top = vacuum_mode(30, p)
+    points = []
+    for viscosity in (1e-3, 1e-2, 1e-1, 1.0, 10.0):
+        for magnitude in np.geomspace(1.0, top, 5):
+            for angle in (0.02, 0.5, 1.2, np.pi / 2, 2.5):
+                for n in (1, 2, 7):
+                    points.append((viscosity, magnitude * np.exp(1j * angle), n))
+    return points
+
+
+def stokes_ratio(viscosity: float, omega: complex, n: int, p: TankParameters) -> float:
+    """nu beta^2/|omega|: large in the quasi-static corner where the two fluid families merge."""
+    beta = n * np.pi / p.tank_width
+    return viscosity / p.rho_fluid * beta**2 / abs(omega)
+
+
+def test_scan_is_finite_and_matches_mpmath(module, mp_module):
+    """No inf/NaN anywhere in viscosity 1e-3..10 Pa s and |omega| up to the 30th in-vacuo mode,
+    and det(M9) from NumPy (slogdet) agrees with the mpmath twin at 30 digits (same scaling).
+
+    Known loss: as |omega| << nu beta^2 the vortical and potential families coincide
+    (q -> beta) and the fluid column loses about (nu beta^2/|omega|)^3 eps. The test pins it:
+    1e-9 where nu beta^2/|omega| <= 100, and below 1e-2 in the worst corner of the scan."""
+    base = TankParameters()
+    worst_regular, worst_corner = 0.0, 0.0
+    for viscosity, omega, n in scan_points():
+        params = TankParameters.from_mapping({"viscosity": viscosity}, base)
+        args = params.as_arguments()
+        M = module.augmented_matrix(omega, n, *args)
+        assert np.isfinite(M).all(), (viscosity, omega, n)
+        sign, logabs = np.linalg.slogdet(M)
+        assert sign != 0 and np.isfinite(logabs)
+        with mpmath.workdps(30):
+            log_ref = complex(mpmath.log(mpmath.det(mp_module.augmented_matrix(omega, n, *args))))
+        difference = abs(np.exp(np.log(sign) + logabs - log_ref) - 1)
+        if stokes_ratio(viscosity, omega, n, params) <= 100:
+            worst_regular = max(worst_regular, difference)
+        else:
+            worst_corner = max(worst_corner, difference)
+    assert worst_regular < 1e-9, worst_regular
+    assert worst_corner < 1e-2, worst_corner
+
+
+def test_log_derivative_matches_finite_differences():
+    """D'/D from the generated entry derivatives agrees with central differences of log D."""
+    model = TankModel()
+    for omega, n in [(700 + 40j, 2), (30j + 5, 1), (2000 + 3j, 4)]:
+        h = 1e-4 * abs(omega)
+        fd = (model.log_characteristic(omega + h, n) - model.log_characteristic(omega - h, n)) / (2 * h)
+        fd = fd.real + 1j * np.angle(np.exp(1j * fd.imag * 2 * h)) / (2 * h)
+        assert abs(model.log_derivative(omega, n) - fd) <= 1e-5 * abs(fd)
