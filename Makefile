@@ -24,3 +24,6 @@ bench: $(STAMP)
 
 clean:
 	rm -rf $(VENV) .pytest_cache
+
+run: $(STAMP)
+	$(BIN)/beamgen solve --modes 24 --paper-table

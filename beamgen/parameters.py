@@ -65,9 +65,9 @@ class TankParameters:
                 raise ParameterError(f"{name} must be > 0 {unit}, got {getattr(self, name)}")
         if self.load_width is not None and self.load_width <= 0:
             raise ParameterError(f"load_width must be > 0 m, got {self.load_width}")
-        if not 0 < self.immersion <= min(self.length, self.tank_depth):
+        if not 0 <= self.immersion <= min(self.length, self.tank_depth):
             raise ParameterError(
-                f"immersion must be in (0, min(length, tank_depth)] = (0, {min(self.length, self.tank_depth)}] m, "
+                f"immersion must be in [0, min(length, tank_depth)] = [0, {min(self.length, self.tank_depth)}] m, "
                 f"got {self.immersion}")
         if not 0 < self.position < self.tank_width:
             raise ParameterError(

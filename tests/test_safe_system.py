@@ -18,12 +18,12 @@ def system():
 
 
 def paper_characteristic(p):
-    """den(Phi) * sin(beta x0) Upsilon * det M, M of (F.1)-(F.3) in the paper's global bases."""
+    """den(Phi) * sin(beta x0) Upsilon * det M / immersion, M of (F.1)-(F.3) in global bases."""
     b = tank.beam()
     M = evaluate(tank.with_Phi(b.matrix), p)
     upsilon_sin = evaluate(tank.with_Phi(b.Upsilon), p)
     den = evaluate(tank.fluid().Phi_denominator, p)
-    return den * upsilon_sin * mpmath.det(M), mpmath.det(M)
+    return den * upsilon_sin * mpmath.det(M) / p[s.immersion], mpmath.det(M)
 
 
 def safe_characteristic(system, p):
@@ -32,7 +32,7 @@ def safe_characteristic(system, p):
 
 @pytest.mark.parametrize("seed,upper", SEEDS)
 def test_determinant_equals_paper_times_known_factor(system, seed, upper):
-    """det(M9) exp(log_scale) = den(Phi) sin(beta x0) Upsilon det M, both half planes."""
+    """det(M9) exp(log_scale) = den(Phi) sin(beta x0) Upsilon det M / immersion, both half planes."""
     p = random_point(seed, upper)
     expected, _ = paper_characteristic(p)
     assert close(safe_characteristic(system, p), expected, mpmath.mpf(10) ** -22)

@@ -41,7 +41,7 @@ def tank_spec() -> ModuleSpec:
         ),
         GeneratedFunction(
             "log_scale",
-            "log D - log det(M9), D = den(Phi) sin(beta x0) Upsilon det M, an entire function.",
+            "log D - log det(M9), D = den(Phi) sin(beta x0) Upsilon det M / immersion, entire.",
             system.log_scale,
         ),
         GeneratedFunction(
@@ -51,8 +51,14 @@ def tank_spec() -> ModuleSpec:
         ),
         GeneratedFunction(
             "paper_log_scale",
-            "log det M (paper's global bases, (F.3)) - log det(frequency_matrix).",
+            "log det M (paper's global bases, (F.3)) - log det(frequency_matrix); also the "
+            "scaling of the in-vacuo block M9[:8, :8].",
             system.paper_log_scale,
+        ),
+        GeneratedFunction(
+            "paper_log_scale_domega",
+            "d(paper_log_scale)/d(omega).",
+            tank.d_domega(system.paper_log_scale),
         ),
     )
     return ModuleSpec(

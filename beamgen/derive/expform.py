@@ -6,7 +6,7 @@ sum_k c_k exp(E_k), where each exponent E_k is linear in a few "growth generator
 collected symbolically, so huge terms that cancel exactly (such as the e^{q(H+y)} terms
 of den*P) cancel before any number is computed. Multiplying by exp(-S) for a suitable
 S then leaves only exponentials of non-positive real part on the stated domain.
-Integrals over a segment become ``l*Phi(1, k*l)`` terms written from the end where
+Means over a segment become ``Phi(1, k*l)`` terms written from the end where
 the exponential is largest, so they never overflow either.
 """
 
@@ -101,7 +101,7 @@ def assemble(terms: ExpTerms, shift: sp.Expr = sp.Integer(0)) -> sp.Expr:
     return sp.Add(*[c * sp.exp(sp.expand(e - shift)) for e, c in terms.items()])
 
 
-def integrate_terms(
+def mean_terms(
     terms: ExpTerms,
     variable: sp.Symbol,
     lower: sp.Expr,
@@ -109,31 +109,28 @@ def integrate_terms(
     generators: Mapping[sp.Expr, int],
     shift: sp.Expr = sp.Integer(0),
 ) -> sp.Expr:
-    """int_lower^upper sum_k c_k exp(E_k - shift) d(variable), term by term.
+    """Mean over [lower, upper] of sum_k c_k exp(E_k - shift) d(variable), term by term.
 
     For E = r*variable + E0 with Re(r) >= 0 the term is written from the upper end,
-    exp(E(upper) - shift) * l * phi_1(-r l); otherwise from the lower end. Either way
-    every factor is bounded when exp(E - shift) is bounded on the interval.
+    exp(E(upper) - shift) * phi_1(-r l); otherwise from the lower end. Either way every
+    factor is bounded when exp(E - shift) is bounded on the interval, and the mean stays
+    finite as the interval shrinks to a point (phi_1(0) = 1).
     """
     width = sp.expand(upper - lower)
     pieces = []
     for exponent, coefficient in terms.items():
         rate = sp.expand(sp.diff(exponent, variable))
         if sp.diff(rate, variable) != 0:
-            raise ValueError("exponent is not linear in the integration variable")
+            raise ValueError("exponent is not linear in the averaging variable")
         if rate == 0:
-            pieces.append(coefficient * width * sp.exp(sp.expand(exponent - shift)))
+            pieces.append(coefficient * sp.exp(sp.expand(exponent - shift)))
             continue
         if real_part_sign(rate, generators) > 0:
             end, argument = upper, -rate * width
         else:
             end, argument = lower, rate * width
-        pieces.append(
-            coefficient
-            * width
-            * sp.exp(sp.expand(exponent.subs(variable, end) - shift))
-            * Phi(1, sp.expand(argument))
-        )
+        pieces.append(coefficient * sp.exp(sp.expand(exponent.subs(variable, end) - shift))
+                      * Phi(1, sp.expand(argument)))
     return sp.Add(*pieces)
 
 

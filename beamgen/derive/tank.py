@@ -25,7 +25,7 @@ from functools import lru_cache
 import sympy as sp
 
 from . import symbols as s
-from .expform import assemble, bound_violations, differentiate, exp_terms, integrate_terms
+from .expform import assemble, bound_violations, differentiate, exp_terms, mean_terms
 
 I = sp.I
 H = s.tank_depth
@@ -250,7 +250,7 @@ class SafeSystem:
 
     matrix: sp.Matrix  # unknowns: X1 and X2 in the local bases, then the fluid amplitude
     frequency_matrix: sp.Matrix  # 8x8 Schur complement: the paper's M in the local bases
-    log_scale: sp.Expr  # log D - log det(matrix), D = den(Phi) sin(beta x0) Upsilon det M
+    log_scale: sp.Expr  # log D - log det(matrix), D = den(Phi) sin(beta x0) Upsilon det M / immersion
     paper_log_scale: sp.Expr  # log det M - log det(schur complement of matrix)
 
 
@@ -267,7 +267,7 @@ def _fluid_column(line_velocity: sp.Expr, particular: sp.Expr) -> list[sp.Expr]:
             for k, where in CONTINUITY_ROWS + TIP_ROWS]
     rows += [sp.Integer(0), sp.Integer(0)]  # clamp rows: dry segment only
     mismatch = exp_terms(times_denominator(line_velocity - I * s.omega * particular).subs(to_q), GROWING)
-    rows.append(integrate_terms(mismatch, s.y, tip, H, GENERATORS, FLUID_SHIFT) / s.immersion)
+    rows.append(mean_terms(mismatch, s.y, tip, H, GENERATORS, FLUID_SHIFT))
     for terms in (up, mismatch):
         for exponent in terms:
             for where in (H, tip):
@@ -301,7 +301,7 @@ def safe_system() -> SafeSystem:
         for i in range(4):
             M[row, 4 + i] = sp.diff(dry[i], t, k).subs(t, dry_length) / s.Omega**k
     for i in range(4):
-        mean = integrate_terms(exp_terms(wet[i], GROWING), t, 0, s.immersion, GENERATORS) / s.immersion
+        mean = mean_terms(exp_terms(wet[i], GROWING), t, 0, s.immersion, GENERATORS)
         M[8, i] = -I * s.omega * mean
     column = _fluid_column(fluid().vx.subs(s.x, x0) / s.A, b.particular)
     for row in range(9):
@@ -309,7 +309,7 @@ def safe_system() -> SafeSystem:
     detT = basis_change_determinant(s.immersion) * basis_change_determinant(dry_length)
     rows_scale = 12 * sp.log(s.Omega)  # sum of the derivative orders of the beam rows
     paper_log_scale = sp.expand(sp.expand_log(sp.log(detT), force=True) + rows_scale)
-    log_scale = sp.expand(paper_log_scale + sp.log(s.immersion) + FLUID_SHIFT)
+    log_scale = sp.expand(paper_log_scale + FLUID_SHIFT)
     schur = M[:8, :8] - M[:8, 8] * M[8, :8] / M[8, 8]
     return SafeSystem(M, schur, log_scale, paper_log_scale)
 

@@ -1,0 +1,147 @@
+"""The `beamgen` command line (contract in the project's design notes).
+
+    beamgen solve [--model NAME] [--config FILE.toml] [--set NAME=VALUE]... [--modes K] [--json]
+    beamgen regenerate
+
+User errors (bad numbers, unknown names, unreadable files) print one line on stderr and
+exit with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import tomllib
+from pathlib import Path
+from typing import Sequence
+
+from .parameters import ParameterError, TankParameters
+
+MODELS = {"tank": "the analytic model of Abassi et al. (2016)"}
+PLANNED = {"fem": "the finite-element reference", "strip": "Sader's hydrodynamic-function model"}
+
+
+class UsageError(Exception):
+    """A mistake on the command line or in a config file."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):  # argparse would exit 2 with usage; keep one clear line
+        raise UsageError(message)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="beamgen", description="Vibration of a cantilever partially immersed in a viscous fluid.")
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    solve = commands.add_parser("solve", help="coupled complex frequencies of the paper's case or your own")
+    solve.add_argument("--model", default="tank", help="tank (default)")
+    solve.add_argument("--config", type=Path, help="TOML file of parameters (top-level NAME = VALUE)")
+    solve.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
+    solve.add_argument("--modes", type=int, default=24, help="number of modes, by |omega| (default 24)")
+    solve.add_argument("--n-max", type=int, help="largest fluid wavenumber index searched (default: see README)")
+    solve.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    solve.add_argument("--paper-table", action="store_true", help="print the paper's Table 1 beside the modes")
+    commands.add_parser("regenerate", help="rewrite generated/ from the derivation (needs SymPy)")
+    return parser
+
+
+def parse_value(name: str, text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise UsageError(f"--set {name}: {text!r} is not a number") from None
+    if not math.isfinite(value):
+        raise UsageError(f"--set {name}: value must be finite, got {text}")
+    return value
+
+
+def load_parameters(config: Path | None, settings: Sequence[str]) -> TankParameters:
+    values: dict[str, float] = {}
+    if config is not None:
+        try:
+            data = tomllib.loads(config.read_text(encoding="utf-8"))
+        except OSError as exc:
+            raise UsageError(f"--config {config}: cannot read ({exc.strerror})") from None
+        except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+            raise UsageError(f"--config {config}: not valid TOML ({exc})") from None
+        for name, value in data.items():
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise UsageError(f"--config {config}: {name} must be a number, got {value!r}")
+            values[name] = float(value)
+    for item in settings:
+        name, sep, text = item.partition("=")
+        if not sep or not name:
+            raise UsageError(f"--set expects NAME=VALUE, got {item!r}")
+        values[name.strip()] = parse_value(name.strip(), text.strip())
+    return TankParameters.from_mapping(values)
+
+
+def run_solve(args: argparse.Namespace) -> int:
+    from .solver import solve
+
+    if args.model not in MODELS:
+        if args.model in PLANNED:
+            raise UsageError(f"--model {args.model} ({PLANNED[args.model]}) is not available yet; available: tank")
+        raise UsageError(f"unknown model {args.model!r}; available: tank")
+    if args.modes < 1:
+        raise UsageError(f"--modes must be >= 1, got {args.modes}")
+    if args.n_max is not None and args.n_max < 1:
+        raise UsageError(f"--n-max must be >= 1, got {args.n_max}")
+    parameters = load_parameters(args.config, args.set)
+    spectrum = solve(parameters, args.modes, n_max=args.n_max)
+    if args.json:
+        print(json.dumps({
+            "model": args.model,
+            "parameters": parameters.to_dict(),
+            "modes": [m.to_dict() for m in spectrum.modes],
+            "certificate": spectrum.certificate(),
+        }, indent=2))
+        return 0
+    print_table(spectrum, args.paper_table)
+    return 0
+
+
+def print_table(spectrum, paper_table: bool) -> None:
+    from .paper import TABLE1_FEM, TABLE1_PRESENT
+
+    header = f"{'#':>3} {'n':>3} {'Re omega':>12} {'Im omega':>12} {'|omega|':>10} {'f (Hz)':>9} {'Q':>8} {'kind':>6} {'residual':>9}"
+    if paper_table:
+        header += f" | {'Table 1 Present':>15} {'FEM':>7}"
+    print(header)
+    for i, m in enumerate(spectrum.modes, start=1):
+        q = f"{m.quality_factor:8.3f}" if math.isfinite(m.quality_factor) else f"{'inf':>8}"
+        index = '-' if m.n is None else str(m.n)
+        line = (f"{i:>3} {index:>3} {m.omega.real:12.4f} {m.omega.imag:12.4f} {abs(m.omega):10.4f} "
+                f"{m.frequency_hz:9.3f} {q} {m.kind:>6} {m.residual:9.1e}")
+        if paper_table and i <= len(TABLE1_PRESENT):
+            line += f" | {TABLE1_PRESENT[i - 1]:15.2f} {TABLE1_FEM[i - 1]:7.2f}"
+        print(line)
+    c = spectrum.certificate()
+    print(f"certificate: argument principle counted {c['counted']} roots, found {c['found']} "
+          f"({'n = 1..' + str(spectrum.n_max) if spectrum.n_max else 'in vacuo'}, region |Re|,|Im| <= {spectrum.radius:g} rad/s less the corner "
+          f"{c['contour']['excluded_corner']:.3g} rad/s around 0)")
+
+
+def run_regenerate() -> int:
+    try:
+        from .codegen.regenerate import main as regenerate
+    except ImportError as exc:
+        raise UsageError(f"regenerate needs SymPy and Jinja2 ({exc})") from None
+    return regenerate()
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    try:
+        args = build_parser().parse_args(argv)
+        if args.command == "solve":
+            return run_solve(args)
+        return run_regenerate()
+    except (UsageError, ParameterError) as exc:
+        print(f"beamgen: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,185 @@
+"""Certified complex roots of an entire function given by its logarithm.
+
+The function is seen through two vectorised callables: ``log_f(z)`` (log f, any branch of
+the imaginary part) and ``dlog_f(z)`` (f'/f). The number of zeros inside a polygon is its
+winding number, obtained by tracking arg f along the boundary: consecutive samples must
+agree with the trapezoidal integral of f'/f between them (to 0.3 rad in phase and modulus),
+or the interval is bisected. Regions holding one zero are polished by Newton steps
+z <- z - f/f'; regions holding more are quadrisected. The count is the certificate: a
+search succeeds only when every counted zero has been found.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+Array = NDArray[np.complex128]
+
+
+class LogAnalytic(Protocol):
+    """An entire function of omega seen through its logarithm and log-derivative."""
+
+    def log_f(self, z: Array) -> Array: ...
+
+    def dlog_f(self, z: Array) -> Array: ...
+
+
+class ContourError(RuntimeError):
+    """The boundary could not be resolved (a zero lies on or too near it)."""
+
+
+@dataclass(frozen=True)
+class Box:
+    """The closed rectangle [x0, x1] x [y0, y1] of the complex plane."""
+
+    x0: float
+    x1: float
+    y0: float
+    y1: float
+
+    def vertices(self) -> list[complex]:
+        return [complex(self.x0, self.y0), complex(self.x1, self.y0), complex(self.x1, self.y1),
+                complex(self.x0, self.y1)]
+
+    def contains(self, z: complex, slack: float = 0.0) -> bool:
+        return (self.x0 - slack <= z.real <= self.x1 + slack) and (self.y0 - slack <= z.imag <= self.y1 + slack)
+
+    @property
+    def size(self) -> float:
+        return max(self.x1 - self.x0, self.y1 - self.y0)
+
+    def split(self) -> list["Box"]:
+        # Off-centre cuts, so that symmetric roots (on the imaginary axis) are not cut through.
+        xm = self.x0 + 0.5123 * (self.x1 - self.x0)
+        ym = self.y0 + 0.4871 * (self.y1 - self.y0)
+        return [Box(self.x0, xm, self.y0, ym), Box(xm, self.x1, self.y0, ym),
+                Box(self.x0, xm, ym, self.y1), Box(xm, self.x1, ym, self.y1)]
+
+
+@dataclass
+class Winding:
+    """Result of tracking arg f around a closed polygon."""
+
+    count: int
+    points: Array  # the closed sample path, last point = first point
+    mean_zero: complex  # mean of the zeros inside (trapezoidal first moment)
+    evaluations: int
+
+
+def winding_number(function: LogAnalytic, vertices: list[complex], per_edge: int = 16,
+                   max_points: int = 200_000) -> Winding:
+    """Zeros minus poles of f inside the polygon (counter-clockwise vertices)."""
+    closed = vertices + [vertices[0]]
+    t = np.linspace(0.0, 1.0, per_edge, endpoint=False)
+    path = np.concatenate([a + (b - a) * t for a, b in zip(closed[:-1], closed[1:])] + [np.array([closed[0]])])
+    logs = function.log_f(path)
+    dlogs = function.dlog_f(path)
+    evaluations = path.size
+    while True:
+        if not (np.isfinite(logs).all() and np.isfinite(dlogs).all()):
+            raise ContourError("f or f'/f is not finite on the contour")
+        step = np.diff(path)
+        trap = 0.5 * (dlogs[1:] + dlogs[:-1]) * step
+        jump = np.diff(logs)
+        phase = np.angle(np.exp(1j * jump.imag))
+        bad = (np.abs(phase - trap.imag) > 0.3) | (np.abs(jump.real - trap.real) > 0.3) | (np.abs(trap) > 1.0)
+        if not bad.any():
+            break
+        if path.size + bad.sum() > max_points:
+            raise ContourError("contour not resolved: a zero may lie on it")
+        mid = 0.5 * (path[:-1][bad] + path[1:][bad])
+        mid_logs, mid_dlogs = function.log_f(mid), function.dlog_f(mid)
+        evaluations += mid.size
+        order = np.concatenate([np.arange(path.size), np.flatnonzero(bad) + 0.5])
+        sort = np.argsort(order, kind="stable")
+        path = np.concatenate([path, mid])[sort]
+        logs = np.concatenate([logs, mid_logs])[sort]
+        dlogs = np.concatenate([dlogs, mid_dlogs])[sort]
+    total = phase.sum() / (2 * np.pi)
+    count = int(round(total))
+    if abs(total - count) > 0.1:
+        raise ContourError(f"winding number {total:.3f} is not close to an integer")
+    # Mean of the zeros: c + (1/2 pi j) contour integral of (z - c) f'/f dz, c the centroid of
+    # the vertices, so that quadrature error scales with the region's size, not with |c|.
+    centre = complex(np.mean(vertices))
+    zf = (path - centre) * dlogs
+    moment = 0.5 * np.sum((zf[1:] + zf[:-1]) * step) / (2j * np.pi)
+    mean = centre + moment / count if count else centre
+    return Winding(count, path, complex(mean), evaluations)
+
+
+@dataclass
+class Search:
+    """Roots found in a region, with the argument-principle certificate."""
+
+    roots: list[complex] = field(default_factory=list)
+    counted: int = 0
+    unresolved: list[Box] = field(default_factory=list)
+    evaluations: int = 0
+
+    @property
+    def found(self) -> int:
+        return len(self.roots)
+
+
+def newton(function: LogAnalytic, z: complex, box: Box, iterations: int = 40) -> complex | None:
+    """Newton on f/f' from z; the converged root if it stays in ``box`` (with slack).
+
+    Converged: a step below 1e-14 |z|. Where f is only known to a few digits fewer (near
+    omega = 0 in the tank model), the steps stall at the noise level; then the best iterate
+    is accepted if its step fell below 1e-8 |z| (the caller's high-precision residual says
+    how good it is)."""
+    slack = 0.05 * box.size
+    best, best_step = None, np.inf
+    for _ in range(iterations):
+        d = complex(function.dlog_f(np.array([z]))[0])
+        if not np.isfinite(d):  # f'/f infinite: z is a zero to working precision
+            return z if box.contains(z, slack) else None
+        if d == 0:
+            return None
+        step = 1.0 / d
+        z = z - step
+        if not box.contains(z, slack):
+            return None
+        scale = max(abs(z), box.size)
+        if abs(step) <= 1e-14 * scale:
+            return z
+        if abs(step) < best_step:
+            best, best_step = z, abs(step)
+    return best if best_step <= 1e-8 * max(abs(best), box.size) else None
+
+
+def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, depth: int = 0) -> Search:
+    """Every zero of f in ``box``, by counting, quadrisection and Newton polishing."""
+    min_size = min_size if min_size is not None else 1e-9 * max(box.size, 1.0)
+    result = Search()
+    winding = winding_number(function, box.vertices())
+    result.evaluations += winding.evaluations
+    result.counted = winding.count
+    if winding.count == 0:
+        return result
+    if winding.count == 1:
+        root = newton(function, winding.mean_zero, box)
+        if root is not None and box.contains(root, 1e-12 * max(abs(root), 1.0)):
+            result.roots.append(root)
+            return result
+    if box.size < min_size or depth > 16:
+        result.unresolved.append(box)
+        return result
+    for child in box.split():
+        try:
+            sub = find_roots(function, child, min_size, depth + 1)
+        except ContourError:
+            result.unresolved.append(child)
+            continue
+        result.roots += sub.roots
+        result.unresolved += sub.unresolved
+        result.evaluations += sub.evaluations
+    # the parent's count is the certificate; children only locate
+    return result
+
+

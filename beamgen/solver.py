@@ -1,0 +1,194 @@
+"""The tank model's spectrum: certified roots of D(omega; n) over n = 1..n_max.
+
+Search region (per n, omega in rad/s): the square [-e, R] x [-e, R] less the small square
+[-e, s0] x [-e, s0] around omega = 0, with s0 = R/100 and e = s0/100. It holds the real
+axis (undamped modes), the positive imaginary axis (purely damped modes) and everything
+between; omega = 0 is left out (s0 is at least where Omega times the shorter segment is 0.03) because there the local beam bases degenerate (Omega l -> 0)
+and the quasi-static fluid families merge, so D cannot be evaluated reliably. The region is
+searched as two rectangles, A = [s0, R] x [-e, R] and B = [-e, s0] x [s0, R].
+
+n_max: fluid-dominated roots of index n measured for the paper's geometry lie at
+|omega| >= 0.4 nu beta_n^2 (beta_n = n pi/L) except for isolated low roots of some n; the
+default n_max is the largest n with 0.4 nu beta_n^2 <= R. This bound is empirical, not a
+proof (see the README); ``n_max`` can be given explicitly.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mpmath
+import numpy as np
+
+from .cantilever import angular_frequency
+from .generated_modules import load
+from .parameters import TankParameters
+from .roots import Box, ContourError, find_roots
+from .tank_model import TankModel
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One coupled root, exp(+j omega t) convention."""
+
+    omega: complex
+    n: int | None  # fluid wavenumber index; None for the in-vacuo problem (immersion = 0)
+    residual: float
+
+    @property
+    def frequency_hz(self) -> float:
+        return self.omega.real / (2 * math.pi)
+
+    @property
+    def quality_factor(self) -> float:
+        return self.omega.real / (2 * self.omega.imag) if self.omega.imag != 0 else math.inf
+
+    @property
+    def kind(self) -> str:
+        """Provisional criterion: 'fluid' for an overdamped mode (Q < 1/2, Re < Im),
+        'beam' for an oscillation; every in-vacuo root is 'beam'."""
+        if self.n is None:
+            return "beam"
+        return "fluid" if self.omega.real < self.omega.imag else "beam"
+
+    def to_dict(self) -> dict:
+        return {
+            "omega_re": self.omega.real, "omega_im": self.omega.imag,
+            "frequency_hz": self.frequency_hz,
+            "quality_factor": self.quality_factor if math.isfinite(self.quality_factor) else None,
+            "n": self.n, "kind": self.kind, "residual": self.residual,
+        }
+
+
+@dataclass(frozen=True)
+class Spectrum:
+    parameters: TankParameters
+    modes: list[Mode]
+    radius: float
+    n_max: int
+    counted: int
+    found: int
+
+    def certificate(self) -> dict:
+        s0 = excluded_corner(self.parameters, self.radius)
+        return {
+            "contour": {"shape": "square less a corner square, per n", "re_min": -s0 / 100, "re_max": self.radius,
+                        "im_min": -s0 / 100, "im_max": self.radius, "excluded_corner": s0,
+                        "n_min": 1 if self.n_max else None, "n_max": self.n_max or None},
+            "counted": self.counted,
+            "found": self.found,
+        }
+
+
+class _Characteristic:
+    """D(omega; n) of the tank model seen through log D and D'/D; n None: in vacuo."""
+
+    def __init__(self, model: TankModel, n: int | None) -> None:
+        self.model, self.n = model, n
+
+    def log_f(self, z):
+        if self.n is None:
+            return self.model.log_vacuum(z)
+        return self.model.log_characteristic(z, self.n)
+
+    def dlog_f(self, z):
+        if self.n is None:
+            return self.model.log_derivative_vacuum(z)
+        return self.model.log_derivative(z, self.n)
+
+
+def verified_residual(parameters: TankParameters, omega: complex, n: int | None, digits: int = 30) -> float:
+    """|D/(omega D')| at the root, evaluated by the mpmath twin at ``digits`` digits: the
+    relative size of the Newton correction still due, i.e. an estimate of the root's
+    relative error that does not depend on how D is scaled."""
+    mp_module = load("tank_mp")
+    arguments = parameters.as_arguments()
+    size = 8 if n is None else 9
+    with mpmath.workdps(digits):
+        z = mpmath.mpc(omega)
+        M = mp_module.augmented_matrix(z, n or 1, *arguments)[:size, :size]
+        dM = mp_module.augmented_matrix_domega(z, n or 1, *arguments)[:size, :size]
+        product = mpmath.inverse(M) * dM
+        scale = mp_module.paper_log_scale_domega if n is None else mp_module.log_scale_domega
+        dlog = sum(product[i, i] for i in range(size)) + scale(z, n or 1, *arguments)
+        return float(1 / abs(z * dlog))
+
+
+def search_box(parameters: TankParameters, box: Box, n: int | None, model: TankModel | None = None) -> tuple[list[Mode], int, int]:
+    """Every root of D(.; n) in ``box`` (user-given contour): modes with Re >= 0, counted, found."""
+    model = model or TankModel(parameters)
+    function = _Characteristic(model, n)
+    for attempt in range(4):
+        try:
+            result = find_roots(function, box)
+            break
+        except ContourError:
+            if attempt == 3:
+                raise
+            grow = 1e-3 * (attempt + 1) * box.size  # a root on the boundary: move the boundary
+            box = Box(box.x0 - grow * 0.31, box.x1 + grow, box.y0 - grow * 0.17, box.y1 + grow * 0.73)
+    modes = []
+    for root in result.roots:
+        if root.real < -1e-9 * abs(root):
+            continue  # mirror image -conj(omega) of a root with Re > 0
+        if abs(root.real) <= 1e-9 * abs(root):
+            root = complex(0.0, root.imag)  # purely damped: on the axis by symmetry
+        if abs(root.imag) <= 1e-12 * abs(root):
+            root = complex(root.real, 0.0)  # undamped (in vacuo): on the real axis
+        modes.append(Mode(root, n, verified_residual(parameters, root, n)))
+    return modes, result.counted, result.found
+
+
+def excluded_corner(parameters: TankParameters, radius: float) -> float:
+    """Side s0 of the square left out around omega = 0: R/100, and at least the |omega| at
+    which Omega times the shorter beam segment falls to 0.03 (the local bases degenerate)."""
+    c = (parameters.rho_beam * parameters.width * parameters.thickness
+         / (parameters.E * parameters.width * parameters.thickness**3 / 12)) ** 0.25
+    shortest = min(parameters.immersion, parameters.length - parameters.immersion) or parameters.length
+    return max(radius / 100, (0.03 / (c * shortest)) ** 2)
+
+
+def default_n_max(parameters: TankParameters, radius: float) -> int:
+    nu = parameters.viscosity / parameters.rho_fluid
+    n = math.floor(parameters.tank_width / math.pi * math.sqrt(radius / (0.4 * nu)))
+    return max(1, min(n, 400))
+
+
+def search(parameters: TankParameters, radius: float, n_max: int | None = None) -> Spectrum:
+    """All roots with Re(omega) >= 0 in the search region of ``radius`` (rad/s)."""
+    model = TankModel(parameters)
+    n_max = n_max or default_n_max(parameters, radius)
+    s0 = excluded_corner(parameters, radius)
+    e = s0 / 100
+    boxes = [Box(s0, radius, -e, radius), Box(-e, s0, s0, radius)]
+    if parameters.immersion == 0:
+        n_max = 0  # no fluid load: the in-vacuo problem, no wavenumber index
+    indices: list[int | None] = [None] if n_max == 0 else list(range(1, n_max + 1))
+    modes: list[Mode] = []
+    counted = found = 0
+    for n in indices:
+        for box in boxes:
+            box_modes, box_counted, box_found = search_box(parameters, box, n, model)
+            modes += box_modes
+            counted += box_counted
+            found += box_found
+    modes.sort(key=lambda m: abs(m.omega))
+    return Spectrum(parameters, modes, radius, n_max, counted, found)
+
+
+def solve(parameters: TankParameters, modes: int = 24, n_max: int | None = None,
+          radius: float | None = None) -> Spectrum:
+    """The first ``modes`` roots by |omega|; the radius doubles from 10 rad/s until the
+    quarter disc |omega| <= R holds at least ``modes`` roots (or is the given ``radius``)."""
+    R = radius or (50.0 if parameters.immersion > 0 else 0.5123 * angular_frequency(1, parameters.E, parameters.width,
+                                                                                   parameters.thickness,
+                                                                                   parameters.rho_beam,
+                                                                                   parameters.length))
+    while True:
+        spectrum = search(parameters, R, n_max)
+        inside = [m for m in spectrum.modes if abs(m.omega) <= R]
+        if radius is not None or len(inside) >= modes:
+            kept = inside[:modes] if radius is None else spectrum.modes
+            return Spectrum(parameters, kept, R, spectrum.n_max, spectrum.counted, spectrum.found)
+        R *= 2

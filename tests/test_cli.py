@@ -1,0 +1,72 @@
+"""The `beamgen` command line: the JSON contract and clear errors with exit status 2."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from beamgen.cli import main
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_solve_json_contract(capsys):
+    code, out, _ = run(capsys, "solve", "--modes", "3", "--json")
+    assert code == 0
+    data = json.loads(out)
+    assert data["model"] == "tank"
+    assert set(data["parameters"]) >= {"E", "rho_beam", "width", "thickness", "length", "rho_fluid", "viscosity",
+                                       "immersion", "tank_width", "tank_depth", "position"}
+    assert len(data["modes"]) == 3
+    for mode in data["modes"]:
+        assert set(mode) == {"omega_re", "omega_im", "frequency_hz", "quality_factor", "n", "kind", "residual"}
+    cert = data["certificate"]
+    assert isinstance(cert["counted"], int) and cert["counted"] == cert["found"]
+    assert "contour" in cert
+
+
+def test_solve_table(capsys):
+    code, out, _ = run(capsys, "solve", "--modes", "2", "--paper-table")
+    assert code == 0 and "certificate" in out and "Table 1" in out
+
+
+def test_config_file(tmp_path, capsys):
+    config = tmp_path / "case.toml"
+    config.write_text("viscosity = 0.5\nposition = 0.008\n")
+    code, out, _ = run(capsys, "solve", "--config", str(config), "--modes", "1", "--json")
+    assert code == 0 and json.loads(out)["parameters"]["viscosity"] == 0.5
+
+
+@pytest.mark.parametrize("argv,needle", [
+    (["solve", "--set", "length=-1"], "length"),
+    (["solve", "--set", "thickness=0"], "thickness"),
+    (["solve", "--set", "immersion=0.5"], "immersion"),
+    (["solve", "--set", "position=0.03"], "position"),
+    (["solve", "--set", "viscosity=nan"], "viscosity"),
+    (["solve", "--set", "rho_fluid=inf"], "rho_fluid"),
+    (["solve", "--set", "E=abc"], "E"),
+    (["solve", "--set", "colour=1"], "colour"),
+    (["solve", "--set", "novalue"], "NAME=VALUE"),
+    (["solve", "--model", "nope"], "nope"),
+    (["solve", "--model", "fem"], "fem"),
+    (["solve", "--modes", "0"], "modes"),
+    (["solve", "--config", "/nonexistent/x.toml"], "config"),
+    (["solve", "--bogus"], "bogus"),
+    (["frobnicate"], "frobnicate"),
+])
+def test_bad_input_exits_2_with_one_line(capsys, argv, needle):
+    code, _, err = run(capsys, *argv)
+    assert code == 2
+    assert err.count("\n") == 1 and needle in err
+
+
+def test_malformed_toml(tmp_path, capsys):
+    config = tmp_path / "bad.toml"
+    config.write_text("viscosity = = 1\n")
+    code, _, err = run(capsys, "solve", "--config", str(config))
+    assert code == 2 and "TOML" in err

@@ -1,0 +1,61 @@
+"""The tank model's certified spectrum, and its vacuum limit."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from beamgen import TankModel, TankParameters
+from beamgen.cantilever import angular_frequency
+from beamgen.roots import Box
+from beamgen.solver import search_box, solve
+
+
+@pytest.fixture(scope="module")
+def paper_spectrum():
+    return solve(TankParameters(), 24)
+
+
+def test_paper_case_is_certified(paper_spectrum):
+    """Every root the argument principle counts is found, each verified at 30 digits."""
+    assert paper_spectrum.counted == paper_spectrum.found
+    assert len(paper_spectrum.modes) == 24
+    assert all(m.residual < 1e-10 for m in paper_spectrum.modes)
+    magnitudes = [abs(m.omega) for m in paper_spectrum.modes]
+    assert magnitudes == sorted(magnitudes)
+
+
+def test_roots_are_zeros_of_D_not_poles(paper_spectrum):
+    """log|D| at each root is far below its value a little way off: a zero, not a pole."""
+    model = TankModel()
+    for m in paper_spectrum.modes[:8]:
+        at = model.log_characteristic(m.omega, m.n).real
+        off = model.log_characteristic(m.omega + 1e-3 * abs(m.omega), m.n).real
+        assert at < off - 10
+
+
+def test_low_spectrum_is_purely_damped(paper_spectrum):
+    """For the paper's case, the 24 roots of smallest |omega| are purely damped, omega = j s
+    (s > 0): decaying, non-oscillating modes."""
+    for m in paper_spectrum.modes:
+        assert m.omega.real == 0.0 and m.omega.imag > 0 and m.kind == "fluid"
+
+
+def test_vacuum_limit_first_30_modes():
+    """immersion = 0: the classical clamped-free cantilever to 1e-10, modes 1..30. Each mode is
+    searched in its own box; the count in the box must be exactly one."""
+    p = TankParameters(immersion=0.0)
+    model = TankModel(p)
+    worst = 0.0
+    for k in range(1, 31):
+        exact = angular_frequency(k, p.E, p.width, p.thickness, p.rho_beam, p.length)
+        box = Box(0.97 * exact, 1.02 * exact, -0.011 * exact, 0.013 * exact)
+        modes, counted, found = search_box(p, box, None, model)
+        assert counted == found == 1, k
+        worst = max(worst, abs(modes[0].omega - exact) / exact)
+    assert worst < 1e-10, worst
+
+
+def test_position_off_centre_gives_certified_spectrum():
+    spectrum = solve(TankParameters(position=0.007), 6)
+    assert spectrum.counted == spectrum.found and len(spectrum.modes) == 6
