@@ -1,7 +1,10 @@
 """`make bench`: speed ratios measured side by side in one run (never absolute claims).
 
-1. det M9 on N complex omegas: generated vectorised module vs a scalar lambdify loop,
-   against the floor numpy.linalg.det on N random 8x8 complex matrices.
+1. det M9 on 1e5 complex omegas: the generated vectorised module, against a scalar
+   lambdify loop and against the floor, numpy.linalg.det on 1e5 random 8x8 complex matrices.
+2. Certified roots of the paper's case (n = 2, the box [-1.3, 40] x [s0, 40] rad/s, which
+   holds 3 purely damped roots): beamgen's finder against cxroots on the lambdified
+   determinant and its derivative, both to their default tolerances.
 """
 
 from __future__ import annotations
@@ -14,7 +17,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from beamgen import TankModel  # noqa: E402
+from beamgen import TankModel, TankParameters  # noqa: E402
 
 
 def best_of(fn, repeat: int = 3) -> float:
@@ -26,46 +29,93 @@ def best_of(fn, repeat: int = 3) -> float:
     return min(times)
 
 
+class Lambdified:
+    """The baseline: a plain SymPy lambdify of the derived M9, dM9/domega and log_scale,
+    called one omega at a time."""
+
+    def __init__(self, model: TankModel, n: int) -> None:
+        import sympy as sp
+
+        from beamgen.derive import symbols as s
+        from beamgen.derive import tank
+
+        system = tank.safe_system()
+        names = [s.omega, s.n, *s.TANK_PARAMETERS, s.beta, s.nu, s.EI, s.mass, s.Omega, s.q, s.dOmega, s.dq]
+        phi = {"Phi": lambda k, x: np.expm1(x) / x if int(k) == 1 else (np.expm1(x) - x) / x**2}
+        self.M = sp.lambdify(names, system.matrix, modules=[phi, "numpy"])
+        self.dM = sp.lambdify(names, system.matrix.applyfunc(tank.d_domega), modules=[phi, "numpy"])
+        self.log_scale = sp.lambdify(names, system.log_scale, modules=[phi, "numpy"])
+        self.dlog_scale = sp.lambdify(names, tank.d_domega(system.log_scale), modules=[phi, "numpy"])
+        self.model, self.n = model, n
+        self.args = model.parameters.as_arguments()
+        self.calls = 0
+
+    def _values(self, w):
+        _, *values = self.model._module._inputs(w, self.n, *self.args)
+        return (w, self.n, *self.args, *values[-8:])
+
+    def f(self, w):
+        self.calls += 1
+        v = self._values(w)
+        # D scaled by a constant so that it stays in floating-point range for cxroots
+        return np.linalg.det(np.array(self.M(*v), dtype=complex)) * np.exp(self.log_scale(*v) - 40)
+
+    def df(self, w):
+        v = self._values(w)
+        M = np.array(self.M(*v), dtype=complex)
+        dM = np.array(self.dM(*v), dtype=complex)
+        return self.f(w) * (np.trace(np.linalg.solve(M, dM)) + self.dlog_scale(*v))
+
+
 def bench_determinant(count: int = 100_000, loop_count: int = 300) -> list[tuple[str, float]]:
-    import sympy as sp
-
-    from beamgen.derive import symbols as s
-    from beamgen.derive import tank
-
     model = TankModel()
     rng = np.random.default_rng(0)
     omegas = rng.uniform(1, 2000, count) + 1j * rng.uniform(0, 200, count)
     stack = rng.standard_normal((count, 8, 8)) + 1j * rng.standard_normal((count, 8, 8))
-
     t_floor = best_of(lambda: np.linalg.det(stack))
     t_generated = best_of(lambda: np.linalg.det(model.augmented_matrix(omegas, 2)))
-
-    aux = [s.beta, s.nu, s.EI, s.mass, s.Omega, s.q]
-    entries = sp.lambdify([s.omega, s.n, *s.TANK_PARAMETERS, *aux], tank.safe_system().matrix,
-                          modules=[{"Phi": lambda k, x: np.expm1(x) / x}, "numpy"])
-    module = model._module
-    args = model.parameters.as_arguments()
-
-    def scalar_loop():
-        for w in omegas[:loop_count]:
-            shape, *values = module._inputs(w, 2, *args)
-            beta, nu, EI, mass, Omega, q = values[-8:-2]
-            np.linalg.det(np.array(entries(w, 2, *args, beta, nu, EI, mass, Omega, q), dtype=complex))
-
-    t_loop = best_of(scalar_loop, repeat=1) * count / loop_count
+    baseline = Lambdified(model, 2)
+    t_loop = best_of(lambda: [baseline.f(w) for w in omegas[:loop_count]], repeat=1) * count / loop_count
     return [
-        ("numpy.linalg.det, 1e5 random 8x8 (floor)", 1.0),
-        ("generated M9 + det, 1e5 omegas", t_generated / t_floor),
-        ("scalar lambdify loop (extrapolated from %d)" % loop_count, t_loop / t_floor),
+        ("det: numpy.linalg.det, 1e5 random 8x8 (floor)", 1.0),
+        ("det: generated M9 + det, 1e5 omegas", t_generated / t_floor),
+        (f"det: scalar lambdify loop (extrapolated from {loop_count})", t_loop / t_floor),
     ]
 
 
+def bench_roots() -> list[tuple[str, float]]:
+    try:
+        from cxroots import Rectangle
+    except ImportError:
+        return [("roots: cxroots not installed (pip install cxroots)", float("nan"))]
+    from beamgen.roots import Box
+    from beamgen.solver import excluded_corner, search_box
+
+    p = TankParameters()
+    model = TankModel(p)
+    R, n = 40.0, 2
+    s0 = excluded_corner(p, R)
+    box = Box(-1.3, R, s0, R)
+    start = time.perf_counter()
+    ours, counted, found = search_box(p, box, n, model)
+    t_ours = time.perf_counter() - start
+    baseline = Lambdified(model, n)
+    start = time.perf_counter()
+    theirs = Rectangle([box.x0, box.x1], [box.y0, box.y1]).roots(baseline.f, baseline.df)
+    t_cx = time.perf_counter() - start
+    agree = max(min(abs(m.omega - r) / abs(r) for r in theirs.roots) for m in ours)
+    print(f"roots: beamgen counted {counted}, found {found}; cxroots found {len(theirs.roots)} "
+          f"({baseline.calls} scalar calls); largest relative difference {agree:.1e}")
+    return [("roots: beamgen certified search, n = 2, R = 40", 1.0),
+            ("roots: cxroots on the lambdified determinant", t_cx / t_ours)]
+
+
 def main() -> int:
-    rows = bench_determinant()
+    rows = bench_determinant() + bench_roots()
     width = max(len(name) for name, _ in rows)
-    print(f"{'benchmark':<{width}}  time / floor")
+    print(f"{'benchmark':<{width}}  ratio")
     for name, ratio in rows:
-        print(f"{name:<{width}}  {ratio:10.2f}")
+        print(f"{name:<{width}}  {ratio:10.1f}")
     return 0
 
 
