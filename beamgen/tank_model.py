@@ -10,6 +10,7 @@ finite where D itself would overflow.
 
 from __future__ import annotations
 
+import mpmath
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -25,13 +26,39 @@ class TankModel:
         self._module = load("tank")
         self._arguments = self.parameters.as_arguments()
 
+    # Beyond this nu beta^2/|omega| the generated fluid column loses digits (the vortical and
+    # potential families merge as q -> beta); such points are evaluated by the mpmath twin.
+    QUASI_STATIC_RATIO = 100.0
+
     def augmented_matrix(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """M9, shape broadcast(omega, n) + (9, 9)."""
-        return self._module.augmented_matrix(omega, n, *self._arguments)
+        return self._evaluate("augmented_matrix", omega, n)
+
+    def _evaluate(self, name: str, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
+        """A generated matrix function, with quasi-static points redone in extended precision:
+        about 3 digits are lost per decade of nu beta^2/|omega| beyond 1, so those points get
+        20 + 3 log10(ratio) digits."""
+        values = getattr(self._module, name)(omega, n, *self._arguments)
+        omega_b, n_b = np.broadcast_arrays(np.asarray(omega, dtype=complex), np.asarray(n, dtype=float))
+        p = self.parameters
+        beta = n_b * np.pi / p.tank_width
+        with np.errstate(divide="ignore"):
+            ratio = p.viscosity / p.rho_fluid * beta**2 / np.abs(omega_b)
+        hard = [tuple(i) for i in np.argwhere(np.atleast_1d(ratio > self.QUASI_STATIC_RATIO))]
+        if ratio.ndim == 0:
+            hard = [()] if hard else []
+        if hard:
+            twin = getattr(load("tank_mp"), name)
+            for index in hard:
+                digits = int(20 + 3 * np.log10(min(ratio[index], 1e30)))
+                with mpmath.workdps(digits):
+                    exact = twin(mpmath.mpc(omega_b[index]), int(n_b[index]), *self._arguments)
+                    values[index] = np.array(exact.tolist(), dtype=complex)
+        return values
 
     def frequency_matrix(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """The paper's M (F.1)-(F.3) in local scaled bases, shape (..., 8, 8)."""
-        return self._module.frequency_matrix(omega, n, *self._arguments)
+        return self._evaluate("frequency_matrix", omega, n)
 
     def log_characteristic(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """log D(omega; n) (any branch of the imaginary part)."""
@@ -46,7 +73,7 @@ class TankModel:
     def log_derivative(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """D'/D = tr(M9^{-1} dM9/domega) + d(log_scale)/domega (Jacobi's formula, by LU solve)."""
         M = self.augmented_matrix(omega, n)
-        dM = self._module.augmented_matrix_domega(omega, n, *self._arguments)
+        dM = self._evaluate("augmented_matrix_domega", omega, n)
         trace = np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
         return trace + self._module.log_scale_domega(omega, n, *self._arguments)
 
@@ -59,6 +86,6 @@ class TankModel:
     def log_derivative_vacuum(self, omega: ArrayLike) -> NDArray[np.complex128]:
         """d/domega of :meth:`log_vacuum`."""
         M = self.augmented_matrix(omega, 1)[..., :8, :8]
-        dM = self._module.augmented_matrix_domega(omega, 1, *self._arguments)[..., :8, :8]
+        dM = self._evaluate("augmented_matrix_domega", omega, 1)[..., :8, :8]
         trace = np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
         return trace + self._module.paper_log_scale_domega(omega, 1, *self._arguments)

@@ -118,29 +118,39 @@ def stokes_ratio(viscosity: float, omega: complex, n: int, p: TankParameters) ->
 
 def test_scan_is_finite_and_matches_mpmath(module, mp_module):
     """No inf/NaN anywhere in viscosity 1e-3..10 Pa s and |omega| up to the 30th in-vacuo mode,
-    and det(M9) from NumPy (slogdet) agrees with the mpmath twin at 30 digits (same scaling).
+    and det(M9) agrees with the mpmath twin at 30 digits (same scaling) to 1e-9 everywhere
+    through TankModel.
 
-    Known loss: as |omega| << nu beta^2 the vortical and potential families coincide
-    (q -> beta) and the fluid column loses about (nu beta^2/|omega|)^3 eps. The test pins it:
-    1e-9 where nu beta^2/|omega| <= 100, and below 1e-2 in the worst corner of the scan."""
+    The raw generated module loses about (nu beta^2/|omega|)^3 eps in the quasi-static corner,
+    where the vortical and potential families merge (q -> beta); TankModel evaluates points with
+    nu beta^2/|omega| > 100 by the mpmath twin. The test pins both: the raw module to 1e-9
+    where the ratio is <= 100 and below 1e-2 beyond; TankModel to 1e-9 everywhere."""
     base = TankParameters()
-    worst_regular, worst_corner = 0.0, 0.0
+    worst_regular, worst_corner, worst_model = 0.0, 0.0, 0.0
+    models = {}
     for viscosity, omega, n in scan_points():
         params = TankParameters.from_mapping({"viscosity": viscosity}, base)
         args = params.as_arguments()
         M = module.augmented_matrix(omega, n, *args)
         assert np.isfinite(M).all(), (viscosity, omega, n)
-        sign, logabs = np.linalg.slogdet(M)
-        assert sign != 0 and np.isfinite(logabs)
         with mpmath.workdps(30):
             log_ref = complex(mpmath.log(mpmath.det(mp_module.augmented_matrix(omega, n, *args))))
-        difference = abs(np.exp(np.log(sign) + logabs - log_ref) - 1)
+
+        def error(matrix):
+            sign, logabs = np.linalg.slogdet(matrix)
+            assert sign != 0 and np.isfinite(logabs)
+            return abs(np.exp(np.log(sign) + logabs - log_ref) - 1)
+
+        raw = error(M)
         if stokes_ratio(viscosity, omega, n, params) <= 100:
-            worst_regular = max(worst_regular, difference)
+            worst_regular = max(worst_regular, raw)
         else:
-            worst_corner = max(worst_corner, difference)
+            worst_corner = max(worst_corner, raw)
+        model = models.setdefault(viscosity, TankModel(params))
+        worst_model = max(worst_model, error(model.augmented_matrix(omega, n)))
     assert worst_regular < 1e-9, worst_regular
     assert worst_corner < 1e-2, worst_corner
+    assert worst_model < 1e-9, worst_model
 
 
 def test_log_derivative_matches_finite_differences():
