@@ -70,6 +70,18 @@ class TankModel:
         sign, logabs = np.linalg.slogdet(self.frequency_matrix(omega, n))
         return np.log(sign) + logabs + self._module.paper_log_scale(omega, n, *self._arguments)
 
+    def log_derivative_paper(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
+        """d(log det M)/domega for the paper's 8x8 M, from the generated entry derivatives of
+        M9: M = A - c r/d (Schur complement), so dM = dA - (dc r + c dr)/d + c r dd/d^2."""
+        M9 = self.augmented_matrix(omega, n)
+        dM9 = self._evaluate("augmented_matrix_domega", omega, n)
+        A, c, r, d = M9[..., :8, :8], M9[..., :8, 8:], M9[..., 8:, :8], M9[..., 8:, 8:]
+        dA, dc, dr, dd = dM9[..., :8, :8], dM9[..., :8, 8:], dM9[..., 8:, :8], dM9[..., 8:, 8:]
+        M = A - c @ r / d
+        dM = dA - (dc @ r + c @ dr) / d + c @ r * dd / d**2
+        trace = np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
+        return trace + self._module.paper_log_scale_domega(omega, n, *self._arguments)
+
     def log_derivative(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """D'/D = tr(M9^{-1} dM9/domega) + d(log_scale)/domega (Jacobi's formula, by LU solve)."""
         M = self.augmented_matrix(omega, n)
