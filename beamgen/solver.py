@@ -19,7 +19,6 @@ import math
 from dataclasses import dataclass
 
 import mpmath
-import numpy as np
 
 from .cantilever import angular_frequency
 from .generated_modules import load

@@ -1307,3 +1307,151 @@ def paper_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_
     out = numpy.zeros(shape, dtype=numpy.complex128)
     out[...] = dOmega*(length - 1j*length + 12/Omega)
     return out
+
+
+def wet_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Row r(y) with u1(y) = r(y) . X on the wetted segment (tip <= y <= H), X M9's null vector."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, )
+    _c0 = Omega*(immersion - tank_depth + y)
+    _c1 = Omega*(-tank_depth + y)
+    _c2 = beta*tank_depth
+    _c3 = q*y
+    _c4 = EI**(-1.0)
+    _c5 = Omega**4
+    _c6 = (_c5 - q**4)**(-1.0)
+    _c7 = beta**4
+    _c8 = load_width*viscosity*numpy.cos(beta*position)
+    _c9 = 2*nu
+    _c10 = _c7*_c8*_c9*q
+    _c11 = _c10*_c4*_c6
+    _c12 = q*tank_depth
+    _c13 = 2*_c12
+    _c14 = -_c3
+    _c15 = _c8*beta**5
+    _c16 = 4*_c15*nu**2 + _c8*beta*omega**2
+    _c17 = beta*y
+    _c18 = (1/2)*_c4
+    _c19 = _c18/(_c5 - _c7)
+    _c20 = _c19/nu
+    _c21 = 2*_c2
+    _c22 = -_c17
+    _c23 = 1j*_c8*omega
+    _c24 = _c23*beta**2*q
+    _c25 = -_c24
+    _c26 = _c15*_c9
+    _c27 = _c23*beta**3
+    _c28 = _c26 - _c27
+    _c29 = _c10 + _c25 + _c28
+    _c30 = _c17 + _c2
+    _c31 = -_c10
+    _c32 = _c24 + _c28 + _c31
+    _c33 = _c2 + _c22
+    _c34 = _c26 + _c27
+    _c35 = _c25 + _c31 + _c34
+    _c36 = _c12 + _c14
+    _c37 = _c18*_c6
+    _c38 = _c10 + _c24 + _c34
+    _c39 = _c12 + _c3
+    out = numpy.zeros(shape + (9,), dtype=numpy.complex128)
+    out[..., 0] = numpy.exp(1j*_c0)
+    out[..., 1] = numpy.exp(-1j*_c1)
+    out[..., 2] = numpy.exp(-_c0)
+    out[..., 3] = numpy.exp(_c1)
+    out[..., 8] = _c11*numpy.exp(-_c2 - _c3) - _c11*numpy.exp(-_c13 - _c14 - _c2) + _c16*_c20*numpy.exp(-_c12 - _c17) - _c16*_c20*numpy.exp(-_c12 - _c21 - _c22) + _c19*_c29*numpy.exp(-_c13 - _c33) - _c19*_c29*numpy.exp(-_c30) - _c19*_c32*numpy.exp(-_c13 - _c30) + _c19*_c32*numpy.exp(-_c33) + _c35*_c37*numpy.exp(-_c21 - _c39) - _c35*_c37*numpy.exp(-_c36) + _c37*_c38*numpy.exp(-_c21 - _c36) - _c37*_c38*numpy.exp(-_c39)
+    return out
+
+
+def dry_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Row r(y) with u2(y) = r(y) . X on the dry segment (H <= y <= clamp)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, )
+    _c0 = Omega*(-tank_depth + y)
+    _c1 = Omega*(immersion - length - tank_depth + y)
+    out = numpy.zeros(shape + (9,), dtype=numpy.complex128)
+    out[..., 4] = numpy.exp(1j*_c0)
+    out[..., 5] = numpy.exp(-1j*_c1)
+    out[..., 6] = numpy.exp(-_c0)
+    out[..., 7] = numpy.exp(_c1)
+    return out
+
+
+def fluid_field(omega, n, x, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """(psi, vx, vy) at (x, y) per unit of the ninth unknown of M9, (23)-(27)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    x = numpy.asarray(x, dtype=numpy.float64)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, x.shape, y.shape, )
+    _c0 = beta*tank_depth
+    _c1 = q*y
+    _c2 = numpy.exp(-_c0 - _c1)
+    _c3 = beta*x
+    _c4 = numpy.sin(_c3)
+    _c5 = beta**3
+    _c6 = _c5*nu
+    _c7 = _c4*_c6
+    _c8 = _c2*_c7
+    _c9 = q*tank_depth
+    _c10 = 2*_c9
+    _c11 = -_c1
+    _c12 = numpy.exp(-_c0 - _c10 - _c11)
+    _c13 = _c12*_c7
+    _c14 = _c11 + _c9
+    _c15 = numpy.exp(-_c14)
+    _c16 = _c7*q
+    _c17 = 2*_c16
+    _c18 = 1j*omega
+    _c19 = _c18*_c4
+    _c20 = _c19*beta*q
+    _c21 = beta**4
+    _c22 = _c21*nu
+    _c23 = _c22*_c4
+    _c24 = beta**2
+    _c25 = _c19*_c24
+    _c26 = 2*_c23 + _c25
+    _c27 = (1/4)/q
+    _c28 = _c27*(-_c17 - _c20 + _c26)
+    _c29 = _c1 + _c9
+    _c30 = numpy.exp(-_c29)
+    _c31 = _c27*(-_c17 - _c20 - _c26)
+    _c32 = 2*_c0
+    _c33 = numpy.exp(-_c14 - _c32)
+    _c34 = numpy.exp(-_c29 - _c32)
+    _c35 = beta*y
+    _c36 = -_c35
+    _c37 = _c0 + _c36
+    _c38 = numpy.exp(-_c37)
+    _c39 = (1/2)*_c23
+    _c40 = (1/2)*_c16
+    _c41 = _c39 - _c40
+    _c42 = numpy.exp(-_c35 - _c9)
+    _c43 = _c23 + (1/2)*_c25
+    _c44 = _c0 + _c35
+    _c45 = numpy.exp(-_c44)
+    _c46 = _c39 + _c40
+    _c47 = numpy.exp(-_c32 - _c36 - _c9)
+    _c48 = numpy.exp(-_c10 - _c37)
+    _c49 = numpy.exp(-_c10 - _c44)
+    _c50 = (1/4)*_c25
+    _c51 = (1/4)*_c20
+    _c52 = _c41 + _c50 - _c51
+    _c53 = _c46 + _c50 + _c51
+    _c54 = numpy.cos(_c3)
+    _c55 = _c22*_c54
+    _c56 = (1/2)*_c55
+    _c57 = (1/2)*_c54*_c6*q
+    _c58 = _c56 - _c57
+    _c59 = _c18*_c54
+    _c60 = _c24*_c59
+    _c61 = -_c55 - 1/2*_c60
+    _c62 = _c56 + _c57
+    _c63 = _c5*_c59 + 2*_c54*beta**5*nu
+    _c64 = _c27*(2*_c21*_c54*nu*q + 1j*_c24*_c54*omega*q - _c63)
+    _c65 = _c27*(2*_c55*q + _c60*q + _c63)
+    out = numpy.zeros(shape + (3,), dtype=numpy.complex128)
+    out[..., 0] = _c13 + _c15*_c28 + _c28*_c34 + _c30*_c31 + _c31*_c33 + _c8
+    out[..., 1] = _c13*q + _c15*_c52 + _c30*_c53 - _c33*_c53 - _c34*_c52 - _c38*_c41 + _c41*_c49 - _c42*_c43 + _c43*_c47 + _c45*_c46 - _c46*_c48 - _c8*q
+    out[..., 2] = -_c12*_c55 + _c15*_c64 - _c2*_c55 + _c30*_c65 + _c33*_c65 + _c34*_c64 + _c38*_c58 + _c42*_c61 + _c45*_c62 + _c47*_c61 + _c48*_c62 + _c49*_c58
+    return out

@@ -3,7 +3,7 @@
 
 High-precision twin of the NumPy module: scalar arguments, mpmath arithmetic at the
 working precision the caller sets (``mpmath.mp.dps``). Matrix-valued functions return
-``mpmath.matrix``.
+``mpmath.matrix``, vector-valued ones a list.
 """
 
 import mpmath
@@ -1289,3 +1289,148 @@ def paper_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_
     """d(paper_log_scale)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     return dOmega*(length - 1j*length + 12/Omega)
+
+
+def wet_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Row r(y) with u1(y) = r(y) . X on the wetted segment (tip <= y <= H), X M9's null vector."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    _c0 = Omega*(immersion - tank_depth + y)
+    _c1 = Omega*(-tank_depth + y)
+    _c2 = beta*tank_depth
+    _c3 = q*y
+    _c4 = 1/EI
+    _c5 = Omega**4
+    _c6 = 1/(_c5 - q**4)
+    _c7 = beta**4
+    _c8 = load_width*viscosity*mpmath.cos(beta*position)
+    _c9 = 2*nu
+    _c10 = _c7*_c8*_c9*q
+    _c11 = _c10*_c4*_c6
+    _c12 = q*tank_depth
+    _c13 = 2*_c12
+    _c14 = -_c3
+    _c15 = _c8*beta**5
+    _c16 = 4*_c15*nu**2 + _c8*beta*omega**2
+    _c17 = beta*y
+    _c18 = (mpmath.mpf(1)/mpmath.mpf(2))*_c4
+    _c19 = _c18/(_c5 - _c7)
+    _c20 = _c19/nu
+    _c21 = 2*_c2
+    _c22 = -_c17
+    _c23 = 1j*_c8*omega
+    _c24 = _c23*beta**2*q
+    _c25 = -_c24
+    _c26 = _c15*_c9
+    _c27 = _c23*beta**3
+    _c28 = _c26 - _c27
+    _c29 = _c10 + _c25 + _c28
+    _c30 = _c17 + _c2
+    _c31 = -_c10
+    _c32 = _c24 + _c28 + _c31
+    _c33 = _c2 + _c22
+    _c34 = _c26 + _c27
+    _c35 = _c25 + _c31 + _c34
+    _c36 = _c12 + _c14
+    _c37 = _c18*_c6
+    _c38 = _c10 + _c24 + _c34
+    _c39 = _c12 + _c3
+    out = [mpmath.mpc(0)] * 9
+    out[0] = mpmath.exp(1j*_c0)
+    out[1] = mpmath.exp(-1j*_c1)
+    out[2] = mpmath.exp(-_c0)
+    out[3] = mpmath.exp(_c1)
+    out[8] = _c11*mpmath.exp(-_c2 - _c3) - _c11*mpmath.exp(-_c13 - _c14 - _c2) + _c16*_c20*mpmath.exp(-_c12 - _c17) - _c16*_c20*mpmath.exp(-_c12 - _c21 - _c22) + _c19*_c29*mpmath.exp(-_c13 - _c33) - _c19*_c29*mpmath.exp(-_c30) - _c19*_c32*mpmath.exp(-_c13 - _c30) + _c19*_c32*mpmath.exp(-_c33) + _c35*_c37*mpmath.exp(-_c21 - _c39) - _c35*_c37*mpmath.exp(-_c36) + _c37*_c38*mpmath.exp(-_c21 - _c36) - _c37*_c38*mpmath.exp(-_c39)
+    return out
+
+
+def dry_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Row r(y) with u2(y) = r(y) . X on the dry segment (H <= y <= clamp)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    _c0 = Omega*(-tank_depth + y)
+    _c1 = Omega*(immersion - length - tank_depth + y)
+    out = [mpmath.mpc(0)] * 9
+    out[4] = mpmath.exp(1j*_c0)
+    out[5] = mpmath.exp(-1j*_c1)
+    out[6] = mpmath.exp(-_c0)
+    out[7] = mpmath.exp(_c1)
+    return out
+
+
+def fluid_field(omega, n, x, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """(psi, vx, vy) at (x, y) per unit of the ninth unknown of M9, (23)-(27)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    x = mpmath.mpf(x)
+    y = mpmath.mpf(y)
+    _c0 = beta*tank_depth
+    _c1 = q*y
+    _c2 = mpmath.exp(-_c0 - _c1)
+    _c3 = beta*x
+    _c4 = mpmath.sin(_c3)
+    _c5 = beta**3
+    _c6 = _c5*nu
+    _c7 = _c4*_c6
+    _c8 = _c2*_c7
+    _c9 = q*tank_depth
+    _c10 = 2*_c9
+    _c11 = -_c1
+    _c12 = mpmath.exp(-_c0 - _c10 - _c11)
+    _c13 = _c12*_c7
+    _c14 = _c11 + _c9
+    _c15 = mpmath.exp(-_c14)
+    _c16 = _c7*q
+    _c17 = 2*_c16
+    _c18 = 1j*omega
+    _c19 = _c18*_c4
+    _c20 = _c19*beta*q
+    _c21 = beta**4
+    _c22 = _c21*nu
+    _c23 = _c22*_c4
+    _c24 = beta**2
+    _c25 = _c19*_c24
+    _c26 = 2*_c23 + _c25
+    _c27 = (mpmath.mpf(1)/mpmath.mpf(4))/q
+    _c28 = _c27*(-_c17 - _c20 + _c26)
+    _c29 = _c1 + _c9
+    _c30 = mpmath.exp(-_c29)
+    _c31 = _c27*(-_c17 - _c20 - _c26)
+    _c32 = 2*_c0
+    _c33 = mpmath.exp(-_c14 - _c32)
+    _c34 = mpmath.exp(-_c29 - _c32)
+    _c35 = beta*y
+    _c36 = -_c35
+    _c37 = _c0 + _c36
+    _c38 = mpmath.exp(-_c37)
+    _c39 = (mpmath.mpf(1)/mpmath.mpf(2))*_c23
+    _c40 = (mpmath.mpf(1)/mpmath.mpf(2))*_c16
+    _c41 = _c39 - _c40
+    _c42 = mpmath.exp(-_c35 - _c9)
+    _c43 = _c23 + (mpmath.mpf(1)/mpmath.mpf(2))*_c25
+    _c44 = _c0 + _c35
+    _c45 = mpmath.exp(-_c44)
+    _c46 = _c39 + _c40
+    _c47 = mpmath.exp(-_c32 - _c36 - _c9)
+    _c48 = mpmath.exp(-_c10 - _c37)
+    _c49 = mpmath.exp(-_c10 - _c44)
+    _c50 = (mpmath.mpf(1)/mpmath.mpf(4))*_c25
+    _c51 = (mpmath.mpf(1)/mpmath.mpf(4))*_c20
+    _c52 = _c41 + _c50 - _c51
+    _c53 = _c46 + _c50 + _c51
+    _c54 = mpmath.cos(_c3)
+    _c55 = _c22*_c54
+    _c56 = (mpmath.mpf(1)/mpmath.mpf(2))*_c55
+    _c57 = (mpmath.mpf(1)/mpmath.mpf(2))*_c54*_c6*q
+    _c58 = _c56 - _c57
+    _c59 = _c18*_c54
+    _c60 = _c24*_c59
+    _c61 = -_c55 - mpmath.mpf(1)/mpmath.mpf(2)*_c60
+    _c62 = _c56 + _c57
+    _c63 = _c5*_c59 + 2*_c54*beta**5*nu
+    _c64 = _c27*(2*_c21*_c54*nu*q + 1j*_c24*_c54*omega*q - _c63)
+    _c65 = _c27*(2*_c55*q + _c60*q + _c63)
+    out = [mpmath.mpc(0)] * 3
+    out[0] = _c13 + _c15*_c28 + _c28*_c34 + _c30*_c31 + _c31*_c33 + _c8
+    out[1] = _c13*q + _c15*_c52 + _c30*_c53 - _c33*_c53 - _c34*_c52 - _c38*_c41 + _c41*_c49 - _c42*_c43 + _c43*_c47 + _c45*_c46 - _c46*_c48 - _c8*q
+    out[2] = -_c12*_c55 + _c15*_c64 - _c2*_c55 + _c30*_c65 + _c33*_c65 + _c34*_c64 + _c38*_c58 + _c42*_c61 + _c45*_c62 + _c47*_c61 + _c48*_c62 + _c49*_c58
+    return out

@@ -44,7 +44,6 @@ def random_point(seed: int, upper: bool = True) -> dict:
 
 def evaluate(expr, point: dict):
     """Evaluate a SymPy expression (or Matrix) at ``point`` with mpmath."""
-    from beamgen.derive.functions import Phi
 
     names = sorted(point, key=str)
     f = sp.lambdify(names, expr, modules=[{"Phi": mp_phi}, "mpmath"])

@@ -23,6 +23,7 @@ class GeneratedFunction:
     name: str
     doc: str
     value: sp.Expr | sp.MatrixBase
+    extra: tuple[sp.Symbol, ...] = ()  # arguments after n (coordinates), broadcast too
 
 
 @dataclass(frozen=True)
@@ -40,6 +41,7 @@ class ModuleSpec:
 class RenderedFunction:
     name: str
     doc: str
+    extra: tuple[str, ...]
     assignments: tuple[tuple[str, str], ...]
     entries: tuple[tuple[tuple[int, ...], str], ...]  # (index, code); index () for scalars
     shape: tuple[int, ...]
@@ -69,7 +71,10 @@ class ModuleGenerator:
     def render_function(self, function: GeneratedFunction) -> RenderedFunction:
         printer = self.printer_class()
         value = function.value
-        if isinstance(value, sp.MatrixBase):
+        if isinstance(value, sp.MatrixBase) and value.shape[0] == 1:  # a row: a vector-valued function
+            shape = (value.shape[1],)
+            indexed = [((j,), value[0, j]) for j in range(shape[0])]
+        elif isinstance(value, sp.MatrixBase):
             shape = tuple(value.shape)
             indexed = [((i, j), value[i, j]) for i in range(shape[0]) for j in range(shape[1])]
         else:
@@ -84,7 +89,8 @@ class ModuleGenerator:
         operations = sum(sp.count_ops(e) for _, e in replacements) + sum(sp.count_ops(e) for e in reduced)
         assignments = tuple((printer.doprint(sym), printer.doprint(expr)) for sym, expr in replacements)
         entries = tuple((index, printer.doprint(expr)) for (index, _), expr in zip(nonzero, reduced))
-        return RenderedFunction(function.name, function.doc, assignments, entries, shape, operations)
+        extra = tuple(printer.doprint(e) for e in function.extra)
+        return RenderedFunction(function.name, function.doc, extra, assignments, entries, shape, operations)
 
     def render(self, spec: ModuleSpec) -> tuple[str, dict[str, int]]:
         """The module's source, and the operation count of each function after cse."""

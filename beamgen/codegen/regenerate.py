@@ -61,6 +61,24 @@ def tank_spec() -> ModuleSpec:
             tank.d_domega(system.paper_log_scale),
         ),
     )
+    shapes = tank.fields()
+    functions += (
+        GeneratedFunction(
+            "wet_shape_row",
+            "Row r(y) with u1(y) = r(y) . X on the wetted segment (tip <= y <= H), X M9's null vector.",
+            shapes.wet_row, extra=(s.y,),
+        ),
+        GeneratedFunction(
+            "dry_shape_row",
+            "Row r(y) with u2(y) = r(y) . X on the dry segment (H <= y <= clamp).",
+            shapes.dry_row, extra=(s.y,),
+        ),
+        GeneratedFunction(
+            "fluid_field",
+            "(psi, vx, vy) at (x, y) per unit of the ninth unknown of M9, (23)-(27).",
+            shapes.fluid, extra=(s.x, s.y),
+        ),
+    )
     return ModuleSpec(
         name="tank",
         title="Tank model of Abassi, El Baroudi & Razafimahery (2016): frequency matrices.",

@@ -317,3 +317,33 @@ def safe_system() -> SafeSystem:
 def d_domega(expr: sp.Expr) -> sp.Expr:
     """Total derivative in omega, through q(omega) and Omega(omega) (chain rule)."""
     return sp.diff(expr, s.omega) + sp.diff(expr, s.q) * s.dq + sp.diff(expr, s.Omega) * s.dOmega
+
+
+@dataclass(frozen=True)
+class Fields:
+    """Mode shapes and fluid fields per unknown of M9 (multiply by M9's null vector)."""
+
+    wet_row: sp.Matrix  # (1, 9): u(y) on the wetted segment, tip <= y <= H
+    dry_row: sp.Matrix  # (1, 9): u(y) on the dry segment, H <= y <= clamp
+    fluid: sp.Matrix  # (1, 3): psi, vx, vy at (x, y) per unit scaled amplitude A/(den exp(-(q+beta)H))
+
+
+@lru_cache(maxsize=None)
+def fields() -> Fields:
+    """u1, u2 of (32)-(33) and psi, vx, vy of (23)-(27), in the scaled unknowns of M9."""
+    wet = local_basis(s.y - tip, s.immersion)
+    dry = local_basis(s.y - H, dry_length)
+    to_q = {s.delta: I * s.q}
+    up = exp_terms(times_denominator(beam().particular).subs(to_q), GROWING)
+    wet_row = sp.Matrix([list(wet) + [0, 0, 0, 0] + [assemble(up, FLUID_SHIFT)]])
+    dry_row = sp.Matrix([[0, 0, 0, 0] + list(dry) + [0]])
+    f = fluid()
+    scaled = []
+    for field in (f.psi, f.vx, f.vy):
+        terms = exp_terms(times_denominator(field / s.A).subs(to_q), GROWING)
+        for exponent in terms:
+            for where in (0, H):  # the whole depth of the tank
+                if bound_violations(sp.expand(exponent - FLUID_SHIFT).subs(s.y, where), LIMITS, CORNERS):
+                    raise AssertionError(f"unbounded fluid exponential exp({exponent})")
+        scaled.append(assemble(terms, FLUID_SHIFT))
+    return Fields(wet_row, dry_row, sp.Matrix([scaled]))
