@@ -79,15 +79,13 @@ class TankModel:
         dA, dc, dr, dd = dM9[..., :8, :8], dM9[..., :8, 8:], dM9[..., 8:, :8], dM9[..., 8:, 8:]
         M = A - c @ r / d
         dM = dA - (dc @ r + c @ dr) / d + c @ r * dd / d**2
-        trace = np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
-        return trace + self._module.paper_log_scale_domega(omega, n, *self._arguments)
+        return _trace_solve(M, dM) + self._module.paper_log_scale_domega(omega, n, *self._arguments)
 
     def log_derivative(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """D'/D = tr(M9^{-1} dM9/domega) + d(log_scale)/domega (Jacobi's formula, by LU solve)."""
         M = self.augmented_matrix(omega, n)
         dM = self._evaluate("augmented_matrix_domega", omega, n)
-        trace = np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
-        return trace + self._module.log_scale_domega(omega, n, *self._arguments)
+        return _trace_solve(M, dM) + self._module.log_scale_domega(omega, n, *self._arguments)
 
     def log_vacuum(self, omega: ArrayLike) -> NDArray[np.complex128]:
         """log of the in-vacuo characteristic function: det of M9's beam block M9[:8, :8]
@@ -99,5 +97,19 @@ class TankModel:
         """d/domega of :meth:`log_vacuum`."""
         M = self.augmented_matrix(omega, 1)[..., :8, :8]
         dM = self._evaluate("augmented_matrix_domega", omega, 1)[..., :8, :8]
-        trace = np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
-        return trace + self._module.paper_log_scale_domega(omega, 1, *self._arguments)
+        return _trace_solve(M, dM) + self._module.paper_log_scale_domega(omega, 1, *self._arguments)
+
+
+def _trace_solve(M: NDArray[np.complex128], dM: NDArray[np.complex128]) -> NDArray[np.complex128]:
+    """tr(M^{-1} dM) over a stack; an exactly singular M (omega exactly at a root) gives inf."""
+    try:
+        return np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
+    except np.linalg.LinAlgError:
+        flat_M, flat_dM = M.reshape(-1, *M.shape[-2:]), dM.reshape(-1, *dM.shape[-2:])
+        out = np.empty(flat_M.shape[0], dtype=complex)
+        for i, (a, b) in enumerate(zip(flat_M, flat_dM)):
+            try:
+                out[i] = np.trace(np.linalg.solve(a, b))
+            except np.linalg.LinAlgError:
+                out[i] = np.inf
+        return out.reshape(M.shape[:-2])

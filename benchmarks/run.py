@@ -5,6 +5,7 @@
 2. Certified roots of the paper's case (n = 2, the box [-1.3, 40] x [s0, 40] rad/s, which
    holds 3 purely damped roots): beamgen's finder against cxroots on the lambdified
    determinant and its derivative, both to their default tolerances.
+3. The Figure 3-4 sweep: 10 modes continued over 200 viscosities (seconds).
 """
 
 from __future__ import annotations
@@ -110,8 +111,23 @@ def bench_roots() -> list[tuple[str, float]]:
             ("roots: cxroots on the lambdified determinant", t_cx / t_ours)]
 
 
+def bench_sweep() -> list[tuple[str, float]]:
+    """Figures 3-4 workload: 10 modes continued over 200 log-spaced viscosities, 0.01-2 Pa s.
+    Its target is absolute (under 5 s on these 2-core machines), so seconds are printed."""
+    from beamgen.solver import solve
+    from beamgen.sweep import track
+
+    start = TankParameters(viscosity=0.01)
+    modes = solve(start, 10).modes
+    t0 = time.perf_counter()
+    result = track(start, "viscosity", np.geomspace(0.01, 2, 200), modes)
+    seconds = time.perf_counter() - t0
+    print(f"sweep: {result.converged.mean():.0%} of 2000 points converged")
+    return [("sweep: 10 modes x 200 viscosities, seconds (target < 5)", seconds)]
+
+
 def main() -> int:
-    rows = bench_determinant() + bench_roots()
+    rows = bench_determinant() + bench_roots() + bench_sweep()
     width = max(len(name) for name, _ in rows)
     print(f"{'benchmark':<{width}}  ratio")
     for name, ratio in rows:

@@ -1,0 +1,33 @@
+"""Continuation along viscosity: tracked roots equal an independent solve at the end point."""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import replace
+
+import numpy as np
+
+from beamgen import TankParameters
+from beamgen.solver import search_box, solve
+from beamgen.roots import Box
+from beamgen.sweep import track, write_csv
+
+
+def test_tracked_roots_match_independent_solve(tmp_path):
+    start = TankParameters(viscosity=0.1, position=0.0071)
+    modes = solve(start, 4).modes
+    values = np.geomspace(0.1, 0.5, 25)
+    result = track(start, "viscosity", values, modes)
+    assert result.converged.all()
+    end = replace(start, viscosity=0.5)
+    for k, mode in enumerate(modes):
+        w = result.omega[-1, k]
+        box = Box(w.real - 0.05 * abs(w) - 1e-3, w.real + 0.05 * abs(w), w.imag * 0.95, w.imag * 1.05)
+        found, counted, located = search_box(end, box, mode.n)
+        assert counted == located == 1
+        assert abs(found[0].omega - w) <= 1e-10 * abs(w)
+    path = tmp_path / "sweep.csv"
+    write_csv(result, path)
+    rows = list(csv.DictReader(open(path)))
+    assert len(rows) == 25 * 4 and {r["status"] for r in rows} == {"ok"}
+    assert set(rows[0]) == {"viscosity", "mode", "n", "omega_re", "omega_im", "frequency_hz", "quality_factor", "status"}
