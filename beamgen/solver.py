@@ -1,11 +1,12 @@
 """The tank model's spectrum: certified roots of D(omega; n) over n = 1..n_max.
 
 Search region (per n, omega in rad/s): the square [-e, R] x [-e, R] less the small square
-[-e, s0] x [-e, s0] around omega = 0, with s0 = R/100 and e = s0/100. It holds the real
-axis (undamped modes), the positive imaginary axis (purely damped modes) and everything
-between; omega = 0 is left out (s0 is at least where Omega times the shorter segment is 0.03) because there the local beam bases degenerate (Omega l -> 0)
-and the quasi-static fluid families merge, so D cannot be evaluated reliably. The region is
-searched as two rectangles, A = [s0, R] x [-e, R] and B = [-e, s0] x [s0, R].
+[-e, s0] x [-e, s0] around omega = 0, with e = s0/100. It holds the real axis (undamped
+modes), the positive imaginary axis (purely damped modes) and everything between. The
+corner around omega = 0 is left out because there the local beam bases degenerate
+(Omega l -> 0) and the quasi-static fluid families merge, so D is not evaluated reliably;
+s0 is R/100 and at least the |omega| where Omega times the shorter segment is 0.03. The
+region is searched as two rectangles, A = [s0, R] x [-e, R] and B = [-e, s0] x [s0, R].
 
 n_max: fluid-dominated roots of index n measured for the paper's geometry lie at
 |omega| >= 0.4 nu beta_n^2 (beta_n = n pi/L) except for isolated low roots of some n; the
