@@ -16,7 +16,8 @@ $(STAMP): pyproject.toml
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
 
-regenerate: $(STAMP)
+# order-only: regenerating needs the venv to exist, not a reinstall after every checkout
+regenerate: | $(STAMP)
 	PYTHONHASHSEED=0 $(BIN)/python -m beamgen.codegen.regenerate
 
 bench: $(STAMP)
