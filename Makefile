@@ -7,7 +7,8 @@ STAMP := $(VENV)/.installed
 
 venv: $(STAMP)
 
-$(STAMP): pyproject.toml
+# Built once; after changing the dependencies in pyproject.toml run `make clean venv`.
+$(STAMP):
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e '.[test]'
@@ -16,8 +17,7 @@ $(STAMP): pyproject.toml
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
 
-# order-only: regenerating needs the venv to exist, not a reinstall after every checkout
-regenerate: | $(STAMP)
+regenerate: $(STAMP)
 	PYTHONHASHSEED=0 $(BIN)/python -m beamgen.codegen.regenerate
 
 bench: $(STAMP)
