@@ -114,7 +114,7 @@ def print_table(spectrum, paper_table: bool) -> None:
         q = f"{m.quality_factor:8.3f}" if math.isfinite(m.quality_factor) else f"{'inf':>8}"
         index = '-' if m.n is None else str(m.n)
         line = (f"{i:>3} {index:>3} {m.omega.real:12.4f} {m.omega.imag:12.4f} {abs(m.omega):10.4f} "
-                f"{m.frequency_hz:9.3f} {q} {m.kind:>6} {m.residual:9.1e}")
+                f"{m.frequency_hz:9.3f} {q} {m.kind or m.provisional_kind:>6} {m.residual:9.1e}")
         if paper_table and i <= len(TABLE1_PRESENT):
             line += f" | {TABLE1_PRESENT[i - 1]:15.2f} {TABLE1_FEM[i - 1]:7.2f}"
         print(line)

@@ -17,7 +17,7 @@ proof (see the README); ``n_max`` can be given explicitly.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import mpmath
 
@@ -35,6 +35,7 @@ class Mode:
     omega: complex
     n: int | None  # fluid wavenumber index; None for the in-vacuo problem (immersion = 0)
     residual: float
+    kind: str = ""  # "beam" or "fluid", see sweep.classify; "" means not classified yet
 
     @property
     def frequency_hz(self) -> float:
@@ -45,9 +46,8 @@ class Mode:
         return self.omega.real / (2 * self.omega.imag) if self.omega.imag != 0 else math.inf
 
     @property
-    def kind(self) -> str:
-        """Provisional criterion: 'fluid' for an overdamped mode (Q < 1/2, Re < Im),
-        'beam' for an oscillation; every in-vacuo root is 'beam'."""
+    def provisional_kind(self) -> str:
+        """Fallback when continuation fails: 'fluid' if overdamped (Q < 1/2), else 'beam'."""
         if self.n is None:
             return "beam"
         return "fluid" if self.omega.real < self.omega.imag else "beam"
@@ -57,7 +57,7 @@ class Mode:
             "omega_re": self.omega.real, "omega_im": self.omega.imag,
             "frequency_hz": self.frequency_hz,
             "quality_factor": self.quality_factor if math.isfinite(self.quality_factor) else None,
-            "n": self.n, "kind": self.kind, "residual": self.residual,
+            "n": self.n, "kind": self.kind or self.provisional_kind, "residual": self.residual,
         }
 
 
@@ -189,6 +189,9 @@ def solve(parameters: TankParameters, modes: int = 24, n_max: int | None = None,
         spectrum = search(parameters, R, n_max)
         inside = [m for m in spectrum.modes if abs(m.omega) <= R]
         if radius is not None or len(inside) >= modes:
+            from .sweep import classify
+
             kept = inside[:modes] if radius is None else spectrum.modes
+            kept = [replace(m, kind=k) for m, k in zip(kept, classify(parameters, kept))]
             return Spectrum(parameters, kept, R, spectrum.n_max, spectrum.counted, spectrum.found)
         R *= 2

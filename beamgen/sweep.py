@@ -12,13 +12,16 @@ from __future__ import annotations
 import csv
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
 from .parameters import TankParameters
-from .solver import Mode
 from .tank_model import TankModel
+
+if TYPE_CHECKING:
+    from .solver import Mode
 
 
 @dataclass(frozen=True)
@@ -97,3 +100,35 @@ def write_csv(result: Track, path: Path) -> None:
                 out.writerow([f"{value:.6g}", k + 1, int(result.n[k]), f"{w.real:.10g}" if ok else "",
                               f"{w.imag:.10g}" if ok else "", f"{w.real / (2 * np.pi):.10g}" if ok else "",
                               f"{q:.6g}" if q != "" else "", "ok" if ok else "no-convergence"])
+
+
+def classify(parameters: TankParameters, modes: list[Mode], steps: int = 40) -> list[str]:
+    """Mode kind by continuation to zero coupling: each root is continued along load_width
+    from its value down to 1e-10 of it. With no load the characteristic function factors into
+    the in-vacuo beam determinant times the fluid's mean-velocity factor, so the end point is
+    either an in-vacuo cantilever frequency ("beam") or a root of the fluid factor ("fluid").
+    A root that cannot be continued keeps Mode.provisional_kind (overdamped or oscillating)."""
+    from .cantilever import angular_frequency
+
+    coupled = [m for m in modes if m.n is not None]
+    kinds = {id(m): m.provisional_kind for m in modes}
+    if coupled:
+        width = parameters.effective_load_width
+        values = width * np.geomspace(1.0, 1e-10, steps)
+        result = track(replace(parameters, load_width=width), "load_width", values, coupled)
+        p = parameters
+        top = max(abs(m.omega) for m in coupled)
+        vacuum = []
+        k = 1
+        while True:
+            w = angular_frequency(k, p.E, p.width, p.thickness, p.rho_beam, p.length)
+            vacuum.append(w)
+            if w > 2 * top:
+                break
+            k += 1
+        vacuum = np.array(vacuum)
+        for j, m in enumerate(coupled):
+            if result.converged[:, j].all():
+                end = result.omega[-1, j]
+                kinds[id(m)] = "beam" if np.min(np.abs(end - vacuum) / vacuum) < 1e-6 else "fluid"
+    return [kinds[id(m)] for m in modes]

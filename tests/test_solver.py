@@ -58,3 +58,18 @@ def test_vacuum_limit_first_30_modes():
 def test_position_off_centre_gives_certified_spectrum():
     spectrum = solve(TankParameters(position=0.007), 6)
     assert spectrum.counted == spectrum.found and len(spectrum.modes) == 6
+
+
+def test_kind_by_continuation_to_zero_coupling():
+    """Off centre and at low viscosity, n = 2 has a coupled beam mode below the in-vacuo
+    633.3 rad/s; continued to zero load it ends on the cantilever's first mode: 'beam'.
+    The purely damped low roots end on the fluid factor: 'fluid'."""
+    from beamgen.sweep import classify
+
+    p = TankParameters(position=0.0071, viscosity=0.01)
+    modes, counted, found = search_box(p, Box(300, 1000, -0.1, 300), 2)
+    assert counted == found == 1
+    beam = modes[0]
+    assert 550 < beam.omega.real < 633 and beam.omega.imag > 0  # lowered and damped by the fluid
+    low = solve(p, 3).modes
+    assert classify(p, [beam] + low) == ["beam", "fluid", "fluid", "fluid"]
