@@ -155,26 +155,44 @@ def default_n_max(parameters: TankParameters, radius: float) -> int:
     return max(1, min(n, 400))
 
 
+# With the default n_max, the search goes on past it until this many consecutive indices
+# hold no root in the region.
+EMPTY_INDICES_TO_STOP = 3
+
+
 def search(parameters: TankParameters, radius: float, n_max: int | None = None) -> Spectrum:
-    """All roots with Re(omega) >= 0 in the search region of ``radius`` (rad/s)."""
+    """All roots with Re(omega) >= 0 in the search region of ``radius`` (rad/s), for
+    n = 1..n_max; without ``n_max``, for n = 1..default_n_max and then on until
+    EMPTY_INDICES_TO_STOP consecutive indices hold no root."""
     model = TankModel(parameters)
-    n_max = n_max or default_n_max(parameters, radius)
     s0 = excluded_corner(parameters, radius)
     e = s0 / 100
     boxes = [Box(s0, radius, -e, radius), Box(-e, s0, s0, radius)]
-    if parameters.immersion == 0:
-        n_max = 0  # no fluid load: the in-vacuo problem, no wavenumber index
-    indices: list[int | None] = [None] if n_max == 0 else list(range(1, n_max + 1))
     modes: list[Mode] = []
     counted = found = 0
-    for n in indices:
+
+    def one(n: int | None) -> int:
+        nonlocal counted, found, modes
+        held = 0
         for box in boxes:
             box_modes, box_counted, box_found = search_box(parameters, box, n, model)
             modes += box_modes
             counted += box_counted
             found += box_found
+            held += box_counted
+        return held
+
+    if parameters.immersion == 0:  # no fluid load: the in-vacuo problem, no wavenumber index
+        one(None)
+        last = 0
+    else:
+        last, empty = 0, 0
+        floor = n_max or default_n_max(parameters, radius)
+        while last < floor or (n_max is None and empty < EMPTY_INDICES_TO_STOP and last < 400):
+            last += 1
+            empty = 0 if one(last) else empty + 1
     modes.sort(key=lambda m: abs(m.omega))
-    return Spectrum(parameters, modes, radius, n_max, counted, found)
+    return Spectrum(parameters, modes, radius, last, counted, found)
 
 
 def solve(parameters: TankParameters, modes: int = 24, n_max: int | None = None,

@@ -73,3 +73,12 @@ def test_kind_by_continuation_to_zero_coupling():
     assert 550 < beam.omega.real < 633 and beam.omega.imag > 0  # lowered and damped by the fluid
     low = solve(p, 3).modes
     assert classify(p, [beam] + low) == ["beam", "fluid", "fluid", "fluid"]
+
+
+def test_default_index_range_ends_with_empty_indices(paper_spectrum):
+    """Without --n-max the search runs past the rule-of-thumb bound until three consecutive
+    indices hold no root: no reported root has one of the last three indices searched."""
+    from beamgen.solver import default_n_max
+
+    assert paper_spectrum.n_max >= default_n_max(paper_spectrum.parameters, paper_spectrum.radius)
+    assert max(m.n for m in paper_spectrum.modes) <= paper_spectrum.n_max - 3
