@@ -259,21 +259,26 @@ def _recollect(expr: sp.Expr) -> sp.Expr:
     return assemble(exp_terms(expr, GROWING))
 
 
+def fluid_terms(expr: sp.Expr, depths: tuple[sp.Expr, ...]) -> dict:
+    """den(Phi) * expr (expr linear in Phi) with delta = j q, in exponential normal form;
+    proves that every exponential, shifted by FLUID_SHIFT, is bounded for y in ``depths``."""
+    terms = exp_terms(times_denominator(expr).subs(s.delta, I * s.q), GROWING)
+    for exponent in terms:
+        for where in depths:
+            shifted = sp.expand(exponent - FLUID_SHIFT).subs(s.y, where)
+            if bound_violations(shifted, LIMITS, CORNERS):
+                raise AssertionError(f"unbounded fluid exponential exp({shifted})")
+    return terms
+
+
 def _fluid_column(line_velocity: sp.Expr, particular: sp.Expr) -> list[sp.Expr]:
     """Column of the scaled amplitude A/(den(Phi) exp(-(q+beta)H)), rows as in M9."""
-    to_q = {s.delta: I * s.q}
-    up = exp_terms(times_denominator(particular).subs(to_q), GROWING)
+    up = fluid_terms(particular, (H, tip))
     rows = [_recollect(assemble(differentiate(up, s.y, k), FLUID_SHIFT).subs(s.y, where)) / s.Omega**k
             for k, where in CONTINUITY_ROWS + TIP_ROWS]
     rows += [sp.Integer(0), sp.Integer(0)]  # clamp rows: dry segment only
-    mismatch = exp_terms(times_denominator(line_velocity - I * s.omega * particular).subs(to_q), GROWING)
+    mismatch = fluid_terms(line_velocity - I * s.omega * particular, (H, tip))
     rows.append(mean_terms(mismatch, s.y, tip, H, GENERATORS, FLUID_SHIFT))
-    for terms in (up, mismatch):
-        for exponent in terms:
-            for where in (H, tip):
-                shifted = sp.expand(exponent - FLUID_SHIFT).subs(s.y, where)
-                if bound_violations(shifted, LIMITS, CORNERS):
-                    raise AssertionError(f"unbounded fluid exponential exp({shifted})")
     return rows
 
 
@@ -333,17 +338,10 @@ def fields() -> Fields:
     """u1, u2 of (32)-(33) and psi, vx, vy of (23)-(27), in the scaled unknowns of M9."""
     wet = local_basis(s.y - tip, s.immersion)
     dry = local_basis(s.y - H, dry_length)
-    to_q = {s.delta: I * s.q}
-    up = exp_terms(times_denominator(beam().particular).subs(to_q), GROWING)
+    up = fluid_terms(beam().particular, (H, tip))
     wet_row = sp.Matrix([list(wet) + [0, 0, 0, 0] + [assemble(up, FLUID_SHIFT)]])
     dry_row = sp.Matrix([[0, 0, 0, 0] + list(dry) + [0]])
     f = fluid()
-    scaled = []
-    for field in (f.psi, f.vx, f.vy):
-        terms = exp_terms(times_denominator(field / s.A).subs(to_q), GROWING)
-        for exponent in terms:
-            for where in (0, H):  # the whole depth of the tank
-                if bound_violations(sp.expand(exponent - FLUID_SHIFT).subs(s.y, where), LIMITS, CORNERS):
-                    raise AssertionError(f"unbounded fluid exponential exp({exponent})")
-        scaled.append(assemble(terms, FLUID_SHIFT))
+    # the whole depth of the tank, bottom to surface
+    scaled = [assemble(fluid_terms(field / s.A, (0, H)), FLUID_SHIFT) for field in (f.psi, f.vx, f.vy)]
     return Fields(wet_row, dry_row, sp.Matrix([scaled]))
