@@ -7,11 +7,11 @@ STAMP := $(VENV)/.installed
 
 venv: $(STAMP)
 
-# Built once; after changing the dependencies in pyproject.toml run `make clean venv`.
-$(STAMP):
-	$(PYTHON) -m venv $(VENV)
+# Made once, and reinstalled whenever pyproject.toml (the dependencies) changes.
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test]'
+	$(BIN)/python -m pip install --quiet -e '.[test,fem]'
 	touch $(STAMP)
 
 test: $(STAMP)
@@ -21,7 +21,7 @@ regenerate: $(STAMP)
 	PYTHONHASHSEED=0 $(BIN)/python -m beamgen.codegen.regenerate
 
 bench: $(STAMP)
-	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
+	$(BIN)/python -m pip install --quiet -e '.[test,fem,bench]'
 	$(BIN)/python benchmarks/run.py
 
 clean:

@@ -1,0 +1,103 @@
+"""Modes of the finite-element pencil by shift-invert Arnoldi.
+
+The eigenvalues lam of A x = lam B x nearest a shift sigma are the largest
+mu = 1/(lam - sigma) of (A - sigma B)^-1 B, found by ARPACK (scipy.sparse.linalg.eigs) on
+one sparse LU factorisation. B is singular (the pressures carry no mass), which only adds
+eigenvalues at infinity, mapped to mu = 0. Each mode is omega = -j lam (exp(+j omega t)).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sps
+from numpy.typing import NDArray
+from scipy.sparse.linalg import LinearOperator, eigs, splu
+
+from ..cantilever import angular_frequency
+from ..parameters import TankParameters
+from ..solver import Mode
+from .model import Pencil, assemble
+
+DEFAULT_RESOLUTION = 48
+
+
+@dataclass(frozen=True)
+class FemMode:
+    """A mode of the pencil with its residual and the beam's share of its energy."""
+
+    omega: complex
+    vector: NDArray[np.complex128]
+    residual: float  # ||(A - lam B) x|| / ((||A|| + |lam| ||B||) ||x||), 1-norms
+    beam_share: float
+
+    def as_mode(self) -> Mode:
+        return Mode(self.omega, None, self.residual, "beam" if self.beam_share > 0.5 else "fluid")
+
+
+def beam_share(pencil: Pencil, x: NDArray[np.complex128]) -> float:
+    """Beam strain + kinetic energy over that plus the fluid's kinetic energy.
+
+    Quadratic forms in the eigenvector: d^H K_b d, r^H M_b r and v^H (rho M) v with
+    v = P z, the amplitudes of the time-harmonic energies (the same factor 1/2 drops out).
+    """
+    nb = pencil.beam_dofs
+    d, z = x[:nb], x[nb:nb + pencil.velocity_dofs]
+    r = z[-nb:]
+    v = pencil.prolongation @ z
+    beam = abs(np.vdot(d, pencil.beam_stiffness @ d)) + abs(np.vdot(r, pencil.beam_mass @ r))
+    fluid = abs(np.vdot(v, pencil.fluid_mass @ v))
+    return float(beam / (beam + fluid)) if beam + fluid > 0 else 0.0
+
+
+def nearest(pencil: Pencil, sigma: complex, count: int) -> list[FemMode]:
+    """The ``count`` eigenpairs nearest the shift ``sigma`` (in lam = j omega)."""
+    dtype = np.float64 if sigma.imag == 0 else np.complex128
+    shifted = (pencil.A - sigma.real * pencil.B if dtype is np.float64 else pencil.A - sigma * pencil.B)
+    lu = splu(shifted.astype(dtype).tocsc(), permc_spec="COLAMD")
+    B = pencil.B.astype(dtype).tocsr()
+    size = B.shape[0]
+    operator = LinearOperator((size, size), matvec=lambda v: lu.solve(B @ v), dtype=dtype)
+    k = min(count, size - 2)
+    mu, vectors = eigs(operator, k=k, which="LM", ncv=min(size - 1, max(2 * k + 1, 40)), tol=1e-13)
+    lam = sigma + 1.0 / mu
+    normA = sps.linalg.norm(pencil.A, 1)
+    normB = sps.linalg.norm(pencil.B, 1)
+    modes = []
+    for value, x in zip(lam, vectors.T):
+        residual = np.linalg.norm(pencil.A @ x - value * (pencil.B @ x), 1) / ((normA + abs(value) * normB) * np.linalg.norm(x, 1))
+        modes.append(FemMode(complex(-1j * value), x, float(residual), beam_share(pencil, x)))
+    return modes
+
+
+def decaying(modes: list[FemMode]) -> list[FemMode]:
+    """One of each conjugate pair (Re omega >= 0), sorted by |omega|."""
+    kept = [m for m in modes if m.omega.real >= -1e-9 * abs(m.omega)]
+    return sorted(kept, key=lambda m: abs(m.omega))
+
+
+def lowest(pencil: Pencil, count: int) -> list[FemMode]:
+    """The ``count`` modes of smallest |omega| (shift at lam = 0)."""
+    found = decaying(nearest(pencil, 0.0, 2 * count + 4))
+    return found[:count]
+
+
+def beam_modes(pencil: Pencil, parameters: TankParameters, count: int) -> list[FemMode]:
+    """The mode nearest each of the first ``count`` in-vacuo cantilever frequencies."""
+    out = []
+    for k in range(1, count + 1):
+        omega = angular_frequency(k, parameters.E, parameters.width, parameters.thickness, parameters.rho_beam,
+                                  parameters.length)
+        candidates = decaying(nearest(pencil, 1j * omega, 6))
+        out.append(min(candidates, key=lambda m: (-m.beam_share, abs(m.omega - omega))))
+    return out
+
+
+def solve_fem(parameters: TankParameters, modes: int, resolution: int = DEFAULT_RESOLUTION) -> list[Mode]:
+    """The ``modes`` modes of smallest |omega| of the finite-element model."""
+    pencil = assemble(parameters, resolution)
+    return [m.as_mode() for m in lowest(pencil, modes)]
+
+
+__all__ = ["DEFAULT_RESOLUTION", "FemMode", "nearest", "lowest", "beam_modes", "solve_fem"]

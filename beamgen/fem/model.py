@@ -1,0 +1,143 @@
+"""The coupled beam and tank as a sparse linear pencil A x = lam B x, lam = j omega.
+
+Fluid: 2-D unsteady Stokes per unit depth, rho lam v = div(2 eta eps(v)) - grad p,
+div v = 0, in Taylor-Hood elements (P2 velocity, P1 pressure) on the cut mesh of
+:mod:`beamgen.fem.mesh`. The symmetric-gradient form makes the natural condition the full
+traction sigma.n = 0, imposed weakly on the free surface (the paper's (8)); the side walls
+slip (v.n = 0, eq. (6)), the bottom is no-slip (v = 0, eq. (7)).
+
+Beam: Euler-Bernoulli per unit depth, (E h^3/12) u'''' + rho_beam h lam^2 u = f, in Hermite
+cubics along the whole beam, clamped at y = tip + length (42). On both faces of the wetted
+part the fluid velocity is the beam's, (lam u, 0) (the paper's (36), pointwise here). Tying
+those velocity unknowns to the beam's makes the virtual power of the fluid on the beam's
+test functions the load: the jump of the fluid traction across the beam. Per unit depth the
+load is the analytic model's with load_width = width (see the "Units of the load" erratum).
+
+Unknowns x = (d, z, p): d the beam's displacement unknowns, z = (free fluid velocities,
+beam velocity unknowns r), p the pressures. With lam d = r:
+
+    B = diag(K_b, Mz, 0),   A = [[0, K_b E_r, 0], [-E_r^T K_b, -Cz, Dz^T], [0, Dz, 0]],
+
+Mz = P^T (rho M) P + E_r^T M_b E_r, Cz = P^T (eta K) P, Dz = D P, where P maps z to every
+velocity unknown and E_r picks r out of z.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sps
+from numpy.typing import NDArray
+from skfem import Basis, BilinearForm, ElementLineHermite, ElementTriP1, ElementTriP2, ElementVector, FacetBasis, MeshLine, asm
+from skfem.helpers import dd, ddot, div, dot, sym_grad
+
+from ..parameters import ParameterError, TankParameters
+from .mesh import CutMesh, build
+
+
+@BilinearForm
+def _mass(u, v, w):
+    return dot(u, v)
+
+
+@BilinearForm
+def _viscous(u, v, w):
+    return 2.0 * ddot(sym_grad(u), sym_grad(v))
+
+
+@BilinearForm
+def _divergence(u, q, w):
+    return div(u) * q
+
+
+@BilinearForm
+def _beam_stiffness(u, v, w):
+    return ddot(dd(u), dd(v))
+
+
+@BilinearForm
+def _beam_mass(u, v, w):
+    return u * v
+
+
+@dataclass(frozen=True)
+class Pencil:
+    """A x = lam B x and what is needed to read a mode out of x."""
+
+    A: sps.csc_matrix
+    B: sps.csc_matrix
+    beam_dofs: int  # length of d (and of r)
+    velocity_dofs: int  # length of z
+    prolongation: sps.csr_matrix  # z -> every P2 velocity unknown
+    beam_basis: Basis
+    beam_free: NDArray[np.int64]  # beam basis unknowns that are not clamped
+    fluid_basis: Basis
+    pressure_basis: Basis
+    fluid_mass: sps.csr_matrix  # rho M over every velocity unknown
+    beam_mass: sps.csr_matrix  # M_b over r
+    beam_stiffness: sps.csr_matrix  # K_b over d
+    cut: CutMesh
+
+
+def check_geometry(parameters: TankParameters) -> None:
+    """The finite-element model's own limits on the shared parameters."""
+    if parameters.load_width is not None and parameters.load_width != parameters.width:
+        raise ParameterError("load_width does not apply to the fem model: it is per unit depth, "
+                             "which is the analytic model's load_width = width")
+    if parameters.immersion >= parameters.tank_depth:
+        raise ParameterError(f"immersion must be < tank_depth = {parameters.tank_depth} m for the fem model "
+                             f"(the tip may not touch the bottom), got {parameters.immersion}")
+
+
+def beam_nodes(cut: CutMesh, parameters: TankParameters) -> NDArray[np.float64]:
+    """Beam nodes: the fluid grid's lines along the wetted part, then the dry part evenly
+    at twice the wetted spacing (Hermite cubics resolve the smooth dry part easily)."""
+    wet = cut.wet_nodes  # tip .. surface; just the tip when nothing is wetted
+    clamp = cut.tip + parameters.length
+    spacing = np.min(np.diff(wet)) if wet.size > 1 else parameters.length / 16
+    dry_cells = max(4, int(np.ceil((clamp - wet[-1]) / (2 * spacing))))
+    return np.concatenate([wet[:-1], np.linspace(wet[-1], clamp, dry_cells + 1)])
+
+
+def assemble(parameters: TankParameters, resolution: int) -> Pencil:
+    """The pencil of the coupled problem, ``resolution`` cells across the tank."""
+    check_geometry(parameters)
+    cut = build(parameters, resolution)
+    fluid = Basis(cut.mesh, ElementVector(ElementTriP2()), intorder=4)
+    pressure = fluid.with_element(ElementTriP1())
+    M = asm(_mass, fluid).tocsr() * parameters.rho_fluid
+    K = asm(_viscous, fluid).tocsr() * parameters.viscosity
+    D = asm(_divergence, fluid, pressure).tocsr()
+
+    beam = Basis(MeshLine(beam_nodes(cut, parameters)), ElementLineHermite())
+    clamp = cut.tip + parameters.length
+    clamped = beam.get_dofs(lambda x: np.isclose(x[0], clamp, rtol=0, atol=1e-9 * parameters.length)).all()
+    beam_free = np.setdiff1d(np.arange(beam.N), clamped)
+    thickness = parameters.thickness
+    Kb = (asm(_beam_stiffness, beam) * (parameters.E * thickness**3 / 12)).tocsr()[beam_free][:, beam_free]
+    Mb = (asm(_beam_mass, beam) * (parameters.rho_beam * thickness)).tocsr()[beam_free][:, beam_free]
+
+    zero = np.union1d(fluid.get_dofs(cut.bottom_facets).all(), fluid.get_dofs(cut.wall_facets).all("u^1"))
+    tied_x = np.setdiff1d(fluid.get_dofs(cut.cut_facets).all("u^1"), zero) if cut.cut_facets.size else np.array([], int)
+    tied_y = fluid.get_dofs(cut.cut_facets).all("u^2") if cut.cut_facets.size else np.array([], int)
+    fixed = np.union1d(np.union1d(zero, tied_x), tied_y)
+    free = np.setdiff1d(np.arange(fluid.N), fixed)
+    nv, nb = free.size, beam_free.size
+    rows = [sps.csr_matrix((np.ones(nv), (free, np.arange(nv))), shape=(fluid.N, nv))]
+    if tied_x.size:
+        heights = fluid.doflocs[1, tied_x]
+        T = beam.probes(heights[None, :]).tocsr()[:, beam_free]
+        placed = sps.csr_matrix((np.ones(tied_x.size), (tied_x, np.arange(tied_x.size))), shape=(fluid.N, tied_x.size))
+        rows.append(placed @ T)
+    else:
+        rows.append(sps.csr_matrix((fluid.N, nb)))
+    P = sps.hstack(rows).tocsr()
+    Er = sps.hstack([sps.csr_matrix((nb, nv)), sps.identity(nb, format="csr")]).tocsr()
+    Mz = P.T @ M @ P + Er.T @ Mb @ Er
+    Cz = P.T @ K @ P
+    Dz = D @ P
+    npress = pressure.N
+    A = sps.bmat([[None, Kb @ Er, None], [-(Er.T @ Kb), -Cz, Dz.T], [None, Dz, sps.csr_matrix((npress, npress))]])
+    B = sps.bmat([[Kb, None, None], [None, Mz, None], [None, None, sps.csr_matrix((npress, npress))]])
+    return Pencil(A.tocsc(), B.tocsc(), nb, nv + nb, P, beam, beam_free, fluid, pressure, M, Mb, Kb, cut)
