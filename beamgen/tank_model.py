@@ -107,6 +107,18 @@ class TankModel:
         dM = self._evaluate("augmented_matrix_domega", omega, 1)[..., :8, :8]
         return _trace_solve(M, dM) + self._module.paper_log_scale_domega(omega, 1, *self._arguments)
 
+    def log_rigid_tank(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
+        """log det of the 4x4 of the tank with no beam (beamgen.derive.rigid_tank), from its
+        overflow-safe scaled form."""
+        m, a = self._module, self._arguments
+        return np.log(m.rigid_tank_determinant(omega, n, *a)) + m.rigid_tank_log_scale(omega, n, *a)
+
+    def log_derivative_rigid_tank(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
+        """d/domega of :meth:`log_rigid_tank`."""
+        m, a = self._module, self._arguments
+        return (m.rigid_tank_determinant_domega(omega, n, *a) / m.rigid_tank_determinant(omega, n, *a)
+                + m.rigid_tank_log_scale_domega(omega, n, *a))
+
 
 def _trace_solve(M: NDArray[np.complex128], dM: NDArray[np.complex128]) -> NDArray[np.complex128]:
     """tr(M^{-1} dM) over a stack; an exactly singular M (omega exactly at a root) gives inf."""

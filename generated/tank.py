@@ -1455,3 +1455,147 @@ def fluid_field(omega, n, x, y, E, rho_beam, width, thickness, length, rho_fluid
     out[..., 1] = _c13*q + _c15*_c52 + _c30*_c53 - _c33*_c53 - _c34*_c52 - _c38*_c41 + _c41*_c49 - _c42*_c43 + _c43*_c47 + _c45*_c46 - _c46*_c48 - _c8*q
     out[..., 2] = -_c12*_c55 + _c15*_c64 - _c2*_c55 + _c30*_c65 + _c33*_c65 + _c34*_c64 + _c38*_c58 + _c42*_c61 + _c45*_c62 + _c47*_c61 + _c48*_c62 + _c49*_c58
     return out
+
+
+def rigid_tank_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The tank with no beam (4x4): no slip at y = 0, sigma_yy = sigma_xy = 0 at y = H; columns A, q B, C, D."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = -beta
+    _c1 = 1j*beta
+    _c2 = 2*viscosity
+    _c3 = q*tank_depth
+    _c4 = numpy.sinh(_c3)
+    _c5 = _c4*q
+    _c6 = viscosity*numpy.cosh(_c3)
+    _c7 = beta*tank_depth
+    _c8 = numpy.cosh(_c7)
+    _c9 = beta**2
+    _c10 = _c2*_c9
+    _c11 = _c10*_c8
+    _c12 = omega*viscosity/nu
+    _c13 = numpy.sinh(_c7)
+    _c14 = _c10*_c13
+    _c15 = 1j*viscosity
+    out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    out[..., 0, 1] = 1j
+    out[..., 0, 2] = _c0
+    out[..., 1, 0] = _c0
+    out[..., 1, 3] = _c1
+    out[..., 2, 0] = -_c2*_c5*beta
+    out[..., 2, 1] = -2*_c1*_c6
+    out[..., 2, 2] = _c11 + 1j*_c12*_c8
+    out[..., 2, 3] = -_c12*_c13 + 1j*_c14
+    out[..., 3, 0] = _c6*_c9 + _c6*q**2
+    out[..., 3, 1] = _c15*_c4*_c9/q + _c15*_c5
+    out[..., 3, 2] = -_c14
+    out[..., 3, 3] = -1j*_c11
+    return out
+
+
+def rigid_tank_determinant(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """det(rigid_tank_matrix) exp(-(q + beta) H), every exponential bounded."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = nu**(-1.0)
+    _c1 = beta*tank_depth
+    _c2 = q*tank_depth
+    _c3 = viscosity**2
+    _c4 = _c3*nu
+    _c5 = 6*_c4
+    _c6 = _c5*beta**5
+    _c7 = beta**3
+    _c8 = 1j*_c3*omega
+    _c9 = _c7*_c8
+    _c10 = q**2
+    _c11 = 2*_c4
+    _c12 = _c11*_c7
+    _c13 = _c6*q
+    _c14 = q**3
+    _c15 = _c12*_c14
+    _c16 = _c9*q
+    _c17 = _c14*_c8*beta
+    _c18 = beta**4
+    _c19 = _c10*_c18*_c5 + _c10*_c8*beta**2 + _c11*beta**6 + _c18*_c8
+    _c20 = (1/4)*_c0/q
+    _c21 = _c20*(-_c13 - _c15 - _c16 - _c17 + _c19)
+    _c22 = 2*_c1
+    _c23 = _c20*(-_c13 - _c15 - _c16 - _c17 - _c19)
+    _c24 = 2*_c2
+    out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c0*(_c10*_c12 + _c6 + 2*_c9)*numpy.exp(-_c1 - _c2) + _c21*numpy.exp(-_c22 - _c24) + _c21 + _c23*numpy.exp(-_c24) + _c23*numpy.exp(-_c22)
+    return out
+
+
+def rigid_tank_determinant_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(rigid_tank_determinant)/d(omega)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = nu**(-1.0)
+    _c1 = beta*tank_depth
+    _c2 = q*tank_depth
+    _c3 = numpy.exp(-_c1 - _c2)
+    _c4 = beta**3
+    _c5 = viscosity**2
+    _c6 = 1j*_c5
+    _c7 = _c4*_c6
+    _c8 = _c7*q
+    _c9 = q**3
+    _c10 = _c6*_c9*beta
+    _c11 = beta**4
+    _c12 = _c11*_c6
+    _c13 = beta**2
+    _c14 = q**2
+    _c15 = _c14*_c6
+    _c16 = _c13*_c15
+    _c17 = _c12 + _c16
+    _c18 = q**(-1.0)
+    _c19 = (1/4)*_c0
+    _c20 = _c18*_c19
+    _c21 = _c20*(-_c10 + _c17 - _c8)
+    _c22 = 2*_c1
+    _c23 = numpy.exp(-_c22)
+    _c24 = _c20*(-_c10 - _c17 - _c8)
+    _c25 = 2*_c2
+    _c26 = numpy.exp(-_c25)
+    _c27 = numpy.exp(-_c22 - _c25)
+    _c28 = _c5*nu
+    _c29 = 6*_c28
+    _c30 = _c29*beta**5
+    _c31 = _c7*omega
+    _c32 = 2*_c28
+    _c33 = _c32*_c4
+    _c34 = _c0*tank_depth
+    _c35 = 12*_c11*_c28*q
+    _c36 = 2*_c13*_c6*omega*q
+    _c37 = _c14*_c29
+    _c38 = 3*_c15*beta*omega + _c30 + _c31 + _c37*_c4
+    _c39 = _c35 + _c36 - _c38
+    _c40 = -_c35 - _c36 - _c38
+    _c41 = _c30*q
+    _c42 = _c33*_c9
+    _c43 = _c31*q
+    _c44 = _c10*omega
+    _c45 = _c11*_c37 + _c12*omega + _c16*omega + _c32*beta**6
+    _c46 = -_c41 - _c42 - _c43 - _c44 + _c45
+    _c47 = _c19/_c14
+    _c48 = _c46*_c47
+    _c49 = -_c41 - _c42 - _c43 - _c44 - _c45
+    _c50 = _c47*_c49
+    _c51 = (1/2)*_c18*_c34
+    out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = 2*_c0*_c3*_c7 + _c21*_c27 + _c21 + _c23*_c24 + _c24*_c26 + dq*((1/4)*_c0*_c18*_c23*_c40 + (1/4)*_c0*_c18*_c26*_c40 + (1/4)*_c0*_c18*_c27*_c39 + (1/4)*_c0*_c18*_c39 - _c23*_c50 - _c26*_c49*_c51 - _c26*_c50 - _c27*_c46*_c51 - _c27*_c48 - _c3*_c34*(_c14*_c33 + _c30 + 2*_c31) + 4*_c3*_c4*_c5*q - _c48)
+    return out
+
+
+def rigid_tank_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """(q + beta) H: log det(rigid_tank_matrix) - log rigid_tank_determinant."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = tank_depth*(beta + q)
+    return out
+
+
+def rigid_tank_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(rigid_tank_log_scale)/d(omega)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = dq*tank_depth
+    return out

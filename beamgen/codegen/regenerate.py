@@ -10,7 +10,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..derive import symbols as s
-from ..derive import tank
+from ..derive import rigid_tank, tank
 from .generator import GeneratedFunction, ModuleGenerator, ModuleSpec, MpmathModuleGenerator, NumpyModuleGenerator
 
 # Regeneration is pinned to this SymPy: cse and printers change between releases, and
@@ -77,6 +77,33 @@ def tank_spec() -> ModuleSpec:
             "fluid_field",
             "(psi, vx, vy) at (x, y) per unit of the ninth unknown of M9, (23)-(27).",
             shapes.fluid, extra=(s.x, s.y),
+        ),
+    )
+    functions += (
+        GeneratedFunction(
+            "rigid_tank_matrix",
+            "The tank with no beam (4x4): no slip at y = 0, sigma_yy = sigma_xy = 0 at y = H; columns A, q B, C, D.",
+            rigid_tank.matrix(),
+        ),
+        GeneratedFunction(
+            "rigid_tank_determinant",
+            "det(rigid_tank_matrix) exp(-(q + beta) H), every exponential bounded.",
+            rigid_tank.characteristic(),
+        ),
+        GeneratedFunction(
+            "rigid_tank_determinant_domega",
+            "d(rigid_tank_determinant)/d(omega).",
+            tank.d_domega(rigid_tank.characteristic()),
+        ),
+        GeneratedFunction(
+            "rigid_tank_log_scale",
+            "(q + beta) H: log det(rigid_tank_matrix) - log rigid_tank_determinant.",
+            rigid_tank.SHIFT,
+        ),
+        GeneratedFunction(
+            "rigid_tank_log_scale_domega",
+            "d(rigid_tank_log_scale)/d(omega).",
+            tank.d_domega(rigid_tank.SHIFT),
         ),
     )
     return ModuleSpec(

@@ -32,21 +32,27 @@ class CutMesh:
     wet_nodes: NDArray[np.float64]  # y of the grid lines along the wetted beam, tip to surface
 
 
-def grid_lines(low: float, split: float, high: float, cells: int) -> NDArray[np.float64]:
-    """Grid lines over [low, high] with one at ``split``, about ``cells`` cells in all."""
+GRADING = 2.0
+
+
+def grid_lines(low: float, split: float, high: float, cells: int, grading: float = GRADING) -> NDArray[np.float64]:
+    """Grid lines over [low, high] with one at ``split``, about ``cells`` cells in all,
+    crowded towards ``split`` as t**grading (t the distance from it, in [0, 1])."""
     if split <= low or split >= high:
         return np.linspace(low, high, max(cells, 2) + 1)
     first = max(1, round(cells * (split - low) / (high - low)))
     second = max(1, cells - first)
-    return np.concatenate([np.linspace(low, split, first + 1), np.linspace(split, high, second + 1)[1:]])
+    below = split - (split - low) * np.linspace(1.0, 0.0, first + 1) ** grading
+    above = split + (high - split) * np.linspace(0.0, 1.0, second + 1) ** grading
+    return np.concatenate([below, above[1:]])
 
 
-def build(parameters: TankParameters, resolution: int) -> CutMesh:
+def build(parameters: TankParameters, resolution: int, grading: float = GRADING) -> CutMesh:
     """Triangulate the tank with ``resolution`` cells across its width (at least 4)."""
     W, H = parameters.tank_width, parameters.tank_depth
     x0, tip = parameters.position, H - parameters.immersion
-    xs = grid_lines(0.0, x0, W, resolution)
-    ys = grid_lines(0.0, tip, H, max(2, round(resolution * H / W)))
+    xs = grid_lines(0.0, x0, W, resolution, grading)
+    ys = grid_lines(0.0, tip, H, max(2, round(resolution * H / W)), grading)
     nx, ny = len(xs), len(ys)
     X, Y = np.meshgrid(xs, ys, indexing="ij")
     points = [X.ravel(), Y.ravel()]

@@ -1,0 +1,70 @@
+"""Modes of the tank with no beam: the analytic reference of the finite-element fluid.
+
+f(omega; n) = det R(omega; n)/omega^2, R the generated 4x4 of the fluid's boundary
+conditions (beamgen.derive.rigid_tank). det R has a double zero at omega = 0 for every n
+(p = -rho j omega phi leaves the potential part without pressure there; proved by the
+series of det R in tests/test_rigid_tank.py); dividing by omega^2 removes it, so f is entire
+and nonzero at 0, and every root of f is a mode. Roots are certified by the argument
+principle like the coupled model's (beamgen.roots), per n, in the square
+[-R/100, R] x [-R/100, R].
+"""
+
+from __future__ import annotations
+
+import mpmath
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .generated_modules import load
+from .parameters import TankParameters
+from .roots import Box, ContourError, find_roots
+from .solver import EMPTY_INDICES_TO_STOP, Mode, default_n_max
+from .tank_model import TankModel
+
+
+class RigidTank:
+    """f(omega; n) of one wavenumber index, seen through log f and f'/f."""
+
+    def __init__(self, model: TankModel, n: int) -> None:
+        self.model, self.n = model, n
+
+    def log_f(self, z: ArrayLike) -> NDArray[np.complex128]:
+        return self.model.log_rigid_tank(z, self.n) - 2 * np.log(np.asarray(z, dtype=complex))
+
+    def dlog_f(self, z: ArrayLike) -> NDArray[np.complex128]:
+        return self.model.log_derivative_rigid_tank(z, self.n) - 2 / np.asarray(z, dtype=complex)
+
+
+def verified_residual(parameters: TankParameters, omega: complex, n: int, digits: int = 30) -> float:
+    """|f/(omega f')| at ``digits`` digits (mpmath twin), as for the coupled model."""
+    twin = load("tank_mp")
+    arguments = parameters.as_arguments()
+    with mpmath.workdps(digits):
+        z = mpmath.mpc(omega)
+        dlog = (twin.rigid_tank_determinant_domega(z, n, *arguments) / twin.rigid_tank_determinant(z, n, *arguments)
+                + twin.rigid_tank_log_scale_domega(z, n, *arguments) - 2 / z)
+        return float(1 / abs(z * dlog))
+
+
+def modes(parameters: TankParameters, radius: float) -> tuple[list[Mode], int, int]:
+    """Every mode with |Re|, Im <= ``radius`` and Re >= 0, sorted by |omega|, with the
+    counted and found totals. Indices n = 1.. are searched up to default_n_max and on
+    until EMPTY_INDICES_TO_STOP consecutive ones hold none (as the coupled model)."""
+    model = TankModel(parameters)
+    box = Box(-radius / 100, radius, -radius / 100, radius)
+    found: list[Mode] = []
+    counted = total = 0
+    n, empty, floor = 0, 0, default_n_max(parameters, radius)
+    while n < floor or empty < EMPTY_INDICES_TO_STOP:
+        n += 1
+        search = find_roots(RigidTank(model, n), box)
+        if search.counted != search.found:
+            raise ContourError(f"rigid tank, n = {n}: counted {search.counted} roots, found {search.found}")
+        counted += search.counted
+        total += search.found
+        empty = 0 if search.counted else empty + 1
+        for root in search.roots:
+            if root.real >= -1e-9 * abs(root):
+                root = complex(0.0, root.imag) if abs(root.real) <= 1e-9 * abs(root) else root
+                found.append(Mode(root, n, verified_residual(parameters, root, n), "fluid"))
+    return sorted(found, key=lambda m: abs(m.omega)), counted, total
