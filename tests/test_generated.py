@@ -10,7 +10,7 @@ import sympy as sp
 from beamgen import TankModel, TankParameters
 from beamgen.cantilever import angular_frequency
 from beamgen.derive import symbols as s
-from beamgen.derive import tank
+from beamgen.derive import rigid_tank, tank
 from beamgen.generated_modules import load
 
 ARGS = (s.omega, s.n) + s.TANK_PARAMETERS
@@ -63,14 +63,18 @@ def relative_difference(a, b):
     return np.max(np.abs(a - b)) / np.max(np.abs(b))
 
 
-@pytest.mark.parametrize("name", ["augmented_matrix", "augmented_matrix_domega", "frequency_matrix", "log_scale"])
+@pytest.mark.parametrize("name", ["augmented_matrix", "augmented_matrix_domega", "frequency_matrix", "log_scale",
+                                  "rigid_tank_matrix", "rigid_tank_determinant", "rigid_tank_determinant_domega"])
 def test_generated_equals_lambdify(module, name):
     """Generated (cse'd) code agrees with a plain lambdify of the same expressions to 1e-10."""
     system = tank.safe_system()
-    expr = {"augmented_matrix": system.matrix,
-            "augmented_matrix_domega": system.matrix.applyfunc(tank.d_domega),
-            "frequency_matrix": system.frequency_matrix,
-            "log_scale": system.log_scale}[name]
+    expr = {"augmented_matrix": lambda: system.matrix,
+            "augmented_matrix_domega": lambda: system.matrix.applyfunc(tank.d_domega),
+            "frequency_matrix": lambda: system.frequency_matrix,
+            "log_scale": lambda: system.log_scale,
+            "rigid_tank_matrix": rigid_tank.matrix,
+            "rigid_tank_determinant": rigid_tank.characteristic,
+            "rigid_tank_determinant_domega": lambda: tank.d_domega(rigid_tank.characteristic())}[name]()
     reference = lambdified(expr)
     omegas, params = sample_points(np.random.default_rng(1), 6)
     worst = 0.0

@@ -29,7 +29,7 @@ class FemMode:
 
     omega: complex
     vector: NDArray[np.complex128]
-    residual: float  # ||(A - lam B) x|| / ((||A|| + |lam| ||B||) ||x||), 1-norms
+    residual: float  # ||(A - lam B) x|| / (||A x|| + |lam| ||B x||), the backward error
     beam_share: float
 
     def as_mode(self) -> Mode:
@@ -51,22 +51,31 @@ def beam_share(pencil: Pencil, x: NDArray[np.complex128]) -> float:
     return float(beam / (beam + fluid)) if beam + fluid > 0 else 0.0
 
 
+def equilibration(matrix: sps.spmatrix) -> NDArray[np.float64]:
+    """Diagonal S with S |matrix| S of unit row maxima, near enough (1/sqrt of each row's
+    largest entry): the pencil mixes beam stiffness (E h^3/l^3) with fluid masses (rho h^2)
+    over twenty decades, too wide for the LU's pivoting. S A S, S B S keep the eigenvalues."""
+    largest = abs(matrix).max(axis=1).toarray().ravel()
+    return 1.0 / np.sqrt(np.where(largest > 0, largest, 1.0))
+
+
 def nearest(pencil: Pencil, sigma: complex, count: int) -> list[FemMode]:
     """The ``count`` eigenpairs nearest the shift ``sigma`` (in lam = j omega)."""
     dtype = np.float64 if sigma.imag == 0 else np.complex128
-    shifted = (pencil.A - sigma.real * pencil.B if dtype is np.float64 else pencil.A - sigma * pencil.B)
-    lu = splu(shifted.astype(dtype).tocsc(), permc_spec="COLAMD")
-    B = pencil.B.astype(dtype).tocsr()
+    S = sps.diags(equilibration(pencil.A - sigma.real * pencil.B))
+    A, B = (S @ pencil.A @ S).tocsc(), (S @ pencil.B @ S).tocsc()
+    lu = splu((A - sigma * B if dtype is np.complex128 else A - sigma.real * B).astype(dtype).tocsc(),
+              permc_spec="COLAMD")
+    B = B.astype(dtype).tocsr()
     size = B.shape[0]
     operator = LinearOperator((size, size), matvec=lambda v: lu.solve(B @ v), dtype=dtype)
     k = min(count, size - 2)
     mu, vectors = eigs(operator, k=k, which="LM", ncv=min(size - 1, max(2 * k + 1, 40)), tol=1e-13)
-    lam = sigma + 1.0 / mu
-    normA = sps.linalg.norm(pencil.A, 1)
-    normB = sps.linalg.norm(pencil.B, 1)
     modes = []
-    for value, x in zip(lam, vectors.T):
-        residual = np.linalg.norm(pencil.A @ x - value * (pencil.B @ x), 1) / ((normA + abs(value) * normB) * np.linalg.norm(x, 1))
+    for value, y in zip(sigma + 1.0 / mu, vectors.T):
+        x = S @ y
+        Ax, Bx = pencil.A @ x, pencil.B @ x
+        residual = np.linalg.norm(Ax - value * Bx) / (np.linalg.norm(Ax) + abs(value) * np.linalg.norm(Bx))
         modes.append(FemMode(complex(-1j * value), x, float(residual), beam_share(pencil, x)))
     return modes
 

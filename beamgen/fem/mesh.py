@@ -29,7 +29,6 @@ class CutMesh:
     bottom_facets: NDArray[np.int64]
     wall_facets: NDArray[np.int64]  # x = 0 and x = tank_width
     surface_facets: NDArray[np.int64]
-    wet_nodes: NDArray[np.float64]  # y of the grid lines along the wetted beam, tip to surface
 
 
 GRADING = 2.0
@@ -90,5 +89,4 @@ def build(parameters: TankParameters, resolution: int, grading: float = GRADING)
         bottom_facets=where(mid[1] < scale),
         wall_facets=where((mid[0] < scale) | (mid[0] > W - scale)),
         surface_facets=where(mid[1] > H - scale),
-        wet_nodes=np.concatenate([[tip], ys[wet]]) if wet.size else np.array([tip]),
     )

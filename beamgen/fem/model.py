@@ -90,14 +90,21 @@ def check_geometry(parameters: TankParameters) -> None:
                              f"(the tip may not touch the bottom), got {parameters.immersion}")
 
 
-def beam_nodes(cut: CutMesh, parameters: TankParameters) -> NDArray[np.float64]:
-    """Beam nodes: the fluid grid's lines along the wetted part, then the dry part evenly
-    at twice the wetted spacing (Hermite cubics resolve the smooth dry part easily)."""
-    wet = cut.wet_nodes  # tip .. surface; just the tip when nothing is wetted
-    clamp = cut.tip + parameters.length
-    spacing = np.min(np.diff(wet)) if wet.size > 1 else parameters.length / 16
-    dry_cells = max(4, int(np.ceil((clamp - wet[-1]) / (2 * spacing))))
-    return np.concatenate([wet[:-1], np.linspace(wet[-1], clamp, dry_cells + 1)])
+def beam_nodes(parameters: TankParameters, resolution: int) -> NDArray[np.float64]:
+    """Beam nodes, tip to clamp, even on the wetted and on the dry part, about
+    ``resolution`` cells along the beam and a node at the free surface. They need not
+    meet the fluid grid: the fluid velocities on the beam are the Hermite cubics
+    interpolated at the velocity nodes (small cells at the tip would only make the beam
+    matrices stiff)."""
+    tip = parameters.tank_depth - parameters.immersion
+    clamp = tip + parameters.length
+    cells = max(8, resolution)
+    if parameters.immersion in (0.0, parameters.length):  # all dry, or all wetted
+        return np.linspace(tip, clamp, cells + 1)
+    wet_cells = min(max(1, round(cells * parameters.immersion / parameters.length)), cells - 1)
+    wet = np.linspace(tip, parameters.tank_depth, wet_cells + 1)
+    dry = np.linspace(parameters.tank_depth, clamp, cells - wet_cells + 1)[1:]
+    return np.concatenate([wet, dry])
 
 
 def assemble(parameters: TankParameters, resolution: int) -> Pencil:
@@ -110,7 +117,7 @@ def assemble(parameters: TankParameters, resolution: int) -> Pencil:
     K = asm(_viscous, fluid).tocsr() * parameters.viscosity
     D = asm(_divergence, fluid, pressure).tocsr()
 
-    beam = Basis(MeshLine(beam_nodes(cut, parameters)), ElementLineHermite())
+    beam = Basis(MeshLine(beam_nodes(parameters, resolution)), ElementLineHermite())
     clamp = cut.tip + parameters.length
     clamped = beam.get_dofs(lambda x: np.isclose(x[0], clamp, rtol=0, atol=1e-9 * parameters.length)).all()
     beam_free = np.setdiff1d(np.arange(beam.N), clamped)

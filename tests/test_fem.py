@@ -1,0 +1,80 @@
+"""The finite-element reference against independent limits, and its own convergence."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from beamgen import TankParameters
+from beamgen.cantilever import angular_frequency
+from beamgen.fem.eigen import beam_modes, lowest
+from beamgen.fem.model import assemble
+from beamgen.rigid_tank import modes as rigid_modes
+
+DRY = TankParameters(immersion=0.0)
+
+
+@pytest.fixture(scope="module")
+def rigid_reference():
+    found, _, _ = rigid_modes(DRY, 40.0)
+    return np.array([m.omega for m in found])
+
+
+def lowest_omegas(parameters, resolution, count):
+    return np.array([m.omega for m in lowest(assemble(parameters, resolution), count)])
+
+
+def test_rigid_tank_matches_the_analytic_4x4(rigid_reference):
+    """immersion = 0: the fluid modes are those of the tank with no beam, roots of the 4x4 of
+    no slip at the bottom and sigma.n = 0 at the surface. Relative error at 16 cells across:
+    below 5e-3, and falling from 8 to 16 cells by at least 8x (P2 eigenvalues: order h^4)."""
+    count = len(rigid_reference)
+    coarse = lowest_omegas(DRY, 8, count)
+    fine = lowest_omegas(DRY, 16, count)
+    error_coarse = np.max(np.abs(coarse / rigid_reference - 1))
+    error_fine = np.max(np.abs(fine / rigid_reference - 1))
+    assert error_fine < 5e-3
+    assert error_coarse > 8 * error_fine
+
+
+def test_beam_without_fluid_is_the_cantilever():
+    """immersion = 0: the beam modes are the clamped-free cantilever's, (beta_k l)^2
+    sqrt(EI/(rho S))/l^2 (per unit depth the width cancels): k = 1..3 within 2e-5 with 16
+    Hermite cells, and at least 10x closer with 32 (cubic elements: order h^4)."""
+    exact = np.array([angular_frequency(k, DRY.E, DRY.width, DRY.thickness, DRY.rho_beam, DRY.length)
+                      for k in (1, 2, 3)])
+    errors = {}
+    for cells in (16, 32):
+        found = beam_modes(assemble(DRY, cells), DRY, 3)
+        assert all(m.beam_share > 0.99 for m in found)
+        errors[cells] = np.abs(np.array([m.omega for m in found]) / exact - 1)
+    assert np.all(errors[16] < 2e-5)
+    assert np.all(errors[32] < errors[16] / 10)
+
+
+def test_coupled_modes_decay_and_converge():
+    """The paper's case: the 12 lowest modes decay (Im omega > 0, as the energy balance of the
+    pencil requires) and the change under refinement shrinks: |w12 - w48| > |w24 - w48|."""
+    p = TankParameters()
+    w12, w24, w48 = (lowest_omegas(p, N, 12) for N in (12, 24, 48))
+    assert np.all(w48.imag > 0) and np.all(w24.imag > 0)
+    assert np.all(np.abs(w12 - w48) > np.abs(w24 - w48))
+
+
+def test_pressure_jumps_across_the_beam():
+    """The mesh is cut along the wetted beam: for the lowest mode the two faces carry different
+    pressures (the load on the beam), while the shared tip vertex has one."""
+    p = TankParameters()
+    pencil = assemble(p, 16)
+    mode = lowest(pencil, 1)[0]
+    pressure = mode.vector[pencil.beam_dofs + pencil.velocity_dofs:]
+    mesh = pencil.cut.mesh
+    on_beam = np.flatnonzero((np.abs(mesh.p[0] - p.position) < 1e-12) & (mesh.p[1] > pencil.cut.tip + 1e-12)
+                             & (mesh.p[1] < p.tank_depth - 1e-12))
+    by_height: dict[float, list[int]] = {}
+    for node in on_beam:
+        by_height.setdefault(round(float(mesh.p[1, node]), 12), []).append(node)
+    pairs = [v for v in by_height.values() if len(v) == 2]
+    assert len(pairs) >= 4
+    jumps = np.array([abs(pressure[a] - pressure[b]) for a, b in pairs])
+    assert np.max(jumps) > 1e-3 * np.max(np.abs(pressure))
