@@ -92,13 +92,13 @@ def check_geometry(parameters: TankParameters) -> None:
 
 def beam_nodes(parameters: TankParameters, resolution: int) -> NDArray[np.float64]:
     """Beam nodes, tip to clamp, even on the wetted and on the dry part, about
-    ``resolution`` cells along the beam and a node at the free surface. They need not
+    2 ``resolution`` cells along the beam and a node at the free surface. They need not
     meet the fluid grid: the fluid velocities on the beam are the Hermite cubics
     interpolated at the velocity nodes (small cells at the tip would only make the beam
     matrices stiff)."""
     tip = parameters.tank_depth - parameters.immersion
     clamp = tip + parameters.length
-    cells = max(8, resolution)
+    cells = max(16, 2 * resolution)
     if parameters.immersion in (0.0, parameters.length):  # all dry, or all wetted
         return np.linspace(tip, clamp, cells + 1)
     wet_cells = min(max(1, round(cells * parameters.immersion / parameters.length)), cells - 1)
