@@ -19,8 +19,8 @@ from typing import Sequence
 
 from .parameters import ParameterError, TankParameters
 
-MODELS = {"tank": "the analytic model of Abassi et al. (2016)"}
-PLANNED = {"fem": "the finite-element reference", "strip": "Sader's hydrodynamic-function model"}
+MODELS = {"tank": "the analytic model of Abassi et al. (2016)", "fem": "the finite-element reference (scikit-fem)"}
+PLANNED = {"strip": "Sader's hydrodynamic-function model"}
 
 
 class UsageError(Exception):
@@ -36,11 +36,14 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="beamgen", description="Vibration of a cantilever partially immersed in a viscous fluid.")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     solve = commands.add_parser("solve", help="coupled complex frequencies of the paper's case or your own")
-    solve.add_argument("--model", default="tank", help="tank (default)")
+    solve.add_argument("--model", default="tank", help="tank (default) or fem")
     solve.add_argument("--config", type=Path, help="TOML file of parameters (top-level NAME = VALUE)")
     solve.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
     solve.add_argument("--modes", type=int, default=24, help="number of modes, by |omega| (default 24)")
     solve.add_argument("--n-max", type=int, help="largest fluid wavenumber index searched (default: see README)")
+    solve.add_argument("--resolution", type=int, help="fem: cells across the tank width (default 64)")
+    solve.add_argument("--target", help="fem: the modes nearest this omega (rad/s, complex allowed: 240+28j); "
+                                        "default 0, the lowest |omega|")
     solve.add_argument("--json", action="store_true", help="one JSON object on stdout")
     solve.add_argument("--paper-table", action="store_true", help="print the paper's Table 1 beside the modes")
     commands.add_parser("regenerate", help="rewrite generated/ from the derivation (needs SymPy)")
@@ -79,38 +82,80 @@ def load_parameters(config: Path | None, settings: Sequence[str]) -> TankParamet
 
 
 def run_solve(args: argparse.Namespace) -> int:
-    from .solver import solve
-
     if args.model not in MODELS:
         if args.model in PLANNED:
-            raise UsageError(f"--model {args.model} ({PLANNED[args.model]}) is not available yet; available: tank")
-        raise UsageError(f"unknown model {args.model!r}; available: tank")
+            raise UsageError(f"--model {args.model} ({PLANNED[args.model]}) is not available yet; "
+                             f"available: {', '.join(MODELS)}")
+        raise UsageError(f"unknown model {args.model!r}; available: {', '.join(MODELS)}")
     if args.modes < 1:
         raise UsageError(f"--modes must be >= 1, got {args.modes}")
     if args.n_max is not None and args.n_max < 1:
         raise UsageError(f"--n-max must be >= 1, got {args.n_max}")
+    if args.model != "fem" and (args.resolution is not None or args.target is not None):
+        raise UsageError("--resolution and --target apply to --model fem only")
     parameters = load_parameters(args.config, args.set)
-    spectrum = solve(parameters, args.modes, n_max=args.n_max)
+    solved = _solve_fem(args, parameters) if args.model == "fem" else _solve_tank(args, parameters)
+    modes, certificate, footer, extra = solved
     if args.json:
         print(json.dumps({
             "model": args.model,
-            "parameters": parameters.to_dict(),
-            "modes": [m.to_dict() for m in spectrum.modes],
-            "certificate": spectrum.certificate(),
+            "parameters": {**parameters.to_dict(), **extra},
+            "modes": [m.to_dict() for m in modes],
+            "certificate": certificate,
         }, indent=2))
         return 0
-    print_table(spectrum, args.paper_table)
+    print_table(modes, footer, args.paper_table)
     return 0
 
 
-def print_table(spectrum, paper_table: bool) -> None:
+def _solve_tank(args: argparse.Namespace, parameters: TankParameters):
+    from .solver import solve
+
+    spectrum = solve(parameters, args.modes, n_max=args.n_max)
+    c = spectrum.certificate()
+    scope = "n = 1.." + str(spectrum.n_max) if spectrum.n_max else "in vacuo"
+    footer = (f"certificate: argument principle counted {c['counted']} roots, found {c['found']} ({scope}, "
+              f"region |Re|,|Im| <= {spectrum.radius:g} rad/s less the corner "
+              f"{c['contour']['excluded_corner']:.3g} rad/s around 0)")
+    return spectrum.modes, c, footer, {}
+
+
+def parse_target(text: str | None) -> complex:
+    if text is None:
+        return 0j
+    try:
+        value = complex(text.replace(" ", ""))
+    except ValueError:
+        raise UsageError(f"--target: {text!r} is not a number (rad/s, e.g. 633 or 240+28j)") from None
+    if not (math.isfinite(value.real) and math.isfinite(value.imag)):
+        raise UsageError(f"--target must be finite, got {text}")
+    return value
+
+
+def _solve_fem(args: argparse.Namespace, parameters: TankParameters):
+    try:
+        from .fem.eigen import DEFAULT_RESOLUTION, solve_fem
+    except ImportError as exc:
+        raise UsageError(f"--model fem needs scikit-fem: pip install 'beamgen[fem]' ({exc})") from None
+    resolution = DEFAULT_RESOLUTION if args.resolution is None else args.resolution
+    if not 4 <= resolution <= 512:
+        raise UsageError(f"--resolution must be in [4, 512] cells across the tank, got {resolution}")
+    target = parse_target(args.target)
+    result = solve_fem(parameters, args.modes, resolution, target)
+    footer = (f"fem: {result.unknowns} unknowns ({resolution} cells across); shift-invert Arnoldi found "
+              f"{len(result.modes)} modes nearest omega = {target:g} rad/s, within {result.radius:.4g} rad/s of it; "
+              f"no argument-principle count (counted: null)")
+    return result.modes, result.certificate(), footer, {"resolution": resolution}
+
+
+def print_table(modes, footer: str, paper_table: bool) -> None:
     from .paper import TABLE1_FEM, TABLE1_PRESENT
 
     header = f"{'#':>3} {'n':>3} {'Re omega':>12} {'Im omega':>12} {'|omega|':>10} {'f (Hz)':>9} {'Q':>8} {'kind':>6} {'residual':>9}"
     if paper_table:
         header += f" | {'Table 1 Present':>15} {'FEM':>7}"
     print(header)
-    for i, m in enumerate(spectrum.modes, start=1):
+    for i, m in enumerate(modes, start=1):
         q = f"{m.quality_factor:8.3f}" if math.isfinite(m.quality_factor) else f"{'inf':>8}"
         index = '-' if m.n is None else str(m.n)
         line = (f"{i:>3} {index:>3} {m.omega.real:12.4f} {m.omega.imag:12.4f} {abs(m.omega):10.4f} "
@@ -118,10 +163,7 @@ def print_table(spectrum, paper_table: bool) -> None:
         if paper_table and i <= len(TABLE1_PRESENT):
             line += f" | {TABLE1_PRESENT[i - 1]:15.2f} {TABLE1_FEM[i - 1]:7.2f}"
         print(line)
-    c = spectrum.certificate()
-    print(f"certificate: argument principle counted {c['counted']} roots, found {c['found']} "
-          f"({'n = 1..' + str(spectrum.n_max) if spectrum.n_max else 'in vacuo'}, region |Re|,|Im| <= {spectrum.radius:g} rad/s less the corner "
-          f"{c['contour']['excluded_corner']:.3g} rad/s around 0)")
+    print(footer)
 
 
 def run_regenerate() -> int:

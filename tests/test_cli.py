@@ -30,6 +30,26 @@ def test_solve_json_contract(capsys):
     assert "contour" in cert
 
 
+def test_fem_json_contract(capsys):
+    """--model fem speaks the same contract; its certificate says it is no count (null)."""
+    code, out, _ = run(capsys, "solve", "--model", "fem", "--resolution", "8", "--modes", "3", "--json")
+    assert code == 0
+    data = json.loads(out)
+    assert data["model"] == "fem" and data["parameters"]["resolution"] == 8
+    assert len(data["modes"]) == 3 and all(m["n"] is None and m["kind"] == "fluid" for m in data["modes"])
+    assert [m["omega_re"] for m in data["modes"]] == [0.0, 0.0, 0.0]
+    assert data["certificate"]["counted"] is None and data["certificate"]["found"] == 3
+
+
+def test_fem_target_finds_the_beam_mode(capsys):
+    """--target near the in-vacuo 633 rad/s: the first beam-dominated mode, strongly lowered
+    by the fluid's added mass."""
+    code, out, _ = run(capsys, "solve", "--model", "fem", "--resolution", "8", "--modes", "1", "--target", "400",
+                       "--json")
+    mode = json.loads(out)["modes"][0]
+    assert code == 0 and mode["kind"] == "beam" and 100 < mode["omega_re"] < 633 and mode["omega_im"] > 0
+
+
 def test_solve_table(capsys):
     code, out, _ = run(capsys, "solve", "--modes", "2", "--paper-table")
     assert code == 0 and "certificate" in out and "Table 1" in out
@@ -53,7 +73,12 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--set", "colour=1"], "colour"),
     (["solve", "--set", "novalue"], "NAME=VALUE"),
     (["solve", "--model", "nope"], "nope"),
-    (["solve", "--model", "fem"], "fem"),
+    (["solve", "--model", "strip"], "strip"),
+    (["solve", "--model", "fem", "--resolution", "3"], "resolution"),
+    (["solve", "--model", "fem", "--target", "abc"], "target"),
+    (["solve", "--resolution", "16"], "fem"),
+    (["solve", "--model", "fem", "--set", "immersion=0.0204"], "immersion"),
+    (["solve", "--model", "fem", "--set", "load_width=1"], "load_width"),
     (["solve", "--modes", "0"], "modes"),
     (["solve", "--config", "/nonexistent/x.toml"], "config"),
     (["solve", "--bogus"], "bogus"),

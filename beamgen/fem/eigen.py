@@ -20,7 +20,7 @@ from ..parameters import TankParameters
 from ..solver import Mode
 from .model import Pencil, assemble
 
-DEFAULT_RESOLUTION = 48
+DEFAULT_RESOLUTION = 64  # cells across the tank: below 0.1% discretisation error on Table 1 (README)
 
 
 @dataclass(frozen=True)
@@ -33,7 +33,10 @@ class FemMode:
     beam_share: float
 
     def as_mode(self) -> Mode:
-        return Mode(self.omega, None, self.residual, "beam" if self.beam_share > 0.5 else "fluid")
+        """As the tank model's modes; a purely damped one put on the imaginary axis (ARPACK
+        leaves Re omega at ~1e-13 |omega|)."""
+        omega = complex(0.0, self.omega.imag) if abs(self.omega.real) <= 1e-9 * abs(self.omega) else self.omega
+        return Mode(omega, None, self.residual, "beam" if self.beam_share > 0.5 else "fluid")
 
 
 def beam_share(pencil: Pencil, x: NDArray[np.complex128]) -> float:
@@ -81,32 +84,65 @@ def nearest(pencil: Pencil, sigma: complex, count: int) -> list[FemMode]:
 
 
 def decaying(modes: list[FemMode]) -> list[FemMode]:
-    """One of each conjugate pair (Re omega >= 0), sorted by |omega|."""
+    """One of each mirror pair omega, -conj(omega) (Re omega >= 0), sorted by |omega|."""
     kept = [m for m in modes if m.omega.real >= -1e-9 * abs(m.omega)]
     return sorted(kept, key=lambda m: abs(m.omega))
 
 
 def lowest(pencil: Pencil, count: int) -> list[FemMode]:
     """The ``count`` modes of smallest |omega| (shift at lam = 0)."""
-    found = decaying(nearest(pencil, 0.0, 2 * count + 4))
-    return found[:count]
+    return decaying(nearest(pencil, 0.0, 2 * count + 4))[:count]
 
 
 def beam_modes(pencil: Pencil, parameters: TankParameters, count: int) -> list[FemMode]:
-    """The mode nearest each of the first ``count`` in-vacuo cantilever frequencies."""
+    """For each of the first ``count`` in-vacuo cantilever frequencies, the mode nearest it
+    with the largest beam share among the six nearest."""
     out = []
     for k in range(1, count + 1):
         omega = angular_frequency(k, parameters.E, parameters.width, parameters.thickness, parameters.rho_beam,
                                   parameters.length)
         candidates = decaying(nearest(pencil, 1j * omega, 6))
-        out.append(min(candidates, key=lambda m: (-m.beam_share, abs(m.omega - omega))))
+        out.append(max(candidates, key=lambda m: (m.beam_share, -abs(m.omega - omega))))
     return out
 
 
-def solve_fem(parameters: TankParameters, modes: int, resolution: int = DEFAULT_RESOLUTION) -> list[Mode]:
-    """The ``modes`` modes of smallest |omega| of the finite-element model."""
+@dataclass(frozen=True)
+class FemResult:
+    """The modes nearest a target and what the search can say about its completeness."""
+
+    modes: list[Mode]
+    target: complex
+    radius: float  # every eigenvalue with |omega - target| below this was returned by ARPACK
+    unknowns: int
+    growing: int  # eigenvalues with Im omega < 0: impossible for this dissipative pencil, dropped
+
+    def certificate(self) -> dict:
+        return {
+            "method": "shift-invert Arnoldi (ARPACK) on one sparse LU; not an argument-principle count",
+            "contour": {"shape": "disc", "centre_re": self.target.real, "centre_im": self.target.imag,
+                        "radius": self.radius},
+            "counted": None,
+            "found": len(self.modes),
+            "growing_dropped": self.growing,
+            "unknowns": self.unknowns,
+        }
+
+
+def solve_fem(parameters: TankParameters, modes: int, resolution: int = DEFAULT_RESOLUTION,
+              target: complex = 0j) -> FemResult:
+    """The ``modes`` modes (Re omega >= 0) nearest ``target`` (rad/s) of the FEM model.
+
+    Dissipation makes every true eigenvalue decay (Im omega >= 0: with r = lam d,
+    Re(lam) (d^H K_b d + z^H Mz z) = -z^H Cz z <= 0); any other is a numerical failure,
+    dropped and counted in the certificate."""
     pencil = assemble(parameters, resolution)
-    return [m.as_mode() for m in lowest(pencil, modes)]
+    sigma = 1j * complex(target)
+    raw = nearest(pencil, sigma, 2 * modes + 4)
+    radius = max(abs(m.omega - target) for m in raw)
+    growing = [m for m in raw if m.omega.imag < -1e-9 * abs(m.omega)]
+    kept = [m for m in decaying(raw) if m not in growing]
+    kept = sorted(sorted(kept, key=lambda m: abs(m.omega - target))[:modes], key=lambda m: abs(m.omega))
+    return FemResult([m.as_mode() for m in kept], complex(target), float(radius), pencil.A.shape[0], len(growing))
 
 
-__all__ = ["DEFAULT_RESOLUTION", "FemMode", "nearest", "lowest", "beam_modes", "solve_fem"]
+__all__ = ["DEFAULT_RESOLUTION", "FemMode", "FemResult", "nearest", "lowest", "beam_modes", "solve_fem"]
