@@ -23,6 +23,7 @@ regenerate: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[test,fem,bench]'
 	$(BIN)/python benchmarks/run.py
+	$(BIN)/python benchmarks/fem_study.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache

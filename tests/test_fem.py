@@ -78,3 +78,20 @@ def test_pressure_jumps_across_the_beam():
     assert len(pairs) >= 4
     jumps = np.array([abs(pressure[a] - pressure[b]) for a, b in pairs])
     assert np.max(jumps) > 1e-3 * np.max(np.abs(pressure))
+
+
+def test_slot_tends_to_the_cut_as_the_beam_thins():
+    """The beam as a slot of its thickness h against the beam as a cut (h = 0): with h/4 (and
+    E, rho_beam scaled to keep E h^3 and rho_beam h) the six lowest decay rates come at least 2.5x
+    closer to the cut's (the effect of the thickness is linear in it). No fluid cell lies
+    inside the slot."""
+    p = TankParameters()
+    thin = TankParameters(thickness=p.thickness / 4, E=p.E * 64, rho_beam=p.rho_beam * 4)
+    cut = lowest_omegas(p, 32, 6)
+    thick = np.array([m.omega for m in lowest(assemble(p, 32, "slot"), 6)])
+    slim = np.array([m.omega for m in lowest(assemble(thin, 32, "slot"), 6)])
+    assert np.all(np.abs(slim - cut) < np.abs(thick - cut) / 2.5)
+    mesh = assemble(p, 16, "slot").cut.mesh
+    centroids = mesh.p[:, mesh.t].mean(axis=1)
+    inside = (np.abs(centroids[0] - p.position) < p.thickness / 2) & (centroids[1] > p.tank_depth - p.immersion)
+    assert not inside.any()

@@ -32,26 +32,40 @@ class CutMesh:
 
 
 GRADING = 2.0
+BEAMS = ("cut", "slot")  # the wetted beam as a line cut into the mesh, or as a slot of its thickness
 
 
-def grid_lines(low: float, split: float, high: float, cells: int, grading: float = GRADING) -> NDArray[np.float64]:
-    """Grid lines over [low, high] with one at ``split``, about ``cells`` cells in all,
-    crowded towards ``split`` as t**grading (t the distance from it, in [0, 1])."""
-    if split <= low or split >= high:
-        return np.linspace(low, high, max(cells, 2) + 1)
-    first = max(1, round(cells * (split - low) / (high - low)))
-    second = max(1, cells - first)
-    below = split - (split - low) * np.linspace(1.0, 0.0, first + 1) ** grading
-    above = split + (high - split) * np.linspace(0.0, 1.0, second + 1) ** grading
-    return np.concatenate([below, above[1:]])
+def grid_lines(breaks: list[float], cells: int, grading: float = GRADING) -> NDArray[np.float64]:
+    """Grid lines through every break, about ``cells`` cells in all, shared out by length
+    and crowded towards the interior breaks (the beam's lines) as t**grading."""
+    total = breaks[-1] - breaks[0]
+    lines = [breaks[0]]
+    last = len(breaks) - 2
+    for k, (a, b) in enumerate(zip(breaks[:-1], breaks[1:])):
+        t = np.linspace(0.0, 1.0, max(1, round(cells * (b - a) / total)) + 1)
+        if 0 < k < last:
+            t = t**grading / (t**grading + (1 - t) ** grading)
+        elif k > 0:
+            t = t**grading
+        elif k < last:
+            t = 1 - (1 - t) ** grading
+        lines.extend(a + (b - a) * t[1:])
+    return np.array(lines)
 
 
-def build(parameters: TankParameters, resolution: int, grading: float = GRADING) -> CutMesh:
-    """Triangulate the tank with ``resolution`` cells across its width (at least 4)."""
+def build(parameters: TankParameters, resolution: int, grading: float = GRADING, beam: str = "cut") -> CutMesh:
+    """Triangulate the tank with ``resolution`` cells across its width (at least 4).
+
+    beam = "cut": the wetted beam is the line x = position, tip <= y <= H, with the vertices
+    on it doubled. beam = "slot": it is the rectangle |x - position| <= thickness/2,
+    tip <= y <= H, left out of the fluid (the beam's true cross-section)."""
     W, H = parameters.tank_width, parameters.tank_depth
     x0, tip = parameters.position, H - parameters.immersion
-    xs = grid_lines(0.0, x0, W, resolution, grading)
-    ys = grid_lines(0.0, tip, H, max(2, round(resolution * H / W)), grading)
+    half = parameters.thickness / 2 if beam == "slot" else 0.0
+    x_breaks = [0.0, x0 - half, x0 + half, W] if half else [0.0, x0, W]
+    xs = grid_lines(x_breaks, resolution, grading)
+    y_breaks = [0.0, tip, H] if parameters.immersion > 0 else [0.0, H]
+    ys = grid_lines(y_breaks, max(2, round(resolution * H / W)), grading)
     nx, ny = len(xs), len(ys)
     X, Y = np.meshgrid(xs, ys, indexing="ij")
     points = [X.ravel(), Y.ravel()]
@@ -59,29 +73,38 @@ def build(parameters: TankParameters, resolution: int, grading: float = GRADING)
     beam_column = int(np.argmin(np.abs(xs - x0)))
     wet = np.flatnonzero(ys > tip + 1e-12 * H) if parameters.immersion > 0 else np.array([], dtype=int)
     right = index.copy()
-    if wet.size:
+    if wet.size and not half:
         doubled = nx * ny + np.arange(wet.size)
         right[beam_column, wet] = doubled
         points[0] = np.concatenate([points[0], np.full(wet.size, x0)])
         points[1] = np.concatenate([points[1], ys[wet]])
+    tol = 1e-9 * W
     triangles = []
     for i in range(nx - 1):
         ids = right if i >= beam_column else index
+        in_slot = half and xs[i] >= x0 - half - tol and xs[i + 1] <= x0 + half + tol
         for j in range(ny - 1):
+            if in_slot and ys[j] >= tip - tol and parameters.immersion > 0:
+                continue
             a, b, c, d = ids[i, j], ids[i + 1, j], ids[i + 1, j + 1], ids[i, j + 1]
             if (i + j) % 2 == 0:
                 triangles += [(a, b, c), (a, c, d)]
             else:
                 triangles += [(a, b, d), (b, c, d)]
-    mesh = MeshTri(np.array(points), np.array(triangles, dtype=np.int64).T)
+    used = np.unique(np.array(triangles))
+    renumber = np.full(len(points[0]), -1)
+    renumber[used] = np.arange(used.size)
+    points = np.array(points)[:, used]
+    triangles = renumber[np.array(triangles, dtype=np.int64)]
+    mesh = MeshTri(np.ascontiguousarray(points), np.ascontiguousarray(triangles.T))
     boundary = mesh.boundary_facets()
     mid = mesh.p[:, mesh.facets[:, boundary]].mean(axis=1)
-    scale = 1e-9 * W
+    scale = tol
 
     def where(mask: NDArray[np.bool_]) -> NDArray[np.int64]:
         return boundary[mask]
 
-    cut = where((np.abs(mid[0] - x0) < scale) & (mid[1] > tip))
+    cut = where((np.abs(mid[0] - x0) < half + scale) & (mid[1] > tip - scale) & (mid[1] < H - scale))
     return CutMesh(
         mesh=mesh,
         tip=tip,
