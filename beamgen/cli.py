@@ -42,6 +42,8 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--modes", type=int, default=24, help="number of modes, by |omega| (default 24)")
     solve.add_argument("--n-max", type=int, help="largest fluid wavenumber index searched (default: see README)")
     solve.add_argument("--resolution", type=int, help="fem: cells across the tank width (default 64)")
+    solve.add_argument("--beam-shape", help="fem: the wetted beam as a 'cut' (zero thickness, default) or a 'slot' "
+                                            "of its thickness")
     solve.add_argument("--target", help="fem: the modes nearest this omega (rad/s, complex allowed: 240+28j); "
                                         "default 0, the lowest |omega|")
     solve.add_argument("--json", action="store_true", help="one JSON object on stdout")
@@ -91,8 +93,8 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError(f"--modes must be >= 1, got {args.modes}")
     if args.n_max is not None and args.n_max < 1:
         raise UsageError(f"--n-max must be >= 1, got {args.n_max}")
-    if args.model != "fem" and (args.resolution is not None or args.target is not None):
-        raise UsageError("--resolution and --target apply to --model fem only")
+    if args.model != "fem" and (args.resolution, args.target, args.beam_shape) != (None, None, None):
+        raise UsageError("--resolution, --target and --beam-shape apply to --model fem only")
     parameters = load_parameters(args.config, args.set)
     solved = _solve_fem(args, parameters) if args.model == "fem" else _solve_tank(args, parameters)
     modes, certificate, footer, extra = solved
@@ -135,17 +137,21 @@ def parse_target(text: str | None) -> complex:
 def _solve_fem(args: argparse.Namespace, parameters: TankParameters):
     try:
         from .fem.eigen import DEFAULT_RESOLUTION, solve_fem
+        from .fem.mesh import BEAMS
     except ImportError as exc:
         raise UsageError(f"--model fem needs scikit-fem: pip install 'beamgen[fem]' ({exc})") from None
     resolution = DEFAULT_RESOLUTION if args.resolution is None else args.resolution
     if not 4 <= resolution <= 512:
         raise UsageError(f"--resolution must be in [4, 512] cells across the tank, got {resolution}")
+    shape = args.beam_shape or BEAMS[0]
+    if shape not in BEAMS:
+        raise UsageError(f"--beam-shape must be one of {', '.join(BEAMS)}, got {shape!r}")
     target = parse_target(args.target)
-    result = solve_fem(parameters, args.modes, resolution, target)
-    footer = (f"fem: {result.unknowns} unknowns ({resolution} cells across); shift-invert Arnoldi found "
+    result = solve_fem(parameters, args.modes, resolution, target, shape)
+    footer = (f"fem: {result.unknowns} unknowns ({resolution} cells across, beam as a {shape}); shift-invert Arnoldi found "
               f"{len(result.modes)} modes nearest omega = {target:g} rad/s, within {result.radius:.4g} rad/s of it; "
               f"no argument-principle count (counted: null)")
-    return result.modes, result.certificate(), footer, {"resolution": resolution}
+    return result.modes, result.certificate(), footer, {"resolution": resolution, "beam_shape": shape}
 
 
 def print_table(modes, footer: str, paper_table: bool) -> None:

@@ -36,6 +36,7 @@ def test_fem_json_contract(capsys):
     assert code == 0
     data = json.loads(out)
     assert data["model"] == "fem" and data["parameters"]["resolution"] == 8
+    assert data["parameters"]["beam_shape"] == "cut"
     assert len(data["modes"]) == 3 and all(m["n"] is None and m["kind"] == "fluid" for m in data["modes"])
     assert [m["omega_re"] for m in data["modes"]] == [0.0, 0.0, 0.0]
     assert data["certificate"]["counted"] is None and data["certificate"]["found"] == 3
@@ -77,6 +78,7 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--model", "fem", "--resolution", "3"], "resolution"),
     (["solve", "--model", "fem", "--target", "abc"], "target"),
     (["solve", "--resolution", "16"], "fem"),
+    (["solve", "--model", "fem", "--beam-shape", "round"], "beam-shape"),
     (["solve", "--model", "fem", "--set", "immersion=0.0204"], "immersion"),
     (["solve", "--model", "fem", "--set", "load_width=1"], "load_width"),
     (["solve", "--modes", "0"], "modes"),

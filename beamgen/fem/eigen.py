@@ -129,13 +129,13 @@ class FemResult:
 
 
 def solve_fem(parameters: TankParameters, modes: int, resolution: int = DEFAULT_RESOLUTION,
-              target: complex = 0j) -> FemResult:
+              target: complex = 0j, beam_shape: str = "cut") -> FemResult:
     """The ``modes`` modes (Re omega >= 0) nearest ``target`` (rad/s) of the FEM model.
 
     Dissipation makes every true eigenvalue decay (Im omega >= 0: with r = lam d,
     Re(lam) (d^H K_b d + z^H Mz z) = -z^H Cz z <= 0); any other is a numerical failure,
-    dropped and counted in the certificate."""
-    pencil = assemble(parameters, resolution)
+    dropped and counted in the certificate. ``beam_shape``: "cut" or "slot" (beamgen.fem.mesh)."""
+    pencil = assemble(parameters, resolution, beam_shape)
     sigma = 1j * complex(target)
     raw = nearest(pencil, sigma, 2 * modes + 4)
     radius = max(abs(m.omega - target) for m in raw)
