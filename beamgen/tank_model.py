@@ -43,7 +43,9 @@ class TankModel:
         omega_b, n_b = np.broadcast_arrays(np.asarray(omega, dtype=complex), np.asarray(n, dtype=float))
         if omega_b.size > self.CHUNK:  # blocks that stay in cache: about 1.4x faster on 1e5 points
             w, k = omega_b.ravel(), n_b.ravel()
-            parts = [function(w[i:i + self.CHUNK], k[i:i + self.CHUNK], *self._arguments)
+            # a single n stays a scalar, so that everything of n alone is computed once per block
+            scalar_n = np.ndim(n) == 0
+            parts = [function(w[i:i + self.CHUNK], n if scalar_n else k[i:i + self.CHUNK], *self._arguments)
                      for i in range(0, w.size, self.CHUNK)]
             values = np.concatenate(parts).reshape(omega_b.shape + parts[0].shape[1:])
         else:

@@ -73,8 +73,11 @@ def bench_determinant(count: int = 100_000, loop_count: int = 300) -> list[tuple
     rng = np.random.default_rng(0)
     omegas = rng.uniform(1, 2000, count) + 1j * rng.uniform(0, 200, count)
     stack = rng.standard_normal((count, 8, 8)) + 1j * rng.standard_normal((count, 8, 8))
-    t_floor = best_of(lambda: np.linalg.det(stack))
-    t_generated = best_of(lambda: np.linalg.det(model.augmented_matrix(omegas, 2)))
+    # interleaved, best of 7 each: this machine's speed drifts by tens of percent between runs
+    t_floor, t_generated = np.inf, np.inf
+    for _ in range(7):
+        t_floor = min(t_floor, best_of(lambda: np.linalg.det(stack), repeat=1))
+        t_generated = min(t_generated, best_of(lambda: np.linalg.det(model.augmented_matrix(omegas, 2)), repeat=1))
     baseline = Lambdified(model, 2)
     t_loop = best_of(lambda: [baseline.f(w) for w in omegas[:loop_count]], repeat=1) * count / loop_count
     return [
