@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, fields, replace
-from typing import Any, Mapping
+from typing import Any, ClassVar, Mapping
 
 
 class ParameterError(ValueError):
@@ -32,8 +32,10 @@ UNITS = {
 
 
 @dataclass(frozen=True)
-class TankParameters:
-    """Parameters of the tank model (SI). ``load_width`` None means ``width``."""
+class BeamInFluid:
+    """The beam and fluid parameters every model shares (SI); the paper's case by default.
+
+    Subclasses add their own parameters and ranges; ``POSITIVE`` names those that must be > 0."""
 
     E: float = 200e9
     rho_beam: float = 9450.0
@@ -43,26 +45,49 @@ class TankParameters:
     rho_fluid: float = 965.0
     viscosity: float = 0.1
     immersion: float = 1.02e-2
-    tank_width: float = 2.04e-2
-    tank_depth: float = 2.04e-2
-    position: float = 1.02e-2
-    load_width: float | None = None
+
+    POSITIVE: ClassVar[tuple[str, ...]] = ("E", "rho_beam", "width", "thickness", "length", "rho_fluid", "viscosity")
+    MODEL: ClassVar[str] = ""
 
     def __post_init__(self) -> None:
         for f in fields(self):
             value = getattr(self, f.name)
-            if value is None and f.name == "load_width":
+            if value is None and f.default is None:
                 continue
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ParameterError(f"{f.name} must be a number, got {value!r}")
             if not math.isfinite(value):
                 raise ParameterError(f"{f.name} must be finite, got {value}")
-        positive = ["E", "rho_beam", "width", "thickness", "length", "tank_width", "tank_depth",
-                    "rho_fluid", "viscosity"]
-        for name in positive:
+        for name in self.POSITIVE:
             if getattr(self, name) <= 0:
-                unit = UNITS[name][0]
-                raise ParameterError(f"{name} must be > 0 {unit}, got {getattr(self, name)}")
+                raise ParameterError(f"{name} must be > 0 {UNITS[name][0]}, got {getattr(self, name)}")
+
+    @classmethod
+    def from_mapping(cls, values: Mapping[str, Any], base: "BeamInFluid | None" = None):
+        """Override ``base`` (default: the paper's case) with ``values``; names are checked."""
+        known = {f.name for f in fields(cls)}
+        unknown = sorted(set(values) - known)
+        if unknown:
+            raise ParameterError(f"unknown parameter {unknown[0]!r}{cls.MODEL}; known: {', '.join(sorted(known))}")
+        return replace(base or cls(), **dict(values))
+
+    def to_dict(self) -> dict[str, float]:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class TankParameters(BeamInFluid):
+    """Parameters of the tank model (SI). ``load_width`` None means ``width``."""
+
+    tank_width: float = 2.04e-2
+    tank_depth: float = 2.04e-2
+    position: float = 1.02e-2
+    load_width: float | None = None
+
+    POSITIVE: ClassVar[tuple[str, ...]] = BeamInFluid.POSITIVE + ("tank_width", "tank_depth")
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
         if self.load_width is not None and self.load_width <= 0:
             raise ParameterError(f"load_width must be > 0 m, got {self.load_width}")
         if not 0 <= self.immersion <= min(self.length, self.tank_depth):
@@ -72,15 +97,6 @@ class TankParameters:
         if not 0 < self.position < self.tank_width:
             raise ParameterError(
                 f"position must be in (0, tank_width) = (0, {self.tank_width}) m, got {self.position}")
-
-    @classmethod
-    def from_mapping(cls, values: Mapping[str, Any], base: "TankParameters | None" = None) -> "TankParameters":
-        """Override ``base`` (default: the paper's case) with ``values``; names are checked."""
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(values) - known)
-        if unknown:
-            raise ParameterError(f"unknown parameter {unknown[0]!r}; known: {', '.join(sorted(known))}")
-        return replace(base or cls(), **dict(values))
 
     @property
     def effective_load_width(self) -> float:

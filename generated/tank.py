@@ -352,7 +352,7 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
 
 
 def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(M9)/d(omega), entry by entry, for Newton steps (Jacobi's formula)."""
+    """d(augmented_matrix)/d(omega), entry by entry, for Newton steps (Jacobi's formula)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = Omega*immersion
     _c1 = 1j*_c0

@@ -35,6 +35,7 @@ class ModuleSpec:
     arguments: tuple[sp.Symbol, ...]  # signature, after omega and n
     derived: tuple[tuple[sp.Symbol, sp.Expr], ...]  # assigned first, in this order
     functions: tuple[GeneratedFunction, ...]
+    indexed: bool = True  # functions take the fluid wavenumber index n after omega (and q is defined)
 
 
 @dataclass(frozen=True)
@@ -102,6 +103,8 @@ class ModuleGenerator:
             arguments=[printer.doprint(a) for a in spec.arguments],
             derived=[(printer.doprint(sym), printer.doprint(expr)) for sym, expr in spec.derived],
             functions=functions,
+            indexed=spec.indexed,
+            uses_phi=any("_phi(" in code for f in functions for _, code in (*f.assignments, *f.entries)),
         )
         return source, {f.name: f.operations for f in functions}
 

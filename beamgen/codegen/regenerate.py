@@ -10,7 +10,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..derive import symbols as s
-from ..derive import rigid_tank, tank
+from ..derive import rigid_tank, strip, tank
 from .generator import GeneratedFunction, ModuleGenerator, ModuleSpec, MpmathModuleGenerator, NumpyModuleGenerator
 
 # Regeneration is pinned to this SymPy: cse and printers change between releases, and
@@ -18,51 +18,39 @@ from .generator import GeneratedFunction, ModuleGenerator, ModuleSpec, MpmathMod
 SYMPY_VERSION = "1.14.0"
 
 
+def with_derivative(name: str, doc: str, value: sp.Expr | sp.MatrixBase, about: str = "") -> tuple[GeneratedFunction, ...]:
+    """A function and its total omega-derivative (entry by entry for a matrix)."""
+    derivative = value.applyfunc(tank.d_domega) if isinstance(value, sp.MatrixBase) else tank.d_domega(value)
+    return (GeneratedFunction(name, doc, value),
+            GeneratedFunction(f"{name}_domega", f"d({name})/d(omega){about}.", derivative))
+
+
 def tank_spec() -> ModuleSpec:
-    """The tank model's module: M9, its omega-derivative, M8 and the scalings."""
+    """The tank model's module: M9, its omega-derivative, M8, the scalings, the mode-shape
+    rows and fluid field, and the rigid tank's 4x4."""
     system = tank.safe_system()
     derived = tuple((sym, s.DERIVED[sym]) for sym in (s.beta, s.nu, s.EI, s.mass))
+    shapes = tank.fields()
     functions = (
-        GeneratedFunction(
+        *with_derivative(
             "augmented_matrix",
             "M9 (9x9): beam conditions (41)-(42) and the mean velocity matching (38), "
             "local scaled bases; det vanishes exactly at the coupled frequencies.",
-            system.matrix,
-        ),
-        GeneratedFunction(
-            "augmented_matrix_domega",
-            "d(M9)/d(omega), entry by entry, for Newton steps (Jacobi's formula).",
-            system.matrix.applyfunc(tank.d_domega),
-        ),
+            system.matrix, ", entry by entry, for Newton steps (Jacobi's formula)"),
         GeneratedFunction(
             "frequency_matrix",
             "M (8x8) of (F.1)-(F.3) in the local scaled bases: the Schur complement of M9.",
             system.frequency_matrix,
         ),
-        GeneratedFunction(
+        *with_derivative(
             "log_scale",
             "log D - log det(M9), D = den(Phi) sin(beta x0) Upsilon det M / immersion, entire.",
-            system.log_scale,
-        ),
-        GeneratedFunction(
-            "log_scale_domega",
-            "d(log_scale)/d(omega).",
-            tank.d_domega(system.log_scale),
-        ),
-        GeneratedFunction(
+            system.log_scale),
+        *with_derivative(
             "paper_log_scale",
             "log det M (paper's global bases, (F.3)) - log det(frequency_matrix); also the "
             "scaling of the in-vacuo block M9[:8, :8].",
-            system.paper_log_scale,
-        ),
-        GeneratedFunction(
-            "paper_log_scale_domega",
-            "d(paper_log_scale)/d(omega).",
-            tank.d_domega(system.paper_log_scale),
-        ),
-    )
-    shapes = tank.fields()
-    functions += (
+            system.paper_log_scale),
         GeneratedFunction(
             "wet_shape_row",
             "Row r(y) with u1(y) = r(y) . X on the wetted segment (tip <= y <= H), X M9's null vector.",
@@ -78,33 +66,19 @@ def tank_spec() -> ModuleSpec:
             "(psi, vx, vy) at (x, y) per unit of the ninth unknown of M9, (23)-(27).",
             shapes.fluid, extra=(s.x, s.y),
         ),
-    )
-    functions += (
         GeneratedFunction(
             "rigid_tank_matrix",
             "The tank with no beam (4x4): no slip at y = 0, sigma_yy = sigma_xy = 0 at y = H; columns A, q B, C, D.",
             rigid_tank.matrix(),
         ),
-        GeneratedFunction(
+        *with_derivative(
             "rigid_tank_determinant",
             "det(rigid_tank_matrix) exp(-(q + beta) H), every exponential bounded.",
-            rigid_tank.characteristic(),
-        ),
-        GeneratedFunction(
-            "rigid_tank_determinant_domega",
-            "d(rigid_tank_determinant)/d(omega).",
-            tank.d_domega(rigid_tank.characteristic()),
-        ),
-        GeneratedFunction(
+            rigid_tank.characteristic()),
+        *with_derivative(
             "rigid_tank_log_scale",
             "(q + beta) H: log det(rigid_tank_matrix) - log rigid_tank_determinant.",
-            rigid_tank.SHIFT,
-        ),
-        GeneratedFunction(
-            "rigid_tank_log_scale_domega",
-            "d(rigid_tank_log_scale)/d(omega).",
-            tank.d_domega(rigid_tank.SHIFT),
-        ),
+            rigid_tank.SHIFT),
     )
     return ModuleSpec(
         name="tank",
@@ -115,6 +89,41 @@ def tank_spec() -> ModuleSpec:
     )
 
 
+def strip_spec() -> ModuleSpec:
+    """The strip model's module: its 8x8 matrix, the scaling to the paper's bases, the
+    derivatives (Gamma frozen) and the shape rows."""
+    system = strip.system()
+    derived = tuple((sym, s.STRIP_DERIVED[sym]) for sym in (s.EI, s.mass, s.wet_ratio))
+    functions = (
+        *with_derivative(
+            "matrix",
+            "8x8 of the free tip, the surface continuity and the clamp, local scaled bases, Gamma frozen.",
+            system.matrix, " at fixed Gamma"),
+        *with_derivative(
+            "log_scale",
+            "log D - log det(matrix): D, the determinant in the paper's bases, is entire in omega.",
+            system.log_scale, " at fixed Gamma"),
+        GeneratedFunction(
+            "wet_row",
+            "Row r(t) with u = r(t) . X on the wetted segment, t from the tip.",
+            system.wet_row, extra=(strip.T,),
+        ),
+        GeneratedFunction(
+            "dry_row",
+            "Row r(t) with u = r(t) . X on the dry segment, t from the surface.",
+            system.dry_row, extra=(strip.T,),
+        ),
+    )
+    return ModuleSpec(
+        name="strip",
+        title="Strip model (Sader 1998 hydrodynamic load on the wetted segment): frequency matrix.",
+        arguments=s.STRIP_PARAMETERS,
+        derived=derived,
+        functions=functions,
+        indexed=False,
+    )
+
+
 GENERATORS: tuple[type[ModuleGenerator], ...] = (NumpyModuleGenerator, MpmathModuleGenerator)
 
 
@@ -122,7 +131,7 @@ def render_all(template_dir: Path) -> tuple[dict[str, str], dict[str, dict[str, 
     """Every generated file's name and text, and the operation counts after cse."""
     files: dict[str, str] = {}
     operations: dict[str, dict[str, int]] = {}
-    specs = [tank_spec()]
+    specs = [tank_spec(), strip_spec()]
     for generator_class in GENERATORS:
         generator = generator_class(template_dir)
         for spec in specs:

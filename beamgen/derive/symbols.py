@@ -65,3 +65,20 @@ X2 = sp.symbols("A2 B2 C2 D2")
 # d(q)/d(omega) = j/(2 nu q) from q**2 = beta**2 + j omega/nu.
 dOmega = sp.Symbol("dOmega")
 dq = sp.Symbol("dq")
+
+# The strip model (a beam in open fluid, Sader 1998): its hydrodynamic function in the
+# exp(+j omega t) convention, hydro = conj(Gamma_Sader) at real omega, given as two real
+# inputs, and the wet segment's wavenumber ratio (principal fourth root, Re(r^4) > 0 since
+# Re(Gamma) > 0): K_wet = wet_ratio * Omega.
+hydro_re = sp.Symbol("hydro_re", real=True)
+hydro_im = sp.Symbol("hydro_im", real=True)
+wet_ratio = sp.Symbol("wet_ratio")
+
+STRIP_PARAMETERS = (E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+
+STRIP_DERIVED = {
+    EI: E * width * thickness**3 / 12,
+    mass: rho_beam * width * thickness,
+    # (pi/4) rho b^2 Gamma per unit length adds to the mass per unit length (Sader 1998, Eq. 9)
+    wet_ratio: (1 + sp.pi / 4 * rho_fluid * width**2 * (hydro_re + sp.I * hydro_im) / mass) ** sp.Rational(1, 4),
+}

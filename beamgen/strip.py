@@ -1,0 +1,200 @@
+"""The strip model's modes: a cantilever partly immersed in an open body of fluid.
+
+The wetted segment carries Sader's hydrodynamic load (beamgen.hydrodynamic), the dry one
+none; the frequency matrix is generated from beamgen.derive.strip. Gamma was fitted for real
+Re, and is not analytic across its branch cut, so a complex root is found as a fixed point:
+Gamma frozen at Gamma(Re(omega)), the frozen matrix's root by Newton on its generated
+derivative, Gamma updated, until omega changes by less than 1e-13 |omega|. The root is
+reached by continuation from the in-vacuo mode, the fluid load scaled by c = 0 -> 1.
+
+Each root carries two numbers: the 30-digit residual |D/(omega D')| of the frozen problem
+(mpmath twin) and the certificate of the frozen problem, its winding number (1) around a
+box about the root. The fixed point itself is Sader's approximation: for Q >> 1 it is the
+resonance of the frequency response (checked against :func:`frequency_response`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import ClassVar
+
+import mpmath
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .cantilever import angular_frequency
+from .generated_modules import load
+from .hydrodynamic import REYNOLDS_RANGE, hydrodynamic_function, reynolds
+from .parameters import BeamInFluid, ParameterError
+from .roots import Box, winding_number
+from .solver import Mode
+from .tank_model import _trace_solve
+
+
+@dataclass(frozen=True)
+class StripParameters(BeamInFluid):
+    """Parameters of the strip model (SI): the shared ones, no tank. rho_fluid = 0 is allowed
+    (no fluid); immersion runs from 0 to the whole length."""
+
+    POSITIVE: ClassVar[tuple[str, ...]] = ("E", "rho_beam", "width", "thickness", "length", "viscosity")
+    MODEL: ClassVar[str] = " for the strip model (open fluid, no tank)"
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.rho_fluid < 0:
+            raise ParameterError(f"rho_fluid must be >= 0 kg/m^3, got {self.rho_fluid}")
+        if not 0 <= self.immersion <= self.length:
+            raise ParameterError(f"immersion must be in [0, length] = [0, {self.length}] m, got {self.immersion}")
+
+    @property
+    def loaded(self) -> bool:
+        return self.rho_fluid > 0 and self.immersion > 0
+
+    def vacuum_frequency(self, k: int) -> float:
+        return angular_frequency(k, self.E, self.width, self.thickness, self.rho_beam, self.length)
+
+
+@dataclass(frozen=True)
+class StripMode(Mode):
+    """A mode of the strip model: a Mode (n None, kind beam) with its order, the frozen Gamma,
+    Re and the winding number of the frozen problem around it."""
+
+    order: int = 0  # k of the in-vacuo mode it continues
+    gamma: complex = 0j  # Gamma(Re omega), beamgen's convention
+    reynolds: float = 0.0
+    counted: int = 0
+
+    @property
+    def in_fit_range(self) -> bool:
+        return not self.gamma or REYNOLDS_RANGE[0] <= self.reynolds <= REYNOLDS_RANGE[1]
+
+    def to_dict(self) -> dict:
+        return {**super().to_dict(), "order": self.order, "reynolds": self.reynolds, "gamma_re": self.gamma.real,
+                "gamma_im": self.gamma.imag, "reynolds_in_fit_range": self.in_fit_range}
+
+
+class StripModel:
+    """The generated strip matrix bound to one set of parameters."""
+
+    def __init__(self, parameters: StripParameters) -> None:
+        self.parameters = parameters
+        self._module = load("strip")
+
+    def _arguments(self, hydro: complex) -> tuple[float, ...]:
+        p = self.parameters
+        return (p.E, p.rho_beam, p.width, p.thickness, p.length, p.rho_fluid, p.immersion, hydro.real, hydro.imag)
+
+    def gamma(self, omega_real: float) -> complex:
+        """Gamma at a real angular frequency; 0 when nothing is wetted or there is no fluid."""
+        p = self.parameters
+        if not p.loaded:
+            return 0j
+        return complex(hydrodynamic_function(abs(omega_real), p.rho_fluid, p.viscosity, p.width))
+
+    def matrix(self, omega: ArrayLike, hydro: complex) -> NDArray[np.complex128]:
+        return self._module.matrix(omega, *self._arguments(hydro))
+
+    def log_derivative(self, omega: ArrayLike, hydro: complex) -> NDArray[np.complex128]:
+        """D'/D at frozen Gamma (Jacobi's formula)."""
+        args = self._arguments(hydro)
+        return (_trace_solve(self._module.matrix(omega, *args), self._module.matrix_domega(omega, *args))
+                + self._module.log_scale_domega(omega, *args))
+
+    def log_f(self, omega: ArrayLike, hydro: complex) -> NDArray[np.complex128]:
+        """log D, D the frozen determinant in the paper's bases (entire in omega)."""
+        sign, logabs = np.linalg.slogdet(self.matrix(omega, hydro))
+        return np.log(sign) + logabs + self._module.log_scale(omega, *self._arguments(hydro))
+
+
+class _Frozen:
+    """The frozen problem seen through log D and D'/D, for the winding number."""
+
+    def __init__(self, model: StripModel, hydro: complex) -> None:
+        self.model, self.hydro = model, hydro
+
+    def log_f(self, z):
+        return self.model.log_f(z, self.hydro)
+
+    def dlog_f(self, z):
+        return self.model.log_derivative(z, self.hydro)
+
+
+def _newton(model: StripModel, omega: complex, hydro: complex, iterations: int = 60) -> complex | None:
+    for _ in range(iterations):
+        d = complex(model.log_derivative(np.array([omega]), hydro)[0])
+        if not np.isfinite(d):
+            return omega
+        step = 1 / d
+        omega -= step
+        if abs(step) <= 1e-14 * abs(omega):
+            return omega
+    return None
+
+
+def fixed_point(model: StripModel, omega: complex, scale: float = 1.0, iterations: int = 60) -> tuple[complex, complex]:
+    """omega with D(omega; scale Gamma(Re omega)) = 0, from ``omega``; and that Gamma."""
+    for _ in range(iterations):
+        hydro = scale * model.gamma(omega.real)
+        new = _newton(model, omega, hydro)
+        if new is None:
+            raise ArithmeticError("Newton did not converge on the frozen problem")
+        if abs(new - omega) <= 1e-13 * abs(new):
+            return new, hydro
+        omega = new
+    raise ArithmeticError("the Gamma update did not settle")
+
+
+def verified_residual(model: StripModel, omega: complex, hydro: complex, digits: int = 30) -> float:
+    """|D/(omega D')| of the frozen problem at ``digits`` digits."""
+    twin = load("strip_mp")
+    args = model._arguments(hydro)
+    with mpmath.workdps(digits):
+        z = mpmath.mpc(omega)
+        product = mpmath.inverse(twin.matrix(z, *args)) * twin.matrix_domega(z, *args)
+        dlog = sum(product[i, i] for i in range(8)) + twin.log_scale_domega(z, *args)
+        return float(1 / abs(z * dlog))
+
+
+def mode(parameters: StripParameters, k: int, steps: int = 8, model: StripModel | None = None) -> StripMode:
+    """Mode k, continued from the in-vacuo mode k as the fluid load grows from 0 to 1."""
+    model = model or StripModel(parameters)
+    omega = complex(parameters.vacuum_frequency(k))
+    hydro = 0j
+    if parameters.loaded:
+        for scale in np.linspace(0.0, 1.0, steps + 1)[1:]:
+            omega, hydro = fixed_point(model, omega, float(scale))
+    else:
+        omega = _newton(model, omega, 0j) or omega
+    side = 0.02 * abs(omega)
+    box = Box(omega.real - side, omega.real + side * 1.1, omega.imag - side * 0.9, omega.imag + side)
+    counted = winding_number(_Frozen(model, hydro), box.vertices()).count
+    re = float(reynolds(abs(omega.real), parameters.rho_fluid, parameters.viscosity, parameters.width))
+    return StripMode(omega, None, verified_residual(model, omega, hydro), "beam", k, hydro,
+                     re if parameters.loaded else 0.0, counted)
+
+
+def solve_strip(parameters: StripParameters, modes: int) -> list[StripMode]:
+    """The first ``modes`` modes, by continuation from modes 1..``modes`` in vacuo."""
+    model = StripModel(parameters)
+    return [mode(parameters, k, model=model) for k in range(1, modes + 1)]
+
+
+def frequency_response(parameters: StripParameters, omegas: ArrayLike) -> NDArray[np.complex128]:
+    """Tip deflection per unit tip force at real omegas, Gamma evaluated at each omega: the
+    free-tip shear row carries the force, EI u'''(0) = F (the other rows are unchanged)."""
+    model = StripModel(parameters)
+    p = parameters
+    EI = p.E * p.width * p.thickness**3 / 12
+    out = np.empty(np.size(omegas), dtype=complex)
+    module = load("strip")
+    for i, w in enumerate(np.atleast_1d(omegas)):
+        hydro = model.gamma(float(w))
+        M = model.matrix(complex(w), hydro)
+        Omega = (p.rho_beam * p.width * p.thickness / EI) ** 0.25 * math.sqrt(w)
+        rhs = np.zeros(8, dtype=complex)
+        rhs[5] = 1 / (EI * Omega**3)
+        x = np.linalg.solve(M, rhs)
+        out[i] = module.wet_row(complex(w), 0.0, *model._arguments(hydro)) @ x if p.immersion > 0 else \
+            module.dry_row(complex(w), 0.0, *model._arguments(hydro)) @ x
+    return out

@@ -1,0 +1,167 @@
+"""The strip model (Sader 1998 load on the wetted segment): derivation, limits, closed forms."""
+
+from __future__ import annotations
+
+import math
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+from beamgen.derive import strip as derivation
+from beamgen.derive import symbols as s
+from beamgen.generated_modules import load
+from beamgen.hydrodynamic import gamma_circular, hydrodynamic_function, omega_correction, reynolds
+from beamgen.strip import StripModel, StripParameters, _newton, frequency_response, mode, solve_strip
+from conftest import close, evaluate
+
+PAPER_BEAM = StripParameters()
+
+
+def test_segment_bases_solve_the_beam_equation():
+    """Each wetted basis function solves EI u'''' = (mass + (pi/4) rho b^2 Gamma) omega^2 u, each
+    dry one EI u'''' = mass omega^2 u (Sader 1998, Eq. 9; the paper's (1) and (34))."""
+    t, a, l = derivation.T, s.immersion, s.length - s.immersion
+    K4 = (s.wet_ratio * s.Omega) ** 4
+    for g in derivation.basis(s.wet_ratio * s.Omega, t, a):
+        assert sp.simplify(sp.diff(g, t, 4) - K4 * g) == 0
+    for g in derivation.basis(s.Omega, t, l):
+        assert sp.simplify(sp.diff(g, t, 4) - s.Omega**4 * g) == 0
+    added = sp.pi / 4 * s.rho_fluid * s.width**2 * (s.hydro_re + sp.I * s.hydro_im)
+    assert sp.simplify(s.STRIP_DERIVED[s.wet_ratio] ** 4 - (s.mass + added) / s.mass) == 0
+
+
+def _point(seed: int) -> dict:
+    rng = np.random.default_rng(seed)
+    values = {s.E: "2", s.rho_beam: "1.5", s.width: "0.8", s.thickness: "0.6", s.length: "1.7", s.rho_fluid: "1.1",
+              s.immersion: "0.6", s.hydro_re: "1.3", s.hydro_im: "-0.4"}
+    p = {sym: mpmath.mpf(v) for sym, v in values.items()}  # mpf, so no input is rounded to double
+    p[s.omega] = mpmath.mpc(*rng.uniform(0.5, 3, 2))
+    for sym, expr in s.STRIP_DERIVED.items():
+        p[sym] = evaluate(expr, p)
+    p[s.Omega] = mpmath.root(p[s.mass] * p[s.omega] ** 2 / p[s.EI], 4)
+    return p
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_determinant_depends_on_omega_only_through_omega_fourth(seed):
+    """D = det(matrix) exp(log_scale) is the same for Omega and j Omega (40 digits): no branch
+    cut, so the argument principle applies to the frozen problem."""
+    system = derivation.system()
+    point = _point(seed)
+    D = evaluate(system.matrix, point)
+    first = mpmath.det(D) * mpmath.exp(evaluate(system.log_scale, point))
+    point[s.Omega] = 1j * point[s.Omega]
+    second = mpmath.det(evaluate(system.matrix, point)) * mpmath.exp(evaluate(system.log_scale, point))
+    assert close(first, second)
+
+
+def test_root_satisfies_the_end_and_surface_conditions():
+    """At a mode, the null vector's u(t) has u'' = u''' = 0 at the tip, u = u' = 0 at the clamp
+    and continuous u..u''' at the surface to 1e-25 (the root polished at 40 digits first): the
+    matrix rows are those conditions."""
+    m = mode(PAPER_BEAM, 1)
+    twin = load("strip_mp")
+    args = StripModel(PAPER_BEAM)._arguments(m.gamma)
+    with mpmath.workdps(40):
+        root = mpmath.findroot(lambda z: mpmath.det(twin.matrix(z, *args)), mpmath.mpc(m.omega))
+        M = twin.matrix(root, *args)
+        U, S, V = mpmath.svd_c(M)
+        x = V.H[:, 7]
+        t = derivation.T
+        values = {sym: mpmath.mpf(v) for sym, v in zip(s.STRIP_PARAMETERS, args)}
+        values.update({s.omega: root})
+        for sym, expr in s.STRIP_DERIVED.items():
+            values[sym] = evaluate(expr, values)
+        values[s.Omega] = mpmath.root(values[s.mass] * values[s.omega] ** 2 / values[s.EI], 4)
+        system = derivation.system()
+        wet = sum(system.wet_row[0, i] * x[i] for i in range(8))
+        dry = sum(system.dry_row[0, i] * x[i] for i in range(8))
+        scale = max(abs(x[i]) for i in range(8))
+        a, dry_length = s.immersion, s.length - s.immersion  # evaluated in mpmath, not in double
+        checks = [sp.diff(wet, t, k).subs(t, 0) for k in (2, 3)]
+        checks += [sp.diff(dry, t, k).subs(t, dry_length) for k in (0, 1)]
+        checks += [sp.diff(wet, t, k).subs(t, a) - sp.diff(dry, t, k).subs(t, 0) for k in range(4)]
+        Om = values[s.Omega]
+        for k, c in zip((2, 3, 0, 1, 0, 1, 2, 3), checks):
+            assert abs(evaluate(c, values)) / abs(Om) ** k <= 1e-25 * scale
+
+
+@pytest.mark.parametrize("parameters", [StripParameters(rho_fluid=0.0), StripParameters(immersion=0.0)])
+def test_no_fluid_is_the_cantilever(parameters):
+    """rho_fluid = 0 or immersion = 0: modes 1-3 are the clamped-free cantilever's to 1e-12."""
+    for m in solve_strip(parameters, 3):
+        assert abs(m.omega / parameters.vacuum_frequency(m.order) - 1) < 1e-12
+        assert m.counted == 1
+
+
+def test_convention_and_damping_sign():
+    """Gamma in exp(+j omega t) is conj(Sader's): Im < 0; the modes then decay, Im(omega) > 0."""
+    gamma = hydrodynamic_function(500.0, 965.0, 0.1, 4.6e-3)
+    assert gamma.real > 0 and gamma.imag < 0
+    for m in solve_strip(PAPER_BEAM, 3):
+        assert m.omega.imag > 0 and m.counted == 1 and m.residual < 1e-13
+
+
+def test_hydrodynamic_function_limits():
+    """Gamma_circ -> 1 + 2 sqrt(2) (1 + i)/sqrt(Re) for Re >> 1 (K1/K0 -> 1 + 1/(2z)); the fit
+    Omega(Re) at Re = 1 (tau = 0) is the ratio of the constant terms of Eq. (21)."""
+    re = 1e8
+    assert abs(gamma_circular(re) - (1 + 2 * math.sqrt(2) * (1 + 1j) / math.sqrt(re))) < 1e-3 / math.sqrt(re)
+    assert omega_correction(1.0) == pytest.approx(0.91324 - 0.024134j, rel=1e-12)
+    assert reynolds(2.0, 1000.0, 1e-3, 1e-3) == pytest.approx(1000.0 * 2.0 * 1e-6 / 4e-3)
+
+
+@pytest.mark.parametrize("viscosity, k, frequency_bound, q_bound", [(1e-3, 1, 2e-3, 2e-3), (1e-3, 2, 5e-4, 5e-4)])
+def test_full_immersion_agrees_with_sader_closed_forms(viscosity, k, frequency_bound, q_bound):
+    """Full immersion in water: omega_R/omega_vac = (1 + pi rho b Gamma_r/(4 rho_beam h))^(-1/2) and
+    Q = (4 rho_beam h/(pi rho b) + Gamma_r)/Gamma_i (Sader 1998, Eqs. 33, 35) hold where Q >> 1."""
+    f = StripParameters(immersion=PAPER_BEAM.length, viscosity=viscosity, rho_fluid=1000.0)
+    m = mode(f, k)
+    T = 4 * f.rho_beam * f.thickness / (math.pi * f.rho_fluid * f.width)
+    ratio = (1 + m.gamma.real / T) ** -0.5
+    Q = (T + m.gamma.real) / (-m.gamma.imag)
+    assert abs(m.omega.real / f.vacuum_frequency(k) / ratio - 1) < frequency_bound
+    assert abs(m.quality_factor / Q - 1) < q_bound
+
+
+def test_closed_forms_drift_where_q_is_small():
+    """At Q = 2.6 (0.1 Pa s, mode 1) the closed forms, which neglect Gamma_i against the mass
+    term, are off: frequency ratio by 5.5%, Q by 3.9% (our fixed point is the reference)."""
+    f = StripParameters(immersion=PAPER_BEAM.length)
+    m = mode(f, 1)
+    T = 4 * f.rho_beam * f.thickness / (math.pi * f.rho_fluid * f.width)
+    ratio = (1 + m.gamma.real / T) ** -0.5
+    Q = (T + m.gamma.real) / (-m.gamma.imag)
+    assert 0.05 < ratio / (m.omega.real / f.vacuum_frequency(1)) - 1 < 0.06
+    assert 0.035 < m.quality_factor / Q - 1 < 0.045
+
+
+def test_inviscid_limit_is_the_added_mass_ratio():
+    """Gamma = 1 (inviscid, Re -> infinity), full immersion: omega/omega_vac =
+    (1 + pi rho b/(4 rho_beam h))^(-1/2) to 1e-12."""
+    f = StripParameters(immersion=PAPER_BEAM.length, rho_fluid=1000.0)
+    w0 = f.vacuum_frequency(1)
+    w = _newton(StripModel(f), complex(0.6 * w0), 1.0 + 0j)
+    assert abs(w / w0 - (1 + math.pi * f.rho_fluid * f.width / (4 * f.rho_beam * f.thickness)) ** -0.5) < 1e-12
+
+
+def test_frequency_falls_with_immersion():
+    """Mode 1's Re(omega) decreases strictly from the dry cantilever to full immersion."""
+    depths = np.linspace(0, PAPER_BEAM.length, 7)
+    frequencies = [mode(StripParameters(immersion=a), 1).omega.real for a in depths]
+    assert all(b < a for a, b in zip(frequencies, frequencies[1:]))
+
+
+def test_root_matches_the_frequency_response():
+    """Mode 2 of the paper's beam at 1/3 immersion (Q = 11.5): the tip response to a tip force on
+    the real axis, Gamma evaluated at each omega, peaks within 0.3% of Re(omega), and its
+    half-power width gives Q within 2%."""
+    m = mode(PAPER_BEAM, 2)
+    omegas = np.linspace(0.7 * m.omega.real, 1.3 * m.omega.real, 4001)
+    power = np.abs(frequency_response(PAPER_BEAM, omegas)) ** 2
+    peak = omegas[np.argmax(power)]
+    band = omegas[power >= power.max() / 2]
+    assert abs(peak / m.omega.real - 1) < 3e-3
+    assert abs(peak / (band[-1] - band[0]) / m.quality_factor - 1) < 2e-2
