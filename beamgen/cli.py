@@ -1,6 +1,7 @@
 """The `beamgen` command line (contract in the project's design notes).
 
     beamgen solve [--model NAME] [--config FILE.toml] [--set NAME=VALUE]... [--modes K] [--json]
+    beamgen identify --resonance MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]... [--set NAME=VALUE]... [--json]
     beamgen regenerate
 
 User errors (bad numbers, unknown names, unreadable files) print one line on stderr and
@@ -17,10 +18,11 @@ import tomllib
 from pathlib import Path
 from typing import Sequence
 
-from .parameters import ParameterError, TankParameters
+from .parameters import BeamInFluid, ParameterError, TankParameters
 
-MODELS = {"tank": "the analytic model of Abassi et al. (2016)", "fem": "the finite-element reference (scikit-fem)"}
-PLANNED = {"strip": "Sader's hydrodynamic-function model"}
+MODELS = {"tank": "the analytic model of Abassi et al. (2016)", "fem": "the finite-element reference (scikit-fem)",
+          "strip": "Sader's hydrodynamic-function model of a beam in open fluid"}
+PLANNED: dict[str, str] = {}
 
 
 class UsageError(Exception):
@@ -36,7 +38,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="beamgen", description="Vibration of a cantilever partially immersed in a viscous fluid.")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     solve = commands.add_parser("solve", help="coupled complex frequencies of the paper's case or your own")
-    solve.add_argument("--model", default="tank", help="tank (default) or fem")
+    solve.add_argument("--model", default="tank", help="tank (default), fem or strip")
     solve.add_argument("--config", type=Path, help="TOML file of parameters (top-level NAME = VALUE)")
     solve.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
     solve.add_argument("--modes", type=int, default=24, help="number of modes, by |omega| (default 24)")
@@ -48,6 +50,13 @@ def build_parser() -> argparse.ArgumentParser:
                                         "default 0, the lowest |omega|")
     solve.add_argument("--json", action="store_true", help="one JSON object on stdout")
     solve.add_argument("--paper-table", action="store_true", help="print the paper's Table 1 beside the modes")
+    identify = commands.add_parser("identify", help="fluid density and viscosity from measured resonances "
+                                                    "(strip model)")
+    identify.add_argument("--resonance", action="append", default=[], metavar="MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]",
+                          help="a measured resonance; default sigmas 1e-4 f and 1e-2 Q")
+    identify.add_argument("--config", type=Path, help="TOML file of the beam's parameters")
+    identify.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a beam parameter")
+    identify.add_argument("--json", action="store_true", help="one JSON object on stdout")
     commands.add_parser("regenerate", help="rewrite generated/ from the derivation (needs SymPy)")
     return parser
 
@@ -62,7 +71,7 @@ def parse_value(name: str, text: str) -> float:
     return value
 
 
-def load_parameters(config: Path | None, settings: Sequence[str]) -> TankParameters:
+def load_parameters(config: Path | None, settings: Sequence[str], kind: type[BeamInFluid] = TankParameters):
     values: dict[str, float] = {}
     if config is not None:
         try:
@@ -80,7 +89,7 @@ def load_parameters(config: Path | None, settings: Sequence[str]) -> TankParamet
         if not sep or not name:
             raise UsageError(f"--set expects NAME=VALUE, got {item!r}")
         values[name.strip()] = parse_value(name.strip(), text.strip())
-    return TankParameters.from_mapping(values)
+    return kind.from_mapping(values)
 
 
 def run_solve(args: argparse.Namespace) -> int:
@@ -93,10 +102,18 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError(f"--modes must be >= 1, got {args.modes}")
     if args.n_max is not None and args.n_max < 1:
         raise UsageError(f"--n-max must be >= 1, got {args.n_max}")
+    if args.paper_table and args.model != "tank":
+        raise UsageError("--paper-table applies to --model tank only")
     if args.model != "fem" and (args.resolution, args.target, args.beam_shape) != (None, None, None):
         raise UsageError("--resolution, --target and --beam-shape apply to --model fem only")
-    parameters = load_parameters(args.config, args.set)
-    solved = _solve_fem(args, parameters) if args.model == "fem" else _solve_tank(args, parameters)
+    if args.model == "strip":
+        from .strip import StripParameters
+
+        parameters = load_parameters(args.config, args.set, StripParameters)
+        solved = _solve_strip(args, parameters)
+    else:
+        parameters = load_parameters(args.config, args.set)
+        solved = _solve_fem(args, parameters) if args.model == "fem" else _solve_tank(args, parameters)
     modes, certificate, footer, extra = solved
     if args.json:
         print(json.dumps({
@@ -154,6 +171,43 @@ def _solve_fem(args: argparse.Namespace, parameters: TankParameters):
     return result.modes, result.certificate(), footer, {"resolution": resolution, "beam_shape": shape}
 
 
+def _solve_strip(args: argparse.Namespace, parameters):
+    from .strip import solve_strip
+
+    if args.n_max is not None:
+        raise UsageError("--n-max applies to --model tank only")
+    modes = solve_strip(parameters, args.modes)
+    counted = sum(m.counted for m in modes)
+    certificate = {
+        "method": "fixed point Gamma = Gamma(Re omega), continued from the in-vacuo modes; each root counted "
+                  "by the argument principle for its frozen Gamma",
+        "contour": {"shape": "box about each root", "side": "about 4% of |omega|"},
+        "counted": counted,
+        "found": len(modes),
+    }
+    outside = [m.order for m in modes if not m.in_fit_range]
+    footer = (f"strip: argument principle counted {counted} roots of the frozen problems, found {len(modes)}"
+              + (f"; modes {outside} lie outside Re in [1e-6, 1e4], where Sader's fit was made" if outside else ""))
+    return modes, certificate, footer, {}
+
+
+def run_identify(args: argparse.Namespace) -> int:
+    from .identify import Resonance, identify
+    from .strip import StripParameters
+
+    beam = load_parameters(args.config, args.set, StripParameters)
+    result = identify(beam, [Resonance.parse(text) for text in args.resonance])
+    if args.json:
+        print(json.dumps({"model": "strip", "parameters": beam.to_dict(), "rho_fluid": result.rho_fluid.to_dict(),
+                          "viscosity": result.viscosity.to_dict(), "chi2": result.chi2,
+                          "resonances": result.resonances}, indent=2))
+        return 0
+    for name, e, unit in (("rho_fluid", result.rho_fluid, "kg/m^3"), ("viscosity", result.viscosity, "Pa s")):
+        print(f"{name:>10} = {e.value:.6g} {unit}   95% interval [{e.low:.6g}, {e.high:.6g}]")
+    print(f"misfit chi^2 = {result.chi2:.3g} over {2 * result.resonances} data (strip model)")
+    return 0
+
+
 def print_table(modes, footer: str, paper_table: bool) -> None:
     from .paper import TABLE1_FEM, TABLE1_PRESENT
 
@@ -185,6 +239,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = build_parser().parse_args(argv)
         if args.command == "solve":
             return run_solve(args)
+        if args.command == "identify":
+            return run_identify(args)
         return run_regenerate()
     except (UsageError, ParameterError) as exc:
         print(f"beamgen: error: {exc}", file=sys.stderr)

@@ -51,6 +51,16 @@ def test_fem_target_finds_the_beam_mode(capsys):
     assert code == 0 and mode["kind"] == "beam" and 100 < mode["omega_re"] < 633 and mode["omega_im"] > 0
 
 
+def test_strip_json_contract(capsys):
+    """--model strip: the same contract; each mode's frozen problem counted 1 around its root."""
+    code, out, _ = run(capsys, "solve", "--model", "strip", "--modes", "2", "--json")
+    data = json.loads(out)
+    assert code == 0 and data["model"] == "strip" and "tank_width" not in data["parameters"]
+    assert [m["kind"] for m in data["modes"]] == ["beam", "beam"]
+    assert all(m["omega_im"] > 0 and m["residual"] < 1e-12 for m in data["modes"])
+    assert data["certificate"]["counted"] == data["certificate"]["found"] == 2
+
+
 def test_solve_table(capsys):
     code, out, _ = run(capsys, "solve", "--modes", "2", "--paper-table")
     assert code == 0 and "certificate" in out and "Table 1" in out
@@ -74,7 +84,11 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--set", "colour=1"], "colour"),
     (["solve", "--set", "novalue"], "NAME=VALUE"),
     (["solve", "--model", "nope"], "nope"),
-    (["solve", "--model", "strip"], "strip"),
+    (["solve", "--model", "strip", "--set", "position=0.01"], "position"),
+    (["solve", "--model", "strip", "--set", "immersion=0.04"], "immersion"),
+    (["solve", "--model", "strip", "--set", "rho_fluid=-1"], "rho_fluid"),
+    (["solve", "--model", "strip", "--paper-table"], "paper-table"),
+    (["identify"], "resonance"),
     (["solve", "--model", "fem", "--resolution", "3"], "resolution"),
     (["solve", "--model", "fem", "--target", "abc"], "target"),
     (["solve", "--resolution", "16"], "fem"),

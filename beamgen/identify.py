@@ -1,0 +1,138 @@
+"""The inverse problem: fluid density and viscosity from measured resonances (strip model).
+
+Each resonance is (mode k, frequency f in Hz, quality factor Q) with standard deviations;
+the beam's geometry, material and immersion are known. The unknowns are p = (log rho,
+log eta), so both stay positive. They minimise the weighted misfit
+sum_k ((f_k(p) - f_k)/sigma_f)^2 + ((Q_k(p) - Q_k)/sigma_Q)^2, with f_k and Q_k from the strip
+model's modes (beamgen.strip): a coarse grid over water-to-glycerol fluids for the start,
+then scipy.optimize.least_squares. The covariance is (J^T W J)^-1 at the optimum (linear
+propagation of the input deviations); the intervals are p +- 1.96 sigma mapped back through
+exp, so they are about 95% ones where the model is close to linear over them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from .parameters import ParameterError
+from .strip import StripModel, StripParameters, fixed_point, mode
+
+# Default standard deviations when a resonance gives none: relative, of f and of Q.
+DEFAULT_SIGMA_F = 1e-4
+DEFAULT_SIGMA_Q = 1e-2
+# Start grid: densities 500..2000 kg/m^3, viscosities 1e-4..10 Pa s.
+START_RHO = np.geomspace(500.0, 2000.0, 4)
+START_ETA = np.geomspace(1e-4, 10.0, 11)
+
+
+@dataclass(frozen=True)
+class Resonance:
+    """One measured resonance of mode ``k`` (1-based)."""
+
+    k: int
+    frequency_hz: float
+    quality_factor: float
+    sigma_f: float
+    sigma_q: float
+
+    @classmethod
+    def parse(cls, text: str) -> "Resonance":
+        """MODE:FREQUENCY_HZ:Q or MODE:FREQUENCY_HZ:Q:SIGMA_F:SIGMA_Q."""
+        parts = text.split(":")
+        if len(parts) not in (3, 5):
+            raise ParameterError(f"--resonance expects MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q], got {text!r}")
+        try:
+            k = int(parts[0])
+            values = [float(v) for v in parts[1:]]
+        except ValueError:
+            raise ParameterError(f"--resonance {text!r}: MODE must be an integer and the rest numbers") from None
+        if k < 1 or not all(math.isfinite(v) and v > 0 for v in values):
+            raise ParameterError(f"--resonance {text!r}: MODE must be >= 1 and f, Q, sigmas finite and > 0")
+        f, q = values[:2]
+        sigma_f, sigma_q = values[2:] if len(values) == 4 else (DEFAULT_SIGMA_F * f, DEFAULT_SIGMA_Q * q)
+        if q <= 0.5:
+            raise ParameterError(f"--resonance {text!r}: Q must be > 1/2 for a resonance")
+        return cls(k, f, q, sigma_f, sigma_q)
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """A fitted property: value and the interval [low, high]."""
+
+    value: float
+    low: float
+    high: float
+
+    def to_dict(self) -> dict[str, float]:
+        return {"value": self.value, "low": self.low, "high": self.high}
+
+
+@dataclass(frozen=True)
+class Identification:
+    rho_fluid: Estimate
+    viscosity: Estimate
+    chi2: float  # weighted misfit at the optimum
+    resonances: int
+
+
+class _Forward:
+    """f_k and Q_k for trial (log rho, log eta), each mode continued from the last solution."""
+
+    def __init__(self, beam: StripParameters, orders: list[int]) -> None:
+        self.beam, self.orders = beam, orders
+        self.last: dict[int, complex] = {}
+
+    def __call__(self, p: np.ndarray) -> np.ndarray:
+        trial = replace(self.beam, rho_fluid=float(math.exp(p[0])), viscosity=float(math.exp(p[1])))
+        model = StripModel(trial)
+        out = []
+        for k in self.orders:
+            try:
+                omega = fixed_point(model, self.last[k])[0] if k in self.last else mode(trial, k, model=model).omega
+            except ArithmeticError:
+                omega = mode(trial, k, model=model).omega
+            self.last[k] = omega
+            out += [omega.real / (2 * math.pi), omega.real / (2 * omega.imag)]
+        return np.array(out)
+
+
+def identify(beam: StripParameters, resonances: list[Resonance]) -> Identification:
+    """rho_fluid and viscosity with intervals; ParameterError where the data cannot fix both."""
+    if not resonances:
+        raise ParameterError("identify needs at least one --resonance")
+    if beam.immersion == 0:
+        raise ParameterError("immersion is 0: a dry beam's resonances carry no information on the fluid")
+    orders = sorted({r.k for r in resonances})
+    data = np.array([v for r in resonances for v in (r.frequency_hz, r.quality_factor)])
+    sigma = np.array([v for r in resonances for v in (r.sigma_f, r.sigma_q)])
+    index = {k: i for i, k in enumerate(orders)}
+    rows = np.array([2 * index[r.k] + j for r in resonances for j in (0, 1)])
+    forward = _Forward(beam, orders)
+
+    def residual(p: np.ndarray) -> np.ndarray:
+        return (forward(p)[rows] - data) / sigma
+
+    starts = [np.log([rho, eta]) for rho in START_RHO for eta in START_ETA]
+    best = min(starts, key=lambda p: float(np.sum(residual(p) ** 2)))
+    forward.last.clear()
+    fit = least_squares(residual, best, x_scale=1.0, diff_step=1e-6, xtol=1e-12, ftol=1e-12, gtol=1e-12)
+    J = fit.jac
+    singular = np.linalg.svd(J, compute_uv=False)
+    if singular[-1] <= 1e-8 * singular[0]:
+        raise ParameterError("these resonances cannot determine both rho_fluid and viscosity "
+                             "(their sensitivities are parallel); add a resonance of another mode")
+    covariance = np.linalg.inv(J.T @ J)
+    spread = 1.96 * np.sqrt(np.diag(covariance))
+    if np.any(spread > 5.0):
+        raise ParameterError("these resonances leave rho_fluid or viscosity undetermined (the 95% interval "
+                             "spans more than a factor e^5); measure more precisely or add a mode")
+
+    def estimate(i: int) -> Estimate:
+        return Estimate(float(math.exp(fit.x[i])), float(math.exp(fit.x[i] - spread[i])),
+                        float(math.exp(fit.x[i] + spread[i])))
+
+    return Identification(estimate(0), estimate(1), float(2 * fit.cost), len(resonances))

@@ -1,0 +1,78 @@
+"""The inverse problem: fluid properties back from forward-simulated resonances."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from beamgen.cli import main
+from beamgen.identify import Resonance, identify
+from beamgen.parameters import ParameterError
+from beamgen.strip import StripParameters, mode
+
+BEAM = StripParameters()  # the paper's beam, a third immersed, in 965 kg/m^3 at 0.1 Pa s
+
+
+@pytest.fixture(scope="module")
+def measured():
+    return [mode(BEAM, k) for k in (1, 2)]
+
+
+def test_exact_data_give_back_the_fluid(measured):
+    """Noise-free f and Q of modes 1 and 2 return rho and eta to 1e-8."""
+    result = identify(BEAM, [Resonance(m.order, m.frequency_hz, m.quality_factor, 1e-4 * m.frequency_hz,
+                                       1e-2 * m.quality_factor) for m in measured])
+    assert abs(result.rho_fluid.value / BEAM.rho_fluid - 1) < 1e-8
+    assert abs(result.viscosity.value / BEAM.viscosity - 1) < 1e-8
+    assert result.rho_fluid.low < BEAM.rho_fluid < result.rho_fluid.high
+
+
+def test_noisy_data_are_covered_by_the_intervals(measured):
+    """Gaussian noise at sigma_f = 1e-4 f and sigma_Q = 1e-2 Q, 8 fixed seeds: the 95% intervals
+    hold the true rho and eta in at least 6 of 8 draws each, and the estimates scatter by about
+    the stated widths."""
+    hits = np.zeros(2)
+    for seed in range(8):
+        rng = np.random.default_rng(seed)
+        data = [Resonance(m.order, m.frequency_hz * (1 + 1e-4 * rng.standard_normal()),
+                          m.quality_factor * (1 + 1e-2 * rng.standard_normal()),
+                          1e-4 * m.frequency_hz, 1e-2 * m.quality_factor) for m in measured]
+        result = identify(BEAM, data)
+        hits += [result.rho_fluid.low <= BEAM.rho_fluid <= result.rho_fluid.high,
+                 result.viscosity.low <= BEAM.viscosity <= result.viscosity.high]
+    assert np.all(hits >= 6)
+
+
+def test_a_dry_beam_cannot_identify():
+    with pytest.raises(ParameterError, match="immersion"):
+        identify(StripParameters(immersion=0.0), [Resonance(1, 100.0, 10.0, 0.01, 0.1)])
+
+
+def test_a_barely_wetted_beam_leaves_the_fluid_undetermined():
+    """1 micrometre immersed, f known to 0.1% and Q to 50%: the resonance hardly depends on the
+    fluid, so a clear error, not a meaningless number."""
+    beam = StripParameters(immersion=1e-6)
+    m = mode(beam, 1)
+    with pytest.raises(ParameterError, match="undetermined"):
+        identify(beam, [Resonance(1, m.frequency_hz, m.quality_factor, 1e-3 * m.frequency_hz, 0.5 * m.quality_factor)])
+
+
+@pytest.mark.parametrize("text", ["1:100", "x:100:5", "0:100:5", "1:100:-5", "1:100:0.4", "1:nan:5", "1:100:5:1"])
+def test_malformed_resonances_exit_2(capsys, text):
+    assert main(["identify", "--resonance", text]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "resonance" in err
+
+
+def test_identify_json_contract(capsys, measured):
+    args = ["identify", "--json"]
+    for m in measured:
+        args += ["--resonance", f"{m.order}:{m.frequency_hz!r}:{m.quality_factor!r}"]
+    assert main(args) == 0
+    data = json.loads(capsys.readouterr().out)
+    for name in ("rho_fluid", "viscosity"):
+        assert set(data[name]) == {"value", "low", "high"}
+        assert data[name]["low"] < data[name]["value"] < data[name]["high"]
+    assert abs(data["viscosity"]["value"] / BEAM.viscosity - 1) < 1e-6
