@@ -16,7 +16,7 @@ resonance of the frequency response (checked against :func:`frequency_response`)
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import ClassVar
 
 import mpmath
@@ -81,16 +81,19 @@ class StripModel:
         self.parameters = parameters
         self._module = load("strip")
 
-    def _arguments(self, hydro: complex) -> tuple[float, ...]:
+    def _arguments(self, hydro: ArrayLike) -> tuple:
         p = self.parameters
-        return (p.E, p.rho_beam, p.width, p.thickness, p.length, p.rho_fluid, p.immersion, hydro.real, hydro.imag)
+        hydro = np.asarray(hydro, dtype=complex)
+        # [()] turns a 0-d array into a scalar (the mpmath twin takes scalars only)
+        return (p.E, p.rho_beam, p.width, p.thickness, p.length, p.rho_fluid, p.immersion, hydro.real[()], hydro.imag[()])
 
-    def gamma(self, omega_real: float) -> complex:
-        """Gamma at a real angular frequency; 0 when nothing is wetted or there is no fluid."""
+    def gamma(self, omega_real: ArrayLike) -> NDArray[np.complex128]:
+        """Gamma at real angular frequencies; 0 when nothing is wetted or there is no fluid."""
         p = self.parameters
+        w = np.abs(np.asarray(omega_real, dtype=float))
         if not p.loaded:
-            return 0j
-        return complex(hydrodynamic_function(abs(omega_real), p.rho_fluid, p.viscosity, p.width))
+            return np.zeros(w.shape, dtype=complex)
+        return hydrodynamic_function(w, p.rho_fluid, p.viscosity, p.width)
 
     def matrix(self, omega: ArrayLike, hydro: complex) -> NDArray[np.complex128]:
         return self._module.matrix(omega, *self._arguments(hydro))
@@ -120,29 +123,82 @@ class _Frozen:
         return self.model.log_derivative(z, self.hydro)
 
 
-def _newton(model: StripModel, omega: complex, hydro: complex, iterations: int = 60) -> complex | None:
+def _newton(model: StripModel, omega: ArrayLike, hydro: ArrayLike, iterations: int = 60) -> NDArray[np.complex128]:
+    """Newton on D(.; hydro) for every entry of omega at once (hydro broadcast against it)."""
+    z = np.array(omega, dtype=complex, ndmin=1)
+    h = np.broadcast_to(np.asarray(hydro, dtype=complex), z.shape)
+    done = np.zeros(z.shape, dtype=bool)
     for _ in range(iterations):
-        d = complex(model.log_derivative(np.array([omega]), hydro)[0])
-        if not np.isfinite(d):
-            return omega
-        step = 1 / d
-        omega -= step
-        if abs(step) <= 1e-14 * abs(omega):
-            return omega
-    return None
+        active = np.flatnonzero(~done)
+        d = model.log_derivative(z[active], h[active])
+        finite = np.isfinite(d)  # D'/D infinite: z is a zero to working precision
+        step = np.where(finite, 1 / np.where(finite, d, 1), 0)
+        z[active] -= step
+        done[active] = ~finite | (np.abs(step) <= 1e-14 * np.abs(z[active]))
+        if done.all():
+            return z
+    raise ArithmeticError("Newton did not converge on the frozen problem")
 
 
-def fixed_point(model: StripModel, omega: complex, scale: float = 1.0, iterations: int = 60) -> tuple[complex, complex]:
-    """omega with D(omega; scale Gamma(Re omega)) = 0, from ``omega``; and that Gamma."""
+def fixed_points(model: StripModel, omega: ArrayLike, scale: float = 1.0,
+                 iterations: int = 60) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    """omega with D(omega; scale Gamma(Re omega)) = 0 from each start, all at once; and Gamma."""
+    omega = np.array(omega, dtype=complex, ndmin=1)
     for _ in range(iterations):
         hydro = scale * model.gamma(omega.real)
         new = _newton(model, omega, hydro)
-        if new is None:
-            raise ArithmeticError("Newton did not converge on the frozen problem")
-        if abs(new - omega) <= 1e-13 * abs(new):
+        if np.all(np.abs(new - omega) <= 1e-13 * np.abs(new)):
             return new, hydro
         omega = new
     raise ArithmeticError("the Gamma update did not settle")
+
+
+def fixed_point(model: StripModel, omega: complex, scale: float = 1.0) -> tuple[complex, complex]:
+    """:func:`fixed_points` for one start."""
+    root, hydro = fixed_points(model, [omega], scale)
+    return complex(root[0]), complex(hydro[0])
+
+
+def sweep_viscosity(parameters: StripParameters, viscosities: ArrayLike, orders: list[int],
+                    stride: int = 10, starts: ArrayLike | None = None) -> NDArray[np.complex128]:
+    """omega of modes ``orders`` (columns) at each viscosity (rows, monotonic).
+
+    Every ``stride``-th viscosity is reached by continuation from the first (all modes
+    together, linear predictor in log viscosity); the points between are then solved all at
+    once from the interpolation of that track. A point whose fixed point lands more than 2%
+    from its interpolated start is refused (it may have jumped to another mode). ``starts``:
+    the modes at the first viscosity, if known (else found by :func:`mode`)."""
+    etas = np.asarray(viscosities, dtype=float)
+    coarse = np.unique(np.r_[np.arange(0, etas.size, stride), etas.size - 1])
+    track = np.empty((coarse.size, len(orders)), dtype=complex)
+    track[0] = starts if starts is not None else [mode(replace(parameters, viscosity=float(etas[0])), k).omega
+                                                  for k in orders]
+    for i in range(1, coarse.size):
+        guess = track[i - 1]
+        if i > 1:
+            ratio = np.log(etas[coarse[i]] / etas[coarse[i - 1]]) / np.log(etas[coarse[i - 1]] / etas[coarse[i - 2]])
+            guess = track[i - 1] + (track[i - 1] - track[i - 2]) * ratio
+        track[i] = fixed_points(StripModel(replace(parameters, viscosity=float(etas[coarse[i]]))), guess)[0]
+    x, xs = np.log(etas[coarse]), np.log(etas)
+    guess = np.stack([np.interp(xs, x, track[:, j].real) + 1j * np.interp(xs, x, track[:, j].imag)
+                      for j in range(len(orders))], axis=1)
+    batch = _Batch(parameters, np.repeat(etas, len(orders)))
+    out = fixed_points(batch, guess.ravel())[0].reshape(guess.shape)
+    if np.any(np.abs(out - guess) > 0.02 * np.abs(guess)):
+        raise ArithmeticError("a sweep point moved more than 2% from its interpolated start; use a smaller stride")
+    return out
+
+
+class _Batch(StripModel):
+    """The strip model at one viscosity per evaluation point (a flat batch of points)."""
+
+    def __init__(self, parameters: StripParameters, viscosities: NDArray[np.float64]) -> None:
+        super().__init__(parameters)
+        self.viscosities = viscosities
+
+    def gamma(self, omega_real: ArrayLike) -> NDArray[np.complex128]:
+        p = self.parameters
+        return hydrodynamic_function(np.abs(omega_real), p.rho_fluid, self.viscosities, p.width)
 
 
 def verified_residual(model: StripModel, omega: complex, hydro: complex, digits: int = 30) -> float:
@@ -165,7 +221,7 @@ def mode(parameters: StripParameters, k: int, steps: int = 8, model: StripModel 
         for scale in np.linspace(0.0, 1.0, steps + 1)[1:]:
             omega, hydro = fixed_point(model, omega, float(scale))
     else:
-        omega = _newton(model, omega, 0j) or omega
+        omega = complex(_newton(model, omega, 0j)[0])
     side = 0.02 * abs(omega)
     box = Box(omega.real - side, omega.real + side * 1.1, omega.imag - side * 0.9, omega.imag + side)
     counted = winding_number(_Frozen(model, hydro), box.vertices()).count
@@ -189,7 +245,7 @@ def frequency_response(parameters: StripParameters, omegas: ArrayLike) -> NDArra
     out = np.empty(np.size(omegas), dtype=complex)
     module = load("strip")
     for i, w in enumerate(np.atleast_1d(omegas)):
-        hydro = model.gamma(float(w))
+        hydro = complex(model.gamma(float(w)))
         M = model.matrix(complex(w), hydro)
         Omega = (p.rho_beam * p.width * p.thickness / EI) ** 0.25 * math.sqrt(w)
         rhs = np.zeros(8, dtype=complex)

@@ -6,6 +6,8 @@
    holds 3 purely damped roots): beamgen's finder against cxroots on the lambdified
    determinant and its derivative, both to their default tolerances.
 3. The Figure 3-4 sweep: 10 modes continued over 200 viscosities (seconds).
+4. The strip model: a full-immersion viscosity sweep, 200 points x 5 modes, against the
+   same continuation on a plain lambdified determinant.
 """
 
 from __future__ import annotations
@@ -129,8 +131,62 @@ def bench_sweep() -> list[tuple[str, float]]:
     return [("sweep: 10 modes x 200 viscosities, seconds (target < 5)", seconds)]
 
 
+def bench_strip() -> list[tuple[str, float]]:
+    """Strip model, full immersion: the first 5 modes continued over 200 log-spaced viscosities
+    (0.001-1 Pa s), each a Gamma fixed point, against the same continuation driven by a secant
+    root finder on a plain lambdified determinant called one omega at a time."""
+    import math
+    from dataclasses import replace
+
+    import scipy.optimize
+    import sympy as sp
+
+    from beamgen.derive import strip as derivation
+    from beamgen.derive import symbols as s
+    from beamgen.strip import StripModel, StripParameters, mode, sweep_viscosity
+
+    beam = StripParameters(immersion=StripParameters().length, rho_fluid=1000.0, viscosity=1e-3)
+    viscosities = np.geomspace(1e-3, 1.0, 200)
+    starts = [mode(beam, k).omega for k in range(1, 6)]  # both runs start from these
+
+    def ours() -> None:
+        sweep_viscosity(beam, viscosities, [1, 2, 3, 4, 5], starts=starts)
+
+    system = derivation.system()
+    names = [s.omega, *s.STRIP_PARAMETERS, s.EI, s.mass, s.wet_ratio, s.Omega]
+    plain = sp.lambdify(names, system.matrix, modules="numpy")
+
+    def theirs() -> None:
+        for start in starts:
+            omega = start
+            for eta in viscosities:
+                model = StripModel(replace(beam, viscosity=float(eta)))
+                for _ in range(60):
+                    hydro = model.gamma(omega.real)
+                    args = model._arguments(hydro)
+                    EI = beam.E * beam.width * beam.thickness**3 / 12
+                    mass = beam.rho_beam * beam.width * beam.thickness
+                    ratio = (1 + math.pi / 4 * beam.rho_fluid * beam.width**2 * hydro / mass) ** 0.25
+
+                    def det(w):
+                        Omega = (mass * w**2 / EI) ** 0.25
+                        return np.linalg.det(np.array(plain(w, *args, EI, mass, ratio, Omega), dtype=complex))
+
+                    new = complex(scipy.optimize.newton(det, omega, tol=1e-12 * abs(omega), maxiter=100))
+                    done = abs(new - omega) <= 1e-13 * abs(new)
+                    omega = new
+                    if done:
+                        break
+
+    t_ours = best_of(ours, repeat=1)
+    t_theirs = best_of(theirs, repeat=1)
+    print(f"strip sweep: beamgen {t_ours:.2f} s for 1000 fixed points")
+    return [("strip: 5 modes x 200 viscosities, generated + Newton", 1.0),
+            ("strip: the same with a secant on a lambdified determinant", t_theirs / t_ours)]
+
+
 def main() -> int:
-    rows = bench_determinant() + bench_roots() + bench_sweep()
+    rows = bench_determinant() + bench_roots() + bench_sweep() + bench_strip()
     width = max(len(name) for name, _ in rows)
     print(f"{'benchmark':<{width}}  ratio")
     for name, ratio in rows:

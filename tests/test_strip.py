@@ -143,7 +143,7 @@ def test_inviscid_limit_is_the_added_mass_ratio():
     (1 + pi rho b/(4 rho_beam h))^(-1/2) to 1e-12."""
     f = StripParameters(immersion=PAPER_BEAM.length, rho_fluid=1000.0)
     w0 = f.vacuum_frequency(1)
-    w = _newton(StripModel(f), complex(0.6 * w0), 1.0 + 0j)
+    w = complex(_newton(StripModel(f), complex(0.6 * w0), 1.0 + 0j)[0])
     assert abs(w / w0 - (1 + math.pi * f.rho_fluid * f.width / (4 * f.rho_beam * f.thickness)) ** -0.5) < 1e-12
 
 
@@ -165,3 +165,19 @@ def test_root_matches_the_frequency_response():
     band = omegas[power >= power.max() / 2]
     assert abs(peak / m.omega.real - 1) < 3e-3
     assert abs(peak / (band[-1] - band[0]) / m.quality_factor - 1) < 2e-2
+
+
+def test_viscosity_sweep_matches_independent_solves():
+    """sweep_viscosity (coarse continuation, then one batched solve) equals mode() at every
+    sampled point to 1e-10 relative, full immersion in 1e-3..1 Pa s, modes 1-3."""
+    from dataclasses import replace
+
+    from beamgen.strip import sweep_viscosity
+
+    beam = StripParameters(immersion=PAPER_BEAM.length, rho_fluid=1000.0)
+    etas = np.geomspace(1e-3, 1.0, 40)
+    track = sweep_viscosity(beam, etas, [1, 2, 3])
+    for i in (7, 23, 39):
+        for j, k in enumerate((1, 2, 3)):
+            exact = mode(replace(beam, viscosity=float(etas[i])), k).omega
+            assert abs(track[i, j] / exact - 1) < 1e-10
