@@ -160,15 +160,18 @@ def fixed_point(model: StripModel, omega: complex, scale: float = 1.0) -> tuple[
 
 
 def sweep_viscosity(parameters: StripParameters, viscosities: ArrayLike, orders: list[int],
-                    stride: int = 10, starts: ArrayLike | None = None) -> NDArray[np.complex128]:
+                    coarse_decades: float = 0.15, starts: ArrayLike | None = None) -> NDArray[np.complex128]:
     """omega of modes ``orders`` (columns) at each viscosity (rows, monotonic).
 
-    Every ``stride``-th viscosity is reached by continuation from the first (all modes
+    Viscosities about ``coarse_decades`` apart are reached by continuation from the first (all modes
     together, linear predictor in log viscosity); the points between are then solved all at
     once from the interpolation of that track. A point whose fixed point lands more than 2%
-    from its interpolated start is refused (it may have jumped to another mode). ``starts``:
+    from its interpolated start is refused (it may have jumped to another mode): pass a
+    smaller ``coarse_decades``. ``starts``:
     the modes at the first viscosity, if known (else found by :func:`mode`)."""
     etas = np.asarray(viscosities, dtype=float)
+    decades = np.abs(np.log10(etas[-1] / etas[0])) / max(etas.size - 1, 1)
+    stride = max(1, int(coarse_decades / decades)) if decades > 0 else etas.size
     coarse = np.unique(np.r_[np.arange(0, etas.size, stride), etas.size - 1])
     track = np.empty((coarse.size, len(orders)), dtype=complex)
     track[0] = starts if starts is not None else [mode(replace(parameters, viscosity=float(etas[0])), k).omega
@@ -185,7 +188,8 @@ def sweep_viscosity(parameters: StripParameters, viscosities: ArrayLike, orders:
     batch = _Batch(parameters, np.repeat(etas, len(orders)))
     out = fixed_points(batch, guess.ravel())[0].reshape(guess.shape)
     if np.any(np.abs(out - guess) > 0.02 * np.abs(guess)):
-        raise ArithmeticError("a sweep point moved more than 2% from its interpolated start; use a smaller stride")
+        raise ArithmeticError("a sweep point moved more than 2% from its interpolated start; "
+                              "use a smaller coarse_decades")
     return out
 
 
