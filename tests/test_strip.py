@@ -128,7 +128,7 @@ def test_full_immersion_agrees_with_sader_closed_forms(viscosity, k, frequency_b
 
 def test_closed_forms_drift_where_q_is_small():
     """At Q = 2.6 (0.1 Pa s, mode 1) the closed forms, which neglect Gamma_i against the mass
-    term, are off: frequency ratio by 5.5%, Q by 3.9% (our fixed point is the reference)."""
+    term, are off: frequency ratio by 5.8%, Q by 3.9% (our fixed point is the reference)."""
     f = StripParameters(immersion=PAPER_BEAM.length)
     m = mode(f, 1)
     T = 4 * f.rho_beam * f.thickness / (math.pi * f.rho_fluid * f.width)
