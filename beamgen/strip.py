@@ -258,3 +258,19 @@ def frequency_response(parameters: StripParameters, omegas: ArrayLike) -> NDArra
         out[i] = module.wet_row(complex(w), 0.0, *model._arguments(hydro)) @ x if p.immersion > 0 else \
             module.dry_row(complex(w), 0.0, *model._arguments(hydro)) @ x
     return out
+
+
+def shape(parameters: StripParameters, found: StripMode, points: int = 201) -> tuple[NDArray[np.float64], NDArray[np.complex128]]:
+    """The mode shape: distance from the tip (m) and u there, from the frozen matrix's null
+    vector, scaled so that the tip deflection is 1."""
+    model = StripModel(parameters)
+    args = model._arguments(found.gamma)
+    M = model.matrix(found.omega, found.gamma)
+    x = np.linalg.svd(M)[2].conj()[-1]
+    s = np.linspace(0.0, parameters.length, points)
+    module = load("strip")
+    wet = s <= parameters.immersion
+    u = np.empty(points, dtype=complex)
+    u[wet] = module.wet_row(found.omega, s[wet], *args) @ x
+    u[~wet] = module.dry_row(found.omega, s[~wet] - parameters.immersion, *args) @ x
+    return s, u / u[0]

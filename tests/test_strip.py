@@ -181,3 +181,31 @@ def test_viscosity_sweep_matches_independent_solves():
         for j, k in enumerate((1, 2, 3)):
             exact = mode(replace(beam, viscosity=float(etas[i])), k).omega
             assert abs(track[i, j] / exact - 1) < 1e-10
+
+
+def test_mode_shape_fully_immersed_is_the_cantilever_shape():
+    """Full immersion loads the beam uniformly, so mode 1's shape is the in-vacuo cantilever's,
+    phi(s) with s from the tip (clamp at s = L), to 1e-8; it vanishes at the clamp."""
+    from beamgen.cantilever import eigenvalue
+    from beamgen.strip import shape
+
+    f = StripParameters(immersion=PAPER_BEAM.length)
+    s_, u = shape(f, mode(f, 1))
+    b = float(eigenvalue(1)) / f.length
+    z = f.length - s_  # distance from the clamp
+    sigma = (math.cosh(b * f.length) + math.cos(b * f.length)) / (math.sinh(b * f.length) + math.sin(b * f.length))
+    phi = np.cosh(b * z) - np.cos(b * z) - sigma * (np.sinh(b * z) - np.sin(b * z))
+    assert np.max(np.abs(u - phi / phi[0])) < 1e-8
+    assert abs(u[-1]) < 1e-10
+
+
+def test_mode_shape_partly_immersed_is_smooth_at_the_surface():
+    """A third immersed: u and its slope are continuous through the surface (finite differences
+    from both sides agree), and the shape is normalised to 1 at the tip."""
+    from beamgen.strip import shape
+
+    s_, u = shape(PAPER_BEAM, mode(PAPER_BEAM, 2), points=3061)
+    i = int(np.argmin(np.abs(s_ - PAPER_BEAM.immersion)))
+    h = s_[1] - s_[0]
+    left, right = (u[i] - u[i - 1]) / h, (u[i + 1] - u[i]) / h
+    assert abs(u[0] - 1) < 1e-15 and abs(left - right) < 1e-2 * abs(left)
