@@ -15,7 +15,6 @@ resonance of the frequency response (checked against :func:`frequency_response`)
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 from typing import ClassVar
 
@@ -241,23 +240,20 @@ def solve_strip(parameters: StripParameters, modes: int) -> list[StripMode]:
 
 
 def frequency_response(parameters: StripParameters, omegas: ArrayLike) -> NDArray[np.complex128]:
-    """Tip deflection per unit tip force at real omegas, Gamma evaluated at each omega: the
-    free-tip shear row carries the force, EI u'''(0) = F (the other rows are unchanged)."""
-    model = StripModel(parameters)
+    """Tip deflection per unit tip force at real omegas, all at once, Gamma evaluated at each
+    omega: the free-tip shear row carries the force, EI u'''(0) = F (the other rows are
+    unchanged); the tip is t = 0 of the wetted segment (of zero length when dry)."""
     p = parameters
-    EI = p.E * p.width * p.thickness**3 / 12
-    out = np.empty(np.size(omegas), dtype=complex)
+    model = StripModel(p)
     module = load("strip")
-    for i, w in enumerate(np.atleast_1d(omegas)):
-        hydro = complex(model.gamma(float(w)))
-        M = model.matrix(complex(w), hydro)
-        Omega = (p.rho_beam * p.width * p.thickness / EI) ** 0.25 * math.sqrt(w)
-        rhs = np.zeros(8, dtype=complex)
-        rhs[5] = 1 / (EI * Omega**3)
-        x = np.linalg.solve(M, rhs)
-        out[i] = module.wet_row(complex(w), 0.0, *model._arguments(hydro)) @ x if p.immersion > 0 else \
-            module.dry_row(complex(w), 0.0, *model._arguments(hydro)) @ x
-    return out
+    w = np.atleast_1d(np.asarray(omegas, dtype=float))
+    args = model._arguments(model.gamma(w))
+    EI = p.E * p.width * p.thickness**3 / 12
+    Omega = (p.rho_beam * p.width * p.thickness / EI) ** 0.25 * np.sqrt(w)
+    rhs = np.zeros(w.shape + (8, 1), dtype=complex)
+    rhs[:, 5, 0] = 1 / (EI * Omega**3)
+    x = np.linalg.solve(module.matrix(w, *args), rhs)[..., 0]
+    return np.sum(module.wet_row(w, 0.0, *args) * x, axis=-1)
 
 
 def shape(parameters: StripParameters, found: StripMode, points: int = 201) -> tuple[NDArray[np.float64], NDArray[np.complex128]]:

@@ -64,11 +64,11 @@ def equilibration(matrix: sps.spmatrix) -> NDArray[np.float64]:
 
 def nearest(pencil: Pencil, sigma: complex, count: int) -> list[FemMode]:
     """The ``count`` eigenpairs nearest the shift ``sigma`` (in lam = j omega)."""
-    dtype = np.float64 if sigma.imag == 0 else np.complex128
-    S = sps.diags(equilibration(pencil.A - sigma.real * pencil.B))
+    real = sigma.imag == 0  # a real shift keeps the whole computation real
+    dtype, shift = (np.float64, sigma.real) if real else (np.complex128, sigma)
+    S = sps.diags(equilibration(pencil.A - sigma.real * pencil.B))  # the scale of the entries suffices
     A, B = (S @ pencil.A @ S).tocsc(), (S @ pencil.B @ S).tocsc()
-    lu = splu((A - sigma * B if dtype is np.complex128 else A - sigma.real * B).astype(dtype).tocsc(),
-              permc_spec="COLAMD")
+    lu = splu((A - shift * B).astype(dtype).tocsc(), permc_spec="COLAMD")
     B = B.astype(dtype).tocsr()
     size = B.shape[0]
     operator = LinearOperator((size, size), matvec=lambda v: lu.solve(B @ v), dtype=dtype)
@@ -139,10 +139,10 @@ def solve_fem(parameters: TankParameters, modes: int, resolution: int = DEFAULT_
     sigma = 1j * complex(target)
     raw = nearest(pencil, sigma, 2 * modes + 4)
     radius = max(abs(m.omega - target) for m in raw)
-    growing = [m for m in raw if m.omega.imag < -1e-9 * abs(m.omega)]
-    kept = [m for m in decaying(raw) if m not in growing]
+    grows = [m.omega.imag < -1e-9 * abs(m.omega) for m in raw]
+    kept = [m for m in decaying(raw) if m.omega.imag >= -1e-9 * abs(m.omega)]
     kept = sorted(sorted(kept, key=lambda m: abs(m.omega - target))[:modes], key=lambda m: abs(m.omega))
-    return FemResult([m.as_mode() for m in kept], complex(target), float(radius), pencil.A.shape[0], len(growing))
+    return FemResult([m.as_mode() for m in kept], complex(target), float(radius), pencil.A.shape[0], sum(grows))
 
 
 __all__ = ["DEFAULT_RESOLUTION", "FemMode", "FemResult", "nearest", "lowest", "beam_modes", "solve_fem"]
