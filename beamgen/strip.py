@@ -158,31 +158,39 @@ def fixed_point(model: StripModel, omega: complex, scale: float = 1.0) -> tuple[
     return complex(root[0]), complex(hydro[0])
 
 
+def track(parameters: StripParameters, name: str, values: ArrayLike, orders: list[int],
+          starts: ArrayLike | None = None) -> NDArray[np.complex128]:
+    """omega of modes ``orders`` (columns) continued along ``name`` = each of ``values`` (rows),
+    all modes advanced together from a linear predictor in the parameter (in its logarithm
+    where the values are positive); ``starts``: the modes at values[0], if known."""
+    values = np.asarray(values, dtype=float)
+    x = np.log(values) if np.all(values > 0) else values
+    out = np.empty((values.size, len(orders)), dtype=complex)
+    first = replace(parameters, **{name: float(values[0])})
+    out[0] = starts if starts is not None else [mode(first, k).omega for k in orders]
+    for i in range(1, values.size):
+        guess = out[i - 1]
+        if i > 1 and x[i - 1] != x[i - 2]:
+            guess = out[i - 1] + (out[i - 1] - out[i - 2]) * (x[i] - x[i - 1]) / (x[i - 1] - x[i - 2])
+        out[i] = fixed_points(StripModel(replace(parameters, **{name: float(values[i])})), guess)[0]
+    return out
+
+
 def sweep_viscosity(parameters: StripParameters, viscosities: ArrayLike, orders: list[int],
                     coarse_decades: float = 0.15, starts: ArrayLike | None = None) -> NDArray[np.complex128]:
     """omega of modes ``orders`` (columns) at each viscosity (rows, monotonic).
 
-    Viscosities about ``coarse_decades`` apart are reached by continuation from the first (all modes
-    together, linear predictor in log viscosity); the points between are then solved all at
-    once from the interpolation of that track. A point whose fixed point lands more than 2%
-    from its interpolated start is refused (it may have jumped to another mode): pass a
-    smaller ``coarse_decades``. ``starts``:
-    the modes at the first viscosity, if known (else found by :func:`mode`)."""
+    Viscosities about ``coarse_decades`` apart are reached by :func:`track`; the points
+    between are then solved all at once from the interpolation of that track. A point whose
+    fixed point lands more than 2% from its interpolated start is refused (it may have jumped
+    to another mode): pass a smaller ``coarse_decades``."""
     etas = np.asarray(viscosities, dtype=float)
     decades = np.abs(np.log10(etas[-1] / etas[0])) / max(etas.size - 1, 1)
     stride = max(1, int(coarse_decades / decades)) if decades > 0 else etas.size
     coarse = np.unique(np.r_[np.arange(0, etas.size, stride), etas.size - 1])
-    track = np.empty((coarse.size, len(orders)), dtype=complex)
-    track[0] = starts if starts is not None else [mode(replace(parameters, viscosity=float(etas[0])), k).omega
-                                                  for k in orders]
-    for i in range(1, coarse.size):
-        guess = track[i - 1]
-        if i > 1:
-            ratio = np.log(etas[coarse[i]] / etas[coarse[i - 1]]) / np.log(etas[coarse[i - 1]] / etas[coarse[i - 2]])
-            guess = track[i - 1] + (track[i - 1] - track[i - 2]) * ratio
-        track[i] = fixed_points(StripModel(replace(parameters, viscosity=float(etas[coarse[i]]))), guess)[0]
+    coarse_track = track(parameters, "viscosity", etas[coarse], orders, starts)
     x, xs = np.log(etas[coarse]), np.log(etas)
-    guess = np.stack([np.interp(xs, x, track[:, j].real) + 1j * np.interp(xs, x, track[:, j].imag)
+    guess = np.stack([np.interp(xs, x, coarse_track[:, j].real) + 1j * np.interp(xs, x, coarse_track[:, j].imag)
                       for j in range(len(orders))], axis=1)
     batch = _Batch(parameters, np.repeat(etas, len(orders)))
     out = fixed_points(batch, guess.ravel())[0].reshape(guess.shape)
