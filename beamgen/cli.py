@@ -1,6 +1,7 @@
 """The `beamgen` command line (contract in the project's design notes).
 
     beamgen solve [--model NAME] [--config FILE.toml] [--set NAME=VALUE]... [--modes K] [--json]
+    beamgen sweep [--model tank|strip] --vary NAME=START:STOP:COUNT[:log]... [--out FILE.csv] [--plot FILE.png]
     beamgen identify --resonance MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]... [--set NAME=VALUE]... [--json]
     beamgen regenerate
 
@@ -50,6 +51,16 @@ def build_parser() -> argparse.ArgumentParser:
                                         "default 0, the lowest |omega|")
     solve.add_argument("--json", action="store_true", help="one JSON object on stdout")
     solve.add_argument("--paper-table", action="store_true", help="print the paper's Table 1 beside the modes")
+    sweep = commands.add_parser("sweep", help="modes tracked over a grid of parameters")
+    sweep.add_argument("--model", default="tank", help="tank (default) or strip")
+    sweep.add_argument("--config", type=Path, help="TOML file of parameters (top-level NAME = VALUE)")
+    sweep.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
+    sweep.add_argument("--vary", action="append", default=[], metavar="NAME=START:STOP:COUNT[:log]",
+                       help="a range; the grid is their product, continued along the last one")
+    sweep.add_argument("--modes", type=int, default=5, help="modes tracked (default 5)")
+    sweep.add_argument("--out", type=Path, help="table, one row per point and mode (.csv, or .parquet with pyarrow)")
+    sweep.add_argument("--plot", type=Path, help="PNG of |omega| of the tracked modes")
+    sweep.add_argument("--quiet", action="store_true", help="no progress bar")
     identify = commands.add_parser("identify", help="fluid density and viscosity from measured resonances "
                                                     "(strip model)")
     identify.add_argument("--resonance", action="append", default=[], metavar="MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]",
@@ -191,6 +202,47 @@ def _solve_strip(args: argparse.Namespace, parameters):
     return modes, certificate, footer, {}
 
 
+def run_sweep(args: argparse.Namespace) -> int:
+    from .grid import Vary, outer_points, plot, sweep_point, write_table
+
+    if args.model not in ("tank", "strip"):
+        raise UsageError(f"sweep supports --model tank or strip, got {args.model!r}")
+    if not args.vary:
+        raise UsageError("sweep needs at least one --vary NAME=START:STOP:COUNT[:log]")
+    if not 1 <= args.modes <= 50:
+        raise UsageError(f"--modes must be in [1, 50] for a sweep, got {args.modes}")
+    if args.model == "strip":
+        from .strip import StripParameters as kind
+    else:
+        kind = TankParameters
+    base = load_parameters(args.config, args.set, kind)
+    known = set(base.to_dict())
+    ranges = [Vary.parse(text, known) for text in args.vary]
+    names = [r.name for r in ranges]
+    if len(set(names)) != len(names):
+        raise UsageError(f"--vary names a parameter twice: {', '.join(names)}")
+    for out in (args.out, args.plot):
+        if out is not None and not out.parent.exists():
+            raise UsageError(f"cannot write {out}: folder {out.parent} does not exist")
+    from tqdm import tqdm
+
+    points = list(outer_points(ranges))
+    rows: list[dict] = []
+    bar = tqdm(total=len(points) * len(ranges[-1].values), unit="point", disable=args.quiet or not sys.stderr.isatty())
+    for point in points:
+        rows += sweep_point(args.model, base, point, ranges[-1], args.modes)
+        bar.update(len(ranges[-1].values))
+    bar.close()
+    if args.out:
+        write_table(rows, names, args.out)
+    if args.plot:
+        plot(rows, names, args.plot)
+    bad = sum(r["status"] != "ok" for r in rows)
+    print(f"sweep: {len(rows)} rows ({len(points) * len(ranges[-1].values)} points x {args.modes} modes), "
+          f"{bad} not converged" + (f"; wrote {args.out}" if args.out else "") + (f", {args.plot}" if args.plot else ""))
+    return 0
+
+
 def run_identify(args: argparse.Namespace) -> int:
     from .identify import Resonance, identify
     from .strip import StripParameters
@@ -241,6 +293,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return run_solve(args)
         if args.command == "identify":
             return run_identify(args)
+        if args.command == "sweep":
+            return run_sweep(args)
         return run_regenerate()
     except (UsageError, ParameterError) as exc:
         print(f"beamgen: error: {exc}", file=sys.stderr)

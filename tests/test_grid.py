@@ -1,0 +1,108 @@
+"""`beamgen sweep`: --vary specs, the table, per-point failures, and a parser that never
+crashes (hypothesis)."""
+
+from __future__ import annotations
+
+import csv
+import math
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from beamgen.cli import UsageError, build_parser, main, parse_value
+from beamgen.grid import Vary, sweep_point
+from beamgen.identify import Resonance
+from beamgen.parameters import ParameterError
+from beamgen.strip import StripParameters, mode
+
+KNOWN = set(StripParameters().to_dict())
+
+
+def test_vary_ranges():
+    v = Vary.parse("viscosity=0.01:1:3:log", KNOWN)
+    assert v.name == "viscosity" and v.values == pytest.approx((0.01, 0.1, 1.0))
+    assert Vary.parse("immersion=0:0.02:5", KNOWN).values == pytest.approx((0, 0.005, 0.01, 0.015, 0.02))
+
+
+@pytest.mark.parametrize("text", ["viscosity", "viscosity=1:2", "viscosity=1:2:x", "viscosity=0:1:5:log",
+                                  "viscosity=1:2:3:cubic", "colour=1:2:3", "viscosity=nan:1:3", "viscosity=1:2:0"])
+def test_malformed_vary_is_refused(text):
+    with pytest.raises(ParameterError):
+        Vary.parse(text, KNOWN)
+
+
+def test_strip_sweep_table(tmp_path, capsys):
+    """Two ranges: one row per point and mode with the contract's columns; every value equals an
+    independent solve of that point."""
+    out = tmp_path / "grid.csv"
+    code = main(["sweep", "--model", "strip", "--vary", "viscosity=0.05:0.2:2:log", "--vary",
+                 "immersion=0.01:0.02:3", "--modes", "2", "--out", str(out), "--quiet"])
+    assert code == 0
+    rows = list(csv.DictReader(out.open()))
+    assert len(rows) == 2 * 3 * 2
+    assert list(rows[0]) == ["viscosity", "immersion", "mode", "omega_re", "omega_im", "frequency_hz",
+                             "quality_factor", "status"]
+    for row in rows[::5]:
+        exact = mode(StripParameters(viscosity=float(row["viscosity"]), immersion=float(row["immersion"])),
+                     int(row["mode"])).omega
+        assert row["status"] == "ok"
+        assert abs(complex(float(row["omega_re"]), float(row["omega_im"])) / exact - 1) < 1e-9
+
+
+def test_a_failing_point_is_recorded_not_fatal():
+    """An outer point with an impossible value (immersion beyond the beam) gets a 'failed: ...'
+    status on its rows; the function returns normally."""
+    inner = Vary.parse("viscosity=0.05:0.1:2", KNOWN)
+    rows = sweep_point("strip", StripParameters(), {"immersion": 1.0}, inner, 2)
+    assert len(rows) == 4 and all(r["status"].startswith("failed: immersion") for r in rows)
+    assert all(math.isnan(r["omega_re"]) for r in rows)
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["sweep"], "--vary"),
+    (["sweep", "--vary", "viscosity=1:2"], "--vary"),
+    (["sweep", "--model", "fem", "--vary", "viscosity=1:2:3"], "fem"),
+    (["sweep", "--vary", "viscosity=1:2:3", "--vary", "viscosity=1:2:3"], "twice"),
+    (["sweep", "--vary", "viscosity=1:2:3", "--out", "/nonexistent/dir/x.csv"], "nonexistent"),
+    (["sweep", "--model", "strip", "--vary", "tank_width=1:2:3"], "tank_width"),
+])
+def test_sweep_usage_errors_exit_2(capsys, argv, needle):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and needle in err
+
+
+COMMAND_WORDS = st.sampled_from(["solve", "sweep", "identify", "regenerate", "--set", "--vary", "--model",
+                                 "--modes", "--config", "--resonance", "--json", "--out", "=", ":", "nan", "-1"])
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.one_of(st.text(max_size=12), COMMAND_WORDS, st.floats().map(repr)), max_size=6))
+def test_parser_never_raises_uncaught(argv):
+    """Random words and numbers: parsing either succeeds or is a UsageError (exit 2), never
+    another exception."""
+    try:
+        build_parser().parse_args(argv)
+    except UsageError:
+        pass
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.text(max_size=30), st.text(max_size=30))
+def test_value_and_spec_parsers_never_raise_uncaught(name, text):
+    """--set values, --vary specs and --resonance specs: a value or a clear ParameterError/UsageError."""
+    for call in (lambda: parse_value(name, text), lambda: Vary.parse(f"{name}={text}", KNOWN),
+                 lambda: Resonance.parse(text)):
+        try:
+            call()
+        except (UsageError, ParameterError):
+            pass
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.text(max_size=10), min_size=1, max_size=4).filter(lambda a: a[0] not in ("solve", "sweep",
+                                                                                          "identify", "regenerate")))
+def test_main_answers_garbage_with_exit_2(argv):
+    """Anything that is not a command: exit status 2, no traceback."""
+    assert main(argv) == 2
