@@ -11,7 +11,7 @@ venv: $(STAMP)
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test,fem]'
+	$(BIN)/python -m pip install --quiet -e '.[test,fem,dask]'
 	touch $(STAMP)
 
 test: $(STAMP)
@@ -21,7 +21,7 @@ regenerate: $(STAMP)
 	PYTHONHASHSEED=0 $(BIN)/python -m beamgen.codegen.regenerate
 
 bench: $(STAMP)
-	$(BIN)/python -m pip install --quiet -e '.[test,fem,bench]'
+	$(BIN)/python -m pip install --quiet -e '.[test,fem,dask,bench]'
 	$(BIN)/python benchmarks/run.py
 	$(BIN)/python benchmarks/fem_study.py
 

@@ -61,6 +61,8 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--out", type=Path, help="table, one row per point and mode (.csv, or .parquet with pyarrow)")
     sweep.add_argument("--plot", type=Path, help="PNG of |omega| of the tracked modes")
     sweep.add_argument("--quiet", action="store_true", help="no progress bar")
+    sweep.add_argument("--scheduler", help="run on Dask: 'local' (a LocalCluster) or tcp://HOST:PORT")
+    sweep.add_argument("--workers", type=int, help="with --scheduler local: worker processes (default: the cores)")
     identify = commands.add_parser("identify", help="fluid density and viscosity from measured resonances "
                                                     "(strip model)")
     identify.add_argument("--resonance", action="append", default=[], metavar="MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]",
@@ -203,7 +205,7 @@ def _solve_strip(args: argparse.Namespace, parameters):
 
 
 def run_sweep(args: argparse.Namespace) -> int:
-    from .grid import Vary, outer_points, plot, sweep_point, write_table
+    from .grid import Vary, plot, run, write_table
 
     if args.model not in ("tank", "strip"):
         raise UsageError(f"sweep supports --model tank or strip, got {args.model!r}")
@@ -224,21 +226,21 @@ def run_sweep(args: argparse.Namespace) -> int:
     for out in (args.out, args.plot):
         if out is not None and not out.parent.exists():
             raise UsageError(f"cannot write {out}: folder {out.parent} does not exist")
+    if args.workers is not None and (args.scheduler != "local" or args.workers < 1):
+        raise UsageError("--workers N (N >= 1) goes with --scheduler local")
+    if args.scheduler not in (None, "local") and not args.scheduler.startswith("tcp://"):
+        raise UsageError(f"--scheduler must be 'local' or tcp://HOST:PORT, got {args.scheduler!r}")
     from tqdm import tqdm
 
-    points = list(outer_points(ranges))
-    rows: list[dict] = []
-    bar = tqdm(total=len(points) * len(ranges[-1].values), unit="point", disable=args.quiet or not sys.stderr.isatty())
-    for point in points:
-        rows += sweep_point(args.model, base, point, ranges[-1], args.modes)
-        bar.update(len(ranges[-1].values))
-    bar.close()
+    total = math.prod(len(r.values) for r in ranges)
+    with tqdm(total=total, unit="point", disable=args.quiet or not sys.stderr.isatty()) as bar:
+        rows = run(args.model, base, ranges, args.modes, args.scheduler, args.workers, bar.update)
     if args.out:
         write_table(rows, names, args.out)
     if args.plot:
         plot(rows, names, args.plot)
     bad = sum(r["status"] != "ok" for r in rows)
-    print(f"sweep: {len(rows)} rows ({len(points) * len(ranges[-1].values)} points x {args.modes} modes), "
+    print(f"sweep: {len(rows)} rows ({total} points x {args.modes} modes), "
           f"{bad} not converged" + (f"; wrote {args.out}" if args.out else "") + (f", {args.plot}" if args.plot else ""))
     return 0
 

@@ -151,3 +151,36 @@ def plot(rows: list[dict], names: list[str], path: Path) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
+
+
+def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler: str | None = None,
+        workers: int | None = None, progress: Callable[[int], None] | None = None) -> list[dict]:
+    """Every row of the grid, in grid order. ``scheduler``: None (in this process), "local"
+    (a new Dask LocalCluster of ``workers`` processes) or the address of a running Dask
+    scheduler ("tcp://host:port"). One task per outer point; the rows are the same either way."""
+    points = list(outer_points(ranges))
+    inner = ranges[-1]
+    tick = progress or (lambda count: None)
+    if scheduler is None:
+        rows: list[dict] = []
+        for point in points:
+            rows += sweep_point(model, base, point, inner, modes)
+            tick(len(inner.values))
+        return rows
+    try:
+        from distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise ParameterError("--scheduler needs Dask: pip install 'beamgen[dask]'") from None
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1) if scheduler == "local" else None
+    try:
+        with Client(cluster or scheduler, timeout="20s") as client:
+            futures = client.map(sweep_point, [model] * len(points), [base] * len(points), points,
+                                 [inner] * len(points), [modes] * len(points), pure=False)
+            for _ in as_completed(futures):
+                tick(len(inner.values))
+            return [row for part in client.gather(futures) for row in part]
+    except OSError as exc:
+        raise ParameterError(f"--scheduler {scheduler}: cannot connect ({exc})") from None
+    finally:
+        if cluster is not None:
+            cluster.close()

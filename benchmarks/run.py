@@ -8,6 +8,7 @@
 3. The Figure 3-4 sweep: 10 modes continued over 200 viscosities (seconds).
 4. The strip model: a full-immersion viscosity sweep, 200 points x 5 modes, against the
    same continuation on a plain lambdified determinant.
+5. `beamgen sweep` on Dask LocalClusters of 1 and 2 workers against the in-process run.
 """
 
 from __future__ import annotations
@@ -185,8 +186,36 @@ def bench_strip() -> list[tuple[str, float]]:
             ("strip: the same with a secant on a lambdified determinant", t_theirs / t_ours)]
 
 
+def bench_dask() -> list[tuple[str, float]]:
+    """`beamgen sweep` throughput: a 24 x 40 strip grid (3 modes), in process and on Dask
+    LocalClusters of 1 and 2 worker processes (started before the clock; one task per row
+    of the grid)."""
+    try:
+        from distributed import LocalCluster
+    except ImportError:
+        return [("dask: distributed not installed (pip install 'beamgen[dask]')", float("nan"))]
+    from beamgen.grid import Vary, run
+    from beamgen.strip import StripParameters
+
+    known = set(StripParameters().to_dict())
+    ranges = [Vary.parse("rho_fluid=700:1300:24", known), Vary.parse("viscosity=0.01:1:40:log", known)]
+    t_here = best_of(lambda: run("strip", StripParameters(), ranges, 3), repeat=1)
+    times = {}
+    for workers in (1, 2):
+        with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True) as cluster:
+            address = cluster.scheduler_address
+            run("strip", StripParameters(), ranges[:1] + [Vary("viscosity", (0.1,))], 1, scheduler=address)  # warm
+            times[workers] = best_of(lambda: run("strip", StripParameters(), ranges, 3, scheduler=address), repeat=1)
+    print(f"dask: in process {t_here:.2f} s, 1 worker {times[1]:.2f} s, 2 workers {times[2]:.2f} s; "
+          f"parallel efficiency at 2 workers {times[1] / (2 * times[2]):.0%}")
+    return [("dask: sweep in process (time)", 1.0),
+            ("dask: LocalCluster, 1 worker", times[1] / t_here),
+            ("dask: LocalCluster, 2 workers", times[2] / t_here),
+            ("dask: parallel efficiency at 2 workers (t1 / (2 t2))", times[1] / (2 * times[2]))]
+
+
 def main() -> int:
-    rows = bench_determinant() + bench_roots() + bench_sweep() + bench_strip()
+    rows = bench_determinant() + bench_roots() + bench_sweep() + bench_strip() + bench_dask()
     width = max(len(name) for name, _ in rows)
     print(f"{'benchmark':<{width}}  ratio")
     for name, ratio in rows:

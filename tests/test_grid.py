@@ -66,6 +66,8 @@ def test_a_failing_point_is_recorded_not_fatal():
     (["sweep", "--vary", "viscosity=1:2:3", "--vary", "viscosity=1:2:3"], "twice"),
     (["sweep", "--vary", "viscosity=1:2:3", "--out", "/nonexistent/dir/x.csv"], "nonexistent"),
     (["sweep", "--model", "strip", "--vary", "tank_width=1:2:3"], "tank_width"),
+    (["sweep", "--vary", "viscosity=1:2:3", "--scheduler", "udp:x"], "scheduler"),
+    (["sweep", "--vary", "viscosity=1:2:3", "--workers", "2"], "workers"),
 ])
 def test_sweep_usage_errors_exit_2(capsys, argv, needle):
     assert main(argv) == 2
@@ -106,3 +108,18 @@ def test_value_and_spec_parsers_never_raise_uncaught(name, text):
 def test_main_answers_garbage_with_exit_2(argv):
     """Anything that is not a command: exit status 2, no traceback."""
     assert main(argv) == 2
+
+
+def test_dask_local_cluster_gives_the_same_rows():
+    """The grid on a Dask LocalCluster (2 workers, threads) equals the in-process run, row by row."""
+    from distributed import Client, LocalCluster
+
+    from beamgen.grid import run
+
+    ranges = [Vary.parse("rho_fluid=800:1200:3", KNOWN), Vary.parse("viscosity=0.05:0.1:3:log", KNOWN)]
+    here = run("strip", StripParameters(), ranges, 2)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False) as cluster:
+        there = run("strip", StripParameters(), ranges, 2, scheduler=cluster.scheduler_address)
+    assert len(here) == len(there) == 3 * 3 * 2
+    for a, b in zip(here, there):
+        assert a == b
