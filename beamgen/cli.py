@@ -3,6 +3,7 @@
     beamgen solve [--model NAME] [--config FILE.toml] [--set NAME=VALUE]... [--modes K] [--json]
     beamgen sweep [--model tank|strip] --vary NAME=START:STOP:COUNT[:log]... [--out FILE.csv] [--plot FILE.png]
     beamgen identify --resonance MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]... [--set NAME=VALUE]... [--json]
+    beamgen reproduce [--out FOLDER] [--resolution N]
     beamgen regenerate
 
 User errors (bad numbers, unknown names, unreadable files) print one line on stderr and
@@ -70,6 +71,9 @@ def build_parser() -> argparse.ArgumentParser:
     identify.add_argument("--config", type=Path, help="TOML file of the beam's parameters")
     identify.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a beam parameter")
     identify.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    reproduce = commands.add_parser("reproduce", help="every comparison with the paper into one folder")
+    reproduce.add_argument("--out", type=Path, default=Path("paper_comparison"), help="folder (default paper_comparison)")
+    reproduce.add_argument("--resolution", type=int, default=64, help="FEM cells across the tank (default 64)")
     commands.add_parser("regenerate", help="rewrite generated/ from the derivation (needs SymPy)")
     return parser
 
@@ -245,6 +249,21 @@ def run_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def run_reproduce(args: argparse.Namespace) -> int:
+    from .reproduce import reproduce
+
+    if not 4 <= args.resolution <= 512:
+        raise UsageError(f"--resolution must be in [4, 512], got {args.resolution}")
+    if args.out.exists() and not args.out.is_dir():
+        raise UsageError(f"--out {args.out} exists and is not a folder")
+    try:
+        written = reproduce(args.out, args.resolution)
+    except ImportError as exc:
+        raise UsageError(f"reproduce needs matplotlib for the figures: pip install 'beamgen[plot]' ({exc})") from None
+    print(f"reproduce: wrote {len(written)} files to {args.out}")
+    return 0
+
+
 def run_identify(args: argparse.Namespace) -> int:
     from .identify import Resonance, identify
     from .strip import StripParameters
@@ -297,6 +316,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return run_identify(args)
         if args.command == "sweep":
             return run_sweep(args)
+        if args.command == "reproduce":
+            return run_reproduce(args)
         return run_regenerate()
     except (UsageError, ParameterError) as exc:
         print(f"beamgen: error: {exc}", file=sys.stderr)
