@@ -50,6 +50,8 @@ def build_parser() -> argparse.ArgumentParser:
                                             "of its thickness")
     solve.add_argument("--target", help="fem: the modes nearest this omega (rad/s, complex allowed: 240+28j); "
                                         "default 0, the lowest |omega|")
+    solve.add_argument("--contour", metavar="RE_MIN:RE_MAX:IM_MIN:IM_MAX",
+                       help="tank: every root in this rectangle (rad/s), instead of the lowest --modes")
     solve.add_argument("--json", action="store_true", help="one JSON object on stdout")
     solve.add_argument("--paper-table", action="store_true", help="print the paper's Table 1 beside the modes")
     sweep = commands.add_parser("sweep", help="modes tracked over a grid of parameters")
@@ -121,6 +123,8 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError(f"--n-max must be >= 1, got {args.n_max}")
     if args.paper_table and args.model != "tank":
         raise UsageError("--paper-table applies to --model tank only")
+    if args.contour is not None and args.model != "tank":
+        raise UsageError("--contour applies to --model tank only")
     if args.model != "fem" and (args.resolution, args.target, args.beam_shape) != (None, None, None):
         raise UsageError("--resolution, --target and --beam-shape apply to --model fem only")
     if args.model == "strip":
@@ -144,9 +148,44 @@ def run_solve(args: argparse.Namespace) -> int:
     return 0
 
 
+def parse_contour(text: str):
+    from .roots import Box
+
+    parts = text.split(":")
+    try:
+        x0, x1, y0, y1 = (float(v) for v in parts)
+    except ValueError:
+        raise UsageError(f"--contour expects RE_MIN:RE_MAX:IM_MIN:IM_MAX in rad/s, got {text!r}") from None
+    if not all(math.isfinite(v) for v in (x0, x1, y0, y1)) or x0 >= x1 or y0 >= y1:
+        raise UsageError(f"--contour {text!r}: need finite RE_MIN < RE_MAX and IM_MIN < IM_MAX")
+    return Box(x0, x1, y0, y1)
+
+
+def _solve_contour(args: argparse.Namespace, parameters: TankParameters):
+    from .solver import default_n_max, search_box
+
+    box = parse_contour(args.contour)
+    reach = max(abs(box.x0), abs(box.x1), abs(box.y0), abs(box.y1))
+    n_max = args.n_max or default_n_max(parameters, reach)
+    modes, counted, found = [], 0, 0
+    for n in (range(1, n_max + 1) if parameters.immersion > 0 else [None]):
+        more, c, f = search_box(parameters, box, n)
+        modes, counted, found = modes + more, counted + c, found + f
+    if counted == 0:
+        raise UsageError(f"--contour {args.contour}: the argument principle counts no roots there "
+                         f"(n = 1..{n_max}); widen it")
+    modes.sort(key=lambda m: abs(m.omega))
+    certificate = {"contour": {"shape": "rectangle, per n", "re_min": box.x0, "re_max": box.x1, "im_min": box.y0,
+                               "im_max": box.y1, "n_min": 1, "n_max": n_max}, "counted": counted, "found": found}
+    footer = f"certificate: argument principle counted {counted} roots, found {found} in the contour (n = 1..{n_max})"
+    return modes, certificate, footer, {}
+
+
 def _solve_tank(args: argparse.Namespace, parameters: TankParameters):
     from .solver import solve
 
+    if args.contour is not None:
+        return _solve_contour(args, parameters)
     spectrum = solve(parameters, args.modes, n_max=args.n_max)
     c = spectrum.certificate()
     scope = "n = 1.." + str(spectrum.n_max) if spectrum.n_max else "in vacuo"

@@ -61,6 +61,15 @@ def test_strip_json_contract(capsys):
     assert data["certificate"]["counted"] == data["certificate"]["found"] == 2
 
 
+def test_user_contour(capsys):
+    """--contour: every root in the rectangle, certified (counted = found), here the purely
+    damped roots of n = 1..3 with 5 < Im omega < 30 near the imaginary axis."""
+    code, out, _ = run(capsys, "solve", "--contour=-1:3:5:30", "--n-max", "3", "--json")
+    data = json.loads(out)
+    assert code == 0 and data["certificate"]["counted"] == data["certificate"]["found"] == len(data["modes"]) > 0
+    assert all(5 < m["omega_im"] < 30 and m["n"] in (1, 2, 3) for m in data["modes"])
+
+
 def test_solve_table(capsys):
     code, out, _ = run(capsys, "solve", "--modes", "2", "--paper-table")
     assert code == 0 and "certificate" in out and "Table 1" in out
@@ -89,6 +98,10 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--model", "strip", "--set", "rho_fluid=-1"], "rho_fluid"),
     (["solve", "--model", "strip", "--paper-table"], "paper-table"),
     (["identify"], "resonance"),
+    (["solve", "--contour", "1:2:x:4"], "contour"),
+    (["solve", "--contour", "5:1:0:4"], "contour"),
+    (["solve", "--contour", "200:300:0.5:3", "--n-max", "2"], "no roots"),
+    (["solve", "--model", "strip", "--contour", "1:2:3:4"], "contour"),
     (["solve", "--model", "fem", "--resolution", "3"], "resolution"),
     (["solve", "--model", "fem", "--target", "abc"], "target"),
     (["solve", "--resolution", "16"], "fem"),
