@@ -123,3 +123,16 @@ def test_dask_local_cluster_gives_the_same_rows():
     assert len(here) == len(there) == 3 * 3 * 2
     for a, b in zip(here, there):
         assert a == b
+
+
+def test_parquet_output_or_a_clear_error(tmp_path, capsys):
+    """--out *.parquet writes Parquet when pyarrow is installed, and otherwise says so (exit 2)."""
+    out = tmp_path / "grid.parquet"
+    code = main(["sweep", "--model", "strip", "--vary", "viscosity=0.05:0.1:2", "--modes", "1", "--out", str(out),
+                 "--quiet"])
+    try:
+        import pyarrow.parquet as pq
+    except ImportError:
+        assert code == 2 and "pyarrow" in capsys.readouterr().err
+        return
+    assert code == 0 and pq.read_table(out).num_rows == 2
