@@ -24,7 +24,6 @@ from .parameters import BeamInFluid, ParameterError, TankParameters
 
 MODELS = {"tank": "the analytic model of Abassi et al. (2016)", "fem": "the finite-element reference (scikit-fem)",
           "strip": "Sader's hydrodynamic-function model of a beam in open fluid"}
-PLANNED: dict[str, str] = {}
 
 
 class UsageError(Exception):
@@ -111,11 +110,17 @@ def load_parameters(config: Path | None, settings: Sequence[str], kind: type[Bea
     return kind.from_mapping(values)
 
 
+def parameter_class(model: str) -> type[BeamInFluid]:
+    """The parameters a model takes: the strip model has no tank."""
+    if model == "strip":
+        from .strip import StripParameters
+
+        return StripParameters
+    return TankParameters
+
+
 def run_solve(args: argparse.Namespace) -> int:
     if args.model not in MODELS:
-        if args.model in PLANNED:
-            raise UsageError(f"--model {args.model} ({PLANNED[args.model]}) is not available yet; "
-                             f"available: {', '.join(MODELS)}")
         raise UsageError(f"unknown model {args.model!r}; available: {', '.join(MODELS)}")
     if args.modes < 1:
         raise UsageError(f"--modes must be >= 1, got {args.modes}")
@@ -127,15 +132,9 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError("--contour applies to --model tank only")
     if args.model != "fem" and (args.resolution, args.target, args.beam_shape) != (None, None, None):
         raise UsageError("--resolution, --target and --beam-shape apply to --model fem only")
-    if args.model == "strip":
-        from .strip import StripParameters
-
-        parameters = load_parameters(args.config, args.set, StripParameters)
-        solved = _solve_strip(args, parameters)
-    else:
-        parameters = load_parameters(args.config, args.set)
-        solved = _solve_fem(args, parameters) if args.model == "fem" else _solve_tank(args, parameters)
-    modes, certificate, footer, extra = solved
+    parameters = load_parameters(args.config, args.set, parameter_class(args.model))
+    solver = {"tank": _solve_tank, "fem": _solve_fem, "strip": _solve_strip}[args.model]
+    modes, certificate, footer, extra = solver(args, parameters)
     if args.json:
         print(json.dumps({
             "model": args.model,
@@ -256,11 +255,7 @@ def run_sweep(args: argparse.Namespace) -> int:
         raise UsageError("sweep needs at least one --vary NAME=START:STOP:COUNT[:log]")
     if not 1 <= args.modes <= 50:
         raise UsageError(f"--modes must be in [1, 50] for a sweep, got {args.modes}")
-    if args.model == "strip":
-        from .strip import StripParameters as kind
-    else:
-        kind = TankParameters
-    base = load_parameters(args.config, args.set, kind)
+    base = load_parameters(args.config, args.set, parameter_class(args.model))
     known = set(base.to_dict())
     ranges = [Vary.parse(text, known) for text in args.vary]
     names = [r.name for r in ranges]
@@ -305,9 +300,8 @@ def run_reproduce(args: argparse.Namespace) -> int:
 
 def run_identify(args: argparse.Namespace) -> int:
     from .identify import Resonance, identify
-    from .strip import StripParameters
 
-    beam = load_parameters(args.config, args.set, StripParameters)
+    beam = load_parameters(args.config, args.set, parameter_class("strip"))
     result = identify(beam, [Resonance.parse(text) for text in args.resonance])
     if args.json:
         print(json.dumps({"model": "strip", "parameters": beam.to_dict(), "rho_fluid": result.rho_fluid.to_dict(),
