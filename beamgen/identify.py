@@ -19,7 +19,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from .parameters import ParameterError
-from .strip import StripModel, StripParameters, fixed_point, mode
+from .strip import StripModel, StripParameters, fixed_point, from_vacuum
 
 # Default standard deviations when a resonance gives none: relative, of f and of Q.
 DEFAULT_SIGMA_F = 1e-4
@@ -92,9 +92,9 @@ class _Forward:
         out = []
         for k in self.orders:
             try:
-                omega = fixed_point(model, self.last[k])[0] if k in self.last else mode(trial, k, model=model).omega
+                omega = fixed_point(model, self.last[k])[0] if k in self.last else from_vacuum(model, k)[0]
             except ArithmeticError:
-                omega = mode(trial, k, model=model).omega
+                omega = from_vacuum(model, k)[0]
             self.last[k] = omega
             out += [omega.real / (2 * math.pi), omega.real / (2 * omega.imag)]
         return np.array(out)

@@ -167,7 +167,7 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
     x = np.log(values) if np.all(values > 0) else values
     out = np.empty((values.size, len(orders)), dtype=complex)
     first = replace(parameters, **{name: float(values[0])})
-    out[0] = starts if starts is not None else [mode(first, k).omega for k in orders]
+    out[0] = starts if starts is not None else [from_vacuum(StripModel(first), k)[0] for k in orders]
     for i in range(1, values.size):
         guess = out[i - 1]
         if i > 1 and x[i - 1] != x[i - 2]:
@@ -223,16 +223,22 @@ def verified_residual(model: StripModel, omega: complex, hydro: complex, digits:
         return float(1 / abs(z * dlog))
 
 
+def from_vacuum(model: StripModel, k: int, steps: int = 8) -> tuple[complex, complex]:
+    """omega and Gamma of mode k, continued from the in-vacuo mode k as the fluid load grows
+    from 0 to 1 in ``steps`` steps (no checks: see :func:`mode`)."""
+    parameters = model.parameters
+    omega, hydro = complex(parameters.vacuum_frequency(k)), 0j
+    if not parameters.loaded:
+        return complex(_newton(model, omega, 0j)[0]), hydro
+    for scale in np.linspace(0.0, 1.0, steps + 1)[1:]:
+        omega, hydro = fixed_point(model, omega, float(scale))
+    return omega, hydro
+
+
 def mode(parameters: StripParameters, k: int, steps: int = 8, model: StripModel | None = None) -> StripMode:
-    """Mode k, continued from the in-vacuo mode k as the fluid load grows from 0 to 1."""
+    """Mode k by :func:`from_vacuum`, with its 30-digit residual and its frozen problem's count."""
     model = model or StripModel(parameters)
-    omega = complex(parameters.vacuum_frequency(k))
-    hydro = 0j
-    if parameters.loaded:
-        for scale in np.linspace(0.0, 1.0, steps + 1)[1:]:
-            omega, hydro = fixed_point(model, omega, float(scale))
-    else:
-        omega = complex(_newton(model, omega, 0j)[0])
+    omega, hydro = from_vacuum(model, k, steps)
     side = 0.02 * abs(omega)
     box = Box(omega.real - side, omega.real + side * 1.1, omega.imag - side * 0.9, omega.imag + side)
     counted = winding_number(_Frozen(model, hydro), box.vertices()).count
