@@ -2,14 +2,16 @@
 
 Each mode keeps its fluid index n. From one parameter value to the next, the root is
 predicted by a secant step through the last two roots in (log parameter, log omega) and
-corrected by Newton steps on D/D' (all tracked modes in one batched evaluation per step). A point whose Newton iteration
-does not converge is recorded with status "no-convergence" and the mode keeps its last root
-as the next prediction; the sweep goes on.
+corrected by Newton steps on D/D' (all tracked modes in one batched evaluation per step).
+Where Newton fails the step is halved, up to five times. A point still not converged is
+recorded with status "no-convergence" and the mode keeps its last root as the next
+prediction; the sweep goes on.
 """
 
 from __future__ import annotations
 
 import csv
+import math
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -56,34 +58,64 @@ def _newton(model: TankModel, z: NDArray[np.complex128], n: NDArray[np.int64], i
     return z, ~failed & (done | (last <= 1e-8 * np.abs(z)))
 
 
+class _Continuation:
+    """The state of a continuation: the last two parameter values and their roots, and one
+    step to a new value, halved (up to ``SPLITS`` times) where Newton does not converge."""
+
+    SPLITS = 5
+
+    def __init__(self, parameters: TankParameters, name: str, n: NDArray[np.int64], roots: NDArray[np.complex128]):
+        self.parameters, self.name, self.n = parameters, name, n
+        self.current = self.before = roots
+        self.here = float(getattr(parameters, name))
+        self.last: float | None = None
+
+    def _solve(self, value: float) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
+        model = TankModel(replace(self.parameters, **{self.name: value}))
+        guess = self.current
+        if self.last is not None and min(self.last, self.here, value) > 0 and self.last != self.here:
+            # secant predictor in (log parameter, log omega): exact for omega proportional
+            # to a power of the parameter, as viscous decay rates are
+            guess = self.current * (self.current / self.before) ** (np.log(value / self.here)
+                                                                   / np.log(self.here / self.last))
+        root, ok = _newton(model, guess, self.n)
+        root = np.where(np.abs(root.real) <= 1e-9 * np.abs(root), 1j * root.imag, root)
+        for a in range(self.n.size):
+            for b in range(a + 1, self.n.size):
+                if self.n[a] == self.n[b] and abs(root[a] - root[b]) <= 1e-8 * abs(root[a]):
+                    ok[a] = ok[b] = False
+        return root, ok
+
+    def _accept(self, value: float, root: NDArray[np.complex128], ok: NDArray[np.bool_]) -> None:
+        if value != self.here:
+            self.before, self.last = self.current, self.here
+        self.current, self.here = np.where(ok, root, self.current), value
+
+    def advance(self, value: float, splits: int = SPLITS) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
+        """Roots at ``value``; where some fail, first reach the midpoint (geometric for positive
+        values), then try again."""
+        root, ok = self._solve(value)
+        if not ok.all() and splits > 0 and value != self.here:
+            middle = math.sqrt(value * self.here) if min(value, self.here) > 0 else 0.5 * (value + self.here)
+            self._accept(middle, *self.advance(middle, splits - 1))
+            root, ok = self.advance(value, splits - 1)
+        return root, ok
+
+
 def track(parameters: TankParameters, name: str, values, modes: list[Mode]) -> Track:
     """Continue ``modes`` (roots at ``parameters``) along ``name`` = each of ``values``
-    (``values[0]`` should be the parameter's value in ``parameters``). Steps must be small
-    enough for Newton to stay on its branch (200 log-spaced points over 0.01-2 Pa s are);
-    two modes of the same n that land on one root are both marked unconverged there."""
+    (``values[0]`` should be the parameter's value in ``parameters``). Where Newton fails from
+    one value to the next, the step is halved, up to five times; two modes of the same n that
+    land on one root are both marked unconverged there."""
     values = np.asarray(values, dtype=float)
     n = np.array([m.n for m in modes], dtype=np.int64)
     omega = np.empty((values.size, n.size), dtype=complex)
     converged = np.zeros((values.size, n.size), dtype=bool)
-    current = np.array([m.omega for m in modes], dtype=complex)
-    before, here, last = current, float(getattr(parameters, name)), None
+    state = _Continuation(parameters, name, n, np.array([m.omega for m in modes], dtype=complex))
     for i, value in enumerate(values):
-        model = TankModel(replace(parameters, **{name: float(value)}))
-        guess = current
-        if last is not None and min(last, here, value) > 0 and last != here:
-            # secant predictor in (log parameter, log omega): exact for omega proportional
-            # to a power of the parameter, as viscous decay rates are
-            guess = current * (current / before) ** (np.log(value / here) / np.log(here / last))
-        root, ok = _newton(model, guess, n)
-        root = np.where(np.abs(root.real) <= 1e-9 * np.abs(root), 1j * root.imag, root)
-        for a in range(n.size):
-            for b in range(a + 1, n.size):
-                if n[a] == n[b] and abs(root[a] - root[b]) <= 1e-8 * abs(root[a]):
-                    ok[a] = ok[b] = False
+        root, ok = state.advance(float(value))
         omega[i], converged[i] = np.where(ok, root, np.nan), ok
-        if value != here:
-            before, last = current, here
-        current, here = np.where(ok, root, current), float(value)
+        state._accept(float(value), root, ok)
     return Track(name, values, n, omega, converged)
 
 

@@ -31,3 +31,15 @@ def test_tracked_roots_match_independent_solve(tmp_path):
     rows = list(csv.DictReader(open(path)))
     assert len(rows) == 25 * 4 and {r["status"] for r in rows} == {"ok"}
     assert set(rows[0]) == {"viscosity", "mode", "n", "omega_re", "omega_im", "frequency_hz", "quality_factor", "status"}
+
+
+def test_coarse_steps_are_split_until_newton_converges():
+    """Five viscosities over 0.05-0.2 Pa s are too far apart for Newton from the secant
+    predictor alone; halving the failing steps reaches every point, on the same roots as a
+    25-point track."""
+    start = TankParameters(viscosity=0.05)
+    modes = solve(start, 3).modes
+    coarse = track(start, "viscosity", np.geomspace(0.05, 0.2, 5), modes)
+    fine = track(start, "viscosity", np.geomspace(0.05, 0.2, 25), modes)
+    assert coarse.converged.all() and fine.converged.all()
+    assert np.max(np.abs(coarse.omega[-1] / fine.omega[-1] - 1)) < 1e-10
