@@ -82,3 +82,20 @@ def test_default_index_range_ends_with_empty_indices(paper_spectrum):
 
     assert paper_spectrum.n_max >= default_n_max(paper_spectrum.parameters, paper_spectrum.radius)
     assert max(m.n for m in paper_spectrum.modes) <= paper_spectrum.n_max - 3
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("position", [0.0102, 0.0071])
+def test_no_roots_far_beyond_the_default_index_range(position):
+    """Evidence for the empirical n_max rule (opt-in: pytest -m slow, about a minute each): in
+    the default region of R = 100 rad/s, indices up to 40 (four times the default n_max = 10)
+    hold no root beyond n = 6, for the beam at the centre and off it."""
+    from beamgen.solver import default_n_max, excluded_corner
+
+    p = TankParameters(position=position)
+    R = 100.0
+    s0 = excluded_corner(p, R)
+    boxes = [Box(s0, R, -s0 / 100, R), Box(-s0 / 100, s0, s0, R)]
+    assert default_n_max(p, R) == 10
+    counts = [sum(search_box(p, box, n)[1] for box in boxes) for n in range(1, 41)]
+    assert max(i + 1 for i, c in enumerate(counts) if c) <= 6
