@@ -306,11 +306,15 @@ def run_identify(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({"model": "strip", "parameters": beam.to_dict(), "rho_fluid": result.rho_fluid.to_dict(),
                           "viscosity": result.viscosity.to_dict(), "chi2": result.chi2,
-                          "resonances": result.resonances}, indent=2))
+                          "resonances": result.resonances, "modes_outside_fit_range": list(result.outside_fit)},
+                         indent=2))
         return 0
     for name, e, unit in (("rho_fluid", result.rho_fluid, "kg/m^3"), ("viscosity", result.viscosity, "Pa s")):
         print(f"{name:>10} = {e.value:.6g} {unit}   95% interval [{e.low:.6g}, {e.high:.6g}]")
     print(f"misfit chi^2 = {result.chi2:.3g} over {2 * result.resonances} data (strip model)")
+    if result.outside_fit:
+        print(f"note: modes {list(result.outside_fit)} lie outside 1e-6 <= Re <= 1e4, where Sader's Gamma was "
+              f"fitted; their Gamma is extrapolated")
     return 0
 
 

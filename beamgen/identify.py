@@ -19,6 +19,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from .parameters import ParameterError
+from .hydrodynamic import REYNOLDS_RANGE, reynolds
 from .strip import StripModel, StripParameters, fixed_point, from_vacuum
 
 # Default standard deviations when a resonance gives none: relative, of f and of Q.
@@ -77,6 +78,7 @@ class Identification:
     viscosity: Estimate
     chi2: float  # weighted misfit at the optimum
     resonances: int
+    outside_fit: tuple[int, ...] = ()  # modes whose Re at the estimate lies outside Sader's fit range
 
 
 class _Forward:
@@ -135,4 +137,8 @@ def identify(beam: StripParameters, resonances: list[Resonance]) -> Identificati
         return Estimate(float(math.exp(fit.x[i])), float(math.exp(fit.x[i] - spread[i])),
                         float(math.exp(fit.x[i] + spread[i])))
 
-    return Identification(estimate(0), estimate(1), float(2 * fit.cost), len(resonances))
+    rho, eta = estimate(0), estimate(1)
+    outside = tuple(k for k in orders
+                    if not REYNOLDS_RANGE[0] <= reynolds(forward.last[k].real, rho.value, eta.value, beam.width)
+                    <= REYNOLDS_RANGE[1])
+    return Identification(rho, eta, float(2 * fit.cost), len(resonances), outside)

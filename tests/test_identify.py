@@ -76,3 +76,15 @@ def test_identify_json_contract(capsys, measured):
         assert set(data[name]) == {"value", "low", "high"}
         assert data[name]["low"] < data[name]["value"] < data[name]["high"]
     assert abs(data["viscosity"]["value"] / BEAM.viscosity - 1) < 1e-6
+    assert data["modes_outside_fit_range"] == []
+
+
+def test_modes_beyond_the_fit_range_are_named():
+    """Water on the paper's beam, fully immersed: mode 2 has Re = 1.03e4 > 1e4, beyond Sader's
+    fit; identify still answers, and names that mode."""
+    beam = StripParameters(immersion=BEAM.length, rho_fluid=1000.0, viscosity=1e-3)
+    data = [mode(beam, k) for k in (1, 2)]
+    result = identify(beam, [Resonance(m.order, m.frequency_hz, m.quality_factor, 1e-4 * m.frequency_hz,
+                                       1e-2 * m.quality_factor) for m in data])
+    assert result.outside_fit == (2,)
+    assert abs(result.viscosity.value / 1e-3 - 1) < 1e-6
