@@ -51,6 +51,8 @@ def build_parser() -> argparse.ArgumentParser:
                                         "default 0, the lowest |omega|")
     solve.add_argument("--contour", metavar="RE_MIN:RE_MAX:IM_MIN:IM_MAX",
                        help="tank: every root in this rectangle (rad/s), instead of the lowest --modes")
+    solve.add_argument("--shapes", type=int, metavar="POINTS",
+                       help="tank, strip: add each mode's shape u(s), s from the tip, at POINTS points to --json")
     solve.add_argument("--json", action="store_true", help="one JSON object on stdout")
     solve.add_argument("--paper-table", action="store_true", help="print the paper's Table 1 beside the modes")
     sweep = commands.add_parser("sweep", help="modes tracked over a grid of parameters")
@@ -128,6 +130,8 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError(f"--n-max must be >= 1, got {args.n_max}")
     if args.paper_table and args.model != "tank":
         raise UsageError("--paper-table applies to --model tank only")
+    if args.shapes is not None and (args.model == "fem" or not args.json or not 2 <= args.shapes <= 10_000):
+        raise UsageError("--shapes POINTS (2..10000) goes with --json and --model tank or strip")
     if args.contour is not None and args.model != "tank":
         raise UsageError("--contour applies to --model tank only")
     if args.model != "fem" and (args.resolution, args.target, args.beam_shape) != (None, None, None):
@@ -136,10 +140,15 @@ def run_solve(args: argparse.Namespace) -> int:
     solver = {"tank": _solve_tank, "fem": _solve_fem, "strip": _solve_strip}[args.model]
     modes, certificate, footer, extra = solver(args, parameters)
     if args.json:
+        listed = [m.to_dict() for m in modes]
+        if args.shapes:
+            for entry, m in zip(listed, modes):
+                s, u = mode_shape_along(parameters, m, args.shapes)
+                entry["shape"] = {"s": s.tolist(), "u_re": u.real.tolist(), "u_im": u.imag.tolist()}
         print(json.dumps({
             "model": args.model,
             "parameters": {**parameters.to_dict(), **extra},
-            "modes": [m.to_dict() for m in modes],
+            "modes": listed,
             "certificate": certificate,
         }, indent=2))
         return 0
@@ -178,6 +187,18 @@ def _solve_contour(args: argparse.Namespace, parameters: TankParameters):
                                "im_max": box.y1, "n_min": 1, "n_max": n_max}, "counted": counted, "found": found}
     footer = f"certificate: argument principle counted {counted} roots, found {found} in the contour (n = 1..{n_max})"
     return modes, certificate, footer, {}
+
+
+def mode_shape_along(parameters, mode, points: int):
+    """Distance from the tip and the deflection there, for a tank or strip mode."""
+    if isinstance(parameters, TankParameters):
+        from .modes import mode_shape
+
+        found = mode_shape(parameters, mode.omega, mode.n, points)
+        return found.y - (parameters.tank_depth - parameters.immersion), found.u
+    from .strip import shape
+
+    return shape(parameters, mode, points)
 
 
 def _solve_tank(args: argparse.Namespace, parameters: TankParameters):

@@ -25,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from .cantilever import angular_frequency
 from .generated_modules import load
 from .hydrodynamic import REYNOLDS_RANGE, hydrodynamic_function, reynolds
+from .modes import null_vector
 from .parameters import BeamInFluid, ParameterError
 from .roots import Box, winding_number
 from .solver import Mode
@@ -275,8 +276,7 @@ def shape(parameters: StripParameters, found: StripMode, points: int = 201) -> t
     vector, scaled so that the tip deflection is 1."""
     model = StripModel(parameters)
     args = model._arguments(found.gamma)
-    M = model.matrix(found.omega, found.gamma)
-    x = np.linalg.svd(M)[2].conj()[-1]
+    x = null_vector(model.matrix(found.omega, found.gamma))
     s = np.linspace(0.0, parameters.length, points)
     module = load("strip")
     wet = s <= parameters.immersion

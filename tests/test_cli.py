@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 
 from beamgen.cli import main
@@ -70,6 +71,20 @@ def test_user_contour(capsys):
     assert all(5 < m["omega_im"] < 30 and m["n"] in (1, 2, 3) for m in data["modes"])
 
 
+@pytest.mark.parametrize("model, setting", [("tank", "immersion=0"), ("strip", "immersion=0.0102")])
+def test_shapes_in_json(capsys, model, setting):
+    """--shapes: each mode carries u(s) from the tip (s = 0) to the clamp (s = length), zero
+    there (the tank case in vacuo: its lowest wet modes leave the beam at rest)."""
+    code, out, _ = run(capsys, "solve", "--model", model, "--set", setting, "--modes", "1", "--shapes", "51",
+                       "--json")
+    data = json.loads(out)
+    shape = data["modes"][0]["shape"]
+    assert code == 0 and len(shape["s"]) == len(shape["u_re"]) == 51
+    assert shape["s"][0] == pytest.approx(0.0, abs=1e-12) and shape["s"][-1] == pytest.approx(0.0306)
+    u = np.array(shape["u_re"]) + 1j * np.array(shape["u_im"])
+    assert abs(u[-1]) < 1e-6 * np.max(np.abs(u))
+
+
 def test_solve_table(capsys):
     code, out, _ = run(capsys, "solve", "--modes", "2", "--paper-table")
     assert code == 0 and "certificate" in out and "Table 1" in out
@@ -101,6 +116,8 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--model", "strip", "--set", "rho_fluid=-1"], "rho_fluid"),
     (["solve", "--model", "strip", "--paper-table"], "paper-table"),
     (["identify"], "resonance"),
+    (["solve", "--shapes", "20"], "shapes"),
+    (["solve", "--model", "fem", "--shapes", "20", "--json"], "shapes"),
     (["solve", "--contour", "1:2:x:4"], "contour"),
     (["solve", "--contour", "5:1:0:4"], "contour"),
     (["solve", "--contour", "200:300:0.5:3", "--n-max", "2"], "no roots"),
