@@ -112,7 +112,7 @@ def test_main_answers_garbage_with_exit_2(argv):
 
 def test_dask_local_cluster_gives_the_same_rows():
     """The grid on a Dask LocalCluster (2 workers, threads) equals the in-process run, row by row."""
-    from distributed import Client, LocalCluster
+    from distributed import LocalCluster
 
     from beamgen.grid import run
 

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sps
 from numpy.typing import NDArray
-from skfem import Basis, BilinearForm, ElementLineHermite, ElementTriP1, ElementTriP2, ElementVector, FacetBasis, MeshLine, asm
+from skfem import Basis, BilinearForm, ElementLineHermite, ElementTriP1, ElementTriP2, ElementVector, MeshLine, asm
 from skfem.helpers import dd, ddot, div, dot, sym_grad
 
 from ..parameters import ParameterError, TankParameters
@@ -70,10 +70,6 @@ class Pencil:
     beam_dofs: int  # length of d (and of r)
     velocity_dofs: int  # length of z
     prolongation: sps.csr_matrix  # z -> every P2 velocity unknown
-    beam_basis: Basis
-    beam_free: NDArray[np.int64]  # beam basis unknowns that are not clamped
-    fluid_basis: Basis
-    pressure_basis: Basis
     fluid_mass: sps.csr_matrix  # rho M over every velocity unknown
     beam_mass: sps.csr_matrix  # M_b over r
     beam_stiffness: sps.csr_matrix  # K_b over d
@@ -148,4 +144,4 @@ def assemble(parameters: TankParameters, resolution: int, beam_shape: str = "cut
     npress = pressure.N
     A = sps.bmat([[None, Kb @ Er, None], [-(Er.T @ Kb), -Cz, Dz.T], [None, Dz, sps.csr_matrix((npress, npress))]])
     B = sps.bmat([[Kb, None, None], [None, Mz, None], [None, None, sps.csr_matrix((npress, npress))]])
-    return Pencil(A.tocsc(), B.tocsc(), nb, nv + nb, P, beam, beam_free, fluid, pressure, M, Mb, Kb, cut)
+    return Pencil(A.tocsc(), B.tocsc(), nb, nv + nb, P, M, Mb, Kb, cut)
