@@ -29,7 +29,7 @@ class TankModel:
     # Beyond this nu beta^2/|omega| the generated fluid column loses digits (the vortical and
     # potential families merge as q -> beta); such points are evaluated by the mpmath twin.
     QUASI_STATIC_RATIO = 100.0
-    CHUNK = 16384  # points per block of a large evaluation
+    CHUNK = 4096  # points per block of a large evaluation
 
     def augmented_matrix(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """M9, shape broadcast(omega, n) + (9, 9)."""
@@ -45,9 +45,13 @@ class TankModel:
             w, k = omega_b.ravel(), n_b.ravel()
             # a single n stays a scalar, so that everything of n alone is computed once per block
             scalar_n = np.ndim(n) == 0
-            parts = [function(w[i:i + self.CHUNK], n if scalar_n else k[i:i + self.CHUNK], *self._arguments)
-                     for i in range(0, w.size, self.CHUNK)]
-            values = np.concatenate(parts).reshape(omega_b.shape + parts[0].shape[1:])
+            first = function(w[:self.CHUNK], n if scalar_n else k[:self.CHUNK], *self._arguments)
+            values = np.empty((w.size,) + first.shape[1:], dtype=complex)
+            values[:self.CHUNK] = first
+            for i in range(self.CHUNK, w.size, self.CHUNK):
+                function(w[i:i + self.CHUNK], n if scalar_n else k[i:i + self.CHUNK], *self._arguments,
+                         out=values[i:i + self.CHUNK])
+            values = values.reshape(omega_b.shape + first.shape[1:])
         else:
             values = function(omega, n, *self._arguments)
         p = self.parameters

@@ -39,8 +39,10 @@ def _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, 
     return (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega)
 
 
-def matrix(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
-    """8x8 of the free tip, the surface continuity and the clamp, local scaled bases, Gamma frozen."""
+def matrix(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+    """8x8 of the free tip, the surface continuity and the clamp, local scaled bases, Gamma frozen.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
     _c0 = 1j*wet_ratio
     _c1 = Omega*immersion
@@ -48,7 +50,8 @@ def matrix(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, h
     _c3 = numpy.exp(-_c1*wet_ratio)
     _c4 = immersion - length
     _c5 = Omega*_c4
-    _c6 = numpy.exp(-1j*_c5)
+    _k0 = -1j
+    _c6 = numpy.exp(_c5*_k0)
     _c7 = -numpy.exp(_c5)
     _c8 = -1j
     _c9 = 1j*_c6
@@ -60,10 +63,29 @@ def matrix(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, h
     _c15 = 1j*_c14
     _c16 = _c15*_c2
     _c17 = _c14*_c3
-    _c18 = -Omega*_c4
+    _k1 = -_c4
+    _c18 = Omega*_k1
     _c19 = numpy.exp(1j*_c18)
     _c20 = numpy.exp(-_c18)
-    out = numpy.zeros(shape + (8, 8), dtype=numpy.complex128)
+    if out is None:
+        out = numpy.zeros(shape + (8, 8), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 4, 4] = 0
+        out[..., 4, 5] = 0
+        out[..., 4, 6] = 0
+        out[..., 4, 7] = 0
+        out[..., 5, 4] = 0
+        out[..., 5, 5] = 0
+        out[..., 5, 6] = 0
+        out[..., 5, 7] = 0
+        out[..., 6, 0] = 0
+        out[..., 6, 1] = 0
+        out[..., 6, 2] = 0
+        out[..., 6, 3] = 0
+        out[..., 7, 0] = 0
+        out[..., 7, 1] = 0
+        out[..., 7, 2] = 0
+        out[..., 7, 3] = 0
     out[..., 0, 0] = _c2
     out[..., 0, 1] = 1
     out[..., 0, 2] = _c3
@@ -115,8 +137,10 @@ def matrix(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, h
     return out
 
 
-def matrix_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
-    """d(matrix)/d(omega) at fixed Gamma."""
+def matrix_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+    """d(matrix)/d(omega) at fixed Gamma.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
     _c0 = immersion*wet_ratio
     _c1 = Omega*_c0
@@ -125,13 +149,14 @@ def matrix_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immer
     _c4 = immersion - length
     _c5 = Omega*_c4
     _c6 = _c4*dOmega
-    _c7 = _c6*numpy.exp(-1j*_c5)
+    _k0 = -1j
+    _c7 = _c6*numpy.exp(_c5*_k0)
     _c8 = 1j*_c7
     _c9 = -_c6*numpy.exp(_c5)
     _c10 = immersion*wet_ratio**2
     _c11 = wet_ratio**3
     _c12 = _c2*immersion
-    _c13 = -1j*_c11*_c12
+    _c13 = _c11*_c12*_k0
     _c14 = _c3*immersion
     _c15 = -_c11*_c14
     _c16 = wet_ratio**4
@@ -141,7 +166,49 @@ def matrix_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immer
     _c20 = Omega*_c19
     _c21 = _c19*dOmega*numpy.exp(1j*_c20)
     _c22 = _c6*numpy.exp(-_c20)
-    out = numpy.zeros(shape + (8, 8), dtype=numpy.complex128)
+    if out is None:
+        out = numpy.zeros(shape + (8, 8), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 1] = 0
+        out[..., 0, 3] = 0
+        out[..., 0, 4] = 0
+        out[..., 0, 6] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 3] = 0
+        out[..., 1, 4] = 0
+        out[..., 1, 6] = 0
+        out[..., 2, 1] = 0
+        out[..., 2, 3] = 0
+        out[..., 2, 4] = 0
+        out[..., 2, 6] = 0
+        out[..., 3, 1] = 0
+        out[..., 3, 3] = 0
+        out[..., 3, 4] = 0
+        out[..., 3, 6] = 0
+        out[..., 4, 0] = 0
+        out[..., 4, 2] = 0
+        out[..., 4, 4] = 0
+        out[..., 4, 5] = 0
+        out[..., 4, 6] = 0
+        out[..., 4, 7] = 0
+        out[..., 5, 0] = 0
+        out[..., 5, 2] = 0
+        out[..., 5, 4] = 0
+        out[..., 5, 5] = 0
+        out[..., 5, 6] = 0
+        out[..., 5, 7] = 0
+        out[..., 6, 0] = 0
+        out[..., 6, 1] = 0
+        out[..., 6, 2] = 0
+        out[..., 6, 3] = 0
+        out[..., 6, 5] = 0
+        out[..., 6, 7] = 0
+        out[..., 7, 0] = 0
+        out[..., 7, 1] = 0
+        out[..., 7, 2] = 0
+        out[..., 7, 3] = 0
+        out[..., 7, 5] = 0
+        out[..., 7, 7] = 0
     out[..., 0, 0] = 1j*_c0*_c2
     out[..., 0, 2] = -_c0*_c3
     out[..., 0, 5] = _c8
@@ -169,48 +236,75 @@ def matrix_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immer
     return out
 
 
-def log_scale(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
-    """log D - log det(matrix): D, the determinant in the paper's bases, is entire in omega."""
+def log_scale(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+    """log D - log det(matrix): D, the determinant in the paper's bases, is entire in omega.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
-    out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = Omega*(1 - 1j)*(immersion*wet_ratio - immersion + length)
+    _k0 = -immersion + length
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = Omega*(1 - 1j)*(_k0 + immersion*wet_ratio)
     return out
 
 
-def log_scale_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
-    """d(log_scale)/d(omega) at fixed Gamma."""
+def log_scale_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+    """d(log_scale)/d(omega) at fixed Gamma.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
-    out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dOmega*(1 - 1j)*(immersion*wet_ratio - immersion + length)
+    _k0 = -immersion + length
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = dOmega*(1 - 1j)*(_k0 + immersion*wet_ratio)
     return out
 
 
-def wet_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
-    """Row r(t) with u = r(t) . X on the wetted segment, t from the tip."""
+def wet_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+    """Row r(t) with u = r(t) . X on the wetted segment, t from the tip.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
     t = numpy.asarray(t, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, t.shape, )
     _c0 = Omega*wet_ratio
     _c1 = _c0*t
     _c2 = _c0*(-immersion + t)
-    out = numpy.zeros(shape + (8,), dtype=numpy.complex128)
+    _k0 = -1j
+    if out is None:
+        out = numpy.zeros(shape + (8,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 4] = 0
+        out[..., 5] = 0
+        out[..., 6] = 0
+        out[..., 7] = 0
     out[..., 0] = numpy.exp(1j*_c1)
-    out[..., 1] = numpy.exp(-1j*_c2)
+    out[..., 1] = numpy.exp(_c2*_k0)
     out[..., 2] = numpy.exp(-_c1)
     out[..., 3] = numpy.exp(_c2)
     return out
 
 
-def dry_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
-    """Row r(t) with u = r(t) . X on the dry segment, t from the surface."""
+def dry_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+    """Row r(t) with u = r(t) . X on the dry segment, t from the surface.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
     t = numpy.asarray(t, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, t.shape, )
     _c0 = Omega*t
-    _c1 = Omega*(immersion - length + t)
-    out = numpy.zeros(shape + (8,), dtype=numpy.complex128)
+    _k0 = immersion - length
+    _c1 = Omega*(_k0 + t)
+    _k1 = -1j
+    if out is None:
+        out = numpy.zeros(shape + (8,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+        out[..., 1] = 0
+        out[..., 2] = 0
+        out[..., 3] = 0
     out[..., 4] = numpy.exp(1j*_c0)
-    out[..., 5] = numpy.exp(-1j*_c1)
+    out[..., 5] = numpy.exp(_c1*_k1)
     out[..., 6] = numpy.exp(-_c0)
     out[..., 7] = numpy.exp(_c1)
     return out

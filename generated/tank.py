@@ -12,17 +12,22 @@ ARGUMENTS = ("omega", "n", "E", "rho_beam", "width", "thickness", "length", "rho
 
 
 def _phi(k, x):
-    """phi_k(x) = sum_m x**m/(m+k)!; Taylor series for |x| < 1, recursion otherwise."""
+    """phi_k(x) = sum_m x**m/(m+k)!; Taylor series for |x| < 1, recursion otherwise (each
+    formula evaluated only where it is used)."""
     x = numpy.asarray(x, dtype=numpy.complex128)
     small = numpy.abs(x) < 1.0
-    safe = numpy.where(small, 1.0, x)
-    direct = numpy.exp(safe)
-    factorial = 1.0
-    for j in range(k):
-        if j > 0:
-            factorial *= j
-        direct = (direct - 1.0 / factorial) / safe
-    series = numpy.zeros_like(x)
+    if small.all():
+        return _phi_series(k, x)
+    if not small.any():
+        return _phi_recursion(k, x)
+    out = numpy.empty_like(x)
+    out[small] = _phi_series(k, x[small])
+    out[~small] = _phi_recursion(k, x[~small])
+    return out
+
+
+def _phi_series(k, x):
+    """phi_k by its Taylor series through x**17 (used where |x| < 1)."""
     term_factorial = 1.0
     for m in range(k):
         term_factorial *= m + 1
@@ -30,9 +35,21 @@ def _phi(k, x):
     for m in range(18):
         coefficients.append(1.0 / term_factorial)
         term_factorial *= m + k + 1
+    series = numpy.zeros_like(x)
     for c in reversed(coefficients):
         series = series * x + c
-    return numpy.where(small, series, direct)
+    return series
+
+
+def _phi_recursion(k, x):
+    """phi_k by phi_0 = exp(x), phi_{j+1} = (phi_j - 1/j!)/x (|x| >= 1)."""
+    direct = numpy.exp(x)
+    factorial = 1.0
+    for j in range(k):
+        if j > 0:
+            factorial *= j
+        direct = (direct - 1.0 / factorial) / x
+    return direct
 
 
 def _branches(omega, beta, nu, EI, mass):
@@ -71,8 +88,10 @@ def _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosit
     return (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq)
 
 
-def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """M9 (9x9): beam conditions (41)-(42) and the mean velocity matching (38), local scaled bases; det vanishes exactly at the coupled frequencies."""
+def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """M9 (9x9): beam conditions (41)-(42) and the mean velocity matching (38), local scaled bases; det vanishes exactly at the coupled frequencies.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = Omega*immersion
     _c1 = 1j*_c0
@@ -81,7 +100,8 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c4 = numpy.exp(_c3)
     _c5 = immersion - length
     _c6 = Omega*_c5
-    _c7 = numpy.exp(-1j*_c6)
+    _k0 = -1j
+    _c7 = numpy.exp(_c6*_k0)
     _c8 = -numpy.exp(_c6)
     _c9 = beta*position
     _c10 = numpy.cos(_c9)
@@ -101,7 +121,8 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c24 = _c17*_c23
     _c25 = _c20*_c24
     _c26 = Omega**4
-    _c27 = _c12*_c16*_c23*_c26
+    _k1 = _c12*_c23
+    _c27 = _c16*_c26*_k1
     _c28 = beta**4
     _c29 = q**5
     _c30 = beta**8
@@ -111,7 +132,9 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c34 = _c17*_c33
     _c35 = beta**2
     _c36 = _c17*_c29
-    _c37 = -2*1j*_c10*_c26*_c35*load_width*omega*q*viscosity - 2*_c10*_c28*_c29*load_width*nu*viscosity + _c32*q + _c34*q + _c35*_c36
+    _k2 = -2*_c10*_c28*load_width*nu*viscosity
+    _k3 = -2*1j*_c10*_c35*load_width*viscosity
+    _c37 = _c26*_k3*omega*q + _c29*_k2 + _c32*q + _c34*q + _c35*_c36
     _c38 = -_c14 - _c18 + _c22 - _c25 + _c27 + _c37
     _c39 = (_c26 - _c28)**(-1.0)
     _c40 = EI**(-1.0)
@@ -163,9 +186,14 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c86 = _c23*_c29
     _c87 = 4*_c11
     _c88 = _c26*q
-    _c89 = _c14*q + _c17*_c85 - _c17*_c86 + _c19*_c84 - _c19*_c87*_c88*nu
+    _k4 = -_c19*_c87*nu
+    _c89 = _c14*q + _c17*_c85 - _c17*_c86 + _c19*_c84 + _c88*_k4
     _c90 = _c43*(_c13*_c69*_c70 + _c17*_c80 + _c26*_c69*_c83 - _c77 - _c78 + _c79 - _c81 - _c82 + _c89)
-    _c91 = 1j*_c10*_c20*_c28*load_width*omega*viscosity + 2*_c10*_c26*_c28*_c69*load_width*nu*viscosity + 2*_c10*_c26*_c33*load_width*nu*viscosity + 1j*_c10*_c26*_c35*_c69*load_width*omega*viscosity - _c77 - _c78 - _c81 - _c82 - _c89
+    _k5 = 2*_c10*_c33*load_width*nu*viscosity
+    _k6 = 1j*_c10*_c28*load_width*viscosity
+    _k7 = 2*_c10*_c28*load_width*nu*viscosity
+    _k8 = 1j*_c10*_c35*load_width*viscosity
+    _c91 = _c20*_k6*omega + _c26*_c69*_k7 + _c26*_c69*_k8*omega + _c26*_k5 - _c77 - _c78 - _c81 - _c82 - _c89
     _c92 = -_c2
     _c93 = Omega**(-2.0)
     _c94 = q**3
@@ -185,7 +213,8 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c108 = _c13*_c19
     _c109 = _c108*_c69
     _c110 = _c24*_c69
-    _c111 = -_c105*_c20 + _c105*_c26 + _c106*_c20 - _c107 - _c109*_c26 - _c110*_c26 + _c14*_c69 + _c18*_c69
+    _k9 = -_c105
+    _c111 = _c105*_c26 + _c106*_c20 - _c107 - _c109*_c26 - _c110*_c26 + _c14*_c69 + _c18*_c69 + _c20*_k9
     _c112 = _c101 + _c102 + _c104 + _c111 - _c95 + _c96 - _c97 - _c98 - _c99
     _c113 = -_c101 - _c102 - _c104 + _c111 + _c95 - _c96 + _c97 + _c98 + _c99
     _c114 = Omega**(-3.0)
@@ -204,7 +233,8 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c127 = _c126*_c26
     _c128 = _c13*_c80
     _c129 = _c20*_c83
-    _c130 = _c128*_c26 + _c129*_c26 - _c20*_c31*_c87 + _c26*_c32 - _c26*_c34
+    _k10 = -_c31*_c87
+    _c130 = _c128*_c26 + _c129*_c26 + _c20*_k10 + _c26*_c32 - _c26*_c34
     _c131 = _c43*(_c117 + _c118 + _c119 - _c120 - _c122 - _c124 + _c125 - _c127 + _c130)
     _c132 = -_c117 - _c118 - _c119 + _c120 + _c122 + _c124 - _c125 + _c127 + _c130
     _c133 = immersion*q
@@ -218,14 +248,16 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c141 = beta*immersion
     _c142 = -_c141
     _c143 = numpy.exp(-_c142 - _c72)
-    _c144 = (1/2)*_c39*_c40
+    _k11 = (1/2)*_c40
+    _c144 = _c39*_k11
     _c145 = _c144*_c74
     _c146 = _c143*_c145
     _c147 = _c145*numpy.exp(-_c141 - _c72)
     _c148 = _c13*q
     _c149 = _c148*_c33
     _c150 = _c17*_c28*q
-    _c151 = -1j*_c10*_c19*load_width*omega*viscosity + _c105
+    _k12 = -1j*_c10*_c19*load_width*viscosity
+    _c151 = _c105 + _k12*omega
     _c152 = -_c149 + _c150 + _c151
     _c153 = _c144*numpy.exp(_c142)
     _c154 = _c149 - _c150 + _c151
@@ -248,9 +280,10 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c171 = -_c121 + _c169 + _c170
     _c172 = _c121 - _c169 + _c170
     _c173 = _c123 + _c126
-    _c174 = 2*_c10*_c20*_c28*load_width*nu*viscosity + 1j*_c10*_c20*_c35*load_width*omega*viscosity - _c173
+    _c174 = -_c173 + _c20*_k7 + _c20*_k8*omega
     _c175 = _c128 + _c129 + _c173
-    _c176 = -Omega*_c5
+    _k13 = -_c5
+    _c176 = Omega*_k13
     _c177 = numpy.exp(1j*_c176)
     _c178 = numpy.exp(-_c176)
     _c179 = -_c16*_phi(1, _c1)
@@ -262,11 +295,14 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c185 = _c184*_c23*q
     _c186 = _c148*_c16*_c28
     _c187 = _c185 + _c186
-    _c188 = -EI*_c181*_c23*_c29*nu + _c187
+    _k14 = -EI*_c181*_c23*nu
+    _c188 = _c187 + _c29*_k14
     _c189 = _c41*_phi(1, _c134)
     _c190 = 2*_c182
     _c191 = 4*_c106
-    _c192 = 1j*_c11*beta*omega**3 - _c116*_c190 - _c16*_c183*_c33 + _c16*_c184*_c35 + _c190*_c71 + _c191*_c66
+    _k15 = -_c183*_c33
+    _k16 = 1j*_c11*beta
+    _c192 = -_c116*_c190 + _c16*_c184*_c35 + _c16*_k15 + _c190*_c71 + _c191*_c66 + _k16*omega**3
     _c193 = _phi(1, _c142)
     _c194 = _c144*_c193
     _c195 = _c183*_c85
@@ -275,20 +311,57 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c198 = -EI*_c181*_c30*nu + _c108*_c16 + _c139 + _c197
     _c199 = -_c185 - _c186 + _c195 - _c196 + _c198
     _c200 = _c187 - _c195 + _c196 + _c198
-    _c201 = 2*_c183*_c86
+    _k17 = 2*_c183
+    _c201 = _c86*_k17
     _c202 = _c16*_c182
     _c203 = _c202*beta
     _c204 = _c203*_c29
     _c205 = 2*_c185
     _c206 = 2*_c196
     _c207 = _c203*_c88
-    _c208 = 4*_c150*nu
+    _k18 = 4*nu
+    _c208 = _c150*_k18
     _c209 = _c202*_c35
-    _c210 = -2*_c139 - 2*_c183*_c80 + _c191*nu + 2*_c197 - _c20*_c209 + _c209*_c26
+    _k19 = -2*_c183
+    _c210 = -2*_c139 + _c191*nu + 2*_c197 - _c20*_c209 + _c209*_c26 + _c80*_k19
     _c211 = _c201 + _c204 - _c205 + _c206 - _c207 - _c208 + _c210
     _c212 = (1/4)*_c189
     _c213 = -_c201 - _c204 + _c205 - _c206 + _c207 + _c208 + _c210
-    out = numpy.zeros(shape + (9, 9), dtype=numpy.complex128)
+    _k20 = -_c68
+    _k21 = -_c67
+    _k22 = 2*_c10*_c35*load_width*viscosity
+    _k23 = 8*_c10*_c33*_c66*load_width*viscosity
+    _k24 = 8*_c10*_c30*_c66*load_width*viscosity
+    _k25 = -_c116*_c67
+    _k26 = 2*_c10*_c28*load_width*viscosity
+    _k27 = 16*_c10*_c30*_c66*load_width*viscosity
+    _k28 = -_c53
+    _k29 = -_c74
+    if out is None:
+        out = numpy.zeros(shape + (9, 9), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 4, 4] = 0
+        out[..., 4, 5] = 0
+        out[..., 4, 6] = 0
+        out[..., 4, 7] = 0
+        out[..., 5, 4] = 0
+        out[..., 5, 5] = 0
+        out[..., 5, 6] = 0
+        out[..., 5, 7] = 0
+        out[..., 6, 0] = 0
+        out[..., 6, 1] = 0
+        out[..., 6, 2] = 0
+        out[..., 6, 3] = 0
+        out[..., 6, 8] = 0
+        out[..., 7, 0] = 0
+        out[..., 7, 1] = 0
+        out[..., 7, 2] = 0
+        out[..., 7, 3] = 0
+        out[..., 7, 8] = 0
+        out[..., 8, 4] = 0
+        out[..., 8, 5] = 0
+        out[..., 8, 6] = 0
+        out[..., 8, 7] = 0
     out[..., 0, 0] = _c2
     out[..., 0, 1] = 1
     out[..., 0, 2] = _c4
@@ -306,7 +379,7 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     out[..., 1, 5] = _c61
     out[..., 1, 6] = 1
     out[..., 1, 7] = _c8
-    out[..., 1, 8] = (_c49*_c91 + _c54*_c91 + _c56*_c90 + _c76*(8*_c10*_c20*_c33*_c66*load_width*viscosity + 2*_c10*_c20*_c35*_c62*load_width*viscosity + 8*_c10*_c30*_c66*_c69*load_width*viscosity - 2*_c26*_c64 - _c65*_c68 - _c67*_c69*_c71) + _c90)/Omega
+    out[..., 1, 8] = (_c49*_c91 + _c54*_c91 + _c56*_c90 + _c76*(_c20*_c62*_k22 + _c20*_k23 - 2*_c26*_c64 + _c65*_k20 + _c69*_c71*_k21 + _c69*_k24) + _c90)/Omega
     out[..., 2, 0] = _c92
     out[..., 2, 1] = -1
     out[..., 2, 2] = _c4
@@ -324,7 +397,7 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     out[..., 3, 5] = -_c61
     out[..., 3, 6] = 1
     out[..., 3, 7] = _c8
-    out[..., 3, 8] = _c114*(_c131*_c56 + _c131 + _c132*_c49 + _c132*_c54 + _c76*(2*_c10*_c20*_c28*_c62*load_width*viscosity + 16*_c10*_c20*_c30*_c66*load_width*viscosity - 2*_c115*_c26 - _c116*_c26*_c67 - _c26*_c68*_c80))
+    out[..., 3, 8] = _c114*(_c131*_c56 + _c131 + _c132*_c49 + _c132*_c54 + _c76*(-2*_c115*_c26 + _c20*_c62*_k26 + _c20*_k27 + _c26*_c80*_k20 + _c26*_k25))
     out[..., 4, 0] = -1
     out[..., 4, 1] = _c92
     out[..., 4, 2] = 1
@@ -347,12 +420,14 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     out[..., 8, 1] = _c179
     out[..., 8, 2] = _c180
     out[..., 8, 3] = _c180
-    out[..., 8, 8] = -_c135*_c188*_c189 - _c143*_c192*_c194*_c74 + _c155*_c193*_c200 + _c157*_c193*_c199 + _c163*_c212*_c213 - _c165*_c211*_c212 + _c188*_c189*_c73 + _c192*_c194*_c75 - _c194*_c199 - _c194*_c200*_c48 + _c211*_c212 - _c212*_c213*_c53
+    out[..., 8, 8] = -_c135*_c188*_c189 + _c143*_c192*_c194*_k29 + _c155*_c193*_c200 + _c157*_c193*_c199 + _c163*_c212*_c213 - _c165*_c211*_c212 + _c188*_c189*_c73 + _c192*_c194*_c75 - _c194*_c199 - _c194*_c200*_c48 + _c211*_c212 + _c212*_c213*_k28
     return out
 
 
-def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(augmented_matrix)/d(omega), entry by entry, for Newton steps (Jacobi's formula)."""
+def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(augmented_matrix)/d(omega), entry by entry, for Newton steps (Jacobi's formula).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = Omega*immersion
     _c1 = 1j*_c0
@@ -365,7 +440,8 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c8 = immersion - length
     _c9 = Omega*_c8
     _c10 = _c8*dOmega
-    _c11 = _c10*numpy.exp(-1j*_c9)
+    _k0 = -1j
+    _c11 = _c10*numpy.exp(_c9*_k0)
     _c12 = 1j*_c11
     _c13 = -_c10*numpy.exp(_c9)
     _c14 = beta**7
@@ -431,7 +507,9 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c74 = _c29*omega
     _c75 = _c22*_c30
     _c76 = _c75*omega
-    _c77 = -10*_c16*_c21*_c39*load_width*nu*viscosity - 2*1j*_c16*_c25*_c30*load_width*omega*viscosity + _c73 + _c74 + 5*_c76
+    _k1 = -10*_c16*_c39*load_width*nu*viscosity
+    _k2 = -2*1j*_c16*_c30*load_width*viscosity
+    _c77 = _c21*_k1 + _c25*_k2*omega + _c73 + _c74 + 5*_c76
     _c78 = _c66 - _c69 + _c77
     _c79 = -_c66 + _c69 + _c77
     _c80 = _c43**(-2.0)
@@ -445,8 +523,9 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c88 = _c23*omega
     _c89 = _c27*omega
     _c90 = _c74*q
-    _c91 = -2*1j*_c16*_c25*_c30*load_width*omega*q*viscosity
-    _c92 = -2*_c16*_c31*_c39*load_width*nu*viscosity + _c33*omega + _c73*q + _c90 + _c91
+    _c91 = _c25*_k2*omega*q
+    _k3 = -2*_c16*_c39*load_width*nu*viscosity
+    _c92 = _c31*_k3 + _c33*omega + _c73*q + _c90 + _c91
     _c93 = -_c84 - _c85 + _c87 - _c88 + _c89 + _c92
     _c94 = -2*_c93
     _c95 = _c42*_c94
@@ -458,7 +537,8 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c101 = _c51*_c97
     _c102 = 2*_c42
     _c103 = _c102*_c81
-    _c104 = -_c56*_c97
+    _k4 = -_c56
+    _c104 = _c97*_k4
     _c105 = _c59*_c93
     _c106 = Omega**3
     _c107 = 8*_c106
@@ -490,7 +570,9 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c133 = _c18*_c39
     _c134 = _c133*_c25
     _c135 = q**2
-    _c136 = _c134 - 1j*_c135*_c16*_c25*_c30*load_width*viscosity + _c135*_c29 - 1j*_c16*_c21*_c39*load_width*viscosity
+    _k5 = -1j*_c16*_c39*load_width*viscosity
+    _k6 = -1j*_c16*_c30*load_width*viscosity
+    _c136 = _c134 + _c135*_c25*_k6 + _c135*_c29 + _c21*_k5
     _c137 = _c46*(-_c131 + _c132 - _c136)
     _c138 = _c131 - _c132 - _c136
     _c139 = nu**2
@@ -507,7 +589,11 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c150 = 2*_c144
     _c151 = 8*_c17
     _c152 = _c149*_c151
-    _c153 = 8*_c135*_c139*_c16*_c70*load_width*viscosity - _c135*_c152 + 8*_c139*_c16*_c21*_c28*load_width*viscosity + 2*_c142*_c16*_c21*_c30*load_width*viscosity - _c145*_c151*_c25 - _c150*_c25
+    _k7 = -_c145*_c151
+    _k8 = 2*_c16*_c30*load_width*viscosity
+    _k9 = 8*_c139*_c16*_c70*load_width*viscosity
+    _k10 = 8*_c139*_c16*_c28*load_width*viscosity
+    _c153 = -_c135*_c152 + _c135*_k9 + _c142*_c21*_k8 - _c150*_c25 + _c21*_k10 + _c25*_k7
     _c154 = _c129*_c153
     _c155 = _c128*_c153
     _c156 = _c28*_c65
@@ -523,7 +609,9 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c166 = _c165*_c64
     _c167 = -_c164 + _c166*_c61 - 5*_c88 + _c96
     _c168 = _c46*(_c123*_c162*_c39 - _c156 - _c158 - _c159 + _c160*_c161 + _c167 + _c35*omega*q)
-    _c169 = -_c156 - _c158 - _c159 + 4*_c16*_c25*_c39*load_width*nu*q*viscosity + 4*1j*_c16*_c39*_c62*load_width*omega*viscosity - _c167 - _c91
+    _k11 = 4*1j*_c16*_c39*load_width*viscosity
+    _k12 = 4*_c16*_c39*load_width*nu*viscosity
+    _c169 = -_c156 - _c158 - _c159 - _c167 + _c25*_k12*q + _c62*_k11*omega - _c91
     _c170 = _c135*_c73
     _c171 = _c28*_c83
     _c172 = _c171*_c21
@@ -544,7 +632,10 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c187 = 2*_c186
     _c188 = _c187*_c42
     _c189 = _c188*_c81
-    _c190 = 1j*_c135*_c16*_c25*_c30*load_width*omega*viscosity + 2*_c135*_c16*_c25*_c39*load_width*nu*viscosity + 1j*_c16*_c21*_c39*load_width*omega*viscosity - _c170 - _c172 - _c174 - _c179 + _c180 - _c181 - _c185
+    _k13 = 1j*_c16*_c39*load_width*viscosity
+    _k14 = 2*_c16*_c39*load_width*nu*viscosity
+    _k15 = 1j*_c16*_c30*load_width*viscosity
+    _c190 = _c135*_c25*_k14 + _c135*_c25*_k15*omega - _c170 - _c172 - _c174 - _c179 + _c180 - _c181 - _c185 + _c21*_k13*omega
     _c191 = _c103*_c190
     _c192 = _c59*_c99
     _c193 = Omega**(-2.0)
@@ -552,7 +643,8 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c195 = _c106*_c146
     _c196 = _c148*_c195
     _c197 = _c61*_c64
-    _c198 = 16*_c106*_c197*q
+    _k16 = 16*_c197
+    _c198 = _c106*_k16*q
     _c199 = _c107*_c64
     _c200 = _c199*_c28
     _c201 = 4*_c106
@@ -576,10 +668,12 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c219 = _c21*_c217
     _c220 = _c135*_c24
     _c221 = _c220*_c25
-    _c222 = -_c135*_c19 + _c218 - _c219 + _c221
+    _k17 = -_c19
+    _c222 = _c135*_k17 + _c218 - _c219 + _c221
     _c223 = _c212 + _c213 - _c214 - _c216 + _c222
     _c224 = -_c212 - _c213 + _c214 + _c216 + _c222
-    _c225 = _c157*_c82*nu
+    _k18 = _c82*nu
+    _c225 = _c157*_k18
     _c226 = _c14*_c65
     _c227 = _c217*omega
     _c228 = _c161*_c227
@@ -589,7 +683,9 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c232 = 6*_c135
     _c233 = 6*_c176
     _c234 = _c39*_c64
-    _c235 = -_c166*_c28 + 5*_c173 + 3*_c174 - 3*_c177 + _c231*_c232 - _c233*_c234
+    _k19 = -_c28
+    _k20 = -_c234
+    _c235 = _c166*_k19 + 5*_c173 + 3*_c174 - 3*_c177 + _c231*_c232 + _c233*_k20
     _c236 = _c178 + _c182 - _c225 + _c226 - _c228 - _c229 + _c230 + _c235
     _c237 = _c183 + _c225 - _c226 + _c228 + _c229 - _c230 + _c235
     _c238 = _c62*_c73
@@ -608,7 +704,9 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c251 = _c247*_c25
     _c252 = _c218*omega
     _c253 = _c251 - _c252
-    _c254 = _c135*_c84 - _c176*_c86 - _c21*_c247 + _c248 + _c249 - _c250 + _c253
+    _k21 = -_c86
+    _k22 = -_c247
+    _c254 = _c135*_c84 + _c176*_k21 + _c21*_k22 + _c248 + _c249 - _c250 + _c253
     _c255 = -_c238 + _c239 - _c240 - _c241 - _c242 + _c244 + _c245 + _c246 + _c254
     _c256 = 2*_c255
     _c257 = _c256*_c42
@@ -638,11 +736,14 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c281 = _c19*_c62
     _c282 = _c25*_c67
     _c283 = _c218*q
-    _c284 = -1j*_c16*_c21*_c25*_c30*load_width*viscosity + _c25*_c29
+    _c284 = _c21*_c25*_k6 + _c25*_c29
     _c285 = _c46*(-_c280 + _c281 - _c282 + _c283 - _c284)
     _c286 = _c280 - _c281 + _c282 - _c283 - _c284
     _c287 = _c143*_c39
-    _c288 = 16*_c139*_c16*_c21*_c70*load_width*viscosity - _c140*_c151*_c25 + 2*_c142*_c16*_c21*_c39*load_width*viscosity - _c152*_c21 - _c26*_c287
+    _k23 = -_c140*_c151
+    _k24 = 2*_c16*_c39*load_width*viscosity
+    _k25 = 16*_c139*_c16*_c70*load_width*viscosity
+    _c288 = _c142*_c21*_k24 - _c152*_c21 + _c21*_k25 + _c25*_k23 - _c26*_c287
     _c289 = _c129*_c288
     _c290 = _c128*_c288
     _c291 = _c232*_c64
@@ -653,7 +754,8 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c296 = 3*_c248
     _c297 = 3*_c250
     _c298 = _c39*_c65
-    _c299 = -_c141*_c62*_c71 + 4*_c246 + _c25*_c298
+    _k26 = -_c141*_c71
+    _c299 = 4*_c246 + _c25*_c298 + _c62*_k26
     _c300 = _c46*(-_c251 + _c252 + _c292 + _c293 - _c294 - _c295 + _c296 - _c297 + _c299)
     _c301 = _c253 - _c292 - _c293 + _c294 + _c295 - _c296 + _c297 + _c299
     _c302 = _c62*_c84
@@ -666,7 +768,8 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c309 = _c252*q
     _c310 = _c282*omega
     _c311 = _c175*_c21
-    _c312 = -_c122*_c21*_c71 + _c25*_c311 + _c25*_c73 - _c25*_c74 + _c25*_c75*omega
+    _k27 = -_c122*_c71
+    _c312 = _c21*_k27 + _c25*_c311 + _c25*_c73 - _c25*_c74 + _c25*_c75*omega
     _c313 = _c302 + _c303 + _c304 - _c305 - _c306 - _c308 + _c309 - _c310 + _c312
     _c314 = 2*_c313
     _c315 = _c314*_c42
@@ -735,10 +838,12 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c378 = _c341*_c374
     _c379 = _c377*_c378
     _c380 = _c171*q
-    _c381 = -1j*_c16*_c61*load_width*omega*viscosity + _c247
+    _k28 = -1j*_c16*_c61*load_width*viscosity
+    _c381 = _c247 + _k28*omega
     _c382 = _c274 - _c380 + _c381
     _c383 = -_c274 + _c380 + _c381
-    _c384 = -_c348*_c383
+    _k29 = -_c348
+    _c384 = _c383*_k29
     _c385 = -_c382
     _c386 = _c135*_c86 + _c270
     _c387 = -_c243 - _c275 + _c386
@@ -766,10 +871,11 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c409 = _c365*_c387
     _c410 = _c291*_c39
     _c411 = _c114*_c410
-    _c412 = 8*_c234*_c80
+    _k30 = 8*_c234
+    _c412 = _c80*_k30
     _c413 = _c412*q**6
     _c414 = _c370*_c38
-    _c415 = -1j*_c16*_c39*load_width*omega*viscosity + _c171
+    _c415 = _c171 + _k5*omega
     _c416 = -_c415
     _c417 = immersion - tank_depth
     _c418 = -immersion - tank_depth
@@ -785,7 +891,7 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c428 = _c217*q
     _c429 = -_c29 + _c428
     _c430 = -_c29 - _c428
-    _c431 = 1j*_c16*_c21*_c30*load_width*viscosity - _c67
+    _c431 = _c21*_k15 - _c67
     _c432 = _c67 + _c75
     _c433 = _c114*_c311
     _c434 = _c367*_c433
@@ -798,7 +904,7 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c441 = _c325 - _c439 + _c440
     _c442 = -_c325 + _c439 + _c440
     _c443 = _c307 + _c68
-    _c444 = 1j*_c16*_c21*_c30*load_width*omega*viscosity + 2*_c16*_c21*_c39*load_width*nu*viscosity - _c443
+    _c444 = _c21*_k14 + _c21*_k15*omega - _c443
     _c445 = _c355*_c444
     _c446 = _c311 + _c443 + _c76
     _c447 = _c364*_c446
@@ -813,7 +919,9 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c456 = _c412*q**7
     _c457 = -_c381
     _c458 = 3*_c270 + _c291*_c61
-    _c459 = 4*1j*_c16*_c30*_c62*load_width*omega*viscosity + 8*_c16*_c39*_c62*load_width*nu*viscosity - _c458
+    _k31 = 8*_c16*_c39*load_width*nu*viscosity
+    _k32 = 4*1j*_c16*_c30*load_width*viscosity
+    _c459 = -_c458 + _c62*_k31 + _c62*_k32*omega
     _c460 = _c424*_c444
     _c461 = 4*_c275 + _c298 + _c458
     _c462 = -_c8
@@ -822,9 +930,9 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c465 = _c10*numpy.exp(-_c463)
     _c466 = _phi(1, _c1)
     _c467 = _c2*omega
-    _c468 = -1j*_c466 + _c467*(_c466 - _phi(2, _c1))
+    _c468 = _c466*_k0 + _c467*(_c466 - _phi(2, _c1))
     _c469 = _phi(1, _c5)
-    _c470 = 1j*_c467*(_c469 - _phi(2, _c5)) - 1j*_c469
+    _c470 = 1j*_c467*(_c469 - _phi(2, _c5)) + _c469*_k0
     _c471 = _phi(1, _c352)
     _c472 = _c38*_c471
     _c473 = _c44*_c472
@@ -847,9 +955,12 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c490 = EI*_c488
     _c491 = _c490*nu
     _c492 = _c25*_c491
-    _c493 = 1j*_c30*_c492
+    _k33 = 1j*_c30
+    _c493 = _c492*_k33
     _c494 = 4*_c139
-    _c495 = -1j*EI*_c28*_c488*nu + 3*_c142*_c489 + _c217*_c494 + _c493
+    _k34 = 3*_c489
+    _k35 = -1j*EI*_c28*_c488*nu + _c217*_c494
+    _c495 = _c142*_k34 + _c493 + _k35
     _c496 = _c128*_c483
     _c497 = _c337*_c483
     _c498 = 1j*_c490
@@ -862,7 +973,8 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c505 = _c30*_c498
     _c506 = _c25*_c505
     _c507 = _c21*_c505
-    _c508 = -_c122*_c338 + 4*_c479 + _c506 - _c507
+    _k36 = -_c122
+    _c508 = _c338*_k36 + 4*_c479 + _c506 - _c507
     _c509 = _c500 - _c502 + _c503 - _c504 + _c508
     _c510 = (1/4)*_c473
     _c511 = -_c500 + _c502 - _c503 + _c504 + _c508
@@ -877,13 +989,15 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c520 = _c516 - _c519
     _c521 = _c516 + _c519
     _c522 = 1j*_c491
-    _c523 = _c107*_c148*_c490 + _c124*_c201*_c522
+    _k37 = _c148*_c490
+    _c523 = _c107*_k37 + _c124*_c201*_c522
     _c524 = _c20*_c492
     _c525 = _c524*q
     _c526 = _c274*nu
     _c527 = 2*_c526
     _c528 = _c525 + _c527
-    _c529 = -EI*_c20*_c31*_c488*nu + _c528
+    _k38 = -EI*_c20*_c488*nu
+    _c529 = _c31*_k38 + _c528
     _c530 = _c126*_c529
     _c531 = _c117*_c472
     _c532 = 4*_c531
@@ -897,7 +1011,8 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c540 = _c367*_c539
     _c541 = _c533 + _c535 + _c537
     _c542 = 2*_c490
-    _c543 = -_c140*_c542 + _c149*_c542 + _c227*_c494 - _c28*_c522*omega + _c489*omega**3 + _c493*omega
+    _k39 = -_c28*_c522
+    _c543 = -_c140*_c542 + _c149*_c542 + _c227*_c494 + _c489*omega**3 + _c493*omega + _k39*omega
     _c544 = _c397*_c482
     _c545 = -_c543
     _c546 = _c14*_c491
@@ -910,25 +1025,28 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c553 = _c528 - _c547 + _c548 + _c551
     _c554 = -_c51*_c553
     _c555 = _c358*_c552
-    _c556 = 2*_c130*_c491
+    _k40 = 2*_c491
+    _c556 = _c130*_k40
     _c557 = _c500*omega
     _c558 = 2*_c525
     _c559 = 2*_c548
     _c560 = _c501*omega
     _c561 = _c560*q
     _c562 = 4*_c526
-    _c563 = -2*_c21*_c515 - 2*_c372 + _c506*omega - _c507*omega + 2*_c549 + 4*_c550
+    _k41 = -2*_c515
+    _c563 = _c21*_k41 - 2*_c372 + _c506*omega - _c507*omega + 2*_c549 + 4*_c550
     _c564 = _c556 + _c557 - _c558 + _c559 - _c561 - _c562 + _c563
     _c565 = _c472*_c564
     _c566 = -_c556 - _c557 + _c558 - _c559 + _c561 + _c562 + _c563
-    _c567 = -_c56*_c566
+    _c567 = _c566*_k4
     _c568 = _c472*_c566
     _c569 = -_c564
     _c570 = _c365*_c569
     _c571 = 5*_c21
     _c572 = _c160*nu
     _c573 = _c524 + 2*_c572
-    _c574 = -_c517*_c571 + _c573
+    _k42 = -_c517
+    _c574 = _c571*_k42 + _c573
     _c575 = _c144 - _c546 + _c573
     _c576 = _c472*_c81
     _c577 = 4*_c576
@@ -943,33 +1061,108 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     _c586 = _c482*_c98
     _c587 = _c150 - _c560 + _c580 - _c581 + _c582 - _c583 + _c584
     _c588 = (1/4)*_c579
-    out = numpy.zeros(shape + (9, 9), dtype=numpy.complex128)
+    _k43 = -1/2*_c38
+    _k44 = (1/2)*_c38
+    _k45 = (1/2)*_c38*_c56
+    _k46 = 4*_c16*_c30*load_width*viscosity
+    _k47 = -_c145
+    _k48 = (1/2)*_c127*_c38
+    _k49 = _c140*_c141
+    _k50 = -_c141
+    _k51 = -tank_depth
+    _k52 = 4*_c16*_c39*load_width*viscosity
+    _k53 = 64*_c140*_c17
+    _k54 = -_c140
+    _k55 = -_c418
+    _k56 = -immersion
+    _k57 = 8*_c16*_c38*_c39*load_width*nu*viscosity
+    _k58 = -_c417
+    _k59 = -_c482
+    _k60 = -1/2*_c38*_c482
+    _k61 = (1/4)*_c38
+    _k62 = (1/2)*_c348*_c38*_c482
+    _k63 = (1/2)*_c38*_c482
+    _k64 = -1/4*_c38
+    _k65 = -1/4*_c38*_c56
+    _k66 = (1/2)*_c127*_c38*_c482
+    _k67 = -1/2*_c127*_c38*_c482
+    _k68 = -_c20*_c488
+    _k69 = 4*_c20*_c488*nu
+    if out is None:
+        out = numpy.zeros(shape + (9, 9), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 1] = 0
+        out[..., 0, 3] = 0
+        out[..., 0, 4] = 0
+        out[..., 0, 6] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 3] = 0
+        out[..., 1, 4] = 0
+        out[..., 1, 6] = 0
+        out[..., 2, 1] = 0
+        out[..., 2, 3] = 0
+        out[..., 2, 4] = 0
+        out[..., 2, 6] = 0
+        out[..., 3, 1] = 0
+        out[..., 3, 3] = 0
+        out[..., 3, 4] = 0
+        out[..., 3, 6] = 0
+        out[..., 4, 0] = 0
+        out[..., 4, 2] = 0
+        out[..., 4, 4] = 0
+        out[..., 4, 5] = 0
+        out[..., 4, 6] = 0
+        out[..., 4, 7] = 0
+        out[..., 5, 0] = 0
+        out[..., 5, 2] = 0
+        out[..., 5, 4] = 0
+        out[..., 5, 5] = 0
+        out[..., 5, 6] = 0
+        out[..., 5, 7] = 0
+        out[..., 6, 0] = 0
+        out[..., 6, 1] = 0
+        out[..., 6, 2] = 0
+        out[..., 6, 3] = 0
+        out[..., 6, 5] = 0
+        out[..., 6, 7] = 0
+        out[..., 6, 8] = 0
+        out[..., 7, 0] = 0
+        out[..., 7, 1] = 0
+        out[..., 7, 2] = 0
+        out[..., 7, 3] = 0
+        out[..., 7, 5] = 0
+        out[..., 7, 7] = 0
+        out[..., 7, 8] = 0
+        out[..., 8, 4] = 0
+        out[..., 8, 5] = 0
+        out[..., 8, 6] = 0
+        out[..., 8, 7] = 0
     out[..., 0, 0] = _c4
     out[..., 0, 2] = _c7
     out[..., 0, 5] = _c12
     out[..., 0, 7] = _c13
-    out[..., 0, 8] = -_c37*_c46 + _c37*_c60 + _c47*_c52 - _c47*_c57 + dOmega*(-_c101*_c118 - _c101*_c119 - _c104*_c118 - _c104*_c119 - _c105*_c118 - _c105*_c119 + (1/2)*_c112*_c38*_c41*_c44*_c59 - 1/2*_c112*_c38*_c41*_c44 - 1/2*_c113*_c38*_c41*_c44*_c51 + (1/2)*_c113*_c38*_c41*_c44*_c56 - _c116*_c94 - _c117*_c95) + dq*(-_c100*_c97 + _c101*_c103 + _c103*_c104 + _c103*_c105 - _c105*_c99 - _c46*_c78 + _c52*_c79 - _c57*_c79 + _c60*_c78 + _c81*_c95)
+    out[..., 0, 8] = -_c37*_c46 + _c37*_c60 + _c47*_c52 - _c47*_c57 + dOmega*(-_c101*_c118 - _c101*_c119 - _c104*_c118 - _c104*_c119 - _c105*_c118 - _c105*_c119 + _c112*_c41*_c44*_c59*_k44 + _c112*_c41*_c44*_k43 + _c113*_c41*_c44*_c51*_k43 + _c113*_c41*_c44*_k45 - _c116*_c94 - _c117*_c95) + dq*(-_c100*_c97 + _c101*_c103 + _c103*_c104 + _c103*_c105 - _c105*_c99 - _c46*_c78 + _c52*_c79 - _c57*_c79 + _c60*_c78 + _c81*_c95)
     out[..., 1, 0] = _c120
     out[..., 1, 2] = _c6
     out[..., 1, 5] = _c11
     out[..., 1, 7] = _c13
-    out[..., 1, 8] = _c121*dq*(-_c100*_c190 + _c103*_c155 + _c129*(_c140*_c141*q - _c141*_c149*q + _c144*_c63 + _c145*_c147) - _c154*tank_depth + _c168*_c59 + _c168 + _c169*_c52 + _c169*_c57 - _c186*_c192 + _c189*_c59 + _c189 + _c191*_c51 + _c191*_c56) + _c121*(_c129*(-_c123*_c124 + 4*_c16*_c21*_c30*load_width*omega*viscosity) + _c137*_c59 + _c137 + _c138*_c52 + _c138*_c57) + dOmega*(_c121*(-_c118*_c155 - _c119*_c155 + (1/2)*_c126*_c127*_c38*_c41*_c44*(-_c107*_c144 - _c135*_c196 - _c145*_c195) + (1/2)*_c205*_c38*_c41*_c44*_c59 + (1/2)*_c205*_c38*_c41*_c44 + (1/2)*_c206*_c38*_c41*_c44*_c51 + (1/2)*_c206*_c38*_c41*_c44*_c56 - _c207*_c59 - _c207 - _c208*_c59 - _c208 - _c209*_c51 - _c209*_c56 - _c210*_c51 - _c210*_c56) - _c193*(_c154 + _c190*_c52 + _c190*_c57 + _c194*_c59 + _c194))
+    out[..., 1, 8] = _c121*dq*(-_c100*_c190 + _c103*_c155 + _c129*(_c144*_c63 + _c145*_c147 + _c149*_k50*q + _k49*q) + _c154*_k51 + _c168*_c59 + _c168 + _c169*_c52 + _c169*_c57 - _c186*_c192 + _c189*_c59 + _c189 + _c191*_c51 + _c191*_c56) + _c121*(_c129*(-_c123*_c124 + _c21*_k46*omega) + _c137*_c59 + _c137 + _c138*_c52 + _c138*_c57) + dOmega*(_c121*(-_c118*_c155 - _c119*_c155 + _c126*_c41*_c44*_k48*(-_c107*_c144 - _c135*_c196 + _c195*_k47) + _c205*_c41*_c44*_c59*_k44 + _c205*_c41*_c44*_k44 + _c206*_c41*_c44*_c51*_k44 + _c206*_c41*_c44*_k45 - _c207*_c59 - _c207 - _c208*_c59 - _c208 - _c209*_c51 + _c209*_k4 - _c210*_c51 + _c210*_k4) - _c193*(_c154 + _c190*_c52 + _c190*_c57 + _c194*_c59 + _c194))
     out[..., 2, 0] = _c211
     out[..., 2, 2] = _c7
     out[..., 2, 5] = -_c12
     out[..., 2, 7] = _c13
-    out[..., 2, 8] = _c193*(-_c223*_c46 + _c223*_c60 - _c224*_c52 + _c224*_c57) + _c264*(-_c100*_c258 + _c103*_c260 + _c103*_c261 + _c103*_c263 - _c192*_c262 - _c236*_c46 + _c236*_c60 + _c237*_c52 - _c237*_c57 + _c257*_c81) + dOmega*(_c193*(-_c116*_c256 - _c117*_c257 - _c118*_c260 - _c118*_c261 - _c118*_c263 - _c119*_c260 - _c119*_c261 - _c119*_c263 - 1/2*_c277*_c38*_c41*_c44*_c59 + (1/2)*_c277*_c38*_c41*_c44 - 1/2*_c278*_c38*_c41*_c44*_c51 + (1/2)*_c278*_c38*_c41*_c44*_c56) - _c266*(_c255*_c46 + _c258*_c52 + _c259*_c57 + _c262*_c60))
+    out[..., 2, 8] = _c193*(-_c223*_c46 + _c223*_c60 - _c224*_c52 + _c224*_c57) + _c264*(-_c100*_c258 + _c103*_c260 + _c103*_c261 + _c103*_c263 - _c192*_c262 - _c236*_c46 + _c236*_c60 + _c237*_c52 - _c237*_c57 + _c257*_c81) + dOmega*(_c193*(-_c116*_c256 - _c117*_c257 - _c118*_c260 - _c118*_c261 - _c118*_c263 - _c119*_c260 - _c119*_c261 - _c119*_c263 + _c277*_c41*_c44*_c59*_k43 + _c277*_c41*_c44*_k44 + _c278*_c41*_c44*_c51*_k43 + _c278*_c41*_c44*_k45) - _c266*(_c255*_c46 + _c258*_c52 + _c259*_c57 + _c262*_c60))
     out[..., 3, 0] = _c3
     out[..., 3, 2] = _c6
     out[..., 3, 5] = -_c11
     out[..., 3, 7] = _c13
-    out[..., 3, 8] = _c265*(_c129*(-_c123*_c279 + 4*_c16*_c21*_c39*load_width*omega*viscosity) + _c285*_c59 + _c285 + _c286*_c52 + _c286*_c57) + _c319*(-_c100*_c317 + _c103*_c290 + _c129*(64*_c140*_c17*_c62 - _c147*_c149 + _c287*_c63) - _c192*_c313 - _c289*tank_depth + _c300*_c59 + _c300 + _c301*_c52 + _c301*_c57 + _c316*_c59 + _c316 + _c318*_c51 + _c318*_c56) + dOmega*(_c265*(-_c118*_c290 - _c119*_c290 + (1/2)*_c126*_c127*_c38*_c41*_c44*(-_c107*_c287 - _c140*_c195 - _c196*_c21) + (1/2)*_c328*_c38*_c41*_c44*_c59 + (1/2)*_c328*_c38*_c41*_c44 + (1/2)*_c329*_c38*_c41*_c44*_c51 + (1/2)*_c329*_c38*_c41*_c44*_c56 - _c330*_c59 - _c330 - _c331*_c59 - _c331 - _c332*_c51 - _c332*_c56 - _c333*_c51 - _c333*_c56) - _c321*(_c289 + _c317*_c52 + _c317*_c57 + _c320*_c59 + _c320))
+    out[..., 3, 8] = _c265*(_c129*(-_c123*_c279 + _c21*_k52*omega) + _c285*_c59 + _c285 + _c286*_c52 + _c286*_c57) + _c319*(-_c100*_c317 + _c103*_c290 + _c129*(-_c147*_c149 + _c287*_c63 + _c62*_k53) - _c192*_c313 + _c289*_k51 + _c300*_c59 + _c300 + _c301*_c52 + _c301*_c57 + _c316*_c59 + _c316 + _c318*_c51 + _c318*_c56) + dOmega*(_c265*(-_c118*_c290 - _c119*_c290 + _c126*_c41*_c44*_k48*(-_c107*_c287 + _c195*_k54 - _c196*_c21) + _c328*_c41*_c44*_c59*_k44 + _c328*_c41*_c44*_k44 + _c329*_c41*_c44*_c51*_k44 + _c329*_c41*_c44*_k45 - _c330*_c59 - _c330 - _c331*_c59 - _c331 - _c332*_c51 + _c332*_k4 - _c333*_c51 + _c333*_k4) - _c321*(_c289 + _c317*_c52 + _c317*_c57 + _c320*_c59 + _c320))
     out[..., 4, 1] = _c211
     out[..., 4, 3] = _c7
-    out[..., 4, 8] = _c193*(_c337*_c340 - _c340*_c342 - _c343*_c346 + _c343*_c359 + _c347*_c349 - _c347*_c357 - _c350*_c355 + _c350*_c366 + _c360*_c362 - _c360*_c364) + _c264*(_c346*_c416 + _c349*_c416 - _c355*_c421 + _c357*_c415 + _c359*_c415 + _c362*_c423 - _c364*_c423 + _c366*_c421 + _c367*_c411 + _c369*_c417 - _c370*_c411 - _c371*_c418 - _c376*tank_depth - _c379*tank_depth - _c383*_c422 - _c389*immersion - _c391*immersion + _c393*_c426 + _c394*_c426 + _c395*_c413 - _c403*_c98 + _c405*_c424 + _c406*_c424 + _c408*_c425 + _c409*_c424 - _c413*_c414) + dOmega*(_c193*(8*_c106*_c16*_c370*_c38*_c39*_c62*_c80*load_width*nu*viscosity - _c117*_c298*_c395 - _c373*_c399 - _c377*_c400 - _c382*_c401 - _c383*_c402 - _c384*_c397 - _c397*_c403 - _c404*_c405 - _c404*_c406 - _c404*_c409 - _c407*_c408) - _c266*(_c345*_c384 + _c346*_c382 + _c357*_c383 + _c359*_c385 + _c369 - _c371 + _c376 + _c379 + _c389 + _c391 + _c393 + _c394))
+    out[..., 4, 8] = _c193*(_c337*_c340 - _c340*_c342 - _c343*_c346 + _c343*_c359 + _c347*_c349 - _c347*_c357 - _c350*_c355 + _c350*_c366 + _c360*_c362 - _c360*_c364) + _c264*(_c346*_c416 + _c349*_c416 - _c355*_c421 + _c357*_c415 + _c359*_c415 + _c362*_c423 - _c364*_c423 + _c366*_c421 + _c367*_c411 + _c369*_c417 - _c370*_c411 + _c371*_k55 + _c376*_k51 + _c379*_k51 - _c383*_c422 + _c389*_k56 + _c391*_k56 + _c393*_c426 + _c394*_c426 + _c395*_c413 - _c403*_c98 + _c405*_c424 + _c406*_c424 + _c408*_c425 + _c409*_c424 - _c413*_c414) + dOmega*(_c193*(_c106*_c370*_c62*_c80*_k57 - _c117*_c298*_c395 - _c373*_c399 - _c377*_c400 - _c382*_c401 - _c383*_c402 - _c384*_c397 - _c397*_c403 - _c404*_c405 - _c404*_c406 - _c404*_c409 - _c407*_c408) - _c266*(_c345*_c384 + _c346*_c382 + _c357*_c383 + _c359*_c385 + _c369 - _c371 + _c376 + _c379 + _c389 + _c391 + _c393 + _c394))
     out[..., 5, 1] = _c120
     out[..., 5, 3] = _c7
-    out[..., 5, 8] = _c265*(-_c337*_c427 - _c342*_c427 + _c346*_c429 + _c349*_c430 + _c355*_c431 + _c357*_c430 + _c359*_c429 + _c362*_c432 + _c364*_c432 + _c366*_c431) + _c319*(_c346*_c457 + _c349*_c381 + _c353*_c460 + _c355*_c459 + _c357*_c381 + _c359*_c457 + _c362*_c461 + _c364*_c461 + _c365*_c460 + _c366*_c459 - _c367*_c455 - _c370*_c455 - _c395*_c456 - _c414*_c456 - _c417*_c434 - _c418*_c435 - _c422*_c442 + _c424*_c454 + _c425*_c453 + _c426*_c447 + _c426*_c449 - _c437*tank_depth - _c438*tank_depth - _c445*immersion - _c448*immersion - _c451*_c98) + dOmega*(_c265*(8*_c106*_c16*_c21*_c367*_c38*_c39*_c80*load_width*nu*viscosity + 8*_c106*_c16*_c21*_c370*_c38*_c39*_c80*load_width*nu*viscosity - _c353*_c452 - _c365*_c452 - _c397*_c451 - _c399*_c436 - _c400*_c436 - _c401*_c441 - _c402*_c442 - _c404*_c454 - _c407*_c453 - _c442*_c450) - _c321*(_c346*_c441 + _c349*_c442 + _c357*_c442 + _c359*_c441 - _c434 - _c435 + _c437 + _c438 + _c445 + _c447 + _c448 + _c449))
+    out[..., 5, 8] = _c265*(-_c337*_c427 - _c342*_c427 + _c346*_c429 + _c349*_c430 + _c355*_c431 + _c357*_c430 + _c359*_c429 + _c362*_c432 + _c364*_c432 + _c366*_c431) + _c319*(_c346*_c457 + _c349*_c381 + _c353*_c460 + _c355*_c459 + _c357*_c381 + _c359*_c457 + _c362*_c461 + _c364*_c461 + _c365*_c460 + _c366*_c459 - _c367*_c455 - _c370*_c455 - _c395*_c456 - _c414*_c456 - _c422*_c442 + _c424*_c454 + _c425*_c453 + _c426*_c447 + _c426*_c449 + _c434*_k58 + _c435*_k55 + _c437*_k51 + _c438*_k51 + _c445*_k56 + _c448*_k56 - _c451*_c98) + dOmega*(_c265*(_c106*_c21*_c367*_c80*_k57 + _c106*_c21*_c370*_c80*_k57 - _c353*_c452 - _c365*_c452 - _c397*_c451 - _c399*_c436 - _c400*_c436 - _c401*_c441 - _c402*_c442 - _c404*_c454 - _c407*_c453 - _c442*_c450) - _c321*(_c346*_c441 + _c349*_c442 + _c357*_c442 + _c359*_c441 - _c434 - _c435 + _c437 + _c438 + _c445 + _c447 + _c448 + _c449))
     out[..., 6, 4] = 1j*_c464
     out[..., 6, 6] = _c465
     out[..., 7, 4] = -_c464
@@ -978,12 +1171,14 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     out[..., 8, 1] = _c468
     out[..., 8, 2] = _c470
     out[..., 8, 3] = _c470
-    out[..., 8, 8] = _c474*_c476 - _c476*_c477 - _c481*_c483 + _c481*_c487 - _c484*_c485 + _c484*_c486 + _c495*_c496 - _c495*_c497 + _c509*_c510 - _c509*_c514 - _c511*_c512 + _c511*_c513 + dOmega*(4*_c106*_c126*_c20*_c44*_c471*_c488*nu*q - _c117*_c565 + (1/2)*_c126*_c127*_c38*_c41*_c482*_c523 - 1/2*_c127*_c336*_c38*_c41*_c482*_c523 - _c128*_c543*_c544 - _c162*_c20*_c201*_c367*_c44*_c471*_c488 - _c337*_c544*_c545 + (1/2)*_c348*_c38*_c41*_c482*_c521 + (1/2)*_c358*_c38*_c41*_c482*_c520 + (1/4)*_c363*_c38*_c44*_c471*_c541 - 1/4*_c365*_c38*_c44*_c471*_c538 - 1/2*_c38*_c41*_c482*_c51*_c521 - 1/2*_c38*_c41*_c482*_c520 + (1/4)*_c38*_c44*_c471*_c538 - 1/4*_c38*_c44*_c471*_c541*_c56 - _c407*_c568 - _c450*_c482*_c553 - _c530*_c532 - _c531*_c567 - _c531*_c570 - _c532*_c540 + _c544*_c552 - _c544*_c554 - _c544*_c555) + dq*(-_c363*_c566*_c588 + _c417*_c477*_c539 + _c425*_c568 + _c426*_c513*_c566 + _c426*_c514*_c569 - _c474*_c529*tank_depth + _c474*_c574 - _c477*_c574 + _c483*_c575 + _c485*_c578 + _c486*_c575 + _c487*_c578 - _c496*_c543*tank_depth - _c497*_c545*tank_depth - _c510*_c585 + _c512*_c587 - _c513*_c587 + _c514*_c585 + _c530*_c577 - _c530*_c579 + _c540*_c577 - _c540*_c579 - _c554*_c586 - _c555*_c586 - _c564*_c588 + _c565*_c81 + _c567*_c576 - _c567*_c588 + _c570*_c576 - _c570*_c588)
+    out[..., 8, 8] = _c474*_c476 - _c476*_c477 - _c481*_c483 + _c481*_c487 - _c484*_c485 + _c484*_c486 + _c495*_c496 - _c495*_c497 + _c509*_c510 - _c509*_c514 - _c511*_c512 + _c511*_c513 + dOmega*(_c106*_c126*_c44*_c471*_k69*q - _c117*_c565 + _c126*_c41*_c523*_k66 - _c128*_c543*_c544 + _c162*_c201*_c367*_c44*_c471*_k68 + _c336*_c41*_c523*_k67 - _c337*_c544*_c545 + _c358*_c41*_c520*_k63 + _c363*_c44*_c471*_c541*_k61 + _c365*_c44*_c471*_c538*_k64 - _c407*_c568 + _c41*_c51*_c521*_k60 + _c41*_c520*_k60 + _c41*_c521*_k62 + _c44*_c471*_c538*_k61 + _c44*_c471*_c541*_k65 + _c450*_c553*_k59 - _c530*_c532 - _c531*_c567 - _c531*_c570 - _c532*_c540 + _c544*_c552 - _c544*_c554 - _c544*_c555) + dq*(-_c363*_c566*_c588 + _c417*_c477*_c539 + _c425*_c568 + _c426*_c513*_c566 + _c426*_c514*_c569 + _c474*_c529*_k51 + _c474*_c574 - _c477*_c574 + _c483*_c575 + _c485*_c578 + _c486*_c575 + _c487*_c578 + _c496*_c543*_k51 + _c497*_c545*_k51 - _c510*_c585 + _c512*_c587 - _c513*_c587 + _c514*_c585 + _c530*_c577 - _c530*_c579 + _c540*_c577 - _c540*_c579 - _c554*_c586 - _c555*_c586 - _c564*_c588 + _c565*_c81 + _c567*_c576 - _c567*_c588 + _c570*_c576 - _c570*_c588)
     return out
 
 
-def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """M (8x8) of (F.1)-(F.3) in the local scaled bases: the Schur complement of M9."""
+def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """M (8x8) of (F.1)-(F.3) in the local scaled bases: the Schur complement of M9.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = Omega*immersion
     _c1 = 1j*_c0
@@ -1009,7 +1204,8 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c21 = _c12*_c15
     _c22 = _c20*_c21
     _c23 = Omega**4
-    _c24 = _c11*_c20*_c23*_c7
+    _k0 = _c20*_c7
+    _c24 = _c11*_c23*_k0
     _c25 = beta**4
     _c26 = q**5
     _c27 = beta**8
@@ -1020,7 +1216,9 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c32 = _c31*_c6
     _c33 = beta**2
     _c34 = _c12*_c26
-    _c35 = -2*1j*_c23*_c33*_c5*load_width*omega*q*viscosity - 2*_c25*_c26*_c5*load_width*nu*viscosity + _c29*q + _c32*q + _c33*_c34
+    _k1 = -2*_c25*_c5*load_width*nu*viscosity
+    _k2 = -2*1j*_c33*_c5*load_width*viscosity
+    _c35 = _c23*_k2*omega*q + _c26*_k1 + _c29*q + _c32*q + _c33*_c34
     _c36 = -_c13 + _c19 - _c22 + _c24 + _c35 - _c9
     _c37 = (-_c15 + _c23)**(-1.0)
     _c38 = EI**(-1.0)
@@ -1049,7 +1247,8 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c61 = _c25*q
     _c62 = _c11*_c61*_c8
     _c63 = _c60 + _c62
-    _c64 = -EI*_c20*_c26*_c56*nu + _c63
+    _k3 = -EI*_c20*_c56*nu
+    _c64 = _c26*_k3 + _c63
     _c65 = _c43 + _c48
     _c66 = numpy.exp(-_c65)
     _c67 = immersion*q
@@ -1064,7 +1263,9 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c76 = _c72*_c75
     _c77 = _c12*_c14
     _c78 = 4*_c77
-    _c79 = _c11*_c33*_c59 - _c31*_c58 + 1j*_c6*beta*omega**3 + _c72*_c78 - _c73*_c74 + _c74*_c76
+    _k4 = -_c58
+    _k5 = 1j*_c6*beta
+    _c79 = _c11*_c33*_c59 + _c31*_k4 + _c72*_c78 - _c73*_c74 + _c74*_c76 + _k5*omega**3
     _c80 = nu**(-1.0)
     _c81 = beta*immersion
     _c82 = -_c81
@@ -1086,7 +1287,8 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c98 = numpy.exp(_c50 + _c81)
     _c99 = numpy.exp(-_c53 - _c82)
     _c100 = _c20*_c26
-    _c101 = 2*_c100*_c58
+    _k6 = 2*_c58
+    _c101 = _c100*_k6
     _c102 = _c11*_c57
     _c103 = _c102*beta
     _c104 = _c103*_c26
@@ -1095,16 +1297,18 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c107 = _c23*q
     _c108 = _c103*_c107
     _c109 = _c12*_c61
-    _c110 = 4*_c109*nu
+    _k7 = 4*nu
+    _c110 = _c109*_k7
     _c111 = _c16*_c25
     _c112 = _c102*_c33
-    _c113 = -_c111*_c58 - _c112*_c15 + _c112*_c23 + _c78*nu - 2*_c92 + 2*_c93
+    _c113 = _c111*_k4 - _c112*_c15 + _c112*_c23 + _c78*nu - 2*_c92 + 2*_c93
     _c114 = _c101 + _c104 - _c105 + _c106 - _c108 - _c110 + _c113
     _c115 = (1/4)*_c70
     _c116 = -_c101 - _c104 + _c105 - _c106 + _c108 + _c110 + _c113
     _c117 = numpy.exp(_c45 + _c67)
     _c118 = numpy.exp(-_c53 - _c68)
-    _c119 = (-_c114*_c115*_c118 + _c114*_c115 + _c115*_c116*_c117 - _c115*_c116*_c51 - _c46*_c83*_c97 + _c64*_c66*_c70 - _c64*_c70*_c71 + _c66*_c79*_c84 - _c79*_c84*_c85 + _c83*_c96*_c99 - _c83*_c96 + _c83*_c97*_c98)**(-1.0)
+    _k8 = -_c51
+    _c119 = (-_c114*_c115*_c118 + _c114*_c115 + _c115*_c116*_c117 + _c115*_c116*_k8 - _c46*_c83*_c97 + _c64*_c66*_c70 - _c64*_c70*_c71 + _c66*_c79*_c84 - _c79*_c84*_c85 + _c83*_c96*_c99 - _c83*_c96 + _c83*_c97*_c98)**(-1.0)
     _c120 = _c11*_c119
     _c121 = _c120*(-_c36*_c41 + _c36*_c55 + _c42*_c47 - _c42*_c52)
     _c122 = _c121*_c3
@@ -1114,7 +1318,8 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c126 = _c121*_c125
     _c127 = immersion - length
     _c128 = Omega*_c127
-    _c129 = numpy.exp(-1j*_c128)
+    _k9 = -1j
+    _c129 = numpy.exp(_c128*_k9)
     _c130 = -numpy.exp(_c128)
     _c131 = 1j*_c2
     _c132 = _c120*_c3
@@ -1132,10 +1337,19 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c144 = _c12*_c33
     _c145 = _c26*_c8
     _c146 = 4*_c6
-    _c147 = -_c100*_c12 - _c107*_c14*_c146*nu + _c12*_c86 + _c14*_c145 + _c9*q
+    _k10 = -_c14*_c146*nu
+    _c147 = -_c100*_c12 + _c107*_k10 + _c12*_c86 + _c14*_c145 + _c9*q
     _c148 = _c41*(_c135*_c8 + _c137*_c144*_c23 + _c137*_c75*_c8 - _c140 - _c141 - _c142 - _c143 + _c147 + _c21*_c25)
-    _c149 = 2*_c137*_c23*_c25*_c5*load_width*nu*viscosity + 1j*_c137*_c23*_c33*_c5*load_width*omega*viscosity - _c140 - _c141 - _c142 - _c143 - _c147 + 1j*_c15*_c25*_c5*load_width*omega*viscosity + 2*_c23*_c30*_c5*load_width*nu*viscosity
-    _c150 = _c139*(-_c134*_c90 - _c135*_c136*_c72 - _c137*_c138 + 8*_c137*_c27*_c5*_c72*load_width*viscosity + 8*_c15*_c30*_c5*_c72*load_width*viscosity + 2*_c15*_c33*_c5*_c88*load_width*viscosity) + _c148*_c54 + _c148 + _c149*_c47 + _c149*_c52
+    _k11 = 2*_c30*_c5*load_width*nu*viscosity
+    _k12 = 1j*_c25*_c5*load_width*viscosity
+    _k13 = 2*_c25*_c5*load_width*nu*viscosity
+    _k14 = 1j*_c33*_c5*load_width*viscosity
+    _c149 = _c137*_c23*_k13 + _c137*_c23*_k14*omega - _c140 - _c141 - _c142 - _c143 - _c147 + _c15*_k12*omega + _c23*_k11
+    _k15 = -_c136*_c72
+    _k16 = 2*_c33*_c5*load_width*viscosity
+    _k17 = 8*_c27*_c5*_c72*load_width*viscosity
+    _k18 = 8*_c30*_c5*_c72*load_width*viscosity
+    _c150 = _c139*(-_c134*_c90 + _c135*_k15 - _c137*_c138 + _c137*_k17 + _c15*_c88*_k16 + _c15*_k18) + _c148*_c54 + _c148 + _c149*_c47 + _c149*_c52
     _c151 = _c133*_c150
     _c152 = _c120*_c125
     _c153 = -1j
@@ -1157,11 +1371,12 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c169 = _c137*_c94
     _c170 = _c12*_c20
     _c171 = _c137*_c170
-    _c172 = -_c10*_c18 + _c13*_c137 + _c137*_c9 + _c15*_c77 + _c168*_c23 - _c169*_c23 - _c171*_c23 - _c23*_c77
+    _k19 = -_c10
+    _c172 = _c13*_c137 + _c137*_c9 + _c15*_c77 + _c168*_c23 - _c169*_c23 - _c171*_c23 + _c18*_k19 - _c23*_c77
     _c173 = -_c157 + _c158 - _c159 - _c160 - _c162 + _c164 + _c165 + _c167 + _c172
     _c174 = _c157 - _c158 + _c159 + _c160 + _c162 - _c164 - _c165 - _c167 + _c172
     _c175 = _c173*_c41 - _c173*_c55 + _c174*_c47 - _c174*_c52
-    _c176 = -1j*_c119*_c155*_c175*_c3*omega
+    _c176 = _c119*_c155*_c175*_c3*_k9*omega
     _c177 = _c152*_c155*_c175
     _c178 = Omega**(-3.0)
     _c179 = _c25*_c89
@@ -1178,10 +1393,14 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c190 = _c189*_c23
     _c191 = _c111*_c17
     _c192 = _c21*_c33
-    _c193 = -_c146*_c15*_c28 + _c191*_c23 + _c192*_c23 + _c23*_c29 - _c23*_c32
+    _k20 = -_c146*_c28
+    _c193 = _c15*_k20 + _c191*_c23 + _c192*_c23 + _c23*_c29 - _c23*_c32
     _c194 = _c41*(_c180 + _c181 + _c182 - _c183 - _c185 - _c187 + _c188 - _c190 + _c193)
     _c195 = -_c180 - _c181 - _c182 + _c183 + _c185 + _c187 - _c188 + _c190 + _c193
-    _c196 = _c139*(-_c134*_c179 - _c136*_c23*_c73 - _c138*_c15 + 2*_c15*_c25*_c5*_c88*load_width*viscosity + 16*_c15*_c27*_c5*_c72*load_width*viscosity) + _c194*_c54 + _c194 + _c195*_c47 + _c195*_c52
+    _k21 = -_c136*_c73
+    _k22 = 2*_c25*_c5*load_width*viscosity
+    _k23 = 16*_c27*_c5*_c72*load_width*viscosity
+    _c196 = _c139*(-_c134*_c179 - _c138*_c15 + _c15*_c88*_k22 + _c15*_k23 + _c23*_k21) + _c194*_c54 + _c194 + _c195*_c47 + _c195*_c52
     _c197 = _c178*_c196
     _c198 = _c163*_c25
     _c199 = _c198*_c69
@@ -1191,7 +1410,8 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c203 = _c202*_c85
     _c204 = _c202*numpy.exp(-_c65 - _c81)
     _c205 = _c161*q
-    _c206 = -1j*_c14*_c5*load_width*omega*viscosity + _c168
+    _k24 = -1j*_c14*_c5*load_width*viscosity
+    _c206 = _c168 + _k24*omega
     _c207 = _c109 - _c205 + _c206
     _c208 = _c40*numpy.exp(_c82)
     _c209 = -_c109 + _c205 + _c206
@@ -1207,7 +1427,7 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c219 = _c117*_c215
     _c220 = _c118*_c215
     _c221 = -_c199*_c200 + _c199*_c71 + _c201*_c203 - _c201*_c204 + _c207*_c208 - _c207*_c212 - _c209*_c210 + _c209*_c211 - _c214*_c216 + _c214*_c220 + _c217*_c218 - _c217*_c219
-    _c222 = -1j*_c119*_c155*_c221*_c3*omega
+    _c222 = _c119*_c155*_c221*_c3*_k9*omega
     _c223 = _c152*_c155*_c221
     _c224 = _c191*_c69
     _c225 = -_c146*_c73 - _c179
@@ -1216,14 +1436,33 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     _c228 = -_c184 + _c226 + _c227
     _c229 = _c184 - _c226 + _c227
     _c230 = _c186 + _c189
-    _c231 = 2*_c15*_c25*_c5*load_width*nu*viscosity + 1j*_c15*_c33*_c5*load_width*omega*viscosity - _c230
+    _c231 = _c15*_k13 + _c15*_k14*omega - _c230
     _c232 = _c191 + _c192 + _c230
     _c233 = -_c200*_c224 + _c203*_c225 + _c204*_c225 + _c208*_c228 + _c210*_c229 + _c211*_c229 + _c212*_c228 + _c216*_c231 + _c218*_c232 + _c219*_c232 + _c220*_c231 - _c224*_c71
     _c234 = _c178*_c233
-    _c235 = -Omega*_c127
+    _k25 = -_c127
+    _c235 = Omega*_k25
     _c236 = numpy.exp(1j*_c235)
     _c237 = numpy.exp(-_c235)
-    out = numpy.zeros(shape + (8, 8), dtype=numpy.complex128)
+    if out is None:
+        out = numpy.zeros(shape + (8, 8), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 4, 4] = 0
+        out[..., 4, 5] = 0
+        out[..., 4, 6] = 0
+        out[..., 4, 7] = 0
+        out[..., 5, 4] = 0
+        out[..., 5, 5] = 0
+        out[..., 5, 6] = 0
+        out[..., 5, 7] = 0
+        out[..., 6, 0] = 0
+        out[..., 6, 1] = 0
+        out[..., 6, 2] = 0
+        out[..., 6, 3] = 0
+        out[..., 7, 0] = 0
+        out[..., 7, 1] = 0
+        out[..., 7, 2] = 0
+        out[..., 7, 3] = 0
     out[..., 0, 0] = _c122 + _c2
     out[..., 0, 1] = _c122 + 1
     out[..., 0, 2] = _c124 + _c126
@@ -1275,46 +1514,67 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """log D - log det(M9), D = den(Phi) sin(beta x0) Upsilon det M / immersion, entire."""
+def log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """log D - log det(M9), D = den(Phi) sin(beta x0) Upsilon det M / immersion, entire.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = Omega*length
-    out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = _c0 - 1j*_c0 + beta*tank_depth + q*tank_depth + 12*numpy.log(Omega) - 4*numpy.log(2) + 1j*numpy.pi
+    _k0 = -1j
+    _k1 = beta*tank_depth - 4*numpy.log(2) + 1j*numpy.pi
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c0*_k0 + _c0 + _k1 + q*tank_depth + 12*numpy.log(Omega)
     return out
 
 
-def log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(log_scale)/d(omega)."""
+def log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(log_scale)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dOmega*(length - 1j*length + 12/Omega) + dq*tank_depth
+    _k0 = length - 1j*length
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = dOmega*(_k0 + 12/Omega) + dq*tank_depth
     return out
 
 
-def paper_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """log det M (paper's global bases, (F.3)) - log det(frequency_matrix); also the scaling of the in-vacuo block M9[:8, :8]."""
+def paper_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """log det M (paper's global bases, (F.3)) - log det(frequency_matrix); also the scaling of the in-vacuo block M9[:8, :8].
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = Omega*length
-    out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = _c0 - 1j*_c0 + 12*numpy.log(Omega) - 4*numpy.log(2) + 1j*numpy.pi
+    _k0 = -1j
+    _k1 = -4*numpy.log(2) + 1j*numpy.pi
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c0*_k0 + _c0 + _k1 + 12*numpy.log(Omega)
     return out
 
 
-def paper_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(paper_log_scale)/d(omega)."""
+def paper_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(paper_log_scale)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dOmega*(length - 1j*length + 12/Omega)
+    _k0 = length - 1j*length
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = dOmega*(_k0 + 12/Omega)
     return out
 
 
-def wet_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Row r(y) with u1(y) = r(y) . X on the wetted segment (tip <= y <= H), X M9's null vector."""
+def wet_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Row r(y) with u1(y) = r(y) . X on the wetted segment (tip <= y <= H), X M9's null vector.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, )
-    _c0 = Omega*(immersion - tank_depth + y)
+    _k0 = immersion - tank_depth
+    _c0 = Omega*(_k0 + y)
     _c1 = Omega*(-tank_depth + y)
     _c2 = beta*tank_depth
     _c3 = q*y
@@ -1324,20 +1584,23 @@ def wet_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid,
     _c7 = beta**4
     _c8 = load_width*viscosity*numpy.cos(beta*position)
     _c9 = 2*nu
-    _c10 = _c7*_c8*_c9*q
+    _k1 = _c7*_c8*_c9
+    _c10 = _k1*q
     _c11 = _c10*_c4*_c6
     _c12 = q*tank_depth
     _c13 = 2*_c12
     _c14 = -_c3
     _c15 = _c8*beta**5
-    _c16 = 4*_c15*nu**2 + _c8*beta*omega**2
+    _k2 = _c8*beta
+    _c16 = 4*_c15*nu**2 + _k2*omega**2
     _c17 = beta*y
     _c18 = (1/2)*_c4
     _c19 = _c18/(_c5 - _c7)
     _c20 = _c19/nu
     _c21 = 2*_c2
     _c22 = -_c17
-    _c23 = 1j*_c8*omega
+    _k3 = 1j*_c8
+    _c23 = _k3*omega
     _c24 = _c23*beta**2*q
     _c25 = -_c24
     _c26 = _c15*_c9
@@ -1354,32 +1617,52 @@ def wet_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid,
     _c37 = _c18*_c6
     _c38 = _c10 + _c24 + _c34
     _c39 = _c12 + _c3
-    out = numpy.zeros(shape + (9,), dtype=numpy.complex128)
+    _k4 = -1j
+    if out is None:
+        out = numpy.zeros(shape + (9,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 4] = 0
+        out[..., 5] = 0
+        out[..., 6] = 0
+        out[..., 7] = 0
     out[..., 0] = numpy.exp(1j*_c0)
-    out[..., 1] = numpy.exp(-1j*_c1)
+    out[..., 1] = numpy.exp(_c1*_k4)
     out[..., 2] = numpy.exp(-_c0)
     out[..., 3] = numpy.exp(_c1)
     out[..., 8] = _c11*numpy.exp(-_c2 - _c3) - _c11*numpy.exp(-_c13 - _c14 - _c2) + _c16*_c20*numpy.exp(-_c12 - _c17) - _c16*_c20*numpy.exp(-_c12 - _c21 - _c22) + _c19*_c29*numpy.exp(-_c13 - _c33) - _c19*_c29*numpy.exp(-_c30) - _c19*_c32*numpy.exp(-_c13 - _c30) + _c19*_c32*numpy.exp(-_c33) + _c35*_c37*numpy.exp(-_c21 - _c39) - _c35*_c37*numpy.exp(-_c36) + _c37*_c38*numpy.exp(-_c21 - _c36) - _c37*_c38*numpy.exp(-_c39)
     return out
 
 
-def dry_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Row r(y) with u2(y) = r(y) . X on the dry segment (H <= y <= clamp)."""
+def dry_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Row r(y) with u2(y) = r(y) . X on the dry segment (H <= y <= clamp).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, )
     _c0 = Omega*(-tank_depth + y)
-    _c1 = Omega*(immersion - length - tank_depth + y)
-    out = numpy.zeros(shape + (9,), dtype=numpy.complex128)
+    _k0 = immersion - length - tank_depth
+    _c1 = Omega*(_k0 + y)
+    _k1 = -1j
+    if out is None:
+        out = numpy.zeros(shape + (9,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+        out[..., 1] = 0
+        out[..., 2] = 0
+        out[..., 3] = 0
+        out[..., 8] = 0
     out[..., 4] = numpy.exp(1j*_c0)
-    out[..., 5] = numpy.exp(-1j*_c1)
+    out[..., 5] = numpy.exp(_c1*_k1)
     out[..., 6] = numpy.exp(-_c0)
     out[..., 7] = numpy.exp(_c1)
     return out
 
 
-def fluid_field(omega, n, x, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """(psi, vx, vy) at (x, y) per unit of the ninth unknown of M9, (23)-(27)."""
+def fluid_field(omega, n, x, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """(psi, vx, vy) at (x, y) per unit of the ninth unknown of M9, (23)-(27).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     x = numpy.asarray(x, dtype=numpy.float64)
     y = numpy.asarray(y, dtype=numpy.float64)
@@ -1441,24 +1724,31 @@ def fluid_field(omega, n, x, y, E, rho_beam, width, thickness, length, rho_fluid
     _c54 = numpy.cos(_c3)
     _c55 = _c22*_c54
     _c56 = (1/2)*_c55
-    _c57 = (1/2)*_c54*_c6*q
+    _k0 = (1/2)*_c6
+    _c57 = _c54*_k0*q
     _c58 = _c56 - _c57
     _c59 = _c18*_c54
     _c60 = _c24*_c59
     _c61 = -_c55 - 1/2*_c60
     _c62 = _c56 + _c57
-    _c63 = _c5*_c59 + 2*_c54*beta**5*nu
-    _c64 = _c27*(2*_c21*_c54*nu*q + 1j*_c24*_c54*omega*q - _c63)
+    _k1 = 2*beta**5*nu
+    _c63 = _c5*_c59 + _c54*_k1
+    _k2 = 2*_c21*nu
+    _k3 = 1j*_c24
+    _c64 = _c27*(_c54*_k2*q + _c54*_k3*omega*q - _c63)
     _c65 = _c27*(2*_c55*q + _c60*q + _c63)
-    out = numpy.zeros(shape + (3,), dtype=numpy.complex128)
+    if out is None:
+        out = numpy.zeros(shape + (3,), dtype=numpy.complex128)
     out[..., 0] = _c13 + _c15*_c28 + _c28*_c34 + _c30*_c31 + _c31*_c33 + _c8
     out[..., 1] = _c13*q + _c15*_c52 + _c30*_c53 - _c33*_c53 - _c34*_c52 - _c38*_c41 + _c41*_c49 - _c42*_c43 + _c43*_c47 + _c45*_c46 - _c46*_c48 - _c8*q
     out[..., 2] = -_c12*_c55 + _c15*_c64 - _c2*_c55 + _c30*_c65 + _c33*_c65 + _c34*_c64 + _c38*_c58 + _c42*_c61 + _c45*_c62 + _c47*_c61 + _c48*_c62 + _c49*_c58
     return out
 
 
-def rigid_tank_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """The tank with no beam (4x4): no slip at y = 0, sigma_yy = sigma_xy = 0 at y = H; columns A, q B, C, D."""
+def rigid_tank_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """The tank with no beam (4x4): no slip at y = 0, sigma_yy = sigma_xy = 0 at y = H; columns A, q B, C, D.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = -beta
     _c1 = 1j*beta
@@ -1472,28 +1762,42 @@ def rigid_tank_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid
     _c9 = beta**2
     _c10 = _c2*_c9
     _c11 = _c10*_c8
-    _c12 = omega*viscosity/nu
+    _k0 = viscosity/nu
+    _c12 = _k0*omega
     _c13 = numpy.sinh(_c7)
     _c14 = _c10*_c13
     _c15 = 1j*viscosity
-    out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    _k1 = -_c2*beta
+    _k2 = -2*_c1
+    _k3 = 1j*_c8
+    _k4 = -_c13
+    _k5 = _c15*_c9
+    if out is None:
+        out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 0] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 2] = 0
     out[..., 0, 1] = 1j
     out[..., 0, 2] = _c0
     out[..., 1, 0] = _c0
     out[..., 1, 3] = _c1
-    out[..., 2, 0] = -_c2*_c5*beta
-    out[..., 2, 1] = -2*_c1*_c6
-    out[..., 2, 2] = _c11 + 1j*_c12*_c8
-    out[..., 2, 3] = -_c12*_c13 + 1j*_c14
+    out[..., 2, 0] = _c5*_k1
+    out[..., 2, 1] = _c6*_k2
+    out[..., 2, 2] = _c11 + _c12*_k3
+    out[..., 2, 3] = _c12*_k4 + 1j*_c14
     out[..., 3, 0] = _c6*_c9 + _c6*q**2
-    out[..., 3, 1] = _c15*_c4*_c9/q + _c15*_c5
+    out[..., 3, 1] = _c15*_c5 + _c4*_k5/q
     out[..., 3, 2] = -_c14
     out[..., 3, 3] = -1j*_c11
     return out
 
 
-def rigid_tank_determinant(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """det(rigid_tank_matrix) exp(-(q + beta) H), every exponential bounded."""
+def rigid_tank_determinant(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """det(rigid_tank_matrix) exp(-(q + beta) H), every exponential bounded.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = nu**(-1.0)
     _c1 = beta*tank_depth
@@ -1503,7 +1807,8 @@ def rigid_tank_determinant(omega, n, E, rho_beam, width, thickness, length, rho_
     _c5 = 6*_c4
     _c6 = _c5*beta**5
     _c7 = beta**3
-    _c8 = 1j*_c3*omega
+    _k0 = 1j*_c3
+    _c8 = _k0*omega
     _c9 = _c7*_c8
     _c10 = q**2
     _c11 = 2*_c4
@@ -1514,19 +1819,24 @@ def rigid_tank_determinant(omega, n, E, rho_beam, width, thickness, length, rho_
     _c16 = _c9*q
     _c17 = _c14*_c8*beta
     _c18 = beta**4
-    _c19 = _c10*_c18*_c5 + _c10*_c8*beta**2 + _c11*beta**6 + _c18*_c8
-    _c20 = (1/4)*_c0/q
+    _k1 = _c18*_c5
+    _c19 = _c10*_c8*beta**2 + _c10*_k1 + _c11*beta**6 + _c18*_c8
+    _k2 = (1/4)*_c0
+    _c20 = _k2/q
     _c21 = _c20*(-_c13 - _c15 - _c16 - _c17 + _c19)
     _c22 = 2*_c1
     _c23 = _c20*(-_c13 - _c15 - _c16 - _c17 - _c19)
     _c24 = 2*_c2
-    out = numpy.zeros(shape, dtype=numpy.complex128)
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
     out[...] = _c0*(_c10*_c12 + _c6 + 2*_c9)*numpy.exp(-_c1 - _c2) + _c21*numpy.exp(-_c22 - _c24) + _c21 + _c23*numpy.exp(-_c24) + _c23*numpy.exp(-_c22)
     return out
 
 
-def rigid_tank_determinant_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(rigid_tank_determinant)/d(omega)."""
+def rigid_tank_determinant_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(rigid_tank_determinant)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = nu**(-1.0)
     _c1 = beta*tank_depth
@@ -1538,7 +1848,8 @@ def rigid_tank_determinant_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c7 = _c4*_c6
     _c8 = _c7*q
     _c9 = q**3
-    _c10 = _c6*_c9*beta
+    _k0 = _c6*beta
+    _c10 = _c9*_k0
     _c11 = beta**4
     _c12 = _c11*_c6
     _c13 = beta**2
@@ -1563,10 +1874,13 @@ def rigid_tank_determinant_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c32 = 2*_c28
     _c33 = _c32*_c4
     _c34 = _c0*tank_depth
-    _c35 = 12*_c11*_c28*q
-    _c36 = 2*_c13*_c6*omega*q
+    _k1 = 12*_c11*_c28
+    _c35 = _k1*q
+    _k2 = 2*_c13*_c6
+    _c36 = _k2*omega*q
     _c37 = _c14*_c29
-    _c38 = 3*_c15*beta*omega + _c30 + _c31 + _c37*_c4
+    _k3 = 3*beta
+    _c38 = _c15*_k3*omega + _c30 + _c31 + _c37*_c4
     _c39 = _c35 + _c36 - _c38
     _c40 = -_c35 - _c36 - _c38
     _c41 = _c30*q
@@ -1579,23 +1893,37 @@ def rigid_tank_determinant_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c48 = _c46*_c47
     _c49 = -_c41 - _c42 - _c43 - _c44 - _c45
     _c50 = _c47*_c49
-    _c51 = (1/2)*_c18*_c34
-    out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = 2*_c0*_c3*_c7 + _c21*_c27 + _c21 + _c23*_c24 + _c24*_c26 + dq*((1/4)*_c0*_c18*_c23*_c40 + (1/4)*_c0*_c18*_c26*_c40 + (1/4)*_c0*_c18*_c27*_c39 + (1/4)*_c0*_c18*_c39 - _c23*_c50 - _c26*_c49*_c51 - _c26*_c50 - _c27*_c46*_c51 - _c27*_c48 - _c3*_c34*(_c14*_c33 + _c30 + 2*_c31) + 4*_c3*_c4*_c5*q - _c48)
+    _k4 = (1/2)*_c34
+    _c51 = _c18*_k4
+    _k5 = -_c23
+    _k6 = -_c34
+    _k7 = (1/4)*_c0
+    _k8 = 4*_c4*_c5
+    _k9 = (1/4)*_c0*_c23
+    _k10 = 2*_c0*_c7
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c21*_c27 + _c21 + _c23*_c24 + _c24*_c26 + _c3*_k10 + dq*(_c18*_c26*_c40*_k7 + _c18*_c27*_c39*_k7 + _c18*_c39*_k7 + _c18*_c40*_k9 - _c26*_c49*_c51 - _c26*_c50 - _c27*_c46*_c51 - _c27*_c48 + _c3*_k6*(_c14*_c33 + _c30 + 2*_c31) + _c3*_k8*q - _c48 + _c50*_k5)
     return out
 
 
-def rigid_tank_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """(q + beta) H: log det(rigid_tank_matrix) - log rigid_tank_determinant."""
+def rigid_tank_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """(q + beta) H: log det(rigid_tank_matrix) - log rigid_tank_determinant.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    out = numpy.zeros(shape, dtype=numpy.complex128)
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
     out[...] = tank_depth*(beta + q)
     return out
 
 
-def rigid_tank_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(rigid_tank_log_scale)/d(omega)."""
+def rigid_tank_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(rigid_tank_log_scale)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    out = numpy.zeros(shape, dtype=numpy.complex128)
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
     out[...] = dq*tank_depth
     return out

@@ -176,3 +176,30 @@ def test_paper_log_derivative_matches_finite_differences():
         fd = (model.log_paper_determinant(omega + h, n) - model.log_paper_determinant(omega - h, n)) / (2 * h)
         fd = fd.real + 1j * np.angle(np.exp(1j * fd.imag * 2 * h)) / (2 * h)
         assert abs(model.log_derivative_paper(omega, n) - fd) <= 1e-5 * abs(fd)
+
+
+def test_blocked_evaluation_fills_every_entry():
+    """TankModel evaluates long batches in blocks written into one array (``out=``): the
+    result equals one unblocked call, structural zeros included, even over a stale buffer."""
+    model = TankModel()
+    rng = np.random.default_rng(7)
+    omegas = rng.uniform(1, 2000, 3 * model.CHUNK + 5) + 1j * rng.uniform(0, 200, 3 * model.CHUNK + 5)
+    blocked = model.augmented_matrix(omegas, 2)
+    whole = load("tank").augmented_matrix(omegas, 2, *model.parameters.as_arguments())
+    assert np.array_equal(blocked, whole)
+    stale = np.full_like(whole, np.nan)
+    load("tank").augmented_matrix(omegas, 2, *model.parameters.as_arguments(), out=stale)
+    assert np.array_equal(stale, whole)
+
+
+def test_phi_mixes_series_and_recursion(mp_module):
+    """_phi uses the series where |x| < 1 and the recursion elsewhere, in one array: both
+    agree with the mpmath twin's phi at 1e-14 on either side of |x| = 1."""
+    rng = np.random.default_rng(3)
+    x = rng.uniform(0.2, 3, 40) * np.exp(2j * np.pi * rng.uniform(size=40))
+    generated = load("tank")._phi
+    for k in (1, 2):
+        values = generated(k, x)
+        reference = np.array([complex(mp_module._phi(k, xi)) for xi in x])
+        assert np.max(np.abs(values / reference - 1)) < 1e-14
+        assert np.array_equal(values[:3], [generated(k, xi) for xi in x[:3]])

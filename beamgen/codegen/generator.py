@@ -13,7 +13,11 @@ from pathlib import Path
 import jinja2
 import sympy as sp
 
+from ..derive import symbols as s
 from .printers import GeneratedMpmathPrinter, GeneratedNumPyPrinter
+
+# Symbols that vary along a batch in every module: omega and its branches.
+POINTWISE = (s.omega, s.Omega, s.q, s.dOmega, s.dq)
 
 
 @dataclass(frozen=True)
@@ -36,6 +40,9 @@ class ModuleSpec:
     derived: tuple[tuple[sp.Symbol, sp.Expr], ...]  # assigned first, in this order
     functions: tuple[GeneratedFunction, ...]
     indexed: bool = True  # functions take the fluid wavenumber index n after omega (and q is defined)
+    # arguments that change from point to point in a batch (omega, the branches, coordinates
+    # come on top); the rest are one value per call, so their products are formed once
+    pointwise: tuple[sp.Symbol, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -45,8 +52,45 @@ class RenderedFunction:
     extra: tuple[str, ...]
     assignments: tuple[tuple[str, str], ...]
     entries: tuple[tuple[tuple[int, ...], str], ...]  # (index, code); index () for scalars
+    zeros: tuple[tuple[int, ...], ...]  # indices of the structural zeros of a matrix
     shape: tuple[int, ...]
     operations: int
+
+
+def hoist_per_call_factors(
+    replacements: list[tuple[sp.Symbol, sp.Expr]], reduced: list[sp.Expr], pointwise: set[sp.Symbol]
+) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
+    """Rewrite cse output so that, in every product and sum, the factors (terms) that do not
+    depend on ``pointwise`` symbols are combined into one new symbol ``_k<i>`` first.
+
+    NumPy evaluates ``2*a*arr*b*c`` left to right, one array pass per factor after the first
+    array; ``_k0*arr`` with ``_k0 = 2*a*b*c`` is one pass. Exact algebra, only the order of
+    the roundings changes."""
+    varying = set(pointwise)
+    hoisted: dict[sp.Expr, sp.Symbol] = {}
+    out: list[tuple[sp.Symbol, sp.Expr]] = []
+
+    def rewrite(expr: sp.Expr) -> sp.Expr:
+        if expr.is_Atom:
+            return expr
+        expr = expr.func(*(rewrite(a) for a in expr.args))
+        if not (expr.is_Mul or expr.is_Add):
+            return expr
+        fixed = [a for a in expr.args if not (a.free_symbols & varying)]
+        if len(fixed) < 2 or len(fixed) == len(expr.args):
+            return expr
+        group = expr.func(*fixed)
+        if group not in hoisted:
+            hoisted[group] = sp.Symbol(f"_k{len(hoisted)}")
+            out.append((hoisted[group], group))
+        return expr.func(hoisted[group], *(a for a in expr.args if a.free_symbols & varying))
+
+    for sym, expr in replacements:
+        expr = rewrite(expr)
+        out.append((sym, expr))
+        if expr.free_symbols & varying:
+            varying.add(sym)
+    return out, [rewrite(e) for e in reduced]
 
 
 class ModuleGenerator:
@@ -55,6 +99,7 @@ class ModuleGenerator:
     template: str = ""
     printer_class: type = GeneratedNumPyPrinter
     suffix: str = ""
+    hoist: bool = False  # form per-call subproducts once (see hoist_per_call_factors)
 
     def __init__(self, template_dir: Path) -> None:
         self.environment = jinja2.Environment(
@@ -69,7 +114,7 @@ class ModuleGenerator:
     def filename(self, spec: ModuleSpec) -> str:
         return f"{spec.name}{self.suffix}.py"
 
-    def render_function(self, function: GeneratedFunction) -> RenderedFunction:
+    def render_function(self, function: GeneratedFunction, pointwise: frozenset[sp.Symbol] = frozenset()) -> RenderedFunction:
         printer = self.printer_class()
         value = function.value
         if isinstance(value, sp.MatrixBase) and value.shape[0] == 1:  # a row: a vector-valued function
@@ -87,16 +132,23 @@ class ModuleGenerator:
             symbols=sp.numbered_symbols("_c"),
             order="canonical",
         )
+        if self.hoist:
+            replacements, reduced = hoist_per_call_factors(replacements, reduced, pointwise | set(function.extra))
         operations = sum(sp.count_ops(e) for _, e in replacements) + sum(sp.count_ops(e) for e in reduced)
         assignments = tuple((printer.doprint(sym), printer.doprint(expr)) for sym, expr in replacements)
         entries = tuple((index, printer.doprint(expr)) for (index, _), expr in zip(nonzero, reduced))
         extra = tuple(printer.doprint(e) for e in function.extra)
-        return RenderedFunction(function.name, function.doc, extra, assignments, entries, shape, operations)
+        zeros = tuple(index for index, expr in indexed if expr == 0)
+        return RenderedFunction(function.name, function.doc, extra, assignments, entries, zeros, shape, operations)
 
     def render(self, spec: ModuleSpec) -> tuple[str, dict[str, int]]:
         """The module's source, and the operation count of each function after cse."""
         printer = self.printer_class()
-        functions = [self.render_function(f) for f in spec.functions]
+        pointwise = set(POINTWISE) | set(spec.pointwise)
+        for sym, expr in spec.derived:
+            if expr.free_symbols & pointwise:
+                pointwise.add(sym)
+        functions = [self.render_function(f, frozenset(pointwise)) for f in spec.functions]
         source = self.environment.get_template(self.template).render(
             title=spec.title,
             template=self.template,
@@ -115,6 +167,7 @@ class NumpyModuleGenerator(ModuleGenerator):
     template = "numpy_module.py.jinja"
     printer_class = GeneratedNumPyPrinter
     suffix = ""
+    hoist = True
 
 
 class MpmathModuleGenerator(ModuleGenerator):

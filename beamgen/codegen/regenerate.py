@@ -121,6 +121,7 @@ def strip_spec() -> ModuleSpec:
         derived=derived,
         functions=functions,
         indexed=False,
+        pointwise=(s.hydro_re, s.hydro_im),  # Gamma follows omega in a batch
     )
 
 
