@@ -13,6 +13,7 @@ exit with status 2.
 from __future__ import annotations
 
 import argparse
+import collections
 import json
 import math
 import sys
@@ -298,9 +299,10 @@ def run_sweep(args: argparse.Namespace) -> int:
         write_table(rows, names, args.out)
     if args.plot:
         plot(rows, names, args.plot)
-    bad = sum(r["status"] != "ok" for r in rows)
-    print(f"sweep: {len(rows)} rows ({total} points x {args.modes} modes), "
-          f"{bad} not converged" + (f"; wrote {args.out}" if args.out else "") + (f", {args.plot}" if args.plot else ""))
+    tally = collections.Counter(r["status"] for r in rows if r["status"] != "ok")
+    failures = ", ".join(f"{count} {status}" for status, count in sorted(tally.items())) or "none failed"
+    print(f"sweep: {len(rows)} rows ({total} points x {args.modes} modes), {failures}"
+          + (f"; wrote {args.out}" if args.out else "") + (f", {args.plot}" if args.plot else ""))
     return 0
 
 

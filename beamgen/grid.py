@@ -57,17 +57,17 @@ def outer_points(ranges: list[Vary]) -> Iterator[dict[str, float]]:
         yield {r.name: float(v) for r, v in zip(ranges[:-1], combination)}
 
 
-def _rows(point: dict[str, float], inner: Vary, omegas: np.ndarray, ok: np.ndarray, status: str) -> list[dict]:
+def _rows(point: dict[str, float], inner: Vary, omegas: np.ndarray, status: np.ndarray) -> list[dict]:
     rows = []
     for i, value in enumerate(inner.values):
         for k in range(omegas.shape[1]):
             w = omegas[i, k]
-            good = bool(ok[i, k])
+            good = status[i, k] == "ok"
             rows.append({**point, inner.name: float(value), "mode": k + 1,
                          "omega_re": w.real if good else math.nan, "omega_im": w.imag if good else math.nan,
                          "frequency_hz": w.real / (2 * math.pi) if good else math.nan,
                          "quality_factor": w.real / (2 * w.imag) if good and w.imag != 0 else math.nan,
-                         "status": "ok" if good else status})
+                         "status": str(status[i, k])})
     return rows
 
 
@@ -77,14 +77,14 @@ def _tank_track(parameters, inner: Vary, modes: int) -> tuple[np.ndarray, np.nda
 
     start = solve(parameters, modes).modes
     result = track(parameters, inner.name, inner.values, start)
-    return result.omega, result.converged
+    return result.omega, result.status
 
 
 def _strip_track(parameters, inner: Vary, modes: int) -> tuple[np.ndarray, np.ndarray]:
     from .strip import track
 
     omegas = track(parameters, inner.name, inner.values, list(range(1, modes + 1)))
-    return omegas, np.isfinite(omegas)
+    return omegas, np.where(np.isfinite(omegas), "ok", "no-convergence")
 
 
 TRACKS: dict[str, Callable] = {"tank": _tank_track, "strip": _strip_track}
@@ -95,12 +95,12 @@ def sweep_point(model: str, base: BeamInFluid, point: dict[str, float], inner: V
     (a bad parameter value, no convergence) becomes that point's status, not an exception."""
     try:
         parameters = replace(base, **point, **{inner.name: inner.values[0]})
-        omegas, ok = TRACKS[model](parameters, inner, modes)
-        return _rows(point, inner, omegas, ok, "no-convergence")
+        omegas, status = TRACKS[model](parameters, inner, modes)
+        return _rows(point, inner, omegas, status)
     except (ParameterError, ArithmeticError, RuntimeError, np.linalg.LinAlgError) as exc:
         empty = np.full((len(inner.values), modes), np.nan, dtype=complex)
         reason = str(exc).splitlines()[0][:120] if str(exc) else type(exc).__name__
-        return _rows(point, inner, empty, np.zeros(empty.shape, bool), f"failed: {reason}")
+        return _rows(point, inner, empty, np.full(empty.shape, f"failed: {reason}"))
 
 
 def write_table(rows: list[dict], names: list[str], path: Path) -> None:

@@ -11,6 +11,7 @@ search succeeds only when every counted zero has been found.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -70,6 +71,44 @@ class Winding:
     evaluations: int
 
 
+def _phase_steps(step: Array, logs: Array, dlogs: Array) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """The change of arg f over each step of a sampled path (along the last axis), and
+    which steps are unresolved: where the sampled change of log f and the trapezoidal
+    integral of f'/f over the step differ by more than 0.3 (phase or modulus), or the step
+    turns by more than 1."""
+    trap = 0.5 * (dlogs[..., 1:] + dlogs[..., :-1]) * step
+    jump = np.diff(logs, axis=-1)
+    phase = np.angle(np.exp(1j * jump.imag))
+    bad = (np.abs(phase - trap.imag) > 0.3) | (np.abs(jump.real - trap.real) > 0.3) | (np.abs(trap) > 1.0)
+    return phase, bad
+
+
+def circle_counts(log_f: Callable[[Array, NDArray[np.intp]], Array], dlog_f: Callable[[Array, NDArray[np.intp]], Array],
+                  centres: Array, radii: NDArray[np.float64], points: int = 32,
+                  max_points: int = 1024) -> NDArray[np.int64]:
+    """Zeros of f inside each circle |z - centres[i]| = radii[i], all circles in one batch.
+
+    ``log_f(z, rows)`` and ``dlog_f(z, rows)`` take z of shape (len(rows), K), row j on the
+    circle ``rows[j]``, so that f may differ from circle to circle. A circle whose samples
+    fail the resolution test of :func:`winding_number` is sampled again with twice the
+    points; -1 where it is still unresolved at ``max_points`` or the count is not an integer."""
+    counts = np.full(centres.shape, -1, dtype=np.int64)
+    rows = np.arange(centres.size)
+    while rows.size and points <= max_points:
+        turn = np.exp(2j * np.pi * np.arange(points + 1) / points)
+        turn[-1] = 1.0
+        path = centres[rows, None] + radii[rows, None] * turn
+        with np.errstate(all="ignore"):
+            logs, dlogs = log_f(path, rows), dlog_f(path, rows)
+        phase, bad = _phase_steps(np.diff(path, axis=-1), logs, dlogs)
+        done = np.isfinite(logs).all(axis=-1) & np.isfinite(dlogs).all(axis=-1) & ~bad.any(axis=-1)
+        total = phase.sum(axis=-1) / (2 * np.pi)
+        whole = done & (np.abs(total - np.round(total)) <= 0.1)
+        counts[rows[whole]] = np.round(total[whole]).astype(np.int64)
+        rows, points = rows[~done], 2 * points
+    return counts
+
+
 def winding_number(function: LogAnalytic, vertices: list[complex], per_edge: int = 16,
                    max_points: int = 200_000) -> Winding:
     """Zeros minus poles of f inside the polygon (counter-clockwise vertices)."""
@@ -83,10 +122,7 @@ def winding_number(function: LogAnalytic, vertices: list[complex], per_edge: int
         if not (np.isfinite(logs).all() and np.isfinite(dlogs).all()):
             raise ContourError("f or f'/f is not finite on the contour")
         step = np.diff(path)
-        trap = 0.5 * (dlogs[1:] + dlogs[:-1]) * step
-        jump = np.diff(logs)
-        phase = np.angle(np.exp(1j * jump.imag))
-        bad = (np.abs(phase - trap.imag) > 0.3) | (np.abs(jump.real - trap.real) > 0.3) | (np.abs(trap) > 1.0)
+        phase, bad = _phase_steps(step, logs, dlogs)
         if not bad.any():
             break
         if path.size + bad.sum() > max_points:

@@ -3,8 +3,12 @@
 Each mode keeps its fluid index n. From one parameter value to the next, the root is
 predicted by a secant step through the last two roots in (log parameter, log omega) and
 corrected by Newton steps on D/D' (all tracked modes in one batched evaluation per step).
-Where Newton fails the step is halved, up to five times. A point still not converged is
-recorded with status "no-convergence" and the mode keeps its last root as the next
+Each step is certified by the argument principle: the disk centred on the new root with
+radius twice its distance from the prediction (at least 1e-6 of |omega|) must hold exactly
+one zero of D(.; n). Then the root is simple and is the zero nearest the prediction, so
+the track has not jumped to another branch. Where Newton fails or the count is not 1 the
+step is halved, up to five times. A point still failing is recorded with status
+"no-convergence" or "uncertified" and the mode keeps its last root as the next
 prediction; the sweep goes on.
 """
 
@@ -20,6 +24,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .parameters import TankParameters
+from .roots import circle_counts
 from .tank_model import TankModel
 
 if TYPE_CHECKING:
@@ -31,8 +36,18 @@ class Track:
     name: str
     values: NDArray[np.float64]
     n: NDArray[np.int64]  # per mode
-    omega: NDArray[np.complex128]  # (len(values), modes)
-    converged: NDArray[np.bool_]
+    omega: NDArray[np.complex128]  # (len(values), modes); NaN where the status is not "ok"
+    converged: NDArray[np.bool_]  # Newton converged (to a root distinct from the other modes')
+    counted: NDArray[np.int64]  # zeros in the step's disk; 1 certifies, -1 unresolved, 0 unchecked
+
+    @property
+    def certified(self) -> NDArray[np.bool_]:
+        return self.converged & (self.counted == 1)
+
+    @property
+    def status(self) -> NDArray[np.str_]:
+        """'ok', 'no-convergence' or 'uncertified' (converged, but the disk does not hold one zero)."""
+        return np.where(self.certified, "ok", np.where(self.converged, "uncertified", "no-convergence"))
 
 
 def _newton(model: TankModel, z: NDArray[np.complex128], n: NDArray[np.int64], iterations: int = 30):
@@ -70,7 +85,7 @@ class _Continuation:
         self.here = float(getattr(parameters, name))
         self.last: float | None = None
 
-    def _solve(self, value: float) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
+    def _solve(self, value: float) -> tuple[NDArray[np.complex128], NDArray[np.bool_], NDArray[np.int64]]:
         model = TankModel(replace(self.parameters, **{self.name: value}))
         guess = self.current
         if self.last is not None and min(self.last, self.here, value) > 0 and self.last != self.here:
@@ -84,39 +99,58 @@ class _Continuation:
             for b in range(a + 1, self.n.size):
                 if self.n[a] == self.n[b] and abs(root[a] - root[b]) <= 1e-8 * abs(root[a]):
                     ok[a] = ok[b] = False
-        return root, ok
+        return root, ok, self._certify(model, guess, root, ok)
+
+    def _certify(self, model: TankModel, guess: NDArray[np.complex128], root: NDArray[np.complex128],
+                 ok: NDArray[np.bool_]) -> NDArray[np.int64]:
+        """Zeros of D(.; n) in the disk |omega - root| < max(2 |root - guess|, 1e-6 |root|),
+        for the converged modes (0 for the others)."""
+        counted = np.zeros(root.shape, dtype=np.int64)
+        mine = np.flatnonzero(ok)
+        if mine.size:
+            n = self.n[mine]
+            radius = np.maximum(2 * np.abs(root[mine] - guess[mine]), 1e-6 * np.abs(root[mine]))
+            counted[mine] = circle_counts(lambda z, rows: model.log_characteristic(z, n[rows, None]),
+                                          lambda z, rows: model.log_derivative(z, n[rows, None]),
+                                          root[mine], radius, points=16)
+        return counted
 
     def _accept(self, value: float, root: NDArray[np.complex128], ok: NDArray[np.bool_]) -> None:
         if value != self.here:
             self.before, self.last = self.current, self.here
         self.current, self.here = np.where(ok, root, self.current), value
 
-    def advance(self, value: float, splits: int = SPLITS) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
-        """Roots at ``value``; where some fail, first reach the midpoint (geometric for positive
-        values), then try again."""
-        root, ok = self._solve(value)
-        if not ok.all() and splits > 0 and value != self.here:
+    def advance(self, value: float, splits: int = SPLITS
+                ) -> tuple[NDArray[np.complex128], NDArray[np.bool_], NDArray[np.int64]]:
+        """Roots at ``value``, Newton's verdict and the disk counts; where some fail, first
+        reach the midpoint (geometric for positive values), then try again."""
+        root, ok, counted = self._solve(value)
+        if not (ok & (counted == 1)).all() and splits > 0 and value != self.here:
             middle = math.sqrt(value * self.here) if min(value, self.here) > 0 else 0.5 * (value + self.here)
-            self._accept(middle, *self.advance(middle, splits - 1))
-            root, ok = self.advance(value, splits - 1)
-        return root, ok
+            middle_root, middle_ok, middle_counted = self.advance(middle, splits - 1)
+            self._accept(middle, middle_root, middle_ok & (middle_counted == 1))
+            root, ok, counted = self.advance(value, splits - 1)
+        return root, ok, counted
 
 
 def track(parameters: TankParameters, name: str, values, modes: list[Mode]) -> Track:
     """Continue ``modes`` (roots at ``parameters``) along ``name`` = each of ``values``
     (``values[0]`` should be the parameter's value in ``parameters``). Where Newton fails from
-    one value to the next, the step is halved, up to five times; two modes of the same n that
-    land on one root are both marked unconverged there."""
+    one value to the next, or the step's disk does not hold exactly one zero, the step is
+    halved, up to five times; two modes of the same n that land on one root are both marked
+    unconverged there."""
     values = np.asarray(values, dtype=float)
     n = np.array([m.n for m in modes], dtype=np.int64)
     omega = np.empty((values.size, n.size), dtype=complex)
     converged = np.zeros((values.size, n.size), dtype=bool)
+    counted = np.zeros((values.size, n.size), dtype=np.int64)
     state = _Continuation(parameters, name, n, np.array([m.omega for m in modes], dtype=complex))
     for i, value in enumerate(values):
-        root, ok = state.advance(float(value))
-        omega[i], converged[i] = np.where(ok, root, np.nan), ok
-        state._accept(float(value), root, ok)
-    return Track(name, values, n, omega, converged)
+        root, converged[i], counted[i] = state.advance(float(value))
+        good = converged[i] & (counted[i] == 1)
+        omega[i] = np.where(good, root, np.nan)
+        state._accept(float(value), root, good)
+    return Track(name, values, n, omega, converged, counted)
 
 
 def write_csv(result: Track, path: Path) -> None:
@@ -124,14 +158,15 @@ def write_csv(result: Track, path: Path) -> None:
     with open(path, "w", newline="", encoding="utf-8") as handle:
         out = csv.writer(handle)
         out.writerow([result.name, "mode", "n", "omega_re", "omega_im", "frequency_hz", "quality_factor", "status"])
+        status = result.status
         for i, value in enumerate(result.values):
             for k in range(result.n.size):
                 w = result.omega[i, k]
-                ok = bool(result.converged[i, k])
+                ok = status[i, k] == "ok"
                 q = w.real / (2 * w.imag) if ok and w.imag != 0 else ""
                 out.writerow([f"{value:.6g}", k + 1, int(result.n[k]), f"{w.real:.10g}" if ok else "",
                               f"{w.imag:.10g}" if ok else "", f"{w.real / (2 * np.pi):.10g}" if ok else "",
-                              f"{q:.6g}" if q != "" else "", "ok" if ok else "no-convergence"])
+                              f"{q:.6g}" if q != "" else "", status[i, k]])
 
 
 def classify(parameters: TankParameters, modes: list[Mode], steps: int = 40) -> list[str]:
@@ -160,7 +195,7 @@ def classify(parameters: TankParameters, modes: list[Mode], steps: int = 40) -> 
             k += 1
         vacuum = np.array(vacuum)
         for j, m in enumerate(coupled):
-            if result.converged[:, j].all():
+            if result.certified[:, j].all():
                 end = result.omega[-1, j]
                 kinds[id(m)] = "beam" if np.min(np.abs(end - vacuum) / vacuum) < 1e-6 else "fluid"
     return [kinds[id(m)] for m in modes]

@@ -128,7 +128,7 @@ def bench_sweep() -> list[tuple[str, float]]:
     t0 = time.perf_counter()
     result = track(start, "viscosity", np.geomspace(0.01, 2, 200), modes)
     seconds = time.perf_counter() - t0
-    print(f"sweep: {result.converged.mean():.0%} of 2000 points converged")
+    print(f"sweep: {result.certified.mean():.0%} of 2000 points converged and certified")
     return [("sweep: 10 modes x 200 viscosities, seconds (target < 5)", seconds)]
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from beamgen.roots import Box, ContourError, find_roots, winding_number
+from beamgen.roots import Box, ContourError, circle_counts, find_roots, winding_number
 
 
 class Polynomial:
@@ -58,3 +58,32 @@ def test_transcendental_zeros():
 def test_zero_on_the_contour_is_refused():
     with pytest.raises(ContourError):
         winding_number(Polynomial([1.0 + 0j]), Box(0, 1, -1, 1).vertices())
+
+
+def test_circle_counts_match_the_known_zeros():
+    """Batched disk counts of a polynomial with a double zero and a cluster, each circle with
+    its own function (a second polynomial on odd rows), against counting by hand."""
+    even = Polynomial([0, 0, 1 + 1j, 1.0001 + 1j, 3j])
+    odd = Polynomial([2, -2])
+
+    def pick(method):
+        def call(z, rows):
+            out = np.empty(z.shape, dtype=complex)
+            out[rows % 2 == 0] = getattr(even, method)(z[rows % 2 == 0])
+            out[rows % 2 == 1] = getattr(odd, method)(z[rows % 2 == 1])
+            return out
+        return call
+
+    centres = np.array([0.1, 0, 1 + 1j, 1 + 1j, 1j, 2.5, 0.5, 0.5j], dtype=complex)
+    radii = np.array([0.5, 1.0, 1e-3, 3.0, 1.2, 0.9, 0.6, 1.0])
+    expected = [2, 0, 2, 1, 4, 1, 2, 0]
+    counts = circle_counts(pick("log_f"), pick("dlog_f"), centres, radii)
+    assert counts.tolist() == expected
+
+
+def test_circle_counts_refuse_a_zero_on_the_circle():
+    """A zero on the boundary cannot be resolved: -1, never a count."""
+    f = Polynomial([1.0])
+    counts = circle_counts(lambda z, rows: f.log_f(z), lambda z, rows: f.dlog_f(z),
+                           np.array([0j]), np.array([1.0]))
+    assert counts.tolist() == [-1]

@@ -18,7 +18,7 @@ def test_tracked_roots_match_independent_solve(tmp_path):
     modes = solve(start, 4).modes
     values = np.geomspace(0.1, 0.5, 25)
     result = track(start, "viscosity", values, modes)
-    assert result.converged.all()
+    assert result.certified.all()
     end = replace(start, viscosity=0.5)
     for k, mode in enumerate(modes):
         w = result.omega[-1, k]
@@ -41,5 +41,24 @@ def test_coarse_steps_are_split_until_newton_converges():
     modes = solve(start, 3).modes
     coarse = track(start, "viscosity", np.geomspace(0.05, 0.2, 5), modes)
     fine = track(start, "viscosity", np.geomspace(0.05, 0.2, 25), modes)
-    assert coarse.converged.all() and fine.converged.all()
+    assert coarse.certified.all() and fine.certified.all()
     assert np.max(np.abs(coarse.omega[-1] / fine.omega[-1] - 1)) < 1e-10
+
+
+def test_step_certificate_flags_a_jump_to_another_branch():
+    """The step's disk (radius twice the distance from prediction to root) holds one zero
+    when Newton lands on the zero nearest the prediction, and more when it lands on a
+    farther zero of the same n: a jump between branches cannot pass as certified."""
+    from beamgen.sweep import _Continuation
+    from beamgen.tank_model import TankModel
+
+    start = TankParameters(viscosity=0.1)
+    modes = [m for m in solve(start, 8).modes if m.n == 2][:2]
+    assert len(modes) == 2
+    a, b = (m.omega for m in modes)
+    state = _Continuation(start, "viscosity", np.array([2]), np.array([a]))
+    model = TankModel(start)
+    near = state._certify(model, np.array([a + 0.1 * (b - a)]), np.array([a]), np.array([True]))
+    jumped = state._certify(model, np.array([b + 0.1 * (a - b)]), np.array([a]), np.array([True]))
+    assert near.tolist() == [1]
+    assert jumped[0] >= 2
