@@ -163,18 +163,36 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
           starts: ArrayLike | None = None) -> NDArray[np.complex128]:
     """omega of modes ``orders`` (columns) continued along ``name`` = each of ``values`` (rows),
     all modes advanced together from a linear predictor in the parameter (in its logarithm
-    where the values are positive); ``starts``: the modes at values[0], if known."""
+    where the values are positive); ``starts``: the modes at values[0], if known. Where the
+    batched step fails, each mode is tried alone; a mode that still fails is NaN on that row
+    and goes on from its last root."""
     values = np.asarray(values, dtype=float)
     x = np.log(values) if np.all(values > 0) else values
     out = np.empty((values.size, len(orders)), dtype=complex)
     first = replace(parameters, **{name: float(values[0])})
     out[0] = starts if starts is not None else [from_vacuum(StripModel(first), k)[0] for k in orders]
+    known, known_x = out[0].copy(), np.full(len(orders), x[0])  # each mode's last root, and the one before
+    before, before_x = known.copy(), known_x.copy()
     for i in range(1, values.size):
-        guess = out[i - 1]
-        if i > 1 and x[i - 1] != x[i - 2]:
-            guess = out[i - 1] + (out[i - 1] - out[i - 2]) * (x[i] - x[i - 1]) / (x[i - 1] - x[i - 2])
-        out[i] = fixed_points(StripModel(replace(parameters, **{name: float(values[i])})), guess)[0]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            slope = (known - before) / (known_x - before_x)
+        guess = np.where(known_x != before_x, known + slope * (x[i] - known_x), known)
+        model = StripModel(replace(parameters, **{name: float(values[i])}))
+        try:
+            out[i] = fixed_points(model, guess)[0]
+        except ArithmeticError:
+            out[i] = [_fixed_point_or_nan(model, g) for g in guess]
+        good = np.isfinite(out[i])
+        before[good], before_x[good] = known[good], known_x[good]
+        known[good], known_x[good] = out[i][good], x[i]
     return out
+
+
+def _fixed_point_or_nan(model: StripModel, omega: complex) -> complex:
+    try:
+        return fixed_point(model, omega)[0]
+    except ArithmeticError:
+        return complex(np.nan, np.nan)
 
 
 def sweep_viscosity(parameters: StripParameters, viscosities: ArrayLike, orders: list[int],

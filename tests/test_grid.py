@@ -136,3 +136,36 @@ def test_parquet_output_or_a_clear_error(tmp_path, capsys):
         assert code == 2 and "pyarrow" in capsys.readouterr().err
         return
     assert code == 0 and pq.read_table(out).num_rows == 2
+
+
+SMALL_GRID = ["sweep", "--model", "strip", "--vary", "rho_fluid=900:1100:2", "--vary", "viscosity=0.05:0.1:2:log",
+              "--modes", "1"]
+
+
+def test_tcp_scheduler_and_local_cluster_write_the_in_process_table(tmp_path):
+    """`--scheduler tcp://HOST:PORT` on a running scheduler, and `--scheduler local` (its own
+    LocalCluster of worker processes), write byte-identical tables to the in-process run."""
+    from distributed import LocalCluster
+
+    tables = {}
+    assert main(SMALL_GRID + ["--out", str(tmp_path / "here.csv"), "--quiet"]) == 0
+    tables["here"] = (tmp_path / "here.csv").read_bytes()
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, protocol="tcp://") as cluster:
+        assert cluster.scheduler_address.startswith("tcp://")
+        assert main(SMALL_GRID + ["--out", str(tmp_path / "tcp.csv"), "--quiet",
+                                  "--scheduler", cluster.scheduler_address]) == 0
+    assert main(SMALL_GRID + ["--out", str(tmp_path / "local.csv"), "--quiet", "--scheduler", "local",
+                              "--workers", "1"]) == 0
+    assert (tmp_path / "tcp.csv").read_bytes() == tables["here"]
+    assert (tmp_path / "local.csv").read_bytes() == tables["here"]
+
+
+@pytest.mark.parametrize("terminal, quiet, shown", [(True, False, True), (True, True, False), (False, False, False)])
+def test_progress_bar_only_on_a_terminal_and_not_quiet(monkeypatch, capsys, terminal, quiet, shown):
+    """tqdm draws on stderr when it is a terminal, and not under --quiet or when it is not one."""
+    import sys
+
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: terminal, raising=False)
+    assert main(SMALL_GRID + (["--quiet"] if quiet else [])) == 0
+    err = capsys.readouterr().err
+    assert ("4/4" in err and "point" in err) == shown

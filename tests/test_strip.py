@@ -183,6 +183,28 @@ def test_viscosity_sweep_matches_independent_solves():
             assert abs(track[i, j] / exact - 1) < 1e-10
 
 
+def test_track_loses_only_the_failing_mode_and_step(monkeypatch):
+    """A step whose batched fixed point fails is retried mode by mode: the mode that fails
+    alone is NaN on that row only, the other mode keeps its root, and every later row equals
+    an undisturbed track to 1e-10."""
+    import beamgen.strip as strip_module
+
+    depths = np.linspace(0.004, 0.012, 6)
+    clean = strip_module.track(PAPER_BEAM, "immersion", depths, [1, 2])
+    original = strip_module.fixed_points
+
+    def failing(model, omega, *args, **kwargs):
+        starts = np.atleast_1d(omega)
+        if model.parameters.immersion == depths[2] and np.any(np.abs(starts - clean[2, 1]) < 0.1 * abs(clean[2, 1])):
+            raise ArithmeticError("injected failure")
+        return original(model, omega, *args, **kwargs)
+
+    monkeypatch.setattr(strip_module, "fixed_points", failing)
+    hurt = strip_module.track(PAPER_BEAM, "immersion", depths, [1, 2])
+    assert np.isnan(hurt[2, 1]) and abs(hurt[2, 0] / clean[2, 0] - 1) < 1e-10
+    assert np.all(np.abs(np.delete(hurt, 2, axis=0) / np.delete(clean, 2, axis=0) - 1) < 1e-10)
+
+
 def test_mode_shape_fully_immersed_is_the_cantilever_shape():
     """Full immersion loads the beam uniformly, so mode 1's shape is the in-vacuo cantilever's,
     phi(s) with s from the tip (clamp at s = L), to 1e-8; it vanishes at the clamp."""
