@@ -25,3 +25,12 @@ def angular_frequency(k: int, E: float, width: float, thickness: float, rho_beam
     EI = E * width * thickness**3 / 12
     mass = rho_beam * width * thickness
     return float(eigenvalue(k)) ** 2 * math.sqrt(EI / mass) / length**2
+
+
+def frequencies_beyond(top: float, E: float, width: float, thickness: float, rho_beam: float,
+                       length: float) -> list[float]:
+    """omega_1, omega_2, ... up to and including the first one above ``top`` (rad/s)."""
+    found = [angular_frequency(1, E, width, thickness, rho_beam, length)]
+    while found[-1] <= top:
+        found.append(angular_frequency(len(found) + 1, E, width, thickness, rho_beam, length))
+    return found

@@ -83,8 +83,8 @@ def _tank_track(parameters, inner: Vary, modes: int) -> tuple[np.ndarray, np.nda
 def _strip_track(parameters, inner: Vary, modes: int) -> tuple[np.ndarray, np.ndarray]:
     from .strip import track
 
-    omegas = track(parameters, inner.name, inner.values, list(range(1, modes + 1)))
-    return omegas, np.where(np.isfinite(omegas), "ok", "no-convergence")
+    result = track(parameters, inner.name, inner.values, list(range(1, modes + 1)))
+    return result.omega, result.status
 
 
 TRACKS: dict[str, Callable] = {"tank": _tank_track, "strip": _strip_track}

@@ -20,8 +20,9 @@ import math
 from dataclasses import dataclass, replace
 
 import mpmath
+import numpy as np
 
-from .cantilever import angular_frequency
+from .cantilever import angular_frequency, frequencies_beyond
 from .generated_modules import load
 from .parameters import TankParameters
 from .roots import Box, ContourError, find_roots
@@ -156,8 +157,22 @@ def default_n_max(parameters: TankParameters, radius: float) -> int:
 
 
 # With the default n_max, the search goes on past it until this many consecutive indices
-# hold no root in the region.
+# hold no root in the region (in-vacuo copies of an unloaded index aside, see unloaded_copies).
 EMPTY_INDICES_TO_STOP = 3
+
+
+def unloaded_copies(parameters: TankParameters, n: int, modes: list[Mode]) -> int:
+    """How many of index n's roots are in-vacuo cantilever roots repeated because index n
+    puts no load on the beam: where cos(beta_n x0) = 0 (the beam on a node line of the
+    index, erratum 3) M9's last column vanishes above its corner, so D(omega; n) is the
+    in-vacuo determinant times the fluid factor M9[8, 8], and every such n repeats the
+    cantilever's roots. 0 for a loaded index."""
+    if abs(math.cos(n * math.pi * parameters.position / parameters.tank_width)) > 1e-12:
+        return 0
+    p = parameters
+    top = max((abs(m.omega) for m in modes), default=0.0)
+    vacuum = np.array(frequencies_beyond(top, p.E, p.width, p.thickness, p.rho_beam, p.length))
+    return sum(bool(np.min(np.abs(m.omega - vacuum) / vacuum) < 1e-8) for m in modes)
 
 
 def search(parameters: TankParameters, radius: float, n_max: int | None = None) -> Spectrum:
@@ -172,6 +187,7 @@ def search(parameters: TankParameters, radius: float, n_max: int | None = None) 
     counted = found = 0
 
     def one(n: int | None) -> int:
+        """Search index n; the number of its roots that are not unloaded in-vacuo copies."""
         nonlocal counted, found, modes
         held = 0
         for box in boxes:
@@ -179,7 +195,7 @@ def search(parameters: TankParameters, radius: float, n_max: int | None = None) 
             modes += box_modes
             counted += box_counted
             found += box_found
-            held += box_counted
+            held += box_counted - (unloaded_copies(parameters, n, box_modes) if n is not None else 0)
         return held
 
     if parameters.immersion == 0:  # no fluid load: the in-vacuo problem, no wavenumber index

@@ -27,8 +27,9 @@ from .generated_modules import load
 from .hydrodynamic import REYNOLDS_RANGE, hydrodynamic_function, reynolds
 from .modes import null_vector
 from .parameters import BeamInFluid, ParameterError
-from .roots import Box, winding_number
+from .roots import Box, circle_counts, winding_number
 from .solver import Mode
+from .sweep import disk_radius, step_status
 from .tank_model import _trace_solve
 
 
@@ -159,16 +160,34 @@ def fixed_point(model: StripModel, omega: complex, scale: float = 1.0) -> tuple[
     return complex(root[0]), complex(hydro[0])
 
 
+@dataclass(frozen=True)
+class StripTrack:
+    """Modes of the strip model continued along one parameter."""
+
+    values: NDArray[np.float64]
+    omega: NDArray[np.complex128]  # (len(values), modes); NaN where the status is not "ok"
+    converged: NDArray[np.bool_]
+    counted: NDArray[np.int64]  # zeros of the frozen problem in the step's disk (1 certifies)
+
+    @property
+    def status(self) -> NDArray[np.str_]:
+        return step_status(self.converged, self.counted)
+
+
 def track(parameters: StripParameters, name: str, values: ArrayLike, orders: list[int],
-          starts: ArrayLike | None = None) -> NDArray[np.complex128]:
-    """omega of modes ``orders`` (columns) continued along ``name`` = each of ``values`` (rows),
-    all modes advanced together from a linear predictor in the parameter (in its logarithm
-    where the values are positive); ``starts``: the modes at values[0], if known. Where the
-    batched step fails, each mode is tried alone; a mode that still fails is NaN on that row
-    and goes on from its last root."""
+          starts: ArrayLike | None = None) -> StripTrack:
+    """Modes ``orders`` (columns) continued along ``name`` = each of ``values`` (rows), all
+    advanced together from a linear predictor in the parameter (in its logarithm where the
+    values are positive); ``starts``: the modes at values[0], if known. Where the batched
+    step fails, each mode is tried alone. Each step is certified like the tank model's
+    (beamgen.sweep): the disk around the new root, of radius ``disk_radius``, holds exactly
+    one zero of the problem frozen at the root's Gamma. A mode that fails either way is NaN
+    on that row and goes on from its last root."""
     values = np.asarray(values, dtype=float)
     x = np.log(values) if np.all(values > 0) else values
     out = np.empty((values.size, len(orders)), dtype=complex)
+    converged = np.ones(out.shape, dtype=bool)
+    counted = np.ones(out.shape, dtype=np.int64)  # row 0: each mode's own count (from_vacuum, mode())
     first = replace(parameters, **{name: float(values[0])})
     out[0] = starts if starts is not None else [from_vacuum(StripModel(first), k)[0] for k in orders]
     known, known_x = out[0].copy(), np.full(len(orders), x[0])  # each mode's last root, and the one before
@@ -179,13 +198,22 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
         guess = np.where(known_x != before_x, known + slope * (x[i] - known_x), known)
         model = StripModel(replace(parameters, **{name: float(values[i])}))
         try:
-            out[i] = fixed_points(model, guess)[0]
+            root = fixed_points(model, guess)[0]
         except ArithmeticError:
-            out[i] = [_fixed_point_or_nan(model, g) for g in guess]
-        good = np.isfinite(out[i])
+            root = np.array([_fixed_point_or_nan(model, g) for g in guess])
+        converged[i] = np.isfinite(root)
+        counted[i] = 0
+        mine = np.flatnonzero(converged[i])
+        if mine.size:
+            hydro = model.gamma(root[mine].real)
+            counted[i, mine] = circle_counts(lambda z, rows: model.log_f(z, hydro[rows, None]),
+                                             lambda z, rows: model.log_derivative(z, hydro[rows, None]),
+                                             root[mine], disk_radius(guess[mine], root[mine]), points=16)
+        good = converged[i] & (counted[i] == 1)
+        out[i] = np.where(good, root, np.nan)
         before[good], before_x[good] = known[good], known_x[good]
-        known[good], known_x[good] = out[i][good], x[i]
-    return out
+        known[good], known_x[good] = root[good], x[i]
+    return StripTrack(values, out, converged, counted)
 
 
 def _fixed_point_or_nan(model: StripModel, omega: complex) -> complex:
@@ -207,7 +235,7 @@ def sweep_viscosity(parameters: StripParameters, viscosities: ArrayLike, orders:
     decades = np.abs(np.log10(etas[-1] / etas[0])) / max(etas.size - 1, 1)
     stride = max(1, int(coarse_decades / decades)) if decades > 0 else etas.size
     coarse = np.unique(np.r_[np.arange(0, etas.size, stride), etas.size - 1])
-    coarse_track = track(parameters, "viscosity", etas[coarse], orders, starts)
+    coarse_track = track(parameters, "viscosity", etas[coarse], orders, starts).omega
     x, xs = np.log(etas[coarse]), np.log(etas)
     guess = np.stack([np.interp(xs, x, coarse_track[:, j].real) + 1j * np.interp(xs, x, coarse_track[:, j].imag)
                       for j in range(len(orders))], axis=1)

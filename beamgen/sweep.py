@@ -46,8 +46,19 @@ class Track:
 
     @property
     def status(self) -> NDArray[np.str_]:
-        """'ok', 'no-convergence' or 'uncertified' (converged, but the disk does not hold one zero)."""
-        return np.where(self.certified, "ok", np.where(self.converged, "uncertified", "no-convergence"))
+        return step_status(self.converged, self.counted)
+
+
+def step_status(converged: NDArray[np.bool_], counted: NDArray[np.int64]) -> NDArray[np.str_]:
+    """'ok', 'no-convergence' or 'uncertified' (converged, but the step's disk does not hold
+    exactly one zero)."""
+    return np.where(converged & (counted == 1), "ok", np.where(converged, "uncertified", "no-convergence"))
+
+
+def disk_radius(guess: NDArray[np.complex128], root: NDArray[np.complex128]) -> NDArray[np.float64]:
+    """The step certificate's disk around ``root``: twice its distance from the prediction,
+    at least 1e-6 |root|, so that a count of 1 makes it the zero nearest the prediction."""
+    return np.maximum(2 * np.abs(root - guess), 1e-6 * np.abs(root))
 
 
 def _newton(model: TankModel, z: NDArray[np.complex128], n: NDArray[np.int64], iterations: int = 30):
@@ -109,10 +120,9 @@ class _Continuation:
         mine = np.flatnonzero(ok)
         if mine.size:
             n = self.n[mine]
-            radius = np.maximum(2 * np.abs(root[mine] - guess[mine]), 1e-6 * np.abs(root[mine]))
             counted[mine] = circle_counts(lambda z, rows: model.log_characteristic(z, n[rows, None]),
                                           lambda z, rows: model.log_derivative(z, n[rows, None]),
-                                          root[mine], radius, points=16)
+                                          root[mine], disk_radius(guess[mine], root[mine]), points=16)
         return counted
 
     def _accept(self, value: float, root: NDArray[np.complex128], ok: NDArray[np.bool_]) -> None:
@@ -175,7 +185,7 @@ def classify(parameters: TankParameters, modes: list[Mode], steps: int = 40) -> 
     the in-vacuo beam determinant times the fluid's mean-velocity factor, so the end point is
     either an in-vacuo cantilever frequency ("beam") or a root of the fluid factor ("fluid").
     A root that cannot be continued keeps Mode.provisional_kind (overdamped or oscillating)."""
-    from .cantilever import angular_frequency
+    from .cantilever import frequencies_beyond
 
     coupled = [m for m in modes if m.n is not None]
     kinds = {id(m): m.provisional_kind for m in modes}
@@ -185,15 +195,7 @@ def classify(parameters: TankParameters, modes: list[Mode], steps: int = 40) -> 
         result = track(replace(parameters, load_width=width), "load_width", values, coupled)
         p = parameters
         top = max(abs(m.omega) for m in coupled)
-        vacuum = []
-        k = 1
-        while True:
-            w = angular_frequency(k, p.E, p.width, p.thickness, p.rho_beam, p.length)
-            vacuum.append(w)
-            if w > 2 * top:
-                break
-            k += 1
-        vacuum = np.array(vacuum)
+        vacuum = np.array(frequencies_beyond(2 * top, p.E, p.width, p.thickness, p.rho_beam, p.length))
         for j, m in enumerate(coupled):
             if result.certified[:, j].all():
                 end = result.omega[-1, j]

@@ -99,3 +99,24 @@ def test_no_roots_far_beyond_the_default_index_range(position):
     assert default_n_max(p, R) == 10
     counts = [sum(search_box(p, box, n)[1] for box in boxes) for n in range(1, 41)]
     assert max(i + 1 for i, c in enumerate(counts) if c) <= 6
+
+
+def test_unloaded_index_repeats_the_cantilever_and_counts_as_empty():
+    """With the beam at the centre, odd n put no load on it: D(.; n) holds the in-vacuo
+    633.3 rad/s root exactly, and the stopping rule counts it as a copy, not as a root of
+    the index (otherwise every odd n would keep the search going up to n = 400). A loaded
+    index (even n, or the beam off centre) has no copies."""
+    from dataclasses import replace
+
+    from beamgen.solver import unloaded_copies
+
+    centred = TankParameters()
+    p = centred
+    vacuum = angular_frequency(1, p.E, p.width, p.thickness, p.rho_beam, p.length)
+    box = Box(0.95 * vacuum, 1.05 * vacuum, -1.0, 40.0)
+    for n in (1, 3):
+        modes, counted, found = search_box(centred, box, n)
+        assert counted == found == 1 and abs(modes[0].omega / vacuum - 1) < 1e-10
+        assert unloaded_copies(centred, n, modes) == 1
+    assert unloaded_copies(centred, 2, modes) == 0
+    assert unloaded_copies(replace(centred, position=0.0071), 1, modes) == 0

@@ -190,7 +190,7 @@ def test_track_loses_only_the_failing_mode_and_step(monkeypatch):
     import beamgen.strip as strip_module
 
     depths = np.linspace(0.004, 0.012, 6)
-    clean = strip_module.track(PAPER_BEAM, "immersion", depths, [1, 2])
+    clean = strip_module.track(PAPER_BEAM, "immersion", depths, [1, 2]).omega
     original = strip_module.fixed_points
 
     def failing(model, omega, *args, **kwargs):
@@ -201,6 +201,8 @@ def test_track_loses_only_the_failing_mode_and_step(monkeypatch):
 
     monkeypatch.setattr(strip_module, "fixed_points", failing)
     hurt = strip_module.track(PAPER_BEAM, "immersion", depths, [1, 2])
+    assert hurt.status[2].tolist() == ["ok", "no-convergence"] and (hurt.counted[3:] == 1).all()
+    hurt = hurt.omega
     assert np.isnan(hurt[2, 1]) and abs(hurt[2, 0] / clean[2, 0] - 1) < 1e-10
     assert np.all(np.abs(np.delete(hurt, 2, axis=0) / np.delete(clean, 2, axis=0) - 1) < 1e-10)
 
