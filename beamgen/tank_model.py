@@ -10,6 +10,8 @@ finite where D itself would overflow.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import mpmath
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -33,85 +35,108 @@ class TankModel:
 
     def augmented_matrix(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """M9, shape broadcast(omega, n) + (9, 9)."""
-        return self._evaluate("augmented_matrix", omega, n)
+        return self._evaluate(("augmented_matrix",), omega, n)
 
-    def _evaluate(self, name: str, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
-        """A generated matrix function, with quasi-static points redone in extended precision:
-        about 3 digits are lost per decade of nu beta^2/|omega| beyond 1, so those points get
-        20 + 3 log10(ratio) digits."""
-        function = getattr(self._module, name)
+    def _evaluate(self, names: tuple[str, ...], omega: ArrayLike, n: ArrayLike,
+                  reduce: Callable[..., NDArray] | None = None) -> NDArray:
+        """Generated functions at the points of broadcast(omega, n), CHUNK points at a time
+        (blocks that stay in cache), quasi-static points redone in extended precision.
+
+        Without ``reduce``: the one function's values, each block written in place into the
+        result. With ``reduce``: reduce(*blocks) per block, the blocks held in buffers that
+        are reused from block to block, so the full matrices never exist at once."""
         omega_b, n_b = np.broadcast_arrays(np.asarray(omega, dtype=complex), np.asarray(n, dtype=float))
-        if omega_b.size > self.CHUNK:  # blocks that stay in cache: about 1.4x faster on 1e5 points
-            w, k = omega_b.ravel(), n_b.ravel()
-            # a single n stays a scalar, so that everything of n alone is computed once per block
-            scalar_n = np.ndim(n) == 0
-            first = function(w[:self.CHUNK], n if scalar_n else k[:self.CHUNK], *self._arguments)
-            values = np.empty((w.size,) + first.shape[1:], dtype=complex)
-            values[:self.CHUNK] = first
-            for i in range(self.CHUNK, w.size, self.CHUNK):
-                function(w[i:i + self.CHUNK], n if scalar_n else k[i:i + self.CHUNK], *self._arguments,
-                         out=values[i:i + self.CHUNK])
-            values = values.reshape(omega_b.shape + first.shape[1:])
-        else:
-            values = function(omega, n, *self._arguments)
+        w, k = omega_b.ravel(), n_b.ravel()
+        # a single n stays a scalar, so that everything of n alone is computed once per block
+        n_of = (lambda part: n) if np.ndim(n) == 0 else (lambda part: k[part])
+        functions = [getattr(self._module, name) for name in names]
+        hard = self._quasi_static(w, k)
+        buffers: list[NDArray | None] = [None] * len(names)
+        result = None
+        for start in range(0, max(w.size, 1), self.CHUNK):
+            part = slice(start, start + self.CHUNK)
+            size = w[part].size
+            blocks = []
+            for j, function in enumerate(functions):
+                target = (result[part] if reduce is None and result is not None
+                          else buffers[j][:size] if reduce is not None and buffers[j] is not None else None)
+                block = function(w[part], n_of(part), *self._arguments, **({} if target is None else {"out": target}))
+                self._redo_quasi_static(names[j], block, w[part], k[part], hard[part])
+                if reduce is not None and buffers[j] is None:
+                    buffers[j] = block
+                blocks.append(block)
+            value = blocks[0] if reduce is None else reduce(*blocks)
+            if result is None:
+                result = np.empty((w.size,) + value.shape[1:], dtype=value.dtype)
+            if reduce is not None or start == 0:
+                result[part] = value
+        return result.reshape(omega_b.shape + result.shape[1:])
+
+    def _quasi_static(self, omega: NDArray[np.complex128], n: NDArray[np.float64]) -> NDArray[np.bool_]:
+        """Points with nu beta^2/|omega| beyond QUASI_STATIC_RATIO."""
         p = self.parameters
-        beta = n_b * np.pi / p.tank_width
-        with np.errstate(divide="ignore"):
-            ratio = p.viscosity / p.rho_fluid * beta**2 / np.abs(omega_b)
-        hard = [tuple(i) for i in np.argwhere(np.atleast_1d(ratio > self.QUASI_STATIC_RATIO))]
-        if ratio.ndim == 0:
-            hard = [()] if hard else []
-        if hard:
-            twin = getattr(load("tank_mp"), name)
-            for index in hard:
-                digits = int(20 + 3 * np.log10(min(ratio[index], 1e30)))
-                with mpmath.workdps(digits):
-                    exact = twin(mpmath.mpc(omega_b[index]), int(n_b[index]), *self._arguments)
-                    values[index] = np.array(exact.tolist(), dtype=complex)
-        return values
+        beta = n * np.pi / p.tank_width
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return p.viscosity / p.rho_fluid * beta**2 / np.abs(omega) > self.QUASI_STATIC_RATIO
+
+    def _redo_quasi_static(self, name: str, block: NDArray, omega: NDArray[np.complex128], n: NDArray[np.float64],
+                           hard: NDArray[np.bool_]) -> None:
+        """Overwrite the quasi-static points of ``block`` by the mpmath twin: about 3 digits
+        are lost per decade of nu beta^2/|omega| beyond 1, so they get 20 + 3 log10(ratio)
+        digits."""
+        if not hard.any():
+            return
+        p = self.parameters
+        twin = getattr(load("tank_mp"), name)
+        for i in np.flatnonzero(hard):
+            ratio = p.viscosity / p.rho_fluid * (n[i] * np.pi / p.tank_width) ** 2 / abs(omega[i])
+            with mpmath.workdps(int(20 + 3 * np.log10(min(ratio, 1e30)))):
+                exact = twin(mpmath.mpc(omega[i]), int(n[i]), *self._arguments)
+                block[i] = np.array(exact.tolist(), dtype=complex)
 
     def frequency_matrix(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """The paper's M (F.1)-(F.3) in local scaled bases, shape (..., 8, 8)."""
-        return self._evaluate("frequency_matrix", omega, n)
+        return self._evaluate(("frequency_matrix",), omega, n)
 
     def log_characteristic(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """log D(omega; n) (any branch of the imaginary part)."""
-        sign, logabs = np.linalg.slogdet(self.augmented_matrix(omega, n))
-        return np.log(sign) + logabs + self._module.log_scale(omega, n, *self._arguments)
+        return (self._evaluate(("augmented_matrix",), omega, n, _log_det)
+                + self._module.log_scale(omega, n, *self._arguments))
 
     def log_paper_determinant(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """log det M of the paper's matrix in its global bases (F.3)."""
-        sign, logabs = np.linalg.slogdet(self.frequency_matrix(omega, n))
-        return np.log(sign) + logabs + self._module.paper_log_scale(omega, n, *self._arguments)
+        return (self._evaluate(("frequency_matrix",), omega, n, _log_det)
+                + self._module.paper_log_scale(omega, n, *self._arguments))
 
     def log_derivative_paper(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """d(log det M)/domega for the paper's 8x8 M, from the generated entry derivatives of
         M9: M = A - c r/d (Schur complement), so dM = dA - (dc r + c dr)/d + c r dd/d^2."""
-        M9 = self.augmented_matrix(omega, n)
-        dM9 = self._evaluate("augmented_matrix_domega", omega, n)
-        A, c, r, d = M9[..., :8, :8], M9[..., :8, 8:], M9[..., 8:, :8], M9[..., 8:, 8:]
-        dA, dc, dr, dd = dM9[..., :8, :8], dM9[..., :8, 8:], dM9[..., 8:, :8], dM9[..., 8:, 8:]
-        M = A - c @ r / d
-        dM = dA - (dc @ r + c @ dr) / d + c @ r * dd / d**2
-        return _trace_solve(M, dM) + self._module.paper_log_scale_domega(omega, n, *self._arguments)
+        def schur(M9: NDArray[np.complex128], dM9: NDArray[np.complex128]) -> NDArray[np.complex128]:
+            A, c, r, d = M9[..., :8, :8], M9[..., :8, 8:], M9[..., 8:, :8], M9[..., 8:, 8:]
+            dA, dc, dr, dd = dM9[..., :8, :8], dM9[..., :8, 8:], dM9[..., 8:, :8], dM9[..., 8:, 8:]
+            M = A - c @ r / d
+            dM = dA - (dc @ r + c @ dr) / d + c @ r * dd / d**2
+            return _trace_solve(M, dM)
+
+        return (self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, n, schur)
+                + self._module.paper_log_scale_domega(omega, n, *self._arguments))
 
     def log_derivative(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """D'/D = tr(M9^{-1} dM9/domega) + d(log_scale)/domega (Jacobi's formula, by LU solve)."""
-        M = self.augmented_matrix(omega, n)
-        dM = self._evaluate("augmented_matrix_domega", omega, n)
-        return _trace_solve(M, dM) + self._module.log_scale_domega(omega, n, *self._arguments)
+        return (self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, n, _trace_solve)
+                + self._module.log_scale_domega(omega, n, *self._arguments))
 
     def log_vacuum(self, omega: ArrayLike) -> NDArray[np.complex128]:
         """log of the in-vacuo characteristic function: det of M9's beam block M9[:8, :8]
         (conditions (41)-(42) with no fluid load) in the paper's global bases."""
-        sign, logabs = np.linalg.slogdet(self.augmented_matrix(omega, 1)[..., :8, :8])
-        return np.log(sign) + logabs + self._module.paper_log_scale(omega, 1, *self._arguments)
+        return (self._evaluate(("augmented_matrix",), omega, 1, lambda M9: _log_det(M9[..., :8, :8]))
+                + self._module.paper_log_scale(omega, 1, *self._arguments))
 
     def log_derivative_vacuum(self, omega: ArrayLike) -> NDArray[np.complex128]:
         """d/domega of :meth:`log_vacuum`."""
-        M = self.augmented_matrix(omega, 1)[..., :8, :8]
-        dM = self._evaluate("augmented_matrix_domega", omega, 1)[..., :8, :8]
-        return _trace_solve(M, dM) + self._module.paper_log_scale_domega(omega, 1, *self._arguments)
+        return (self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, 1,
+                               lambda M9, dM9: _trace_solve(M9[..., :8, :8], dM9[..., :8, :8]))
+                + self._module.paper_log_scale_domega(omega, 1, *self._arguments))
 
     def log_rigid_tank(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """log det of the 4x4 of the tank with no beam (beamgen.derive.rigid_tank), from its
@@ -124,6 +149,20 @@ class TankModel:
         m, a = self._module, self._arguments
         return (m.rigid_tank_determinant_domega(omega, n, *a) / m.rigid_tank_determinant(omega, n, *a)
                 + m.rigid_tank_log_scale_domega(omega, n, *a))
+
+
+def _log_det(M: NDArray[np.complex128]) -> NDArray[np.complex128]:
+    """log det over a stack: log of det where det is a normal floating-point number (the
+    scaled matrices keep it so almost everywhere), slogdet where it over- or underflows."""
+    with np.errstate(all="ignore"):
+        det = np.linalg.det(M)
+        out = np.log(det)
+    extreme = ~np.isfinite(out) | (np.abs(det) < 1e-280)
+    if extreme.any():
+        sign, logabs = np.linalg.slogdet(M[extreme])
+        with np.errstate(divide="ignore"):
+            out[extreme] = np.log(sign) + logabs
+    return out
 
 
 def _trace_solve(M: NDArray[np.complex128], dM: NDArray[np.complex128]) -> NDArray[np.complex128]:

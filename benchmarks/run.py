@@ -77,15 +77,19 @@ def bench_determinant(count: int = 100_000, loop_count: int = 300) -> list[tuple
     omegas = rng.uniform(1, 2000, count) + 1j * rng.uniform(0, 200, count)
     stack = rng.standard_normal((count, 8, 8)) + 1j * rng.standard_normal((count, 8, 8))
     # interleaved, best of 7 each: this machine's speed drifts by tens of percent between runs
-    t_floor, t_generated = np.inf, np.inf
+    t_floor, t_generated, t_whole = np.inf, np.inf, np.inf
     for _ in range(7):
         t_floor = min(t_floor, best_of(lambda: np.linalg.det(stack), repeat=1))
-        t_generated = min(t_generated, best_of(lambda: np.linalg.det(model.augmented_matrix(omegas, 2)), repeat=1))
+        # the solver's path: M9 block by block in a reused buffer, slogdet per block, + log_scale
+        t_generated = min(t_generated, best_of(lambda: model.log_characteristic(omegas, 2), repeat=1))
+        # all 1e5 matrices first, then one det
+        t_whole = min(t_whole, best_of(lambda: np.linalg.det(model.augmented_matrix(omegas, 2)), repeat=1))
     baseline = Lambdified(model, 2)
     t_loop = best_of(lambda: [baseline.f(w) for w in omegas[:loop_count]], repeat=1) * count / loop_count
     return [
         ("det: numpy.linalg.det, 1e5 random 8x8 (floor)", 1.0),
-        ("det: generated M9 + det, 1e5 omegas", t_generated / t_floor),
+        ("det: generated log D = log det M9 + log_scale, 1e5 omegas", t_generated / t_floor),
+        ("det: generated M9 for all 1e5 omegas, then det", t_whole / t_floor),
         (f"det: scalar lambdify loop (extrapolated from {loop_count})", t_loop / t_floor),
     ]
 
