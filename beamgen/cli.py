@@ -269,7 +269,7 @@ def _solve_strip(args: argparse.Namespace, parameters):
 
 
 def run_sweep(args: argparse.Namespace) -> int:
-    from .grid import Vary, plot, run, write_table
+    from .grid import Vary, check_corners, plot, run, write_table
 
     if args.model not in ("tank", "strip"):
         raise UsageError(f"sweep supports --model tank or strip, got {args.model!r}")
@@ -283,6 +283,7 @@ def run_sweep(args: argparse.Namespace) -> int:
     names = [r.name for r in ranges]
     if len(set(names)) != len(names):
         raise UsageError(f"--vary names a parameter twice: {', '.join(names)}")
+    check_corners(base, ranges)
     for out in (args.out, args.plot):
         if out is not None and not out.parent.exists():
             raise UsageError(f"cannot write {out}: folder {out.parent} does not exist")

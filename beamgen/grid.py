@@ -51,6 +51,19 @@ class Vary:
         return cls(name, tuple(np.linspace(start, stop, count)))
 
 
+def check_corners(base: BeamInFluid, ranges: list[Vary]) -> None:
+    """Refuse a grid that leaves the allowed parameter region before anything is solved.
+    Every parameter constraint is linear (x > 0, immersion <= length, 0 < position <
+    tank_width, ...), so the region is convex and the corners of the box of ranges decide."""
+    for corner in itertools.product(*[(min(r.values), max(r.values)) for r in ranges]):
+        point = {r.name: float(v) for r, v in zip(ranges, corner)}
+        try:
+            replace(base, **point)
+        except ParameterError as exc:
+            where = ", ".join(f"{name}={value:g}" for name, value in point.items())
+            raise ParameterError(f"--vary reaches {where}: {exc}") from None
+
+
 def outer_points(ranges: list[Vary]) -> Iterator[dict[str, float]]:
     """Every combination of all but the last range."""
     for combination in itertools.product(*[r.values for r in ranges[:-1]]):

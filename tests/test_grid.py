@@ -68,6 +68,8 @@ def test_a_failing_point_is_recorded_not_fatal():
     (["sweep", "--model", "strip", "--vary", "tank_width=1:2:3"], "tank_width"),
     (["sweep", "--vary", "viscosity=1:2:3", "--scheduler", "udp:x"], "scheduler"),
     (["sweep", "--vary", "viscosity=1:2:3", "--workers", "2"], "workers"),
+    (["sweep", "--vary", "viscosity=0.1:0.2:2", "--vary", "immersion=0.01:0.03:3"], "immersion must be in [0, "),
+    (["sweep", "--vary", "position=0.001:0.03:4"], "position must be in (0, tank_width)"),
 ])
 def test_sweep_usage_errors_exit_2(capsys, argv, needle):
     assert main(argv) == 2
