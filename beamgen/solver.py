@@ -79,6 +79,8 @@ class Spectrum:
                         "n_min": 1 if self.n_max else None, "n_max": self.n_max or None},
             "counted": self.counted,
             "found": self.found,
+            # indices whose fluid factor may hold isolated roots beyond n_max (README, n_max)
+            "unloaded_indices": [n for n in range(1, self.n_max + 1) if unloaded(self.parameters, n)],
         }
 
 
@@ -161,13 +163,18 @@ def default_n_max(parameters: TankParameters, radius: float) -> int:
 EMPTY_INDICES_TO_STOP = 3
 
 
+def unloaded(parameters: TankParameters, n: int) -> bool:
+    """Index n puts no load on the beam: cos(beta_n x0) = 0, the beam on a node line of it."""
+    return abs(math.cos(n * math.pi * parameters.position / parameters.tank_width)) <= 1e-12
+
+
 def unloaded_copies(parameters: TankParameters, n: int, modes: list[Mode]) -> int:
     """How many of index n's roots are in-vacuo cantilever roots repeated because index n
     puts no load on the beam: where cos(beta_n x0) = 0 (the beam on a node line of the
     index, erratum 3) M9's last column vanishes above its corner, so D(omega; n) is the
     in-vacuo determinant times the fluid factor M9[8, 8], and every such n repeats the
     cantilever's roots. 0 for a loaded index."""
-    if abs(math.cos(n * math.pi * parameters.position / parameters.tank_width)) > 1e-12:
+    if not unloaded(parameters, n):
         return 0
     p = parameters
     top = max((abs(m.omega) for m in modes), default=0.0)

@@ -29,6 +29,16 @@ def test_solve_json_contract(capsys):
     cert = data["certificate"]
     assert isinstance(cert["counted"], int) and cert["counted"] == cert["found"]
     assert "contour" in cert
+    # the beam at the centre sits on the node lines of the odd indices
+    assert cert["unloaded_indices"] == list(range(1, cert["contour"]["n_max"] + 1, 2))
+
+
+def test_unloaded_indices_get_a_note_unless_n_max_is_given(capsys):
+    _, centred, _ = run(capsys, "solve", "--modes", "2")
+    _, off_centre, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.0071")
+    _, fixed, _ = run(capsys, "solve", "--modes", "2", "--n-max", "9")
+    assert "note: n = 1, 3, 5, 7 put no load" in centred
+    assert "note:" not in off_centre and "note:" not in fixed
 
 
 def test_fem_json_contract(capsys):
