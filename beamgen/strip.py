@@ -187,9 +187,10 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
     x = np.log(values) if np.all(values > 0) else values
     out = np.empty((values.size, len(orders)), dtype=complex)
     converged = np.ones(out.shape, dtype=bool)
-    counted = np.ones(out.shape, dtype=np.int64)  # row 0: each mode's own count (from_vacuum, mode())
-    first = replace(parameters, **{name: float(values[0])})
-    out[0] = starts if starts is not None else [from_vacuum(StripModel(first), k)[0] for k in orders]
+    counted = np.zeros(out.shape, dtype=np.int64)
+    first = StripModel(replace(parameters, **{name: float(values[0])}))
+    out[0] = starts if starts is not None else [from_vacuum(first, k)[0] for k in orders]
+    counted[0] = _disk_counts(first, out[0], out[0])  # the smallest disk: a simple zero
     known, known_x = out[0].copy(), np.full(len(orders), x[0])  # each mode's last root, and the one before
     before, before_x = known.copy(), known_x.copy()
     for i in range(1, values.size):
@@ -202,18 +203,22 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
         except ArithmeticError:
             root = np.array([_fixed_point_or_nan(model, g) for g in guess])
         converged[i] = np.isfinite(root)
-        counted[i] = 0
         mine = np.flatnonzero(converged[i])
         if mine.size:
-            hydro = model.gamma(root[mine].real)
-            counted[i, mine] = circle_counts(lambda z, rows: model.log_f(z, hydro[rows, None]),
-                                             lambda z, rows: model.log_derivative(z, hydro[rows, None]),
-                                             root[mine], disk_radius(guess[mine], root[mine]), points=16)
+            counted[i, mine] = _disk_counts(model, guess[mine], root[mine])
         good = converged[i] & (counted[i] == 1)
         out[i] = np.where(good, root, np.nan)
         before[good], before_x[good] = known[good], known_x[good]
         known[good], known_x[good] = root[good], x[i]
     return StripTrack(values, out, converged, counted)
+
+
+def _disk_counts(model: StripModel, guess: NDArray[np.complex128], root: NDArray[np.complex128]) -> NDArray[np.int64]:
+    """Zeros of the problem frozen at each root's Gamma in the step's disk (sweep.disk_radius)."""
+    hydro = model.gamma(root.real)
+    return circle_counts(lambda z, rows: model.log_f(z, hydro[rows, None]),
+                         lambda z, rows: model.log_derivative(z, hydro[rows, None]),
+                         root, disk_radius(guess, root), points=16)
 
 
 def _fixed_point_or_nan(model: StripModel, omega: complex) -> complex:

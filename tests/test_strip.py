@@ -201,7 +201,7 @@ def test_track_loses_only_the_failing_mode_and_step(monkeypatch):
 
     monkeypatch.setattr(strip_module, "fixed_points", failing)
     hurt = strip_module.track(PAPER_BEAM, "immersion", depths, [1, 2])
-    assert hurt.status[2].tolist() == ["ok", "no-convergence"] and (hurt.counted[3:] == 1).all()
+    assert hurt.status[2].tolist() == ["ok", "no-convergence"] and (np.delete(hurt.counted, 2, axis=0) == 1).all()
     hurt = hurt.omega
     assert np.isnan(hurt[2, 1]) and abs(hurt[2, 0] / clean[2, 0] - 1) < 1e-10
     assert np.all(np.abs(np.delete(hurt, 2, axis=0) / np.delete(clean, 2, axis=0) - 1) < 1e-10)
