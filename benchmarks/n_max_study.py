@@ -7,8 +7,11 @@ is searched again, box by box, and the indices beyond the stop that hold a root 
     python benchmarks/n_max_study.py [CASE ...] [--scan N]
 
 CASE is one of the names below (default: all). --scan N also searches the 3 mm case's
-indices from 3 x its stop to N, one by one, and prints those holding roots. Not part of
-`make test` or `make bench` (about 3 minutes for all cases on 2 cores).
+indices from 3 x its stop to N, one by one, and prints those holding roots, and prints where
+the quasi-static coefficient G of its unloaded fluid factor changes sign for continuous
+n in [1, N]: M9[8, 8] ~ G(beta) eps^2 as eps = omega/(j nu beta^2) -> 0, evaluated by the
+mpmath twin at eps = 1e-6 with the beam put on the node line of each n (x0 = L/(2n)). Not
+part of `make test` or `make bench` (about 4 minutes for all cases on 2 cores).
 """
 
 from __future__ import annotations
@@ -16,11 +19,16 @@ from __future__ import annotations
 import math
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
+
+import mpmath
+import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from beamgen import TankParameters  # noqa: E402
+from beamgen.generated_modules import load  # noqa: E402
 from beamgen.roots import Box  # noqa: E402
 from beamgen.solver import default_n_max, excluded_corner, search, search_box  # noqa: E402
 
@@ -59,6 +67,20 @@ def study(name: str) -> int:
     return stop
 
 
+def quasi_static_sign_changes(parameters: TankParameters, last: float, step: float = 0.1) -> list[float]:
+    """Continuous n in [1, last] after which G of the unloaded fluid factor changes sign
+    within ``step``."""
+    twin, nu, L = load("tank_mp"), parameters.viscosity / parameters.rho_fluid, parameters.tank_width
+    ns = np.arange(1.0, last + step / 2, step)
+    signs = []
+    for n in ns:
+        omega = mpmath.mpc(0, 1e-6 * nu * (n * math.pi / L) ** 2)
+        with mpmath.workdps(60):
+            row = twin.augmented_matrix(omega, mpmath.mpf(n), *replace(parameters, position=L / (2 * n)).as_arguments())
+            signs.append(mpmath.sign(mpmath.re(row[8, 8])))
+    return [round(float(ns[i]), 2) for i in range(len(ns) - 1) if signs[i] != signs[i + 1]]
+
+
 def main(argv: list[str]) -> int:
     scan = None
     if "--scan" in argv:
@@ -76,6 +98,8 @@ def main(argv: list[str]) -> int:
         first = 3 * stops.get("immersed-3mm", search(parameters, radius).n_max) + 1
         held = [n for n in range(first, scan + 1) if roots_of_index(parameters, radius, n)]
         print(f"immersed-3mm, n = {first}..{scan}: indices holding roots: {held or 'none'}")
+        changes = quasi_static_sign_changes(parameters, scan)
+        print(f"immersed-3mm: G changes sign within 0.1 after n = {changes or 'nowhere'} (continuous n in [1, {scan}])")
     return 0
 
 
