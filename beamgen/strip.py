@@ -27,9 +27,9 @@ from .generated_modules import load
 from .hydrodynamic import REYNOLDS_RANGE, hydrodynamic_function, reynolds
 from .modes import null_vector
 from .parameters import BeamInFluid, ParameterError
-from .roots import Box, circle_counts, winding_number
+from .roots import Box, winding_number
 from .solver import Mode
-from .sweep import disk_radius, step_status
+from .sweep import step_counts, step_status
 from .tank_model import _trace_solve
 
 
@@ -180,7 +180,7 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
     advanced together from a linear predictor in the parameter (in its logarithm where the
     values are positive); ``starts``: the modes at values[0], if known. Where the batched
     step fails, each mode is tried alone. Each step is certified like the tank model's
-    (beamgen.sweep): the disk around the new root, of radius ``disk_radius``, holds exactly
+    (beamgen.sweep): the disk around the new root, as in ``step_counts``, holds exactly
     one zero of the problem frozen at the root's Gamma. A mode that fails either way is NaN
     on that row and goes on from its last root."""
     values = np.asarray(values, dtype=float)
@@ -214,11 +214,10 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
 
 
 def _disk_counts(model: StripModel, guess: NDArray[np.complex128], root: NDArray[np.complex128]) -> NDArray[np.int64]:
-    """Zeros of the problem frozen at each root's Gamma in the step's disk (sweep.disk_radius)."""
+    """Zeros of the problem frozen at each root's Gamma in the step's disk (sweep.step_counts)."""
     hydro = model.gamma(root.real)
-    return circle_counts(lambda z, rows: model.log_f(z, hydro[rows, None]),
-                         lambda z, rows: model.log_derivative(z, hydro[rows, None]),
-                         root, disk_radius(guess, root), points=16)
+    return step_counts(lambda z, rows: model.log_f(z, hydro[rows, None]),
+                       lambda z, rows: model.log_derivative(z, hydro[rows, None]), guess, root)
 
 
 def _fixed_point_or_nan(model: StripModel, omega: complex) -> complex:

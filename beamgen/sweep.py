@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import csv
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -55,10 +56,14 @@ def step_status(converged: NDArray[np.bool_], counted: NDArray[np.int64]) -> NDA
     return np.where(converged & (counted == 1), "ok", np.where(converged, "uncertified", "no-convergence"))
 
 
-def disk_radius(guess: NDArray[np.complex128], root: NDArray[np.complex128]) -> NDArray[np.float64]:
-    """The step certificate's disk around ``root``: twice its distance from the prediction,
-    at least 1e-6 |root|, so that a count of 1 makes it the zero nearest the prediction."""
-    return np.maximum(2 * np.abs(root - guess), 1e-6 * np.abs(root))
+def step_counts(log_f: Callable, dlog_f: Callable, guess: NDArray[np.complex128],
+                root: NDArray[np.complex128]) -> NDArray[np.int64]:
+    """The step certificate: zeros of f (``log_f(z, rows)``, ``dlog_f(z, rows)`` as in
+    roots.circle_counts) in the disk around each root of radius twice its distance from the
+    prediction, at least 1e-6 |root|, so that a count of 1 makes it the zero nearest the
+    prediction."""
+    radius = np.maximum(2 * np.abs(root - guess), 1e-6 * np.abs(root))
+    return circle_counts(log_f, dlog_f, root, radius, points=16)
 
 
 def _newton(model: TankModel, z: NDArray[np.complex128], n: NDArray[np.int64], iterations: int = 30):
@@ -120,9 +125,9 @@ class _Continuation:
         mine = np.flatnonzero(ok)
         if mine.size:
             n = self.n[mine]
-            counted[mine] = circle_counts(lambda z, rows: model.log_characteristic(z, n[rows, None]),
-                                          lambda z, rows: model.log_derivative(z, n[rows, None]),
-                                          root[mine], disk_radius(guess[mine], root[mine]), points=16)
+            counted[mine] = step_counts(lambda z, rows: model.log_characteristic(z, n[rows, None]),
+                                        lambda z, rows: model.log_derivative(z, n[rows, None]),
+                                        guess[mine], root[mine])
         return counted
 
     def _accept(self, value: float, root: NDArray[np.complex128], ok: NDArray[np.bool_]) -> None:

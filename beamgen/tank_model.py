@@ -58,9 +58,11 @@ class TankModel:
             size = w[part].size
             blocks = []
             for j, function in enumerate(functions):
-                target = (result[part] if reduce is None and result is not None
-                          else buffers[j][:size] if reduce is not None and buffers[j] is not None else None)
-                block = function(w[part], n_of(part), *self._arguments, **({} if target is None else {"out": target}))
+                if reduce is None:
+                    target = None if result is None else result[part]
+                else:
+                    target = None if buffers[j] is None else buffers[j][:size]
+                block = function(w[part], n_of(part), *self._arguments, out=target)
                 self._redo_quasi_static(names[j], block, w[part], k[part], hard[part])
                 if reduce is not None and buffers[j] is None:
                     buffers[j] = block
