@@ -203,7 +203,7 @@ def mode_shape_along(parameters, mode, points: int):
 
 
 def _solve_tank(args: argparse.Namespace, parameters: TankParameters):
-    from .solver import solve
+    from .solver import centred, solve
 
     if args.contour is not None:
         return _solve_contour(args, parameters)
@@ -213,11 +213,10 @@ def _solve_tank(args: argparse.Namespace, parameters: TankParameters):
     footer = (f"certificate: argument principle counted {c['counted']} roots, found {c['found']} ({scope}, "
               f"region |Re|,|Im| <= {spectrum.radius:g} rad/s less the corner "
               f"{c['contour']['excluded_corner']:.3g} rad/s around 0)")
-    if c["unloaded_indices"] and args.n_max is None:
-        shown = c["unloaded_indices"]
-        listed = ", ".join(map(str, shown[:4])) + (", ..." if len(shown) > 4 else "")
-        footer += (f"\nnote: n = {listed} put no load on the beam (it sits on their node line); such "
-                   f"indices can hold isolated roots beyond n = {spectrum.n_max}: widen with --n-max")
+    if args.n_max is None and not centred(parameters):
+        footer += (f"\nnote: with the beam off the tank's centre, indices beyond n = {spectrum.n_max} whose node "
+                   f"line passes close to the beam can hold roots in the region that the default range does "
+                   f"not bound (README, n_max): widen with --n-max")
     return spectrum.modes, c, footer, {}
 
 

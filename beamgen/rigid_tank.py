@@ -18,7 +18,8 @@ from numpy.typing import ArrayLike, NDArray
 from .generated_modules import load
 from .parameters import TankParameters
 from .roots import Box, ContourError, find_roots
-from .solver import EMPTY_INDICES_TO_STOP, Mode, default_n_max
+from .index_range import regular_n_max
+from .solver import EMPTY_INDICES_TO_STOP, Mode
 from .tank_model import TankModel
 
 
@@ -48,13 +49,14 @@ def verified_residual(parameters: TankParameters, omega: complex, n: int, digits
 
 def modes(parameters: TankParameters, radius: float) -> tuple[list[Mode], int, int]:
     """Every mode with |Re|, Im <= ``radius`` and Re >= 0, sorted by |omega|, with the
-    counted and found totals. Indices n = 1.. are searched up to default_n_max and on
-    until EMPTY_INDICES_TO_STOP consecutive ones hold none (as the coupled model)."""
+    counted and found totals. Indices n = 1.. are searched up to index_range.regular_n_max
+    (no beam, so no surface roots) and on until EMPTY_INDICES_TO_STOP consecutive ones hold
+    none (as the coupled model)."""
     model = TankModel(parameters)
     box = Box(-radius / 100, radius, -radius / 100, radius)
     found: list[Mode] = []
     counted = total = 0
-    n, empty, floor = 0, 0, default_n_max(parameters, radius)
+    n, empty, floor = 0, 0, regular_n_max(parameters, radius)
     while n < floor or empty < EMPTY_INDICES_TO_STOP:
         n += 1
         search = find_roots(RigidTank(model, n), box)

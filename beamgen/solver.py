@@ -8,10 +8,12 @@ corner around omega = 0 is left out because there the local beam bases degenerat
 s0 is R/100 and at least the |omega| where Omega times the shorter segment is 0.03. The
 region is searched as two rectangles, A = [s0, R] x [-e, R] and B = [-e, s0] x [s0, R].
 
-n_max: fluid-dominated roots of index n measured for the paper's geometry lie at
-|omega| >= 0.4 nu beta_n^2 (beta_n = n pi/L) except for isolated low roots of some n; the
-default n_max is the largest n with 0.4 nu beta_n^2 <= R. This bound is empirical, not a
-proof (see the README); ``n_max`` can be given explicitly.
+n_max: the regular fluid roots of index n lie at |omega| >= ~nu beta_n^2 (beta_n = n pi/L), and
+an index whose beam sits on a node line also has one purely damped surface root far below
+(beamgen.index_range gives both, and why). The default n_max covers n up to the largest n
+with 0.4 nu beta_n^2 <= R and every n whose surface root is at least half the excluded
+corner; the search then goes on until three consecutive indices hold no root. Loaded indices
+can hold further roots this does not bound (README, n_max); ``n_max`` can be given explicitly.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ import numpy as np
 
 from .cantilever import angular_frequency, frequencies_beyond
 from .generated_modules import load
+from .index_range import INDEX_CAP, regular_n_max, surface_n_max
 from .parameters import TankParameters
 from .roots import Box, ContourError, find_roots
 from .tank_model import TankModel
@@ -79,7 +82,7 @@ class Spectrum:
                         "n_min": 1 if self.n_max else None, "n_max": self.n_max or None},
             "counted": self.counted,
             "found": self.found,
-            # indices whose fluid factor may hold isolated roots beyond n_max (README, n_max)
+            # indices that repeat the in-vacuo roots (the beam on their node line, unloaded_copies)
             "unloaded_indices": [n for n in range(1, self.n_max + 1) if unloaded(self.parameters, n)],
         }
 
@@ -153,9 +156,10 @@ def excluded_corner(parameters: TankParameters, radius: float) -> float:
 
 
 def default_n_max(parameters: TankParameters, radius: float) -> int:
-    nu = parameters.viscosity / parameters.rho_fluid
-    n = math.floor(parameters.tank_width / math.pi * math.sqrt(radius / (0.4 * nu)))
-    return max(1, min(n, 400))
+    """The regular range, widened to every index with a surface root above half the
+    excluded corner (beamgen.index_range)."""
+    floor = excluded_corner(parameters, radius) / 2
+    return max(regular_n_max(parameters, radius), surface_n_max(parameters, floor, math.inf))
 
 
 # With the default n_max, the search goes on past it until this many consecutive indices
@@ -166,6 +170,12 @@ EMPTY_INDICES_TO_STOP = 3
 def unloaded(parameters: TankParameters, n: int) -> bool:
     """Index n puts no load on the beam: cos(beta_n x0) = 0, the beam on a node line of it."""
     return abs(math.cos(n * math.pi * parameters.position / parameters.tank_width)) <= 1e-12
+
+
+def centred(parameters: TankParameters) -> bool:
+    """The beam on the tank's centre line: every index is unloaded (odd n) or has no
+    velocity on the beam line (even n), and the default range is complete (README, n_max)."""
+    return abs(parameters.position / parameters.tank_width - 0.5) <= 1e-12
 
 
 def unloaded_copies(parameters: TankParameters, n: int, modes: list[Mode]) -> int:
@@ -211,7 +221,7 @@ def search(parameters: TankParameters, radius: float, n_max: int | None = None) 
     else:
         last, empty = 0, 0
         floor = n_max or default_n_max(parameters, radius)
-        while last < floor or (n_max is None and empty < EMPTY_INDICES_TO_STOP and last < 400):
+        while last < floor or (n_max is None and empty < EMPTY_INDICES_TO_STOP and last < INDEX_CAP):
             last += 1
             empty = 0 if one(last) else empty + 1
     modes.sort(key=lambda m: abs(m.omega))

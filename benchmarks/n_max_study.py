@@ -1,17 +1,19 @@
-"""Evidence for the default index range of the tank model's search (solver.default_n_max).
+"""Evidence for the default index range of the tank model's search (solver.default_n_max,
+beamgen.index_range).
 
-For each case the default search runs (n = 1..default_n_max, then on until three
-consecutive indices hold no root). Then every index up to three times the last one searched
-is searched again, box by box, and the indices beyond the stop that hold a root are printed.
+    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--loaded]
 
-    python benchmarks/n_max_study.py [CASE ...] [--scan N]
+For each CASE (names below; default: all) the default search runs (n = 1..default_n_max,
+then on until three consecutive indices hold no root). Then every index up to three times
+the last one searched is searched again, box by box, and the indices beyond the stop that
+hold a root are printed. Always printed first: the zeros of the surface-layer function B of
+index_range in |w| < 0.98 for D from 0.5 to 1000 (r = 1 and at most one surface root).
 
-CASE is one of the names below (default: all). --scan N also searches the 3 mm case's
-indices from 3 x its stop to N, one by one, and prints those holding roots, and prints where
-the quasi-static coefficient G of its unloaded fluid factor changes sign for continuous
-n in [1, N]: M9[8, 8] ~ G(beta) eps^2 as eps = omega/(j nu beta^2) -> 0, evaluated by the
-mpmath twin at eps = 1e-6 with the beam put on the node line of each n (x0 = L/(2n)). Not
-part of `make test` or `make bench` (about 4 minutes for all cases on 2 cores).
+--scan N also searches the 3 mm case's indices from 3 x its stop to N, one by one, and
+compares its unloaded surface roots with those of the coupled search. --loaded puts the beam
+at c = cot(beta x0) from -10 to 10 at n = 20, 40, 80 for three immersions and prints the
+roots with |omega| < 0.6 nu beta^2 (the roots of loaded indices that the default range does
+not bound; about 15 minutes). Not part of `make test` or `make bench`.
 """
 
 from __future__ import annotations
@@ -22,13 +24,12 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-import mpmath
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from beamgen import TankParameters  # noqa: E402
-from beamgen.generated_modules import load  # noqa: E402
+from beamgen.index_range import surface_rates  # noqa: E402
 from beamgen.roots import Box  # noqa: E402
 from beamgen.solver import default_n_max, excluded_corner, search, search_box  # noqa: E402
 
@@ -67,22 +68,54 @@ def study(name: str) -> int:
     return stop
 
 
-def quasi_static_sign_changes(parameters: TankParameters, last: float, step: float = 0.1) -> list[float]:
-    """Continuous n in [1, last] after which G of the unloaded fluid factor changes sign
-    within ``step``."""
-    twin, nu, L = load("tank_mp"), parameters.viscosity / parameters.rho_fluid, parameters.tank_width
-    ns = np.arange(1.0, last + step / 2, step)
-    signs = []
-    for n in ns:
-        omega = mpmath.mpc(0, 1e-6 * nu * (n * math.pi / L) ** 2)
-        with mpmath.workdps(60):
-            row = twin.augmented_matrix(omega, mpmath.mpf(n), *replace(parameters, position=L / (2 * n)).as_arguments())
-            signs.append(mpmath.sign(mpmath.re(row[8, 8])))
-    return [round(float(ns[i]), 2) for i in range(len(ns) - 1) if signs[i] != signs[i + 1]]
+DEPTHS = (0.5, 1, 2, 3, 5, 8, 12, 20, 40, 80, 160, 320, 1000)
+
+
+def surface_layer_zero_counts(radius: float = 0.98, points: int = 40000) -> dict[float, int]:
+    """Zeros of B(r; D) of index_range in |w| < radius (r = sqrt(1 + j w)), for each D in
+    DEPTHS, by the winding of B along the circle |w| = radius (B is analytic inside)."""
+    r = np.sqrt(1 + 1j * radius * np.exp(2j * np.pi * np.linspace(0.0, 1.0, points)))
+    counts = {}
+    for D in DEPTHS:
+        phase = np.unwrap(np.angle(-(r - 1) ** 2 - 2 * r * np.exp(-D) + (1 + r**2) * np.exp(-r * D)))
+        counts[D] = int(round((phase[-1] - phase[0]) / (2 * np.pi)))
+    return counts
+
+
+def surface_roots_against_search(parameters: TankParameters, radius: float, indices: range) -> str:
+    """Each index's unloaded surface rate beside the purely damped roots its search finds."""
+    lines = []
+    for n in indices:
+        predicted = surface_rates(parameters, n, excluded_corner(parameters, radius), radius)
+        found = [w.imag for w in roots_of_index(parameters, radius, n) if w.real == 0]
+        if predicted or found:
+            lines.append(f"n = {n}: " + ", ".join(f"{s:.4f}" for s in predicted) + " predicted; "
+                         + (", ".join(f"{s:.4f}" for s in found) or "none") + " found")
+    return "; ".join(lines) or "none"
+
+
+def loaded_branches(immersion: float) -> None:
+    """The roots with |omega| < 0.6 nu beta^2 of indices n = 20, 40, 80 with the beam placed
+    at c = cot(beta x0), for c from -10 to 10 (in units of nu beta^2)."""
+    base = TankParameters(immersion=immersion)
+    nu = base.viscosity / base.rho_fluid
+    s0 = excluded_corner(base, 50.0)
+    for n in (20, 40, 80):
+        beta = n * math.pi / base.tank_width
+        scale = nu * beta**2
+        for c in (1e-3, 1e-2, 3e-2, 0.1, 0.3, 1.0, 3.0, 10.0, -1e-3, -1e-2, -3e-2, -0.1, -0.3, -1.0, -3.0, -10.0):
+            parameters = replace(base, position=math.atan2(1, c) / beta)
+            low = max(s0 / scale, 3e-4)
+            modes = search_box(parameters, Box(-0.01 * scale, 0.6 * scale, low * scale, 0.6 * scale), n)[0]
+            roots = ", ".join(f"{m.omega.real / scale:.3g}{m.omega.imag / scale:+.3g}j" for m in modes) or "none"
+            print(f"immersion {immersion:g} m, n = {n}, c = {c:+g}: roots / (nu beta^2) with Im >= {low:.2g}: {roots}",
+                  flush=True)
 
 
 def main(argv: list[str]) -> int:
     scan = None
+    loaded = "--loaded" in argv
+    argv = [a for a in argv if a != "--loaded"]
     if "--scan" in argv:
         at = argv.index("--scan")
         scan = int(argv[at + 1])
@@ -92,14 +125,20 @@ def main(argv: list[str]) -> int:
     if unknown:
         print(f"unknown case {unknown[0]!r}; cases: {', '.join(CASES)}", file=sys.stderr)
         return 2
+    print(f"zeros of B in |w| < 0.98, by D: {surface_layer_zero_counts()}", flush=True)
     stops = {name: study(name) for name in names}
     if scan is not None:
         parameters, radius = CASES["immersed-3mm"]
         first = 3 * stops.get("immersed-3mm", search(parameters, radius).n_max) + 1
         held = [n for n in range(first, scan + 1) if roots_of_index(parameters, radius, n)]
         print(f"immersed-3mm, n = {first}..{scan}: indices holding roots: {held or 'none'}")
-        changes = quasi_static_sign_changes(parameters, scan)
-        print(f"immersed-3mm: G changes sign within 0.1 after n = {changes or 'nowhere'} (continuous n in [1, {scan}])")
+        print(f"immersed-3mm, surface roots (rad/s): {surface_roots_against_search(parameters, radius, range(1, 25))}")
+        shifted = replace(parameters, position=0.0071)
+        print(f"immersed-3mm, beam at 7.1 mm (loaded), surface roots (rad/s): "
+              f"{surface_roots_against_search(shifted, radius, range(1, 25))}")
+    if loaded:
+        for immersion in (0.003, 0.0102, 0.018):
+            loaded_branches(immersion)
     return 0
 
 

@@ -33,12 +33,12 @@ def test_solve_json_contract(capsys):
     assert cert["unloaded_indices"] == list(range(1, cert["contour"]["n_max"] + 1, 2))
 
 
-def test_unloaded_indices_get_a_note_unless_n_max_is_given(capsys):
+def test_off_centre_beam_gets_a_note_on_the_index_range_unless_n_max_is_given(capsys):
     _, centred, _ = run(capsys, "solve", "--modes", "2")
     _, off_centre, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.0071")
-    _, fixed, _ = run(capsys, "solve", "--modes", "2", "--n-max", "9")
-    assert "note: n = 1, 3, 5, 7 put no load" in centred
-    assert "note:" not in off_centre and "note:" not in fixed
+    _, fixed, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.0071", "--n-max", "9")
+    assert "note: with the beam off the tank's centre, indices beyond n = " in off_centre
+    assert "note:" not in centred and "note:" not in fixed
 
 
 def test_fem_json_contract(capsys):

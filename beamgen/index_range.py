@@ -1,0 +1,117 @@
+"""Which wavenumber indices n can hold a root of the tank model in the search region.
+
+The fluid of index n (beta = n pi/L) has two kinds of root below |omega| ~ nu beta^2; both
+follow from the fluid factor of an index that puts no load on the beam (cos(beta x0) = 0),
+where D(omega; n) is the in-vacuo determinant times that factor.
+
+Write r = q/beta = sqrt(1 - w), omega = j nu beta^2 w, h = beta H, t = beta a (tip height
+above the bottom) and D = beta d = h - t (d the immersion). From psi and phi of (14)-(17),
+no slip (B.2), Phi of (25) and the mean of vx(x0, y) over the wetted segment (36)-(38),
+den(Phi) times that mean is, up to a factor free of omega,
+
+    g(r) = [(1 + r^2) sinh h - 2 r sinh(r h)] [(sinh(r h) - sinh(r t))/r - sinh h + sinh t]
+         + [2 cosh(r h) - (1 + r^2) cosh h] [cosh(r h) - cosh(r t) - cosh h + cosh t]
+
+(tests/test_index_range.py checks this against the generated M9[8, 8]). Keeping only the
+exponentials that dominate when t is large (the fields live in a layer of depth 1/beta
+under the free surface), g = e^{(1+r)h} (r - 1) B(r)/(4 r) with
+
+    B(r) = -(r - 1)^2 - 2 r e^{-D} + (1 + r^2) e^{-r D}.
+
+In |w| < 0.98, B has no zeros but r = 1 (omega = 0, a double zero of g) and, for D >= 2,
+one real r < 1 (benchmarks/n_max_study.py counts them for D from 0.5 to 1000): the *surface
+root*, a purely damped mode with decay rate s = nu beta^2 (1 - r^2) ~ 4 nu beta^2 D e^{-D}
+for large D. Every other root lies at |omega| >= 0.98 nu beta^2 (the *regular* roots).
+
+A loaded index (cos(beta x0) != 0) adds the beam's coupling: D(omega; n) = sin(beta x0) X + cos(beta x0) Y.
+Its surface root moves with c = cot(beta x0): measured, below the unloaded one for c < 0 and
+above it for c > 0 (README, n_max). Hence the default range (solver.default_n_max): n up to
+the largest n with 0.4 nu beta_n^2 <= R (the regular roots, a factor 2.4 to spare), and up to
+the largest n whose unloaded surface root is at least half the side s0 of the excluded
+corner around omega = 0 (below that, the unloaded root and the c < 0 roots are inside the
+corner). Roots of loaded indices with c > 0 are not bounded by this.
+"""
+
+from __future__ import annotations
+
+import math
+
+import mpmath
+
+from .parameters import TankParameters
+
+REGULAR_FRACTION = 0.4  # of nu beta_n^2, below which regular roots are not expected (above)
+INDEX_CAP = 400  # no default range goes beyond this index
+
+
+def _beta(parameters: TankParameters, n: int) -> float:
+    return n * math.pi / parameters.tank_width  # (17)
+
+
+def regular_n_max(parameters: TankParameters, radius: float) -> int:
+    """Largest n with REGULAR_FRACTION nu beta_n^2 <= radius (at least 1, at most INDEX_CAP)."""
+    nu = parameters.viscosity / parameters.rho_fluid
+    n = math.floor(parameters.tank_width / math.pi * math.sqrt(radius / (REGULAR_FRACTION * nu)))
+    return max(1, min(n, INDEX_CAP))
+
+
+def fluid_factor(r: mpmath.mpf, h: mpmath.mpf, t: mpmath.mpf) -> mpmath.mpf:
+    """g(r) of the module docstring: den(Phi) times the mean of vx over the wetted segment
+    for an unloaded index, (14)-(17), (25), (36)-(38), up to a factor free of omega."""
+    sh, ch = mpmath.sinh, mpmath.cosh
+    numerator = (1 + r**2) * sh(h) - 2 * r * sh(r * h)
+    denominator = 2 * ch(r * h) - (1 + r**2) * ch(h)
+    mean_potential = (sh(r * h) - sh(r * t)) / r - sh(h) + sh(t)
+    mean_stream = ch(r * h) - ch(r * t) - ch(h) + ch(t)
+    return numerator * mean_potential + denominator * mean_stream
+
+
+def asymptotic_surface_rate(parameters: TankParameters, n: int) -> float:
+    """4 nu beta^2 D e^{-D}: the surface root's decay rate (1/s) for large D = beta d."""
+    nu = parameters.viscosity / parameters.rho_fluid
+    beta = _beta(parameters, n)
+    D = beta * parameters.immersion
+    return 4 * nu * beta**2 * D * math.exp(-D)
+
+
+SCAN_POINTS = 12  # log-spaced samples of g/w^2 per index, at which sign changes are sought
+W_TOP = 0.98  # B has no zero but the surface root in 0 < w < W_TOP (module docstring)
+
+
+def surface_rates(parameters: TankParameters, n: int, low: float, high: float) -> list[float]:
+    """Decay rates s (1/s) in [low, high] of index n's surface roots, omega = j s: the zeros
+    of g(sqrt(1 - w))/w^2 for real w = s/(nu beta^2) in (0, W_TOP), located by sign changes
+    on a log-spaced grid and refined by bisection-type iteration in mpmath."""
+    nu = parameters.viscosity / parameters.rho_fluid
+    beta = _beta(parameters, n)
+    w_low, w_high = low / (nu * beta**2), min(high / (nu * beta**2), W_TOP)
+    if not 0 < w_low < w_high:
+        return []
+    h = beta * parameters.tank_depth
+    t = beta * (parameters.tank_depth - parameters.immersion)
+    # g/w^2 loses about e^{-D} w^2 e^{-w h} to cancellation among terms of size e^{(1+r)h}
+    lost = beta * parameters.immersion + 2 * math.log(1 / w_low) + w_high * h
+    with mpmath.workdps(30 + int(lost / math.log(10))):
+        def reduced(w):
+            return fluid_factor(mpmath.sqrt(1 - w), h, t) / w**2
+
+        grid = [mpmath.mpf(w_low) * (w_high / w_low) ** (k / (SCAN_POINTS - 1)) for k in range(SCAN_POINTS)]
+        values = [reduced(w) for w in grid]
+        rates = []
+        for a, b, fa, fb in zip(grid, grid[1:], values, values[1:]):
+            if mpmath.sign(fa) * mpmath.sign(fb) < 0:
+                w = mpmath.findroot(reduced, (a, b), solver="anderson", verify=False)
+                rates.append(float(nu * beta**2 * mpmath.re(w)))
+        return rates
+
+
+def surface_n_max(parameters: TankParameters, low: float, high: float) -> int:
+    """Largest n <= INDEX_CAP with an (unloaded) surface root in [low, high] (0 if none).
+    Indices whose asymptotic rate is below low/10 and falling (D > 3) end the scan."""
+    last = 0
+    for n in range(1, INDEX_CAP + 1):
+        if asymptotic_surface_rate(parameters, n) < low / 10 and _beta(parameters, n) * parameters.immersion > 3:
+            break
+        if surface_rates(parameters, n, low, high):
+            last = n
+    return last

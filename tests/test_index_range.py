@@ -1,0 +1,80 @@
+"""The default index range: the unloaded fluid factor, its surface roots, and the search
+that uses them (beamgen.index_range)."""
+
+from __future__ import annotations
+
+import math
+import random
+from dataclasses import replace
+
+import mpmath
+import pytest
+
+from beamgen import TankParameters
+from beamgen.generated_modules import load
+from beamgen.parameters import UNITS
+from beamgen.index_range import asymptotic_surface_rate, fluid_factor, regular_n_max, surface_rates
+from beamgen.roots import Box
+from beamgen.solver import default_n_max, search, search_box
+
+SHALLOW = TankParameters(immersion=0.003)  # beam at the centre: the odd indices are unloaded
+
+
+@pytest.mark.parametrize("n", [3, 11, 24])
+def test_fluid_factor_is_the_generated_corner_entry(n):
+    """g(r) of index_range is M9[8, 8] of the generated twin for an unloaded index, up to a
+    factor free of omega (and the twin's scaling exp(-(q + beta) H)): the ratio is the same
+    at random complex omega to 30 digits."""
+    p = replace(SHALLOW, position=SHALLOW.tank_width / (2 * n))
+    twin = load("tank_mp")
+    rng = random.Random(n)
+    with mpmath.workdps(60):
+        nu = mpmath.mpf(p.viscosity) / p.rho_fluid
+        arguments = list(p.as_arguments())
+        arguments[list(UNITS).index("position")] = mpmath.mpf(p.tank_width) / (2 * n)  # cos(beta x0) = 0
+        beta = n * mpmath.pi / p.tank_width
+        h, t = beta * p.tank_depth, beta * (mpmath.mpf(p.tank_depth) - p.immersion)
+        ratios = []
+        for _ in range(4):
+            omega = mpmath.mpc(rng.uniform(-50, 400), rng.uniform(-5, 400))
+            q = mpmath.sqrt(beta**2 + 1j * omega / nu)
+            corner = twin.augmented_matrix(omega, n, *arguments)[8, 8]
+            ratios.append(corner / (fluid_factor(q / beta, h, t) * mpmath.exp(-(q + beta) * p.tank_depth)))
+        assert max(abs(r / ratios[0] - 1) for r in ratios[1:]) < 1e-30
+
+
+@pytest.mark.parametrize("n", [11, 13])
+def test_surface_rate_is_a_root_of_the_unloaded_index(n):
+    """The predicted decay rate s is a root j s of D(.; n) to 1e-9, alone in a box around it."""
+    (s,) = surface_rates(SHALLOW, n, 1.0, 100.0)
+    modes, counted, found = search_box(SHALLOW, Box(-0.01 * s, 0.01 * s, 0.9 * s, 1.1 * s), n)
+    assert counted == found == 1
+    assert abs(modes[0].omega - 1j * s) < 1e-9 * s
+
+
+def test_surface_rate_tends_to_its_asymptote():
+    """s / (4 nu beta^2 D e^{-D}) -> 1 as D = beta d grows; the error falls with D."""
+    errors = [abs(surface_rates(SHALLOW, n, 1e-6, 1e4)[0] / asymptotic_surface_rate(SHALLOW, n) - 1)
+              for n in (9, 15, 21)]
+    assert errors[0] > errors[1] > errors[2] and errors[2] < 0.01
+
+
+def test_default_range_reaches_the_shallow_surface_roots():
+    """Immersed 3 mm, R = 50 rad/s: the regular rule alone stops at n = 7, but the surface
+    roots of the unloaded n = 11 and 13 (40.86 and 25.88 rad/s) lie in the region; the
+    default range covers them and the search finds them."""
+    R = 50.0
+    assert regular_n_max(SHALLOW, R) == 7 and default_n_max(SHALLOW, R) >= 13
+    spectrum = search(SHALLOW, R)
+    assert spectrum.counted == spectrum.found
+    for n in (11, 13):
+        (s,) = surface_rates(SHALLOW, n, 1.0, R)
+        assert any(m.n == n and abs(m.omega - 1j * s) < 1e-9 * s for m in spectrum.modes)
+
+
+def test_regular_range_is_the_viscous_scale():
+    """0.4 nu beta_n^2 <= R at n_max and not at n_max + 1."""
+    p, R = TankParameters(), 100.0
+    nu = p.viscosity / p.rho_fluid
+    n = regular_n_max(p, R)
+    assert 0.4 * nu * (n * math.pi / p.tank_width) ** 2 <= R < 0.4 * nu * ((n + 1) * math.pi / p.tank_width) ** 2
