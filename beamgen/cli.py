@@ -203,7 +203,7 @@ def mode_shape_along(parameters, mode, points: int):
 
 
 def _solve_tank(args: argparse.Namespace, parameters: TankParameters):
-    from .solver import centred, solve
+    from .solver import solve
 
     if args.contour is not None:
         return _solve_contour(args, parameters)
@@ -213,10 +213,12 @@ def _solve_tank(args: argparse.Namespace, parameters: TankParameters):
     footer = (f"certificate: argument principle counted {c['counted']} roots, found {c['found']} ({scope}, "
               f"region |Re|,|Im| <= {spectrum.radius:g} rad/s less the corner "
               f"{c['contour']['excluded_corner']:.3g} rad/s around 0)")
-    if args.n_max is None and not centred(parameters):
-        footer += (f"\nnote: with the beam off the tank's centre, indices beyond n = {spectrum.n_max} whose node "
-                   f"line passes close to the beam can hold roots in the region that the default range does "
-                   f"not bound (README, n_max): widen with --n-max")
+    if c["near_node_indices"]:
+        shown = c["near_node_indices"]
+        listed = ", ".join(map(str, shown[:6])) + (", ..." if len(shown) > 6 else "")
+        footer += (f"\nnote: n = {listed} (beyond n = {spectrum.n_max}) have their node line close to the beam "
+                   f"and were not searched; such indices can hold roots in the region (README, n_max): "
+                   f"--n-max {shown[-1]} searches them")
     return spectrum.modes, c, footer, {}
 
 

@@ -29,7 +29,9 @@ above it for c > 0 (README, n_max). Hence the default range (solver.default_n_ma
 the largest n with 0.4 nu beta_n^2 <= R (the regular roots, a factor 2.4 to spare), and up to
 the largest n whose unloaded surface root is at least half the side s0 of the excluded
 corner around omega = 0 (below that, the unloaded root and the c < 0 roots are inside the
-corner). Roots of loaded indices with c > 0 are not bounded by this.
+corner). Roots of loaded indices with c > 0, and the in-vacuo roots that every loaded index
+repeats shifted by about K c, are not bounded by this; near_node_indices names the indices
+beyond the range where such a root could fall in the region.
 """
 
 from __future__ import annotations
@@ -115,3 +117,22 @@ def surface_n_max(parameters: TankParameters, low: float, high: float) -> int:
         if surface_rates(parameters, n, low, high):
             last = n
     return last
+
+
+NEAR_NODE_FACTOR = 10.0  # |c| nu beta^2 / R below which a loaded index may hold a root (README)
+
+
+def near_node_indices(parameters: TankParameters, radius: float, start: int) -> list[int]:
+    """Loaded indices n in (start, INDEX_CAP] whose node line passes close to the beam,
+    |cot(beta_n x0)| <= NEAR_NODE_FACTOR R/(nu beta_n^2): where the measured moves of a
+    loaded index's roots with c = cot(beta_n x0) (about 0.6-3.4 c nu beta^2 for the surface
+    root, K c with K >= nu beta^2/10 for the in-vacuo roots) could bring one into |omega| <= R."""
+    nu = parameters.viscosity / parameters.rho_fluid
+    found = []
+    for n in range(start + 1, INDEX_CAP + 1):
+        angle = _beta(parameters, n) * parameters.position
+        if abs(math.cos(angle)) <= 1e-12:
+            continue  # unloaded: its roots are the surface root and in-vacuo copies
+        if abs(math.cos(angle) / math.sin(angle)) <= NEAR_NODE_FACTOR * radius / (nu * _beta(parameters, n) ** 2):
+            found.append(n)
+    return found

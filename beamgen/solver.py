@@ -26,7 +26,7 @@ import numpy as np
 
 from .cantilever import angular_frequency, frequencies_beyond
 from .generated_modules import load
-from .index_range import INDEX_CAP, regular_n_max, surface_n_max
+from .index_range import INDEX_CAP, near_node_indices, regular_n_max, surface_n_max
 from .parameters import TankParameters
 from .roots import Box, ContourError, find_roots
 from .tank_model import TankModel
@@ -84,6 +84,8 @@ class Spectrum:
             "found": self.found,
             # indices that repeat the in-vacuo roots (the beam on their node line, unloaded_copies)
             "unloaded_indices": [n for n in range(1, self.n_max + 1) if unloaded(self.parameters, n)],
+            # loaded indices beyond n_max, not searched, that may hold roots (README, n_max)
+            "near_node_indices": near_node_indices(self.parameters, self.radius, self.n_max) if self.n_max else [],
         }
 
 
@@ -170,12 +172,6 @@ EMPTY_INDICES_TO_STOP = 3
 def unloaded(parameters: TankParameters, n: int) -> bool:
     """Index n puts no load on the beam: cos(beta_n x0) = 0, the beam on a node line of it."""
     return abs(math.cos(n * math.pi * parameters.position / parameters.tank_width)) <= 1e-12
-
-
-def centred(parameters: TankParameters) -> bool:
-    """The beam on the tank's centre line: every index is unloaded (odd n) or has no
-    velocity on the beam line (even n), and the default range is complete (README, n_max)."""
-    return abs(parameters.position / parameters.tank_width - 0.5) <= 1e-12
 
 
 def unloaded_copies(parameters: TankParameters, n: int, modes: list[Mode]) -> int:

@@ -1,7 +1,7 @@
 """Evidence for the default index range of the tank model's search (solver.default_n_max,
 beamgen.index_range).
 
-    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--loaded]
+    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--near-node] [--loaded]
 
 For each CASE (names below; default: all) the default search runs (n = 1..default_n_max,
 then on until three consecutive indices hold no root). Then every index up to three times
@@ -10,7 +10,9 @@ hold a root are printed. Always printed first: the zeros of the surface-layer fu
 index_range in |w| < 0.98 for D from 0.5 to 1000 (r = 1 and at most one surface root).
 
 --scan N also searches the 3 mm case's indices from 3 x its stop to N, one by one, and
-compares its unloaded surface roots with those of the coupled search. --loaded puts the beam
+compares its unloaded surface roots with those of the coupled search. --near-node searches
+the indices that the certificate lists as near a node line (near_node_indices) for the beam
+at 7.1 and 6 mm (about 2 minutes). --loaded puts the beam
 at c = cot(beta x0) from -10 to 10 at n = 20, 40, 80 for three immersions and prints the
 roots with |omega| < 0.6 nu beta^2 (the roots of loaded indices that the default range does
 not bound; about 15 minutes). Not part of `make test` or `make bench`.
@@ -29,7 +31,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from beamgen import TankParameters  # noqa: E402
-from beamgen.index_range import surface_rates  # noqa: E402
+from beamgen.index_range import near_node_indices, surface_rates  # noqa: E402
 from beamgen.roots import Box  # noqa: E402
 from beamgen.solver import default_n_max, excluded_corner, search, search_box  # noqa: E402
 
@@ -112,10 +114,25 @@ def loaded_branches(immersion: float) -> None:
                   flush=True)
 
 
+NEAR_NODE_CASES = ((TankParameters(position=0.0071), 50.0), (TankParameters(position=0.0071), 100.0),
+                   (TankParameters(position=0.006), 100.0))
+
+
+def near_node_check(parameters: TankParameters, radius: float) -> None:
+    """Search every index the certificate lists as near a node line beyond the stop."""
+    start = time.perf_counter()
+    spectrum = search(parameters, radius)
+    listed = near_node_indices(parameters, radius, spectrum.n_max)
+    held = {n: r for n in listed if (r := roots_of_index(parameters, radius, n))}
+    print(f"position {parameters.position:g} m, R = {radius:g}: stop n = {spectrum.n_max}, {len(listed)} near-node "
+          f"indices up to {max(listed, default=0)}, holding roots: {held or 'none'} "
+          f"[{time.perf_counter() - start:.0f} s]", flush=True)
+
+
 def main(argv: list[str]) -> int:
     scan = None
-    loaded = "--loaded" in argv
-    argv = [a for a in argv if a != "--loaded"]
+    loaded, near_node = "--loaded" in argv, "--near-node" in argv
+    argv = [a for a in argv if a not in ("--loaded", "--near-node")]
     if "--scan" in argv:
         at = argv.index("--scan")
         scan = int(argv[at + 1])
@@ -136,6 +153,9 @@ def main(argv: list[str]) -> int:
         shifted = replace(parameters, position=0.0071)
         print(f"immersed-3mm, beam at 7.1 mm (loaded), surface roots (rad/s): "
               f"{surface_roots_against_search(shifted, radius, range(1, 25))}")
+    if near_node:
+        for parameters, radius in NEAR_NODE_CASES:
+            near_node_check(parameters, radius)
     if loaded:
         for immersion in (0.003, 0.0102, 0.018):
             loaded_branches(immersion)

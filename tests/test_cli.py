@@ -31,14 +31,21 @@ def test_solve_json_contract(capsys):
     assert "contour" in cert
     # the beam at the centre sits on the node lines of the odd indices
     assert cert["unloaded_indices"] == list(range(1, cert["contour"]["n_max"] + 1, 2))
+    assert cert["near_node_indices"] == []
 
 
-def test_off_centre_beam_gets_a_note_on_the_index_range_unless_n_max_is_given(capsys):
+def test_near_node_indices_are_listed_for_an_off_centre_beam(capsys):
+    """Centred, every index is unloaded or has cot(beta_n x0) infinite: no list, no note. Off
+    centre, the loaded indices beyond n_max near a node line are listed and noted."""
     _, centred, _ = run(capsys, "solve", "--modes", "2")
+    code, out, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.0071", "--json")
     _, off_centre, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.0071")
-    _, fixed, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.0071", "--n-max", "9")
-    assert "note: with the beam off the tank's centre, indices beyond n = " in off_centre
-    assert "note:" not in centred and "note:" not in fixed
+    cert = json.loads(out)["certificate"]
+    listed = cert["near_node_indices"]
+    assert listed and min(listed) > cert["contour"]["n_max"] and 79 in listed
+    assert f"(beyond n = {cert['contour']['n_max']}) have their node line close to the beam" in off_centre
+    assert f"--n-max {listed[-1]} searches them" in off_centre
+    assert "note:" not in centred
 
 
 def test_fem_json_contract(capsys):

@@ -13,7 +13,7 @@ import pytest
 from beamgen import TankParameters
 from beamgen.generated_modules import load
 from beamgen.parameters import UNITS
-from beamgen.index_range import asymptotic_surface_rate, fluid_factor, regular_n_max, surface_rates
+from beamgen.index_range import asymptotic_surface_rate, fluid_factor, near_node_indices, regular_n_max, surface_rates
 from beamgen.roots import Box
 from beamgen.solver import default_n_max, search, search_box
 
@@ -78,3 +78,18 @@ def test_regular_range_is_the_viscous_scale():
     nu = p.viscosity / p.rho_fluid
     n = regular_n_max(p, R)
     assert 0.4 * nu * (n * math.pi / p.tank_width) ** 2 <= R < 0.4 * nu * ((n + 1) * math.pi / p.tank_width) ** 2
+
+
+def test_near_node_indices_follow_the_stated_criterion():
+    """Listed: loaded n beyond start with |cot(beta_n x0)| <= 10 R/(nu beta_n^2); the exactly
+    unloaded n (here x0/L = 0.45: n = 10, 30, 50, ...) and far-from-node n are not."""
+    p = TankParameters(position=0.45 * 0.0204)
+    R, start = 50.0, 7
+    nu = p.viscosity / p.rho_fluid
+    listed = near_node_indices(p, R, start)
+    for n in range(start + 1, 401):
+        beta = n * math.pi / p.tank_width
+        c = math.cos(beta * p.position) / math.sin(beta * p.position)
+        near = abs(math.cos(beta * p.position)) > 1e-12 and abs(c) <= 10 * R / (nu * beta**2)
+        assert (n in listed) == near, n
+    assert 30 not in listed and 12 in listed
