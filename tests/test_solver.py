@@ -76,7 +76,7 @@ def test_kind_by_continuation_to_zero_coupling():
 
 
 def test_default_index_range_ends_with_empty_indices(paper_spectrum):
-    """Without --n-max the search runs past the rule-of-thumb bound until three consecutive
+    """Without --n-max the search runs past default_n_max until three consecutive
     indices hold no root: no reported root has one of the last three indices searched."""
     from beamgen.solver import default_n_max
 
@@ -87,7 +87,7 @@ def test_default_index_range_ends_with_empty_indices(paper_spectrum):
 @pytest.mark.slow
 @pytest.mark.parametrize("position", [0.0102, 0.0071])
 def test_no_roots_far_beyond_the_default_index_range(position):
-    """Evidence for the empirical n_max rule (opt-in: pytest -m slow, about a minute each): in
+    """Evidence for the default index range (opt-in: pytest -m slow, about a minute each): in
     the default region of R = 100 rad/s, indices up to 40 (four times the default n_max = 10)
     hold no root beyond n = 6, for the beam at the centre and off it."""
     from beamgen.solver import default_n_max, excluded_corner
