@@ -59,13 +59,17 @@ def regular_n_max(parameters: TankParameters, radius: float) -> int:
 
 def fluid_factor(r: mpmath.mpf, h: mpmath.mpf, t: mpmath.mpf) -> mpmath.mpf:
     """g(r) of the module docstring: den(Phi) times the mean of vx over the wetted segment
-    for an unloaded index, (14)-(17), (25), (36)-(38), up to a factor free of omega."""
+    for an unloaded index, (14)-(17), (25), (36)-(38), up to a factor free of omega.
+
+    Multiplied out, with the products of equal growth combined exactly (cosh^2 - sinh^2 = 1,
+    cosh h cosh t - sinh h sinh t = cosh D), so that no two terms of size e^{2h} cancel:
+    what is left to cancellation is the e^{(1+r)h} group, whose sum is of order (1 - r)^3."""
     sh, ch = mpmath.sinh, mpmath.cosh
-    numerator = (1 + r**2) * sh(h) - 2 * r * sh(r * h)
-    denominator = 2 * ch(r * h) - (1 + r**2) * ch(h)
-    mean_potential = (sh(r * h) - sh(r * t)) / r - sh(h) + sh(t)
-    mean_stream = ch(r * h) - ch(r * t) - ch(h) + ch(t)
-    return numerator * mean_potential + denominator * mean_stream
+    D = h - t
+    return ((3 + r**2) - (1 + r**2) * ch(D) - 2 * ch(r * D)
+            + (1 + r**2) * (ch(h) * ch(r * t) - sh(h) * sh(r * t) / r)
+            + 2 * (ch(r * h) * ch(t) - r * sh(r * h) * sh(t))
+            + ((1 + r**2) / r + 2 * r) * sh(h) * sh(r * h) - (3 + r**2) * ch(h) * ch(r * h))
 
 
 def asymptotic_surface_rate(parameters: TankParameters, n: int) -> float:
@@ -83,7 +87,7 @@ W_TOP = 0.98  # B has no zero but the surface root in 0 < w < W_TOP (module docs
 def surface_rates(parameters: TankParameters, n: int, low: float, high: float) -> list[float]:
     """Decay rates s (1/s) in [low, high] of index n's surface roots, omega = j s: the zeros
     of g(sqrt(1 - w))/w^2 for real w = s/(nu beta^2) in (0, W_TOP), located by sign changes
-    on a log-spaced grid and refined by bisection-type iteration in mpmath."""
+    on a log-spaced grid and refined in its bracket (Illinois) in mpmath."""
     nu = parameters.viscosity / parameters.rho_fluid
     beta = _beta(parameters, n)
     w_low, w_high = low / (nu * beta**2), min(high / (nu * beta**2), W_TOP)
@@ -91,19 +95,22 @@ def surface_rates(parameters: TankParameters, n: int, low: float, high: float) -
         return []
     h = beta * parameters.tank_depth
     t = beta * (parameters.tank_depth - parameters.immersion)
-    # g/w^2 loses about e^{-D} w^2 e^{-w h} to cancellation among terms of size e^{(1+r)h}
-    lost = beta * parameters.immersion + 2 * math.log(1 / w_low) + w_high * h
+    # near its root g is about e^{(1+r)h} e^{-D} (1 - r)^2, (1 - r) ~ w/2, from terms of e^{(1+r)h}
+    lost = beta * parameters.immersion + 3 * math.log(2 / w_low)
     with mpmath.workdps(30 + int(lost / math.log(10))):
         def reduced(w):
-            return fluid_factor(mpmath.sqrt(1 - w), h, t) / w**2
+            r = mpmath.sqrt(1 - w)
+            return fluid_factor(r, h, t) / (w**2 * mpmath.exp((1 + r) * h))  # of order e^{-D}
 
         grid = [mpmath.mpf(w_low) * (w_high / w_low) ** (k / (SCAN_POINTS - 1)) for k in range(SCAN_POINTS)]
         values = [reduced(w) for w in grid]
         rates = []
         for a, b, fa, fb in zip(grid, grid[1:], values, values[1:]):
             if mpmath.sign(fa) * mpmath.sign(fb) < 0:
-                w = mpmath.findroot(reduced, (a, b), solver="anderson", verify=False)
-                rates.append(float(nu * beta**2 * mpmath.re(w)))
+                w = mpmath.findroot(reduced, (a, b), solver="illinois", verify=False)
+                if not a <= w <= b:
+                    raise ArithmeticError(f"surface root of n = {n} left its bracket [{a}, {b}]")
+                rates.append(float(nu * beta**2 * w))
         return rates
 
 

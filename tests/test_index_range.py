@@ -43,10 +43,10 @@ def test_fluid_factor_is_the_generated_corner_entry(n):
         assert max(abs(r / ratios[0] - 1) for r in ratios[1:]) < 1e-30
 
 
-@pytest.mark.parametrize("n", [11, 13])
+@pytest.mark.parametrize("n", [5, 7, 9, 11, 13])
 def test_surface_rate_is_a_root_of_the_unloaded_index(n):
     """The predicted decay rate s is a root j s of D(.; n) to 1e-9, alone in a box around it."""
-    (s,) = surface_rates(SHALLOW, n, 1.0, 100.0)
+    (s,) = surface_rates(SHALLOW, n, 20.0, 100.0)
     modes, counted, found = search_box(SHALLOW, Box(-0.01 * s, 0.01 * s, 0.9 * s, 1.1 * s), n)
     assert counted == found == 1
     assert abs(modes[0].omega - 1j * s) < 1e-9 * s
@@ -93,3 +93,12 @@ def test_near_node_indices_follow_the_stated_criterion():
         near = abs(math.cos(beta * p.position)) > 1e-12 and abs(c) <= 10 * R / (nu * beta**2)
         assert (n in listed) == near, n
     assert 30 not in listed and 12 in listed
+
+
+def test_surface_rate_in_a_deep_tank_is_that_of_the_surface_layer():
+    """With the tip 17 mm or more above the bottom, the bottom's share of g is e^{-2 beta a}
+    (< 1e-25 here), so a 1 m deep tank gives the surface root of the 20.4 mm one. At h = beta H
+    = 1694 this needs the cancellation-free form of g (terms of e^{2h} = e^{3388} combined)."""
+    deep = replace(SHALLOW, tank_depth=1.0)
+    (s,), (s_deep,) = surface_rates(SHALLOW, 11, 1.0, 100.0), surface_rates(deep, 11, 1.0, 100.0)
+    assert abs(s_deep / s - 1) < 1e-12
