@@ -21,11 +21,12 @@ under the free surface), g = e^{(1+r)h} (r - 1) B(r)/(4 r) with
 In |w| < 0.98, B has no zeros but r = 1 (omega = 0, a double zero of g) and, for D >= 2,
 one real r < 1 (benchmarks/n_max_study.py counts them for D from 0.5 to 1000): the *surface
 root*, a purely damped mode with decay rate s = nu beta^2 (1 - r^2) ~ 4 nu beta^2 D e^{-D}
-for large D. Every other root lies at |omega| >= 0.98 nu beta^2 (the *regular* roots).
+for large D. In this limit every other root lies at |omega| >= 0.98 nu beta^2 (the *regular*
+roots).
 
-A loaded index (cos(beta x0) != 0) adds the beam's coupling: D(omega; n) = sin(beta x0) X + cos(beta x0) Y.
-Its surface root moves with c = cot(beta x0): measured, below the unloaded one for c < 0 and
-above it for c > 0 (README, n_max). Hence the default range (solver.default_n_max): n up to
+A loaded index (cos(beta x0) != 0) adds the beam's coupling,
+D(omega; n) = sin(beta x0) X + cos(beta x0) Y. Its surface root moves with c = cot(beta x0):
+measured, below the unloaded one for c < 0 and above it for c > 0 (README, n_max). Hence the default range (solver.default_n_max): n up to
 the largest n with 0.4 nu beta_n^2 <= R (the regular roots, a factor 2.4 to spare), and up to
 the largest n whose unloaded surface root is at least half the side s0 of the excluded
 corner around omega = 0 (below that, the unloaded root and the c < 0 roots are inside the
