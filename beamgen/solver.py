@@ -73,6 +73,7 @@ class Spectrum:
     n_max: int
     counted: int
     found: int
+    near_node_searched: tuple[int, ...] = ()  # indices beyond n_max searched as well (search)
 
     def certificate(self) -> dict:
         s0 = excluded_corner(self.parameters, self.radius)
@@ -84,8 +85,10 @@ class Spectrum:
             "found": self.found,
             # indices that repeat the in-vacuo roots (the beam on their node line, unloaded_copies)
             "unloaded_indices": [n for n in range(1, self.n_max + 1) if unloaded(self.parameters, n)],
-            # loaded indices beyond n_max, not searched, that may hold roots (README, n_max)
-            "near_node_indices": near_node_indices(self.parameters, self.radius, self.n_max) if self.n_max else [],
+            # loaded indices beyond n_max that may hold roots (README, n_max): searched or not
+            "near_node_searched": list(self.near_node_searched),
+            "near_node_indices": [n for n in near_node_indices(self.parameters, self.radius, self.n_max)
+                                  if n not in self.near_node_searched] if self.n_max else [],
         }
 
 
@@ -188,10 +191,12 @@ def unloaded_copies(parameters: TankParameters, n: int, modes: list[Mode]) -> in
     return sum(bool(np.min(np.abs(m.omega - vacuum) / vacuum) < 1e-8) for m in modes)
 
 
-def search(parameters: TankParameters, radius: float, n_max: int | None = None) -> Spectrum:
+def search(parameters: TankParameters, radius: float, n_max: int | None = None,
+           near_node: bool = False) -> Spectrum:
     """All roots with Re(omega) >= 0 in the search region of ``radius`` (rad/s), for
     n = 1..n_max; without ``n_max``, for n = 1..default_n_max and then on until
-    EMPTY_INDICES_TO_STOP consecutive indices hold no root."""
+    EMPTY_INDICES_TO_STOP consecutive indices hold no root. ``near_node``: also every index
+    of index_range.near_node_indices beyond the last one."""
     model = TankModel(parameters)
     s0 = excluded_corner(parameters, radius)
     e = s0 / 100
@@ -211,6 +216,7 @@ def search(parameters: TankParameters, radius: float, n_max: int | None = None) 
             held += box_counted - (unloaded_copies(parameters, n, box_modes) if n is not None else 0)
         return held
 
+    extra: list[int] = []
     if parameters.immersion == 0:  # no fluid load: the in-vacuo problem, no wavenumber index
         one(None)
         last = 0
@@ -220,25 +226,30 @@ def search(parameters: TankParameters, radius: float, n_max: int | None = None) 
         while last < floor or (n_max is None and empty < EMPTY_INDICES_TO_STOP and last < INDEX_CAP):
             last += 1
             empty = 0 if one(last) else empty + 1
+        if near_node:
+            extra = near_node_indices(parameters, radius, last)
+            for n in extra:
+                one(n)
     modes.sort(key=lambda m: abs(m.omega))
-    return Spectrum(parameters, modes, radius, last, counted, found)
+    return Spectrum(parameters, modes, radius, last, counted, found, tuple(extra))
 
 
 def solve(parameters: TankParameters, modes: int = 24, n_max: int | None = None,
-          radius: float | None = None) -> Spectrum:
+          radius: float | None = None, near_node: bool = False) -> Spectrum:
     """The first ``modes`` roots by |omega|; the radius doubles from 10 rad/s until the
-    quarter disc |omega| <= R holds at least ``modes`` roots (or is the given ``radius``)."""
+    quarter disc |omega| <= R holds at least ``modes`` roots (or is the given ``radius``).
+    ``n_max`` and ``near_node`` as in :func:`search`."""
     R = radius or (50.0 if parameters.immersion > 0 else 0.5123 * angular_frequency(1, parameters.E, parameters.width,
                                                                                    parameters.thickness,
                                                                                    parameters.rho_beam,
                                                                                    parameters.length))
     while True:
-        spectrum = search(parameters, R, n_max)
+        spectrum = search(parameters, R, n_max, near_node)
         inside = [m for m in spectrum.modes if abs(m.omega) <= R]
         if radius is not None or len(inside) >= modes:
             from .sweep import classify
 
             kept = inside[:modes] if radius is None else spectrum.modes
             kept = [replace(m, kind=k) for m, k in zip(kept, classify(parameters, kept))]
-            return Spectrum(parameters, kept, R, spectrum.n_max, spectrum.counted, spectrum.found)
+            return replace(spectrum, modes=kept)
         R *= 2

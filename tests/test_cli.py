@@ -44,8 +44,18 @@ def test_near_node_indices_are_listed_for_an_off_centre_beam(capsys):
     listed = cert["near_node_indices"]
     assert listed and min(listed) > cert["contour"]["n_max"] and 79 in listed
     assert f"(beyond n = {cert['contour']['n_max']}) have their node line close to the beam" in off_centre
-    assert f"--n-max {listed[-1]} searches them" in off_centre
+    assert "--near-node searches them" in off_centre and cert["near_node_searched"] == []
+    _, searched, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.0071", "--near-node", "--json")
+    cert = json.loads(searched)["certificate"]
+    assert cert["near_node_searched"] == listed and cert["near_node_indices"] == []
+    assert cert["counted"] == cert["found"]
     assert "note:" not in centred
+
+
+@pytest.mark.parametrize("extra", [["--model", "strip"], ["--contour=-1:3:5:30"]])
+def test_near_node_needs_the_tank_models_default_search(capsys, extra):
+    code, _, err = run(capsys, "solve", "--near-node", *extra)
+    assert code == 2 and "--near-node applies to --model tank without --contour" in err
 
 
 def test_fem_json_contract(capsys):
