@@ -26,13 +26,15 @@ roots).
 
 A loaded index (cos(beta x0) != 0) adds the beam's coupling,
 D(omega; n) = sin(beta x0) X + cos(beta x0) Y. Its surface root moves with c = cot(beta x0):
-measured, below the unloaded one for c < 0 and above it for c > 0 (README, n_max). Hence the default range (solver.default_n_max): n up to
-the largest n with 0.4 nu beta_n^2 <= R (the regular roots, a factor 2.4 to spare), and up to
-the largest n whose unloaded surface root is at least half the side s0 of the excluded
-corner around omega = 0 (below that, the unloaded root and the c < 0 roots are inside the
-corner). Roots of loaded indices with c > 0, and the in-vacuo roots that every loaded index
-repeats shifted by about K c, are not bounded by this; near_node_indices names the indices
-beyond the range where such a root could fall in the region.
+measured, below the unloaded one for c < 0 and above it for c > 0 (README, n_max).
+
+Hence the default range (solver.default_n_max): n up to the largest n with
+0.4 nu beta_n^2 <= R (the regular roots, a factor 2.4 to spare), and up to the largest n
+whose unloaded surface root is at least half the side s0 of the excluded corner around
+omega = 0 (below that, the unloaded root and the c < 0 roots are inside the corner). Roots
+of loaded indices with c > 0, and the in-vacuo roots that every loaded index repeats
+shifted by about K c, are not bounded by this; near_node_indices names the indices beyond
+the range where such a root could fall in the region.
 """
 
 from __future__ import annotations
@@ -49,6 +51,11 @@ INDEX_CAP = 400  # no default range goes beyond this index
 
 def _beta(parameters: TankParameters, n: int) -> float:
     return n * math.pi / parameters.tank_width  # (17)
+
+
+def unloaded(parameters: TankParameters, n: int) -> bool:
+    """Index n puts no load on the beam: cos(beta_n x0) = 0, the beam on a node line of it."""
+    return abs(math.cos(_beta(parameters, n) * parameters.position)) <= 1e-12
 
 
 def regular_n_max(parameters: TankParameters, radius: float) -> int:
@@ -138,9 +145,9 @@ def near_node_indices(parameters: TankParameters, radius: float, start: int) -> 
     nu = parameters.viscosity / parameters.rho_fluid
     found = []
     for n in range(start + 1, INDEX_CAP + 1):
+        if unloaded(parameters, n):
+            continue  # its roots are the surface root and in-vacuo copies
         angle = _beta(parameters, n) * parameters.position
-        if abs(math.cos(angle)) <= 1e-12:
-            continue  # unloaded: its roots are the surface root and in-vacuo copies
         if abs(math.cos(angle) / math.sin(angle)) <= NEAR_NODE_FACTOR * radius / (nu * _beta(parameters, n) ** 2):
             found.append(n)
     return found

@@ -13,7 +13,8 @@ an index whose beam sits on a node line also has one purely damped surface root 
 (beamgen.index_range gives both, and why). The default n_max covers n up to the largest n
 with 0.4 nu beta_n^2 <= R and every n whose surface root is at least half the excluded
 corner; the search then goes on until three consecutive indices hold no root. Loaded indices
-can hold further roots this does not bound (README, n_max); ``n_max`` can be given explicitly.
+can hold further roots this does not bound (README, n_max); ``near_node`` searches the
+indices where they could be, and ``n_max`` can be given explicitly.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ import numpy as np
 
 from .cantilever import angular_frequency, frequencies_beyond
 from .generated_modules import load
-from .index_range import INDEX_CAP, near_node_indices, regular_n_max, surface_n_max
+from .index_range import INDEX_CAP, near_node_indices, regular_n_max, surface_n_max, unloaded
 from .parameters import TankParameters
 from .roots import Box, ContourError, find_roots
 from .tank_model import TankModel
@@ -170,11 +171,6 @@ def default_n_max(parameters: TankParameters, radius: float) -> int:
 # With the default n_max, the search goes on past it until this many consecutive indices
 # hold no root in the region (in-vacuo copies of an unloaded index aside, see unloaded_copies).
 EMPTY_INDICES_TO_STOP = 3
-
-
-def unloaded(parameters: TankParameters, n: int) -> bool:
-    """Index n puts no load on the beam: cos(beta_n x0) = 0, the beam on a node line of it."""
-    return abs(math.cos(n * math.pi * parameters.position / parameters.tank_width)) <= 1e-12
 
 
 def unloaded_copies(parameters: TankParameters, n: int, modes: list[Mode]) -> int:
