@@ -122,3 +122,22 @@ def test_paper_determinant_has_false_zeros(which):
     ratio_D = abs(np.exp(model.log_characteristic(near, n) - model.log_characteristic(far, n)))
     assert ratio_paper < 0.02  # det M -> 0 linearly (ratio 1e-2 for a 100x closer point)
     assert 0.5 < ratio_D < 2.0
+
+
+@pytest.mark.parametrize("position, n, box", [
+    (0.0071, 1, (600.0, 750.0, -100.0, -1.0)),    # near the in-vacuo 633.3 rad/s
+    (0.0071, 4, (600.0, 750.0, -100.0, -1.0)),
+    (0.0102, 2, (3990.0, 4150.0, -50.0, -1.0)),   # centred, near the in-vacuo 3968.9 rad/s
+])
+def test_model_has_growing_roots_next_to_the_beam_frequencies(position, n, box):
+    """Not passive: D(.; n) has a root with Im(omega) < 0 (growing, exp(+j omega t)) close to
+    an in-vacuo cantilever frequency, certified alone in its box to a 30-digit residual,
+    while the same beam mode of n = 2 at 7.1 mm decays."""
+    from beamgen.roots import Box
+    from beamgen.solver import search_box
+
+    p = TankParameters(position=position)
+    modes, counted, found = search_box(p, Box(*box), n)
+    assert counted == found == 1 and modes[0].omega.imag < -1.0 and modes[0].residual < 1e-12
+    (decaying,), _, _ = search_box(TankParameters(position=0.0071), Box(450.0, 750.0, 1.0, 150.0), 2)
+    assert decaying.omega.imag > 1.0
