@@ -65,7 +65,7 @@ def regular_n_max(parameters: TankParameters, radius: float) -> int:
     return max(1, min(n, INDEX_CAP))
 
 
-def fluid_factor(r: mpmath.mpf, h: mpmath.mpf, t: mpmath.mpf) -> mpmath.mpf:
+def fluid_factor(r: mpmath.mpc, h: mpmath.mpf, t: mpmath.mpf) -> mpmath.mpc:
     """g(r) of the module docstring: den(Phi) times the mean of vx over the wetted segment
     for an unloaded index, (14)-(17), (25), (36)-(38), up to a factor free of omega.
 
@@ -147,7 +147,8 @@ def near_node_indices(parameters: TankParameters, radius: float, start: int) -> 
     for n in range(start + 1, INDEX_CAP + 1):
         if unloaded(parameters, n):
             continue  # its roots are the surface root and in-vacuo copies
-        angle = _beta(parameters, n) * parameters.position
-        if abs(math.cos(angle) / math.sin(angle)) <= NEAR_NODE_FACTOR * radius / (nu * _beta(parameters, n) ** 2):
-            found.append(n)
+        beta = _beta(parameters, n)
+        bound = NEAR_NODE_FACTOR * radius / (nu * beta**2)
+        if abs(math.cos(beta * parameters.position)) <= bound * abs(math.sin(beta * parameters.position)):
+            found.append(n)  # |cot| <= bound, written without dividing by sin
     return found
