@@ -45,9 +45,6 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
     solve.add_argument("--modes", type=int, default=24, help="number of modes, by |omega| (default 24)")
     solve.add_argument("--n-max", type=int, help="largest fluid wavenumber index searched (default: see README)")
-    solve.add_argument("--near-node", action="store_true",
-                       help="tank: also search the indices beyond the default range whose node line is close to "
-                            "the beam (README, n_max)")
     solve.add_argument("--resolution", type=int, help="fem: cells across the tank width (default 64)")
     solve.add_argument("--beam-shape", help="fem: the wetted beam as a 'cut' (zero thickness, default) or a 'slot' "
                                             "of its thickness")
@@ -138,8 +135,6 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError("--shapes POINTS (2..10000) goes with --json and --model tank or strip")
     if args.contour is not None and args.model != "tank":
         raise UsageError("--contour applies to --model tank only")
-    if args.near_node and (args.model != "tank" or args.contour is not None):
-        raise UsageError("--near-node applies to --model tank without --contour")
     if args.model != "fem" and (args.resolution, args.target, args.beam_shape) != (None, None, None):
         raise UsageError("--resolution, --target and --beam-shape apply to --model fem only")
     parameters = load_parameters(args.config, args.set, parameter_class(args.model))
@@ -212,20 +207,14 @@ def _solve_tank(args: argparse.Namespace, parameters: TankParameters):
 
     if args.contour is not None:
         return _solve_contour(args, parameters)
-    spectrum = solve(parameters, args.modes, n_max=args.n_max, near_node=args.near_node)
+    spectrum = solve(parameters, args.modes, n_max=args.n_max)
     c = spectrum.certificate()
     scope = "n = 1.." + str(spectrum.n_max) if spectrum.n_max else "in vacuo"
     if spectrum.near_node_searched:
-        scope += f" and the near-node n = {', '.join(map(str, spectrum.near_node_searched))}"
+        scope += f" and {len(spectrum.near_node_searched)} near-node indices up to n = {max(spectrum.near_node_searched)}"
     footer = (f"certificate: argument principle counted {c['counted']} roots, found {c['found']} ({scope}, "
               f"region |Re|,|Im| <= {spectrum.radius:g} rad/s less the corner "
               f"{c['contour']['excluded_corner']:.3g} rad/s around 0)")
-    if c["near_node_indices"]:
-        shown = c["near_node_indices"]
-        listed = ", ".join(map(str, shown[:6])) + (", ..." if len(shown) > 6 else "")
-        footer += (f"\nnote: n = {listed} (beyond n = {spectrum.n_max}) have their node line close to the beam "
-                   f"and were not searched; such indices can hold roots in the region (README, n_max): "
-                   f"--near-node searches them")
     return spectrum.modes, c, footer, {}
 
 

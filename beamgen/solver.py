@@ -13,8 +13,8 @@ an index whose beam sits on a node line also has one purely damped surface root 
 (beamgen.index_range gives both, and why). The default n_max covers n up to the largest n
 with 0.4 nu beta_n^2 <= R and every n whose surface root is at least half the excluded
 corner; the search then goes on until three consecutive indices hold no root. Loaded indices
-can hold further roots this does not bound (README, n_max); ``near_node`` searches the
-indices where they could be, and ``n_max`` can be given explicitly.
+can hold further roots this does not bound (README, n_max); the search also covers the
+indices where they could be (``near_node``), and ``n_max`` can be given explicitly.
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ from .cantilever import angular_frequency, frequencies_beyond
 from .generated_modules import load
 from .index_range import INDEX_CAP, near_node_indices, regular_n_max, surface_n_max, unloaded
 from .parameters import TankParameters
-from .roots import Box, ContourError, find_roots
+from .roots import Box, ContourError, find_roots, winding_number
 from .tank_model import TankModel
 
 
@@ -127,9 +127,37 @@ def verified_residual(parameters: TankParameters, omega: complex, n: int | None,
         return float(1 / abs(z * dlog))
 
 
+# The screening count of search_box evaluates points up to this nu beta^2/|omega| in float64
+# (about 4 digits left of 16, TankModel), beyond it in mpmath.
+SCREEN_RATIO = 1e4
+
+
+def _screened_empty(parameters: TankParameters, box: Box, n: int) -> bool:
+    """The argument principle counts no zero of D(.; n) in ``box`` when the quasi-static
+    points are left to float64 up to SCREEN_RATIO. With 4 digits the sampled phase is off by
+    about 1e-4 rad, far inside the 0.3 rad that each step is checked to, so the count is the
+    count; where the digits run out the check fails, and the box goes to the full search."""
+    screen = _Characteristic(TankModel(parameters, quasi_static_ratio=SCREEN_RATIO), n)
+    try:
+        return winding_number(screen, box.vertices()).count == 0
+    except ContourError:
+        return False
+
+
+def _quasi_static_somewhere(model: TankModel, box: Box, n: int) -> bool:
+    """Some point of ``box`` is quasi-static for ``model`` (would be evaluated in mpmath)."""
+    p = model.parameters
+    nearest = math.hypot(max(box.x0, 0.0, -box.x1), max(box.y0, 0.0, -box.y1))  # |omega| closest to 0
+    return p.viscosity / p.rho_fluid * (n * math.pi / p.tank_width) ** 2 > model.quasi_static_ratio * nearest
+
+
 def search_box(parameters: TankParameters, box: Box, n: int | None, model: TankModel | None = None) -> tuple[list[Mode], int, int]:
-    """Every root of D(.; n) in ``box`` (user-given contour): modes with Re >= 0, counted, found."""
+    """Every root of D(.; n) in ``box`` (user-given contour): modes with Re >= 0, counted, found.
+    A box with quasi-static points that a screening count finds empty (_screened_empty) is
+    settled by that count."""
     model = model or TankModel(parameters)
+    if n is not None and _quasi_static_somewhere(model, box, n) and _screened_empty(parameters, box, n):
+        return [], 0, 0
     function = _Characteristic(model, n)
     for attempt in range(4):
         try:
@@ -188,11 +216,11 @@ def unloaded_copies(parameters: TankParameters, n: int, modes: list[Mode]) -> in
 
 
 def search(parameters: TankParameters, radius: float, n_max: int | None = None,
-           near_node: bool = False) -> Spectrum:
+           near_node: bool = True) -> Spectrum:
     """All roots with Re(omega) >= 0 in the search region of ``radius`` (rad/s), for
     n = 1..n_max; without ``n_max``, for n = 1..default_n_max and then on until
-    EMPTY_INDICES_TO_STOP consecutive indices hold no root. ``near_node``: also every index
-    of index_range.near_node_indices beyond the last one."""
+    EMPTY_INDICES_TO_STOP consecutive indices hold no root. ``near_node`` (default): also
+    every index of index_range.near_node_indices beyond the last one."""
     model = TankModel(parameters)
     s0 = excluded_corner(parameters, radius)
     e = s0 / 100
@@ -231,7 +259,7 @@ def search(parameters: TankParameters, radius: float, n_max: int | None = None,
 
 
 def solve(parameters: TankParameters, modes: int = 24, n_max: int | None = None,
-          radius: float | None = None, near_node: bool = False) -> Spectrum:
+          radius: float | None = None, near_node: bool = True) -> Spectrum:
     """The first ``modes`` roots by |omega|; the radius doubles from 10 rad/s until the
     quarter disc |omega| <= R holds at least ``modes`` roots (or is the given ``radius``).
     ``n_max`` and ``near_node`` as in :func:`search`."""

@@ -23,14 +23,19 @@ from .parameters import TankParameters
 class TankModel:
     """The generated tank model bound to one set of parameters."""
 
-    def __init__(self, parameters: TankParameters | None = None) -> None:
+    # Beyond this nu beta^2/|omega| the generated fluid column loses digits (the vortical and
+    # potential families merge as q -> beta, about 3 digits per decade beyond 1); such points
+    # are evaluated by the mpmath twin.
+    QUASI_STATIC_RATIO = 100.0
+
+    def __init__(self, parameters: TankParameters | None = None,
+                 quasi_static_ratio: float = QUASI_STATIC_RATIO) -> None:
+        """``quasi_static_ratio`` above the default trades digits for speed (1e4 keeps about
+        4 digits: enough to count zeros, solver.search, not to polish them)."""
         self.parameters = parameters or TankParameters()
+        self.quasi_static_ratio = quasi_static_ratio
         self._module = load("tank")
         self._arguments = self.parameters.as_arguments()
-
-    # Beyond this nu beta^2/|omega| the generated fluid column loses digits (the vortical and
-    # potential families merge as q -> beta); such points are evaluated by the mpmath twin.
-    QUASI_STATIC_RATIO = 100.0
     CHUNK = 4096  # points per block of a large evaluation
 
     def augmented_matrix(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
@@ -75,11 +80,11 @@ class TankModel:
         return result.reshape(omega_b.shape + result.shape[1:])
 
     def _quasi_static(self, omega: NDArray[np.complex128], n: NDArray[np.float64]) -> NDArray[np.bool_]:
-        """Points with nu beta^2/|omega| beyond QUASI_STATIC_RATIO."""
+        """Points with nu beta^2/|omega| beyond quasi_static_ratio."""
         p = self.parameters
         beta = n * np.pi / p.tank_width
         with np.errstate(divide="ignore", invalid="ignore"):
-            return p.viscosity / p.rho_fluid * beta**2 / np.abs(omega) > self.QUASI_STATIC_RATIO
+            return p.viscosity / p.rho_fluid * beta**2 / np.abs(omega) > self.quasi_static_ratio
 
     def _redo_quasi_static(self, name: str, block: NDArray, omega: NDArray[np.complex128], n: NDArray[np.float64],
                            hard: NDArray[np.bool_]) -> None:

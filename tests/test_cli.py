@@ -34,28 +34,19 @@ def test_solve_json_contract(capsys):
     assert cert["near_node_indices"] == []
 
 
-def test_near_node_indices_are_listed_for_an_off_centre_beam(capsys):
-    """Centred, every index is unloaded or has cot(beta_n x0) infinite: no list, no note. Off
-    centre, the loaded indices beyond n_max near a node line are listed and noted."""
+def test_near_node_indices_are_searched_for_an_off_centre_beam(capsys):
+    """Centred, every index is unloaded or has cot(beta_n x0) infinite: nothing near a node.
+    Off centre, the loaded indices beyond n_max near a node line are searched, certified and
+    named in the certificate and the footer."""
     _, centred, _ = run(capsys, "solve", "--modes", "2")
     code, out, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.0071", "--json")
     _, off_centre, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.0071")
     cert = json.loads(out)["certificate"]
-    listed = cert["near_node_indices"]
-    assert listed and min(listed) > cert["contour"]["n_max"] and 79 in listed
-    assert f"(beyond n = {cert['contour']['n_max']}) have their node line close to the beam" in off_centre
-    assert "--near-node searches them" in off_centre and cert["near_node_searched"] == []
-    _, searched, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.0071", "--near-node", "--json")
-    cert = json.loads(searched)["certificate"]
-    assert cert["near_node_searched"] == listed and cert["near_node_indices"] == []
-    assert cert["counted"] == cert["found"]
-    assert "note:" not in centred
-
-
-@pytest.mark.parametrize("extra", [["--model", "strip"], ["--contour=-1:3:5:30"]])
-def test_near_node_needs_the_tank_models_default_search(capsys, extra):
-    code, _, err = run(capsys, "solve", "--near-node", *extra)
-    assert code == 2 and "--near-node applies to --model tank without --contour" in err
+    searched = cert["near_node_searched"]
+    assert searched and min(searched) > cert["contour"]["n_max"] and 79 in searched
+    assert cert["near_node_indices"] == [] and cert["counted"] == cert["found"]
+    assert f"and {len(searched)} near-node indices up to n = {max(searched)}" in off_centre
+    assert "near-node" not in centred
 
 
 def test_fem_json_contract(capsys):

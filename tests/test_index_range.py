@@ -105,16 +105,16 @@ def test_surface_rate_in_a_deep_tank_is_that_of_the_surface_layer():
 
 
 def test_near_node_search_folds_the_listed_indices_in(monkeypatch):
-    """search(near_node=True) searches the listed indices beyond the range and certifies
-    them: immersed 3 mm with the beam at 7.1 mm, n = 21 (c = 0.69) holds 161.08j rad/s, which
+    """search searches the listed indices beyond the range and certifies them (unless
+    near_node=False): immersed 3 mm with the beam at 7.1 mm, n = 21 (c = 0.69) holds 161.08j rad/s, which
     a search to n = 10 alone leaves out and lists."""
     import beamgen.solver as solver
 
     p, R = replace(SHALLOW, position=0.0071), 200.0
     assert 21 in near_node_indices(p, R, 10)
     monkeypatch.setattr(solver, "near_node_indices", lambda parameters, radius, start: [21])
-    plain = search(p, R, n_max=10)
-    widened = search(p, R, n_max=10, near_node=True)
+    plain = search(p, R, n_max=10, near_node=False)
+    widened = search(p, R, n_max=10)
     assert plain.certificate()["near_node_indices"] == [21] and widened.certificate()["near_node_indices"] == []
     assert widened.near_node_searched == (21,) and widened.counted == widened.found > plain.counted
     (root,) = [m for m in widened.modes if m.n == 21]

@@ -120,3 +120,29 @@ def test_unloaded_index_repeats_the_cantilever_and_counts_as_empty():
         assert unloaded_copies(centred, n, modes) == 1
     assert unloaded_copies(centred, 2, modes) == 0
     assert unloaded_copies(replace(centred, position=0.0071), 1, modes) == 0
+
+
+def test_screening_count_agrees_with_the_full_count():
+    """search_box settles an empty box by a count with the quasi-static points in float64 up
+    to SCREEN_RATIO. Immersed 3 mm, n = 80 (nu beta^2 = 15724 1/s, so the region R = 200 is
+    quasi-static), the beam placed at cot(beta x0) = 0.01 (a root at about 99j rad/s) and
+    at -0.01 (none): the screen's count is zero exactly where the count with every
+    quasi-static point in mpmath is."""
+    import math
+    from dataclasses import replace
+
+    from beamgen.roots import winding_number
+    from beamgen.solver import _Characteristic, _screened_empty, excluded_corner
+
+    base, R, n = TankParameters(immersion=0.003), 200.0, 80
+    beta = n * math.pi / base.tank_width
+    empty = []
+    for c in (0.01, -0.01):
+        p = replace(base, position=math.atan2(1, c) / beta)
+        s0 = excluded_corner(p, R)
+        model = TankModel(p)
+        for box in (Box(s0, R, -s0 / 100, R), Box(-s0 / 100, s0, s0, R)):
+            full = winding_number(_Characteristic(model, n), box.vertices()).count
+            assert _screened_empty(p, box, n) == (full == 0), (c, box)
+            empty.append(full == 0)
+    assert not all(empty) and any(empty)
