@@ -12,7 +12,7 @@ index_range in |w| < 0.98 for D from 0.5 to 1000 (r = 1 and at most one surface 
 --scan N also searches the 3 mm case's indices from 3 x its stop to N, one by one, and
 compares its unloaded surface roots with those of the coupled search. --near-node searches again
 the near-node indices (index_range.near_node_indices, which search covers too) for the beam
-at 7.1 and 6 mm (about 2 minutes). --loaded puts the beam
+at 7.1 and 6 mm. --loaded puts the beam
 at c = cot(beta x0) from -10 to 10 at n = 20, 40, 80 for three immersions and prints the
 roots with |omega| < 0.6 nu beta^2 (the roots of loaded indices that the default range does
 not bound; about 15 minutes). Not part of `make test` or `make bench`.
