@@ -27,16 +27,16 @@ class TankModel:
     # potential families merge as q -> beta, about 3 digits per decade beyond 1); such points
     # are evaluated by the mpmath twin.
     QUASI_STATIC_RATIO = 100.0
+    CHUNK = 4096  # points per block of a large evaluation
 
     def __init__(self, parameters: TankParameters | None = None,
                  quasi_static_ratio: float = QUASI_STATIC_RATIO) -> None:
         """``quasi_static_ratio`` above the default trades digits for speed (1e4 keeps about
-        4 digits: enough to count zeros, solver.search, not to polish them)."""
+        4 digits: enough to count zeros, solver.search_box, not to polish them)."""
         self.parameters = parameters or TankParameters()
         self.quasi_static_ratio = quasi_static_ratio
         self._module = load("tank")
         self._arguments = self.parameters.as_arguments()
-    CHUNK = 4096  # points per block of a large evaluation
 
     def augmented_matrix(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """M9, shape broadcast(omega, n) + (9, 9)."""

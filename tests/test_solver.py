@@ -146,3 +146,21 @@ def test_screening_count_agrees_with_the_full_count():
             assert _screened_empty(p, box, n) == (full == 0), (c, box)
             empty.append(full == 0)
     assert not all(empty) and any(empty)
+
+
+@pytest.mark.parametrize("n", [40, 80, 160])
+def test_float64_keeps_four_digits_up_to_the_screening_ratio(n):
+    """What the screen relies on: at nu beta^2/|omega| = SCREEN_RATIO the generated float64 D
+    differs from the mpmath-redone D by under 1e-3 relative (measured: <= 8e-5)."""
+    import math
+
+    import numpy as np
+
+    from beamgen.solver import SCREEN_RATIO
+
+    p = TankParameters(immersion=0.003, position=0.0071)
+    scale = p.viscosity / p.rho_fluid * (n * math.pi / p.tank_width) ** 2 / SCREEN_RATIO
+    omega = scale * np.array([1j, 0.6 + 0.8j, 1.0])
+    fast, exact = TankModel(p, quasi_static_ratio=math.inf), TankModel(p)
+    ratio = np.exp(fast.log_characteristic(omega, n) - exact.log_characteristic(omega, n))
+    assert np.max(np.abs(ratio - 1)) < 1e-3
