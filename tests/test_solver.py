@@ -84,10 +84,9 @@ def test_default_index_range_ends_with_empty_indices(paper_spectrum):
     assert max(m.n for m in paper_spectrum.modes) <= paper_spectrum.n_max - 3
 
 
-@pytest.mark.slow
 @pytest.mark.parametrize("position", [0.0102, 0.0071])
 def test_no_roots_far_beyond_the_default_index_range(position):
-    """Evidence for the default index range (opt-in: pytest -m slow, about a minute each): in
+    """Evidence for the default index range (a few seconds each, with the screening count): in
     the default region of R = 100 rad/s, indices up to 40 (four times the default n_max = 10)
     hold no root beyond n = 6, for the beam at the centre and off it."""
     from beamgen.solver import default_n_max, excluded_corner
