@@ -1,7 +1,7 @@
 """Evidence for the default index range of the tank model's search (solver.default_n_max,
 beamgen.index_range).
 
-    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--near-node] [--loaded]
+    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--near-node [--upto N]] [--loaded]
 
 For each CASE (names below; default: all) the default search runs (n = 1..default_n_max,
 then on until three consecutive indices hold no root). Then every index up to three times
@@ -12,7 +12,8 @@ index_range in |w| < 0.98 for D from 0.5 to 1000 (r = 1 and at most one surface 
 --scan N also searches the 3 mm case's indices from 3 x its stop to N, one by one, and
 compares its unloaded surface roots with those of the coupled search. --near-node searches again
 the near-node indices (index_range.near_node_indices, which search covers too) for the beam
-at 7.1 and 6 mm. --loaded puts the beam
+at 7.1 and 6 mm; with --upto N, every index beyond the stop up to N instead (slow: about
+10 minutes per case for N = 400). --loaded puts the beam
 at c = cot(beta x0) from -10 to 10 at n = 20, 40, 80 for three immersions and prints the
 roots with |omega| < 0.6 nu beta^2 (the roots of loaded indices that the default range does
 not bound; about 15 minutes). Not part of `make test` or `make bench`.
@@ -118,21 +119,28 @@ NEAR_NODE_CASES = ((TankParameters(position=0.0071), 50.0), (TankParameters(posi
                    (TankParameters(position=0.006), 100.0))
 
 
-def near_node_check(parameters: TankParameters, radius: float) -> None:
-    """Search every index the certificate lists as near a node line beyond the stop."""
+def near_node_check(parameters: TankParameters, radius: float, upto: int | None = None) -> None:
+    """Search every near-node index beyond the stop; with ``upto``, every index up to it."""
     start = time.perf_counter()
     spectrum = search(parameters, radius)
     listed = near_node_indices(parameters, radius, spectrum.n_max)
-    held = {n: r for n in listed if (r := roots_of_index(parameters, radius, n))}
+    indices = range(spectrum.n_max + 1, upto + 1) if upto else listed
+    held = {n: r for n in indices if (r := roots_of_index(parameters, radius, n))}
+    others = sorted(set(held) - set(listed))
     print(f"position {parameters.position:g} m, R = {radius:g}: stop n = {spectrum.n_max}, {len(listed)} near-node "
-          f"indices up to {max(listed, default=0)}, holding roots: {held or 'none'} "
-          f"[{time.perf_counter() - start:.0f} s]", flush=True)
+          f"indices up to {max(listed, default=0)}; searched {len(indices)} indices, holding roots: {held or 'none'}"
+          f"{f' (not near-node: {others})' if others else ''} [{time.perf_counter() - start:.0f} s]", flush=True)
 
 
 def main(argv: list[str]) -> int:
     scan = None
     loaded, near_node = "--loaded" in argv, "--near-node" in argv
     argv = [a for a in argv if a not in ("--loaded", "--near-node")]
+    upto = None
+    if "--upto" in argv:
+        at = argv.index("--upto")
+        upto = int(argv[at + 1])
+        argv = argv[:at] + argv[at + 2:]
     if "--scan" in argv:
         at = argv.index("--scan")
         scan = int(argv[at + 1])
@@ -155,7 +163,7 @@ def main(argv: list[str]) -> int:
               f"{surface_roots_against_search(shifted, radius, range(1, 25))}")
     if near_node:
         for parameters, radius in NEAR_NODE_CASES:
-            near_node_check(parameters, radius)
+            near_node_check(parameters, radius, upto)
     if loaded:
         for immersion in (0.003, 0.0102, 0.018):
             loaded_branches(immersion)

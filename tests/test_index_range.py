@@ -104,18 +104,17 @@ def test_surface_rate_in_a_deep_tank_is_that_of_the_surface_layer():
     assert abs(s_deep / s - 1) < 1e-12
 
 
-def test_near_node_search_folds_the_listed_indices_in(monkeypatch):
-    """search searches the listed indices beyond the range and certifies them (unless
-    near_node=False): immersed 3 mm with the beam at 7.1 mm, n = 21 (c = 0.69) holds 161.08j rad/s, which
-    a search to n = 10 alone leaves out and lists."""
-    import beamgen.solver as solver
-
-    p, R = replace(SHALLOW, position=0.0071), 200.0
-    assert 21 in near_node_indices(p, R, 10)
-    monkeypatch.setattr(solver, "near_node_indices", lambda parameters, radius, start: [21])
-    plain = search(p, R, n_max=10, near_node=False)
-    widened = search(p, R, n_max=10)
-    assert plain.certificate()["near_node_indices"] == [21] and widened.certificate()["near_node_indices"] == []
-    assert widened.near_node_searched == (21,) and widened.counted == widened.found > plain.counted
-    (root,) = [m for m in widened.modes if m.n == 21]
-    assert root.omega.real == 0 and abs(root.omega.imag - 161.08) < 0.01
+def test_near_node_search_finds_the_root_beyond_the_range():
+    """Immersed 3 mm with the beam at 7.1 mm, R = 50 rad/s: the range stops at n = 17, and of
+    n = 18..200 only n = 30 (cot(beta x0) = 0.19) holds a root in the region, 32.67j rad/s
+    (benchmarks/n_max_study.py). It is a near-node index: the default search finds and
+    certifies it; with near_node=False it is missed and listed instead."""
+    p, R = replace(SHALLOW, position=0.0071), 50.0
+    plain = search(p, R, near_node=False)
+    full = search(p, R)
+    assert plain.n_max == full.n_max == 17 and 30 in plain.certificate()["near_node_indices"]
+    assert not any(m.n == 30 for m in plain.modes)
+    assert 30 in full.near_node_searched and full.certificate()["near_node_indices"] == []
+    (root,) = [m for m in full.modes if m.n == 30]
+    assert root.omega.real == 0 and abs(root.omega.imag - 32.6655) < 1e-3 and root.residual < 1e-6  # 1.4e-8
+    assert full.counted == full.found == plain.counted + 1
