@@ -12,7 +12,7 @@ index_range in |w| < 0.98 for D from 0.5 to 1000 (r = 1 and at most one surface 
 --scan N also searches the 3 mm case's indices from 3 x its stop to N, one by one, and
 compares its unloaded surface roots with those of the coupled search. --near-node searches again
 the near-node indices (index_range.near_node_indices, which search covers too) for the beam
-at 7.1 and 6 mm; with --upto N, every index beyond the stop up to N instead (slow: about
+at 7.1 and 6 mm, immersed 10.2 and 3 mm; with --upto N, every index beyond the stop up to N instead (slow: about
 10 minutes per case for N = 400). --loaded puts the beam
 at c = cot(beta x0) from -10 to 10 at n = 20, 40, 80 for three immersions and prints the
 roots with |omega| < 0.6 nu beta^2 (the roots of loaded indices that the default range does
@@ -116,7 +116,9 @@ def loaded_branches(immersion: float) -> None:
 
 
 NEAR_NODE_CASES = ((TankParameters(position=0.0071), 50.0), (TankParameters(position=0.0071), 100.0),
-                   (TankParameters(position=0.006), 100.0))
+                   (TankParameters(position=0.006), 100.0),
+                   (TankParameters(immersion=0.003, position=0.0071), 50.0),
+                   (TankParameters(immersion=0.003, position=0.0071), 200.0))
 
 
 def near_node_check(parameters: TankParameters, radius: float, upto: int | None = None) -> None:
@@ -127,7 +129,7 @@ def near_node_check(parameters: TankParameters, radius: float, upto: int | None 
     indices = range(spectrum.n_max + 1, upto + 1) if upto else listed
     held = {n: r for n in indices if (r := roots_of_index(parameters, radius, n))}
     others = sorted(set(held) - set(listed))
-    print(f"position {parameters.position:g} m, R = {radius:g}: stop n = {spectrum.n_max}, {len(listed)} near-node "
+    print(f"immersion {parameters.immersion:g} m, position {parameters.position:g} m, R = {radius:g}: stop n = {spectrum.n_max}, {len(listed)} near-node "
           f"indices up to {max(listed, default=0)}; searched {len(indices)} indices, holding roots: {held or 'none'}"
           f"{f' (not near-node: {others})' if others else ''} [{time.perf_counter() - start:.0f} s]", flush=True)
 
