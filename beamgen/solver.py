@@ -145,10 +145,9 @@ def _screened_empty(parameters: TankParameters, box: Box, n: int) -> bool:
 
 
 def _quasi_static_somewhere(model: TankModel, box: Box, n: int) -> bool:
-    """Some point of ``box`` is quasi-static for ``model`` (would be evaluated in mpmath)."""
-    p = model.parameters
-    nearest = math.hypot(max(box.x0, 0.0, -box.x1), max(box.y0, 0.0, -box.y1))  # |omega| closest to 0
-    return p.viscosity / p.rho_fluid * (n * math.pi / p.tank_width) ** 2 > model.quasi_static_ratio * nearest
+    """Some point of ``box`` is quasi-static for ``model``: the one nearest omega = 0 is."""
+    nearest = complex(max(box.x0, 0.0, -box.x1), max(box.y0, 0.0, -box.y1))
+    return bool(model.quasi_static(nearest, n))
 
 
 def search_box(parameters: TankParameters, box: Box, n: int | None, model: TankModel | None = None) -> tuple[list[Mode], int, int]:

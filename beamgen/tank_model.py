@@ -55,7 +55,7 @@ class TankModel:
         # a single n stays a scalar, so that everything of n alone is computed once per block
         n_of = (lambda part: n) if np.ndim(n) == 0 else (lambda part: k[part])
         functions = [getattr(self._module, name) for name in names]
-        hard = self._quasi_static(w, k)
+        hard = self.quasi_static(w, k)
         buffers: list[NDArray | None] = [None] * len(names)
         result = None
         for start in range(0, max(w.size, 1), self.CHUNK):
@@ -79,12 +79,12 @@ class TankModel:
                 result[part] = value
         return result.reshape(omega_b.shape + result.shape[1:])
 
-    def _quasi_static(self, omega: NDArray[np.complex128], n: NDArray[np.float64]) -> NDArray[np.bool_]:
-        """Points with nu beta^2/|omega| beyond quasi_static_ratio."""
+    def quasi_static(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.bool_]:
+        """Points with nu beta^2/|omega| beyond quasi_static_ratio (evaluated in mpmath)."""
         p = self.parameters
-        beta = n * np.pi / p.tank_width
+        beta = np.asarray(n, dtype=float) * np.pi / p.tank_width
         with np.errstate(divide="ignore", invalid="ignore"):
-            return p.viscosity / p.rho_fluid * beta**2 / np.abs(omega) > self.quasi_static_ratio
+            return p.viscosity / p.rho_fluid * beta**2 / np.abs(np.asarray(omega)) > self.quasi_static_ratio
 
     def _redo_quasi_static(self, name: str, block: NDArray, omega: NDArray[np.complex128], n: NDArray[np.float64],
                            hard: NDArray[np.bool_]) -> None:
