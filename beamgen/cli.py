@@ -171,23 +171,41 @@ def parse_contour(text: str):
 
 
 def _solve_contour(args: argparse.Namespace, parameters: TankParameters):
-    from .solver import default_n_max, search_box
+    from .solver import search
 
     box = parse_contour(args.contour)
     reach = max(abs(box.x0), abs(box.x1), abs(box.y0), abs(box.y1))
-    n_max = args.n_max or default_n_max(parameters, reach)
-    modes, counted, found = [], 0, 0
-    for n in (range(1, n_max + 1) if parameters.immersion > 0 else [None]):
-        more, c, f = search_box(parameters, box, n)
-        modes, counted, found = modes + more, counted + c, found + f
-    if counted == 0:
-        raise UsageError(f"--contour {args.contour}: the argument principle counts no roots there "
-                         f"(n = 1..{n_max}); widen it")
-    modes.sort(key=lambda m: abs(m.omega))
-    certificate = {"contour": {"shape": "rectangle, per n", "re_min": box.x0, "re_max": box.x1, "im_min": box.y0,
-                               "im_max": box.y1, "n_min": 1, "n_max": n_max}, "counted": counted, "found": found}
-    footer = f"certificate: argument principle counted {counted} roots, found {found} in the contour (n = 1..{n_max})"
-    return modes, certificate, footer, {}
+    spectrum = search(parameters, reach, args.n_max, boxes=[box])
+    if spectrum.counted == 0:
+        scope = f"n = 1..{spectrum.n_max}" if spectrum.n_max else "in vacuo"
+        raise UsageError(f"--contour {args.contour}: the argument principle counts no roots there ({scope}); widen it")
+    certificate = spectrum.certificate()
+    certificate["contour"] = {"shape": "rectangle, per n", "re_min": box.x0, "re_max": box.x1, "im_min": box.y0,
+                              "im_max": box.y1, "n_min": 1 if spectrum.n_max else None, "n_max": spectrum.n_max or None}
+    footer = (f"certificate: argument principle counted {spectrum.counted} roots, found {spectrum.found} "
+              f"in the contour ({_index_scope(spectrum)})") + _index_range_line(spectrum, certificate)
+    return spectrum.modes, certificate, footer, {}
+
+
+def _index_scope(spectrum) -> str:
+    """n = 1..N, and the near-node indices searched beyond it."""
+    scope = "n = 1.." + str(spectrum.n_max) if spectrum.n_max else "in vacuo"
+    if spectrum.near_node_searched:
+        scope += f" and {len(spectrum.near_node_searched)} near-node indices up to n = {max(spectrum.near_node_searched)}"
+    return scope
+
+
+# What the text footer says of the indices beyond the last one searched, by index_range_basis.
+INDEX_RANGE_NOTES = {
+    "given": "n = {n} as given; higher indices not searched",
+    "derived+evidence": "beyond n = {n}, no root by derivation (unloaded indices) and in every case searched (loaded)",
+    "margin": "off centre, indices beyond n = {n} are covered by the near-node margin, not proven root-free",
+}
+
+
+def _index_range_line(spectrum, certificate: dict) -> str:
+    note = INDEX_RANGE_NOTES.get(certificate["index_range"])
+    return f"\nindex range: {note.format(n=spectrum.n_max)} (README, n_max)" if note else ""
 
 
 def mode_shape_along(parameters, mode, points: int):
@@ -209,12 +227,9 @@ def _solve_tank(args: argparse.Namespace, parameters: TankParameters):
         return _solve_contour(args, parameters)
     spectrum = solve(parameters, args.modes, n_max=args.n_max)
     c = spectrum.certificate()
-    scope = "n = 1.." + str(spectrum.n_max) if spectrum.n_max else "in vacuo"
-    if spectrum.near_node_searched:
-        scope += f" and {len(spectrum.near_node_searched)} near-node indices up to n = {max(spectrum.near_node_searched)}"
-    footer = (f"certificate: argument principle counted {c['counted']} roots, found {c['found']} ({scope}, "
+    footer = (f"certificate: argument principle counted {c['counted']} roots, found {c['found']} ({_index_scope(spectrum)}, "
               f"region |Re|,|Im| <= {spectrum.radius:g} rad/s less the corner "
-              f"{c['contour']['excluded_corner']:.3g} rad/s around 0)")
+              f"{c['contour']['excluded_corner']:.3g} rad/s around 0)") + _index_range_line(spectrum, c)
     return spectrum.modes, c, footer, {}
 
 

@@ -134,14 +134,34 @@ def surface_n_max(parameters: TankParameters, low: float, high: float) -> int:
     return last
 
 
-NEAR_NODE_FACTOR = 10.0  # |c| nu beta^2 / R below which a loaded index may hold a root (README)
+def index_range_basis(parameters: TankParameters, given: bool) -> str:
+    """What the completeness of the searched indices rests on (the certificate's
+    ``index_range``): "none" in vacuo (no index); "given" for a user's n_max (indices
+    beyond it are not searched); "derived+evidence" with the beam at the centre (each index
+    beyond the range is unloaded, root-free by the fluid factor above, or has
+    cot(beta_n x0) infinite, root-free in every case searched); "margin" off centre (the
+    near-node criterion below is a margin over measured moves, not a bound)."""
+    if parameters.immersion == 0:
+        return "none"
+    if given:
+        return "given"
+    if abs(parameters.position - parameters.tank_width / 2) <= 1e-12 * parameters.tank_width:
+        return "derived+evidence"
+    return "margin"
+
+
+# |c| nu beta^2 / R below which a loaded index may hold a root (README, n_max). The smallest
+# measured |omega|/(c nu beta^2) of such a root is 0.057 (n = 20, immersed 3 mm, c = 0.3), so
+# the factor needs to be above 17.5; 40 leaves 2.3 to spare. (It was 10, which missed the
+# root 32.67j of n = 30, c = 0.19, in a region of reach 35 rad/s: 0.077 of c nu beta^2.)
+NEAR_NODE_FACTOR = 40.0
 
 
 def near_node_indices(parameters: TankParameters, radius: float, start: int) -> list[int]:
     """Loaded indices n in (start, INDEX_CAP] whose node line passes close to the beam,
     |cot(beta_n x0)| <= NEAR_NODE_FACTOR R/(nu beta_n^2): where the measured moves of a
-    loaded index's roots with c = cot(beta_n x0) (about 0.6-3.4 c nu beta^2 for the surface
-    root, K c with K >= nu beta^2/10 for the in-vacuo roots) could bring one into |omega| <= R."""
+    loaded index's roots with c = cot(beta_n x0) (0.06-3.4 c nu beta^2 for the surface root,
+    K c with K >= nu beta^2/10 for the in-vacuo roots) could bring one into |omega| <= R."""
     nu = parameters.viscosity / parameters.rho_fluid
     found = []
     for n in range(start + 1, INDEX_CAP + 1):

@@ -27,7 +27,7 @@ import numpy as np
 
 from .cantilever import angular_frequency, frequencies_beyond
 from .generated_modules import load
-from .index_range import INDEX_CAP, near_node_indices, regular_n_max, surface_n_max, unloaded
+from .index_range import INDEX_CAP, index_range_basis, near_node_indices, regular_n_max, surface_n_max, unloaded
 from .parameters import TankParameters
 from .roots import Box, ContourError, find_roots, winding_number
 from .tank_model import TankModel
@@ -75,6 +75,7 @@ class Spectrum:
     counted: int
     found: int
     near_node_searched: tuple[int, ...] = ()  # indices beyond n_max searched as well (search)
+    n_max_given: bool = False  # n_max was the caller's, not the default range
 
     def certificate(self) -> dict:
         s0 = excluded_corner(self.parameters, self.radius)
@@ -90,6 +91,8 @@ class Spectrum:
             "near_node_searched": list(self.near_node_searched),
             "near_node_indices": [n for n in near_node_indices(self.parameters, self.radius, self.n_max)
                                   if n not in self.near_node_searched] if self.n_max else [],
+            # what the completeness of the indices searched rests on (index_range_basis)
+            "index_range": index_range_basis(self.parameters, self.n_max_given),
         }
 
 
@@ -215,15 +218,17 @@ def unloaded_copies(parameters: TankParameters, n: int, modes: list[Mode]) -> in
 
 
 def search(parameters: TankParameters, radius: float, n_max: int | None = None,
-           near_node: bool = True) -> Spectrum:
+           near_node: bool = True, boxes: list[Box] | None = None) -> Spectrum:
     """All roots with Re(omega) >= 0 in the search region of ``radius`` (rad/s), for
     n = 1..n_max; without ``n_max``, for n = 1..default_n_max and then on until
     EMPTY_INDICES_TO_STOP consecutive indices hold no root. ``near_node`` (default): also
-    every index of index_range.near_node_indices beyond the last one."""
+    every index of index_range.near_node_indices beyond the last one. ``boxes``: a region
+    of the caller's in place of the default one, ``radius`` then its reach max |omega|."""
     model = TankModel(parameters)
-    s0 = excluded_corner(parameters, radius)
-    e = s0 / 100
-    boxes = [Box(s0, radius, -e, radius), Box(-e, s0, s0, radius)]
+    if boxes is None:
+        s0 = excluded_corner(parameters, radius)
+        e = s0 / 100
+        boxes = [Box(s0, radius, -e, radius), Box(-e, s0, s0, radius)]
     modes: list[Mode] = []
     counted = found = 0
 
@@ -254,7 +259,7 @@ def search(parameters: TankParameters, radius: float, n_max: int | None = None,
             for n in extra:
                 one(n)
     modes.sort(key=lambda m: abs(m.omega))
-    return Spectrum(parameters, modes, radius, last, counted, found, tuple(extra))
+    return Spectrum(parameters, modes, radius, last, counted, found, tuple(extra), n_max is not None)
 
 
 def solve(parameters: TankParameters, modes: int = 24, n_max: int | None = None,

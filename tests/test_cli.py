@@ -8,6 +8,8 @@ import numpy as np
 import pytest
 
 from beamgen.cli import main
+from beamgen.index_range import index_range_basis
+from beamgen.parameters import TankParameters
 
 
 def run(capsys, *argv):
@@ -46,7 +48,32 @@ def test_near_node_indices_are_searched_for_an_off_centre_beam(capsys):
     assert searched and min(searched) > cert["contour"]["n_max"] and 79 in searched
     assert cert["near_node_indices"] == [] and cert["counted"] == cert["found"]
     assert f"and {len(searched)} near-node indices up to n = {max(searched)}" in off_centre
-    assert "near-node" not in centred
+    assert "near-node indices" not in centred
+    # and each says what the indices beyond rest on
+    assert cert["index_range"] == "margin" and "not proven root-free" in off_centre
+    assert "no root by derivation" in centred
+
+
+def test_index_range_basis_of_each_case():
+    """derived+evidence only with the beam at the centre; a given n_max, or no fluid, says so."""
+    assert index_range_basis(TankParameters(), given=False) == "derived+evidence"
+    assert index_range_basis(TankParameters(position=0.0071), given=False) == "margin"
+    assert index_range_basis(TankParameters(position=0.0071), given=True) == "given"
+    assert index_range_basis(TankParameters(immersion=0.0), given=False) == "none"
+
+
+def test_user_contour_searches_like_solve(capsys):
+    """--contour goes past the default range like solve: immersed 3 mm with the beam at
+    7.1 mm, the rectangle 30 < Im omega < 35 holds 30.50j (n = 2) and 32.67j (n = 30, a
+    near-node index far beyond the range, test_index_range). With a near-node factor of 10
+    the reach 35 rad/s left n = 30 out: found 1, and the certificate said complete."""
+    code, out, _ = run(capsys, "solve", "--contour=-1:1:30:35", "--set", "immersion=0.003", "--set", "position=0.0071",
+                       "--json")
+    data = json.loads(out)
+    cert = data["certificate"]
+    assert code == 0 and cert["counted"] == cert["found"] == 2 and cert["index_range"] == "margin"
+    assert sorted(m["n"] for m in data["modes"]) == [2, 30]
+    assert 30 in cert["near_node_searched"] and cert["contour"]["n_max"] < 30
 
 
 def test_fem_json_contract(capsys):

@@ -13,7 +13,8 @@ import pytest
 from beamgen import TankParameters
 from beamgen.generated_modules import load
 from beamgen.parameters import UNITS
-from beamgen.index_range import asymptotic_surface_rate, fluid_factor, near_node_indices, regular_n_max, surface_rates
+from beamgen.index_range import (NEAR_NODE_FACTOR, asymptotic_surface_rate, fluid_factor, near_node_indices, regular_n_max,
+                                 surface_rates)
 from beamgen.roots import Box
 from beamgen.solver import default_n_max, search, search_box
 
@@ -81,7 +82,7 @@ def test_regular_range_is_the_viscous_scale():
 
 
 def test_near_node_indices_follow_the_stated_criterion():
-    """Listed: loaded n beyond start with |cot(beta_n x0)| <= 10 R/(nu beta_n^2); the exactly
+    """Listed: loaded n beyond start with |cot(beta_n x0)| <= NEAR_NODE_FACTOR R/(nu beta_n^2); the exactly
     unloaded n (here x0/L = 0.45: n = 10, 30, 50, ...) and far-from-node n are not."""
     p = TankParameters(position=0.45 * 0.0204)
     R, start = 50.0, 7
@@ -90,7 +91,7 @@ def test_near_node_indices_follow_the_stated_criterion():
     for n in range(start + 1, 401):
         beta = n * math.pi / p.tank_width
         c = math.cos(beta * p.position) / math.sin(beta * p.position)
-        near = abs(math.cos(beta * p.position)) > 1e-12 and abs(c) <= 10 * R / (nu * beta**2)
+        near = abs(math.cos(beta * p.position)) > 1e-12 and abs(c) <= NEAR_NODE_FACTOR * R / (nu * beta**2)
         assert (n in listed) == near, n
     assert 30 not in listed and 12 in listed
 
