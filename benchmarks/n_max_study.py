@@ -1,7 +1,7 @@
 """Evidence for the default index range of the tank model's search (solver.default_n_max,
 beamgen.index_range).
 
-    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--near-node [--upto N]] [--loaded]
+    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--near-node [--upto N]] [--loaded] [--slopes]
 
 For each CASE (names below; default: all) the default search runs (n = 1..default_n_max,
 then on until three consecutive indices hold no root). Then every index up to three times
@@ -16,7 +16,9 @@ at 7.1 and 6 mm, immersed 10.2 and 3 mm; with --upto N, every index beyond the s
 10 minutes per case for N = 400). --loaded puts the beam
 at c = cot(beta x0) from -10 to 10 at n = 20, 40, 80 for three immersions and prints the
 roots with |omega| < 0.6 nu beta^2 (the roots of loaded indices that the default range does
-not bound; about 15 minutes). Not part of `make test` or `make bench`.
+not bound; about 15 minutes). --slopes measures, for four immersions, the smallest
+|omega|/(c nu beta^2) of the purely damped roots of loaded indices (n = 10..100, c = 0.01..1),
+the basis of index_range.NEAR_NODE_FACTOR. Not part of `make test` or `make bench`.
 """
 
 from __future__ import annotations
@@ -115,6 +117,28 @@ def loaded_branches(immersion: float) -> None:
                   flush=True)
 
 
+def surface_root_slopes(immersion: float) -> float:
+    """The smallest |omega|/(c nu beta^2) of a loaded index's purely damped roots, over
+    n = 10..100 and c = cot(beta x0) from 0.01 to 1 (beam placed at that c): the factor the
+    near-node criterion needs is its inverse (index_range.NEAR_NODE_FACTOR)."""
+    base = TankParameters(immersion=immersion)
+    nu = base.viscosity / base.rho_fluid
+    s0 = excluded_corner(base, 50.0)
+    worst = (math.inf, 0, 0.0)
+    for n in range(10, 101, 5):
+        beta = n * math.pi / base.tank_width
+        scale = nu * beta**2
+        for c in (0.01, 0.03, 0.1, 0.2, 0.3, 0.5, 1.0):
+            parameters = replace(base, position=math.atan2(1, c) / beta)
+            low = max(s0, 3e-4 * scale)
+            modes = search_box(parameters, Box(-0.01 * low, 0.01 * low, low, 0.6 * scale), n)[0]
+            for m in modes:
+                worst = min(worst, (abs(m.omega) / (c * scale), n, c))
+    print(f"immersion {immersion:g} m: smallest |omega|/(c nu beta^2) of a purely damped root {worst[0]:.3g} "
+          f"(n = {worst[1]}, c = {worst[2]:g}; n = 10..100, c = 0.01..1)", flush=True)
+    return worst[0]
+
+
 NEAR_NODE_CASES = ((TankParameters(position=0.0071), 50.0), (TankParameters(position=0.0071), 100.0),
                    (TankParameters(position=0.006), 100.0),
                    (TankParameters(immersion=0.003, position=0.0071), 50.0),
@@ -136,8 +160,8 @@ def near_node_check(parameters: TankParameters, radius: float, upto: int | None 
 
 def main(argv: list[str]) -> int:
     scan = None
-    loaded, near_node = "--loaded" in argv, "--near-node" in argv
-    argv = [a for a in argv if a not in ("--loaded", "--near-node")]
+    loaded, near_node, slopes = "--loaded" in argv, "--near-node" in argv, "--slopes" in argv
+    argv = [a for a in argv if a not in ("--loaded", "--near-node", "--slopes")]
     upto = None
     if "--upto" in argv:
         at = argv.index("--upto")
@@ -169,6 +193,9 @@ def main(argv: list[str]) -> int:
     if loaded:
         for immersion in (0.003, 0.0102, 0.018):
             loaded_branches(immersion)
+    if slopes:
+        for immersion in (0.003, 0.006, 0.0102, 0.018):
+            surface_root_slopes(immersion)
     return 0
 
 
