@@ -130,17 +130,19 @@ def verified_residual(parameters: TankParameters, omega: complex, n: int | None,
         return float(1 / abs(z * dlog))
 
 
-# The screening count of search_box evaluates points up to this nu beta^2/|omega| in float64
-# (about 4 digits left of 16, TankModel), beyond it in mpmath.
-SCREEN_RATIO = 1e4
+# The screening count of search_box evaluates points in float64 up to these nu beta^2/|omega|:
+# the plain form to the first (about 4 digits left), the quasi-static form to the second
+# (about 7, TankModel); beyond, the mpmath twin.
+SCREEN_RATIOS = (1e4, 1e6)
 
 
 def _screened_empty(parameters: TankParameters, box: Box, n: int) -> bool:
     """The argument principle counts no zero of D(.; n) in ``box`` when the quasi-static
-    points are left to float64 up to SCREEN_RATIO. With 4 digits the sampled phase is off by
+    points are left to float64 up to SCREEN_RATIOS. With 4 digits the sampled phase is off by
     about 1e-4 rad, far inside the 0.3 rad that each step is checked to, so the count is the
     count; where the digits run out the check fails, and the box goes to the full search."""
-    screen = _Characteristic(TankModel(parameters, quasi_static_ratio=SCREEN_RATIO), n)
+    plain, form = SCREEN_RATIOS
+    screen = _Characteristic(TankModel(parameters, quasi_static_ratio=plain, mpmath_ratio=form), n)
     try:
         return winding_number(screen, box.vertices()).count == 0
     except ContourError:

@@ -20,21 +20,33 @@ from .generated_modules import load
 from .parameters import TankParameters
 
 
+# The generated functions that have a quasi-static form (beamgen.derive.quasi_static).
+QUASI_STATIC_FORMS = {"augmented_matrix": "augmented_matrix_quasi_static",
+                      "augmented_matrix_domega": "augmented_matrix_quasi_static_domega"}
+
+
 class TankModel:
     """The generated tank model bound to one set of parameters."""
 
-    # Beyond this nu beta^2/|omega| the generated fluid column loses digits (the vortical and
-    # potential families merge as q -> beta, about 3 digits per decade beyond 1); such points
-    # are evaluated by the mpmath twin.
+    # Beyond this nu beta^2/|omega| the plain form of the generated fluid column loses digits
+    # (the vortical and potential families merge as q -> beta, about 3 digits per decade
+    # beyond 1): such points get the quasi-static form of M9 (beamgen.derive.quasi_static),
+    # and beyond mpmath_ratio the mpmath twin.
     QUASI_STATIC_RATIO = 100.0
+    # det M9 in the quasi-static form against the mpmath twin, worst of 9 cases (n = 20, 41,
+    # 300; beam at 6, 7.1, 10.2 mm; tests/test_quasi_static.py): 1e-14 at a ratio of 1e2,
+    # 2e-10 at 1e4, 2e-7 at 1e6
+    MPMATH_RATIO = 1e4
     CHUNK = 4096  # points per block of a large evaluation
 
-    def __init__(self, parameters: TankParameters | None = None,
-                 quasi_static_ratio: float = QUASI_STATIC_RATIO) -> None:
-        """``quasi_static_ratio`` above the default trades digits for speed (1e4 keeps about
-        4 digits: enough to count zeros, solver.search_box, not to polish them)."""
+    def __init__(self, parameters: TankParameters | None = None, quasi_static_ratio: float = QUASI_STATIC_RATIO,
+                 mpmath_ratio: float = MPMATH_RATIO) -> None:
+        """Ratios above the defaults trade digits for speed: the plain form up to 1e4 keeps
+        about 4 digits, the quasi-static form up to 1e6 about 7; enough to count zeros
+        (solver.search_box), not to polish them."""
         self.parameters = parameters or TankParameters()
         self.quasi_static_ratio = quasi_static_ratio
+        self.mpmath_ratio = mpmath_ratio
         self._module = load("tank")
         self._arguments = self.parameters.as_arguments()
 
@@ -79,20 +91,34 @@ class TankModel:
                 result[part] = value
         return result.reshape(omega_b.shape + result.shape[1:])
 
-    def quasi_static(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.bool_]:
-        """Points with nu beta^2/|omega| beyond quasi_static_ratio (evaluated in mpmath)."""
+    def ratio(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.float64]:
+        """nu beta_n^2/|omega|: how quasi-static each point is."""
         p = self.parameters
         beta = np.asarray(n, dtype=float) * np.pi / p.tank_width
         with np.errstate(divide="ignore", invalid="ignore"):
-            return p.viscosity / p.rho_fluid * beta**2 / np.abs(np.asarray(omega)) > self.quasi_static_ratio
+            return p.viscosity / p.rho_fluid * beta**2 / np.abs(np.asarray(omega))
+
+    def quasi_static(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.bool_]:
+        """Points with ratio beyond quasi_static_ratio (the quasi-static form or the twin)."""
+        return self.ratio(omega, n) > self.quasi_static_ratio
+
+    def needs_twin(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.bool_]:
+        """Points with ratio beyond mpmath_ratio (evaluated by the mpmath twin)."""
+        return self.ratio(omega, n) > self.mpmath_ratio
 
     def _redo_quasi_static(self, name: str, block: NDArray, omega: NDArray[np.complex128], n: NDArray[np.float64],
                            hard: NDArray[np.bool_]) -> None:
-        """Overwrite the quasi-static points of ``block`` by the mpmath twin: about 3 digits
-        are lost per decade of nu beta^2/|omega| beyond 1, so they get 20 + 3 log10(ratio)
-        digits."""
+        """Overwrite the quasi-static points of ``block``: by the quasi-static form where it
+        exists and the ratio is at most mpmath_ratio, otherwise by the mpmath twin, at
+        20 + 3 log10(ratio) digits (the plain form's loss)."""
         if not hard.any():
             return
+        form = getattr(self._module, QUASI_STATIC_FORMS[name]) if name in QUASI_STATIC_FORMS else None
+        if form is not None:
+            medium = hard & ~self.needs_twin(omega, n)
+            if medium.any():
+                block[medium] = form(omega[medium], n[medium], *self._arguments)
+            hard = hard & ~medium
         p = self.parameters
         twin = getattr(load("tank_mp"), name)
         for i in np.flatnonzero(hard):

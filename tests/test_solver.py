@@ -123,7 +123,7 @@ def test_unloaded_index_repeats_the_cantilever_and_counts_as_empty():
 
 def test_screening_count_agrees_with_the_full_count():
     """search_box settles an empty box by a count with the quasi-static points in float64 up
-    to SCREEN_RATIO. Immersed 3 mm, n = 80 (nu beta^2 = 15724 1/s, so the region R = 200 is
+    to SCREEN_RATIOS. Immersed 3 mm, n = 80 (nu beta^2 = 15724 1/s, so the region R = 200 is
     quasi-static), the beam placed at cot(beta x0) = 0.01 (a root at about 99j rad/s) and
     at -0.01 (none): the screen's count is zero exactly where the count with every
     quasi-static point in mpmath is."""
@@ -148,18 +148,22 @@ def test_screening_count_agrees_with_the_full_count():
 
 
 @pytest.mark.parametrize("n", [40, 80, 160])
-def test_float64_keeps_four_digits_up_to_the_screening_ratio(n):
-    """What the screen relies on: at nu beta^2/|omega| = SCREEN_RATIO the generated float64 D
-    differs from the mpmath-redone D by under 1e-3 relative (measured: <= 8e-5)."""
+def test_float64_keeps_its_digits_up_to_the_screening_ratios(n):
+    """What the screen relies on: at nu beta^2/|omega| = SCREEN_RATIOS[0] the plain float64 D
+    is within 1e-3 of the D whose quasi-static points are redone (measured: <= 8e-5), and at
+    SCREEN_RATIOS[1] the quasi-static form's D within 1e-5 (measured: <= 2e-7)."""
     import math
 
     import numpy as np
 
-    from beamgen.solver import SCREEN_RATIO
+    from beamgen.solver import SCREEN_RATIOS
 
     p = TankParameters(immersion=0.003, position=0.0071)
-    scale = p.viscosity / p.rho_fluid * (n * math.pi / p.tank_width) ** 2 / SCREEN_RATIO
-    omega = scale * np.array([1j, 0.6 + 0.8j, 1.0])
-    fast, exact = TankModel(p, quasi_static_ratio=math.inf), TankModel(p)
-    ratio = np.exp(fast.log_characteristic(omega, n) - exact.log_characteristic(omega, n))
-    assert np.max(np.abs(ratio - 1)) < 1e-3
+    plain, form = SCREEN_RATIOS
+    exact = TankModel(p, mpmath_ratio=1.0)  # every quasi-static point by the mpmath twin
+    for ratio, fast, tolerance in ((plain, TankModel(p, quasi_static_ratio=math.inf), 1e-3),
+                                   (form, TankModel(p, mpmath_ratio=math.inf), 1e-5)):
+        scale = p.viscosity / p.rho_fluid * (n * math.pi / p.tank_width) ** 2 / ratio
+        omega = scale * np.array([1j, 0.6 + 0.8j, 1.0])
+        error = np.exp(fast.log_characteristic(omega, n) - exact.log_characteristic(omega, n)) - 1
+        assert np.max(np.abs(error)) < tolerance, ratio

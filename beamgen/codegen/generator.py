@@ -157,6 +157,7 @@ class ModuleGenerator:
             functions=functions,
             indexed=spec.indexed,
             uses_phi=any("_phi(" in code for f in functions for _, code in (*f.assignments, *f.entries)),
+            uses_moment=any("_moment(" in code for f in functions for _, code in (*f.assignments, *f.entries)),
         )
         return source, {f.name: f.operations for f in functions}
 

@@ -15,6 +15,9 @@ class GeneratedNumPyPrinter(NumPyPrinter):
     def _print_Phi(self, expr) -> str:  # beamgen.derive.functions.Phi
         return f"_phi({self._print(expr.args[0])}, {self._print(expr.args[1])})"
 
+    def _print_Moment(self, expr) -> str:  # beamgen.derive.functions.Moment
+        return f"_moment({self._print(expr.args[0])}, {self._print(expr.args[1])})"
+
 
 class GeneratedMpmathPrinter(MpmathPrinter):
     """mpmath printer for the high-precision twin of each generated module."""
@@ -24,3 +27,6 @@ class GeneratedMpmathPrinter(MpmathPrinter):
 
     def _print_Phi(self, expr) -> str:
         return f"_phi({self._print(expr.args[0])}, {self._print(expr.args[1])})"
+
+    def _print_Moment(self, expr) -> str:
+        return f"_moment({self._print(expr.args[0])}, {self._print(expr.args[1])})"

@@ -10,7 +10,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..derive import symbols as s
-from ..derive import rigid_tank, strip, tank
+from ..derive import quasi_static, rigid_tank, strip, tank
 from .generator import GeneratedFunction, ModuleGenerator, ModuleSpec, MpmathModuleGenerator, NumpyModuleGenerator
 
 # Regeneration is pinned to this SymPy: cse and printers change between releases, and
@@ -37,6 +37,11 @@ def tank_spec() -> ModuleSpec:
             "M9 (9x9): beam conditions (41)-(42) and the mean velocity matching (38), "
             "local scaled bases; det vanishes exactly at the coupled frequencies.",
             system.matrix, ", entry by entry, for Newton steps (Jacobi's formula)"),
+        *with_derivative(
+            "augmented_matrix_quasi_static",
+            "M9 with the fluid entries of rows 0-5 free of the cancellation as q -> beta "
+            "(beamgen.derive.quasi_static): for nu beta^2/|omega| >> 1.",
+            quasi_static.quasi_static_matrix(), ", entry by entry"),
         GeneratedFunction(
             "frequency_matrix",
             "M (8x8) of (F.1)-(F.3) in the local scaled bases: the Schur complement of M9.",

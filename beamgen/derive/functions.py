@@ -35,3 +35,17 @@ class Phi(sp.Function):
         k = int(k)
         partial = sum(x**m / sp.factorial(m) for m in range(k))
         return (sp.exp(x) - partial) / x**k
+
+
+class Moment(sp.Function):
+    """m_j(b) = int_0^1 t**j exp(b t) dt for real b <= 0 (the means of the quasi-static
+    fluid column, beamgen.derive.quasi_static): j! gamma(j + 1, -b)/(-b)**(j + 1) with the
+    lower incomplete gamma function, 1/(j + 1) at b = 0."""
+
+    nargs = 2
+
+    @classmethod
+    def eval(cls, j, b):
+        if b.is_zero:
+            return 1 / (j + 1)
+        return None

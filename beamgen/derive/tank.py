@@ -271,15 +271,22 @@ def fluid_terms(expr: sp.Expr, depths: tuple[sp.Expr, ...]) -> dict:
     return terms
 
 
-def _fluid_column(line_velocity: sp.Expr, particular: sp.Expr) -> list[sp.Expr]:
+def _fluid_column(particular: sp.Expr) -> list[sp.Expr]:
     """Column of the scaled amplitude A/(den(Phi) exp(-(q+beta)H)), rows as in M9."""
     up = fluid_terms(particular, (H, tip))
     rows = [_recollect(assemble(differentiate(up, s.y, k), FLUID_SHIFT).subs(s.y, where)) / s.Omega**k
             for k, where in CONTINUITY_ROWS + TIP_ROWS]
     rows += [sp.Integer(0), sp.Integer(0)]  # clamp rows: dry segment only
-    mismatch = fluid_terms(line_velocity - I * s.omega * particular, (H, tip))
-    rows.append(mean_terms(mismatch, s.y, tip, H, GENERATORS, FLUID_SHIFT))
+    rows.append(mean_terms(mismatch_terms(), s.y, tip, H, GENERATORS, FLUID_SHIFT))
     return rows
+
+
+@lru_cache(maxsize=None)
+def mismatch_terms() -> dict:
+    """vx(x0, y) - j omega u1(y) per unit of M9's ninth unknown, the integrand of (38)'s mean
+    over the wetted segment, in exponential normal form (before the shift FLUID_SHIFT)."""
+    line_velocity = fluid().vx.subs(s.x, x0) / s.A
+    return fluid_terms(line_velocity - I * s.omega * beam().particular, (H, tip))
 
 
 @lru_cache(maxsize=None)
@@ -308,7 +315,7 @@ def safe_system() -> SafeSystem:
     for i in range(4):
         mean = mean_terms(exp_terms(wet[i], GROWING), t, 0, s.immersion, GENERATORS)
         M[8, i] = -I * s.omega * mean
-    column = _fluid_column(fluid().vx.subs(s.x, x0) / s.A, b.particular)
+    column = _fluid_column(b.particular)
     for row in range(9):
         M[row, 8] = column[row]
     detT = basis_change_determinant(s.immersion) * basis_change_determinant(dry_length)
