@@ -134,6 +134,29 @@ def surface_n_max(parameters: TankParameters, low: float, high: float) -> int:
     return last
 
 
+def centred(parameters: TankParameters) -> bool:
+    """The beam at x0 = L/2: every index is unloaded (odd n) or has cot(beta_n x0) infinite."""
+    return abs(parameters.position - parameters.tank_width / 2) <= 1e-12 * parameters.tank_width
+
+
+# Of nu beta^2: off centre, the default range covers every n with LOADED_FRACTION nu beta_n^2
+# <= R. A loaded index's purely damped root has |omega| >= 0.035 c nu beta^2 for
+# 0.01 <= c <= 1 in every case measured (n = 10..100, immersed 3, 6, 10.2 and 18 mm;
+# `n_max_study.py --slopes`), hence >= 0.035 nu beta^2 for c >= 1 as it rises with c;
+# 0.02 leaves 1.75 to spare. Smaller c is left to the near-node indices below.
+LOADED_FRACTION = 0.02
+
+
+def loaded_n_max(parameters: TankParameters, radius: float) -> int:
+    """Largest n with LOADED_FRACTION nu beta_n^2 <= radius off centre (at most INDEX_CAP);
+    0 with the beam at the centre, where no index has a finite, non-zero cot(beta_n x0)."""
+    if centred(parameters):
+        return 0
+    nu = parameters.viscosity / parameters.rho_fluid
+    n = math.floor(parameters.tank_width / math.pi * math.sqrt(radius / (LOADED_FRACTION * nu)))
+    return max(1, min(n, INDEX_CAP))
+
+
 def index_range_basis(parameters: TankParameters, given: bool) -> str:
     """What the completeness of the searched indices rests on (the certificate's
     ``index_range``): "none" in vacuo (no index); "given" for a user's n_max (indices
@@ -145,22 +168,23 @@ def index_range_basis(parameters: TankParameters, given: bool) -> str:
         return "none"
     if given:
         return "given"
-    if abs(parameters.position - parameters.tank_width / 2) <= 1e-12 * parameters.tank_width:
+    if centred(parameters):
         return "derived+evidence"
     return "margin"
 
 
 # |c| nu beta^2 / R below which a loaded index may hold a root (README, n_max). The smallest
-# measured |omega|/(c nu beta^2) of such a root is 0.057 (n = 20, immersed 3 mm, c = 0.3), so
-# the factor needs to be above 17.5; 40 leaves 2.3 to spare. (It was 10, which missed the
-# root 32.67j of n = 30, c = 0.19, in a region of reach 35 rad/s: 0.077 of c nu beta^2.)
+# measured |omega|/(c nu beta^2) of such a root is 0.035 (n = 20, immersed 3 mm, c = 0.5;
+# `n_max_study.py --slopes`), so the factor needs to be above 29; 40 leaves 1.4 to spare.
+# (It was 10, which missed the root 32.67j of n = 30, c = 0.19, in a region of reach
+# 35 rad/s: 0.077 of c nu beta^2.)
 NEAR_NODE_FACTOR = 40.0
 
 
 def near_node_indices(parameters: TankParameters, radius: float, start: int) -> list[int]:
     """Loaded indices n in (start, INDEX_CAP] whose node line passes close to the beam,
     |cot(beta_n x0)| <= NEAR_NODE_FACTOR R/(nu beta_n^2): where the measured moves of a
-    loaded index's roots with c = cot(beta_n x0) (0.06-3.4 c nu beta^2 for the surface root,
+    loaded index's roots with c = cot(beta_n x0) (0.035-3.4 c nu beta^2 for the surface root,
     K c with K >= nu beta^2/10 for the in-vacuo roots) could bring one into |omega| <= R."""
     nu = parameters.viscosity / parameters.rho_fluid
     found = []

@@ -27,7 +27,8 @@ import numpy as np
 
 from .cantilever import angular_frequency, frequencies_beyond
 from .generated_modules import load
-from .index_range import INDEX_CAP, index_range_basis, near_node_indices, regular_n_max, surface_n_max, unloaded
+from .index_range import (INDEX_CAP, index_range_basis, loaded_n_max, near_node_indices, regular_n_max, surface_n_max,
+                          unloaded)
 from .parameters import TankParameters
 from .roots import Box, ContourError, find_roots, winding_number
 from .tank_model import TankModel
@@ -195,9 +196,10 @@ def excluded_corner(parameters: TankParameters, radius: float) -> float:
 
 def default_n_max(parameters: TankParameters, radius: float) -> int:
     """The regular range, widened to every index with a surface root above half the
-    excluded corner (beamgen.index_range)."""
+    excluded corner and, off centre, to the loaded range (beamgen.index_range)."""
     floor = excluded_corner(parameters, radius) / 2
-    return max(regular_n_max(parameters, radius), surface_n_max(parameters, floor, math.inf))
+    return max(regular_n_max(parameters, radius), surface_n_max(parameters, floor, math.inf),
+               loaded_n_max(parameters, radius))
 
 
 # With the default n_max, the search goes on past it until this many consecutive indices

@@ -105,17 +105,19 @@ def test_surface_rate_in_a_deep_tank_is_that_of_the_surface_layer():
     assert abs(s_deep / s - 1) < 1e-12
 
 
-def test_near_node_search_finds_the_root_beyond_the_range():
-    """Immersed 3 mm with the beam at 7.1 mm, R = 50 rad/s: the range stops at n = 17, and of
-    n = 18..200 only n = 30 (cot(beta x0) = 0.19) holds a root in the region, 32.67j rad/s
-    (benchmarks/n_max_study.py). It is a near-node index: the default search finds and
-    certifies it; with near_node=False it is missed and listed instead."""
+def test_root_beyond_the_regular_and_surface_ranges_is_in_the_loaded_range():
+    """Immersed 3 mm with the beam at 7.1 mm, R = 50 rad/s: the regular and surface ranges
+    stop at n = 17, and of n = 18..200 only n = 30 (cot(beta x0) = 0.19) holds a root in the
+    region, 32.67j rad/s (benchmarks/n_max_study.py). The loaded range (n <= 31 here) holds
+    it; with a reach of 35 rad/s (loaded range 26) the near-node search finds it instead
+    (tests/test_cli.py)."""
+    from beamgen.index_range import loaded_n_max, surface_n_max
+    from beamgen.solver import excluded_corner
+
     p, R = replace(SHALLOW, position=0.0071), 50.0
-    plain = search(p, R, near_node=False)
-    full = search(p, R)
-    assert plain.n_max == full.n_max == 17 and 30 in plain.certificate()["near_node_indices"]
-    assert not any(m.n == 30 for m in plain.modes)
-    assert 30 in full.near_node_searched and full.certificate()["near_node_indices"] == []
-    (root,) = [m for m in full.modes if m.n == 30]
-    assert root.omega.real == 0 and abs(root.omega.imag - 32.6655) < 1e-3 and root.residual < 1e-6  # 1.4e-8
-    assert full.counted == full.found == plain.counted + 1
+    assert max(regular_n_max(p, R), surface_n_max(p, excluded_corner(p, R) / 2, math.inf)) == 17
+    assert loaded_n_max(p, R) == 31 and loaded_n_max(replace(p, position=p.tank_width / 2), R) == 0
+    spectrum = search(p, R)
+    (root,) = [m for m in spectrum.modes if m.n == 30]
+    assert root.omega.real == 0 and abs(root.omega.imag - 32.6655) < 1e-3 and root.residual < 1e-6
+    assert spectrum.n_max >= 31 and spectrum.counted == spectrum.found

@@ -84,19 +84,20 @@ def test_default_index_range_ends_with_empty_indices(paper_spectrum):
     assert max(m.n for m in paper_spectrum.modes) <= paper_spectrum.n_max - 3
 
 
-@pytest.mark.parametrize("position", [0.0102, 0.0071])
-def test_no_roots_far_beyond_the_default_index_range(position):
+@pytest.mark.parametrize("position, n_max, upto", [(0.0102, 10, 40), (0.0071, 45, 90)])
+def test_no_roots_far_beyond_the_default_index_range(position, n_max, upto):
     """Evidence for the default index range (a few seconds each, with the screening count): in
-    the default region of R = 100 rad/s, indices up to 40 (four times the default n_max = 10)
-    hold no root beyond n = 6, for the beam at the centre and off it."""
+    the default region of R = 100 rad/s no index from 7 up to four times the default range
+    (10, the regular one) holds a root with the beam at the centre, nor up to twice it (45,
+    the loaded range) with the beam off centre."""
     from beamgen.solver import default_n_max, excluded_corner
 
     p = TankParameters(position=position)
     R = 100.0
     s0 = excluded_corner(p, R)
     boxes = [Box(s0, R, -s0 / 100, R), Box(-s0 / 100, s0, s0, R)]
-    assert default_n_max(p, R) == 10
-    counts = [sum(search_box(p, box, n)[1] for box in boxes) for n in range(1, 41)]
+    assert default_n_max(p, R) == n_max
+    counts = [sum(search_box(p, box, n)[1] for box in boxes) for n in range(1, upto + 1)]
     assert max(i + 1 for i, c in enumerate(counts) if c) <= 6
 
 
