@@ -29,6 +29,13 @@ class LogAnalytic(Protocol):
     def dlog_f(self, z: Array) -> Array: ...
 
 
+def log_and_dlog(function: LogAnalytic, z: Array) -> tuple[Array, Array]:
+    """log f and f'/f at z, in one call where ``function`` offers ``log_and_dlog`` (sharing
+    the work of the two)."""
+    both = getattr(function, "log_and_dlog", None)
+    return both(z) if both is not None else (function.log_f(z), function.dlog_f(z))
+
+
 class ContourError(RuntimeError):
     """The boundary could not be resolved (a zero lies on or too near it)."""
 
@@ -115,8 +122,7 @@ def winding_number(function: LogAnalytic, vertices: list[complex], per_edge: int
     closed = vertices + [vertices[0]]
     t = np.linspace(0.0, 1.0, per_edge, endpoint=False)
     path = np.concatenate([a + (b - a) * t for a, b in zip(closed[:-1], closed[1:])] + [np.array([closed[0]])])
-    logs = function.log_f(path)
-    dlogs = function.dlog_f(path)
+    logs, dlogs = log_and_dlog(function, path)
     evaluations = path.size
     while True:
         if not (np.isfinite(logs).all() and np.isfinite(dlogs).all()):
@@ -128,7 +134,7 @@ def winding_number(function: LogAnalytic, vertices: list[complex], per_edge: int
         if path.size + bad.sum() > max_points:
             raise ContourError("contour not resolved: a zero may lie on it")
         mid = 0.5 * (path[:-1][bad] + path[1:][bad])
-        mid_logs, mid_dlogs = function.log_f(mid), function.dlog_f(mid)
+        mid_logs, mid_dlogs = log_and_dlog(function, mid)
         evaluations += mid.size
         order = np.concatenate([np.arange(path.size), np.flatnonzero(bad) + 0.5])
         sort = np.argsort(order, kind="stable")

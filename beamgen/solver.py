@@ -113,6 +113,11 @@ class _Characteristic:
             return self.model.log_derivative_vacuum(z)
         return self.model.log_derivative(z, self.n)
 
+    def log_and_dlog(self, z):
+        if self.n is None:
+            return self.model.log_vacuum(z), self.model.log_derivative_vacuum(z)
+        return self.model.log_characteristic_and_derivative(z, self.n)
+
 
 def verified_residual(parameters: TankParameters, omega: complex, n: int | None, digits: int = 30) -> float:
     """|D/(omega D')| at the root, evaluated by the mpmath twin at ``digits`` digits: the

@@ -159,6 +159,15 @@ class TankModel:
         return (self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, n, _trace_solve)
                 + self._module.log_scale_domega(omega, n, *self._arguments))
 
+    def log_characteristic_and_derivative(self, omega: ArrayLike, n: ArrayLike
+                                          ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+        """log D and D'/D together, from one evaluation of M9 and of dM9/domega (the contour
+        tracking needs both at every point)."""
+        both = self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, n,
+                              lambda M9, dM9: np.stack([_log_det(M9), _trace_solve(M9, dM9)], axis=-1))
+        m, a = self._module, self._arguments
+        return both[..., 0] + m.log_scale(omega, n, *a), both[..., 1] + m.log_scale_domega(omega, n, *a)
+
     def log_vacuum(self, omega: ArrayLike) -> NDArray[np.complex128]:
         """log of the in-vacuo characteristic function: det of M9's beam block M9[:8, :8]
         (conditions (41)-(42) with no fluid load) in the paper's global bases."""

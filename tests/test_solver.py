@@ -168,3 +168,16 @@ def test_float64_keeps_its_digits_up_to_the_screening_ratios(n):
         omega = scale * np.array([1j, 0.6 + 0.8j, 1.0])
         error = np.exp(fast.log_characteristic(omega, n) - exact.log_characteristic(omega, n)) - 1
         assert np.max(np.abs(error)) < tolerance, ratio
+
+
+def test_log_and_derivative_together_equal_each_alone():
+    """log_characteristic_and_derivative (one evaluation of M9 for both, what the contour
+    tracking uses) gives log D and D'/D of the separate calls, plain, quasi-static and
+    mpmath points alike (n = 30: nu beta^2 = 2219 1/s)."""
+    import numpy as np
+
+    model = TankModel(TankParameters(position=0.0071))
+    omega = np.array([5.0 + 3j, 0.01 + 20j, 2.0 + 0.5j, 0.05j, 300.0 + 1j])
+    log_d, dlog_d = model.log_characteristic_and_derivative(omega, 30)
+    assert np.allclose(log_d, model.log_characteristic(omega, 30), rtol=1e-13, atol=0)
+    assert np.allclose(dlog_d, model.log_derivative(omega, 30), rtol=1e-13, atol=0)
