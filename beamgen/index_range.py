@@ -33,7 +33,8 @@ Hence the default range (solver.default_n_max): n up to the largest n with
 whose unloaded surface root is at least half the side s0 of the excluded corner around
 omega = 0 (below that, the unloaded root and the c < 0 roots are inside the corner). Roots
 of loaded indices with c > 0, and the in-vacuo roots that every loaded index repeats
-shifted by about K c, are not bounded by this; near_node_indices names the indices beyond
+shifted by about K c, are not bounded by this. For them, off centre, two margins over
+measured moves: the loaded range (loaded_n_max), and near_node_indices, the indices beyond
 the range where such a root could fall in the region.
 """
 
@@ -163,7 +164,8 @@ def index_range_basis(parameters: TankParameters, given: bool) -> str:
     beyond it are not searched); "derived+evidence" with the beam at the centre (each index
     beyond the range is unloaded, root-free by the fluid factor above, or has
     cot(beta_n x0) infinite, root-free in every case searched); "margin" off centre (the
-    near-node criterion below is a margin over measured moves, not a bound)."""
+    loaded range and the near-node criterion below are margins over measured moves, not
+    bounds)."""
     if parameters.immersion == 0:
         return "none"
     if given:

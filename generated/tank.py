@@ -1187,7 +1187,7 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
 
 
 def augmented_matrix_quasi_static(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """M9 with the fluid entries of rows 0-5 free of the cancellation as q -> beta (beamgen.derive.quasi_static): for nu beta^2/|omega| >> 1.
+    """M9 with its fluid column free of the cancellation as q -> beta (beamgen.derive.quasi_static): for nu beta^2/|omega| >= 100.
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)

@@ -39,8 +39,8 @@ def tank_spec() -> ModuleSpec:
             system.matrix, ", entry by entry, for Newton steps (Jacobi's formula)"),
         *with_derivative(
             "augmented_matrix_quasi_static",
-            "M9 with the fluid entries of rows 0-5 free of the cancellation as q -> beta "
-            "(beamgen.derive.quasi_static): for nu beta^2/|omega| >> 1.",
+            "M9 with its fluid column free of the cancellation as q -> beta "
+            "(beamgen.derive.quasi_static): for nu beta^2/|omega| >= 100.",
             quasi_static.quasi_static_matrix(), ", entry by entry"),
         GeneratedFunction(
             "frequency_matrix",

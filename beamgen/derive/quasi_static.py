@@ -2,8 +2,7 @@
 
 There q = sqrt(beta^2 + j omega/nu) tends to beta: the vortical (q) and potential (beta)
 families of (14)-(15) merge, and the terms of each entry of M9's fluid column cancel. In
-floating point that loses about 3 digits per decade of nu beta^2/|omega| (the reason the
-runtime sends such points to the mpmath twin).
+floating point that loses about 3 digits per decade of nu beta^2/|omega|.
 
 Here the cancellation is carried out symbolically. With e = q - beta, each entry
 sum_k c_k exp(E_k) is grouped by what is left of E_k when e is set to 0. In a group,
@@ -14,7 +13,9 @@ exp(E_k) = exp(key) exp(a_k e) with exp(a e) = 1 + a e + (a e)^2 phi_2(a e), so
 The first sum, with j omega = nu (q^2 - beta^2) = nu e (2 beta + e) and q = beta + e,
 is a rational function whose numerator's terms e^0 and e^1 vanish identically (checked
 here; an AssertionError otherwise); dividing them out leaves e^2 times terms of full
-size. The generated code gets e as j omega/(nu (q + beta)), free of cancellation.
+size. The mean velocity entry gets the same under its mean (quasi_static_mean). The
+generated code gets e as j omega/(nu (q + beta)), free of cancellation; TankModel uses this
+form where nu beta^2/|omega| > 100.
 """
 
 from __future__ import annotations
