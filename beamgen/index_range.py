@@ -141,11 +141,10 @@ def centred(parameters: TankParameters) -> bool:
 
 
 # Of nu beta^2: off centre, the default range covers every n with LOADED_FRACTION nu beta_n^2
-# <= R. A loaded index's purely damped root has |omega| >= 0.035 c nu beta^2 for
-# 0.01 <= c <= 1 in every case measured (n = 10..100, immersed 3, 6, 10.2 and 18 mm;
-# `n_max_study.py --slopes`), hence >= 0.035 nu beta^2 for c >= 1 if it keeps rising with c
-# there (assumed: measured only to c = 1); 0.02 leaves 1.75 to spare. Smaller c is left to
-# the near-node indices below.
+# <= R. A loaded index's purely damped root has |omega| >= 0.0405 nu beta^2 for
+# 1 <= c <= 100 in every case measured (n = 10..100, immersed 3, 6, 10.2 and 18 mm;
+# `n_max_study.py --slopes`); 0.02 leaves 2 to spare. Smaller c is left to the near-node
+# indices below.
 LOADED_FRACTION = 0.02
 
 

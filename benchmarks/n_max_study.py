@@ -18,7 +18,8 @@ at c = cot(beta x0) from -10 to 10 at n = 20, 40, 80 for three immersions and pr
 roots with |omega| < 0.6 nu beta^2 (the roots of loaded indices that the default range does
 not bound; about 15 minutes). --slopes measures, for four immersions, the smallest
 |omega|/(c nu beta^2) of the purely damped roots of loaded indices (n = 10..100, c = 0.01..1),
-the basis of index_range.NEAR_NODE_FACTOR. Not part of `make test` or `make bench`.
+the basis of index_range.NEAR_NODE_FACTOR, and their smallest |omega|/(nu beta^2) for
+c = 1..100, the basis of index_range.LOADED_FRACTION. Not part of `make test` or `make bench`.
 """
 
 from __future__ import annotations
@@ -117,26 +118,30 @@ def loaded_branches(immersion: float) -> None:
                   flush=True)
 
 
-def surface_root_slopes(immersion: float) -> float:
-    """The smallest |omega|/(c nu beta^2) of a loaded index's purely damped roots, over
-    n = 10..100 and c = cot(beta x0) from 0.01 to 1 (beam placed at that c): the factor the
-    near-node criterion needs is its inverse (index_range.NEAR_NODE_FACTOR)."""
+def surface_root_slopes(immersion: float) -> None:
+    """For n = 10..100 with the beam placed at c = cot(beta x0): the smallest |omega|/(c nu beta^2)
+    of a loaded index's purely damped roots for c = 0.01..1 (the near-node factor needs its
+    inverse, index_range.NEAR_NODE_FACTOR), and the smallest |omega|/(nu beta^2) for c = 1..100
+    (the loaded range needs it, index_range.LOADED_FRACTION)."""
     base = TankParameters(immersion=immersion)
     nu = base.viscosity / base.rho_fluid
     s0 = excluded_corner(base, 50.0)
-    worst = (math.inf, 0, 0.0)
+    slope, rate = (math.inf, 0, 0.0), (math.inf, 0, 0.0)
     for n in range(10, 101, 5):
         beta = n * math.pi / base.tank_width
         scale = nu * beta**2
-        for c in (0.01, 0.03, 0.1, 0.2, 0.3, 0.5, 1.0):
+        for c in (0.01, 0.03, 0.1, 0.2, 0.3, 0.5, 1.0, 2.0, 5.0, 10.0, 100.0):
             parameters = replace(base, position=math.atan2(1, c) / beta)
             low = max(s0, 3e-4 * scale)
             modes = search_box(parameters, Box(-0.01 * low, 0.01 * low, low, 0.6 * scale), n)[0]
             for m in modes:
-                worst = min(worst, (abs(m.omega) / (c * scale), n, c))
-    print(f"immersion {immersion:g} m: smallest |omega|/(c nu beta^2) of a purely damped root {worst[0]:.3g} "
-          f"(n = {worst[1]}, c = {worst[2]:g}; n = 10..100, c = 0.01..1)", flush=True)
-    return worst[0]
+                if c <= 1:
+                    slope = min(slope, (abs(m.omega) / (c * scale), n, c))
+                if c >= 1:
+                    rate = min(rate, (abs(m.omega) / scale, n, c))
+    print(f"immersion {immersion:g} m, n = 10..100: smallest |omega|/(c nu beta^2) of a purely damped root "
+          f"{slope[0]:.3g} (n = {slope[1]}, c = {slope[2]:g}; c = 0.01..1), smallest |omega|/(nu beta^2) "
+          f"{rate[0]:.3g} (n = {rate[1]}, c = {rate[2]:g}; c = 1..100)", flush=True)
 
 
 NEAR_NODE_CASES = ((TankParameters(position=0.0071), 50.0), (TankParameters(position=0.0071), 100.0),
