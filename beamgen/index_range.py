@@ -177,10 +177,10 @@ def index_range_basis(parameters: TankParameters, given: bool) -> str:
 
 # |c| nu beta^2 / R below which a loaded index may hold a root (README, n_max). The smallest
 # measured |omega|/(c nu beta^2) of such a root is 0.035 (n = 20, immersed 3 mm, c = 0.5;
-# `n_max_study.py --slopes`), so the factor needs to be above 29; 40 leaves 1.4 to spare.
+# `n_max_study.py --slopes`), so the factor needs to be above 29; 60 leaves 2.1 to spare.
 # (It was 10, which missed the root 32.67j of n = 30, c = 0.19, in a region of reach
 # 35 rad/s: 0.077 of c nu beta^2.)
-NEAR_NODE_FACTOR = 40.0
+NEAR_NODE_FACTOR = 60.0
 
 
 def near_node_indices(parameters: TankParameters, radius: float, start: int) -> list[int]:
