@@ -59,7 +59,10 @@ def _moment(j, b):
     b = numpy.asarray(b, dtype=numpy.float64)
     x = numpy.maximum(-b, 1.0)
     value = scipy.special.gamma(j + 1) * scipy.special.gammainc(j + 1, x) / x ** (j + 1)
-    series = sum(b**m / (scipy.special.factorial(m) * (j + m + 1)) for m in range(24))
+    series, term = 0.0, 1.0  # term = b**m/m!
+    for m in range(24):
+        series = series + term / (j + m + 1)
+        term = term * b / (m + 1)
     return numpy.where(-b < 1.0, series, value)
 
 
