@@ -230,8 +230,8 @@ def search(parameters: TankParameters, radius: float, n_max: int | None = None,
            near_node: bool = True, boxes: list[Box] | None = None) -> Spectrum:
     """All roots with Re(omega) >= 0 in the search region of ``radius`` (rad/s), for
     n = 1..n_max; without ``n_max``, for n = 1..default_n_max and then on until
-    EMPTY_INDICES_TO_STOP consecutive indices hold no root. ``near_node`` (default): also
-    every index of index_range.near_node_indices beyond the last one. ``boxes``: a region
+    EMPTY_INDICES_TO_STOP consecutive indices hold no root. ``near_node`` (default): then
+    also every index of index_range.near_node_indices beyond the last one. ``boxes``: a region
     of the caller's in place of the default one, ``radius`` then its reach max |omega|."""
     model = TankModel(parameters)
     if boxes is None:
@@ -263,7 +263,7 @@ def search(parameters: TankParameters, radius: float, n_max: int | None = None,
         while last < floor or (n_max is None and empty < EMPTY_INDICES_TO_STOP and last < INDEX_CAP):
             last += 1
             empty = 0 if one(last) else empty + 1
-        if near_node:
+        if near_node and n_max is None:  # a given n_max is searched as given
             extra = near_node_indices(parameters, radius, last)
             for n in extra:
                 one(n)

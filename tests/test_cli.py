@@ -54,6 +54,15 @@ def test_near_node_indices_are_searched_for_an_off_centre_beam(capsys):
     assert "no root by derivation" in centred
 
 
+def test_a_given_n_max_is_searched_as_given(capsys):
+    """--n-max N searches n = 1..N and nothing beyond, near-node indices included: those it
+    leaves are listed, and the certificate says the range was given."""
+    code, out, _ = run(capsys, "solve", "--modes", "1", "--n-max", "3", "--set", "position=0.0071", "--json")
+    cert = json.loads(out)["certificate"]
+    assert code == 0 and cert["index_range"] == "given" and cert["contour"]["n_max"] == 3
+    assert cert["near_node_searched"] == [] and cert["near_node_indices"] and min(cert["near_node_indices"]) > 3
+
+
 def test_index_range_basis_of_each_case():
     """derived+evidence only with the beam at the centre; a given n_max, or no fluid, says so."""
     assert index_range_basis(TankParameters(), given=False) == "derived+evidence"
