@@ -34,7 +34,7 @@ class TankModel:
     # and beyond mpmath_ratio the mpmath twin.
     QUASI_STATIC_RATIO = 100.0
     # det M9 in the quasi-static form against the mpmath twin, worst of 9 cases (n = 20, 41,
-    # 300; beam at 6, 7.1, 10.2 mm; tests/test_quasi_static.py): 1e-14 at a ratio of 1e2,
+    # 300; beam at 6, 7.1, 10.2 mm; tests/test_quasi_static.py): 1e-13 at a ratio of 1e2,
     # 2e-10 at 1e4, 2e-7 at 1e6
     MPMATH_RATIO = 1e4
     CHUNK = 4096  # points per block of a large evaluation
@@ -57,7 +57,7 @@ class TankModel:
     def _evaluate(self, names: tuple[str, ...], omega: ArrayLike, n: ArrayLike,
                   reduce: Callable[..., NDArray] | None = None) -> NDArray:
         """Generated functions at the points of broadcast(omega, n), CHUNK points at a time
-        (blocks that stay in cache), quasi-static points redone in extended precision.
+        (blocks that stay in cache), quasi-static points redone (_redo_quasi_static).
 
         Without ``reduce``: the one function's values, each block written in place into the
         result. With ``reduce``: reduce(*blocks) per block, the blocks held in buffers that
@@ -119,11 +119,9 @@ class TankModel:
             if medium.any():
                 block[medium] = form(omega[medium], n[medium], *self._arguments)
             hard = hard & ~medium
-        p = self.parameters
         twin = getattr(load("tank_mp"), name)
         for i in np.flatnonzero(hard):
-            ratio = p.viscosity / p.rho_fluid * (n[i] * np.pi / p.tank_width) ** 2 / abs(omega[i])
-            with mpmath.workdps(int(20 + 3 * np.log10(min(ratio, 1e30)))):
+            with mpmath.workdps(int(20 + 3 * np.log10(min(self.ratio(omega[i], n[i]), 1e30)))):
                 exact = twin(mpmath.mpc(omega[i]), int(n[i]), *self._arguments)
                 block[i] = np.array(exact.tolist(), dtype=complex)
 

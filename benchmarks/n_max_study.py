@@ -19,7 +19,7 @@ roots with |omega| < 0.6 nu beta^2 (the roots of loaded indices that the default
 not bound; about 15 minutes). --slopes measures, for four immersions, the smallest
 |omega|/(c nu beta^2) of the purely damped roots of loaded indices (n = 10..100, c = 0.01..1),
 the basis of index_range.NEAR_NODE_FACTOR, and their smallest |omega|/(nu beta^2) for
-c = 1..100, the basis of index_range.LOADED_FRACTION. Not part of `make test` or `make bench`.
+c = 1..100, the basis of index_range.LOADED_FRACTION; in the paper's oil and in glycerol. Not part of `make test` or `make bench`.
 """
 
 from __future__ import annotations
@@ -118,12 +118,12 @@ def loaded_branches(immersion: float) -> None:
                   flush=True)
 
 
-def surface_root_slopes(immersion: float) -> None:
+def surface_root_slopes(immersion: float, fluid: dict[str, float]) -> None:
     """For n = 10..100 with the beam placed at c = cot(beta x0): the smallest |omega|/(c nu beta^2)
     of a loaded index's purely damped roots for c = 0.01..1 (the near-node factor needs its
     inverse, index_range.NEAR_NODE_FACTOR), and the smallest |omega|/(nu beta^2) for c = 1..100
     (the loaded range needs it, index_range.LOADED_FRACTION)."""
-    base = TankParameters(immersion=immersion)
+    base = TankParameters(immersion=immersion, **fluid)
     nu = base.viscosity / base.rho_fluid
     s0 = excluded_corner(base, 50.0)
     slope, rate = (math.inf, 0, 0.0), (math.inf, 0, 0.0)
@@ -139,7 +139,7 @@ def surface_root_slopes(immersion: float) -> None:
                     slope = min(slope, (abs(m.omega) / (c * scale), n, c))
                 if c >= 1:
                     rate = min(rate, (abs(m.omega) / scale, n, c))
-    print(f"immersion {immersion:g} m, n = 10..100: smallest |omega|/(c nu beta^2) of a purely damped root "
+    print(f"{fluid or 'paper fluid'}, immersion {immersion:g} m, n = 10..100: smallest |omega|/(c nu beta^2) of a purely damped root "
           f"{slope[0]:.3g} (n = {slope[1]}, c = {slope[2]:g}; c = 0.01..1), smallest |omega|/(nu beta^2) "
           f"{rate[0]:.3g} (n = {rate[1]}, c = {rate[2]:g}; c = 1..100)", flush=True)
 
@@ -199,8 +199,9 @@ def main(argv: list[str]) -> int:
         for immersion in (0.003, 0.0102, 0.018):
             loaded_branches(immersion)
     if slopes:
-        for immersion in (0.003, 0.006, 0.0102, 0.018):
-            surface_root_slopes(immersion)
+        for fluid in ({}, {"viscosity": 1.0, "rho_fluid": 1260.0}):  # the paper's oil, glycerol
+            for immersion in (0.003, 0.006, 0.0102, 0.018):
+                surface_root_slopes(immersion, fluid)
     return 0
 
 
