@@ -177,8 +177,8 @@ def _solve_contour(args: argparse.Namespace, parameters: TankParameters):
     reach = max(abs(box.x0), abs(box.x1), abs(box.y0), abs(box.y1))
     spectrum = search(parameters, reach, args.n_max, boxes=[box])
     if spectrum.counted == 0:
-        scope = f"n = 1..{spectrum.n_max}" if spectrum.n_max else "in vacuo"
-        raise UsageError(f"--contour {args.contour}: the argument principle counts no roots there ({scope}); widen it")
+        raise UsageError(f"--contour {args.contour}: the argument principle counts no roots there "
+                         f"({_index_scope(spectrum)}); widen it")
     certificate = spectrum.certificate()
     certificate["contour"] = {"shape": "rectangle, per n", "re_min": box.x0, "re_max": box.x1, "im_min": box.y0,
                               "im_max": box.y1, "n_min": 1 if spectrum.n_max else None, "n_max": spectrum.n_max or None}
@@ -199,7 +199,7 @@ def _index_scope(spectrum) -> str:
 INDEX_RANGE_NOTES = {
     "given": "n = {n} as given; higher indices not searched",
     "derived+evidence": "beyond n = {n}, no root by derivation (unloaded indices) and in every case searched (loaded)",
-    "margin": "off centre, indices beyond n = {n} are covered by the near-node margin, not proven root-free",
+    "margin": "off centre, indices beyond n = {n} are covered by margins (loaded range, near-node), not proven root-free",
 }
 
 
