@@ -12,14 +12,15 @@ index_range in |w| < 0.98 for D from 0.5 to 1000 (r = 1 and at most one surface 
 --scan N also searches the 3 mm case's indices from 3 x its stop to N, one by one, and
 compares its unloaded surface roots with those of the coupled search. --near-node searches again
 the near-node indices (index_range.near_node_indices, which search covers too) for the beam
-at 7.1 and 6 mm, immersed 10.2 and 3 mm; with --upto N, every index beyond the stop up to N instead (slow: about
-10 minutes per case for N = 400). --loaded puts the beam
+at 7.1 and 6 mm, immersed 10.2 and 3 mm; with --upto N, every index beyond the stop up to N instead (about a
+minute per case for N = 400). --loaded puts the beam
 at c = cot(beta x0) from -10 to 10 at n = 20, 40, 80 for three immersions and prints the
 roots with |omega| < 0.6 nu beta^2 (the roots of loaded indices that the default range does
-not bound; about 15 minutes). --slopes measures, for four immersions, the smallest
+not bound; some minutes). --slopes measures, for four immersions, the smallest
 |omega|/(c nu beta^2) of the purely damped roots of loaded indices (n = 10..100, c = 0.01..1),
 the basis of index_range.NEAR_NODE_FACTOR, and their smallest |omega|/(nu beta^2) for
-c = 1..100, the basis of index_range.LOADED_FRACTION; in the paper's oil and in glycerol. Not part of `make test` or `make bench`.
+c = 1..100, the basis of index_range.LOADED_FRACTION; in the paper's oil and in glycerol
+(about 20 minutes). Not part of `make test` or `make bench`.
 """
 
 from __future__ import annotations
