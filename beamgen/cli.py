@@ -188,24 +188,29 @@ def _solve_contour(args: argparse.Namespace, parameters: TankParameters):
 
 
 def _index_scope(spectrum) -> str:
-    """n = 1..N, and the near-node indices searched beyond it."""
+    """n = 1..N, and the tail counted beyond it (solver.search_tail)."""
     scope = "n = 1.." + str(spectrum.n_max) if spectrum.n_max else "in vacuo"
-    if spectrum.near_node_searched:
-        scope += f" and {len(spectrum.near_node_searched)} near-node indices up to n = {max(spectrum.near_node_searched)}"
+    if spectrum.screened_to:
+        scope += f", n = {spectrum.n_max + 1}..{spectrum.screened_to} counted"
+        if spectrum.screened_near_node:
+            scope += f" and {len(spectrum.screened_near_node)} near-node indices up to n = {max(spectrum.screened_near_node)}"
+        if spectrum.tail_searched:
+            scope += f" ({len(spectrum.tail_searched)} of them with roots: {', '.join(map(str, spectrum.tail_searched))})"
     return scope
 
 
 # What the text footer says of the indices beyond the last one searched, by index_range_basis.
 INDEX_RANGE_NOTES = {
     "given": "n = {n} as given; higher indices not searched",
-    "derived+evidence": "beyond n = {n}, no root by derivation (unloaded indices) and in every case searched (loaded)",
-    "margin": "off centre, indices beyond n = {n} are covered by margins (loaded range, near-node), not proven root-free",
+    "counted+evidence": "beyond n = {n}, no root by derivation (unloaded indices) and in every case searched (the others)",
+    "counted+margin": "off centre, beyond n = {n} only the near-node indices are counted; the others are covered by "
+                      "a margin over measured moves, not proven root-free",
 }
 
 
 def _index_range_line(spectrum, certificate: dict) -> str:
     note = INDEX_RANGE_NOTES.get(certificate["index_range"])
-    return f"\nindex range: {note.format(n=spectrum.n_max)} (README, n_max)" if note else ""
+    return f"\nindex range: {note.format(n=spectrum.screened_to or spectrum.n_max)} (README, n_max)" if note else ""
 
 
 def mode_shape_along(parameters, mode, points: int):

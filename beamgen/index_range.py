@@ -33,9 +33,10 @@ Hence the default range (solver.default_n_max): n up to the largest n with
 whose unloaded surface root is at least half the side s0 of the excluded corner around
 omega = 0 (below that, the unloaded root and the c < 0 roots are inside the corner). Roots
 of loaded indices with c > 0, and the in-vacuo roots that every loaded index repeats
-shifted by about K c, are not bounded by this. For them, off centre, two margins over
-measured moves: the loaded range (loaded_n_max), and near_node_indices, the indices beyond
-the range where such a root could fall in the region.
+shifted by about K c, are not bounded by this. The solver therefore counts every loaded
+index beyond the range up to tail_end (solver.search_tail), and beyond that the
+near_node_indices, where by the measured moves such a root could still fall in the region,
+up to ten times tail_end; what lies beyond rests on those measurements alone.
 """
 
 from __future__ import annotations
@@ -47,7 +48,8 @@ import mpmath
 from .parameters import TankParameters
 
 REGULAR_FRACTION = 0.4  # of nu beta_n^2, below which regular roots are not expected (above)
-INDEX_CAP = 400  # no default range goes beyond this index
+INDEX_CAP = 400  # no default range goes beyond this index; the tail is counted up to it at least
+TAIL_CAP = 20_000  # nor the tail beyond this one
 
 
 def _beta(parameters: TankParameters, n: int) -> float:
@@ -55,8 +57,10 @@ def _beta(parameters: TankParameters, n: int) -> float:
 
 
 def unloaded(parameters: TankParameters, n: int) -> bool:
-    """Index n puts no load on the beam: cos(beta_n x0) = 0, the beam on a node line of it."""
-    return abs(math.cos(_beta(parameters, n) * parameters.position)) <= 1e-12
+    """Index n puts no load on the beam: cos(beta_n x0) = 0, the beam on a node line of it,
+    to the rounding of beta_n x0 (which grows with it: 1e-12 per radian)."""
+    phase = _beta(parameters, n) * parameters.position
+    return abs(math.cos(phase)) <= 1e-12 * max(1.0, phase)
 
 
 def regular_n_max(parameters: TankParameters, radius: float) -> int:
@@ -140,39 +144,38 @@ def centred(parameters: TankParameters) -> bool:
     return abs(parameters.position - parameters.tank_width / 2) <= 1e-12 * parameters.tank_width
 
 
-# Of nu beta^2: off centre, the default range covers every n with LOADED_FRACTION nu beta_n^2
-# <= R. A loaded index's purely damped root has |omega| >= 0.0405 nu beta^2 for
+# Of nu beta^2: the tail is counted at least up to the largest n with LOADED_FRACTION
+# nu beta_n^2 <= R. A loaded index's purely damped root has |omega| >= 0.0405 nu beta^2 for
 # 1 <= c <= 100 in every case measured (n = 10..100, immersed 3, 6, 10.2 and 18 mm;
 # `n_max_study.py --slopes`); 0.02 leaves 2 to spare. Smaller c is left to the near-node
 # indices below.
 LOADED_FRACTION = 0.02
 
 
-def loaded_n_max(parameters: TankParameters, radius: float) -> int:
-    """Largest n with LOADED_FRACTION nu beta_n^2 <= radius off centre (at most INDEX_CAP);
-    0 with the beam at the centre, where no index has a finite, non-zero cot(beta_n x0)."""
-    if centred(parameters):
-        return 0
+def tail_end(parameters: TankParameters, radius: float) -> int:
+    """The last index of the counted tail (solver.search_tail): INDEX_CAP, or the largest n
+    with LOADED_FRACTION nu beta_n^2 <= R where that is larger (at most TAIL_CAP)."""
     nu = parameters.viscosity / parameters.rho_fluid
     n = math.floor(parameters.tank_width / math.pi * math.sqrt(radius / (LOADED_FRACTION * nu)))
-    return max(1, min(n, INDEX_CAP))
+    return max(INDEX_CAP, min(n, TAIL_CAP))
 
 
 def index_range_basis(parameters: TankParameters, given: bool) -> str:
     """What the completeness of the searched indices rests on (the certificate's
     ``index_range``): "none" in vacuo (no index); "given" for a user's n_max (indices
-    beyond it are not searched); "derived+evidence" with the beam at the centre (each index
-    beyond the range is unloaded, root-free by the fluid factor above, or has
-    cot(beta_n x0) infinite, root-free in every case searched); "margin" off centre (the
-    loaded range and the near-node criterion below are margins over measured moves, not
-    bounds)."""
+    beyond it are not searched); otherwise every loaded index to tail_end is counted
+    (solver.search_tail), and beyond it "counted+evidence" with the beam at the centre
+    (each index is unloaded, root-free by the fluid factor above, or has cot(beta_n x0)
+    infinite, root-free in every case searched) or "counted+margin" off centre (the near-node
+    indices are counted to 10 tail_end; LOADED_FRACTION and the criterion that picks them
+    are margins over measured moves, not bounds)."""
     if parameters.immersion == 0:
         return "none"
     if given:
         return "given"
     if centred(parameters):
-        return "derived+evidence"
-    return "margin"
+        return "counted+evidence"
+    return "counted+margin"
 
 
 # |c| nu beta^2 / R below which a loaded index may hold a root (README, n_max). The smallest
@@ -183,14 +186,14 @@ def index_range_basis(parameters: TankParameters, given: bool) -> str:
 NEAR_NODE_FACTOR = 60.0
 
 
-def near_node_indices(parameters: TankParameters, radius: float, start: int) -> list[int]:
-    """Loaded indices n in (start, INDEX_CAP] whose node line passes close to the beam,
+def near_node_indices(parameters: TankParameters, radius: float, start: int, stop: int) -> list[int]:
+    """Loaded indices n in (start, stop] whose node line passes close to the beam,
     |cot(beta_n x0)| <= NEAR_NODE_FACTOR R/(nu beta_n^2): where the measured moves of a
     loaded index's roots with c = cot(beta_n x0) (0.035-3.4 c nu beta^2 for the surface root,
     K c with K >= nu beta^2/10 for the in-vacuo roots) could bring one into |omega| <= R."""
     nu = parameters.viscosity / parameters.rho_fluid
     found = []
-    for n in range(start + 1, INDEX_CAP + 1):
+    for n in range(start + 1, stop + 1):
         if unloaded(parameters, n):
             continue  # its roots are the surface root and in-vacuo copies
         beta = _beta(parameters, n)

@@ -116,42 +116,83 @@ def circle_counts(log_f: Callable[[Array, NDArray[np.intp]], Array], dlog_f: Cal
     return counts
 
 
-def winding_number(function: LogAnalytic, vertices: list[complex], per_edge: int = 16,
-                   max_points: int = 200_000) -> Winding:
-    """Zeros minus poles of f inside the polygon (counter-clockwise vertices)."""
+def _closed_path(vertices: list[complex], per_edge: int) -> Array:
     closed = vertices + [vertices[0]]
     t = np.linspace(0.0, 1.0, per_edge, endpoint=False)
-    path = np.concatenate([a + (b - a) * t for a, b in zip(closed[:-1], closed[1:])] + [np.array([closed[0]])])
-    logs, dlogs = log_and_dlog(function, path)
-    evaluations = path.size
-    while True:
-        if not (np.isfinite(logs).all() and np.isfinite(dlogs).all()):
-            raise ContourError("f or f'/f is not finite on the contour")
-        step = np.diff(path)
-        phase, bad = _phase_steps(step, logs, dlogs)
-        if not bad.any():
-            break
-        if path.size + bad.sum() > max_points:
-            raise ContourError("contour not resolved: a zero may lie on it")
-        mid = 0.5 * (path[:-1][bad] + path[1:][bad])
-        mid_logs, mid_dlogs = log_and_dlog(function, mid)
-        evaluations += mid.size
-        order = np.concatenate([np.arange(path.size), np.flatnonzero(bad) + 0.5])
-        sort = np.argsort(order, kind="stable")
-        path = np.concatenate([path, mid])[sort]
-        logs = np.concatenate([logs, mid_logs])[sort]
-        dlogs = np.concatenate([dlogs, mid_dlogs])[sort]
+    return np.concatenate([a + (b - a) * t for a, b in zip(closed[:-1], closed[1:])] + [np.array([closed[0]])])
+
+
+def _winding(vertices: list[complex], path: Array, logs: Array, dlogs: Array, phase: NDArray[np.float64],
+             evaluations: int) -> Winding | ContourError:
+    """The count and the mean of the zeros from a resolved path."""
     total = phase.sum() / (2 * np.pi)
     count = int(round(total))
     if abs(total - count) > 0.1:
-        raise ContourError(f"winding number {total:.3f} is not close to an integer")
+        return ContourError(f"winding number {total:.3f} is not close to an integer")
     # Mean of the zeros: c + (1/2 pi j) contour integral of (z - c) f'/f dz, c the centroid of
     # the vertices, so that quadrature error scales with the region's size, not with |c|.
     centre = complex(np.mean(vertices))
     zf = (path - centre) * dlogs
-    moment = 0.5 * np.sum((zf[1:] + zf[:-1]) * step) / (2j * np.pi)
+    moment = 0.5 * np.sum((zf[1:] + zf[:-1]) * np.diff(path)) / (2j * np.pi)
     mean = centre + moment / count if count else centre
     return Winding(count, path, complex(mean), evaluations)
+
+
+RowFunction = Callable[[Array, NDArray[np.intp]], tuple[Array, Array]]
+
+
+def winding_numbers(evaluate: RowFunction, polygons: list[list[complex]], per_edge: int = 16,
+                    max_points: int = 200_000) -> list[Winding | ContourError]:
+    """Zeros minus poles of f inside each polygon (counter-clockwise vertices), all polygons
+    tracked together: ``evaluate(z, rows)`` gives log f and f'/f at the points z, point i on
+    polygon ``rows[i]`` (f may differ from polygon to polygon), and each round of bisection
+    of the unresolved steps of every polygon is one call. A polygon that cannot be resolved
+    gets its ContourError in place of its Winding."""
+    paths = [_closed_path(vertices, per_edge) for vertices in polygons]
+    rows = np.concatenate([np.full(path.size, i, dtype=np.intp) for i, path in enumerate(paths)])
+    logs_all, dlogs_all = evaluate(np.concatenate(paths), rows)
+    cuts = np.cumsum([path.size for path in paths])[:-1]
+    logs, dlogs = np.split(logs_all, cuts), np.split(dlogs_all, cuts)
+    evaluations = [path.size for path in paths]
+    results: list[Winding | ContourError | None] = [None] * len(polygons)
+    while True:
+        pending: list[tuple[int, NDArray[np.bool_]]] = []
+        for i, path in enumerate(paths):
+            if results[i] is not None:
+                continue
+            if not (np.isfinite(logs[i]).all() and np.isfinite(dlogs[i]).all()):
+                results[i] = ContourError("f or f'/f is not finite on the contour")
+                continue
+            phase, bad = _phase_steps(np.diff(path), logs[i], dlogs[i])
+            if not bad.any():
+                results[i] = _winding(polygons[i], path, logs[i], dlogs[i], phase, evaluations[i])
+            elif path.size + bad.sum() > max_points:
+                results[i] = ContourError("contour not resolved: a zero may lie on it")
+            else:
+                pending.append((i, bad))
+        if not pending:
+            return [result for result in results if result is not None]
+        mids = [0.5 * (paths[i][:-1][bad] + paths[i][1:][bad]) for i, bad in pending]
+        mid_rows = np.concatenate([np.full(mid.size, i, dtype=np.intp) for (i, _), mid in zip(pending, mids)])
+        mid_logs_all, mid_dlogs_all = evaluate(np.concatenate(mids), mid_rows)
+        cuts = np.cumsum([mid.size for mid in mids])[:-1]
+        for (i, bad), mid, mid_logs, mid_dlogs in zip(pending, mids, np.split(mid_logs_all, cuts),
+                                                      np.split(mid_dlogs_all, cuts)):
+            evaluations[i] += mid.size
+            order = np.concatenate([np.arange(paths[i].size), np.flatnonzero(bad) + 0.5])
+            sort = np.argsort(order, kind="stable")
+            paths[i] = np.concatenate([paths[i], mid])[sort]
+            logs[i] = np.concatenate([logs[i], mid_logs])[sort]
+            dlogs[i] = np.concatenate([dlogs[i], mid_dlogs])[sort]
+
+
+def winding_number(function: LogAnalytic, vertices: list[complex], per_edge: int = 16,
+                   max_points: int = 200_000) -> Winding:
+    """Zeros minus poles of f inside the polygon (counter-clockwise vertices)."""
+    result = winding_numbers(lambda z, rows: log_and_dlog(function, z), [vertices], per_edge, max_points)[0]
+    if isinstance(result, ContourError):
+        raise result
+    return result
 
 
 @dataclass

@@ -13,8 +13,10 @@ an index whose beam sits on a node line also has one purely damped surface root 
 (beamgen.index_range gives both, and why). The default n_max covers n up to the largest n
 with 0.4 nu beta_n^2 <= R and every n whose surface root is at least half the excluded
 corner; the search then goes on until three consecutive indices hold no root. Loaded indices
-can hold further roots this does not bound (README, n_max); the search also covers the
-indices where they could be (``near_node``), and ``n_max`` can be given explicitly.
+can hold further roots this does not bound (README, n_max), so every loaded index beyond,
+up to index_range.tail_end, and the near-node indices beyond that are then counted too, all in one batch
+(search_tail); an index whose count is not zero is searched. ``n_max`` can be given
+explicitly, and is then searched as given.
 """
 
 from __future__ import annotations
@@ -27,10 +29,10 @@ import numpy as np
 
 from .cantilever import angular_frequency, frequencies_beyond
 from .generated_modules import load
-from .index_range import (INDEX_CAP, index_range_basis, loaded_n_max, near_node_indices, regular_n_max, surface_n_max,
+from .index_range import (INDEX_CAP, index_range_basis, near_node_indices, regular_n_max, surface_n_max, tail_end,
                           unloaded)
 from .parameters import TankParameters
-from .roots import Box, ContourError, find_roots, winding_number
+from .roots import Box, ContourError, find_roots, winding_numbers
 from .tank_model import TankModel
 
 
@@ -75,8 +77,10 @@ class Spectrum:
     n_max: int
     counted: int
     found: int
-    near_node_searched: tuple[int, ...] = ()  # indices beyond n_max searched as well (search)
     n_max_given: bool = False  # n_max was the caller's, not the default range
+    screened_to: int = 0  # every index in (n_max, screened_to] counted by search_tail; 0: none
+    screened_near_node: tuple[int, ...] = ()  # near-node indices beyond screened_to counted too
+    tail_searched: tuple[int, ...] = ()  # indices of the tail whose count was not zero: searched
 
     def certificate(self) -> dict:
         s0 = excluded_corner(self.parameters, self.radius)
@@ -88,10 +92,10 @@ class Spectrum:
             "found": self.found,
             # indices that repeat the in-vacuo roots (the beam on their node line, unloaded_copies)
             "unloaded_indices": [n for n in range(1, self.n_max + 1) if unloaded(self.parameters, n)],
-            # loaded indices beyond n_max that may hold roots (README, n_max): searched or not
-            "near_node_searched": list(self.near_node_searched),
-            "near_node_indices": [n for n in near_node_indices(self.parameters, self.radius, self.n_max)
-                                  if n not in self.near_node_searched] if self.n_max else [],
+            # the indices beyond n_max counted by the argument principle (search_tail)
+            "tail": {"n_min": self.n_max + 1, "n_max": self.screened_to,
+                     "near_node": list(self.screened_near_node),
+                     "searched": list(self.tail_searched)} if self.screened_to else None,
             # what the completeness of the indices searched rests on (index_range_basis)
             "index_range": index_range_basis(self.parameters, self.n_max_given),
         }
@@ -136,23 +140,29 @@ def verified_residual(parameters: TankParameters, omega: complex, n: int | None,
         return float(1 / abs(z * dlog))
 
 
-# The screening count of search_box evaluates points in float64 up to these nu beta^2/|omega|:
-# the plain form to the first (about 4 digits left), the quasi-static form to the second
-# (about 7, TankModel); beyond, the mpmath twin.
-SCREEN_RATIOS = (1e4, 1e6)
+# The screening counts (search_box, search_tail) evaluate points in float64 up to these
+# nu beta^2/|omega|: the plain form to the first (about 4 digits left), the quasi-static
+# form to the second; beyond, the mpmath twin. det M9 of the quasi-static form against the
+# twin at ratio 1e8: worst 2.4e-4 relative (n = 20), 1e-8 or better for n >= 300
+# (tests/test_solver.py); a count needs the error below |D|, i.e. below 1.
+SCREEN_RATIOS = (1e4, 1e8)
 
 
-def _screened_empty(parameters: TankParameters, box: Box, n: int) -> bool:
-    """The argument principle counts no zero of D(.; n) in ``box`` when the quasi-static
-    points are left to float64 up to SCREEN_RATIOS. With 4 digits the sampled phase is off by
-    about 1e-4 rad, far inside the 0.3 rad that each step is checked to, so the count is the
-    count; where the digits run out the check fails, and the box goes to the full search."""
+def screen(parameters: TankParameters, boxes: list[Box], indices: list[int]) -> list[int]:
+    """The indices among ``indices`` that the argument principle does not find root-free in
+    every box, with the quasi-static points left to float64 up to SCREEN_RATIOS; every index
+    and box tracked in one batch (roots.winding_numbers). With 4 digits the sampled phase is
+    off by about 1e-4 rad, far inside the 0.3 rad that each step is checked to, so a count is
+    the count; where the digits run out the check fails, and the index is returned."""
+    if not indices:
+        return []
     plain, form = SCREEN_RATIOS
-    screen = _Characteristic(TankModel(parameters, quasi_static_ratio=plain, mpmath_ratio=form), n)
-    try:
-        return winding_number(screen, box.vertices()).count == 0
-    except ContourError:
-        return False
+    model = TankModel(parameters, quasi_static_ratio=plain, mpmath_ratio=form)
+    row_n = np.repeat(np.asarray(indices, dtype=float), len(boxes))
+    polygons = [box.vertices() for _ in indices for box in boxes]
+    counts = winding_numbers(lambda z, rows: model.log_characteristic_and_derivative(z, row_n[rows]), polygons)
+    return sorted({int(row_n[i]) for i, count in enumerate(counts)
+                   if isinstance(count, ContourError) or count.count != 0})
 
 
 def _quasi_static_somewhere(model: TankModel, box: Box, n: int) -> bool:
@@ -163,10 +173,10 @@ def _quasi_static_somewhere(model: TankModel, box: Box, n: int) -> bool:
 
 def search_box(parameters: TankParameters, box: Box, n: int | None, model: TankModel | None = None) -> tuple[list[Mode], int, int]:
     """Every root of D(.; n) in ``box`` (user-given contour): modes with Re >= 0, counted, found.
-    A box with quasi-static points that a screening count finds empty (_screened_empty) is
+    A box with quasi-static points that a screening count finds empty (:func:`screen`) is
     settled by that count."""
     model = model or TankModel(parameters)
-    if n is not None and _quasi_static_somewhere(model, box, n) and _screened_empty(parameters, box, n):
+    if n is not None and _quasi_static_somewhere(model, box, n) and not screen(parameters, [box], [n]):
         return [], 0, 0
     function = _Characteristic(model, n)
     for attempt in range(4):
@@ -199,12 +209,18 @@ def excluded_corner(parameters: TankParameters, radius: float) -> float:
     return max(radius / 100, (0.03 / (c * shortest)) ** 2)
 
 
+def region_boxes(parameters: TankParameters, radius: float) -> list[Box]:
+    """The default search region of the module docstring as its two rectangles A and B."""
+    s0 = excluded_corner(parameters, radius)
+    e = s0 / 100
+    return [Box(s0, radius, -e, radius), Box(-e, s0, s0, radius)]
+
+
 def default_n_max(parameters: TankParameters, radius: float) -> int:
     """The regular range, widened to every index with a surface root above half the
-    excluded corner and, off centre, to the loaded range (beamgen.index_range)."""
+    excluded corner (beamgen.index_range)."""
     floor = excluded_corner(parameters, radius) / 2
-    return max(regular_n_max(parameters, radius), surface_n_max(parameters, floor, math.inf),
-               loaded_n_max(parameters, radius))
+    return max(regular_n_max(parameters, radius), surface_n_max(parameters, floor, math.inf))
 
 
 # With the default n_max, the search goes on past it until this many consecutive indices
@@ -226,34 +242,42 @@ def unloaded_copies(parameters: TankParameters, n: int, modes: list[Mode]) -> in
     return sum(bool(np.min(np.abs(m.omega - vacuum) / vacuum) < 1e-8) for m in modes)
 
 
+def search_index(parameters: TankParameters, boxes: list[Box], n: int | None,
+                 model: TankModel) -> tuple[list[Mode], int, int, int]:
+    """search_box over each box for index n: the modes, counted, found, and how many of
+    the counted are not unloaded in-vacuo copies (unloaded_copies)."""
+    modes: list[Mode] = []
+    counted = found = held = 0
+    for box in boxes:
+        box_modes, box_counted, box_found = search_box(parameters, box, n, model)
+        modes += box_modes
+        counted += box_counted
+        found += box_found
+        held += box_counted - (unloaded_copies(parameters, n, box_modes) if n is not None else 0)
+    return modes, counted, found, held
+
+
 def search(parameters: TankParameters, radius: float, n_max: int | None = None,
-           near_node: bool = True, boxes: list[Box] | None = None) -> Spectrum:
+           boxes: list[Box] | None = None, tail: bool = True) -> Spectrum:
     """All roots with Re(omega) >= 0 in the search region of ``radius`` (rad/s), for
     n = 1..n_max; without ``n_max``, for n = 1..default_n_max and then on until
-    EMPTY_INDICES_TO_STOP consecutive indices hold no root. ``near_node`` (default): then
-    also every index of index_range.near_node_indices beyond the last one. ``boxes``: a region
-    of the caller's in place of the default one, ``radius`` then its reach max |omega|."""
+    EMPTY_INDICES_TO_STOP consecutive indices hold no root, and then (``tail``) the indices
+    beyond, by :func:`search_tail`. ``boxes``: a region of the caller's in place of the
+    default one, ``radius`` then its reach max |omega|."""
     model = TankModel(parameters)
-    if boxes is None:
-        s0 = excluded_corner(parameters, radius)
-        e = s0 / 100
-        boxes = [Box(s0, radius, -e, radius), Box(-e, s0, s0, radius)]
+    boxes = boxes or region_boxes(parameters, radius)
     modes: list[Mode] = []
     counted = found = 0
 
     def one(n: int | None) -> int:
         """Search index n; the number of its roots that are not unloaded in-vacuo copies."""
         nonlocal counted, found, modes
-        held = 0
-        for box in boxes:
-            box_modes, box_counted, box_found = search_box(parameters, box, n, model)
-            modes += box_modes
-            counted += box_counted
-            found += box_found
-            held += box_counted - (unloaded_copies(parameters, n, box_modes) if n is not None else 0)
+        index_modes, index_counted, index_found, held = search_index(parameters, boxes, n, model)
+        modes += index_modes
+        counted += index_counted
+        found += index_found
         return held
 
-    extra: list[int] = []
     if parameters.immersion == 0:  # no fluid load: the in-vacuo problem, no wavenumber index
         one(None)
         last = 0
@@ -263,29 +287,57 @@ def search(parameters: TankParameters, radius: float, n_max: int | None = None,
         while last < floor or (n_max is None and empty < EMPTY_INDICES_TO_STOP and last < INDEX_CAP):
             last += 1
             empty = 0 if one(last) else empty + 1
-        if near_node and n_max is None:  # a given n_max is searched as given
-            extra = near_node_indices(parameters, radius, last)
-            for n in extra:
-                one(n)
     modes.sort(key=lambda m: abs(m.omega))
-    return Spectrum(parameters, modes, radius, last, counted, found, tuple(extra), n_max is not None)
+    spectrum = Spectrum(parameters, modes, radius, last, counted, found, n_max is not None)
+    return search_tail(spectrum, boxes) if tail else spectrum
+
+
+def search_tail(spectrum: Spectrum, boxes: list[Box] | None = None) -> Spectrum:
+    """``spectrum`` with the indices beyond its n_max accounted for: every loaded index up
+    to index_range.tail_end and the near-node indices from there to ten times it counted in one batch
+    (:func:`screen`), and each whose count is not zero searched in full. Its roots and
+    counts join the spectrum's. The unloaded indices are not counted: beyond the range their
+    surface root is below half the excluded corner (default_n_max) and their other roots in
+    the region are the in-vacuo copies (unloaded_copies). Not for a given n_max (searched as
+    given) or in vacuo."""
+    p = spectrum.parameters
+    if p.immersion == 0 or spectrum.n_max_given:
+        return spectrum
+    boxes = boxes or region_boxes(p, spectrum.radius)
+    end = max(spectrum.n_max, tail_end(p, spectrum.radius))
+    far = near_node_indices(p, spectrum.radius, end, 10 * end)
+    # an unloaded index holds in-vacuo copies and its surface root, below s0/2 beyond the range
+    loaded = [n for n in range(spectrum.n_max + 1, end + 1) if not unloaded(p, n)]
+    flagged = screen(p, boxes, loaded + far)
+    modes, counted, found = list(spectrum.modes), spectrum.counted, spectrum.found
+    model = TankModel(p)
+    for n in flagged:
+        index_modes, index_counted, index_found, _ = search_index(p, boxes, n, model)
+        modes += index_modes
+        counted += index_counted
+        found += index_found
+    modes.sort(key=lambda m: abs(m.omega))
+    return replace(spectrum, modes=modes, counted=counted, found=found, screened_to=end,
+                   screened_near_node=tuple(far), tail_searched=tuple(flagged))
 
 
 def solve(parameters: TankParameters, modes: int = 24, n_max: int | None = None,
-          radius: float | None = None, near_node: bool = True) -> Spectrum:
-    """The first ``modes`` roots by |omega|; the radius doubles from 10 rad/s until the
-    quarter disc |omega| <= R holds at least ``modes`` roots (or is the given ``radius``).
-    ``n_max`` and ``near_node`` as in :func:`search`."""
+          radius: float | None = None) -> Spectrum:
+    """The first ``modes`` roots by |omega|; the radius doubles from 50 rad/s until the
+    quarter disc |omega| <= R holds at least ``modes`` roots (or is the given ``radius``),
+    the tail (search_tail) counted once, at the last R. ``n_max`` as in :func:`search`."""
     R = radius or (50.0 if parameters.immersion > 0 else 0.5123 * angular_frequency(1, parameters.E, parameters.width,
                                                                                    parameters.thickness,
                                                                                    parameters.rho_beam,
                                                                                    parameters.length))
     while True:
-        spectrum = search(parameters, R, n_max, near_node)
+        spectrum = search(parameters, R, n_max, tail=False)
         inside = [m for m in spectrum.modes if abs(m.omega) <= R]
         if radius is not None or len(inside) >= modes:
             from .sweep import classify
 
+            spectrum = search_tail(spectrum)
+            inside = [m for m in spectrum.modes if abs(m.omega) <= R]
             kept = inside[:modes] if radius is None else spectrum.modes
             kept = [replace(m, kind=k) for m, k in zip(kept, classify(parameters, kept))]
             return replace(spectrum, modes=kept)

@@ -33,56 +33,58 @@ def test_solve_json_contract(capsys):
     assert "contour" in cert
     # the beam at the centre sits on the node lines of the odd indices
     assert cert["unloaded_indices"] == list(range(1, cert["contour"]["n_max"] + 1, 2))
-    assert cert["near_node_indices"] == []
+    assert cert["tail"] == {"n_min": cert["contour"]["n_max"] + 1, "n_max": 400, "near_node": [], "searched": []}
 
 
-def test_near_node_indices_are_searched_for_an_off_centre_beam(capsys):
-    """Centred, every index is unloaded or has cot(beta_n x0) infinite: nothing near a node.
-    Off centre, the loaded indices beyond n_max near a node line are searched, certified and
-    named in the certificate and the footer."""
+def test_the_tail_is_counted_and_named(capsys):
+    """Every loaded index beyond the range up to 400 is counted, and named in the certificate
+    and the footer. Centred, every index is unloaded or has cot(beta_n x0) infinite: no
+    near-node index beyond 400. With the beam at 7.12345 mm (R = 50) the near-node indices
+    beyond 400 are n = 431, 494 and 1356, counted too."""
     _, centred, _ = run(capsys, "solve", "--modes", "2")
-    code, out, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.0071", "--json")
-    _, off_centre, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.0071")
+    code, out, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.00712345", "--json")
+    _, off_centre, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.00712345")
     cert = json.loads(out)["certificate"]
-    searched = cert["near_node_searched"]
-    assert searched and min(searched) > cert["contour"]["n_max"] and 79 in searched
-    assert cert["near_node_indices"] == [] and cert["counted"] == cert["found"]
-    assert f"and {len(searched)} near-node indices up to n = {max(searched)}" in off_centre
-    assert "near-node indices" not in centred
+    tail = cert["tail"]
+    assert tail["n_min"] == cert["contour"]["n_max"] + 1 and tail["n_max"] == 400 and tail["searched"] == []
+    assert tail["near_node"] == [431, 494, 1356] and cert["counted"] == cert["found"]
+    assert f"n = {tail['n_min']}..400 counted and 3 near-node indices up to n = 1356" in off_centre
+    assert "..400 counted" in centred and "near-node indices" not in centred
     # and each says what the indices beyond rest on
-    assert cert["index_range"] == "margin" and "not proven root-free" in off_centre
-    assert "no root by derivation" in centred
+    assert cert["index_range"] == "counted+margin" and "not proven root-free" in off_centre
+    assert "beyond n = 400, no root by derivation" in centred
 
 
 def test_a_given_n_max_is_searched_as_given(capsys):
-    """--n-max N searches n = 1..N and nothing beyond, near-node indices included: those it
-    leaves are listed, and the certificate says the range was given."""
+    """--n-max N searches n = 1..N and nothing beyond, no tail counted; the certificate says
+    the range was given."""
     code, out, _ = run(capsys, "solve", "--modes", "1", "--n-max", "3", "--set", "position=0.0071", "--json")
     cert = json.loads(out)["certificate"]
     assert code == 0 and cert["index_range"] == "given" and cert["contour"]["n_max"] == 3
-    assert cert["near_node_searched"] == [] and cert["near_node_indices"] and min(cert["near_node_indices"]) > 3
+    assert cert["tail"] is None
 
 
 def test_index_range_basis_of_each_case():
-    """derived+evidence only with the beam at the centre; a given n_max, or no fluid, says so."""
-    assert index_range_basis(TankParameters(), given=False) == "derived+evidence"
-    assert index_range_basis(TankParameters(position=0.0071), given=False) == "margin"
+    """counted+evidence only with the beam at the centre; a given n_max, or no fluid, says so."""
+    assert index_range_basis(TankParameters(), given=False) == "counted+evidence"
+    assert index_range_basis(TankParameters(position=0.0071), given=False) == "counted+margin"
     assert index_range_basis(TankParameters(position=0.0071), given=True) == "given"
     assert index_range_basis(TankParameters(immersion=0.0), given=False) == "none"
 
 
 def test_user_contour_searches_like_solve(capsys):
     """--contour goes past the default range like solve: immersed 3 mm with the beam at
-    7.1 mm, the rectangle 30 < Im omega < 35 holds 30.50j (n = 2) and 32.67j (n = 30, a
-    near-node index far beyond the range, test_index_range). With a near-node factor of 10
-    the reach 35 rad/s left n = 30 out: found 1, and the certificate said complete."""
+    7.1 mm, the rectangle 30 < Im omega < 35 holds 30.50j (n = 2) and 32.67j (n = 30, far
+    beyond the range, test_index_range), which the tail's count finds. With a near-node
+    search of factor 10 in place of the tail's count, the reach 35 rad/s left n = 30 out:
+    found 1, and the certificate said complete."""
     code, out, _ = run(capsys, "solve", "--contour=-1:1:30:35", "--set", "immersion=0.003", "--set", "position=0.0071",
                        "--json")
     data = json.loads(out)
     cert = data["certificate"]
-    assert code == 0 and cert["counted"] == cert["found"] == 2 and cert["index_range"] == "margin"
+    assert code == 0 and cert["counted"] == cert["found"] == 2 and cert["index_range"] == "counted+margin"
     assert sorted(m["n"] for m in data["modes"]) == [2, 30]
-    assert 30 in cert["near_node_searched"] and cert["contour"]["n_max"] < 30
+    assert cert["tail"]["searched"] == [30] and cert["contour"]["n_max"] < 30
 
 
 def test_fem_json_contract(capsys):

@@ -87,7 +87,7 @@ def test_near_node_indices_follow_the_stated_criterion():
     p = TankParameters(position=0.45 * 0.0204)
     R, start = 50.0, 7
     nu = p.viscosity / p.rho_fluid
-    listed = near_node_indices(p, R, start)
+    listed = near_node_indices(p, R, start, 400)
     for n in range(start + 1, 401):
         beta = n * math.pi / p.tank_width
         c = math.cos(beta * p.position) / math.sin(beta * p.position)
@@ -105,19 +105,32 @@ def test_surface_rate_in_a_deep_tank_is_that_of_the_surface_layer():
     assert abs(s_deep / s - 1) < 1e-12
 
 
-def test_root_beyond_the_regular_and_surface_ranges_is_in_the_loaded_range():
+def test_root_beyond_the_default_range_is_found_by_the_tail_count():
     """Immersed 3 mm with the beam at 7.1 mm, R = 50 rad/s: the regular and surface ranges
     stop at n = 17, and of n = 18..200 only n = 30 (cot(beta x0) = 0.19) holds a root in the
-    region, 32.67j rad/s (benchmarks/n_max_study.py). The loaded range (n <= 31 here) holds
-    it; with a reach of 35 rad/s (loaded range 26) the near-node search finds it instead
-    (tests/test_cli.py)."""
-    from beamgen.index_range import loaded_n_max, surface_n_max
+    region, 32.67j rad/s (benchmarks/n_max_study.py). The count of the tail flags n = 30
+    alone, and its search finds the root."""
+    from beamgen.index_range import surface_n_max
     from beamgen.solver import excluded_corner
 
     p, R = replace(SHALLOW, position=0.0071), 50.0
     assert max(regular_n_max(p, R), surface_n_max(p, excluded_corner(p, R) / 2, math.inf)) == 17
-    assert loaded_n_max(p, R) == 31 and loaded_n_max(replace(p, position=p.tank_width / 2), R) == 0
     spectrum = search(p, R)
     (root,) = [m for m in spectrum.modes if m.n == 30]
     assert root.omega.real == 0 and abs(root.omega.imag - 32.6655) < 1e-3 and root.residual < 1e-6
-    assert spectrum.n_max >= 31 and spectrum.counted == spectrum.found
+    assert spectrum.n_max < 30 and spectrum.tail_searched == (30,) and spectrum.screened_to == 400
+    assert spectrum.counted == spectrum.found
+
+
+def test_tail_end_covers_the_loaded_fraction():
+    """The counted tail ends at 400, or later where LOADED_FRACTION nu beta_n^2 <= R holds
+    further out (water at R = 2000 rad/s: n = 2053), and never beyond TAIL_CAP."""
+    from beamgen.index_range import INDEX_CAP, LOADED_FRACTION, TAIL_CAP, tail_end
+
+    assert tail_end(TankParameters(), 100.0) == INDEX_CAP
+    water, R = TankParameters(viscosity=1e-3, rho_fluid=1000.0), 2000.0
+    n = tail_end(water, R)
+    nu = water.viscosity / water.rho_fluid
+    rate = [LOADED_FRACTION * nu * (k * math.pi / water.tank_width) ** 2 for k in (n, n + 1)]
+    assert n == 2053 and rate[0] <= R < rate[1]
+    assert tail_end(water, 1e9) == TAIL_CAP

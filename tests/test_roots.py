@@ -87,3 +87,30 @@ def test_circle_counts_refuse_a_zero_on_the_circle():
     counts = circle_counts(lambda z, rows: f.log_f(z), lambda z, rows: f.dlog_f(z),
                            np.array([0j]), np.array([1.0]))
     assert counts.tolist() == [-1]
+
+
+def test_batched_winding_numbers_track_each_polygon_alone():
+    """winding_numbers over polygons with a function of their own each (f_k with k zeros
+    near the polygon k, refined where they crowd the boundary) gives, row by row, the count
+    and the evaluations of winding_number on that polygon alone; a zero on a polygon is that
+    polygon's ContourError only."""
+    from beamgen.roots import winding_numbers
+
+    functions = [Polynomial([0.5 + 0.5j + 0.3 * k + 0.49j * (i % 2) for i in range(k)] + [5j]) for k in range(6)]
+    polygons = [Box(0.3 * k, 0.3 * k + 1, 0, 1).vertices() for k in range(6)]
+    functions.append(Polynomial([1.0 + 0j]))
+    polygons.append(Box(0, 1, -1, 1).vertices())
+
+    def evaluate(z, rows):
+        out = [np.empty(z.shape, complex), np.empty(z.shape, complex)]
+        for k in set(rows.tolist()):
+            at = rows == k
+            out[0][at], out[1][at] = functions[k].log_f(z[at]), functions[k].dlog_f(z[at])
+        return out[0], out[1]
+
+    results = winding_numbers(evaluate, polygons)
+    for k, (f, vertices, result) in enumerate(zip(functions[:-1], polygons, results)):
+        alone = winding_number(f, vertices)
+        assert result.count == alone.count == k and result.evaluations == alone.evaluations
+        assert np.array_equal(result.points, alone.points)
+    assert isinstance(results[-1], ContourError)
