@@ -1,25 +1,27 @@
 """Evidence for the default index range of the tank model's search (solver.default_n_max,
 beamgen.index_range).
 
-    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--near-node [--upto N]] [--loaded] [--slopes]
+    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--tail [--upto N]] [--loaded] [--slopes]
 
 For each CASE (names below; default: all) the default search runs (n = 1..default_n_max,
-then on until three consecutive indices hold no root). Then every index up to three times
-the last one searched is searched again, box by box, and the indices beyond the stop that
-hold a root are printed. Always printed first: the zeros of the surface-layer function B of
+then on until three consecutive indices hold no root, then the tail counted). Then every
+index up to three times the last one of the range is searched again, box by box, and the
+indices beyond the stop that hold a root are printed beside those the tail's count flagged. Always printed first: the zeros of the surface-layer function B of
 index_range in |w| < 0.98 for D from 0.5 to 1000 (r = 1 and at most one surface root).
 
 --scan N also searches the 3 mm case's indices from 3 x its stop to N, one by one, and
-compares its unloaded surface roots with those of the coupled search. --near-node searches again
-the near-node indices (index_range.near_node_indices, which search covers too) for the beam
-at 7.1 and 6 mm, immersed 10.2 and 3 mm; with --upto N, every index beyond the stop up to N instead (about a
-minute per case for N = 400). --loaded puts the beam
+compares its unloaded surface roots with those of the coupled search. --tail checks the
+tail's batched count (solver.search_tail) for the beam at 7.1 and 6 mm, immersed 10.2 and
+3 mm: every index beyond the stop up to N (--upto, default 400) is searched again one by one
+and the indices holding roots are compared with those the batch flagged (about a minute
+per case for N = 400). --loaded puts the beam
 at c = cot(beta x0) from -10 to 10 at n = 20, 40, 80 for three immersions and prints the
 roots with |omega| < 0.6 nu beta^2 (the roots of loaded indices that the default range does
 not bound; some minutes). --slopes measures, for four immersions, the smallest
 |omega|/(c nu beta^2) of the purely damped roots of loaded indices (n = 10..100, c = 0.01..1),
 the basis of index_range.NEAR_NODE_FACTOR, and their smallest |omega|/(nu beta^2) for
-c = 1..100, the basis of index_range.LOADED_FRACTION; in the paper's oil and in glycerol
+c = 1..100, the basis of index_range.LOADED_FRACTION (both: what the indices beyond the
+counted tail rest on); in the paper's oil and in glycerol
 (about 20 minutes). Not part of `make test` or `make bench`.
 """
 
@@ -36,7 +38,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from beamgen import TankParameters  # noqa: E402
-from beamgen.index_range import near_node_indices, surface_rates  # noqa: E402
+from beamgen.index_range import INDEX_CAP, surface_rates  # noqa: E402
 from beamgen.roots import Box  # noqa: E402
 from beamgen.solver import default_n_max, excluded_corner, search, search_box  # noqa: E402
 
@@ -70,8 +72,8 @@ def study(name: str) -> int:
         f"n = {n}: " + ", ".join(f"{w:.4g} ({abs(w) / (nu * (n * math.pi / parameters.tank_width) ** 2):.2g} nu beta^2)"
                                  for w in r) for n, r in held.items()) or "none"
     print(f"{name}: R = {radius:g} rad/s, default n_max {default_n_max(parameters, radius)}, stopped at n = {stop} "
-          f"({spectrum.counted} roots); roots in n = {stop + 1}..{3 * stop}: {listed} "
-          f"[{time.perf_counter() - start:.0f} s]", flush=True)
+          f"({spectrum.counted} roots, tail to n = {spectrum.screened_to} flagged {list(spectrum.tail_searched)}); "
+          f"roots in n = {stop + 1}..{3 * stop}: {listed} [{time.perf_counter() - start:.0f} s]", flush=True)
     return stop
 
 
@@ -123,7 +125,7 @@ def surface_root_slopes(immersion: float, fluid: dict[str, float]) -> None:
     """For n = 10..100 with the beam placed at c = cot(beta x0): the smallest |omega|/(c nu beta^2)
     of a loaded index's purely damped roots for c = 0.01..1 (the near-node factor needs its
     inverse, index_range.NEAR_NODE_FACTOR), and the smallest |omega|/(nu beta^2) for c = 1..100
-    (the loaded range needs it, index_range.LOADED_FRACTION)."""
+    (the tail's end needs it, index_range.LOADED_FRACTION)."""
     base = TankParameters(immersion=immersion, **fluid)
     nu = base.viscosity / base.rho_fluid
     s0 = excluded_corner(base, 50.0)
@@ -145,30 +147,30 @@ def surface_root_slopes(immersion: float, fluid: dict[str, float]) -> None:
           f"{rate[0]:.3g} (n = {rate[1]}, c = {rate[2]:g}; c = 1..100)", flush=True)
 
 
-NEAR_NODE_CASES = ((TankParameters(position=0.0071), 50.0), (TankParameters(position=0.0071), 100.0),
+TAIL_CASES = ((TankParameters(position=0.0071), 50.0), (TankParameters(position=0.0071), 100.0),
                    (TankParameters(position=0.006), 100.0),
                    (TankParameters(immersion=0.003, position=0.0071), 50.0),
                    (TankParameters(immersion=0.003, position=0.0071), 200.0))
 
 
-def near_node_check(parameters: TankParameters, radius: float, upto: int | None = None) -> None:
-    """Search every near-node index beyond the stop; with ``upto``, every index up to it."""
+def tail_check(parameters: TankParameters, radius: float, upto: int) -> None:
+    """Search every index beyond the stop up to ``upto`` one by one, against the tail's batch."""
     start = time.perf_counter()
     spectrum = search(parameters, radius)
-    listed = near_node_indices(parameters, radius, spectrum.n_max)
-    indices = range(spectrum.n_max + 1, upto + 1) if upto else listed
-    held = {n: r for n in indices if (r := roots_of_index(parameters, radius, n))}
-    others = sorted(set(held) - set(listed))
-    print(f"immersion {parameters.immersion:g} m, position {parameters.position:g} m, R = {radius:g}: stop n = {spectrum.n_max}, {len(listed)} near-node "
-          f"indices up to {max(listed, default=0)}; searched {len(indices)} indices, holding roots: {held or 'none'}"
-          f"{f' (not near-node: {others})' if others else ''} [{time.perf_counter() - start:.0f} s]", flush=True)
+    batch = time.perf_counter() - start
+    held = {n: r for n in range(spectrum.n_max + 1, upto + 1) if (r := roots_of_index(parameters, radius, n))}
+    flagged = [n for n in spectrum.tail_searched if n <= upto]
+    verdict = "agree" if sorted(held) == flagged else f"DISAGREE (flagged {flagged})"
+    print(f"immersion {parameters.immersion:g} m, position {parameters.position:g} m, R = {radius:g}: stop n = "
+          f"{spectrum.n_max}, tail counted to {spectrum.screened_to} (search {batch:.1f} s); one by one to {upto}: "
+          f"roots in {held or 'none'}: {verdict} [{time.perf_counter() - start:.0f} s]", flush=True)
 
 
 def main(argv: list[str]) -> int:
     scan = None
-    loaded, near_node, slopes = "--loaded" in argv, "--near-node" in argv, "--slopes" in argv
-    argv = [a for a in argv if a not in ("--loaded", "--near-node", "--slopes")]
-    upto = None
+    loaded, tail, slopes = "--loaded" in argv, "--tail" in argv, "--slopes" in argv
+    argv = [a for a in argv if a not in ("--loaded", "--tail", "--slopes")]
+    upto = INDEX_CAP
     if "--upto" in argv:
         at = argv.index("--upto")
         upto = int(argv[at + 1])
@@ -193,9 +195,9 @@ def main(argv: list[str]) -> int:
         shifted = replace(parameters, position=0.0071)
         print(f"immersed-3mm, beam at 7.1 mm (loaded), surface roots (rad/s): "
               f"{surface_roots_against_search(shifted, radius, range(1, 25))}")
-    if near_node:
-        for parameters, radius in NEAR_NODE_CASES:
-            near_node_check(parameters, radius, upto)
+    if tail:
+        for parameters, radius in TAIL_CASES:
+            tail_check(parameters, radius, upto)
     if loaded:
         for immersion in (0.003, 0.0102, 0.018):
             loaded_branches(immersion)
