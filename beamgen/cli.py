@@ -191,7 +191,7 @@ def _index_scope(spectrum) -> str:
     """n = 1..N, and the tail counted beyond it (solver.search_tail)."""
     scope = "n = 1.." + str(spectrum.n_max) if spectrum.n_max else "in vacuo"
     if spectrum.screened_to:
-        scope += f", n = {spectrum.n_max + 1}..{spectrum.screened_to} counted"
+        scope += f", loaded n = {spectrum.n_max + 1}..{spectrum.screened_to} counted"
         if spectrum.screened_near_node:
             scope += f" and {len(spectrum.screened_near_node)} near-node indices up to n = {max(spectrum.screened_near_node)}"
         if spectrum.tail_searched:

@@ -48,7 +48,7 @@ def test_the_tail_is_counted_and_named(capsys):
     tail = cert["tail"]
     assert tail["n_min"] == cert["contour"]["n_max"] + 1 and tail["n_max"] == 400 and tail["searched"] == []
     assert tail["near_node"] == [431, 494, 1356] and cert["counted"] == cert["found"]
-    assert f"n = {tail['n_min']}..400 counted and 3 near-node indices up to n = 1356" in off_centre
+    assert f"loaded n = {tail['n_min']}..400 counted and 3 near-node indices up to n = 1356" in off_centre
     assert "..400 counted" in centred and "near-node indices" not in centred
     # and each says what the indices beyond rest on
     assert cert["index_range"] == "counted+margin" and "not proven root-free" in off_centre
