@@ -142,9 +142,9 @@ def verified_residual(parameters: TankParameters, omega: complex, n: int | None,
 
 # The screening counts (search_box, search_tail) evaluate points in float64 up to these
 # nu beta^2/|omega|: the plain form to the first (about 4 digits left), the quasi-static
-# form to the second; beyond, the mpmath twin. det M9 of the quasi-static form against the
-# twin at ratio 1e8: worst 2.4e-4 relative (n = 20), 1e-8 or better for n >= 300
-# (tests/test_solver.py); a count needs the error below |D|, i.e. below 1.
+# form to the second; beyond, the mpmath twin. D of the quasi-static form against the twin
+# at ratio 1e8: 4e-4 relative at worst (n = 20, immersed 10.2 mm), 1e-8 or better for
+# n >= 300 (tests/test_solver.py); a count needs the error below |D|, i.e. below 1.
 SCREEN_RATIOS = (1e4, 1e8)
 
 

@@ -1,7 +1,7 @@
 """Evidence for the default index range of the tank model's search (solver.default_n_max,
 beamgen.index_range).
 
-    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--tail [--upto N]] [--loaded] [--slopes]
+    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--tail [--upto N]] [--loaded] [--slopes] [--slopes-far] [--margins] [--crossing]
 
 For each CASE (names below; default: all) the default search runs (n = 1..default_n_max,
 then on until three consecutive indices hold no root, then the tail counted). Then every
@@ -22,7 +22,12 @@ not bound; some minutes). --slopes measures, for four immersions, the smallest
 the basis of index_range.NEAR_NODE_FACTOR, and their smallest |omega|/(nu beta^2) for
 c = 1..100, the basis of index_range.LOADED_FRACTION (both: what the indices beyond the
 counted tail rest on); in the paper's oil and in glycerol
-(about 20 minutes). Not part of `make test` or `make bench`.
+(about 20 minutes); --slopes-far the same in the paper's oil at n = 400, 800, 1600 and
+3200, where the margins beyond the counted tail are used. --margins counts (by the tail's
+screen) the region of R = 50 and 200 rad/s at those n for c from the near-node bound to 100
+and infinite, for the four immersions (margin_check; some minutes); --crossing follows the
+damped root of n = 400 through omega = 0 as c falls (about 4 minutes). Not part of `make test` or
+`make bench`.
 """
 
 from __future__ import annotations
@@ -38,9 +43,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from beamgen import TankParameters  # noqa: E402
-from beamgen.index_range import INDEX_CAP, surface_rates  # noqa: E402
+from beamgen.index_range import INDEX_CAP, NEAR_NODE_FACTOR, surface_rates  # noqa: E402
 from beamgen.roots import Box  # noqa: E402
-from beamgen.solver import default_n_max, excluded_corner, search, search_box  # noqa: E402
+from beamgen.solver import default_n_max, excluded_corner, region_boxes, screen, search, search_box  # noqa: E402
 
 # name: (parameters, R in rad/s); the paper's beam, tank and oil unless changed
 CASES = {
@@ -54,9 +59,7 @@ CASES = {
 
 def roots_of_index(parameters: TankParameters, radius: float, n: int) -> list[complex]:
     """The roots of D(.; n) in the solver's region of ``radius``, by the same two boxes."""
-    s0 = excluded_corner(parameters, radius)
-    boxes = [Box(s0, radius, -s0 / 100, radius), Box(-s0 / 100, s0, s0, radius)]
-    return [m.omega for box in boxes for m in search_box(parameters, box, n)[0]]
+    return [m.omega for box in region_boxes(parameters, radius) for m in search_box(parameters, box, n)[0]]
 
 
 def study(name: str) -> int:
@@ -121,8 +124,17 @@ def loaded_branches(immersion: float) -> None:
                   flush=True)
 
 
-def surface_root_slopes(immersion: float, fluid: dict[str, float]) -> None:
-    """For n = 10..100 with the beam placed at c = cot(beta x0): the smallest |omega|/(c nu beta^2)
+def _at_cot(base: TankParameters, n: int, c: float) -> TankParameters:
+    """``base`` with the beam placed where cot(beta_n x0) = c (c infinite: sin(beta_n x0) = 0)."""
+    return replace(base, position=(math.atan2(1, c) if math.isfinite(c) else math.pi) / (n * math.pi / base.tank_width))
+
+
+SLOPE_INDICES = range(10, 101, 5)
+FAR_INDICES = (400, 800, 1600, 3200)  # where the margins beyond the counted tail are used
+
+
+def surface_root_slopes(immersion: float, fluid: dict[str, float], indices=SLOPE_INDICES) -> None:
+    """For each n of ``indices`` with the beam placed at c = cot(beta x0): the smallest |omega|/(c nu beta^2)
     of a loaded index's purely damped roots for c = 0.01..1 (the near-node factor needs its
     inverse, index_range.NEAR_NODE_FACTOR), and the smallest |omega|/(nu beta^2) for c = 1..100
     (the tail's end needs it, index_range.LOADED_FRACTION)."""
@@ -130,11 +142,11 @@ def surface_root_slopes(immersion: float, fluid: dict[str, float]) -> None:
     nu = base.viscosity / base.rho_fluid
     s0 = excluded_corner(base, 50.0)
     slope, rate = (math.inf, 0, 0.0), (math.inf, 0, 0.0)
-    for n in range(10, 101, 5):
+    for n in indices:
         beta = n * math.pi / base.tank_width
         scale = nu * beta**2
         for c in (0.01, 0.03, 0.1, 0.2, 0.3, 0.5, 1.0, 2.0, 5.0, 10.0, 100.0):
-            parameters = replace(base, position=math.atan2(1, c) / beta)
+            parameters = _at_cot(base, n, c)
             low = max(s0, 3e-4 * scale)
             modes = search_box(parameters, Box(-0.01 * low, 0.01 * low, low, 0.6 * scale), n)[0]
             for m in modes:
@@ -142,9 +154,43 @@ def surface_root_slopes(immersion: float, fluid: dict[str, float]) -> None:
                     slope = min(slope, (abs(m.omega) / (c * scale), n, c))
                 if c >= 1:
                     rate = min(rate, (abs(m.omega) / scale, n, c))
-    print(f"{fluid or 'paper fluid'}, immersion {immersion:g} m, n = 10..100: smallest |omega|/(c nu beta^2) of a purely damped root "
+    print(f"{fluid or 'paper fluid'}, immersion {immersion:g} m, n = {min(indices)}..{max(indices)}: smallest |omega|/(c nu beta^2) of a purely damped root "
           f"{slope[0]:.3g} (n = {slope[1]}, c = {slope[2]:g}; c = 0.01..1), smallest |omega|/(nu beta^2) "
           f"{rate[0]:.3g} (n = {rate[1]}, c = {rate[2]:g}; c = 1..100)", flush=True)
+
+
+def margin_check(immersion: float, radius: float) -> None:
+    """The margins beyond the counted tail where they are used: for n = FAR_INDICES, the
+    beam placed at c = cot(beta x0) = +-k c_nn (c_nn = NEAR_NODE_FACTOR R/(nu beta^2), the
+    near-node bound; k = 1, 3, 10, 100), +-0.01, +-0.1, +-1, +-10, +-100 and infinite, the
+    region of R counted by the tail's screen (solver.screen): each (n, c) whose count is not
+    zero is printed with what a full search finds there."""
+    start = time.perf_counter()
+    base = TankParameters(immersion=immersion)
+    nu = base.viscosity / base.rho_fluid
+    beyond, cases = [], 0
+    for n in FAR_INDICES:
+        near = NEAR_NODE_FACTOR * radius / (nu * (n * math.pi / base.tank_width) ** 2)
+        values = [k * near for k in (1, 3, 10, 100)] + [0.01, 0.1, 1.0, 10.0, 100.0]
+        for c in [v for v in values for v in (v, -v)] + [math.inf]:
+            cases += 1
+            parameters = _at_cot(base, n, c)
+            boxes = region_boxes(parameters, radius)
+            if screen(parameters, boxes, [n]):
+                roots = [m.omega for box in boxes for m in search_box(parameters, box, n)[0]]
+                beyond.append(f"n = {n}, c = {c:.3g}: {roots or 'count not zero, no root found'}")
+    print(f"immersion {immersion:g} m, R = {radius:g}: {cases} (n, c) at or beyond the near-node bound, flagged: "
+          f"{beyond or 'none'} [{time.perf_counter() - start:.0f} s]", flush=True)
+
+
+def crossing() -> None:
+    """How the purely damped root of a loaded index reaches omega = 0 as c falls, at n = 400
+    (immersed 10.2 mm): the roots in |Re|, |Im| <= 500 rad/s for c = 4e-5..6e-5."""
+    base = TankParameters()
+    for c in np.linspace(4e-5, 6e-5, 11):
+        parameters = _at_cot(base, 400, c)
+        roots = search_box(parameters, Box(-500, 500, -500, 500), 400)[0]
+        print(f"n = 400, c = {c:.3g}: " + ", ".join(f"{m.omega:.5g}" for m in roots), flush=True)
 
 
 TAIL_CASES = ((TankParameters(position=0.0071), 50.0), (TankParameters(position=0.0071), 100.0),
@@ -168,8 +214,9 @@ def tail_check(parameters: TankParameters, radius: float, upto: int) -> None:
 
 def main(argv: list[str]) -> int:
     scan = None
-    loaded, tail, slopes = "--loaded" in argv, "--tail" in argv, "--slopes" in argv
-    argv = [a for a in argv if a not in ("--loaded", "--tail", "--slopes")]
+    loaded, tail, slopes, far = "--loaded" in argv, "--tail" in argv, "--slopes" in argv, "--slopes-far" in argv
+    margins, crossings = "--margins" in argv, "--crossing" in argv
+    argv = [a for a in argv if a not in ("--loaded", "--tail", "--slopes", "--slopes-far", "--margins", "--crossing")]
     upto = INDEX_CAP
     if "--upto" in argv:
         at = argv.index("--upto")
@@ -205,6 +252,15 @@ def main(argv: list[str]) -> int:
         for fluid in ({}, {"viscosity": 1.0, "rho_fluid": 1260.0}):  # the paper's oil, glycerol
             for immersion in (0.003, 0.006, 0.0102, 0.018):
                 surface_root_slopes(immersion, fluid)
+    if far:
+        for immersion in (0.003, 0.006, 0.0102, 0.018):
+            surface_root_slopes(immersion, {}, FAR_INDICES)
+    if margins:
+        for immersion in (0.003, 0.006, 0.0102, 0.018):
+            for radius in (50.0, 200.0):
+                margin_check(immersion, radius)
+    if crossings:
+        crossing()
     return 0
 
 

@@ -134,3 +134,18 @@ def test_tail_end_covers_the_loaded_fraction():
     rate = [LOADED_FRACTION * nu * (k * math.pi / water.tank_width) ** 2 for k in (n, n + 1)]
     assert n == 2053 and rate[0] <= R < rate[1]
     assert tail_end(water, 1e9) == TAIL_CAP
+
+
+def test_tail_screen_does_not_pass_a_far_index_with_a_root_in_the_region():
+    """n = 400 with the beam placed at cot(beta x0) = 4.447e-5, just past where its pair of
+    purely damped roots meets at omega = 0 (`n_max_study.py --crossing`): the root 26.17j lies
+    in the region of R = 50. The screen does not pass the index (in float64 its contour does
+    not resolve there) and the full search finds the root."""
+    from beamgen.solver import region_boxes, screen
+
+    base, n = TankParameters(), 400
+    p = replace(base, position=math.atan2(1, 4.447e-5) / (n * math.pi / base.tank_width))
+    boxes = region_boxes(p, 50.0)
+    assert screen(p, boxes, [n]) == [n]
+    (root,) = [m for box in boxes for m in search_box(p, box, n)[0]]
+    assert root.omega.real == 0 and abs(root.omega.imag - 26.1653) < 1e-3 and root.residual < 1e-6

@@ -90,12 +90,11 @@ def test_no_roots_far_beyond_the_default_index_range(position, n_max, upto):
     screening count of each box): in the default region of R = 100 rad/s no index from 7
     up to four times the default range (10, the regular one) holds a root with the beam at
     the centre, nor up to nine times it with the beam off centre."""
-    from beamgen.solver import default_n_max, excluded_corner
+    from beamgen.solver import default_n_max, region_boxes
 
     p = TankParameters(position=position)
     R = 100.0
-    s0 = excluded_corner(p, R)
-    boxes = [Box(s0, R, -s0 / 100, R), Box(-s0 / 100, s0, s0, R)]
+    boxes = region_boxes(p, R)
     assert default_n_max(p, R) == n_max
     counts = [sum(search_box(p, box, n)[1] for box in boxes) for n in range(1, upto + 1)]
     assert max(i + 1 for i, c in enumerate(counts) if c) <= 6
@@ -132,16 +131,15 @@ def test_screening_count_agrees_with_the_full_count():
     from dataclasses import replace
 
     from beamgen.roots import winding_number
-    from beamgen.solver import _Characteristic, excluded_corner, screen
+    from beamgen.solver import _Characteristic, region_boxes, screen
 
     base, R, n = TankParameters(immersion=0.003), 200.0, 80
     beta = n * math.pi / base.tank_width
     empty = []
     for c in (0.01, -0.01):
         p = replace(base, position=math.atan2(1, c) / beta)
-        s0 = excluded_corner(p, R)
         model = TankModel(p)
-        for box in (Box(s0, R, -s0 / 100, R), Box(-s0 / 100, s0, s0, R)):
+        for box in region_boxes(p, R):
             full = winding_number(_Characteristic(model, n), box.vertices()).count
             assert (screen(p, [box], [n]) == []) == (full == 0), (c, box)
             empty.append(full == 0)
