@@ -195,7 +195,7 @@ def _index_scope(spectrum) -> str:
         if spectrum.screened_near_node:
             scope += f" and {len(spectrum.screened_near_node)} near-node indices up to n = {max(spectrum.screened_near_node)}"
         if spectrum.tail_searched:
-            scope += f" ({len(spectrum.tail_searched)} of them with roots: {', '.join(map(str, spectrum.tail_searched))})"
+            scope += f" ({len(spectrum.tail_searched)} searched in full: {', '.join(map(str, spectrum.tail_searched))})"
     return scope
 
 
