@@ -1,7 +1,7 @@
 """Evidence for the default index range of the tank model's search (solver.default_n_max,
 beamgen.index_range).
 
-    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--tail [--upto N]] [--loaded] [--slopes] [--slopes-far] [--margins] [--crossing]
+    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--tail [--upto N]] [--loaded] [--slopes] [--margins] [--crossing]
 
 For each CASE (names below; default: all) the default search runs (n = 1..default_n_max,
 then on until three consecutive indices hold no root, then the tail counted). Then every
@@ -22,10 +22,10 @@ not bound; some minutes). --slopes measures, for four immersions, the smallest
 the basis of index_range.NEAR_NODE_FACTOR, and their smallest |omega|/(nu beta^2) for
 c = 1..100, the basis of index_range.LOADED_FRACTION (both: what the indices beyond the
 counted tail rest on); in the paper's oil and in glycerol
-(about 20 minutes); --slopes-far the same in the paper's oil at n = 400, 800, 1600 and
-3200, where the margins beyond the counted tail are used. --margins counts (by the tail's
-screen) the region of R = 50 and 200 rad/s at those n for c from the near-node bound to 100
-and infinite, for the four immersions (margin_check; some minutes); --crossing follows the
+(about 20 minutes). --margins counts (by the tail's screen) the region of R = 50 and
+200 rad/s at n = 400, 800, 1600 and 3200, where the margins beyond the counted tail are
+used, for c from the near-node bound to 100
+and infinite, for the four immersions (margin_check; under a minute); --crossing follows the
 damped root of n = 400 through omega = 0 as c falls (about 4 minutes). Not part of `make test` or
 `make bench`.
 """
@@ -129,12 +129,11 @@ def _at_cot(base: TankParameters, n: int, c: float) -> TankParameters:
     return replace(base, position=(math.atan2(1, c) if math.isfinite(c) else math.pi) / (n * math.pi / base.tank_width))
 
 
-SLOPE_INDICES = range(10, 101, 5)
 FAR_INDICES = (400, 800, 1600, 3200)  # where the margins beyond the counted tail are used
 
 
-def surface_root_slopes(immersion: float, fluid: dict[str, float], indices=SLOPE_INDICES) -> None:
-    """For each n of ``indices`` with the beam placed at c = cot(beta x0): the smallest |omega|/(c nu beta^2)
+def surface_root_slopes(immersion: float, fluid: dict[str, float]) -> None:
+    """For n = 10..100 with the beam placed at c = cot(beta x0): the smallest |omega|/(c nu beta^2)
     of a loaded index's purely damped roots for c = 0.01..1 (the near-node factor needs its
     inverse, index_range.NEAR_NODE_FACTOR), and the smallest |omega|/(nu beta^2) for c = 1..100
     (the tail's end needs it, index_range.LOADED_FRACTION)."""
@@ -142,7 +141,7 @@ def surface_root_slopes(immersion: float, fluid: dict[str, float], indices=SLOPE
     nu = base.viscosity / base.rho_fluid
     s0 = excluded_corner(base, 50.0)
     slope, rate = (math.inf, 0, 0.0), (math.inf, 0, 0.0)
-    for n in indices:
+    for n in range(10, 101, 5):
         beta = n * math.pi / base.tank_width
         scale = nu * beta**2
         for c in (0.01, 0.03, 0.1, 0.2, 0.3, 0.5, 1.0, 2.0, 5.0, 10.0, 100.0):
@@ -154,7 +153,7 @@ def surface_root_slopes(immersion: float, fluid: dict[str, float], indices=SLOPE
                     slope = min(slope, (abs(m.omega) / (c * scale), n, c))
                 if c >= 1:
                     rate = min(rate, (abs(m.omega) / scale, n, c))
-    print(f"{fluid or 'paper fluid'}, immersion {immersion:g} m, n = {min(indices)}..{max(indices)}: smallest |omega|/(c nu beta^2) of a purely damped root "
+    print(f"{fluid or 'paper fluid'}, immersion {immersion:g} m, n = 10..100: smallest |omega|/(c nu beta^2) of a purely damped root "
           f"{slope[0]:.3g} (n = {slope[1]}, c = {slope[2]:g}; c = 0.01..1), smallest |omega|/(nu beta^2) "
           f"{rate[0]:.3g} (n = {rate[1]}, c = {rate[2]:g}; c = 1..100)", flush=True)
 
@@ -214,9 +213,9 @@ def tail_check(parameters: TankParameters, radius: float, upto: int) -> None:
 
 def main(argv: list[str]) -> int:
     scan = None
-    loaded, tail, slopes, far = "--loaded" in argv, "--tail" in argv, "--slopes" in argv, "--slopes-far" in argv
+    loaded, tail, slopes = "--loaded" in argv, "--tail" in argv, "--slopes" in argv
     margins, crossings = "--margins" in argv, "--crossing" in argv
-    argv = [a for a in argv if a not in ("--loaded", "--tail", "--slopes", "--slopes-far", "--margins", "--crossing")]
+    argv = [a for a in argv if a not in ("--loaded", "--tail", "--slopes", "--margins", "--crossing")]
     upto = INDEX_CAP
     if "--upto" in argv:
         at = argv.index("--upto")
@@ -252,9 +251,6 @@ def main(argv: list[str]) -> int:
         for fluid in ({}, {"viscosity": 1.0, "rho_fluid": 1260.0}):  # the paper's oil, glycerol
             for immersion in (0.003, 0.006, 0.0102, 0.018):
                 surface_root_slopes(immersion, fluid)
-    if far:
-        for immersion in (0.003, 0.006, 0.0102, 0.018):
-            surface_root_slopes(immersion, {}, FAR_INDICES)
     if margins:
         for immersion in (0.003, 0.006, 0.0102, 0.018):
             for radius in (50.0, 200.0):
