@@ -54,6 +54,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="tank: every root in this rectangle (rad/s), instead of the lowest --modes")
     solve.add_argument("--shapes", type=int, metavar="POINTS",
                        help="tank, strip: add each mode's shape u(s), s from the tip, at POINTS points to --json")
+    solve.add_argument("--extrapolate", action="store_true",
+                       help="strip: accept modes whose Reynolds number lies outside Sader's fit (1e-6..1e4)")
     solve.add_argument("--json", action="store_true", help="one JSON object on stdout")
     solve.add_argument("--paper-table", action="store_true", help="print the paper's Table 1 beside the modes")
     sweep = commands.add_parser("sweep", help="modes tracked over a grid of parameters")
@@ -133,6 +135,8 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError("--paper-table applies to --model tank only")
     if args.shapes is not None and (args.model == "fem" or not args.json or not 2 <= args.shapes <= 10_000):
         raise UsageError("--shapes POINTS (2..10000) goes with --json and --model tank or strip")
+    if args.extrapolate and args.model != "strip":
+        raise UsageError("--extrapolate applies to --model strip only")
     if args.contour is not None and args.model != "tank":
         raise UsageError("--contour applies to --model tank only")
     if args.model != "fem" and (args.resolution, args.target, args.beam_shape) != (None, None, None):
@@ -271,22 +275,29 @@ def _solve_fem(args: argparse.Namespace, parameters: TankParameters):
 
 
 def _solve_strip(args: argparse.Namespace, parameters):
-    from .strip import solve_strip
+    from .strip import ORDER_SHELL, solve_strip
 
     if args.n_max is not None:
         raise UsageError("--n-max applies to --model tank only")
-    modes = solve_strip(parameters, args.modes)
-    counted = sum(m.counted for m in modes)
+    modes = solve_strip(parameters, args.modes, extrapolate=args.extrapolate)
+    certified = [m for m in modes if m.order_certified]
     certificate = {
-        "method": "fixed point Gamma = Gamma(Re omega), continued from the in-vacuo modes; each root counted "
-                  "by the argument principle for its frozen Gamma",
-        "contour": {"shape": "box about each root", "side": "about 4% of |omega|"},
-        "counted": counted,
-        "found": len(modes),
+        "method": "fixed point Gamma = Gamma(Re omega), continued from the in-vacuo modes with adaptive steps; "
+                  "order: for each mode k the problem frozen at its Gamma has k - 1 zeros with Re > 0 below "
+                  f"(1 - {ORDER_SHELL:g}) |omega_k| and k below (1 + {ORDER_SHELL:g}) |omega_k| "
+                  "(argument principle on sector polygons)",
+        "contour": {"shape": "sector 0 <= arg(omega) < pi/4 of the last mode's frozen problem, per mode",
+                    "radius": (1 + ORDER_SHELL) * abs(modes[-1].omega)},
+        # zeros the last mode's frozen problem holds up to it, and the modes whose order is proven
+        "counted": modes[-1].counted,
+        "found": len(certified),
+        "orders_certified": [m.order for m in certified],
     }
     outside = [m.order for m in modes if not m.in_fit_range]
-    footer = (f"strip: argument principle counted {counted} roots of the frozen problems, found {len(modes)}"
-              + (f"; modes {outside} lie outside Re in [1e-6, 1e4], where Sader's fit was made" if outside else ""))
+    footer = (f"strip: argument principle counted {modes[-1].counted} zeros up to mode {modes[-1].order} of its frozen "
+              f"problem; {len(certified)} of {len(modes)} modes proven to be modes 1..{len(modes)} in order"
+              + (f"; modes {outside} lie outside Re in [1e-6, 1e4], Gamma extrapolated (--extrapolate)" if outside
+                 else ""))
     return modes, certificate, footer, {}
 
 
@@ -405,6 +416,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (UsageError, ParameterError) as exc:
         print(f"beamgen: error: {exc}", file=sys.stderr)
         return 2
+    except ArithmeticError as exc:  # the input was valid, the solver could not answer it
+        print(f"beamgen: solver failed: {exc}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

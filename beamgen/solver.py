@@ -5,8 +5,11 @@ Search region (per n, omega in rad/s): the square [-e, R] x [-e, R] less the sma
 modes), the positive imaginary axis (purely damped modes) and everything between. The
 corner around omega = 0 is left out because there the local beam bases degenerate
 (Omega l -> 0) and the quasi-static fluid families merge, so D is not evaluated reliably;
-s0 is R/100 and at least the |omega| where Omega times the shorter segment is 0.03. The
-region is searched as two rectangles, A = [s0, R] x [-e, R] and B = [-e, s0] x [s0, R].
+s0 is the |omega| where Omega times the shorter segment is 0.03, fixed by the beam alone and
+the same for every R. The region is searched as two rectangles, A = [s0, R] x [-e, R] and
+B = [-e, s0] x [s0, R]; a region grown from R to R' adds the two rectangles
+[R, R'] x [-e, R'] and [-e, R] x [R, R'] (growth_boxes), so that solve's doubling of R
+searches each part of the plane once.
 
 n_max: the regular fluid roots of index n lie at |omega| >= ~nu beta_n^2 (beta_n = n pi/L), and
 an index whose beam sits on a node line also has one purely damped surface root far below
@@ -81,9 +84,10 @@ class Spectrum:
     screened_to: int = 0  # every index in (n_max, screened_to] counted by search_tail; 0: none
     screened_near_node: tuple[int, ...] = ()  # near-node indices beyond screened_to counted too
     tail_searched: tuple[int, ...] = ()  # indices of the tail whose count was not zero: searched
+    held: tuple[int, ...] = ()  # per index searched (n = 1, 2, ...; one entry in vacuo): roots not unloaded copies
 
     def certificate(self) -> dict:
-        s0 = excluded_corner(self.parameters, self.radius)
+        s0 = excluded_corner(self.parameters)
         return {
             "contour": {"shape": "square less a corner square, per n", "re_min": -s0 / 100, "re_max": self.radius,
                         "im_min": -s0 / 100, "im_max": self.radius, "excluded_corner": s0,
@@ -200,26 +204,38 @@ def search_box(parameters: TankParameters, box: Box, n: int | None, model: TankM
     return modes, result.counted, result.found
 
 
-def excluded_corner(parameters: TankParameters, radius: float) -> float:
-    """Side s0 of the square left out around omega = 0: R/100, and at least the |omega| at
-    which Omega times the shorter beam segment falls to 0.03 (the local bases degenerate)."""
+# Omega times the shorter beam segment below which the local beam bases degenerate and D is
+# not evaluated reliably: the excluded corner (excluded_corner).
+DEGENERATE_OMEGA_LENGTH = 0.03
+
+
+def excluded_corner(parameters: TankParameters) -> float:
+    """Side s0 (rad/s) of the square left out around omega = 0: the |omega| at which Omega
+    times the shorter beam segment falls to DEGENERATE_OMEGA_LENGTH, Omega^4 = rho S omega^2/EI
+    (the local bases degenerate). It does not depend on the search radius."""
     c = (parameters.rho_beam * parameters.width * parameters.thickness
          / (parameters.E * parameters.width * parameters.thickness**3 / 12)) ** 0.25
     shortest = min(parameters.immersion, parameters.length - parameters.immersion) or parameters.length
-    return max(radius / 100, (0.03 / (c * shortest)) ** 2)
+    return (DEGENERATE_OMEGA_LENGTH / (c * shortest)) ** 2
 
 
 def region_boxes(parameters: TankParameters, radius: float) -> list[Box]:
     """The default search region of the module docstring as its two rectangles A and B."""
-    s0 = excluded_corner(parameters, radius)
-    e = s0 / 100
+    e = (s0 := excluded_corner(parameters)) / 100
     return [Box(s0, radius, -e, radius), Box(-e, s0, s0, radius)]
+
+
+def growth_boxes(parameters: TankParameters, inner: float, outer: float) -> list[Box]:
+    """The region of radius ``outer`` less that of radius ``inner`` (> s0), as two rectangles:
+    [inner, outer] x [-e, outer] and [-e, inner] x [inner, outer]."""
+    e = excluded_corner(parameters) / 100
+    return [Box(inner, outer, -e, outer), Box(-e, inner, inner, outer)]
 
 
 def default_n_max(parameters: TankParameters, radius: float) -> int:
     """The regular range, widened to every index with a surface root above half the
     excluded corner (beamgen.index_range)."""
-    floor = excluded_corner(parameters, radius) / 2
+    floor = excluded_corner(parameters) / 2
     return max(regular_n_max(parameters, radius), surface_n_max(parameters, floor, math.inf))
 
 
@@ -242,53 +258,73 @@ def unloaded_copies(parameters: TankParameters, n: int, modes: list[Mode]) -> in
     return sum(bool(np.min(np.abs(m.omega - vacuum) / vacuum) < 1e-8) for m in modes)
 
 
-def search_index(parameters: TankParameters, boxes: list[Box], n: int | None,
-                 model: TankModel) -> tuple[list[Mode], int, int, int]:
+def search_index(parameters: TankParameters, boxes: list[Box], n: int | None, model: TankModel,
+                 known: list[Mode] = ()) -> tuple[list[Mode], int, int, int]:
     """search_box over each box for index n: the modes, counted, found, and how many of
-    the counted are not unloaded in-vacuo copies (unloaded_copies)."""
+    the counted are not unloaded in-vacuo copies (unloaded_copies). A root that two
+    adjacent boxes both hold (on their shared edge, each box moved out by search_box) is
+    one root: it is kept once and taken once off both counts; ``known``: roots of index n
+    found before in an adjacent region, checked the same way."""
     modes: list[Mode] = []
     counted = found = held = 0
     for box in boxes:
         box_modes, box_counted, box_found = search_box(parameters, box, n, model)
+        twice = [m for m in box_modes if any(_same_root(m, k) for k in [*known, *modes])]
+        box_modes = [m for m in box_modes if m not in twice]
         modes += box_modes
-        counted += box_counted
-        found += box_found
-        held += box_counted - (unloaded_copies(parameters, n, box_modes) if n is not None else 0)
+        counted += box_counted - len(twice)
+        found += box_found - len(twice)
+        held += box_counted - len(twice) - (unloaded_copies(parameters, n, box_modes) if n is not None else 0)
     return modes, counted, found, held
 
 
+def _same_root(a: Mode, b: Mode) -> bool:
+    return a.n == b.n and abs(a.omega - b.omega) <= 1e-9 * abs(a.omega)
+
+
 def search(parameters: TankParameters, radius: float, n_max: int | None = None,
-           boxes: list[Box] | None = None, tail: bool = True) -> Spectrum:
+           boxes: list[Box] | None = None, tail: bool = True, previous: Spectrum | None = None) -> Spectrum:
     """All roots with Re(omega) >= 0 in the search region of ``radius`` (rad/s), for
     n = 1..n_max; without ``n_max``, for n = 1..default_n_max and then on until
     EMPTY_INDICES_TO_STOP consecutive indices hold no root, and then (``tail``) the indices
     beyond, by :func:`search_tail`. ``boxes``: a region of the caller's in place of the
-    default one, ``radius`` then its reach max |omega|."""
+    default one, ``radius`` then its reach max |omega|. ``previous``: the search of a
+    smaller radius (default region, no tail), whose indices are then searched only in the
+    growth_boxes between the two radii, its roots and counts kept."""
     model = TankModel(parameters)
     boxes = boxes or region_boxes(parameters, radius)
-    modes: list[Mode] = []
-    counted = found = 0
+    grown = growth_boxes(parameters, previous.radius, radius) if previous else boxes
+    modes: list[Mode] = list(previous.modes) if previous else []
+    counted, found = (previous.counted, previous.found) if previous else (0, 0)
+    held: list[int] = list(previous.held) if previous else []
 
-    def one(n: int | None) -> int:
-        """Search index n; the number of its roots that are not unloaded in-vacuo copies."""
-        nonlocal counted, found, modes
-        index_modes, index_counted, index_found, held = search_index(parameters, boxes, n, model)
-        modes += index_modes
+    def one(n: int | None, index: int) -> int:
+        """Search index n (the index-th searched); the number of its roots in the region that
+        are not unloaded in-vacuo copies."""
+        nonlocal counted, found
+        old = index < len(held)
+        index_modes, index_counted, index_found, index_held = search_index(
+            parameters, grown if old else boxes, n, model, [m for m in modes if m.n == n] if old else [])
+        modes.extend(index_modes)
         counted += index_counted
         found += index_found
-        return held
+        if old:
+            held[index] += index_held
+        else:
+            held.append(index_held)
+        return held[index]
 
     if parameters.immersion == 0:  # no fluid load: the in-vacuo problem, no wavenumber index
-        one(None)
+        one(None, 0)
         last = 0
     else:
         last, empty = 0, 0
         floor = n_max or default_n_max(parameters, radius)
         while last < floor or (n_max is None and empty < EMPTY_INDICES_TO_STOP and last < INDEX_CAP):
             last += 1
-            empty = 0 if one(last) else empty + 1
+            empty = 0 if one(last, last - 1) else empty + 1
     modes.sort(key=lambda m: abs(m.omega))
-    spectrum = Spectrum(parameters, modes, radius, last, counted, found, n_max is not None)
+    spectrum = Spectrum(parameters, modes, radius, last, counted, found, n_max is not None, held=tuple(held))
     return search_tail(spectrum, boxes) if tail else spectrum
 
 
@@ -323,15 +359,21 @@ def search_tail(spectrum: Spectrum, boxes: list[Box] | None = None) -> Spectrum:
 
 def solve(parameters: TankParameters, modes: int = 24, n_max: int | None = None,
           radius: float | None = None) -> Spectrum:
-    """The first ``modes`` roots by |omega|; the radius doubles from 50 rad/s until the
-    quarter disc |omega| <= R holds at least ``modes`` roots (or is the given ``radius``),
-    the tail (search_tail) counted once, at the last R. ``n_max`` as in :func:`search`."""
+    """The first ``modes`` roots by |omega| outside the excluded corner; the radius doubles
+    from 50 rad/s (in vacuo, half the first cantilever frequency) until the quarter disc
+    |omega| <= R holds at least ``modes`` roots (or is the given ``radius``), each doubling
+    searching only the region it adds (search's ``previous``), the tail (search_tail)
+    counted once, at the last R. Since the corner does not grow with R, the spectrum for K
+    modes is the first K of the spectrum for any larger K. ``n_max`` as in :func:`search`."""
     R = radius or (50.0 if parameters.immersion > 0 else 0.5123 * angular_frequency(1, parameters.E, parameters.width,
                                                                                    parameters.thickness,
                                                                                    parameters.rho_beam,
                                                                                    parameters.length))
+    if radius is None:
+        R = max(R, 2 * excluded_corner(parameters))  # the doubling's first region holds more than the corner
+    spectrum = None
     while True:
-        spectrum = search(parameters, R, n_max, tail=False)
+        spectrum = search(parameters, R, n_max, tail=False, previous=spectrum)
         inside = [m for m in spectrum.modes if abs(m.omega) <= R]
         if radius is not None or len(inside) >= modes:
             from .sweep import classify

@@ -27,10 +27,14 @@ from .generated_modules import load
 from .hydrodynamic import REYNOLDS_RANGE, hydrodynamic_function, reynolds
 from .modes import null_vector
 from .parameters import BeamInFluid, ParameterError
-from .roots import Box, winding_number
+from .roots import Box, ContourError, find_roots, winding_number
 from .solver import Mode
 from .sweep import step_counts, step_status
 from .tank_model import _trace_solve
+
+
+class FitRangeError(ParameterError):
+    """A mode's Reynolds number lies outside the range where Sader's Gamma was fitted."""
 
 
 @dataclass(frozen=True)
@@ -64,7 +68,12 @@ class StripMode(Mode):
     order: int = 0  # k of the in-vacuo mode it continues
     gamma: complex = 0j  # Gamma(Re omega), beamgen's convention
     reynolds: float = 0.0
-    counted: int = 0
+    counted: int = 0  # zeros of the frozen problem up to (1 + ORDER_SHELL) |omega| (order: k)
+    below: int = 0  # and below (1 - ORDER_SHELL) |omega| (order: k - 1)
+
+    @property
+    def order_certified(self) -> bool:
+        return self.below == self.order - 1 and self.counted == self.order
 
     @property
     def in_fit_range(self) -> bool:
@@ -72,7 +81,8 @@ class StripMode(Mode):
 
     def to_dict(self) -> dict:
         return {**super().to_dict(), "order": self.order, "reynolds": self.reynolds, "gamma_re": self.gamma.real,
-                "gamma_im": self.gamma.imag, "reynolds_in_fit_range": self.in_fit_range}
+                "gamma_im": self.gamma.imag, "reynolds_in_fit_range": self.in_fit_range,
+                "order_below": self.below, "order_within": self.counted}
 
 
 class StripModel:
@@ -125,32 +135,57 @@ class _Frozen:
 
 
 def _newton(model: StripModel, omega: ArrayLike, hydro: ArrayLike, iterations: int = 60) -> NDArray[np.complex128]:
-    """Newton on D(.; hydro) for every entry of omega at once (hydro broadcast against it)."""
+    """Newton on D(.; hydro) for every entry of omega at once (hydro broadcast against it).
+    Converged: a step below 1e-14 |z|; where the heavily loaded wetted segment leaves D a
+    few digits fewer (Q ~ 1, Re << 1) the steps stall at about 1e-13 |z|, and a last step
+    below STALLED_STEP |z| is accepted (the 30-digit residual says how good the root is)."""
     z = np.array(omega, dtype=complex, ndmin=1)
     h = np.broadcast_to(np.asarray(hydro, dtype=complex), z.shape)
     done = np.zeros(z.shape, dtype=bool)
+    last = np.full(z.shape, np.inf)
     for _ in range(iterations):
         active = np.flatnonzero(~done)
         d = model.log_derivative(z[active], h[active])
         finite = np.isfinite(d)  # D'/D infinite: z is a zero to working precision
         step = np.where(finite, 1 / np.where(finite, d, 1), 0)
         z[active] -= step
-        done[active] = ~finite | (np.abs(step) <= 1e-14 * np.abs(z[active]))
+        last[active] = np.abs(step) / np.abs(z[active])
+        done[active] = ~finite | (last[active] <= 1e-14)
         if done.all():
             return z
+    if np.all(done | (last <= STALLED_STEP)):
+        return z
     raise ArithmeticError("Newton did not converge on the frozen problem")
+
+
+STALLED_STEP = 1e-11
 
 
 def fixed_points(model: StripModel, omega: ArrayLike, scale: float = 1.0,
                  iterations: int = 60) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-    """omega with D(omega; scale Gamma(Re omega)) = 0 from each start, all at once; and Gamma."""
+    """omega with D(omega; scale Gamma(Re omega)) = 0 from each start, all at once; and Gamma.
+
+    Gamma depends on Re(omega) alone, so the fixed point is one real equation per start,
+    g(x) = Re z(Gamma(x)) - x = 0 with z the frozen problem's root: after the first plain
+    update, secant steps on g (plain updates where the secant would move x by more than
+    half), which keeps the count of updates small where Q ~ 1 and the plain update barely
+    contracts."""
     omega = np.array(omega, dtype=complex, ndmin=1)
+    x_old = g_old = None
     for _ in range(iterations):
         hydro = scale * model.gamma(omega.real)
         new = _newton(model, omega, hydro)
         if np.all(np.abs(new - omega) <= 1e-13 * np.abs(new)):
             return new, hydro
-        omega = new
+        x, g = omega.real, new.real - omega.real
+        start = new
+        if g_old is not None:
+            with np.errstate(invalid="ignore", divide="ignore"):
+                secant = x - g * (x - x_old) / (g - g_old)
+            usable = np.isfinite(secant) & (np.abs(secant - x) <= 0.5 * np.abs(x))
+            start = np.where(usable, secant + 1j * new.imag, new)
+        x_old, g_old = x, g
+        omega = start
     raise ArithmeticError("the Gamma update did not settle")
 
 
@@ -165,57 +200,79 @@ class StripTrack:
     """Modes of the strip model continued along one parameter."""
 
     values: NDArray[np.float64]
-    omega: NDArray[np.complex128]  # (len(values), modes); NaN where the status is not "ok"
+    omega: NDArray[np.complex128]  # (len(values), modes); NaN where the step failed
     converged: NDArray[np.bool_]
     counted: NDArray[np.int64]  # zeros of the frozen problem in the step's disk (1 certifies)
+    ordered: NDArray[np.bool_]  # the order certificate (order_counts) proves the tracked order
+    in_fit: NDArray[np.bool_]  # Re within REYNOLDS_RANGE
 
     @property
     def status(self) -> NDArray[np.str_]:
-        return step_status(self.converged, self.counted)
+        """step_status, then 'out-of-order' where the root is another order's and
+        'outside-fit' where Re lies outside Sader's fit (the root is kept)."""
+        steps = step_status(self.converged, self.counted)
+        steps = np.where((steps == "ok") & ~self.ordered, "out-of-order", steps)
+        return np.where((steps == "ok") & ~self.in_fit, "outside-fit", steps)
 
 
 def track(parameters: StripParameters, name: str, values: ArrayLike, orders: list[int],
           starts: ArrayLike | None = None) -> StripTrack:
     """Modes ``orders`` (columns) continued along ``name`` = each of ``values`` (rows), all
     advanced together from a linear predictor in the parameter (in its logarithm where the
-    values are positive); ``starts``: the modes at values[0], if known. Where the batched
-    step fails, each mode is tried alone. Each step is certified like the tank model's
-    (beamgen.sweep): the disk around the new root, as in ``step_counts``, holds exactly
-    one zero of the problem frozen at the root's Gamma. A mode that fails either way is NaN
-    on that row and goes on from its last root."""
+    values are positive); ``starts``: the modes at values[0], if known (else :func:`mode`).
+    Where the batched step fails, each mode is tried alone. Each step is certified twice:
+    the disk around the new root, as in sweep.step_counts, holds exactly one zero of the
+    problem frozen at the root's Gamma, and that problem's order certificate
+    (:func:`order_counts`) proves the root to be of the tracked order, so a mode never
+    takes a neighbour's place. A mode that fails is NaN on that row (its status says why)
+    and goes on from its last root."""
     values = np.asarray(values, dtype=float)
     x = np.log(values) if np.all(values > 0) else values
     out = np.empty((values.size, len(orders)), dtype=complex)
     converged = np.ones(out.shape, dtype=bool)
     counted = np.zeros(out.shape, dtype=np.int64)
+    ordered = np.zeros(out.shape, dtype=bool)
+    in_fit = np.ones(out.shape, dtype=bool)
     first = StripModel(replace(parameters, **{name: float(values[0])}))
-    out[0] = starts if starts is not None else [from_vacuum(first, k)[0] for k in orders]
+    out[0] = starts if starts is not None else [mode(first.parameters, k, first).omega for k in orders]
     counted[0] = _disk_counts(first, out[0], out[0])  # the smallest disk: a simple zero
     known, known_x = out[0].copy(), np.full(len(orders), x[0])  # each mode's last root, and the one before
     before, before_x = known.copy(), known_x.copy()
-    for i in range(1, values.size):
-        with np.errstate(invalid="ignore", divide="ignore"):
-            slope = (known - before) / (known_x - before_x)
-        guess = np.where(known_x != before_x, known + slope * (x[i] - known_x), known)
-        model = StripModel(replace(parameters, **{name: float(values[i])}))
-        try:
-            root = fixed_points(model, guess)[0]
-        except ArithmeticError:
-            root = np.array([_fixed_point_or_nan(model, g) for g in guess])
-        converged[i] = np.isfinite(root)
-        mine = np.flatnonzero(converged[i])
-        if mine.size:
-            counted[i, mine] = _disk_counts(model, guess[mine], root[mine])
-        good = converged[i] & (counted[i] == 1)
+    for i in range(values.size):
+        model = first if i == 0 else StripModel(replace(parameters, **{name: float(values[i])}))
+        if i:
+            with np.errstate(invalid="ignore", divide="ignore"):
+                slope = (known - before) / (known_x - before_x)
+            guess = np.where(known_x != before_x, known + slope * (x[i] - known_x), known)
+            try:
+                root = fixed_points(model, guess)[0]
+            except ArithmeticError:
+                root = np.array([_fixed_point_or_nan(model, g) for g in guess])
+            converged[i] = np.isfinite(root)
+            mine = np.flatnonzero(converged[i])
+            if mine.size:
+                counted[i, mine] = _disk_counts(model, guess[mine], root[mine])
+        else:
+            root = out[0]
+        hydro = model.gamma(root.real)
+        for j in np.flatnonzero(converged[i] & (counted[i] == 1)):
+            ordered[i, j] = order_counts(model, complex(root[j]), complex(hydro[j])).proves(orders[j])
+        p = model.parameters
+        re = reynolds(np.abs(np.where(np.isfinite(root), root.real, 0.0)), p.rho_fluid, p.viscosity, p.width)
+        in_fit[i] = ~p.loaded | ((REYNOLDS_RANGE[0] <= re) & (re <= REYNOLDS_RANGE[1]))
+        good = converged[i] & (counted[i] == 1) & ordered[i]
         out[i] = np.where(good, root, np.nan)
-        before[good], before_x[good] = known[good], known_x[good]
-        known[good], known_x[good] = root[good], x[i]
-    return StripTrack(values, out, converged, counted)
+        if i:
+            before[good], before_x[good] = known[good], known_x[good]
+            known[good], known_x[good] = root[good], x[i]
+    return StripTrack(values, out, converged, counted, ordered, in_fit)
 
 
-def _disk_counts(model: StripModel, guess: NDArray[np.complex128], root: NDArray[np.complex128]) -> NDArray[np.int64]:
-    """Zeros of the problem frozen at each root's Gamma in the step's disk (sweep.step_counts)."""
-    hydro = model.gamma(root.real)
+def _disk_counts(model: StripModel, guess: NDArray[np.complex128], root: NDArray[np.complex128],
+                 scale: float = 1.0) -> NDArray[np.int64]:
+    """Zeros of the problem frozen at each root's Gamma (times ``scale``) in the step's disk
+    (sweep.step_counts)."""
+    hydro = scale * model.gamma(root.real)
     return step_counts(lambda z, rows: model.log_f(z, hydro[rows, None]),
                        lambda z, rows: model.log_derivative(z, hydro[rows, None]), guess, root)
 
@@ -274,34 +331,178 @@ def verified_residual(model: StripModel, omega: complex, hydro: complex, digits:
         return float(1 / abs(z * dlog))
 
 
-def from_vacuum(model: StripModel, k: int, steps: int = 8) -> tuple[complex, complex]:
-    """omega and Gamma of mode k, continued from the in-vacuo mode k as the fluid load grows
-    from 0 to 1 in ``steps`` steps (no checks: see :func:`mode`)."""
+# Continuation in the load scale c (0 -> 1) from the in-vacuo mode, in equal steps of
+# lambda = log(1 + c a), a = T |Gamma| at the in-vacuo frequency (T of zero_free_radius): the
+# log of the wetted mass ratio, of which log omega changes by about -1/2 per unit. The first
+# and largest step in lambda, the smallest before giving up; a certified step lets the next
+# grow by GROWTH. A step is accepted when its fixed point lies within STEP_REACH |omega| of
+# its prediction (a tenth of the relative gap of cantilever modes 30 and 31) and the disk
+# around it holds one zero of its frozen problem.
+FIRST_STEP, LARGEST_STEP, SMALLEST_STEP, GROWTH, STEP_REACH = 0.05, 0.2, 1e-7, 1.5, 6e-3
+
+
+def from_vacuum(model: StripModel, k: int) -> tuple[complex, complex]:
+    """omega and Gamma of mode k, continued from the in-vacuo mode k as the fluid load scale
+    c grows from 0 to 1 (no order check: see :func:`mode`). Each step is predicted by the
+    fully immersed law omega ~ (1 + c T Gamma)^(-1/2) at the last Gamma, then by a secant of
+    log omega in lambda, and accepted as described at STEP_REACH, else halved;
+    ArithmeticError below SMALLEST_STEP."""
     parameters = model.parameters
-    omega, hydro = complex(parameters.vacuum_frequency(k)), 0j
+    omega = complex(_newton(model, complex(parameters.vacuum_frequency(k)), 0j)[0])
     if not parameters.loaded:
-        return complex(_newton(model, omega, 0j)[0]), hydro
-    for scale in np.linspace(0.0, 1.0, steps + 1)[1:]:
-        omega, hydro = fixed_point(model, omega, float(scale))
+        return omega, 0j
+    t = np.pi * parameters.rho_fluid * parameters.width / (4 * parameters.rho_beam * parameters.thickness)
+    a = t * abs(complex(model.gamma(omega.real)))
+    total = np.log1p(a)
+    here, step, hydro = 0.0, FIRST_STEP, complex(model.gamma(omega.real))
+    before: tuple[float, complex] | None = None
+    while here < total:
+        there = min(total, here + step)
+        scale, last_scale = np.expm1(there) / a, np.expm1(here) / a
+        if before is None:
+            guess = omega * np.sqrt((1 + last_scale * t * hydro) / (1 + scale * t * hydro))
+        else:
+            guess = omega * (omega / before[1]) ** ((there - here) / (here - before[0]))
+        try:
+            root, new_hydro = fixed_point(model, guess, float(scale))
+            ok = (abs(root - guess) <= STEP_REACH * abs(root)
+                  and _disk_counts(model, np.array([guess]), np.array([root]), float(scale))[0] == 1)
+        except ArithmeticError:
+            ok = False
+        if not ok:
+            step /= 2
+            if step < SMALLEST_STEP:
+                raise ArithmeticError(f"continuation of mode {k} from vacuum stalled at load scale {last_scale:.6g}")
+            continue
+        before, omega, hydro, here = (here, omega), root, new_hydro, there
+        step = min(LARGEST_STEP, GROWTH * step)
     return omega, hydro
 
 
-def mode(parameters: StripParameters, k: int, steps: int = 8, model: StripModel | None = None) -> StripMode:
-    """Mode k by :func:`from_vacuum`, with its 30-digit residual and its frozen problem's count."""
+# Relative half-width of the shell (1 -+ ORDER_SHELL) |omega_k| of the order certificate;
+# the polygons' chords fall short of their arcs by at most 1 - cos(pi/256) = 8e-5 of the radius.
+ORDER_SHELL = 1e-3
+ORDER_ARC = (-np.pi / 16, 3 * np.pi / 8)  # the sector's rays: every zero with Re > 0 has 0 <= arg < pi/4
+ORDER_VERTICES = 56  # on the outer arc: 7 pi/16 / 56 = pi/128 each
+
+
+def zero_free_radius(parameters: StripParameters, hydro: complex) -> float:
+    """A radius below which the problem frozen at ``hydro`` has no zero: half the Rayleigh
+    bound |omega|^2 >= omega_vac,1^2 / max(1, |1 + T Gamma|), T = pi rho b/(4 rho_beam h).
+    It follows from omega^2 = u*Ku / u*Mu with u*Ku >= omega_vac,1^2 m int |u|^2 and
+    |u*Mu| <= max(1, |1 + T Gamma|) m int |u|^2, m = rho_beam h b, the wetted mass per length
+    being m (1 + T Gamma) (Sader 1998, Eq. 9)."""
+    p = parameters
+    t = np.pi * p.rho_fluid * p.width / (4 * p.rho_beam * p.thickness)
+    return 0.5 * p.vacuum_frequency(1) / float(np.sqrt(max(1.0, abs(1 + t * hydro))))
+
+
+def sector(inner: float, outer: float) -> list[complex]:
+    """Counter-clockwise polygon of the annular sector inner <= |omega| <= outer between the
+    rays ORDER_ARC, its vertices on the arcs (ORDER_VERTICES on the outer one, 8 on the inner)."""
+    low, high = ORDER_ARC
+    out = outer * np.exp(1j * np.linspace(low, high, ORDER_VERTICES + 1))
+    back = inner * np.exp(1j * np.linspace(high, low, 9))
+    return [complex(z) for z in np.r_[out, back]]
+
+
+@dataclass(frozen=True)
+class Order:
+    """The order certificate of one mode: zeros (Re > 0) of the problem frozen at its Gamma in
+    the sector polygons of radius (1 - ORDER_SHELL) |omega| and (1 + ORDER_SHELL) |omega|;
+    -1 where the contour could not be resolved."""
+
+    below: int
+    within: int
+
+    def proves(self, k: int) -> bool:
+        """below = k - 1 and within = k: the mode is the k-th zero of its frozen problem by
+        |omega|, and the only one in the shell."""
+        return self.below == k - 1 and self.within == k
+
+
+def order_counts(model: StripModel, omega: complex, hydro: complex) -> Order:
+    """The :class:`Order` of a root ``omega`` of the problem frozen at ``hydro``, by the
+    argument principle on :func:`sector` polygons. Every zero with Re > 0 lies in
+    0 <= arg < pi/4, since omega^2 = u*Ku / u*Mu and u*Mu has its argument in (-pi/2, 0]
+    (Gamma_i >= 0, beamgen's sign)."""
+    inner = zero_free_radius(model.parameters, hydro)
+    frozen = _Frozen(model, hydro)
+    counts = []
+    for radius in ((1 - ORDER_SHELL) * abs(omega), (1 + ORDER_SHELL) * abs(omega)):
+        if radius <= inner:
+            counts.append(0)
+            continue
+        try:
+            counts.append(winding_number(frozen, sector(inner, radius)).count)
+        except ContourError:
+            counts.append(-1)
+    return Order(*counts)
+
+
+def frozen_zeros(model: StripModel, hydro: complex, reach: float) -> list[complex]:
+    """The zeros with Re > 0 of the problem frozen at ``hydro`` in the box that holds the
+    sector 0 <= arg < pi/4 from zero_free_radius out to ``reach``, sorted by |omega|.
+    ArithmeticError if some are counted and not found."""
+    inner = zero_free_radius(model.parameters, hydro)
+    box = Box(inner * np.cos(np.pi / 4), reach, -1e-3 * inner, reach)
+    result = find_roots(_Frozen(model, hydro), box)
+    if result.found != result.counted:
+        raise ArithmeticError(f"frozen problem: counted {result.counted} zeros, found {result.found}")
+    return sorted(result.roots, key=abs)
+
+
+def kth_fixed_point(model: StripModel, k: int, omega: complex, iterations: int = 60) -> tuple[complex, complex]:
+    """The fixed point omega = z_k(Gamma(Re omega)), z_k(Gamma) the k-th zero by |omega| of
+    the problem frozen at Gamma (:func:`frozen_zeros`), iterated from ``omega``: the slow,
+    sure path for a mode whose continuation failed its order certificate."""
+    for _ in range(iterations):
+        hydro = complex(model.gamma(omega.real))
+        zeros = frozen_zeros(model, hydro, 2 * max(abs(omega), model.parameters.vacuum_frequency(k)))
+        if len(zeros) < k:
+            raise ArithmeticError(f"the frozen problem has fewer than {k} zeros in reach")
+        new = complex(_newton(model, zeros[k - 1], hydro)[0])
+        if abs(new - omega) <= 1e-13 * abs(new):
+            return new, hydro
+        omega = new
+    raise ArithmeticError(f"the k-th zero iteration for mode {k} did not settle")
+
+
+def mode(parameters: StripParameters, k: int, model: StripModel | None = None) -> StripMode:
+    """Mode k: by :func:`from_vacuum`, then certified as the k-th zero of the problem frozen at
+    its Gamma (:func:`order_counts`); where the continuation fails or lands on another order,
+    by :func:`kth_fixed_point` from there. With its 30-digit residual and its order counts."""
     model = model or StripModel(parameters)
-    omega, hydro = from_vacuum(model, k, steps)
-    side = 0.02 * abs(omega)
-    box = Box(omega.real - side, omega.real + side * 1.1, omega.imag - side * 0.9, omega.imag + side)
-    counted = winding_number(_Frozen(model, hydro), box.vertices()).count
+    try:
+        omega, hydro = from_vacuum(model, k)
+        order = order_counts(model, omega, hydro)
+    except ArithmeticError:
+        omega, hydro, order = complex(parameters.vacuum_frequency(k)), 0j, Order(-1, -1)
+    if not order.proves(k):
+        omega, hydro = kth_fixed_point(model, k, omega)
+        order = order_counts(model, omega, hydro)
     re = float(reynolds(abs(omega.real), parameters.rho_fluid, parameters.viscosity, parameters.width))
     return StripMode(omega, None, verified_residual(model, omega, hydro), "beam", k, hydro,
-                     re if parameters.loaded else 0.0, counted)
+                     re if parameters.loaded else 0.0, order.within, order.below)
 
 
-def solve_strip(parameters: StripParameters, modes: int) -> list[StripMode]:
-    """The first ``modes`` modes, by continuation from modes 1..``modes`` in vacuo."""
+def solve_strip(parameters: StripParameters, modes: int, extrapolate: bool = False) -> list[StripMode]:
+    """Modes 1..``modes`` (:func:`mode`). Raises FitRangeError when a mode's Reynolds number
+    lies outside REYNOLDS_RANGE, where Gamma was fitted, unless ``extrapolate``."""
     model = StripModel(parameters)
-    return [mode(parameters, k, model=model) for k in range(1, modes + 1)]
+    found = [mode(parameters, k, model=model) for k in range(1, modes + 1)]
+    outside = [m for m in found if not m.in_fit_range]
+    if outside and not extrapolate:
+        raise FitRangeError(outside_message(outside))
+    return found
+
+
+def outside_message(outside: list[StripMode]) -> str:
+    """One line naming the modes whose Re lies outside Sader's fit."""
+    listed = ", ".join(f"{m.order} (Re = {m.reynolds:.3g})" for m in outside)
+    return (f"strip: mode{'s' if len(outside) > 1 else ''} {listed} outside 1e-6 <= Re <= 1e4, where Sader's "
+            f"Gamma was fitted, and its extrapolation can make a mode grow; accept it with --extrapolate "
+            f"(API: extrapolate=True)")
 
 
 def frequency_response(parameters: StripParameters, omegas: ArrayLike) -> NDArray[np.complex128]:

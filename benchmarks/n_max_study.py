@@ -98,7 +98,7 @@ def surface_roots_against_search(parameters: TankParameters, radius: float, indi
     """Each index's unloaded surface rate beside the purely damped roots its search finds."""
     lines = []
     for n in indices:
-        predicted = surface_rates(parameters, n, excluded_corner(parameters, radius), radius)
+        predicted = surface_rates(parameters, n, excluded_corner(parameters), radius)
         found = [w.imag for w in roots_of_index(parameters, radius, n) if w.real == 0]
         if predicted or found:
             lines.append(f"n = {n}: " + ", ".join(f"{s:.4f}" for s in predicted) + " predicted; "
@@ -111,7 +111,7 @@ def loaded_branches(immersion: float) -> None:
     at c = cot(beta x0), for c from -10 to 10 (in units of nu beta^2)."""
     base = TankParameters(immersion=immersion)
     nu = base.viscosity / base.rho_fluid
-    s0 = excluded_corner(base, 50.0)
+    s0 = excluded_corner(base)
     for n in (20, 40, 80):
         beta = n * math.pi / base.tank_width
         scale = nu * beta**2
@@ -139,7 +139,7 @@ def surface_root_slopes(immersion: float, fluid: dict[str, float]) -> None:
     (the tail's end needs it, index_range.LOADED_FRACTION)."""
     base = TankParameters(immersion=immersion, **fluid)
     nu = base.viscosity / base.rho_fluid
-    s0 = excluded_corner(base, 50.0)
+    s0 = excluded_corner(base)
     slope, rate = (math.inf, 0, 0.0), (math.inf, 0, 0.0)
     for n in range(10, 101, 5):
         beta = n * math.pi / base.tank_width

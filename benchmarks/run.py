@@ -105,7 +105,7 @@ def bench_roots() -> list[tuple[str, float]]:
     p = TankParameters()
     model = TankModel(p)
     R, n = 40.0, 2
-    s0 = excluded_corner(p, R)
+    s0 = excluded_corner(p)
     box = Box(-1.3, R, s0, R)
     start = time.perf_counter()
     ours, counted, found = search_box(p, box, n, model)

@@ -109,7 +109,7 @@ def test_fem_target_finds_the_beam_mode(capsys):
 
 
 def test_strip_json_contract(capsys):
-    """--model strip: the same contract; each mode's frozen problem counted 1 around its root."""
+    """--model strip: the same contract; both orders proven (counted = found = 2)."""
     code, out, _ = run(capsys, "solve", "--model", "strip", "--modes", "2", "--json")
     data = json.loads(out)
     assert code == 0 and data["model"] == "strip" and "tank_width" not in data["parameters"]

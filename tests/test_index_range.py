@@ -114,7 +114,7 @@ def test_root_beyond_the_default_range_is_found_by_the_tail_count():
     from beamgen.solver import excluded_corner
 
     p, R = replace(SHALLOW, position=0.0071), 50.0
-    assert max(regular_n_max(p, R), surface_n_max(p, excluded_corner(p, R) / 2, math.inf)) == 17
+    assert max(regular_n_max(p, R), surface_n_max(p, excluded_corner(p) / 2, math.inf)) == 17
     spectrum = search(p, R)
     (root,) = [m for m in spectrum.modes if m.n == 30]
     assert root.omega.real == 0 and abs(root.omega.imag - 32.6655) < 1e-3 and root.residual < 1e-6

@@ -90,10 +90,11 @@ def test_root_satisfies_the_end_and_surface_conditions():
 
 @pytest.mark.parametrize("parameters", [StripParameters(rho_fluid=0.0), StripParameters(immersion=0.0)])
 def test_no_fluid_is_the_cantilever(parameters):
-    """rho_fluid = 0 or immersion = 0: modes 1-3 are the clamped-free cantilever's to 1e-12."""
+    """rho_fluid = 0 or immersion = 0: modes 1-3 are the clamped-free cantilever's to 1e-12,
+    each proven the k-th zero of its (unloaded) problem."""
     for m in solve_strip(parameters, 3):
         assert abs(m.omega / parameters.vacuum_frequency(m.order) - 1) < 1e-12
-        assert m.counted == 1
+        assert m.order_certified and (m.below, m.counted) == (m.order - 1, m.order)
 
 
 def test_convention_and_damping_sign():
@@ -101,7 +102,7 @@ def test_convention_and_damping_sign():
     gamma = hydrodynamic_function(500.0, 965.0, 0.1, 4.6e-3)
     assert gamma.real > 0 and gamma.imag < 0
     for m in solve_strip(PAPER_BEAM, 3):
-        assert m.omega.imag > 0 and m.counted == 1 and m.residual < 1e-13
+        assert m.omega.imag > 0 and m.order_certified and m.residual < 1e-13
 
 
 def test_hydrodynamic_function_limits():
