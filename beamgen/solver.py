@@ -123,7 +123,7 @@ class _Characteristic:
 
     def log_and_dlog(self, z):
         if self.n is None:
-            return self.model.log_vacuum(z), self.model.log_derivative_vacuum(z)
+            return self.model.log_vacuum_and_derivative(z)
         return self.model.log_characteristic_and_derivative(z, self.n)
 
 

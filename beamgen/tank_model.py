@@ -178,6 +178,17 @@ class TankModel:
                                lambda M9, dM9: _trace_solve(M9[..., :8, :8], dM9[..., :8, :8]))
                 + self._module.paper_log_scale_domega(omega, 1, *self._arguments))
 
+    def log_vacuum_and_derivative(self, omega: ArrayLike) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+        """:meth:`log_vacuum` and :meth:`log_derivative_vacuum` from one evaluation of M9 and
+        dM9/domega."""
+        def both(M9: NDArray[np.complex128], dM9: NDArray[np.complex128]) -> NDArray[np.complex128]:
+            A, dA = M9[..., :8, :8], dM9[..., :8, :8]
+            return np.stack([_log_det(A), _trace_solve(A, dA)], axis=-1)
+
+        values = self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, 1, both)
+        m, a = self._module, self._arguments
+        return values[..., 0] + m.paper_log_scale(omega, 1, *a), values[..., 1] + m.paper_log_scale_domega(omega, 1, *a)
+
     def log_rigid_tank(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """log det of the 4x4 of the tank with no beam (beamgen.derive.rigid_tank), from its
         overflow-safe scaled form."""

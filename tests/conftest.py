@@ -1,4 +1,5 @@
-"""Shared helpers: random complex evaluation points for the symbolic checks."""
+"""Shared helpers: random complex evaluation points for the symbolic checks, and the paper's
+spectrum (solved once per run)."""
 
 from __future__ import annotations
 
@@ -11,6 +12,15 @@ import sympy as sp
 from beamgen.derive import symbols as s
 
 DPS = 40  # digits for every mpmath check of a closed form
+
+
+@pytest.fixture(scope="session")
+def paper_spectrum():
+    """The tank model's 24 lowest modes of the paper's case."""
+    from beamgen.parameters import TankParameters
+    from beamgen.solver import solve
+
+    return solve(TankParameters(), 24)
 
 
 @pytest.fixture(autouse=True)

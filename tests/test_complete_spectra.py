@@ -26,9 +26,8 @@ FLUIDS = {"air": (1.2, 1.8e-5), "water": (997.0, 8.9e-4), "oil": (965.0, 0.1), "
 
 
 @pytest.fixture(scope="module")
-def paper_24_and_60():
-    p = TankParameters()
-    return solve(p, 24), solve(p, 60)
+def paper_24_and_60(paper_spectrum):
+    return paper_spectrum, solve(TankParameters(), 60)
 
 
 def test_the_corner_does_not_grow_with_the_radius(paper_24_and_60):

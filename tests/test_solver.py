@@ -10,11 +10,6 @@ from beamgen.roots import Box
 from beamgen.solver import search_box, solve
 
 
-@pytest.fixture(scope="module")
-def paper_spectrum():
-    return solve(TankParameters(), 24)
-
-
 def test_paper_case_is_certified(paper_spectrum):
     """Every root the argument principle counts is found, each verified at 30 digits."""
     assert paper_spectrum.counted == paper_spectrum.found
