@@ -200,3 +200,17 @@ def test_malformed_toml(tmp_path, capsys):
     config.write_text("viscosity = = 1\n")
     code, _, err = run(capsys, "solve", "--config", str(config))
     assert code == 2 and "TOML" in err
+
+
+def test_a_solver_failure_is_one_line_and_exit_1(monkeypatch, capsys):
+    """Valid input the solver cannot answer (here a stalled continuation, injected): one line
+    on stderr naming the failure, exit status 1, no traceback."""
+    import beamgen.strip as strip
+
+    def stalled(*args, **kwargs):
+        raise ArithmeticError("continuation of mode 1 from vacuum stalled at load scale 0.5")
+
+    monkeypatch.setattr(strip, "solve_strip", stalled)
+    assert main(["solve", "--model", "strip", "--modes", "1"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["beamgen: solver failed: continuation of mode 1 from vacuum stalled at load scale 0.5"]
