@@ -56,6 +56,12 @@ class StripParameters(BeamInFluid):
     def loaded(self) -> bool:
         return self.rho_fluid > 0 and self.immersion > 0
 
+    @property
+    def added_mass_ratio(self) -> float:
+        """T = pi rho_fluid b/(4 rho_beam h): the wetted mass per length is the beam's times
+        1 + T Gamma (Sader 1998, Eq. 9)."""
+        return np.pi * self.rho_fluid * self.width / (4 * self.rho_beam * self.thickness)
+
     def vacuum_frequency(self, k: int) -> float:
         return angular_frequency(k, self.E, self.width, self.thickness, self.rho_beam, self.length)
 
@@ -332,7 +338,7 @@ def verified_residual(model: StripModel, omega: complex, hydro: complex, digits:
 
 
 # Continuation in the load scale c (0 -> 1) from the in-vacuo mode, in equal steps of
-# lambda = log(1 + c a), a = T |Gamma| at the in-vacuo frequency (T of zero_free_radius): the
+# lambda = log(1 + c a), a = T |Gamma| at the in-vacuo frequency (T: added_mass_ratio), the
 # log of the wetted mass ratio, of which log omega changes by about -1/2 per unit. The first
 # and largest step in lambda, the smallest before giving up; a certified step lets the next
 # grow by GROWTH. A step is accepted when its fixed point lies within STEP_REACH |omega| of
@@ -351,7 +357,7 @@ def from_vacuum(model: StripModel, k: int) -> tuple[complex, complex]:
     omega = complex(_newton(model, complex(parameters.vacuum_frequency(k)), 0j)[0])
     if not parameters.loaded:
         return omega, 0j
-    t = np.pi * parameters.rho_fluid * parameters.width / (4 * parameters.rho_beam * parameters.thickness)
+    t = parameters.added_mass_ratio
     a = t * abs(complex(model.gamma(omega.real)))
     total = np.log1p(a)
     here, step, hydro = 0.0, FIRST_STEP, complex(model.gamma(omega.real))
@@ -392,9 +398,8 @@ def zero_free_radius(parameters: StripParameters, hydro: complex) -> float:
     It follows from omega^2 = u*Ku / u*Mu with u*Ku >= omega_vac,1^2 m int |u|^2 and
     |u*Mu| <= max(1, |1 + T Gamma|) m int |u|^2, m = rho_beam h b, the wetted mass per length
     being m (1 + T Gamma) (Sader 1998, Eq. 9)."""
-    p = parameters
-    t = np.pi * p.rho_fluid * p.width / (4 * p.rho_beam * p.thickness)
-    return 0.5 * p.vacuum_frequency(1) / float(np.sqrt(max(1.0, abs(1 + t * hydro))))
+    t = parameters.added_mass_ratio
+    return 0.5 * parameters.vacuum_frequency(1) / float(np.sqrt(max(1.0, abs(1 + t * hydro))))
 
 
 def sector(inner: float, outer: float) -> list[complex]:
