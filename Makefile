@@ -24,6 +24,7 @@ bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[test,fem,dask,bench]'
 	$(BIN)/python benchmarks/run.py
 	$(BIN)/python benchmarks/fem_study.py
+	$(BIN)/python benchmarks/fem_count.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache

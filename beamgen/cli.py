@@ -50,6 +50,9 @@ def build_parser() -> argparse.ArgumentParser:
                                             "of its thickness")
     solve.add_argument("--target", help="fem: the modes nearest this omega (rad/s, complex allowed: 240+28j); "
                                         "default 0, the lowest |omega|")
+    solve.add_argument("--no-count", action="store_true",
+                       help="fem: skip the argument-principle count of the disc (counted: null); it costs about "
+                            "as much as the solve (docs/fem_count.md)")
     solve.add_argument("--contour", metavar="RE_MIN:RE_MAX:IM_MIN:IM_MAX",
                        help="tank: every root in this rectangle (rad/s), instead of the lowest --modes")
     solve.add_argument("--shapes", type=int, metavar="POINTS",
@@ -139,8 +142,9 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError("--extrapolate applies to --model strip only")
     if args.contour is not None and args.model != "tank":
         raise UsageError("--contour applies to --model tank only")
-    if args.model != "fem" and (args.resolution, args.target, args.beam_shape) != (None, None, None):
-        raise UsageError("--resolution, --target and --beam-shape apply to --model fem only")
+    if args.model != "fem" and ((args.resolution, args.target, args.beam_shape) != (None, None, None)
+                                or args.no_count):
+        raise UsageError("--resolution, --target, --beam-shape and --no-count apply to --model fem only")
     parameters = load_parameters(args.config, args.set, parameter_class(args.model))
     solver = {"tank": _solve_tank, "fem": _solve_fem, "strip": _solve_strip}[args.model]
     modes, certificate, footer, extra = solver(args, parameters)
@@ -156,8 +160,12 @@ def run_solve(args: argparse.Namespace) -> int:
             "modes": listed,
             "certificate": certificate,
         }, indent=2))
-        return 0
-    print_table(modes, footer, args.paper_table)
+    else:
+        print_table(modes, footer, args.paper_table)
+    if certificate.get("complete") is False:
+        print(f"beamgen: incomplete: counted {certificate['counted']}, found {certificate['found']}"
+              + ("" if certificate.get("count_resolved", True) else " (the count is unresolved)"), file=sys.stderr)
+        return 1
     return 0
 
 
@@ -267,10 +275,14 @@ def _solve_fem(args: argparse.Namespace, parameters: TankParameters):
     if shape not in BEAMS:
         raise UsageError(f"--beam-shape must be one of {', '.join(BEAMS)}, got {shape!r}")
     target = parse_target(args.target)
-    result = solve_fem(parameters, args.modes, resolution, target, shape)
-    footer = (f"fem: {result.unknowns} unknowns ({resolution} cells across, beam as a {shape}); shift-invert Arnoldi found "
-              f"{len(result.modes)} modes nearest omega = {target:g} rad/s, within {result.radius:.4g} rad/s of it; "
-              f"no argument-principle count (counted: null)")
+    result = solve_fem(parameters, args.modes, resolution, target, shape, count=not args.no_count)
+    count = result.count
+    tally = (f"the argument principle counted {count.counted} ({count.points} points, "
+             f"{'resolved' if count.resolved else 'UNRESOLVED'})" if count else "not counted (--no-count)")
+    footer = (f"fem: {result.unknowns} unknowns ({resolution} cells across, beam as a {shape}); in the disc "
+              f"|omega - {target:g}| < {result.radius:.4g} rad/s shift-invert Arnoldi found "
+              f"{count.found if count else 'the'} eigenvalues (the {len(result.modes)} listed and their mirrors), "
+              f"{tally}")
     return result.modes, result.certificate(), footer, {"resolution": resolution, "beam_shape": shape}
 
 

@@ -88,7 +88,7 @@ def test_user_contour_searches_like_solve(capsys):
 
 
 def test_fem_json_contract(capsys):
-    """--model fem speaks the same contract; its certificate says it is no count (null)."""
+    """--model fem speaks the same contract; its disc is counted by the argument principle."""
     code, out, _ = run(capsys, "solve", "--model", "fem", "--resolution", "8", "--modes", "3", "--json")
     assert code == 0
     data = json.loads(out)
@@ -96,7 +96,28 @@ def test_fem_json_contract(capsys):
     assert data["parameters"]["beam_shape"] == "cut"
     assert len(data["modes"]) == 3 and all(m["n"] is None and m["kind"] == "fluid" for m in data["modes"])
     assert [m["omega_re"] for m in data["modes"]] == [0.0, 0.0, 0.0]
-    assert data["certificate"]["counted"] is None and data["certificate"]["found"] == 3
+    cert = data["certificate"]
+    assert isinstance(cert["counted"], int) and cert["counted"] == cert["found"] >= 3 and cert["complete"]
+    assert cert["count_resolved"] and cert["listed"] == 3
+
+
+def test_fem_without_the_count(capsys):
+    """--no-count: the same modes, counted null, and the text says so."""
+    code, out, _ = run(capsys, "solve", "--model", "fem", "--resolution", "8", "--modes", "2", "--no-count")
+    assert code == 0 and "not counted (--no-count)" in out
+
+
+def test_fem_incomplete_count_exits_1(capsys, monkeypatch):
+    """When the count and ARPACK disagree (here an ARPACK that always misses the lowest
+    eigenvalue), the modes are still printed, and the exit status is 1 with one line why."""
+    from beamgen.fem import eigen
+
+    real = eigen.nearest
+    monkeypatch.setattr(eigen, "nearest", lambda p, s, k: sorted(real(p, s, k), key=lambda m: abs(m.omega))[1:])
+    code, out, err = run(capsys, "solve", "--model", "fem", "--resolution", "8", "--modes", "2", "--json")
+    cert = json.loads(out)["certificate"]
+    assert code == 1 and cert["complete"] is False and cert["counted"] != cert["found"]
+    assert err.strip().startswith("beamgen: incomplete: counted")
 
 
 def test_fem_target_finds_the_beam_mode(capsys):
@@ -181,6 +202,7 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--model", "fem", "--resolution", "3"], "resolution"),
     (["solve", "--model", "fem", "--target", "abc"], "target"),
     (["solve", "--resolution", "16"], "fem"),
+    (["solve", "--no-count"], "fem"),
     (["solve", "--model", "fem", "--beam-shape", "round"], "beam-shape"),
     (["solve", "--model", "fem", "--set", "immersion=0.0204"], "immersion"),
     (["solve", "--model", "fem", "--set", "load_width=1"], "load_width"),

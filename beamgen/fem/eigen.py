@@ -18,6 +18,7 @@ from scipy.sparse.linalg import LinearOperator, eigs, splu
 from ..cantilever import angular_frequency
 from ..parameters import TankParameters
 from ..solver import Mode
+from .count import MAX_POINTS, Count, count_inside
 from .model import Pencil, assemble
 
 DEFAULT_RESOLUTION = 64  # cells across the tank: below 0.1% discretisation error on Table 1 (README)
@@ -62,12 +63,17 @@ def equilibration(matrix: sps.spmatrix) -> NDArray[np.float64]:
     return 1.0 / np.sqrt(np.where(largest > 0, largest, 1.0))
 
 
+def scaled(pencil: Pencil, sigma: complex) -> tuple[sps.spmatrix, sps.csc_matrix, sps.csc_matrix]:
+    """S, S A S and S B S with S = equilibration(A - Re(sigma) B): the scale of the entries suffices."""
+    S = sps.diags(equilibration(pencil.A - sigma.real * pencil.B))
+    return S, (S @ pencil.A @ S).tocsc(), (S @ pencil.B @ S).tocsc()
+
+
 def nearest(pencil: Pencil, sigma: complex, count: int) -> list[FemMode]:
     """The ``count`` eigenpairs nearest the shift ``sigma`` (in lam = j omega)."""
     real = sigma.imag == 0  # a real shift keeps the whole computation real
     dtype, shift = (np.float64, sigma.real) if real else (np.complex128, sigma)
-    S = sps.diags(equilibration(pencil.A - sigma.real * pencil.B))  # the scale of the entries suffices
-    A, B = (S @ pencil.A @ S).tocsc(), (S @ pencil.B @ S).tocsc()
+    S, A, B = scaled(pencil, sigma)
     lu = splu((A - shift * B).astype(dtype).tocsc(), permc_spec="COLAMD")
     B = B.astype(dtype).tocsr()
     size = B.shape[0]
@@ -89,6 +95,11 @@ def decaying(modes: list[FemMode]) -> list[FemMode]:
     return sorted(kept, key=lambda m: abs(m.omega))
 
 
+def listable(mode: FemMode) -> bool:
+    """Re omega >= 0 (one of each mirror pair) and Im omega >= 0 (decaying), to rounding."""
+    return mode.omega.real >= -1e-9 * abs(mode.omega) and mode.omega.imag >= -1e-9 * abs(mode.omega)
+
+
 def lowest(pencil: Pencil, count: int) -> list[FemMode]:
     """The ``count`` modes of smallest |omega| (shift at lam = 0)."""
     return decaying(nearest(pencil, 0.0, 2 * count + 4))[:count]
@@ -108,41 +119,97 @@ def beam_modes(pencil: Pencil, parameters: TankParameters, count: int) -> list[F
 
 @dataclass(frozen=True)
 class FemResult:
-    """The modes nearest a target and what the search can say about its completeness."""
+    """The modes nearest a target, the disc that holds them and the count of that disc."""
 
     modes: list[Mode]
     target: complex
-    radius: float  # every eigenvalue with |omega - target| below this was returned by ARPACK
+    radius: float  # the disc |omega - target| < radius: the listed modes, their mirrors, nothing else found
     unknowns: int
     growing: int  # eigenvalues with Im omega < 0: impossible for this dissipative pencil, dropped
+    count: Count | None  # the argument principle on the disc; None when not asked for
+
+    @property
+    def complete(self) -> bool:
+        """The count is resolved and equals what ARPACK found in the disc."""
+        return self.count is not None and self.count.resolved and self.count.counted == self.count.found
 
     def certificate(self) -> dict:
+        count = self.count
         return {
-            "method": "shift-invert Arnoldi (ARPACK) on one sparse LU; not an argument-principle count",
+            "method": "shift-invert Arnoldi (ARPACK) on one sparse LU; counted by the argument principle on "
+                      "det(A - lam B) from sparse LUs on the disc's circle, deflated by ARPACK's eigenvalues "
+                      "(beamgen.fem.count); both count every eigenvalue in the disc, mirrors omega -> -conj(omega) "
+                      "and dropped ones included",
             "contour": {"shape": "disc", "centre_re": self.target.real, "centre_im": self.target.imag,
                         "radius": self.radius},
-            "counted": None,
-            "found": len(self.modes),
+            "counted": count.counted if count else None,
+            "found": count.found if count else None,
+            "count_resolved": count.resolved if count else None,
+            "count_points": count.points if count else None,
+            "count_factorisations": count.factorisations if count else None,
+            "complete": self.complete if count else None,
+            "listed": len(self.modes),
             "growing_dropped": self.growing,
             "unknowns": self.unknowns,
         }
 
 
+DEFLATED = 40  # ARPACK is asked for max(DEFLATED, 6 K) eigenvalues: deflating many makes the count's circle
+# cheap to sample (4 to 8 points where 2 K + 4 needed 16 on the paper's case at 32 cells; docs/fem_count.md)
+FIRST_TRY = 8  # points on the circle before ARPACK is asked for more
+GAP = 1e-6  # relative gap in |omega - target| that the disc's edge must fall in
+
+
+def disc(raw: list[FemMode], target: complex, modes: int) -> tuple[list[FemMode], float]:
+    """The ``modes`` decaying modes (Re, Im omega >= 0) nearest ``target`` and the radius of a disc
+    around it that holds them: its edge is the geometric mean of two successive distances of the
+    eigenvalues found, the first pair after the last listed mode that differs by GAP (or just past
+    the farthest found)."""
+    ordered = sorted(raw, key=lambda m: abs(m.omega - target))
+    distance = [abs(m.omega - target) for m in ordered]
+    listed = 0
+    for position, m in enumerate(ordered):
+        listed += listable(m)
+        if listed == modes:
+            break
+    edge = position + 1
+    while edge < len(ordered) and distance[edge] <= distance[edge - 1] * (1 + GAP):
+        edge += 1
+    # with no gap left among those found, the edge goes just past the farthest
+    radius = float(np.sqrt(distance[edge - 1] * distance[edge]) if edge < len(ordered) else distance[-1] * (1 + GAP))
+    return sorted(filter(listable, ordered[:edge]), key=lambda m: abs(m.omega)), radius
+
+
 def solve_fem(parameters: TankParameters, modes: int, resolution: int = DEFAULT_RESOLUTION,
-              target: complex = 0j, beam_shape: str = "cut") -> FemResult:
-    """The ``modes`` modes (Re omega >= 0) nearest ``target`` (rad/s) of the FEM model.
+              target: complex = 0j, beam_shape: str = "cut", count: bool = True) -> FemResult:
+    """The ``modes`` modes (Re omega >= 0) nearest ``target`` (rad/s) of the FEM model, and, with
+    ``count``, the argument principle's count of the disc holding them.
 
     Dissipation makes every true eigenvalue decay (Im omega >= 0: with r = lam d,
     Re(lam) (d^H K_b d + z^H Mz z) = -z^H Cz z <= 0); any other is a numerical failure,
-    dropped and counted in the certificate. ``beam_shape``: "cut" or "slot" (beamgen.fem.mesh)."""
+    dropped and counted in the certificate. When the count is unresolved or differs from what
+    ARPACK found on at most FIRST_TRY points, ARPACK is asked once more for four times as many
+    eigenvalues (cheaper than more factorisations: deflating them smooths the circle's samples)
+    and the count may take up to MAX_POINTS.
+    ``beam_shape``: "cut" or "slot" (beamgen.fem.mesh)."""
     pencil = assemble(parameters, resolution, beam_shape)
     sigma = 1j * complex(target)
-    raw = nearest(pencil, sigma, 2 * modes + 4)
-    radius = max(abs(m.omega - target) for m in raw)
-    grows = [m.omega.imag < -1e-9 * abs(m.omega) for m in raw]
-    kept = [m for m in decaying(raw) if m.omega.imag >= -1e-9 * abs(m.omega)]
-    kept = sorted(sorted(kept, key=lambda m: abs(m.omega - target))[:modes], key=lambda m: abs(m.omega))
-    return FemResult([m.as_mode() for m in kept], complex(target), float(radius), pencil.A.shape[0], sum(grows))
+    wanted = max(DEFLATED, 6 * modes) if count else 2 * modes + 4  # the latter: enough to rank the nearest
+    for attempt in range(2):
+        raw = nearest(pencil, sigma, wanted)
+        kept, radius = disc(raw, complex(target), modes)
+        tally = None
+        if count:
+            _, A, B = scaled(pencil, sigma)
+            known = np.array([1j * m.omega for m in raw])  # lam = j omega
+            tally = count_inside(A, B, sigma, radius, known, FIRST_TRY if attempt == 0 else MAX_POINTS)
+        result = FemResult([m.as_mode() for m in kept], complex(target), radius, pencil.A.shape[0],
+                           sum(m.omega.imag < -1e-9 * abs(m.omega) for m in raw if abs(m.omega - target) < radius),
+                           tally)
+        if not count or result.complete:
+            return result
+        wanted *= 4
+    return result
 
 
-__all__ = ["DEFAULT_RESOLUTION", "FemMode", "FemResult", "nearest", "lowest", "beam_modes", "solve_fem"]
+__all__ = ["DEFAULT_RESOLUTION", "FemMode", "FemResult", "nearest", "lowest", "beam_modes", "solve_fem", "disc", "scaled"]
