@@ -11,17 +11,18 @@ venv: $(STAMP)
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test,fem,dask]'
+	$(BIN)/python -m pip install --quiet -e '.[test,fem,dask,derive]'
 	touch $(STAMP)
 
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m ruff check .
+	$(BIN)/python -m pytest -q -n auto --dist loadfile
 
 regenerate: $(STAMP)
 	PYTHONHASHSEED=0 $(BIN)/python -m beamgen.codegen.regenerate
 
 bench: $(STAMP)
-	$(BIN)/python -m pip install --quiet -e '.[test,fem,dask,bench]'
+	$(BIN)/python -m pip install --quiet -e '.[test,fem,dask,derive,bench]'
 	$(BIN)/python benchmarks/run.py
 	$(BIN)/python benchmarks/fem_study.py
 	$(BIN)/python benchmarks/fem_count.py

@@ -17,14 +17,13 @@ import collections
 import json
 import math
 import sys
+import textwrap
 import tomllib
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
-from .parameters import BeamInFluid, ParameterError, TankParameters
-
-MODELS = {"tank": "the analytic model of Abassi et al. (2016)", "fem": "the finite-element reference (scikit-fem)",
-          "strip": "Sader's hydrodynamic-function model of a beam in open fluid"}
+from .parameters import UNITS, BeamInFluid, ParameterError, StripParameters, TankParameters
+from .spectrum import MODELS, solve
 
 
 class UsageError(Exception):
@@ -44,7 +43,8 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--config", type=Path, help="TOML file of parameters (top-level NAME = VALUE)")
     solve.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
     solve.add_argument("--modes", type=int, default=24, help="number of modes, by |omega| (default 24)")
-    solve.add_argument("--n-max", type=int, help="largest fluid wavenumber index searched (default: see README)")
+    solve.add_argument("--n-max", type=int,
+                       help="largest fluid wavenumber index searched (default: see docs/certification.md)")
     solve.add_argument("--resolution", type=int, help="fem: cells across the tank width (default 64)")
     solve.add_argument("--beam-shape", help="fem: the wetted beam as a 'cut' (zero thickness, default) or a 'slot' "
                                             "of its thickness")
@@ -69,7 +69,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="a range; the grid is their product, continued along the last one")
     sweep.add_argument("--modes", type=int, default=5, help="modes tracked (default 5)")
     sweep.add_argument("--out", type=Path, help="table, one row per point and mode (.csv, or .parquet with pyarrow)")
-    sweep.add_argument("--plot", type=Path, help="PNG of |omega| of the tracked modes")
+    sweep.add_argument("--plot", type=Path, help="PNG of the tracked modes' frequency and Q (or decay rate) "
+                                                 "against the last --vary (needs matplotlib)")
     sweep.add_argument("--quiet", action="store_true", help="no progress bar")
     sweep.add_argument("--scheduler", help="run on Dask: 'local' (a LocalCluster) or tcp://HOST:PORT")
     sweep.add_argument("--workers", type=int, help="with --scheduler local: worker processes (default: the cores)")
@@ -81,7 +82,8 @@ def build_parser() -> argparse.ArgumentParser:
     identify.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a beam parameter")
     identify.add_argument("--json", action="store_true", help="one JSON object on stdout")
     reproduce = commands.add_parser("reproduce", help="every comparison with the paper into one folder")
-    reproduce.add_argument("--out", type=Path, default=Path("paper_comparison"), help="folder (default paper_comparison)")
+    reproduce.add_argument("--out", type=Path, default=Path("paper_comparison"),
+                           help="folder (default paper_comparison)")
     reproduce.add_argument("--resolution", type=int, default=64, help="FEM cells across the tank (default 64)")
     commands.add_parser("regenerate", help="rewrite generated/ from the derivation (needs SymPy)")
     return parser
@@ -120,11 +122,7 @@ def load_parameters(config: Path | None, settings: Sequence[str], kind: type[Bea
 
 def parameter_class(model: str) -> type[BeamInFluid]:
     """The parameters a model takes: the strip model has no tank."""
-    if model == "strip":
-        from .strip import StripParameters
-
-        return StripParameters
-    return TankParameters
+    return StripParameters if model == "strip" else TankParameters
 
 
 def run_solve(args: argparse.Namespace) -> int:
@@ -145,23 +143,31 @@ def run_solve(args: argparse.Namespace) -> int:
     if args.model != "fem" and ((args.resolution, args.target, args.beam_shape) != (None, None, None)
                                 or args.no_count):
         raise UsageError("--resolution, --target, --beam-shape and --no-count apply to --model fem only")
+    if args.n_max is not None and args.model != "tank":
+        raise UsageError("--n-max applies to --model tank only")
+    if args.resolution is not None and not 4 <= args.resolution <= 512:
+        raise UsageError(f"--resolution must be in [4, 512] cells across the tank, got {args.resolution}")
+    if args.beam_shape is not None and args.beam_shape not in ("cut", "slot"):
+        raise UsageError(f"--beam-shape must be cut or slot, got {args.beam_shape!r}")
     parameters = load_parameters(args.config, args.set, parameter_class(args.model))
-    solver = {"tank": _solve_tank, "fem": _solve_fem, "strip": _solve_strip}[args.model]
-    modes, certificate, footer, extra = solver(args, parameters)
+    options = {"tank": {"n_max": args.n_max, "contour": None if args.contour is None else parse_contour(args.contour)},
+               "fem": {"resolution": args.resolution, "target": parse_target(args.target),
+                       "beam_shape": args.beam_shape, "count": not args.no_count},
+               "strip": {"extrapolate": args.extrapolate}}[args.model]
+    try:
+        spectrum = solve(parameters, model=args.model, modes=args.modes, **options)
+    except ImportError as exc:
+        raise UsageError(f"--model {args.model} needs scikit-fem: pip install 'beamgen[fem]' ({exc})") from None
     if args.json:
-        listed = [m.to_dict() for m in modes]
+        document = spectrum.to_dict()
         if args.shapes:
-            for entry, m in zip(listed, modes):
+            for entry, m in zip(document["modes"], spectrum.modes):
                 s, u = mode_shape_along(parameters, m, args.shapes)
                 entry["shape"] = {"s": s.tolist(), "u_re": u.real.tolist(), "u_im": u.imag.tolist()}
-        print(json.dumps({
-            "model": args.model,
-            "parameters": {**parameters.to_dict(), **extra},
-            "modes": listed,
-            "certificate": certificate,
-        }, indent=2))
+        print(json.dumps(document, indent=2))
     else:
-        print_table(modes, footer, args.paper_table)
+        print_table(spectrum.modes, spectrum.summary, args.paper_table)
+    certificate = spectrum.certificate
     if certificate.get("complete") is False:
         print(f"beamgen: incomplete: counted {certificate['counted']}, found {certificate['found']}"
               + ("" if certificate.get("count_resolved", True) else " (the count is unresolved)"), file=sys.stderr)
@@ -182,49 +188,6 @@ def parse_contour(text: str):
     return Box(x0, x1, y0, y1)
 
 
-def _solve_contour(args: argparse.Namespace, parameters: TankParameters):
-    from .solver import search
-
-    box = parse_contour(args.contour)
-    reach = max(abs(box.x0), abs(box.x1), abs(box.y0), abs(box.y1))
-    spectrum = search(parameters, reach, args.n_max, boxes=[box])
-    if spectrum.counted == 0:
-        raise UsageError(f"--contour {args.contour}: the argument principle counts no roots there "
-                         f"({_index_scope(spectrum)}); widen it")
-    certificate = spectrum.certificate()
-    certificate["contour"] = {"shape": "rectangle, per n", "re_min": box.x0, "re_max": box.x1, "im_min": box.y0,
-                              "im_max": box.y1, "n_min": 1 if spectrum.n_max else None, "n_max": spectrum.n_max or None}
-    footer = (f"certificate: argument principle counted {spectrum.counted} roots, found {spectrum.found} "
-              f"in the contour ({_index_scope(spectrum)})") + _index_range_line(spectrum, certificate)
-    return spectrum.modes, certificate, footer, {}
-
-
-def _index_scope(spectrum) -> str:
-    """n = 1..N, and the tail counted beyond it (solver.search_tail)."""
-    scope = "n = 1.." + str(spectrum.n_max) if spectrum.n_max else "in vacuo"
-    if spectrum.screened_to:
-        scope += f", loaded n = {spectrum.n_max + 1}..{spectrum.screened_to} counted"
-        if spectrum.screened_near_node:
-            scope += f" and {len(spectrum.screened_near_node)} near-node indices up to n = {max(spectrum.screened_near_node)}"
-        if spectrum.tail_searched:
-            scope += f" ({len(spectrum.tail_searched)} searched in full: {', '.join(map(str, spectrum.tail_searched))})"
-    return scope
-
-
-# What the text footer says of the indices beyond the last one searched, by index_range_basis.
-INDEX_RANGE_NOTES = {
-    "given": "n = {n} as given; higher indices not searched",
-    "counted+evidence": "beyond n = {n}, no root by derivation (unloaded indices) and in every case searched (the others)",
-    "counted+margin": "off centre, beyond n = {n} only the near-node indices are counted; the others are covered by "
-                      "a margin over measured moves, not proven root-free",
-}
-
-
-def _index_range_line(spectrum, certificate: dict) -> str:
-    note = INDEX_RANGE_NOTES.get(certificate["index_range"])
-    return f"\nindex range: {note.format(n=spectrum.screened_to or spectrum.n_max)} (README, n_max)" if note else ""
-
-
 def mode_shape_along(parameters, mode, points: int):
     """Distance from the tip and the deflection there, for a tank or strip mode."""
     if isinstance(parameters, TankParameters):
@@ -235,19 +198,6 @@ def mode_shape_along(parameters, mode, points: int):
     from .strip import shape
 
     return shape(parameters, mode, points)
-
-
-def _solve_tank(args: argparse.Namespace, parameters: TankParameters):
-    from .solver import solve
-
-    if args.contour is not None:
-        return _solve_contour(args, parameters)
-    spectrum = solve(parameters, args.modes, n_max=args.n_max)
-    c = spectrum.certificate()
-    footer = (f"certificate: argument principle counted {c['counted']} roots, found {c['found']} ({_index_scope(spectrum)}, "
-              f"region |Re|,|Im| <= {spectrum.radius:g} rad/s less the corner "
-              f"{c['contour']['excluded_corner']:.3g} rad/s around 0)") + _index_range_line(spectrum, c)
-    return spectrum.modes, c, footer, {}
 
 
 def parse_target(text: str | None) -> complex:
@@ -262,59 +212,9 @@ def parse_target(text: str | None) -> complex:
     return value
 
 
-def _solve_fem(args: argparse.Namespace, parameters: TankParameters):
-    try:
-        from .fem.eigen import DEFAULT_RESOLUTION, solve_fem
-        from .fem.mesh import BEAMS
-    except ImportError as exc:
-        raise UsageError(f"--model fem needs scikit-fem: pip install 'beamgen[fem]' ({exc})") from None
-    resolution = DEFAULT_RESOLUTION if args.resolution is None else args.resolution
-    if not 4 <= resolution <= 512:
-        raise UsageError(f"--resolution must be in [4, 512] cells across the tank, got {resolution}")
-    shape = args.beam_shape or BEAMS[0]
-    if shape not in BEAMS:
-        raise UsageError(f"--beam-shape must be one of {', '.join(BEAMS)}, got {shape!r}")
-    target = parse_target(args.target)
-    result = solve_fem(parameters, args.modes, resolution, target, shape, count=not args.no_count)
-    count = result.count
-    tally = (f"the argument principle counted {count.counted} ({count.points} points, "
-             f"{'resolved' if count.resolved else 'UNRESOLVED'})" if count else "not counted (--no-count)")
-    footer = (f"fem: {result.unknowns} unknowns ({resolution} cells across, beam as a {shape}); in the disc "
-              f"|omega - {target:g}| < {result.radius:.4g} rad/s shift-invert Arnoldi found "
-              f"{count.found if count else 'the'} eigenvalues (the {len(result.modes)} listed and their mirrors), "
-              f"{tally}")
-    return result.modes, result.certificate(), footer, {"resolution": resolution, "beam_shape": shape}
-
-
-def _solve_strip(args: argparse.Namespace, parameters):
-    from .strip import ORDER_SHELL, solve_strip
-
-    if args.n_max is not None:
-        raise UsageError("--n-max applies to --model tank only")
-    modes = solve_strip(parameters, args.modes, extrapolate=args.extrapolate)
-    certified = [m for m in modes if m.order_certified]
-    certificate = {
-        "method": "fixed point Gamma = Gamma(Re omega), continued from the in-vacuo modes with adaptive steps; "
-                  "order: for each mode k the problem frozen at its Gamma has k - 1 zeros with Re > 0 below "
-                  f"(1 - {ORDER_SHELL:g}) |omega_k| and k below (1 + {ORDER_SHELL:g}) |omega_k| "
-                  "(argument principle on sector polygons)",
-        "contour": {"shape": "sector 0 <= arg(omega) < pi/4 of the last mode's frozen problem, per mode",
-                    "radius": (1 + ORDER_SHELL) * abs(modes[-1].omega)},
-        # zeros the last mode's frozen problem holds up to it, and the modes whose order is proven
-        "counted": modes[-1].counted,
-        "found": len(certified),
-        "orders_certified": [m.order for m in certified],
-    }
-    outside = [m.order for m in modes if not m.in_fit_range]
-    footer = (f"strip: argument principle counted {modes[-1].counted} zeros up to mode {modes[-1].order} of its frozen "
-              f"problem; {len(certified)} of {len(modes)} modes proven to be modes 1..{len(modes)} in order"
-              + (f"; modes {outside} lie outside Re in [1e-6, 1e4], Gamma extrapolated (--extrapolate)" if outside
-                 else ""))
-    return modes, certificate, footer, {}
-
-
 def run_sweep(args: argparse.Namespace) -> int:
-    from .grid import Vary, check_corners, plot, run, write_table
+    from .grid import Vary, check_corners, run
+    from .table import write_table
 
     if args.model not in ("tank", "strip"):
         raise UsageError(f"sweep supports --model tank or strip, got {args.model!r}")
@@ -329,6 +229,13 @@ def run_sweep(args: argparse.Namespace) -> int:
     if len(set(names)) != len(names):
         raise UsageError(f"--vary names a parameter twice: {', '.join(names)}")
     check_corners(base, ranges)
+    if args.plot is not None:
+        from .figures import check_plotting, sweep_figure
+
+        try:
+            check_plotting()
+        except ImportError as exc:
+            raise UsageError(f"--plot: {exc}") from None
     for out in (args.out, args.plot):
         if out is not None and not out.parent.exists():
             raise UsageError(f"cannot write {out}: folder {out.parent} does not exist")
@@ -342,9 +249,12 @@ def run_sweep(args: argparse.Namespace) -> int:
     with tqdm(total=total, unit="point", disable=args.quiet or not sys.stderr.isatty()) as bar:
         rows = run(args.model, base, ranges, args.modes, args.scheduler, args.workers, bar.update)
     if args.out:
-        write_table(rows, names, args.out)
+        write_table(rows, args.out)
     if args.plot:
-        plot(rows, names, args.plot)
+        fixed = {k: v for k, v in base.to_dict().items() if k not in names}
+        title = (f"beamgen sweep, model {args.model}; fixed: "
+                 + ", ".join(f"{k} = {v:g} {UNITS.get(k, ('',))[0]}" for k, v in fixed.items()))
+        sweep_figure(rows, names, args.plot, "\n".join(textwrap.wrap(title, 100)))
     tally = collections.Counter(r["status"] for r in rows if r["status"] != "ok")
     failures = ", ".join(f"{count} {status}" for status, count in sorted(tally.items())) or "none failed"
     print(f"sweep: {len(rows)} rows ({total} points x {args.modes} modes), {failures}"
@@ -390,7 +300,8 @@ def run_identify(args: argparse.Namespace) -> int:
 def print_table(modes, footer: str, paper_table: bool) -> None:
     from .paper import TABLE1_FEM, TABLE1_PRESENT
 
-    header = f"{'#':>3} {'n':>3} {'Re omega':>12} {'Im omega':>12} {'|omega|':>10} {'f (Hz)':>9} {'Q':>8} {'kind':>6} {'residual':>9}"
+    header = (f"{'#':>3} {'n':>3} {'Re omega':>12} {'Im omega':>12} {'|omega|':>10} {'f (Hz)':>9} {'Q':>8} "
+              f"{'kind':>6} {'residual':>9}")
     if paper_table:
         header += f" | {'Table 1 Present':>15} {'FEM':>7}"
     print(header)
@@ -409,7 +320,7 @@ def run_regenerate() -> int:
     try:
         from .codegen.regenerate import main as regenerate
     except ImportError as exc:
-        raise UsageError(f"regenerate needs SymPy and Jinja2 ({exc})") from None
+        raise UsageError(f"regenerate needs SymPy and Jinja2: pip install 'beamgen[derive]' ({exc})") from None
     return regenerate()
 
 

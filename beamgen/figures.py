@@ -1,5 +1,6 @@
-"""Figures of the paper's case: the viscosity sweep (Figures 3-4), mode shapes (Figure 2)
-and a streamline plot (Figures 5-8). Needs matplotlib (the `plot` extra)."""
+"""Every figure beamgen draws, and the only module that imports matplotlib (the `plot`
+extra): the figure of a sweep, and the paper's case (the viscosity sweep, Figures 3-4; mode
+shapes, Figure 2; streamlines, Figures 5-8)."""
 
 from __future__ import annotations
 
@@ -8,21 +9,96 @@ from pathlib import Path
 
 import numpy as np
 
+from .continuation import track, write_csv
 from .modes import mode_shape
-from .parameters import TankParameters
+from .parameters import UNITS, TankParameters
 from .solver import solve
-from .sweep import track, write_csv
 
 
 def _pyplot():
+    """matplotlib.pyplot on the Agg backend; ImportError naming the extra without it."""
     try:
         import matplotlib
 
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError as exc:
-        raise RuntimeError("figures need matplotlib: pip install 'beamgen[plot]'") from exc
+        raise ImportError(f"figures need matplotlib: pip install 'beamgen[plot]' ({exc})") from exc
     return plt
+
+
+def check_plotting() -> None:
+    """Raise ImportError now, before a long computation, if figures cannot be drawn."""
+    _pyplot()
+
+
+def _axis_label(name: str) -> str:
+    return f"{name} ({UNITS[name][0]})" if name in UNITS else name
+
+
+def sweep_panels(rows: list[dict]) -> list[tuple[list[dict], str, str]]:
+    """(rows, column, axis label) of each panel of a sweep figure that has points: frequency
+    and Q of the oscillating points (Q only where they decay: in vacuo it is infinite), and the
+    decay rate of the purely damped ones."""
+    size = {id(r): abs(complex(r["omega_re"], r["omega_im"])) for r in rows}
+    oscillating = [r for r in rows if r["omega_re"] > 1e-9 * size[id(r)]]
+    decaying = [r for r in oscillating if r["omega_im"] > 1e-12 * size[id(r)]]
+    damped = [r for r in rows if r["omega_re"] <= 1e-9 * size[id(r)]]
+    panels = [(oscillating, "frequency_hz", "frequency Re(omega)/2 pi (Hz)"),
+              (decaying, "quality_factor", "Q = Re(omega)/(2 Im(omega))"),
+              (damped, "omega_im", "decay rate Im(omega) (1/s), purely damped modes")]
+    return [panel for panel in panels if panel[0]] or panels[:1]
+
+
+def sweep_figure(rows: list[dict], names: list[str], path: Path, title: str) -> Path:
+    """The sweep's modes against its continuation axis (the last of ``names``): frequency
+    (Hz) and Q of the oscillating points (Q where they decay), the decay rate Im omega (1/s)
+    of the purely damped ones (omega = j s), one panel each; line style by mode, colour by the
+    other varied parameters (a labelled colour scale for one, numbered combinations for
+    several). Failed points are left out."""
+    plt = _pyplot()
+    from matplotlib import cm, colors
+
+    inner, outer = names[-1], names[:-1]
+    good = [r for r in rows if r["status"] == "ok"]
+    panels = sweep_panels(good)
+    combinations = sorted({tuple(r[n] for n in outer) for r in rows})
+    if len(outer) == 1:
+        values = [c[0] for c in combinations]
+        scale = colors.LogNorm if min(values) > 0 and max(values) > 10 * min(values) else colors.Normalize
+        norm, colour_label = scale(min(values), max(values) if max(values) > min(values) else min(values) + 1), \
+            _axis_label(outer[0])
+        colour_of = {c: cm.viridis(norm(c[0])) for c in combinations}
+    else:
+        norm = colors.Normalize(0, max(len(combinations) - 1, 1))
+        colour_label = "combination of " + ", ".join(outer) if outer else ""
+        colour_of = {c: cm.viridis(norm(i)) for i, c in enumerate(combinations)}
+    styles = ["-", "--", ":", "-."]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(6.4, 2.6 * len(panels) + 1.0), sharex=True, squeeze=False,
+                             layout="constrained")
+    modes = sorted({r["mode"] for r in rows})
+    for ax, (chosen, column, label) in zip(axes[:, 0], panels):
+        for combination in combinations:
+            for mode in modes:
+                mine = [r for r in chosen if r["mode"] == mode and tuple(r[n] for n in outer) == combination]
+                if mine:
+                    ax.plot([r[inner] for r in mine], [r[column] for r in mine], styles[(mode - 1) % 4],
+                            color=colour_of[combination], lw=1.2)
+        ax.set_ylabel(label, fontsize=8)
+        if all(r[inner] > 0 for r in rows) and max(r[inner] for r in rows) > 10 * min(r[inner] for r in rows):
+            ax.set_xscale("log")
+        if chosen and all(r[column] > 0 for r in chosen):
+            ax.set_yscale("log")
+    axes[-1, 0].set_xlabel(_axis_label(inner))
+    handles = [plt.Line2D([], [], color="k", ls=styles[(m - 1) % 4], label=f"mode {m}") for m in modes]
+    axes[0, 0].legend(handles=handles, fontsize=7)
+    if outer:
+        bar = fig.colorbar(cm.ScalarMappable(norm=norm, cmap="viridis"), ax=axes[:, 0].tolist())
+        bar.set_label(colour_label, fontsize=8)
+    fig.suptitle(title, fontsize=8)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
 
 
 def viscosity_figures(out: Path, parameters: TankParameters | None = None, points: int = 200) -> list[Path]:

@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import importlib.util
 import sys
-from functools import lru_cache
+from functools import cache
 from types import ModuleType
 
 from .paths import generated_dir
 
 
-@lru_cache(maxsize=None)
+@cache
 def load(name: str) -> ModuleType:
     """The generated module ``generated/<name>.py``, imported once."""
     path = generated_dir() / f"{name}.py"

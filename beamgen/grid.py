@@ -2,7 +2,7 @@
 
 A grid is the Cartesian product of the --vary ranges. The last one is the continuation axis:
 for every combination of the others the modes are solved at its first value (certified for
-the tank model) and continued along it (beamgen.sweep.track for the tank, beamgen.strip.track
+the tank model) and continued along it (beamgen.continuation.track for the tank, beamgen.strip.track
 for the strip model). A point where that fails is recorded with its status; the rest of the
 grid goes on.
 """
@@ -11,15 +11,14 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, replace
-from pathlib import Path
-from typing import Callable, Iterator
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from .parameters import BeamInFluid, ParameterError
-
-COLUMNS = ("mode", "omega_re", "omega_im", "frequency_hz", "quality_factor", "status")
+from .parameters import BeamInFluid, ParameterError, StripParameters, TankParameters
+from .table import mode_rows
 
 
 @dataclass(frozen=True)
@@ -30,7 +29,7 @@ class Vary:
     values: tuple[float, ...]
 
     @classmethod
-    def parse(cls, text: str, known: set[str]) -> "Vary":
+    def parse(cls, text: str, known: set[str]) -> Vary:
         name, sep, spec = text.partition("=")
         name = name.strip()
         parts = spec.split(":")
@@ -70,23 +69,9 @@ def outer_points(ranges: list[Vary]) -> Iterator[dict[str, float]]:
         yield {r.name: float(v) for r, v in zip(ranges[:-1], combination)}
 
 
-def _rows(point: dict[str, float], inner: Vary, omegas: np.ndarray, status: np.ndarray) -> list[dict]:
-    rows = []
-    for i, value in enumerate(inner.values):
-        for k in range(omegas.shape[1]):
-            w = omegas[i, k]
-            good = status[i, k] == "ok"
-            rows.append({**point, inner.name: float(value), "mode": k + 1,
-                         "omega_re": w.real if good else math.nan, "omega_im": w.imag if good else math.nan,
-                         "frequency_hz": w.real / (2 * math.pi) if good else math.nan,
-                         "quality_factor": w.real / (2 * w.imag) if good and w.imag != 0 else math.nan,
-                         "status": str(status[i, k])})
-    return rows
-
-
 def _tank_track(parameters, inner: Vary, modes: int) -> tuple[np.ndarray, np.ndarray]:
+    from .continuation import track
     from .solver import solve
-    from .sweep import track
 
     start = solve(parameters, modes).modes
     result = track(parameters, inner.name, inner.values, start)
@@ -109,61 +94,11 @@ def sweep_point(model: str, base: BeamInFluid, point: dict[str, float], inner: V
     try:
         parameters = replace(base, **point, **{inner.name: inner.values[0]})
         omegas, status = TRACKS[model](parameters, inner, modes)
-        return _rows(point, inner, omegas, status)
+        return mode_rows(point, inner.name, inner.values, omegas, status)
     except (ParameterError, ArithmeticError, RuntimeError, np.linalg.LinAlgError) as exc:
         empty = np.full((len(inner.values), modes), np.nan, dtype=complex)
         reason = str(exc).splitlines()[0][:120] if str(exc) else type(exc).__name__
-        return _rows(point, inner, empty, np.full(empty.shape, f"failed: {reason}"))
-
-
-def write_table(rows: list[dict], names: list[str], path: Path) -> None:
-    """CSV, or Parquet when the name ends in .parquet (needs pyarrow)."""
-    columns = names + list(COLUMNS)
-    if path.suffix == ".parquet":
-        try:
-            import pyarrow as pa
-            import pyarrow.parquet as pq
-        except ImportError:
-            raise ParameterError("--out *.parquet needs pyarrow (pip install pyarrow); or write .csv") from None
-        pq.write_table(pa.table({c: [r[c] for r in rows] for c in columns}), path)
-        return
-    import csv
-
-    with open(path, "w", newline="", encoding="utf-8") as handle:
-        out = csv.writer(handle)
-        out.writerow(columns)
-        for r in rows:
-            out.writerow(["" if isinstance(r[c], float) and math.isnan(r[c]) else
-                          (f"{r[c]:.10g}" if isinstance(r[c], float) else r[c]) for c in columns])
-
-
-def plot(rows: list[dict], names: list[str], path: Path) -> None:
-    """|omega| of every tracked mode against the continuation parameter, one line per outer
-    point and mode (log axes where the values are positive)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    inner, outer = names[-1], names[:-1]
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    keys = sorted({(tuple(r[n] for n in outer), r["mode"]) for r in rows})
-    for key in keys:
-        mine = [r for r in rows if (tuple(r[n] for n in outer), r["mode"]) == key]
-        x = np.array([r[inner] for r in mine])
-        y = np.abs(np.array([r["omega_re"] + 1j * r["omega_im"] for r in mine]))
-        label = f"mode {key[1]}" + "".join(f", {n}={v:g}" for n, v in zip(outer, key[0]))
-        ax.plot(x, y, label=label if len(keys) <= 12 else None)
-    if all(r[inner] > 0 for r in rows):
-        ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel(inner)
-    ax.set_ylabel("|omega| (rad/s)")
-    if len(keys) <= 12:
-        ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+        return mode_rows(point, inner.name, inner.values, empty, np.full(empty.shape, f"failed: {reason}"))
 
 
 def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler: str | None = None,
@@ -197,3 +132,50 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
     finally:
         if cluster is not None:
             cluster.close()
+
+
+def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: Mapping[str, ArrayLike],
+          modes: int = 3, scheduler: str | None = None, workers: int | None = None) -> list[dict]:
+    """The lowest ``modes`` modes tracked over a grid of parameters.
+
+    Parameters
+    ----------
+    parameters : TankParameters or StripParameters, optional
+        The fixed values (default: the paper's case in the model's parameter class).
+    model : {"tank", "strip"}
+        The tank model's roots are continued by Newton on D/D' with a secant predictor, the
+        strip model's fixed points likewise; every step is certified by a disk count (and, for
+        the strip model, by its order certificate).
+    vary : mapping of parameter name to values
+        The grid is their product; the last one is the continuation axis.
+    modes : int
+        Modes tracked from the first value of the continuation axis.
+    scheduler, workers
+        None (in this process), "local" (a Dask LocalCluster of ``workers`` processes) or a
+        running scheduler's "tcp://host:port".
+
+    Returns
+    -------
+    list of dict
+        One row per point and mode, in grid order: the varied parameters, ``mode``,
+        ``omega_re``, ``omega_im``, ``frequency_hz``, ``quality_factor`` and ``status``
+        (``ok``, ``no-convergence``, ``uncertified``, ``out-of-order``, ``outside-fit`` or
+        ``failed: <reason>``).
+    """
+    if model not in TRACKS:
+        raise ParameterError(f"sweep: model must be one of {', '.join(TRACKS)}, got {model!r}")
+    kind = StripParameters if model == "strip" else TankParameters
+    base = kind() if parameters is None else parameters
+    known = set(base.to_dict())
+    ranges = []
+    for name, values in vary.items():
+        if name not in known:
+            raise ParameterError(f"sweep: unknown parameter {name!r}; known: {', '.join(sorted(known))}")
+        values = tuple(float(v) for v in np.atleast_1d(values))
+        if not values or not all(math.isfinite(v) for v in values):
+            raise ParameterError(f"sweep: {name} needs one or more finite values")
+        ranges.append(Vary(name, values))
+    if not ranges:
+        raise ParameterError("sweep: vary at least one parameter")
+    check_corners(base, ranges)
+    return run(model, base, ranges, modes, scheduler, workers)

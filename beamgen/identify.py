@@ -16,10 +16,9 @@ import math
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.optimize import least_squares
 
-from .parameters import ParameterError
 from .hydrodynamic import REYNOLDS_RANGE, reynolds
+from .parameters import ParameterError
 from .strip import StripModel, StripParameters, fixed_point, from_vacuum
 
 # Default standard deviations when a resonance gives none: relative, of f and of Q.
@@ -41,7 +40,7 @@ class Resonance:
     sigma_q: float
 
     @classmethod
-    def parse(cls, text: str) -> "Resonance":
+    def parse(cls, text: str) -> Resonance:
         """MODE:FREQUENCY_HZ:Q or MODE:FREQUENCY_HZ:Q:SIGMA_F:SIGMA_Q."""
         parts = text.split(":")
         if len(parts) not in (3, 5):
@@ -104,6 +103,8 @@ class _Forward:
 
 def identify(beam: StripParameters, resonances: list[Resonance]) -> Identification:
     """rho_fluid and viscosity with intervals; ParameterError where the data cannot fix both."""
+    from scipy.optimize import least_squares  # here: importing it costs a second, and only this needs it
+
     if not resonances:
         raise ParameterError("identify needs at least one --resonance")
     if beam.immersion == 0:

@@ -19,14 +19,14 @@ under the free surface), g = e^{(1+r)h} (r - 1) B(r)/(4 r) with
     B(r) = -(r - 1)^2 - 2 r e^{-D} + (1 + r^2) e^{-r D}.
 
 In |w| < 0.98, B has no zeros but r = 1 (omega = 0, a double zero of g) and, for D >= 2,
-one real r < 1 (benchmarks/n_max_study.py counts them for D from 0.5 to 1000): the *surface
+one real r < 1 (studies/n_max_study.py counts them for D from 0.5 to 1000): the *surface
 root*, a purely damped mode with decay rate s = nu beta^2 (1 - r^2) ~ 4 nu beta^2 D e^{-D}
 for large D. In this limit every other root lies at |omega| >= 0.98 nu beta^2 (the *regular*
 roots).
 
 A loaded index (cos(beta x0) != 0) adds the beam's coupling,
 D(omega; n) = sin(beta x0) X + cos(beta x0) Y. Its surface root moves with c = cot(beta x0):
-measured, below the unloaded one for c < 0 and above it for c > 0 (README, n_max).
+measured, below the unloaded one for c < 0 and above it for c > 0 (docs/certification.md, n_max).
 
 Hence the default range (solver.default_n_max): n up to the largest n with
 0.4 nu beta_n^2 <= R (the regular roots, a factor 2.4 to spare), and up to the largest n
@@ -178,7 +178,7 @@ def index_range_basis(parameters: TankParameters, given: bool) -> str:
     return "counted+margin"
 
 
-# |c| nu beta^2 / R below which a loaded index may hold a root (README, n_max). The smallest
+# |c| nu beta^2 / R below which a loaded index may hold a root (docs/certification.md, n_max). The smallest
 # measured |omega|/(c nu beta^2) of such a root is 0.035 (n = 20, immersed 3 mm, c = 0.5;
 # `n_max_study.py --slopes`), so the factor needs to be above 29; 60 leaves 2.1 to spare.
 # (It was 10, which missed the root 32.67j of n = 30, c = 0.19, in a region of reach

@@ -10,7 +10,7 @@ of (23)-(27) anywhere in the tank. Kinetic energies, per cycle amplitude:
 
 ``beam_energy_share`` = beam/(beam + fluid). (In the paper's mean-matching model the fluid in
 the whole tank is driven by the beam's mean velocity, so even the in-vacuo-like mode at
-633 rad/s of odd n has a small beam share; see the README.)
+633 rad/s of odd n has a small beam share; see docs/certification.md, "Kind".)
 """
 
 from __future__ import annotations
@@ -80,6 +80,7 @@ def mode_shape(parameters: TankParameters, omega: complex, n: int | None, points
     psi, vx, vy = field[..., 0], field[..., 1], field[..., 2]
     beam_energy = 0.5 * p.rho_beam * p.width * p.thickness * abs(omega) ** 2 * np.trapezoid(np.abs(u) ** 2, y)
     speed2 = np.abs(vx) ** 2 + np.abs(vy) ** 2
-    fluid_energy = 0.5 * p.rho_fluid * p.effective_load_width * np.trapezoid(np.trapezoid(speed2, x_grid, axis=1), y_grid)
+    across = np.trapezoid(speed2, x_grid, axis=1)
+    fluid_energy = 0.5 * p.rho_fluid * p.effective_load_width * np.trapezoid(across, y_grid)
     share = float(beam_energy / (beam_energy + fluid_energy)) if n is not None else 1.0
     return ModeShape(y, u, x_grid, y_grid, psi, vx, vy, share)

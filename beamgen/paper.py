@@ -10,7 +10,7 @@ TABLE1_PRESENT = (4.90, 18.18, 20.26, 21.11, 24.68, 30.48, 31.59, 39.24, 44.68, 
 TABLE1_FEM = (4.86, 17.91, 20.01, 20.86, 24.50, 30.20, 31.44, 38.91, 44.51, 47.31, 49.72, 54.02,
               55.33, 61.25, 61.36, 64.15, 66.72, 72.99, 79.21, 79.42, 85.41, 87.09, 90.85, 97.10)
 
-# The errata found in the paper's equations (README "Errata of the paper"), each with the test
+# The errata found in the paper's equations (docs/paper_review.md, "Errata of the paper"), each with the test
 # that shows it.
 ERRATA = (
     ("Units of the load", "sigma_xx (Pa) is used as a load per unit length; beamgen writes load_width * "

@@ -6,8 +6,11 @@ Names follow the project-wide contract (CLI ``--set NAME=VALUE``, TOML, Python A
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass, fields, replace
-from typing import Any, ClassVar, Mapping
+from typing import Any, ClassVar
+
+from .cantilever import angular_frequency
 
 
 class ParameterError(ValueError):
@@ -63,7 +66,7 @@ class BeamInFluid:
                 raise ParameterError(f"{name} must be > 0 {UNITS[name][0]}, got {getattr(self, name)}")
 
     @classmethod
-    def from_mapping(cls, values: Mapping[str, Any], base: "BeamInFluid | None" = None):
+    def from_mapping(cls, values: Mapping[str, Any], base: BeamInFluid | None = None):
         """Override ``base`` (default: the paper's case) with ``values``; names are checked."""
         known = {f.name for f in fields(cls)}
         unknown = sorted(set(values) - known)
@@ -112,3 +115,32 @@ class TankParameters(BeamInFluid):
         d = asdict(self)
         d["load_width"] = self.effective_load_width
         return d
+
+
+@dataclass(frozen=True)
+class StripParameters(BeamInFluid):
+    """Parameters of the strip model (SI): the shared ones, no tank. rho_fluid = 0 is allowed
+    (no fluid); immersion runs from 0 to the whole length."""
+
+    POSITIVE: ClassVar[tuple[str, ...]] = ("E", "rho_beam", "width", "thickness", "length", "viscosity")
+    MODEL: ClassVar[str] = " for the strip model (open fluid, no tank)"
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.rho_fluid < 0:
+            raise ParameterError(f"rho_fluid must be >= 0 kg/m^3, got {self.rho_fluid}")
+        if not 0 <= self.immersion <= self.length:
+            raise ParameterError(f"immersion must be in [0, length] = [0, {self.length}] m, got {self.immersion}")
+
+    @property
+    def loaded(self) -> bool:
+        return self.rho_fluid > 0 and self.immersion > 0
+
+    @property
+    def added_mass_ratio(self) -> float:
+        """T = pi rho_fluid b/(4 rho_beam h): the wetted mass per length is the beam's times
+        1 + T Gamma (Sader 1998, Eq. 9)."""
+        return math.pi * self.rho_fluid * self.width / (4 * self.rho_beam * self.thickness)
+
+    def vacuum_frequency(self, k: int) -> float:
+        return angular_frequency(k, self.E, self.width, self.thickness, self.rho_beam, self.length)

@@ -66,7 +66,7 @@ def reproduce(out: Path, resolution: int = 64) -> list[Path]:
         "## Table 1", "", markdown,
         "The finite-element reference reproduces the paper's COMSOL column (beam as a cut) and its Present "
         "column (beam as a slot of its thickness); the analytic model derived from the paper's equations "
-        "reproduces neither (see the README for why).", "",
+        "reproduces neither (docs/paper_review.md says why).", "",
         "## Figures", "",
         "Figures 3 and 4: the analytic model's 10 lowest modes continued over viscosity 0.01-2 Pa s "
         "(`viscosity_sweep.csv`); they are purely damped, so |omega| is a decay rate.", "",

@@ -11,14 +11,13 @@ principle like the coupled model's (beamgen.roots), per n, in the square
 
 from __future__ import annotations
 
-import mpmath
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .generated_modules import load
-from .parameters import TankParameters
-from .roots import Box, ContourError, find_roots
 from .index_range import regular_n_max
+from .parameters import TankParameters
+from .roots import Box, ContourError, find_roots, verified_residual
 from .solver import EMPTY_INDICES_TO_STOP, Mode
 from .tank_model import TankModel
 
@@ -36,15 +35,16 @@ class RigidTank:
         return self.model.log_derivative_rigid_tank(z, self.n) - 2 / np.asarray(z, dtype=complex)
 
 
-def verified_residual(parameters: TankParameters, omega: complex, n: int, digits: int = 30) -> float:
-    """|f/(omega f')| at ``digits`` digits (mpmath twin), as for the coupled model."""
+def rigid_residual(parameters: TankParameters, omega: complex, n: int, digits: int = 30) -> float:
+    """roots.verified_residual of the rigid tank's f = det/omega^2, by the mpmath twin."""
     twin = load("tank_mp")
     arguments = parameters.as_arguments()
-    with mpmath.workdps(digits):
-        z = mpmath.mpc(omega)
-        dlog = (twin.rigid_tank_determinant_domega(z, n, *arguments) / twin.rigid_tank_determinant(z, n, *arguments)
+
+    def log_derivative(z):
+        return (twin.rigid_tank_determinant_domega(z, n, *arguments) / twin.rigid_tank_determinant(z, n, *arguments)
                 + twin.rigid_tank_log_scale_domega(z, n, *arguments) - 2 / z)
-        return float(1 / abs(z * dlog))
+
+    return verified_residual(log_derivative, omega, digits)
 
 
 def modes(parameters: TankParameters, radius: float) -> tuple[list[Mode], int, int]:
@@ -68,5 +68,5 @@ def modes(parameters: TankParameters, radius: float) -> tuple[list[Mode], int, i
         for root in search.roots:
             if root.real >= -1e-9 * abs(root):
                 root = complex(0.0, root.imag) if abs(root.real) <= 1e-9 * abs(root) else root
-                found.append(Mode(root, n, verified_residual(parameters, root, n), "fluid"))
+                found.append(Mode(root, n, rigid_residual(parameters, root, n), "fluid"))
     return sorted(found, key=lambda m: abs(m.omega)), counted, total

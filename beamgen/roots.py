@@ -15,6 +15,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Protocol
 
+import mpmath
 import numpy as np
 from numpy.typing import NDArray
 
@@ -60,7 +61,7 @@ class Box:
     def size(self) -> float:
         return max(self.x1 - self.x0, self.y1 - self.y0)
 
-    def split(self) -> list["Box"]:
+    def split(self) -> list[Box]:
         # Off-centre cuts, so that symmetric roots (on the imaginary axis) are not cut through.
         xm = self.x0 + 0.5123 * (self.x1 - self.x0)
         ym = self.y0 + 0.4871 * (self.y1 - self.y0)
@@ -266,3 +267,16 @@ def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, d
     return result
 
 
+def trace_of_solve(M, dM, size: int):
+    """tr(M^-1 dM) of the leading ``size`` x ``size`` blocks, in mpmath: (log det M)'."""
+    product = mpmath.inverse(M[:size, :size]) * dM[:size, :size]
+    return sum(product[i, i] for i in range(size))
+
+
+def verified_residual(log_derivative: Callable, omega: complex, digits: int = 30) -> float:
+    """|f/(omega f')| at the root ``omega``, with f'/f = ``log_derivative(z)`` evaluated at
+    ``digits`` digits (an mpmath twin): the relative Newton correction still due, an estimate
+    of the root's relative error that does not depend on how f is scaled."""
+    with mpmath.workdps(digits):
+        z = mpmath.mpc(omega)
+        return float(1 / abs(z * log_derivative(z)))

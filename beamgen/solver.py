@@ -16,7 +16,7 @@ an index whose beam sits on a node line also has one purely damped surface root 
 (beamgen.index_range gives both, and why). The default n_max covers n up to the largest n
 with 0.4 nu beta_n^2 <= R and every n whose surface root is at least half the excluded
 corner; the search then goes on until three consecutive indices hold no root. Loaded indices
-can hold further roots this does not bound (README, n_max), so every loaded index beyond,
+can hold further roots this does not bound (docs/certification.md, n_max), so every loaded index beyond,
 up to index_range.tail_end, and the near-node indices beyond that are then counted too, all in one batch
 (search_tail); an index whose count is not zero is searched. ``n_max`` can be given
 explicitly, and is then searched as given.
@@ -27,15 +27,21 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-import mpmath
 import numpy as np
 
 from .cantilever import angular_frequency, frequencies_beyond
 from .generated_modules import load
-from .index_range import (INDEX_CAP, index_range_basis, near_node_indices, regular_n_max, surface_n_max, tail_end,
-                          unloaded)
+from .index_range import (
+    INDEX_CAP,
+    index_range_basis,
+    near_node_indices,
+    regular_n_max,
+    surface_n_max,
+    tail_end,
+    unloaded,
+)
 from .parameters import TankParameters
-from .roots import Box, ContourError, find_roots, winding_numbers
+from .roots import Box, ContourError, find_roots, trace_of_solve, verified_residual, winding_numbers
 from .tank_model import TankModel
 
 
@@ -127,21 +133,19 @@ class _Characteristic:
         return self.model.log_characteristic_and_derivative(z, self.n)
 
 
-def verified_residual(parameters: TankParameters, omega: complex, n: int | None, digits: int = 30) -> float:
-    """|D/(omega D')| at the root, evaluated by the mpmath twin at ``digits`` digits: the
-    relative size of the Newton correction still due, i.e. an estimate of the root's
-    relative error that does not depend on how D is scaled."""
-    mp_module = load("tank_mp")
+def tank_residual(parameters: TankParameters, omega: complex, n: int | None, digits: int = 30) -> float:
+    """roots.verified_residual of D(omega; n) (M9 with its log_scale; in vacuo the beam
+    block M8), by the mpmath twin."""
+    twin = load("tank_mp")
     arguments = parameters.as_arguments()
-    size = 8 if n is None else 9
-    with mpmath.workdps(digits):
-        z = mpmath.mpc(omega)
-        M = mp_module.augmented_matrix(z, n or 1, *arguments)[:size, :size]
-        dM = mp_module.augmented_matrix_domega(z, n or 1, *arguments)[:size, :size]
-        product = mpmath.inverse(M) * dM
-        scale = mp_module.paper_log_scale_domega if n is None else mp_module.log_scale_domega
-        dlog = sum(product[i, i] for i in range(size)) + scale(z, n or 1, *arguments)
-        return float(1 / abs(z * dlog))
+    size, scale = (8, twin.paper_log_scale_domega) if n is None else (9, twin.log_scale_domega)
+
+    def log_derivative(z):
+        return (trace_of_solve(twin.augmented_matrix(z, n or 1, *arguments),
+                               twin.augmented_matrix_domega(z, n or 1, *arguments), size)
+                + scale(z, n or 1, *arguments))
+
+    return verified_residual(log_derivative, omega, digits)
 
 
 # The screening counts (search_box, search_tail) evaluate points in float64 up to these
@@ -175,7 +179,8 @@ def _quasi_static_somewhere(model: TankModel, box: Box, n: int) -> bool:
     return bool(model.quasi_static(nearest, n))
 
 
-def search_box(parameters: TankParameters, box: Box, n: int | None, model: TankModel | None = None) -> tuple[list[Mode], int, int]:
+def search_box(parameters: TankParameters, box: Box, n: int | None,
+               model: TankModel | None = None) -> tuple[list[Mode], int, int]:
     """Every root of D(.; n) in ``box`` (user-given contour): modes with Re >= 0, counted, found.
     A box with quasi-static points that a screening count finds empty (:func:`screen`) is
     settled by that count."""
@@ -200,7 +205,7 @@ def search_box(parameters: TankParameters, box: Box, n: int | None, model: TankM
             root = complex(0.0, root.imag)  # purely damped: on the axis by symmetry
         if abs(root.imag) <= 1e-12 * abs(root):
             root = complex(root.real, 0.0)  # undamped (in vacuo): on the real axis
-        modes.append(Mode(root, n, verified_residual(parameters, root, n)))
+        modes.append(Mode(root, n, tank_residual(parameters, root, n)))
     return modes, result.counted, result.found
 
 
@@ -376,7 +381,7 @@ def solve(parameters: TankParameters, modes: int = 24, n_max: int | None = None,
         spectrum = search(parameters, R, n_max, tail=False, previous=spectrum)
         inside = [m for m in spectrum.modes if abs(m.omega) <= R]
         if radius is not None or len(inside) >= modes:
-            from .sweep import classify
+            from .continuation import classify
 
             spectrum = search_tail(spectrum)
             inside = [m for m in spectrum.modes if abs(m.omega) <= R]

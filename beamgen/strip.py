@@ -16,54 +16,22 @@ resonance of the frequency response (checked against :func:`frequency_response`)
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import ClassVar
 
-import mpmath
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .cantilever import angular_frequency
+from .continuation import step_counts, step_status
 from .generated_modules import load
 from .hydrodynamic import REYNOLDS_RANGE, hydrodynamic_function, reynolds
 from .modes import null_vector
-from .parameters import BeamInFluid, ParameterError
-from .roots import Box, ContourError, find_roots, winding_number
+from .parameters import ParameterError, StripParameters
+from .roots import Box, ContourError, find_roots, trace_of_solve, verified_residual, winding_number
 from .solver import Mode
-from .sweep import step_counts, step_status
 from .tank_model import _trace_solve
 
 
 class FitRangeError(ParameterError):
     """A mode's Reynolds number lies outside the range where Sader's Gamma was fitted."""
-
-
-@dataclass(frozen=True)
-class StripParameters(BeamInFluid):
-    """Parameters of the strip model (SI): the shared ones, no tank. rho_fluid = 0 is allowed
-    (no fluid); immersion runs from 0 to the whole length."""
-
-    POSITIVE: ClassVar[tuple[str, ...]] = ("E", "rho_beam", "width", "thickness", "length", "viscosity")
-    MODEL: ClassVar[str] = " for the strip model (open fluid, no tank)"
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        if self.rho_fluid < 0:
-            raise ParameterError(f"rho_fluid must be >= 0 kg/m^3, got {self.rho_fluid}")
-        if not 0 <= self.immersion <= self.length:
-            raise ParameterError(f"immersion must be in [0, length] = [0, {self.length}] m, got {self.immersion}")
-
-    @property
-    def loaded(self) -> bool:
-        return self.rho_fluid > 0 and self.immersion > 0
-
-    @property
-    def added_mass_ratio(self) -> float:
-        """T = pi rho_fluid b/(4 rho_beam h): the wetted mass per length is the beam's times
-        1 + T Gamma (Sader 1998, Eq. 9)."""
-        return np.pi * self.rho_fluid * self.width / (4 * self.rho_beam * self.thickness)
-
-    def vacuum_frequency(self, k: int) -> float:
-        return angular_frequency(k, self.E, self.width, self.thickness, self.rho_beam, self.length)
 
 
 @dataclass(frozen=True)
@@ -102,7 +70,8 @@ class StripModel:
         p = self.parameters
         hydro = np.asarray(hydro, dtype=complex)
         # [()] turns a 0-d array into a scalar (the mpmath twin takes scalars only)
-        return (p.E, p.rho_beam, p.width, p.thickness, p.length, p.rho_fluid, p.immersion, hydro.real[()], hydro.imag[()])
+        return (p.E, p.rho_beam, p.width, p.thickness, p.length, p.rho_fluid, p.immersion,
+                hydro.real[()], hydro.imag[()])
 
     def gamma(self, omega_real: ArrayLike) -> NDArray[np.complex128]:
         """Gamma at real angular frequencies; 0 when nothing is wetted or there is no fluid."""
@@ -227,7 +196,7 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
     advanced together from a linear predictor in the parameter (in its logarithm where the
     values are positive); ``starts``: the modes at values[0], if known (else :func:`mode`).
     Where the batched step fails, each mode is tried alone. Each step is certified twice:
-    the disk around the new root, as in sweep.step_counts, holds exactly one zero of the
+    the disk around the new root, as in continuation.step_counts, holds exactly one zero of the
     problem frozen at the root's Gamma, and that problem's order certificate
     (:func:`order_counts`) proves the root to be of the tracked order, so a mode never
     takes a neighbour's place. A mode that fails is NaN on that row (its status says why)
@@ -277,7 +246,7 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
 def _disk_counts(model: StripModel, guess: NDArray[np.complex128], root: NDArray[np.complex128],
                  scale: float = 1.0) -> NDArray[np.int64]:
     """Zeros of the problem frozen at each root's Gamma (times ``scale``) in the step's disk
-    (sweep.step_counts)."""
+    (continuation.step_counts)."""
     hydro = scale * model.gamma(root.real)
     return step_counts(lambda z, rows: model.log_f(z, hydro[rows, None]),
                        lambda z, rows: model.log_derivative(z, hydro[rows, None]), guess, root)
@@ -326,15 +295,15 @@ class _Batch(StripModel):
         return hydrodynamic_function(np.abs(omega_real), p.rho_fluid, self.viscosities, p.width)
 
 
-def verified_residual(model: StripModel, omega: complex, hydro: complex, digits: int = 30) -> float:
-    """|D/(omega D')| of the frozen problem at ``digits`` digits."""
+def strip_residual(model: StripModel, omega: complex, hydro: complex, digits: int = 30) -> float:
+    """roots.verified_residual of the problem frozen at ``hydro``, by the mpmath twin."""
     twin = load("strip_mp")
     args = model._arguments(hydro)
-    with mpmath.workdps(digits):
-        z = mpmath.mpc(omega)
-        product = mpmath.inverse(twin.matrix(z, *args)) * twin.matrix_domega(z, *args)
-        dlog = sum(product[i, i] for i in range(8)) + twin.log_scale_domega(z, *args)
-        return float(1 / abs(z * dlog))
+
+    def log_derivative(z):
+        return trace_of_solve(twin.matrix(z, *args), twin.matrix_domega(z, *args), 8) + twin.log_scale_domega(z, *args)
+
+    return verified_residual(log_derivative, omega, digits)
 
 
 # Continuation in the load scale c (0 -> 1) from the in-vacuo mode, in equal steps of
@@ -487,7 +456,7 @@ def mode(parameters: StripParameters, k: int, model: StripModel | None = None) -
         omega, hydro = kth_fixed_point(model, k, omega)
         order = order_counts(model, omega, hydro)
     re = float(reynolds(abs(omega.real), parameters.rho_fluid, parameters.viscosity, parameters.width))
-    return StripMode(omega, None, verified_residual(model, omega, hydro), "beam", k, hydro,
+    return StripMode(omega, None, strip_residual(model, omega, hydro), "beam", k, hydro,
                      re if parameters.loaded else 0.0, order.within, order.below)
 
 
@@ -527,7 +496,8 @@ def frequency_response(parameters: StripParameters, omegas: ArrayLike) -> NDArra
     return np.sum(module.wet_row(w, 0.0, *args) * x, axis=-1)
 
 
-def shape(parameters: StripParameters, found: StripMode, points: int = 201) -> tuple[NDArray[np.float64], NDArray[np.complex128]]:
+def shape(parameters: StripParameters, found: StripMode,
+          points: int = 201) -> tuple[NDArray[np.float64], NDArray[np.complex128]]:
     """The mode shape: distance from the tip (m) and u there, from the frozen matrix's null
     vector, scaled so that the tip deflection is 1."""
     model = StripModel(parameters)

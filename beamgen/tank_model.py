@@ -19,7 +19,6 @@ from numpy.typing import ArrayLike, NDArray
 from .generated_modules import load
 from .parameters import TankParameters
 
-
 # The generated functions that have a quasi-static form (beamgen.derive.quasi_static).
 QUASI_STATIC_FORMS = {"augmented_matrix": "augmented_matrix_quasi_static",
                       "augmented_matrix_domega": "augmented_matrix_quasi_static_domega"}

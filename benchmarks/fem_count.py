@@ -3,7 +3,7 @@
     python benchmarks/fem_count.py [LEVEL ...]      (default levels 16 32)
 
 For each mesh level and case, solve_fem without the count and with it, best of two runs
-each, on the paper's case. Writes docs/fem_count.md.
+each, on the paper's case. Writes docs/fem_count.md, keeping the rows of levels not rerun.
 """
 
 from __future__ import annotations
@@ -30,9 +30,18 @@ def best_time(run, repeat: int = 2):
     return best, result
 
 
+def kept_rows(path: Path, levels: list[int]) -> list[str]:
+    """The table rows already in ``path`` for other levels (a level is the row's first cell)."""
+    if not path.exists():
+        return []
+    rows = [line for line in path.read_text(encoding="utf-8").splitlines() if line.startswith("| ")]
+    return [r for r in rows if r.split("|")[1].strip().isdigit() and int(r.split("|")[1]) not in levels]
+
+
 def main(levels: list[int]) -> None:
     p = TankParameters()
-    rows = []
+    out = ROOT / "docs" / "fem_count.md"
+    rows = kept_rows(out, levels)
     for level in levels:
         for target, modes in CASES:
             plain, _ = best_time(lambda: solve_fem(p, modes, level, target, count=False))
@@ -43,15 +52,17 @@ def main(levels: list[int]) -> None:
                         f"{plain:.2f} | {counted:.2f} | {counted / plain:.2f} |")
             print(rows[-1], flush=True)
     text = ["# The finite-element count: what it costs", "",
-            "Written by `python benchmarks/fem_count.py " + " ".join(map(str, levels)) + "` (run by `make bench`).",
+            "Written by `python benchmarks/fem_count.py [LEVEL ...]` (`make bench` runs levels 16 and 32;",
+            "each run replaces the rows of its levels).",
             "The paper's case; times are the best of two runs on one machine, so only their ratio carries over.",
             "`solve` is `solve_fem(..., count=False)` (`--no-count`), `solve + count` the default. Points and",
             "factorisations are those of the count that was kept (a first try on at most 8 points, then ARPACK",
             "asked for four times as many eigenvalues and up to 32 points).", "",
             "| cells | unknowns | target (rad/s) | modes | disc radius (rad/s) | counted | found | resolved | points "
             "| LUs | solve (s) | solve + count (s) | ratio |",
-            "|---|---|---|---|---|---|---|---|---|---|---|---|---|", *rows, ""]
-    (ROOT / "docs" / "fem_count.md").write_text("\n".join(text), encoding="utf-8")
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+            *sorted(rows, key=lambda r: int(r.split("|")[1])), ""]
+    out.write_text("\n".join(text), encoding="utf-8")
 
 
 if __name__ == "__main__":

@@ -117,14 +117,16 @@ def main(levels: list[int]) -> int:
               "|---|---|---|---|---|---|---|---|"]
     for i in range(MODES):
         c, s_ = cut["limit"][i], slot["limit"][i]
-        lines.append(f"| {i + 1} | {ours[i]:.2f} ({analytic.modes[i].n}) | {c:.3f} | {s_:.3f} | {TABLE1_PRESENT[i]:.2f} "
+        lines.append(f"| {i + 1} | {ours[i]:.2f} ({analytic.modes[i].n}) | {c:.3f} | {s_:.3f} "
+                     f"| {TABLE1_PRESENT[i]:.2f} "
                      f"| {TABLE1_FEM[i]:.2f} | {100 * (c / TABLE1_FEM[i] - 1):+.2f}% "
                      f"| {100 * (s_ / TABLE1_PRESENT[i] - 1):+.2f}% |")
     worst_cut = max(abs(cut["limit"][i] / TABLE1_FEM[i] - 1) for i in range(MODES))
     worst_slot = max(abs(slot["limit"][i] / TABLE1_PRESENT[i] - 1) for i in range(MODES))
     lines += ["", f"Largest |cut - COMSOL|: {100 * worst_cut:.2f}%; largest |slot - Present|: {100 * worst_slot:.2f}%.",
               "", "## Beam-dominated modes (beam as a cut)", "",
-              "| k | in vacuo (rad/s) | " + " | ".join(f"N = {N}" for N in beam_levels) + " | f (Hz) | Q | beam share |",
+              "| k | in vacuo (rad/s) | " + " | ".join(f"N = {N}" for N in beam_levels)
+              + " | f (Hz) | Q | beam share |",
               "|---|---|" + "---|" * (len(beam_levels) + 3)]
     for k in range(2):
         last = beams[beam_levels[-1]][k]

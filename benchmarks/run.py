@@ -124,8 +124,8 @@ def bench_roots() -> list[tuple[str, float]]:
 def bench_sweep() -> list[tuple[str, float]]:
     """Figures 3-4 workload: 10 modes continued over 200 log-spaced viscosities, 0.01-2 Pa s.
     Its target is absolute (under 5 s on these 2-core machines), so seconds are printed."""
+    from beamgen.continuation import track
     from beamgen.solver import solve
-    from beamgen.sweep import track
 
     start = TankParameters(viscosity=0.01)
     modes = solve(start, 10).modes

@@ -5,10 +5,10 @@ from __future__ import annotations
 import mpmath
 import pytest
 import sympy as sp
+from conftest import SEEDS, close, evaluate, random_point
 
 from beamgen.derive import symbols as s
 from beamgen.derive import tank
-from conftest import SEEDS, close, evaluate, random_point
 
 b_, d_, a2, lam = tank.beta, s.delta, tank.alpha2, tank.lam
 y, Om4 = s.y, s.Omega**4

@@ -66,7 +66,7 @@ def test_regeneration_uses_the_pinned_sympy():
 
 def test_printer_is_strict():
     """An expression the NumPy printer cannot express is an error, not silent Python code."""
-    with pytest.raises(Exception):
+    with pytest.raises(NotImplementedError):  # SymPy's PrintMethodNotImplementedError
         GeneratedNumPyPrinter().doprint(sp.Function("unknown_f")(sp.Symbol("x")))
 
 

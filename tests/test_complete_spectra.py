@@ -37,7 +37,8 @@ def test_the_corner_does_not_grow_with_the_radius(paper_24_and_60):
     small, large = paper_24_and_60
     assert small.radius < large.radius
     corner = excluded_corner(TankParameters())
-    assert small.certificate()["contour"]["excluded_corner"] == large.certificate()["contour"]["excluded_corner"] == corner
+    corners = [spectrum.certificate()["contour"]["excluded_corner"] for spectrum in (small, large)]
+    assert corners == [corner, corner]
     stiffness_per_mass = 200e9 * 1.27e-4**2 / (12 * 9450)  # EI/(rho S) of the paper's beam
     assert abs(corner / ((0.03 / 1.02e-2) ** 2 * stiffness_per_mass**0.5) - 1) < 1e-12
 

@@ -6,11 +6,11 @@ import mpmath
 import numpy as np
 import pytest
 import sympy as sp
+from conftest import close, evaluate, random_point
 
 from beamgen import TankModel, TankParameters
 from beamgen.derive import symbols as s
 from beamgen.derive import tank
-from conftest import close, evaluate, random_point
 
 PAPER = TankParameters()
 

@@ -35,3 +35,33 @@ def test_reproduce_writes_every_comparison(tmp_path):
         assert (out / name).stat().st_size > 0
     report = (out / "report.md").read_text()
     assert all(title in report for title, _, _ in ERRATA)
+
+
+def _row(omega: complex, mode: int = 1) -> dict:
+    q = omega.real / (2 * omega.imag) if omega.imag else float("inf")
+    return {"mode": mode, "omega_re": omega.real, "omega_im": omega.imag, "frequency_hz": omega.real / 6.283,
+            "quality_factor": q, "status": "ok"}
+
+
+def test_sweep_panels_by_kind_of_mode():
+    """Oscillating modes get frequency and Q panels (no Q point in vacuo), purely damped ones
+    a decay-rate panel."""
+    from beamgen.figures import sweep_panels
+
+    strip = [_row(633.3 + 0j), _row(262.0 + 47.6j), _row(2881.5 + 125.3j, 2)]
+    labels = [label for _, _, label in sweep_panels(strip)]
+    assert labels == ["frequency Re(omega)/2 pi (Hz)", "Q = Re(omega)/(2 Im(omega))"]
+    assert len(sweep_panels(strip)[1][0]) == 2
+    tank = [_row(2.82j), _row(4.13j, 2)]
+    assert [column for _, column, _ in sweep_panels(tank)] == ["omega_im"]
+    assert len(sweep_panels(strip + tank)) == 3
+
+
+def test_sweep_plot_through_the_cli(tmp_path, capsys):
+    """--plot draws the two-panel figure with the other varied parameter as a colour scale."""
+    from beamgen.cli import main
+
+    path = tmp_path / "grid.png"
+    code = main(["sweep", "--model", "strip", "--vary", "viscosity=0.01:1:2:log", "--vary", "immersion=0.01:0.02:3",
+                 "--modes", "1", "--plot", str(path), "--quiet"])
+    assert code == 0 and path.stat().st_size > 10_000

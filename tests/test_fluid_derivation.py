@@ -5,10 +5,10 @@ from __future__ import annotations
 import mpmath
 import pytest
 import sympy as sp
+from conftest import SEEDS, close, evaluate, random_point
 
 from beamgen.derive import symbols as s
 from beamgen.derive import tank
-from conftest import SEEDS, close, evaluate, random_point
 
 
 @pytest.fixture(scope="module")

@@ -9,8 +9,8 @@ import sympy as sp
 
 from beamgen import TankModel, TankParameters
 from beamgen.cantilever import angular_frequency
-from beamgen.derive import symbols as s
 from beamgen.derive import rigid_tank, tank
+from beamgen.derive import symbols as s
 from beamgen.generated_modules import load
 
 ARGS = (s.omega, s.n) + s.TANK_PARAMETERS

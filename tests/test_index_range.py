@@ -12,9 +12,15 @@ import pytest
 
 from beamgen import TankParameters
 from beamgen.generated_modules import load
+from beamgen.index_range import (
+    NEAR_NODE_FACTOR,
+    asymptotic_surface_rate,
+    fluid_factor,
+    near_node_indices,
+    regular_n_max,
+    surface_rates,
+)
 from beamgen.parameters import UNITS
-from beamgen.index_range import (NEAR_NODE_FACTOR, asymptotic_surface_rate, fluid_factor, near_node_indices, regular_n_max,
-                                 surface_rates)
 from beamgen.roots import Box
 from beamgen.solver import default_n_max, search, search_box
 
@@ -108,7 +114,7 @@ def test_surface_rate_in_a_deep_tank_is_that_of_the_surface_layer():
 def test_root_beyond_the_default_range_is_found_by_the_tail_count():
     """Immersed 3 mm with the beam at 7.1 mm, R = 50 rad/s: the regular and surface ranges
     stop at n = 17, and of n = 18..200 only n = 30 (cot(beta x0) = 0.19) holds a root in the
-    region, 32.67j rad/s (benchmarks/n_max_study.py). The count of the tail flags n = 30
+    region, 32.67j rad/s (studies/n_max_study.py). The count of the tail flags n = 30
     alone, and its search finds the root."""
     from beamgen.index_range import surface_n_max
     from beamgen.solver import excluded_corner

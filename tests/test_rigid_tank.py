@@ -5,12 +5,13 @@ from __future__ import annotations
 import mpmath
 import pytest
 import sympy as sp
+from conftest import SEEDS, close, evaluate, random_point
 
 from beamgen import TankParameters
-from beamgen.derive import rigid_tank, symbols as s
+from beamgen.derive import rigid_tank
+from beamgen.derive import symbols as s
 from beamgen.derive.tank import H, beta, potentials_general, stresses, velocity
 from beamgen.rigid_tank import modes
-from conftest import SEEDS, close, evaluate, random_point
 
 
 @pytest.mark.parametrize("seed, upper", SEEDS)

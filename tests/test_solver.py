@@ -59,7 +59,7 @@ def test_kind_by_continuation_to_zero_coupling():
     """Off centre and at low viscosity, n = 2 has a coupled beam mode below the in-vacuo
     633.3 rad/s; continued to zero load it ends on the cantilever's first mode: 'beam'.
     The purely damped low roots end on the fluid factor: 'fluid'."""
-    from beamgen.sweep import classify
+    from beamgen.continuation import classify
 
     p = TankParameters(position=0.0071, viscosity=0.01)
     modes, counted, found = search_box(p, Box(300, 1000, -0.1, 300), 2)

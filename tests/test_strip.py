@@ -8,13 +8,13 @@ import mpmath
 import numpy as np
 import pytest
 import sympy as sp
+from conftest import close, evaluate
 
 from beamgen.derive import strip as derivation
 from beamgen.derive import symbols as s
 from beamgen.generated_modules import load
 from beamgen.hydrodynamic import gamma_circular, hydrodynamic_function, omega_correction, reynolds
 from beamgen.strip import StripModel, StripParameters, _newton, frequency_response, mode, solve_strip
-from conftest import close, evaluate
 
 PAPER_BEAM = StripParameters()
 

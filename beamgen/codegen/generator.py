@@ -114,7 +114,8 @@ class ModuleGenerator:
     def filename(self, spec: ModuleSpec) -> str:
         return f"{spec.name}{self.suffix}.py"
 
-    def render_function(self, function: GeneratedFunction, pointwise: frozenset[sp.Symbol] = frozenset()) -> RenderedFunction:
+    def render_function(self, function: GeneratedFunction,
+                        pointwise: frozenset[sp.Symbol] = frozenset()) -> RenderedFunction:
         printer = self.printer_class()
         value = function.value
         if isinstance(value, sp.MatrixBase) and value.shape[0] == 1:  # a row: a vector-valued function

@@ -9,8 +9,8 @@ from pathlib import Path
 
 import sympy as sp
 
-from ..derive import symbols as s
 from ..derive import quasi_static, rigid_tank, strip, tank
+from ..derive import symbols as s
 from .generator import GeneratedFunction, ModuleGenerator, ModuleSpec, MpmathModuleGenerator, NumpyModuleGenerator
 
 # Regeneration is pinned to this SymPy: cse and printers change between releases, and
@@ -18,7 +18,8 @@ from .generator import GeneratedFunction, ModuleGenerator, ModuleSpec, MpmathMod
 SYMPY_VERSION = "1.14.0"
 
 
-def with_derivative(name: str, doc: str, value: sp.Expr | sp.MatrixBase, about: str = "") -> tuple[GeneratedFunction, ...]:
+def with_derivative(name: str, doc: str, value: sp.Expr | sp.MatrixBase,
+                    about: str = "") -> tuple[GeneratedFunction, ...]:
     """A function and its total omega-derivative (entry by entry for a matrix)."""
     derivative = value.applyfunc(tank.d_domega) if isinstance(value, sp.MatrixBase) else tank.d_domega(value)
     return (GeneratedFunction(name, doc, value),

@@ -20,7 +20,7 @@ form where nu beta^2/|omega| > 100.
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
 
@@ -98,7 +98,8 @@ def quasi_static_mean(terms: dict, lower: sp.Expr, upper: sp.Expr, shift: sp.Exp
             series = sum(g**j * excess ** (j - 2) * Moment(j, b) / sp.factorial(j) for j in range(2, SERIES_TERMS + 1))
             rest += c * (al**2 * Phi(2, al * excess) * Moment(0, b) + g * al * Phi(1, al * excess) * Moment(1, b)
                          + (sp.exp(al * excess) * series if g != 0 else 0))
-        pieces.append(sp.exp(sp.expand(key.subs(s.y, end))) * excess**ORDER * (A * Moment(0, b) + B * Moment(1, b) + rest))
+        scale = sp.exp(sp.expand(key.subs(s.y, end))) * excess**ORDER
+        pieces.append(scale * (A * Moment(0, b) + B * Moment(1, b) + rest))
     return sp.Add(*pieces)
 
 
@@ -110,7 +111,7 @@ def with_excess(expr: sp.Expr) -> sp.Expr:
 FLUID_ROWS = range(6)  # M9's rows whose fluid entry is rewritten: (41) at y = H and (42) at the tip
 
 
-@lru_cache(maxsize=None)
+@cache
 def quasi_static_matrix() -> sp.Matrix:
     """M9 (tank.safe_system) with its fluid column in the quasi-static form: rows 0-5 by
     quasi_static_form, the mean velocity entry M9[8, 8] by quasi_static_mean."""

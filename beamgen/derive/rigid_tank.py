@@ -18,7 +18,7 @@ overflows nor loses the small differences of cosh and sinh at large q H, beta H.
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
 
@@ -31,7 +31,7 @@ UNKNOWNS = (s.A, B_scaled, s.C, s.D)
 SHIFT = (s.q + beta) * H  # log of the largest exponential of the determinant
 
 
-@lru_cache(maxsize=None)
+@cache
 def conditions() -> tuple[sp.Expr, ...]:
     """vx(0), vy(0), sigma_yy(H), sigma_xy(H), each divided by its factor in x."""
     psi, phi = potentials_general()
@@ -42,13 +42,13 @@ def conditions() -> tuple[sp.Expr, ...]:
     return tuple(sp.expand(c.subs(s.B, B_scaled / s.q).subs(s.delta, sp.I * s.q)) for c in raw)
 
 
-@lru_cache(maxsize=None)
+@cache
 def matrix() -> sp.Matrix:
     """The 4x4 matrix, rows as in :func:`conditions`, columns A, B', C, D."""
     return sp.Matrix([[sp.diff(c, u) for u in UNKNOWNS] for c in conditions()])
 
 
-@lru_cache(maxsize=None)
+@cache
 def characteristic() -> sp.Expr:
     """det(matrix()) exp(-SHIFT) as a sum of bounded exponentials."""
     terms = exp_terms(sp.expand(matrix().det(method="berkowitz")), GROWING)

@@ -18,7 +18,7 @@ function of omega, whose zeros are the modes.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
 
@@ -42,7 +42,7 @@ class StripSystem:
     log_scale: sp.Expr  # log of det(paper bases) - log det(matrix), constants dropped
 
 
-@lru_cache(maxsize=None)
+@cache
 def system() -> StripSystem:
     """Rows: continuity k = 0..3 at the surface, the free tip k = 2, 3, the clamp k = 0, 1."""
     wet = basis(s.wet_ratio * s.Omega, T, s.immersion)

@@ -20,7 +20,7 @@ Two families of results come out of :func:`derive`:
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
 
@@ -89,7 +89,7 @@ def stresses(phi: sp.Expr, vx: sp.Expr, vy: sp.Expr) -> tuple[sp.Expr, ...]:
     return pressure, sxx, syy, sxy
 
 
-@lru_cache(maxsize=None)
+@cache
 def fluid() -> Fluid:
     """Impose no slip at y = 0 (B.2) and sigma_yy = 0 at y = H (B.3, first half)."""
     psi, phi = potentials_general()
@@ -163,7 +163,7 @@ class Beam:
     matrix: sp.Matrix  # M of (F.1)-(F.3)
 
 
-@lru_cache(maxsize=None)
+@cache
 def beam() -> Beam:
     """Solve (31) by undetermined coefficients, match velocities in the mean (36)-(38)."""
     f = fluid()
@@ -281,7 +281,7 @@ def _fluid_column(particular: sp.Expr) -> list[sp.Expr]:
     return rows
 
 
-@lru_cache(maxsize=None)
+@cache
 def mismatch_terms() -> dict:
     """vx(x0, y) - j omega u1(y) per unit of M9's ninth unknown, the integrand of (38)'s mean
     over the wetted segment, in exponential normal form (before the shift FLUID_SHIFT)."""
@@ -289,7 +289,7 @@ def mismatch_terms() -> dict:
     return fluid_terms(line_velocity - I * s.omega * beam().particular, (H, tip))
 
 
-@lru_cache(maxsize=None)
+@cache
 def safe_system() -> SafeSystem:
     """M9 in local scaled coordinates.
 
@@ -340,7 +340,7 @@ class Fields:
     fluid: sp.Matrix  # (1, 3): psi, vx, vy at (x, y) per unit scaled amplitude A/(den exp(-(q+beta)H))
 
 
-@lru_cache(maxsize=None)
+@cache
 def fields() -> Fields:
     """u1, u2 of (32)-(33) and psi, vx, vy of (23)-(27), in the scaled unknowns of M9."""
     wet = local_basis(s.y - tip, s.immersion)

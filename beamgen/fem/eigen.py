@@ -21,7 +21,7 @@ from ..solver import Mode
 from .count import MAX_POINTS, Count, count_inside
 from .model import Pencil, assemble
 
-DEFAULT_RESOLUTION = 64  # cells across the tank: below 0.1% discretisation error on Table 1 (README)
+DEFAULT_RESOLUTION = 64  # cells across the tank: below 0.1% discretisation error on Table 1 (docs/fem.md)
 
 
 @dataclass(frozen=True)
@@ -79,7 +79,8 @@ def nearest(pencil: Pencil, sigma: complex, count: int) -> list[FemMode]:
     size = B.shape[0]
     operator = LinearOperator((size, size), matvec=lambda v: lu.solve(B @ v), dtype=dtype)
     k = min(count, size - 2)
-    mu, vectors = eigs(operator, k=k, which="LM", ncv=min(size - 1, max(2 * k + 1, 40)), tol=1e-13)
+    start = np.random.default_rng(0).standard_normal(size).astype(dtype)  # a fixed start: reproducible runs
+    mu, vectors = eigs(operator, k=k, which="LM", ncv=min(size - 1, max(2 * k + 1, 40)), tol=1e-13, v0=start)
     modes = []
     for value, y in zip(sigma + 1.0 / mu, vectors.T):
         x = S @ y
@@ -167,12 +168,8 @@ def disc(raw: list[FemMode], target: complex, modes: int) -> tuple[list[FemMode]
     the farthest found)."""
     ordered = sorted(raw, key=lambda m: abs(m.omega - target))
     distance = [abs(m.omega - target) for m in ordered]
-    listed = 0
-    for position, m in enumerate(ordered):
-        listed += listable(m)
-        if listed == modes:
-            break
-    edge = position + 1
+    listed = np.cumsum([listable(m) for m in ordered])
+    edge = min(int(np.searchsorted(listed, modes)) + 1, len(ordered))  # just past the last one listed
     while edge < len(ordered) and distance[edge] <= distance[edge - 1] * (1 + GAP):
         edge += 1
     # with no gap left among those found, the edge goes just past the farthest
@@ -212,4 +209,5 @@ def solve_fem(parameters: TankParameters, modes: int, resolution: int = DEFAULT_
     return result
 
 
-__all__ = ["DEFAULT_RESOLUTION", "FemMode", "FemResult", "nearest", "lowest", "beam_modes", "solve_fem", "disc", "scaled"]
+__all__ = ["DEFAULT_RESOLUTION", "FemMode", "FemResult", "nearest", "lowest", "beam_modes", "solve_fem", "disc",
+           "scaled"]

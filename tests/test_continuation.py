@@ -8,9 +8,9 @@ from dataclasses import replace
 import numpy as np
 
 from beamgen import TankParameters
-from beamgen.solver import search_box, solve
+from beamgen.continuation import track, write_csv
 from beamgen.roots import Box
-from beamgen.sweep import track, write_csv
+from beamgen.solver import search_box, solve
 
 
 def test_tracked_roots_match_independent_solve(tmp_path):
@@ -30,7 +30,8 @@ def test_tracked_roots_match_independent_solve(tmp_path):
     write_csv(result, path)
     rows = list(csv.DictReader(open(path)))
     assert len(rows) == 25 * 4 and {r["status"] for r in rows} == {"ok"}
-    assert set(rows[0]) == {"viscosity", "mode", "n", "omega_re", "omega_im", "frequency_hz", "quality_factor", "status"}
+    assert set(rows[0]) == {"viscosity", "mode", "n", "omega_re", "omega_im", "frequency_hz", "quality_factor",
+                            "status"}
 
 
 def test_coarse_steps_are_split_until_newton_converges():
@@ -49,7 +50,7 @@ def test_step_certificate_flags_a_jump_to_another_branch():
     """The step's disk (radius twice the distance from prediction to root) holds one zero
     when Newton lands on the zero nearest the prediction, and more when it lands on a
     farther zero of the same n: a jump between branches cannot pass as certified."""
-    from beamgen.sweep import _Continuation
+    from beamgen.continuation import _Continuation
     from beamgen.tank_model import TankModel
 
     start = TankParameters(viscosity=0.1)

@@ -14,7 +14,6 @@ prediction; the sweep goes on.
 
 from __future__ import annotations
 
-import csv
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
@@ -26,6 +25,7 @@ from numpy.typing import NDArray
 
 from .parameters import TankParameters
 from .roots import circle_counts
+from .table import mode_rows, write_table
 from .tank_model import TankModel
 
 if TYPE_CHECKING:
@@ -169,19 +169,9 @@ def track(parameters: TankParameters, name: str, values, modes: list[Mode]) -> T
 
 
 def write_csv(result: Track, path: Path) -> None:
-    """One row per parameter value and mode, the columns of the sweep contract."""
-    with open(path, "w", newline="", encoding="utf-8") as handle:
-        out = csv.writer(handle)
-        out.writerow([result.name, "mode", "n", "omega_re", "omega_im", "frequency_hz", "quality_factor", "status"])
-        status = result.status
-        for i, value in enumerate(result.values):
-            for k in range(result.n.size):
-                w = result.omega[i, k]
-                ok = status[i, k] == "ok"
-                q = w.real / (2 * w.imag) if ok and w.imag != 0 else ""
-                out.writerow([f"{value:.6g}", k + 1, int(result.n[k]), f"{w.real:.10g}" if ok else "",
-                              f"{w.imag:.10g}" if ok else "", f"{w.real / (2 * np.pi):.10g}" if ok else "",
-                              f"{q:.6g}" if q != "" else "", status[i, k]])
+    """One row per parameter value and mode (beamgen.table), with each mode's n."""
+    write_table(mode_rows({}, result.name, result.values, result.omega, result.status,
+                          {"n": [int(n) for n in result.n]}), path)
 
 
 def classify(parameters: TankParameters, modes: list[Mode], steps: int = 40) -> list[str]:

@@ -1,12 +1,14 @@
 """Evidence for the default index range of the tank model's search (solver.default_n_max,
 beamgen.index_range).
 
-    python benchmarks/n_max_study.py [CASE ...] [--scan N] [--tail [--upto N]] [--loaded] [--slopes] [--margins] [--crossing]
+    python studies/n_max_study.py [CASE ...] [--scan N] [--tail [--upto N]] [--loaded] [--slopes]
+                                  [--margins] [--crossing]
 
 For each CASE (names below; default: all) the default search runs (n = 1..default_n_max,
 then on until three consecutive indices hold no root, then the tail counted). Then every
 index up to three times the last one of the range is searched again, box by box, and the
-indices beyond the stop that hold a root are printed beside those the tail's count flagged. Always printed first: the zeros of the surface-layer function B of
+indices beyond the stop that hold a root are printed beside those the tail's count flagged.
+Always printed first: the zeros of the surface-layer function B of
 index_range in |w| < 0.98 for D from 0.5 to 1000 (r = 1 and at most one surface root).
 
 --scan N also searches the 3 mm case's indices from 3 x its stop to N, one by one, and
@@ -153,7 +155,8 @@ def surface_root_slopes(immersion: float, fluid: dict[str, float]) -> None:
                     slope = min(slope, (abs(m.omega) / (c * scale), n, c))
                 if c >= 1:
                     rate = min(rate, (abs(m.omega) / scale, n, c))
-    print(f"{fluid or 'paper fluid'}, immersion {immersion:g} m, n = 10..100: smallest |omega|/(c nu beta^2) of a purely damped root "
+    print(f"{fluid or 'paper fluid'}, immersion {immersion:g} m, n = 10..100: smallest |omega|/(c nu beta^2) "
+          "of a purely damped root "
           f"{slope[0]:.3g} (n = {slope[1]}, c = {slope[2]:g}; c = 0.01..1), smallest |omega|/(nu beta^2) "
           f"{rate[0]:.3g} (n = {rate[1]}, c = {rate[2]:g}; c = 1..100)", flush=True)
 

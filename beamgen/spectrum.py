@@ -1,0 +1,230 @@
+"""One result type for every model, and :func:`solve`, the public entry point that the CLI's
+``beamgen solve`` is a thin layer over."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+from .parameters import ParameterError, StripParameters, TankParameters
+
+MODELS = {"tank": "the analytic model of Abassi et al. (2016)", "fem": "the finite-element reference (scikit-fem)",
+          "strip": "Sader's hydrodynamic-function model of a beam in open fluid"}
+# The options each model accepts beside its parameters (solve's keyword arguments).
+OPTIONS = {"tank": ("n_max", "contour"), "fem": ("resolution", "target", "beam_shape", "count"),
+           "strip": ("extrapolate",)}
+
+
+@dataclass(frozen=True)
+class Spectrum:
+    """Modes of one model with the certificate of their search.
+
+    Attributes
+    ----------
+    model : str
+        ``"tank"``, ``"fem"`` or ``"strip"``.
+    parameters : TankParameters or StripParameters
+        Every value used.
+    modes : list
+        Sorted by abs(omega); each has ``omega`` (rad/s, exp(+j omega t)), ``frequency_hz``,
+        ``quality_factor``, ``n``, ``kind``, ``residual`` and ``to_dict()``.
+    certificate : dict
+        What the search proves: ``contour``, ``counted`` and ``found`` (the argument
+        principle's count and the roots located), and the model's own entries.
+    summary : str
+        The certificate in one or two lines of words.
+    settings : dict
+        Options reported beside the parameters (fem: ``resolution``, ``beam_shape``).
+    native : object
+        The model's own result (``beamgen.solver.Spectrum``, a list of ``StripMode``, a
+        ``FemResult``), for what this type does not carry.
+    """
+
+    model: str
+    parameters: TankParameters | StripParameters
+    modes: list
+    certificate: dict
+    summary: str
+    settings: dict = field(default_factory=dict)
+    native: Any = None
+
+    @property
+    def counted(self) -> int | None:
+        return self.certificate.get("counted")
+
+    @property
+    def found(self) -> int | None:
+        return self.certificate.get("found")
+
+    @property
+    def complete(self) -> bool:
+        """The count is a number and equals the roots found (the FEM's, also resolved)."""
+        return self.counted is not None and self.counted == self.found and self.certificate.get("complete") is not False
+
+    def to_dict(self) -> dict:
+        """The JSON contract of ``beamgen solve --json``."""
+        return {"model": self.model, "parameters": {**self.parameters.to_dict(), **self.settings},
+                "modes": [m.to_dict() for m in self.modes], "certificate": self.certificate}
+
+
+def solve(parameters: TankParameters | StripParameters | None = None, *, model: str = "tank", modes: int = 24,
+          **options: Any) -> Spectrum:
+    """The ``modes`` lowest modes of ``model`` for ``parameters``, certified.
+
+    Parameters
+    ----------
+    parameters : TankParameters or StripParameters, optional
+        Default: the paper's validation case (Abassi et al. 2016, Sec. 3) in the model's
+        parameter class (``StripParameters`` for ``"strip"``, ``TankParameters`` otherwise).
+    model : {"tank", "fem", "strip"}
+        ``"tank"``: the roots of the paper's frequency equation (its (F.1)-(F.3) as the entire
+        D = det M9 exp(log_scale)), by the argument principle per fluid index n.
+        ``"fem"``: the finite-element pencil A x = lam B x, its disc counted.
+        ``"strip"``: the fixed points of Sader's Gamma on the wetted segment, each order proven.
+    modes : int
+        How many, by abs(omega) (fem: nearest ``target``).
+    **options
+        tank: ``n_max`` (int, the largest index searched), ``contour`` (a
+        ``beamgen.roots.Box``: every root in it, in place of the lowest ``modes``);
+        fem: ``resolution`` (cells across the tank, 4..512, default 64), ``target``
+        (complex rad/s, default 0), ``beam_shape`` ("cut" or "slot"), ``count`` (bool,
+        default True); strip: ``extrapolate`` (bool: accept Reynolds numbers outside Sader's fit).
+
+    Returns
+    -------
+    Spectrum
+
+    Raises
+    ------
+    ParameterError
+        An unknown model or option, a value out of range, parameters of the other class.
+    ImportError
+        ``"fem"`` without scikit-fem (the ``fem`` extra).
+    """
+    if model not in MODELS:
+        raise ParameterError(f"unknown model {model!r}; available: {', '.join(MODELS)}")
+    if isinstance(modes, bool) or not isinstance(modes, int) or modes < 1:
+        raise ParameterError(f"modes must be an integer >= 1, got {modes!r}")
+    foreign = sorted(set(options) - set(OPTIONS[model]))
+    if foreign:
+        owners = {name: m for m, names in OPTIONS.items() for name in names}
+        raise ParameterError(", ".join(f"{name} applies to model {owners[name]} only" if name in owners
+                                       else f"unknown option {name!r}" for name in foreign))
+    kind = StripParameters if model == "strip" else TankParameters
+    parameters = kind() if parameters is None else parameters
+    if type(parameters) is not kind:
+        raise ParameterError(f"model {model} takes {kind.__name__}, got {type(parameters).__name__}")
+    return {"tank": _tank, "fem": _fem, "strip": _strip}[model](parameters, modes, **options)
+
+
+def _index_scope(spectrum) -> str:
+    """n = 1..N, and the tail counted beyond it (solver.search_tail)."""
+    scope = "n = 1.." + str(spectrum.n_max) if spectrum.n_max else "in vacuo"
+    if spectrum.screened_to:
+        scope += f", loaded n = {spectrum.n_max + 1}..{spectrum.screened_to} counted"
+        if spectrum.screened_near_node:
+            near = spectrum.screened_near_node
+            scope += f" and {len(near)} near-node indices up to n = {max(near)}"
+        if spectrum.tail_searched:
+            scope += f" ({len(spectrum.tail_searched)} searched in full: {', '.join(map(str, spectrum.tail_searched))})"
+    return scope
+
+
+# What the summary says of the indices beyond the last one searched, by index_range_basis.
+INDEX_RANGE_NOTES = {
+    "given": "n = {n} as given; higher indices not searched",
+    "counted+evidence": "beyond n = {n}, no root by derivation (unloaded indices) and in every case searched "
+                        "(the others)",
+    "counted+margin": "off centre, beyond n = {n} only the near-node indices are counted; the others are covered by "
+                      "a margin over measured moves, not proven root-free",
+}
+
+
+def _index_range_line(spectrum, certificate: dict) -> str:
+    note = INDEX_RANGE_NOTES.get(certificate["index_range"])
+    if not note:
+        return ""
+    return f"\nindex range: {note.format(n=spectrum.screened_to or spectrum.n_max)} (docs/certification.md, n_max)"
+
+
+def _tank(parameters: TankParameters, modes: int, n_max: int | None = None, contour=None) -> Spectrum:
+    from . import solver
+
+    if n_max is not None and (isinstance(n_max, bool) or not isinstance(n_max, int) or n_max < 1):
+        raise ParameterError(f"n_max must be an integer >= 1, got {n_max!r}")
+    if contour is not None:
+        box = contour
+        reach = max(abs(box.x0), abs(box.x1), abs(box.y0), abs(box.y1))
+        found = solver.search(parameters, reach, n_max, boxes=[box])
+        if found.counted == 0:
+            raise ParameterError(f"contour {box.x0:g}:{box.x1:g}:{box.y0:g}:{box.y1:g}: the argument principle "
+                                 f"counts no roots there ({_index_scope(found)}); widen it")
+        certificate = found.certificate()
+        certificate["contour"] = {"shape": "rectangle, per n", "re_min": box.x0, "re_max": box.x1, "im_min": box.y0,
+                                  "im_max": box.y1, "n_min": 1 if found.n_max else None,
+                                  "n_max": found.n_max or None}
+        summary = (f"certificate: argument principle counted {found.counted} roots, found {found.found} "
+                   f"in the contour ({_index_scope(found)})")
+    else:
+        found = solver.solve(parameters, modes, n_max=n_max)
+        certificate = found.certificate()
+        summary = (f"certificate: argument principle counted {certificate['counted']} roots, found "
+                   f"{certificate['found']} ({_index_scope(found)}, region |Re|,|Im| <= {found.radius:g} rad/s "
+                   f"less the corner {certificate['contour']['excluded_corner']:.3g} rad/s around 0)")
+    return Spectrum("tank", parameters, found.modes, certificate, summary + _index_range_line(found, certificate),
+                    native=found)
+
+
+def _fem(parameters: TankParameters, modes: int, resolution: int | None = None, target: complex = 0j,
+         beam_shape: str | None = None, count: bool = True) -> Spectrum:
+    from .fem.eigen import DEFAULT_RESOLUTION, solve_fem
+    from .fem.mesh import BEAMS
+
+    resolution = DEFAULT_RESOLUTION if resolution is None else resolution
+    if isinstance(resolution, bool) or not isinstance(resolution, int) or not 4 <= resolution <= 512:
+        raise ParameterError(f"resolution must be in [4, 512] cells across the tank, got {resolution!r}")
+    shape = beam_shape or BEAMS[0]
+    if shape not in BEAMS:
+        raise ParameterError(f"beam_shape must be one of {', '.join(BEAMS)}, got {shape!r}")
+    target = complex(target)
+    if not (math.isfinite(target.real) and math.isfinite(target.imag)):
+        raise ParameterError(f"target must be finite, got {target}")
+    result = solve_fem(parameters, modes, resolution, target, shape, count=count)
+    tally = result.count
+    counted = (f"the argument principle counted {tally.counted} ({tally.points} points, "
+               f"{'resolved' if tally.resolved else 'UNRESOLVED'})" if tally else "not counted (--no-count)")
+    summary = (f"fem: {result.unknowns} unknowns ({resolution} cells across, beam as a {shape}); in the disc "
+               f"|omega - {target:g}| < {result.radius:.4g} rad/s shift-invert Arnoldi found "
+               f"{tally.found if tally else 'the'} eigenvalues (the {len(result.modes)} listed and their mirrors), "
+               f"{counted}")
+    return Spectrum("fem", parameters, result.modes, result.certificate(), summary,
+                    {"resolution": resolution, "beam_shape": shape}, result)
+
+
+def _strip(parameters: StripParameters, modes: int, extrapolate: bool = False) -> Spectrum:
+    from .strip import ORDER_SHELL, solve_strip
+
+    found = solve_strip(parameters, modes, extrapolate=extrapolate)
+    certified = [m for m in found if m.order_certified]
+    certificate = {
+        "method": "fixed point Gamma = Gamma(Re omega), continued from the in-vacuo modes with adaptive steps; "
+                  "order: for each mode k the problem frozen at its Gamma has k - 1 zeros with Re > 0 below "
+                  f"(1 - {ORDER_SHELL:g}) |omega_k| and k below (1 + {ORDER_SHELL:g}) |omega_k| "
+                  "(argument principle on sector polygons)",
+        "contour": {"shape": "sector 0 <= arg(omega) < pi/4 of the last mode's frozen problem, per mode",
+                    "radius": (1 + ORDER_SHELL) * abs(found[-1].omega)},
+        # zeros the last mode's frozen problem holds up to it, and the modes whose order is proven
+        "counted": found[-1].counted,
+        "found": len(certified),
+        "orders_certified": [m.order for m in certified],
+    }
+    outside = [m.order for m in found if not m.in_fit_range]
+    summary = (f"strip: argument principle counted {found[-1].counted} zeros up to mode {found[-1].order} of its "
+               f"frozen problem; {len(certified)} of {len(found)} modes proven to be modes 1..{len(found)} in order"
+               + (f"; modes {outside} lie outside Re in [1e-6, 1e4], Gamma extrapolated (--extrapolate)" if outside
+                  else ""))
+    return Spectrum("strip", parameters, found, certificate, summary, native=found)
+
+
+__all__ = ["MODELS", "OPTIONS", "Spectrum", "solve"]

@@ -1,0 +1,60 @@
+"""Tracked modes as rows, and the one writer of those rows (CSV, or Parquet with pyarrow).
+
+A row is one parameter point and one mode: the varied parameters, ``mode`` (its order, from
+1), the model's own columns (the tank model's ``n``), ``omega_re``, ``omega_im`` (rad/s),
+``frequency_hz`` = Re(omega)/2 pi, ``quality_factor`` = Re(omega)/(2 Im(omega)) and
+``status``; omega's columns are NaN (an empty CSV cell) where the status is not ``ok``.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .parameters import ParameterError
+
+
+def mode_rows(point: Mapping[str, float], name: str, values: Sequence[float], omegas: NDArray[np.complex128],
+              status: NDArray[np.str_], extra: Mapping[str, Sequence] | None = None) -> list[dict]:
+    """Rows of modes (columns of ``omegas``) tracked along ``name`` = ``values`` (its rows)
+    at the fixed ``point``; ``extra``: per-mode columns such as the tank model's n."""
+    rows = []
+    for i, value in enumerate(values):
+        for k in range(omegas.shape[1]):
+            w = omegas[i, k]
+            good = status[i, k] == "ok"
+            rows.append({**point, name: float(value), "mode": k + 1,
+                         **{column: per_mode[k] for column, per_mode in (extra or {}).items()},
+                         "omega_re": w.real if good else math.nan, "omega_im": w.imag if good else math.nan,
+                         "frequency_hz": w.real / (2 * math.pi) if good else math.nan,
+                         "quality_factor": w.real / (2 * w.imag) if good and w.imag != 0 else math.nan,
+                         "status": str(status[i, k])})
+    return rows
+
+
+def write_table(rows: list[dict], path: Path) -> None:
+    """The rows, columns in their order, as CSV (floats to 10 digits), or as Parquet when the
+    name ends in .parquet (needs pyarrow)."""
+    columns = list(rows[0]) if rows else []
+    if path.suffix == ".parquet":
+        try:
+            import pyarrow as pa
+            import pyarrow.parquet as pq
+        except ImportError:
+            raise ParameterError("--out *.parquet needs pyarrow (pip install pyarrow); or write .csv") from None
+        pq.write_table(pa.table({c: [r[c] for r in rows] for c in columns}), path)
+        return
+    with open(path, "w", newline="", encoding="utf-8") as handle:
+        out = csv.writer(handle)
+        out.writerow(columns)
+        for r in rows:
+            out.writerow(["" if isinstance(r[c], float) and math.isnan(r[c]) else
+                          (f"{r[c]:.10g}" if isinstance(r[c], float) else r[c]) for c in columns])
+
+
+__all__ = ["mode_rows", "write_table"]

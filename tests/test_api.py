@@ -1,0 +1,50 @@
+"""The public API: one solve for every model returning one Spectrum type, whose to_dict() is
+exactly what `beamgen solve --json` prints; sweep; clear errors."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+import beamgen
+from beamgen import ParameterError, Spectrum, StripParameters, TankParameters, solve
+from beamgen.cli import main
+
+
+def test_every_public_name_is_documented():
+    for name in beamgen.__all__:
+        assert getattr(beamgen, name).__doc__, name
+
+
+@pytest.mark.parametrize("model, options, argv", [
+    ("strip", {}, ["--model", "strip", "--modes", "2"]),
+    ("fem", {"resolution": 8}, ["--model", "fem", "--resolution", "8", "--modes", "2"]),
+    ("tank", {"n_max": 2}, ["--n-max", "2", "--modes", "2"]),
+])
+def test_solve_is_what_the_cli_prints(capsys, model, options, argv):
+    spectrum = solve(model=model, modes=2, **options)
+    assert isinstance(spectrum, Spectrum) and spectrum.model == model and spectrum.complete
+    assert len(spectrum.modes) == 2 and spectrum.counted == spectrum.found
+    assert main(["solve", *argv, "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == json.loads(json.dumps(spectrum.to_dict()))
+
+
+@pytest.mark.parametrize("kwargs, words", [
+    ({"model": "paper"}, "unknown model"),
+    ({"model": "strip", "n_max": 3}, "n_max applies to model tank only"),
+    ({"model": "fem", "colour": 3}, "unknown option 'colour'"),
+    ({"parameters": StripParameters(), "model": "tank"}, "takes TankParameters"),
+    ({"model": "fem", "resolution": 2}, "resolution must be in [4, 512]"),
+    ({"modes": 0}, "modes must be an integer >= 1"),
+])
+def test_bad_calls_are_parameter_errors(kwargs, words):
+    with pytest.raises(ParameterError, match=words.replace("[", r"\[").replace("]", r"\]")):
+        solve(**kwargs)
+
+
+def test_sweep_rows():
+    rows = beamgen.sweep(StripParameters(), model="strip", vary={"viscosity": [0.05, 0.1]}, modes=1)
+    assert [r["viscosity"] for r in rows] == [0.05, 0.1] and {r["status"] for r in rows} == {"ok"}
+    with pytest.raises(ParameterError, match="unknown parameter"):
+        beamgen.sweep(TankParameters(), vary={"colour": [1.0]})
