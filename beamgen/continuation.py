@@ -15,7 +15,6 @@ prediction; the sweep goes on.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -24,12 +23,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .parameters import TankParameters
-from .roots import circle_counts
+from .roots import step_counts, step_status
 from .table import mode_rows, write_table
 from .tank_model import TankModel
 
 if TYPE_CHECKING:
-    from .solver import Mode
+    from .mode import Mode
 
 
 @dataclass(frozen=True)
@@ -48,22 +47,6 @@ class Track:
     @property
     def status(self) -> NDArray[np.str_]:
         return step_status(self.converged, self.counted)
-
-
-def step_status(converged: NDArray[np.bool_], counted: NDArray[np.int64]) -> NDArray[np.str_]:
-    """'ok', 'no-convergence' or 'uncertified' (converged, but the step's disk does not hold
-    exactly one zero)."""
-    return np.where(converged & (counted == 1), "ok", np.where(converged, "uncertified", "no-convergence"))
-
-
-def step_counts(log_f: Callable, dlog_f: Callable, guess: NDArray[np.complex128],
-                root: NDArray[np.complex128]) -> NDArray[np.int64]:
-    """The step certificate: zeros of f (``log_f(z, rows)``, ``dlog_f(z, rows)`` as in
-    roots.circle_counts) in the disk around each root of radius twice its distance from the
-    prediction, at least 1e-6 |root|, so that a count of 1 makes it the zero nearest the
-    prediction."""
-    radius = np.maximum(2 * np.abs(root - guess), 1e-6 * np.abs(root))
-    return circle_counts(log_f, dlog_f, root, radius, points=16)
 
 
 def _newton(model: TankModel, z: NDArray[np.complex128], n: NDArray[np.int64], iterations: int = 30):

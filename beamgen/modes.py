@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .generated_modules import load
+from .linalg import null_vector
 from .parameters import TankParameters
 from .tank_model import TankModel
 
@@ -35,14 +36,6 @@ class ModeShape:
     vx: NDArray[np.complex128]
     vy: NDArray[np.complex128]
     beam_energy_share: float
-
-
-def null_vector(matrix: NDArray[np.complex128]) -> NDArray[np.complex128]:
-    """Right singular vector of the smallest singular value, after column equilibration."""
-    scale = np.linalg.norm(matrix, axis=0)
-    scale[scale == 0] = 1.0
-    _, _, vh = np.linalg.svd(matrix / scale)
-    return vh[-1].conj() / scale
 
 
 def mode_shape(parameters: TankParameters, omega: complex, n: int | None, points: int = 201,

@@ -16,9 +16,10 @@ from numpy.typing import ArrayLike, NDArray
 
 from .generated_modules import load
 from .index_range import regular_n_max
+from .mode import Mode
 from .parameters import TankParameters
 from .roots import Box, ContourError, find_roots, verified_residual
-from .solver import EMPTY_INDICES_TO_STOP, Mode
+from .solver import EMPTY_INDICES_TO_STOP
 from .tank_model import TankModel
 
 

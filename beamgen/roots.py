@@ -280,3 +280,19 @@ def verified_residual(log_derivative: Callable, omega: complex, digits: int = 30
     with mpmath.workdps(digits):
         z = mpmath.mpc(omega)
         return float(1 / abs(z * log_derivative(z)))
+
+
+def step_status(converged: NDArray[np.bool_], counted: NDArray[np.int64]) -> NDArray[np.str_]:
+    """'ok', 'no-convergence' or 'uncertified' (converged, but the step's disk does not hold
+    exactly one zero)."""
+    return np.where(converged & (counted == 1), "ok", np.where(converged, "uncertified", "no-convergence"))
+
+
+def step_counts(log_f: Callable, dlog_f: Callable, guess: NDArray[np.complex128],
+                root: NDArray[np.complex128]) -> NDArray[np.int64]:
+    """The step certificate: zeros of f (``log_f(z, rows)``, ``dlog_f(z, rows)`` as in
+    roots.circle_counts) in the disk around each root of radius twice its distance from the
+    prediction, at least 1e-6 |root|, so that a count of 1 makes it the zero nearest the
+    prediction."""
+    radius = np.maximum(2 * np.abs(root - guess), 1e-6 * np.abs(root))
+    return circle_counts(log_f, dlog_f, root, radius, points=16)

@@ -20,14 +20,21 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .continuation import step_counts, step_status
 from .generated_modules import load
 from .hydrodynamic import REYNOLDS_RANGE, hydrodynamic_function, reynolds
-from .modes import null_vector
+from .linalg import null_vector, trace_solve
+from .mode import Mode
 from .parameters import ParameterError, StripParameters
-from .roots import Box, ContourError, find_roots, trace_of_solve, verified_residual, winding_number
-from .solver import Mode
-from .tank_model import _trace_solve
+from .roots import (
+    Box,
+    ContourError,
+    find_roots,
+    step_counts,
+    step_status,
+    trace_of_solve,
+    verified_residual,
+    winding_number,
+)
 
 
 class FitRangeError(ParameterError):
@@ -87,7 +94,7 @@ class StripModel:
     def log_derivative(self, omega: ArrayLike, hydro: complex) -> NDArray[np.complex128]:
         """D'/D at frozen Gamma (Jacobi's formula)."""
         args = self._arguments(hydro)
-        return (_trace_solve(self._module.matrix(omega, *args), self._module.matrix_domega(omega, *args))
+        return (trace_solve(self._module.matrix(omega, *args), self._module.matrix_domega(omega, *args))
                 + self._module.log_scale_domega(omega, *args))
 
     def log_f(self, omega: ArrayLike, hydro: complex) -> NDArray[np.complex128]:
@@ -196,7 +203,7 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
     advanced together from a linear predictor in the parameter (in its logarithm where the
     values are positive); ``starts``: the modes at values[0], if known (else :func:`mode`).
     Where the batched step fails, each mode is tried alone. Each step is certified twice:
-    the disk around the new root, as in continuation.step_counts, holds exactly one zero of the
+    the disk around the new root, as in roots.step_counts, holds exactly one zero of the
     problem frozen at the root's Gamma, and that problem's order certificate
     (:func:`order_counts`) proves the root to be of the tracked order, so a mode never
     takes a neighbour's place. A mode that fails is NaN on that row (its status says why)
@@ -246,7 +253,7 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
 def _disk_counts(model: StripModel, guess: NDArray[np.complex128], root: NDArray[np.complex128],
                  scale: float = 1.0) -> NDArray[np.int64]:
     """Zeros of the problem frozen at each root's Gamma (times ``scale``) in the step's disk
-    (continuation.step_counts)."""
+    (roots.step_counts)."""
     hydro = scale * model.gamma(root.real)
     return step_counts(lambda z, rows: model.log_f(z, hydro[rows, None]),
                        lambda z, rows: model.log_derivative(z, hydro[rows, None]), guess, root)

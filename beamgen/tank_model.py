@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .generated_modules import load
+from .linalg import trace_solve
 from .parameters import TankParameters
 
 # The generated functions that have a quasi-static form (beamgen.derive.quasi_static).
@@ -146,14 +147,14 @@ class TankModel:
             dA, dc, dr, dd = dM9[..., :8, :8], dM9[..., :8, 8:], dM9[..., 8:, :8], dM9[..., 8:, 8:]
             M = A - c @ r / d
             dM = dA - (dc @ r + c @ dr) / d + c @ r * dd / d**2
-            return _trace_solve(M, dM)
+            return trace_solve(M, dM)
 
         return (self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, n, schur)
                 + self._module.paper_log_scale_domega(omega, n, *self._arguments))
 
     def log_derivative(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
         """D'/D = tr(M9^{-1} dM9/domega) + d(log_scale)/domega (Jacobi's formula, by LU solve)."""
-        return (self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, n, _trace_solve)
+        return (self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, n, trace_solve)
                 + self._module.log_scale_domega(omega, n, *self._arguments))
 
     def log_characteristic_and_derivative(self, omega: ArrayLike, n: ArrayLike
@@ -161,7 +162,7 @@ class TankModel:
         """log D and D'/D together, from one evaluation of M9 and of dM9/domega (the contour
         tracking needs both at every point)."""
         both = self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, n,
-                              lambda M9, dM9: np.stack([_log_det(M9), _trace_solve(M9, dM9)], axis=-1))
+                              lambda M9, dM9: np.stack([_log_det(M9), trace_solve(M9, dM9)], axis=-1))
         m, a = self._module, self._arguments
         return both[..., 0] + m.log_scale(omega, n, *a), both[..., 1] + m.log_scale_domega(omega, n, *a)
 
@@ -174,7 +175,7 @@ class TankModel:
     def log_derivative_vacuum(self, omega: ArrayLike) -> NDArray[np.complex128]:
         """d/domega of :meth:`log_vacuum`."""
         return (self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, 1,
-                               lambda M9, dM9: _trace_solve(M9[..., :8, :8], dM9[..., :8, :8]))
+                               lambda M9, dM9: trace_solve(M9[..., :8, :8], dM9[..., :8, :8]))
                 + self._module.paper_log_scale_domega(omega, 1, *self._arguments))
 
     def log_vacuum_and_derivative(self, omega: ArrayLike) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
@@ -182,7 +183,7 @@ class TankModel:
         dM9/domega."""
         def both(M9: NDArray[np.complex128], dM9: NDArray[np.complex128]) -> NDArray[np.complex128]:
             A, dA = M9[..., :8, :8], dM9[..., :8, :8]
-            return np.stack([_log_det(A), _trace_solve(A, dA)], axis=-1)
+            return np.stack([_log_det(A), trace_solve(A, dA)], axis=-1)
 
         values = self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, 1, both)
         m, a = self._module, self._arguments
@@ -213,21 +214,3 @@ def _log_det(M: NDArray[np.complex128]) -> NDArray[np.complex128]:
         with np.errstate(divide="ignore"):
             out[extreme] = np.log(sign) + logabs
     return out
-
-
-def _trace_solve(M: NDArray[np.complex128], dM: NDArray[np.complex128]) -> NDArray[np.complex128]:
-    """tr(M^{-1} dM) over a stack; an exactly singular M (omega exactly at a root) gives inf."""
-    flat_M, flat_dM = M.reshape(-1, *M.shape[-2:]), dM.reshape(-1, *dM.shape[-2:])
-    return _trace_solve_flat(flat_M, flat_dM).reshape(M.shape[:-2])
-
-
-def _trace_solve_flat(M: NDArray[np.complex128], dM: NDArray[np.complex128]) -> NDArray[np.complex128]:
-    """One batched solve; where some matrix is singular, halve the stack, so that k singular
-    matrices cost about k log(size) small solves rather than one per matrix."""
-    try:
-        return np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
-    except np.linalg.LinAlgError:
-        if M.shape[0] == 1:
-            return np.array([np.inf], dtype=complex)
-        half = M.shape[0] // 2
-        return np.concatenate([_trace_solve_flat(M[:half], dM[:half]), _trace_solve_flat(M[half:], dM[half:])])

@@ -16,8 +16,8 @@ from numpy.typing import NDArray
 from scipy.sparse.linalg import LinearOperator, eigs, splu
 
 from ..cantilever import angular_frequency
+from ..mode import Mode
 from ..parameters import TankParameters
-from ..solver import Mode
 from .count import MAX_POINTS, Count, count_inside
 from .model import Pencil, assemble
 
