@@ -51,8 +51,8 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--target", help="fem: the modes nearest this omega (rad/s, complex allowed: 240+28j); "
                                         "default 0, the lowest |omega|")
     solve.add_argument("--no-count", action="store_true",
-                       help="fem: skip the argument-principle count of the disc (counted: null); it costs about "
-                            "as much as the solve (docs/fem_count.md)")
+                       help="fem: skip the argument-principle count of the disc (counted: null); the count costs "
+                            "2-7x the solve at the default resolution (docs/fem_count.md)")
     solve.add_argument("--contour", metavar="RE_MIN:RE_MAX:IM_MIN:IM_MAX",
                        help="tank: every root in this rectangle (rad/s), instead of the lowest --modes")
     solve.add_argument("--shapes", type=int, metavar="POINTS",
@@ -145,10 +145,6 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError("--resolution, --target, --beam-shape and --no-count apply to --model fem only")
     if args.n_max is not None and args.model != "tank":
         raise UsageError("--n-max applies to --model tank only")
-    if args.resolution is not None and not 4 <= args.resolution <= 512:
-        raise UsageError(f"--resolution must be in [4, 512] cells across the tank, got {args.resolution}")
-    if args.beam_shape is not None and args.beam_shape not in ("cut", "slot"):
-        raise UsageError(f"--beam-shape must be cut or slot, got {args.beam_shape!r}")
     parameters = load_parameters(args.config, args.set, parameter_class(args.model))
     options = {"tank": {"n_max": args.n_max, "contour": None if args.contour is None else parse_contour(args.contour)},
                "fem": {"resolution": args.resolution, "target": parse_target(args.target),

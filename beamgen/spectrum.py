@@ -183,13 +183,14 @@ def _fem(parameters: TankParameters, modes: int, resolution: int | None = None, 
 
     resolution = DEFAULT_RESOLUTION if resolution is None else resolution
     if isinstance(resolution, bool) or not isinstance(resolution, int) or not 4 <= resolution <= 512:
-        raise ParameterError(f"resolution must be in [4, 512] cells across the tank, got {resolution!r}")
+        raise ParameterError(f"resolution (--resolution) must be in [4, 512] cells across the tank, "
+                             f"got {resolution!r}")
     shape = beam_shape or BEAMS[0]
     if shape not in BEAMS:
-        raise ParameterError(f"beam_shape must be one of {', '.join(BEAMS)}, got {shape!r}")
+        raise ParameterError(f"beam_shape (--beam-shape) must be one of {', '.join(BEAMS)}, got {shape!r}")
     target = complex(target)
     if not (math.isfinite(target.real) and math.isfinite(target.imag)):
-        raise ParameterError(f"target must be finite, got {target}")
+        raise ParameterError(f"target (--target) must be finite, got {target}")
     result = solve_fem(parameters, modes, resolution, target, shape, count=count)
     tally = result.count
     counted = (f"the argument principle counted {tally.counted} ({tally.points} points, "

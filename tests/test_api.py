@@ -4,6 +4,7 @@ exactly what `beamgen solve --json` prints; sweep; clear errors."""
 from __future__ import annotations
 
 import json
+import re
 
 import pytest
 
@@ -35,11 +36,11 @@ def test_solve_is_what_the_cli_prints(capsys, model, options, argv):
     ({"model": "strip", "n_max": 3}, "n_max applies to model tank only"),
     ({"model": "fem", "colour": 3}, "unknown option 'colour'"),
     ({"parameters": StripParameters(), "model": "tank"}, "takes TankParameters"),
-    ({"model": "fem", "resolution": 2}, "resolution must be in [4, 512]"),
+    ({"model": "fem", "resolution": 2}, "resolution (--resolution) must be in [4, 512]"),
     ({"modes": 0}, "modes must be an integer >= 1"),
 ])
 def test_bad_calls_are_parameter_errors(kwargs, words):
-    with pytest.raises(ParameterError, match=words.replace("[", r"\[").replace("]", r"\]")):
+    with pytest.raises(ParameterError, match=re.escape(words)):
         solve(**kwargs)
 
 
