@@ -73,6 +73,8 @@ class Estimate:
 
 @dataclass(frozen=True)
 class Identification:
+    """What identify returns: the two estimates and how well they fit."""
+
     rho_fluid: Estimate
     viscosity: Estimate
     chi2: float  # weighted misfit at the optimum
@@ -102,7 +104,32 @@ class _Forward:
 
 
 def identify(beam: StripParameters, resonances: list[Resonance]) -> Identification:
-    """rho_fluid and viscosity with intervals; ParameterError where the data cannot fix both."""
+    """The fluid's density and viscosity from measured resonances of a partly immersed beam.
+
+    Weighted least squares in (log rho_fluid, log viscosity) of the strip model's f and Q
+    (Sader 1998, Eq. 9 on the wetted segment) against the data, started from the best of a
+    grid of fluids.
+
+    Parameters
+    ----------
+    beam : StripParameters
+        The beam and its immersion; its rho_fluid and viscosity are ignored.
+    resonances : list of Resonance
+        Mode order, f (Hz), Q and their standard deviations; two or more numbers in all.
+
+    Returns
+    -------
+    Identification
+        ``rho_fluid`` and ``viscosity`` (each an ``Estimate``: value and 95% interval
+        exp(p +- 1.96 sigma_p) from (J^T W J)^-1), ``chi2`` (the weighted misfit) and
+        ``outside_fit`` (modes whose Reynolds number leaves Sader's fit at the estimate).
+
+    Raises
+    ------
+    ParameterError
+        Where the data cannot fix both properties (a dry beam, parallel sensitivities, an
+        interval wider than a factor e^5).
+    """
     from scipy.optimize import least_squares  # here: importing it costs a second, and only this needs it
 
     if not resonances:

@@ -19,7 +19,7 @@ under the free surface), g = e^{(1+r)h} (r - 1) B(r)/(4 r) with
     B(r) = -(r - 1)^2 - 2 r e^{-D} + (1 + r^2) e^{-r D}.
 
 In |w| < 0.98, B has no zeros but r = 1 (omega = 0, a double zero of g) and, for D >= 2,
-one real r < 1 (studies/n_max_study.py counts them for D from 0.5 to 1000): the *surface
+one real r < 1 (studies/default_index_range.py counts them for D from 0.5 to 1000): the *surface
 root*, a purely damped mode with decay rate s = nu beta^2 (1 - r^2) ~ 4 nu beta^2 D e^{-D}
 for large D. In this limit every other root lies at |omega| >= 0.98 nu beta^2 (the *regular*
 roots).
@@ -47,8 +47,10 @@ import mpmath
 
 from .parameters import TankParameters
 
-REGULAR_FRACTION = 0.4  # of nu beta_n^2, below which regular roots are not expected (above)
+REGULAR_FRACTION = 0.4  # of nu beta_n^2, below which regular roots are not expected (above;
+# studies/default_index_range.py)
 INDEX_CAP = 400  # no default range goes beyond this index; the tail is counted up to it at least
+# (studies/tail_count.py checks the count against searching index by index up to it)
 TAIL_CAP = 20_000  # nor the tail beyond this one
 
 
@@ -147,7 +149,7 @@ def centred(parameters: TankParameters) -> bool:
 # Of nu beta^2: the tail is counted at least up to the largest n with LOADED_FRACTION
 # nu beta_n^2 <= R. A loaded index's purely damped root has |omega| >= 0.0405 nu beta^2 for
 # 1 <= c <= 100 in every case measured (n = 10..100, immersed 3, 6, 10.2 and 18 mm;
-# `n_max_study.py --slopes`); 0.02 leaves 2 to spare. Smaller c is left to the near-node
+# `studies/near_node_slopes.py`); 0.02 leaves 2 to spare. Smaller c is left to the near-node
 # indices below.
 LOADED_FRACTION = 0.02
 
@@ -180,7 +182,7 @@ def index_range_basis(parameters: TankParameters, given: bool) -> str:
 
 # |c| nu beta^2 / R below which a loaded index may hold a root (docs/certification.md, n_max). The smallest
 # measured |omega|/(c nu beta^2) of such a root is 0.035 (n = 20, immersed 3 mm, c = 0.5;
-# `n_max_study.py --slopes`), so the factor needs to be above 29; 60 leaves 2.1 to spare.
+# `studies/near_node_slopes.py`), so the factor needs to be above 29; 60 leaves 2.1 to spare.
 # (It was 10, which missed the root 32.67j of n = 30, c = 0.19, in a region of reach
 # 35 rad/s: 0.077 of c nu beta^2.)
 NEAR_NODE_FACTOR = 60.0

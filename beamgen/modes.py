@@ -40,7 +40,27 @@ class ModeShape:
 
 def mode_shape(parameters: TankParameters, omega: complex, n: int | None, points: int = 201,
                grid: int = 61) -> ModeShape:
-    """Beam deflection and fluid field of the mode at ``omega`` (n None: in vacuo)."""
+    """Beam deflection and fluid field of the tank model's mode at ``omega``.
+
+    From the null vector of M9 at the root: u(y) on each beam segment (the paper's (41)-(42)
+    bases) and the fluid field psi, vx, vy of (23)-(27) on a tank grid.
+
+    Parameters
+    ----------
+    parameters : TankParameters
+    omega : complex
+        A root (rad/s), e.g. ``spectrum.modes[k].omega``.
+    n : int or None
+        Its fluid wavenumber index; None in vacuo.
+    points, grid : int
+        Points along the beam; grid points across the tank per direction.
+
+    Returns
+    -------
+    ModeShape
+        ``y`` and ``u`` along the beam, ``psi``, ``vx``, ``vy`` on the grid, and
+        ``beam_energy_share``.
+    """
     model = TankModel(parameters)
     module = load("tank")
     args = parameters.as_arguments()

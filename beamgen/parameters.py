@@ -80,7 +80,14 @@ class BeamInFluid:
 
 @dataclass(frozen=True)
 class TankParameters(BeamInFluid):
-    """Parameters of the tank model (SI). ``load_width`` None means ``width``."""
+    """Parameters of the tank models (``tank`` and ``fem``), SI units.
+
+    The defaults are the validation case of Abassi et al. (2016), Sec. 3. Beside the shared
+    beam and fluid values (``BeamInFluid``): ``tank_width`` (L of the paper), ``tank_depth``,
+    ``position`` (x of the beam axis) and ``load_width``, the length turning sigma_xx into a
+    load per unit length in (1) and (31) (None means ``width``; see erratum 1). Invalid values
+    raise ParameterError.
+    """
 
     tank_width: float = 2.04e-2
     tank_depth: float = 2.04e-2

@@ -214,6 +214,7 @@ def default_n_max(parameters: TankParameters, radius: float) -> int:
 
 # With the default n_max, the search goes on past it until this many consecutive indices
 # hold no root in the region (in-vacuo copies of an unloaded index aside, see unloaded_copies).
+# studies/default_index_range.py searches each case again to three times its stop.
 EMPTY_INDICES_TO_STOP = 3
 
 

@@ -505,8 +505,21 @@ def frequency_response(parameters: StripParameters, omegas: ArrayLike) -> NDArra
 
 def shape(parameters: StripParameters, found: StripMode,
           points: int = 201) -> tuple[NDArray[np.float64], NDArray[np.complex128]]:
-    """The mode shape: distance from the tip (m) and u there, from the frozen matrix's null
-    vector, scaled so that the tip deflection is 1."""
+    """The strip model's mode shape, from the null vector of its matrix frozen at the mode's Gamma.
+
+    Parameters
+    ----------
+    parameters : StripParameters
+    found : StripMode
+        A mode of ``beamgen.solve(model="strip")`` (or ``strip.mode``).
+    points : int
+        Points along the beam.
+
+    Returns
+    -------
+    s, u : ndarray
+        Distance from the free tip (m) and the complex deflection there, 1 at the tip.
+    """
     model = StripModel(parameters)
     args = model._arguments(found.gamma)
     x = null_vector(model.matrix(found.omega, found.gamma))

@@ -114,7 +114,7 @@ def test_surface_rate_in_a_deep_tank_is_that_of_the_surface_layer():
 def test_root_beyond_the_default_range_is_found_by_the_tail_count():
     """Immersed 3 mm with the beam at 7.1 mm, R = 50 rad/s: the regular and surface ranges
     stop at n = 17, and of n = 18..200 only n = 30 (cot(beta x0) = 0.19) holds a root in the
-    region, 32.67j rad/s (studies/n_max_study.py). The count of the tail flags n = 30
+    region, 32.67j rad/s (studies/tail_count.py). The count of the tail flags n = 30
     alone, and its search finds the root."""
     from beamgen.index_range import surface_n_max
     from beamgen.solver import excluded_corner
@@ -144,7 +144,7 @@ def test_tail_end_covers_the_loaded_fraction():
 
 def test_tail_screen_does_not_pass_a_far_index_with_a_root_in_the_region():
     """n = 400 with the beam placed at cot(beta x0) = 4.447e-5, just past where its pair of
-    purely damped roots meets at omega = 0 (`n_max_study.py --crossing`): the root 26.17j lies
+    purely damped roots meets at omega = 0 (`studies/zero_crossing.py`): the root 26.17j lies
     in the region of R = 50. The screen does not pass the index (in float64 its contour does
     not resolve there) and the full search finds the root."""
     from beamgen.solver import region_boxes, screen
