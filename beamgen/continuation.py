@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .parameters import TankParameters
-from .roots import step_counts, step_status
+from .roots import batched_newton, step_counts, step_status
 from .table import mode_rows, write_table
 from .tank_model import TankModel
 
@@ -50,26 +50,10 @@ class Track:
 
 
 def _newton(model: TankModel, z: NDArray[np.complex128], n: NDArray[np.int64], iterations: int = 30):
-    """Batched Newton on D/D'. Converged: a step below 1e-13 |z|; where D is known to fewer
-    digits (near omega = 0) a final step below 1e-8 |z| is accepted, as in roots.newton."""
-    done = np.zeros(z.shape, dtype=bool)
-    failed = ~np.isfinite(z)
-    last = np.full(z.shape, np.inf)
-    z = z.copy()
-    for _ in range(iterations):
-        active = ~(done | failed)
-        if not active.any():
-            break
-        with np.errstate(all="ignore"):
-            step = 1.0 / model.log_derivative(z[active], n[active])
-        bad = ~np.isfinite(step)
-        idx = np.flatnonzero(active)
-        failed[idx[bad]] = True
-        good = idx[~bad]
-        z[good] = z[good] - step[~bad]
-        last[good] = np.abs(step[~bad])
-        done[good] = np.abs(step[~bad]) <= 1e-13 * np.abs(z[good])
-    return z, ~failed & (done | (last <= 1e-8 * np.abs(z)))
+    """Batched Newton on D/D' (roots.batched_newton). Converged: a step below 1e-13 |z|; where
+    D is known to fewer digits (near omega = 0) a final step below 1e-8 |z| is accepted, as in
+    roots.newton."""
+    return batched_newton(lambda w, rows: model.log_derivative(w, n[rows]), z, 1e-13, 1e-8, iterations)
 
 
 class _Continuation:

@@ -237,6 +237,36 @@ def newton(function: LogAnalytic, z: complex, box: Box, iterations: int = 40) ->
     return best if best_step <= 1e-8 * max(abs(best), box.size) else None
 
 
+def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z: Array, tolerance: float,
+                   accept: float, iterations: int) -> tuple[Array, NDArray[np.bool_]]:
+    """Newton z <- z - f/f' on every entry at once, ``log_derivative(z[rows], rows)`` giving
+    f'/f there (the batched twin of :func:`newton`, for continuations).
+
+    An entry is done when its step falls below ``tolerance`` |z|, or when f'/f is infinite (z
+    is a zero to working precision); it fails when its step is not finite. Returns the
+    iterates and, per entry, whether it converged: done, or not failed with a last step below
+    ``accept`` |z| (f known to a few digits fewer, so the steps stall at its noise; the
+    caller's high-precision residual says how good the root is)."""
+    z = np.array(z, dtype=complex, ndmin=1)
+    done = np.zeros(z.shape, dtype=bool)
+    failed = ~np.isfinite(z)
+    last = np.full(z.shape, np.inf)
+    for _ in range(iterations):
+        rows = np.flatnonzero(~(done | failed))
+        if rows.size == 0:
+            break
+        with np.errstate(all="ignore"):
+            d = log_derivative(z[rows], rows)
+            step = np.where(np.isinf(d), 0, 1 / d)
+        bad = ~np.isfinite(step)
+        failed[rows[bad]] = True
+        good = rows[~bad]
+        z[good] -= step[~bad]
+        last[good] = np.abs(step[~bad]) / np.abs(z[good])
+        done[good] = last[good] <= tolerance
+    return z, ~failed & (done | (last <= accept))
+
+
 def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, depth: int = 0) -> Search:
     """Every zero of f in ``box``, by counting, quadrisection and Newton polishing."""
     min_size = min_size if min_size is not None else 1e-9 * max(box.size, 1.0)

@@ -28,6 +28,7 @@ from .parameters import ParameterError, StripParameters
 from .roots import (
     Box,
     ContourError,
+    batched_newton,
     find_roots,
     step_counts,
     step_status,
@@ -117,27 +118,18 @@ class _Frozen:
 
 
 def _newton(model: StripModel, omega: ArrayLike, hydro: ArrayLike, iterations: int = 60) -> NDArray[np.complex128]:
-    """Newton on D(.; hydro) for every entry of omega at once (hydro broadcast against it).
-    Converged: a step below 1e-14 |z|; where the heavily loaded wetted segment leaves D a
-    few digits fewer (Q ~ 1, Re << 1) the steps stall at about 1e-13 |z|, and a last step
-    below STALLED_STEP |z| is accepted (the 30-digit residual says how good the root is)."""
+    """Newton on D(.; hydro) for every entry of omega at once (hydro broadcast against it;
+    roots.batched_newton). Converged: a step below 1e-14 |z|; where the heavily loaded wetted
+    segment leaves D a few digits fewer (Q ~ 1, Re << 1) the steps stall at about 1e-13 |z|,
+    and a last step below STALLED_STEP |z| is accepted (the 30-digit residual says how good
+    the root is)."""
     z = np.array(omega, dtype=complex, ndmin=1)
     h = np.broadcast_to(np.asarray(hydro, dtype=complex), z.shape)
-    done = np.zeros(z.shape, dtype=bool)
-    last = np.full(z.shape, np.inf)
-    for _ in range(iterations):
-        active = np.flatnonzero(~done)
-        d = model.log_derivative(z[active], h[active])
-        finite = np.isfinite(d)  # D'/D infinite: z is a zero to working precision
-        step = np.where(finite, 1 / np.where(finite, d, 1), 0)
-        z[active] -= step
-        last[active] = np.abs(step) / np.abs(z[active])
-        done[active] = ~finite | (last[active] <= 1e-14)
-        if done.all():
-            return z
-    if np.all(done | (last <= STALLED_STEP)):
-        return z
-    raise ArithmeticError("Newton did not converge on the frozen problem")
+    z, converged = batched_newton(lambda w, rows: model.log_derivative(w, h[rows]), z, 1e-14, STALLED_STEP,
+                                  iterations)
+    if not converged.all():
+        raise ArithmeticError("Newton did not converge on the frozen problem")
+    return z
 
 
 STALLED_STEP = 1e-11
