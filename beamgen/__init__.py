@@ -6,12 +6,12 @@ mpmath only; SymPy and Jinja2 (the ``derive`` extra) are needed to regenerate.
 """
 
 from .grid import sweep
-from .identify import Resonance, identify
-from .modes import mode_shape
+from .paper.model import TankModel
+from .paper.shapes import mode_shape
 from .parameters import ParameterError, StripParameters, TankParameters
 from .spectrum import Spectrum, solve
-from .strip import shape as strip_shape
-from .tank_model import TankModel
+from .strip.identify import Resonance, identify
+from .strip.model import shape as strip_shape
 
 __all__ = ["ParameterError", "Resonance", "Spectrum", "StripParameters", "TankModel", "TankParameters", "identify",
            "mode_shape", "solve", "strip_shape", "sweep"]

@@ -187,11 +187,11 @@ def parse_contour(text: str):
 def mode_shape_along(parameters, mode, points: int):
     """Distance from the tip and the deflection there, for a tank or strip mode."""
     if isinstance(parameters, TankParameters):
-        from .modes import mode_shape
+        from .paper.shapes import mode_shape
 
         found = mode_shape(parameters, mode.omega, mode.n, points)
         return found.y - (parameters.tank_depth - parameters.immersion), found.u
-    from .strip import shape
+    from .strip.model import shape
 
     return shape(parameters, mode, points)
 
@@ -274,7 +274,7 @@ def run_reproduce(args: argparse.Namespace) -> int:
 
 
 def run_identify(args: argparse.Namespace) -> int:
-    from .identify import Resonance, identify
+    from .strip.identify import Resonance, identify
 
     beam = load_parameters(args.config, args.set, parameter_class("strip"))
     result = identify(beam, [Resonance.parse(text) for text in args.resonance])
@@ -294,7 +294,7 @@ def run_identify(args: argparse.Namespace) -> int:
 
 
 def print_table(modes, footer: str, paper_table: bool) -> None:
-    from .paper import TABLE1_FEM, TABLE1_PRESENT
+    from .paper.table1 import TABLE1_FEM, TABLE1_PRESENT
 
     header = (f"{'#':>3} {'n':>3} {'Re omega':>12} {'Im omega':>12} {'|omega|':>10} {'f (Hz)':>9} {'Q':>8} "
               f"{'kind':>6} {'residual':>9}")

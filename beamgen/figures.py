@@ -9,10 +9,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .continuation import track, write_csv
-from .modes import mode_shape
+from .paper.continuation import track, write_csv
+from .paper.shapes import mode_shape
+from .paper.solver import solve
 from .parameters import UNITS, TankParameters
-from .solver import solve
 
 
 def _pyplot():
@@ -64,10 +64,9 @@ def sweep_figure(rows: list[dict], names: list[str], path: Path, title: str) -> 
     panels = sweep_panels(good)
     combinations = sorted({tuple(r[n] for n in outer) for r in rows})
     if len(outer) == 1:
-        values = [c[0] for c in combinations]
-        scale = colors.LogNorm if min(values) > 0 and max(values) > 10 * min(values) else colors.Normalize
-        norm, colour_label = scale(min(values), max(values) if max(values) > min(values) else min(values) + 1), \
-            _axis_label(outer[0])
+        low, high = combinations[0][0], combinations[-1][0]
+        scale = colors.LogNorm if low > 0 and high > 10 * low else colors.Normalize
+        norm, colour_label = scale(low, high if high > low else low + 1), _axis_label(outer[0])
         colour_of = {c: cm.viridis(norm(c[0])) for c in combinations}
     else:
         norm = colors.Normalize(0, max(len(combinations) - 1, 1))
@@ -77,6 +76,8 @@ def sweep_figure(rows: list[dict], names: list[str], path: Path, title: str) -> 
     fig, axes = plt.subplots(len(panels), 1, figsize=(6.4, 2.6 * len(panels) + 1.0), sharex=True, squeeze=False,
                              layout="constrained")
     modes = sorted({r["mode"] for r in rows})
+    axis = [r[inner] for r in rows]
+    logarithmic = min(axis) > 0 and max(axis) > 10 * min(axis)
     for ax, (chosen, column, label) in zip(axes[:, 0], panels):
         for combination in combinations:
             for mode in modes:
@@ -85,7 +86,7 @@ def sweep_figure(rows: list[dict], names: list[str], path: Path, title: str) -> 
                     ax.plot([r[inner] for r in mine], [r[column] for r in mine], styles[(mode - 1) % 4],
                             color=colour_of[combination], lw=1.2)
         ax.set_ylabel(label, fontsize=8)
-        if all(r[inner] > 0 for r in rows) and max(r[inner] for r in rows) > 10 * min(r[inner] for r in rows):
+        if logarithmic:
             ax.set_xscale("log")
         if chosen and all(r[column] > 0 for r in chosen):
             ax.set_yscale("log")

@@ -2,7 +2,7 @@
 
 A grid is the Cartesian product of the --vary ranges. The last one is the continuation axis:
 for every combination of the others the modes are solved at its first value (certified for
-the tank model) and continued along it (beamgen.continuation.track for the tank, beamgen.strip.track
+the tank model) and continued along it (beamgen.paper.continuation.track for the tank, beamgen.strip.track
 for the strip model). A point where that fails is recorded with its status; the rest of the
 grid goes on.
 """
@@ -70,8 +70,8 @@ def outer_points(ranges: list[Vary]) -> Iterator[dict[str, float]]:
 
 
 def _tank_track(parameters, inner: Vary, modes: int) -> tuple[np.ndarray, np.ndarray]:
-    from .continuation import track
-    from .solver import solve
+    from .paper.continuation import track
+    from .paper.solver import solve
 
     start = solve(parameters, modes).modes
     result = track(parameters, inner.name, inner.values, start)
@@ -79,7 +79,7 @@ def _tank_track(parameters, inner: Vary, modes: int) -> tuple[np.ndarray, np.nda
 
 
 def _strip_track(parameters, inner: Vary, modes: int) -> tuple[np.ndarray, np.ndarray]:
-    from .strip import track
+    from .strip.model import track
 
     result = track(parameters, inner.name, inner.values, list(range(1, modes + 1)))
     return result.omega, result.status

@@ -112,6 +112,11 @@ class TankParameters(BeamInFluid):
     def effective_load_width(self) -> float:
         return self.width if self.load_width is None else self.load_width
 
+    @property
+    def kinematic_viscosity(self) -> float:
+        """nu = viscosity / rho_fluid (m^2/s), the paper's nu in k^2 = j omega/nu."""
+        return self.viscosity / self.rho_fluid
+
     def as_arguments(self) -> tuple[float, ...]:
         """Positional arguments of the generated functions, after omega and n."""
         d = asdict(self)

@@ -12,9 +12,9 @@ import csv
 from pathlib import Path
 
 from .figures import mode_figures, viscosity_figures
-from .paper import ERRATA, TABLE1_FEM, TABLE1_PRESENT
+from .paper.solver import solve
+from .paper.table1 import ERRATA, TABLE1_FEM, TABLE1_PRESENT
 from .parameters import TankParameters
-from .solver import solve
 
 MODES = len(TABLE1_PRESENT)
 

@@ -37,7 +37,7 @@ class Spectrum:
     settings : dict
         Options reported beside the parameters (fem: ``resolution``, ``beam_shape``).
     native : object
-        The model's own result (``beamgen.solver.Spectrum``, a list of ``StripMode``, a
+        The model's own result (``beamgen.paper.solver.Spectrum``, a list of ``StripMode``, a
         ``FemResult``), for what this type does not carry.
     """
 
@@ -149,7 +149,7 @@ def _index_range_line(spectrum, certificate: dict) -> str:
 
 
 def _tank(parameters: TankParameters, modes: int, n_max: int | None = None, contour=None) -> Spectrum:
-    from . import solver
+    from .paper import solver
 
     if n_max is not None and (isinstance(n_max, bool) or not isinstance(n_max, int) or n_max < 1):
         raise ParameterError(f"n_max must be an integer >= 1, got {n_max!r}")
@@ -204,7 +204,7 @@ def _fem(parameters: TankParameters, modes: int, resolution: int | None = None, 
 
 
 def _strip(parameters: StripParameters, modes: int, extrapolate: bool = False) -> Spectrum:
-    from .strip import ORDER_SHELL, solve_strip
+    from .strip.model import ORDER_SHELL, solve_strip
 
     found = solve_strip(parameters, modes, extrapolate=extrapolate)
     certified = [m for m in found if m.order_certified]

@@ -27,8 +27,8 @@ from beamgen import TankParameters  # noqa: E402
 from beamgen.cantilever import angular_frequency  # noqa: E402
 from beamgen.fem.eigen import beam_modes, lowest  # noqa: E402
 from beamgen.fem.model import assemble  # noqa: E402
-from beamgen.paper import TABLE1_FEM, TABLE1_PRESENT  # noqa: E402
-from beamgen.solver import solve  # noqa: E402
+from beamgen.paper.solver import solve  # noqa: E402
+from beamgen.paper.table1 import TABLE1_FEM, TABLE1_PRESENT  # noqa: E402
 
 MODES = 24
 

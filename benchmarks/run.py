@@ -99,8 +99,8 @@ def bench_roots() -> list[tuple[str, float]]:
         from cxroots import Rectangle
     except ImportError:
         return [("roots: cxroots not installed (pip install cxroots)", float("nan"))]
+    from beamgen.paper.solver import excluded_corner, search_box
     from beamgen.roots import Box
-    from beamgen.solver import excluded_corner, search_box
 
     p = TankParameters()
     model = TankModel(p)
@@ -124,8 +124,8 @@ def bench_roots() -> list[tuple[str, float]]:
 def bench_sweep() -> list[tuple[str, float]]:
     """Figures 3-4 workload: 10 modes continued over 200 log-spaced viscosities, 0.01-2 Pa s.
     Its target is absolute (under 5 s on these 2-core machines), so seconds are printed."""
-    from beamgen.continuation import track
-    from beamgen.solver import solve
+    from beamgen.paper.continuation import track
+    from beamgen.paper.solver import solve
 
     start = TankParameters(viscosity=0.01)
     modes = solve(start, 10).modes
@@ -148,7 +148,7 @@ def bench_strip() -> list[tuple[str, float]]:
 
     from beamgen.derive import strip as derivation
     from beamgen.derive import symbols as s
-    from beamgen.strip import StripModel, StripParameters, mode, sweep_viscosity
+    from beamgen.strip.model import StripModel, StripParameters, mode, sweep_viscosity
 
     beam = StripParameters(immersion=StripParameters().length, rho_fluid=1000.0, viscosity=1e-3)
     viscosities = np.geomspace(1e-3, 1.0, 200)
@@ -199,7 +199,7 @@ def bench_dask() -> list[tuple[str, float]]:
     except ImportError:
         return [("dask: distributed not installed (pip install 'beamgen[dask]')", float("nan"))]
     from beamgen.grid import Vary, run
-    from beamgen.strip import StripParameters
+    from beamgen.strip.model import StripParameters
 
     known = set(StripParameters().to_dict())
     ranges = [Vary.parse("rho_fluid=700:1300:24", known), Vary.parse("viscosity=0.01:1:40:log", known)]

@@ -28,8 +28,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from index_cases import CASES, roots_of_index  # noqa: E402
 
 from beamgen import TankParameters  # noqa: E402
-from beamgen.index_range import surface_rates  # noqa: E402
-from beamgen.solver import default_n_max, excluded_corner, search  # noqa: E402
+from beamgen.paper.index_range import surface_rates  # noqa: E402
+from beamgen.paper.solver import default_n_max, excluded_corner, search  # noqa: E402
 
 
 def study(name: str) -> int:

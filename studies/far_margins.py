@@ -21,8 +21,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from index_cases import FAR_INDICES, at_cot  # noqa: E402
 
 from beamgen import TankParameters  # noqa: E402
-from beamgen.index_range import NEAR_NODE_FACTOR  # noqa: E402
-from beamgen.solver import region_boxes, screen, search_box  # noqa: E402
+from beamgen.paper.index_range import NEAR_NODE_FACTOR  # noqa: E402
+from beamgen.paper.solver import region_boxes, screen, search_box  # noqa: E402
 
 
 def margin_check(immersion: float, radius: float) -> None:

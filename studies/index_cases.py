@@ -11,7 +11,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from beamgen import TankParameters  # noqa: E402
-from beamgen.solver import region_boxes, search_box  # noqa: E402
+from beamgen.paper.solver import region_boxes, search_box  # noqa: E402
 
 # name: (parameters, R in rad/s); the paper's beam, tank and oil unless changed
 CASES = {

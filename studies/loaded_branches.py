@@ -18,8 +18,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from beamgen import TankParameters  # noqa: E402
+from beamgen.paper.solver import excluded_corner, search_box  # noqa: E402
 from beamgen.roots import Box  # noqa: E402
-from beamgen.solver import excluded_corner, search_box  # noqa: E402
 
 
 def loaded_branches(immersion: float) -> None:

@@ -20,8 +20,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from index_cases import at_cot  # noqa: E402
 
 from beamgen import TankParameters  # noqa: E402
+from beamgen.paper.solver import excluded_corner, search_box  # noqa: E402
 from beamgen.roots import Box  # noqa: E402
-from beamgen.solver import excluded_corner, search_box  # noqa: E402
 
 
 def surface_root_slopes(immersion: float, fluid: dict[str, float]) -> None:

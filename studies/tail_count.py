@@ -20,8 +20,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from index_cases import roots_of_index  # noqa: E402
 
 from beamgen import TankParameters  # noqa: E402
-from beamgen.index_range import INDEX_CAP  # noqa: E402
-from beamgen.solver import search  # noqa: E402
+from beamgen.paper.index_range import INDEX_CAP  # noqa: E402
+from beamgen.paper.solver import search  # noqa: E402
 
 TAIL_CASES = ((TankParameters(position=0.0071), 50.0), (TankParameters(position=0.0071), 100.0),
                    (TankParameters(position=0.006), 100.0),

@@ -19,8 +19,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from index_cases import at_cot  # noqa: E402
 
 from beamgen import TankParameters  # noqa: E402
+from beamgen.paper.solver import search_box  # noqa: E402
 from beamgen.roots import Box  # noqa: E402
-from beamgen.solver import search_box  # noqa: E402
 
 
 def crossing() -> None:

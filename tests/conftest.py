@@ -17,8 +17,8 @@ DPS = 40  # digits for every mpmath check of a closed form
 @pytest.fixture(scope="session")
 def paper_spectrum():
     """The tank model's 24 lowest modes of the paper's case."""
+    from beamgen.paper.solver import solve
     from beamgen.parameters import TankParameters
-    from beamgen.solver import solve
 
     return solve(TankParameters(), 24)
 

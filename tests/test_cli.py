@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from beamgen.cli import main
-from beamgen.index_range import index_range_basis
+from beamgen.paper.index_range import index_range_basis
 from beamgen.parameters import TankParameters
 
 
@@ -227,7 +227,7 @@ def test_malformed_toml(tmp_path, capsys):
 def test_a_solver_failure_is_one_line_and_exit_1(monkeypatch, capsys):
     """Valid input the solver cannot answer (here a stalled continuation, injected): one line
     on stderr naming the failure, exit status 1, no traceback."""
-    import beamgen.strip as strip
+    import beamgen.strip.model as strip
 
     def stalled(*args, **kwargs):
         raise ArithmeticError("continuation of mode 1 from vacuum stalled at load scale 0.5")

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 from beamgen.cantilever import angular_frequency
-from beamgen.hydrodynamic import gamma_rectangular, reynolds
+from beamgen.paper.solver import excluded_corner, solve
 from beamgen.parameters import TankParameters
-from beamgen.solver import excluded_corner, solve
+from beamgen.strip.hydrodynamic import gamma_rectangular, reynolds
 
 # Beams from AFM cantilevers to the paper's: silicon 397 x 29 x 2 um and 500 x 100 x 1 um
 # (E = 169 GPa, 2330 kg/m^3), and the paper's steel strip.
@@ -71,7 +71,7 @@ def test_in_vacuo_thirty_modes_are_the_cantilever_modes_one_to_thirty():
 def test_growing_the_radius_searches_only_the_added_region(monkeypatch):
     """solve's doubling of R searches, for an index already searched, only the two rectangles
     it adds: the union of the pieces searched is the region of the last R, each part once."""
-    import beamgen.solver as solver
+    import beamgen.paper.solver as solver
 
     searched = []
     original = solver.search_box
@@ -91,9 +91,9 @@ def test_growing_the_radius_searches_only_the_added_region(monkeypatch):
 def test_a_root_on_a_shared_edge_is_one_root(monkeypatch):
     """Two adjacent boxes that both hold a root (each moved out over their shared edge) give it
     once: search_index keeps one copy and takes one off both counts."""
-    import beamgen.solver as solver
+    import beamgen.paper.solver as solver
+    from beamgen.paper.model import TankModel
     from beamgen.roots import Box
-    from beamgen.tank_model import TankModel
 
     p = replace(TankParameters(), immersion=0.0)
     w1 = angular_frequency(1, p.E, p.width, p.thickness, p.rho_beam, p.length)
@@ -106,7 +106,7 @@ def test_a_root_on_a_shared_edge_is_one_root(monkeypatch):
 
 
 def _strip(beam: str, fluid: str, fraction: float):
-    from beamgen.strip import StripParameters
+    from beamgen.strip.model import StripParameters
 
     rho, eta = FLUIDS[fluid]
     length = BEAMS[beam].get("length", 0.0306)
@@ -134,7 +134,7 @@ def test_strip_full_immersion_in_water_is_the_scalar_fixed_point(beam):
     for three beams (the paper's lost orders 9 and 10 and listed 7918 Hz twice; the 397 um
     cantilever lost orders 6 and 10; the 500 um one orders 2 and 6). Every order is proven
     by its frozen problem's counts (k - 1 below, k within the shell)."""
-    from beamgen.strip import solve_strip
+    from beamgen.strip.model import solve_strip
 
     p = _strip(beam, "water", 1.0)
     modes = solve_strip(p, 30, extrapolate=True)
@@ -154,7 +154,7 @@ EVERY = [pytest.param(b, f, marks=pytest.mark.slow) for b in BEAMS for f in FLUI
 def test_strip_partial_immersion_orders_are_distinct_and_proven(beam, fluid):
     """A third immersed, K = 30, air to glycerol: modes 1..30 in order, distinct, |omega|
     increasing, each order proven by the argument principle on its frozen problem."""
-    from beamgen.strip import solve_strip
+    from beamgen.strip.model import solve_strip
 
     modes = solve_strip(_strip(beam, fluid, 1 / 3), 30, extrapolate=True)
     w = [abs(m.omega) for m in modes]
@@ -166,7 +166,7 @@ def test_strip_order_certificate_sees_a_jump_to_a_neighbour(monkeypatch):
     """A continuation that lands on the neighbour (order k + 1 for k) is refused by the order
     certificate, and mode() then finds order k by the k-th zero iteration; with that path
     broken too, the mode is reported uncertified and the CLI's counted and found differ."""
-    import beamgen.strip as strip
+    import beamgen.strip.model as strip
 
     p = _strip("si-500x100x1", "water", 1.0)
     model = strip.StripModel(p)
@@ -185,7 +185,7 @@ def test_strip_order_certificate_sees_a_jump_to_a_neighbour(monkeypatch):
 
 def test_strip_order_certificate_fails_in_the_cli(monkeypatch, capsys):
     """`beamgen solve --model strip --json` reports counted != found when an order is not proven."""
-    import beamgen.strip as strip
+    import beamgen.strip.model as strip
     from beamgen.cli import main
 
     original = strip.mode
@@ -219,7 +219,7 @@ def test_strip_outside_the_fit_is_an_error_unless_extrapolation_is_asked(capsys)
 def test_strip_track_flags_a_step_onto_another_order(monkeypatch):
     """Along a sweep, a step whose root is another order's (its frozen problem's counts say so)
     is marked 'out-of-order' and NaN, and the mode goes on from its last root."""
-    import beamgen.strip as strip
+    import beamgen.strip.model as strip
 
     p = _strip("paper", "water", 1 / 3)
     depths = np.linspace(0.009, 0.011, 4)

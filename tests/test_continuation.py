@@ -8,9 +8,9 @@ from dataclasses import replace
 import numpy as np
 
 from beamgen import TankParameters
-from beamgen.continuation import track, write_csv
+from beamgen.paper.continuation import track, write_csv
+from beamgen.paper.solver import search_box, solve
 from beamgen.roots import Box
-from beamgen.solver import search_box, solve
 
 
 def test_tracked_roots_match_independent_solve(tmp_path):
@@ -50,8 +50,8 @@ def test_step_certificate_flags_a_jump_to_another_branch():
     """The step's disk (radius twice the distance from prediction to root) holds one zero
     when Newton lands on the zero nearest the prediction, and more when it lands on a
     farther zero of the same n: a jump between branches cannot pass as certified."""
-    from beamgen.continuation import _Continuation
-    from beamgen.tank_model import TankModel
+    from beamgen.paper.continuation import _Continuation
+    from beamgen.paper.model import TankModel
 
     start = TankParameters(viscosity=0.1)
     modes = [m for m in solve(start, 8).modes if m.n == 2][:2]

@@ -133,8 +133,8 @@ def test_model_has_growing_roots_next_to_the_beam_frequencies(position, n, box):
     """Not passive: D(.; n) has a root with Im(omega) < 0 (growing, exp(+j omega t)) close to
     an in-vacuo cantilever frequency, certified alone in its box to a 30-digit residual,
     while the same beam mode of n = 2 at 7.1 mm decays."""
+    from beamgen.paper.solver import search_box
     from beamgen.roots import Box
-    from beamgen.solver import search_box
 
     p = TankParameters(position=position)
     modes, counted, found = search_box(p, Box(*box), n)

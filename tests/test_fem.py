@@ -9,7 +9,7 @@ from beamgen import TankParameters
 from beamgen.cantilever import angular_frequency
 from beamgen.fem.eigen import beam_modes, lowest
 from beamgen.fem.model import assemble
-from beamgen.rigid_tank import modes as rigid_modes
+from beamgen.paper.rigid_tank import modes as rigid_modes
 
 DRY = TankParameters(immersion=0.0)
 

@@ -33,7 +33,7 @@ def test_mode_figures(reproduced):
 def test_reproduce_writes_every_comparison(reproduced):
     """`beamgen reproduce`: Table 1 as Markdown and CSV (24 rows, with both FEM columns), the
     figures and report.md with every erratum."""
-    from beamgen.paper import ERRATA
+    from beamgen.paper.table1 import ERRATA
 
     rows = list(csv.DictReader((reproduced / "table1.csv").open()))
     assert len(rows) == 24 and {"fem_cut", "fem_slot", "paper_present", "paper_fem"} <= set(rows[0])

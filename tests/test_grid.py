@@ -12,9 +12,9 @@ from hypothesis import strategies as st
 
 from beamgen.cli import UsageError, build_parser, main, parse_value
 from beamgen.grid import Vary, sweep_point
-from beamgen.identify import Resonance
 from beamgen.parameters import ParameterError
-from beamgen.strip import StripParameters, mode
+from beamgen.strip.identify import Resonance
+from beamgen.strip.model import StripParameters, mode
 
 KNOWN = set(StripParameters().to_dict())
 

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from beamgen.cli import main
-from beamgen.identify import Resonance, identify
 from beamgen.parameters import ParameterError
-from beamgen.strip import StripParameters, mode
+from beamgen.strip.identify import Resonance, identify
+from beamgen.strip.model import StripParameters, mode
 
 BEAM = StripParameters()  # the paper's beam, a third immersed, in 965 kg/m^3 at 0.1 Pa s
 

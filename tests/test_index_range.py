@@ -1,5 +1,5 @@
 """The default index range: the unloaded fluid factor, its surface roots, and the search
-that uses them (beamgen.index_range)."""
+that uses them (beamgen.paper.index_range)."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ import pytest
 
 from beamgen import TankParameters
 from beamgen.generated_modules import load
-from beamgen.index_range import (
+from beamgen.paper.index_range import (
     NEAR_NODE_FACTOR,
     asymptotic_surface_rate,
     fluid_factor,
@@ -20,9 +20,9 @@ from beamgen.index_range import (
     regular_n_max,
     surface_rates,
 )
+from beamgen.paper.solver import default_n_max, search, search_box
 from beamgen.parameters import UNITS
 from beamgen.roots import Box
-from beamgen.solver import default_n_max, search, search_box
 
 SHALLOW = TankParameters(immersion=0.003)  # beam at the centre: the odd indices are unloaded
 
@@ -116,8 +116,8 @@ def test_root_beyond_the_default_range_is_found_by_the_tail_count():
     stop at n = 17, and of n = 18..200 only n = 30 (cot(beta x0) = 0.19) holds a root in the
     region, 32.67j rad/s (studies/tail_count.py). The count of the tail flags n = 30
     alone, and its search finds the root."""
-    from beamgen.index_range import surface_n_max
-    from beamgen.solver import excluded_corner
+    from beamgen.paper.index_range import surface_n_max
+    from beamgen.paper.solver import excluded_corner
 
     p, R = replace(SHALLOW, position=0.0071), 50.0
     assert max(regular_n_max(p, R), surface_n_max(p, excluded_corner(p) / 2, math.inf)) == 17
@@ -131,7 +131,7 @@ def test_root_beyond_the_default_range_is_found_by_the_tail_count():
 def test_tail_end_covers_the_loaded_fraction():
     """The counted tail ends at 400, or later where LOADED_FRACTION nu beta_n^2 <= R holds
     further out (water at R = 2000 rad/s: n = 2053), and never beyond TAIL_CAP."""
-    from beamgen.index_range import INDEX_CAP, LOADED_FRACTION, TAIL_CAP, tail_end
+    from beamgen.paper.index_range import INDEX_CAP, LOADED_FRACTION, TAIL_CAP, tail_end
 
     assert tail_end(TankParameters(), 100.0) == INDEX_CAP
     water, R = TankParameters(viscosity=1e-3, rho_fluid=1000.0), 2000.0
@@ -147,7 +147,7 @@ def test_tail_screen_does_not_pass_a_far_index_with_a_root_in_the_region():
     purely damped roots meets at omega = 0 (`studies/zero_crossing.py`): the root 26.17j lies
     in the region of R = 50. The screen does not pass the index (in float64 its contour does
     not resolve there) and the full search finds the root."""
-    from beamgen.solver import region_boxes, screen
+    from beamgen.paper.solver import region_boxes, screen
 
     base, n = TankParameters(), 400
     p = replace(base, position=math.atan2(1, 4.447e-5) / (n * math.pi / base.tank_width))

@@ -7,8 +7,8 @@ import pytest
 
 from beamgen import TankParameters
 from beamgen.cantilever import eigenvalue
-from beamgen.modes import mode_shape
-from beamgen.solver import solve
+from beamgen.paper.shapes import mode_shape
+from beamgen.paper.solver import solve
 
 
 @pytest.fixture(scope="module")

@@ -11,7 +11,7 @@ from beamgen import TankParameters
 from beamgen.derive import rigid_tank
 from beamgen.derive import symbols as s
 from beamgen.derive.tank import H, beta, potentials_general, stresses, velocity
-from beamgen.rigid_tank import modes
+from beamgen.paper.rigid_tank import modes
 
 
 @pytest.mark.parametrize("seed, upper", SEEDS)
@@ -45,7 +45,7 @@ def test_entries_are_even_in_q():
 
 def test_determinant_has_a_double_zero_at_omega_0():
     """det R = c2 omega^2 + O(omega^3), c2 = beta eta^2 (beta^2 H^2 + cosh^2(beta H))/nu^2 != 0,
-    which is why beamgen.rigid_tank divides by omega^2."""
+    which is why beamgen.paper.rigid_tank divides by omega^2."""
     q = sp.sqrt(s.beta**2 + sp.I * s.omega / s.nu)
     det = rigid_tank.matrix().det(method="berkowitz").subs(s.q, q)
     series = sp.series(det, s.omega, 0, 3).removeO()

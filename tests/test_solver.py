@@ -6,8 +6,8 @@ import pytest
 
 from beamgen import TankModel, TankParameters
 from beamgen.cantilever import angular_frequency
+from beamgen.paper.solver import search_box, solve
 from beamgen.roots import Box
-from beamgen.solver import search_box, solve
 
 
 def test_paper_case_is_certified(paper_spectrum):
@@ -59,7 +59,7 @@ def test_kind_by_continuation_to_zero_coupling():
     """Off centre and at low viscosity, n = 2 has a coupled beam mode below the in-vacuo
     633.3 rad/s; continued to zero load it ends on the cantilever's first mode: 'beam'.
     The purely damped low roots end on the fluid factor: 'fluid'."""
-    from beamgen.continuation import classify
+    from beamgen.paper.continuation import classify
 
     p = TankParameters(position=0.0071, viscosity=0.01)
     modes, counted, found = search_box(p, Box(300, 1000, -0.1, 300), 2)
@@ -73,7 +73,7 @@ def test_kind_by_continuation_to_zero_coupling():
 def test_default_index_range_ends_with_empty_indices(paper_spectrum):
     """Without --n-max the search runs past default_n_max until three consecutive
     indices hold no root: no reported root has one of the last three indices searched."""
-    from beamgen.solver import default_n_max
+    from beamgen.paper.solver import default_n_max
 
     assert paper_spectrum.n_max >= default_n_max(paper_spectrum.parameters, paper_spectrum.radius)
     assert max(m.n for m in paper_spectrum.modes) <= paper_spectrum.n_max - 3
@@ -85,7 +85,7 @@ def test_no_roots_far_beyond_the_default_index_range(position, n_max, upto):
     screening count of each box): in the default region of R = 100 rad/s no index from 7
     up to four times the default range (10, the regular one) holds a root with the beam at
     the centre, nor up to nine times it with the beam off centre."""
-    from beamgen.solver import default_n_max, region_boxes
+    from beamgen.paper.solver import default_n_max, region_boxes
 
     p = TankParameters(position=position)
     R = 100.0
@@ -102,7 +102,7 @@ def test_unloaded_index_repeats_the_cantilever_and_counts_as_empty():
     index (even n, or the beam off centre) has no copies."""
     from dataclasses import replace
 
-    from beamgen.solver import unloaded_copies
+    from beamgen.paper.solver import unloaded_copies
 
     centred = TankParameters()
     p = centred
@@ -125,8 +125,8 @@ def test_screening_count_agrees_with_the_full_count():
     import math
     from dataclasses import replace
 
+    from beamgen.paper.solver import _Characteristic, region_boxes, screen
     from beamgen.roots import winding_number
-    from beamgen.solver import _Characteristic, region_boxes, screen
 
     base, R, n = TankParameters(immersion=0.003), 200.0, 80
     beta = n * math.pi / base.tank_width
@@ -151,7 +151,7 @@ def test_float64_keeps_its_digits_up_to_the_screening_ratios(n):
 
     import numpy as np
 
-    from beamgen.solver import SCREEN_RATIOS
+    from beamgen.paper.solver import SCREEN_RATIOS
 
     p = TankParameters(immersion=0.003, position=0.0071)
     plain, form = SCREEN_RATIOS

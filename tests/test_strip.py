@@ -13,8 +13,8 @@ from conftest import close, evaluate
 from beamgen.derive import strip as derivation
 from beamgen.derive import symbols as s
 from beamgen.generated_modules import load
-from beamgen.hydrodynamic import gamma_circular, hydrodynamic_function, omega_correction, reynolds
-from beamgen.strip import StripModel, StripParameters, _newton, frequency_response, mode, solve_strip
+from beamgen.strip.hydrodynamic import gamma_circular, hydrodynamic_function, omega_correction, reynolds
+from beamgen.strip.model import StripModel, StripParameters, _newton, frequency_response, mode, solve_strip
 
 PAPER_BEAM = StripParameters()
 
@@ -173,7 +173,7 @@ def test_viscosity_sweep_matches_independent_solves():
     sampled point to 1e-10 relative, full immersion in 1e-3..1 Pa s, modes 1-3."""
     from dataclasses import replace
 
-    from beamgen.strip import sweep_viscosity
+    from beamgen.strip.model import sweep_viscosity
 
     beam = StripParameters(immersion=PAPER_BEAM.length, rho_fluid=1000.0)
     etas = np.geomspace(1e-3, 1.0, 40)
@@ -188,7 +188,7 @@ def test_track_loses_only_the_failing_mode_and_step(monkeypatch):
     """A step whose batched fixed point fails is retried mode by mode: the mode that fails
     alone is NaN on that row only, the other mode keeps its root, and every later row equals
     an undisturbed track to 1e-10."""
-    import beamgen.strip as strip_module
+    import beamgen.strip.model as strip_module
 
     depths = np.linspace(0.004, 0.012, 6)
     clean = strip_module.track(PAPER_BEAM, "immersion", depths, [1, 2]).omega
@@ -212,7 +212,7 @@ def test_mode_shape_fully_immersed_is_the_cantilever_shape():
     """Full immersion loads the beam uniformly, so mode 1's shape is the in-vacuo cantilever's,
     phi(s) with s from the tip (clamp at s = L), to 1e-8; it vanishes at the clamp."""
     from beamgen.cantilever import eigenvalue
-    from beamgen.strip import shape
+    from beamgen.strip.model import shape
 
     f = StripParameters(immersion=PAPER_BEAM.length)
     s_, u = shape(f, mode(f, 1))
@@ -227,7 +227,7 @@ def test_mode_shape_fully_immersed_is_the_cantilever_shape():
 def test_mode_shape_partly_immersed_is_smooth_at_the_surface():
     """A third immersed: u and its slope are continuous through the surface (finite differences
     from both sides agree), and the shape is normalised to 1 at the tip."""
-    from beamgen.strip import shape
+    from beamgen.strip.model import shape
 
     s_, u = shape(PAPER_BEAM, mode(PAPER_BEAM, 2), points=3061)
     i = int(np.argmin(np.abs(s_ - PAPER_BEAM.immersion)))

@@ -22,13 +22,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from .parameters import TankParameters
-from .roots import batched_newton, step_counts, step_status
-from .table import mode_rows, write_table
-from .tank_model import TankModel
+from ..parameters import TankParameters
+from ..roots import batched_newton, step_counts, step_status
+from ..table import mode_rows, write_table
+from .model import TankModel
 
 if TYPE_CHECKING:
-    from .mode import Mode
+    from ..mode import Mode
 
 
 @dataclass(frozen=True)
@@ -147,7 +147,7 @@ def classify(parameters: TankParameters, modes: list[Mode], steps: int = 40) -> 
     the in-vacuo beam determinant times the fluid's mean-velocity factor, so the end point is
     either an in-vacuo cantilever frequency ("beam") or a root of the fluid factor ("fluid").
     A root that cannot be continued keeps Mode.provisional_kind (overdamped or oscillating)."""
-    from .cantilever import frequencies_beyond
+    from ..cantilever import frequencies_beyond
 
     coupled = [m for m in modes if m.n is not None]
     kinds = {id(m): m.provisional_kind for m in modes}

@@ -14,13 +14,13 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .generated_modules import load
+from ..generated_modules import load
+from ..mode import Mode
+from ..parameters import TankParameters
+from ..roots import Box, ContourError, find_roots, verified_residual
 from .index_range import regular_n_max
-from .mode import Mode
-from .parameters import TankParameters
-from .roots import Box, ContourError, find_roots, verified_residual
+from .model import TankModel
 from .solver import EMPTY_INDICES_TO_STOP
-from .tank_model import TankModel
 
 
 class RigidTank:

@@ -1,6 +1,6 @@
 """The strip model's modes: a cantilever partly immersed in an open body of fluid.
 
-The wetted segment carries Sader's hydrodynamic load (beamgen.hydrodynamic), the dry one
+The wetted segment carries Sader's hydrodynamic load (beamgen.strip.hydrodynamic), the dry one
 none; the frequency matrix is generated from beamgen.derive.strip. Gamma was fitted for real
 Re, and is not analytic across its branch cut, so a complex root is found as a fixed point:
 Gamma frozen at Gamma(Re(omega)), the frozen matrix's root by Newton on its generated
@@ -20,12 +20,11 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .generated_modules import load
-from .hydrodynamic import REYNOLDS_RANGE, hydrodynamic_function, reynolds
-from .linalg import null_vector, trace_solve
-from .mode import Mode
-from .parameters import ParameterError, StripParameters
-from .roots import (
+from ..generated_modules import load
+from ..linalg import null_vector, trace_solve
+from ..mode import Mode
+from ..parameters import ParameterError, StripParameters
+from ..roots import (
     Box,
     ContourError,
     batched_newton,
@@ -36,6 +35,7 @@ from .roots import (
     verified_residual,
     winding_number,
 )
+from .hydrodynamic import REYNOLDS_RANGE, hydrodynamic_function, reynolds
 
 
 class FitRangeError(ParameterError):

@@ -20,10 +20,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from .generated_modules import load
-from .linalg import null_vector
-from .parameters import TankParameters
-from .tank_model import TankModel
+from ..generated_modules import load
+from ..linalg import null_vector
+from ..parameters import TankParameters
+from .model import TankModel
 
 
 @dataclass(frozen=True)

@@ -45,7 +45,7 @@ import math
 
 import mpmath
 
-from .parameters import TankParameters
+from ..parameters import TankParameters
 
 REGULAR_FRACTION = 0.4  # of nu beta_n^2, below which regular roots are not expected (above;
 # studies/default_index_range.py)
@@ -67,7 +67,7 @@ def unloaded(parameters: TankParameters, n: int) -> bool:
 
 def regular_n_max(parameters: TankParameters, radius: float) -> int:
     """Largest n with REGULAR_FRACTION nu beta_n^2 <= radius (at least 1, at most INDEX_CAP)."""
-    nu = parameters.viscosity / parameters.rho_fluid
+    nu = parameters.kinematic_viscosity
     n = math.floor(parameters.tank_width / math.pi * math.sqrt(radius / (REGULAR_FRACTION * nu)))
     return max(1, min(n, INDEX_CAP))
 
@@ -89,7 +89,7 @@ def fluid_factor(r: mpmath.mpc, h: mpmath.mpf, t: mpmath.mpf) -> mpmath.mpc:
 
 def asymptotic_surface_rate(parameters: TankParameters, n: int) -> float:
     """4 nu beta^2 D e^{-D}: the surface root's decay rate (1/s) for large D = beta d."""
-    nu = parameters.viscosity / parameters.rho_fluid
+    nu = parameters.kinematic_viscosity
     beta = _beta(parameters, n)
     D = beta * parameters.immersion
     return 4 * nu * beta**2 * D * math.exp(-D)
@@ -103,7 +103,7 @@ def surface_rates(parameters: TankParameters, n: int, low: float, high: float) -
     """Decay rates s (1/s) in [low, high] of index n's surface roots, omega = j s: the zeros
     of g(sqrt(1 - w))/w^2 for real w = s/(nu beta^2) in (0, W_TOP), located by sign changes
     on a log-spaced grid and refined in its bracket (Illinois) in mpmath."""
-    nu = parameters.viscosity / parameters.rho_fluid
+    nu = parameters.kinematic_viscosity
     beta = _beta(parameters, n)
     w_low, w_high = low / (nu * beta**2), min(high / (nu * beta**2), W_TOP)
     if not 0 < w_low < w_high:
@@ -157,7 +157,7 @@ LOADED_FRACTION = 0.02
 def tail_end(parameters: TankParameters, radius: float) -> int:
     """The last index of the counted tail (solver.search_tail): INDEX_CAP, or the largest n
     with LOADED_FRACTION nu beta_n^2 <= R where that is larger (at most TAIL_CAP)."""
-    nu = parameters.viscosity / parameters.rho_fluid
+    nu = parameters.kinematic_viscosity
     n = math.floor(parameters.tank_width / math.pi * math.sqrt(radius / (LOADED_FRACTION * nu)))
     return max(INDEX_CAP, min(n, TAIL_CAP))
 
@@ -193,7 +193,7 @@ def near_node_indices(parameters: TankParameters, radius: float, start: int, sto
     |cot(beta_n x0)| <= NEAR_NODE_FACTOR R/(nu beta_n^2): where the measured moves of a
     loaded index's roots with c = cot(beta_n x0) (0.035-3.4 c nu beta^2 for the surface root,
     K c with K >= nu beta^2/10 for the in-vacuo roots) could bring one into |omega| <= R."""
-    nu = parameters.viscosity / parameters.rho_fluid
+    nu = parameters.kinematic_viscosity
     found = []
     for n in range(start + 1, stop + 1):
         if unloaded(parameters, n):

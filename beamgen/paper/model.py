@@ -16,9 +16,9 @@ import mpmath
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .generated_modules import load
-from .linalg import trace_solve
-from .parameters import TankParameters
+from ..generated_modules import load
+from ..linalg import trace_solve
+from ..parameters import TankParameters
 
 # The generated functions that have a quasi-static form (beamgen.derive.quasi_static).
 QUASI_STATIC_FORMS = {"augmented_matrix": "augmented_matrix_quasi_static",
@@ -96,7 +96,7 @@ class TankModel:
         p = self.parameters
         beta = np.asarray(n, dtype=float) * np.pi / p.tank_width
         with np.errstate(divide="ignore", invalid="ignore"):
-            return p.viscosity / p.rho_fluid * beta**2 / np.abs(np.asarray(omega))
+            return p.kinematic_viscosity * beta**2 / np.abs(np.asarray(omega))
 
     def quasi_static(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.bool_]:
         """Points with ratio beyond quasi_static_ratio (the quasi-static form or the twin)."""

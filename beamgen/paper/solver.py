@@ -13,7 +13,7 @@ searches each part of the plane once.
 
 n_max: the regular fluid roots of index n lie at |omega| >= ~nu beta_n^2 (beta_n = n pi/L), and
 an index whose beam sits on a node line also has one purely damped surface root far below
-(beamgen.index_range gives both, and why). The default n_max covers n up to the largest n
+(beamgen.paper.index_range gives both, and why). The default n_max covers n up to the largest n
 with 0.4 nu beta_n^2 <= R and every n whose surface root is at least half the excluded
 corner; the search then goes on until three consecutive indices hold no root. Loaded indices
 can hold further roots this does not bound (docs/certification.md, n_max), so every loaded index beyond,
@@ -29,8 +29,11 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .cantilever import angular_frequency, frequencies_beyond
-from .generated_modules import load
+from ..cantilever import angular_frequency, frequencies_beyond
+from ..generated_modules import load
+from ..mode import Mode
+from ..parameters import TankParameters
+from ..roots import Box, ContourError, find_roots, trace_of_solve, verified_residual, winding_numbers
 from .index_range import (
     INDEX_CAP,
     index_range_basis,
@@ -40,10 +43,7 @@ from .index_range import (
     tail_end,
     unloaded,
 )
-from .mode import Mode
-from .parameters import TankParameters
-from .roots import Box, ContourError, find_roots, trace_of_solve, verified_residual, winding_numbers
-from .tank_model import TankModel
+from .model import TankModel
 
 
 @dataclass(frozen=True)
@@ -207,7 +207,7 @@ def growth_boxes(parameters: TankParameters, inner: float, outer: float) -> list
 
 def default_n_max(parameters: TankParameters, radius: float) -> int:
     """The regular range, widened to every index with a surface root above half the
-    excluded corner (beamgen.index_range)."""
+    excluded corner (beamgen.paper.index_range)."""
     floor = excluded_corner(parameters) / 2
     return max(regular_n_max(parameters, radius), surface_n_max(parameters, floor, math.inf))
 

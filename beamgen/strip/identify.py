@@ -17,9 +17,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from ..parameters import ParameterError
 from .hydrodynamic import REYNOLDS_RANGE, reynolds
-from .parameters import ParameterError
-from .strip import StripModel, StripParameters, fixed_point, from_vacuum
+from .model import StripModel, StripParameters, fixed_point, from_vacuum
 
 # Default standard deviations when a resonance gives none: relative, of f and of Q.
 DEFAULT_SIGMA_F = 1e-4
