@@ -22,7 +22,7 @@ import tomllib
 from collections.abc import Sequence
 from pathlib import Path
 
-from .parameters import UNITS, BeamInFluid, ParameterError, StripParameters, TankParameters
+from .parameters import UNITS, BeamInFluid, ParameterError, TankParameters, parameter_class
 from .spectrum import MODELS, solve
 
 
@@ -118,11 +118,6 @@ def load_parameters(config: Path | None, settings: Sequence[str], kind: type[Bea
             raise UsageError(f"--set expects NAME=VALUE, got {item!r}")
         values[name.strip()] = parse_value(name.strip(), text.strip())
     return kind.from_mapping(values)
-
-
-def parameter_class(model: str) -> type[BeamInFluid]:
-    """The parameters a model takes: the strip model has no tank."""
-    return StripParameters if model == "strip" else TankParameters
 
 
 def run_solve(args: argparse.Namespace) -> int:

@@ -17,7 +17,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .parameters import BeamInFluid, ParameterError, StripParameters, TankParameters
+from .parameters import BeamInFluid, ParameterError, parameter_class
 from .table import mode_rows
 
 
@@ -164,8 +164,7 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
     """
     if model not in TRACKS:
         raise ParameterError(f"sweep: model must be one of {', '.join(TRACKS)}, got {model!r}")
-    kind = StripParameters if model == "strip" else TankParameters
-    base = kind() if parameters is None else parameters
+    base = parameter_class(model)() if parameters is None else parameters
     known = set(base.to_dict())
     ranges = []
     for name, values in vary.items():

@@ -156,3 +156,8 @@ class StripParameters(BeamInFluid):
 
     def vacuum_frequency(self, k: int) -> float:
         return angular_frequency(k, self.E, self.width, self.thickness, self.rho_beam, self.length)
+
+
+def parameter_class(model: str) -> type[BeamInFluid]:
+    """The parameters a model takes: the strip model has no tank; the others share it."""
+    return StripParameters if model == "strip" else TankParameters

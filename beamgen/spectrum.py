@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-from .parameters import ParameterError, StripParameters, TankParameters
+from .parameters import ParameterError, StripParameters, TankParameters, parameter_class
 
 MODELS = {"tank": "the analytic model of Abassi et al. (2016)", "fem": "the finite-element reference (scikit-fem)",
           "strip": "Sader's hydrodynamic-function model of a beam in open fluid"}
@@ -111,7 +111,7 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         owners = {name: m for m, names in OPTIONS.items() for name in names}
         raise ParameterError(", ".join(f"{name} applies to model {owners[name]} only" if name in owners
                                        else f"unknown option {name!r}" for name in foreign))
-    kind = StripParameters if model == "strip" else TankParameters
+    kind = parameter_class(model)
     parameters = kind() if parameters is None else parameters
     if type(parameters) is not kind:
         raise ParameterError(f"model {model} takes {kind.__name__}, got {type(parameters).__name__}")
