@@ -2,17 +2,39 @@
 
 The public API: parameters, :func:`solve` (every model, one :class:`Spectrum`),
 :func:`sweep`, :func:`identify` and the mode shapes. The runtime imports numpy, scipy and
-mpmath only; SymPy and Jinja2 (the ``derive`` extra) are needed to regenerate.
+mpmath only; SymPy and Jinja2 (the ``derive`` extra) are needed to regenerate. The names
+are imported on first use, so that ``import beamgen`` (and the CLI) stays light.
 """
 
-from .grid import sweep
-from .paper.model import TankModel
-from .paper.shapes import mode_shape
-from .parameters import ParameterError, StripParameters, TankParameters
-from .spectrum import Spectrum, solve
-from .strip.identify import Resonance, identify
-from .strip.model import shape as strip_shape
+from importlib import import_module
 
-__all__ = ["ParameterError", "Resonance", "Spectrum", "StripParameters", "TankModel", "TankParameters", "identify",
-           "mode_shape", "solve", "strip_shape", "sweep"]
+# public name: (module, attribute)
+_PUBLIC = {
+    "ParameterError": ("beamgen.parameters", "ParameterError"),
+    "Resonance": ("beamgen.strip.identify", "Resonance"),
+    "Spectrum": ("beamgen.spectrum", "Spectrum"),
+    "StripParameters": ("beamgen.parameters", "StripParameters"),
+    "TankModel": ("beamgen.paper.model", "TankModel"),
+    "TankParameters": ("beamgen.parameters", "TankParameters"),
+    "identify": ("beamgen.strip.identify", "identify"),
+    "mode_shape": ("beamgen.paper.shapes", "mode_shape"),
+    "solve": ("beamgen.spectrum", "solve"),
+    "strip_shape": ("beamgen.strip.model", "shape"),
+    "sweep": ("beamgen.grid", "sweep"),
+}
+
+__all__ = sorted(_PUBLIC)
 __version__ = "0.1.0"
+
+
+def __getattr__(name: str):
+    if name not in _PUBLIC:
+        raise AttributeError(f"module 'beamgen' has no attribute {name!r}")
+    module, attribute = _PUBLIC[name]
+    value = getattr(import_module(module), attribute)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_PUBLIC))

@@ -112,7 +112,7 @@ def count_inside(A: sps.csc_matrix, B: sps.csc_matrix, sigma: complex, radius: f
                 continue
             quarter = MAX_POINTS // 4
             unit = (1.0, 1j, -1.0, -1j)[k // quarter] if k % quarter == 0 else np.exp(2j * np.pi * k / MAX_POINTS)
-            z = sigma + 1j * radius * unit  # exactly real at k = 16 and 48 when sigma is
+            z = sigma + 1j * radius * unit  # exactly real at a quarter and three quarters when sigma is
             values[k] = log_det(A, B, z) - np.sum(np.log(z - known))
             factorisations += 1
         samples = np.array([values[k] for k in range(0, MAX_POINTS, stride)])
