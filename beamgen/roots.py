@@ -13,11 +13,11 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Any, Protocol
 
 import mpmath
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 Array = NDArray[np.complex128]
 
@@ -28,6 +28,41 @@ class LogAnalytic(Protocol):
     def log_f(self, z: Array) -> Array: ...
 
     def dlog_f(self, z: Array) -> Array: ...
+
+
+@dataclass(frozen=True)
+class Characteristic:
+    """A family f(omega; p) of analytic functions of omega, p a model's own parameter (the
+    tank's index n, the strip's frozen Gamma), seen through ``log(omega, p)`` = log f and
+    ``dlog(omega, p)`` = f'/f, vectorised over broadcast(omega, p); ``log_and_dlog`` computes
+    both at once where that shares work. ``at(p)`` is one member, for the root finders."""
+
+    log: Callable[[ArrayLike, Any], Array]
+    dlog: Callable[[ArrayLike, Any], Array]
+    both: Callable[[ArrayLike, Any], tuple[Array, Array]] | None = None
+
+    def log_and_dlog(self, omega: ArrayLike, p: Any) -> tuple[Array, Array]:
+        return self.both(omega, p) if self.both is not None else (self.log(omega, p), self.dlog(omega, p))
+
+    def at(self, p: Any) -> Member:
+        return Member(self, p)
+
+
+@dataclass(frozen=True)
+class Member:
+    """f(.; p) of a Characteristic at one p: a LogAnalytic."""
+
+    family: Characteristic
+    p: Any
+
+    def log_f(self, z: ArrayLike) -> Array:
+        return self.family.log(z, self.p)
+
+    def dlog_f(self, z: ArrayLike) -> Array:
+        return self.family.dlog(z, self.p)
+
+    def log_and_dlog(self, z: ArrayLike) -> tuple[Array, Array]:
+        return self.family.log_and_dlog(z, self.p)
 
 
 def log_and_dlog(function: LogAnalytic, z: Array) -> tuple[Array, Array]:
@@ -54,8 +89,12 @@ class Box:
         return [complex(self.x0, self.y0), complex(self.x1, self.y0), complex(self.x1, self.y1),
                 complex(self.x0, self.y1)]
 
-    def contains(self, z: complex, slack: float = 0.0) -> bool:
-        return (self.x0 - slack <= z.real <= self.x1 + slack) and (self.y0 - slack <= z.imag <= self.y1 + slack)
+    def contains(self, z, slack: float = 0.0):
+        """Whether z (a number or an array, entry by entry) lies in the box widened by ``slack``."""
+        z = np.asarray(z)
+        inside = (self.x0 - slack <= z.real) & (z.real <= self.x1 + slack) & (self.y0 - slack <= z.imag) & (
+            z.imag <= self.y1 + slack)
+        return bool(inside) if inside.ndim == 0 else inside
 
     @property
     def size(self) -> float:
@@ -211,46 +250,37 @@ class Search:
 
 
 def newton(function: LogAnalytic, z: complex, box: Box, iterations: int = 40) -> complex | None:
-    """Newton on f/f' from z; the converged root if it stays in ``box`` (with slack).
+    """Newton on f/f' from z (:func:`batched_newton` on one point); the converged root if
+    every iterate stays in ``box`` (with slack 5% of its size).
 
-    Converged: a step below 1e-14 |z|. Where f is only known to a few digits fewer (near
-    omega = 0 in the tank model), the steps stall at the noise level; then the best iterate
-    is accepted if its step fell below 1e-8 |z| (the caller's high-precision residual says
-    how good it is)."""
+    Converged: a step below 1e-14 max(|z|, box size). Where f is only known to a few digits
+    fewer (near omega = 0 in the tank model), the steps stall at the noise level; then the
+    best iterate is accepted if its step fell below 1e-8 of that (the caller's
+    high-precision residual says how good it is)."""
     slack = 0.05 * box.size
-    best, best_step = None, np.inf
-    for _ in range(iterations):
-        d = complex(function.dlog_f(np.array([z]))[0])
-        if not np.isfinite(d):  # f'/f infinite: z is a zero to working precision
-            return z if box.contains(z, slack) else None
-        if d == 0:
-            return None
-        step = 1.0 / d
-        z = z - step
-        if not box.contains(z, slack):
-            return None
-        scale = max(abs(z), box.size)
-        if abs(step) <= 1e-14 * scale:
-            return z
-        if abs(step) < best_step:
-            best, best_step = z, abs(step)
-    return best if best_step <= 1e-8 * max(abs(best), box.size) else None
+    roots, converged = batched_newton(lambda w, rows: function.dlog_f(w), np.array([z]), 1e-14, 1e-8, iterations,
+                                      floor=box.size, inside=lambda w: box.contains(w, slack))
+    return complex(roots[0]) if converged[0] else None
 
 
 def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z: Array, tolerance: float,
-                   accept: float, iterations: int) -> tuple[Array, NDArray[np.bool_]]:
+                   accept: float, iterations: int, floor: float = 0.0,
+                   inside: Callable[[Array], NDArray[np.bool_]] | None = None) -> tuple[Array, NDArray[np.bool_]]:
     """Newton z <- z - f/f' on every entry at once, ``log_derivative(z[rows], rows)`` giving
-    f'/f there (the batched twin of :func:`newton`, for continuations).
+    f'/f there: the one Newton of the project (roots of the tank and strip models, their
+    continuations, :func:`newton` in the contour search).
 
-    An entry is done when its step falls below ``tolerance`` |z|, or when f'/f is infinite (z
-    is a zero to working precision); it fails when its step is not finite. Returns the
-    iterates and, per entry, whether it converged: done, or not failed with a last step below
-    ``accept`` |z| (f known to a few digits fewer, so the steps stall at its noise; the
-    caller's high-precision residual says how good the root is)."""
+    Steps are measured relative to max(|z|, ``floor``). An entry is done when its step falls
+    below ``tolerance``, or when f'/f is infinite (z is a zero to working precision); it fails
+    when its step is not finite or when an iterate leaves ``inside`` (a predicate on z). Returns,
+    per entry, the iterate (the last if done, else the one after the smallest step) and whether
+    it converged: done, or not failed with a smallest step below ``accept`` (f known to a few
+    digits fewer, so the steps stall at its noise; the caller's high-precision residual says
+    how good the root is)."""
     z = np.array(z, dtype=complex, ndmin=1)
     done = np.zeros(z.shape, dtype=bool)
     failed = ~np.isfinite(z)
-    last = np.full(z.shape, np.inf)
+    best, best_step = z.copy(), np.full(z.shape, np.inf)
     for _ in range(iterations):
         rows = np.flatnonzero(~(done | failed))
         if rows.size == 0:
@@ -258,13 +288,18 @@ def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z
         with np.errstate(all="ignore"):
             d = log_derivative(z[rows], rows)
             step = np.where(np.isinf(d), 0, 1 / d)
-        bad = ~np.isfinite(step)
-        failed[rows[bad]] = True
-        good = rows[~bad]
-        z[good] -= step[~bad]
-        last[good] = np.abs(step[~bad]) / np.abs(z[good])
-        done[good] = last[good] <= tolerance
-    return z, ~failed & (done | (last <= accept))
+            moved = z[rows] - step
+        ok = np.isfinite(step)
+        if inside is not None:
+            ok &= np.asarray(inside(moved), dtype=bool)
+        failed[rows[~ok]] = True
+        rows, step, moved = rows[ok], step[ok], moved[ok]
+        z[rows] = moved
+        relative = np.abs(step) / np.maximum(np.abs(moved), floor)
+        done[rows] = relative <= tolerance
+        smaller = relative < best_step[rows]
+        best[rows[smaller]], best_step[rows[smaller]] = moved[smaller], relative[smaller]
+    return np.where(done | failed, z, best), ~failed & (done | (best_step <= accept))
 
 
 def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, depth: int = 0) -> Search:

@@ -73,6 +73,7 @@ class Lambdified:
 
 def bench_determinant(count: int = 100_000, loop_count: int = 300) -> list[tuple[str, float]]:
     model = TankModel()
+    D = model.characteristic()
     rng = np.random.default_rng(0)
     omegas = rng.uniform(1, 2000, count) + 1j * rng.uniform(0, 200, count)
     stack = rng.standard_normal((count, 8, 8)) + 1j * rng.standard_normal((count, 8, 8))
@@ -81,7 +82,7 @@ def bench_determinant(count: int = 100_000, loop_count: int = 300) -> list[tuple
     for _ in range(7):
         t_floor = min(t_floor, best_of(lambda: np.linalg.det(stack), repeat=1))
         # the solver's path: M9 block by block in a reused buffer, slogdet per block, + log_scale
-        t_generated = min(t_generated, best_of(lambda: model.log_characteristic(omegas, 2), repeat=1))
+        t_generated = min(t_generated, best_of(lambda: D.log(omegas, 2), repeat=1))
         # all 1e5 matrices first, then one det
         t_whole = min(t_whole, best_of(lambda: np.linalg.det(model.augmented_matrix(omegas, 2)), repeat=1))
     baseline = Lambdified(model, 2)

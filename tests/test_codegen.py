@@ -29,28 +29,24 @@ def regenerate_into(target: Path, seed: str) -> None:
 
 @pytest.fixture(scope="module")
 def fresh(tmp_path_factory) -> Path:
+    """One regeneration, under a hash seed other than the 0 of `make regenerate`."""
     target = tmp_path_factory.mktemp("regen") / "generated"
-    regenerate_into(target, "0")
+    regenerate_into(target, "12345")
     return target
 
 
 def test_committed_generated_matches_templates_and_derivation(fresh):
-    """CI drift check: regenerating must reproduce generated/ exactly, file for file."""
+    """CI drift check and determinism in one regeneration: generated/ was written by `make
+    regenerate` (PYTHONHASHSEED=0), so equal bytes under seed 12345 mean that neither the
+    derivation nor the templates drifted and that the output does not depend on the seed."""
     committed = generated_dir()
     comparison = filecmp.dircmp(fresh, committed, ignore=["__pycache__"])
     problems = comparison.left_only + comparison.right_only + comparison.diff_files
     mismatched = [n for n in comparison.common_files if (fresh / n).read_bytes() != (committed / n).read_bytes()]
     assert not problems and not mismatched, (
-        f"generated/ drifts from the derivation and templates ({problems + mismatched}); "
-        f"run `make regenerate` and commit the result")
-
-
-def test_regeneration_is_deterministic_across_hash_seeds(fresh, tmp_path):
-    """Identical bytes whatever PYTHONHASHSEED is."""
-    other = tmp_path / "generated"
-    regenerate_into(other, "12345")
-    for path in sorted(fresh.iterdir()):
-        assert path.read_bytes() == (other / path.name).read_bytes(), path.name
+        f"generated/ differs from a regeneration under another hash seed ({problems + mismatched}): either it "
+        f"drifts from the derivation and templates (run `make regenerate` and commit the result) or the "
+        f"output depends on PYTHONHASHSEED")
 
 
 def test_header_names_template_and_command_without_dates():
@@ -73,8 +69,8 @@ def test_printer_is_strict():
 def test_runtime_does_not_import_sympy():
     """`import beamgen` and evaluating the generated solver leave SymPy unimported."""
     code = (
-        "import sys, beamgen; m = beamgen.TankModel(); m.log_characteristic(100+1j, 2); "
-        "m.log_derivative(100+1j, 2); from beamgen.generated_modules import load; load('tank_mp'); "
+        "import sys, beamgen; D = beamgen.TankModel().characteristic(); D.log(100+1j, 2); "
+        "D.dlog(100+1j, 2); from beamgen.generated_modules import load; load('tank_mp'); "
         "print('sympy' in sys.modules, 'jinja2' in sys.modules)"
     )
     out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True,

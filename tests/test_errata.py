@@ -118,8 +118,9 @@ def test_paper_determinant_has_false_zeros(which):
     nu = p.viscosity / p.rho_fluid
     point = beta**2 / c2 + 0j if which == "lambda" else beta**2 / (c2 - 1j / nu)
     far, near = point * (1 + 1e-3), point * (1 + 1e-5)
-    ratio_paper = abs(np.exp(model.log_paper_determinant(near, n) - model.log_paper_determinant(far, n)))
-    ratio_D = abs(np.exp(model.log_characteristic(near, n) - model.log_characteristic(far, n)))
+    paper, D = model.characteristic("paper"), model.characteristic()
+    ratio_paper = abs(np.exp(paper.log(near, n) - paper.log(far, n)))
+    ratio_D = abs(np.exp(D.log(near, n) - D.log(far, n)))
     assert ratio_paper < 0.02  # det M -> 0 linearly (ratio 1e-2 for a 100x closer point)
     assert 0.5 < ratio_D < 2.0
 

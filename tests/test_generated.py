@@ -159,23 +159,23 @@ def test_scan_is_finite_and_matches_mpmath(module, mp_module):
 
 def test_log_derivative_matches_finite_differences():
     """D'/D from the generated entry derivatives agrees with central differences of log D."""
-    model = TankModel()
+    D = TankModel().characteristic()
     for omega, n in [(700 + 40j, 2), (30j + 5, 1), (2000 + 3j, 4)]:
         h = 1e-4 * abs(omega)
-        fd = (model.log_characteristic(omega + h, n) - model.log_characteristic(omega - h, n)) / (2 * h)
+        fd = (D.log(omega + h, n) - D.log(omega - h, n)) / (2 * h)
         fd = fd.real + 1j * np.angle(np.exp(1j * fd.imag * 2 * h)) / (2 * h)
-        assert abs(model.log_derivative(omega, n) - fd) <= 1e-5 * abs(fd)
+        assert abs(D.dlog(omega, n) - fd) <= 1e-5 * abs(fd)
 
 
 def test_paper_log_derivative_matches_finite_differences():
     """d(log det M)/domega of the paper's 8x8 M (Schur complement of the generated M9 and its
     entry derivatives) agrees with central differences of log det M."""
-    model = TankModel(TankParameters(position=0.0071))
+    paper = TankModel(TankParameters(position=0.0071)).characteristic("paper")
     for omega, n in [(700 + 40j, 2), (30j + 5, 1), (2000 + 3j, 3)]:
         h = 1e-4 * abs(omega)
-        fd = (model.log_paper_determinant(omega + h, n) - model.log_paper_determinant(omega - h, n)) / (2 * h)
+        fd = (paper.log(omega + h, n) - paper.log(omega - h, n)) / (2 * h)
         fd = fd.real + 1j * np.angle(np.exp(1j * fd.imag * 2 * h)) / (2 * h)
-        assert abs(model.log_derivative_paper(omega, n) - fd) <= 1e-5 * abs(fd)
+        assert abs(paper.dlog(omega, n) - fd) <= 1e-5 * abs(fd)
 
 
 def test_blocked_evaluation_fills_every_entry():

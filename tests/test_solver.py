@@ -21,10 +21,10 @@ def test_paper_case_is_certified(paper_spectrum):
 
 def test_roots_are_zeros_of_D_not_poles(paper_spectrum):
     """log|D| at each root is far below its value a little way off: a zero, not a pole."""
-    model = TankModel()
+    D = TankModel().characteristic()
     for m in paper_spectrum.modes[:8]:
-        at = model.log_characteristic(m.omega, m.n).real
-        off = model.log_characteristic(m.omega + 1e-3 * abs(m.omega), m.n).real
+        at = D.log(m.omega, m.n).real
+        off = D.log(m.omega + 1e-3 * abs(m.omega), m.n).real
         assert at < off - 10
 
 
@@ -125,7 +125,7 @@ def test_screening_count_agrees_with_the_full_count():
     import math
     from dataclasses import replace
 
-    from beamgen.paper.solver import _Characteristic, region_boxes, screen
+    from beamgen.paper.solver import region_boxes, screen
     from beamgen.roots import winding_number
 
     base, R, n = TankParameters(immersion=0.003), 200.0, 80
@@ -135,7 +135,7 @@ def test_screening_count_agrees_with_the_full_count():
         p = replace(base, position=math.atan2(1, c) / beta)
         model = TankModel(p)
         for box in region_boxes(p, R):
-            full = winding_number(_Characteristic(model, n), box.vertices()).count
+            full = winding_number(model.characteristic().at(n), box.vertices()).count
             assert (screen(p, [box], [n]) == []) == (full == 0), (c, box)
             empty.append(full == 0)
     assert not all(empty) and any(empty)
@@ -160,18 +160,19 @@ def test_float64_keeps_its_digits_up_to_the_screening_ratios(n):
                                    (form, TankModel(p, mpmath_ratio=math.inf), 1e-3)):
         scale = p.viscosity / p.rho_fluid * (n * math.pi / p.tank_width) ** 2 / ratio
         omega = scale * np.array([1j, 0.6 + 0.8j, 1.0])
-        error = np.exp(fast.log_characteristic(omega, n) - exact.log_characteristic(omega, n)) - 1
+        error = np.exp(fast.characteristic().log(omega, n) - exact.characteristic().log(omega, n)) - 1
         assert np.max(np.abs(error)) < tolerance, ratio
 
 
 def test_log_and_derivative_together_equal_each_alone():
-    """log_characteristic_and_derivative (one evaluation of M9 for both, what the contour
+    """log_and_dlog of the characteristic (one evaluation of M9 for both, what the contour
     tracking uses) gives log D and D'/D of the separate calls, plain, quasi-static and
     mpmath points alike (n = 30: nu beta^2 = 2219 1/s)."""
     import numpy as np
 
     model = TankModel(TankParameters(position=0.0071))
     omega = np.array([5.0 + 3j, 0.01 + 20j, 2.0 + 0.5j, 0.05j, 300.0 + 1j])
-    log_d, dlog_d = model.log_characteristic_and_derivative(omega, 30)
-    assert np.allclose(log_d, model.log_characteristic(omega, 30), rtol=1e-13, atol=0)
-    assert np.allclose(dlog_d, model.log_derivative(omega, 30), rtol=1e-13, atol=0)
+    D = model.characteristic()
+    log_d, dlog_d = D.log_and_dlog(omega, 30)
+    assert np.allclose(log_d, D.log(omega, 30), rtol=1e-13, atol=0)
+    assert np.allclose(dlog_d, D.dlog(omega, 30), rtol=1e-13, atol=0)

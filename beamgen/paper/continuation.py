@@ -53,7 +53,8 @@ def _newton(model: TankModel, z: NDArray[np.complex128], n: NDArray[np.int64], i
     """Batched Newton on D/D' (roots.batched_newton). Converged: a step below 1e-13 |z|; where
     D is known to fewer digits (near omega = 0) a final step below 1e-8 |z| is accepted, as in
     roots.newton."""
-    return batched_newton(lambda w, rows: model.log_derivative(w, n[rows]), z, 1e-13, 1e-8, iterations)
+    D = model.characteristic()
+    return batched_newton(lambda w, rows: D.dlog(w, n[rows]), z, 1e-13, 1e-8, iterations)
 
 
 class _Continuation:
@@ -91,10 +92,9 @@ class _Continuation:
         counted = np.zeros(root.shape, dtype=np.int64)
         mine = np.flatnonzero(ok)
         if mine.size:
-            n = self.n[mine]
-            counted[mine] = step_counts(lambda z, rows: model.log_characteristic(z, n[rows, None]),
-                                        lambda z, rows: model.log_derivative(z, n[rows, None]),
-                                        guess[mine], root[mine])
+            n, D = self.n[mine], model.characteristic()
+            counted[mine] = step_counts(lambda z, rows: D.log(z, n[rows, None]),
+                                        lambda z, rows: D.dlog(z, n[rows, None]), guess[mine], root[mine])
         return counted
 
     def _accept(self, value: float, root: NDArray[np.complex128], ok: NDArray[np.bool_]) -> None:

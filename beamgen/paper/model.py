@@ -19,6 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..generated_modules import load
 from ..linalg import trace_solve
 from ..parameters import TankParameters
+from ..roots import Characteristic
 
 # The generated functions that have a quasi-static form (beamgen.derive.quasi_static).
 QUASI_STATIC_FORMS = {"augmented_matrix": "augmented_matrix_quasi_static",
@@ -129,77 +130,78 @@ class TankModel:
         """The paper's M (F.1)-(F.3) in local scaled bases, shape (..., 8, 8)."""
         return self._evaluate(("frequency_matrix",), omega, n)
 
-    def log_characteristic(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
-        """log D(omega; n) (any branch of the imaginary part)."""
-        return (self._evaluate(("augmented_matrix",), omega, n, _log_det)
-                + self._module.log_scale(omega, n, *self._arguments))
+    def characteristic(self, kind: str = "coupled") -> Characteristic:
+        """One of the model's characteristic functions f(omega; n), as log f and f'/f
+        vectorised over broadcast(omega, n) (``.at(n)`` for the root finders):
 
-    def log_paper_determinant(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
-        """log det M of the paper's matrix in its global bases (F.3)."""
-        return (self._evaluate(("frequency_matrix",), omega, n, _log_det)
-                + self._module.paper_log_scale(omega, n, *self._arguments))
+        - ``"coupled"``: D = det(M9) exp(log_scale), entire; its zeros are the coupled
+          frequencies (derivative by Jacobi's formula, tr(M9^-1 dM9/domega), by LU solve);
+        - ``"paper"``: det M of the paper's 8x8 (F.1)-(F.3) in its global bases (F.3); its
+          derivative from the generated entry derivatives of M9 through the Schur complement;
+        - ``"vacuum"``: the beam with no fluid load, det of M9's beam block (conditions
+          (41)-(42)) in the paper's global bases; n is ignored;
+        - ``"rigid"``: the tank with no beam, det of its 4x4 (beamgen.derive.rigid_tank) over
+          omega^2 (the 4x4's double zero at omega = 0 taken out), from its overflow-safe form.
+        """
+        if kind == "rigid":
+            m, a = self._module, self._arguments
+            return Characteristic(
+                lambda omega, n: (np.log(m.rigid_tank_determinant(omega, n, *a)) + m.rigid_tank_log_scale(omega, n, *a)
+                                  - 2 * np.log(np.asarray(omega, dtype=complex))),
+                lambda omega, n: (m.rigid_tank_determinant_domega(omega, n, *a) / m.rigid_tank_determinant(omega, n, *a)
+                                  + m.rigid_tank_log_scale_domega(omega, n, *a) - 2 / np.asarray(omega, dtype=complex)))
+        if kind not in _DETERMINANTS:
+            raise ValueError(f"unknown characteristic {kind!r}; known: {', '.join([*_DETERMINANTS, 'rigid'])}")
+        log_matrix, block, scale, fixed_n = _DETERMINANTS[kind]
+        value, derivative = getattr(self._module, scale), getattr(self._module, scale + "_domega")
+        pair = ("augmented_matrix", "augmented_matrix_domega")
 
-    def log_derivative_paper(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
-        """d(log det M)/domega for the paper's 8x8 M, from the generated entry derivatives of
-        M9: M = A - c r/d (Schur complement), so dM = dA - (dc r + c dr)/d + c r dd/d^2."""
-        def schur(M9: NDArray[np.complex128], dM9: NDArray[np.complex128]) -> NDArray[np.complex128]:
-            A, c, r, d = M9[..., :8, :8], M9[..., :8, 8:], M9[..., 8:, :8], M9[..., 8:, 8:]
-            dA, dc, dr, dd = dM9[..., :8, :8], dM9[..., :8, 8:], dM9[..., 8:, :8], dM9[..., 8:, 8:]
-            M = A - c @ r / d
-            dM = dA - (dc @ r + c @ dr) / d + c @ r * dd / d**2
-            return trace_solve(M, dM)
+        def index(n: ArrayLike) -> ArrayLike:
+            return 1 if fixed_n else n
 
-        return (self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, n, schur)
-                + self._module.paper_log_scale_domega(omega, n, *self._arguments))
+        def log(omega: ArrayLike, n: ArrayLike = 1) -> NDArray[np.complex128]:
+            reduce = _log_det if log_matrix == "frequency_matrix" else (lambda M9: _log_det(block(M9)))
+            return self._evaluate((log_matrix,), omega, index(n), reduce) + value(omega, index(n), *self._arguments)
 
-    def log_derivative(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
-        """D'/D = tr(M9^{-1} dM9/domega) + d(log_scale)/domega (Jacobi's formula, by LU solve)."""
-        return (self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, n, trace_solve)
-                + self._module.log_scale_domega(omega, n, *self._arguments))
+        def dlog(omega: ArrayLike, n: ArrayLike = 1) -> NDArray[np.complex128]:
+            return (self._evaluate(pair, omega, index(n), lambda M9, dM9: trace_solve(*block(M9, dM9)))
+                    + derivative(omega, index(n), *self._arguments))
 
-    def log_characteristic_and_derivative(self, omega: ArrayLike, n: ArrayLike
-                                          ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """log D and D'/D together, from one evaluation of M9 and of dM9/domega (the contour
-        tracking needs both at every point)."""
-        both = self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, n,
-                              lambda M9, dM9: np.stack([_log_det(M9), trace_solve(M9, dM9)], axis=-1))
-        m, a = self._module, self._arguments
-        return both[..., 0] + m.log_scale(omega, n, *a), both[..., 1] + m.log_scale_domega(omega, n, *a)
+        def both(omega: ArrayLike, n: ArrayLike = 1) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+            def reduce(M9: NDArray[np.complex128], dM9: NDArray[np.complex128]) -> NDArray[np.complex128]:
+                A, dA = block(M9, dM9)
+                return np.stack([_log_det(A), trace_solve(A, dA)], axis=-1)
 
-    def log_vacuum(self, omega: ArrayLike) -> NDArray[np.complex128]:
-        """log of the in-vacuo characteristic function: det of M9's beam block M9[:8, :8]
-        (conditions (41)-(42) with no fluid load) in the paper's global bases."""
-        return (self._evaluate(("augmented_matrix",), omega, 1, lambda M9: _log_det(M9[..., :8, :8]))
-                + self._module.paper_log_scale(omega, 1, *self._arguments))
+            values, a = self._evaluate(pair, omega, index(n), reduce), self._arguments
+            return values[..., 0] + value(omega, index(n), *a), values[..., 1] + derivative(omega, index(n), *a)
 
-    def log_derivative_vacuum(self, omega: ArrayLike) -> NDArray[np.complex128]:
-        """d/domega of :meth:`log_vacuum`."""
-        return (self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, 1,
-                               lambda M9, dM9: trace_solve(M9[..., :8, :8], dM9[..., :8, :8]))
-                + self._module.paper_log_scale_domega(omega, 1, *self._arguments))
+        return Characteristic(log, dlog, None if log_matrix == "frequency_matrix" else both)
 
-    def log_vacuum_and_derivative(self, omega: ArrayLike) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """:meth:`log_vacuum` and :meth:`log_derivative_vacuum` from one evaluation of M9 and
-        dM9/domega."""
-        def both(M9: NDArray[np.complex128], dM9: NDArray[np.complex128]) -> NDArray[np.complex128]:
-            A, dA = M9[..., :8, :8], dM9[..., :8, :8]
-            return np.stack([_log_det(A), trace_solve(A, dA)], axis=-1)
 
-        values = self._evaluate(("augmented_matrix", "augmented_matrix_domega"), omega, 1, both)
-        m, a = self._module, self._arguments
-        return values[..., 0] + m.paper_log_scale(omega, 1, *a), values[..., 1] + m.paper_log_scale_domega(omega, 1, *a)
+def _whole(M9: NDArray[np.complex128], dM9: NDArray[np.complex128] | None = None):
+    """M9 itself (and its derivative)."""
+    return M9 if dM9 is None else (M9, dM9)
 
-    def log_rigid_tank(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
-        """log det of the 4x4 of the tank with no beam (beamgen.derive.rigid_tank), from its
-        overflow-safe scaled form."""
-        m, a = self._module, self._arguments
-        return np.log(m.rigid_tank_determinant(omega, n, *a)) + m.rigid_tank_log_scale(omega, n, *a)
 
-    def log_derivative_rigid_tank(self, omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
-        """d/domega of :meth:`log_rigid_tank`."""
-        m, a = self._module, self._arguments
-        return (m.rigid_tank_determinant_domega(omega, n, *a) / m.rigid_tank_determinant(omega, n, *a)
-                + m.rigid_tank_log_scale_domega(omega, n, *a))
+def _beam_block(M9: NDArray[np.complex128], dM9: NDArray[np.complex128] | None = None):
+    """M9's 8x8 beam block, the conditions (41)-(42) with no fluid load (and its derivative)."""
+    return M9[..., :8, :8] if dM9 is None else (M9[..., :8, :8], dM9[..., :8, :8])
+
+
+def _schur(M9: NDArray[np.complex128], dM9: NDArray[np.complex128]):
+    """The paper's M = A - c r/d, M9 = [[A, c], [r, d]], and dM = dA - (dc r + c dr)/d + c r dd/d^2."""
+    A, c, r, d = M9[..., :8, :8], M9[..., :8, 8:], M9[..., 8:, :8], M9[..., 8:, 8:]
+    dA, dc, dr, dd = dM9[..., :8, :8], dM9[..., :8, 8:], dM9[..., 8:, :8], dM9[..., 8:, 8:]
+    return A - c @ r / d, dA - (dc @ r + c @ dr) / d + c @ r * dd / d**2
+
+
+# kind: (generated matrix whose log det gives log f, the block of M9 whose determinant is f
+# (with its derivative, for f'/f), the generated scale added to log det, n fixed to 1)
+_DETERMINANTS = {
+    "coupled": ("augmented_matrix", _whole, "log_scale", False),
+    "paper": ("frequency_matrix", _schur, "paper_log_scale", False),
+    "vacuum": ("augmented_matrix", _beam_block, "paper_log_scale", True),
+}
 
 
 def _log_det(M: NDArray[np.complex128]) -> NDArray[np.complex128]:

@@ -11,9 +11,6 @@ principle like the coupled model's (beamgen.roots), per n, in the square
 
 from __future__ import annotations
 
-import numpy as np
-from numpy.typing import ArrayLike, NDArray
-
 from ..generated_modules import load
 from ..mode import Mode
 from ..parameters import TankParameters
@@ -21,19 +18,6 @@ from ..roots import Box, ContourError, find_roots, verified_residual
 from .index_range import regular_n_max
 from .model import TankModel
 from .solver import EMPTY_INDICES_TO_STOP
-
-
-class RigidTank:
-    """f(omega; n) of one wavenumber index, seen through log f and f'/f."""
-
-    def __init__(self, model: TankModel, n: int) -> None:
-        self.model, self.n = model, n
-
-    def log_f(self, z: ArrayLike) -> NDArray[np.complex128]:
-        return self.model.log_rigid_tank(z, self.n) - 2 * np.log(np.asarray(z, dtype=complex))
-
-    def dlog_f(self, z: ArrayLike) -> NDArray[np.complex128]:
-        return self.model.log_derivative_rigid_tank(z, self.n) - 2 / np.asarray(z, dtype=complex)
 
 
 def rigid_residual(parameters: TankParameters, omega: complex, n: int, digits: int = 30) -> float:
@@ -53,14 +37,14 @@ def modes(parameters: TankParameters, radius: float) -> tuple[list[Mode], int, i
     counted and found totals. Indices n = 1.. are searched up to index_range.regular_n_max
     (no beam, so no surface roots) and on until EMPTY_INDICES_TO_STOP consecutive ones hold
     none (as the coupled model)."""
-    model = TankModel(parameters)
+    rigid = TankModel(parameters).characteristic("rigid")
     box = Box(-radius / 100, radius, -radius / 100, radius)
     found: list[Mode] = []
     counted = total = 0
     n, empty, floor = 0, 0, regular_n_max(parameters, radius)
     while n < floor or empty < EMPTY_INDICES_TO_STOP:
         n += 1
-        search = find_roots(RigidTank(model, n), box)
+        search = find_roots(rigid.at(n), box)
         if search.counted != search.found:
             raise ContourError(f"rigid tank, n = {n}: counted {search.counted} roots, found {search.found}")
         counted += search.counted

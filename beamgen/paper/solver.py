@@ -79,28 +79,6 @@ class Spectrum:
         }
 
 
-class _Characteristic:
-    """D(omega; n) of the tank model seen through log D and D'/D; n None: in vacuo."""
-
-    def __init__(self, model: TankModel, n: int | None) -> None:
-        self.model, self.n = model, n
-
-    def log_f(self, z):
-        if self.n is None:
-            return self.model.log_vacuum(z)
-        return self.model.log_characteristic(z, self.n)
-
-    def dlog_f(self, z):
-        if self.n is None:
-            return self.model.log_derivative_vacuum(z)
-        return self.model.log_derivative(z, self.n)
-
-    def log_and_dlog(self, z):
-        if self.n is None:
-            return self.model.log_vacuum_and_derivative(z)
-        return self.model.log_characteristic_and_derivative(z, self.n)
-
-
 def tank_residual(parameters: TankParameters, omega: complex, n: int | None, digits: int = 30) -> float:
     """roots.verified_residual of D(omega; n) (M9 with its log_scale; in vacuo the beam
     block M8), by the mpmath twin."""
@@ -136,7 +114,8 @@ def screen(parameters: TankParameters, boxes: list[Box], indices: list[int]) -> 
     model = TankModel(parameters, quasi_static_ratio=plain, mpmath_ratio=form)
     row_n = np.repeat(np.asarray(indices, dtype=float), len(boxes))
     polygons = [box.vertices() for _ in indices for box in boxes]
-    counts = winding_numbers(lambda z, rows: model.log_characteristic_and_derivative(z, row_n[rows]), polygons)
+    D = model.characteristic()
+    counts = winding_numbers(lambda z, rows: D.log_and_dlog(z, row_n[rows]), polygons)
     return sorted({int(row_n[i]) for i, count in enumerate(counts)
                    if isinstance(count, ContourError) or count.count != 0})
 
@@ -155,7 +134,7 @@ def search_box(parameters: TankParameters, box: Box, n: int | None,
     model = model or TankModel(parameters)
     if n is not None and _quasi_static_somewhere(model, box, n) and not screen(parameters, [box], [n]):
         return [], 0, 0
-    function = _Characteristic(model, n)
+    function = model.characteristic("vacuum" if n is None else "coupled").at(n)
     for attempt in range(4):
         try:
             result = find_roots(function, box)

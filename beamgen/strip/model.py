@@ -26,6 +26,7 @@ from ..mode import Mode
 from ..parameters import ParameterError, StripParameters
 from ..roots import (
     Box,
+    Characteristic,
     ContourError,
     batched_newton,
     find_roots,
@@ -103,18 +104,9 @@ class StripModel:
         sign, logabs = np.linalg.slogdet(self.matrix(omega, hydro))
         return np.log(sign) + logabs + self._module.log_scale(omega, *self._arguments(hydro))
 
-
-class _Frozen:
-    """The frozen problem seen through log D and D'/D, for the winding number."""
-
-    def __init__(self, model: StripModel, hydro: complex) -> None:
-        self.model, self.hydro = model, hydro
-
-    def log_f(self, z):
-        return self.model.log_f(z, self.hydro)
-
-    def dlog_f(self, z):
-        return self.model.log_derivative(z, self.hydro)
+    def characteristic(self) -> Characteristic:
+        """D(omega; Gamma) of the problem frozen at Gamma, through log D and D'/D."""
+        return Characteristic(self.log_f, self.log_derivative)
 
 
 def _newton(model: StripModel, omega: ArrayLike, hydro: ArrayLike, iterations: int = 60) -> NDArray[np.complex128]:
@@ -400,7 +392,7 @@ def order_counts(model: StripModel, omega: complex, hydro: complex) -> Order:
     0 <= arg < pi/4, since omega^2 = u*Ku / u*Mu and u*Mu has its argument in (-pi/2, 0]
     (Gamma_i >= 0, beamgen's sign)."""
     inner = zero_free_radius(model.parameters, hydro)
-    frozen = _Frozen(model, hydro)
+    frozen = model.characteristic().at(hydro)
     counts = []
     for radius in ((1 - ORDER_SHELL) * abs(omega), (1 + ORDER_SHELL) * abs(omega)):
         if radius <= inner:
@@ -419,7 +411,7 @@ def frozen_zeros(model: StripModel, hydro: complex, reach: float) -> list[comple
     ArithmeticError if some are counted and not found."""
     inner = zero_free_radius(model.parameters, hydro)
     box = Box(inner * np.cos(np.pi / 4), reach, -1e-3 * inner, reach)
-    result = find_roots(_Frozen(model, hydro), box)
+    result = find_roots(model.characteristic().at(hydro), box)
     if result.found != result.counted:
         raise ArithmeticError(f"frozen problem: counted {result.counted} zeros, found {result.found}")
     return sorted(result.roots, key=abs)
