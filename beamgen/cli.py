@@ -3,7 +3,7 @@
     beamgen solve [--model NAME] [--config FILE.toml] [--set NAME=VALUE]... [--modes K] [--json]
     beamgen sweep [--model tank|strip] --vary NAME=START:STOP:COUNT[:log]... [--out FILE.csv] [--plot FILE.png]
     beamgen identify --resonance MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]... [--set NAME=VALUE]... [--json]
-    beamgen reproduce [--out FOLDER] [--resolution N]
+    beamgen reproduce [--out FOLDER] [--resolution N] [--points N]
     beamgen regenerate
 
 User errors (bad numbers, unknown names, unreadable files) print one line on stderr and
@@ -85,6 +85,8 @@ def build_parser() -> argparse.ArgumentParser:
     reproduce.add_argument("--out", type=Path, default=Path("paper_comparison"),
                            help="folder (default paper_comparison)")
     reproduce.add_argument("--resolution", type=int, default=64, help="FEM cells across the tank (default 64)")
+    reproduce.add_argument("--points", type=int, default=200,
+                           help="viscosities of the Figure 3-4 sweep, 0.01-2 Pa s (default 200)")
     commands.add_parser("regenerate", help="rewrite generated/ from the derivation (needs SymPy)")
     return parser
 
@@ -258,10 +260,12 @@ def run_reproduce(args: argparse.Namespace) -> int:
 
     if not 4 <= args.resolution <= 512:
         raise UsageError(f"--resolution must be in [4, 512], got {args.resolution}")
+    if not 2 <= args.points <= 10_000:
+        raise UsageError(f"--points must be in [2, 10000], got {args.points}")
     if args.out.exists() and not args.out.is_dir():
         raise UsageError(f"--out {args.out} exists and is not a folder")
     try:
-        written = reproduce(args.out, args.resolution)
+        written = reproduce(args.out, args.resolution, args.points)
     except ImportError as exc:
         raise UsageError(f"reproduce needs matplotlib for the figures: pip install 'beamgen[plot]' ({exc})") from None
     print(f"reproduce: wrote {len(written)} files to {args.out}")

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .mode import Mode
 from .paper.continuation import track, write_csv
 from .paper.shapes import mode_shape
 from .paper.solver import solve
@@ -128,12 +129,13 @@ def viscosity_figures(out: Path, parameters: TankParameters | None = None, point
     return written
 
 
-def mode_figures(out: Path, parameters: TankParameters | None = None) -> list[Path]:
+def mode_figures(out: Path, parameters: TankParameters | None = None, modes: list[Mode] | None = None) -> list[Path]:
     """Figure 2 (beam deflection of the first two modes that move the beam; for the paper's
-    case the odd-n modes leave it at rest) and a streamline plot of mode 1."""
+    case the odd-n modes leave it at rest) and a streamline plot of mode 1, from ``modes``
+    (default: the 12 lowest, solved here)."""
     plt = _pyplot()
     p = parameters or TankParameters()
-    modes = solve(p, 12).modes
+    modes = modes if modes is not None else solve(p, 12).modes
     out.mkdir(parents=True, exist_ok=True)
     fig, ax = plt.subplots(figsize=(4, 5))
     moving = [(i, m, s) for i, m in enumerate(modes, start=1)

@@ -36,7 +36,25 @@ def test_solve_json_contract(capsys):
     assert cert["tail"] == {"n_min": cert["contour"]["n_max"] + 1, "n_max": 400, "near_node": [], "searched": []}
 
 
-def test_the_tail_is_counted_and_named(capsys):
+@pytest.fixture
+def solve_once(monkeypatch):
+    """The CLI's solve, each case computed once: a test that prints one spectrum both as a table
+    and as JSON reads the same roots twice without solving twice."""
+    import beamgen.cli as cli
+
+    done = {}
+
+    def cached(parameters, **options):
+        key = (parameters, repr(sorted(options.items())))
+        if key not in done:
+            done[key] = original(parameters, **options)
+        return done[key]
+
+    original = cli.solve
+    monkeypatch.setattr(cli, "solve", cached)
+
+
+def test_the_tail_is_counted_and_named(capsys, solve_once):
     """Every loaded index beyond the range up to 400 is counted, and named in the certificate
     and the footer. Centred, every index is unloaded or has cot(beta_n x0) infinite: no
     near-node index beyond 400. With the beam at 7.12345 mm (R = 50) the near-node indices
@@ -201,6 +219,7 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--model", "strip", "--contour", "1:2:3:4"], "contour"),
     (["solve", "--model", "fem", "--resolution", "3"], "resolution"),
     (["solve", "--model", "fem", "--target", "abc"], "target"),
+    (["reproduce", "--points", "1"], "points"),
     (["solve", "--resolution", "16"], "fem"),
     (["solve", "--no-count"], "fem"),
     (["solve", "--model", "fem", "--beam-shape", "round"], "beam-shape"),

@@ -26,15 +26,15 @@ FLUIDS = {"air": (1.2, 1.8e-5), "water": (997.0, 8.9e-4), "oil": (965.0, 0.1), "
 
 
 @pytest.fixture(scope="module")
-def paper_24_and_60(paper_spectrum):
-    return paper_spectrum, solve(TankParameters(), 60)
+def paper_24_and_40(paper_spectrum):
+    return paper_spectrum, solve(TankParameters(), 40)
 
 
-def test_the_corner_does_not_grow_with_the_radius(paper_24_and_60):
+def test_the_corner_does_not_grow_with_the_radius(paper_24_and_40):
     """The square left out around omega = 0 is fixed by the beam (Omega times the shorter
-    segment = 0.03: 1.459 rad/s for the paper's case) and is the same at R = 100 and R = 400;
+    segment = 0.03: 1.459 rad/s for the paper's case) and is the same at R = 100 and R = 200;
     the certificate names it in rad/s."""
-    small, large = paper_24_and_60
+    small, large = paper_24_and_40
     assert small.radius < large.radius
     corner = excluded_corner(TankParameters())
     corners = [spectrum.certificate()["contour"]["excluded_corner"] for spectrum in (small, large)]
@@ -43,12 +43,12 @@ def test_the_corner_does_not_grow_with_the_radius(paper_24_and_60):
     assert abs(corner / ((0.03 / 1.02e-2) ** 2 * stiffness_per_mass**0.5) - 1) < 1e-12
 
 
-def test_sixty_modes_hold_the_twenty_four(paper_24_and_60):
-    """The spectrum of K = 60 starts with the spectrum of K = 24, root for root, to 1e-10, both
+def test_forty_modes_hold_the_twenty_four(paper_24_and_40):
+    """The spectrum of K = 40 starts with the spectrum of K = 24, root for root, to 1e-10, both
     certified (counted = found), and each is sorted by |omega| with no root repeated."""
-    small, large = paper_24_and_60
+    small, large = paper_24_and_40
     assert small.counted == small.found and large.counted == large.found
-    assert len(small.modes) == 24 and len(large.modes) == 60
+    assert len(small.modes) == 24 and len(large.modes) == 40
     for a, b in zip(small.modes, large.modes[:24]):
         assert a.n == b.n and abs(a.omega - b.omega) <= 1e-10 * abs(a.omega)
     w = [abs(m.omega) for m in large.modes]

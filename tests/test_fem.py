@@ -45,7 +45,7 @@ def test_beam_without_fluid_is_the_cantilever():
                       for k in (1, 2, 3)])
     errors = {}
     for cells in (16, 32):
-        found = beam_modes(assemble(DRY, cells // 2), DRY, 3)
+        found = beam_modes(assemble(DRY, cells // 2), DRY, 3, candidates=1)
         assert all(m.beam_share > 0.99 for m in found)
         errors[cells] = np.abs(np.array([m.omega for m in found]) / exact - 1)
     assert np.all(errors[16] < 5e-5)

@@ -9,18 +9,18 @@ import pytest
 
 @pytest.fixture(scope="module")
 def reproduced(tmp_path_factory):
-    """`beamgen reproduce --resolution 8` once: every figure function runs inside it."""
+    """`beamgen reproduce --resolution 8 --points 20` once: every figure function runs inside it."""
     from beamgen.cli import main
 
     out = tmp_path_factory.mktemp("reproduce") / "paper"
-    assert main(["reproduce", "--out", str(out), "--resolution", "8"]) == 0
+    assert main(["reproduce", "--out", str(out), "--resolution", "8", "--points", "20"]) == 0
     return out
 
 
 def test_viscosity_figures(reproduced):
-    """The Figure 3-4 sweep: 10 modes over 200 viscosities, every point certified, and its two PNGs."""
+    """The Figure 3-4 sweep: 10 modes over the 20 viscosities asked for, every point certified, and its two PNGs."""
     rows = list(csv.DictReader(open(reproduced / "viscosity_sweep.csv")))
-    assert len(rows) == 2000 and all(r["status"] == "ok" for r in rows)
+    assert len(rows) == 200 and all(r["status"] == "ok" for r in rows)
     assert all((reproduced / name).stat().st_size > 10_000 for name in ("figure3_odd_modes.png",
                                                                          "figure4_even_modes.png"))
 

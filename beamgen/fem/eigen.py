@@ -106,15 +106,16 @@ def lowest(pencil: Pencil, count: int) -> list[FemMode]:
     return decaying(nearest(pencil, 0.0, 2 * count + 4))[:count]
 
 
-def beam_modes(pencil: Pencil, parameters: TankParameters, count: int) -> list[FemMode]:
-    """For each of the first ``count`` in-vacuo cantilever frequencies, the mode nearest it
-    with the largest beam share among the six nearest."""
+def beam_modes(pencil: Pencil, parameters: TankParameters, count: int, candidates: int = 6) -> list[FemMode]:
+    """For each of the first ``count`` in-vacuo cantilever frequencies, the mode with the
+    largest beam share among the ``candidates`` nearest it (1: the nearest, enough in vacuo,
+    where ARPACK converges on six only slowly: the fluid modes lie at nearly equal distance)."""
     out = []
     for k in range(1, count + 1):
         omega = angular_frequency(k, parameters.E, parameters.width, parameters.thickness, parameters.rho_beam,
                                   parameters.length)
-        candidates = decaying(nearest(pencil, 1j * omega, 6))
-        out.append(max(candidates, key=lambda m: (m.beam_share, -abs(m.omega - omega))))
+        found = decaying(nearest(pencil, 1j * omega, candidates))
+        out.append(max(found, key=lambda m: (m.beam_share, -abs(m.omega - omega))))
     return out
 
 
