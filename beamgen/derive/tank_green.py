@@ -1,0 +1,148 @@
+"""The coupled tank model's kernel, derived: the tank's Green's function of one index n.
+
+The coupled model (no slip on both faces of the beam, every wavenumber coupled) loads the
+fluid with the force density F(y) = (F_x, F_y) that the beam exerts along its wetted
+segment, x = position, tip <= y <= H. With slip side walls (6) every field is a series in
+x with beta = n pi/L (17): vx = sin(beta x) X(y), vy = cos(beta x) Y(y),
+p = cos(beta x) P(y), and a force (a sin(beta x), b cos(beta x)) per unit volume.
+
+For one n, the unsteady Stokes equations (exp(+j omega t), k^2 = j omega/nu, q^2 = beta^2 + k^2,
+as in (17) with the paper's delta = j q) are
+
+    x-momentum   eta k^2 X = eta (X'' - beta^2 X) + beta P + a
+    y-momentum   eta k^2 Y = eta (Y'' - beta^2 Y) - P' + b
+    continuity   beta X + Y' = 0,
+
+so that X = -Y'/beta and, away from x-forces, P = eta (Y''' - q^2 Y')/beta^2 (x-momentum);
+then y-momentum reads (eta/beta^2) L Y = b with L = (D^2 - beta^2)(D^2 - q^2), and an x-force
+enters as L Y = beta a'/eta. :func:`equations` derives these from the momentum equations.
+
+Gamma(y, s) solves L Gamma = delta(y - s) with the tank's conditions (:func:`conditions`):
+no slip at the bottom (7), Gamma(0) = Gamma'(0) = 0; the traction-free surface (8),
+sigma_xy = 0: Gamma'' + beta^2 Gamma = 0 and sigma_yy = 0: Gamma''' - (q^2 + 2 beta^2) Gamma' = 0
+at y = H. Then a vertical point force at s gives Y = (beta^2/eta) Gamma, a horizontal one
+Y = -(beta/eta) dGamma/ds, and X = -Y'/beta in both cases (:func:`responses`).
+
+Gamma is the free-space part G0(y - s), the solution of L G0 = delta on the whole line that
+decays away from s, plus the bottom and surface reflections: a combination of the four
+homogeneous solutions in a scaled basis that stays bounded for Re q >= 0,
+exp(-beta y), exp(-beta (H - y)), exp(-q y), exp(-q (H - y)), whose coefficients solve the
+4x4 system of the conditions (:func:`reflection_system`). That 4x4 is singular exactly at the
+modes of the tank with no beam (its determinant against beamgen.derive.rigid_tank's is
+checked in tests/test_tank_green.py): those are the poles of Gamma.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+
+import sympy as sp
+
+from . import symbols as s
+
+H = s.tank_depth
+beta, q, y = s.beta, s.q, s.y
+source = sp.Symbol("source", positive=True)  # s, the height of the point force
+eta = s.viscosity
+k2 = q**2 - beta**2  # j omega/nu
+Y = sp.Function("Y")
+D = sp.Symbol("D")  # d/dy, for the operator's factored form
+
+
+def operator(f: sp.Expr, v: sp.Symbol = y) -> sp.Expr:
+    """L f = (D^2 - beta^2)(D^2 - q^2) f."""
+    g = sp.diff(f, v, 2) - q**2 * f
+    return sp.diff(g, v, 2) - beta**2 * g
+
+
+@dataclass(frozen=True)
+class Equations:
+    """The one-index equations for the vertical amplitude Y(y), from the momentum equations."""
+
+    X: sp.Expr  # from continuity
+    P: sp.Expr  # from x-momentum, without x-force
+    y_momentum: sp.Expr  # eta k^2 Y - eta (Y'' - beta^2 Y) + P' = b: its left side
+    shear: sp.Expr  # sigma_xy/(eta sin(beta x)) at any y
+    normal: sp.Expr  # sigma_yy/cos(beta x) at any y
+
+
+@cache
+def equations() -> Equations:
+    """X, P and the stresses of the surface in terms of Y; y-momentum's left side."""
+    Yf = Y(y)
+    X = -sp.diff(Yf, y) / beta
+    # x-momentum without force: beta P = eta k^2 X - eta (X'' - beta^2 X)
+    P = sp.expand((eta * k2 * X - eta * (sp.diff(X, y, 2) - beta**2 * X)) / beta)
+    y_momentum = sp.expand(eta * k2 * Yf - eta * (sp.diff(Yf, y, 2) - beta**2 * Yf) + sp.diff(P, y))
+    # (13): sigma_xy = eta (d vx/dy + d vy/dx), sigma_yy = -p + 2 eta d vy/dy
+    shear = sp.expand(sp.diff(X, y) - beta * Yf)
+    normal = sp.expand(-P + 2 * eta * sp.diff(Yf, y))
+    return Equations(X, P, y_momentum, shear, normal)
+
+
+def conditions(f: sp.Expr) -> tuple[sp.Expr, ...]:
+    """The four conditions on a function f(y) standing for Y: vy = 0 and vx = 0 at y = 0,
+    sigma_xy = 0 and sigma_yy = 0 at y = H (the latter two scaled to Gamma'' + beta^2 Gamma
+    and Gamma''' - (q^2 + 2 beta^2) Gamma')."""
+    e = equations()
+
+    def on(expr: sp.Expr) -> sp.Expr:
+        return expr.subs(Y(y), f).doit()
+
+    return (f.subs(y, 0), sp.diff(f, y).subs(y, 0),
+            sp.expand(-beta * on(e.shear)).subs(y, H), sp.expand(-beta**2 / eta * on(e.normal)).subs(y, H))
+
+
+def free_space(r: sp.Expr) -> sp.Expr:
+    """G0(r), r = y - s: L G0 = delta(r), decaying for Re q > 0; the difference of the
+    second-order Green's functions -exp(-a|r|)/(2a) over q^2 - beta^2 (partial fractions of L)."""
+    distance = sp.Abs(r)
+    return (sp.exp(-beta * distance) / (2 * beta) - sp.exp(-q * distance) / (2 * q)) / k2
+
+
+def free_space_side(sign: int) -> sp.Expr:
+    """G0 on one side of the source: y > s (sign 1) or y < s (sign -1), |y - s| written out."""
+    distance = sign * (y - source)
+    return (sp.exp(-beta * distance) / (2 * beta) - sp.exp(-q * distance) / (2 * q)) / k2
+
+
+BASIS = (sp.exp(-beta * y), sp.exp(-beta * (H - y)), sp.exp(-q * y), sp.exp(-q * (H - y)))
+COEFFICIENTS = sp.symbols("c1:5")
+
+
+@dataclass(frozen=True)
+class ReflectionSystem:
+    """M c = r: the conditions on sum c_i BASIS_i equal minus those on G0 (bottom: y < s,
+    surface: y > s)."""
+
+    matrix: sp.Matrix
+    rhs: sp.Matrix
+
+
+@cache
+def reflection_system() -> ReflectionSystem:
+    rows = [[sp.simplify(entry) for entry in condition] for condition in zip(*(conditions(b) for b in BASIS))]
+    below, above = conditions(free_space_side(-1)), conditions(free_space_side(1))
+    rhs = [-below[0], -below[1], -above[2], -above[3]]
+    return ReflectionSystem(sp.Matrix(rows), sp.Matrix([sp.powsimp(sp.expand(r)) for r in rhs]))
+
+
+def green(coefficients: tuple[sp.Expr, ...] = COEFFICIENTS) -> tuple[sp.Expr, sp.Expr]:
+    """Gamma below and above the source, given the reflection coefficients."""
+    reflected = sum(c * b for c, b in zip(coefficients, BASIS))
+    return free_space_side(-1) + reflected, free_space_side(1) + reflected
+
+
+@dataclass(frozen=True)
+class Responses:
+    """Velocity amplitudes (X, Y) at y of a unit point force at s, of index n, from Gamma(y, s)."""
+
+    vertical: tuple[sp.Expr, sp.Expr]  # force (0, 1): Y = beta^2 Gamma/eta, X = -Y'/beta
+    horizontal: tuple[sp.Expr, sp.Expr]  # force (1, 0): Y = -beta dGamma/ds/eta, X = -Y'/beta
+
+
+def responses(gamma: sp.Expr) -> Responses:
+    Yv = beta**2 * gamma / eta
+    Yh = -beta * sp.diff(gamma, source) / eta
+    return Responses((-sp.diff(Yv, y) / beta, Yv), (-sp.diff(Yh, y) / beta, Yh))
