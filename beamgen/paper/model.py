@@ -27,7 +27,24 @@ QUASI_STATIC_FORMS = {"augmented_matrix": "augmented_matrix_quasi_static",
 
 
 class TankModel:
-    """The generated tank model bound to one set of parameters."""
+    """The generated equations of the paper's model bound to one set of parameters.
+
+    Parameters
+    ----------
+    parameters : TankParameters, optional
+        The beam, fluid and tank (default: the paper's case, Sec. 3).
+    quasi_static_ratio, mpmath_ratio : float
+        Above these nu beta^2/|omega| a point is evaluated in the quasi-static form of M9,
+        then by the mpmath twin (defaults: where each keeps its digits; see below).
+
+    Notes
+    -----
+    ``augmented_matrix`` is M9, the paper's conditions (41)-(42) with the mean velocity
+    matching (38) as a ninth row; ``frequency_matrix`` is the paper's M of (F.1)-(F.3);
+    ``characteristic(kind)`` gives log f and f'/f of the entire characteristic function
+    (``"coupled"``), of det M (``"paper"``), of the beam in vacuo (``"vacuum"``) or of the
+    tank with no beam (``"rigid"``).
+    """
 
     # Beyond this nu beta^2/|omega| the plain form of the generated fluid column loses digits
     # (the vortical and potential families merge as q -> beta, about 3 digits per decade

@@ -31,7 +31,19 @@ START_ETA = np.geomspace(1e-4, 10.0, 11)
 
 @dataclass(frozen=True)
 class Resonance:
-    """One measured resonance of mode ``k`` (1-based)."""
+    """One measured resonance, the data of :func:`identify`.
+
+    Parameters
+    ----------
+    k : int
+        The mode, 1-based (1 is the fundamental flexural mode).
+    frequency_hz : float
+        Its measured frequency, Re(omega)/(2 pi) of the complex root.
+    quality_factor : float
+        Its measured Q = Re(omega)/(2 Im(omega)).
+    sigma_f, sigma_q : float
+        Their standard deviations (absolute, Hz and dimensionless).
+    """
 
     k: int
     frequency_hz: float
