@@ -51,7 +51,7 @@ class Track:
 
 def _newton(model: TankModel, z: NDArray[np.complex128], n: NDArray[np.int64], iterations: int = 30):
     """Batched Newton on D/D' (roots.batched_newton). Converged: a step below 1e-13 |z|; where
-    D is known to fewer digits (near omega = 0) a final step below 1e-8 |z| is accepted, as in
+    D is known to fewer digits (near omega = 0) a smallest step below 1e-8 |z| is accepted, as in
     roots.newton."""
     D = model.characteristic()
     return batched_newton(lambda w, rows: D.dlog(w, n[rows]), z, 1e-13, 1e-8, iterations)

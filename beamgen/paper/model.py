@@ -176,15 +176,15 @@ class TankModel:
         def index(n: ArrayLike) -> ArrayLike:
             return 1 if fixed_n else n
 
-        def log(omega: ArrayLike, n: ArrayLike = 1) -> NDArray[np.complex128]:
+        def log(omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
             reduce = _log_det if log_matrix == "frequency_matrix" else (lambda M9: _log_det(block(M9)))
             return self._evaluate((log_matrix,), omega, index(n), reduce) + value(omega, index(n), *self._arguments)
 
-        def dlog(omega: ArrayLike, n: ArrayLike = 1) -> NDArray[np.complex128]:
+        def dlog(omega: ArrayLike, n: ArrayLike) -> NDArray[np.complex128]:
             return (self._evaluate(pair, omega, index(n), lambda M9, dM9: trace_solve(*block(M9, dM9)))
                     + derivative(omega, index(n), *self._arguments))
 
-        def both(omega: ArrayLike, n: ArrayLike = 1) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+        def both(omega: ArrayLike, n: ArrayLike) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
             def reduce(M9: NDArray[np.complex128], dM9: NDArray[np.complex128]) -> NDArray[np.complex128]:
                 A, dA = block(M9, dM9)
                 return np.stack([_log_det(A), trace_solve(A, dA)], axis=-1)

@@ -113,7 +113,7 @@ def _newton(model: StripModel, omega: ArrayLike, hydro: ArrayLike, iterations: i
     """Newton on D(.; hydro) for every entry of omega at once (hydro broadcast against it;
     roots.batched_newton). Converged: a step below 1e-14 |z|; where the heavily loaded wetted
     segment leaves D a few digits fewer (Q ~ 1, Re << 1) the steps stall at about 1e-13 |z|,
-    and a last step below STALLED_STEP |z| is accepted (the 30-digit residual says how good
+    and a smallest step below STALLED_STEP |z| is accepted (the 30-digit residual says how good
     the root is)."""
     z = np.array(omega, dtype=complex, ndmin=1)
     h = np.broadcast_to(np.asarray(hydro, dtype=complex), z.shape)
