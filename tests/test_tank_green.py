@@ -127,3 +127,59 @@ def test_reflection_matrix_is_singular_at_the_modes_of_the_tank_with_no_beam():
             return abs(mpmath.det(mpmath.matrix([[sp.N(e.subs(values), 20) for e in row] for row in matrix.tolist()])))
 
         assert det(m.omega) <= 1e-9 * det(m.omega * 1.02), m
+
+
+def test_steady_half_space_solves_its_problem():
+    """Gamma_s: (D^2 - beta^2)^2 Gamma_s = delta(y - s) (zero on each side, unit jump of the
+    third derivative) and sigma_xy = sigma_yy = 0 at the surface with q = beta, symbolically."""
+    below, above = g.steady_half_space()
+    for side in (below, above):
+        inner = sp.diff(side, g.y, 2) - g.beta**2 * side
+        assert sp.simplify(sp.diff(inner, g.y, 2) - g.beta**2 * inner) == 0
+    for k in range(4):
+        jump = sp.simplify((sp.diff(above, g.y, k) - sp.diff(below, g.y, k)).subs(g.y, g.source))
+        assert jump == (1 if k == 3 else 0), k
+    assert all(sp.simplify(c.subs(g.q, g.beta)) == 0 for c in g.conditions(above)[2:])
+
+
+def test_gamma_tends_to_the_steady_half_space_at_large_index():
+    """On the diagonal y = s, where the series over n converges slowest, Gamma_n / Gamma_s - 1
+    falls like (k/beta)^2 as n grows (k^2 = j omega/nu): by at least 3.5x per doubling of n
+    from 40 to 160 (the Kummer subtraction's premise), at 30 digits. (Off the diagonal the
+    relative difference falls like k^2 |y - s|/beta only, on terms that decay like
+    exp(-beta |y - s|).)"""
+    depth, nu, omega = mpmath.mpf("0.0204"), mpmath.mpf("1e-4"), mpmath.mpc(300, 50)
+    y_value = s_value = depth * mpmath.mpf("0.8")
+    steady_above = g.steady_half_space()[1]
+    errors = []
+    with mpmath.workdps(30):
+        for n in (40, 80, 160):
+            beta = n * mpmath.pi / mpmath.mpf("0.0204")
+            point = {"omega": omega, "nu": nu, "eta": nu * 965, "beta": beta, "depth": depth,
+                     "q": mpmath.sqrt(beta**2 + 1j * omega / nu), "source": s_value}
+            full = g.green(_exact(_coefficients(point)))[1].subs(_numbers(point)).subs(g.y, y_value)
+            steady = steady_above.subs({g.beta: beta, g.H: depth, g.source: s_value, g.y: y_value})
+            errors.append(abs(complex(sp.N(full / steady - 1, 30))))
+    assert errors[0] < 0.1 and errors[1] < errors[0] / 3.5 and errors[2] < errors[1] / 3.5, errors
+
+
+@pytest.mark.parametrize("block", ["xx", "xy", "yx", "yy"])
+def test_summed_asymptotic_kernel_equals_its_series(block):
+    """The Kummer part in closed form (polylogarithms of exp(-pi |y - s|/L) and of the surface
+    image exp(-pi (2H - y - s)/L), shifted by +-2 j pi x0/L) equals the series it sums, to 1e-25 at
+    40 digits, on both sides of the source, for the beam off centre (all four blocks nonzero)."""
+    sums = g.asymptotic_sums()
+    arguments = (g.index, g.y, g.source, g.H, g.L, g.x0, g.eta)
+    H = L = mpmath.mpf("0.0204")
+    with mpmath.workdps(40):
+        for sign in (-1, 1):
+            term, closed = sums[(block, sign)]
+            series = sp.lambdify(arguments, term, "mpmath")
+            value = sp.lambdify(arguments[1:], closed, "mpmath")
+            low, high = mpmath.mpf("0.0118"), mpmath.mpf("0.0171")
+            y_value, s_value = (high, low) if sign == 1 else (low, high)
+            x0, eta = mpmath.mpf("0.0071"), mpmath.mpf("0.1")
+            # the terms fall like exp(-n pi 5.3 mm/L): the 120th is below 1e-35 of the sum
+            direct = mpmath.fsum(series(n, y_value, s_value, H, L, x0, eta) for n in range(1, 121))
+            exact = value(y_value, s_value, H, L, x0, eta)
+            assert abs(direct - exact) <= 1e-25 * abs(exact), (sign, direct, exact)

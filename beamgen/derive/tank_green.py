@@ -146,3 +146,88 @@ def responses(gamma: sp.Expr) -> Responses:
     Yv = beta**2 * gamma / eta
     Yh = -beta * sp.diff(gamma, source) / eta
     return Responses((-sp.diff(Yv, y) / beta, Yv), (-sp.diff(Yh, y) / beta, Yh))
+
+
+# The large-index limit, for the Kummer subtraction of the series over n. As beta -> inf at fixed
+# k, q -> beta and Gamma tends to the steady (k = 0) Green's function of the half space below the
+# surface: the bottom's reflections decay like exp(-beta (y + s)) <= exp(-2 beta tip), so they
+# drop out of the limit on the wetted segment; what remains is the steady free-space part and
+# its image in the traction-free surface.
+
+
+def steady_free_space_side(sign: int) -> sp.Expr:
+    """G_s on one side of the source (sign as in :func:`free_space_side`): the k -> 0 limit of
+    G0, (1 + beta |r|) exp(-beta |r|)/(4 beta^3), which solves (D^2 - beta^2)^2 G_s = delta."""
+    distance = sign * (y - source)
+    return (1 + beta * distance) * sp.exp(-beta * distance) / (4 * beta**3)
+
+
+@cache
+def steady_half_space() -> tuple[sp.Expr, sp.Expr]:
+    """Gamma_s below and above the source: G_s plus its surface image
+    (A + B beta (H - y)) exp(-beta (H - y)), A and B from sigma_xy = sigma_yy = 0 at y = H
+    with q = beta."""
+    A, B = sp.symbols("A B")
+    image = (A + B * beta * (H - y)) * sp.exp(-beta * (H - y))
+    rows = [c.subs(q, beta) for c in conditions(steady_free_space_side(1) + image)[2:]]
+    solution = sp.solve(rows, [A, B], dict=True)[0]
+    image = image.subs({A: sp.simplify(solution[A]), B: sp.simplify(solution[B])})
+    return steady_free_space_side(-1) + image, steady_free_space_side(1) + image
+
+
+# The x-weights of the four kernel blocks (velocity a from force b: "ab"), from the series of
+# a point force at x = position: F_x delta(x - x0) = sum (2/L) sin(beta x0) sin(beta x) F_x, and
+# F_y likewise with cos (n >= 1; n = 0 carries no velocity).
+x0 = s.position
+L = s.tank_width
+
+
+def block_weights() -> dict[str, sp.Expr]:
+    sin0, cos0 = sp.sin(beta * x0), sp.cos(beta * x0)
+    return {"xx": 2 * sin0**2 / L, "xy": 2 * sin0 * cos0 / L, "yx": 2 * sin0 * cos0 / L, "yy": 2 * cos0**2 / L}
+
+
+def block_terms(gamma: sp.Expr) -> dict[str, sp.Expr]:
+    """The n-th term of each kernel block for Gamma = ``gamma`` (one side of the source)."""
+    r = responses(gamma)
+    velocity = {"xx": r.horizontal[0], "yx": r.horizontal[1], "xy": r.vertical[0], "yy": r.vertical[1]}
+    weights = block_weights()
+    return {block: weights[block] * velocity[block] for block in velocity}
+
+
+index = sp.Symbol("index", positive=True, integer=True)  # n, in the sums
+
+
+def _polylog_sum(term: sp.Expr) -> sp.Expr:
+    """sum over n >= 1 of ``term``, a sum of c n^p exp(-n theta) with p in {-1, 0, 1, 2}:
+    c Li_{-p}(w), w = exp(-theta): -log(1 - w), w/(1 - w), w/(1 - w)^2, w (1 + w)/(1 - w)^3."""
+    closed = {-1: lambda w: -sp.log(1 - w), 0: lambda w: w / (1 - w), 1: lambda w: w / (1 - w) ** 2,
+              2: lambda w: w * (1 + w) / (1 - w) ** 3}
+    total = sp.Integer(0)
+    for piece in sp.Add.make_args(sp.expand(sp.powsimp(sp.expand(term), combine="exp"))):
+        exponent = sum((sp.log(f).expand(force=True) if isinstance(f, sp.exp) else 0)
+                       for f in sp.Mul.make_args(piece))
+        coefficient = sp.powsimp(piece * sp.exp(-exponent))
+        rate = -sp.diff(exponent, index)
+        if sp.expand(exponent + rate * index) != 0:
+            raise ValueError(f"exponent {exponent} is not linear in n")
+        powers = [f.exp if f.is_Pow and f.base == index else (1 if f == index else 0)
+                  for f in sp.Mul.make_args(coefficient)]
+        power = sum(powers)
+        c = coefficient / index**power
+        if c.has(index):
+            raise ValueError(f"coefficient {coefficient} is not c n^p")
+        total += c * closed[int(power)](sp.exp(-rate))
+    return total
+
+
+@cache
+def asymptotic_sums() -> dict[tuple[str, int], tuple[sp.Expr, sp.Expr]]:
+    """For each block and side of the source (-1: y < s, 1: y > s): the large-n term of the
+    series (Gamma_s in place of Gamma, beta = n pi/L) and its sum over n >= 1 in closed form."""
+    out = {}
+    for sign, gamma in zip((-1, 1), steady_half_space()):
+        for block, term in block_terms(gamma).items():
+            term_n = sp.expand(term.subs(beta, index * sp.pi / L).rewrite(sp.exp))
+            out[(block, sign)] = (term_n, _polylog_sum(term_n))
+    return out
