@@ -8,6 +8,7 @@ The output depends only on the expressions and the templates: no dates, no versi
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 
 import jinja2
@@ -93,6 +94,14 @@ def hoist_per_call_factors(
     return out, [rewrite(e) for e in reduced]
 
 
+@cache
+def canonical_cse(expressions: tuple[sp.Expr, ...]) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
+    """cse in canonical order, computed once per list of expressions: the NumPy module and its
+    mpmath twin print the same function from the same cse (a deterministic function of its
+    input, so sharing it changes no byte)."""
+    return sp.cse(list(expressions), symbols=sp.numbered_symbols("_c"), order="canonical")
+
+
 class ModuleGenerator:
     """Base generator: subclasses set ``template`` and ``printer_class``."""
 
@@ -128,11 +137,7 @@ class ModuleGenerator:
             shape = ()
             indexed = [((), value)]
         nonzero = [(index, expr) for index, expr in indexed if expr != 0]
-        replacements, reduced = sp.cse(
-            [expr for _, expr in nonzero],
-            symbols=sp.numbered_symbols("_c"),
-            order="canonical",
-        )
+        replacements, reduced = canonical_cse(tuple(expr for _, expr in nonzero))
         if self.hoist:
             replacements, reduced = hoist_per_call_factors(replacements, reduced, pointwise | set(function.extra))
         operations = sum(sp.count_ops(e) for _, e in replacements) + sum(sp.count_ops(e) for e in reduced)
