@@ -47,7 +47,6 @@ source = sp.Symbol("source", positive=True)  # s, the height of the point force
 eta = s.viscosity
 k2 = q**2 - beta**2  # j omega/nu
 Y = sp.Function("Y")
-D = sp.Symbol("D")  # d/dy, for the operator's factored form
 
 
 def operator(f: sp.Expr, v: sp.Symbol = y) -> sp.Expr:
@@ -94,15 +93,10 @@ def conditions(f: sp.Expr) -> tuple[sp.Expr, ...]:
             sp.expand(-beta * on(e.shear)).subs(y, H), sp.expand(-beta**2 / eta * on(e.normal)).subs(y, H))
 
 
-def free_space(r: sp.Expr) -> sp.Expr:
-    """G0(r), r = y - s: L G0 = delta(r), decaying for Re q > 0; the difference of the
-    second-order Green's functions -exp(-a|r|)/(2a) over q^2 - beta^2 (partial fractions of L)."""
-    distance = sp.Abs(r)
-    return (sp.exp(-beta * distance) / (2 * beta) - sp.exp(-q * distance) / (2 * q)) / k2
-
-
 def free_space_side(sign: int) -> sp.Expr:
-    """G0 on one side of the source: y > s (sign 1) or y < s (sign -1), |y - s| written out."""
+    """G0(y - s) on one side of the source, y > s (sign 1) or y < s (sign -1): L G0 = delta,
+    decaying for Re q > 0; the difference of the second-order Green's functions
+    -exp(-a |y - s|)/(2a), a = beta, q, over q^2 - beta^2 (partial fractions of L)."""
     distance = sign * (y - source)
     return (sp.exp(-beta * distance) / (2 * beta) - sp.exp(-q * distance) / (2 * q)) / k2
 
