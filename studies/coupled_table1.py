@@ -40,6 +40,7 @@ from scipy.optimize import brentq
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from beamgen.cantilever import eigenvalue  # noqa: E402
 from beamgen.derive import tank_green as g  # noqa: E402
 from beamgen.parameters import TankParameters  # noqa: E402
 
@@ -100,11 +101,15 @@ def remainder(k: dict, omega: complex, Y: np.ndarray, S: np.ndarray, n_max: int)
     return total
 
 
-def cantilever_modes(y: np.ndarray, count: int = 30) -> tuple[np.ndarray, np.ndarray]:
+# beta_k l of the clamped-free modes, from the project's cantilever (30 modes: the compliance's
+# modal sum converges like k^-4)
+LAMBDA = np.array([float(eigenvalue(k)) for k in range(1, 31)])
+
+
+def cantilever_modes(y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Clamped-free modes psi_k(y) (int psi^2 = length; xi from the clamp) and omega_k, in the
     form (cosh x - sigma sinh x) = ((1 - sigma) e^x + (1 + sigma) e^-x)/2 that does not overflow."""
-    lam = np.array([1.8751040687] + [brentq(lambda x: np.cos(x) + 1 / np.cosh(x), (2 * k - 1) * np.pi / 2 - 1,
-                                            (2 * k - 1) * np.pi / 2 + 1) for k in range(2, count + 1)])
+    lam = LAMBDA
     x = lam[:, None] * (TIP + P.length - y[None, :]) / P.length
     one_minus_sigma = ((np.sin(lam) - np.cos(lam) - np.exp(-lam)) / (np.sinh(lam) + np.sin(lam)))[:, None]
     sigma = 1 - one_minus_sigma
