@@ -9,7 +9,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from ..derive import quasi_static, rigid_tank, strip, tank
+from ..derive import quasi_static, rigid_tank, strip, tank, tank_green
 from ..derive import symbols as s
 from .generator import GeneratedFunction, ModuleGenerator, ModuleSpec, MpmathModuleGenerator, NumpyModuleGenerator
 
@@ -19,11 +19,11 @@ SYMPY_VERSION = "1.14.0"
 
 
 def with_derivative(name: str, doc: str, value: sp.Expr | sp.MatrixBase,
-                    about: str = "") -> tuple[GeneratedFunction, ...]:
+                    about: str = "", extra: tuple[sp.Symbol, ...] = ()) -> tuple[GeneratedFunction, ...]:
     """A function and its total omega-derivative (entry by entry for a matrix)."""
     derivative = value.applyfunc(tank.d_domega) if isinstance(value, sp.MatrixBase) else tank.d_domega(value)
-    return (GeneratedFunction(name, doc, value),
-            GeneratedFunction(f"{name}_domega", f"d({name})/d(omega){about}.", derivative))
+    return (GeneratedFunction(name, doc, value, extra),
+            GeneratedFunction(f"{name}_domega", f"d({name})/d(omega){about}.", derivative, extra))
 
 
 def tank_spec() -> ModuleSpec:
@@ -95,6 +95,24 @@ def tank_spec() -> ModuleSpec:
     )
 
 
+def tank_green_spec() -> ModuleSpec:
+    """The coupled tank model's kernel (beamgen.derive.tank_green): per index n the reflection
+    system, the free-space part less its steady limit, and the steady limit summed over n."""
+    functions: list[GeneratedFunction] = []
+    for f in tank_green.kernel_functions():
+        if f.varies:
+            functions.extend(with_derivative(f.name, f.doc, f.value, extra=f.extra))
+        else:
+            functions.append(GeneratedFunction(f.name, f.doc, f.value, f.extra))
+    return ModuleSpec(
+        name="tank_green",
+        title="Coupled tank model: the tank's Green's function of index n, summed by Kummer's method.",
+        arguments=s.TANK_PARAMETERS,
+        derived=tuple((sym, s.DERIVED[sym]) for sym in (s.beta, s.nu, s.EI, s.mass)),
+        functions=tuple(functions),
+    )
+
+
 def strip_spec() -> ModuleSpec:
     """The strip model's module: its 8x8 matrix, the scaling to the paper's bases, the
     derivatives (Gamma frozen) and the shape rows."""
@@ -138,7 +156,7 @@ def render_all(template_dir: Path) -> tuple[dict[str, str], dict[str, dict[str, 
     """Every generated file's name and text, and the operation counts after cse."""
     files: dict[str, str] = {}
     operations: dict[str, dict[str, int]] = {}
-    specs = [tank_spec(), strip_spec()]
+    specs = [tank_spec(), tank_green_spec(), strip_spec()]
     for generator_class in GENERATORS:
         generator = generator_class(template_dir)
         for spec in specs:

@@ -225,3 +225,92 @@ def asymptotic_sums() -> dict[tuple[str, int], tuple[sp.Expr, sp.Expr]]:
             term_n = sp.expand(term.subs(beta, index * sp.pi / L).rewrite(sp.exp))
             out[(block, sign)] = (term_n, _polylog_sum(term_n))
     return out
+
+
+# What the generator emits (beamgen.codegen.regenerate.tank_green_spec). The block "ab" of index n
+# is (2/L) w_a w_b A_a B_b Gamma with w_x = sin(beta x0), w_y = cos(beta x0) (block_weights),
+# A_x f = -f_y/beta, A_y f = f (the velocity component from Y, :func:`responses`) and
+# B_x f = -beta f_s/eta, B_y f = beta^2 f/eta (the force component). Gamma's reflected part is
+# sum_i A_a(BASIS_i) c_i with M c = rhs: the weights w_a (2/L) go with the basis row and w_b with
+# the right-hand side, so that row . M^-1 rhs is the block's reflected part, weights included.
+COMPONENTS = ("x", "y")
+SIDES = {-1: "below", 1: "above"}
+
+
+def _weight(component: str) -> sp.Expr:
+    return sp.sin(beta * x0) if component == "x" else sp.cos(beta * x0)
+
+
+def _velocity(component: str, f: sp.Expr) -> sp.Expr:
+    return -sp.diff(f, y) / beta if component == "x" else f
+
+
+def _force(component: str, f: sp.Expr) -> sp.Expr:
+    return -beta * sp.diff(f, source) / eta if component == "x" else beta**2 * f / eta
+
+
+def bounded(expr: sp.Expr) -> sp.Expr:
+    """``expr`` as a sum of c exp(E), one exponential per term with its exponent combined and
+    equal exponents collected: exp(q s)/exp(q H) becomes exp(q (s - H)). Each exponent is then
+    <= 0 in real part for 0 <= y, s <= H, where the quotient form overflows once q H > 709."""
+    groups: dict[sp.Expr, sp.Expr] = {}
+    for term in sp.Add.make_args(sp.expand(expr)):
+        exponent, rest = sp.Integer(0), sp.Integer(1)
+        for factor in sp.Mul.make_args(sp.powsimp(sp.factor(term), combine="exp")):
+            if isinstance(factor, sp.exp):
+                exponent += factor.args[0]
+            elif factor.is_Pow and isinstance(factor.base, sp.exp):
+                exponent += factor.base.args[0] * factor.exp
+            else:
+                rest *= factor
+        key = sp.expand(exponent)
+        groups[key] = groups.get(key, sp.Integer(0)) + rest
+    return sp.Add(*(sp.factor(c) * sp.exp(sp.factor(e)) for e, c in sorted(groups.items(), key=str) if c != 0))
+
+
+@dataclass(frozen=True)
+class KernelFunction:
+    """One generated function of the kernel: its name, docstring, value, extra coordinates and
+    whether it depends on omega (and so gets an omega-derivative)."""
+
+    name: str
+    doc: str
+    value: sp.Expr | sp.Matrix
+    extra: tuple[sp.Symbol, ...]
+    varies: bool = True
+
+
+@cache
+def kernel_functions() -> tuple[KernelFunction, ...]:
+    """Everything the runtime needs to sum the kernel's series over n (weights included)."""
+    system = reflection_system()
+    out = [KernelFunction("reflection_matrix",
+                          "M (4x4): the tank's four conditions on the reflection basis; singular at "
+                          "the modes of the tank with no beam.", system.matrix, ())]
+    for b in COMPONENTS:
+        rhs = [bounded(_weight(b) * _force(b, r)) for r in system.rhs]
+        out.append(KernelFunction(f"reflection_rhs_{b}",
+                                  f"w_{b} B_{b} of minus the free-space part's conditions, for a unit "
+                                  f"force along {b} at height source.", sp.Matrix([rhs]), (source,)))
+    for a in COMPONENTS:
+        row = [bounded(2 / L * _weight(a) * _velocity(a, e)) for e in BASIS]
+        out.append(KernelFunction(f"reflection_basis_{a}",
+                                  f"(2/L) w_{a} A_{a} of the reflection basis at height y: the {a}-velocity "
+                                  "row.", sp.Matrix([row]), (y,)))
+    steady = steady_half_space()
+    sums = asymptotic_sums()
+    for a in COMPONENTS:
+        for b in COMPONENTS:
+            weight = 2 / L * _weight(a) * _weight(b)
+            for sign, side in SIDES.items():
+                direct = weight * _velocity(a, _force(b, free_space_side(sign) - steady[(sign + 1) // 2]))
+                out.append(KernelFunction(
+                    f"direct_{a}{b}_{side}",
+                    f"Block {a}{b}, y {side} the source: the free-space part minus the steady "
+                    "half-space limit (Kummer), weights included.", bounded(direct), (y, source)))
+                out.append(KernelFunction(
+                    f"steady_sum_{a}{b}_{side}",
+                    f"Block {a}{b}, y {side} the source: the steady half-space limit summed over "
+                    "n >= 1 in closed form (omega and n unused).", sums[(a + b, sign)][1], (y, source),
+                    varies=False))
+    return tuple(out)

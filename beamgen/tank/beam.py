@@ -1,0 +1,41 @@
+"""The clamped-free cantilever's compliance per unit depth, as a modal sum.
+
+A force density f(y) on the beam gives the deflection u(y) = int G_b(y, s; omega) f(s) ds,
+G_b = sum_k psi_k(y) psi_k(s)/(m l (omega_k^2 - omega^2)), with psi_k the clamped-free modes
+normalised to int psi_k^2 = l, m = rho_beam thickness and EI = E thickness^3/12 per unit depth
+(the 2-D model is per unit depth), and omega_k = (beta_k l)^2 sqrt(EI/m)/l^2. The sum converges
+like k^-4 in the compliance.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..cantilever import eigenvalue
+from ..parameters import TankParameters
+
+
+class Compliance:
+    """G_b at fixed heights y (from the tank's bottom), with ``modes`` terms of the modal sum."""
+
+    def __init__(self, parameters: TankParameters, y: NDArray[np.float64], modes: int = 30) -> None:
+        p = parameters
+        lam = np.array([float(eigenvalue(k)) for k in range(1, modes + 1)])
+        clamp = p.tank_depth - p.immersion + p.length
+        x = lam[:, None] * (clamp - y[None, :]) / p.length  # from the clamp
+        # cosh x - sigma sinh x written as ((1 - sigma) e^x + (1 + sigma) e^-x)/2, which does not
+        # overflow: 1 - sigma = (sin - cos - e^-lam)/(sinh + sin) is small, like e^-lam
+        one_minus_sigma = ((np.sin(lam) - np.cos(lam) - np.exp(-lam)) / (np.sinh(lam) + np.sin(lam)))[:, None]
+        sigma = 1 - one_minus_sigma
+        self.shapes = 0.5 * (one_minus_sigma * np.exp(x) + (1 + sigma) * np.exp(-x)) - np.cos(x) + sigma * np.sin(x)
+        mass, EI = p.rho_beam * p.thickness, p.E * p.thickness**3 / 12
+        self.omega_k = (lam / p.length) ** 2 * np.sqrt(EI / mass)
+        self.modal_mass = mass * p.length
+
+    def matrix(self, omega: complex) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+        """j omega G_b at the heights (rows y, columns s), and its omega-derivative."""
+        gap = self.omega_k**2 - omega**2
+        weight = 1j * omega / (self.modal_mass * gap)
+        dweight = 1j * (self.omega_k**2 + omega**2) / (self.modal_mass * gap**2)
+        return (self.shapes.T * weight) @ self.shapes, (self.shapes.T * dweight) @ self.shapes

@@ -1,0 +1,75 @@
+"""The coupled tank model's characteristic function, made entire for certified counting.
+
+det T(omega) (beamgen.tank.operator) is meromorphic: its poles are the in-vacuo cantilever's
+modes (through the compliance's modal sum) and the modes of the tank with no beam (through the
+reflections of every index n). Both are cancelled by known factors,
+
+    F(omega) = det T(omega) prod_k (1 - omega^2/omega_k^2) prod_{n <= n_poles} f_n(omega),
+
+with f_n = exp(q H) det M_n(q)/q, M_n the 4x4 reflection matrix (generated reflection_matrix).
+exp(q H) det M_n is odd in q (q -> -q swaps M_n's last two columns, up to exp(q H) each), so
+f_n depends on q^2 only: entire in omega, with no branch cut, and zero exactly at the tank's
+modes of index n. The tank's modes of index n lie at omega = j s with s >= nu beta_n^2, so the
+indices with nu beta_n^2 above the search's top hold none; the solver checks the first two
+left out.
+
+F's zeros are the coupled modes, and a tank mode that the beam does not feel (a pole of det T
+that is absent): the solver tells them apart by the smallest singular value of T.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..parameters import TankParameters
+from ..roots import Characteristic
+from .operator import Operator, Resolution
+
+Array = NDArray[np.complex128]
+
+
+class CoupledModel:
+    """F(omega) of the module docstring, through log F and F'/F, for one set of parameters."""
+
+    def __init__(self, parameters: TankParameters | None = None, resolution: Resolution = Resolution(),
+                 n_poles: int = 0) -> None:
+        self.parameters = parameters or TankParameters()
+        self.operator = Operator(self.parameters, resolution)
+        self.n_poles = n_poles  # indices 1..n_poles have their tank modes cancelled
+        self._omega_k = self.operator.beam_frequencies
+
+    def tank_factor(self, omega: complex, n: ArrayLike) -> tuple[Array, Array]:
+        """log f_n and f_n'/f_n at one omega for the indices ``n``."""
+        p, module = self.parameters, self.operator.module
+        n = np.asarray(n, dtype=float)
+        q = np.sqrt((n * np.pi / p.tank_width) ** 2 + 1j * omega / p.kinematic_viscosity)
+        dq = 1j / (2 * p.kinematic_viscosity * q)
+        M = module.reflection_matrix(omega, n, *p.as_arguments())
+        dM = module.reflection_matrix_domega(omega, n, *p.as_arguments())
+        sign, log_det = np.linalg.slogdet(M)
+        trace = np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
+        return np.log(sign) + log_det + q * p.tank_depth - np.log(q), trace + dq * p.tank_depth - dq / q
+
+    def log_and_dlog(self, omega: ArrayLike) -> tuple[Array, Array]:
+        """log F and F'/F at each omega."""
+        omega = np.asarray(omega, dtype=complex)
+        logs, dlogs = np.empty(omega.shape, dtype=complex), np.empty(omega.shape, dtype=complex)
+        n = np.arange(1, self.n_poles + 1)
+        for i, w in np.ndenumerate(omega):
+            T, dT = self.operator.matrix(w)
+            sign, log = np.linalg.slogdet(T)
+            dlog = np.trace(np.linalg.solve(T, dT))
+            beam = 1 - w**2 / self._omega_k**2
+            log += np.log(sign) + np.sum(np.log(beam))
+            dlog += np.sum(-2 * w / self._omega_k**2 / beam)
+            if n.size:
+                tank_log, tank_dlog = self.tank_factor(w, n)
+                log, dlog = log + tank_log.sum(), dlog + tank_dlog.sum()
+            logs[i], dlogs[i] = log, dlog
+        return logs, dlogs
+
+    def characteristic(self) -> Characteristic:
+        """F as a roots.Characteristic (its parameter p is unused: pass None to ``at``)."""
+        return Characteristic(lambda w, p: self.log_and_dlog(w)[0], lambda w, p: self.log_and_dlog(w)[1],
+                              lambda w, p: self.log_and_dlog(w))
