@@ -1,9 +1,12 @@
 """The coupled tank model's operator T(omega) on the wetted segment, in a Galerkin basis.
 
 The unknown is the force density F = (F_x, F_y) that the beam exerts on the fluid along its
-wetted segment (x = position, tip <= y <= H). Each component is sum_i c_i T_i(t)/sqrt(1 - t^2),
-t = 2 (y - tip)/immersion - 1: Chebyshev polynomials with the r^-1/2 of a plate's edge at both
-ends. No slip on both faces, tested with the same functions (Galerkin), reads
+wetted segment (x = position, tip <= y <= H). Each component is sum_i c_i phi_i(t),
+t = 2 (y - tip)/immersion - 1, phi_i = P_i^(a, b)(t) (1 - t)^a (1 + t)^b (Jacobi polynomials)
+with the traction jump's end behaviour: b = -1/2 at the tip (a plate's edge) and
+a = lambda - 2 = -0.405388 at the surface, the 90-degree corner between the no-slip beam and
+the traction-free surface (lambda the Stokes corner exponent, beamgen.derive.corner).
+No slip on both faces, tested with the same functions (Galerkin), reads
 int K(y, s) F(s) ds = (j omega u(y), 0) with u = -int G_b F_x, so the operator is
 T = K + j omega G_b, G_b on the xx block (beamgen.tank.beam).
 
@@ -11,8 +14,8 @@ K_ab(y, s) (velocity a of a force b) is the series over n of the tank's Green's 
 (beamgen.derive.tank_green), summed by Kummer's method:
 - the steady half-space limit of every term, summed over n >= 1 in closed form (generated
   steady_sum_*), independent of omega. Its log singularity on the diagonal,
-  -log|y - s|/(4 pi eta) in the xx and yy blocks (the 2-D Stokeslet), is integrated exactly;
-  the rest by Gauss-Chebyshev quadrature;
+  -log|y - s|/(4 pi eta) in the xx and yy blocks (the 2-D Stokeslet), is integrated by
+  QUADPACK's log-weighted rules (:func:`log_integrals`); the rest by Gauss-Jacobi quadrature;
 - the remainder, sum over n <= n_max of the term less its limit (generated direct_* and the
   reflections reflection_*), by the same quadrature.
 Blocks whose x-weight sin or cos of beta x0 vanishes to rounding for an index are skipped there
@@ -22,10 +25,11 @@ Blocks whose x-weight sin or cos of beta x0 vanishes to rounding for an index ar
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cache
 
 import numpy as np
-from numpy.polynomial import chebyshev
 from numpy.typing import NDArray
+from scipy import integrate, special
 
 from ..generated_modules import load
 from ..parameters import TankParameters
@@ -34,6 +38,11 @@ from .beam import Compliance
 COMPONENTS = ("x", "y")
 ZERO_WEIGHT = 1e-12  # |w_a w_b| below this: the block's term of that index is zero to rounding
 LOG_BLOCKS = ("xx", "yy")  # the blocks whose kernel has the Stokeslet's log on the diagonal
+TIP = -0.5  # the basis' exponent at the tip (t = -1)
+# the basis' exponent at the surface (t = 1): lambda - 2, lambda = 1.5946116440568356 the root of
+# the 90-degree no-slip/traction-free corner's eigen-equation (beamgen.derive.corner, tested)
+CORNER = 1.5946116440568356 - 2
+LOG_NODES = 240  # Gauss-Jacobi nodes of the outer integral in log_integrals
 
 Matrix = NDArray[np.complex128]
 
@@ -49,11 +58,40 @@ class Resolution:
     beam_modes: int = 30
 
 
+@cache
+def _norms(size: int) -> NDArray[np.float64]:
+    nodes, weights = special.roots_jacobi(size + 1, CORNER, TIP)  # exact for degree <= 2 size + 1
+    return np.sqrt([np.sum(weights * special.eval_jacobi(i, CORNER, TIP, nodes) ** 2) for i in range(size)])
+
+
+def basis(size: int, t: NDArray[np.float64]) -> NDArray[np.float64]:
+    """P_i^(CORNER, TIP)(t) for i < size, normalised in the weight's inner product: shape
+    (size, len(t)). phi_i is this times (1 - t)^CORNER (1 + t)^TIP."""
+    norms = _norms(size)
+    return np.array([special.eval_jacobi(i, CORNER, TIP, t) / norms[i] for i in range(size)])
+
+
+@cache
 def log_integrals(size: int) -> NDArray[np.float64]:
-    """int int T_i(t) T_j(tau) log|t - tau| dt dtau/(sqrt(1 - t^2) sqrt(1 - tau^2)):
-    -pi^2 log 2 for i = j = 0, -pi^2/(2 i) for i = j >= 1, else 0 (from the Chebyshev
-    expansion log|t - tau| = -log 2 - sum_k 2 T_k(t) T_k(tau)/k)."""
-    return np.diag([-np.pi**2 * np.log(2)] + [-np.pi**2 / (2 * i) for i in range(1, size)])
+    """int int phi_i(t) phi_j(tau) log|t - tau| dt dtau in the basis of :func:`basis`: the inner
+    integral at the outer rule's nodes by QUADPACK's algebraic-logarithmic weights on either side
+    of t, the outer one by Gauss-Jacobi with LOG_NODES nodes (the inner integral goes like
+    (1 - t)^(CORNER + 1) at the surface, so the outer rule converges only like a power of
+    LOG_NODES: the entries change by about 1e-6 from 160 to 320 nodes)."""
+    nodes, weights = special.roots_jacobi(LOG_NODES, CORNER, TIP)
+    norms = _norms(size)
+    inner = np.empty((size, LOG_NODES))
+    for j in range(size):
+        def p(x, j=j):
+            return special.eval_jacobi(j, CORNER, TIP, x) / norms[j]
+        for k, t in enumerate(nodes):
+            # [-1, t]: (x + 1)^TIP log(t - x) is the weight, (1 - x)^CORNER part of the integrand;
+            # [t, 1]: (1 - x)^CORNER log(x - t) the weight, (1 + x)^TIP part of the integrand
+            left = integrate.quad(lambda x: p(x) * (1 - x) ** CORNER, -1, t, weight="alg-logb", wvar=(TIP, 0))[0]
+            right = integrate.quad(lambda x: p(x) * (1 + x) ** TIP, t, 1, weight="alg-loga", wvar=(0, CORNER))[0]
+            inner[j, k] = left + right
+    L = (basis(size, nodes) * weights) @ inner.T
+    return 0.5 * (L + L.T)
 
 
 class Operator:
@@ -64,11 +102,12 @@ class Operator:
         p, size, points = parameters, resolution.size, resolution.points
         self._module = load("tank_green")
         self._arguments = p.as_arguments()
-        t = np.cos((2 * np.arange(1, points + 1) - 1) * np.pi / (2 * points))  # Gauss-Chebyshev nodes
+        t, weights = special.roots_jacobi(points, CORNER, TIP)
         half = p.immersion / 2
         self.y = p.tank_depth - p.immersion + (1 + t) * half
         # row i: the quadrature of int phi_i(y) g(y) dy at the nodes
-        self._projection = chebyshev.chebvander(t, size - 1).T * (np.pi / points) * half
+        self._projection = basis(size, t) * weights * half
+        self._moments = self._projection.sum(axis=1) / half  # int phi_i dt
         Y, S = np.meshgrid(self.y, self.y, indexing="ij")
         self._upper = Y >= S  # the "above" side's formula, continuous onto the diagonal
         self._pairs = {side: (Y[mask][None, :], S[mask][None, :])
@@ -136,8 +175,8 @@ class Operator:
         distance = np.abs(self.y[:, None] - self.y[None, :])
         np.fill_diagonal(distance, h)
         half = p.immersion / 2
-        exact = log_integrals(self.resolution.size)
-        exact[0, 0] += np.pi**2 * np.log(half)  # log|y - s| = log(immersion/2) + log|t - tau|
+        # log|y - s| = log(immersion/2) + log|t - tau|
+        exact = log_integrals(self.resolution.size) + np.log(half) * np.outer(self._moments, self._moments)
         return self._project(summed - log * np.log(distance)) + log * half**2 * exact
 
     def _remainder(self, block: str, omega: complex) -> tuple[Matrix, Matrix]:
