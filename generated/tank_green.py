@@ -396,77 +396,107 @@ def reflection_basis_y_domega(omega, n, y, E, rho_beam, width, thickness, length
     return out
 
 
-def direct_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block xx, y below the source: the free-space part minus the steady half-space limit (Kummer), weights included.
+def direct_xx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xx, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = tank_width**(-1.0)
-    _c1 = viscosity**(-1.0)
-    _c2 = (beta + q)**(-1.0)
-    _c3 = numpy.sin(beta*position)**2
-    _c4 = (-beta + q)**(-1.0)
-    _c5 = -source + y
-    _c6 = beta*source
-    _c7 = beta*y
-    _c8 = 2*tank_depth
-    _c9 = beta**2
-    _c10 = _c8*_c9
-    _c11 = 2*_c9
-    _c12 = (1/2)*_c0*_c1*_c3/beta
-    _c13 = q**2
-    _c14 = beta**3
-    _k0 = -_c10
-    _k1 = _c11*tank_depth**2 - _c8*beta + 1
-    _k2 = -_c12
-    _k3 = -_c14
-    _k4 = _c0*_c1*_c3
+    _k0 = numpy.sin(beta*position)**2/(tank_width*viscosity)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = _c2*_c4*_k2*(-_c13*_c6 + _c13*_c7 + _c13 + _c14*source + _c9 + _k3*y)*numpy.exp(_c5*beta) + _c2*_c4*_k4*q*numpy.exp(_c5*q) + _k2*(_c11*source*y + _c6 + _c7 + _k0*source + _k0*y + _k1)*numpy.exp(beta*(-_c8 + source + y))
+    out[...] = _k0*q/((-beta + q)*(beta + q))
     return out
 
 
-def direct_xx_below_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_xx_below)/d(omega).
+def direct_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_xx_below_stokes)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = tank_width**(-1.0)
+    _c1 = viscosity**(-1.0)
+    _c2 = beta + q
+    _c3 = _c2**(-1.0)
+    _c4 = numpy.sin(beta*position)**2
+    _c5 = -beta + q
+    _c6 = _c5**(-1.0)
+    _k0 = _c0*_c1*_c4
+    _k1 = -_c0*_c1*_c4
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = dq*(_c3*_c6*_k0 + _c3*_k1*q/_c5**2 + _c6*_k1*q/_c2**2)
+    return out
+
+
+def direct_xx_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xx, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = numpy.sin(beta*position)**2/(tank_width*viscosity)
+    _c1 = (1/2)*_c0
+    _c2 = _c1/beta
+    _k0 = -_c2
+    if out is None:
+        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+    out[..., 0] = -_c0*beta
+    out[..., 1] = _c1
+    out[..., 2] = _c1
+    out[..., 3] = -_c2
+    out[..., 4] = -_c1
+    out[..., 5] = _k0*(beta**2 + q**2)/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_xx_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_xx_below_coefficients)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = -beta + q
+    _c1 = _c0**(-1.0)
+    _c2 = beta**(-1.0)
+    _c3 = tank_width**(-1.0)
+    _c4 = viscosity**(-1.0)
+    _c5 = beta + q
+    _c6 = numpy.sin(beta*position)**2
+    _k0 = _c2*_c3*_c4*_c6
+    _c7 = _k0/_c5
+    _c8 = (1/2)*beta**2 + (1/2)*q**2
+    if out is None:
+        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+        out[..., 1] = 0
+        out[..., 2] = 0
+        out[..., 3] = 0
+        out[..., 4] = 0
+    out[..., 5] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
+    return out
+
+
+def direct_xx_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xx, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = -beta + q
-    _c1 = _c0**(-1.0)
-    _c2 = -source + y
-    _c3 = _c2*q
-    _c4 = numpy.exp(_c3)
-    _c5 = tank_width**(-1.0)
-    _c6 = viscosity**(-1.0)
-    _c7 = beta + q
-    _c8 = numpy.sin(beta*position)**2
-    _k0 = _c5*_c6*_c8
-    _c9 = _k0/_c7
-    _c10 = _c4*_c9
-    _c11 = _c1*_c10
-    _c12 = _c0**(-2.0)
-    _c13 = _c1*_k0/_c7**2
-    _c14 = beta**(-1.0)
-    _c15 = numpy.exp(_c2*beta)
-    _c16 = 2*q
-    _c17 = _c16*beta
-    _c18 = q**2
-    _c19 = beta**3
-    _c20 = _c18*beta
-    _k1 = -_c19
-    _k2 = (1/2)*_c14
-    _c21 = _c15*_k2*(_c18 + _c19*source - _c20*source + _c20*y + _k1*y + beta**2)
-    _k3 = -1/2*_c14
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
+    _c5 = numpy.exp(_c4*beta)
     if out is None:
-        out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_c1*_c15*_c9*_k3*(_c16 - _c17*source + _c17*y) - _c10*_c12*q + _c11*_c3 + _c11 + _c12*_c21*_c9 + _c13*_c21 - _c13*_c4*q)
+        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+    out[..., 0] = _c0*_c3
+    out[..., 1] = _c3
+    out[..., 2] = _c0*_c2
+    out[..., 3] = _c2
+    out[..., 4] = _c4*_c5
+    out[..., 5] = _c5
     return out
 
 
@@ -547,44 +577,23 @@ def steady_sum_xx_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block xx, y above the source: the free-space part minus the steady half-space limit (Kummer), weights included.
+def direct_xx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xx, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = -source + y
-    _c1 = numpy.sin(beta*position)**2/(tank_width*viscosity)
-    _c2 = 1/((-beta + q)*(beta + q))
-    _c3 = beta*source
-    _c4 = 2*tank_depth
-    _c5 = beta**2
-    _c6 = _c4*_c5
-    _c7 = 2*_c5
-    _c8 = (1/2)*_c1/beta
-    _c9 = q**2
-    _c10 = beta**3
-    _k0 = -_c6
-    _k1 = -_c4*beta + _c7*tank_depth**2 + 1
-    _k2 = -_c8
-    _k3 = -_c10
-    _k4 = -beta
+    _k0 = numpy.sin(beta*position)**2/(tank_width*viscosity)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = _c1*_c2*q*numpy.exp(-_c0*q) + _c2*_c8*(_c10*source - _c3*_c9 - _c5 + _c9*beta*y - _c9 + _k3*y)*numpy.exp(_c0*_k4) + _k2*(_c3 + _c7*source*y + _k0*source + _k0*y + _k1 + beta*y)*numpy.exp(beta*(-_c4 + source + y))
+    out[...] = _k0*q/((-beta + q)*(beta + q))
     return out
 
 
-def direct_xx_above_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_xx_above)/d(omega).
+def direct_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_xx_above_stokes)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
     _c0 = tank_width**(-1.0)
     _c1 = viscosity**(-1.0)
     _c2 = beta + q
@@ -592,28 +601,84 @@ def direct_xx_above_domega(omega, n, y, source, E, rho_beam, width, thickness, l
     _c4 = numpy.sin(beta*position)**2
     _c5 = -beta + q
     _c6 = _c5**(-1.0)
-    _c7 = source - y
-    _c8 = -_c7
-    _c9 = numpy.exp(-_c8*q)
-    _c10 = _c5**(-2.0)
     _k0 = _c0*_c1*_c4
-    _c11 = _c3*_k0
-    _c12 = _c6*_k0/_c2**2
-    _c13 = beta**(-1.0)
-    _k1 = -beta
-    _c14 = numpy.exp(_c8*_k1)
-    _c15 = 2*q
-    _c16 = q**2
-    _c17 = beta**3
-    _k2 = -_c17
-    _c18 = _c16*_k1*source + _c16*beta*y - _c16 + _c17*source + _k2*y - beta**2
-    _k3 = (1/2)*_c13
-    _c19 = _c14*_k3
-    _k4 = 2*beta
-    _k5 = (1/2)*_c0*_c1*_c13*_c4
+    _k1 = -_c0*_c1*_c4
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(-_c10*_c11*_c18*_c19 - _c10*_c11*_c9*q - _c12*_c18*_c19 - _c12*_c9*q + _c14*_c3*_c6*_k5*(_c15*_k1*source - _c15 + _k4*q*y) + _c3*_c6*_c7*_c9*_k0*q + _c3*_c6*_c9*_k0)
+    out[...] = dq*(_c3*_c6*_k0 + _c3*_k1*q/_c5**2 + _c6*_k1*q/_c2**2)
+    return out
+
+
+def direct_xx_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xx, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = numpy.sin(beta*position)**2/(tank_width*viscosity)
+    _c1 = (1/2)*_c0
+    _c2 = _c1/beta
+    _k0 = -_c2
+    if out is None:
+        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+    out[..., 0] = -_c0*beta
+    out[..., 1] = _c1
+    out[..., 2] = _c1
+    out[..., 3] = -_c2
+    out[..., 4] = _c1
+    out[..., 5] = _k0*(beta**2 + q**2)/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_xx_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_xx_above_coefficients)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = -beta + q
+    _c1 = _c0**(-1.0)
+    _c2 = beta**(-1.0)
+    _c3 = tank_width**(-1.0)
+    _c4 = viscosity**(-1.0)
+    _c5 = beta + q
+    _c6 = numpy.sin(beta*position)**2
+    _k0 = _c2*_c3*_c4*_c6
+    _c7 = _k0/_c5
+    _c8 = (1/2)*beta**2 + (1/2)*q**2
+    if out is None:
+        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+        out[..., 1] = 0
+        out[..., 2] = 0
+        out[..., 3] = 0
+        out[..., 4] = 0
+    out[..., 5] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
+    return out
+
+
+def direct_xx_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xx, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
+    _k0 = -beta
+    _c5 = numpy.exp(_c4*_k0)
+    if out is None:
+        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+    out[..., 0] = _c0*_c3
+    out[..., 1] = _c3
+    out[..., 2] = _c0*_c2
+    out[..., 3] = _c2
+    out[..., 4] = _c4*_c5
+    out[..., 5] = _c5
     return out
 
 
@@ -694,63 +759,97 @@ def steady_sum_xx_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block xy, y below the source: the free-space part minus the steady half-space limit (Kummer), weights included.
+def direct_xy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xy, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = -source + y
-    _c1 = beta*position
-    _c2 = numpy.sin(_c1)*numpy.cos(_c1)/(tank_width*viscosity)
-    _c3 = 1/((-beta + q)*(beta + q))
-    _c4 = 2*tank_depth
-    _c5 = _c4*beta
-    _c6 = (1/2)*_c2
-    _c7 = beta**2
-    _c8 = q**2
-    _k0 = -_c5
-    _k1 = 2*beta
-    _k2 = _c2*beta
-    _k3 = -_c7
-    _k4 = -_c6
+    _c0 = beta*position
+    _k0 = beta*numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = _c3*_k2*numpy.exp(_c0*q) + _c3*_k4*(_c7*source - _c8*source + _c8*y + _k3*y + 2*beta)*numpy.exp(_c0*beta) + _c6*(_k0*source + _k0*y + _k1*source*y + 2*beta*tank_depth**2 + source - y)*numpy.exp(beta*(-_c4 + source + y))
+    out[...] = _k0/((-beta + q)*(beta + q))
     return out
 
 
-def direct_xy_below_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_xy_below)/d(omega).
+def direct_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_xy_below_stokes)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _k0 = -_c3
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = dq*(_k0/(_c0*_c1**2) + _k0/(_c0**2*_c1))
+    return out
+
+
+def direct_xy_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xy, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
+    _c2 = _c1*beta
+    _c3 = (1/2)*_c1
+    _c4 = -_c3
+    _k0 = -_c2
+    if out is None:
+        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+    out[..., 0] = _c2
+    out[..., 1] = _c3
+    out[..., 2] = _c4
+    out[..., 3] = _c4
+    out[..., 4] = _k0/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_xy_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_xy_below_coefficients)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    if out is None:
+        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+        out[..., 1] = 0
+        out[..., 2] = 0
+        out[..., 3] = 0
+    out[..., 4] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    return out
+
+
+def direct_xy_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xy, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = -source + y
-    _c1 = numpy.exp(_c0*q)
-    _c2 = _c1*beta
-    _c3 = -beta + q
-    _c4 = beta + q
-    _c5 = beta*position
-    _c6 = numpy.sin(_c5)*numpy.cos(_c5)/(tank_width*viscosity)
-    _c7 = _c6/_c4
-    _c8 = _c7/_c3**2
-    _c9 = _c3**(-1.0)
-    _c10 = _c6*_c9/_c4**2
-    _c11 = _c0*beta
-    _c12 = _c7*_c9
-    _c13 = (1/2)*numpy.exp(_c11)
-    _c14 = beta**2
-    _c15 = q**2
-    _k0 = -_c14
-    _c16 = _c13*(_c14*source - _c15*source + _c15*y + _k0*y + 2*beta)
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
+    _c5 = numpy.exp(_c4*beta)
     if out is None:
-        out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_c1*_c11*_c12 + _c10*_c16 - _c10*_c2 - _c12*_c13*(-2*q*source + 2*q*y) + _c16*_c8 - _c2*_c8)
+        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+    out[..., 0] = _c0*_c3
+    out[..., 1] = _c3
+    out[..., 2] = _c0*_c2
+    out[..., 3] = _c4*_c5
+    out[..., 4] = _c5
     return out
 
 
@@ -809,68 +908,97 @@ def steady_sum_xy_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block xy, y above the source: the free-space part minus the steady half-space limit (Kummer), weights included.
+def direct_xy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xy, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = -source + y
-    _c1 = tank_width**(-1.0)
-    _c2 = viscosity**(-1.0)
-    _c3 = beta*position
-    _c4 = numpy.cos(_c3)
-    _c5 = numpy.sin(_c3)
-    _c6 = _c1*_c2*_c4*_c5
-    _c7 = 1/((-beta + q)*(beta + q))
-    _c8 = 2*tank_depth
-    _c9 = _c8*beta
-    _c10 = beta**2
-    _c11 = q**2
-    _k0 = -_c6*beta
-    _k1 = -_c10
-    _k2 = -beta
-    _k3 = -1/2*_c6
-    _k4 = -_c9
-    _k5 = 2*beta
-    _k6 = (1/2)*_c1*_c2*_c4*_c5
+    _c0 = beta*position
+    _k0 = -beta*numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = _c7*_k0*numpy.exp(-_c0*q) + _c7*_k3*(_c10*source - _c11*source + _c11*y + _k1*y - 2*beta)*numpy.exp(_c0*_k2) + _k6*(_k4*source + _k4*y + _k5*source*y + 2*beta*tank_depth**2 + source - y)*numpy.exp(beta*(-_c8 + source + y))
+    out[...] = _k0/((-beta + q)*(beta + q))
     return out
 
 
-def direct_xy_above_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_xy_above)/d(omega).
+def direct_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_xy_above_stokes)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    return out
+
+
+def direct_xy_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xy, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
+    _c2 = _c1*beta
+    _c3 = (1/2)*_c1
+    _c4 = -_c3
+    if out is None:
+        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+    out[..., 0] = _c2
+    out[..., 1] = _c3
+    out[..., 2] = _c4
+    out[..., 3] = _c4
+    out[..., 4] = _c2/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_xy_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_xy_above_coefficients)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _k0 = -_c3
+    if out is None:
+        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+        out[..., 1] = 0
+        out[..., 2] = 0
+        out[..., 3] = 0
+    out[..., 4] = dq*(_k0/(_c0*_c1**2) + _k0/(_c0**2*_c1))
+    return out
+
+
+def direct_xy_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xy, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = source - y
-    _c1 = -_c0
-    _c2 = beta*numpy.exp(-_c1*q)
-    _c3 = -beta + q
-    _c4 = beta + q
-    _c5 = beta*position
-    _c6 = numpy.sin(_c5)*numpy.cos(_c5)/(tank_width*viscosity)
-    _c7 = _c6/_c4
-    _c8 = _c7/_c3**2
-    _c9 = _c3**(-1.0)
-    _c10 = _c2*_c9
-    _c11 = _c6/_c4**2
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
     _k0 = -beta
-    _c12 = (1/2)*numpy.exp(_c1*_k0)
-    _c13 = beta**2
-    _c14 = q**2
-    _k1 = -_c13
-    _c15 = _c12*(_c13*source - _c14*source + _c14*y + _k1*y - 2*beta)
+    _c5 = numpy.exp(_c4*_k0)
     if out is None:
-        out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(-_c0*_c10*_c7 + _c10*_c11 + _c11*_c15*_c9 - _c12*_c7*_c9*(-2*q*source + 2*q*y) + _c15*_c8 + _c2*_c8)
+        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+    out[..., 0] = _c0*_c3
+    out[..., 1] = _c3
+    out[..., 2] = _c0*_c2
+    out[..., 3] = _c4*_c5
+    out[..., 4] = _c5
     return out
 
 
@@ -929,69 +1057,95 @@ def steady_sum_xy_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block yx, y below the source: the free-space part minus the steady half-space limit (Kummer), weights included.
+def direct_yx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yx, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = source - y
-    _c1 = -_c0
-    _c2 = beta*position
-    _c3 = numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
-    _c4 = 1/((-beta + q)*(beta + q))
-    _c5 = 2*tank_depth
-    _c6 = _c5*beta
-    _c7 = (1/2)*_c3
-    _c8 = beta**2
-    _c9 = q**2
-    _k0 = -_c6
-    _k1 = 2*beta
-    _k2 = -_c8
-    _k3 = -_c3*beta
+    _c0 = beta*position
+    _k0 = -beta*numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = _c4*_c7*(_c8*source - _c9*source + _c9*y + _k2*y + 2*beta)*numpy.exp(_c1*beta) + _c4*_k3*numpy.exp(_c1*q) + _c7*(-_c0 + _k0*source + _k0*y + _k1*source*y + 2*beta*tank_depth**2)*numpy.exp(beta*(-_c5 + source + y))
+    out[...] = _k0/((-beta + q)*(beta + q))
     return out
 
 
-def direct_yx_below_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_yx_below)/d(omega).
+def direct_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_yx_below_stokes)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    return out
+
+
+def direct_yx_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yx, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
+    _c2 = _c1*beta
+    _c3 = (1/2)*_c1
+    if out is None:
+        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+    out[..., 0] = _c2
+    out[..., 1] = -_c3
+    out[..., 2] = _c3
+    out[..., 3] = _c3
+    out[..., 4] = _c2/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_yx_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_yx_below_coefficients)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _k0 = -_c3
+    if out is None:
+        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+        out[..., 1] = 0
+        out[..., 2] = 0
+        out[..., 3] = 0
+    out[..., 4] = dq*(_k0/(_c0*_c1**2) + _k0/(_c0**2*_c1))
+    return out
+
+
+def direct_yx_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yx, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = tank_width**(-1.0)
-    _c1 = viscosity**(-1.0)
-    _c2 = beta*position
-    _c3 = numpy.sin(_c2)
-    _c4 = numpy.cos(_c2)
-    _c5 = beta + q
-    _c6 = _c5**(-1.0)
-    _c7 = -beta + q
-    _c8 = _c7**(-2.0)
-    _c9 = -source + y
-    _c10 = numpy.exp(_c9*q)
-    _c11 = _c5**(-2.0)
-    _c12 = _c7**(-1.0)
-    _c13 = _c9*beta
-    _c14 = _c0*_c1*_c3*_c4
-    _c15 = _c14*_c6
-    _c16 = numpy.exp(_c13)
-    _c17 = beta**2
-    _c18 = q**2
-    _k0 = -_c17
-    _c19 = (1/2)*_c16*(_c17*source - _c18*source + _c18*y + _k0*y + 2*beta)
-    _k1 = -_c14
-    _k2 = _c0*_c1*_c3*_c4*beta
-    _k3 = (1/2)*_c0*_c1*_c3*_c4
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
+    _c5 = numpy.exp(_c4*beta)
     if out is None:
-        out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_c10*_c11*_c12*_k2 - _c10*_c12*_c13*_c15 + _c10*_c6*_c8*_k2 + _c11*_c12*_c19*_k1 + _c12*_c16*_c6*_k3*(-2*q*source + 2*q*y) - _c15*_c19*_c8)
+        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+    out[..., 0] = _c0*_c3
+    out[..., 1] = _c3
+    out[..., 2] = _c0*_c2
+    out[..., 3] = _c4*_c5
+    out[..., 4] = _c5
     return out
 
 
@@ -1050,71 +1204,97 @@ def steady_sum_yx_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block yx, y above the source: the free-space part minus the steady half-space limit (Kummer), weights included.
+def direct_yx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yx, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = source - y
-    _c1 = -_c0
-    _c2 = beta*position
-    _c3 = numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
-    _c4 = 1/((-beta + q)*(beta + q))
-    _c5 = 2*tank_depth
-    _c6 = _c5*beta
-    _c7 = (1/2)*_c3
-    _c8 = beta**2
-    _c9 = q**2
-    _k0 = -_c6
-    _k1 = 2*beta
-    _k2 = _c3*beta
-    _k3 = -_c8
-    _k4 = -beta
+    _c0 = beta*position
+    _k0 = beta*numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = _c4*_c7*(_c8*source - _c9*source + _c9*y + _k3*y - 2*beta)*numpy.exp(_c1*_k4) + _c4*_k2*numpy.exp(-_c1*q) + _c7*(-_c0 + _k0*source + _k0*y + _k1*source*y + 2*beta*tank_depth**2)*numpy.exp(beta*(-_c5 + source + y))
+    out[...] = _k0/((-beta + q)*(beta + q))
     return out
 
 
-def direct_yx_above_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_yx_above)/d(omega).
+def direct_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_yx_above_stokes)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _k0 = -_c3
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = dq*(_k0/(_c0*_c1**2) + _k0/(_c0**2*_c1))
+    return out
+
+
+def direct_yx_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yx, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
+    _c2 = _c1*beta
+    _c3 = (1/2)*_c1
+    _k0 = -_c2
+    if out is None:
+        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+    out[..., 0] = _c2
+    out[..., 1] = -_c3
+    out[..., 2] = _c3
+    out[..., 3] = _c3
+    out[..., 4] = _k0/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_yx_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_yx_above_coefficients)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    if out is None:
+        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+        out[..., 1] = 0
+        out[..., 2] = 0
+        out[..., 3] = 0
+    out[..., 4] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    return out
+
+
+def direct_yx_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yx, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = source - y
-    _c1 = -_c0
-    _c2 = numpy.exp(-_c1*q)
-    _c3 = _c2*beta
-    _c4 = -beta + q
-    _c5 = beta + q
-    _c6 = _c5**(-1.0)
-    _c7 = tank_width**(-1.0)
-    _c8 = viscosity**(-1.0)
-    _c9 = beta*position
-    _c10 = numpy.cos(_c9)
-    _c11 = numpy.sin(_c9)
-    _c12 = _c10*_c11*_c7*_c8
-    _c13 = _c12*_c6/_c4**2
-    _c14 = _c4**(-1.0)
-    _c15 = _c12/_c5**2
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
     _k0 = -beta
-    _c16 = numpy.exp(_c1*_k0)
-    _c17 = beta**2
-    _c18 = q**2
-    _k1 = -_c17
-    _c19 = _c17*source - _c18*source + _c18*y + _k1*y - 2*beta
-    _c20 = (1/2)*_c16
-    _k2 = (1/2)*_c10*_c11*_c7*_c8
-    _k3 = _c10*_c11*_c7*_c8*beta
+    _c5 = numpy.exp(_c4*_k0)
     if out is None:
-        out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_c0*_c14*_c2*_c6*_k3 - _c13*_c19*_c20 - _c13*_c3 - _c14*_c15*_c19*_c20 - _c14*_c15*_c3 + _c14*_c16*_c6*_k2*(-2*q*source + 2*q*y))
+        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+    out[..., 0] = _c0*_c3
+    out[..., 1] = _c3
+    out[..., 2] = _c0*_c2
+    out[..., 3] = _c4*_c5
+    out[..., 4] = _c5
     return out
 
 
@@ -1173,76 +1353,109 @@ def steady_sum_yx_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block yy, y below the source: the free-space part minus the steady half-space limit (Kummer), weights included.
+def direct_yy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yy, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = beta**2
-    _c1 = -source + y
-    _c2 = tank_width**(-1.0)
-    _c3 = viscosity**(-1.0)
-    _c4 = numpy.cos(beta*position)**2
-    _c5 = _c2*_c3*_c4
-    _c6 = (beta + q)**(-1.0)
-    _c7 = (-beta + q)**(-1.0)
-    _c8 = beta*source
-    _c9 = beta*y
-    _c10 = 2*tank_depth
-    _c11 = _c0*_c10
-    _c12 = beta**(-1.0)
-    _c13 = q**2
-    _c14 = beta**3
-    _k0 = -_c11
-    _k1 = 2*_c0
-    _k2 = 2*_c0*tank_depth**2 + 2*beta*tank_depth + 1
-    _k3 = -1/2*_c12*_c5
-    _k4 = -_c0*_c5
-    _k5 = -_c14
-    _k6 = (1/2)*_c12*_c2*_c3*_c4
+    _k0 = -beta**2*numpy.cos(beta*position)**2/(tank_width*viscosity)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = _c6*_c7*_k4*numpy.exp(_c1*q)/q + _c6*_c7*_k6*(3*_c0 - _c13*_c8 + _c13*_c9 - _c13 + _c14*source + _k5*y)*numpy.exp(_c1*beta) + _k3*(-_c8 - _c9 + _k0*source + _k0*y + _k1*source*y + _k2)*numpy.exp(beta*(-_c10 + source + y))
+    out[...] = _k0/(q*(-beta + q)*(beta + q))
     return out
 
 
-def direct_yy_below_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_yy_below)/d(omega).
+def direct_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_yy_below_stokes)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta**2
+    _c1 = tank_width**(-1.0)
+    _c2 = viscosity**(-1.0)
+    _c3 = beta + q
+    _c4 = _c3**(-1.0)
+    _c5 = numpy.cos(beta*position)**2
+    _c6 = -beta + q
+    _c7 = _c6**(-1.0)
+    _k0 = _c0*_c1*_c2*_c5
+    _c8 = _k0/q
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = dq*(_c4*_c7*_k0/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2)
+    return out
+
+
+def direct_yy_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yy, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = numpy.cos(beta*position)**2/(tank_width*viscosity)
+    _c1 = (1/2)*_c0
+    _c2 = -_c1
+    _c3 = _c1/beta
+    _k0 = -_c3
+    if out is None:
+        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+    out[..., 0] = -_c0*beta
+    out[..., 1] = _c2
+    out[..., 2] = _c2
+    out[..., 3] = -_c3
+    out[..., 4] = _c1
+    out[..., 5] = _k0*(-3*beta**2 + q**2)/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_yy_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_yy_below_coefficients)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = -beta + q
+    _c1 = _c0**(-1.0)
+    _c2 = beta**(-1.0)
+    _c3 = tank_width**(-1.0)
+    _c4 = viscosity**(-1.0)
+    _c5 = beta + q
+    _c6 = numpy.cos(beta*position)**2
+    _k0 = _c2*_c3*_c4*_c6
+    _c7 = _k0/_c5
+    _c8 = -3/2*beta**2 + (1/2)*q**2
+    if out is None:
+        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+        out[..., 1] = 0
+        out[..., 2] = 0
+        out[..., 3] = 0
+        out[..., 4] = 0
+    out[..., 5] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
+    return out
+
+
+def direct_yy_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yy, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = beta**2
-    _c1 = -source + y
-    _c2 = numpy.exp(_c1*q)
-    _c3 = q**2
-    _c4 = -beta + q
-    _c5 = _c4**(-1.0)
-    _c6 = beta + q
-    _c7 = numpy.cos(beta*position)**2/(tank_width*viscosity)
-    _c8 = _c7/_c6
-    _c9 = _c5*_c8
-    _c10 = _c8/_c4**2
-    _c11 = _c0*_c2/q
-    _c12 = _c11*_c5
-    _c13 = _c7/_c6**2
-    _c14 = 2*q
-    _k0 = (1/2)/beta
-    _c15 = _k0*numpy.exp(_c1*beta)
-    _c16 = beta**3
-    _c17 = _c3*beta
-    _k1 = -_c16
-    _c18 = _c15*(3*_c0 + _c16*source - _c17*source + _c17*y - _c3 + _k1*y)
-    _k2 = -beta
-    _k3 = 2*beta
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
+    _c5 = numpy.exp(_c4*beta)
     if out is None:
-        out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_c0*_c2*_c9/_c3 - _c1*_c12*_c8 + _c10*_c11 - _c10*_c18 + _c12*_c13 - _c13*_c18*_c5 + _c15*_c9*(_c14*_k2*source - _c14 + _k3*q*y))
+        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+    out[..., 0] = _c0*_c3
+    out[..., 1] = _c3
+    out[..., 2] = _c0*_c2
+    out[..., 3] = _c2
+    out[..., 4] = _c4*_c5
+    out[..., 5] = _c5
     return out
 
 
@@ -1328,73 +1541,110 @@ def steady_sum_yy_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block yy, y above the source: the free-space part minus the steady half-space limit (Kummer), weights included.
+def direct_yy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yy, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = beta**2
-    _c1 = -source + y
-    _c2 = numpy.cos(beta*position)**2/(tank_width*viscosity)
-    _c3 = 1/((-beta + q)*(beta + q))
-    _c4 = beta*source
-    _c5 = beta*y
-    _c6 = 2*tank_depth
-    _c7 = _c0*_c6
-    _c8 = (1/2)*_c2/beta
-    _c9 = q**2
-    _c10 = beta**3
-    _k0 = -_c7
-    _k1 = 2*_c0
-    _k2 = 2*_c0*tank_depth**2 + 2*beta*tank_depth + 1
-    _k3 = -_c8
-    _k4 = -_c10
-    _k5 = -beta
-    _k6 = -_c0*_c2
+    _k0 = -beta**2*numpy.cos(beta*position)**2/(tank_width*viscosity)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = _c3*_k3*(-3*_c0 + _c10*source - _c4*_c9 + _c5*_c9 + _c9 + _k4*y)*numpy.exp(_c1*_k5) + _c3*_k6*numpy.exp(-_c1*q)/q + _k3*(-_c4 - _c5 + _k0*source + _k0*y + _k1*source*y + _k2)*numpy.exp(beta*(-_c6 + source + y))
+    out[...] = _k0/(q*(-beta + q)*(beta + q))
     return out
 
 
-def direct_yy_above_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_yy_above)/d(omega).
+def direct_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_yy_above_stokes)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta**2
+    _c1 = tank_width**(-1.0)
+    _c2 = viscosity**(-1.0)
+    _c3 = beta + q
+    _c4 = _c3**(-1.0)
+    _c5 = numpy.cos(beta*position)**2
+    _c6 = -beta + q
+    _c7 = _c6**(-1.0)
+    _k0 = _c0*_c1*_c2*_c5
+    _c8 = _k0/q
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = dq*(_c4*_c7*_k0/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2)
+    return out
+
+
+def direct_yy_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yy, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = numpy.cos(beta*position)**2/(tank_width*viscosity)
+    _c1 = (1/2)*_c0
+    _c2 = -_c1
+    _c3 = _c1/beta
+    _k0 = -_c3
+    if out is None:
+        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+    out[..., 0] = -_c0*beta
+    out[..., 1] = _c2
+    out[..., 2] = _c2
+    out[..., 3] = -_c3
+    out[..., 4] = _c2
+    out[..., 5] = _k0*(-3*beta**2 + q**2)/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_yy_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_yy_above_coefficients)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = -beta + q
+    _c1 = _c0**(-1.0)
+    _c2 = beta**(-1.0)
+    _c3 = tank_width**(-1.0)
+    _c4 = viscosity**(-1.0)
+    _c5 = beta + q
+    _c6 = numpy.cos(beta*position)**2
+    _k0 = _c2*_c3*_c4*_c6
+    _c7 = _k0/_c5
+    _c8 = -3/2*beta**2 + (1/2)*q**2
+    if out is None:
+        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+        out[..., 1] = 0
+        out[..., 2] = 0
+        out[..., 3] = 0
+        out[..., 4] = 0
+    out[..., 5] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
+    return out
+
+
+def direct_yy_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yy, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = beta**2
-    _c1 = source - y
-    _c2 = -_c1
-    _c3 = numpy.exp(-_c2*q)
-    _c4 = q**2
-    _c5 = -beta + q
-    _c6 = _c5**(-1.0)
-    _c7 = beta + q
-    _c8 = numpy.cos(beta*position)**2/(tank_width*viscosity)
-    _c9 = _c8/_c7
-    _c10 = _c6*_c9
-    _c11 = _c9/_c5**2
-    _c12 = _c0*_c3/q
-    _c13 = _c12*_c6
-    _c14 = _c8/_c7**2
-    _c15 = 2*q
-    _c16 = _c15*beta
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
     _k0 = -beta
-    _k1 = (1/2)/beta
-    _c17 = _k1*numpy.exp(_c2*_k0)
-    _c18 = beta**3
-    _c19 = _c4*beta
-    _k2 = -_c18
-    _c20 = _c17*(-3*_c0 + _c18*source - _c19*source + _c19*y + _c4 + _k2*y)
+    _c5 = numpy.exp(_c4*_k0)
     if out is None:
-        out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_c0*_c10*_c3/_c4 - _c1*_c13*_c9 - _c10*_c17*(_c15 - _c16*source + _c16*y) + _c11*_c12 + _c11*_c20 + _c13*_c14 + _c14*_c20*_c6)
+        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+    out[..., 0] = _c0*_c3
+    out[..., 1] = _c3
+    out[..., 2] = _c0*_c2
+    out[..., 3] = _c2
+    out[..., 4] = _c4*_c5
+    out[..., 5] = _c5
     return out
 
 

@@ -305,57 +305,77 @@ def reflection_basis_y_domega(omega, n, y, E, rho_beam, width, thickness, length
     return out
 
 
-def direct_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block xx, y below the source: the free-space part minus the steady half-space limit (Kummer), weights included."""
+def direct_xx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xx, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
+    return q*mpmath.sin(beta*position)**2/(tank_width*viscosity*(-beta + q)*(beta + q))
+
+
+def direct_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_xx_below_stokes)/d(omega)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = 1/tank_width
     _c1 = 1/viscosity
-    _c2 = 1/(beta + q)
-    _c3 = mpmath.sin(beta*position)**2
-    _c4 = 1/(-beta + q)
-    _c5 = -source + y
-    _c6 = beta*source
-    _c7 = beta*y
-    _c8 = 2*tank_depth
-    _c9 = beta**2
-    _c10 = _c8*_c9
-    _c11 = 2*_c9
-    _c12 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c3/beta
-    _c13 = q**2
-    _c14 = beta**3
-    return _c0*_c1*_c2*_c3*_c4*q*mpmath.exp(_c5*q) - _c12*_c2*_c4*(-_c13*_c6 + _c13*_c7 + _c13 + _c14*source - _c14*y + _c9)*mpmath.exp(_c5*beta) - _c12*(-_c10*source - _c10*y + _c11*source*y + _c11*tank_depth**2 + _c6 + _c7 - _c8*beta + 1)*mpmath.exp(beta*(-_c8 + source + y))
+    _c2 = beta + q
+    _c3 = 1/_c2
+    _c4 = mpmath.sin(beta*position)**2
+    _c5 = -beta + q
+    _c6 = 1/_c5
+    return dq*(_c0*_c1*_c3*_c4*_c6 - _c0*_c1*_c3*_c4*q/_c5**2 - _c0*_c1*_c4*_c6*q/_c2**2)
 
 
-def direct_xx_below_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_xx_below)/d(omega)."""
+def direct_xx_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xx, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = mpmath.sin(beta*position)**2/(tank_width*viscosity)
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
+    _c2 = _c1/beta
+    out = [mpmath.mpc(0)] * 6
+    out[0] = -_c0*beta
+    out[1] = _c1
+    out[2] = _c1
+    out[3] = -_c2
+    out[4] = -_c1
+    out[5] = -_c2*(beta**2 + q**2)/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_xx_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_xx_below_coefficients)/d(omega)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = -beta + q
+    _c1 = 1/_c0
+    _c2 = 1/beta
+    _c3 = 1/tank_width
+    _c4 = 1/viscosity
+    _c5 = beta + q
+    _c6 = mpmath.sin(beta*position)**2
+    _c7 = _c2*_c3*_c4*_c6/_c5
+    _c8 = (mpmath.mpf(1)/mpmath.mpf(2))*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
+    out = [mpmath.mpc(0)] * 6
+    out[5] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
+    return out
+
+
+def direct_xx_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xx, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
-    _c0 = -beta + q
-    _c1 = 1/_c0
-    _c2 = -source + y
-    _c3 = _c2*q
-    _c4 = mpmath.exp(_c3)
-    _c5 = 1/tank_width
-    _c6 = 1/viscosity
-    _c7 = beta + q
-    _c8 = mpmath.sin(beta*position)**2
-    _c9 = _c5*_c6*_c8/_c7
-    _c10 = _c4*_c9
-    _c11 = _c1*_c10
-    _c12 = _c0**(-2)
-    _c13 = _c1*_c5*_c6*_c8/_c7**2
-    _c14 = 1/beta
-    _c15 = mpmath.exp(_c2*beta)
-    _c16 = 2*q
-    _c17 = _c16*beta
-    _c18 = q**2
-    _c19 = beta**3
-    _c20 = _c18*beta
-    _c21 = (mpmath.mpf(1)/mpmath.mpf(2))*_c14*_c15*(_c18 + _c19*source - _c19*y - _c20*source + _c20*y + beta**2)
-    return dq*(-mpmath.mpf(1)/mpmath.mpf(2)*_c1*_c14*_c15*_c9*(_c16 - _c17*source + _c17*y) - _c10*_c12*q + _c11*_c3 + _c11 + _c12*_c21*_c9 + _c13*_c21 - _c13*_c4*q)
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
+    _c5 = mpmath.exp(_c4*beta)
+    out = [mpmath.mpc(0)] * 6
+    out[0] = _c0*_c3
+    out[1] = _c3
+    out[2] = _c0*_c2
+    out[3] = _c2
+    out[4] = _c4*_c5
+    out[5] = _c5
+    return out
 
 
 def steady_sum_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -423,30 +443,15 @@ def steady_sum_xx_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return _c19*mpmath.log(_c18) + _c19*mpmath.log(_c22) + _c19*mpmath.log(_c24) + _c19*mpmath.log(_c26) - _c29*_c30 + _c29*_c34 + _c30*_c32 + _c32*_c34 - _c33*_c35*_c36 - _c37*_c39 + _c37*_c42 + _c41*source - _c41*tank_depth + _c43*_c44 - _c43*_c46 + _c44*_c45 - _c44*_c47 - _c44*_c48 - _c45*_c46 - _c46*_c47 - _c46*_c48 + _c47*_c49 + _c48*_c49 + _c50*_c51 - _c50*_c54 + _c50*_c55 - _c50*_c56 + _c51*_c52 - _c52*_c54 + _c52*_c55 - _c52*_c56 - _c9*mpmath.log(_c15) - _c9*mpmath.log(_c6)
 
 
-def direct_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block xx, y above the source: the free-space part minus the steady half-space limit (Kummer), weights included."""
+def direct_xx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xx, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = -source + y
-    _c1 = mpmath.sin(beta*position)**2/(tank_width*viscosity)
-    _c2 = 1/((-beta + q)*(beta + q))
-    _c3 = beta*source
-    _c4 = 2*tank_depth
-    _c5 = beta**2
-    _c6 = _c4*_c5
-    _c7 = 2*_c5
-    _c8 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1/beta
-    _c9 = q**2
-    _c10 = beta**3
-    return _c1*_c2*q*mpmath.exp(-_c0*q) + _c2*_c8*(_c10*source - _c10*y - _c3*_c9 - _c5 + _c9*beta*y - _c9)*mpmath.exp(-_c0*beta) - _c8*(_c3 - _c4*beta - _c6*source - _c6*y + _c7*source*y + _c7*tank_depth**2 + beta*y + 1)*mpmath.exp(beta*(-_c4 + source + y))
+    return q*mpmath.sin(beta*position)**2/(tank_width*viscosity*(-beta + q)*(beta + q))
 
 
-def direct_xx_above_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_xx_above)/d(omega)."""
+def direct_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_xx_above_stokes)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
     _c0 = 1/tank_width
     _c1 = 1/viscosity
     _c2 = beta + q
@@ -454,20 +459,61 @@ def direct_xx_above_domega(omega, n, y, source, E, rho_beam, width, thickness, l
     _c4 = mpmath.sin(beta*position)**2
     _c5 = -beta + q
     _c6 = 1/_c5
-    _c7 = source - y
-    _c8 = -_c7
-    _c9 = mpmath.exp(-_c8*q)
-    _c10 = _c5**(-2)
-    _c11 = _c0*_c1*_c3*_c4
-    _c12 = _c0*_c1*_c4*_c6/_c2**2
-    _c13 = 1/beta
-    _c14 = mpmath.exp(-_c8*beta)
-    _c15 = 2*q
-    _c16 = q**2
-    _c17 = beta**3
-    _c18 = -_c16*beta*source + _c16*beta*y - _c16 + _c17*source - _c17*y - beta**2
-    _c19 = (mpmath.mpf(1)/mpmath.mpf(2))*_c13*_c14
-    return dq*((mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c13*_c14*_c3*_c4*_c6*(-_c15*beta*source - _c15 + 2*beta*q*y) + _c0*_c1*_c3*_c4*_c6*_c7*_c9*q + _c0*_c1*_c3*_c4*_c6*_c9 - _c10*_c11*_c18*_c19 - _c10*_c11*_c9*q - _c12*_c18*_c19 - _c12*_c9*q)
+    return dq*(_c0*_c1*_c3*_c4*_c6 - _c0*_c1*_c3*_c4*q/_c5**2 - _c0*_c1*_c4*_c6*q/_c2**2)
+
+
+def direct_xx_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xx, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = mpmath.sin(beta*position)**2/(tank_width*viscosity)
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
+    _c2 = _c1/beta
+    out = [mpmath.mpc(0)] * 6
+    out[0] = -_c0*beta
+    out[1] = _c1
+    out[2] = _c1
+    out[3] = -_c2
+    out[4] = _c1
+    out[5] = -_c2*(beta**2 + q**2)/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_xx_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_xx_above_coefficients)/d(omega)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = -beta + q
+    _c1 = 1/_c0
+    _c2 = 1/beta
+    _c3 = 1/tank_width
+    _c4 = 1/viscosity
+    _c5 = beta + q
+    _c6 = mpmath.sin(beta*position)**2
+    _c7 = _c2*_c3*_c4*_c6/_c5
+    _c8 = (mpmath.mpf(1)/mpmath.mpf(2))*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
+    out = [mpmath.mpc(0)] * 6
+    out[5] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
+    return out
+
+
+def direct_xx_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xx, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
+    _c5 = mpmath.exp(-_c4*beta)
+    out = [mpmath.mpc(0)] * 6
+    out[0] = _c0*_c3
+    out[1] = _c3
+    out[2] = _c0*_c2
+    out[3] = _c2
+    out[4] = _c4*_c5
+    out[5] = _c5
+    return out
 
 
 def steady_sum_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -535,46 +581,70 @@ def steady_sum_xx_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return -_c10*mpmath.log(_c15) - _c10*mpmath.log(_c7) + _c20*mpmath.log(_c19) + _c20*mpmath.log(_c22) + _c20*mpmath.log(_c24) + _c20*mpmath.log(_c26) + _c27*_c30 - _c27*_c32 + _c30*_c34 + _c32*_c34 - _c33*_c35*_c36 - _c37*_c39 + _c37*_c42 + _c41*source - _c41*tank_depth - _c43*_c44 + _c43*_c46 - _c44*_c45 - _c44*_c47 - _c44*_c48 + _c45*_c46 - _c46*_c47 - _c46*_c48 + _c47*_c49 + _c48*_c49 + _c50*_c51 - _c50*_c54 + _c50*_c55 - _c50*_c56 + _c51*_c52 - _c52*_c54 + _c52*_c55 - _c52*_c56
 
 
-def direct_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block xy, y below the source: the free-space part minus the steady half-space limit (Kummer), weights included."""
+def direct_xy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xy, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = -source + y
-    _c1 = beta*position
-    _c2 = mpmath.sin(_c1)*mpmath.cos(_c1)/(tank_width*viscosity)
-    _c3 = 1/((-beta + q)*(beta + q))
-    _c4 = 2*tank_depth
-    _c5 = _c4*beta
-    _c6 = (mpmath.mpf(1)/mpmath.mpf(2))*_c2
-    _c7 = beta**2
-    _c8 = q**2
-    return _c2*_c3*beta*mpmath.exp(_c0*q) - _c3*_c6*(_c7*source - _c7*y - _c8*source + _c8*y + 2*beta)*mpmath.exp(_c0*beta) + _c6*(-_c5*source - _c5*y + 2*beta*source*y + 2*beta*tank_depth**2 + source - y)*mpmath.exp(beta*(-_c4 + source + y))
+    _c0 = beta*position
+    return beta*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity*(-beta + q)*(beta + q))
 
 
-def direct_xy_below_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_xy_below)/d(omega)."""
+def direct_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_xy_below_stokes)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = -source + y
-    _c1 = mpmath.exp(_c0*q)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    return dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
+
+
+def direct_xy_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xy, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
     _c2 = _c1*beta
-    _c3 = -beta + q
-    _c4 = beta + q
-    _c5 = beta*position
-    _c6 = mpmath.sin(_c5)*mpmath.cos(_c5)/(tank_width*viscosity)
-    _c7 = _c6/_c4
-    _c8 = _c7/_c3**2
-    _c9 = 1/_c3
-    _c10 = _c6*_c9/_c4**2
-    _c11 = _c0*beta
-    _c12 = _c7*_c9
-    _c13 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.exp(_c11)
-    _c14 = beta**2
-    _c15 = q**2
-    _c16 = _c13*(_c14*source - _c14*y - _c15*source + _c15*y + 2*beta)
-    return dq*(_c1*_c11*_c12 + _c10*_c16 - _c10*_c2 - _c12*_c13*(-2*q*source + 2*q*y) + _c16*_c8 - _c2*_c8)
+    _c3 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
+    _c4 = -_c3
+    out = [mpmath.mpc(0)] * 5
+    out[0] = _c2
+    out[1] = _c3
+    out[2] = _c4
+    out[3] = _c4
+    out[4] = -_c2/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_xy_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_xy_below_coefficients)/d(omega)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    out = [mpmath.mpc(0)] * 5
+    out[4] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    return out
+
+
+def direct_xy_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xy, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
+    _c5 = mpmath.exp(_c4*beta)
+    out = [mpmath.mpc(0)] * 5
+    out[0] = _c0*_c3
+    out[1] = _c3
+    out[2] = _c0*_c2
+    out[3] = _c4*_c5
+    out[4] = _c5
+    return out
 
 
 def steady_sum_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -619,48 +689,70 @@ def steady_sum_xy_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c15*_c16*_c9*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c20*_c22*_c9*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c23*_c25*_c9*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c6*_c7*_c9*y - _c10*_c30*_c31*_c33 - _c11*_c29*_c30 - _c12*_c20*_c22 - _c12*_c6*_c7 - _c15*_c16*_c18 - _c18*_c23*_c25 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c20*_c26*_c27*_c9*source*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c20*_c26*_c27*_c9*tank_depth*y + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c23*_c26*_c28*_c33*_c9 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c23*_c26*_c28*_c9*source*y - _c29*_c32 - _c31*_c32*source
 
 
-def direct_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block xy, y above the source: the free-space part minus the steady half-space limit (Kummer), weights included."""
+def direct_xy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xy, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    return -beta*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity*(-beta + q)*(beta + q))
+
+
+def direct_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_xy_above_stokes)/d(omega)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    return dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+
+
+def direct_xy_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xy, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
+    _c2 = _c1*beta
+    _c3 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
+    _c4 = -_c3
+    out = [mpmath.mpc(0)] * 5
+    out[0] = _c2
+    out[1] = _c3
+    out[2] = _c4
+    out[3] = _c4
+    out[4] = _c2/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_xy_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_xy_above_coefficients)/d(omega)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    out = [mpmath.mpc(0)] * 5
+    out[4] = dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
+    return out
+
+
+def direct_xy_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xy, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
-    _c0 = -source + y
-    _c1 = 1/tank_width
-    _c2 = 1/viscosity
-    _c3 = beta*position
-    _c4 = mpmath.cos(_c3)
-    _c5 = mpmath.sin(_c3)
-    _c6 = _c1*_c2*_c4*_c5
-    _c7 = 1/((-beta + q)*(beta + q))
-    _c8 = 2*tank_depth
-    _c9 = _c8*beta
-    _c10 = beta**2
-    _c11 = q**2
-    return (mpmath.mpf(1)/mpmath.mpf(2))*_c1*_c2*_c4*_c5*(-_c9*source - _c9*y + 2*beta*source*y + 2*beta*tank_depth**2 + source - y)*mpmath.exp(beta*(-_c8 + source + y)) - _c6*_c7*beta*mpmath.exp(-_c0*q) - mpmath.mpf(1)/mpmath.mpf(2)*_c6*_c7*(_c10*source - _c10*y - _c11*source + _c11*y - 2*beta)*mpmath.exp(-_c0*beta)
-
-
-def direct_xy_above_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_xy_above)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = source - y
-    _c1 = -_c0
-    _c2 = beta*mpmath.exp(-_c1*q)
-    _c3 = -beta + q
-    _c4 = beta + q
-    _c5 = beta*position
-    _c6 = mpmath.sin(_c5)*mpmath.cos(_c5)/(tank_width*viscosity)
-    _c7 = _c6/_c4
-    _c8 = _c7/_c3**2
-    _c9 = 1/_c3
-    _c10 = _c2*_c9
-    _c11 = _c6/_c4**2
-    _c12 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.exp(-_c1*beta)
-    _c13 = beta**2
-    _c14 = q**2
-    _c15 = _c12*(_c13*source - _c13*y - _c14*source + _c14*y - 2*beta)
-    return dq*(-_c0*_c10*_c7 + _c10*_c11 + _c11*_c15*_c9 - _c12*_c7*_c9*(-2*q*source + 2*q*y) + _c15*_c8 + _c2*_c8)
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
+    _c5 = mpmath.exp(-_c4*beta)
+    out = [mpmath.mpc(0)] * 5
+    out[0] = _c0*_c3
+    out[1] = _c3
+    out[2] = _c0*_c2
+    out[3] = _c4*_c5
+    out[4] = _c5
+    return out
 
 
 def steady_sum_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -705,50 +797,69 @@ def steady_sum_xy_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c15*_c16*_c9*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c20*_c22*_c9*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c23*_c25*_c9*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c6*_c7*_c9*y - _c10*_c30*_c31*_c33 - _c11*_c29*_c30 - _c12*_c20*_c22 - _c12*_c6*_c7 - _c15*_c16*_c18 - _c18*_c23*_c25 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c20*_c26*_c27*_c9*source*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c20*_c26*_c27*_c9*tank_depth*y + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c23*_c26*_c28*_c33*_c9 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c23*_c26*_c28*_c9*source*y - _c29*_c32 - _c31*_c32*source
 
 
-def direct_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block yx, y below the source: the free-space part minus the steady half-space limit (Kummer), weights included."""
+def direct_yx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yx, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    return -beta*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity*(-beta + q)*(beta + q))
+
+
+def direct_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_yx_below_stokes)/d(omega)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    return dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+
+
+def direct_yx_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yx, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
+    _c2 = _c1*beta
+    _c3 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
+    out = [mpmath.mpc(0)] * 5
+    out[0] = _c2
+    out[1] = -_c3
+    out[2] = _c3
+    out[3] = _c3
+    out[4] = _c2/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_yx_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_yx_below_coefficients)/d(omega)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    out = [mpmath.mpc(0)] * 5
+    out[4] = dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
+    return out
+
+
+def direct_yx_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yx, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
-    _c0 = source - y
-    _c1 = -_c0
-    _c2 = beta*position
-    _c3 = mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
-    _c4 = 1/((-beta + q)*(beta + q))
-    _c5 = 2*tank_depth
-    _c6 = _c5*beta
-    _c7 = (mpmath.mpf(1)/mpmath.mpf(2))*_c3
-    _c8 = beta**2
-    _c9 = q**2
-    return -_c3*_c4*beta*mpmath.exp(_c1*q) + _c4*_c7*(_c8*source - _c8*y - _c9*source + _c9*y + 2*beta)*mpmath.exp(_c1*beta) + _c7*(-_c0 - _c6*source - _c6*y + 2*beta*source*y + 2*beta*tank_depth**2)*mpmath.exp(beta*(-_c5 + source + y))
-
-
-def direct_yx_below_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_yx_below)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = 1/tank_width
-    _c1 = 1/viscosity
-    _c2 = beta*position
-    _c3 = mpmath.sin(_c2)
-    _c4 = mpmath.cos(_c2)
-    _c5 = beta + q
-    _c6 = 1/_c5
-    _c7 = -beta + q
-    _c8 = _c7**(-2)
-    _c9 = -source + y
-    _c10 = mpmath.exp(_c9*q)
-    _c11 = _c5**(-2)
-    _c12 = 1/_c7
-    _c13 = _c9*beta
-    _c14 = _c0*_c1*_c3*_c4
-    _c15 = _c14*_c6
-    _c16 = mpmath.exp(_c13)
-    _c17 = beta**2
-    _c18 = q**2
-    _c19 = (mpmath.mpf(1)/mpmath.mpf(2))*_c16*(_c17*source - _c17*y - _c18*source + _c18*y + 2*beta)
-    return dq*(_c0*_c1*_c10*_c11*_c12*_c3*_c4*beta + _c0*_c1*_c10*_c3*_c4*_c6*_c8*beta + (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c12*_c16*_c3*_c4*_c6*(-2*q*source + 2*q*y) - _c10*_c12*_c13*_c15 - _c11*_c12*_c14*_c19 - _c15*_c19*_c8)
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
+    _c5 = mpmath.exp(_c4*beta)
+    out = [mpmath.mpc(0)] * 5
+    out[0] = _c0*_c3
+    out[1] = _c3
+    out[2] = _c0*_c2
+    out[3] = _c4*_c5
+    out[4] = _c5
+    return out
 
 
 def steady_sum_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -793,51 +904,69 @@ def steady_sum_yx_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c11*_c12*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c20*_c22*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c23*_c25*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c7*_c8*source + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c20*_c26*_c27*source*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c20*_c26*_c27*tank_depth*y + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c23*_c26*_c28*_c33 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c23*_c26*_c28*source*y - _c11*_c12*_c16 - _c14*_c30*_c31*_c33 - _c15*_c29*_c30 - _c16*_c23*_c25 - _c18*_c20*_c22 - _c18*_c7*_c8 - _c29*_c32 - _c31*_c32*source
 
 
-def direct_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block yx, y above the source: the free-space part minus the steady half-space limit (Kummer), weights included."""
+def direct_yx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yx, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = source - y
-    _c1 = -_c0
+    _c0 = beta*position
+    return beta*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity*(-beta + q)*(beta + q))
+
+
+def direct_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_yx_above_stokes)/d(omega)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
     _c2 = beta*position
-    _c3 = mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
-    _c4 = 1/((-beta + q)*(beta + q))
-    _c5 = 2*tank_depth
-    _c6 = _c5*beta
-    _c7 = (mpmath.mpf(1)/mpmath.mpf(2))*_c3
-    _c8 = beta**2
-    _c9 = q**2
-    return _c3*_c4*beta*mpmath.exp(-_c1*q) + _c4*_c7*(_c8*source - _c8*y - _c9*source + _c9*y - 2*beta)*mpmath.exp(-_c1*beta) + _c7*(-_c0 - _c6*source - _c6*y + 2*beta*source*y + 2*beta*tank_depth**2)*mpmath.exp(beta*(-_c5 + source + y))
+    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    return dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
 
 
-def direct_yx_above_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_yx_above)/d(omega)."""
+def direct_yx_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yx, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
+    _c2 = _c1*beta
+    _c3 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
+    out = [mpmath.mpc(0)] * 5
+    out[0] = _c2
+    out[1] = -_c3
+    out[2] = _c3
+    out[3] = _c3
+    out[4] = -_c2/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_yx_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_yx_above_coefficients)/d(omega)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = beta*position
+    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    out = [mpmath.mpc(0)] * 5
+    out[4] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    return out
+
+
+def direct_yx_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yx, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
-    _c0 = source - y
-    _c1 = -_c0
-    _c2 = mpmath.exp(-_c1*q)
-    _c3 = _c2*beta
-    _c4 = -beta + q
-    _c5 = beta + q
-    _c6 = 1/_c5
-    _c7 = 1/tank_width
-    _c8 = 1/viscosity
-    _c9 = beta*position
-    _c10 = mpmath.cos(_c9)
-    _c11 = mpmath.sin(_c9)
-    _c12 = _c10*_c11*_c7*_c8
-    _c13 = _c12*_c6/_c4**2
-    _c14 = 1/_c4
-    _c15 = _c12/_c5**2
-    _c16 = mpmath.exp(-_c1*beta)
-    _c17 = beta**2
-    _c18 = q**2
-    _c19 = _c17*source - _c17*y - _c18*source + _c18*y - 2*beta
-    _c20 = (mpmath.mpf(1)/mpmath.mpf(2))*_c16
-    return dq*(_c0*_c10*_c11*_c14*_c2*_c6*_c7*_c8*beta + (mpmath.mpf(1)/mpmath.mpf(2))*_c10*_c11*_c14*_c16*_c6*_c7*_c8*(-2*q*source + 2*q*y) - _c13*_c19*_c20 - _c13*_c3 - _c14*_c15*_c19*_c20 - _c14*_c15*_c3)
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
+    _c5 = mpmath.exp(-_c4*beta)
+    out = [mpmath.mpc(0)] * 5
+    out[0] = _c0*_c3
+    out[1] = _c3
+    out[2] = _c0*_c2
+    out[3] = _c4*_c5
+    out[4] = _c5
+    return out
 
 
 def steady_sum_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -882,54 +1011,80 @@ def steady_sum_yx_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c11*_c12*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c20*_c22*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c23*_c25*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c7*_c8*source + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c20*_c26*_c27*source*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c20*_c26*_c27*tank_depth*y + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c23*_c26*_c28*_c33 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c23*_c26*_c28*source*y - _c11*_c12*_c16 - _c14*_c30*_c31*_c33 - _c15*_c29*_c30 - _c16*_c23*_c25 - _c18*_c20*_c22 - _c18*_c7*_c8 - _c29*_c32 - _c31*_c32*source
 
 
-def direct_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block yy, y below the source: the free-space part minus the steady half-space limit (Kummer), weights included."""
+def direct_yy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yy, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    return -beta**2*mpmath.cos(beta*position)**2/(q*tank_width*viscosity*(-beta + q)*(beta + q))
+
+
+def direct_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_yy_below_stokes)/d(omega)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta**2
+    _c1 = 1/tank_width
+    _c2 = 1/viscosity
+    _c3 = beta + q
+    _c4 = 1/_c3
+    _c5 = mpmath.cos(beta*position)**2
+    _c6 = -beta + q
+    _c7 = 1/_c6
+    _c8 = _c0*_c1*_c2*_c5/q
+    return dq*(_c0*_c1*_c2*_c4*_c5*_c7/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2)
+
+
+def direct_yy_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yy, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = mpmath.cos(beta*position)**2/(tank_width*viscosity)
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
+    _c2 = -_c1
+    _c3 = _c1/beta
+    out = [mpmath.mpc(0)] * 6
+    out[0] = -_c0*beta
+    out[1] = _c2
+    out[2] = _c2
+    out[3] = -_c3
+    out[4] = _c1
+    out[5] = -_c3*(-3*beta**2 + q**2)/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_yy_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_yy_below_coefficients)/d(omega)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = -beta + q
+    _c1 = 1/_c0
+    _c2 = 1/beta
+    _c3 = 1/tank_width
+    _c4 = 1/viscosity
+    _c5 = beta + q
+    _c6 = mpmath.cos(beta*position)**2
+    _c7 = _c2*_c3*_c4*_c6/_c5
+    _c8 = -mpmath.mpf(3)/mpmath.mpf(2)*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
+    out = [mpmath.mpc(0)] * 6
+    out[5] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
+    return out
+
+
+def direct_yy_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yy, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
-    _c0 = beta**2
-    _c1 = -source + y
-    _c2 = 1/tank_width
-    _c3 = 1/viscosity
-    _c4 = mpmath.cos(beta*position)**2
-    _c5 = _c2*_c3*_c4
-    _c6 = 1/(beta + q)
-    _c7 = 1/(-beta + q)
-    _c8 = beta*source
-    _c9 = beta*y
-    _c10 = 2*tank_depth
-    _c11 = _c0*_c10
-    _c12 = 1/beta
-    _c13 = q**2
-    _c14 = beta**3
-    return -_c0*_c5*_c6*_c7*mpmath.exp(_c1*q)/q + (mpmath.mpf(1)/mpmath.mpf(2))*_c12*_c2*_c3*_c4*_c6*_c7*(3*_c0 - _c13*_c8 + _c13*_c9 - _c13 + _c14*source - _c14*y)*mpmath.exp(_c1*beta) - mpmath.mpf(1)/mpmath.mpf(2)*_c12*_c5*(2*_c0*source*y + 2*_c0*tank_depth**2 - _c11*source - _c11*y - _c8 - _c9 + 2*beta*tank_depth + 1)*mpmath.exp(beta*(-_c10 + source + y))
-
-
-def direct_yy_below_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_yy_below)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = beta**2
-    _c1 = -source + y
-    _c2 = mpmath.exp(_c1*q)
-    _c3 = q**2
-    _c4 = -beta + q
-    _c5 = 1/_c4
-    _c6 = beta + q
-    _c7 = mpmath.cos(beta*position)**2/(tank_width*viscosity)
-    _c8 = _c7/_c6
-    _c9 = _c5*_c8
-    _c10 = _c8/_c4**2
-    _c11 = _c0*_c2/q
-    _c12 = _c11*_c5
-    _c13 = _c7/_c6**2
-    _c14 = 2*q
-    _c15 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.exp(_c1*beta)/beta
-    _c16 = beta**3
-    _c17 = _c3*beta
-    _c18 = _c15*(3*_c0 + _c16*source - _c16*y - _c17*source + _c17*y - _c3)
-    return dq*(_c0*_c2*_c9/_c3 - _c1*_c12*_c8 + _c10*_c11 - _c10*_c18 + _c12*_c13 - _c13*_c18*_c5 + _c15*_c9*(-_c14*beta*source - _c14 + 2*beta*q*y))
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
+    _c5 = mpmath.exp(_c4*beta)
+    out = [mpmath.mpc(0)] * 6
+    out[0] = _c0*_c3
+    out[1] = _c3
+    out[2] = _c0*_c2
+    out[3] = _c2
+    out[4] = _c4*_c5
+    out[5] = _c5
+    return out
 
 
 def steady_sum_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -994,52 +1149,80 @@ def steady_sum_yy_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c14*_c31*_c7*tank_depth + (mpmath.mpf(1)/mpmath.mpf(8))*_c0*_c17*_c40*_c7*source + (mpmath.mpf(1)/mpmath.mpf(8))*_c0*_c21*_c41*_c7*source + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c23*_c44*_c7*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c25*_c47*_c7*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c27*_c5*_c7*source + (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.pi*_c14*_c33*_c35*_c39*_c7 + (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.pi*_c14*_c33*_c35*_c7*source*y - _c17*_c40*_c43 - _c19*mpmath.log(_c18) - _c19*mpmath.log(_c22) - _c19*mpmath.log(_c24) - _c19*mpmath.log(_c26) - _c21*_c41*_c43 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c23*_c35*_c39*_c49*_c7 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c23*_c35*_c49*_c7*source*y + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c25*_c35*_c39*_c51*_c7 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c25*_c35*_c51*_c7*source*y - _c27*_c30*_c5 - _c29*_c32*source - _c30*_c32 - _c34*_c37 - _c34*_c38*tank_depth - _c37*_c50 - _c37*_c52 - _c43*_c45 - _c43*_c48 - _c45*_c46 - _c46*_c48 - _c50*_c53 - _c52*_c53 - _c9*mpmath.log(_c15) - _c9*mpmath.log(_c6)
 
 
-def direct_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block yy, y above the source: the free-space part minus the steady half-space limit (Kummer), weights included."""
+def direct_yy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yy, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = beta**2
-    _c1 = -source + y
-    _c2 = mpmath.cos(beta*position)**2/(tank_width*viscosity)
-    _c3 = 1/((-beta + q)*(beta + q))
-    _c4 = beta*source
-    _c5 = beta*y
-    _c6 = 2*tank_depth
-    _c7 = _c0*_c6
-    _c8 = (mpmath.mpf(1)/mpmath.mpf(2))*_c2/beta
-    _c9 = q**2
-    _c10 = beta**3
-    return -_c0*_c2*_c3*mpmath.exp(-_c1*q)/q - _c3*_c8*(-3*_c0 + _c10*source - _c10*y - _c4*_c9 + _c5*_c9 + _c9)*mpmath.exp(-_c1*beta) - _c8*(2*_c0*source*y + 2*_c0*tank_depth**2 - _c4 - _c5 - _c7*source - _c7*y + 2*beta*tank_depth + 1)*mpmath.exp(beta*(-_c6 + source + y))
+    return -beta**2*mpmath.cos(beta*position)**2/(q*tank_width*viscosity*(-beta + q)*(beta + q))
 
 
-def direct_yy_above_domega(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_yy_above)/d(omega)."""
+def direct_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_yy_above_stokes)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
     _c0 = beta**2
-    _c1 = source - y
+    _c1 = 1/tank_width
+    _c2 = 1/viscosity
+    _c3 = beta + q
+    _c4 = 1/_c3
+    _c5 = mpmath.cos(beta*position)**2
+    _c6 = -beta + q
+    _c7 = 1/_c6
+    _c8 = _c0*_c1*_c2*_c5/q
+    return dq*(_c0*_c1*_c2*_c4*_c5*_c7/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2)
+
+
+def direct_yy_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yy, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = mpmath.cos(beta*position)**2/(tank_width*viscosity)
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
     _c2 = -_c1
-    _c3 = mpmath.exp(-_c2*q)
-    _c4 = q**2
-    _c5 = -beta + q
-    _c6 = 1/_c5
-    _c7 = beta + q
-    _c8 = mpmath.cos(beta*position)**2/(tank_width*viscosity)
-    _c9 = _c8/_c7
-    _c10 = _c6*_c9
-    _c11 = _c9/_c5**2
-    _c12 = _c0*_c3/q
-    _c13 = _c12*_c6
-    _c14 = _c8/_c7**2
-    _c15 = 2*q
-    _c16 = _c15*beta
-    _c17 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.exp(-_c2*beta)/beta
-    _c18 = beta**3
-    _c19 = _c4*beta
-    _c20 = _c17*(-3*_c0 + _c18*source - _c18*y - _c19*source + _c19*y + _c4)
-    return dq*(_c0*_c10*_c3/_c4 - _c1*_c13*_c9 - _c10*_c17*(_c15 - _c16*source + _c16*y) + _c11*_c12 + _c11*_c20 + _c13*_c14 + _c14*_c20*_c6)
+    _c3 = _c1/beta
+    out = [mpmath.mpc(0)] * 6
+    out[0] = -_c0*beta
+    out[1] = _c2
+    out[2] = _c2
+    out[3] = -_c3
+    out[4] = _c2
+    out[5] = -_c3*(-3*beta**2 + q**2)/((-beta + q)*(beta + q))
+    return out
+
+
+def direct_yy_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_yy_above_coefficients)/d(omega)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = -beta + q
+    _c1 = 1/_c0
+    _c2 = 1/beta
+    _c3 = 1/tank_width
+    _c4 = 1/viscosity
+    _c5 = beta + q
+    _c6 = mpmath.cos(beta*position)**2
+    _c7 = _c2*_c3*_c4*_c6/_c5
+    _c8 = -mpmath.mpf(3)/mpmath.mpf(2)*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
+    out = [mpmath.mpc(0)] * 6
+    out[5] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
+    return out
+
+
+def direct_yy_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yy, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + tank_depth
+    _c1 = -y
+    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
+    _c3 = _c2*(_c1 + tank_depth)
+    _c4 = -_c1 - source
+    _c5 = mpmath.exp(-_c4*beta)
+    out = [mpmath.mpc(0)] * 6
+    out[0] = _c0*_c3
+    out[1] = _c3
+    out[2] = _c0*_c2
+    out[3] = _c2
+    out[4] = _c4*_c5
+    out[5] = _c5
+    return out
 
 
 def steady_sum_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):

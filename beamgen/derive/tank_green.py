@@ -304,13 +304,65 @@ def kernel_functions() -> tuple[KernelFunction, ...]:
             weight = 2 / L * _weight(a) * _weight(b)
             for sign, side in SIDES.items():
                 direct = weight * _velocity(a, _force(b, free_space_side(sign) - steady[(sign + 1) // 2]))
-                out.append(KernelFunction(
-                    f"direct_{a}{b}_{side}",
-                    f"Block {a}{b}, y {side} the source: the free-space part minus the steady "
-                    "half-space limit (Kummer), weights included.", bounded(direct), (y, source)))
+                split = separate(bounded(direct), sign)
+                name = f"direct_{a}{b}_{side}"
+                about = f"Block {a}{b}, y {side} the source, the free-space part less its steady half-space limit"
+                out.append(KernelFunction(f"{name}_stokes", f"{about}: the coefficient of exp(-q |y - s|).",
+                                          split.stokes, ()))
+                out.append(KernelFunction(f"{name}_coefficients", f"{about}: the coefficients of the shapes.",
+                                          sp.Matrix([split.coefficients]), ()))
+                out.append(KernelFunction(f"{name}_shapes", f"{about}: the shapes, free of omega (omega unused).",
+                                          sp.Matrix([split.shapes]), (y, source), varies=False))
                 out.append(KernelFunction(
                     f"steady_sum_{a}{b}_{side}",
                     f"Block {a}{b}, y {side} the source: the steady half-space limit summed over "
                     "n >= 1 in closed form (omega and n unused).", sums[(a + b, sign)][1], (y, source),
                     varies=False))
     return tuple(out)
+
+
+@dataclass(frozen=True)
+class Separated:
+    """A direct term as stokes exp(-q |y - s|) + sum_m coefficients[m] shapes[m]: the
+    coefficients depend on omega and n only, the shapes on y, s and n only (no q)."""
+
+    stokes: sp.Expr
+    coefficients: tuple[sp.Expr, ...]
+    shapes: tuple[sp.Expr, ...]
+
+
+_U, _V, _R = sp.symbols("U V R")  # H - y, H - s and y - s, in :func:`separate`
+
+
+def separate(expr: sp.Expr, sign: int) -> Separated:
+    """Split a :func:`bounded` form on one side of the source (``sign`` as in
+    :func:`free_space_side`) so that the runtime evaluates the shapes once and, per omega, only
+    exp(-q |y - s|), which factors as exp(-q (y - m)) exp(q (s - m)). Raises if a term has q in
+    its exponent other than as -q |y - s| with a coefficient free of y and s."""
+    stokes_exponent = sp.expand(-q * sign * (y - source))
+    stokes, coefficients, shapes = sp.Integer(0), [], []
+    for term in sp.Add.make_args(expr):
+        exponentials = [f for f in sp.Mul.make_args(term) if isinstance(f, sp.exp)]
+        exponent = sp.expand(sum((f.args[0] for f in exponentials), sp.Integer(0)))
+        rest = term / sp.Mul(*exponentials)
+        if exponent.has(q):
+            if sp.expand(exponent) != stokes_exponent or rest.has(y) or rest.has(source):
+                raise ValueError(f"term {term} does not separate")
+            stokes += rest
+            continue
+        # polynomials in the distances their exponential measures, which keeps the shapes free
+        # of cancellation: H - y and H - s for the surface image, y - s for the free-space part
+        if exponent.has(H):
+            variables, back = (_U, _V), {_U: H - y, _V: H - source}
+            local = sp.expand(rest.subs({y: H - _U, source: H - _V}))
+        else:
+            variables, back = (_R,), {_R: y - source}
+            local = sp.expand(rest.subs(y, source + _R))
+        if local.has(y) or local.has(source):
+            raise ValueError(f"term {term} is not a polynomial in the distances")
+        polynomial = sp.Poly(local, *variables)
+        for powers, c in zip(polynomial.monoms(), polynomial.coeffs()):
+            coefficients.append(sp.factor(c))
+            monomial = sp.Mul(*(v**k for v, k in zip(variables, powers)))
+            shapes.append(monomial.subs(back) * sp.exp(sp.factor(exponent)))
+    return Separated(sp.factor(stokes), tuple(coefficients), tuple(shapes))

@@ -33,9 +33,8 @@ class Compliance:
         self.omega_k = (lam / p.length) ** 2 * np.sqrt(EI / mass)
         self.modal_mass = mass * p.length
 
-    def matrix(self, omega: complex) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-        """j omega G_b at the heights (rows y, columns s), and its omega-derivative."""
+    def weights(self, omega: complex) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+        """The modal weights of j omega G_b, j omega/(m l (omega_k^2 - omega^2)), so that
+        j omega G_b(y, s) = sum_k weight_k psi_k(y) psi_k(s); and their omega-derivatives."""
         gap = self.omega_k**2 - omega**2
-        weight = 1j * omega / (self.modal_mass * gap)
-        dweight = 1j * (self.omega_k**2 + omega**2) / (self.modal_mass * gap**2)
-        return (self.shapes.T * weight) @ self.shapes, (self.shapes.T * dweight) @ self.shapes
+        return 1j * omega / (self.modal_mass * gap), 1j * (self.omega_k**2 + omega**2) / (self.modal_mass * gap**2)

@@ -42,9 +42,11 @@ TIP = -0.5  # the basis' exponent at the tip (t = -1)
 # the basis' exponent at the surface (t = 1): lambda - 2, lambda = 1.5946116440568356 the root of
 # the 90-degree no-slip/traction-free corner's eigen-equation (beamgen.derive.corner, tested)
 CORNER = 1.5946116440568356 - 2
-LOG_NODES = 240  # Gauss-Jacobi nodes of the outer integral in log_integrals
+LOG_NODES = 240
+SEPARABLE = 300.0  # Re(q) immersion/2 below this: exp(-q |y - s|) is summed as a product of factors  # Gauss-Jacobi nodes of the outer integral in log_integrals
 
 Matrix = NDArray[np.complex128]
+Array = NDArray[np.complex128]
 
 
 @dataclass(frozen=True)
@@ -109,9 +111,9 @@ class Operator:
         self._projection = basis(size, t) * weights * half
         self._moments = self._projection.sum(axis=1) / half  # int phi_i dt
         Y, S = np.meshgrid(self.y, self.y, indexing="ij")
-        self._upper = Y >= S  # the "above" side's formula, continuous onto the diagonal
-        self._pairs = {side: (Y[mask][None, :], S[mask][None, :])
-                       for side, mask in (("above", self._upper), ("below", ~self._upper))}
+        self._sides = {"above": Y >= S, "below": Y < S}  # the above side's formulas on the diagonal
+        self._distance = np.abs(Y - S)
+        self._middle = p.tank_depth - half
         n = np.arange(1, resolution.n_max + 1)
         beta = n * np.pi / p.tank_width
         weight = {"x": np.sin(beta * p.position), "y": np.cos(beta * p.position)}
@@ -122,7 +124,11 @@ class Operator:
                 if active.size:
                     self._indices[a + b] = active.astype(float)
         self._steady = {block: self._steady_block(block) for block in self._indices}
-        self._beam = Compliance(p, self.y, resolution.beam_modes)
+        self._shapes = {(block, side): self._projected_shapes(block, side)
+                        for block in self._indices for side in self._sides}
+        beam = Compliance(p, self.y, resolution.beam_modes)
+        self._beam = beam
+        self._beam_shapes = self._projection @ beam.shapes.T  # (size, modes)
 
     @property
     def blocks(self) -> tuple[str, ...]:
@@ -144,18 +150,27 @@ class Operator:
         singular = np.linalg.svd(self.matrix(omega)[0], compute_uv=False)
         return float(singular[-1] / singular[0])
 
+    @property
+    def _Y(self) -> NDArray[np.float64]:
+        return np.broadcast_to(self.y[:, None], self._distance.shape)
+
+    @property
+    def _S(self) -> NDArray[np.float64]:
+        return np.broadcast_to(self.y[None, :], self._distance.shape)
+
     def _project(self, kernel: Matrix) -> Matrix:
         return self._projection @ kernel @ self._projection.T
 
-    def _both_sides(self, name: str, omega: complex, n: NDArray[np.float64], suffix: str = "") -> Matrix:
-        """The generated two-sided function ``name``_above/_below``suffix`` at every node pair
-        (the above side's on the diagonal), for each index: shape (len(n), points, points)."""
-        out = np.empty((n.size,) + self._upper.shape, dtype=complex)
-        for side, mask in (("above", self._upper), ("below", ~self._upper)):
-            y, s = self._pairs[side]
-            function = getattr(self._module, f"{name}_{side}{suffix}")
-            out[:, mask] = function(omega, n[:, None], y, s, *self._arguments)
-        return out
+    def _projected_shapes(self, block: str, side: str) -> Matrix:
+        """The Galerkin matrices of the direct term's shapes on one side, per index: shape
+        (len(n), shapes, size, size). They are free of omega, so they are formed once."""
+        n = self._indices[block]
+        mask = self._sides[side]
+        function = getattr(self._module, f"direct_{block}_{side}_shapes")
+        values = function(1.0, n[:, None], self._Y[mask][None, :], self._S[mask][None, :], *self._arguments)
+        grid = np.zeros((n.size, values.shape[-1]) + mask.shape, dtype=complex)
+        grid[:, :, mask] = values.transpose(0, 2, 1)
+        return np.einsum("ik,nmkl,jl->nmij", self._projection, grid, self._projection, optimize=True)
 
     def _steady_block(self, block: str) -> Matrix:
         """The Galerkin matrix of the block's closed-form sum (omega-independent)."""
@@ -179,24 +194,57 @@ class Operator:
         exact = log_integrals(self.resolution.size) + np.log(half) * np.outer(self._moments, self._moments)
         return self._project(summed - log * np.log(distance)) + log * half**2 * exact
 
+    def _stokes(self, block: str, omega: complex, q: Array, dq: Array) -> tuple[Matrix, Matrix]:
+        """sum over n of the direct term's c_n exp(-q_n |y - s|) at the node pairs, and its
+        omega-derivative. On each side exp(-q |y - s|) factors into exp(-+q (y - m)) and
+        exp(+-q (s - m)), m the segment's middle, so the sum over n is one matrix product;
+        indices whose factors could overflow are summed on the grid instead."""
+        n, args = self._indices[block], self._arguments
+        half = self.parameters.immersion / 2
+        value = np.zeros(self._distance.shape, dtype=complex)
+        slope = np.zeros_like(value)  # sum of c q' exp(-q |r|), which the derivative takes times -|r|
+        dvalue = np.zeros_like(value)
+        separable = q.real * half < SEPARABLE
+        for side, sign in (("above", 1), ("below", -1)):
+            mask = self._sides[side]
+            c = getattr(self._module, f"direct_{block}_{side}_stokes")(omega, n, *args)
+            dc = getattr(self._module, f"direct_{block}_{side}_stokes_domega")(omega, n, *args)
+            qs = q[separable][:, None]
+            left = np.exp(-sign * qs * (self.y[None, :] - self._middle))
+            right = np.exp(sign * qs * (self.y[None, :] - self._middle))
+            parts = [left.T @ (w[separable][:, None] * right) for w in (c, dc, c * dq)]
+            if not separable.all():  # the rest on the grid
+                grid = np.exp(-q[~separable][:, None, None] * self._distance)
+                parts = [part + np.einsum("n,nkl->kl", w[~separable], grid) for part, w in zip(parts, (c, dc, c * dq))]
+            value[mask], dvalue[mask], slope[mask] = (part[mask] for part in parts)
+        return value, dvalue - self._distance * slope
+
     def _remainder(self, block: str, omega: complex) -> tuple[Matrix, Matrix]:
-        """sum over the block's indices n <= n_max of (term - steady limit), and its
-        omega-derivative, at the node pairs."""
+        """The Galerkin matrix of sum over the block's indices n <= n_max of (term - steady
+        limit), and its omega-derivative."""
         a, b = block
-        m, n, args = self._module, self._indices[block], self._arguments
-        direct = self._both_sides(f"direct_{block}", omega, n).sum(axis=0)
-        ddirect = self._both_sides(f"direct_{block}", omega, n, "_domega").sum(axis=0)
+        m, n, args, p = self._module, self._indices[block], self._arguments, self.parameters
+        q = np.sqrt((n * np.pi / p.tank_width) ** 2 + 1j * omega / p.kinematic_viscosity)
+        dq = 1j / (2 * p.kinematic_viscosity * q)
+        stokes, dstokes = self._stokes(block, omega, q, dq)
+        value, dvalue = self._project(stokes), self._project(dstokes)
+        for side in self._sides:
+            shapes = self._shapes[(block, side)]
+            value += np.einsum("nm,nmij->ij", getattr(m, f"direct_{block}_{side}_coefficients")(omega, n, *args), shapes)
+            dvalue += np.einsum("nm,nmij->ij",
+                                getattr(m, f"direct_{block}_{side}_coefficients_domega")(omega, n, *args), shapes)
         M, dM = m.reflection_matrix(omega, n, *args), m.reflection_matrix_domega(omega, n, *args)
         column = (omega, n[:, None], self.y[None, :])
-        rhs = getattr(m, f"reflection_rhs_{b}")(*column, *args).transpose(0, 2, 1)  # (n, 4, s)
-        drhs = getattr(m, f"reflection_rhs_{b}_domega")(*column, *args).transpose(0, 2, 1)
-        row = getattr(m, f"reflection_basis_{a}")(*column, *args)  # (n, y, 4)
-        drow = getattr(m, f"reflection_basis_{a}_domega")(*column, *args)
-        c = np.linalg.solve(M, rhs)
-        dc = np.linalg.solve(M, drhs - dM @ c)
-        reflected = np.einsum("nyi,nis->ys", row, c)
-        dreflected = np.einsum("nyi,nis->ys", drow, c) + np.einsum("nyi,nis->ys", row, dc)
-        return direct + reflected, ddirect + dreflected
+        project = self._projection
+        rows = [np.einsum("ik,nkr->nir", project, getattr(m, f"reflection_basis_{a}{d}")(*column, *args))
+                for d in ("", "_domega")]  # (n, i, 4)
+        rhs = [np.einsum("jl,nlr->nrj", project, getattr(m, f"reflection_rhs_{b}{d}")(*column, *args))
+               for d in ("", "_domega")]  # (n, 4, j)
+        c = np.linalg.solve(M, rhs[0])
+        dc = np.linalg.solve(M, rhs[1] - dM @ c)
+        value += np.einsum("nir,nrj->ij", rows[0], c)
+        dvalue += np.einsum("nir,nrj->ij", rows[1], c) + np.einsum("nir,nrj->ij", rows[0], dc)
+        return value, dvalue
 
     def matrix(self, omega: complex) -> tuple[Matrix, Matrix]:
         """T(omega) and dT/domega, components (x, y) in that order, each ``size`` rows."""
@@ -206,10 +254,11 @@ class Operator:
         for block in self._indices:
             rows = slice(0, size) if block[0] == "x" else slice(size, 2 * size)
             cols = slice(0, size) if block[1] == "x" else slice(size, 2 * size)
-            kernel, dkernel = self._remainder(block, omega)
+            value, dvalue = self._remainder(block, omega)
             if block == "xx":
-                beam, dbeam = self._beam.matrix(omega)
-                kernel, dkernel = kernel + beam, dkernel + dbeam
-            T[rows, cols] = self._steady[block] + self._project(kernel)
-            dT[rows, cols] = self._project(dkernel)
+                weight, dweight = self._beam.weights(omega)
+                value = value + (self._beam_shapes * weight) @ self._beam_shapes.T
+                dvalue = dvalue + (self._beam_shapes * dweight) @ self._beam_shapes.T
+            T[rows, cols] = self._steady[block] + value
+            dT[rows, cols] = dvalue
         return T, dT
