@@ -170,7 +170,8 @@ class Operator:
         values = function(1.0, n[:, None], self._Y[mask][None, :], self._S[mask][None, :], *self._arguments)
         grid = np.zeros((n.size, values.shape[-1]) + mask.shape, dtype=complex)
         grid[:, :, mask] = values.transpose(0, 2, 1)
-        return np.einsum("ik,nmkl,jl->nmij", self._projection, grid, self._projection, optimize=True)
+        projected = np.einsum("ik,nmkl,jl->nmij", self._projection, grid, self._projection, optimize=True)
+        return projected.reshape(n.size * values.shape[-1], -1)  # rows (n, m), columns (i, j)
 
     def _steady_block(self, block: str) -> Matrix:
         """The Galerkin matrix of the block's closed-form sum (omega-independent)."""
@@ -228,22 +229,24 @@ class Operator:
         dq = 1j / (2 * p.kinematic_viscosity * q)
         stokes, dstokes = self._stokes(block, omega, q, dq)
         value, dvalue = self._project(stokes), self._project(dstokes)
+        size = self.resolution.size
         for side in self._sides:
             shapes = self._shapes[(block, side)]
-            value += np.einsum("nm,nmij->ij", getattr(m, f"direct_{block}_{side}_coefficients")(omega, n, *args), shapes)
-            dvalue += np.einsum("nm,nmij->ij",
-                                getattr(m, f"direct_{block}_{side}_coefficients_domega")(omega, n, *args), shapes)
+            for target, suffix in ((value, ""), (dvalue, "_domega")):
+                coefficients = getattr(m, f"direct_{block}_{side}_coefficients{suffix}")(omega, n, *args)
+                target += (coefficients.reshape(-1) @ shapes).reshape(size, size)
         M, dM = m.reflection_matrix(omega, n, *args), m.reflection_matrix_domega(omega, n, *args)
         column = (omega, n[:, None], self.y[None, :])
         project = self._projection
-        rows = [np.einsum("ik,nkr->nir", project, getattr(m, f"reflection_basis_{a}{d}")(*column, *args))
-                for d in ("", "_domega")]  # (n, i, 4)
-        rhs = [np.einsum("jl,nlr->nrj", project, getattr(m, f"reflection_rhs_{b}{d}")(*column, *args))
-               for d in ("", "_domega")]  # (n, 4, j)
+        # the rows projected, laid out (i, (n, r)); the right-hand sides (n, r, j)
+        rows = [(project @ getattr(m, f"reflection_basis_{a}{d}")(*column, *args)).transpose(1, 0, 2).reshape(size, -1)
+                for d in ("", "_domega")]
+        rhs = [getattr(m, f"reflection_rhs_{b}{d}")(*column, *args).transpose(0, 2, 1) @ project.T
+               for d in ("", "_domega")]
         c = np.linalg.solve(M, rhs[0])
         dc = np.linalg.solve(M, rhs[1] - dM @ c)
-        value += np.einsum("nir,nrj->ij", rows[0], c)
-        dvalue += np.einsum("nir,nrj->ij", rows[1], c) + np.einsum("nir,nrj->ij", rows[0], dc)
+        value += rows[0] @ c.reshape(-1, size)
+        dvalue += rows[1] @ c.reshape(-1, size) + rows[0] @ dc.reshape(-1, size)
         return value, dvalue
 
     def matrix(self, omega: complex) -> tuple[Matrix, Matrix]:
