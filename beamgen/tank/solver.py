@@ -1,0 +1,82 @@
+"""Certified modes of the coupled tank model in a box of the omega plane.
+
+The count is the argument principle on the entire F of beamgen.tank.model; it is complete
+when every zero counted is found, and when the first two indices whose tank modes F leaves
+uncancelled hold none in the box (their modes lie at omega = j s with s >= nu beta_n^2, so
+indices above the box's top are left out: :func:`pole_indices`). A zero of F where T is not
+singular is a tank mode that the beam does not feel; it is reported apart, not as a mode.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..mode import Mode
+from ..parameters import TankParameters
+from ..roots import Box, Characteristic, find_roots, winding_number
+from .model import CoupledModel
+from .operator import Resolution
+
+SINGULAR = 1e-9  # sigma_min/sigma_max of T below this: T is singular there, a mode
+
+
+def pole_indices(parameters: TankParameters, top: float) -> int:
+    """The largest n with nu beta_n^2 <= ``top``: the indices whose tank modes can reach a box
+    up to Im omega = top."""
+    return int(math.floor(parameters.tank_width / math.pi * math.sqrt(top / parameters.kinematic_viscosity)))
+
+
+@dataclass(frozen=True)
+class Certificate:
+    """What the search counted and found, and what it checked beyond its cancelled indices."""
+
+    counted: int
+    found: int
+    n_poles: int  # indices 1..n_poles have their tank modes cancelled in F
+    beyond: tuple[tuple[int, int], ...]  # (n, tank modes of index n in the box) for the next indices
+    uncoupled: tuple[complex, ...]  # zeros of F where T is regular: tank modes the beam does not feel
+    unresolved: int
+
+    @property
+    def complete(self) -> bool:
+        return (self.counted == self.found + len(self.uncoupled) and self.unresolved == 0
+                and all(count == 0 for _, count in self.beyond))
+
+
+@dataclass(frozen=True)
+class Solution:
+    modes: list[Mode] = field(default_factory=list)
+    certificate: Certificate | None = None
+
+
+def _tank_factor(model: CoupledModel, n: int) -> Characteristic:
+    def both(omega, p):
+        omega = np.atleast_1d(np.asarray(omega, dtype=complex))
+        values = [model.tank_factor(w, [n]) for w in omega]
+        return np.array([v[0][0] for v in values]), np.array([v[1][0] for v in values])
+    return Characteristic(lambda w, p: both(w, p)[0], lambda w, p: both(w, p)[1], both)
+
+
+def solve(parameters: TankParameters, box: Box, resolution: Resolution = Resolution(),
+          n_poles: int | None = None) -> Solution:
+    """Every mode of the coupled model in ``box``, sorted by |omega|, with the certificate.
+    ``n_poles`` (default :func:`pole_indices` of the box's top) is exposed so that a test can
+    leave an index's tank modes uncancelled and see the certificate fail."""
+    n_poles = pole_indices(parameters, box.y1) if n_poles is None else n_poles
+    model = CoupledModel(parameters, resolution, n_poles)
+    search = find_roots(model.characteristic().at(None), box)
+    beyond = tuple((n, winding_number(_tank_factor(model, n).at(None), box.vertices()).count)
+                   for n in (n_poles + 1, n_poles + 2))
+    modes, uncoupled = [], []
+    for root in search.roots:
+        ratio = model.operator.smallest_singular_ratio(root)
+        if ratio > SINGULAR:
+            uncoupled.append(root)
+            continue
+        kind = "fluid" if root.real < root.imag else "beam"
+        modes.append(Mode(root, None, ratio, kind))
+    certificate = Certificate(search.counted, len(modes), n_poles, beyond, tuple(uncoupled), len(search.unresolved))
+    return Solution(sorted(modes, key=lambda m: abs(m.omega)), certificate)
