@@ -6,6 +6,19 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+AXIS = 1e-9  # |Re omega| below this times |omega|: purely damped, on the imaginary axis
+
+
+def on_axes(omega: complex) -> complex:
+    """omega with a real part below AXIS |omega| set to 0 (a purely damped mode, on the axis by
+    symmetry; root finders leave ~1e-13 |omega|), and an imaginary part below 1e-12 |omega| set
+    to 0 (an undamped one, in vacuo)."""
+    if abs(omega.real) <= AXIS * abs(omega):
+        omega = complex(0.0, omega.imag)
+    if abs(omega.imag) <= 1e-12 * abs(omega):
+        omega = complex(omega.real, 0.0)
+    return omega
+
 
 @dataclass(frozen=True)
 class Mode:

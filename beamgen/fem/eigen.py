@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 from scipy.sparse.linalg import LinearOperator, eigs, splu
 
 from ..cantilever import angular_frequency
-from ..mode import Mode
+from ..mode import AXIS, Mode
 from ..parameters import TankParameters
 from .count import MAX_POINTS, Count, count_inside
 from .model import Pencil, assemble
@@ -36,7 +36,7 @@ class FemMode:
     def as_mode(self) -> Mode:
         """As the tank model's modes; a purely damped one put on the imaginary axis (ARPACK
         leaves Re omega at ~1e-13 |omega|)."""
-        omega = complex(0.0, self.omega.imag) if abs(self.omega.real) <= 1e-9 * abs(self.omega) else self.omega
+        omega = complex(0.0, self.omega.imag) if abs(self.omega.real) <= AXIS * abs(self.omega) else self.omega
         return Mode(omega, None, self.residual, "beam" if self.beam_share > 0.5 else "fluid")
 
 

@@ -31,7 +31,7 @@ import numpy as np
 
 from ..cantilever import angular_frequency, frequencies_beyond
 from ..generated_modules import load
-from ..mode import Mode
+from ..mode import AXIS, Mode, on_axes
 from ..parameters import TankParameters
 from ..roots import Box, ContourError, find_roots, trace_of_solve, verified_residual, winding_numbers
 from .index_range import (
@@ -146,12 +146,9 @@ def search_box(parameters: TankParameters, box: Box, n: int | None,
             box = Box(box.x0 - grow * 0.31, box.x1 + grow, box.y0 - grow * 0.17, box.y1 + grow * 0.73)
     modes = []
     for root in result.roots:
-        if root.real < -1e-9 * abs(root):
+        if root.real < -AXIS * abs(root):
             continue  # mirror image -conj(omega) of a root with Re > 0
-        if abs(root.real) <= 1e-9 * abs(root):
-            root = complex(0.0, root.imag)  # purely damped: on the axis by symmetry
-        if abs(root.imag) <= 1e-12 * abs(root):
-            root = complex(root.real, 0.0)  # undamped (in vacuo): on the real axis
+        root = on_axes(root)
         modes.append(Mode(root, n, tank_residual(parameters, root, n)))
     return modes, result.counted, result.found
 

@@ -42,8 +42,8 @@ TIP = -0.5  # the basis' exponent at the tip (t = -1)
 # the basis' exponent at the surface (t = 1): lambda - 2, lambda = 1.5946116440568356 the root of
 # the 90-degree no-slip/traction-free corner's eigen-equation (beamgen.derive.corner, tested)
 CORNER = 1.5946116440568356 - 2
-LOG_NODES = 240
-SEPARABLE = 300.0  # Re(q) immersion/2 below this: exp(-q |y - s|) is summed as a product of factors  # Gauss-Jacobi nodes of the outer integral in log_integrals
+LOG_NODES = 240  # Gauss-Jacobi nodes of the outer integral in log_integrals
+SEPARABLE = 300.0  # Re(q) immersion/2 below this: exp(-q |y - s|) is summed as a product of factors
 
 Matrix = NDArray[np.complex128]
 Array = NDArray[np.complex128]
@@ -61,38 +61,38 @@ class Resolution:
 
 
 @cache
-def _norms(size: int) -> NDArray[np.float64]:
-    nodes, weights = special.roots_jacobi(size + 1, CORNER, TIP)  # exact for degree <= 2 size + 1
-    return np.sqrt([np.sum(weights * special.eval_jacobi(i, CORNER, TIP, nodes) ** 2) for i in range(size)])
+def _norms(size: int, a: float, b: float) -> NDArray[np.float64]:
+    nodes, weights = special.roots_jacobi(size + 1, a, b)  # exact for degree <= 2 size + 1
+    return np.sqrt([np.sum(weights * special.eval_jacobi(i, a, b, nodes) ** 2) for i in range(size)])
 
 
-def basis(size: int, t: NDArray[np.float64]) -> NDArray[np.float64]:
-    """P_i^(CORNER, TIP)(t) for i < size, normalised in the weight's inner product: shape
-    (size, len(t)). phi_i is this times (1 - t)^CORNER (1 + t)^TIP."""
-    norms = _norms(size)
-    return np.array([special.eval_jacobi(i, CORNER, TIP, t) / norms[i] for i in range(size)])
+def basis(size: int, t: NDArray[np.float64], a: float = CORNER, b: float = TIP) -> NDArray[np.float64]:
+    """P_i^(a, b)(t) for i < size, normalised in the weight's inner product: shape
+    (size, len(t)). phi_i is this times (1 - t)^a (1 + t)^b."""
+    norms = _norms(size, a, b)
+    return np.array([special.eval_jacobi(i, a, b, t) / norms[i] for i in range(size)])
 
 
 @cache
-def log_integrals(size: int) -> NDArray[np.float64]:
+def log_integrals(size: int, a: float = CORNER, b: float = TIP) -> NDArray[np.float64]:
     """int int phi_i(t) phi_j(tau) log|t - tau| dt dtau in the basis of :func:`basis`: the inner
     integral at the outer rule's nodes by QUADPACK's algebraic-logarithmic weights on either side
     of t, the outer one by Gauss-Jacobi with LOG_NODES nodes (the inner integral goes like
-    (1 - t)^(CORNER + 1) at the surface, so the outer rule converges only like a power of
+    (1 - t)^(a + 1) at the surface, so the outer rule converges only like a power of
     LOG_NODES: the entries change by about 1e-6 from 160 to 320 nodes)."""
-    nodes, weights = special.roots_jacobi(LOG_NODES, CORNER, TIP)
-    norms = _norms(size)
+    nodes, weights = special.roots_jacobi(LOG_NODES, a, b)
+    norms = _norms(size, a, b)
     inner = np.empty((size, LOG_NODES))
     for j in range(size):
         def p(x, j=j):
-            return special.eval_jacobi(j, CORNER, TIP, x) / norms[j]
+            return special.eval_jacobi(j, a, b, x) / norms[j]
         for k, t in enumerate(nodes):
-            # [-1, t]: (x + 1)^TIP log(t - x) is the weight, (1 - x)^CORNER part of the integrand;
-            # [t, 1]: (1 - x)^CORNER log(x - t) the weight, (1 + x)^TIP part of the integrand
-            left = integrate.quad(lambda x: p(x) * (1 - x) ** CORNER, -1, t, weight="alg-logb", wvar=(TIP, 0))[0]
-            right = integrate.quad(lambda x: p(x) * (1 + x) ** TIP, t, 1, weight="alg-loga", wvar=(0, CORNER))[0]
+            # [-1, t]: (x + 1)^b log(t - x) is the weight, (1 - x)^a part of the integrand;
+            # [t, 1]: (1 - x)^a log(x - t) the weight, (1 + x)^b part of the integrand
+            left = integrate.quad(lambda x: p(x) * (1 - x) ** a, -1, t, weight="alg-logb", wvar=(b, 0))[0]
+            right = integrate.quad(lambda x: p(x) * (1 + x) ** b, t, 1, weight="alg-loga", wvar=(0, a))[0]
             inner[j, k] = left + right
-    L = (basis(size, nodes) * weights) @ inner.T
+    L = (basis(size, nodes, a, b) * weights) @ inner.T
     return 0.5 * (L + L.T)
 
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..mode import Mode
+from ..mode import AXIS, Mode, on_axes
 from ..parameters import TankParameters
 from ..roots import Box, Characteristic, find_roots, winding_number
 from .model import CoupledModel
@@ -48,7 +48,7 @@ class Certificate:
 
 @dataclass(frozen=True)
 class Solution:
-    modes: list[Mode] = field(default_factory=list)
+    modes: list[Mode] = field(default_factory=list)  # Re omega >= 0 (the mirror images left out)
     certificate: Certificate | None = None
 
 
@@ -70,13 +70,13 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution = Resolut
     search = find_roots(model.characteristic().at(None), box)
     beyond = tuple((n, winding_number(_tank_factor(model, n).at(None), box.vertices()).count)
                    for n in (n_poles + 1, n_poles + 2))
-    modes, uncoupled = [], []
+    found, uncoupled = [], []
     for root in search.roots:
         ratio = model.operator.smallest_singular_ratio(root)
-        if ratio > SINGULAR:
-            uncoupled.append(root)
-            continue
-        kind = "fluid" if root.real < root.imag else "beam"
-        modes.append(Mode(root, None, ratio, kind))
-    certificate = Certificate(search.counted, len(modes), n_poles, beyond, tuple(uncoupled), len(search.unresolved))
+        (found if ratio <= SINGULAR else uncoupled).append((root, ratio))
+    # the modes come in pairs omega, -conj(omega): those with Re omega < 0 are mirror images
+    modes = [Mode(on_axes(root), None, ratio, "fluid" if root.real < root.imag else "beam")
+             for root, ratio in found if root.real >= -AXIS * abs(root)]
+    certificate = Certificate(search.counted, len(found), n_poles, beyond, tuple(r for r, _ in uncoupled),
+                              len(search.unresolved))
     return Solution(sorted(modes, key=lambda m: abs(m.omega)), certificate)

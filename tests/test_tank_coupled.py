@@ -1,0 +1,188 @@
+"""The coupled tank model (beamgen.tank): its generated kernel against the derivation, its
+Galerkin operator's structure, and its certified modes of the paper's case against the FEM."""
+
+from __future__ import annotations
+
+import csv
+import random
+from pathlib import Path
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+from beamgen.derive import symbols as s
+from beamgen.derive import tank_green as g
+from beamgen.derive.corner import corner_exponent, corner_matrix
+from beamgen.generated_modules import load
+from beamgen.parameters import TankParameters
+from beamgen.roots import Box
+from beamgen.tank.operator import CORNER, Operator, Resolution, log_integrals
+from beamgen.tank.solver import solve
+
+ROOT = Path(__file__).resolve().parents[1]
+PAPER = TankParameters()
+
+
+def test_corner_exponent_is_the_only_root_in_one_to_two_and_the_basis_uses_it():
+    lam = corner_exponent()
+    assert abs(float(lam) - (CORNER + 2)) < 1e-15
+    determinant = sp.lambdify(corner_matrix().free_symbols.pop(), corner_matrix().det(), "mpmath")
+    grid = [1.01 + 0.01 * k for k in range(99)]  # 1 and 2 are the trivial, degenerate roots
+    signs = [mpmath.sign(determinant(x)) for x in grid]
+    assert sum(a != b for a, b in zip(signs, signs[1:])) == 1
+
+
+def test_log_integrals_in_the_chebyshev_weight_are_the_closed_form():
+    """With both exponents -1/2 the basis is T_i normalised, and int int T_i T_j log|t - tau| w w
+    is known: -pi^2 log 2 (i = j = 0), -pi^2/(2 i) (i = j >= 1): the quadrature machinery of
+    the Jacobi basis, checked where it has a closed form."""
+    exact = np.diag([-np.pi * np.log(2)] + [-np.pi / i for i in range(1, 6)])  # normalised by pi, pi/2
+    assert np.abs(log_integrals(6, -0.5, -0.5) - exact).max() < 1e-12
+    jacobi = log_integrals(6)
+    assert np.abs(jacobi - jacobi.T).max() < 1e-12 and np.all(np.linalg.eigvalsh(jacobi) < 0)
+
+
+def _arguments(f: g.KernelFunction) -> tuple:
+    return (s.omega, s.n, *f.extra)
+
+
+def _numbers(rng: random.Random) -> dict:
+    """A random complex omega, an index, a pair of heights on the wetted segment, and a tank."""
+    p = TankParameters(viscosity=rng.uniform(0.01, 1.0), position=rng.uniform(0.003, 0.017))
+    tip = p.tank_depth - p.immersion
+    return {"parameters": p, "omega": complex(rng.uniform(-400, 400), rng.uniform(1, 300)),
+            "n": rng.randint(1, 30), "y": rng.uniform(tip, p.tank_depth), "source": rng.uniform(tip, p.tank_depth)}
+
+
+def _exact(value: sp.Expr, point: dict, omega: mpmath.mpc) -> mpmath.mpc:
+    """The derivation's value at 30 digits (q from omega on the principal branch)."""
+    p = point["parameters"]
+    nu = mpmath.mpf(p.viscosity) / p.rho_fluid
+    beta = point["n"] * mpmath.pi / mpmath.mpf(p.tank_width)
+    numbers = {g.beta: beta, g.q: mpmath.sqrt(beta**2 + 1j * omega / nu), g.y: point["y"], g.source: point["source"],
+               g.H: p.tank_depth, g.L: p.tank_width, g.x0: p.position, g.eta: p.viscosity}
+    symbols = sorted(value.free_symbols, key=str)
+    return sp.lambdify(symbols, value, "mpmath")(*(mpmath.mpmathify(numbers[x]) for x in symbols))
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_generated_kernel_equals_the_derivation(seed):
+    """Every generated function of generated/tank_green.py, and each omega-derivative, against
+    the derivation at 30 digits (derivatives by mpmath.diff, not by the generator's chain rule)."""
+    module, rng = load("tank_green"), random.Random(seed)
+    point = _numbers(rng)
+    args = point["parameters"].as_arguments()
+    with mpmath.workdps(30):
+        for f in g.kernel_functions():
+            low, high = sorted([point["y"], point["source"]])
+            if "_below" in f.name:
+                point["y"], point["source"] = low, high
+            elif "_above" in f.name:
+                point["y"], point["source"] = high, low
+            extra = [point[str(e)] for e in f.extra]
+            got = np.atleast_1d(getattr(module, f.name)(point["omega"], point["n"], *extra, *args)).ravel()
+            values = list(f.value) if isinstance(f.value, sp.MatrixBase) else [f.value]
+            want = np.array([complex(_exact(v, point, mpmath.mpc(point["omega"]))) for v in values])
+            scale = max(np.abs(want).max(), 1e-300)
+            assert np.abs(got - want).max() <= 1e-10 * scale, f.name
+            if not f.varies:
+                continue
+            got = np.atleast_1d(getattr(module, f.name + "_domega")(point["omega"], point["n"], *extra, *args)).ravel()
+            want = np.array([complex(mpmath.diff(lambda w, v=v: _exact(v, point, w), mpmath.mpc(point["omega"])))
+                             for v in values])
+            assert np.abs(got - want).max() <= 1e-9 * max(np.abs(want).max(), scale * 1e-12), f.name + "_domega"
+
+
+def test_separated_direct_term_is_the_direct_term():
+    """stokes exp(-q|y - s|) + sum coefficients shapes equals the free-space part less its steady
+    limit, block by block and side by side, at 30 digits."""
+    rng = random.Random(3)
+    point = _numbers(rng)
+    steady = g.steady_half_space()
+    functions = {f.name: f.value for f in g.kernel_functions()}
+    with mpmath.workdps(30):
+        omega = mpmath.mpc(point["omega"])
+        for a in g.COMPONENTS:
+            for b in g.COMPONENTS:
+                weight = 2 / g.L * g._weight(a) * g._weight(b)
+                for sign, side in g.SIDES.items():
+                    point["y"], point["source"] = sorted([point["y"], point["source"]])[::-sign]
+                    direct = weight * g._velocity(a, g._force(b, g.free_space_side(sign) - steady[(sign + 1) // 2]))
+                    name = f"direct_{a}{b}_{side}"
+                    pairs = zip(functions[name + "_coefficients"], functions[name + "_shapes"])
+                    split = functions[name + "_stokes"] * sp.exp(-g.q * sign * (g.y - g.source)) + sum(
+                        c * e for c, e in pairs)
+                    want = _exact(direct, point, omega)
+                    assert abs(_exact(split, point, omega) - want) <= 1e-20 * abs(want), name
+
+
+def test_generated_kernel_is_finite_where_the_quotient_forms_overflowed():
+    """At n = 400, q H is about 1250: exp(q H) overflows, the bounded forms do not."""
+    module, args = load("tank_green"), PAPER.as_arguments()
+    tip = PAPER.tank_depth - PAPER.immersion
+    low, high = np.meshgrid(np.linspace(tip, PAPER.tank_depth, 7), np.linspace(tip, PAPER.tank_depth, 7))
+    low, high = low[low < high], high[low < high]
+    for f in g.kernel_functions():
+        extra = {0: [], 1: [low], 2: [low, high] if "_below" in f.name else [high, low]}[len(f.extra)]
+        with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
+            values = getattr(module, f.name)(30j, 400, *extra, *args)
+        assert np.all(np.isfinite(values)), f.name
+
+
+def test_operator_is_symmetric_and_its_derivative_is_the_difference_quotient():
+    """Reciprocity makes the Galerkin matrix complex-symmetric (K_xy(y, s) = K_yx(s, y) off the
+    centre, where all four blocks are present); dT/domega matches a central difference."""
+    off = TankParameters(position=0.007)
+    operator = Operator(off, Resolution(5, 24, 40))
+    assert operator.blocks == ("xx", "xy", "yx", "yy")
+    omega, h = complex(120.0, 35.0), 1e-3
+    T, dT = operator.matrix(omega)
+    assert np.abs(T - T.T).max() <= 1e-10 * np.abs(T).max()
+    quotient = (operator.matrix(omega + h)[0] - operator.matrix(omega - h)[0]) / (2 * h)
+    assert np.abs(quotient - dT).max() <= 1e-6 * np.abs(dT).max()
+    centre = Operator(PAPER, Resolution(5, 24, 40))
+    assert centre.blocks == ("xx", "yy")
+    T = centre.matrix(12j)[0]
+    assert np.abs(T.imag).max() <= 1e-12 * np.abs(T).max()  # real on the imaginary axis
+
+
+def _fem_table() -> tuple[np.ndarray, np.ndarray]:
+    rows = list(csv.DictReader(open(ROOT / "docs" / "fem_convergence.csv")))
+    return (np.array([float(r["cut_extrapolated"]) for r in rows]), np.array([float(r["paper_fem"]) for r in rows]))
+
+
+BOX = Box(-3.0, 5.0, 1.0, 26.0)  # the paper's five lowest modes (Im omega from 4.9 to 24.6 1/s)
+COARSE = Resolution(6, 32, 51)
+
+
+def test_paper_case_lowest_modes_are_certified_and_match_the_fem():
+    """The five modes below 26 1/s, counted and found, each within 0.1% of the converged cut-mesh
+    FEM (extrapolated) and 0.7% of the paper's COMSOL column; the ones that leave the beam at
+    rest (T's null vector has no F_x) within 0.02% of the FEM."""
+    solution = solve(PAPER, BOX, COARSE)
+    certificate = solution.certificate
+    assert certificate.complete and certificate.counted == 5 and certificate.beyond == ((4, 0), (5, 0))
+    fem, comsol = _fem_table()
+    operator = Operator(PAPER, COARSE)
+    at_rest_checked = 0
+    for mode, reference, paper in zip(solution.modes, fem, comsol):
+        s_ = mode.omega.imag
+        assert mode.omega.real == 0.0 and mode.residual < 1e-9
+        assert abs(s_ / reference - 1) < 1e-3 and abs(s_ / paper - 1) < 7e-3
+        null = np.linalg.svd(operator.matrix(mode.omega)[0])[2][-1].conj()
+        at_rest = np.linalg.norm(null[: COARSE.size]) < 1e-6
+        if at_rest:
+            assert abs(s_ / reference - 1) < 2e-4
+            at_rest_checked += 1
+    assert at_rest_checked == 2  # 17.91 and 20.86 1/s leave the beam at rest
+
+
+def test_certificate_fails_when_an_index_with_tank_modes_in_the_box_is_left_uncancelled():
+    """Index 3's lowest tank mode (near 22 1/s) lies in the box: cancelling only 1..2 leaves its
+    pole in F, which hides the mode at 20.04 1/s from the count; the check of the indices beyond
+    sees index 3's mode and the certificate is not complete."""
+    solution = solve(PAPER, BOX, COARSE, n_poles=2)
+    assert solution.certificate.beyond[0] == (3, 1)
+    assert not solution.certificate.complete
