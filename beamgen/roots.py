@@ -116,6 +116,22 @@ class Winding:
     points: Array  # the closed sample path, last point = first point
     mean_zero: complex  # mean of the zeros inside (trapezoidal first moment)
     evaluations: int
+    dlogs: Array | None = None  # f'/f at ``points``
+
+    def zeros(self) -> Array:
+        """Estimates of the zeros inside: the roots of the polynomial whose power sums about the
+        mean, p_k = (1/2 pi j) contour integral of (z - mean)^k f'/f dz (trapezoidal), are the
+        zeros' (Newton's identities; Delves and Lyness 1967). Starting points for Newton, good
+        for a few zeros: the power sums lose digits as the count grows."""
+        if self.count <= 1 or self.dlogs is None:
+            return np.array([self.mean_zero] * self.count, dtype=complex)
+        z, step = self.points - self.mean_zero, np.diff(self.points)
+        power = [0.5 * np.sum(((z**k * self.dlogs)[1:] + (z**k * self.dlogs)[:-1]) * step) / (2j * np.pi)
+                 for k in range(1, self.count + 1)]
+        elementary = [1.0 + 0j]
+        for k in range(1, self.count + 1):
+            elementary.append(sum((-1) ** (i - 1) * elementary[k - i] * power[i - 1] for i in range(1, k + 1)) / k)
+        return self.mean_zero + np.roots([(-1) ** k * e for k, e in enumerate(elementary)])
 
 
 def _phase_steps(step: Array, logs: Array, dlogs: Array) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
@@ -175,7 +191,7 @@ def _winding(vertices: list[complex], path: Array, logs: Array, dlogs: Array, ph
     zf = (path - centre) * dlogs
     moment = 0.5 * np.sum((zf[1:] + zf[:-1]) * np.diff(path)) / (2j * np.pi)
     mean = centre + moment / count if count else centre
-    return Winding(count, path, complex(mean), evaluations)
+    return Winding(count, path, complex(mean), evaluations, dlogs)
 
 
 RowFunction = Callable[[Array, NDArray[np.intp]], tuple[Array, Array]]
@@ -302,8 +318,13 @@ def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z
     return np.where(done | failed, z, best), ~failed & (done | (best_step <= accept))
 
 
-def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, depth: int = 0) -> Search:
-    """Every zero of f in ``box``, by counting, quadrisection and Newton polishing."""
+def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, depth: int = 0,
+               polish: int = 1) -> Search:
+    """Every zero of f in ``box``, by counting, quadrisection and Newton polishing.
+
+    A region holding up to ``polish`` zeros is polished from the estimates of
+    :meth:`Winding.zeros` (one zero: from the mean); it is accepted when every Newton run
+    converges inside the region to a different zero, and quadrisected otherwise."""
     min_size = min_size if min_size is not None else 1e-9 * max(box.size, 1.0)
     result = Search()
     winding = winding_number(function, box.vertices())
@@ -311,17 +332,18 @@ def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, d
     result.counted = winding.count
     if winding.count == 0:
         return result
-    if winding.count == 1:
-        root = newton(function, winding.mean_zero, box)
-        if root is not None and box.contains(root, 1e-12 * max(abs(root), 1.0)):
-            result.roots.append(root)
+    if winding.count <= polish:
+        roots = [newton(function, guess, box) for guess in winding.zeros()]
+        inside = [r for r in roots if r is not None and box.contains(r, 1e-12 * max(abs(r), 1.0))]
+        if len(inside) == winding.count and _distinct(inside, box.size):
+            result.roots += inside
             return result
     if box.size < min_size or depth > 16:
         result.unresolved.append(box)
         return result
     for child in box.split():
         try:
-            sub = find_roots(function, child, min_size, depth + 1)
+            sub = find_roots(function, child, min_size, depth + 1, polish)
         except ContourError:
             result.unresolved.append(child)
             continue
@@ -330,6 +352,11 @@ def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, d
         result.evaluations += sub.evaluations
     # the parent's count is the certificate; children only locate
     return result
+
+
+def _distinct(roots: list[complex], size: float) -> bool:
+    """No two of ``roots`` closer than 1e-8 of the region's size (two Newton runs on one zero)."""
+    return all(abs(a - b) > 1e-8 * size for i, a in enumerate(roots) for b in roots[i + 1:])
 
 
 def trace_of_solve(M, dM, size: int):

@@ -55,6 +55,26 @@ def test_transcendental_zeros():
     assert np.allclose(sorted(result.roots, key=lambda z: z.imag), expected, rtol=0, atol=1e-12)
 
 
+def test_moments_locate_a_few_zeros_and_polishing_from_them_saves_evaluations():
+    """The power sums' polynomial puts its roots near the zeros; polished from it, a region with
+    four zeros needs no quadrisection and far fewer evaluations, with the same roots."""
+    roots = [1 + 1j, 2 + 0.5j, -0.3 + 2j, 1.2 + 1.3j]
+    box = Box(-1, 3, 0.1, 3)
+    estimates = winding_number(Polynomial(roots), box.vertices()).zeros()
+    assert max(min(abs(estimates - r)) for r in roots) < 0.05 * box.size  # good enough to start Newton
+    plain, polished = find_roots(Polynomial(roots), box), find_roots(Polynomial(roots), box, polish=4)
+    assert polished.counted == polished.found == plain.found == 4
+    assert np.allclose(sorted(polished.roots, key=abs), sorted(plain.roots, key=abs), rtol=0, atol=1e-12)
+    assert polished.evaluations < plain.evaluations / 2
+
+
+def test_a_double_zero_is_not_taken_for_two_when_polishing():
+    """Both Newton runs land on the one double zero: not distinct, so the region is split and
+    finally reported unresolved, as without polishing."""
+    result = find_roots(Polynomial([1 + 1j, 1 + 1j]), Box(0, 2, 0, 2), polish=4)
+    assert result.counted == 2 and result.found < 2 and result.unresolved
+
+
 def test_zero_on_the_contour_is_refused():
     with pytest.raises(ContourError):
         winding_number(Polynomial([1.0 + 0j]), Box(0, 1, -1, 1).vertices())

@@ -21,6 +21,7 @@ from .model import CoupledModel
 from .operator import Resolution
 
 SINGULAR = 1e-9  # sigma_min/sigma_max of T below this: T is singular there, a mode
+POLISH = 4  # regions with up to this many zeros are polished from their moments (roots.find_roots)
 
 
 def pole_indices(parameters: TankParameters, top: float) -> int:
@@ -67,7 +68,7 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution = Resolut
     leave an index's tank modes uncancelled and see the certificate fail."""
     n_poles = pole_indices(parameters, box.y1) if n_poles is None else n_poles
     model = CoupledModel(parameters, resolution, n_poles)
-    search = find_roots(model.characteristic().at(None), box)
+    search = find_roots(model.characteristic().at(None), box, polish=POLISH)
     beyond = tuple((n, winding_number(_tank_factor(model, n).at(None), box.vertices()).count)
                    for n in (n_poles + 1, n_poles + 2))
     found, uncoupled = [], []
