@@ -335,7 +335,7 @@ def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, d
     if winding.count <= polish:
         roots = [newton(function, guess, box) for guess in winding.zeros()]
         inside = [r for r in roots if r is not None and box.contains(r, 1e-12 * max(abs(r), 1.0))]
-        if len(inside) == winding.count and _distinct(inside, box.size):
+        if len(inside) == winding.count and distinct(inside, box.size):
             result.roots += inside
             return result
     if box.size < min_size or depth > 16:
@@ -354,7 +354,7 @@ def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, d
     return result
 
 
-def _distinct(roots: list[complex], size: float) -> bool:
+def distinct(roots: list[complex], size: float) -> bool:
     """No two of ``roots`` closer than 1e-8 of the region's size (two Newton runs on one zero)."""
     return all(abs(a - b) > 1e-8 * size for i, a in enumerate(roots) for b in roots[i + 1:])
 

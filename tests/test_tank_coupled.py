@@ -18,6 +18,8 @@ from beamgen.derive.corner import corner_exponent, corner_matrix
 from beamgen.generated_modules import load
 from beamgen.parameters import TankParameters
 from beamgen.roots import Box
+from beamgen.tank import solver
+from beamgen.tank.locate import estimates
 from beamgen.tank.operator import CORNER, Operator, Resolution, log_integrals
 from beamgen.tank.solver import solve
 
@@ -186,3 +188,25 @@ def test_certificate_fails_when_an_index_with_tank_modes_in_the_box_is_left_unca
     solution = solve(PAPER, BOX, COARSE, n_poles=2)
     assert solution.certificate.beyond[0] == (3, 1)
     assert not solution.certificate.complete
+
+
+def test_contour_estimates_find_more_zeros_than_the_matrix_has_columns():
+    """Block-Hankel moments: five zeros of det T for a 2x2 T (with a pole inside that T^-1 does
+    not see), located to near rounding from one contour."""
+    zeros = np.array([0.3 + 1.2j, -0.5 + 0.4j, 0.8 + 0.7j, 0.1 + 1.9j, -0.9 + 1.5j])
+
+    def matrix(z: complex) -> np.ndarray:
+        first = np.prod(z - zeros[:3])
+        second = np.prod(z - zeros[3:]) / (z - (0.2 + 0.9j))  # a pole of T inside the box
+        return np.array([[first, 0.1 * first], [0.0, second]])
+
+    found = estimates(matrix, Box(-1.5, 1.5, 0.1, 2.4), 5)
+    assert max(np.min(np.abs(found - z)) for z in zeros) < 1e-8
+
+
+def test_solver_falls_back_on_quadrisection_when_the_estimates_are_wrong(monkeypatch):
+    """Estimates that are all one point cannot converge to five different zeros: the search
+    falls back on quadrisection and still finds the five, certified."""
+    monkeypatch.setattr(solver, "estimates", lambda matrix, box, count: np.full(count, complex(1.0, 12.0)))
+    solution = solver.solve(PAPER, BOX, Resolution(6, 32, 25))
+    assert solution.certificate.complete and len(solution.modes) == 5

@@ -16,7 +16,8 @@ import numpy as np
 
 from ..mode import AXIS, Mode, on_axes
 from ..parameters import TankParameters
-from ..roots import Box, Characteristic, find_roots, winding_number
+from ..roots import Box, Characteristic, Search, batched_newton, distinct, find_roots, winding_number
+from .locate import estimates
 from .model import CoupledModel
 from .operator import Resolution
 
@@ -61,6 +62,20 @@ def _tank_factor(model: CoupledModel, n: int) -> Characteristic:
     return Characteristic(lambda w, p: both(w, p)[0], lambda w, p: both(w, p)[1], both)
 
 
+def _located(model: CoupledModel, member, box: Box) -> Search | None:
+    """The box's zeros from its count and the contour estimates of beamgen.tank.locate, each
+    polished by Newton on F; None unless every one converges inside the box to a different
+    zero, so that the caller falls back on quadrisection."""
+    winding = winding_number(member, box.vertices())
+    guesses = estimates(lambda z: model.operator.matrix(z)[0], box, winding.count)
+    roots, converged = batched_newton(lambda z, rows: member.dlog_f(z), guesses, 1e-14, 1e-8, 40,
+                                      floor=box.size, inside=lambda z: box.contains(z, 0.05 * box.size))
+    inside = [complex(r) for r, ok in zip(roots, converged) if ok and box.contains(r, 1e-12 * max(abs(r), 1.0))]
+    if len(inside) != winding.count or not distinct(inside, box.size):
+        return None
+    return Search(inside, winding.count, [], winding.evaluations)
+
+
 def solve(parameters: TankParameters, box: Box, resolution: Resolution = Resolution(),
           n_poles: int | None = None) -> Solution:
     """Every mode of the coupled model in ``box``, sorted by |omega|, with the certificate.
@@ -68,7 +83,8 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution = Resolut
     leave an index's tank modes uncancelled and see the certificate fail."""
     n_poles = pole_indices(parameters, box.y1) if n_poles is None else n_poles
     model = CoupledModel(parameters, resolution, n_poles)
-    search = find_roots(model.characteristic().at(None), box, polish=POLISH)
+    member = model.characteristic().at(None)
+    search = _located(model, member, box) or find_roots(member, box, polish=POLISH)
     beyond = tuple((n, winding_number(_tank_factor(model, n).at(None), box.vertices()).count)
                    for n in (n_poles + 1, n_poles + 2))
     found, uncoupled = [], []
