@@ -9,6 +9,9 @@
 4. The strip model: a full-immersion viscosity sweep, 200 points x 5 modes, against the
    same continuation on a plain lambdified determinant.
 5. `beamgen sweep` on Dask LocalClusters of 1 and 2 workers against the in-process run.
+6. The coupled tank model's certified 24 modes of the paper's case (beamgen.tank, default
+   resolution) against the FEM's certified 24 at 64 cells, with each one's largest deviation
+   from the extrapolated FEM (docs/fem_convergence.csv).
 """
 
 from __future__ import annotations
@@ -219,8 +222,36 @@ def bench_dask() -> list[tuple[str, float]]:
             ("dask: parallel efficiency at 2 workers (t1 / (2 t2))", times[1] / (2 * times[2]))]
 
 
+def bench_coupled() -> list[tuple[str, float]]:
+    """Table 1 by the coupled model and by the FEM, each certified, one after the other."""
+    import csv
+
+    from beamgen.fem.eigen import solve_fem
+    from beamgen.roots import Box
+    from beamgen.tank.solver import solve
+
+    rows = csv.DictReader(open(Path(__file__).resolve().parents[1] / "docs" / "fem_convergence.csv"))
+    reference = np.array([float(r["cut_extrapolated"]) for r in rows])
+    start = time.perf_counter()
+    fem = solve_fem(TankParameters(), 24, resolution=64)
+    t_fem = time.perf_counter() - start
+    start = time.perf_counter()
+    coupled = solve(TankParameters(), Box(-3.0, 5.0, 1.0, 99.0))
+    t_coupled = time.perf_counter() - start
+
+    def deviation(modes) -> float:
+        return float(np.max(np.abs(np.array([m.omega.imag for m in modes[:24]]) / reference - 1)))
+
+    print(f"coupled: FEM 64 {t_fem:.1f} s, complete {fem.complete}, largest deviation {deviation(fem.modes):.1e}; "
+          f"coupled {t_coupled:.1f} s, complete {coupled.certificate.complete}, "
+          f"largest deviation {deviation(coupled.modes):.1e}")
+    return [("coupled: FEM, 64 cells, 24 modes certified (time)", 1.0),
+            ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem)]
+
+
 def main() -> int:
-    rows = bench_determinant() + bench_roots() + bench_sweep() + bench_strip() + bench_dask()
+    rows = (bench_determinant() + bench_roots() + bench_sweep() + bench_strip() + bench_dask()
+            + bench_coupled())
     width = max(len(name) for name, _ in rows)
     print(f"{'benchmark':<{width}}  ratio")
     for name, ratio in rows:

@@ -12,8 +12,8 @@ checked). A mode's family is read from T's null vector: no F_x means the beam st
 Then Newton (on det T, from the certified root) at other resolutions, one parameter at a
 time, for four of the modes and for the first beam mode (near 237.6 + 27.3j rad/s).
 
-Cost: about 10 minutes on one core. Backs: the Table 1 and convergence figures of
-docs/coupled_model.md. Run: python studies/coupled_table1.py
+Cost: a few minutes on one core (the certified solve about 25 s, the rest the convergence
+runs). Backs: the Table 1 and convergence figures of docs/coupled_model.md. Run: python studies/coupled_table1.py
 """
 
 from __future__ import annotations
