@@ -24,7 +24,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..parameters import TankParameters
 from ..roots import Characteristic
-from .operator import Operator, Resolution
+from .operator import Operator, Resolution, wavenumbers
 
 Array = NDArray[np.complex128]
 
@@ -43,8 +43,7 @@ class CoupledModel:
         """log f_n and f_n'/f_n at one omega for the indices ``n``."""
         p, module = self.parameters, self.operator.module
         n = np.asarray(n, dtype=float)
-        q = np.sqrt((n * np.pi / p.tank_width) ** 2 + 1j * omega / p.kinematic_viscosity)
-        dq = 1j / (2 * p.kinematic_viscosity * q)
+        q, dq = wavenumbers(p, omega, n)
         M = module.reflection_matrix(omega, n, *p.as_arguments())
         dM = module.reflection_matrix_domega(omega, n, *p.as_arguments())
         sign, log_det = np.linalg.slogdet(M)

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cache
+from types import ModuleType
 
 import numpy as np
 from numpy.typing import NDArray
@@ -96,6 +97,13 @@ def log_integrals(size: int, a: float = CORNER, b: float = TIP) -> NDArray[np.fl
     return 0.5 * (L + L.T)
 
 
+def wavenumbers(parameters: TankParameters, omega: complex, n: NDArray[np.float64]) -> tuple[Array, Array]:
+    """q = sqrt(beta_n^2 + j omega/nu) on the principal branch (the generated modules' branch)
+    and dq/domega, for the indices ``n``."""
+    q = np.sqrt((n * np.pi / parameters.tank_width) ** 2 + 1j * omega / parameters.kinematic_viscosity)
+    return q, 1j / (2 * parameters.kinematic_viscosity * q)
+
+
 class Operator:
     """T(omega) and dT/domega for one set of parameters at one resolution."""
 
@@ -110,9 +118,9 @@ class Operator:
         # row i: the quadrature of int phi_i(y) g(y) dy at the nodes
         self._projection = basis(size, t) * weights * half
         self._moments = self._projection.sum(axis=1) / half  # int phi_i dt
-        Y, S = np.meshgrid(self.y, self.y, indexing="ij")
-        self._sides = {"above": Y >= S, "below": Y < S}  # the above side's formulas on the diagonal
-        self._distance = np.abs(Y - S)
+        self._Y, self._S = np.meshgrid(self.y, self.y, indexing="ij")  # rows y, columns s
+        self._sides = {"above": self._Y >= self._S, "below": self._Y < self._S}  # "above" on the diagonal
+        self._distance = np.abs(self._Y - self._S)
         self._middle = p.tank_depth - half
         n = np.arange(1, resolution.n_max + 1)
         beta = n * np.pi / p.tank_width
@@ -136,7 +144,7 @@ class Operator:
         return tuple(self._indices)
 
     @property
-    def module(self):
+    def module(self) -> ModuleType:
         """The generated kernel module (generated/tank_green.py)."""
         return self._module
 
@@ -150,20 +158,13 @@ class Operator:
         singular = np.linalg.svd(self.matrix(omega)[0], compute_uv=False)
         return float(singular[-1] / singular[0])
 
-    @property
-    def _Y(self) -> NDArray[np.float64]:
-        return np.broadcast_to(self.y[:, None], self._distance.shape)
-
-    @property
-    def _S(self) -> NDArray[np.float64]:
-        return np.broadcast_to(self.y[None, :], self._distance.shape)
-
     def _project(self, kernel: Matrix) -> Matrix:
         return self._projection @ kernel @ self._projection.T
 
     def _projected_shapes(self, block: str, side: str) -> Matrix:
-        """The Galerkin matrices of the direct term's shapes on one side, per index: shape
-        (len(n), shapes, size, size). They are free of omega, so they are formed once."""
+        """The Galerkin matrices of the direct term's shapes on one side, one row per (index,
+        shape), the size x size matrix flattened along it. They are free of omega, so they are
+        formed once; a coefficient vector times them is the direct term's Galerkin matrix."""
         n = self._indices[block]
         mask = self._sides[side]
         function = getattr(self._module, f"direct_{block}_{side}_shapes")
@@ -179,7 +180,7 @@ class Operator:
         # off the diagonal at the nodes; on it, the mean of the two one-sided values a hair away
         # (the sum less its log is continuous there, and the log is integrated exactly)
         h = 1e-7 * p.immersion
-        Y, S = np.meshgrid(self.y, self.y, indexing="ij")
+        Y, S = self._Y, self._S
         summed = np.zeros(Y.shape, dtype=complex)
         for side, mask, shift in (("above", Y > S, h), ("below", Y < S, -h)):
             function = getattr(self._module, f"steady_sum_{block}_{side}")
@@ -188,7 +189,7 @@ class Operator:
         if block not in LOG_BLOCKS:
             return self._project(summed)
         log = -1 / (4 * np.pi * p.viscosity)
-        distance = np.abs(self.y[:, None] - self.y[None, :])
+        distance = self._distance.copy()
         np.fill_diagonal(distance, h)
         half = p.immersion / 2
         # log|y - s| = log(immersion/2) + log|t - tau|
@@ -224,9 +225,8 @@ class Operator:
         """The Galerkin matrix of sum over the block's indices n <= n_max of (term - steady
         limit), and its omega-derivative."""
         a, b = block
-        m, n, args, p = self._module, self._indices[block], self._arguments, self.parameters
-        q = np.sqrt((n * np.pi / p.tank_width) ** 2 + 1j * omega / p.kinematic_viscosity)
-        dq = 1j / (2 * p.kinematic_viscosity * q)
+        m, n, args = self._module, self._indices[block], self._arguments
+        q, dq = wavenumbers(self.parameters, omega, n)
         stokes, dstokes = self._stokes(block, omega, q, dq)
         value, dvalue = self._project(stokes), self._project(dstokes)
         size = self.resolution.size

@@ -5,6 +5,8 @@ when every zero counted is found, and when the first two indices whose tank mode
 uncancelled hold none in the box (their modes lie at omega = j s with s >= nu beta_n^2, so
 indices above the box's top are left out: :func:`pole_indices`). A zero of F where T is not
 singular is a tank mode that the beam does not feel; it is reported apart, not as a mode.
+The zeros are located by beamgen.tank.locate and polished by Newton on F; quadrisection
+(roots.find_roots) is the fallback when that does not give as many distinct zeros as counted.
 """
 
 from __future__ import annotations
