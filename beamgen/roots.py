@@ -333,10 +333,9 @@ def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, d
     if winding.count == 0:
         return result
     if winding.count <= polish:
-        roots = [newton(function, guess, box) for guess in winding.zeros()]
-        inside = [r for r in roots if r is not None and box.contains(r, 1e-12 * max(abs(r), 1.0))]
-        if len(inside) == winding.count and distinct(inside, box.size):
-            result.roots += inside
+        kept = accepted([newton(function, guess, box) for guess in winding.zeros()], box, winding.count)
+        if kept is not None:
+            result.roots += kept
             return result
     if box.size < min_size or depth > 16:
         result.unresolved.append(box)
@@ -354,9 +353,15 @@ def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, d
     return result
 
 
-def distinct(roots: list[complex], size: float) -> bool:
-    """No two of ``roots`` closer than 1e-8 of the region's size (two Newton runs on one zero)."""
-    return all(abs(a - b) > 1e-8 * size for i, a in enumerate(roots) for b in roots[i + 1:])
+def accepted(roots: list[complex | None], box: Box, count: int) -> list[complex] | None:
+    """``roots`` (None: a Newton run that failed) if they are ``count`` converged zeros inside
+    ``box``, no two closer than 1e-8 of its size (two runs on one zero); else None."""
+    inside = [r for r in roots if r is not None and box.contains(r, 1e-12 * max(abs(r), 1.0))]
+    if len(inside) != count:
+        return None
+    if any(abs(a - b) <= 1e-8 * box.size for i, a in enumerate(inside) for b in inside[i + 1:]):
+        return None
+    return inside
 
 
 def trace_of_solve(M, dM, size: int):

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..mode import AXIS, Mode, on_axes
 from ..parameters import TankParameters
-from ..roots import Box, Characteristic, Search, batched_newton, distinct, find_roots, winding_number
+from ..roots import Box, Characteristic, Search, accepted, batched_newton, find_roots, winding_number
 from .locate import estimates
 from .model import CoupledModel
 from .operator import Resolution
@@ -72,10 +72,8 @@ def _located(model: CoupledModel, member, box: Box) -> Search | None:
     guesses = estimates(lambda z: model.operator.matrix(z)[0], box, winding.count)
     roots, converged = batched_newton(lambda z, rows: member.dlog_f(z), guesses, 1e-14, 1e-8, 40,
                                       floor=box.size, inside=lambda z: box.contains(z, 0.05 * box.size))
-    inside = [complex(r) for r, ok in zip(roots, converged) if ok and box.contains(r, 1e-12 * max(abs(r), 1.0))]
-    if len(inside) != winding.count or not distinct(inside, box.size):
-        return None
-    return Search(inside, winding.count, [], winding.evaluations)
+    kept = accepted([complex(r) if ok else None for r, ok in zip(roots, converged)], box, winding.count)
+    return None if kept is None else Search(kept, winding.count, [], winding.evaluations)
 
 
 def solve(parameters: TankParameters, box: Box, resolution: Resolution = Resolution(),
