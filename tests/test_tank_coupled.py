@@ -17,9 +17,10 @@ from beamgen.derive import tank_green as g
 from beamgen.derive.corner import corner_exponent, corner_matrix
 from beamgen.generated_modules import load
 from beamgen.parameters import TankParameters
-from beamgen.roots import Box
+from beamgen.roots import Box, winding_number
 from beamgen.tank import solver
 from beamgen.tank.locate import estimates
+from beamgen.tank.model import CoupledModel
 from beamgen.tank.operator import CORNER, Operator, Resolution, log_integrals
 from beamgen.tank.solver import solve
 
@@ -210,3 +211,15 @@ def test_solver_falls_back_on_quadrisection_when_the_estimates_are_wrong(monkeyp
     monkeypatch.setattr(solver, "estimates", lambda matrix, box, count: np.full(count, complex(1.0, 12.0)))
     solution = solver.solve(PAPER, BOX, Resolution(6, 32, 25))
     assert solution.certificate.complete and len(solution.modes) == 5
+
+
+def test_lower_half_plane_holds_no_zero_when_the_stokes_layer_is_resolved():
+    """Passivity up to the third beam mode (in vacuo 11113 rad/s): the box |Re omega| <= 12000,
+    -12000 <= Im omega <= -1 holds no zero of F at 64 points. The check can fail: at 32 points
+    the quadrature does not resolve exp(-q |y - s|) there (1/|q| is about 1e-4 m) and F has
+    four spurious growing zeros, so the discretisation is not passive by construction."""
+    box = Box(-12000.0, 12000.0, -12000.0, -1.0).vertices()
+    resolved = CoupledModel(PAPER, Resolution(6, 64, 51)).characteristic().at(None)
+    assert winding_number(resolved, box).count == 0
+    coarse = CoupledModel(PAPER, Resolution(6, 32, 51)).characteristic().at(None)
+    assert winding_number(coarse, box).count == 4
