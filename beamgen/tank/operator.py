@@ -53,10 +53,11 @@ Array = NDArray[np.complex128]
 @dataclass(frozen=True)
 class Resolution:
     """The discretisation: basis functions per force component, quadrature nodes, the largest
-    index of the remainder series, and the terms of the cantilever's modal sum."""
+    index of the remainder series, and the terms of the cantilever's modal sum. 64 points keep
+    the paper's case passive up to its third beam mode (48 do not: docs/coupled_model.md)."""
 
     size: int = 8
-    points: int = 48
+    points: int = 64
     n_max: int = 200
     beam_modes: int = 30
 
