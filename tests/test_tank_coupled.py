@@ -157,7 +157,7 @@ def _fem_table() -> tuple[np.ndarray, np.ndarray]:
 
 
 BOX = Box(-3.0, 5.0, 1.0, 26.0)  # the paper's five lowest modes (Im omega from 4.9 to 24.6 1/s)
-COARSE = Resolution(6, 32, 51)
+COARSE = Resolution(6, 32, 25)
 
 
 def test_paper_case_lowest_modes_are_certified_and_match_the_fem():
@@ -209,7 +209,7 @@ def test_solver_falls_back_on_quadrisection_when_the_estimates_are_wrong(monkeyp
     """Estimates that are all one point cannot converge to five different zeros: the search
     falls back on quadrisection and still finds the five, certified."""
     monkeypatch.setattr(solver, "estimates", lambda matrix, box, count: np.full(count, complex(1.0, 12.0)))
-    solution = solver.solve(PAPER, BOX, Resolution(6, 32, 25))
+    solution = solver.solve(PAPER, BOX, COARSE)
     assert solution.certificate.complete and len(solution.modes) == 5
 
 
