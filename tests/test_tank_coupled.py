@@ -223,3 +223,11 @@ def test_lower_half_plane_holds_no_zero_when_the_stokes_layer_is_resolved():
     assert winding_number(resolved, box).count == 0
     coarse = CoupledModel(PAPER, Resolution(6, 32, 51)).characteristic().at(None)
     assert winding_number(coarse, box).count == 4
+
+
+def test_cancelled_indices_grow_past_the_first_guess_until_two_hold_no_tank_mode():
+    """Up to 21 1/s, nu beta_n^2 <= 21 only for n <= 2, but index 3's lowest tank mode lies at
+    20.27 1/s: pole_indices takes index 3 in, and leaves a given n_poles as it is."""
+    box = Box(-3.0, 5.0, 1.0, 21.0)
+    assert solver.pole_indices(PAPER, box) == (3, ((4, 0), (5, 0)))
+    assert solver.pole_indices(PAPER, box, n_poles=2) == (2, ((3, 1), (4, 0)))

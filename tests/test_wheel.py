@@ -32,8 +32,13 @@ codes = [main(argv) for argv in (
 )]
 regenerate = main(["regenerate"])
 import beamgen
+from beamgen.parameters import TankParameters
+from beamgen.roots import Box
+from beamgen.tank.operator import Resolution
+from beamgen.tank.solver import solve
+coupled = solve(TankParameters(), Box(-3.0, 5.0, 1.0, 21.0), Resolution(4, 16, 10))
 print(json.dumps({"codes": codes, "regenerate": regenerate, "package": beamgen.__file__,
-                  "sympy": "sympy" in sys.modules}))
+                  "coupled": [coupled.certificate.complete, len(coupled.modes)], "sympy": "sympy" in sys.modules}))
 """
 
 
@@ -49,6 +54,7 @@ def wheel(tmp_path_factory) -> Path:
 def test_wheel_ships_the_generated_modules_and_templates(wheel):
     names = set(zipfile.ZipFile(wheel).namelist())
     assert {"beamgen/generated/tank.py", "beamgen/generated/tank_mp.py", "beamgen/generated/strip.py",
+            "beamgen/generated/tank_green.py", "beamgen/generated/tank_green_mp.py",
             "beamgen/templates/numpy_module.py.jinja", "beamgen/py.typed"} <= names
     assert not any(name.startswith(("tests/", "studies/", "benchmarks/")) for name in names)
 
@@ -70,5 +76,6 @@ def test_installed_wheel_solves_every_model_without_the_derive_extra(wheel, tmp_
     assert done.returncode == 0, done.stderr
     report = json.loads(done.stdout.strip().splitlines()[-1])
     assert report["codes"] == [0, 0, 0, 0] and not report["sympy"]
+    assert report["coupled"] == [True, 4]  # the coupled model's four lowest modes, certified
     assert Path(report["package"]).is_relative_to(target)
     assert report["regenerate"] == 2 and "pip install 'beamgen[derive]'" in done.stderr

@@ -9,9 +9,8 @@ reflections of every index n). Both are cancelled by known factors,
 with f_n = exp(q H) det M_n(q)/q, M_n the 4x4 reflection matrix (generated reflection_matrix).
 exp(q H) det M_n is odd in q (q -> -q swaps M_n's last two columns, up to exp(q H) each), so
 f_n depends on q^2 only: entire in omega, with no branch cut, and zero exactly at the tank's
-modes of index n. The tank's modes of index n lie at omega = j s with s >= nu beta_n^2, so the
-indices with nu beta_n^2 above the search's top hold none; the solver checks the first two
-left out.
+modes of index n. Which indices need cancelling, the solver finds by counting the zeros of
+f_n in its box (beamgen.tank.solver.pole_indices).
 
 F's zeros are the coupled modes, and a tank mode that the beam does not feel (a pole of det T
 that is absent): the solver tells them apart by the smallest singular value of T.
@@ -22,11 +21,24 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..generated_modules import load
 from ..parameters import TankParameters
 from ..roots import Characteristic
 from .operator import Operator, Resolution, wavenumbers
 
 Array = NDArray[np.complex128]
+
+
+def tank_factor(parameters: TankParameters, omega: complex, n: ArrayLike) -> tuple[Array, Array]:
+    """log f_n and f_n'/f_n at one omega for the indices ``n``, f_n = exp(q H) det M_n/q."""
+    p, module = parameters, load("tank_green")
+    n = np.asarray(n, dtype=float)
+    q, dq = wavenumbers(p, omega, n)
+    M = module.reflection_matrix(omega, n, *p.as_arguments())
+    dM = module.reflection_matrix_domega(omega, n, *p.as_arguments())
+    sign, log_det = np.linalg.slogdet(M)
+    trace = np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
+    return np.log(sign) + log_det + q * p.tank_depth - np.log(q), trace + dq * p.tank_depth - dq / q
 
 
 class CoupledModel:
@@ -40,15 +52,8 @@ class CoupledModel:
         self._omega_k = self.operator.beam_frequencies
 
     def tank_factor(self, omega: complex, n: ArrayLike) -> tuple[Array, Array]:
-        """log f_n and f_n'/f_n at one omega for the indices ``n``."""
-        p, module = self.parameters, self.operator.module
-        n = np.asarray(n, dtype=float)
-        q, dq = wavenumbers(p, omega, n)
-        M = module.reflection_matrix(omega, n, *p.as_arguments())
-        dM = module.reflection_matrix_domega(omega, n, *p.as_arguments())
-        sign, log_det = np.linalg.slogdet(M)
-        trace = np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
-        return np.log(sign) + log_det + q * p.tank_depth - np.log(q), trace + dq * p.tank_depth - dq / q
+        """:func:`tank_factor` for these parameters."""
+        return tank_factor(self.parameters, omega, n)
 
     def log_and_dlog(self, omega: ArrayLike) -> tuple[Array, Array]:
         """log F and F'/F at each omega."""

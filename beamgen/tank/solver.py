@@ -2,8 +2,7 @@
 
 The count is the argument principle on the entire F of beamgen.tank.model; it is complete
 when every zero counted is found, and when the first two indices whose tank modes F leaves
-uncancelled hold none in the box (their modes lie at omega = j s with s >= nu beta_n^2, so
-indices above the box's top are left out: :func:`pole_indices`). A zero of F where T is not
+uncancelled hold none in the box (:func:`pole_indices`). A zero of F where T is not
 singular is a tank mode that the beam does not feel; it is reported apart, not as a mode.
 The zeros are located by beamgen.tank.locate and polished by Newton on F; quadrisection
 (roots.find_roots) is the fallback when that does not give as many distinct zeros as counted.
@@ -20,17 +19,31 @@ from ..mode import AXIS, Mode, on_axes
 from ..parameters import TankParameters
 from ..roots import Box, Characteristic, Search, accepted, batched_newton, find_roots, winding_number
 from .locate import estimates
-from .model import CoupledModel
+from .model import CoupledModel, tank_factor
 from .operator import Resolution
 
 SINGULAR = 1e-9  # sigma_min/sigma_max of T below this: T is singular there, a mode
 POLISH = 4  # regions with up to this many zeros are polished from their moments (roots.find_roots)
 
 
-def pole_indices(parameters: TankParameters, top: float) -> int:
-    """The largest n with nu beta_n^2 <= ``top``: the indices whose tank modes can reach a box
-    up to Im omega = top."""
-    return int(math.floor(parameters.tank_width / math.pi * math.sqrt(top / parameters.kinematic_viscosity)))
+def pole_indices(parameters: TankParameters, box: Box, n_poles: int | None = None,
+                 last: int = 1000) -> tuple[int, tuple[tuple[int, int], ...]]:
+    """The indices 1..N whose tank modes F cancels, and (n, tank modes in the box) for the two
+    indices after N. N starts from the largest n with nu beta_n^2 <= the box's top (where the
+    modes of an index begin for large n; not a bound: in the paper's case index 3's lowest mode
+    lies at 20.27 1/s, below nu beta_3^2 = 22.12) and grows until those two hold none, up to
+    ``last``. A given ``n_poles`` is taken as it is (a test leaves an index out on purpose)."""
+    def count(n: int) -> int:
+        return winding_number(_tank_factor(parameters, n).at(None), box.vertices()).count
+
+    grow = n_poles is None
+    if n_poles is None:
+        n_poles = int(math.floor(parameters.tank_width / math.pi * math.sqrt(box.y1 / parameters.kinematic_viscosity)))
+    beyond = ((n_poles + 1, count(n_poles + 1)), (n_poles + 2, count(n_poles + 2)))
+    while grow and any(c for _, c in beyond) and n_poles < last:
+        n_poles += 1
+        beyond = (beyond[1], (n_poles + 2, count(n_poles + 2)))
+    return n_poles, beyond
 
 
 @dataclass(frozen=True)
@@ -56,10 +69,10 @@ class Solution:
     certificate: Certificate | None = None
 
 
-def _tank_factor(model: CoupledModel, n: int) -> Characteristic:
+def _tank_factor(parameters: TankParameters, n: int) -> Characteristic:
     def both(omega, p):
         omega = np.atleast_1d(np.asarray(omega, dtype=complex))
-        values = [model.tank_factor(w, [n]) for w in omega]
+        values = [tank_factor(parameters, w, [n]) for w in omega]
         return np.array([v[0][0] for v in values]), np.array([v[1][0] for v in values])
     return Characteristic(lambda w, p: both(w, p)[0], lambda w, p: both(w, p)[1], both)
 
@@ -79,14 +92,12 @@ def _located(model: CoupledModel, member, box: Box) -> Search | None:
 def solve(parameters: TankParameters, box: Box, resolution: Resolution = Resolution(),
           n_poles: int | None = None) -> Solution:
     """Every mode of the coupled model in ``box``, sorted by |omega|, with the certificate.
-    ``n_poles`` (default :func:`pole_indices` of the box's top) is exposed so that a test can
-    leave an index's tank modes uncancelled and see the certificate fail."""
-    n_poles = pole_indices(parameters, box.y1) if n_poles is None else n_poles
+    ``n_poles`` (default: :func:`pole_indices`) is exposed so that a test can leave an index's
+    tank modes uncancelled and see the certificate fail."""
+    n_poles, beyond = pole_indices(parameters, box, n_poles, resolution.n_max)
     model = CoupledModel(parameters, resolution, n_poles)
     member = model.characteristic().at(None)
     search = _located(model, member, box) or find_roots(member, box, polish=POLISH)
-    beyond = tuple((n, winding_number(_tank_factor(model, n).at(None), box.vertices()).count)
-                   for n in (n_poles + 1, n_poles + 2))
     found, uncoupled = [], []
     for root in search.roots:
         ratio = model.operator.smallest_singular_ratio(root)
