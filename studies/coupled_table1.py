@@ -30,7 +30,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from beamgen.parameters import TankParameters  # noqa: E402
-from beamgen.roots import Box  # noqa: E402
+from beamgen.roots import Box, batched_newton  # noqa: E402
 from beamgen.tank.operator import Operator, Resolution  # noqa: E402
 from beamgen.tank.solver import solve  # noqa: E402
 
@@ -39,13 +39,14 @@ DEFAULT = Resolution()
 
 
 def newton(operator: Operator, z: complex) -> complex:
-    for _ in range(40):
-        T, dT = operator.matrix(z)
-        step = 1 / np.trace(np.linalg.solve(T, dT))
-        z -= step
-        if abs(step) < 1e-13 * abs(z):
-            return z
-    raise ArithmeticError(f"Newton did not converge from {z}")
+    """The zero of det T nearest z, by the project's Newton on (det T)'/det T = tr(T^-1 dT)."""
+    def log_derivative(w, rows):
+        return np.array([np.trace(np.linalg.solve(*operator.matrix(x))) for x in w])
+
+    roots, converged = batched_newton(log_derivative, np.array([z]), 1e-13, 1e-13, 40)
+    if not converged[0]:
+        raise ArithmeticError(f"Newton did not converge from {z}")
+    return complex(roots[0])
 
 
 def table() -> list[complex]:
