@@ -1,7 +1,8 @@
 """The `beamgen` command line (contract in the project's design notes).
 
     beamgen solve [--model NAME] [--config FILE.toml] [--set NAME=VALUE]... [--modes K] [--json]
-    beamgen sweep [--model tank|strip] --vary NAME=START:STOP:COUNT[:log]... [--out FILE.csv] [--plot FILE.png]
+    beamgen sweep [--model tank|paper|strip] [--contour R0:R1:I0:I1] --vary NAME=START:STOP:COUNT[:log]...
+                  [--out FILE.csv] [--plot FILE.png]
     beamgen identify --resonance MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]... [--set NAME=VALUE]... [--json]
     beamgen reproduce [--out FOLDER] [--resolution N] [--points N]
     beamgen regenerate
@@ -23,7 +24,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from .parameters import UNITS, BeamInFluid, ParameterError, TankParameters, parameter_class
-from .spectrum import MODELS, solve
+from .spectrum import MODELS, Spectrum, solve
 
 
 class UsageError(Exception):
@@ -39,12 +40,16 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="beamgen", description="Vibration of a cantilever partially immersed in a viscous fluid.")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     solve = commands.add_parser("solve", help="coupled complex frequencies of the paper's case or your own")
-    solve.add_argument("--model", default="tank", help="tank (default), fem or strip")
+    solve.add_argument("--model", default="tank", help="tank (default: the coupled tank model), paper (the paper's "
+                                                       "equations as printed), fem or strip")
     solve.add_argument("--config", type=Path, help="TOML file of parameters (top-level NAME = VALUE)")
     solve.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
     solve.add_argument("--modes", type=int, default=24, help="number of modes, by |omega| (default 24)")
     solve.add_argument("--n-max", type=int,
-                       help="largest fluid wavenumber index searched (default: see docs/certification.md)")
+                       help="tank: the last index of the kernel's series (default 200); paper: the largest fluid "
+                            "wavenumber index searched (default: see docs/certification.md)")
+    solve.add_argument("--basis", type=int, help="tank: basis functions per force component (default 8)")
+    solve.add_argument("--quadrature", type=int, help="tank: Gauss-Jacobi points on the wetted segment (default 64)")
     solve.add_argument("--resolution", type=int, help="fem: cells across the tank width (default 64)")
     solve.add_argument("--beam-shape", help="fem: the wetted beam as a 'cut' (zero thickness, default) or a 'slot' "
                                             "of its thickness")
@@ -54,20 +59,24 @@ def build_parser() -> argparse.ArgumentParser:
                        help="fem: skip the argument-principle count of the disc (counted: null); the count costs "
                             "2-7x the solve at the default resolution (docs/fem_count.md)")
     solve.add_argument("--contour", metavar="RE_MIN:RE_MAX:IM_MIN:IM_MAX",
-                       help="tank: every root in this rectangle (rad/s), instead of the lowest --modes")
+                       help="tank, paper: every root in this rectangle (rad/s), instead of the lowest --modes")
     solve.add_argument("--shapes", type=int, metavar="POINTS",
-                       help="tank, strip: add each mode's shape u(s), s from the tip, at POINTS points to --json")
+                       help="tank, paper, strip: add each mode's shape u(s), s from the tip, at POINTS points to "
+                            "--json")
     solve.add_argument("--extrapolate", action="store_true",
                        help="strip: accept modes whose Reynolds number lies outside Sader's fit (1e-6..1e4)")
     solve.add_argument("--json", action="store_true", help="one JSON object on stdout")
     solve.add_argument("--paper-table", action="store_true", help="print the paper's Table 1 beside the modes")
     sweep = commands.add_parser("sweep", help="modes tracked over a grid of parameters")
-    sweep.add_argument("--model", default="tank", help="tank (default) or strip")
+    sweep.add_argument("--model", default="tank", help="tank (default), paper or strip")
     sweep.add_argument("--config", type=Path, help="TOML file of parameters (top-level NAME = VALUE)")
     sweep.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
     sweep.add_argument("--vary", action="append", default=[], metavar="NAME=START:STOP:COUNT[:log]",
                        help="a range; the grid is their product, continued along the last one")
     sweep.add_argument("--modes", type=int, default=5, help="modes tracked (default 5)")
+    sweep.add_argument("--contour", metavar="RE_MIN:RE_MAX:IM_MIN:IM_MAX",
+                       help="tank: track every mode in this rectangle (rad/s) at the first point, in place of "
+                            "the lowest --modes")
     sweep.add_argument("--out", type=Path, help="table, one row per point and mode (.csv, or .parquet with pyarrow)")
     sweep.add_argument("--plot", type=Path, help="PNG of the tracked modes' frequency and Q (or decay rate) "
                                                  "against the last --vary (needs matplotlib)")
@@ -129,21 +138,25 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError(f"--modes must be >= 1, got {args.modes}")
     if args.n_max is not None and args.n_max < 1:
         raise UsageError(f"--n-max must be >= 1, got {args.n_max}")
-    if args.paper_table and args.model != "tank":
-        raise UsageError("--paper-table applies to --model tank only")
+    if args.paper_table and args.model not in ("tank", "paper"):
+        raise UsageError("--paper-table applies to --model tank or paper only")
     if args.shapes is not None and (args.model == "fem" or not args.json or not 2 <= args.shapes <= 10_000):
-        raise UsageError("--shapes POINTS (2..10000) goes with --json and --model tank or strip")
+        raise UsageError("--shapes POINTS (2..10000) goes with --json and --model tank, paper or strip")
     if args.extrapolate and args.model != "strip":
         raise UsageError("--extrapolate applies to --model strip only")
-    if args.contour is not None and args.model != "tank":
-        raise UsageError("--contour applies to --model tank only")
+    if args.contour is not None and args.model not in ("tank", "paper"):
+        raise UsageError("--contour applies to --model tank or paper only")
     if args.model != "fem" and ((args.resolution, args.target, args.beam_shape) != (None, None, None)
                                 or args.no_count):
         raise UsageError("--resolution, --target, --beam-shape and --no-count apply to --model fem only")
-    if args.n_max is not None and args.model != "tank":
-        raise UsageError("--n-max applies to --model tank only")
+    if args.n_max is not None and args.model not in ("tank", "paper"):
+        raise UsageError("--n-max applies to --model tank or paper only")
+    if args.model != "tank" and (args.basis, args.quadrature) != (None, None):
+        raise UsageError("--basis and --quadrature apply to --model tank only")
     parameters = load_parameters(args.config, args.set, parameter_class(args.model))
-    options = {"tank": {"n_max": args.n_max, "contour": None if args.contour is None else parse_contour(args.contour)},
+    contour = None if args.contour is None else parse_contour(args.contour)
+    options = {"tank": {"contour": contour, "basis": args.basis, "quadrature": args.quadrature, "n_max": args.n_max},
+               "paper": {"n_max": args.n_max, "contour": contour},
                "fem": {"resolution": args.resolution, "target": parse_target(args.target),
                        "beam_shape": args.beam_shape, "count": not args.no_count},
                "strip": {"extrapolate": args.extrapolate}}[args.model]
@@ -154,9 +167,8 @@ def run_solve(args: argparse.Namespace) -> int:
     if args.json:
         document = spectrum.to_dict()
         if args.shapes:
-            for entry, m in zip(document["modes"], spectrum.modes):
-                s, u = mode_shape_along(parameters, m, args.shapes)
-                entry["shape"] = {"s": s.tolist(), "u_re": u.real.tolist(), "u_im": u.imag.tolist()}
+            for entry, shape in zip(document["modes"], mode_shapes(spectrum, args.shapes)):
+                entry["shape"] = shape
         print(json.dumps(document, indent=2))
     else:
         print_table(spectrum.modes, spectrum.summary, args.paper_table)
@@ -181,16 +193,32 @@ def parse_contour(text: str):
     return Box(x0, x1, y0, y1)
 
 
-def mode_shape_along(parameters, mode, points: int):
-    """Distance from the tip and the deflection there, for a tank or strip mode."""
-    if isinstance(parameters, TankParameters):
-        from .paper.shapes import mode_shape
+def mode_shapes(spectrum: Spectrum, points: int) -> list[dict]:
+    """The JSON entry of each mode's shape: distance from the tip s and the deflection u there
+    (tank: also whether the mode leaves the beam at rest, where u is 0)."""
+    parameters = spectrum.parameters
+    if spectrum.model == "tank":
+        from .tank.operator import Operator, Resolution
+        from .tank.shapes import deflection
 
-        found = mode_shape(parameters, mode.omega, mode.n, points)
-        return found.y - (parameters.tank_depth - parameters.immersion), found.u
-    from .strip.model import shape
+        settings = spectrum.settings
+        operator = Operator(parameters, Resolution(settings["basis"], settings["quadrature"], settings["n_max"]))
+        shapes = [deflection(operator, m.omega, points) for m in spectrum.modes]
+        return [{"s": d.s.tolist(), "u_re": d.u.real.tolist(), "u_im": d.u.imag.tolist(), "beam_at_rest": d.at_rest}
+                for d in shapes]
+    entries = []
+    for m in spectrum.modes:
+        if spectrum.model == "paper":
+            from .paper.shapes import mode_shape
 
-    return shape(parameters, mode, points)
+            paper = mode_shape(parameters, m.omega, m.n, points)
+            s, u = paper.y - (parameters.tank_depth - parameters.immersion), paper.u
+        else:
+            from .strip.model import shape
+
+            s, u = shape(parameters, m, points)
+        entries.append({"s": s.tolist(), "u_re": u.real.tolist(), "u_im": u.imag.tolist()})
+    return entries
 
 
 def parse_target(text: str | None) -> complex:
@@ -209,8 +237,11 @@ def run_sweep(args: argparse.Namespace) -> int:
     from .grid import Vary, check_corners, run
     from .table import write_table
 
-    if args.model not in ("tank", "strip"):
-        raise UsageError(f"sweep supports --model tank or strip, got {args.model!r}")
+    if args.model not in ("tank", "paper", "strip"):
+        raise UsageError(f"sweep supports --model tank, paper or strip, got {args.model!r}")
+    if args.contour is not None and args.model != "tank":
+        raise UsageError("sweep --contour applies to --model tank only")
+    contour = None if args.contour is None else parse_contour(args.contour)
     if not args.vary:
         raise UsageError("sweep needs at least one --vary NAME=START:STOP:COUNT[:log]")
     if not 1 <= args.modes <= 50:
@@ -240,7 +271,7 @@ def run_sweep(args: argparse.Namespace) -> int:
 
     total = math.prod(len(r.values) for r in ranges)
     with tqdm(total=total, unit="point", disable=args.quiet or not sys.stderr.isatty()) as bar:
-        rows = run(args.model, base, ranges, args.modes, args.scheduler, args.workers, bar.update)
+        rows = run(args.model, base, ranges, args.modes, args.scheduler, args.workers, bar.update, contour)
     if args.out:
         write_table(rows, args.out)
     if args.plot:
@@ -250,7 +281,7 @@ def run_sweep(args: argparse.Namespace) -> int:
         sweep_figure(rows, names, args.plot, "\n".join(textwrap.wrap(title, 100)))
     tally = collections.Counter(r["status"] for r in rows if r["status"] != "ok")
     failures = ", ".join(f"{count} {status}" for status, count in sorted(tally.items())) or "none failed"
-    print(f"sweep: {len(rows)} rows ({total} points x {args.modes} modes), {failures}"
+    print(f"sweep: {len(rows)} rows ({total} points x {len(rows) // total if total else 0} modes), {failures}"
           + (f"; wrote {args.out}" if args.out else "") + (f", {args.plot}" if args.plot else ""))
     return 0
 

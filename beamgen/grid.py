@@ -1,10 +1,9 @@
 """Parameter grids for `beamgen sweep`: --vary specs, per-point continuation, tables.
 
 A grid is the Cartesian product of the --vary ranges. The last one is the continuation axis:
-for every combination of the others the modes are solved at its first value (certified for
-the tank model) and continued along it (beamgen.paper.continuation.track for the tank, beamgen.strip.track
-for the strip model). A point where that fails is recorded with its status; the rest of the
-grid goes on.
+for every combination of the others the modes are solved at its first value (certified) and
+continued along it (beamgen.tank.track, beamgen.paper.continuation.track, beamgen.strip.track).
+A point where that fails is recorded with its status; the rest of the grid goes on.
 """
 
 from __future__ import annotations
@@ -69,7 +68,20 @@ def outer_points(ranges: list[Vary]) -> Iterator[dict[str, float]]:
         yield {r.name: float(v) for r, v in zip(ranges[:-1], combination)}
 
 
-def _tank_track(parameters, inner: Vary, modes: int) -> tuple[np.ndarray, np.ndarray]:
+def _tank_track(parameters, inner: Vary, modes: int, contour=None) -> tuple[np.ndarray, np.ndarray]:
+    from .tank.solver import lowest, solve
+    from .tank.track import track
+
+    found = solve(parameters, contour) if contour is not None else lowest(parameters, modes)
+    if not found.certificate_complete:
+        raise ArithmeticError("the first point's search is not certified complete")
+    start = found.modes
+    if not start:
+        raise ParameterError("the contour holds no mode at the first point")
+    return track(parameters, inner.name, inner.values, np.array([m.omega for m in start]))
+
+
+def _paper_track(parameters, inner: Vary, modes: int, contour=None) -> tuple[np.ndarray, np.ndarray]:
     from .paper.continuation import track
     from .paper.solver import solve
 
@@ -78,22 +90,23 @@ def _tank_track(parameters, inner: Vary, modes: int) -> tuple[np.ndarray, np.nda
     return result.omega, result.status
 
 
-def _strip_track(parameters, inner: Vary, modes: int) -> tuple[np.ndarray, np.ndarray]:
+def _strip_track(parameters, inner: Vary, modes: int, contour=None) -> tuple[np.ndarray, np.ndarray]:
     from .strip.model import track
 
     result = track(parameters, inner.name, inner.values, list(range(1, modes + 1)))
     return result.omega, result.status
 
 
-TRACKS: dict[str, Callable] = {"tank": _tank_track, "strip": _strip_track}
+TRACKS: dict[str, Callable] = {"tank": _tank_track, "paper": _paper_track, "strip": _strip_track}
 
 
-def sweep_point(model: str, base: BeamInFluid, point: dict[str, float], inner: Vary, modes: int) -> list[dict]:
+def sweep_point(model: str, base: BeamInFluid, point: dict[str, float], inner: Vary, modes: int,
+                contour=None) -> list[dict]:
     """The rows of one outer point: its modes continued along the inner range; a failure
     (a bad parameter value, no convergence) becomes that point's status, not an exception."""
     try:
         parameters = replace(base, **point, **{inner.name: inner.values[0]})
-        omegas, status = TRACKS[model](parameters, inner, modes)
+        omegas, status = TRACKS[model](parameters, inner, modes, contour)
         return mode_rows(point, inner.name, inner.values, omegas, status)
     except (ParameterError, ArithmeticError, RuntimeError, np.linalg.LinAlgError) as exc:
         empty = np.full((len(inner.values), modes), np.nan, dtype=complex)
@@ -102,7 +115,7 @@ def sweep_point(model: str, base: BeamInFluid, point: dict[str, float], inner: V
 
 
 def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler: str | None = None,
-        workers: int | None = None, progress: Callable[[int], None] | None = None) -> list[dict]:
+        workers: int | None = None, progress: Callable[[int], None] | None = None, contour=None) -> list[dict]:
     """Every row of the grid, in grid order. ``scheduler``: None (in this process), "local"
     (a new Dask LocalCluster of ``workers`` processes) or the address of a running Dask
     scheduler ("tcp://host:port"). One task per outer point; the rows are the same either way."""
@@ -112,7 +125,7 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
     if scheduler is None:
         rows: list[dict] = []
         for point in points:
-            rows += sweep_point(model, base, point, inner, modes)
+            rows += sweep_point(model, base, point, inner, modes, contour)
             tick(len(inner.values))
         return rows
     try:
@@ -123,7 +136,8 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
     try:
         with Client(cluster or scheduler, timeout="20s") as client:
             futures = client.map(sweep_point, [model] * len(points), [base] * len(points), points,
-                                 [inner] * len(points), [modes] * len(points), pure=False)
+                                 [inner] * len(points), [modes] * len(points), [contour] * len(points),
+                                 pure=False)
             for _ in as_completed(futures):
                 tick(len(inner.values))
             return [row for part in client.gather(futures) for row in part]
@@ -135,17 +149,17 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
 
 
 def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: Mapping[str, ArrayLike],
-          modes: int = 3, scheduler: str | None = None, workers: int | None = None) -> list[dict]:
-    """The lowest ``modes`` modes tracked over a grid of parameters.
+          modes: int = 3, scheduler: str | None = None, workers: int | None = None, contour=None) -> list[dict]:
+    """The lowest ``modes`` modes (or those in ``contour``) tracked over a grid of parameters.
 
     Parameters
     ----------
     parameters : TankParameters or StripParameters, optional
         The fixed values (default: the paper's case in the model's parameter class).
-    model : {"tank", "strip"}
-        The tank model's roots are continued by Newton on D/D' with a secant predictor, the
-        strip model's fixed points likewise; every step is certified by a disk count (and, for
-        the strip model, by its order certificate).
+    model : {"tank", "paper", "strip"}
+        The tank and paper models' roots are continued by Newton with a secant predictor
+        (beamgen.continuation), the strip model's fixed points likewise; every step is certified
+        by a disk count (and, for the strip model, by its order certificate).
     vary : mapping of parameter name to values
         The grid is their product; the last one is the continuation axis.
     modes : int
@@ -153,6 +167,9 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
     scheduler, workers
         None (in this process), "local" (a Dask LocalCluster of ``workers`` processes) or a
         running scheduler's "tcp://host:port".
+    contour : beamgen.roots.Box, optional
+        tank only: track every mode in this rectangle at the first point (a beam mode, say)
+        in place of the lowest ``modes``; ``modes`` then only shapes a failed point's rows.
 
     Returns
     -------
@@ -176,5 +193,7 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
         ranges.append(Vary(name, values))
     if not ranges:
         raise ParameterError("sweep: vary at least one parameter")
+    if contour is not None and model != "tank":
+        raise ParameterError("sweep: contour applies to model tank only")
     check_corners(base, ranges)
-    return run(model, base, ranges, modes, scheduler, workers)
+    return run(model, base, ranges, modes, scheduler, workers, contour=contour)

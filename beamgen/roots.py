@@ -137,22 +137,26 @@ class Winding:
 def _phase_steps(step: Array, logs: Array, dlogs: Array) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
     """The change of arg f over each step of a sampled path (along the last axis), and
     which steps are unresolved: where the sampled change of log f and the trapezoidal
-    integral of f'/f over the step differ by more than 0.3 (phase or modulus), or the step
-    turns by more than 1."""
+    integral of f'/f over the step differ by more than 0.3 (phase or modulus), or the phase
+    turns by more than 1 over it. The modulus may change by more: a steady growth of log |f|
+    (exp(q H) in the coupled tank model's F, some 500 over a beam mode's box) does not make
+    the phase ambiguous, and a zero near the path fails the phase tests too."""
     trap = 0.5 * (dlogs[..., 1:] + dlogs[..., :-1]) * step
     jump = np.diff(logs, axis=-1)
     phase = np.angle(np.exp(1j * jump.imag))
-    bad = (np.abs(phase - trap.imag) > 0.3) | (np.abs(jump.real - trap.real) > 0.3) | (np.abs(trap) > 1.0)
+    bad = (np.abs(phase - trap.imag) > 0.3) | (np.abs(jump.real - trap.real) > 0.3) | (np.abs(trap.imag) > 1.0)
     return phase, bad
 
 
-def circle_counts(log_f: Callable[[Array, NDArray[np.intp]], Array], dlog_f: Callable[[Array, NDArray[np.intp]], Array],
+def circle_counts(log_f: Callable[[Array, NDArray[np.intp]], Array] | None,
+                  dlog_f: Callable[[Array, NDArray[np.intp]], Array] | None,
                   centres: Array, radii: NDArray[np.float64], points: int = 32,
-                  max_points: int = 1024) -> NDArray[np.int64]:
+                  max_points: int = 1024, both: Callable | None = None) -> NDArray[np.int64]:
     """Zeros of f inside each circle |z - centres[i]| = radii[i], all circles in one batch.
 
     ``log_f(z, rows)`` and ``dlog_f(z, rows)`` take z of shape (len(rows), K), row j on the
-    circle ``rows[j]``, so that f may differ from circle to circle. A circle whose samples
+    circle ``rows[j]``, so that f may differ from circle to circle; ``both(z, rows)``, where
+    given, computes the two at once in their place. A circle whose samples
     fail the resolution test of :func:`winding_number` is sampled again with twice the
     points; -1 where it is still unresolved at ``max_points`` or the count is not an integer."""
     counts = np.full(centres.shape, -1, dtype=np.int64)
@@ -162,7 +166,7 @@ def circle_counts(log_f: Callable[[Array, NDArray[np.intp]], Array], dlog_f: Cal
         turn[-1] = 1.0
         path = centres[rows, None] + radii[rows, None] * turn
         with np.errstate(all="ignore"):
-            logs, dlogs = log_f(path, rows), dlog_f(path, rows)
+            logs, dlogs = both(path, rows) if both is not None else (log_f(path, rows), dlog_f(path, rows))
         phase, bad = _phase_steps(np.diff(path, axis=-1), logs, dlogs)
         done = np.isfinite(logs).all(axis=-1) & np.isfinite(dlogs).all(axis=-1) & ~bad.any(axis=-1)
         total = phase.sum(axis=-1) / (2 * np.pi)
@@ -385,11 +389,15 @@ def step_status(converged: NDArray[np.bool_], counted: NDArray[np.int64]) -> NDA
     return np.where(converged & (counted == 1), "ok", np.where(converged, "uncertified", "no-convergence"))
 
 
-def step_counts(log_f: Callable, dlog_f: Callable, guess: NDArray[np.complex128],
-                root: NDArray[np.complex128]) -> NDArray[np.int64]:
-    """The step certificate: zeros of f (``log_f(z, rows)``, ``dlog_f(z, rows)`` as in
-    roots.circle_counts) in the disk around each root of radius twice its distance from the
-    prediction, at least 1e-6 |root|, so that a count of 1 makes it the zero nearest the
-    prediction."""
-    radius = np.maximum(2 * np.abs(root - guess), 1e-6 * np.abs(root))
-    return circle_counts(log_f, dlog_f, root, radius, points=16)
+def step_radii(guess: NDArray[np.complex128], root: NDArray[np.complex128]) -> NDArray[np.float64]:
+    """The radius of each step's disk: twice the root's distance from its prediction, at least
+    1e-6 |root|."""
+    return np.maximum(2 * np.abs(root - guess), 1e-6 * np.abs(root))
+
+
+def step_counts(log_f: Callable | None, dlog_f: Callable | None, guess: NDArray[np.complex128],
+                root: NDArray[np.complex128], both: Callable | None = None) -> NDArray[np.int64]:
+    """The step certificate: zeros of f (``log_f(z, rows)``, ``dlog_f(z, rows)`` or ``both``
+    as in roots.circle_counts) in the disk of :func:`step_radii` around each root, so that a
+    count of 1 makes it the zero nearest the prediction."""
+    return circle_counts(log_f, dlog_f, root, step_radii(guess, root), points=16, both=both)

@@ -9,11 +9,13 @@ from typing import Any
 
 from .parameters import ParameterError, StripParameters, TankParameters, parameter_class
 
-MODELS = {"tank": "the analytic model of Abassi et al. (2016)", "fem": "the finite-element reference (scikit-fem)",
+MODELS = {"tank": "the coupled tank model (no slip on both faces, every wavenumber coupled)",
+          "paper": "the analytic model of Abassi et al. (2016), its equations as printed",
+          "fem": "the finite-element reference (scikit-fem)",
           "strip": "Sader's hydrodynamic-function model of a beam in open fluid"}
 # The options each model accepts beside its parameters (solve's keyword arguments).
-OPTIONS = {"tank": ("n_max", "contour"), "fem": ("resolution", "target", "beam_shape", "count"),
-           "strip": ("extrapolate",)}
+OPTIONS = {"tank": ("contour", "basis", "quadrature", "n_max"), "paper": ("n_max", "contour"),
+           "fem": ("resolution", "target", "beam_shape", "count"), "strip": ("extrapolate",)}
 
 
 @dataclass(frozen=True)
@@ -23,7 +25,7 @@ class Spectrum:
     Attributes
     ----------
     model : str
-        ``"tank"``, ``"fem"`` or ``"strip"``.
+        ``"tank"``, ``"paper"``, ``"fem"`` or ``"strip"``.
     parameters : TankParameters or StripParameters
         Every value used.
     modes : list
@@ -37,8 +39,8 @@ class Spectrum:
     settings : dict
         Options reported beside the parameters (fem: ``resolution``, ``beam_shape``).
     native : object
-        The model's own result (``beamgen.paper.solver.Spectrum``, a list of ``StripMode``, a
-        ``FemResult``), for what this type does not carry.
+        The model's own result (``beamgen.tank.solver.Solution``, ``beamgen.paper.solver.Spectrum``,
+        a list of ``StripMode``, a ``FemResult``), for what this type does not carry.
     """
 
     model: str
@@ -77,16 +79,21 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
     parameters : TankParameters or StripParameters, optional
         Default: the paper's validation case (Abassi et al. 2016, Sec. 3) in the model's
         parameter class (``StripParameters`` for ``"strip"``, ``TankParameters`` otherwise).
-    model : {"tank", "fem", "strip"}
-        ``"tank"``: the roots of the paper's frequency equation (its (F.1)-(F.3) as the entire
+    model : {"tank", "paper", "fem", "strip"}
+        ``"tank"``: the coupled tank model, the zeros of the entire F = det T(omega) times its
+        known poles' factors (docs/coupled_model.md), counted by the argument principle.
+        ``"paper"``: the roots of the paper's frequency equation (its (F.1)-(F.3) as the entire
         D = det M9 exp(log_scale)), by the argument principle per fluid index n.
         ``"fem"``: the finite-element pencil A x = lam B x, its disc counted.
         ``"strip"``: the fixed points of Sader's Gamma on the wetted segment, each order proven.
     modes : int
         How many, by abs(omega) (fem: nearest ``target``).
     **options
-        tank: ``n_max`` (int, the largest index searched), ``contour`` (a
-        ``beamgen.roots.Box``: every root in it, in place of the lowest ``modes``);
+        tank: ``contour`` (a ``beamgen.roots.Box``: every mode in it, in place of the lowest
+        ``modes``), ``basis`` (functions per force component, 2..32, default 8),
+        ``quadrature`` (Gauss-Jacobi points, default 64), ``n_max`` (the series' last index,
+        default 200);
+        paper: ``n_max`` (int, the largest index searched), ``contour`` (as for tank);
         fem: ``resolution`` (cells across the tank, 4..512, default 64), ``target``
         (complex rad/s, default 0), ``beam_shape`` ("cut" or "slot"), ``count`` (bool,
         default True); strip: ``extrapolate`` (bool: accept Reynolds numbers outside Sader's fit).
@@ -108,14 +115,14 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         raise ParameterError(f"modes must be an integer >= 1, got {modes!r}")
     foreign = sorted(set(options) - set(OPTIONS[model]))
     if foreign:
-        owners = {name: m for m, names in OPTIONS.items() for name in names}
-        raise ParameterError(", ".join(f"{name} applies to model {owners[name]} only" if name in owners
+        owners = {name: [m for m, names in OPTIONS.items() if name in names] for name in foreign}
+        raise ParameterError(", ".join(f"{name} applies to model {' or '.join(owners[name])} only" if owners[name]
                                        else f"unknown option {name!r}" for name in foreign))
     kind = parameter_class(model)
     parameters = kind() if parameters is None else parameters
     if type(parameters) is not kind:
         raise ParameterError(f"model {model} takes {kind.__name__}, got {type(parameters).__name__}")
-    return {"tank": _tank, "fem": _fem, "strip": _strip}[model](parameters, modes, **options)
+    return {"tank": _tank, "paper": _paper, "fem": _fem, "strip": _strip}[model](parameters, modes, **options)
 
 
 def _index_scope(spectrum) -> str:
@@ -148,7 +155,7 @@ def _index_range_line(spectrum, certificate: dict) -> str:
     return f"\nindex range: {note.format(n=spectrum.screened_to or spectrum.n_max)} (docs/certification.md, n_max)"
 
 
-def _tank(parameters: TankParameters, modes: int, n_max: int | None = None, contour=None) -> Spectrum:
+def _paper(parameters: TankParameters, modes: int, n_max: int | None = None, contour=None) -> Spectrum:
     from .paper import solver
 
     if n_max is not None and (isinstance(n_max, bool) or not isinstance(n_max, int) or n_max < 1):
@@ -172,8 +179,74 @@ def _tank(parameters: TankParameters, modes: int, n_max: int | None = None, cont
         summary = (f"certificate: argument principle counted {certificate['counted']} roots, found "
                    f"{certificate['found']} ({_index_scope(found)}, region |Re|,|Im| <= {found.radius:g} rad/s "
                    f"less the corner {certificate['contour']['excluded_corner']:.3g} rad/s around 0)")
-    return Spectrum("tank", parameters, found.modes, certificate, summary + _index_range_line(found, certificate),
+    return Spectrum("paper", parameters, found.modes, certificate, summary + _index_range_line(found, certificate),
                     native=found)
+
+
+def _integer(name: str, value, low: int, high: int, flag: str) -> None:
+    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+        raise ParameterError(f"{name} ({flag}) must be an integer in [{low}, {high}], got {value!r}")
+
+
+def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | None = None,
+          quadrature: int | None = None, n_max: int | None = None) -> Spectrum:
+    from .tank.operator import LAYER_RESOLVED, Resolution
+    from .tank.solver import lowest
+    from .tank.solver import solve as solve_tank
+
+    if parameters.immersion == 0:
+        raise ParameterError("model tank needs the beam in the fluid (immersion > 0); in vacuo use --model paper")
+    default = Resolution()
+    resolution = Resolution(default.size if basis is None else basis,
+                            default.points if quadrature is None else quadrature,
+                            default.n_max if n_max is None else n_max)
+    _integer("basis", resolution.size, 2, 32, "--basis")
+    _integer("quadrature", resolution.points, 2 * resolution.size, 1024, "--quadrature")
+    _integer("n_max", resolution.n_max, 1, 2000, "--n-max")
+    if contour is not None:
+        solution = solve_tank(parameters, contour, resolution)
+        if solution.certificate.counted == 0:
+            raise ParameterError(f"contour {contour.x0:g}:{contour.x1:g}:{contour.y0:g}:{contour.y1:g}: the argument "
+                                 f"principle counts no modes there; widen it")
+        modes, boxes, certificates = solution.modes, [contour], [solution.certificate]
+        where = "in the contour"
+    else:
+        found = lowest(parameters, modes, resolution)
+        modes, boxes, certificates = found.modes, found.boxes, found.certificates
+        where = f"in the square {boxes[0].x0:.4g} <= Re, Im <= {found.reach:.4g} rad/s"
+    counted, located = sum(c.counted for c in certificates), sum(c.found for c in certificates)
+    complete = all(c.complete for c in certificates)
+    certificate = {
+        "contour": {"shape": "rectangle" if contour is not None else "square holding |omega| <= its side",
+                    "re_min": min(b.x0 for b in boxes), "re_max": max(b.x1 for b in boxes),
+                    "im_min": min(b.y0 for b in boxes), "im_max": max(b.y1 for b in boxes)},
+        "counted": counted,
+        "found": located,
+        "complete": complete,
+        # each box searched: its count, the indices whose beam-less tank modes F cancels there,
+        # the next two with their tank modes in the box (0 certifies), and zeros of F that are
+        # tank modes the beam does not feel
+        "boxes": [{"re_min": b.x0, "re_max": b.x1, "im_min": b.y0, "im_max": b.y1, "counted": c.counted,
+                   "found": c.found, "cancelled_indices": c.n_poles,
+                   "beyond": [{"n": n, "tank_modes": k} for n, k in c.beyond],
+                   "uncoupled": [{"omega_re": w.real, "omega_im": w.imag} for w in c.uncoupled],
+                   "unresolved": c.unresolved, "complete": c.complete} for b, c in zip(boxes, certificates)],
+    }
+    uncoupled = sum(len(c.uncoupled) for c in certificates)
+    summary = (f"certificate: argument principle counted {counted} zeros of F, found {located} modes"
+               + (f" and {uncoupled} tank modes the beam does not feel" if uncoupled else "")
+               + f" {where} ({len(boxes)} box{'es' if len(boxes) > 1 else ''}, indices up to "
+               + f"{max(c.n_poles for c in certificates)} cancelled"
+               + (", the next two hold no tank mode)" if all(k == 0 for c in certificates for _, k in c.beyond)
+                  else ", a later index holds tank modes it leaves uncancelled)")
+               + ("" if complete else "; INCOMPLETE"))
+    thin = [i for i, m in enumerate(modes, start=1) if not m.layer_resolved]
+    if thin:
+        summary += (f"\nStokes layer under-resolved at modes {thin} (layer_resolution < {LAYER_RESOLVED:g}: expect "
+                    f"errors above 1e-3; raise --quadrature)")
+    return Spectrum("tank", parameters, modes, certificate, summary,
+                    {"basis": resolution.size, "quadrature": resolution.points, "n_max": resolution.n_max},
+                    certificates)
 
 
 def _fem(parameters: TankParameters, modes: int, resolution: int | None = None, target: complex = 0j,

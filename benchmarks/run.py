@@ -223,12 +223,12 @@ def bench_dask() -> list[tuple[str, float]]:
 
 
 def bench_coupled() -> list[tuple[str, float]]:
-    """Table 1 by the coupled model and by the FEM, each certified, one after the other."""
+    """Table 1 by the coupled model (`beamgen solve`'s search of the 24 lowest modes) and by the
+    FEM, each certified, one after the other."""
     import csv
 
     from beamgen.fem.eigen import solve_fem
-    from beamgen.roots import Box
-    from beamgen.tank.solver import solve
+    from beamgen.spectrum import solve
 
     rows = csv.DictReader(open(Path(__file__).resolve().parents[1] / "docs" / "fem_convergence.csv"))
     reference = np.array([float(r["cut_extrapolated"]) for r in rows])
@@ -236,14 +236,14 @@ def bench_coupled() -> list[tuple[str, float]]:
     fem = solve_fem(TankParameters(), 24, resolution=64)
     t_fem = time.perf_counter() - start
     start = time.perf_counter()
-    coupled = solve(TankParameters(), Box(-3.0, 5.0, 1.0, 99.0))
+    coupled = solve(TankParameters(), model="tank", modes=24)
     t_coupled = time.perf_counter() - start
 
     def deviation(modes) -> float:
         return float(np.max(np.abs(np.array([m.omega.imag for m in modes[:24]]) / reference - 1)))
 
     print(f"coupled: FEM 64 {t_fem:.1f} s, complete {fem.complete}, largest deviation {deviation(fem.modes):.1e}; "
-          f"coupled {t_coupled:.1f} s, complete {coupled.certificate.complete}, "
+          f"coupled {t_coupled:.1f} s, complete {coupled.complete}, "
           f"largest deviation {deviation(coupled.modes):.1e}")
     return [("coupled: FEM, 64 cells, 24 modes certified (time)", 1.0),
             ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem)]

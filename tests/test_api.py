@@ -21,7 +21,9 @@ def test_every_public_name_is_documented():
 @pytest.mark.parametrize("model, options, argv", [
     ("strip", {}, ["--model", "strip", "--modes", "2"]),
     ("fem", {"resolution": 8}, ["--model", "fem", "--resolution", "8", "--modes", "2"]),
-    ("tank", {"n_max": 2}, ["--n-max", "2", "--modes", "2"]),
+    ("paper", {"n_max": 2}, ["--model", "paper", "--n-max", "2", "--modes", "2"]),
+    ("tank", {"basis": 4, "quadrature": 16, "n_max": 10}, ["--basis", "4", "--quadrature", "16", "--n-max", "10",
+                                                           "--modes", "2"]),
 ])
 def test_solve_is_what_the_cli_prints(capsys, model, options, argv):
     spectrum = solve(model=model, modes=2, **options)
@@ -32,8 +34,12 @@ def test_solve_is_what_the_cli_prints(capsys, model, options, argv):
 
 
 @pytest.mark.parametrize("kwargs, words", [
-    ({"model": "paper"}, "unknown model"),
-    ({"model": "strip", "n_max": 3}, "n_max applies to model tank only"),
+    ({"model": "nope"}, "unknown model"),
+    ({"model": "strip", "n_max": 3}, "n_max applies to model tank or paper only"),
+    ({"model": "paper", "basis": 3}, "basis applies to model tank only"),
+    ({"basis": 1}, "basis (--basis) must be an integer in [2, 32]"),
+    ({"basis": 8, "quadrature": 10}, "quadrature (--quadrature) must be an integer in [16, 1024]"),
+    ({"parameters": TankParameters(immersion=0.0)}, "immersion > 0"),
     ({"model": "fem", "colour": 3}, "unknown option 'colour'"),
     ({"parameters": StripParameters(), "model": "tank"}, "takes TankParameters"),
     ({"model": "fem", "resolution": 2}, "resolution (--resolution) must be in [4, 512]"),

@@ -18,11 +18,35 @@ def run(capsys, *argv):
     return code, out.out, out.err
 
 
-def test_solve_json_contract(capsys):
-    code, out, _ = run(capsys, "solve", "--modes", "3", "--json")
+COARSE = ("--basis", "4", "--quadrature", "16", "--n-max", "10")  # the coupled model, cheaply
+
+
+def test_coupled_json_contract(capsys):
+    """The default model, the coupled tank model, speaks the contract: the same mode fields
+    (with the Stokes layer's resolution added), and a certificate whose boxes tile the square
+    that holds |omega| <= its side."""
+    code, out, _ = run(capsys, "solve", "--modes", "3", *COARSE, "--json")
+    data = json.loads(out)
+    assert code == 0 and data["model"] == "tank" and len(data["modes"]) == 3
+    assert {"basis": 4, "quadrature": 16, "n_max": 10}.items() <= data["parameters"].items()
+    for mode in data["modes"]:
+        assert set(mode) == {"omega_re", "omega_im", "frequency_hz", "quality_factor", "n", "kind", "residual",
+                             "layer_resolution", "layer_resolved"}
+        assert mode["n"] is None and mode["residual"] < 1e-9
+    cert = data["certificate"]
+    assert cert["complete"] and cert["counted"] == cert["found"] >= 3
+    assert cert["counted"] == sum(box["counted"] for box in cert["boxes"])
+    contour = cert["contour"]
+    assert contour["re_min"] == contour["im_min"] < 0 < contour["re_max"] == contour["im_max"]
+    assert all(abs(complex(m["omega_re"], m["omega_im"])) <= contour["re_max"] for m in data["modes"])
+    assert all(entry["tank_modes"] == 0 for box in cert["boxes"] for entry in box["beyond"])
+
+
+def test_paper_json_contract(capsys):
+    code, out, _ = run(capsys, "solve", "--model", "paper", "--modes", "3", "--json")
     assert code == 0
     data = json.loads(out)
-    assert data["model"] == "tank"
+    assert data["model"] == "paper"
     assert set(data["parameters"]) >= {"E", "rho_beam", "width", "thickness", "length", "rho_fluid", "viscosity",
                                        "immersion", "tank_width", "tank_depth", "position"}
     assert len(data["modes"]) == 3
@@ -59,9 +83,9 @@ def test_the_tail_is_counted_and_named(capsys, solve_once):
     and the footer. Centred, every index is unloaded or has cot(beta_n x0) infinite: no
     near-node index beyond 400. With the beam at 7.12345 mm (R = 50) the near-node indices
     beyond 400 are n = 431, 494 and 1356, counted too."""
-    _, centred, _ = run(capsys, "solve", "--modes", "2")
-    code, out, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.00712345", "--json")
-    _, off_centre, _ = run(capsys, "solve", "--modes", "2", "--set", "position=0.00712345")
+    _, centred, _ = run(capsys, "solve", "--model", "paper", "--modes", "2")
+    code, out, _ = run(capsys, "solve", "--model", "paper", "--modes", "2", "--set", "position=0.00712345", "--json")
+    _, off_centre, _ = run(capsys, "solve", "--model", "paper", "--modes", "2", "--set", "position=0.00712345")
     cert = json.loads(out)["certificate"]
     tail = cert["tail"]
     assert tail["n_min"] == cert["contour"]["n_max"] + 1 and tail["n_max"] == 400 and tail["searched"] == []
@@ -76,7 +100,8 @@ def test_the_tail_is_counted_and_named(capsys, solve_once):
 def test_a_given_n_max_is_searched_as_given(capsys):
     """--n-max N searches n = 1..N and nothing beyond, no tail counted; the certificate says
     the range was given."""
-    code, out, _ = run(capsys, "solve", "--modes", "1", "--n-max", "3", "--set", "position=0.0071", "--json")
+    code, out, _ = run(capsys, "solve", "--model", "paper", "--modes", "1", "--n-max", "3", "--set", "position=0.0071",
+                       "--json")
     cert = json.loads(out)["certificate"]
     assert code == 0 and cert["index_range"] == "given" and cert["contour"]["n_max"] == 3
     assert cert["tail"] is None
@@ -96,8 +121,8 @@ def test_user_contour_searches_like_solve(capsys):
     beyond the range, test_index_range), which the tail's count finds. With a near-node
     search of factor 10 in place of the tail's count, the reach 35 rad/s left n = 30 out:
     found 1, and the certificate said complete."""
-    code, out, _ = run(capsys, "solve", "--contour=-1:1:30:35", "--set", "immersion=0.003", "--set", "position=0.0071",
-                       "--json")
+    code, out, _ = run(capsys, "solve", "--model", "paper", "--contour=-1:1:30:35", "--set", "immersion=0.003",
+                       "--set", "position=0.0071", "--json")
     data = json.loads(out)
     cert = data["certificate"]
     assert code == 0 and cert["counted"] == cert["found"] == 2 and cert["index_range"] == "counted+margin"
@@ -160,18 +185,31 @@ def test_strip_json_contract(capsys):
 def test_user_contour(capsys):
     """--contour: every root in the rectangle, certified (counted = found), here the purely
     damped roots of n = 1..3 with 5 < Im omega < 30 near the imaginary axis."""
-    code, out, _ = run(capsys, "solve", "--contour=-1:3:5:30", "--n-max", "3", "--json")
+    code, out, _ = run(capsys, "solve", "--model", "paper", "--contour=-1:3:5:30", "--n-max", "3", "--json")
     data = json.loads(out)
     assert code == 0 and data["certificate"]["counted"] == data["certificate"]["found"] == len(data["modes"]) > 0
     assert all(5 < m["omega_im"] < 30 and m["n"] in (1, 2, 3) for m in data["modes"])
 
 
-@pytest.mark.parametrize("model, setting", [("tank", "immersion=0"), ("strip", "immersion=0.0102")])
-def test_shapes_in_json(capsys, model, setting):
+def test_user_contour_of_the_coupled_model(capsys):
+    """--contour for the coupled model: here the rectangle around the first beam mode, off the
+    imaginary axis; one mode, certified, and the beam moves in it."""
+    code, out, _ = run(capsys, "solve", "--contour=150:400:5:60", *COARSE, "--shapes", "11", "--json")
+    data = json.loads(out)
+    cert = data["certificate"]
+    assert code == 0 and cert["complete"] and cert["counted"] == cert["found"] == len(data["modes"]) == 1
+    mode = data["modes"][0]
+    assert mode["kind"] == "beam" and 150 < mode["omega_re"] < 400 and not mode["shape"]["beam_at_rest"]
+    assert cert["contour"] == {"shape": "rectangle", "re_min": 150.0, "re_max": 400.0, "im_min": 5.0, "im_max": 60.0}
+
+
+@pytest.mark.parametrize("model, options", [("paper", ("--set", "immersion=0")), ("tank", COARSE),
+                                            ("strip", ("--set", "immersion=0.0102"))])
+def test_shapes_in_json(capsys, model, options):
     """--shapes: each mode carries u(s) from the tip (s = 0) to the clamp (s = length), zero
-    there (the tank case in vacuo: its lowest wet modes leave the beam at rest)."""
-    code, out, _ = run(capsys, "solve", "--model", model, "--set", setting, "--modes", "1", "--shapes", "51",
-                       "--json")
+    there (the paper's case in vacuo: its lowest wet modes leave the beam at rest; the coupled
+    model's lowest mode moves the beam)."""
+    code, out, _ = run(capsys, "solve", "--model", model, *options, "--modes", "1", "--shapes", "51", "--json")
     data = json.loads(out)
     shape = data["modes"][0]["shape"]
     assert code == 0 and len(shape["s"]) == len(shape["u_re"]) == 51
@@ -180,15 +218,16 @@ def test_shapes_in_json(capsys, model, setting):
     assert abs(u[-1]) < 1e-6 * np.max(np.abs(u))
 
 
-def test_solve_table(capsys):
-    code, out, _ = run(capsys, "solve", "--modes", "2", "--paper-table")
+@pytest.mark.parametrize("options", [COARSE, ("--model", "paper")])
+def test_solve_table(capsys, options):
+    code, out, _ = run(capsys, "solve", "--modes", "2", *options, "--paper-table")
     assert code == 0 and "certificate" in out and "Table 1" in out
 
 
 def test_config_file(tmp_path, capsys):
     config = tmp_path / "case.toml"
     config.write_text("viscosity = 0.5\nposition = 0.008\n")
-    code, out, _ = run(capsys, "solve", "--config", str(config), "--modes", "1", "--json")
+    code, out, _ = run(capsys, "solve", "--model", "paper", "--config", str(config), "--modes", "1", "--json")
     assert code == 0 and json.loads(out)["parameters"]["viscosity"] == 0.5
 
 
@@ -215,7 +254,13 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--model", "fem", "--shapes", "20", "--json"], "shapes"),
     (["solve", "--contour", "1:2:x:4"], "contour"),
     (["solve", "--contour", "5:1:0:4"], "contour"),
-    (["solve", "--contour", "200:300:0.5:3", "--n-max", "2"], "no roots"),
+    (["solve", "--model", "paper", "--contour", "200:300:0.5:3", "--n-max", "2"], "no roots"),
+    (["solve", "--contour", "1000:1100:0.5:3", *COARSE], "no modes"),
+    (["solve", "--model", "paper", "--basis", "4"], "basis"),
+    (["solve", "--basis", "1"], "basis"),
+    (["solve", "--quadrature", "4"], "quadrature"),
+    (["solve", "--set", "immersion=0"], "immersion"),
+    (["solve", "--model", "fem", "--n-max", "4"], "n-max"),
     (["solve", "--model", "strip", "--contour", "1:2:3:4"], "contour"),
     (["solve", "--model", "fem", "--resolution", "3"], "resolution"),
     (["solve", "--model", "fem", "--target", "abc"], "target"),

@@ -50,16 +50,15 @@ def test_step_certificate_flags_a_jump_to_another_branch():
     """The step's disk (radius twice the distance from prediction to root) holds one zero
     when Newton lands on the zero nearest the prediction, and more when it lands on a
     farther zero of the same n: a jump between branches cannot pass as certified."""
-    from beamgen.paper.continuation import _Continuation
+    from beamgen.paper.continuation import _certify
     from beamgen.paper.model import TankModel
 
     start = TankParameters(viscosity=0.1)
     modes = [m for m in solve(start, 8).modes if m.n == 2][:2]
     assert len(modes) == 2
     a, b = (m.omega for m in modes)
-    state = _Continuation(start, "viscosity", np.array([2]), np.array([a]))
-    model = TankModel(start)
-    near = state._certify(model, np.array([a + 0.1 * (b - a)]), np.array([a]), np.array([True]))
-    jumped = state._certify(model, np.array([b + 0.1 * (a - b)]), np.array([a]), np.array([True]))
+    model, n = TankModel(start), np.array([2])
+    near = _certify(model, n, np.array([a + 0.1 * (b - a)]), np.array([a]), np.array([True]))
+    jumped = _certify(model, n, np.array([b + 0.1 * (a - b)]), np.array([a]), np.array([True]))
     assert near.tolist() == [1]
     assert jumped[0] >= 2

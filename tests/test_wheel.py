@@ -25,20 +25,16 @@ SCRIPT = """
 import json, sys
 from beamgen.cli import main
 codes = [main(argv) for argv in (
-    ["solve", "--modes", "2", "--json"],
+    ["solve", "--modes", "2", "--basis", "4", "--quadrature", "16", "--n-max", "10", "--json"],
+    ["solve", "--model", "paper", "--modes", "2", "--json"],
     ["solve", "--model", "strip", "--modes", "2", "--json"],
     ["solve", "--model", "fem", "--resolution", "8", "--modes", "1", "--json"],
     ["sweep", "--model", "strip", "--vary", "viscosity=0.5:1:2", "--modes", "1"],
 )]
 regenerate = main(["regenerate"])
 import beamgen
-from beamgen.parameters import TankParameters
-from beamgen.roots import Box
-from beamgen.tank.operator import Resolution
-from beamgen.tank.solver import solve
-coupled = solve(TankParameters(), Box(-3.0, 5.0, 1.0, 21.0), Resolution(4, 16, 10))
 print(json.dumps({"codes": codes, "regenerate": regenerate, "package": beamgen.__file__,
-                  "coupled": [coupled.certificate.complete, len(coupled.modes)], "sympy": "sympy" in sys.modules}))
+                  "sympy": "sympy" in sys.modules}))
 """
 
 
@@ -75,7 +71,6 @@ def test_installed_wheel_solves_every_model_without_the_derive_extra(wheel, tmp_
                           text=True, timeout=600)
     assert done.returncode == 0, done.stderr
     report = json.loads(done.stdout.strip().splitlines()[-1])
-    assert report["codes"] == [0, 0, 0, 0] and not report["sympy"]
-    assert report["coupled"] == [True, 4]  # the coupled model's four lowest modes, certified
+    assert report["codes"] == [0, 0, 0, 0, 0] and not report["sympy"]  # the coupled model's exit 0: certified
     assert Path(report["package"]).is_relative_to(target)
     assert report["regenerate"] == 2 and "pip install 'beamgen[derive]'" in done.stderr

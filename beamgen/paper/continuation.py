@@ -1,20 +1,18 @@
 """Tracking modes by continuation as one parameter varies (Figures 3-4 of the paper).
 
 Each mode keeps its fluid index n. From one parameter value to the next, the root is
-predicted by a secant step through the last two roots in (log parameter, log omega) and
-corrected by Newton steps on D/D' (all tracked modes in one batched evaluation per step).
-Each step is certified by the argument principle: the disk centred on the new root with
-radius twice its distance from the prediction (at least 1e-6 of |omega|) must hold exactly
-one zero of D(.; n). Then the root is simple and is the zero nearest the prediction, so
-the track has not jumped to another branch. Where Newton fails or the count is not 1 the
-step is halved, up to five times. A point still failing is recorded with status
+predicted (beamgen.continuation) and corrected by Newton steps on D/D' (all tracked modes in
+one batched evaluation per step). Each step is certified by the argument principle: the disk
+centred on the new root with radius twice its distance from the prediction (at least 1e-6 of
+|omega|) must hold exactly one zero of D(.; n). Then the root is simple and is the zero
+nearest the prediction, so the track has not jumped to another branch. Where Newton fails or
+the count is not 1 the step is halved, up to five times. A point still failing is recorded with status
 "no-convergence" or "uncertified" and the mode keeps its last root as the next
 prediction; the sweep goes on.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -22,6 +20,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
+from ..continuation import continue_roots, distinct, snap_to_axis
 from ..parameters import TankParameters
 from ..roots import batched_newton, step_counts, step_status
 from ..table import mode_rows, write_table
@@ -57,62 +56,29 @@ def _newton(model: TankModel, z: NDArray[np.complex128], n: NDArray[np.int64], i
     return batched_newton(lambda w, rows: D.dlog(w, n[rows]), z, 1e-13, 1e-8, iterations)
 
 
-class _Continuation:
-    """The state of a continuation: the last two parameter values and their roots, and one
-    step to a new value, halved (up to ``SPLITS`` times) where Newton does not converge."""
+def corrector(n: NDArray[np.int64]):
+    """The paper model's step: Newton on D(.; n) from the prediction, then the disk count of
+    each converged root (beamgen.continuation)."""
+    def correct(parameters: TankParameters, guess: NDArray[np.complex128]):
+        model = TankModel(parameters)
+        root, ok = _newton(model, guess, n)
+        root = snap_to_axis(root)
+        ok = distinct(root, ok, n)
+        return root, ok, _certify(model, n, guess, root, ok)
+    return correct
 
-    SPLITS = 5
 
-    def __init__(self, parameters: TankParameters, name: str, n: NDArray[np.int64], roots: NDArray[np.complex128]):
-        self.parameters, self.name, self.n = parameters, name, n
-        self.current = self.before = roots
-        self.here = float(getattr(parameters, name))
-        self.last: float | None = None
-
-    def _solve(self, value: float) -> tuple[NDArray[np.complex128], NDArray[np.bool_], NDArray[np.int64]]:
-        model = TankModel(replace(self.parameters, **{self.name: value}))
-        guess = self.current
-        if self.last is not None and min(self.last, self.here, value) > 0 and self.last != self.here:
-            # secant predictor in (log parameter, log omega): exact for omega proportional
-            # to a power of the parameter, as viscous decay rates are
-            guess = self.current * (self.current / self.before) ** (np.log(value / self.here)
-                                                                   / np.log(self.here / self.last))
-        root, ok = _newton(model, guess, self.n)
-        root = np.where(np.abs(root.real) <= 1e-9 * np.abs(root), 1j * root.imag, root)
-        for a in range(self.n.size):
-            for b in range(a + 1, self.n.size):
-                if self.n[a] == self.n[b] and abs(root[a] - root[b]) <= 1e-8 * abs(root[a]):
-                    ok[a] = ok[b] = False
-        return root, ok, self._certify(model, guess, root, ok)
-
-    def _certify(self, model: TankModel, guess: NDArray[np.complex128], root: NDArray[np.complex128],
-                 ok: NDArray[np.bool_]) -> NDArray[np.int64]:
-        """Zeros of D(.; n) in the disk |omega - root| < max(2 |root - guess|, 1e-6 |root|),
-        for the converged modes (0 for the others)."""
-        counted = np.zeros(root.shape, dtype=np.int64)
-        mine = np.flatnonzero(ok)
-        if mine.size:
-            n, D = self.n[mine], model.characteristic()
-            counted[mine] = step_counts(lambda z, rows: D.log(z, n[rows, None]),
-                                        lambda z, rows: D.dlog(z, n[rows, None]), guess[mine], root[mine])
-        return counted
-
-    def _accept(self, value: float, root: NDArray[np.complex128], ok: NDArray[np.bool_]) -> None:
-        if value != self.here:
-            self.before, self.last = self.current, self.here
-        self.current, self.here = np.where(ok, root, self.current), value
-
-    def advance(self, value: float, splits: int = SPLITS
-                ) -> tuple[NDArray[np.complex128], NDArray[np.bool_], NDArray[np.int64]]:
-        """Roots at ``value``, Newton's verdict and the disk counts; where some fail, first
-        reach the midpoint (geometric for positive values), then try again."""
-        root, ok, counted = self._solve(value)
-        if not (ok & (counted == 1)).all() and splits > 0 and value != self.here:
-            middle = math.sqrt(value * self.here) if min(value, self.here) > 0 else 0.5 * (value + self.here)
-            middle_root, middle_ok, middle_counted = self.advance(middle, splits - 1)
-            self._accept(middle, middle_root, middle_ok & (middle_counted == 1))
-            root, ok, counted = self.advance(value, splits - 1)
-        return root, ok, counted
+def _certify(model: TankModel, n: NDArray[np.int64], guess: NDArray[np.complex128], root: NDArray[np.complex128],
+             ok: NDArray[np.bool_]) -> NDArray[np.int64]:
+    """Zeros of D(.; n) in the disk |omega - root| < max(2 |root - guess|, 1e-6 |root|),
+    for the converged modes (0 for the others)."""
+    counted = np.zeros(root.shape, dtype=np.int64)
+    mine = np.flatnonzero(ok)
+    if mine.size:
+        n, D = n[mine], model.characteristic()
+        counted[mine] = step_counts(lambda z, rows: D.log(z, n[rows, None]),
+                                    lambda z, rows: D.dlog(z, n[rows, None]), guess[mine], root[mine])
+    return counted
 
 
 def track(parameters: TankParameters, name: str, values, modes: list[Mode]) -> Track:
@@ -123,15 +89,8 @@ def track(parameters: TankParameters, name: str, values, modes: list[Mode]) -> T
     unconverged there."""
     values = np.asarray(values, dtype=float)
     n = np.array([m.n for m in modes], dtype=np.int64)
-    omega = np.empty((values.size, n.size), dtype=complex)
-    converged = np.zeros((values.size, n.size), dtype=bool)
-    counted = np.zeros((values.size, n.size), dtype=np.int64)
-    state = _Continuation(parameters, name, n, np.array([m.omega for m in modes], dtype=complex))
-    for i, value in enumerate(values):
-        root, converged[i], counted[i] = state.advance(float(value))
-        good = converged[i] & (counted[i] == 1)
-        omega[i] = np.where(good, root, np.nan)
-        state._accept(float(value), root, good)
+    roots = np.array([m.omega for m in modes], dtype=complex)
+    omega, converged, counted = continue_roots(corrector(n), parameters, name, values, roots)
     return Track(name, values, n, omega, converged, counted)
 
 

@@ -6,11 +6,21 @@ reflections of every index n). Both are cancelled by known factors,
 
     F(omega) = det T(omega) prod_k (1 - omega^2/omega_k^2) prod_{n <= n_poles} f_n(omega),
 
-with f_n = exp(q H) det M_n(q)/q, M_n the 4x4 reflection matrix (generated reflection_matrix).
-exp(q H) det M_n is odd in q (q -> -q swaps M_n's last two columns, up to exp(q H) each), so
-f_n depends on q^2 only: entire in omega, with no branch cut, and zero exactly at the tank's
-modes of index n. Which indices need cancelling, the solver finds by counting the zeros of
-f_n in its box (beamgen.tank.solver.pole_indices).
+with f_n = exp(q H) det M_n(q)/(q omega^2), M_n the 4x4 reflection matrix (generated
+reflection_matrix). exp(q H) det M_n is odd in q (q -> -q swaps M_n's last two columns, up to
+exp(q H) each), so f_n depends on q^2 only: entire in omega, with no branch cut. At omega = 0,
+q = beta_n, and the solutions exp(+-q y) of (D^2 - beta^2)(D^2 - q^2) merge with exp(+-beta y):
+det M_n has a double zero there (counted for n = 1..150 in tests/test_tank_coupled.py), which
+omega^2 divides out. So f_n is zero exactly at the tank's modes of index n, and a contour may
+enclose omega = 0. Which indices need cancelling, the solver finds by counting the zeros of f_n
+in its box (beamgen.tank.solver.pole_indices).
+
+Off the imaginary axis, exp(q H) only adds a steady growth and turn (some 500 in modulus and
+phase over a beam mode's box, which the argument principle must then sample finely). The
+beam-less tank's modes are the eigenvalues of a self-adjoint Stokes operator, omega = j s with
+s > 0, and q's branch cut lies on the same half axis; so on a contour that does not meet the
+imaginary axis, det M_n/(q omega^2) alone (``cut=True``) is analytic inside and has the same
+zeros. The solver uses it there.
 
 F's zeros are the coupled modes, and a tank mode that the beam does not feel (a pole of det T
 that is absent): the solver tells them apart by the smallest singular value of T.
@@ -29,8 +39,10 @@ from .operator import Operator, Resolution, wavenumbers
 Array = NDArray[np.complex128]
 
 
-def tank_factor(parameters: TankParameters, omega: complex, n: ArrayLike) -> tuple[Array, Array]:
-    """log f_n and f_n'/f_n at one omega for the indices ``n``, f_n = exp(q H) det M_n/q."""
+def tank_factor(parameters: TankParameters, omega: complex, n: ArrayLike, cut: bool = False) -> tuple[Array, Array]:
+    """log f_n and f_n'/f_n at one omega (not 0) for the indices ``n``,
+    f_n = exp(q H) det M_n/(q omega^2); with ``cut``, without exp(q H) (for contours off the
+    imaginary axis, the module docstring)."""
     p, module = parameters, load("tank_green")
     n = np.asarray(n, dtype=float)
     q, dq = wavenumbers(p, omega, n)
@@ -38,28 +50,33 @@ def tank_factor(parameters: TankParameters, omega: complex, n: ArrayLike) -> tup
     dM = module.reflection_matrix_domega(omega, n, *p.as_arguments())
     sign, log_det = np.linalg.slogdet(M)
     trace = np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
-    return np.log(sign) + log_det + q * p.tank_depth - np.log(q), trace + dq * p.tank_depth - dq / q
+    growth = 0.0 if cut else 1.0
+    return (np.log(sign) + log_det + growth * q * p.tank_depth - np.log(q) - 2 * np.log(omega),
+            trace + growth * dq * p.tank_depth - dq / q - 2 / omega)
 
 
 class CoupledModel:
     """F(omega) of the module docstring, through log F and F'/F, for one set of parameters."""
 
     def __init__(self, parameters: TankParameters | None = None, resolution: Resolution = Resolution(),
-                 n_poles: int = 0) -> None:
+                 n_poles: int = 0, cut: bool = False, operator: Operator | None = None) -> None:
         self.parameters = parameters or TankParameters()
-        self.operator = Operator(self.parameters, resolution)
+        # an operator already built for these parameters and resolution may be passed in
+        self.operator = operator or Operator(self.parameters, resolution)
         self.n_poles = n_poles  # indices 1..n_poles have their tank modes cancelled
+        self.cut = cut  # the tank factors without exp(q H): for contours off the imaginary axis
         self._omega_k = self.operator.beam_frequencies
 
     def tank_factor(self, omega: complex, n: ArrayLike) -> tuple[Array, Array]:
         """:func:`tank_factor` for these parameters."""
-        return tank_factor(self.parameters, omega, n)
+        return tank_factor(self.parameters, omega, n, self.cut)
 
-    def log_and_dlog(self, omega: ArrayLike) -> tuple[Array, Array]:
-        """log F and F'/F at each omega."""
+    def log_and_dlog(self, omega: ArrayLike, n_poles: ArrayLike | None = None) -> tuple[Array, Array]:
+        """log F and F'/F at each omega; ``n_poles`` (broadcast against omega) replaces the
+        model's count of cancelled indices point by point."""
         omega = np.asarray(omega, dtype=complex)
+        cut = np.broadcast_to(self.n_poles if n_poles is None else np.asarray(n_poles, dtype=int), omega.shape)
         logs, dlogs = np.empty(omega.shape, dtype=complex), np.empty(omega.shape, dtype=complex)
-        n = np.arange(1, self.n_poles + 1)
         for i, w in np.ndenumerate(omega):
             T, dT = self.operator.matrix(w)
             sign, log = np.linalg.slogdet(T)
@@ -67,13 +84,14 @@ class CoupledModel:
             beam = 1 - w**2 / self._omega_k**2
             log += np.log(sign) + np.sum(np.log(beam))
             dlog += np.sum(-2 * w / self._omega_k**2 / beam)
-            if n.size:
-                tank_log, tank_dlog = self.tank_factor(w, n)
+            if cut[i]:
+                tank_log, tank_dlog = self.tank_factor(w, np.arange(1, cut[i] + 1))
                 log, dlog = log + tank_log.sum(), dlog + tank_dlog.sum()
             logs[i], dlogs[i] = log, dlog
         return logs, dlogs
 
     def characteristic(self) -> Characteristic:
-        """F as a roots.Characteristic (its parameter p is unused: pass None to ``at``)."""
-        return Characteristic(lambda w, p: self.log_and_dlog(w)[0], lambda w, p: self.log_and_dlog(w)[1],
-                              lambda w, p: self.log_and_dlog(w))
+        """F as a roots.Characteristic whose parameter is the count of cancelled indices (None:
+        the model's own)."""
+        return Characteristic(lambda w, p: self.log_and_dlog(w, p)[0], lambda w, p: self.log_and_dlog(w, p)[1],
+                              lambda w, p: self.log_and_dlog(w, p))

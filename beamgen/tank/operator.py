@@ -24,6 +24,7 @@ Blocks whose x-weight sin or cos of beta x0 vanishes to rounding for an index ar
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import cache
 from types import ModuleType
@@ -44,6 +45,10 @@ TIP = -0.5  # the basis' exponent at the tip (t = -1)
 # the 90-degree no-slip/traction-free corner's eigen-equation (beamgen.derive.corner, tested)
 CORNER = 1.5946116440568356 - 2
 LOG_NODES = 240  # Gauss-Jacobi nodes of the outer integral in log_integrals
+# The layer's thickness over the largest node spacing below which a mode is flagged: at the
+# default 64 points the paper's beam mode 1 has 3.7 and lies 0.06% from the FEM, mode 2 has 1.0
+# and lies 0.63% off (docs/coupled_model.md, studies/coupled_table1.py)
+LAYER_RESOLVED = 3.0
 SEPARABLE = 300.0  # Re(q) immersion/2 below this: exp(-q |y - s|) is summed as a product of factors
 
 Matrix = NDArray[np.complex128]
@@ -105,6 +110,14 @@ def wavenumbers(parameters: TankParameters, omega: complex, n: NDArray[np.float6
     return q, 1j / (2 * parameters.kinematic_viscosity * q)
 
 
+def layer_resolution(parameters: TankParameters, points: int, omega: complex) -> float:
+    """The Stokes layer's thickness sqrt(2 nu/|omega|) over the largest spacing of the
+    ``points`` quadrature nodes on the wetted segment: below LAYER_RESOLVED the kernel's
+    exp(-q |y - s|) varies faster than the nodes can follow, and the modes lose accuracy."""
+    spacing = float(np.max(np.diff(special.roots_jacobi(points, CORNER, TIP)[0]))) * parameters.immersion / 2
+    return math.sqrt(2 * parameters.kinematic_viscosity / abs(omega)) / spacing
+
+
 class Operator:
     """T(omega) and dT/domega for one set of parameters at one resolution."""
 
@@ -153,6 +166,15 @@ class Operator:
     def beam_frequencies(self) -> NDArray[np.float64]:
         """omega_k of the compliance's modal sum: the poles it puts in T."""
         return self._beam.omega_k
+
+    @property
+    def beam_shapes(self) -> Matrix:
+        """int phi_i psi_k over the wetted segment: (size, beam modes)."""
+        return self._beam_shapes
+
+    def layer_resolution(self, omega: complex) -> float:
+        """:func:`layer_resolution` at this operator's parameters and quadrature."""
+        return layer_resolution(self.parameters, self.resolution.points, omega)
 
     def smallest_singular_ratio(self, omega: complex) -> float:
         """sigma_min/sigma_max of T(omega): near rounding at a mode of the coupled model."""

@@ -20,10 +20,11 @@ from ..parameters import TankParameters
 from ..roots import Box, Characteristic, Search, accepted, batched_newton, find_roots, winding_number
 from .locate import estimates
 from .model import CoupledModel, tank_factor
-from .operator import Resolution
+from .operator import LAYER_RESOLVED, Operator, Resolution
 
 SINGULAR = 1e-9  # sigma_min/sigma_max of T below this: T is singular there, a mode
 POLISH = 4  # regions with up to this many zeros are polished from their moments (roots.find_roots)
+EXTRA = 4  # contour estimates taken beyond the count (_located)
 
 
 def pole_indices(parameters: TankParameters, box: Box, n_poles: int | None = None,
@@ -34,16 +35,32 @@ def pole_indices(parameters: TankParameters, box: Box, n_poles: int | None = Non
     lies at 20.27 1/s, below nu beta_3^2 = 22.12) and grows until those two hold none, up to
     ``last``. A given ``n_poles`` is taken as it is (a test leaves an index out on purpose)."""
     def count(n: int) -> int:
-        return winding_number(_tank_factor(parameters, n).at(None), box.vertices()).count
+        return winding_number(_tank_factor(parameters, n, off_axis(box)).at(None), box.vertices()).count
 
     grow = n_poles is None
     if n_poles is None:
-        n_poles = int(math.floor(parameters.tank_width / math.pi * math.sqrt(box.y1 / parameters.kinematic_viscosity)))
+        top = max(box.y1, 0.0)  # the tank's modes lie on the positive imaginary axis
+        n_poles = int(math.floor(parameters.tank_width / math.pi * math.sqrt(top / parameters.kinematic_viscosity)))
     beyond = ((n_poles + 1, count(n_poles + 1)), (n_poles + 2, count(n_poles + 2)))
     while grow and any(c for _, c in beyond) and n_poles < last:
         n_poles += 1
         beyond = (beyond[1], (n_poles + 2, count(n_poles + 2)))
     return n_poles, beyond
+
+
+@dataclass(frozen=True)
+class CoupledMode(Mode):
+    """A mode with the Stokes layer's resolution at it (Operator.layer_resolution)."""
+
+    layer_resolution: float = math.inf
+
+    @property
+    def layer_resolved(self) -> bool:
+        return self.layer_resolution >= LAYER_RESOLVED
+
+    def to_dict(self) -> dict:
+        return {**super().to_dict(), "layer_resolution": self.layer_resolution,
+                "layer_resolved": self.layer_resolved}
 
 
 @dataclass(frozen=True)
@@ -65,37 +82,57 @@ class Certificate:
 
 @dataclass(frozen=True)
 class Solution:
-    modes: list[Mode] = field(default_factory=list)  # Re omega >= 0 (the mirror images left out)
+    modes: list[CoupledMode] = field(default_factory=list)  # Re omega >= 0 (mirror images left out)
     certificate: Certificate | None = None
 
+    @property
+    def certificate_complete(self) -> bool:
+        return self.certificate is not None and self.certificate.complete
 
-def _tank_factor(parameters: TankParameters, n: int) -> Characteristic:
+
+def off_axis(box: Box) -> bool:
+    """The box does not meet the imaginary axis, where the tank's own modes and q's branch cut
+    lie: F may leave out exp(q H) there (beamgen.tank.model)."""
+    return box.x0 > 0 or box.x1 < 0
+
+
+def _tank_factor(parameters: TankParameters, n: int, cut: bool) -> Characteristic:
     def both(omega, p):
         omega = np.atleast_1d(np.asarray(omega, dtype=complex))
-        values = [tank_factor(parameters, w, [n]) for w in omega]
+        values = [tank_factor(parameters, w, [n], cut) for w in omega]
         return np.array([v[0][0] for v in values]), np.array([v[1][0] for v in values])
     return Characteristic(lambda w, p: both(w, p)[0], lambda w, p: both(w, p)[1], both)
 
 
 def _located(model: CoupledModel, member, box: Box) -> Search | None:
     """The box's zeros from its count and the contour estimates of beamgen.tank.locate, each
-    polished by Newton on F; None unless every one converges inside the box to a different
-    zero, so that the caller falls back on quadrisection."""
+    polished by Newton on F. EXTRA more estimates than zeros are taken (a zero just outside
+    the box, or near its edge, spoils some; in the paper's case a square of side 31.3 1/s with a
+    zero 0.15 above its top got two estimates on one zero and none on the lowest mode), and
+    the distinct converged ones inside are kept; None unless they are as many as counted, so
+    that the caller falls back on quadrisection."""
     winding = winding_number(member, box.vertices())
-    guesses = estimates(lambda z: model.operator.matrix(z)[0], box, winding.count)
+    if winding.count == 0:
+        return Search([], 0, [], winding.evaluations)
+    guesses = estimates(lambda z: model.operator.matrix(z)[0], box, winding.count + EXTRA)
     roots, converged = batched_newton(lambda z, rows: member.dlog_f(z), guesses, 1e-14, 1e-8, 40,
                                       floor=box.size, inside=lambda z: box.contains(z, 0.05 * box.size))
-    kept = accepted([complex(r) if ok else None for r, ok in zip(roots, converged)], box, winding.count)
+    distinct: list[complex] = []
+    for root in (complex(r) for r, ok in zip(roots, converged) if ok):
+        if box.contains(root) and all(abs(root - other) > 1e-8 * box.size for other in distinct):
+            distinct.append(root)
+    kept = accepted(distinct, box, winding.count)
     return None if kept is None else Search(kept, winding.count, [], winding.evaluations)
 
 
 def solve(parameters: TankParameters, box: Box, resolution: Resolution = Resolution(),
-          n_poles: int | None = None) -> Solution:
+          n_poles: int | None = None, operator: Operator | None = None) -> Solution:
     """Every mode of the coupled model in ``box``, sorted by |omega|, with the certificate.
     ``n_poles`` (default: :func:`pole_indices`) is exposed so that a test can leave an index's
-    tank modes uncancelled and see the certificate fail."""
+    tank modes uncancelled and see the certificate fail; ``operator``, T already built for
+    these parameters and resolution, saves building it again."""
     n_poles, beyond = pole_indices(parameters, box, n_poles, resolution.n_max)
-    model = CoupledModel(parameters, resolution, n_poles)
+    model = CoupledModel(parameters, resolution, n_poles, cut=off_axis(box), operator=operator)
     member = model.characteristic().at(None)
     search = _located(model, member, box) or find_roots(member, box, polish=POLISH)
     found, uncoupled = [], []
@@ -103,8 +140,66 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution = Resolut
         ratio = model.operator.smallest_singular_ratio(root)
         (found if ratio <= SINGULAR else uncoupled).append((root, ratio))
     # the modes come in pairs omega, -conj(omega): those with Re omega < 0 are mirror images
-    modes = [Mode(on_axes(root), None, ratio, "fluid" if root.real < root.imag else "beam")
+    modes = [CoupledMode(on_axes(root), None, ratio, "fluid" if root.real < root.imag else "beam",
+                         model.operator.layer_resolution(root))
              for root, ratio in found if root.real >= -AXIS * abs(root)]
     certificate = Certificate(search.counted, len(found), n_poles, beyond, tuple(r for r, _ in uncoupled),
                               len(search.unresolved))
     return Solution(sorted(modes, key=lambda m: abs(m.omega)), certificate)
+
+
+
+def first_reach(parameters: TankParameters, count: int) -> float:
+    """A reach that holds a few more than ``count`` modes: Weyl's law for the 2-D Stokes
+    operator, N(s) ~ area s/(4 pi nu) (s the decay rate), for count + 4 modes and a quarter more
+    (the lowest modes lie above the law: the paper's 4th at 20.9 1/s, where it puts the 7th)."""
+    p = parameters
+    return 1.25 * 4 * math.pi * p.kinematic_viscosity * (count + 4) / (p.tank_width * p.tank_depth)
+
+
+GROWTH = 1.5  # the reach grows by this factor until it holds the modes asked for
+ROUNDS = 8  # at most this many reaches are tried
+
+
+@dataclass(frozen=True)
+class Lowest:
+    """The lowest modes, and the boxes searched with their certificates: together they tile the
+    square -margin <= Re omega, Im omega <= reach."""
+
+    modes: list[CoupledMode]
+    boxes: list[Box]
+    certificates: list[Certificate]
+    reach: float
+
+    @property
+    def certificate_complete(self) -> bool:
+        return all(c.complete for c in self.certificates)
+
+
+def lowest(parameters: TankParameters, count: int, resolution: Resolution = Resolution(),
+           reach: float | None = None) -> Lowest:
+    """The ``count`` lowest modes by |omega|, none missing and in order. The square
+    -reach/100 <= Re omega, Im omega <= reach holds every mode with |omega| <= reach and
+    Re omega >= 0 (the others are their mirror images -conj(omega)), the origin (F has no zero
+    there, beamgen.tank.model) and a strip of the lower half plane, so that a growing root near
+    the real axis is counted, not excluded. Every mode of the square is found (:func:`solve`,
+    certified); when fewer than ``count`` lie within the reach, the reach grows by GROWTH and
+    only the two new strips (above and to the right) are searched. The reach starts at
+    :func:`first_reach`."""
+    reach = reach or first_reach(parameters, count)
+    margin = reach / 100
+    boxes, certificates, modes = [Box(-margin, reach, -margin, reach)], [], []
+    operator = Operator(parameters, resolution)
+    for _ in range(ROUNDS):
+        for box in boxes[len(certificates):]:
+            solution = solve(parameters, box, resolution, operator=operator)
+            certificates.append(solution.certificate)
+            modes += solution.modes
+        within = sorted((m for m in modes if abs(m.omega) <= reach), key=lambda m: abs(m.omega))
+        if len(within) >= count or not all(c.complete for c in certificates):
+            return Lowest(within[:count], boxes, certificates, reach)
+        wider = reach * GROWTH
+        boxes += [Box(-margin, wider, reach, wider), Box(reach, wider, -margin, reach)]
+        reach = wider
+    raise ArithmeticError(f"the {count} lowest modes: fewer lie within |omega| <= {reach / GROWTH:.4g} rad/s "
+                          f"after {ROUNDS} reaches")

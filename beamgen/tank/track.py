@@ -1,0 +1,75 @@
+"""Modes of the coupled tank model continued along one parameter (`beamgen sweep`).
+
+The continuation is the shared one (beamgen.continuation): a secant prediction, Newton on
+det T (the zeros of F that are modes), and a certificate per step and mode. The certificate
+is the argument principle on the step's disk (beamgen.roots.step_radii) for F with the
+indices cancelled that pole_indices finds for the disk's bounding square: it must hold exactly
+one zero of F, and the two indices after the cancelled ones no tank mode. Then no pole of T
+lies in the disk uncounted, and the root is the zero nearest the prediction: the track has not
+jumped to another branch.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..continuation import continue_roots, distinct, snap_to_axis
+from ..parameters import TankParameters
+from ..roots import Box, batched_newton, step_counts, step_radii, step_status
+from .model import CoupledModel
+from .operator import LAYER_RESOLVED, Resolution, layer_resolution
+from .solver import pole_indices
+
+
+def disk_counts(model: CoupledModel, guess: NDArray[np.complex128], root: NDArray[np.complex128]
+                ) -> NDArray[np.int64]:
+    """The step certificate of each root: zeros of F in its disk (beamgen.roots.step_radii),
+    with the indices cancelled that pole_indices finds for the disk's bounding square; 0 where
+    an index after those has a tank mode there (the count would not be F's zeros alone)."""
+    radii = step_radii(guess, root)
+    cancel = np.zeros(root.size, dtype=np.int64)
+    clear = np.ones(root.size, dtype=bool)
+    for j, (z, r) in enumerate(zip(root, radii)):
+        cancel[j], beyond = pole_indices(model.parameters, Box(z.real - r, z.real + r, z.imag - r, z.imag + r),
+                                         last=model.operator.resolution.n_max)
+        clear[j] = all(count == 0 for _, count in beyond)
+    counted = step_counts(None, None, guess, root, both=lambda z, rows: model.log_and_dlog(z, cancel[rows, None]))
+    return np.where(clear, counted, 0)
+
+
+def corrector(resolution: Resolution):
+    """The coupled model's step for beamgen.continuation: Newton on det T from the
+    predictions, then each converged root's :func:`disk_counts`."""
+    def correct(parameters: TankParameters, guess: NDArray[np.complex128]):
+        model = CoupledModel(parameters, resolution)
+        root, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], guess, 1e-13, 1e-8, 30)
+        root = snap_to_axis(root)
+        ok = distinct(root, ok, np.zeros(root.size, dtype=np.int64))
+        counted = np.zeros(root.size, dtype=np.int64)
+        mine = np.flatnonzero(ok)
+        if mine.size:
+            counted[mine] = disk_counts(model, guess[mine], root[mine])
+        return root, ok, counted
+    return correct
+
+
+def track(parameters: TankParameters, name: str, values, roots: NDArray[np.complex128],
+          resolution: Resolution = Resolution()) -> tuple[NDArray[np.complex128], NDArray[np.str_]]:
+    """``roots`` (modes at ``parameters``) continued along ``name`` = each of ``values``
+    (``values[0]`` the parameter's value in ``parameters``): the roots per value and mode (NaN
+    where a step failed) and each one's status: "ok" when certified, "layer-unresolved" when
+    certified where the Stokes layer is thinner than the quadrature resolves
+    (Operator.layer_resolution)."""
+    values = np.asarray(values, dtype=float)
+    omega, converged, counted = continue_roots(corrector(resolution), parameters, name, values,
+                                               np.asarray(roots, dtype=complex))
+    status = step_status(converged, counted).astype(object)
+    for i, value in enumerate(values):
+        here = replace(parameters, **{name: float(value)})
+        for j, w in enumerate(omega[i]):
+            if status[i, j] == "ok" and layer_resolution(here, resolution.points, w) < LAYER_RESOLVED:
+                status[i, j] = "layer-unresolved"
+    return omega, status.astype(str)

@@ -1,0 +1,88 @@
+"""The coupled tank model's searches beyond one box: the lowest modes of a growing square
+(beamgen.tank.solver.lowest), the tank factors near omega = 0 and off the axis, and the
+continuation of its modes (beamgen.tank.track), whose step certificate must catch a jump."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from beamgen.parameters import TankParameters
+from beamgen.roots import Box, winding_number
+from beamgen.tank import solver
+from beamgen.tank.model import CoupledModel
+from beamgen.tank.operator import Resolution
+from beamgen.tank.track import disk_counts, track
+
+PAPER = TankParameters()
+COARSE = Resolution(4, 16, 10)
+
+
+@pytest.mark.parametrize("n", [1, 5, 20, 60, 150])
+def test_tank_factor_has_no_zero_at_the_origin(n):
+    """det M_n has a double zero at omega = 0 (q = beta_n), which f_n divides out: a square of
+    half-side nu beta_n^2/2 around the origin (below index n's lowest tank mode, near 0.91
+    nu beta_n^2) holds no zero of f_n. With omega in place of omega^2 it would hold one."""
+    h = 0.5 * PAPER.kinematic_viscosity * (n * np.pi / PAPER.tank_width) ** 2
+    f = solver._tank_factor(PAPER, n, cut=False).at(None)
+    assert winding_number(f, Box(-h, h, -h, h).vertices()).count == 0
+
+
+def test_both_forms_of_the_tank_factors_count_the_same_off_the_axis():
+    """Off the imaginary axis F may leave out exp(q H): the box around the first beam mode holds
+    one zero either way."""
+    box = Box(150.0, 400.0, 5.0, 60.0)
+    counts = [winding_number(CoupledModel(PAPER, COARSE, 4, cut=cut).characteristic().at(None),
+                             box.vertices()).count for cut in (False, True)]
+    assert counts == [1, 1] and solver.off_axis(box) and not solver.off_axis(Box(-1.0, 1.0, 1.0, 2.0))
+
+
+def test_lowest_modes_grow_the_square_by_strips_until_enough_lie_within():
+    """From a reach of 10 1/s (one mode within) the square grows to 22.5 (three): five boxes,
+    every one certified, and the modes those of one search of the whole square."""
+    found = solver.lowest(PAPER, 3, COARSE, reach=10.0)
+    assert found.certificate_complete and found.reach == pytest.approx(22.5) and len(found.boxes) == 5
+    whole = solver.solve(PAPER, Box(-0.1, 22.5, -0.1, 22.5), COARSE)
+    assert [m.omega for m in found.modes] == pytest.approx([m.omega for m in whole.modes[:3]], rel=1e-9)
+    assert all(abs(m.omega) <= found.reach for m in found.modes)
+
+
+def test_lowest_stops_at_an_incomplete_box(monkeypatch):
+    """A box whose certificate fails ends the search: the result says so, and is not grown past."""
+    original = solver.solve
+
+    def lossy(*args, **kwargs):
+        solution = original(*args, **kwargs)
+        c = solution.certificate
+        return replace(solution, certificate=replace(c, found=c.found - 1) if c.found else c)
+
+    monkeypatch.setattr(solver, "solve", lossy)
+    found = solver.lowest(PAPER, 3, COARSE, reach=10.0)
+    assert not found.certificate_complete and len(found.boxes) == 1
+
+
+def test_the_step_certificate_catches_a_jump_to_the_neighbouring_mode():
+    """Two of the paper's modes lie 0.82 1/s apart (20.04j, 20.86j). A root reached from a
+    prediction near it counts 1 in its disk; the same root reached from a prediction near its
+    neighbour counts both."""
+    model = CoupledModel(PAPER, COARSE)
+    modes = solver.solve(PAPER, Box(-1.0, 1.0, 19.5, 21.5), COARSE).modes
+    a, b = (m.omega for m in modes)
+    near = disk_counts(model, np.array([a + 0.1 * (b - a)]), np.array([a]))
+    jumped = disk_counts(model, np.array([b + 0.1 * (a - b)]), np.array([a]))
+    assert near.tolist() == [1] and jumped[0] >= 2
+
+
+@pytest.mark.parametrize("points, status", [(16, "layer-unresolved"), (64, "ok")])
+def test_the_first_beam_mode_is_continued_in_viscosity_to_an_independent_solve(points, status):
+    """Every step certified, the end equal to a search of its own; at 16 points the Stokes
+    layer (3.7 node spacings at 64 points) is thinner than the nodes, and every point says so."""
+    resolution = Resolution(4, points, 10)
+    start = solver.solve(PAPER, Box(150.0, 400.0, 5.0, 60.0), resolution).modes
+    values = np.geomspace(0.1, 0.2, 4)
+    omega, found = track(PAPER, "viscosity", values, np.array([m.omega for m in start]), resolution)
+    assert (found == status).all()
+    end = solver.solve(replace(PAPER, viscosity=0.2), Box(150.0, 400.0, 5.0, 80.0), resolution).modes
+    assert len(end) == 1 and abs(omega[-1, 0] / end[0].omega - 1) < 1e-9
