@@ -4,8 +4,10 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
+
+import numpy as np
 
 from .parameters import ParameterError, StripParameters, TankParameters, parameter_class
 
@@ -190,6 +192,7 @@ def _integer(name: str, value, low: int, high: int, flag: str) -> None:
 
 def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | None = None,
           quadrature: int | None = None, n_max: int | None = None) -> Spectrum:
+    from .tank.accuracy import error_estimates, finer
     from .tank.operator import LAYER_RESOLVED, Resolution
     from .tank.solver import lowest
     from .tank.solver import solve as solve_tank
@@ -214,6 +217,8 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
         found = lowest(parameters, modes, resolution)
         modes, boxes, certificates = found.modes, found.boxes, found.certificates
         where = f"in the square {boxes[0].x0:.4g} <= Re, Im <= {found.reach:.4g} rad/s"
+    moved = error_estimates(parameters, resolution, np.array([m.omega for m in modes]))
+    modes = [replace(m, error_estimate=float(e)) for m, e in zip(modes, moved)]
     counted, located = sum(c.counted for c in certificates), sum(c.found for c in certificates)
     complete = all(c.complete for c in certificates)
     certificate = {
@@ -240,6 +245,12 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
                + (", the next two hold no tank mode)" if all(k == 0 for c in certificates for _, k in c.beyond)
                   else ", a later index holds tank modes it leaves uncancelled)")
                + ("" if complete else "; INCOMPLETE"))
+    if modes:
+        worst = int(np.argmax(moved))
+        refined = finer(resolution)
+        summary += (f"\ndiscretisation: the modes move by at most {moved[worst]:.1e} (mode {worst + 1}) at "
+                    f"{refined.size} functions, {refined.points} points and n <= {refined.n_max}"
+                    + ("" if np.isfinite(moved[worst]) else " (inf: no mode near it there; refine)"))
     thin = [i for i, m in enumerate(modes, start=1) if not m.layer_resolved]
     if thin:
         summary += (f"\nStokes layer under-resolved at modes {thin} (layer_resolution < {LAYER_RESOLVED:g}: expect "

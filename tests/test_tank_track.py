@@ -10,8 +10,9 @@ import numpy as np
 import pytest
 
 from beamgen.parameters import TankParameters
-from beamgen.roots import Box, winding_number
+from beamgen.roots import Box, batched_newton, winding_number
 from beamgen.tank import solver
+from beamgen.tank.accuracy import error_estimates
 from beamgen.tank.model import CoupledModel
 from beamgen.tank.operator import Resolution
 from beamgen.tank.track import disk_counts, track
@@ -86,3 +87,15 @@ def test_the_first_beam_mode_is_continued_in_viscosity_to_an_independent_solve(p
     assert (found == status).all()
     end = solver.solve(replace(PAPER, viscosity=0.2), Box(150.0, 400.0, 5.0, 80.0), resolution).modes
     assert len(end) == 1 and abs(omega[-1, 0] / end[0].omega - 1) < 1e-9
+
+
+def test_error_estimates_track_the_distance_to_a_much_finer_resolution():
+    """The estimate (the move at 2 more functions, 1.5x the points, 2x the indices) of the five
+    lowest modes at (6, 32, 25) lies within a factor 3 of each mode's move to (10, 96, 200)."""
+    resolution = Resolution(6, 32, 25)
+    roots = np.array([m.omega for m in solver.solve(PAPER, Box(-1.0, 1.0, 1.0, 26.0), resolution).modes])
+    estimates = error_estimates(PAPER, resolution, roots)
+    fine = CoupledModel(PAPER, Resolution(10, 96, 200))
+    moved, ok = batched_newton(lambda w, rows: fine.log_and_dlog(w)[1], roots, 1e-13, 1e-8, 30)
+    distance = np.abs(moved / roots - 1)
+    assert roots.size == 5 and ok.all() and np.all(estimates < 3 * distance) and np.all(distance < 3 * estimates)

@@ -50,17 +50,20 @@ def pole_indices(parameters: TankParameters, box: Box, n_poles: int | None = Non
 
 @dataclass(frozen=True)
 class CoupledMode(Mode):
-    """A mode with the Stokes layer's resolution at it (Operator.layer_resolution)."""
+    """A mode with the Stokes layer's resolution at it (Operator.layer_resolution) and, once
+    estimated, how far it moves at a finer resolution (beamgen.tank.accuracy)."""
 
     layer_resolution: float = math.inf
+    error_estimate: float = math.nan  # beamgen.tank.accuracy; nan: not estimated
 
     @property
     def layer_resolved(self) -> bool:
         return self.layer_resolution >= LAYER_RESOLVED
 
     def to_dict(self) -> dict:
+        estimate = self.error_estimate if math.isfinite(self.error_estimate) else None
         return {**super().to_dict(), "layer_resolution": self.layer_resolution,
-                "layer_resolved": self.layer_resolved}
+                "layer_resolved": self.layer_resolved, "error_estimate": estimate}
 
 
 @dataclass(frozen=True)
