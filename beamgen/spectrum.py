@@ -192,8 +192,8 @@ def _integer(name: str, value, low: int, high: int, flag: str) -> None:
 
 def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | None = None,
           quadrature: int | None = None, n_max: int | None = None) -> Spectrum:
-    from .tank.accuracy import error_estimates, finer
-    from .tank.operator import LAYER_RESOLVED, Resolution
+    from .tank.accuracy import error_estimates
+    from .tank.operator import Resolution
     from .tank.solver import lowest
     from .tank.solver import solve as solve_tank
 
@@ -211,53 +211,68 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
         if solution.certificate.counted == 0:
             raise ParameterError(f"contour {contour.x0:g}:{contour.x1:g}:{contour.y0:g}:{contour.y1:g}: the argument "
                                  f"principle counts no modes there; widen it")
-        modes, boxes, certificates = solution.modes, [contour], [solution.certificate]
+        found, boxes, certificates = solution.modes, [contour], [solution.certificate]
         where = "in the contour"
     else:
-        found = lowest(parameters, modes, resolution)
-        modes, boxes, certificates = found.modes, found.boxes, found.certificates
-        where = f"in the square {boxes[0].x0:.4g} <= Re, Im <= {found.reach:.4g} rad/s"
-    moved = error_estimates(parameters, resolution, np.array([m.omega for m in modes]))
-    modes = [replace(m, error_estimate=float(e)) for m, e in zip(modes, moved)]
-    counted, located = sum(c.counted for c in certificates), sum(c.found for c in certificates)
-    complete = all(c.complete for c in certificates)
-    certificate = {
-        "contour": {"shape": "rectangle" if contour is not None else "square holding |omega| <= its side",
-                    "re_min": min(b.x0 for b in boxes), "re_max": max(b.x1 for b in boxes),
+        lowest_modes = lowest(parameters, modes, resolution)
+        found, boxes, certificates = lowest_modes.modes, lowest_modes.boxes, lowest_modes.certificates
+        where = f"in the square {boxes[0].x0:.4g} <= Re, Im <= {lowest_modes.reach:.4g} rad/s"
+    moved = error_estimates(parameters, resolution, np.array([m.omega for m in found]))
+    found = [replace(m, error_estimate=float(e)) for m, e in zip(found, moved)]
+    certificate = _coupled_certificate(boxes, certificates, "rectangle" if contour is not None
+                                       else "square holding |omega| <= its side")
+    return Spectrum("tank", parameters, found, certificate,
+                    _coupled_summary(certificate, certificates, where, found, resolution),
+                    {"basis": resolution.size, "quadrature": resolution.points, "n_max": resolution.n_max},
+                    certificates)
+
+
+def _coupled_certificate(boxes: list, certificates: list, shape: str) -> dict:
+    """The coupled model's certificate in the JSON contract: the region's bounds, the totals,
+    and each box searched with its count, the indices whose beam-less tank modes F cancels
+    there, the next two with their tank modes in the box (0 certifies), and the zeros of F
+    that are tank modes the beam does not feel."""
+    return {
+        "contour": {"shape": shape, "re_min": min(b.x0 for b in boxes), "re_max": max(b.x1 for b in boxes),
                     "im_min": min(b.y0 for b in boxes), "im_max": max(b.y1 for b in boxes)},
-        "counted": counted,
-        "found": located,
-        "complete": complete,
-        # each box searched: its count, the indices whose beam-less tank modes F cancels there,
-        # the next two with their tank modes in the box (0 certifies), and zeros of F that are
-        # tank modes the beam does not feel
+        "counted": sum(c.counted for c in certificates),
+        "found": sum(c.found for c in certificates),
+        "complete": all(c.complete for c in certificates),
         "boxes": [{"re_min": b.x0, "re_max": b.x1, "im_min": b.y0, "im_max": b.y1, "counted": c.counted,
                    "found": c.found, "cancelled_indices": c.n_poles,
                    "beyond": [{"n": n, "tank_modes": k} for n, k in c.beyond],
                    "uncoupled": [{"omega_re": w.real, "omega_im": w.imag} for w in c.uncoupled],
                    "unresolved": c.unresolved, "complete": c.complete} for b, c in zip(boxes, certificates)],
     }
+
+
+def _coupled_summary(certificate: dict, certificates: list, where: str, modes: list, resolution) -> str:
+    """The certificate in words, then the largest error estimate and the modes whose Stokes
+    layer the quadrature does not resolve."""
+    from .tank.accuracy import finer
+    from .tank.operator import LAYER_RESOLVED
+
     uncoupled = sum(len(c.uncoupled) for c in certificates)
-    summary = (f"certificate: argument principle counted {counted} zeros of F, found {located} modes"
+    clear = all(k == 0 for c in certificates for _, k in c.beyond)
+    summary = (f"certificate: argument principle counted {certificate['counted']} zeros of F, found "
+               f"{certificate['found']} modes"
                + (f" and {uncoupled} tank modes the beam does not feel" if uncoupled else "")
-               + f" {where} ({len(boxes)} box{'es' if len(boxes) > 1 else ''}, indices up to "
+               + f" {where} ({len(certificates)} box{'es' if len(certificates) > 1 else ''}, indices up to "
                + f"{max(c.n_poles for c in certificates)} cancelled"
-               + (", the next two hold no tank mode)" if all(k == 0 for c in certificates for _, k in c.beyond)
-                  else ", a later index holds tank modes it leaves uncancelled)")
-               + ("" if complete else "; INCOMPLETE"))
+               + (", the next two hold no tank mode)" if clear else ", a later index holds tank modes it leaves "
+                  "uncancelled)")
+               + ("" if certificate["complete"] else "; INCOMPLETE"))
     if modes:
-        worst = int(np.argmax(moved))
-        refined = finer(resolution)
-        summary += (f"\ndiscretisation: the modes move by at most {moved[worst]:.1e} (mode {worst + 1}) at "
+        worst = max(range(len(modes)), key=lambda i: modes[i].error_estimate)
+        refined, largest = finer(resolution), modes[worst].error_estimate
+        summary += (f"\ndiscretisation: the modes move by at most {largest:.1e} (mode {worst + 1}) at "
                     f"{refined.size} functions, {refined.points} points and n <= {refined.n_max}"
-                    + ("" if np.isfinite(moved[worst]) else " (inf: no mode near it there; refine)"))
+                    + ("" if math.isfinite(largest) else " (inf: no mode near it there; refine)"))
     thin = [i for i, m in enumerate(modes, start=1) if not m.layer_resolved]
     if thin:
         summary += (f"\nStokes layer under-resolved at modes {thin} (layer_resolution < {LAYER_RESOLVED:g}: expect "
                     f"errors above 1e-3; raise --quadrature)")
-    return Spectrum("tank", parameters, modes, certificate, summary,
-                    {"basis": resolution.size, "quadrature": resolution.points, "n_max": resolution.n_max},
-                    certificates)
+    return summary
 
 
 def _fem(parameters: TankParameters, modes: int, resolution: int | None = None, target: complex = 0j,
