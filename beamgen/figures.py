@@ -14,6 +14,7 @@ from .paper.continuation import track, write_csv
 from .paper.shapes import mode_shape
 from .paper.solver import solve
 from .parameters import UNITS, TankParameters
+from .table import LAYER_UNRESOLVED, VALUED
 
 
 def _pyplot():
@@ -56,12 +57,14 @@ def sweep_figure(rows: list[dict], names: list[str], path: Path, title: str) -> 
     (Hz) and Q of the oscillating points (Q where they decay), the decay rate Im omega (1/s)
     of the purely damped ones (omega = j s), one panel each; line style by mode, colour by the
     other varied parameters (a labelled colour scale for one, numbered combinations for
-    several). Failed points are left out."""
+    several). Failed points are left out; certified points that the coupled model marks
+    ``layer-unresolved`` (its Stokes layer thinner than the quadrature) are drawn as faint
+    crosses, off the lines."""
     plt = _pyplot()
     from matplotlib import cm, colors
 
     inner, outer = names[-1], names[:-1]
-    good = [r for r in rows if r["status"] == "ok"]
+    good = [r for r in rows if r["status"] in VALUED]
     panels = sweep_panels(good)
     combinations = sorted({tuple(r[n] for n in outer) for r in rows})
     if len(outer) == 1:
@@ -83,9 +86,14 @@ def sweep_figure(rows: list[dict], names: list[str], path: Path, title: str) -> 
         for combination in combinations:
             for mode in modes:
                 mine = [r for r in chosen if r["mode"] == mode and tuple(r[n] for n in outer) == combination]
-                if mine:
-                    ax.plot([r[inner] for r in mine], [r[column] for r in mine], styles[(mode - 1) % 4],
+                sure = [r for r in mine if r["status"] == "ok"]
+                faint = [r for r in mine if r["status"] == LAYER_UNRESOLVED]
+                if sure:
+                    ax.plot([r[inner] for r in sure], [r[column] for r in sure], styles[(mode - 1) % 4],
                             color=colour_of[combination], lw=1.2)
+                if faint:
+                    ax.plot([r[inner] for r in faint], [r[column] for r in faint], "x", ms=3, alpha=0.4,
+                            color=colour_of[combination])
         ax.set_ylabel(label, fontsize=8)
         if logarithmic:
             ax.set_xscale("log")
@@ -93,6 +101,9 @@ def sweep_figure(rows: list[dict], names: list[str], path: Path, title: str) -> 
             ax.set_yscale("log")
     axes[-1, 0].set_xlabel(_axis_label(inner))
     handles = [plt.Line2D([], [], color="k", ls=styles[(m - 1) % 4], label=f"mode {m}") for m in modes]
+    if any(r["status"] == LAYER_UNRESOLVED for r in good):
+        handles.append(plt.Line2D([], [], color="k", ls="", marker="x", ms=3, alpha=0.4,
+                                  label="Stokes layer unresolved"))
     axes[0, 0].legend(handles=handles, fontsize=7)
     if outer:
         bar = fig.colorbar(cm.ScalarMappable(norm=norm, cmap="viridis"), ax=axes[:, 0].tolist())

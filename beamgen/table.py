@@ -3,7 +3,7 @@
 A row is one parameter point and one mode: the varied parameters, ``mode`` (its order, from
 1), the model's own columns (the tank model's ``n``), ``omega_re``, ``omega_im`` (rad/s),
 ``frequency_hz`` = Re(omega)/2 pi, ``quality_factor`` = Re(omega)/(2 Im(omega)) and
-``status``; omega's columns are NaN (an empty CSV cell) where the status is not ``ok``.
+``status``; omega's columns are NaN (an empty CSV cell) where the status is not one of VALUED.
 """
 
 from __future__ import annotations
@@ -18,6 +18,11 @@ from numpy.typing import NDArray
 
 from .parameters import ParameterError
 
+# A certified point of the coupled tank model whose Stokes layer the quadrature does not
+# resolve (beamgen.tank.track): its root is kept, marked.
+LAYER_UNRESOLVED = "layer-unresolved"
+VALUED = ("ok", LAYER_UNRESOLVED)  # the statuses whose rows carry their omega
+
 
 def mode_rows(point: Mapping[str, float], name: str, values: Sequence[float], omegas: NDArray[np.complex128],
               status: NDArray[np.str_], extra: Mapping[str, Sequence] | None = None) -> list[dict]:
@@ -27,7 +32,7 @@ def mode_rows(point: Mapping[str, float], name: str, values: Sequence[float], om
     for i, value in enumerate(values):
         for k in range(omegas.shape[1]):
             w = omegas[i, k]
-            good = status[i, k] == "ok"
+            good = status[i, k] in VALUED
             rows.append({**point, name: float(value), "mode": k + 1,
                          **{column: per_mode[k] for column, per_mode in (extra or {}).items()},
                          "omega_re": w.real if good else math.nan, "omega_im": w.imag if good else math.nan,
@@ -57,4 +62,4 @@ def write_table(rows: list[dict], path: Path) -> None:
                           (f"{r[c]:.10g}" if isinstance(r[c], float) else r[c]) for c in columns])
 
 
-__all__ = ["mode_rows", "write_table"]
+__all__ = ["LAYER_UNRESOLVED", "VALUED", "mode_rows", "write_table"]

@@ -70,3 +70,22 @@ def test_sweep_plot_through_the_cli(tmp_path, capsys):
     code = main(["sweep", "--model", "strip", "--vary", "viscosity=0.01:1:2:log", "--vary", "immersion=0.01:0.02:3",
                  "--modes", "1", "--plot", str(path), "--quiet"])
     assert code == 0 and path.stat().st_size > 10_000
+
+
+def test_sweep_figure_draws_flagged_points_apart(tmp_path, monkeypatch):
+    """A coupled-model point certified but `layer-unresolved` is drawn as a faint cross, off its
+    mode's line; a failed point is not drawn at all."""
+    import matplotlib.pyplot as plt
+
+    from beamgen.figures import sweep_figure
+    from beamgen.table import LAYER_UNRESOLVED
+
+    rows = [{**_row(260.0 + 20.0j * k), "viscosity": 0.1 * k, "status": status}
+            for k, status in ((1, "ok"), (2, "ok"), (3, LAYER_UNRESOLVED), (4, "failed: no"))]
+    drawn = []
+    monkeypatch.setattr(plt, "close", drawn.append)
+    sweep_figure(rows, ["viscosity"], tmp_path / "flagged.png", "test")
+    lines = drawn[0].axes[0].get_lines()
+    crosses = [line for line in lines if line.get_marker() == "x" and len(line.get_xdata())]
+    assert [list(line.get_xdata()) for line in lines if line.get_marker() != "x"] == [[0.1, 0.2]]
+    assert [list(line.get_xdata()) for line in crosses] == [[pytest.approx(0.3)]]

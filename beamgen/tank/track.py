@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 from ..continuation import continue_roots, distinct, snap_to_axis
 from ..parameters import TankParameters
 from ..roots import Box, batched_newton, step_counts, step_radii, step_status
+from ..table import LAYER_UNRESOLVED
 from .model import CoupledModel
 from .operator import LAYER_RESOLVED, Resolution, layer_resolution
 from .solver import pole_indices
@@ -71,5 +72,5 @@ def track(parameters: TankParameters, name: str, values, roots: NDArray[np.compl
         here = replace(parameters, **{name: float(value)})
         for j, w in enumerate(omega[i]):
             if status[i, j] == "ok" and layer_resolution(here, resolution.points, w) < LAYER_RESOLVED:
-                status[i, j] = "layer-unresolved"
+                status[i, j] = LAYER_UNRESOLVED
     return omega, status.astype(str)
