@@ -75,7 +75,7 @@ class CoupledModel:
         """log F and F'/F at each omega; ``n_poles`` (broadcast against omega) replaces the
         model's count of cancelled indices point by point."""
         omega = np.asarray(omega, dtype=complex)
-        cut = np.broadcast_to(self.n_poles if n_poles is None else np.asarray(n_poles, dtype=int), omega.shape)
+        cancelled = np.broadcast_to(self.n_poles if n_poles is None else np.asarray(n_poles, dtype=int), omega.shape)
         logs, dlogs = np.empty(omega.shape, dtype=complex), np.empty(omega.shape, dtype=complex)
         for i, w in np.ndenumerate(omega):
             T, dT = self.operator.matrix(w)
@@ -84,8 +84,8 @@ class CoupledModel:
             beam = 1 - w**2 / self._omega_k**2
             log += np.log(sign) + np.sum(np.log(beam))
             dlog += np.sum(-2 * w / self._omega_k**2 / beam)
-            if cut[i]:
-                tank_log, tank_dlog = self.tank_factor(w, np.arange(1, cut[i] + 1))
+            if cancelled[i]:
+                tank_log, tank_dlog = self.tank_factor(w, np.arange(1, cancelled[i] + 1))
                 log, dlog = log + tank_log.sum(), dlog + tank_dlog.sum()
             logs[i], dlogs[i] = log, dlog
         return logs, dlogs

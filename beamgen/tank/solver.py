@@ -151,7 +151,6 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution = Resolut
     return Solution(sorted(modes, key=lambda m: abs(m.omega)), certificate)
 
 
-
 def first_reach(parameters: TankParameters, count: int) -> float:
     """A reach that holds a few more than ``count`` modes: Weyl's law for the 2-D Stokes
     operator, N(s) ~ area s/(4 pi nu) (s the decay rate), for count + 4 modes and a quarter more
