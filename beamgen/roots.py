@@ -200,6 +200,11 @@ def _winding(vertices: list[complex], path: Array, logs: Array, dlogs: Array, ph
 
 RowFunction = Callable[[Array, NDArray[np.intp]], tuple[Array, Array]]
 
+# A step of the sampled path this much shorter than the perimeter that is still unresolved
+# stops the bisection: the path passes through a zero (or a pole), and bisecting towards it
+# would add a point or two per round without end (some 1e5 rounds to reach max_points).
+SHORTEST_STEP = 1e-12
+
 
 def winding_numbers(evaluate: RowFunction, polygons: list[list[complex]], per_edge: int = 16,
                     max_points: int = 200_000) -> list[Winding | ContourError]:
@@ -214,6 +219,7 @@ def winding_numbers(evaluate: RowFunction, polygons: list[list[complex]], per_ed
     cuts = np.cumsum([path.size for path in paths])[:-1]
     logs, dlogs = np.split(logs_all, cuts), np.split(dlogs_all, cuts)
     evaluations = [path.size for path in paths]
+    perimeters = [float(np.abs(np.diff(path)).sum()) for path in paths]
     results: list[Winding | ContourError | None] = [None] * len(polygons)
     while True:
         pending: list[tuple[int, NDArray[np.bool_]]] = []
@@ -223,10 +229,11 @@ def winding_numbers(evaluate: RowFunction, polygons: list[list[complex]], per_ed
             if not (np.isfinite(logs[i]).all() and np.isfinite(dlogs[i]).all()):
                 results[i] = ContourError("f or f'/f is not finite on the contour")
                 continue
-            phase, bad = _phase_steps(np.diff(path), logs[i], dlogs[i])
+            step = np.diff(path)
+            phase, bad = _phase_steps(step, logs[i], dlogs[i])
             if not bad.any():
                 results[i] = _winding(polygons[i], path, logs[i], dlogs[i], phase, evaluations[i])
-            elif path.size + bad.sum() > max_points:
+            elif path.size + bad.sum() > max_points or np.abs(step[bad]).min() < SHORTEST_STEP * perimeters[i]:
                 results[i] = ContourError("contour not resolved: a zero may lie on it")
             else:
                 pending.append((i, bad))
@@ -353,8 +360,20 @@ def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, d
         result.roots += sub.roots
         result.unresolved += sub.unresolved
         result.evaluations += sub.evaluations
-    # the parent's count is the certificate; children only locate
+    # The parent's count is the certificate; children only locate. Distinct zeros that
+    # outnumber it prove it missed turns of the phase between two samples (two zeros close to
+    # one step of the path): it is counted again from denser samples (RECOUNT_PER_EDGE).
+    for per_edge in RECOUNT_PER_EDGE:
+        if result.found <= result.counted:
+            break
+        winding = winding_number(function, box.vertices(), per_edge)
+        result.evaluations += winding.evaluations
+        result.counted = winding.count
     return result
+
+
+# Samples per edge of the recounts of find_roots (the first count takes 16).
+RECOUNT_PER_EDGE = (64, 256)
 
 
 def accepted(roots: list[complex | None], box: Box, count: int) -> list[complex] | None:

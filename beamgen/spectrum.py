@@ -164,6 +164,11 @@ def _paper(parameters: TankParameters, modes: int, n_max: int | None = None, con
         raise ParameterError(f"n_max must be an integer >= 1, got {n_max!r}")
     if contour is not None:
         box = contour
+        s0 = solver.excluded_corner(parameters)
+        if parameters.immersion > 0 and box.x0 < s0 and box.x1 > -s0 and box.y0 < s0 and box.y1 > -s0:
+            raise ParameterError(f"contour {box.x0:g}:{box.x1:g}:{box.y0:g}:{box.y1:g} reaches into the excluded "
+                                 f"corner |Re|, |Im| < {s0:.3g} rad/s around 0, where the paper model's "
+                                 "determinant is not evaluated reliably; keep the contour outside it")
         reach = max(abs(box.x0), abs(box.x1), abs(box.y0), abs(box.y1))
         found = solver.search(parameters, reach, n_max, boxes=[box])
         if found.counted == 0:

@@ -166,6 +166,21 @@ def test_fem_incomplete_count_exits_1(capsys, monkeypatch):
     assert err.strip().startswith("beamgen: incomplete: counted")
 
 
+def test_paper_count_that_the_roots_do_not_match_exits_1(capsys, monkeypatch):
+    """A paper-model search whose root finder loses a root (here a find_roots that drops the
+    last one) prints what it found, and exits 1 with one line: counted is not found."""
+    from dataclasses import replace
+
+    from beamgen.paper import solver
+
+    real = solver.find_roots
+    monkeypatch.setattr(solver, "find_roots", lambda f, box: replace(r := real(f, box), roots=r.roots[:-1]))
+    code, out, err = run(capsys, "solve", "--model", "paper", "--contour=-0.1:60:2:60", "--n-max", "1", "--json")
+    cert = json.loads(out)["certificate"]
+    assert code == 1 and cert["counted"] == cert["found"] + 1 >= 2
+    assert err.strip().startswith("beamgen: incomplete: counted")
+
+
 def test_fem_target_finds_the_beam_mode(capsys):
     """--target near the in-vacuo 633 rad/s: the first beam-dominated mode, strongly lowered
     by the fluid's added mass."""
@@ -258,6 +273,7 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--contour", "1:2:x:4"], "contour"),
     (["solve", "--contour", "5:1:0:4"], "contour"),
     (["solve", "--model", "paper", "--contour", "200:300:0.5:3", "--n-max", "2"], "no roots"),
+    (["solve", "--model", "paper", "--contour=-1:3:-1:30"], "excluded corner"),
     (["solve", "--contour", "1000:1100:0.5:3", *COARSE], "no modes"),
     (["solve", "--model", "paper", "--basis", "4"], "basis"),
     (["solve", "--basis", "1"], "basis"),

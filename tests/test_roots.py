@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from beamgen.roots import Box, ContourError, circle_counts, find_roots, winding_number
+from beamgen.roots import Box, ContourError, circle_counts, find_roots, winding_number, winding_numbers
 
 
 class Polynomial:
@@ -38,6 +38,17 @@ def test_simple_roots_are_found_and_counted():
     assert result.counted == 4 and result.found == 4 and not result.unresolved
     for r in roots[:4]:
         assert min(abs(np.array(result.roots) - r)) < 1e-12
+
+
+def test_a_pair_of_zeros_that_one_step_hides_is_recounted():
+    """Two zeros 0.01 inside a long edge, between two of its first samples: the phase turns
+    by 2 pi over that step and the first count misses them both. The zeros found outnumber
+    it, and the recount from denser samples makes the certificate whole."""
+    f, box = Polynomial([10.2j, 10.9j, 30j]), Box(-0.01, 1.0, 0.0, 48.0)
+    assert winding_number(f, box.vertices()).count == 2  # the miss that the recount repairs
+    result = find_roots(f, box)
+    assert result.counted == result.found == 3
+    assert np.allclose(sorted(result.roots, key=lambda z: z.imag), [10.2j, 10.9j, 30j], rtol=0, atol=1e-12)
 
 
 def test_multiplicity_is_counted():
@@ -78,6 +89,17 @@ def test_a_double_zero_is_not_taken_for_two_when_polishing():
 def test_zero_on_the_contour_is_refused():
     with pytest.raises(ContourError):
         winding_number(Polynomial([1.0 + 0j]), Box(0, 1, -1, 1).vertices())
+
+
+def test_a_zero_on_an_edge_stops_the_bisection_early():
+    """A zero on an edge to float precision, never hit by a sample: the bisection closes in
+    on it until a step is SHORTEST_STEP of the perimeter. Without that stop it added a point
+    per round towards max_points (the paper model's --contour 0:60:2:60 took minutes)."""
+    f = Polynomial([1e-20 + 1j / 3])  # 1e-20 off the edge: never a sample, f finite on it
+    calls = []
+    refused = winding_numbers(lambda z, rows: (calls.append(z.size), (f.log_f(z), f.dlog_f(z)))[1],
+                              [Box(0, 1, -1, 1).vertices()])[0]
+    assert isinstance(refused, ContourError) and sum(calls) < 1000 and len(calls) < 60
 
 
 def test_circle_counts_match_the_known_zeros():
