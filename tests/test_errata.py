@@ -86,11 +86,16 @@ def test_load_units_need_a_width():
 
 def test_beam_at_centre_odd_n_has_no_fluid_load():
     """Erratum (x0 = L/2): cos(beta x0) = 0 for odd n, so the load (31) vanishes and M of (F.1)
-    is exactly the in-vacuo cantilever for every odd n."""
+    is exactly the in-vacuo cantilever for every odd n. For odd n SymPy's own evaluation of
+    cos(n pi/2) makes the load the number 0; for n = 2 it is not zero at a random point."""
     load = tank.beam().load.subs(s.position, s.tank_width / 2).subs(s.beta, s.DERIVED[s.beta])
     for n in (1, 3, 5):
-        assert sp.simplify(load.subs(s.n, n)) == 0
-    assert sp.simplify(load.subs(s.n, 2)) != 0
+        assert load.subs(s.n, n) == 0
+    point = random_point(0)
+    point[s.position], point[s.n], point[s.y] = point[s.tank_width] / 2, 2, point[s.tank_depth] * 0.9
+    point[s.Phi_] = mpmath.mpf("0.7")  # Phi (25), an unknown of the system here
+    point[s.beta] = evaluate(s.DERIVED[s.beta], point)
+    assert abs(evaluate(load.subs(s.n, 2), point)) > 1e-6
 
 
 def test_beam_at_centre_even_n_divides_by_zero_in_38_but_M9_is_finite():

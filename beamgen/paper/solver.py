@@ -127,10 +127,11 @@ def _quasi_static_somewhere(model: TankModel, box: Box, n: int) -> bool:
 
 
 def search_box(parameters: TankParameters, box: Box, n: int | None,
-               model: TankModel | None = None) -> tuple[list[Mode], int, int]:
+               model: TankModel | None = None, verify: bool = True) -> tuple[list[Mode], int, int]:
     """Every root of D(.; n) in ``box`` (user-given contour): modes with Re >= 0, counted, found.
     A box with quasi-static points that a screening count finds empty (:func:`screen`) is
-    settled by that count."""
+    settled by that count. ``verify=False`` leaves each residual NaN, for a caller that
+    verifies only the modes it keeps (:func:`solve`)."""
     model = model or TankModel(parameters)
     if n is not None and _quasi_static_somewhere(model, box, n) and not screen(parameters, [box], [n]):
         return [], 0, 0
@@ -149,7 +150,7 @@ def search_box(parameters: TankParameters, box: Box, n: int | None,
         if root.real < -AXIS * abs(root):
             continue  # mirror image -conj(omega) of a root with Re > 0
         root = on_axes(root)
-        modes.append(Mode(root, n, tank_residual(parameters, root, n)))
+        modes.append(Mode(root, n, tank_residual(parameters, root, n) if verify else math.nan))
     return modes, result.counted, result.found
 
 
@@ -209,16 +210,16 @@ def unloaded_copies(parameters: TankParameters, n: int, modes: list[Mode]) -> in
 
 
 def search_index(parameters: TankParameters, boxes: list[Box], n: int | None, model: TankModel,
-                 known: list[Mode] = ()) -> tuple[list[Mode], int, int, int]:
+                 known: list[Mode] = (), verify: bool = True) -> tuple[list[Mode], int, int, int]:
     """search_box over each box for index n: the modes, counted, found, and how many of
     the counted are not unloaded in-vacuo copies (unloaded_copies). A root that two
     adjacent boxes both hold (on their shared edge, each box moved out by search_box) is
     one root: it is kept once and taken once off both counts; ``known``: roots of index n
-    found before in an adjacent region, checked the same way."""
+    found before in an adjacent region, checked the same way. ``verify`` as in search_box."""
     modes: list[Mode] = []
     counted = found = held = 0
     for box in boxes:
-        box_modes, box_counted, box_found = search_box(parameters, box, n, model)
+        box_modes, box_counted, box_found = search_box(parameters, box, n, model, verify)
         twice = [m for m in box_modes if any(_same_root(m, k) for k in [*known, *modes])]
         box_modes = [m for m in box_modes if m not in twice]
         modes += box_modes
@@ -233,14 +234,15 @@ def _same_root(a: Mode, b: Mode) -> bool:
 
 
 def search(parameters: TankParameters, radius: float, n_max: int | None = None,
-           boxes: list[Box] | None = None, tail: bool = True, previous: Spectrum | None = None) -> Spectrum:
+           boxes: list[Box] | None = None, tail: bool = True, previous: Spectrum | None = None,
+           verify: bool = True) -> Spectrum:
     """All roots with Re(omega) >= 0 in the search region of ``radius`` (rad/s), for
     n = 1..n_max; without ``n_max``, for n = 1..default_n_max and then on until
     EMPTY_INDICES_TO_STOP consecutive indices hold no root, and then (``tail``) the indices
     beyond, by :func:`search_tail`. ``boxes``: a region of the caller's in place of the
     default one, ``radius`` then its reach max |omega|. ``previous``: the search of a
     smaller radius (default region, no tail), whose indices are then searched only in the
-    growth_boxes between the two radii, its roots and counts kept."""
+    growth_boxes between the two radii, its roots and counts kept. ``verify`` as in search_box."""
     model = TankModel(parameters)
     boxes = boxes or region_boxes(parameters, radius)
     grown = growth_boxes(parameters, previous.radius, radius) if previous else boxes
@@ -254,7 +256,7 @@ def search(parameters: TankParameters, radius: float, n_max: int | None = None,
         nonlocal counted, found
         old = index < len(held)
         index_modes, index_counted, index_found, index_held = search_index(
-            parameters, grown if old else boxes, n, model, [m for m in modes if m.n == n] if old else [])
+            parameters, grown if old else boxes, n, model, [m for m in modes if m.n == n] if old else [], verify)
         modes.extend(index_modes)
         counted += index_counted
         found += index_found
@@ -275,17 +277,17 @@ def search(parameters: TankParameters, radius: float, n_max: int | None = None,
             empty = 0 if one(last, last - 1) else empty + 1
     modes.sort(key=lambda m: abs(m.omega))
     spectrum = Spectrum(parameters, modes, radius, last, counted, found, n_max is not None, held=tuple(held))
-    return search_tail(spectrum, boxes) if tail else spectrum
+    return search_tail(spectrum, boxes, verify) if tail else spectrum
 
 
-def search_tail(spectrum: Spectrum, boxes: list[Box] | None = None) -> Spectrum:
+def search_tail(spectrum: Spectrum, boxes: list[Box] | None = None, verify: bool = True) -> Spectrum:
     """``spectrum`` with the indices beyond its n_max accounted for: every loaded index up
     to index_range.tail_end and the near-node indices from there to ten times it counted in one batch
     (:func:`screen`), and each whose count is not zero searched in full. Its roots and
     counts join the spectrum's. The unloaded indices are not counted: beyond the range their
     surface root is below half the excluded corner (default_n_max) and their other roots in
     the region are the in-vacuo copies (unloaded_copies). Not for a given n_max (searched as
-    given) or in vacuo."""
+    given) or in vacuo. ``verify`` as in search_box."""
     p = spectrum.parameters
     if p.immersion == 0 or spectrum.n_max_given:
         return spectrum
@@ -298,7 +300,7 @@ def search_tail(spectrum: Spectrum, boxes: list[Box] | None = None) -> Spectrum:
     modes, counted, found = list(spectrum.modes), spectrum.counted, spectrum.found
     model = TankModel(p)
     for n in flagged:
-        index_modes, index_counted, index_found, _ = search_index(p, boxes, n, model)
+        index_modes, index_counted, index_found, _ = search_index(p, boxes, n, model, verify=verify)
         modes += index_modes
         counted += index_counted
         found += index_found
@@ -323,14 +325,15 @@ def solve(parameters: TankParameters, modes: int = 24, n_max: int | None = None,
         R = max(R, 2 * excluded_corner(parameters))  # the doubling's first region holds more than the corner
     spectrum = None
     while True:
-        spectrum = search(parameters, R, n_max, tail=False, previous=spectrum)
+        spectrum = search(parameters, R, n_max, tail=False, previous=spectrum, verify=False)
         inside = [m for m in spectrum.modes if abs(m.omega) <= R]
         if radius is not None or len(inside) >= modes:
             from .continuation import classify
 
-            spectrum = search_tail(spectrum)
+            spectrum = search_tail(spectrum, verify=False)
             inside = [m for m in spectrum.modes if abs(m.omega) <= R]
             kept = inside[:modes] if radius is None else spectrum.modes
-            kept = [replace(m, kind=k) for m, k in zip(kept, classify(parameters, kept))]
+            kept = [replace(m, residual=tank_residual(parameters, m.omega, m.n), kind=k)
+                    for m, k in zip(kept, classify(parameters, kept))]
             return replace(spectrum, modes=kept)
         R *= 2
