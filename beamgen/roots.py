@@ -330,15 +330,16 @@ def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z
 
 
 def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, depth: int = 0,
-               polish: int = 1) -> Search:
+               polish: int = 1, winding: Winding | None = None) -> Search:
     """Every zero of f in ``box``, by counting, quadrisection and Newton polishing.
 
     A region holding up to ``polish`` zeros is polished from the estimates of
     :meth:`Winding.zeros` (one zero: from the mean); it is accepted when every Newton run
-    converges inside the region to a different zero, and quadrisected otherwise."""
+    converges inside the region to a different zero, and quadrisected otherwise, the four
+    quarters counted in one batch (:func:`winding_numbers`; ``winding``: a quarter's count)."""
     min_size = min_size if min_size is not None else 1e-9 * max(box.size, 1.0)
     result = Search()
-    winding = winding_number(function, box.vertices())
+    winding = winding or winding_number(function, box.vertices())
     result.evaluations += winding.evaluations
     result.counted = winding.count
     if winding.count == 0:
@@ -351,12 +352,13 @@ def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, d
     if box.size < min_size or depth > 16:
         result.unresolved.append(box)
         return result
-    for child in box.split():
-        try:
-            sub = find_roots(function, child, min_size, depth + 1, polish)
-        except ContourError:
+    children = box.split()
+    counts = winding_numbers(lambda z, rows: log_and_dlog(function, z), [child.vertices() for child in children])
+    for child, count in zip(children, counts):
+        if isinstance(count, ContourError):
             result.unresolved.append(child)
             continue
+        sub = find_roots(function, child, min_size, depth + 1, polish, count)
         result.roots += sub.roots
         result.unresolved += sub.unresolved
         result.evaluations += sub.evaluations

@@ -76,9 +76,9 @@ def test_growing_the_radius_searches_only_the_added_region(monkeypatch):
     searched = []
     original = solver.search_box
 
-    def spy(parameters, box, n, model=None):
+    def spy(parameters, box, n, model=None, verify=True):
         searched.append((n, box))
-        return original(parameters, box, n, model)
+        return original(parameters, box, n, model, verify)
 
     monkeypatch.setattr(solver, "search_box", spy)
     p = replace(TankParameters(), immersion=0.0)
@@ -184,7 +184,8 @@ def test_strip_order_certificate_sees_a_jump_to_a_neighbour(monkeypatch):
 
 
 def test_strip_order_certificate_fails_in_the_cli(monkeypatch, capsys):
-    """`beamgen solve --model strip --json` reports counted != found when an order is not proven."""
+    """`beamgen solve --model strip --json` reports counted != found when an order is not proven,
+    and exits 1."""
     import beamgen.strip.model as strip
     from beamgen.cli import main
 
@@ -195,7 +196,7 @@ def test_strip_order_certificate_fails_in_the_cli(monkeypatch, capsys):
         return replace(found, below=found.below + 1) if k == 2 else found
 
     monkeypatch.setattr(strip, "mode", swapped)
-    assert main(["solve", "--model", "strip", "--modes", "3", "--json"]) == 0
+    assert main(["solve", "--model", "strip", "--modes", "3", "--json"]) == 1
     certificate = json.loads(capsys.readouterr().out)["certificate"]
     assert certificate["counted"] == 3 and certificate["found"] == 2 and certificate["orders_certified"] == [1, 3]
 
