@@ -58,7 +58,7 @@ def test_position_off_centre_gives_certified_spectrum():
 def test_kind_by_continuation_to_zero_coupling():
     """Off centre and at low viscosity, n = 2 has a coupled beam mode below the in-vacuo
     633.3 rad/s; continued to zero load it ends on the cantilever's first mode: 'beam'.
-    The purely damped low roots end on the fluid factor: 'fluid'."""
+    The purely damped low roots (of n = 1, 2) end on the fluid factor: 'fluid'."""
     from beamgen.paper.continuation import classify
 
     p = TankParameters(position=0.0071, viscosity=0.01)
@@ -66,7 +66,8 @@ def test_kind_by_continuation_to_zero_coupling():
     assert counted == found == 1
     beam = modes[0]
     assert 550 < beam.omega.real < 633 and beam.omega.imag > 0  # lowered and damped by the fluid
-    low = solve(p, 3).modes
+    low = solve(p, 3, n_max=2).modes
+    assert all(m.omega.real == 0 for m in low)
     assert classify(p, [beam] + low) == ["beam", "fluid", "fluid", "fluid"]
 
 
