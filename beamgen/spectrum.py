@@ -300,7 +300,8 @@ def _fem(parameters: TankParameters, modes: int, resolution: int | None = None, 
     counted = (f"the argument principle counted {tally.counted} ({tally.points} points, "
                f"{'resolved' if tally.resolved else 'UNRESOLVED'})" if tally else "not counted (--no-count)")
     summary = (f"fem: {result.unknowns} unknowns ({resolution} cells across, beam as a {shape}); in the disc "
-               f"|omega - {target:g}| < {result.radius:.4g} rad/s shift-invert Arnoldi found "
+               f"|omega - {target:g}| < {result.radius:.4g} rad/s "
+               f"{'shift-invert Arnoldi' if result.eigensolver == 'arpack' else 'inverse iteration'} found "
                f"{tally.found if tally else 'the'} eigenvalues (the {len(result.modes)} listed and their mirrors), "
                f"{counted}")
     return Spectrum("fem", parameters, result.modes, result.certificate(), summary,

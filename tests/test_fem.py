@@ -95,3 +95,37 @@ def test_slot_tends_to_the_cut_as_the_beam_thins():
     centroids = mesh.p[:, mesh.t].mean(axis=1)
     inside = (np.abs(centroids[0] - p.position) < p.thickness / 2) & (centroids[1] > p.tank_depth - p.immersion)
     assert not inside.any()
+
+
+def test_one_mode_near_a_target_by_inverse_iteration_is_arpacks():
+    """--modes 1 with a target: inverse iteration finds ARPACK's nearest mode (the paper's
+    beam mode near 400 rad/s at 12 cells) to 1e-9, and the count of its disc certifies it."""
+    from beamgen.fem.eigen import nearest, solve_fem
+
+    p = TankParameters()
+    result = solve_fem(p, 1, 12, 400.0)
+    assert result.eigensolver == "inverse iteration" and result.complete
+    assert result.certificate()["eigensolver"] == "inverse iteration" and result.count.counted == 1
+    arpack = min(nearest(assemble(p, 12), 400j, 6), key=lambda m: abs(m.omega - 400))
+    (mode,) = result.modes
+    assert abs(mode.omega - arpack.omega) < 1e-9 * abs(arpack.omega) and mode.kind == "beam"
+
+
+def test_a_disc_that_holds_another_eigenvalue_goes_back_to_arpack(monkeypatch):
+    """The count of inverse iteration's disc finds more than the one mode (here a count told
+    so): the mode is not reported alone, ARPACK's search of the target is."""
+    from dataclasses import replace
+
+    from beamgen.fem import eigen
+
+    real = eigen.count_inside
+    calls = []
+
+    def second_in_the_disc(A, B, sigma, radius, known, max_points):
+        calls.append(len(known))
+        tally = real(A, B, sigma, radius, known, max_points)
+        return replace(tally, counted=tally.counted + 1) if len(calls) == 1 else tally
+
+    monkeypatch.setattr(eigen, "count_inside", second_in_the_disc)
+    result = eigen.solve_fem(TankParameters(), 1, 12, 400.0)
+    assert calls[0] == 1 and len(calls) >= 2 and result.eigensolver == "arpack" and result.complete

@@ -81,13 +81,42 @@ def nearest(pencil: Pencil, sigma: complex, count: int) -> list[FemMode]:
     k = min(count, size - 2)
     start = np.random.default_rng(0).standard_normal(size).astype(dtype)  # a fixed start: reproducible runs
     mu, vectors = eigs(operator, k=k, which="LM", ncv=min(size - 1, max(2 * k + 1, 40)), tol=1e-13, v0=start)
-    modes = []
-    for value, y in zip(sigma + 1.0 / mu, vectors.T):
-        x = S @ y
-        Ax, Bx = pencil.A @ x, pencil.B @ x
-        residual = np.linalg.norm(Ax - value * Bx) / (np.linalg.norm(Ax) + abs(value) * np.linalg.norm(Bx))
-        modes.append(FemMode(complex(-1j * value), x, float(residual), beam_share(pencil, x)))
-    return modes
+    return [_mode(pencil, value, S @ y) for value, y in zip(sigma + 1.0 / mu, vectors.T)]
+
+
+def _mode(pencil: Pencil, value: complex, x: NDArray[np.complex128]) -> FemMode:
+    """The mode of eigenvalue lam = ``value`` and vector ``x`` of the unscaled pencil, with its backward error."""
+    Ax, Bx = pencil.A @ x, pencil.B @ x
+    residual = np.linalg.norm(Ax - value * Bx) / (np.linalg.norm(Ax) + abs(value) * np.linalg.norm(Bx))
+    return FemMode(complex(-1j * value), x, float(residual), beam_share(pencil, x))
+
+
+# Inverse iteration stops at this backward error (in water at 32 cells it levels off near 4e-12
+# after 15 steps), and gives up after INVERSE_STEPS.
+INVERSE_TOLERANCE = 1e-10
+INVERSE_STEPS = 200
+
+
+def inverse_iteration(pencil: Pencil, sigma: complex) -> FemMode | None:
+    """The eigenpair nearest the shift ``sigma`` (in lam = j omega) by inverse iteration on
+    (A - sigma B)^-1 B, one sparse LU, the eigenvalue from the least-squares Rayleigh quotient;
+    None if the backward error does not reach INVERSE_TOLERANCE. Where the next eigenvalues
+    crowd at nearly one distance (the fluid modes near omega = 0 seen from a beam mode in
+    water), ARPACK needs thousands of steps to separate them; this needs the ratio of the
+    nearest distance to the next only, some 15 steps for that water beam mode."""
+    S, A, B = scaled(pencil, sigma)
+    lu = splu((A - sigma * B).astype(np.complex128).tocsc(), permc_spec="COLAMD")
+    B = B.astype(np.complex128).tocsr()
+    x = np.random.default_rng(0).standard_normal(B.shape[0]).astype(np.complex128)  # a fixed start
+    for _ in range(INVERSE_STEPS):
+        y = lu.solve(B @ x)
+        x = y / np.linalg.norm(y)
+        Ax, Bx = A @ x, B @ x
+        value = np.vdot(Bx, Ax) / np.vdot(Bx, Bx)
+        scale = np.linalg.norm(Ax) + abs(value) * np.linalg.norm(Bx)
+        if np.linalg.norm(Ax - value * Bx) <= INVERSE_TOLERANCE * scale:
+            return _mode(pencil, complex(value), S @ x)
+    return None
 
 
 def decaying(modes: list[FemMode]) -> list[FemMode]:
@@ -129,6 +158,7 @@ class FemResult:
     unknowns: int
     growing: int  # eigenvalues with Im omega < 0: impossible for this dissipative pencil, dropped
     count: Count | None  # the argument principle on the disc; None when not asked for
+    eigensolver: str = "arpack"  # or "inverse iteration" (one mode near a target, solve_fem)
 
     @property
     def complete(self) -> bool:
@@ -137,11 +167,13 @@ class FemResult:
 
     def certificate(self) -> dict:
         count = self.count
+        found_by = ("shift-invert Arnoldi (ARPACK)" if self.eigensolver == "arpack" else "inverse iteration")
         return {
-            "method": "shift-invert Arnoldi (ARPACK) on one sparse LU; counted by the argument principle on "
-                      "det(A - lam B) from sparse LUs on the disc's circle, deflated by ARPACK's eigenvalues "
+            "method": f"{found_by} on one sparse LU; counted by the argument principle on "
+                      "det(A - lam B) from sparse LUs on the disc's circle, deflated by the eigenvalues found "
                       "(beamgen.fem.count); both count every eigenvalue in the disc, mirrors omega -> -conj(omega) "
                       "and dropped ones included",
+            "eigensolver": self.eigensolver,
             "contour": {"shape": "disc", "centre_re": self.target.real, "centre_im": self.target.imag,
                         "radius": self.radius},
             "counted": count.counted if count else None,
@@ -192,6 +224,10 @@ def solve_fem(parameters: TankParameters, modes: int, resolution: int = DEFAULT_
     ``beam_shape``: "cut" or "slot" (beamgen.fem.mesh)."""
     pencil = assemble(parameters, resolution, beam_shape)
     sigma = 1j * complex(target)
+    if count and modes == 1 and target != 0:
+        alone = _nearest_alone(pencil, complex(target))
+        if alone is not None:
+            return alone
     wanted = max(DEFLATED, 6 * modes) if count else 2 * modes + 4  # the latter: enough to rank the nearest
     for attempt in range(2):
         raw = nearest(pencil, sigma, wanted)
@@ -210,5 +246,23 @@ def solve_fem(parameters: TankParameters, modes: int, resolution: int = DEFAULT_
     return result
 
 
-__all__ = ["DEFAULT_RESOLUTION", "FemMode", "FemResult", "nearest", "lowest", "beam_modes", "solve_fem", "disc",
-           "scaled"]
+INVERSE_DISC = 1.5  # the disc of a mode found alone: this times its distance from the target
+
+
+def _nearest_alone(pencil: Pencil, target: complex) -> FemResult | None:
+    """The mode nearest ``target`` by inverse iteration, certified by the count of the disc of
+    INVERSE_DISC times its distance holding it alone; None (ARPACK's turn) where the iteration
+    fails, the mode is not listable, or the count is unresolved or finds another eigenvalue."""
+    sigma = 1j * target
+    mode = inverse_iteration(pencil, sigma)
+    if mode is None or not listable(mode):
+        return None
+    radius = INVERSE_DISC * abs(mode.omega - target)
+    _, A, B = scaled(pencil, sigma)
+    tally = count_inside(A, B, sigma, radius, np.array([1j * mode.omega]), MAX_POINTS)
+    result = FemResult([mode.as_mode()], target, radius, pencil.A.shape[0], 0, tally, "inverse iteration")
+    return result if result.complete else None
+
+
+__all__ = ["DEFAULT_RESOLUTION", "FemMode", "FemResult", "nearest", "inverse_iteration", "lowest", "beam_modes",
+           "solve_fem", "disc", "scaled"]
