@@ -173,8 +173,7 @@ def run_solve(args: argparse.Namespace) -> int:
     else:
         print_table(spectrum.modes, spectrum.summary, args.paper_table)
     certificate = spectrum.certificate
-    counted, found = certificate.get("counted"), certificate.get("found")
-    if certificate.get("complete") is False or (counted is not None and found is not None and counted != found):
+    if spectrum.incomplete:
         print(f"beamgen: incomplete: counted {certificate['counted']}, found {certificate['found']}"
               + ("" if certificate.get("count_resolved", True) else " (the count is unresolved)"), file=sys.stderr)
         return 1

@@ -66,6 +66,13 @@ class Spectrum:
         """The count is a number and equals the roots found (the FEM's, also resolved)."""
         return self.counted is not None and self.counted == self.found and self.certificate.get("complete") is not False
 
+    @property
+    def incomplete(self) -> bool:
+        """The certificate shows a failure: its ``complete`` is False or its count is not the
+        roots found (the FEM's --no-count has no count: neither complete nor incomplete)."""
+        failed = self.certificate.get("complete") is False
+        return failed or (self.counted is not None and self.found is not None and self.counted != self.found)
+
     def to_dict(self) -> dict:
         """The JSON contract of ``beamgen solve --json``."""
         return {"model": self.model, "parameters": {**self.parameters.to_dict(), **self.settings},
@@ -300,8 +307,7 @@ def _fem(parameters: TankParameters, modes: int, resolution: int | None = None, 
     counted = (f"the argument principle counted {tally.counted} ({tally.points} points, "
                f"{'resolved' if tally.resolved else 'UNRESOLVED'})" if tally else "not counted (--no-count)")
     summary = (f"fem: {result.unknowns} unknowns ({resolution} cells across, beam as a {shape}); in the disc "
-               f"|omega - {target:g}| < {result.radius:.4g} rad/s "
-               f"{'shift-invert Arnoldi' if result.eigensolver == 'arpack' else 'inverse iteration'} found "
+               f"|omega - {target:g}| < {result.radius:.4g} rad/s {result.found_by} found "
                f"{tally.found if tally else 'the'} eigenvalues (the {len(result.modes)} listed and their mirrors), "
                f"{counted}")
     return Spectrum("fem", parameters, result.modes, result.certificate(), summary,

@@ -165,11 +165,16 @@ class FemResult:
         """The count is resolved and equals what ARPACK found in the disc."""
         return self.count is not None and self.count.resolved and self.count.counted == self.count.found
 
+    @property
+    def found_by(self) -> str:
+        """The eigensolver in words."""
+        return "shift-invert Arnoldi" if self.eigensolver == "arpack" else "inverse iteration"
+
     def certificate(self) -> dict:
         count = self.count
-        found_by = ("shift-invert Arnoldi (ARPACK)" if self.eigensolver == "arpack" else "inverse iteration")
+        solver = self.found_by + (" (ARPACK)" if self.eigensolver == "arpack" else "")
         return {
-            "method": f"{found_by} on one sparse LU; counted by the argument principle on "
+            "method": f"{solver} on one sparse LU; counted by the argument principle on "
                       "det(A - lam B) from sparse LUs on the disc's circle, deflated by the eigenvalues found "
                       "(beamgen.fem.count); both count every eigenvalue in the disc, mirrors omega -> -conj(omega) "
                       "and dropped ones included",
