@@ -42,8 +42,8 @@ def test_simple_roots_are_found_and_counted():
 
 def test_a_pair_of_zeros_that_one_step_hides_is_recounted():
     """Two zeros 0.01 inside a long edge, between two of its first samples: the phase turns
-    by 2 pi over that step and the first count misses them both. The zeros found outnumber
-    it, and the recount from denser samples makes the certificate whole."""
+    by about 2 pi over that step and the first count says 2 of the 3. The zeros found
+    outnumber it, and the recount from denser samples makes the certificate whole."""
     f, box = Polynomial([10.2j, 10.9j, 30j]), Box(-0.01, 1.0, 0.0, 48.0)
     assert winding_number(f, box.vertices()).count == 2  # the miss that the recount repairs
     result = find_roots(f, box)
