@@ -290,6 +290,13 @@ def newton(function: LogAnalytic, z: complex, box: Box, iterations: int = 40) ->
     return complex(roots[0]) if converged[0] else None
 
 
+# Newton converges quadratically (linearly, by halves, at a double zero) until its steps reach
+# f's rounding; there they wander at random. A step below `accept` that is no shorter than
+# this fraction of the one before ends the entry: the tank model's contour guesses converge in
+# two steps, and running on to the iteration limit would cost 40 evaluations of T each
+STALL = 0.75
+
+
 def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z: Array, tolerance: float,
                    accept: float, iterations: int, floor: float = 0.0,
                    inside: Callable[[Array], NDArray[np.bool_]] | None = None) -> tuple[Array, NDArray[np.bool_]]:
@@ -298,18 +305,20 @@ def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z
     continuations, :func:`newton` in the contour search).
 
     Steps are measured relative to max(|z|, ``floor``). An entry is done when its step falls
-    below ``tolerance``, or when f'/f is infinite (z is a zero to working precision); it fails
-    when its step is not finite or when an iterate leaves ``inside`` (a predicate on z). Returns,
-    per entry, the iterate (the last if done, else the one after the smallest step) and whether
-    it converged: done, or not failed with a smallest step below ``accept`` (f known to a few
-    digits fewer, so the steps stall at its noise; the caller's high-precision residual says
-    how good the root is)."""
+    below ``tolerance``, or when f'/f is infinite (z is a zero to working precision); it stops
+    when its step is below ``accept`` and no shorter than STALL times the one before (the steps
+    have reached f's rounding noise, where Newton no longer converges); it fails when its step
+    is not finite or when an iterate leaves ``inside`` (a predicate on z). Returns, per entry,
+    the iterate (the last if done, else the one after the smallest step) and whether it
+    converged: done, or not failed with a smallest step below ``accept`` (the caller's
+    high-precision residual says how good the root is)."""
     z = np.array(z, dtype=complex, ndmin=1)
-    done = np.zeros(z.shape, dtype=bool)
+    done, stalled = np.zeros(z.shape, dtype=bool), np.zeros(z.shape, dtype=bool)
     failed = ~np.isfinite(z)
     best, best_step = z.copy(), np.full(z.shape, np.inf)
+    previous = np.full(z.shape, np.inf)
     for _ in range(iterations):
-        rows = np.flatnonzero(~(done | failed))
+        rows = np.flatnonzero(~(done | failed | stalled))
         if rows.size == 0:
             break
         with np.errstate(all="ignore"):
@@ -324,6 +333,8 @@ def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z
         z[rows] = moved
         relative = np.abs(step) / np.maximum(np.abs(moved), floor)
         done[rows] = relative <= tolerance
+        stalled[rows] = (relative <= accept) & (relative >= STALL * previous[rows])
+        previous[rows] = relative
         smaller = relative < best_step[rows]
         best[rows[smaller]], best_step[rows[smaller]] = moved[smaller], relative[smaller]
     return np.where(done | failed, z, best), ~failed & (done | (best_step <= accept))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from beamgen.roots import Box, ContourError, circle_counts, find_roots, winding_number, winding_numbers
+from beamgen.roots import Box, ContourError, batched_newton, circle_counts, find_roots, winding_number, winding_numbers
 
 
 class Polynomial:
@@ -156,3 +156,28 @@ def test_batched_winding_numbers_track_each_polygon_alone():
         assert result.count == alone.count == k and result.evaluations == alone.evaluations
         assert np.array_equal(result.points, alone.points)
     assert isinstance(results[-1], ContourError)
+
+
+def test_newton_stops_where_its_steps_reach_the_noise():
+    """f = z - z0 + delta with a random delta of 1e-12 |z0| at every evaluation (f known to 12
+    digits): the steps fall to about 1e-12 and then wander. Each entry stops within a few
+    iterations of that, not at the limit of 40, and converges to its zero to the noise level."""
+    zeros = np.array([1.0 + 2.0j, -3.0 + 0.5j, 10.0j])
+    rng = np.random.default_rng(1)
+    calls = []
+
+    def noisy(z, rows):
+        calls.append(z.size)
+        delta = 1e-12 * np.abs(zeros[rows]) * (rng.standard_normal(z.size) + 1j * rng.standard_normal(z.size))
+        return 1 / (z - zeros[rows] + delta)
+
+    roots, converged = batched_newton(noisy, zeros + 0.1, 1e-14, 1e-8, 40)
+    assert converged.all() and np.all(np.abs(roots - zeros) < 1e-10 * np.abs(zeros))
+    assert len(calls) <= 8
+
+
+def test_newton_runs_on_at_a_double_zero():
+    """At a double zero Newton's steps halve each time: that is convergence, not noise, and
+    the entry runs until its step is below the tolerance."""
+    roots, converged = batched_newton(lambda z, rows: 2 / (z - 1), np.array([1.5 + 0.5j]), 1e-14, 1e-8, 80)
+    assert converged[0] and abs(roots[0] - 1) < 1e-13

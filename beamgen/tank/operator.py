@@ -45,6 +45,9 @@ TIP = -0.5  # the basis' exponent at the tip (t = -1)
 # the 90-degree no-slip/traction-free corner's eigen-equation (beamgen.derive.corner, tested)
 CORNER = 1.5946116440568356 - 2
 LOG_NODES = 240  # Gauss-Jacobi nodes of the outer integral in log_integrals
+# log_integrals is computed once for this many functions and sliced: the default size and the
+# 2 more of the error estimate (beamgen.tank.accuracy.FINER_BASIS)
+LOG_SIZE = 10
 # The layer's thickness over the largest node spacing below which a mode is flagged: at the
 # default 64 points the paper's beam mode 1 has 3.7 and lies 0.06% from the FEM, mode 2 has 1.0
 # and lies 0.63% off (docs/coupled_model.md, studies/coupled_table1.py)
@@ -80,19 +83,33 @@ def basis(size: int, t: NDArray[np.float64], a: float = CORNER, b: float = TIP) 
     return np.array([special.eval_jacobi(i, a, b, t) / norms[i] for i in range(size)])
 
 
-@cache
 def log_integrals(size: int, a: float = CORNER, b: float = TIP) -> NDArray[np.float64]:
-    """int int phi_i(t) phi_j(tau) log|t - tau| dt dtau in the basis of :func:`basis`: the inner
-    integral at the outer rule's nodes by QUADPACK's algebraic-logarithmic weights on either side
-    of t, the outer one by Gauss-Jacobi with LOG_NODES nodes (the inner integral goes like
-    (1 - t)^(a + 1) at the surface, so the outer rule converges only like a power of
-    LOG_NODES: the entries change by about 1e-6 from 160 to 320 nodes)."""
+    """int int phi_i(t) phi_j(tau) log|t - tau| dt dtau in the basis of :func:`basis`. The
+    basis is hierarchical, so this is the leading block of the matrix for more functions: that
+    is computed once, for max(size, LOG_SIZE) of them (:func:`_log_integrals`)."""
+    return _log_integrals(max(size, LOG_SIZE), a, b)[:size, :size]
+
+
+@cache
+def _log_integrals(size: int, a: float, b: float) -> NDArray[np.float64]:
+    """:func:`log_integrals`: the inner integral at the outer rule's nodes by QUADPACK's
+    algebraic-logarithmic weights on either side of t, the outer one by Gauss-Jacobi with
+    LOG_NODES nodes (the inner integral goes like (1 - t)^(a + 1) at the surface, so the outer
+    rule converges only like a power of LOG_NODES: the entries change by about 1e-6 from 160
+    to 320 nodes)."""
     nodes, weights = special.roots_jacobi(LOG_NODES, a, b)
     norms = _norms(size, a, b)
     inner = np.empty((size, LOG_NODES))
     for j in range(size):
-        def p(x, j=j):
-            return special.eval_jacobi(j, a, b, x) / norms[j]
+        # P_j/norm_j by Horner's rule on its monomial coefficients (QUADPACK calls it on one x at
+        # a time, where this is 5 times faster than scipy.special.eval_jacobi)
+        coefficients = (special.jacobi(j, a, b).coeffs / norms[j]).tolist()
+
+        def p(x: float, coefficients: list[float] = coefficients) -> float:
+            value = 0.0
+            for c in coefficients:
+                value = value * x + c
+            return value
         for k, t in enumerate(nodes):
             # [-1, t]: (x + 1)^b log(t - x) is the weight, (1 - x)^a part of the integrand;
             # [t, 1]: (1 - x)^a log(x - t) the weight, (1 + x)^b part of the integrand
@@ -192,9 +209,11 @@ class Operator:
         mask = self._sides[side]
         function = getattr(self._module, f"direct_{block}_{side}_shapes")
         values = function(1.0, n[:, None], self._Y[mask][None, :], self._S[mask][None, :], *self._arguments)
-        grid = np.zeros((n.size, values.shape[-1]) + mask.shape, dtype=complex)
-        grid[:, :, mask] = values.transpose(0, 2, 1)
-        projected = np.einsum("ik,nmkl,jl->nmij", self._projection, grid, self._projection, optimize=True)
+        # the shapes are real (polynomials in y, s times exponentials of real multiples of them),
+        # so they are projected in real arithmetic
+        grid = np.zeros((n.size, values.shape[-1]) + mask.shape)
+        grid[:, :, mask] = values.real.transpose(0, 2, 1)
+        projected = self._projection @ grid @ self._projection.T
         return projected.reshape(n.size * values.shape[-1], -1)  # rows (n, m), columns (i, j)
 
     def _steady_block(self, block: str) -> Matrix:
