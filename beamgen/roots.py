@@ -276,18 +276,19 @@ class Search:
         return len(self.roots)
 
 
-def newton(function: LogAnalytic, z: complex, box: Box, iterations: int = 40) -> complex | None:
-    """Newton on f/f' from z (:func:`batched_newton` on one point); the converged root if
-    every iterate stays in ``box`` (with slack 5% of its size).
+def newton(function: LogAnalytic, guesses: Array, box: Box, iterations: int = 40) -> list[complex | None]:
+    """Newton on f/f' from each guess, all at once (:func:`batched_newton`); per guess, the
+    converged root if every iterate stays in ``box`` (with slack 5% of its size), else None.
 
     Converged: a step below 1e-14 max(|z|, box size). Where f is only known to a few digits
     fewer (near omega = 0 in the tank model), the steps stall at the noise level; then the
     best iterate is accepted if its step fell below 1e-8 of that (the caller's
     high-precision residual says how good it is)."""
     slack = 0.05 * box.size
-    roots, converged = batched_newton(lambda w, rows: function.dlog_f(w), np.array([z]), 1e-14, 1e-8, iterations,
-                                      floor=box.size, inside=lambda w: box.contains(w, slack))
-    return complex(roots[0]) if converged[0] else None
+    roots, converged = batched_newton(lambda w, rows: function.dlog_f(w), np.asarray(guesses, dtype=complex),
+                                      1e-14, 1e-8, iterations, floor=box.size,
+                                      inside=lambda w: box.contains(w, slack))
+    return [complex(root) if ok else None for root, ok in zip(roots, converged)]
 
 
 # Newton converges quadratically (linearly, by halves, at a double zero) until its steps reach
@@ -356,7 +357,7 @@ def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, d
     if winding.count == 0:
         return result
     if winding.count <= polish:
-        kept = accepted([newton(function, guess, box) for guess in winding.zeros()], box, winding.count)
+        kept = accepted(newton(function, winding.zeros(), box), box, winding.count)
         if kept is not None:
             result.roots += kept
             return result
