@@ -243,10 +243,13 @@ def test_solve_table(capsys, options):
 
 
 def test_config_file(tmp_path, capsys):
+    """--config reads the parameters from TOML (n <= 3 only: the tail beyond is tested above)."""
     config = tmp_path / "case.toml"
     config.write_text("viscosity = 0.5\nposition = 0.008\n")
-    code, out, _ = run(capsys, "solve", "--model", "paper", "--config", str(config), "--modes", "1", "--json")
-    assert code == 0 and json.loads(out)["parameters"]["viscosity"] == 0.5
+    code, out, _ = run(capsys, "solve", "--model", "paper", "--config", str(config), "--modes", "1", "--n-max", "3",
+                       "--json")
+    parameters = json.loads(out)["parameters"]
+    assert code == 0 and parameters["viscosity"] == 0.5 and parameters["position"] == 0.008
 
 
 @pytest.mark.parametrize("argv,needle", [

@@ -173,7 +173,7 @@ def test_strip_order_certificate_sees_a_jump_to_a_neighbour(monkeypatch):
     right = strip.mode(p, 2, model)
     neighbour = strip.mode(p, 3, model)
     original = strip.from_vacuum
-    monkeypatch.setattr(strip, "from_vacuum", lambda m, k: original(m, k + 1) if k == 2 else original(m, k))
+    monkeypatch.setattr(strip, "from_vacuum", lambda m, orders: original(m, [k + 1 if k == 2 else k for k in orders]))
     jumped = strip.order_counts(model, neighbour.omega, neighbour.gamma)
     assert not jumped.proves(2) and jumped.proves(3)
     recovered = strip.mode(p, 2, model)
@@ -189,13 +189,12 @@ def test_strip_order_certificate_fails_in_the_cli(monkeypatch, capsys):
     import beamgen.strip.model as strip
     from beamgen.cli import main
 
-    original = strip.mode
+    original = strip.modes
 
-    def swapped(parameters, k, model=None):
-        found = original(parameters, k, model)
-        return replace(found, below=found.below + 1) if k == 2 else found
+    def swapped(parameters, orders, model=None):
+        return [replace(m, below=m.below + 1) if m.order == 2 else m for m in original(parameters, orders, model)]
 
-    monkeypatch.setattr(strip, "mode", swapped)
+    monkeypatch.setattr(strip, "modes", swapped)
     assert main(["solve", "--model", "strip", "--modes", "3", "--json"]) == 1
     certificate = json.loads(capsys.readouterr().out)["certificate"]
     assert certificate["counted"] == 3 and certificate["found"] == 2 and certificate["orders_certified"] == [1, 3]

@@ -19,7 +19,7 @@ import numpy as np
 
 from ..parameters import ParameterError
 from .hydrodynamic import REYNOLDS_RANGE, reynolds
-from .model import StripModel, StripParameters, fixed_point, from_vacuum
+from .model import StripModel, StripParameters, from_vacuum, settle
 
 # Default standard deviations when a resonance gives none: relative, of f and of Q.
 DEFAULT_SIGMA_F = 1e-4
@@ -104,15 +104,16 @@ class _Forward:
     def __call__(self, p: np.ndarray) -> np.ndarray:
         trial = replace(self.beam, rho_fluid=float(math.exp(p[0])), viscosity=float(math.exp(p[1])))
         model = StripModel(trial)
-        out = []
-        for k in self.orders:
-            try:
-                omega = fixed_point(model, self.last[k])[0] if k in self.last else from_vacuum(model, k)[0]
-            except ArithmeticError:
-                omega = from_vacuum(model, k)[0]
-            self.last[k] = omega
-            out += [omega.real / (2 * math.pi), omega.real / (2 * omega.imag)]
-        return np.array(out)
+        known = [k for k in self.orders if k in self.last]
+        roots, _, settled = settle(model, [self.last[k] for k in known])
+        self.last = {k: complex(root) for k, root, ok in zip(known, roots, settled) if ok}
+        again = [k for k in self.orders if k not in self.last]
+        for k, start in zip(again, from_vacuum(model, again) if again else []):
+            if start is None:
+                raise ArithmeticError(f"continuation of mode {k} from vacuum stalled")
+            self.last[k] = start[0]
+        return np.array([value for k in self.orders
+                         for value in (self.last[k].real / (2 * math.pi), self.last[k].real / (2 * self.last[k].imag))])
 
 
 def identify(beam: StripParameters, resonances: list[Resonance]) -> Identification:

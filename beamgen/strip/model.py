@@ -109,16 +109,21 @@ class StripModel:
         return Characteristic(self.log_f, self.log_derivative)
 
 
-def _newton(model: StripModel, omega: ArrayLike, hydro: ArrayLike, iterations: int = 60) -> NDArray[np.complex128]:
+def _frozen_roots(model: StripModel, omega: ArrayLike, hydro: ArrayLike,
+                  iterations: int = 60) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
     """Newton on D(.; hydro) for every entry of omega at once (hydro broadcast against it;
-    roots.batched_newton). Converged: a step below 1e-14 |z|; where the heavily loaded wetted
-    segment leaves D a few digits fewer (Q ~ 1, Re << 1) the steps stall at about 1e-13 |z|,
-    and a smallest step below STALLED_STEP |z| is accepted (the 30-digit residual says how good
-    the root is)."""
+    roots.batched_newton), and which entries converged. Converged: a step below 1e-14 |z|;
+    where the heavily loaded wetted segment leaves D a few digits fewer (Q ~ 1, Re << 1) the
+    steps stall at about 1e-13 |z|, and a smallest step below STALLED_STEP |z| is accepted (the
+    30-digit residual says how good the root is)."""
     z = np.array(omega, dtype=complex, ndmin=1)
     h = np.broadcast_to(np.asarray(hydro, dtype=complex), z.shape)
-    z, converged = batched_newton(lambda w, rows: model.log_derivative(w, h[rows]), z, 1e-14, STALLED_STEP,
-                                  iterations)
+    return batched_newton(lambda w, rows: model.log_derivative(w, h[rows]), z, 1e-14, STALLED_STEP, iterations)
+
+
+def _newton(model: StripModel, omega: ArrayLike, hydro: ArrayLike, iterations: int = 60) -> NDArray[np.complex128]:
+    """:func:`_frozen_roots`; ArithmeticError unless every entry converged."""
+    z, converged = _frozen_roots(model, omega, hydro, iterations)
     if not converged.all():
         raise ArithmeticError("Newton did not converge on the frozen problem")
     return z
@@ -127,32 +132,53 @@ def _newton(model: StripModel, omega: ArrayLike, hydro: ArrayLike, iterations: i
 STALLED_STEP = 1e-11
 
 
-def fixed_points(model: StripModel, omega: ArrayLike, scale: float = 1.0,
-                 iterations: int = 60) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-    """omega with D(omega; scale Gamma(Re omega)) = 0 from each start, all at once; and Gamma.
+def settle(model: StripModel, omega: ArrayLike, scale: ArrayLike = 1.0, iterations: int = 60
+           ) -> tuple[NDArray[np.complex128], NDArray[np.complex128], NDArray[np.bool_]]:
+    """omega with D(omega; scale Gamma(Re omega)) = 0 from each start, all at once; Gamma; and
+    which entries settled (NaN where not: Newton failed, or the update did not settle).
 
     Gamma depends on Re(omega) alone, so the fixed point is one real equation per start,
     g(x) = Re z(Gamma(x)) - x = 0 with z the frozen problem's root: after the first plain
     update, secant steps on g (plain updates where the secant would move x by more than
     half), which keeps the count of updates small where Q ~ 1 and the plain update barely
-    contracts."""
+    contracts. An entry stops once it has settled (omega changes by at most 1e-13 |omega|),
+    so that each follows the path it would follow alone."""
     omega = np.array(omega, dtype=complex, ndmin=1)
-    x_old = g_old = None
-    for _ in range(iterations):
-        hydro = scale * model.gamma(omega.real)
-        new = _newton(model, omega, hydro)
-        if np.all(np.abs(new - omega) <= 1e-13 * np.abs(new)):
-            return new, hydro
-        x, g = omega.real, new.real - omega.real
+    scale = np.broadcast_to(np.asarray(scale, dtype=float), omega.shape)
+    roots = np.full(omega.shape, np.nan, dtype=complex)
+    hydros = np.full(omega.shape, np.nan, dtype=complex)
+    settled, active = np.zeros(omega.shape, dtype=bool), np.ones(omega.shape, dtype=bool)
+    x_old, g_old = np.zeros(omega.shape), np.zeros(omega.shape)
+    for iteration in range(iterations):
+        rows = np.flatnonzero(active)
+        if rows.size == 0:
+            break
+        hydro = scale[rows] * model.gamma(omega[rows].real)
+        new, converged = _frozen_roots(model, omega[rows], hydro)
+        done = converged & (np.abs(new - omega[rows]) <= 1e-13 * np.abs(new))
+        roots[rows[done]], hydros[rows[done]], settled[rows[done]] = new[done], hydro[done], True
+        active[rows[~converged | done]] = False
+        going = converged & ~done
+        rows, new = rows[going], new[going]
+        x, g = omega[rows].real, new.real - omega[rows].real
         start = new
-        if g_old is not None:
+        if iteration:
             with np.errstate(invalid="ignore", divide="ignore"):
-                secant = x - g * (x - x_old) / (g - g_old)
+                secant = x - g * (x - x_old[rows]) / (g - g_old[rows])
             usable = np.isfinite(secant) & (np.abs(secant - x) <= 0.5 * np.abs(x))
             start = np.where(usable, secant + 1j * new.imag, new)
-        x_old, g_old = x, g
-        omega = start
-    raise ArithmeticError("the Gamma update did not settle")
+        x_old[rows], g_old[rows] = x, g
+        omega[rows] = start
+    return roots, hydros, settled
+
+
+def fixed_points(model: StripModel, omega: ArrayLike, scale: float = 1.0,
+                 iterations: int = 60) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    """:func:`settle`'s omega and Gamma; ArithmeticError unless every entry settled."""
+    roots, hydro, settled = settle(model, omega, scale, iterations)
+    if not settled.all():
+        raise ArithmeticError("the Gamma update did not settle")
+    return roots, hydro
 
 
 def fixed_point(model: StripModel, omega: complex, scale: float = 1.0) -> tuple[complex, complex]:
@@ -185,7 +211,7 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
           starts: ArrayLike | None = None) -> StripTrack:
     """Modes ``orders`` (columns) continued along ``name`` = each of ``values`` (rows), all
     advanced together from a linear predictor in the parameter (in its logarithm where the
-    values are positive); ``starts``: the modes at values[0], if known (else :func:`mode`).
+    values are positive); ``starts``: the modes at values[0], if known (else :func:`modes`).
     Where the batched step fails, each mode is tried alone. Each step is certified twice:
     the disk around the new root, as in roots.step_counts, holds exactly one zero of the
     problem frozen at the root's Gamma, and that problem's order certificate
@@ -200,7 +226,7 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
     ordered = np.zeros(out.shape, dtype=bool)
     in_fit = np.ones(out.shape, dtype=bool)
     first = StripModel(replace(parameters, **{name: float(values[0])}))
-    out[0] = starts if starts is not None else [mode(first.parameters, k, first).omega for k in orders]
+    out[0] = starts if starts is not None else [m.omega for m in modes(first.parameters, orders, first)]
     counted[0] = _disk_counts(first, out[0], out[0])  # the smallest disk: a simple zero
     known, known_x = out[0].copy(), np.full(len(orders), x[0])  # each mode's last root, and the one before
     before, before_x = known.copy(), known_x.copy()
@@ -235,7 +261,7 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
 
 
 def _disk_counts(model: StripModel, guess: NDArray[np.complex128], root: NDArray[np.complex128],
-                 scale: float = 1.0) -> NDArray[np.int64]:
+                 scale: ArrayLike = 1.0) -> NDArray[np.int64]:
     """Zeros of the problem frozen at each root's Gamma (times ``scale``) in the step's disk
     (roots.step_counts)."""
     hydro = scale * model.gamma(root.real)
@@ -307,42 +333,49 @@ def strip_residual(model: StripModel, omega: complex, hydro: complex, digits: in
 FIRST_STEP, LARGEST_STEP, SMALLEST_STEP, GROWTH, STEP_REACH = 0.05, 0.2, 1e-7, 1.5, 6e-3
 
 
-def from_vacuum(model: StripModel, k: int) -> tuple[complex, complex]:
-    """omega and Gamma of mode k, continued from the in-vacuo mode k as the fluid load scale
-    c grows from 0 to 1 (no order check: see :func:`mode`). Each step is predicted by the
-    fully immersed law omega ~ (1 + c T Gamma)^(-1/2) at the last Gamma, then by a secant of
-    log omega in lambda, and accepted as described at STEP_REACH, else halved;
-    ArithmeticError below SMALLEST_STEP."""
+def from_vacuum(model: StripModel, orders: list[int]) -> list[tuple[complex, complex] | None]:
+    """(omega, Gamma) of each mode k of ``orders``, continued from the in-vacuo mode k as the
+    fluid load scale c grows from 0 to 1 (no order check: see :func:`modes`); None where the
+    continuation stalls (a step below SMALLEST_STEP). The modes advance together, each with its
+    own step: predicted by the fully immersed law omega ~ (1 + c T Gamma)^(-1/2) at the last
+    Gamma, then by a secant of log omega in lambda, accepted as described at STEP_REACH, else
+    halved."""
     parameters = model.parameters
-    omega = complex(_newton(model, complex(parameters.vacuum_frequency(k)), 0j)[0])
-    if not parameters.loaded:
-        return omega, 0j
-    t = parameters.added_mass_ratio
-    a = t * abs(complex(model.gamma(omega.real)))
-    total = np.log1p(a)
-    here, step, hydro = 0.0, FIRST_STEP, complex(model.gamma(omega.real))
-    before: tuple[float, complex] | None = None
-    while here < total:
-        there = min(total, here + step)
-        scale, last_scale = np.expm1(there) / a, np.expm1(here) / a
-        if before is None:
-            guess = omega * np.sqrt((1 + last_scale * t * hydro) / (1 + scale * t * hydro))
-        else:
-            guess = omega * (omega / before[1]) ** ((there - here) / (here - before[0]))
-        try:
-            root, new_hydro = fixed_point(model, guess, float(scale))
-            ok = (abs(root - guess) <= STEP_REACH * abs(root)
-                  and _disk_counts(model, np.array([guess]), np.array([root]), float(scale))[0] == 1)
-        except ArithmeticError:
-            ok = False
-        if not ok:
-            step /= 2
-            if step < SMALLEST_STEP:
-                raise ArithmeticError(f"continuation of mode {k} from vacuum stalled at load scale {last_scale:.6g}")
-            continue
-        before, omega, hydro, here = (here, omega), root, new_hydro, there
-        step = min(LARGEST_STEP, GROWTH * step)
-    return omega, hydro
+    vacuum = np.array([parameters.vacuum_frequency(k) for k in orders], dtype=complex)
+    omega, ok = _frozen_roots(model, vacuum, 0j)
+    hydro = np.zeros(omega.shape, dtype=complex)
+    if parameters.loaded:
+        t = parameters.added_mass_ratio
+        hydro = model.gamma(np.where(ok, omega.real, vacuum.real))
+        a = t * np.abs(hydro)
+        total = np.log1p(a)
+        here, step = np.zeros(omega.shape), np.full(omega.shape, FIRST_STEP)
+        before_here, before_omega = np.zeros(omega.shape), omega.copy()
+        secant = np.zeros(omega.shape, dtype=bool)  # a step was taken: predict by the secant
+        active = ok.copy()
+        while active.any():
+            rows = np.flatnonzero(active)
+            there = np.minimum(total[rows], here[rows] + step[rows])
+            scale, last_scale = np.expm1(there) / a[rows], np.expm1(here[rows]) / a[rows]
+            w = omega[rows]
+            with np.errstate(invalid="ignore", divide="ignore"):
+                law = w * np.sqrt((1 + last_scale * t * hydro[rows]) / (1 + scale * t * hydro[rows]))
+                line = w * (w / before_omega[rows]) ** ((there - here[rows]) / (here[rows] - before_here[rows]))
+            guess = np.where(secant[rows], line, law)
+            root, new_hydro, good = settle(model, guess, scale)
+            good &= np.abs(root - guess) <= STEP_REACH * np.abs(root)
+            if good.any():
+                good[good] = _disk_counts(model, guess[good], root[good], scale[good]) == 1
+            failed = rows[~good]
+            step[failed] /= 2
+            stalled = failed[step[failed] < SMALLEST_STEP]
+            ok[stalled], active[stalled] = False, False
+            moved = rows[good]
+            before_here[moved], before_omega[moved], secant[moved] = here[moved], omega[moved], True
+            omega[moved], hydro[moved], here[moved] = root[good], new_hydro[good], there[good]
+            step[moved] = np.minimum(LARGEST_STEP, GROWTH * step[moved])
+            active[moved] = here[moved] < total[moved]
+    return [(complex(w), complex(h)) if good else None for w, h, good in zip(omega, hydro, ok)]
 
 
 # Relative half-width of the shell (1 -+ ORDER_SHELL) |omega_k| of the order certificate;
@@ -433,16 +466,30 @@ def kth_fixed_point(model: StripModel, k: int, omega: complex, iterations: int =
     raise ArithmeticError(f"the k-th zero iteration for mode {k} did not settle")
 
 
-def mode(parameters: StripParameters, k: int, model: StripModel | None = None) -> StripMode:
-    """Mode k: by :func:`from_vacuum`, then certified as the k-th zero of the problem frozen at
-    its Gamma (:func:`order_counts`); where the continuation fails or lands on another order,
-    by :func:`kth_fixed_point` from there. With its 30-digit residual and its order counts."""
+def modes(parameters: StripParameters, orders: list[int], model: StripModel | None = None) -> list[StripMode]:
+    """Modes ``orders``: by :func:`from_vacuum` (all at once), then each certified as the k-th
+    zero of the problem frozen at its Gamma (:func:`order_counts`); where the continuation
+    failed or landed on another order, by :func:`kth_fixed_point` from there. With their
+    30-digit residuals and order counts."""
     model = model or StripModel(parameters)
-    try:
-        omega, hydro = from_vacuum(model, k)
-        order = order_counts(model, omega, hydro)
-    except ArithmeticError:
-        omega, hydro, order = complex(parameters.vacuum_frequency(k)), 0j, Order(-1, -1)
+    return [_certified(model, k, start) for k, start in zip(orders, from_vacuum(model, orders))]
+
+
+def mode(parameters: StripParameters, k: int, model: StripModel | None = None) -> StripMode:
+    """Mode k (:func:`modes`)."""
+    return modes(parameters, [k], model)[0]
+
+
+def _certified(model: StripModel, k: int, start: tuple[complex, complex] | None) -> StripMode:
+    parameters = model.parameters
+    order = Order(-1, -1)
+    omega, hydro = complex(parameters.vacuum_frequency(k)), 0j
+    if start is not None:
+        try:
+            order = order_counts(model, *start)
+            omega, hydro = start
+        except ArithmeticError:
+            pass
     if not order.proves(k):
         omega, hydro = kth_fixed_point(model, k, omega)
         order = order_counts(model, omega, hydro)
@@ -451,11 +498,10 @@ def mode(parameters: StripParameters, k: int, model: StripModel | None = None) -
                      re if parameters.loaded else 0.0, order.within, order.below)
 
 
-def solve_strip(parameters: StripParameters, modes: int, extrapolate: bool = False) -> list[StripMode]:
-    """Modes 1..``modes`` (:func:`mode`). Raises FitRangeError when a mode's Reynolds number
+def solve_strip(parameters: StripParameters, count: int, extrapolate: bool = False) -> list[StripMode]:
+    """Modes 1..``count`` (:func:`modes`). Raises FitRangeError when a mode's Reynolds number
     lies outside REYNOLDS_RANGE, where Gamma was fitted, unless ``extrapolate``."""
-    model = StripModel(parameters)
-    found = [mode(parameters, k, model=model) for k in range(1, modes + 1)]
+    found = modes(parameters, list(range(1, count + 1)))
     outside = [m for m in found if not m.in_fit_range]
     if outside and not extrapolate:
         raise FitRangeError(outside_message(outside))
