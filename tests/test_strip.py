@@ -234,3 +234,23 @@ def test_mode_shape_partly_immersed_is_smooth_at_the_surface():
     h = s_[1] - s_[0]
     left, right = (u[i] - u[i - 1]) / h, (u[i + 1] - u[i]) / h
     assert abs(u[0] - 1) < 1e-15 and abs(left - right) < 1e-2 * abs(left)
+
+
+def test_modes_continued_together_follow_their_own_paths():
+    """from_vacuum advances several modes at once, each with its own step; settle iterates
+    several fixed points at once, each frozen once settled. Batched, every entry ends where it
+    ends alone (to 1e-14), and an entry that cannot settle (a start at NaN) is marked as such
+    without disturbing the others."""
+    from beamgen.strip.model import from_vacuum, settle
+
+    model = StripModel(StripParameters(viscosity=0.5))
+    together = from_vacuum(model, [1, 2, 3])
+    alone = [from_vacuum(model, [k])[0] for k in (1, 2, 3)]
+    for (w, h), (w1, h1) in zip(together, alone):
+        assert abs(w - w1) <= 1e-14 * abs(w1) and abs(h - h1) <= 1e-14 * abs(h1)
+    starts = [w * (1 + 0.01j) for w, _ in alone]
+    roots, _, settled = settle(model, [starts[0], complex("nan+nanj"), starts[2]])
+    assert settled.tolist() == [True, False, True] and np.isnan(roots[1])
+    for start, root in zip((starts[0], starts[2]), (roots[0], roots[2])):
+        single, _, ok = settle(model, [start])
+        assert ok[0] and abs(root - single[0]) <= 1e-14 * abs(root)
