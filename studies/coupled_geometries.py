@@ -5,17 +5,19 @@ proportions, do the coupled model's lowest modes agree with the FEM (beam as a c
 for Table 1, and does the FEM's own mesh change say how far the FEM is from converged?
 
 Method: for each case, beamgen.solve(model="tank", modes=8) at the default resolution
-(certified), and the FEM's 8 lowest at 32 and 64 cells across (certified counts off, to keep
-it short: the FEM here is the reference, not the subject). Prints each mode's decay rate (or
-omega) and the relative differences.
+(certified), and the FEM's 8 lowest at 32, 64 and 128 cells across (certified counts off, to
+keep it short: the FEM here is the reference, not the subject), extrapolated by Richardson at
+the order each mode shows over the three levels. Prints each mode's decay rate (or omega),
+that order and the relative differences.
 
-Cost: about 5 minutes on one core, most of it the FEM at 64 cells.
+Cost: about 8 minutes on one core, most of it the FEM at 128 cells.
 Backs: the off-centre and tank-size rows of docs/coupled_model.md. Run:
 python studies/coupled_geometries.py
 """
 
 from __future__ import annotations
 
+import math
 import sys
 import time
 from pathlib import Path
@@ -32,7 +34,7 @@ CASES = {
                                                                     position=0.012),
 }
 MODES = 8
-ORDER = 1.75
+LEVELS = (32, 64, 128)  # FEM cells across the tank
 
 
 def relative(a: complex, b: complex) -> float:
@@ -40,30 +42,37 @@ def relative(a: complex, b: complex) -> float:
     return a.imag / b.imag - 1 if a.real == b.real == 0 else abs(a / b - 1)
 
 
+def observed_order(coarse: complex, middle: complex, fine: complex) -> float:
+    """p with |coarse - middle| / |middle - fine| = 2^p (each level twice the cells)."""
+    return math.log2(abs(coarse - middle) / abs(middle - fine))
+
+
 def main() -> None:
     for name, parameters in CASES.items():
         start = time.perf_counter()
         coupled = solve(parameters, model="tank", modes=MODES)
         t_coupled = time.perf_counter() - start
-        fem = {}
-        for resolution in (32, 64):
+        fem, seconds = {}, {}
+        for resolution in LEVELS:
             start = time.perf_counter()
-            fem[resolution] = solve_fem(parameters, MODES, resolution, count=False).modes
-            fem[f"t{resolution}"] = time.perf_counter() - start
-        print(f"\n{name}: coupled {t_coupled:.0f} s (complete {coupled.complete}), FEM 32 {fem['t32']:.0f} s, "
-              f"FEM 64 {fem['t64']:.0f} s")
-        print("| mode | coupled omega (rad/s) | FEM 64 | FEM extrapolated | coupled / FEM 64 - 1 "
-              "| coupled / extrapolated - 1 | FEM 32 / FEM 64 - 1 |")
-        print("|---|---|---|---|---|---|---|")
+            fem[resolution] = [m.omega for m in solve_fem(parameters, MODES, resolution, count=False).modes]
+            seconds[resolution] = time.perf_counter() - start
+        print(f"\n{name}: coupled {t_coupled:.0f} s (complete {coupled.complete}), "
+              + ", ".join(f"FEM {r} {seconds[r]:.0f} s" for r in LEVELS))
+        print("| mode | coupled omega (rad/s) | FEM 128 | FEM order | FEM extrapolated | coupled / FEM 128 - 1 "
+              "| coupled / extrapolated - 1 | FEM 64 / FEM 128 - 1 |")
+        print("|---|---|---|---|---|---|---|---|")
         worst = [0.0, 0.0]
-        for k, (c, f64, f32) in enumerate(zip(coupled.modes, fem[64], fem[32]), start=1):
-            a, b, d = c.omega, f64.omega, f32.omega
-            # Richardson at the order the cut-mesh FEM shows for Table 1 (1.4-2.3, docs/fem_convergence.md)
-            e = b + (b - d) / (2**ORDER - 1)
-            worst = [max(worst[0], abs(a / b - 1)), max(worst[1], abs(a / e - 1))]
-            print(f"| {k} | {a.real:.4f}{a.imag:+.4f}j | {b.real:.4f}{b.imag:+.4f}j | {e.real:.4f}{e.imag:+.4f}j "
-                  f"| {relative(a, b):+.1e} | {relative(a, e):+.1e} | {relative(d, b):+.1e} |")
-        print(f"largest |coupled / FEM 64 - 1| {worst[0]:.1e}, |coupled / extrapolated - 1| {worst[1]:.1e}")
+        for k, (c, f32, f64, f128) in enumerate(zip(coupled.modes, *(fem[r] for r in LEVELS)), start=1):
+            a = c.omega
+            order = observed_order(f32, f64, f128)
+            e = f128 + (f128 - f64) / (2**order - 1)
+            worst = [max(worst[0], abs(a / f128 - 1)), max(worst[1], abs(a / e - 1))]
+            print(f"| {k} | {a.real:.4f}{a.imag:+.4f}j | {f128.real:.4f}{f128.imag:+.4f}j | {order:.2f} "
+                  f"| {e.real:.4f}{e.imag:+.4f}j | {relative(a, f128):+.1e} | {relative(a, e):+.1e} "
+                  f"| {relative(f64, f128):+.1e} |")
+        print(f"largest |coupled / FEM 128 - 1| {worst[0]:.1e}, |coupled / extrapolated - 1| {worst[1]:.1e}")
+
 
 if __name__ == "__main__":
     main()
