@@ -52,11 +52,19 @@ def random_point(seed: int, upper: bool = True) -> dict:
     return p
 
 
-def evaluate(expr, point: dict):
-    """Evaluate a SymPy expression (or Matrix) at ``point`` with mpmath."""
+_LAMBDIFIED: dict = {}  # (expression, argument names) -> its mpmath function, made once per run
 
-    names = sorted(point, key=str)
-    f = sp.lambdify(names, expr, modules=[{"Phi": mp_phi}, "mpmath"])
+
+def evaluate(expr, point: dict):
+    """Evaluate a SymPy expression (or Matrix) at ``point`` with mpmath. The lambdified
+    function is kept: lambdify costs seconds on M9, and the checks evaluate the same
+    expressions at several random points."""
+
+    names = tuple(sorted(point, key=str))
+    key = (sp.ImmutableMatrix(expr) if isinstance(expr, sp.MatrixBase) else expr, names)
+    f = _LAMBDIFIED.get(key)
+    if f is None:
+        f = _LAMBDIFIED[key] = sp.lambdify(names, expr, modules=[{"Phi": mp_phi}, "mpmath"])
     return f(*[point[k] for k in names])
 
 
