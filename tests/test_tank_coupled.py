@@ -4,7 +4,9 @@ Galerkin operator's structure, and its certified modes of the paper's case again
 from __future__ import annotations
 
 import csv
+import functools
 import random
+from collections.abc import Callable
 from pathlib import Path
 
 import mpmath
@@ -66,8 +68,15 @@ def _exact(value: sp.Expr, point: dict, omega: mpmath.mpc) -> mpmath.mpc:
     beta = point["n"] * mpmath.pi / mpmath.mpf(p.tank_width)
     numbers = {g.beta: beta, g.q: mpmath.sqrt(beta**2 + 1j * omega / nu), g.y: point["y"], g.source: point["source"],
                g.H: p.tank_depth, g.L: p.tank_width, g.x0: p.position, g.eta: p.viscosity}
+    symbols, function = _lambdified(value)
+    return function(*(mpmath.mpmathify(numbers[x]) for x in symbols))
+
+
+@functools.cache
+def _lambdified(value: sp.Expr) -> tuple[list[sp.Symbol], Callable]:
+    """value's free symbols and its mpmath function, made once (mpmath.diff evaluates it often)."""
     symbols = sorted(value.free_symbols, key=str)
-    return sp.lambdify(symbols, value, "mpmath")(*(mpmath.mpmathify(numbers[x]) for x in symbols))
+    return symbols, sp.lambdify(symbols, value, "mpmath")
 
 
 @pytest.mark.parametrize("seed", [1, 2])
