@@ -4,15 +4,14 @@ Galerkin operator's structure, and its certified modes of the paper's case again
 from __future__ import annotations
 
 import csv
-import functools
 import random
-from collections.abc import Callable
 from pathlib import Path
 
 import mpmath
 import numpy as np
 import pytest
 import sympy as sp
+from conftest import evaluate
 
 from beamgen.derive import symbols as s
 from beamgen.derive import tank_green as g
@@ -68,15 +67,7 @@ def _exact(value: sp.Expr, point: dict, omega: mpmath.mpc) -> mpmath.mpc:
     beta = point["n"] * mpmath.pi / mpmath.mpf(p.tank_width)
     numbers = {g.beta: beta, g.q: mpmath.sqrt(beta**2 + 1j * omega / nu), g.y: point["y"], g.source: point["source"],
                g.H: p.tank_depth, g.L: p.tank_width, g.x0: p.position, g.eta: p.viscosity}
-    symbols, function = _lambdified(value)
-    return function(*(mpmath.mpmathify(numbers[x]) for x in symbols))
-
-
-@functools.cache
-def _lambdified(value: sp.Expr) -> tuple[list[sp.Symbol], Callable]:
-    """value's free symbols and its mpmath function, made once (mpmath.diff evaluates it often)."""
-    symbols = sorted(value.free_symbols, key=str)
-    return symbols, sp.lambdify(symbols, value, "mpmath")
+    return evaluate(value, {x: mpmath.mpmathify(v) for x, v in numbers.items()})  # lambdified once
 
 
 @pytest.mark.parametrize("seed", [1, 2])
