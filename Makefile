@@ -18,7 +18,8 @@ test: $(STAMP)
 	$(BIN)/python -m ruff check .
 	# one BLAS thread per worker: the workers already fill the cores, and a second thread
 	# per small matrix solve only spins (the suite took 10% longer with it on 2 cores)
-	OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q -n auto --dist loadfile
+	# a hash seed other than regenerate's 0: the drift check then also proves the seed does not matter
+	PYTHONHASHSEED=12345 OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q -n auto --dist loadgroup
 
 regenerate: $(STAMP)
 	PYTHONHASHSEED=0 $(BIN)/python -m beamgen.codegen.regenerate

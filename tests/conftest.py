@@ -14,6 +14,23 @@ from beamgen.derive import symbols as s
 DPS = 40  # digits for every mpmath check of a closed form
 
 
+# The files whose checks derive the same SymPy expressions (beamgen.derive caches each per
+# process), the drift check's in-process regeneration among them: `make test` (--dist loadgroup)
+# runs them on one worker, so each derivation is made once per run. Every other file is a group
+# of its own, as with --dist loadfile.
+SYMBOLIC = frozenset({
+    "test_beam_derivation.py", "test_codegen.py", "test_errata.py", "test_fluid_derivation.py",
+    "test_generated.py", "test_quasi_static.py", "test_rigid_tank.py", "test_safe_system.py",
+    "test_tank_green.py",
+})
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    for item in items:
+        name = item.path.name
+        item.add_marker(pytest.mark.xdist_group("symbolic" if name in SYMBOLIC else name))
+
+
 @pytest.fixture(scope="session")
 def paper_spectrum():
     """The tank model's 24 lowest modes of the paper's case."""

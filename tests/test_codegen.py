@@ -12,41 +12,35 @@ import pytest
 import sympy as sp
 
 from beamgen.codegen.printers import GeneratedNumPyPrinter
-from beamgen.codegen.regenerate import SYMPY_VERSION
-from beamgen.paths import generated_dir
+from beamgen.codegen.regenerate import SYMPY_VERSION, render_all, write
+from beamgen.paths import generated_dir, template_dir
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def regenerate_into(target: Path, seed: str) -> None:
-    env = dict(os.environ, PYTHONHASHSEED=seed, PYTHONPATH=str(ROOT))
-    code = (
-        "import sys; from pathlib import Path; from beamgen.codegen.regenerate import main; "
-        "sys.exit(main(Path(sys.argv[1])))"
-    )
-    subprocess.run([sys.executable, "-c", code, str(target)], check=True, env=env, capture_output=True)
-
-
 @pytest.fixture(scope="module")
 def fresh(tmp_path_factory) -> Path:
-    """One regeneration, under a hash seed other than the 0 of `make regenerate`."""
+    """One regeneration in this process, written by ``regenerate.write``: the derivations are
+    those this worker's symbolic checks already made (conftest groups them on one worker)."""
+    files, _ = render_all(template_dir(), processes=1)
     target = tmp_path_factory.mktemp("regen") / "generated"
-    regenerate_into(target, "12345")
+    write(target, files)
     return target
 
 
 def test_committed_generated_matches_templates_and_derivation(fresh):
     """CI drift check and determinism in one regeneration: generated/ was written by `make
-    regenerate` (PYTHONHASHSEED=0), so equal bytes under seed 12345 mean that neither the
-    derivation nor the templates drifted and that the output does not depend on the seed."""
+    regenerate` under PYTHONHASHSEED=0, and `make test` runs under 12345 (any other seed serves),
+    so equal bytes mean that neither the derivation nor the templates drifted and that the
+    output does not depend on the seed."""
     committed = generated_dir()
     comparison = filecmp.dircmp(fresh, committed, ignore=["__pycache__"])
     problems = comparison.left_only + comparison.right_only + comparison.diff_files
     mismatched = [n for n in comparison.common_files if (fresh / n).read_bytes() != (committed / n).read_bytes()]
     assert not problems and not mismatched, (
-        f"generated/ differs from a regeneration under another hash seed ({problems + mismatched}): either it "
-        f"drifts from the derivation and templates (run `make regenerate` and commit the result) or the "
-        f"output depends on PYTHONHASHSEED")
+        f"generated/ differs from a regeneration under PYTHONHASHSEED={os.environ.get('PYTHONHASHSEED')} "
+        f"({problems + mismatched}): either it drifts from the derivation and templates (run `make "
+        f"regenerate` and commit the result) or the output depends on the hash seed")
 
 
 def test_header_names_template_and_command_without_dates():

@@ -168,12 +168,17 @@ def render_spec(index: int, template_dir: Path) -> dict[str, tuple[str, dict[str
     return rendered
 
 
-def render_all(template_dir: Path) -> tuple[dict[str, str], dict[str, dict[str, int]]]:
-    """Every generated file's name and text, and the operation counts after cse; the modules
-    derived in parallel processes, one per spec (the tank's takes most of the time). Each
-    output depends only on its spec and the templates, so the bytes are those of a serial run."""
-    with ProcessPoolExecutor(max_workers=min(len(SPECS), os.cpu_count() or 1)) as pool:
-        parts = list(pool.map(render_spec, range(len(SPECS)), [template_dir] * len(SPECS)))
+def render_all(template_dir: Path, processes: int | None = None) -> tuple[dict[str, str], dict[str, dict[str, int]]]:
+    """Every generated file's name and text, and the operation counts after cse. By default the
+    modules are derived in parallel processes, one per spec (the tank's takes most of the time);
+    ``processes=1`` derives them in this process, reusing what it has derived already (the
+    symbolic checks of the test suite). Each output depends only on its spec and the templates,
+    so the bytes are those of a serial run."""
+    if processes == 1:
+        parts = [render_spec(index, template_dir) for index in range(len(SPECS))]
+    else:
+        with ProcessPoolExecutor(max_workers=processes or min(len(SPECS), os.cpu_count() or 1)) as pool:
+            parts = list(pool.map(render_spec, range(len(SPECS)), [template_dir] * len(SPECS)))
     files = {name: text for part in parts for name, (text, _) in part.items()}
     operations = {name: counts for part in parts for name, (_, counts) in part.items()}
     files["__init__.py"] = (
