@@ -4,7 +4,7 @@
     beamgen sweep [--model tank|paper|strip] [--contour R0:R1:I0:I1] --vary NAME=START:STOP:COUNT[:log]...
                   [--out FILE.csv] [--plot FILE.png]
     beamgen identify --resonance MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]... [--set NAME=VALUE]... [--json]
-    beamgen reproduce [--out FOLDER] [--resolution N] [--points N]
+    beamgen reproduce [--model tank|paper] [--out FOLDER] [--resolution N] [--points N]
     beamgen regenerate
 
 User errors (bad numbers, unknown names, unreadable files) print one line on stderr and
@@ -94,8 +94,10 @@ def build_parser() -> argparse.ArgumentParser:
     reproduce.add_argument("--out", type=Path, default=Path("paper_comparison"),
                            help="folder (default paper_comparison)")
     reproduce.add_argument("--resolution", type=int, default=64, help="FEM cells across the tank (default 64)")
-    reproduce.add_argument("--points", type=int, default=200,
-                           help="viscosities of the Figure 3-4 sweep, 0.01-2 Pa s (default 200)")
+    reproduce.add_argument("--model", default="tank", help="tank (the coupled model, default) or paper")
+    reproduce.add_argument("--points", type=int, default=None,
+                           help="viscosities of the sweep: the tank model's beam modes over 0.02-2 Pa s "
+                                "(default 30), the paper model's 10 lowest over 0.01-2 Pa s (default 200)")
     commands.add_parser("regenerate", help="rewrite generated/ from the derivation (needs SymPy)")
     return parser
 
@@ -291,12 +293,14 @@ def run_reproduce(args: argparse.Namespace) -> int:
 
     if not 4 <= args.resolution <= 512:
         raise UsageError(f"--resolution must be in [4, 512], got {args.resolution}")
-    if not 2 <= args.points <= 10_000:
+    if args.model not in ("tank", "paper"):
+        raise UsageError(f"reproduce supports --model tank or paper, got {args.model!r}")
+    if args.points is not None and not 2 <= args.points <= 10_000:
         raise UsageError(f"--points must be in [2, 10000], got {args.points}")
     if args.out.exists() and not args.out.is_dir():
         raise UsageError(f"--out {args.out} exists and is not a folder")
     try:
-        written = reproduce(args.out, args.resolution, args.points)
+        written = reproduce(args.out, args.resolution, args.points, args.model)
     except ImportError as exc:
         raise UsageError(f"reproduce needs matplotlib for the figures: pip install 'beamgen[plot]' ({exc})") from None
     print(f"reproduce: wrote {len(written)} files to {args.out}")

@@ -1,11 +1,12 @@
 """Every figure beamgen draws, and the only module that imports matplotlib (the `plot`
-extra): the figure of a sweep, and the paper's case (the viscosity sweep, Figures 3-4; mode
-shapes, Figure 2; streamlines, Figures 5-8)."""
+extra): the figure of a sweep, the paper's case by its equations (the viscosity sweep, Figures
+3-4; mode shapes, Figure 2; streamlines, Figures 5-8) and the coupled model's Figure 2."""
 
 from __future__ import annotations
 
 from dataclasses import replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -15,6 +16,9 @@ from .paper.shapes import mode_shape
 from .paper.solver import solve
 from .parameters import UNITS, TankParameters
 from .table import LAYER_UNRESOLVED, VALUED
+
+if TYPE_CHECKING:
+    from .tank.shapes import Deflection
 
 
 def _pyplot():
@@ -138,6 +142,28 @@ def viscosity_figures(out: Path, parameters: TankParameters | None = None, point
         plt.close(fig)
         written.append(out / name)
     return written
+
+
+def coupled_deflection_figure(path: Path, parameters: TankParameters,
+                              modes: list[tuple[int, complex, Deflection]]) -> Path:
+    """The paper's Figure 2 from the coupled model: Re u along the beam (its height y, tip to
+    clamp) for each (order, omega, beamgen.tank.shapes.Deflection) of ``modes``, with the free
+    surface marked."""
+    plt = _pyplot()
+    p = parameters
+    fig, ax = plt.subplots(figsize=(4, 5))
+    for order, omega, shape in modes:
+        ax.plot(shape.u.real, p.tank_depth - p.immersion + shape.s,
+                label=f"mode {order}: omega = {omega.real:.2f} + {omega.imag:.2f}j rad/s")
+    ax.axhline(p.tank_depth, color="tab:blue", lw=0.8, ls="--", label="free surface")
+    ax.set_xlabel("Re u (largest |u| = 1)")
+    ax.set_ylabel("height y above the tank's bottom (m)")
+    ax.set_title("coupled tank model: beam deflection", fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
 
 
 def mode_figures(out: Path, parameters: TankParameters | None = None, modes: list[Mode] | None = None) -> list[Path]:

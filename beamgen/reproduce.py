@@ -1,70 +1,144 @@
 """`beamgen reproduce`: every comparison with the paper, regenerated into one folder.
 
-Writes table1.md and table1.csv (the analytic model's 24 lowest roots, the finite-element
-reference with the beam as a cut and as a slot, the paper's Present and FEM columns), the
-figures (Figures 3-4 as tracked decay rates with their CSV, Figure 2 and a streamline plot
-of the analytic model) and report.md, which ties them together with the errata.
+``--model tank`` (the default), the coupled tank model: table1.md and table1.csv (its 24
+lowest modes with the family each belongs to, the finite-element reference with the beam as a
+cut and as a slot, the paper's Present and FEM columns), the deflection of its first two modes
+that move the beam (the paper's Figure 2), its two beam modes continued over viscosity in Hz
+and Q (what the paper's Figures 3-4 plot) with their CSV, and report.md.
+
+``--model paper``, the paper's equations as derived: the same table with their roots, Figures
+3-4 as tracked decay rates with their CSV, Figure 2 and a streamline plot (Figures 5-8), and
+report.md with the errata.
 """
 
 from __future__ import annotations
 
-import csv
+from dataclasses import dataclass
 from pathlib import Path
 
-from .figures import mode_figures, viscosity_figures
-from .paper.solver import Spectrum, solve
+import numpy as np
+
+from .figures import coupled_deflection_figure, mode_figures, sweep_figure, viscosity_figures
+from .paper.solver import solve
 from .paper.table1 import ERRATA, TABLE1_FEM, TABLE1_PRESENT
 from .parameters import TankParameters
+from .roots import Box
+from .table import VALUED, write_table
 
 MODES = len(TABLE1_PRESENT)
+# The coupled model's beam-mode sweep: the viscosities of docs/coupled_model.md's figure, and a
+# box that holds the paper's first two beam modes over them and no other mode (at 0.1 Pa s they
+# are 237.7 + 27.3j and 3107 + 88j rad/s; the Table 1 modes lie on the imaginary axis, Re = 0)
+BEAM_VISCOSITIES = (0.02, 2.0)
+BEAM_BOX = Box(150.0, 3500.0, 1.0, 300.0)
+DEFAULT_POINTS = {"tank": 30, "paper": 200}
 
 
-def table1(out: Path, resolution: int, analytic: Spectrum) -> str:
-    """Table 1 five ways, ``analytic`` the paper's model's 24 lowest roots; the FEM columns are
-    left out (with a note) without scikit-fem. Returns the Markdown table."""
-    p = TankParameters()
-    columns: dict[str, list[float]] = {}
-    note = ""
+@dataclass(frozen=True)
+class Column:
+    """One column of Table 1: its CSV name, its Markdown title and format, a value per order."""
+
+    name: str
+    title: str
+    values: list
+    format: str = "{:.3f}"
+
+
+def fem_columns(resolution: int) -> tuple[list[Column], str]:
+    """The FEM's decay rates of the 24 lowest modes, beam as a cut and as a slot, and a note
+    (empty, or why the columns are missing: no scikit-fem)."""
     try:
         from .fem.eigen import solve_fem
     except ImportError:
-        note = "The finite-element columns need scikit-fem (pip install 'beamgen[fem]')."
-    else:
-        for shape in ("cut", "slot"):
-            columns[f"fem_{shape}"] = [m.omega.imag for m in solve_fem(p, MODES, resolution, 0j, shape).modes]
-    header = ["order", "analytic_s", "analytic_n", *columns, "paper_present", "paper_fem"]
-    rows = [[i + 1, abs(m.omega), m.n, *(columns[c][i] for c in columns), TABLE1_PRESENT[i], TABLE1_FEM[i]]
-            for i, m in enumerate(analytic.modes)]
-    with open(out / "table1.csv", "w", newline="", encoding="utf-8") as handle:
-        writer = csv.writer(handle)
-        writer.writerow(header)
-        writer.writerows(rows)
-    titles = {"analytic_s": "analytic model s (n)", "fem_cut": f"FEM, beam as a cut (N = {resolution})",
-              "fem_slot": f"FEM, beam as a slot (N = {resolution})", "paper_present": "paper Present",
-              "paper_fem": "paper FEM (COMSOL)"}
-    shown = [c for c in header if c in titles]
-    lines = ["| order | " + " | ".join(titles[c] for c in shown) + " |", "|---|" + "---|" * len(shown)]
-    for row in rows:
-        values = dict(zip(header, row))
-        cells = [f"{values['analytic_s']:.2f} ({values['analytic_n']})"]
-        cells += [f"{values[c]:.3f}" for c in shown[1:] if c.startswith("fem")]
-        cells += [f"{values['paper_present']:.2f}", f"{values['paper_fem']:.2f}"]
-        lines.append(f"| {values['order']} | " + " | ".join(cells) + " |")
+        return [], "The finite-element columns need scikit-fem (pip install 'beamgen[fem]')."
+    p = TankParameters()
+    return [Column(f"fem_{shape}", f"FEM, beam as a {shape} (N = {resolution})",
+                   [m.omega.imag for m in solve_fem(p, MODES, resolution, 0j, shape).modes])
+            for shape in ("cut", "slot")], ""
+
+
+def table1(out: Path, resolution: int, model: list[Column]) -> str:
+    """Table 1: the ``model`` columns, the FEM's and the paper's two, into table1.csv and
+    table1.md; returns the Markdown."""
+    fem, note = fem_columns(resolution)
+    columns = [*model, *fem, Column("paper_present", "paper Present", list(TABLE1_PRESENT), "{:.2f}"),
+               Column("paper_fem", "paper FEM (COMSOL)", list(TABLE1_FEM), "{:.2f}")]
+    orders = range(min(len(c.values) for c in columns))
+    write_table([{"order": i + 1, **{c.name: c.values[i] for c in columns}} for i in orders], out / "table1.csv")
+    lines = ["| order | " + " | ".join(c.title for c in columns) + " |", "|---|" + "---|" * len(columns)]
+    lines += [f"| {i + 1} | " + " | ".join(c.format.format(c.values[i]) for c in columns) + " |" for i in orders]
     markdown = "\n".join(lines) + ("\n\n" + note if note else "") + "\n"
     (out / "table1.md").write_text(markdown, encoding="utf-8")
     return markdown
 
 
-def reproduce(out: Path, resolution: int = 64, points: int = 200) -> list[Path]:
-    """Everything into ``out``, the FEM at ``resolution`` cells across and the viscosity sweep
-    at ``points`` viscosities; the list of files written."""
+def reproduce(out: Path, resolution: int = 64, points: int | None = None, model: str = "tank") -> list[Path]:
+    """Everything into ``out`` for ``model`` ("tank" or "paper"), the FEM at ``resolution`` cells
+    across and the viscosity sweep at ``points`` viscosities (default DEFAULT_POINTS); the list
+    of files written."""
     out.mkdir(parents=True, exist_ok=True)
+    count = points or DEFAULT_POINTS[model]
+    return (_coupled if model == "tank" else _paper)(out, resolution, count)
+
+
+def _coupled(out: Path, resolution: int, points: int) -> list[Path]:
+    from .grid import Vary, run
+    from .tank.operator import Operator
+    from .tank.shapes import deflection
+    from .tank.solver import lowest
+
+    p = TankParameters()
+    found = lowest(p, MODES)
+    operator = Operator(p)
+    shapes = [deflection(operator, m.omega) for m in found.modes]
+    family = ["beam at rest" if shape.at_rest else "beam moves" for shape in shapes]
+    markdown = table1(out, resolution, [
+        Column("coupled_s", "coupled model s (1/s)", [abs(m.omega) for m in found.modes], "{:.4f}"),
+        Column("family", "family", family, "{}")])
+    moving = [(i, m.omega, shape) for i, (m, shape) in enumerate(zip(found.modes, shapes), start=1)
+              if not shape.at_rest][:2]
+    figure2 = coupled_deflection_figure(out / "figure2_beam_deflection.png", p, moving)
+    low, high = BEAM_VISCOSITIES
+    rows = run("tank", p, [Vary("viscosity", tuple(np.geomspace(low, high, points)))], 2, contour=BEAM_BOX)
+    write_table(rows, out / "beam_modes_viscosity.csv")
+    sweep = sweep_figure(rows, ["viscosity"], out / "beam_modes_viscosity.png",
+                         f"coupled tank model, paper's case: its first two beam modes over {low:g}-{high:g} Pa s")
+    valued = sum(r["status"] in VALUED for r in rows)
+    report = [
+        "# beamgen's coupled tank model and Abassi, El Baroudi & Razafimahery (2016)", "",
+        "Regenerated by `beamgen reproduce` (the coupled model; `--model paper` for the paper's equations).", "",
+        "## Table 1", "",
+        "Decay rates s (1/s) of the 24 lowest modes, omega = j s. The family is read from T's null vector: "
+        "the beam moves (F_x) or stays at rest as a no-slip barrier (F_y).", "", markdown,
+        "## Figure 2", "",
+        "Deflection of the first two modes that move the beam, tip to clamp.", "",
+        "![beam deflection](figure2_beam_deflection.png)", "",
+        "## The beam modes against viscosity (what Figures 3-4 plot)", "",
+        f"The first two beam modes, found in the box {BEAM_BOX.x0:g} <= Re omega <= {BEAM_BOX.x1:g}, "
+        f"{BEAM_BOX.y0:g} <= Im omega <= {BEAM_BOX.y1:g} rad/s at {low:g} Pa s and continued over {points} "
+        f"viscosities to {high:g} Pa s (`beam_modes_viscosity.csv`); {valued} of {len(rows)} points certified. "
+        "Crosses mark certified points whose Stokes layer is thinner than the quadrature resolves.", "",
+        "![beam modes against viscosity](beam_modes_viscosity.png)", "",
+        "## Not reproduced", "",
+        "The paper's Figures 5-8 (streamlines): the coupled model does not yet evaluate its fluid field; "
+        "`beamgen reproduce --model paper` draws them from the paper's equations, which disagree with Table 1 "
+        "(docs/paper_review.md lists the errata).",
+    ]
+    (out / "report.md").write_text("\n".join(report) + "\n", encoding="utf-8")
+    return [out / "table1.md", out / "table1.csv", figure2, out / "beam_modes_viscosity.csv", sweep,
+            out / "report.md"]
+
+
+def _paper(out: Path, resolution: int, points: int) -> list[Path]:
     analytic = solve(TankParameters(), MODES)
-    markdown = table1(out, resolution, analytic)
+    markdown = table1(out, resolution, [
+        Column("analytic_s", "analytic model s", [abs(m.omega) for m in analytic.modes], "{:.2f}"),
+        Column("analytic_n", "n", [m.n for m in analytic.modes], "{}")])
     figures = viscosity_figures(out, points=points) + mode_figures(out, modes=analytic.modes[:12])
     report = [
         "# beamgen and Abassi, El Baroudi & Razafimahery (2016)", "",
-        "Regenerated by `beamgen reproduce`. Decay rates s in 1/s of the purely damped modes omega = j s.", "",
+        "Regenerated by `beamgen reproduce --model paper`. Decay rates s in 1/s of the purely damped modes "
+        "omega = j s.", "",
         "## Table 1", "", markdown,
         "The finite-element reference reproduces the paper's COMSOL column (beam as a cut) and its Present "
         "column (beam as a slot of its thickness); the analytic model derived from the paper's equations "

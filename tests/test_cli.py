@@ -287,6 +287,7 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--model", "fem", "--resolution", "3"], "resolution"),
     (["solve", "--model", "fem", "--target", "abc"], "target"),
     (["reproduce", "--points", "1"], "points"),
+    (["reproduce", "--model", "strip"], "model"),
     (["solve", "--resolution", "16"], "fem"),
     (["solve", "--no-count"], "fem"),
     (["solve", "--model", "fem", "--beam-shape", "round"], "beam-shape"),

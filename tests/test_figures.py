@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import collections
 import csv
 
 import pytest
@@ -9,12 +10,53 @@ import pytest
 
 @pytest.fixture(scope="module")
 def reproduced(tmp_path_factory):
-    """`beamgen reproduce --resolution 8 --points 20` once: every figure function runs inside it."""
+    """`beamgen reproduce --model paper --resolution 8 --points 20` once: every figure function of
+    the paper's model runs inside it."""
     from beamgen.cli import main
 
     out = tmp_path_factory.mktemp("reproduce") / "paper"
-    assert main(["reproduce", "--out", str(out), "--resolution", "8", "--points", "20"]) == 0
+    assert main(["reproduce", "--model", "paper", "--out", str(out), "--resolution", "8", "--points", "20"]) == 0
     return out
+
+
+@pytest.fixture(scope="module")
+def coupled_reproduced(tmp_path_factory):
+    """`beamgen reproduce` (the coupled model) with a coarse FEM and its beam-mode sweep over two
+    viscosities of a short range: the default range takes minutes."""
+    from beamgen import reproduce
+    from beamgen.cli import main
+
+    out = tmp_path_factory.mktemp("reproduce") / "coupled"
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(reproduce, "BEAM_VISCOSITIES", (0.1, 0.12))
+        assert main(["reproduce", "--out", str(out), "--resolution", "8", "--points", "2"]) == 0
+    return out
+
+
+def test_coupled_table1_has_both_families_and_meets_comsol(coupled_reproduced):
+    """The coupled model's Table 1: 13 modes move the beam and 11 leave it at rest, as in the
+    FEM, and every decay rate lies within 0.7% of the paper's COMSOL column."""
+    rows = list(csv.DictReader(open(coupled_reproduced / "table1.csv")))
+    assert len(rows) == 24 and {"coupled_s", "family", "fem_cut", "fem_slot", "paper_fem"} <= set(rows[0])
+    assert collections.Counter(r["family"] for r in rows) == {"beam moves": 13, "beam at rest": 11}
+    assert max(abs(float(r["coupled_s"]) / float(r["paper_fem"]) - 1) for r in rows) <= 0.007
+    assert (coupled_reproduced / "figure2_beam_deflection.png").stat().st_size > 10_000
+
+
+def test_coupled_beam_modes_slow_down_and_lose_q_as_the_fluid_thickens(coupled_reproduced):
+    """Both beam modes are certified at both viscosities (every row valued), and both their
+    frequency and their Q fall from 0.1 to 0.12 Pa s; the figure and the report are written,
+    the report naming what it does not reproduce."""
+    from beamgen.table import VALUED
+
+    rows = list(csv.DictReader(open(coupled_reproduced / "beam_modes_viscosity.csv")))
+    assert len(rows) == 4 and all(r["status"] in VALUED for r in rows)
+    for mode in ("1", "2"):
+        low, high = sorted((r for r in rows if r["mode"] == mode), key=lambda r: float(r["viscosity"]))
+        assert float(high["frequency_hz"]) < float(low["frequency_hz"])
+        assert float(high["quality_factor"]) < float(low["quality_factor"])
+    assert (coupled_reproduced / "beam_modes_viscosity.png").stat().st_size > 10_000
+    assert "Figures 5-8" in (coupled_reproduced / "report.md").read_text()
 
 
 def test_viscosity_figures(reproduced):
