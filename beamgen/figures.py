@@ -1,6 +1,6 @@
 """Every figure beamgen draws, and the only module that imports matplotlib (the `plot`
 extra): the figure of a sweep, the paper's case by its equations (the viscosity sweep, Figures
-3-4; mode shapes, Figure 2; streamlines, Figures 5-8) and the coupled model's Figure 2."""
+3-4; mode shapes, Figure 2; streamlines, Figures 5-8) and the coupled model's Figures 2 and 5-8."""
 
 from __future__ import annotations
 
@@ -18,6 +18,7 @@ from .parameters import UNITS, TankParameters
 from .table import LAYER_UNRESOLVED, VALUED
 
 if TYPE_CHECKING:
+    from .tank.flow import Flow
     from .tank.shapes import Deflection
 
 
@@ -164,6 +165,41 @@ def coupled_deflection_figure(path: Path, parameters: TankParameters,
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def coupled_streamline_figures(out: Path, parameters: TankParameters,
+                               modes: list[tuple[int, complex, Flow, Deflection]], per_figure: int = 6) -> list[Path]:
+    """The paper's Figures 5-8 from the coupled model: for each (order, omega, flow, deflection)
+    of ``modes``, the streamlines (contours of Re psi) and the beam, drawn deflected by Re u
+    (its largest swing a tenth of the tank's width) where the mode moves it; ``per_figure``
+    panels a figure, written as streamlines_modes_<first>-<last>.png."""
+    plt = _pyplot()
+    p = parameters
+    written = []
+    for start in range(0, len(modes), per_figure):
+        chunk = modes[start:start + per_figure]
+        columns = 3
+        rows = -(-len(chunk) // columns)
+        fig, axes = plt.subplots(rows, columns, figsize=(3.2 * columns, 3.3 * rows), squeeze=False)
+        for ax, (order, omega, field, shape) in zip(axes.ravel(), chunk):
+            ax.contour(field.x, field.y, field.psi.real, levels=20, linewidths=0.7)
+            height = p.tank_depth - p.immersion + shape.s
+            visible = height <= p.tank_depth
+            swing = 0.0 if shape.at_rest else 0.1 * p.tank_width
+            ax.plot(p.position + swing * shape.u.real[visible], height[visible], color="k", lw=2)
+            ax.set_aspect("equal")
+            ax.set_title(f"mode {order}: omega = {omega.imag:.3f}j 1/s" + (", beam at rest" if shape.at_rest else ""),
+                         fontsize=7)
+            ax.tick_params(labelsize=6)
+        for ax in axes.ravel()[len(chunk):]:
+            ax.set_axis_off()
+        fig.suptitle("coupled tank model: streamlines (Re psi) and the beam", fontsize=9)
+        fig.tight_layout()
+        path = out / f"streamlines_modes_{chunk[0][0]}-{chunk[-1][0]}.png"
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    return written
 
 
 def mode_figures(out: Path, parameters: TankParameters | None = None, modes: list[Mode] | None = None) -> list[Path]:

@@ -3,8 +3,9 @@
 ``--model tank`` (the default), the coupled tank model: table1.md and table1.csv (its 24
 lowest modes with the family each belongs to, the finite-element reference with the beam as a
 cut and as a slot, the paper's Present and FEM columns), the deflection of its first two modes
-that move the beam (the paper's Figure 2), its two beam modes continued over viscosity in Hz
-and Q (what the paper's Figures 3-4 plot) with their CSV, and report.md.
+that move the beam (the paper's Figure 2), the streamlines of the 24 modes with the beam
+(Figures 5-8), its two beam modes continued over viscosity in Hz and Q (what the paper's
+Figures 3-4 plot) with their CSV, and report.md.
 
 ``--model paper``, the paper's equations as derived: the same table with their roots, Figures
 3-4 as tracked decay rates with their CSV, Figure 2 and a streamline plot (Figures 5-8), and
@@ -18,7 +19,13 @@ from pathlib import Path
 
 import numpy as np
 
-from .figures import coupled_deflection_figure, mode_figures, sweep_figure, viscosity_figures
+from .figures import (
+    coupled_deflection_figure,
+    coupled_streamline_figures,
+    mode_figures,
+    sweep_figure,
+    viscosity_figures,
+)
 from .paper.solver import solve
 from .paper.table1 import ERRATA, TABLE1_FEM, TABLE1_PRESENT
 from .parameters import TankParameters
@@ -32,6 +39,9 @@ MODES = len(TABLE1_PRESENT)
 BEAM_VISCOSITIES = (0.02, 2.0)
 BEAM_BOX = Box(150.0, 3500.0, 1.0, 300.0)
 DEFAULT_POINTS = {"tank": 30, "paper": 200}
+# The streamline figures' grid and series: psi moves by 1e-4 of its largest value from these to
+# 200 indices and 512 nodes (docs/coupled_model.md, "The flow")
+FLOW_GRID, FLOW_INDICES, FLOW_NODES = 41, 100, 256
 
 
 @dataclass(frozen=True)
@@ -83,6 +93,7 @@ def reproduce(out: Path, resolution: int = 64, points: int | None = None, model:
 
 def _coupled(out: Path, resolution: int, points: int) -> list[Path]:
     from .grid import Vary, run
+    from .tank.flow import flow
     from .tank.operator import Operator
     from .tank.shapes import deflection
     from .tank.solver import lowest
@@ -98,6 +109,10 @@ def _coupled(out: Path, resolution: int, points: int) -> list[Path]:
     moving = [(i, m.omega, shape) for i, (m, shape) in enumerate(zip(found.modes, shapes), start=1)
               if not shape.at_rest][:2]
     figure2 = coupled_deflection_figure(out / "figure2_beam_deflection.png", p, moving)
+    x, y = np.linspace(0, p.tank_width, FLOW_GRID), np.linspace(0, p.tank_depth, FLOW_GRID)
+    flows = [(i, m.omega, flow(operator, m.omega, x, y, FLOW_INDICES, FLOW_NODES), shape)
+             for i, (m, shape) in enumerate(zip(found.modes, shapes), start=1)]
+    streamlines = coupled_streamline_figures(out, p, flows)
     low, high = BEAM_VISCOSITIES
     rows = run("tank", p, [Vary("viscosity", tuple(np.geomspace(low, high, points)))], 2, contour=BEAM_BOX)
     write_table(rows, out / "beam_modes_viscosity.csv")
@@ -119,13 +134,15 @@ def _coupled(out: Path, resolution: int, points: int) -> list[Path]:
         f"viscosities to {high:g} Pa s (`beam_modes_viscosity.csv`); {valued} of {len(rows)} points certified. "
         "Crosses mark certified points whose Stokes layer is thinner than the quadrature resolves.", "",
         "![beam modes against viscosity](beam_modes_viscosity.png)", "",
-        "## Not reproduced", "",
-        "The paper's Figures 5-8 (streamlines): the coupled model does not yet evaluate its fluid field; "
-        "`beamgen reproduce --model paper` draws them from the paper's equations, which disagree with Table 1 "
+        "## Figures 5-8", "",
+        "Streamlines (contours of Re psi) of the 24 modes, with the beam drawn deflected where the mode moves "
+        "it; the fluid's velocity is the tank's Green's function applied to the beam's force density.", "",
+        *[f"![streamlines]({path.name})" for path in streamlines], "",
+        "The paper's equations give other roots and fields: `beamgen reproduce --model paper` "
         "(docs/paper_review.md lists the errata).",
     ]
     (out / "report.md").write_text("\n".join(report) + "\n", encoding="utf-8")
-    return [out / "table1.md", out / "table1.csv", figure2, out / "beam_modes_viscosity.csv", sweep,
+    return [out / "table1.md", out / "table1.csv", figure2, *streamlines, out / "beam_modes_viscosity.csv", sweep,
             out / "report.md"]
 
 

@@ -1728,3 +1728,214 @@ def steady_sum_yy_above(omega, n, y, source, E, rho_beam, width, thickness, leng
         out = numpy.zeros(shape, dtype=numpy.complex128)
     out[...] = _c14*_c31*_k6 + _c14*_c33*_k10 + _c14*_c33*_k12*source*y - _c18*_c41*_c42 + _c18*_c42*_k9*y - _c21*_c41*_c43 + _c21*_c43*_k9*y + _c23*_c44*_k7 + _c23*_c49*_k11 + _c23*_c49*_k13*source*y + _c25*_c46*_k7 + _c25*_c51*_k11 + _c25*_c51*_k13*source*y - _c29*_c30*_c6 - _c29*_c32 + _c30*_c6*_k8*y + _c32*_k4*y - _c34*_c37 + _c34*_c38*_k5 - _c37*_c50 - _c37*_c52 - _c41*_c45 - _c41*_c47 - _c45*_c48 - _c47*_c48 - _c50*_c53 - _c52*_c53 + _k2*numpy.log(_c15) + _k2*numpy.log(_c7) + _k3*numpy.log(_c19) + _k3*numpy.log(_c22) + _k3*numpy.log(_c24) + _k3*numpy.log(_c26)
     return out
+
+
+def field_basis_x(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """(2/L) A_x of the reflection basis at height y, without the observation point's weight.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, )
+    _c0 = 2/tank_width
+    _c1 = -tank_depth + y
+    _k0 = _c0/beta
+    _c2 = _k0*q
+    _k1 = -beta
+    _k2 = -_c0
+    if out is None:
+        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
+    out[..., 0] = _c0*numpy.exp(_k1*y)
+    out[..., 1] = _k2*numpy.exp(_c1*beta)
+    out[..., 2] = _c2*numpy.exp(-q*y)
+    out[..., 3] = -_c2*numpy.exp(_c1*q)
+    return out
+
+
+def field_basis_y(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """(2/L) A_y of the reflection basis at height y, without the observation point's weight.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, )
+    _c0 = 2/tank_width
+    _c1 = -tank_depth + y
+    _k0 = -beta
+    if out is None:
+        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
+    out[..., 0] = _c0*numpy.exp(_k0*y)
+    out[..., 1] = _c0*numpy.exp(_c1*beta)
+    out[..., 2] = _c0*numpy.exp(-q*y)
+    out[..., 3] = _c0*numpy.exp(_c1*q)
+    return out
+
+
+def field_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """The x-velocity amplitude at height y below a unit force along x at height source: the free-space part, without the observation point's weight.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = -source + y
+    _c1 = tank_width**(-1.0)
+    _c2 = viscosity**(-1.0)
+    _c3 = (beta + q)**(-1.0)
+    _c4 = (-beta + q)**(-1.0)
+    _c5 = numpy.sin(beta*position)
+    _k0 = _c1*_c2*_c5
+    _k1 = -_c1*_c2*_c5*beta
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c3*_c4*_k0*q*numpy.exp(_c0*q) + _c3*_c4*_k1*numpy.exp(_c0*beta)
+    return out
+
+
+def field_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """The x-velocity amplitude at height y above a unit force along x at height source: the free-space part, without the observation point's weight.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = -source + y
+    _c1 = tank_width**(-1.0)
+    _c2 = viscosity**(-1.0)
+    _c3 = (beta + q)**(-1.0)
+    _c4 = (-beta + q)**(-1.0)
+    _c5 = numpy.sin(beta*position)
+    _k0 = _c1*_c2*_c5
+    _k1 = -beta
+    _k2 = -_c1*_c2*_c5*beta
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c3*_c4*_k0*q*numpy.exp(-_c0*q) + _c3*_c4*_k2*numpy.exp(_c0*_k1)
+    return out
+
+
+def field_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """The x-velocity amplitude at height y below a unit force along y at height source: the free-space part, without the observation point's weight.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = -source + y
+    _c1 = tank_width**(-1.0)
+    _c2 = viscosity**(-1.0)
+    _c3 = (beta + q)**(-1.0)
+    _c4 = (-beta + q)**(-1.0)
+    _c5 = numpy.cos(beta*position)
+    _k0 = _c1*_c2*_c5*beta
+    _k1 = -_c1*_c2*_c5*beta
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c3*_c4*_k0*numpy.exp(_c0*q) + _c3*_c4*_k1*numpy.exp(_c0*beta)
+    return out
+
+
+def field_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """The x-velocity amplitude at height y above a unit force along y at height source: the free-space part, without the observation point's weight.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = -source + y
+    _c1 = tank_width**(-1.0)
+    _c2 = viscosity**(-1.0)
+    _c3 = (beta + q)**(-1.0)
+    _c4 = (-beta + q)**(-1.0)
+    _c5 = numpy.cos(beta*position)
+    _k0 = -beta
+    _k1 = _c1*_c2*_c5*beta
+    _k2 = -_c1*_c2*_c5*beta
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c3*_c4*_k1*numpy.exp(_c0*_k0) + _c3*_c4*_k2*numpy.exp(-_c0*q)
+    return out
+
+
+def field_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """The y-velocity amplitude at height y below a unit force along x at height source: the free-space part, without the observation point's weight.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = -source + y
+    _k0 = beta*numpy.sin(beta*position)/(tank_width*viscosity)
+    _c1 = _k0/((-beta + q)*(beta + q))
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c1*numpy.exp(_c0*beta) - _c1*numpy.exp(_c0*q)
+    return out
+
+
+def field_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """The y-velocity amplitude at height y above a unit force along x at height source: the free-space part, without the observation point's weight.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = -source + y
+    _k0 = beta*numpy.sin(beta*position)/(tank_width*viscosity)
+    _c1 = _k0/((-beta + q)*(beta + q))
+    _k1 = -beta
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = -_c1*numpy.exp(_c0*_k1) + _c1*numpy.exp(-_c0*q)
+    return out
+
+
+def field_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """The y-velocity amplitude at height y below a unit force along y at height source: the free-space part, without the observation point's weight.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = tank_width**(-1.0)
+    _c1 = viscosity**(-1.0)
+    _c2 = numpy.cos(beta*position)
+    _c3 = (beta + q)**(-1.0)
+    _c4 = (-beta + q)**(-1.0)
+    _c5 = -source + y
+    _k0 = _c0*_c1*_c2*beta
+    _k1 = -_c0*_c1*_c2*beta**2
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c3*_c4*_k0*numpy.exp(_c5*beta) + _c3*_c4*_k1*numpy.exp(_c5*q)/q
+    return out
+
+
+def field_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """The y-velocity amplitude at height y above a unit force along y at height source: the free-space part, without the observation point's weight.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = tank_width**(-1.0)
+    _c1 = viscosity**(-1.0)
+    _c2 = numpy.cos(beta*position)
+    _c3 = (beta + q)**(-1.0)
+    _c4 = (-beta + q)**(-1.0)
+    _c5 = -source + y
+    _k0 = -beta
+    _k1 = _c0*_c1*_c2*beta
+    _k2 = -_c0*_c1*_c2*beta**2
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c3*_c4*_k1*numpy.exp(_c5*_k0) + _c3*_c4*_k2*numpy.exp(-_c5*q)/q
+    return out

@@ -1285,3 +1285,136 @@ def steady_sum_yy_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     _c52 = (mpmath.mpf(1)/mpmath.mpf(4))*_c25*_c51
     _c53 = _c38*tank_depth
     return (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c14*_c31*_c8*tank_depth + (mpmath.mpf(1)/mpmath.mpf(8))*_c0*_c18*_c42*_c8*y + (mpmath.mpf(1)/mpmath.mpf(8))*_c0*_c21*_c43*_c8*y + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c23*_c44*_c8*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c25*_c46*_c8*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c30*_c6*_c8*y - _c10*mpmath.log(_c15) - _c10*mpmath.log(_c7) + (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.pi*_c14*_c33*_c35*_c39*_c8 + (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.pi*_c14*_c33*_c35*_c8*source*y - _c18*_c41*_c42 - _c20*mpmath.log(_c19) - _c20*mpmath.log(_c22) - _c20*mpmath.log(_c24) - _c20*mpmath.log(_c26) - _c21*_c41*_c43 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c23*_c35*_c39*_c49*_c8 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c23*_c35*_c49*_c8*source*y + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c25*_c35*_c39*_c51*_c8 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c25*_c35*_c51*_c8*source*y - _c28*_c32*y - _c29*_c30*_c6 - _c29*_c32 - _c34*_c37 - _c34*_c38*tank_depth - _c37*_c50 - _c37*_c52 - _c41*_c45 - _c41*_c47 - _c45*_c48 - _c47*_c48 - _c50*_c53 - _c52*_c53
+
+
+def field_basis_x(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """(2/L) A_x of the reflection basis at height y, without the observation point's weight."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    _c0 = 2/tank_width
+    _c1 = -tank_depth + y
+    _c2 = _c0*q/beta
+    out = [mpmath.mpc(0)] * 4
+    out[0] = _c0*mpmath.exp(-beta*y)
+    out[1] = -_c0*mpmath.exp(_c1*beta)
+    out[2] = _c2*mpmath.exp(-q*y)
+    out[3] = -_c2*mpmath.exp(_c1*q)
+    return out
+
+
+def field_basis_y(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """(2/L) A_y of the reflection basis at height y, without the observation point's weight."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    _c0 = 2/tank_width
+    _c1 = -tank_depth + y
+    out = [mpmath.mpc(0)] * 4
+    out[0] = _c0*mpmath.exp(-beta*y)
+    out[1] = _c0*mpmath.exp(_c1*beta)
+    out[2] = _c0*mpmath.exp(-q*y)
+    out[3] = _c0*mpmath.exp(_c1*q)
+    return out
+
+
+def field_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The x-velocity amplitude at height y below a unit force along x at height source: the free-space part, without the observation point's weight."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + y
+    _c1 = 1/tank_width
+    _c2 = 1/viscosity
+    _c3 = 1/(beta + q)
+    _c4 = 1/(-beta + q)
+    _c5 = mpmath.sin(beta*position)
+    return -_c1*_c2*_c3*_c4*_c5*beta*mpmath.exp(_c0*beta) + _c1*_c2*_c3*_c4*_c5*q*mpmath.exp(_c0*q)
+
+
+def field_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The x-velocity amplitude at height y above a unit force along x at height source: the free-space part, without the observation point's weight."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + y
+    _c1 = 1/tank_width
+    _c2 = 1/viscosity
+    _c3 = 1/(beta + q)
+    _c4 = 1/(-beta + q)
+    _c5 = mpmath.sin(beta*position)
+    return -_c1*_c2*_c3*_c4*_c5*beta*mpmath.exp(-_c0*beta) + _c1*_c2*_c3*_c4*_c5*q*mpmath.exp(-_c0*q)
+
+
+def field_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The x-velocity amplitude at height y below a unit force along y at height source: the free-space part, without the observation point's weight."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + y
+    _c1 = 1/tank_width
+    _c2 = 1/viscosity
+    _c3 = 1/(beta + q)
+    _c4 = 1/(-beta + q)
+    _c5 = mpmath.cos(beta*position)
+    return -_c1*_c2*_c3*_c4*_c5*beta*mpmath.exp(_c0*beta) + _c1*_c2*_c3*_c4*_c5*beta*mpmath.exp(_c0*q)
+
+
+def field_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The x-velocity amplitude at height y above a unit force along y at height source: the free-space part, without the observation point's weight."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + y
+    _c1 = 1/tank_width
+    _c2 = 1/viscosity
+    _c3 = 1/(beta + q)
+    _c4 = 1/(-beta + q)
+    _c5 = mpmath.cos(beta*position)
+    return -_c1*_c2*_c3*_c4*_c5*beta*mpmath.exp(-_c0*q) + _c1*_c2*_c3*_c4*_c5*beta*mpmath.exp(-_c0*beta)
+
+
+def field_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The y-velocity amplitude at height y below a unit force along x at height source: the free-space part, without the observation point's weight."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + y
+    _c1 = beta*mpmath.sin(beta*position)/(tank_width*viscosity*(-beta + q)*(beta + q))
+    return _c1*mpmath.exp(_c0*beta) - _c1*mpmath.exp(_c0*q)
+
+
+def field_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The y-velocity amplitude at height y above a unit force along x at height source: the free-space part, without the observation point's weight."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + y
+    _c1 = beta*mpmath.sin(beta*position)/(tank_width*viscosity*(-beta + q)*(beta + q))
+    return _c1*mpmath.exp(-_c0*q) - _c1*mpmath.exp(-_c0*beta)
+
+
+def field_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The y-velocity amplitude at height y below a unit force along y at height source: the free-space part, without the observation point's weight."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = 1/tank_width
+    _c1 = 1/viscosity
+    _c2 = mpmath.cos(beta*position)
+    _c3 = 1/(beta + q)
+    _c4 = 1/(-beta + q)
+    _c5 = -source + y
+    return -_c0*_c1*_c2*_c3*_c4*beta**2*mpmath.exp(_c5*q)/q + _c0*_c1*_c2*_c3*_c4*beta*mpmath.exp(_c5*beta)
+
+
+def field_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The y-velocity amplitude at height y above a unit force along y at height source: the free-space part, without the observation point's weight."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = 1/tank_width
+    _c1 = 1/viscosity
+    _c2 = mpmath.cos(beta*position)
+    _c3 = 1/(beta + q)
+    _c4 = 1/(-beta + q)
+    _c5 = -source + y
+    return -_c0*_c1*_c2*_c3*_c4*beta**2*mpmath.exp(-_c5*q)/q + _c0*_c1*_c2*_c3*_c4*beta*mpmath.exp(-_c5*beta)

@@ -35,12 +35,16 @@ def coupled_reproduced(tmp_path_factory):
 
 def test_coupled_table1_has_both_families_and_meets_comsol(coupled_reproduced):
     """The coupled model's Table 1: 13 modes move the beam and 11 leave it at rest, as in the
-    FEM, and every decay rate lies within 0.7% of the paper's COMSOL column."""
+    FEM, and every decay rate lies within 0.7% of the paper's COMSOL column; Figure 2 and the
+    streamlines of the 24 modes, six to a figure (Figures 5-8), are drawn."""
     rows = list(csv.DictReader(open(coupled_reproduced / "table1.csv")))
     assert len(rows) == 24 and {"coupled_s", "family", "fem_cut", "fem_slot", "paper_fem"} <= set(rows[0])
     assert collections.Counter(r["family"] for r in rows) == {"beam moves": 13, "beam at rest": 11}
     assert max(abs(float(r["coupled_s"]) / float(r["paper_fem"]) - 1) for r in rows) <= 0.007
     assert (coupled_reproduced / "figure2_beam_deflection.png").stat().st_size > 10_000
+    streamlines = sorted(coupled_reproduced.glob("streamlines_modes_*.png"))
+    assert [path.name for path in streamlines] == [f"streamlines_modes_{k}-{k + 5}.png" for k in (1, 13, 19, 7)]
+    assert all(path.stat().st_size > 10_000 for path in streamlines)
 
 
 def test_coupled_beam_modes_slow_down_and_lose_q_as_the_fluid_thickens(coupled_reproduced):

@@ -90,7 +90,7 @@ def test_generated_kernel_equals_the_derivation(seed):
             want = np.array([complex(_exact(v, point, mpmath.mpc(point["omega"]))) for v in values])
             scale = max(np.abs(want).max(), 1e-300)
             assert np.abs(got - want).max() <= 1e-10 * scale, f.name
-            if not f.varies:
+            if not f.derivative:
                 continue
             got = np.atleast_1d(getattr(module, f.name + "_domega")(point["omega"], point["n"], *extra, *args)).ravel()
             want = np.array([complex(mpmath.diff(lambda w, v=v: _exact(v, point, w), mpmath.mpc(point["omega"])))

@@ -102,7 +102,7 @@ def tank_green_spec() -> ModuleSpec:
     system, the free-space part less its steady limit, and the steady limit summed over n."""
     functions: list[GeneratedFunction] = []
     for f in tank_green.kernel_functions():
-        if f.varies:
+        if f.derivative:
             functions.extend(with_derivative(f.name, f.doc, f.value, extra=f.extra))
         else:
             functions.append(GeneratedFunction(f.name, f.doc, f.value, f.extra))

@@ -271,13 +271,13 @@ def bounded(expr: sp.Expr) -> sp.Expr:
 @dataclass(frozen=True)
 class KernelFunction:
     """One generated function of the kernel: its name, docstring, value, extra coordinates and
-    whether it depends on omega (and so gets an omega-derivative)."""
+    whether the runtime needs its omega-derivative (the generator then emits NAME_domega too)."""
 
     name: str
     doc: str
     value: sp.Expr | sp.Matrix
     extra: tuple[sp.Symbol, ...]
-    varies: bool = True
+    derivative: bool = True
 
 
 @cache
@@ -312,13 +312,37 @@ def kernel_functions() -> tuple[KernelFunction, ...]:
                 out.append(KernelFunction(f"{name}_coefficients", f"{about}: the coefficients of the shapes.",
                                           sp.Matrix([split.coefficients]), ()))
                 out.append(KernelFunction(f"{name}_shapes", f"{about}: the shapes, free of omega (omega unused).",
-                                          sp.Matrix([split.shapes]), (y, source), varies=False))
+                                          sp.Matrix([split.shapes]), (y, source), derivative=False))
                 out.append(KernelFunction(
                     f"steady_sum_{a}{b}_{side}",
                     f"Block {a}{b}, y {side} the source: the steady half-space limit summed over "
                     "n >= 1 in closed form (omega and n unused).", sums[(a + b, sign)][1], (y, source),
-                    varies=False))
+                    derivative=False))
+    out += field_functions()
     return tuple(out)
+
+
+def field_functions() -> list[KernelFunction]:
+    """The fluid's velocity amplitudes (X, Y) of index n at any height y (vx = sin(beta x) X,
+    vy = cos(beta x) Y, :func:`responses`) of a unit force along b at (position, source): the
+    free-space part on each side of the source and the reflection basis, with the weights of
+    the force (2/L) w_b but not of the observation point, whose sin or cos(beta x) the runtime
+    applies (beamgen.tank.flow). The reflections' coefficients are those of the kernel,
+    reflection_matrix^-1 reflection_rhs_b. Only mode fields need these: no omega-derivative."""
+    out = []
+    for a in COMPONENTS:
+        row = [bounded(2 / L * _velocity(a, e)) for e in BASIS]
+        out.append(KernelFunction(f"field_basis_{a}", f"(2/L) A_{a} of the reflection basis at height y, "
+                                  "without the observation point's weight.", sp.Matrix([row]), (y,), derivative=False))
+    for a in COMPONENTS:
+        for b in COMPONENTS:
+            for sign, side in SIDES.items():
+                value = bounded(2 / L * _weight(b) * _velocity(a, _force(b, free_space_side(sign))))
+                out.append(KernelFunction(
+                    f"field_{a}{b}_{side}", f"The {a}-velocity amplitude at height y {side} a unit force along {b} "
+                    "at height source: the free-space part, without the observation point's weight.",
+                    value, (y, source), derivative=False))
+    return out
 
 
 @dataclass(frozen=True)

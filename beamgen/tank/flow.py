@@ -1,0 +1,100 @@
+"""The fluid's flow in a mode of the coupled tank model: stream function and velocity.
+
+At a mode, T(omega) c = 0 (beamgen.tank.operator) and c holds the force density F that the
+beam exerts on the fluid along its wetted segment. The velocity at any point of the tank is
+the tank's Green's function applied to F (beamgen.derive.tank_green): for each index n the
+amplitudes X_n(y), Y_n(y) of a unit force at (position, s), free-space part plus reflections,
+integrated over s by the operator's quadrature, and
+
+    vx = sum_n sin(beta_n x) X_n(y),  vy = sum_n cos(beta_n x) Y_n(y),
+    psi = -sum_n sin(beta_n x) Y_n(y)/beta_n  (vx = d psi/dy, vy = -d psi/dx).
+
+The series converges like n^-2 for the velocity next to the beam's line (where the velocity's
+x-derivative jumps with the traction) and like n^-3 for psi; away from the line it converges
+faster, and on the line the no-slip condition holds to the Galerkin discretisation's error.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy import special
+
+from ..linalg import null_vector
+from .operator import COMPONENTS, CORNER, TIP, ZERO_WEIGHT, Operator, basis
+
+Array = NDArray[np.complex128]
+NODES = 512
+
+
+@dataclass(frozen=True)
+class Flow:
+    """The flow of one mode on the grid x (columns) by y (rows), scaled so that the largest |v|
+    on the grid is 1."""
+
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    psi: Array  # (len(y), len(x))
+    vx: Array
+    vy: Array
+
+
+def amplitudes(operator: Operator, omega: complex, c: Array, heights: NDArray[np.float64], n_max: int,
+               nodes: int) -> tuple[NDArray[np.float64], Array, Array]:
+    """The indices 1..n_max and the amplitudes X_n(y), Y_n(y) at ``heights`` of the force
+    density with coefficients ``c``, integrated over the wetted segment by Gauss-Jacobi with
+    ``nodes`` nodes: (n, X, Y), X and Y of shape (n_max, len(heights))."""
+    p, m, args = operator.parameters, operator.module, operator.parameters.as_arguments()
+    n = np.arange(1, n_max + 1, dtype=float)
+    beta = n * np.pi / p.tank_width
+    weight = {"x": np.sin(beta * p.position), "y": np.cos(beta * p.position)}
+    t, w = special.roots_jacobi(nodes, CORNER, TIP)
+    half = p.immersion / 2
+    s = p.tank_depth - p.immersion + (1 + t) * half
+    size = operator.resolution.size
+    quadrature = basis(size, t) * w * half  # row i: int phi_i g ds at the nodes
+    forces = {"x": c[:size] @ quadrature, "y": c[size:] @ quadrature}
+    total = {a: np.zeros((n.size, heights.size), dtype=complex) for a in COMPONENTS}
+    Y, S = np.meshgrid(heights, s, indexing="ij")
+    for b in COMPONENTS:
+        active = np.abs(weight[b]) > ZERO_WEIGHT
+        if not active.any():
+            continue
+        k = n[active]
+        M = m.reflection_matrix(omega, k, *args)
+        rhs = getattr(m, f"reflection_rhs_{b}")(omega, k[:, None], s[None, :], *args)  # (n, nodes, 4)
+        reflection = np.linalg.solve(M, rhs.transpose(0, 2, 1)) @ forces[b]  # (n, 4)
+        for a in COMPONENTS:
+            rows = getattr(m, f"field_basis_{a}")(omega, k[:, None], heights[None, :], *args)  # (n, heights, 4)
+            part = np.einsum("nhi,ni->nh", rows, reflection)
+            for side, mask in (("above", Y >= S), ("below", Y < S)):
+                if mask.any():
+                    values = getattr(m, f"field_{a}{b}_{side}")(omega, k[:, None], Y[mask][None, :], S[mask][None, :],
+                                                                *args)
+                    grid = np.zeros((k.size,) + mask.shape, dtype=complex)
+                    grid[:, mask] = values
+                    part += grid @ forces[b]
+            total[a][active] += part
+    return n, total["x"], total["y"]
+
+
+def flow(operator: Operator, omega: complex, x: ArrayLike, y: ArrayLike, n_max: int | None = None,
+         nodes: int = NODES) -> Flow:
+    """psi, vx and vy on the grid ``x`` by ``y`` (m) for the mode at ``omega``, the series summed
+    to ``n_max`` (default: the operator's resolution.n_max), the force integrated with ``nodes``
+    Gauss-Jacobi nodes."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    p = operator.parameters
+    c = null_vector(operator.matrix(omega)[0])
+    n, X, Y = amplitudes(operator, omega, c, y, n_max or operator.resolution.n_max, nodes)
+    beta = n * np.pi / p.tank_width
+    sine, cosine = np.sin(np.outer(beta, x)), np.cos(np.outer(beta, x))  # (n, len(x))
+    vx, vy = X.T @ sine, Y.T @ cosine
+    psi = -(Y / beta[:, None]).T @ sine
+    scale = max(np.abs(vx).max(), np.abs(vy).max())
+    phase = (vx.ravel()[np.argmax(np.abs(vx))] if np.abs(vx).max() >= np.abs(vy).max()
+             else vy.ravel()[np.argmax(np.abs(vy))])
+    factor = abs(phase) / (scale * phase) if phase != 0 else 1.0 / scale
+    return Flow(x, y, psi * factor, vx * factor, vy * factor)
