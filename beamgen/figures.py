@@ -170,8 +170,8 @@ def coupled_deflection_figure(path: Path, parameters: TankParameters,
 def coupled_streamline_figures(out: Path, parameters: TankParameters,
                                modes: list[tuple[int, complex, Flow, Deflection]], per_figure: int = 6) -> list[Path]:
     """The paper's Figures 5-8 from the coupled model: for each (order, omega, flow, deflection)
-    of ``modes``, the streamlines (contours of Re psi) and the beam, drawn deflected by Re u
-    (its largest swing a tenth of the tank's width) where the mode moves it; ``per_figure``
+    of ``modes``, the streamlines (contours of Re psi, the negative ones dashed) and the beam,
+    drawn deflected by Re u (its largest swing a tenth of the tank's width) where the mode moves it; ``per_figure``
     panels a figure, written as streamlines_modes_<first>-<last>.png."""
     plt = _pyplot()
     p = parameters
@@ -182,12 +182,15 @@ def coupled_streamline_figures(out: Path, parameters: TankParameters,
         rows = -(-len(chunk) // columns)
         fig, axes = plt.subplots(rows, columns, figsize=(3.2 * columns, 3.3 * rows), squeeze=False)
         for ax, (order, omega, field, shape) in zip(axes.ravel(), chunk):
-            ax.contour(field.x, field.y, field.psi.real, levels=20, linewidths=0.7)
+            mm = 1e3  # axes in mm
+            ax.contour(mm * field.x, mm * field.y, field.psi.real, levels=20, colors="tab:blue", linewidths=0.6)
             height = p.tank_depth - p.immersion + shape.s
             visible = height <= p.tank_depth
             swing = 0.0 if shape.at_rest else 0.1 * p.tank_width
-            ax.plot(p.position + swing * shape.u.real[visible], height[visible], color="k", lw=2)
+            ax.plot(mm * (p.position + swing * shape.u.real[visible]), mm * height[visible], color="k", lw=2)
             ax.set_aspect("equal")
+            ax.set_xlabel("x (mm)", fontsize=7)
+            ax.set_ylabel("y (mm)", fontsize=7)
             ax.set_title(f"mode {order}: omega = {omega.imag:.3f}j 1/s" + (", beam at rest" if shape.at_rest else ""),
                          fontsize=7)
             ax.tick_params(labelsize=6)
@@ -196,7 +199,7 @@ def coupled_streamline_figures(out: Path, parameters: TankParameters,
         fig.suptitle("coupled tank model: streamlines (Re psi) and the beam", fontsize=9)
         fig.tight_layout()
         path = out / f"streamlines_modes_{chunk[0][0]}-{chunk[-1][0]}.png"
-        fig.savefig(path, dpi=110)
+        fig.savefig(path, dpi=90)
         plt.close(fig)
         written.append(path)
     return written
