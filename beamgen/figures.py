@@ -171,10 +171,11 @@ def coupled_streamline_figures(out: Path, parameters: TankParameters,
                                modes: list[tuple[int, complex, Flow, Deflection]], per_figure: int = 6) -> list[Path]:
     """The paper's Figures 5-8 from the coupled model: for each (order, omega, flow, deflection)
     of ``modes``, the streamlines (contours of Re psi, the negative ones dashed) and the beam,
-    drawn deflected by Re u (its largest swing a tenth of the tank's width) where the mode moves it; ``per_figure``
-    panels a figure, written as streamlines_modes_<first>-<last>.png."""
+    drawn deflected by Re u (its largest swing a tenth of the tank's width) where the mode
+    moves it; ``per_figure`` panels a figure, written as streamlines_modes_<first>-<last>.png."""
     plt = _pyplot()
     p = parameters
+    mm = 1e3  # the axes in mm
     written = []
     for start in range(0, len(modes), per_figure):
         chunk = modes[start:start + per_figure]
@@ -182,7 +183,6 @@ def coupled_streamline_figures(out: Path, parameters: TankParameters,
         rows = -(-len(chunk) // columns)
         fig, axes = plt.subplots(rows, columns, figsize=(3.2 * columns, 3.3 * rows), squeeze=False)
         for ax, (order, omega, field, shape) in zip(axes.ravel(), chunk):
-            mm = 1e3  # axes in mm
             ax.contour(mm * field.x, mm * field.y, field.psi.real, levels=20, colors="tab:blue", linewidths=0.6)
             height = p.tank_depth - p.immersion + shape.s
             visible = height <= p.tank_depth
@@ -191,8 +191,8 @@ def coupled_streamline_figures(out: Path, parameters: TankParameters,
             ax.set_aspect("equal")
             ax.set_xlabel("x (mm)", fontsize=7)
             ax.set_ylabel("y (mm)", fontsize=7)
-            ax.set_title(f"mode {order}: omega = {omega.imag:.3f}j 1/s" + (", beam at rest" if shape.at_rest else ""),
-                         fontsize=7)
+            ax.set_title(f"mode {order}: omega = {omega.real:.4g} + {omega.imag:.4g}j rad/s"
+                         + (", beam at rest" if shape.at_rest else ""), fontsize=7)
             ax.tick_params(labelsize=6)
         for ax in axes.ravel()[len(chunk):]:
             ax.set_axis_off()

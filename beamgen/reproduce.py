@@ -99,8 +99,8 @@ def _coupled(out: Path, resolution: int, points: int) -> list[Path]:
     from .tank.solver import lowest
 
     p = TankParameters()
-    found = lowest(p, MODES)
     operator = Operator(p)
+    found = lowest(p, MODES, operator=operator)
     shapes = [deflection(operator, m.omega) for m in found.modes]
     family = ["beam at rest" if shape.at_rest else "beam moves" for shape in shapes]
     markdown = table1(out, resolution, [

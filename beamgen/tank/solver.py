@@ -179,7 +179,7 @@ class Lowest:
 
 
 def lowest(parameters: TankParameters, count: int, resolution: Resolution = Resolution(),
-           reach: float | None = None) -> Lowest:
+           reach: float | None = None, operator: Operator | None = None) -> Lowest:
     """The ``count`` lowest modes by |omega|, none missing and in order. The square
     -reach/100 <= Re omega, Im omega <= reach holds every mode with |omega| <= reach and
     Re omega >= 0 (the others are their mirror images -conj(omega)), the origin (F has no zero
@@ -187,11 +187,11 @@ def lowest(parameters: TankParameters, count: int, resolution: Resolution = Reso
     the real axis is counted, not excluded. Every mode of the square is found (:func:`solve`,
     certified); when fewer than ``count`` lie within the reach, the reach grows by GROWTH and
     only the two new strips (above and to the right) are searched. The reach starts at
-    :func:`first_reach`."""
+    :func:`first_reach`. ``operator``: as in :func:`solve`."""
     reach = reach or first_reach(parameters, count)
     margin = reach / 100
     boxes, certificates, modes = [Box(-margin, reach, -margin, reach)], [], []
-    operator = Operator(parameters, resolution)
+    operator = operator or Operator(parameters, resolution)
     for _ in range(ROUNDS):
         for box in boxes[len(certificates):]:
             solution = solve(parameters, box, resolution, operator=operator)
