@@ -4,14 +4,16 @@ At a mode, T(omega) c = 0 (beamgen.tank.operator) and c holds the force density 
 beam exerts on the fluid along its wetted segment. The velocity at any point of the tank is
 the tank's Green's function applied to F (beamgen.derive.tank_green): for each index n the
 amplitudes X_n(y), Y_n(y) of a unit force at (position, s), free-space part plus reflections,
-integrated over s by the operator's quadrature, and
+integrated over s, and
 
     vx = sum_n sin(beta_n x) X_n(y),  vy = sum_n cos(beta_n x) Y_n(y),
     psi = -sum_n sin(beta_n x) Y_n(y)/beta_n  (vx = d psi/dy, vy = -d psi/dx).
 
-The series converges like n^-2 for the velocity next to the beam's line (where the velocity's
-x-derivative jumps with the traction) and like n^-3 for psi; away from the line it converges
-faster, and on the line the no-slip condition holds to the Galerkin discretisation's error.
+The integral over s has its own Gauss-Jacobi rule, finer than the operator's, so that
+exp(-beta_n |y - s|) stays resolved up to the last index. The velocity's x-derivative jumps
+across the beam's line with the traction, so the terms fall like n^-2 for the velocity and
+n^-3 for psi, and the sums' errors like 1/n_max and 1/n_max^2. On the line itself no slip holds
+only to that 1/n_max (docs/coupled_model.md, "The flow").
 """
 
 from __future__ import annotations
@@ -31,8 +33,8 @@ NODES = 512
 
 @dataclass(frozen=True)
 class Flow:
-    """The flow of one mode on the grid x (columns) by y (rows), scaled so that the largest |v|
-    on the grid is 1."""
+    """The flow of one mode on the grid x (columns) by y (rows), scaled so that the velocity
+    component of largest modulus on the grid is 1 where it is largest."""
 
     x: NDArray[np.float64]
     y: NDArray[np.float64]
@@ -93,8 +95,6 @@ def flow(operator: Operator, omega: complex, x: ArrayLike, y: ArrayLike, n_max: 
     sine, cosine = np.sin(np.outer(beta, x)), np.cos(np.outer(beta, x))  # (n, len(x))
     vx, vy = X.T @ sine, Y.T @ cosine
     psi = -(Y / beta[:, None]).T @ sine
-    scale = max(np.abs(vx).max(), np.abs(vy).max())
-    phase = (vx.ravel()[np.argmax(np.abs(vx))] if np.abs(vx).max() >= np.abs(vy).max()
-             else vy.ravel()[np.argmax(np.abs(vy))])
-    factor = abs(phase) / (scale * phase) if phase != 0 else 1.0 / scale
-    return Flow(x, y, psi * factor, vx * factor, vy * factor)
+    larger = vx if np.abs(vx).max() >= np.abs(vy).max() else vy
+    peak = larger.ravel()[np.argmax(np.abs(larger))]  # becomes 1
+    return Flow(x, y, psi / peak, vx / peak, vy / peak)
