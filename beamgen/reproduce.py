@@ -39,8 +39,8 @@ MODES = len(TABLE1_PRESENT)
 BEAM_VISCOSITIES = (0.02, 2.0)
 BEAM_BOX = Box(150.0, 3500.0, 1.0, 300.0)
 DEFAULT_POINTS = {"tank": 30, "paper": 200}
-# The streamline figures' grid and series: psi moves by 1e-4 of its largest value from these to
-# 200 indices and 512 nodes (docs/coupled_model.md, "The flow")
+# The streamline figures' grid and series: psi moves by at most 4.4e-4 of its largest value from
+# these to 200 indices and 512 nodes (modes 1, 2, 3, 13, 24; docs/coupled_model.md, "The flow")
 FLOW_GRID, FLOW_INDICES, FLOW_NODES = 41, 100, 256
 
 

@@ -54,3 +54,13 @@ def test_no_slip_at_the_bottom_and_slip_at_the_walls(case):
         assert max(np.abs(field.vx).max(), np.abs(field.vy).max()) == pytest.approx(1.0)
         assert np.abs(field.vx[0]).max() < 1e-9 and np.abs(field.vy[0]).max() < 1e-9
         assert np.abs(field.vx[:, [0, -1]]).max() < 1e-12
+
+
+def test_the_scaling_picks_the_same_point_of_a_symmetric_flow(case):
+    """Mode 2 (the beam at rest) is mirror-symmetric: its largest |v| sits at two mirror points,
+    equal to rounding. The scaling takes the first of them, so that two series lengths give the
+    same flow, not its negative (the two differ by the series' error, 7e-4 here, not by 2)."""
+    p, operator, omegas = case
+    x, y = np.linspace(0, p.tank_width, 21), np.linspace(0, p.tank_depth, 21)
+    coarse, fine = flow(operator, omegas[1], x, y, 50, 128), flow(operator, omegas[1], x, y, 100, 256)
+    assert np.abs(coarse.psi - fine.psi).max() <= 1e-2 * np.abs(fine.psi).max()

@@ -29,12 +29,14 @@ from .operator import COMPONENTS, CORNER, TIP, ZERO_WEIGHT, Operator, basis
 
 Array = NDArray[np.complex128]
 NODES = 512
+TIE = 1e-6  # |v| this close to the largest counts as the largest (Flow's scaling)
 
 
 @dataclass(frozen=True)
 class Flow:
     """The flow of one mode on the grid x (columns) by y (rows), scaled so that the velocity
-    component of largest modulus on the grid is 1 where it is largest."""
+    component of largest modulus on the grid is 1 where it is largest (the first such point
+    where mirror points tie)."""
 
     x: NDArray[np.float64]
     y: NDArray[np.float64]
@@ -95,6 +97,9 @@ def flow(operator: Operator, omega: complex, x: ArrayLike, y: ArrayLike, n_max: 
     sine, cosine = np.sin(np.outer(beta, x)), np.cos(np.outer(beta, x))  # (n, len(x))
     vx, vy = X.T @ sine, Y.T @ cosine
     psi = -(Y / beta[:, None]).T @ sine
-    larger = vx if np.abs(vx).max() >= np.abs(vy).max() else vy
-    peak = larger.ravel()[np.argmax(np.abs(larger))]  # becomes 1
+    size = np.abs(np.concatenate([vx.ravel(), vy.ravel()]))
+    # the first point (vx before vy, in grid order) within TIE of the largest |v|: a symmetric
+    # flow has its largest |v| at mirror points, equal to rounding, and the scaling must not
+    # pick between them by rounding (the flow's sign would then flip from run to run)
+    peak = np.concatenate([vx.ravel(), vy.ravel()])[np.flatnonzero(size >= (1 - TIE) * size.max())[0]]
     return Flow(x, y, psi / peak, vx / peak, vy / peak)
