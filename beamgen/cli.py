@@ -46,10 +46,12 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
     solve.add_argument("--modes", type=int, default=24, help="number of modes, by |omega| (default 24)")
     solve.add_argument("--n-max", type=int,
-                       help="tank: the last index of the kernel's series (default 200); paper: the largest fluid "
-                            "wavenumber index searched (default: see docs/certification.md)")
+                       help="tank: the last index of the kernel's series (default: 200, or more where the "
+                            "Stokes layer needs it); paper: the largest fluid wavenumber index searched "
+                            "(default: see docs/certification.md)")
     solve.add_argument("--basis", type=int, help="tank: basis functions per force component (default 8)")
-    solve.add_argument("--quadrature", type=int, help="tank: Gauss-Jacobi points on the wetted segment (default 64)")
+    solve.add_argument("--quadrature", type=int,
+                       help="tank: Gauss-Jacobi points of the kernel's smooth steady part (default 64)")
     solve.add_argument("--resolution", type=int, help="fem: cells across the tank width (default 64)")
     solve.add_argument("--beam-shape", help="fem: the wetted beam as a 'cut' (zero thickness, default) or a 'slot' "
                                             "of its thickness")

@@ -100,6 +100,11 @@ class Box:
     def size(self) -> float:
         return max(self.x1 - self.x0, self.y1 - self.y0)
 
+    @property
+    def reach(self) -> float:
+        """The largest |z| in the box (at a corner)."""
+        return max(abs(v) for v in self.vertices())
+
     def split(self) -> list[Box]:
         # Off-centre cuts, so that symmetric roots (on the imaginary axis) are not cut through.
         xm = self.x0 + 0.5123 * (self.x1 - self.x0)

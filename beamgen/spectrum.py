@@ -206,7 +206,7 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
           quadrature: int | None = None, n_max: int | None = None) -> Spectrum:
     from .tank.accuracy import error_estimates
     from .tank.operator import Resolution
-    from .tank.solver import lowest
+    from .tank.solver import first_reach, lowest
     from .tank.solver import solve as solve_tank
 
     if parameters.immersion == 0:
@@ -217,7 +217,10 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
                             default.n_max if n_max is None else n_max)
     _integer("basis", resolution.size, 2, 32, "--basis")
     _integer("quadrature", resolution.points, 2 * resolution.size, 1024, "--quadrature")
-    _integer("n_max", resolution.n_max, 1, 2000, "--n-max")
+    _integer("n_max", resolution.n_max, 1, 20000, "--n-max")
+    if n_max is None:  # automatic: the series resolves the Stokes layer over the region searched
+        resolution = resolution.covering(parameters, contour.reach if contour is not None
+                                         else math.sqrt(2) * first_reach(parameters, modes))
     if contour is not None:
         solution = solve_tank(parameters, contour, resolution)
         if solution.certificate.counted == 0:
@@ -283,7 +286,7 @@ def _coupled_summary(certificate: dict, certificates: list, where: str, modes: l
     thin = [i for i, m in enumerate(modes, start=1) if not m.layer_resolved]
     if thin:
         summary += (f"\nStokes layer under-resolved at modes {thin} (layer_resolution < {LAYER_RESOLVED:g}: expect "
-                    f"errors above 1e-3; raise --quadrature)")
+                    f"errors above 1e-4; raise --n-max)")
     return summary
 
 

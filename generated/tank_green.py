@@ -121,278 +121,247 @@ def reflection_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rh
     return out
 
 
-def reflection_rhs_x(omega, n, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """w_x B_x of minus the free-space part's conditions, for a unit force along x at height source.
+def reflection_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """S (4x4): w_x B_x of minus the free-space part's conditions for a unit force along x at height source is S @ BASIS(source), BASIS = exp(-beta s), exp(-beta (H - s)), exp(-q s), exp(-q (H - s)).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, source.shape, )
-    _k0 = -beta
-    _c0 = numpy.exp(_k0*source)
-    _c1 = viscosity**(-1.0)
-    _c2 = (beta + q)**(-1.0)
-    _c3 = (-beta + q)**(-1.0)
-    _c4 = numpy.sin(beta*position)
-    _k1 = _c1*_c4
-    _c5 = _c2*_c3*_k1
-    _c6 = (1/2)*_c5
-    _c7 = _c6*beta
-    _c8 = numpy.exp(-q*source)
-    _c9 = beta**2
-    _c10 = source - tank_depth
-    _c11 = numpy.exp(_c10*beta)
-    _c12 = _c5*beta**3
-    _c13 = numpy.exp(_c10*q)
-    _c14 = _c9 + q**2
-    _k2 = -_c9
-    _k3 = (1/2)*_c1*_c4*beta
-    _k4 = (1/2)*_c1*_c4*_c9
+    _k0 = numpy.sin(beta*position)/viscosity
+    _c0 = _k0/((-beta + q)*(beta + q))
+    _c1 = (1/2)*_c0
+    _c2 = _c1*beta
+    _c3 = beta**2
+    _c4 = _c1*_c3
+    _c5 = _c0*beta**3
+    _c6 = _c3 + q**2
     if out is None:
-        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
-    out[..., 0] = -_c0*_c7 + _c7*_c8
-    out[..., 1] = _c0*_c6*_k2 + _c2*_c3*_c8*_k3*q
-    out[..., 2] = _c11*_c12 - _c13*_c14*_c7
-    out[..., 3] = _c11*_c14*_c2*_c3*_k4 - _c12*_c13*q
+        out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 1] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 3] = 0
+        out[..., 2, 0] = 0
+        out[..., 2, 2] = 0
+        out[..., 3, 0] = 0
+        out[..., 3, 2] = 0
+    out[..., 0, 0] = -_c2
+    out[..., 0, 2] = _c2
+    out[..., 1, 0] = -_c4
+    out[..., 1, 2] = _c2*q
+    out[..., 2, 1] = _c5
+    out[..., 2, 3] = -_c2*_c6
+    out[..., 3, 1] = _c4*_c6
+    out[..., 3, 3] = -_c5*q
     return out
 
 
-def reflection_rhs_x_domega(omega, n, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(reflection_rhs_x)/d(omega).
+def reflection_source_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(reflection_source_x)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, source.shape, )
     _c0 = viscosity**(-1.0)
     _c1 = numpy.sin(beta*position)
-    _c2 = beta + q
-    _c3 = _c2**(-1.0)
-    _c4 = beta*source
-    _c5 = numpy.exp(-_c4)
-    _c6 = -beta + q
-    _c7 = _c6**(-2.0)
-    _c8 = _c0*_c1
-    _c9 = _c3*_c8
-    _c10 = _c7*_c9
-    _c11 = numpy.exp(-q*source)
-    _k0 = (1/2)*beta
-    _c12 = _c11*_k0
-    _c13 = _c10*_c12
-    _c14 = _c2**(-2.0)
-    _c15 = _c6**(-1.0)
-    _c16 = _c14*_c15*_c8
-    _c17 = _c12*_c16
-    _c18 = _c15*_c9
-    _c19 = (1/2)*_c18
-    _c20 = _c11*_c4
-    _c21 = beta**2
-    _c22 = (1/2)*_c21
-    _c23 = _c22*_c5
-    _c24 = _c18*q
-    _c25 = source - tank_depth
-    _c26 = _c25*q
-    _c27 = numpy.exp(_c26)
-    _c28 = beta**3
-    _c29 = _c25*beta
-    _c30 = numpy.exp(_c29)
-    _c31 = _c28*_c30
-    _c32 = _c21 + q**2
-    _c33 = _c18*_c27*_c28
-    _c34 = _c22*_c30
-    _k1 = (1/2)*_c0*_c1*beta
-    _k2 = -beta
-    _k3 = _c0*_c1*_c28
-    _k4 = _c0*_c1*_c21
+    _c2 = _c0*_c1
+    _c3 = (1/2)*_c2
+    _c4 = _c3*beta
+    _c5 = beta + q
+    _c6 = _c5**(-1.0)
+    _c7 = -beta + q
+    _c8 = _c7**(-2.0)
+    _c9 = _c6*_c8
+    _c10 = _c4*_c9
+    _c11 = _c7**(-1.0)
+    _c12 = _c11/_c5**2
+    _c13 = _c12*_c4
+    _c14 = _c10 + _c13
+    _c15 = beta**2
+    _c16 = _c15*_c3
+    _c17 = _c16*_c9
+    _c18 = _c12*_c16
+    _c19 = _c2*beta**3
+    _c20 = _c19*_c6
+    _c21 = _c20*_c8
+    _c22 = _c12*_c19
+    _c23 = _c15 + q**2
+    _k0 = (1/2)*_c0*_c1*beta
+    _k1 = -_c2*beta
+    _k2 = _c0*_c1*_c15
     if out is None:
-        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
-    out[..., 0] = dq*(-_c13 + _c14*_c15*_c5*_k1 - _c17 - _c19*_c20 + _c3*_c5*_c7*_k1)
-    out[..., 1] = dq*(_c10*_c23 + _c12*_c18 - _c13*q + _c16*_c23 - _c17*q - 1/2*_c20*_c24)
-    out[..., 2] = dq*(-_c10*_c31 + _c14*_c15*_c27*_c32*_k1 - _c16*_c31 - _c19*_c27*_c29*_c32 + _c24*_c27*_k2 + _c27*_c3*_c32*_c7*_k1)
-    out[..., 3] = dq*(-_c10*_c32*_c34 + _c14*_c15*_c27*_k3*q + _c15*_c3*_c30*_k4*q - _c16*_c32*_c34 - _c26*_c33 + _c27*_c3*_c7*_k3*q - _c33)
+        out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 1] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 3] = 0
+        out[..., 2, 0] = 0
+        out[..., 2, 2] = 0
+        out[..., 3, 0] = 0
+        out[..., 3, 2] = 0
+    out[..., 0, 0] = _c14*dq
+    out[..., 0, 2] = -_c14*dq
+    out[..., 1, 0] = dq*(_c17 + _c18)
+    out[..., 1, 2] = dq*(-_c10*q + _c11*_c6*_k0 - _c13*q)
+    out[..., 2, 1] = dq*(-_c21 - _c22)
+    out[..., 2, 3] = dq*(_c10*_c23 + _c11*_c6*_k1*q + _c13*_c23)
+    out[..., 3, 1] = dq*(_c11*_c6*_k2*q - _c17*_c23 - _c18*_c23)
+    out[..., 3, 3] = dq*(-_c11*_c20 + _c21*q + _c22*q)
     return out
 
 
-def reflection_rhs_y(omega, n, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """w_y B_y of minus the free-space part's conditions, for a unit force along y at height source.
+def reflection_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """S (4x4): w_y B_y of minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source), BASIS = exp(-beta s), exp(-beta (H - s)), exp(-q s), exp(-q (H - s)).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, source.shape, )
-    _c0 = viscosity**(-1.0)
-    _c1 = (beta + q)**(-1.0)
-    _c2 = (-beta + q)**(-1.0)
-    _c3 = numpy.cos(beta*position)
-    _k0 = _c0*_c3
-    _c4 = _c1*_c2*_k0
-    _c5 = (1/2)*_c4
+    _k0 = numpy.cos(beta*position)/viscosity
+    _c0 = _k0/((-beta + q)*(beta + q))
+    _c1 = (1/2)*_c0
+    _c2 = beta**2
+    _c3 = _c1*_c2
+    _c4 = _c3/q
+    _c5 = _c2 + q**2
     _k1 = -beta
-    _c6 = _c5*numpy.exp(_k1*source)
-    _c7 = q**(-1.0)
-    _c8 = beta**2
-    _c9 = _c5*_c8*numpy.exp(-q*source)
-    _c10 = source - tank_depth
-    _c11 = _c4*numpy.exp(_c10*beta)
-    _c12 = _c8 + q**2
-    _c13 = numpy.exp(_c10*q)
-    _k2 = -_c8
-    _k3 = -beta**3
-    _k4 = (1/2)*_c0*_c3*_c8
-    _k5 = -1/2*_c8
+    _k2 = -beta**3
     if out is None:
-        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
-    out[..., 0] = _c6*_k1 + _c7*_c9
-    out[..., 1] = _c6*_k2 + _c9
-    out[..., 2] = _c1*_c12*_c13*_c2*_c7*_k4 + _c11*_k3
-    out[..., 3] = _c11*_c12*_k5 + _c13*_c4*beta**4
+        out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 1] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 3] = 0
+        out[..., 2, 0] = 0
+        out[..., 2, 2] = 0
+        out[..., 3, 0] = 0
+        out[..., 3, 2] = 0
+    out[..., 0, 0] = _c1*_k1
+    out[..., 0, 2] = _c4
+    out[..., 1, 0] = -_c3
+    out[..., 1, 2] = _c3
+    out[..., 2, 1] = _c0*_k2
+    out[..., 2, 3] = _c4*_c5
+    out[..., 3, 1] = -_c3*_c5
+    out[..., 3, 3] = _c0*beta**4
     return out
 
 
-def reflection_rhs_y_domega(omega, n, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(reflection_rhs_y)/d(omega).
+def reflection_source_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(reflection_source_y)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, source.shape, )
-    _c0 = viscosity**(-1.0)
-    _c1 = numpy.cos(beta*position)
-    _c2 = beta + q
-    _c3 = _c2**(-1.0)
-    _k0 = -beta
-    _c4 = numpy.exp(_k0*source)
-    _c5 = -beta + q
-    _c6 = _c5**(-2.0)
-    _c7 = _c2**(-2.0)
-    _c8 = _c5**(-1.0)
-    _c9 = q**2
-    _c10 = _c9**(-1.0)
-    _c11 = (1/2)*numpy.exp(-q*source)
-    _k1 = _c0*_c1
-    _c12 = _c3*_k1
+    _c0 = beta + q
+    _c1 = _c0**(-1.0)
+    _c2 = -beta + q
+    _c3 = _c1/_c2**2
+    _c4 = (1/2)*_c3
+    _c5 = viscosity**(-1.0)
+    _c6 = numpy.cos(beta*position)
+    _c7 = _c5*_c6
+    _c8 = _c7*beta
+    _c9 = _c2**(-1.0)
+    _c10 = _c9/_c0**2
+    _c11 = (1/2)*_c10
+    _c12 = q**2
     _c13 = beta**2
-    _c14 = _c13*_c8
-    _c15 = _c12*_c14
-    _c16 = _c11*_c15
+    _c14 = _c13*_c7
+    _c15 = _c1*_c14*_c9
+    _c16 = (1/2)*_c15/_c12
     _c17 = q**(-1.0)
-    _c18 = _c12*_c6
-    _c19 = _c13*_c18
-    _c20 = _c11*_c19
-    _c21 = _c7*_k1
-    _c22 = _c14*_c21
-    _c23 = _c11*_c22
-    _c24 = _c16*source
-    _c25 = source - tank_depth
-    _c26 = numpy.exp(_c25*q)
-    _c27 = _c12*_c26
-    _c28 = _c14*_c27
-    _c29 = numpy.exp(_c25*beta)
-    _c30 = _c29*beta**3
-    _c31 = _c21*_c8
-    _c32 = (1/2)*_c13 + (1/2)*_c9
-    _c33 = _c17*_c32
-    _c34 = beta**4
-    _c35 = _c27*_c34
-    _c36 = _c29*_c32
-    _k2 = (1/2)*_c0*_c1*beta
-    _k3 = (1/2)*_c0*_c1*_c13
-    _k4 = -_c13
-    _k5 = -_c34
+    _c18 = _c14*_c4
+    _c19 = _c17*_c18
+    _c20 = _c11*_c14
+    _c21 = _c17*_c20
+    _c22 = _c18 + _c20
+    _c23 = _c7*beta**3
+    _c24 = _c12 + _c13
+    _c25 = _c7*beta**4
+    _k0 = _c13*_c5*_c6
+    _k1 = -_c25
     if out is None:
-        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
-    out[..., 0] = dq*(-_c10*_c16 - _c17*_c20 - _c17*_c23 - _c17*_c24 + _c3*_c4*_c6*_k2 + _c4*_c7*_c8*_k2)
-    out[..., 1] = dq*(-_c20 - _c23 - _c24 + _c3*_c4*_c6*_k3 + _c4*_c7*_c8*_k3)
-    out[..., 2] = dq*(-_c10*_c28*_c32 + _c18*_c30 - _c22*_c26*_c33 + _c25*_c28*_c33 + _c27*_c33*_c6*_k4 + _c28 + _c30*_c31)
-    out[..., 3] = dq*(-_c15*_c29*q + _c19*_c36 + _c22*_c36 + _c25*_c35*_c8 + _c26*_c31*_k5 - _c35*_c6)
+        out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 1] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 3] = 0
+        out[..., 2, 0] = 0
+        out[..., 2, 2] = 0
+        out[..., 3, 0] = 0
+        out[..., 3, 2] = 0
+    out[..., 0, 0] = dq*(_c11*_c8 + _c4*_c8)
+    out[..., 0, 2] = dq*(-_c16 - _c19 - _c21)
+    out[..., 1, 0] = _c22*dq
+    out[..., 1, 2] = -_c22*dq
+    out[..., 2, 1] = dq*(_c10*_c23 + _c23*_c3)
+    out[..., 2, 3] = dq*(_c1*_c9*_k0 - _c16*_c24 - _c19*_c24 - _c21*_c24)
+    out[..., 3, 1] = dq*(-_c15*q + _c18*_c24 + _c20*_c24)
+    out[..., 3, 3] = dq*(_c10*_k1 + _c3*_k1)
     return out
 
 
-def reflection_basis_x(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """(2/L) w_x A_x of the reflection basis at height y: the x-velocity row.
+def reflection_row_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """(2/L) w_x A_x of the reflection basis is this times BASIS(y): the x-velocity row.
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, )
     _c0 = 2*numpy.sin(beta*position)/tank_width
-    _c1 = -tank_depth + y
     _k0 = _c0/beta
-    _c2 = _k0*q
-    _k1 = -beta
-    _k2 = -_c0
+    _c1 = _k0*q
     if out is None:
         out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
-    out[..., 0] = _c0*numpy.exp(_k1*y)
-    out[..., 1] = _k2*numpy.exp(_c1*beta)
-    out[..., 2] = _c2*numpy.exp(-q*y)
-    out[..., 3] = -_c2*numpy.exp(_c1*q)
+    out[..., 0] = _c0
+    out[..., 1] = -_c0
+    out[..., 2] = _c1
+    out[..., 3] = -_c1
     return out
 
 
-def reflection_basis_x_domega(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(reflection_basis_x)/d(omega).
+def reflection_row_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(reflection_row_x)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, )
-    _c0 = beta**(-1.0)
-    _c1 = tank_width**(-1.0)
-    _c2 = numpy.sin(beta*position)
-    _c3 = q*y
-    _c4 = numpy.exp(-_c3)
-    _c5 = 2*_c0*_c1*_c2
-    _c6 = q*(-tank_depth + y)
-    _c7 = _c5*numpy.exp(_c6)
-    _k0 = -_c5
-    _k1 = 2*_c0*_c1*_c2
-    if out is None:
-        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
-    else:  # the structural zeros, which the entries below leave alone
-        out[..., 0] = 0
-        out[..., 1] = 0
-    out[..., 2] = dq*(_c3*_c4*_k0 + _c4*_k1)
-    out[..., 3] = dq*(-_c6*_c7 - _c7)
-    return out
-
-
-def reflection_basis_y(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """(2/L) w_y A_y of the reflection basis at height y: the y-velocity row.
-
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, )
-    _c0 = 2*numpy.cos(beta*position)/tank_width
-    _c1 = -tank_depth + y
-    _k0 = -beta
-    if out is None:
-        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
-    out[..., 0] = _c0*numpy.exp(_k0*y)
-    out[..., 1] = _c0*numpy.exp(_c1*beta)
-    out[..., 2] = _c0*numpy.exp(-q*y)
-    out[..., 3] = _c0*numpy.exp(_c1*q)
-    return out
-
-
-def reflection_basis_y_domega(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(reflection_basis_y)/d(omega).
-
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, )
-    _k0 = 2*numpy.cos(beta*position)/tank_width
+    _k0 = 2*numpy.sin(beta*position)/(beta*tank_width)
     _c0 = _k0*dq
-    _c1 = -tank_depth + y
     if out is None:
         out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
         out[..., 0] = 0
         out[..., 1] = 0
-    out[..., 2] = -_c0*y*numpy.exp(-q*y)
-    out[..., 3] = _c0*_c1*numpy.exp(_c1*q)
+    out[..., 2] = _c0
+    out[..., 3] = -_c0
+    return out
+
+
+def reflection_row_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """(2/L) w_y A_y of the reflection basis is this times BASIS(y): the y-velocity row.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = 2*numpy.cos(beta*position)/tank_width
+    if out is None:
+        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
+    out[..., 0] = _c0
+    out[..., 1] = _c0
+    out[..., 2] = _c0
+    out[..., 3] = _c0
+    return out
+
+
+def reflection_row_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(reflection_row_y)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if out is None:
+        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+        out[..., 1] = 0
+        out[..., 2] = 0
+        out[..., 3] = 0
     return out
 
 
@@ -428,28 +397,22 @@ def direct_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_xx_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block xx, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+def direct_xx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xx, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    _c0 = numpy.sin(beta*position)**2/(tank_width*viscosity)
-    _c1 = (1/2)*_c0
-    _c2 = _c1/beta
-    _k0 = -_c2
+    _c0 = (1/2)*numpy.sin(beta*position)**2/(tank_width*viscosity)
+    _k0 = -_c0/beta
     if out is None:
-        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
-    out[..., 0] = -_c0*beta
-    out[..., 1] = _c1
-    out[..., 2] = _c1
-    out[..., 3] = -_c2
-    out[..., 4] = -_c1
-    out[..., 5] = _k0*(beta**2 + q**2)/((-beta + q)*(beta + q))
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _k0*(beta**2 + q**2)/((-beta + q)*(beta + q))
+    out[..., 1] = _c0
     return out
 
 
-def direct_xx_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_xx_below_coefficients)/d(omega).
+def direct_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_xx_below_free)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -464,39 +427,10 @@ def direct_xx_below_coefficients_domega(omega, n, E, rho_beam, width, thickness,
     _c7 = _k0/_c5
     _c8 = (1/2)*beta**2 + (1/2)*q**2
     if out is None:
-        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
-        out[..., 0] = 0
         out[..., 1] = 0
-        out[..., 2] = 0
-        out[..., 3] = 0
-        out[..., 4] = 0
-    out[..., 5] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
-    return out
-
-
-def direct_xx_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block xx, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
-
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _c5 = numpy.exp(_c4*beta)
-    if out is None:
-        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
-    out[..., 0] = _c0*_c3
-    out[..., 1] = _c3
-    out[..., 2] = _c0*_c2
-    out[..., 3] = _c2
-    out[..., 4] = _c4*_c5
-    out[..., 5] = _c5
+    out[..., 0] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
     return out
 
 
@@ -609,28 +543,22 @@ def direct_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_xx_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block xx, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+def direct_xx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xx, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    _c0 = numpy.sin(beta*position)**2/(tank_width*viscosity)
-    _c1 = (1/2)*_c0
-    _c2 = _c1/beta
-    _k0 = -_c2
+    _c0 = (1/2)*numpy.sin(beta*position)**2/(tank_width*viscosity)
+    _k0 = -_c0/beta
     if out is None:
-        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
-    out[..., 0] = -_c0*beta
-    out[..., 1] = _c1
-    out[..., 2] = _c1
-    out[..., 3] = -_c2
-    out[..., 4] = _c1
-    out[..., 5] = _k0*(beta**2 + q**2)/((-beta + q)*(beta + q))
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _k0*(beta**2 + q**2)/((-beta + q)*(beta + q))
+    out[..., 1] = _c0
     return out
 
 
-def direct_xx_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_xx_above_coefficients)/d(omega).
+def direct_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_xx_above_free)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -645,40 +573,10 @@ def direct_xx_above_coefficients_domega(omega, n, E, rho_beam, width, thickness,
     _c7 = _k0/_c5
     _c8 = (1/2)*beta**2 + (1/2)*q**2
     if out is None:
-        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
-        out[..., 0] = 0
         out[..., 1] = 0
-        out[..., 2] = 0
-        out[..., 3] = 0
-        out[..., 4] = 0
-    out[..., 5] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
-    return out
-
-
-def direct_xx_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block xx, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
-
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _k0 = -beta
-    _c5 = numpy.exp(_c4*_k0)
-    if out is None:
-        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
-    out[..., 0] = _c0*_c3
-    out[..., 1] = _c3
-    out[..., 2] = _c0*_c2
-    out[..., 3] = _c2
-    out[..., 4] = _c4*_c5
-    out[..., 5] = _c5
+    out[..., 0] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
     return out
 
 
@@ -759,6 +657,22 @@ def steady_sum_xx_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
+def direct_xx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xx, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = numpy.sin(beta*position)**2/(tank_width*viscosity)
+    _c1 = (1/2)*_c0
+    if out is None:
+        out = numpy.zeros(shape + (2, 2), dtype=numpy.complex128)
+    out[..., 0, 0] = -_c1/beta
+    out[..., 0, 1] = _c1
+    out[..., 1, 0] = _c1
+    out[..., 1, 1] = -_c0*beta
+    return out
+
+
 def direct_xy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
     """Block xy, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
@@ -788,29 +702,23 @@ def direct_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_xy_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block xy, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+def direct_xy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xy, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
-    _c2 = _c1*beta
-    _c3 = (1/2)*_c1
-    _c4 = -_c3
-    _k0 = -_c2
+    _k0 = -_c1*beta
     if out is None:
-        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
-    out[..., 0] = _c2
-    out[..., 1] = _c3
-    out[..., 2] = _c4
-    out[..., 3] = _c4
-    out[..., 4] = _k0/((-beta + q)*(beta + q))
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _k0/((-beta + q)*(beta + q))
+    out[..., 1] = (1/2)*_c1
     return out
 
 
-def direct_xy_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_xy_below_coefficients)/d(omega).
+def direct_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_xy_below_free)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -819,37 +727,10 @@ def direct_xy_below_coefficients_domega(omega, n, E, rho_beam, width, thickness,
     _c2 = beta*position
     _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
     if out is None:
-        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
-        out[..., 0] = 0
         out[..., 1] = 0
-        out[..., 2] = 0
-        out[..., 3] = 0
-    out[..., 4] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
-    return out
-
-
-def direct_xy_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block xy, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
-
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _c5 = numpy.exp(_c4*beta)
-    if out is None:
-        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
-    out[..., 0] = _c0*_c3
-    out[..., 1] = _c3
-    out[..., 2] = _c0*_c2
-    out[..., 3] = _c4*_c5
-    out[..., 4] = _c5
+    out[..., 0] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
     return out
 
 
@@ -936,28 +817,23 @@ def direct_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_xy_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block xy, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+def direct_xy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xy, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
-    _c2 = _c1*beta
-    _c3 = (1/2)*_c1
-    _c4 = -_c3
+    _k0 = _c1*beta
     if out is None:
-        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
-    out[..., 0] = _c2
-    out[..., 1] = _c3
-    out[..., 2] = _c4
-    out[..., 3] = _c4
-    out[..., 4] = _c2/((-beta + q)*(beta + q))
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _k0/((-beta + q)*(beta + q))
+    out[..., 1] = -1/2*_c1
     return out
 
 
-def direct_xy_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_xy_above_coefficients)/d(omega).
+def direct_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_xy_above_free)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -967,38 +843,10 @@ def direct_xy_above_coefficients_domega(omega, n, E, rho_beam, width, thickness,
     _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
     _k0 = -_c3
     if out is None:
-        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
-        out[..., 0] = 0
         out[..., 1] = 0
-        out[..., 2] = 0
-        out[..., 3] = 0
-    out[..., 4] = dq*(_k0/(_c0*_c1**2) + _k0/(_c0**2*_c1))
-    return out
-
-
-def direct_xy_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block xy, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
-
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _k0 = -beta
-    _c5 = numpy.exp(_c4*_k0)
-    if out is None:
-        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
-    out[..., 0] = _c0*_c3
-    out[..., 1] = _c3
-    out[..., 2] = _c0*_c2
-    out[..., 3] = _c4*_c5
-    out[..., 4] = _c5
+    out[..., 0] = dq*(_k0/(_c0*_c1**2) + _k0/(_c0**2*_c1))
     return out
 
 
@@ -1057,6 +905,24 @@ def steady_sum_xy_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
+def direct_xy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block xy, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
+    _c2 = (1/2)*_c1
+    if out is None:
+        out = numpy.zeros(shape + (2, 2), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 0] = 0
+    out[..., 0, 1] = -_c2
+    out[..., 1, 0] = _c2
+    out[..., 1, 1] = _c1*beta
+    return out
+
+
 def direct_yx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
     """Block yx, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
@@ -1085,27 +951,23 @@ def direct_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_yx_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block yx, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+def direct_yx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yx, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
-    _c2 = _c1*beta
-    _c3 = (1/2)*_c1
+    _k0 = _c1*beta
     if out is None:
-        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
-    out[..., 0] = _c2
-    out[..., 1] = -_c3
-    out[..., 2] = _c3
-    out[..., 3] = _c3
-    out[..., 4] = _c2/((-beta + q)*(beta + q))
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _k0/((-beta + q)*(beta + q))
+    out[..., 1] = -1/2*_c1
     return out
 
 
-def direct_yx_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_yx_below_coefficients)/d(omega).
+def direct_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_yx_below_free)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -1115,37 +977,10 @@ def direct_yx_below_coefficients_domega(omega, n, E, rho_beam, width, thickness,
     _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
     _k0 = -_c3
     if out is None:
-        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
-        out[..., 0] = 0
         out[..., 1] = 0
-        out[..., 2] = 0
-        out[..., 3] = 0
-    out[..., 4] = dq*(_k0/(_c0*_c1**2) + _k0/(_c0**2*_c1))
-    return out
-
-
-def direct_yx_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block yx, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
-
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _c5 = numpy.exp(_c4*beta)
-    if out is None:
-        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
-    out[..., 0] = _c0*_c3
-    out[..., 1] = _c3
-    out[..., 2] = _c0*_c2
-    out[..., 3] = _c4*_c5
-    out[..., 4] = _c5
+    out[..., 0] = dq*(_k0/(_c0*_c1**2) + _k0/(_c0**2*_c1))
     return out
 
 
@@ -1233,28 +1068,23 @@ def direct_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_yx_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block yx, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+def direct_yx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yx, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
-    _c2 = _c1*beta
-    _c3 = (1/2)*_c1
-    _k0 = -_c2
+    _k0 = -_c1*beta
     if out is None:
-        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
-    out[..., 0] = _c2
-    out[..., 1] = -_c3
-    out[..., 2] = _c3
-    out[..., 3] = _c3
-    out[..., 4] = _k0/((-beta + q)*(beta + q))
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _k0/((-beta + q)*(beta + q))
+    out[..., 1] = (1/2)*_c1
     return out
 
 
-def direct_yx_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_yx_above_coefficients)/d(omega).
+def direct_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_yx_above_free)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -1263,38 +1093,10 @@ def direct_yx_above_coefficients_domega(omega, n, E, rho_beam, width, thickness,
     _c2 = beta*position
     _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
     if out is None:
-        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
-        out[..., 0] = 0
         out[..., 1] = 0
-        out[..., 2] = 0
-        out[..., 3] = 0
-    out[..., 4] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
-    return out
-
-
-def direct_yx_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block yx, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
-
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _k0 = -beta
-    _c5 = numpy.exp(_c4*_k0)
-    if out is None:
-        out = numpy.zeros(shape + (5,), dtype=numpy.complex128)
-    out[..., 0] = _c0*_c3
-    out[..., 1] = _c3
-    out[..., 2] = _c0*_c2
-    out[..., 3] = _c4*_c5
-    out[..., 4] = _c5
+    out[..., 0] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
     return out
 
 
@@ -1353,6 +1155,24 @@ def steady_sum_yx_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
+def direct_yx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yx, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
+    _c2 = (1/2)*_c1
+    if out is None:
+        out = numpy.zeros(shape + (2, 2), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 0] = 0
+    out[..., 0, 1] = _c2
+    out[..., 1, 0] = -_c2
+    out[..., 1, 1] = _c1*beta
+    return out
+
+
 def direct_yy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
     """Block yy, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
@@ -1386,29 +1206,22 @@ def direct_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_yy_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block yy, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+def direct_yy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yy, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    _c0 = numpy.cos(beta*position)**2/(tank_width*viscosity)
-    _c1 = (1/2)*_c0
-    _c2 = -_c1
-    _c3 = _c1/beta
-    _k0 = -_c3
+    _c0 = (1/2)*numpy.cos(beta*position)**2/(tank_width*viscosity)
+    _k0 = -_c0/beta
     if out is None:
-        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
-    out[..., 0] = -_c0*beta
-    out[..., 1] = _c2
-    out[..., 2] = _c2
-    out[..., 3] = -_c3
-    out[..., 4] = _c1
-    out[..., 5] = _k0*(-3*beta**2 + q**2)/((-beta + q)*(beta + q))
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _k0*(-3*beta**2 + q**2)/((-beta + q)*(beta + q))
+    out[..., 1] = -_c0
     return out
 
 
-def direct_yy_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_yy_below_coefficients)/d(omega).
+def direct_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_yy_below_free)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -1423,39 +1236,10 @@ def direct_yy_below_coefficients_domega(omega, n, E, rho_beam, width, thickness,
     _c7 = _k0/_c5
     _c8 = -3/2*beta**2 + (1/2)*q**2
     if out is None:
-        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
-        out[..., 0] = 0
         out[..., 1] = 0
-        out[..., 2] = 0
-        out[..., 3] = 0
-        out[..., 4] = 0
-    out[..., 5] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
-    return out
-
-
-def direct_yy_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block yy, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
-
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _c5 = numpy.exp(_c4*beta)
-    if out is None:
-        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
-    out[..., 0] = _c0*_c3
-    out[..., 1] = _c3
-    out[..., 2] = _c0*_c2
-    out[..., 3] = _c2
-    out[..., 4] = _c4*_c5
-    out[..., 5] = _c5
+    out[..., 0] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
     return out
 
 
@@ -1574,29 +1358,22 @@ def direct_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_yy_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block yy, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes.
+def direct_yy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yy, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    _c0 = numpy.cos(beta*position)**2/(tank_width*viscosity)
-    _c1 = (1/2)*_c0
-    _c2 = -_c1
-    _c3 = _c1/beta
-    _k0 = -_c3
+    _c0 = (1/2)*numpy.cos(beta*position)**2/(tank_width*viscosity)
+    _k0 = -_c0/beta
     if out is None:
-        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
-    out[..., 0] = -_c0*beta
-    out[..., 1] = _c2
-    out[..., 2] = _c2
-    out[..., 3] = -_c3
-    out[..., 4] = _c2
-    out[..., 5] = _k0*(-3*beta**2 + q**2)/((-beta + q)*(beta + q))
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _k0*(-3*beta**2 + q**2)/((-beta + q)*(beta + q))
+    out[..., 1] = -_c0
     return out
 
 
-def direct_yy_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """d(direct_yy_above_coefficients)/d(omega).
+def direct_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """d(direct_yy_above_free)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full)."""
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -1611,40 +1388,10 @@ def direct_yy_above_coefficients_domega(omega, n, E, rho_beam, width, thickness,
     _c7 = _k0/_c5
     _c8 = -3/2*beta**2 + (1/2)*q**2
     if out is None:
-        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
-        out[..., 0] = 0
         out[..., 1] = 0
-        out[..., 2] = 0
-        out[..., 3] = 0
-        out[..., 4] = 0
-    out[..., 5] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
-    return out
-
-
-def direct_yy_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
-    """Block yy, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused).
-
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = numpy.asarray(y, dtype=numpy.float64)
-    source = numpy.asarray(source, dtype=numpy.float64)
-    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = numpy.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _k0 = -beta
-    _c5 = numpy.exp(_c4*_k0)
-    if out is None:
-        out = numpy.zeros(shape + (6,), dtype=numpy.complex128)
-    out[..., 0] = _c0*_c3
-    out[..., 1] = _c3
-    out[..., 2] = _c0*_c2
-    out[..., 3] = _c2
-    out[..., 4] = _c4*_c5
-    out[..., 5] = _c5
+    out[..., 0] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
     return out
 
 
@@ -1727,6 +1474,23 @@ def steady_sum_yy_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
     out[...] = _c14*_c31*_k6 + _c14*_c33*_k10 + _c14*_c33*_k12*source*y - _c18*_c41*_c42 + _c18*_c42*_k9*y - _c21*_c41*_c43 + _c21*_c43*_k9*y + _c23*_c44*_k7 + _c23*_c49*_k11 + _c23*_c49*_k13*source*y + _c25*_c46*_k7 + _c25*_c51*_k11 + _c25*_c51*_k13*source*y - _c29*_c30*_c6 - _c29*_c32 + _c30*_c6*_k8*y + _c32*_k4*y - _c34*_c37 + _c34*_c38*_k5 - _c37*_c50 - _c37*_c52 - _c41*_c45 - _c41*_c47 - _c45*_c48 - _c47*_c48 - _c50*_c53 - _c52*_c53 + _k2*numpy.log(_c15) + _k2*numpy.log(_c7) + _k3*numpy.log(_c19) + _k3*numpy.log(_c22) + _k3*numpy.log(_c24) + _k3*numpy.log(_c26)
+    return out
+
+
+def direct_yy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+    """Block yy, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = numpy.cos(beta*position)**2/(tank_width*viscosity)
+    _c1 = (1/2)*_c0
+    _c2 = -_c1
+    if out is None:
+        out = numpy.zeros(shape + (2, 2), dtype=numpy.complex128)
+    out[..., 0, 0] = -_c1/beta
+    out[..., 0, 1] = _c2
+    out[..., 1, 0] = _c2
+    out[..., 1, 1] = -_c0*beta
     return out
 
 

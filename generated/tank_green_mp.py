@@ -97,211 +97,168 @@ def reflection_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rh
     return out
 
 
-def reflection_rhs_x(omega, n, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """w_x B_x of minus the free-space part's conditions, for a unit force along x at height source."""
+def reflection_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """S (4x4): w_x B_x of minus the free-space part's conditions for a unit force along x at height source is S @ BASIS(source), BASIS = exp(-beta s), exp(-beta (H - s)), exp(-q s), exp(-q (H - s))."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    source = mpmath.mpf(source)
-    _c0 = mpmath.exp(-beta*source)
-    _c1 = 1/viscosity
-    _c2 = 1/(beta + q)
-    _c3 = 1/(-beta + q)
-    _c4 = mpmath.sin(beta*position)
-    _c5 = _c1*_c2*_c3*_c4
-    _c6 = (mpmath.mpf(1)/mpmath.mpf(2))*_c5
-    _c7 = _c6*beta
-    _c8 = mpmath.exp(-q*source)
-    _c9 = beta**2
-    _c10 = source - tank_depth
-    _c11 = mpmath.exp(_c10*beta)
-    _c12 = _c5*beta**3
-    _c13 = mpmath.exp(_c10*q)
-    _c14 = _c9 + q**2
-    out = [mpmath.mpc(0)] * 4
-    out[0] = -_c0*_c7 + _c7*_c8
-    out[1] = -_c0*_c6*_c9 + (mpmath.mpf(1)/mpmath.mpf(2))*_c1*_c2*_c3*_c4*_c8*beta*q
-    out[2] = _c11*_c12 - _c13*_c14*_c7
-    out[3] = (mpmath.mpf(1)/mpmath.mpf(2))*_c1*_c11*_c14*_c2*_c3*_c4*_c9 - _c12*_c13*q
+    _c0 = mpmath.sin(beta*position)/(viscosity*(-beta + q)*(beta + q))
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
+    _c2 = _c1*beta
+    _c3 = beta**2
+    _c4 = _c1*_c3
+    _c5 = _c0*beta**3
+    _c6 = _c3 + q**2
+    out = mpmath.matrix(4, 4)
+    out[0, 0] = -_c2
+    out[0, 2] = _c2
+    out[1, 0] = -_c4
+    out[1, 2] = _c2*q
+    out[2, 1] = _c5
+    out[2, 3] = -_c2*_c6
+    out[3, 1] = _c4*_c6
+    out[3, 3] = -_c5*q
     return out
 
 
-def reflection_rhs_x_domega(omega, n, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(reflection_rhs_x)/d(omega)."""
+def reflection_source_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(reflection_source_x)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    source = mpmath.mpf(source)
     _c0 = 1/viscosity
     _c1 = mpmath.sin(beta*position)
-    _c2 = beta + q
-    _c3 = 1/_c2
-    _c4 = beta*source
-    _c5 = mpmath.exp(-_c4)
-    _c6 = -beta + q
-    _c7 = _c6**(-2)
-    _c8 = _c0*_c1
-    _c9 = _c3*_c8
-    _c10 = _c7*_c9
-    _c11 = mpmath.exp(-q*source)
-    _c12 = (mpmath.mpf(1)/mpmath.mpf(2))*_c11*beta
-    _c13 = _c10*_c12
-    _c14 = _c2**(-2)
-    _c15 = 1/_c6
-    _c16 = _c14*_c15*_c8
-    _c17 = _c12*_c16
-    _c18 = _c15*_c9
-    _c19 = (mpmath.mpf(1)/mpmath.mpf(2))*_c18
-    _c20 = _c11*_c4
-    _c21 = beta**2
-    _c22 = (mpmath.mpf(1)/mpmath.mpf(2))*_c21
-    _c23 = _c22*_c5
-    _c24 = _c18*q
-    _c25 = source - tank_depth
-    _c26 = _c25*q
-    _c27 = mpmath.exp(_c26)
-    _c28 = beta**3
-    _c29 = _c25*beta
-    _c30 = mpmath.exp(_c29)
-    _c31 = _c28*_c30
-    _c32 = _c21 + q**2
-    _c33 = _c18*_c27*_c28
-    _c34 = _c22*_c30
-    out = [mpmath.mpc(0)] * 4
-    out[0] = dq*((mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c14*_c15*_c5*beta + (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c3*_c5*_c7*beta - _c13 - _c17 - _c19*_c20)
-    out[1] = dq*(_c10*_c23 + _c12*_c18 - _c13*q + _c16*_c23 - _c17*q - mpmath.mpf(1)/mpmath.mpf(2)*_c20*_c24)
-    out[2] = dq*((mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c14*_c15*_c27*_c32*beta + (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c27*_c3*_c32*_c7*beta - _c10*_c31 - _c16*_c31 - _c19*_c27*_c29*_c32 - _c24*_c27*beta)
-    out[3] = dq*(_c0*_c1*_c14*_c15*_c27*_c28*q + _c0*_c1*_c15*_c21*_c3*_c30*q + _c0*_c1*_c27*_c28*_c3*_c7*q - _c10*_c32*_c34 - _c16*_c32*_c34 - _c26*_c33 - _c33)
+    _c2 = _c0*_c1
+    _c3 = (mpmath.mpf(1)/mpmath.mpf(2))*_c2
+    _c4 = _c3*beta
+    _c5 = beta + q
+    _c6 = 1/_c5
+    _c7 = -beta + q
+    _c8 = _c7**(-2)
+    _c9 = _c6*_c8
+    _c10 = _c4*_c9
+    _c11 = 1/_c7
+    _c12 = _c11/_c5**2
+    _c13 = _c12*_c4
+    _c14 = _c10 + _c13
+    _c15 = beta**2
+    _c16 = _c15*_c3
+    _c17 = _c16*_c9
+    _c18 = _c12*_c16
+    _c19 = _c2*beta**3
+    _c20 = _c19*_c6
+    _c21 = _c20*_c8
+    _c22 = _c12*_c19
+    _c23 = _c15 + q**2
+    out = mpmath.matrix(4, 4)
+    out[0, 0] = _c14*dq
+    out[0, 2] = -_c14*dq
+    out[1, 0] = dq*(_c17 + _c18)
+    out[1, 2] = dq*((mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c11*_c6*beta - _c10*q - _c13*q)
+    out[2, 1] = dq*(-_c21 - _c22)
+    out[2, 3] = dq*(_c10*_c23 - _c11*_c2*_c6*beta*q + _c13*_c23)
+    out[3, 1] = dq*(_c0*_c1*_c11*_c15*_c6*q - _c17*_c23 - _c18*_c23)
+    out[3, 3] = dq*(-_c11*_c20 + _c21*q + _c22*q)
     return out
 
 
-def reflection_rhs_y(omega, n, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """w_y B_y of minus the free-space part's conditions, for a unit force along y at height source."""
+def reflection_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """S (4x4): w_y B_y of minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source), BASIS = exp(-beta s), exp(-beta (H - s)), exp(-q s), exp(-q (H - s))."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    source = mpmath.mpf(source)
-    _c0 = 1/viscosity
-    _c1 = 1/(beta + q)
-    _c2 = 1/(-beta + q)
-    _c3 = mpmath.cos(beta*position)
-    _c4 = _c0*_c1*_c2*_c3
-    _c5 = (mpmath.mpf(1)/mpmath.mpf(2))*_c4
-    _c6 = _c5*mpmath.exp(-beta*source)
-    _c7 = 1/q
-    _c8 = beta**2
-    _c9 = _c5*_c8*mpmath.exp(-q*source)
-    _c10 = source - tank_depth
-    _c11 = _c4*mpmath.exp(_c10*beta)
-    _c12 = _c8 + q**2
-    _c13 = mpmath.exp(_c10*q)
-    out = [mpmath.mpc(0)] * 4
-    out[0] = -_c6*beta + _c7*_c9
-    out[1] = -_c6*_c8 + _c9
-    out[2] = (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c12*_c13*_c2*_c3*_c7*_c8 - _c11*beta**3
-    out[3] = -mpmath.mpf(1)/mpmath.mpf(2)*_c11*_c12*_c8 + _c13*_c4*beta**4
+    _c0 = mpmath.cos(beta*position)/(viscosity*(-beta + q)*(beta + q))
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
+    _c2 = beta**2
+    _c3 = _c1*_c2
+    _c4 = _c3/q
+    _c5 = _c2 + q**2
+    out = mpmath.matrix(4, 4)
+    out[0, 0] = -_c1*beta
+    out[0, 2] = _c4
+    out[1, 0] = -_c3
+    out[1, 2] = _c3
+    out[2, 1] = -_c0*beta**3
+    out[2, 3] = _c4*_c5
+    out[3, 1] = -_c3*_c5
+    out[3, 3] = _c0*beta**4
     return out
 
 
-def reflection_rhs_y_domega(omega, n, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(reflection_rhs_y)/d(omega)."""
+def reflection_source_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(reflection_source_y)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    source = mpmath.mpf(source)
-    _c0 = 1/viscosity
-    _c1 = mpmath.cos(beta*position)
-    _c2 = beta + q
-    _c3 = 1/_c2
-    _c4 = mpmath.exp(-beta*source)
-    _c5 = -beta + q
-    _c6 = _c5**(-2)
-    _c7 = _c2**(-2)
-    _c8 = 1/_c5
-    _c9 = q**2
-    _c10 = 1/_c9
-    _c11 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.exp(-q*source)
-    _c12 = _c0*_c1*_c3
+    _c0 = beta + q
+    _c1 = 1/_c0
+    _c2 = -beta + q
+    _c3 = _c1/_c2**2
+    _c4 = (mpmath.mpf(1)/mpmath.mpf(2))*_c3
+    _c5 = 1/viscosity
+    _c6 = mpmath.cos(beta*position)
+    _c7 = _c5*_c6
+    _c8 = _c7*beta
+    _c9 = 1/_c2
+    _c10 = _c9/_c0**2
+    _c11 = (mpmath.mpf(1)/mpmath.mpf(2))*_c10
+    _c12 = q**2
     _c13 = beta**2
-    _c14 = _c13*_c8
-    _c15 = _c12*_c14
-    _c16 = _c11*_c15
+    _c14 = _c13*_c7
+    _c15 = _c1*_c14*_c9
+    _c16 = (mpmath.mpf(1)/mpmath.mpf(2))*_c15/_c12
     _c17 = 1/q
-    _c18 = _c12*_c6
-    _c19 = _c13*_c18
-    _c20 = _c11*_c19
-    _c21 = _c0*_c1*_c7
-    _c22 = _c14*_c21
-    _c23 = _c11*_c22
-    _c24 = _c16*source
-    _c25 = source - tank_depth
-    _c26 = mpmath.exp(_c25*q)
-    _c27 = _c12*_c26
-    _c28 = _c14*_c27
-    _c29 = mpmath.exp(_c25*beta)
-    _c30 = _c29*beta**3
-    _c31 = _c21*_c8
-    _c32 = (mpmath.mpf(1)/mpmath.mpf(2))*_c13 + (mpmath.mpf(1)/mpmath.mpf(2))*_c9
-    _c33 = _c17*_c32
-    _c34 = beta**4
-    _c35 = _c27*_c34
-    _c36 = _c29*_c32
-    out = [mpmath.mpc(0)] * 4
-    out[0] = dq*((mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c3*_c4*_c6*beta + (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c4*_c7*_c8*beta - _c10*_c16 - _c17*_c20 - _c17*_c23 - _c17*_c24)
-    out[1] = dq*((mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c13*_c3*_c4*_c6 + (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c13*_c4*_c7*_c8 - _c20 - _c23 - _c24)
-    out[2] = dq*(-_c10*_c28*_c32 - _c13*_c27*_c33*_c6 + _c18*_c30 - _c22*_c26*_c33 + _c25*_c28*_c33 + _c28 + _c30*_c31)
-    out[3] = dq*(-_c15*_c29*q + _c19*_c36 + _c22*_c36 + _c25*_c35*_c8 - _c26*_c31*_c34 - _c35*_c6)
+    _c18 = _c14*_c4
+    _c19 = _c17*_c18
+    _c20 = _c11*_c14
+    _c21 = _c17*_c20
+    _c22 = _c18 + _c20
+    _c23 = _c7*beta**3
+    _c24 = _c12 + _c13
+    _c25 = _c7*beta**4
+    out = mpmath.matrix(4, 4)
+    out[0, 0] = dq*(_c11*_c8 + _c4*_c8)
+    out[0, 2] = dq*(-_c16 - _c19 - _c21)
+    out[1, 0] = _c22*dq
+    out[1, 2] = -_c22*dq
+    out[2, 1] = dq*(_c10*_c23 + _c23*_c3)
+    out[2, 3] = dq*(_c1*_c13*_c5*_c6*_c9 - _c16*_c24 - _c19*_c24 - _c21*_c24)
+    out[3, 1] = dq*(-_c15*q + _c18*_c24 + _c20*_c24)
+    out[3, 3] = dq*(-_c10*_c25 - _c25*_c3)
     return out
 
 
-def reflection_basis_x(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """(2/L) w_x A_x of the reflection basis at height y: the x-velocity row."""
+def reflection_row_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """(2/L) w_x A_x of the reflection basis is this times BASIS(y): the x-velocity row."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
     _c0 = 2*mpmath.sin(beta*position)/tank_width
-    _c1 = -tank_depth + y
-    _c2 = _c0*q/beta
+    _c1 = _c0*q/beta
     out = [mpmath.mpc(0)] * 4
-    out[0] = _c0*mpmath.exp(-beta*y)
-    out[1] = -_c0*mpmath.exp(_c1*beta)
-    out[2] = _c2*mpmath.exp(-q*y)
-    out[3] = -_c2*mpmath.exp(_c1*q)
+    out[0] = _c0
+    out[1] = -_c0
+    out[2] = _c1
+    out[3] = -_c1
     return out
 
 
-def reflection_basis_x_domega(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(reflection_basis_x)/d(omega)."""
+def reflection_row_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(reflection_row_x)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    _c0 = 1/beta
-    _c1 = 1/tank_width
-    _c2 = mpmath.sin(beta*position)
-    _c3 = q*y
-    _c4 = mpmath.exp(-_c3)
-    _c5 = 2*_c0*_c1*_c2
-    _c6 = q*(-tank_depth + y)
-    _c7 = _c5*mpmath.exp(_c6)
+    _c0 = 2*dq*mpmath.sin(beta*position)/(beta*tank_width)
     out = [mpmath.mpc(0)] * 4
-    out[2] = dq*(2*_c0*_c1*_c2*_c4 - _c3*_c4*_c5)
-    out[3] = dq*(-_c6*_c7 - _c7)
+    out[2] = _c0
+    out[3] = -_c0
     return out
 
 
-def reflection_basis_y(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """(2/L) w_y A_y of the reflection basis at height y: the y-velocity row."""
+def reflection_row_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """(2/L) w_y A_y of the reflection basis is this times BASIS(y): the y-velocity row."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
     _c0 = 2*mpmath.cos(beta*position)/tank_width
-    _c1 = -tank_depth + y
     out = [mpmath.mpc(0)] * 4
-    out[0] = _c0*mpmath.exp(-beta*y)
-    out[1] = _c0*mpmath.exp(_c1*beta)
-    out[2] = _c0*mpmath.exp(-q*y)
-    out[3] = _c0*mpmath.exp(_c1*q)
+    out[0] = _c0
+    out[1] = _c0
+    out[2] = _c0
+    out[3] = _c0
     return out
 
 
-def reflection_basis_y_domega(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(reflection_basis_y)/d(omega)."""
+def reflection_row_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(reflection_row_y)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    _c0 = 2*dq*mpmath.cos(beta*position)/tank_width
-    _c1 = -tank_depth + y
     out = [mpmath.mpc(0)] * 4
-    out[2] = -_c0*y*mpmath.exp(-q*y)
-    out[3] = _c0*_c1*mpmath.exp(_c1*q)
     return out
 
 
@@ -324,24 +281,18 @@ def direct_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return dq*(_c0*_c1*_c3*_c4*_c6 - _c0*_c1*_c3*_c4*q/_c5**2 - _c0*_c1*_c4*_c6*q/_c2**2)
 
 
-def direct_xx_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block xx, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+def direct_xx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xx, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    _c0 = mpmath.sin(beta*position)**2/(tank_width*viscosity)
-    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
-    _c2 = _c1/beta
-    out = [mpmath.mpc(0)] * 6
-    out[0] = -_c0*beta
-    out[1] = _c1
-    out[2] = _c1
-    out[3] = -_c2
-    out[4] = -_c1
-    out[5] = -_c2*(beta**2 + q**2)/((-beta + q)*(beta + q))
+    _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.sin(beta*position)**2/(tank_width*viscosity)
+    out = [mpmath.mpc(0)] * 2
+    out[0] = -_c0*(beta**2 + q**2)/(beta*(-beta + q)*(beta + q))
+    out[1] = _c0
     return out
 
 
-def direct_xx_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_xx_below_coefficients)/d(omega)."""
+def direct_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_xx_below_free)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = -beta + q
     _c1 = 1/_c0
@@ -352,29 +303,8 @@ def direct_xx_below_coefficients_domega(omega, n, E, rho_beam, width, thickness,
     _c6 = mpmath.sin(beta*position)**2
     _c7 = _c2*_c3*_c4*_c6/_c5
     _c8 = (mpmath.mpf(1)/mpmath.mpf(2))*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
-    out = [mpmath.mpc(0)] * 6
-    out[5] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
-    return out
-
-
-def direct_xx_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block xx, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _c5 = mpmath.exp(_c4*beta)
-    out = [mpmath.mpc(0)] * 6
-    out[0] = _c0*_c3
-    out[1] = _c3
-    out[2] = _c0*_c2
-    out[3] = _c2
-    out[4] = _c4*_c5
-    out[5] = _c5
+    out = [mpmath.mpc(0)] * 2
+    out[0] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
     return out
 
 
@@ -462,24 +392,18 @@ def direct_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return dq*(_c0*_c1*_c3*_c4*_c6 - _c0*_c1*_c3*_c4*q/_c5**2 - _c0*_c1*_c4*_c6*q/_c2**2)
 
 
-def direct_xx_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block xx, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+def direct_xx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xx, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    _c0 = mpmath.sin(beta*position)**2/(tank_width*viscosity)
-    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
-    _c2 = _c1/beta
-    out = [mpmath.mpc(0)] * 6
-    out[0] = -_c0*beta
-    out[1] = _c1
-    out[2] = _c1
-    out[3] = -_c2
-    out[4] = _c1
-    out[5] = -_c2*(beta**2 + q**2)/((-beta + q)*(beta + q))
+    _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.sin(beta*position)**2/(tank_width*viscosity)
+    out = [mpmath.mpc(0)] * 2
+    out[0] = -_c0*(beta**2 + q**2)/(beta*(-beta + q)*(beta + q))
+    out[1] = _c0
     return out
 
 
-def direct_xx_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_xx_above_coefficients)/d(omega)."""
+def direct_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_xx_above_free)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = -beta + q
     _c1 = 1/_c0
@@ -490,29 +414,8 @@ def direct_xx_above_coefficients_domega(omega, n, E, rho_beam, width, thickness,
     _c6 = mpmath.sin(beta*position)**2
     _c7 = _c2*_c3*_c4*_c6/_c5
     _c8 = (mpmath.mpf(1)/mpmath.mpf(2))*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
-    out = [mpmath.mpc(0)] * 6
-    out[5] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
-    return out
-
-
-def direct_xx_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block xx, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _c5 = mpmath.exp(-_c4*beta)
-    out = [mpmath.mpc(0)] * 6
-    out[0] = _c0*_c3
-    out[1] = _c3
-    out[2] = _c0*_c2
-    out[3] = _c2
-    out[4] = _c4*_c5
-    out[5] = _c5
+    out = [mpmath.mpc(0)] * 2
+    out[0] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
     return out
 
 
@@ -581,6 +484,19 @@ def steady_sum_xx_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return -_c10*mpmath.log(_c15) - _c10*mpmath.log(_c7) + _c20*mpmath.log(_c19) + _c20*mpmath.log(_c22) + _c20*mpmath.log(_c24) + _c20*mpmath.log(_c26) + _c27*_c30 - _c27*_c32 + _c30*_c34 + _c32*_c34 - _c33*_c35*_c36 - _c37*_c39 + _c37*_c42 + _c41*source - _c41*tank_depth - _c43*_c44 + _c43*_c46 - _c44*_c45 - _c44*_c47 - _c44*_c48 + _c45*_c46 - _c46*_c47 - _c46*_c48 + _c47*_c49 + _c48*_c49 + _c50*_c51 - _c50*_c54 + _c50*_c55 - _c50*_c56 + _c51*_c52 - _c52*_c54 + _c52*_c55 - _c52*_c56
 
 
+def direct_xx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xx, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = mpmath.sin(beta*position)**2/(tank_width*viscosity)
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
+    out = mpmath.matrix(2, 2)
+    out[0, 0] = -_c1/beta
+    out[0, 1] = _c1
+    out[1, 0] = _c1
+    out[1, 1] = -_c0*beta
+    return out
+
+
 def direct_xy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
     """Block xy, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -598,52 +514,26 @@ def direct_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
 
 
-def direct_xy_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block xy, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+def direct_xy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xy, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
-    _c2 = _c1*beta
-    _c3 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
-    _c4 = -_c3
-    out = [mpmath.mpc(0)] * 5
-    out[0] = _c2
-    out[1] = _c3
-    out[2] = _c4
-    out[3] = _c4
-    out[4] = -_c2/((-beta + q)*(beta + q))
+    out = [mpmath.mpc(0)] * 2
+    out[0] = -_c1*beta/((-beta + q)*(beta + q))
+    out[1] = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
     return out
 
 
-def direct_xy_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_xy_below_coefficients)/d(omega)."""
+def direct_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_xy_below_free)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
     _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
-    out = [mpmath.mpc(0)] * 5
-    out[4] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
-    return out
-
-
-def direct_xy_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block xy, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _c5 = mpmath.exp(_c4*beta)
-    out = [mpmath.mpc(0)] * 5
-    out[0] = _c0*_c3
-    out[1] = _c3
-    out[2] = _c0*_c2
-    out[3] = _c4*_c5
-    out[4] = _c5
+    out = [mpmath.mpc(0)] * 2
+    out[0] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
     return out
 
 
@@ -706,52 +596,26 @@ def direct_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
 
 
-def direct_xy_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block xy, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+def direct_xy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xy, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
-    _c2 = _c1*beta
-    _c3 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
-    _c4 = -_c3
-    out = [mpmath.mpc(0)] * 5
-    out[0] = _c2
-    out[1] = _c3
-    out[2] = _c4
-    out[3] = _c4
-    out[4] = _c2/((-beta + q)*(beta + q))
+    out = [mpmath.mpc(0)] * 2
+    out[0] = _c1*beta/((-beta + q)*(beta + q))
+    out[1] = -mpmath.mpf(1)/mpmath.mpf(2)*_c1
     return out
 
 
-def direct_xy_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_xy_above_coefficients)/d(omega)."""
+def direct_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_xy_above_free)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
     _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
-    out = [mpmath.mpc(0)] * 5
-    out[4] = dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
-    return out
-
-
-def direct_xy_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block xy, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _c5 = mpmath.exp(-_c4*beta)
-    out = [mpmath.mpc(0)] * 5
-    out[0] = _c0*_c3
-    out[1] = _c3
-    out[2] = _c0*_c2
-    out[3] = _c4*_c5
-    out[4] = _c5
+    out = [mpmath.mpc(0)] * 2
+    out[0] = dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
     return out
 
 
@@ -797,6 +661,19 @@ def steady_sum_xy_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c15*_c16*_c9*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c20*_c22*_c9*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c23*_c25*_c9*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c6*_c7*_c9*y - _c10*_c30*_c31*_c33 - _c11*_c29*_c30 - _c12*_c20*_c22 - _c12*_c6*_c7 - _c15*_c16*_c18 - _c18*_c23*_c25 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c20*_c26*_c27*_c9*source*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c20*_c26*_c27*_c9*tank_depth*y + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c23*_c26*_c28*_c33*_c9 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c23*_c26*_c28*_c9*source*y - _c29*_c32 - _c31*_c32*source
 
 
+def direct_xy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xy, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
+    out = mpmath.matrix(2, 2)
+    out[0, 1] = -_c2
+    out[1, 0] = _c2
+    out[1, 1] = _c1*beta
+    return out
+
+
 def direct_yx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
     """Block yx, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -814,51 +691,26 @@ def direct_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
 
 
-def direct_yx_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block yx, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+def direct_yx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yx, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
-    _c2 = _c1*beta
-    _c3 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
-    out = [mpmath.mpc(0)] * 5
-    out[0] = _c2
-    out[1] = -_c3
-    out[2] = _c3
-    out[3] = _c3
-    out[4] = _c2/((-beta + q)*(beta + q))
+    out = [mpmath.mpc(0)] * 2
+    out[0] = _c1*beta/((-beta + q)*(beta + q))
+    out[1] = -mpmath.mpf(1)/mpmath.mpf(2)*_c1
     return out
 
 
-def direct_yx_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_yx_below_coefficients)/d(omega)."""
+def direct_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_yx_below_free)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
     _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
-    out = [mpmath.mpc(0)] * 5
-    out[4] = dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
-    return out
-
-
-def direct_yx_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block yx, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _c5 = mpmath.exp(_c4*beta)
-    out = [mpmath.mpc(0)] * 5
-    out[0] = _c0*_c3
-    out[1] = _c3
-    out[2] = _c0*_c2
-    out[3] = _c4*_c5
-    out[4] = _c5
+    out = [mpmath.mpc(0)] * 2
+    out[0] = dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
     return out
 
 
@@ -921,51 +773,26 @@ def direct_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
 
 
-def direct_yx_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block yx, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+def direct_yx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yx, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
-    _c2 = _c1*beta
-    _c3 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
-    out = [mpmath.mpc(0)] * 5
-    out[0] = _c2
-    out[1] = -_c3
-    out[2] = _c3
-    out[3] = _c3
-    out[4] = -_c2/((-beta + q)*(beta + q))
+    out = [mpmath.mpc(0)] * 2
+    out[0] = -_c1*beta/((-beta + q)*(beta + q))
+    out[1] = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
     return out
 
 
-def direct_yx_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_yx_above_coefficients)/d(omega)."""
+def direct_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_yx_above_free)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
     _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
-    out = [mpmath.mpc(0)] * 5
-    out[4] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
-    return out
-
-
-def direct_yx_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block yx, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _c5 = mpmath.exp(-_c4*beta)
-    out = [mpmath.mpc(0)] * 5
-    out[0] = _c0*_c3
-    out[1] = _c3
-    out[2] = _c0*_c2
-    out[3] = _c4*_c5
-    out[4] = _c5
+    out = [mpmath.mpc(0)] * 2
+    out[0] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
     return out
 
 
@@ -1011,6 +838,19 @@ def steady_sum_yx_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c11*_c12*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c20*_c22*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c23*_c25*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c7*_c8*source + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c20*_c26*_c27*source*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c20*_c26*_c27*tank_depth*y + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c23*_c26*_c28*_c33 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c23*_c26*_c28*source*y - _c11*_c12*_c16 - _c14*_c30*_c31*_c33 - _c15*_c29*_c30 - _c16*_c23*_c25 - _c18*_c20*_c22 - _c18*_c7*_c8 - _c29*_c32 - _c31*_c32*source
 
 
+def direct_yx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yx, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
+    out = mpmath.matrix(2, 2)
+    out[0, 1] = _c2
+    out[1, 0] = -_c2
+    out[1, 1] = _c1*beta
+    return out
+
+
 def direct_yy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
     """Block yy, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -1032,25 +872,18 @@ def direct_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return dq*(_c0*_c1*_c2*_c4*_c5*_c7/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2)
 
 
-def direct_yy_below_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block yy, y below the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+def direct_yy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yy, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    _c0 = mpmath.cos(beta*position)**2/(tank_width*viscosity)
-    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
-    _c2 = -_c1
-    _c3 = _c1/beta
-    out = [mpmath.mpc(0)] * 6
-    out[0] = -_c0*beta
-    out[1] = _c2
-    out[2] = _c2
-    out[3] = -_c3
-    out[4] = _c1
-    out[5] = -_c3*(-3*beta**2 + q**2)/((-beta + q)*(beta + q))
+    _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.cos(beta*position)**2/(tank_width*viscosity)
+    out = [mpmath.mpc(0)] * 2
+    out[0] = -_c0*(-3*beta**2 + q**2)/(beta*(-beta + q)*(beta + q))
+    out[1] = -_c0
     return out
 
 
-def direct_yy_below_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_yy_below_coefficients)/d(omega)."""
+def direct_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_yy_below_free)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = -beta + q
     _c1 = 1/_c0
@@ -1061,29 +894,8 @@ def direct_yy_below_coefficients_domega(omega, n, E, rho_beam, width, thickness,
     _c6 = mpmath.cos(beta*position)**2
     _c7 = _c2*_c3*_c4*_c6/_c5
     _c8 = -mpmath.mpf(3)/mpmath.mpf(2)*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
-    out = [mpmath.mpc(0)] * 6
-    out[5] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
-    return out
-
-
-def direct_yy_below_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block yy, y below the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _c5 = mpmath.exp(_c4*beta)
-    out = [mpmath.mpc(0)] * 6
-    out[0] = _c0*_c3
-    out[1] = _c3
-    out[2] = _c0*_c2
-    out[3] = _c2
-    out[4] = _c4*_c5
-    out[5] = _c5
+    out = [mpmath.mpc(0)] * 2
+    out[0] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
     return out
 
 
@@ -1170,25 +982,18 @@ def direct_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return dq*(_c0*_c1*_c2*_c4*_c5*_c7/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2)
 
 
-def direct_yy_above_coefficients(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block yy, y above the source, the free-space part less its steady half-space limit: the coefficients of the shapes."""
+def direct_yy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yy, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    _c0 = mpmath.cos(beta*position)**2/(tank_width*viscosity)
-    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
-    _c2 = -_c1
-    _c3 = _c1/beta
-    out = [mpmath.mpc(0)] * 6
-    out[0] = -_c0*beta
-    out[1] = _c2
-    out[2] = _c2
-    out[3] = -_c3
-    out[4] = _c2
-    out[5] = -_c3*(-3*beta**2 + q**2)/((-beta + q)*(beta + q))
+    _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.cos(beta*position)**2/(tank_width*viscosity)
+    out = [mpmath.mpc(0)] * 2
+    out[0] = -_c0*(-3*beta**2 + q**2)/(beta*(-beta + q)*(beta + q))
+    out[1] = -_c0
     return out
 
 
-def direct_yy_above_coefficients_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """d(direct_yy_above_coefficients)/d(omega)."""
+def direct_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """d(direct_yy_above_free)/d(omega)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = -beta + q
     _c1 = 1/_c0
@@ -1199,29 +1004,8 @@ def direct_yy_above_coefficients_domega(omega, n, E, rho_beam, width, thickness,
     _c6 = mpmath.cos(beta*position)**2
     _c7 = _c2*_c3*_c4*_c6/_c5
     _c8 = -mpmath.mpf(3)/mpmath.mpf(2)*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
-    out = [mpmath.mpc(0)] * 6
-    out[5] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
-    return out
-
-
-def direct_yy_above_shapes(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
-    """Block yy, y above the source, the free-space part less its steady half-space limit: the shapes, free of omega (omega unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
-    y = mpmath.mpf(y)
-    source = mpmath.mpf(source)
-    _c0 = -source + tank_depth
-    _c1 = -y
-    _c2 = mpmath.exp(beta*(source - 2*tank_depth + y))
-    _c3 = _c2*(_c1 + tank_depth)
-    _c4 = -_c1 - source
-    _c5 = mpmath.exp(-_c4*beta)
-    out = [mpmath.mpc(0)] * 6
-    out[0] = _c0*_c3
-    out[1] = _c3
-    out[2] = _c0*_c2
-    out[3] = _c2
-    out[4] = _c4*_c5
-    out[5] = _c5
+    out = [mpmath.mpc(0)] * 2
+    out[0] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
     return out
 
 
@@ -1285,6 +1069,20 @@ def steady_sum_yy_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     _c52 = (mpmath.mpf(1)/mpmath.mpf(4))*_c25*_c51
     _c53 = _c38*tank_depth
     return (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c14*_c31*_c8*tank_depth + (mpmath.mpf(1)/mpmath.mpf(8))*_c0*_c18*_c42*_c8*y + (mpmath.mpf(1)/mpmath.mpf(8))*_c0*_c21*_c43*_c8*y + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c23*_c44*_c8*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c25*_c46*_c8*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c30*_c6*_c8*y - _c10*mpmath.log(_c15) - _c10*mpmath.log(_c7) + (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.pi*_c14*_c33*_c35*_c39*_c8 + (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.pi*_c14*_c33*_c35*_c8*source*y - _c18*_c41*_c42 - _c20*mpmath.log(_c19) - _c20*mpmath.log(_c22) - _c20*mpmath.log(_c24) - _c20*mpmath.log(_c26) - _c21*_c41*_c43 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c23*_c35*_c39*_c49*_c8 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c23*_c35*_c49*_c8*source*y + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c25*_c35*_c39*_c51*_c8 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c25*_c35*_c51*_c8*source*y - _c28*_c32*y - _c29*_c30*_c6 - _c29*_c32 - _c34*_c37 - _c34*_c38*tank_depth - _c37*_c50 - _c37*_c52 - _c41*_c45 - _c41*_c47 - _c45*_c48 - _c47*_c48 - _c50*_c53 - _c52*_c53
+
+
+def direct_yy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yy, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = mpmath.cos(beta*position)**2/(tank_width*viscosity)
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
+    _c2 = -_c1
+    out = mpmath.matrix(2, 2)
+    out[0, 0] = -_c1/beta
+    out[0, 1] = _c2
+    out[1, 0] = _c2
+    out[1, 1] = -_c0*beta
+    return out
 
 
 def field_basis_x(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):

@@ -20,9 +20,10 @@ from beamgen.generated_modules import load
 from beamgen.parameters import TankParameters
 from beamgen.roots import Box, winding_number
 from beamgen.tank import solver
+from beamgen.tank.basis import CORNER
 from beamgen.tank.locate import estimates
 from beamgen.tank.model import CoupledModel
-from beamgen.tank.operator import CORNER, Operator, Resolution, log_integrals
+from beamgen.tank.operator import Operator, Resolution, log_integrals
 from beamgen.tank.solver import solve
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -99,26 +100,49 @@ def test_generated_kernel_equals_the_derivation(seed):
 
 
 def test_separated_direct_term_is_the_direct_term():
-    """stokes exp(-q|y - s|) + sum coefficients shapes equals the free-space part less its steady
-    limit, block by block and side by side, at 30 digits."""
+    """stokes exp(-q|y - s|) + free-space powers exp(-beta |y - s|) + surface images equals the
+    free-space part less its steady limit, block by block and side by side, at 30 digits."""
     rng = random.Random(3)
     point = _numbers(rng)
     steady = g.steady_half_space()
     functions = {f.name: f.value for f in g.kernel_functions()}
+    U, V, r = g.H - g.y, g.H - g.source, sp.Abs(g.y - g.source)
     with mpmath.workdps(30):
         omega = mpmath.mpc(point["omega"])
         for a in g.COMPONENTS:
             for b in g.COMPONENTS:
                 weight = 2 / g.L * g._weight(a) * g._weight(b)
+                image = functions[f"direct_{a}{b}_image"]
                 for sign, side in g.SIDES.items():
                     point["y"], point["source"] = sorted([point["y"], point["source"]])[::-sign]
                     direct = weight * g._velocity(a, g._force(b, g.free_space_side(sign) - steady[(sign + 1) // 2]))
                     name = f"direct_{a}{b}_{side}"
-                    pairs = zip(functions[name + "_coefficients"], functions[name + "_shapes"])
-                    split = functions[name + "_stokes"] * sp.exp(-g.q * sign * (g.y - g.source)) + sum(
-                        c * e for c, e in pairs)
+                    split = (functions[name + "_stokes"] * sp.exp(-g.q * r)
+                             + sum(c * r**m * sp.exp(-g.beta * r) for m, c in enumerate(functions[name + "_free"]))
+                             + sum(image[k, m] * U**k * V**m * sp.exp(-g.beta * (U + V))
+                                   for k in range(image.rows) for m in range(image.cols)))
                     want = _exact(direct, point, omega)
                     assert abs(_exact(split, point, omega) - want) <= 1e-20 * abs(want), name
+
+
+def test_reflection_coefficients_times_the_basis_are_the_reflection_rows_and_sources():
+    """reflection_row_a BASIS(y) is the a-velocity of the reflection basis and reflection_source_b
+    BASIS(s) the conditions' right-hand side for a force along b, weights included, at 30 digits."""
+    point = _numbers(random.Random(4))
+    functions = {f.name: f.value for f in g.kernel_functions()}
+    system = g.reflection_system()
+    with mpmath.workdps(30):
+        omega = mpmath.mpc(point["omega"])
+        for a in g.COMPONENTS:
+            for e, entry in zip(g.BASIS, functions[f"reflection_row_{a}"]):
+                want = _exact(2 / g.L * g._weight(a) * g._velocity(a, e), point, omega)
+                assert abs(_exact(entry * e, point, omega) - want) <= 1e-20 * abs(want), a
+        source_basis = sp.Matrix([e.subs(g.y, g.source) for e in g.BASIS])
+        for b in g.COMPONENTS:
+            got = functions[f"reflection_source_{b}"] * source_basis
+            for row, rhs in zip(got, system.rhs):
+                want = _exact(g._weight(b) * g._force(b, rhs), point, omega)
+                assert abs(_exact(row, point, omega) - want) <= 1e-20 * abs(want), b
 
 
 def test_generated_kernel_is_finite_where_the_quotient_forms_overflowed():
@@ -213,16 +237,16 @@ def test_solver_falls_back_on_quadrisection_when_the_estimates_are_wrong(monkeyp
     assert solution.certificate.complete and len(solution.modes) == 5
 
 
-def test_lower_half_plane_holds_no_zero_when_the_stokes_layer_is_resolved():
+def test_lower_half_plane_holds_no_zero_even_at_a_coarse_quadrature():
     """Passivity up to the third beam mode (in vacuo 11113 rad/s): the box |Re omega| <= 12000,
-    -12000 <= Im omega <= -1 holds no zero of F at 64 points. The check can fail: at 32 points
-    the quadrature does not resolve exp(-q |y - s|) there (1/|q| is about 1e-4 m) and F has
-    four spurious growing zeros, so the discretisation is not passive by construction."""
-    box = Box(-12000.0, 12000.0, -12000.0, -1.0).vertices()
-    resolved = CoupledModel(PAPER, Resolution(6, 64, 51)).characteristic().at(None)
-    assert winding_number(resolved, box).count == 0
-    coarse = CoupledModel(PAPER, Resolution(6, 32, 51)).characteristic().at(None)
-    assert winding_number(coarse, box).count == 4
+    -12000 <= Im omega <= -1 holds no zero of F, at 32 points as at 64: the exponentials of q
+    are integrated against the basis exactly (beamgen.tank.product), so the quadrature does not
+    enter there. The count can fail: the box's mirror image about the real axis, cut to
+    150 <= Re omega <= 400, holds the first beam mode and counts it."""
+    for points in (32, 64):
+        F = CoupledModel(PAPER, Resolution(6, points, 51)).characteristic().at(None)
+        assert winding_number(F, Box(-12000.0, 12000.0, -12000.0, -1.0).vertices()).count == 0
+    assert winding_number(F, Box(150.0, 400.0, 1.0, 60.0).vertices()).count == 1
 
 
 def test_cancelled_indices_grow_past_the_first_guess_until_two_hold_no_tank_mode():

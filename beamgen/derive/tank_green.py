@@ -282,42 +282,45 @@ class KernelFunction:
 
 @cache
 def kernel_functions() -> tuple[KernelFunction, ...]:
-    """Everything the runtime needs to sum the kernel's series over n (weights included)."""
+    """Everything the runtime needs to sum the kernel's series over n (weights included). Each
+    term is a coefficient of (omega, n) times a known exponential and a power of the distances,
+    so that the runtime integrates the exponentials against the basis exactly
+    (beamgen.tank.product) and takes only the coefficients from here."""
     system = reflection_system()
     out = [KernelFunction("reflection_matrix",
                           "M (4x4): the tank's four conditions on the reflection basis; singular at "
                           "the modes of the tank with no beam.", system.matrix, ())]
     for b in COMPONENTS:
-        rhs = [bounded(_weight(b) * _force(b, r)) for r in system.rhs]
-        out.append(KernelFunction(f"reflection_rhs_{b}",
-                                  f"w_{b} B_{b} of minus the free-space part's conditions, for a unit "
-                                  f"force along {b} at height source.", sp.Matrix([rhs]), (source,)))
+        rhs = [exponential_coefficients(bounded(_weight(b) * _force(b, r)), source) for r in system.rhs]
+        out.append(KernelFunction(f"reflection_source_{b}",
+                                  f"S (4x4): w_{b} B_{b} of minus the free-space part's conditions for a unit "
+                                  f"force along {b} at height source is S @ BASIS(source), BASIS = exp(-beta s), "
+                                  "exp(-beta (H - s)), exp(-q s), exp(-q (H - s)).", sp.Matrix(rhs), ()))
     for a in COMPONENTS:
-        row = [bounded(2 / L * _weight(a) * _velocity(a, e)) for e in BASIS]
-        out.append(KernelFunction(f"reflection_basis_{a}",
-                                  f"(2/L) w_{a} A_{a} of the reflection basis at height y: the {a}-velocity "
-                                  "row.", sp.Matrix([row]), (y,)))
-    steady = steady_half_space()
+        row = exponential_coefficients(sum(bounded(2 / L * _weight(a) * _velocity(a, e)) for e in BASIS), y)
+        out.append(KernelFunction(f"reflection_row_{a}",
+                                  f"(2/L) w_{a} A_{a} of the reflection basis is this times BASIS(y): the "
+                                  f"{a}-velocity row.", sp.Matrix([row]), ()))
     sums = asymptotic_sums()
     for a in COMPONENTS:
         for b in COMPONENTS:
-            weight = 2 / L * _weight(a) * _weight(b)
+            split = direct_split(a + b)
             for sign, side in SIDES.items():
-                direct = weight * _velocity(a, _force(b, free_space_side(sign) - steady[(sign + 1) // 2]))
-                split = separate(bounded(direct), sign)
                 name = f"direct_{a}{b}_{side}"
                 about = f"Block {a}{b}, y {side} the source, the free-space part less its steady half-space limit"
                 out.append(KernelFunction(f"{name}_stokes", f"{about}: the coefficient of exp(-q |y - s|).",
-                                          split.stokes, ()))
-                out.append(KernelFunction(f"{name}_coefficients", f"{about}: the coefficients of the shapes.",
-                                          sp.Matrix([split.coefficients]), ()))
-                out.append(KernelFunction(f"{name}_shapes", f"{about}: the shapes, free of omega (omega unused).",
-                                          sp.Matrix([split.shapes]), (y, source), derivative=False))
+                                          split[side].stokes, ()))
+                out.append(KernelFunction(f"{name}_free", f"{about}: entry m is the coefficient of "
+                                          "|y - s|^m exp(-beta |y - s|).", sp.Matrix([split[side].free]), ()))
                 out.append(KernelFunction(
                     f"steady_sum_{a}{b}_{side}",
                     f"Block {a}{b}, y {side} the source: the steady half-space limit summed over "
                     "n >= 1 in closed form (omega and n unused).", sums[(a + b, sign)][1], (y, source),
                     derivative=False))
+            out.append(KernelFunction(
+                f"direct_{a}{b}_image", f"Block {a}{b}, minus the steady limit's surface image, the same on both "
+                "sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l "
+                "exp(-beta (2 H - y - s)) (omega unused).", split["above"].image, (), derivative=False))
     out += field_functions()
     return tuple(out)
 
@@ -345,48 +348,83 @@ def field_functions() -> list[KernelFunction]:
     return out
 
 
+def _exponential(term: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """A product's exponent (its exponentials' arguments added, expanded) and the rest."""
+    exponentials = [f for f in sp.Mul.make_args(term) if isinstance(f, sp.exp)]
+    return sp.expand(sum((f.args[0] for f in exponentials), sp.Integer(0))), term / sp.Mul(*exponentials)
+
+
+def exponential_coefficients(expr: sp.Expr, v: sp.Symbol) -> list[sp.Expr]:
+    """c_e with ``expr`` = sum_e c_e BASIS_e(v) and each c_e free of v (``expr`` in
+    :func:`bounded` form). Raises if a term has another exponential or depends on v otherwise."""
+    exponents = [sp.expand(_exponential(e.subs(y, v))[0]) for e in BASIS]
+    out = [sp.Integer(0)] * len(BASIS)
+    for term in sp.Add.make_args(expr):
+        exponent, rest = _exponential(term)
+        if exponent not in exponents or rest.has(v):
+            raise ValueError(f"term {term} is not a coefficient times a basis exponential in {v}")
+        out[exponents.index(exponent)] += rest
+    return [sp.factor(c) for c in out]
+
+
 @dataclass(frozen=True)
 class Separated:
-    """A direct term as stokes exp(-q |y - s|) + sum_m coefficients[m] shapes[m]: the
-    coefficients depend on omega and n only, the shapes on y, s and n only (no q)."""
+    """A direct term on one side of the source as stokes exp(-q |y - s|)
+    + sum_m free[m] |y - s|^m exp(-beta |y - s|)
+    + sum_kl image[k, l] (H - y)^k (H - s)^l exp(-beta (2 H - y - s)), every coefficient free
+    of y and s."""
 
     stokes: sp.Expr
-    coefficients: tuple[sp.Expr, ...]
-    shapes: tuple[sp.Expr, ...]
+    free: tuple[sp.Expr, ...]
+    image: sp.Matrix
 
 
-_U, _V, _R = sp.symbols("U V R")  # H - y, H - s and y - s, in :func:`separate`
+_U, _V, _R = sp.symbols("U V R")  # H - y, H - s and |y - s|, in :func:`separate`
 
 
 def separate(expr: sp.Expr, sign: int) -> Separated:
     """Split a :func:`bounded` form on one side of the source (``sign`` as in
-    :func:`free_space_side`) so that the runtime evaluates the shapes once and, per omega, only
-    exp(-q |y - s|), which factors as exp(-q (y - m)) exp(q (s - m)). Raises if a term has q in
-    its exponent other than as -q |y - s| with a coefficient free of y and s."""
-    stokes_exponent = sp.expand(-q * sign * (y - source))
-    stokes, coefficients, shapes = sp.Integer(0), [], []
+    :func:`free_space_side`) into :class:`Separated`. Raises if a term has another exponential
+    or is not a polynomial in the distance its exponential measures."""
+    distance = sign * (y - source)  # |y - s| on this side
+    kinds = {"stokes": sp.expand(-q * distance), "free": sp.expand(-beta * distance),
+             "image": sp.expand(-beta * (2 * H - y - source))}
+    stokes, free, image = sp.Integer(0), {}, {}
     for term in sp.Add.make_args(expr):
-        exponentials = [f for f in sp.Mul.make_args(term) if isinstance(f, sp.exp)]
-        exponent = sp.expand(sum((f.args[0] for f in exponentials), sp.Integer(0)))
-        rest = term / sp.Mul(*exponentials)
-        if exponent.has(q):
-            if sp.expand(exponent) != stokes_exponent or rest.has(y) or rest.has(source):
-                raise ValueError(f"term {term} does not separate")
+        exponent, rest = _exponential(term)
+        if exponent == kinds["stokes"] and not (rest.has(y) or rest.has(source)):
             stokes += rest
-            continue
-        # polynomials in the distances their exponential measures, which keeps the shapes free
-        # of cancellation: H - y and H - s for the surface image, y - s for the free-space part
-        if exponent.has(H):
-            variables, back = (_U, _V), {_U: H - y, _V: H - source}
-            local = sp.expand(rest.subs({y: H - _U, source: H - _V}))
+        elif exponent == kinds["free"]:
+            _collect(free, rest.subs(y, source + sign * _R), (_R,), term)
+        elif exponent == kinds["image"]:
+            _collect(image, rest.subs({y: H - _U, source: H - _V}), (_U, _V), term)
         else:
-            variables, back = (_R,), {_R: y - source}
-            local = sp.expand(rest.subs(y, source + _R))
-        if local.has(y) or local.has(source):
-            raise ValueError(f"term {term} is not a polynomial in the distances")
-        polynomial = sp.Poly(local, *variables)
-        for powers, c in zip(polynomial.monoms(), polynomial.coeffs()):
-            coefficients.append(sp.factor(c))
-            monomial = sp.Mul(*(v**k for v, k in zip(variables, powers)))
-            shapes.append(monomial.subs(back) * sp.exp(sp.factor(exponent)))
-    return Separated(sp.factor(stokes), tuple(coefficients), tuple(shapes))
+            raise ValueError(f"term {term} does not separate")
+    order = max((k for pair in image for k in pair), default=0) + 1
+    return Separated(sp.factor(stokes),
+                     tuple(sp.factor(free.get((m,), 0)) for m in range(max((m for m, in free), default=0) + 1)),
+                     sp.Matrix(order, order, lambda k, m: sp.factor(image.get((k, m), 0))))
+
+
+def _collect(into: dict, local: sp.Expr, variables: tuple[sp.Symbol, ...], term: sp.Expr) -> None:
+    """Add the coefficients of ``local``, a polynomial in ``variables``, to ``into`` by powers."""
+    local = sp.expand(local)
+    if local.has(y) or local.has(source):
+        raise ValueError(f"term {term} is not a polynomial in the distances")
+    for powers, c in sp.Poly(local, *variables).terms():
+        into[powers] = into.get(powers, sp.Integer(0)) + c
+
+
+@cache
+def direct_split(block: str) -> dict[str, Separated]:
+    """The block's direct term, the free-space part less its steady half-space limit, separated
+    on each side of the source; the surface image, the same on both sides, is checked to be."""
+    a, b = block
+    steady = steady_half_space()
+    weight = 2 / L * _weight(a) * _weight(b)
+    out = {side: separate(bounded(weight * _velocity(a, _force(b, free_space_side(sign) - steady[(sign + 1) // 2]))),
+                          sign) for sign, side in SIDES.items()}
+    if out["above"].image.shape != out["below"].image.shape or any(
+            sp.simplify(d) != 0 for d in out["above"].image - out["below"].image):
+        raise ValueError(f"block {block}: the surface image differs between the two sides")
+    return out

@@ -25,7 +25,8 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import special
 
 from ..linalg import null_vector
-from .operator import COMPONENTS, CORNER, TIP, ZERO_WEIGHT, Operator, basis
+from .basis import CORNER, TIP, basis
+from .operator import COMPONENTS, ZERO_WEIGHT, Operator
 
 Array = NDArray[np.complex128]
 NODES = 512
@@ -68,8 +69,10 @@ def amplitudes(operator: Operator, omega: complex, c: Array, heights: NDArray[np
             continue
         k = n[active]
         M = m.reflection_matrix(omega, k, *args)
-        rhs = getattr(m, f"reflection_rhs_{b}")(omega, k[:, None], s[None, :], *args)  # (n, nodes, 4)
-        reflection = np.linalg.solve(M, rhs.transpose(0, 2, 1)) @ forces[b]  # (n, 4)
+        source = getattr(m, f"reflection_source_{b}")(omega, k, *args)  # (n, 4, 4)
+        # the right-hand side S int BASIS(s) F_b(s) ds, integrated exactly (Operator.moments)
+        moments = operator.moments(omega, k) @ c[slice(0, size) if b == "x" else slice(size, 2 * size)]
+        reflection = np.linalg.solve(M, np.einsum("nre,ne->nr", source, moments)[:, :, None])[:, :, 0]  # (n, 4)
         for a in COMPONENTS:
             rows = getattr(m, f"field_basis_{a}")(omega, k[:, None], heights[None, :], *args)  # (n, heights, 4)
             part = np.einsum("nhi,ni->nh", rows, reflection)

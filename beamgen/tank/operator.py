@@ -15,9 +15,13 @@ K_ab(y, s) (velocity a of a force b) is the series over n of the tank's Green's 
 - the steady half-space limit of every term, summed over n >= 1 in closed form (generated
   steady_sum_*), independent of omega. Its log singularity on the diagonal,
   -log|y - s|/(4 pi eta) in the xx and yy blocks (the 2-D Stokeslet), is integrated by
-  QUADPACK's log-weighted rules (:func:`log_integrals`); the rest by Gauss-Jacobi quadrature;
-- the remainder, sum over n <= n_max of the term less its limit (generated direct_* and the
-  reflections reflection_*), by the same quadrature.
+  QUADPACK's log-weighted rules (:func:`log_integrals`); the rest, smooth, by Gauss-Jacobi
+  quadrature with ``points`` nodes;
+- the remainder, sum over n <= n_max of the term less its limit: exponentials of the
+  distances times coefficients of (omega, n) (generated direct_* and reflection_*), whose
+  exponentials are integrated against the basis exactly, by product integration
+  (beamgen.tank.product). So a Stokes layer sqrt(2 nu/|omega|) much thinner than the
+  quadrature's spacing, as in water, costs nothing more.
 Blocks whose x-weight sin or cos of beta x0 vanishes to rounding for an index are skipped there
 (at the centre: xx keeps the odd n, yy the even n, xy and yx none).
 """
@@ -25,7 +29,7 @@ Blocks whose x-weight sin or cos of beta x0 vanishes to rounding for an index ar
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cache
 from types import ModuleType
 
@@ -35,24 +39,26 @@ from scipy import integrate, special
 
 from ..generated_modules import load
 from ..parameters import TankParameters
+from . import product
+from .basis import CORNER, TIP, basis, norms
 from .beam import Compliance
 
 COMPONENTS = ("x", "y")
+SIDES = ("above", "below")
 ZERO_WEIGHT = 1e-12  # |w_a w_b| below this: the block's term of that index is zero to rounding
 LOG_BLOCKS = ("xx", "yy")  # the blocks whose kernel has the Stokeslet's log on the diagonal
-TIP = -0.5  # the basis' exponent at the tip (t = -1)
-# the basis' exponent at the surface (t = 1): lambda - 2, lambda = 1.5946116440568356 the root of
-# the 90-degree no-slip/traction-free corner's eigen-equation (beamgen.derive.corner, tested)
-CORNER = 1.5946116440568356 - 2
 LOG_NODES = 240  # Gauss-Jacobi nodes of the outer integral in log_integrals
 # log_integrals is computed once for this many functions and sliced: the default size and the
 # 2 more of the error estimate (beamgen.tank.accuracy.FINER_BASIS)
 LOG_SIZE = 10
-# The layer's thickness over the largest node spacing below which a mode is flagged: at the
-# default 64 points the paper's beam mode 1 has 3.7 and lies 0.06% from the FEM, mode 2 has 1.0
-# and lies 0.63% off (docs/coupled_model.md, studies/coupled_table1.py)
-LAYER_RESOLVED = 3.0
-SEPARABLE = 300.0  # Re(q) immersion/2 below this: exp(-q |y - s|) is summed as a product of factors
+# The series resolves the Stokes layer when its last wavenumber beta_n_max is several times the
+# layer's sqrt(|omega|/nu): the remainder's terms fall like (k/beta)^2 only beyond it. Water's
+# two beam modes at the default size (studies/coupled_water.py): at beta_n_max sqrt(nu/|omega|)
+# = 1.1, 2.2 and 4.4 beam mode 2's Q is off by 4.7%, 0.2% and 0.02%, Re omega by 1.9e-4, 9e-6
+# and 4e-7. A mode below LAYER_RESOLVED is flagged; LAYER_TARGET is what an automatic n_max
+# (Resolution.covering) reaches
+LAYER_RESOLVED = 2.0
+LAYER_TARGET = 4.0
 
 Matrix = NDArray[np.complex128]
 Array = NDArray[np.complex128]
@@ -60,27 +66,21 @@ Array = NDArray[np.complex128]
 
 @dataclass(frozen=True)
 class Resolution:
-    """The discretisation: basis functions per force component, quadrature nodes, the largest
-    index of the remainder series, and the terms of the cantilever's modal sum. 64 points keep
-    the paper's case passive up to its third beam mode (48 do not: docs/coupled_model.md)."""
+    """The discretisation: basis functions per force component, quadrature nodes of the
+    smooth steady part and of the beam's compliance, the largest index of the remainder
+    series, and the terms of the cantilever's modal sum."""
 
     size: int = 8
     points: int = 64
     n_max: int = 200
     beam_modes: int = 30
 
-
-@cache
-def _norms(size: int, a: float, b: float) -> NDArray[np.float64]:
-    nodes, weights = special.roots_jacobi(size + 1, a, b)  # exact for degree <= 2 size + 1
-    return np.sqrt([np.sum(weights * special.eval_jacobi(i, a, b, nodes) ** 2) for i in range(size)])
-
-
-def basis(size: int, t: NDArray[np.float64], a: float = CORNER, b: float = TIP) -> NDArray[np.float64]:
-    """P_i^(a, b)(t) for i < size, normalised in the weight's inner product: shape
-    (size, len(t)). phi_i is this times (1 - t)^a (1 + t)^b."""
-    norms = _norms(size, a, b)
-    return np.array([special.eval_jacobi(i, a, b, t) / norms[i] for i in range(size)])
+    def covering(self, parameters: TankParameters, reach: float) -> Resolution:
+        """This resolution with n_max raised, where it is short, to resolve the Stokes layer of
+        every |omega| <= ``reach``: layer_resolution(parameters, n_max, reach) >= LAYER_TARGET."""
+        needed = math.ceil(LAYER_TARGET * parameters.tank_width / math.pi
+                           * math.sqrt(reach / parameters.kinematic_viscosity))
+        return replace(self, n_max=max(self.n_max, needed))
 
 
 def log_integrals(size: int, a: float = CORNER, b: float = TIP) -> NDArray[np.float64]:
@@ -98,12 +98,12 @@ def _log_integrals(size: int, a: float, b: float) -> NDArray[np.float64]:
     rule converges only like a power of LOG_NODES: the entries change by about 1e-6 from 160
     to 320 nodes)."""
     nodes, weights = special.roots_jacobi(LOG_NODES, a, b)
-    norms = _norms(size, a, b)
+    scale = norms(size, a, b)
     inner = np.empty((size, LOG_NODES))
     for j in range(size):
         # P_j/norm_j by Horner's rule on its monomial coefficients (QUADPACK calls it on one x at
         # a time, where this is 5 times faster than scipy.special.eval_jacobi)
-        coefficients = (special.jacobi(j, a, b).coeffs / norms[j]).tolist()
+        coefficients = (special.jacobi(j, a, b).coeffs / scale[j]).tolist()
 
         def p(x: float, coefficients: list[float] = coefficients) -> float:
             value = 0.0
@@ -127,12 +127,11 @@ def wavenumbers(parameters: TankParameters, omega: complex, n: NDArray[np.float6
     return q, 1j / (2 * parameters.kinematic_viscosity * q)
 
 
-def layer_resolution(parameters: TankParameters, points: int, omega: complex) -> float:
-    """The Stokes layer's thickness sqrt(2 nu/|omega|) over the largest spacing of the
-    ``points`` quadrature nodes on the wetted segment: below LAYER_RESOLVED the kernel's
-    exp(-q |y - s|) varies faster than the nodes can follow, and the modes lose accuracy."""
-    spacing = float(np.max(np.diff(special.roots_jacobi(points, CORNER, TIP)[0]))) * parameters.immersion / 2
-    return math.sqrt(2 * parameters.kinematic_viscosity / abs(omega)) / spacing
+def layer_resolution(parameters: TankParameters, n_max: int, omega: complex) -> float:
+    """beta_n_max sqrt(nu/|omega|): the series' last wavenumber over the Stokes layer's. Below
+    LAYER_RESOLVED the terms n > n_max, left out, still differ from their steady limit, and the
+    modes lose accuracy (the exponentials themselves are integrated exactly at any |omega|)."""
+    return n_max * math.pi / parameters.tank_width * math.sqrt(parameters.kinematic_viscosity / abs(omega))
 
 
 class Operator:
@@ -150,9 +149,8 @@ class Operator:
         self._projection = basis(size, t) * weights * half
         self._moments = self._projection.sum(axis=1) / half  # int phi_i dt
         self._Y, self._S = np.meshgrid(self.y, self.y, indexing="ij")  # rows y, columns s
-        self._sides = {"above": self._Y >= self._S, "below": self._Y < self._S}  # "above" on the diagonal
         self._distance = np.abs(self._Y - self._S)
-        self._middle = p.tank_depth - half
+        self._tip = p.tank_depth - p.immersion
         n = np.arange(1, resolution.n_max + 1)
         beta = n * np.pi / p.tank_width
         weight = {"x": np.sin(beta * p.position), "y": np.cos(beta * p.position)}
@@ -163,8 +161,20 @@ class Operator:
                 if active.size:
                     self._indices[a + b] = active.astype(float)
         self._steady = {block: self._steady_block(block) for block in self._indices}
-        self._shapes = {(block, side): self._projected_shapes(block, side)
-                        for block in self._indices for side in self._sides}
+        # the product-integration rules (beamgen.tank.product), sliced to this basis
+        rule = product.end_rule(CORNER, TIP)
+        self._rule = rule
+        self._end_basis = basis(size, rule.t) * rule.w * half  # row i: int phi_i(y) g(y) dy at the rule's nodes
+        self._from_top, self._from_tip = rule.from_top * half, rule.from_tip * half  # H - y and y - tip
+        correlation = product.correlation(max(size, LOG_SIZE), CORNER, TIP)  # sliced: the basis is hierarchical
+        self._r = correlation.rho * half  # |y - s| at the correlation's nodes
+        above = correlation.values[:, :size, :size] * (correlation.w * half**2)[:, None, None]
+        # rows i of y, columns j of s: above (y > s) is C_ij(r); below (y < s) its transpose
+        self._correlation = {"above": above.reshape(self._r.size, -1),
+                             "below": above.transpose(0, 2, 1).reshape(self._r.size, -1)}
+        self._free = {(block, side): self._free_integrals(block, side) for block in self._indices for side in SIDES}
+        self._image = {block: self._image_block(block) for block in self._indices}
+        self._beta_moments = {block: self._steady_moments(n) for block, n in self._indices.items()}
         beam = Compliance(p, self.y, resolution.beam_modes)
         self._beam = beam
         self._beam_shapes = self._projection @ beam.shapes.T  # (size, modes)
@@ -190,8 +200,8 @@ class Operator:
         return self._beam_shapes
 
     def layer_resolution(self, omega: complex) -> float:
-        """:func:`layer_resolution` at this operator's parameters and quadrature."""
-        return layer_resolution(self.parameters, self.resolution.points, omega)
+        """:func:`layer_resolution` at this operator's parameters and series."""
+        return layer_resolution(self.parameters, self.resolution.n_max, omega)
 
     def smallest_singular_ratio(self, omega: complex) -> float:
         """sigma_min/sigma_max of T(omega): near rounding at a mode of the coupled model."""
@@ -201,20 +211,29 @@ class Operator:
     def _project(self, kernel: Matrix) -> Matrix:
         return self._projection @ kernel @ self._projection.T
 
-    def _projected_shapes(self, block: str, side: str) -> Matrix:
-        """The Galerkin matrices of the direct term's shapes on one side, one row per (index,
-        shape), the size x size matrix flattened along it. They are free of omega, so they are
-        formed once; a coefficient vector times them is the direct term's Galerkin matrix."""
+    def _transform(self, values: Array) -> Array:
+        """int phi_i(y) g(y) dy for g given at the end rule's nodes, one row per index: (n, size)."""
+        return values @ self._end_basis.T
+
+    def _free_integrals(self, block: str, side: str) -> Matrix:
+        """int int_side phi_i(y) phi_j(s) |y - s|^m exp(-beta_n |y - s|) dy ds, free of omega:
+        one row per (index, power), the size x size matrix flattened along it. A coefficient
+        vector of direct_{block}_{side}_free times them is the free-space shapes' Galerkin matrix."""
         n = self._indices[block]
-        mask = self._sides[side]
-        function = getattr(self._module, f"direct_{block}_{side}_shapes")
-        values = function(1.0, n[:, None], self._Y[mask][None, :], self._S[mask][None, :], *self._arguments)
-        # the shapes are real (polynomials in y, s times exponentials of real multiples of them),
-        # so they are projected in real arithmetic
-        grid = np.zeros((n.size, values.shape[-1]) + mask.shape)
-        grid[:, :, mask] = values.real.transpose(0, 2, 1)
-        projected = self._projection @ grid @ self._projection.T
-        return projected.reshape(n.size * values.shape[-1], -1)  # rows (n, m), columns (i, j)
+        # the number of powers, read at an arbitrary omega
+        powers = getattr(self._module, f"direct_{block}_{side}_free")(1j, 1.0, *self._arguments).shape[-1]
+        decay = np.exp(-n[:, None] * np.pi / self.parameters.tank_width * self._r[None, :])
+        rows = np.stack([decay * self._r**m for m in range(powers)], axis=1)  # (n, m, r)
+        return (rows.reshape(-1, self._r.size) @ self._correlation[side]).real
+
+    def _image_block(self, block: str) -> Matrix:
+        """The Galerkin matrix of the direct terms' surface images summed over n <= n_max,
+        sum_kl image[k, l] (H - y)^k (H - s)^l exp(-beta (2 H - y - s)): separable, and free of omega."""
+        n = self._indices[block]
+        coefficients = getattr(self._module, f"direct_{block}_image")(0.0, n, *self._arguments).real  # (n, k, l)
+        decay = np.exp(-n[:, None] * np.pi / self.parameters.tank_width * self._from_top[None, :])
+        moments = np.stack([self._transform(decay * self._from_top**k) for k in range(coefficients.shape[-1])], axis=1)
+        return np.einsum("nkl,nki,nlj->ij", coefficients, moments, moments).astype(complex)
 
     def _steady_block(self, block: str) -> Matrix:
         """The Galerkin matrix of the block's closed-form sum (omega-independent)."""
@@ -238,58 +257,78 @@ class Operator:
         exact = log_integrals(self.resolution.size) + np.log(half) * np.outer(self._moments, self._moments)
         return self._project(summed - log * np.log(distance)) + log * half**2 * exact
 
-    def _stokes(self, block: str, omega: complex, q: Array, dq: Array) -> tuple[Matrix, Matrix]:
-        """sum over n of the direct term's c_n exp(-q_n |y - s|) at the node pairs, and its
-        omega-derivative. On each side exp(-q |y - s|) factors into exp(-+q (y - m)) and
-        exp(+-q (s - m)), m the segment's middle, so the sum over n is one matrix product;
-        indices whose factors could overflow are summed on the grid instead."""
-        n, args = self._indices[block], self._arguments
-        half = self.parameters.immersion / 2
-        value = np.zeros(self._distance.shape, dtype=complex)
-        slope = np.zeros_like(value)  # sum of c q' exp(-q |r|), which the derivative takes times -|r|
+    def _direct(self, block: str, omega: complex, q: Array, dq: Array) -> tuple[Matrix, Matrix]:
+        """The Galerkin matrix of the direct terms of the block's indices n <= n_max: the
+        Stokes part c_n exp(-q_n |y - s|) and the free-space shapes, both integrated against the
+        basis' correlation (beamgen.tank.product), and the surface images; with the
+        omega-derivative."""
+        n, args, m = self._indices[block], self._arguments, self._module
+        decay = product.decay(q, self._r)  # (n, r)
+        size = self.resolution.size
+        value = self._image[block].copy()
         dvalue = np.zeros_like(value)
-        separable = q.real * half < SEPARABLE
-        for side, sign in (("above", 1), ("below", -1)):
-            mask = self._sides[side]
-            c = getattr(self._module, f"direct_{block}_{side}_stokes")(omega, n, *args)
-            dc = getattr(self._module, f"direct_{block}_{side}_stokes_domega")(omega, n, *args)
-            qs = q[separable][:, None]
-            left = np.exp(-sign * qs * (self.y[None, :] - self._middle))
-            right = np.exp(sign * qs * (self.y[None, :] - self._middle))
-            parts = [left.T @ (w[separable][:, None] * right) for w in (c, dc, c * dq)]
-            if not separable.all():  # the rest on the grid
-                grid = np.exp(-q[~separable][:, None, None] * self._distance)
-                parts = [part + np.einsum("n,nkl->kl", w[~separable], grid) for part, w in zip(parts, (c, dc, c * dq))]
-            value[mask], dvalue[mask], slope[mask] = (part[mask] for part in parts)
-        return value, dvalue - self._distance * slope
+        for side in SIDES:
+            c = getattr(m, f"direct_{block}_{side}_stokes")(omega, n, *args)
+            dc = getattr(m, f"direct_{block}_{side}_stokes_domega")(omega, n, *args)
+            summed = c @ decay
+            dsummed = dc @ decay - ((c * dq) @ decay) * self._r
+            correlation = self._correlation[side]
+            free = self._free[(block, side)]
+            coefficients, dcoefficients = (getattr(m, f"direct_{block}_{side}_free{d}")(omega, n, *args).reshape(-1)
+                                           for d in ("", "_domega"))
+            value += (summed @ correlation + coefficients @ free).reshape(size, size)
+            dvalue += (dsummed @ correlation + dcoefficients @ free).reshape(size, size)
+        return value, dvalue
+
+    def _steady_moments(self, n: NDArray[np.float64]) -> Array:
+        """int phi_i(y) exp(-beta y) dy and int phi_i(y) exp(-beta (H - y)) dy, the first two
+        entries of the reflection basis against the basis: (n, 2, size), free of omega."""
+        beta = n[:, None] * np.pi / self.parameters.tank_width
+        return np.stack([np.exp(-beta * self._tip) * self._transform(np.exp(-beta * self._from_tip)),
+                         self._transform(np.exp(-beta * self._from_top))], axis=1)
+
+    def _exponential_moments(self, q: Array, dq: Array, steady: Array) -> tuple[Array, Array]:
+        """BASIS(y) = exp(-beta y), exp(-beta (H - y)), exp(-q y), exp(-q (H - y)) against the
+        basis, int phi_i(y) BASIS_e(y) dy, by the end rule: (n, 4, size), and its
+        omega-derivative; ``steady`` holds the first two (:meth:`_steady_moments`)."""
+        up = product.decay(q, self._from_tip)  # exp(-q (y - tip))
+        down = product.decay(q, self._from_top)  # exp(-q (H - y))
+        bottom = np.exp(-q * self._tip)[:, None]
+        E = np.concatenate([steady, np.stack([bottom * self._transform(up), self._transform(down)], axis=1)], axis=1)
+        dE = np.zeros_like(E)
+        dE[:, 2] = -dq[:, None] * bottom * self._transform(up * (self._tip + self._from_tip))
+        dE[:, 3] = -dq[:, None] * self._transform(down * self._from_top)
+        return E, dE
+
+    def moments(self, omega: complex, n: NDArray[np.float64]) -> Array:
+        """int phi_i(y) BASIS_e(y) dy for the indices ``n`` at ``omega``: (n, 4, size)."""
+        q, dq = wavenumbers(self.parameters, omega, n)
+        return self._exponential_moments(q, dq, self._steady_moments(n))[0]
+
+    def _reflected(self, block: str, omega: complex, q: Array, dq: Array) -> tuple[Matrix, Matrix]:
+        """The Galerkin matrix of the bottom's and the surface's reflections of the block's
+        indices n <= n_max, row_a(y) M^-1 S_b BASIS(s) (generated reflection_row, _matrix and
+        _source), BASIS integrated against the basis on both sides (:meth:`_exponential_moments`); with
+        the omega-derivative."""
+        a, b = block
+        n, args, m = self._indices[block], self._arguments, self._module
+        E, dE = self._exponential_moments(q, dq, self._beta_moments[block])
+        M, dM = m.reflection_matrix(omega, n, *args), m.reflection_matrix_domega(omega, n, *args)
+        R, dR = (getattr(m, f"reflection_row_{a}{d}")(omega, n, *args)[:, :, None] for d in ("", "_domega"))
+        S, dS = (getattr(m, f"reflection_source_{b}{d}")(omega, n, *args) for d in ("", "_domega"))
+        row, drow = R * E, dR * E + R * dE
+        c = np.linalg.solve(M, S @ E)
+        dc = np.linalg.solve(M, dS @ E + S @ dE - dM @ c)
+        return (np.einsum("nri,nrj->ij", row, c),
+                np.einsum("nri,nrj->ij", drow, c) + np.einsum("nri,nrj->ij", row, dc))
 
     def _remainder(self, block: str, omega: complex) -> tuple[Matrix, Matrix]:
         """The Galerkin matrix of sum over the block's indices n <= n_max of (term - steady
         limit), and its omega-derivative."""
-        a, b = block
-        m, n, args = self._module, self._indices[block], self._arguments
-        q, dq = wavenumbers(self.parameters, omega, n)
-        stokes, dstokes = self._stokes(block, omega, q, dq)
-        value, dvalue = self._project(stokes), self._project(dstokes)
-        size = self.resolution.size
-        for side in self._sides:
-            shapes = self._shapes[(block, side)]
-            for target, suffix in ((value, ""), (dvalue, "_domega")):
-                coefficients = getattr(m, f"direct_{block}_{side}_coefficients{suffix}")(omega, n, *args)
-                target += (coefficients.reshape(-1) @ shapes).reshape(size, size)
-        M, dM = m.reflection_matrix(omega, n, *args), m.reflection_matrix_domega(omega, n, *args)
-        column = (omega, n[:, None], self.y[None, :])
-        project = self._projection
-        # the rows projected, laid out (i, (n, r)); the right-hand sides (n, r, j)
-        rows = [(project @ getattr(m, f"reflection_basis_{a}{d}")(*column, *args)).transpose(1, 0, 2).reshape(size, -1)
-                for d in ("", "_domega")]
-        rhs = [getattr(m, f"reflection_rhs_{b}{d}")(*column, *args).transpose(0, 2, 1) @ project.T
-               for d in ("", "_domega")]
-        c = np.linalg.solve(M, rhs[0])
-        dc = np.linalg.solve(M, rhs[1] - dM @ c)
-        value += rows[0] @ c.reshape(-1, size)
-        dvalue += rows[1] @ c.reshape(-1, size) + rows[0] @ dc.reshape(-1, size)
-        return value, dvalue
+        q, dq = wavenumbers(self.parameters, omega, self._indices[block])
+        direct, ddirect = self._direct(block, omega, q, dq)
+        reflected, dreflected = self._reflected(block, omega, q, dq)
+        return direct + reflected, ddirect + dreflected
 
     def matrix(self, omega: complex) -> tuple[Matrix, Matrix]:
         """T(omega) and dT/domega, components (x, y) in that order, each ``size`` rows."""

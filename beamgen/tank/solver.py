@@ -128,12 +128,14 @@ def _located(model: CoupledModel, member, box: Box) -> Search | None:
     return None if kept is None else Search(kept, winding.count, [], winding.evaluations)
 
 
-def solve(parameters: TankParameters, box: Box, resolution: Resolution = Resolution(),
+def solve(parameters: TankParameters, box: Box, resolution: Resolution | None = None,
           n_poles: int | None = None, operator: Operator | None = None) -> Solution:
     """Every mode of the coupled model in ``box``, sorted by |omega|, with the certificate.
-    ``n_poles`` (default: :func:`pole_indices`) is exposed so that a test can leave an index's
-    tank modes uncancelled and see the certificate fail; ``operator``, T already built for
-    these parameters and resolution, saves building it again."""
+    ``resolution`` None: the default, with n_max covering the box's largest |omega|
+    (Resolution.covering). ``n_poles`` (default: :func:`pole_indices`) is exposed so that a
+    test can leave an index's tank modes uncancelled and see the certificate fail;
+    ``operator``, T already built for these parameters and resolution, saves building it again."""
+    resolution = resolution or Resolution().covering(parameters, box.reach)
     n_poles, beyond = pole_indices(parameters, box, n_poles, resolution.n_max)
     model = CoupledModel(parameters, resolution, n_poles, cut=off_axis(box), operator=operator)
     member = model.characteristic().at(None)
@@ -178,7 +180,7 @@ class Lowest:
         return all(c.complete for c in self.certificates)
 
 
-def lowest(parameters: TankParameters, count: int, resolution: Resolution = Resolution(),
+def lowest(parameters: TankParameters, count: int, resolution: Resolution | None = None,
            reach: float | None = None, operator: Operator | None = None) -> Lowest:
     """The ``count`` lowest modes by |omega|, none missing and in order. The square
     -reach/100 <= Re omega, Im omega <= reach holds every mode with |omega| <= reach and
@@ -187,10 +189,13 @@ def lowest(parameters: TankParameters, count: int, resolution: Resolution = Reso
     the real axis is counted, not excluded. Every mode of the square is found (:func:`solve`,
     certified); when fewer than ``count`` lie within the reach, the reach grows by GROWTH and
     only the two new strips (above and to the right) are searched. The reach starts at
-    :func:`first_reach`. ``operator``: as in :func:`solve`."""
+    :func:`first_reach`. ``resolution`` None: the default, with n_max covering the first reach
+    (Resolution.covering; the modes beyond it are flagged if the series falls short there).
+    ``operator``: as in :func:`solve`."""
     reach = reach or first_reach(parameters, count)
     margin = reach / 100
     boxes, certificates, modes = [Box(-margin, reach, -margin, reach)], [], []
+    resolution = resolution or Resolution().covering(parameters, math.sqrt(2) * reach)
     operator = operator or Operator(parameters, resolution)
     for _ in range(ROUNDS):
         for box in boxes[len(certificates):]:

@@ -11,6 +11,7 @@ jumped to another branch.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 
 import numpy as np
@@ -23,6 +24,8 @@ from ..table import LAYER_UNRESOLVED
 from .model import CoupledModel
 from .operator import LAYER_RESOLVED, Resolution, layer_resolution
 from .solver import pole_indices
+
+REACH = 1.25  # an automatic resolution covers this times the largest |omega| a track starts from
 
 
 def disk_counts(model: CoupledModel, guess: NDArray[np.complex128], root: NDArray[np.complex128]
@@ -41,11 +44,11 @@ def disk_counts(model: CoupledModel, guess: NDArray[np.complex128], root: NDArra
     return np.where(clear, counted, 0)
 
 
-def corrector(resolution: Resolution):
+def corrector(resolution_at: Callable[[TankParameters], Resolution]):
     """The coupled model's step for beamgen.continuation: Newton on det T from the
-    predictions, then each converged root's :func:`disk_counts`."""
+    predictions, then each converged root's :func:`disk_counts`, at the step's resolution."""
     def correct(parameters: TankParameters, guess: NDArray[np.complex128]):
-        model = CoupledModel(parameters, resolution)
+        model = CoupledModel(parameters, resolution_at(parameters))
         root, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], guess, 1e-13, 1e-8, 30)
         root = snap_to_axis(root)
         ok = distinct(root, ok, np.zeros(root.size, dtype=np.int64))
@@ -58,19 +61,27 @@ def corrector(resolution: Resolution):
 
 
 def track(parameters: TankParameters, name: str, values, roots: NDArray[np.complex128],
-          resolution: Resolution = Resolution()) -> tuple[NDArray[np.complex128], NDArray[np.str_]]:
+          resolution: Resolution | None = None) -> tuple[NDArray[np.complex128], NDArray[np.str_]]:
     """``roots`` (modes at ``parameters``) continued along ``name`` = each of ``values``
     (``values[0]`` the parameter's value in ``parameters``): the roots per value and mode (NaN
     where a step failed) and each one's status: "ok" when certified, "layer-unresolved" when
-    certified where the Stokes layer is thinner than the quadrature resolves
-    (Operator.layer_resolution)."""
+    certified where the series does not resolve the Stokes layer (Operator.layer_resolution).
+    ``resolution`` None: the default, with n_max raised at each step to cover REACH times the
+    largest |omega| of ``roots`` (Resolution.covering), so that a sweep into water keeps its
+    layers resolved."""
     values = np.asarray(values, dtype=float)
-    omega, converged, counted = continue_roots(corrector(resolution), parameters, name, values,
-                                               np.asarray(roots, dtype=complex))
+    roots = np.asarray(roots, dtype=complex)
+    reach = REACH * float(np.abs(roots).max(initial=0.0))
+
+    def resolution_at(here: TankParameters) -> Resolution:
+        return resolution or Resolution().covering(here, reach)
+
+    omega, converged, counted = continue_roots(corrector(resolution_at), parameters, name, values, roots)
     status = step_status(converged, counted).astype(object)
     for i, value in enumerate(values):
         here = replace(parameters, **{name: float(value)})
+        n_max = resolution_at(here).n_max
         for j, w in enumerate(omega[i]):
-            if status[i, j] == "ok" and layer_resolution(here, resolution.points, w) < LAYER_RESOLVED:
+            if status[i, j] == "ok" and layer_resolution(here, n_max, w) < LAYER_RESOLVED:
                 status[i, j] = LAYER_UNRESOLVED
     return omega, status.astype(str)

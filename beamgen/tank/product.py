@@ -1,0 +1,134 @@
+"""Product integration: the Galerkin integrals of the kernel's exponentials against the basis.
+
+The kernel's terms of index n are exponentials times powers of the distances:
+exp(-kappa |y - s|) (the free-space part, kappa = q or beta), exp(-kappa (H - y)) and
+exp(-kappa (y - tip)) (the surface and the bottom, in the reflections and the surface image).
+In water the Stokes layer 1/Re(q) is a fraction of a quadrature node's spacing, so these are
+integrated here against the basis phi_i of beamgen.tank.operator by rules graded geometrically
+towards the points where they vary fastest, which are also where the basis is singular (the
+segment's ends, and the diagonal y = s). The rules are fixed, so every integral is a sum over
+the same nodes for any kappa with Re kappa >= 0:
+
+- the 1-D transforms int phi_i(y) (H - y)^k exp(-kappa (H - y)) dy and its twin at the tip
+  (:class:`EndRule`);
+- the triangle integrals int int_{y > s} phi_i(y) phi_j(s) (y - s)^m exp(-kappa (y - s)) dy ds
+  = int_0^l r^m exp(-kappa r) C_ij(r) dr, with C_ij(r) = int phi_i(s + r) phi_j(s) ds the
+  basis' correlation, which is free of omega and of kappa (:func:`correlation`).
+
+The correlation goes like log r at r = 0 (both tip exponents are -1/2) and like
+(l - r)^(1 + a + b) at r = l; the graded rules resolve both.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy import special
+
+from .basis import basis
+
+Array = NDArray[np.float64]
+# panels [2^-(k+1), 2^-k] of the graded rules. The correlation's rule reaches 2^-46 of the
+# segment, where its log singularity leaves less than 1e-12; the end rule's first panel needs
+# only |kappa| immersion 2^-(panels + 1) < 1 to hold a smooth exponential: 24 panels serve up to
+# |kappa| immersion of 3e7 (water's beam mode 2 has |q| immersion of about 560)
+CORRELATION_PANELS = 46
+END_PANELS = 24
+ORDER = 10  # Gauss-Legendre nodes per panel
+# exp(-x) with Re x beyond this is left out as zero: below 1e-19 of the O(1) terms beside it,
+# and computed it would underflow through the slow path of exp
+CUTOFF = 45.0
+CHUNK = 64  # correlation nodes per vectorised batch (memory: CHUNK x 2 (CORRELATION_PANELS + 1) ORDER x size)
+
+
+@cache
+def graded(exponent: float, panels: int = CORRELATION_PANELS) -> tuple[Array, Array]:
+    """Nodes u in (0, 1] and weights w with sum w f(u) = int_0^1 u^exponent f(u) du for f smooth
+    on each panel [2^-(k+1), 2^-k], k < panels (Gauss-Legendre, u^exponent in the weights) and
+    on the last, [0, 2^-panels] (Gauss-Jacobi with the weight u^exponent)."""
+    x, w = special.roots_legendre(ORDER)
+    nodes, weights = [], []
+    for k in range(panels):
+        lo, hi = 2.0 ** -(k + 1), 2.0**-k
+        u = lo + (hi - lo) * (x + 1) / 2
+        nodes.append(u)
+        weights.append(w * (hi - lo) / 2 * u**exponent)
+    xj, wj = special.roots_jacobi(ORDER, 0.0, exponent)  # the weight (1 + x)^exponent on [-1, 1]
+    d = 2.0**-panels
+    nodes.append(d * (xj + 1) / 2)
+    weights.append(wj * (d / 2) ** (exponent + 1))
+    return np.concatenate(nodes), np.concatenate(weights)
+
+
+def decay(rate: NDArray[np.complex128], distance: Array) -> NDArray[np.complex128]:
+    """exp(-rate_n distance_k): shape (len(rate), len(distance)), zero where Re(rate distance)
+    exceeds CUTOFF (Re rate >= 0 and distance >= 0)."""
+    exponent = -np.multiply.outer(rate, distance)
+    out = np.zeros(exponent.shape, dtype=complex)
+    return np.exp(exponent, out=out, where=exponent.real > -CUTOFF)
+
+
+@dataclass(frozen=True)
+class EndRule:
+    """A rule on t in [-1, 1] for int (1 - t)^a (1 + t)^b g(t) dt, graded towards both ends:
+    nodes ``t``, weights ``w`` (the weight function included), and the nodes' distances
+    1 + t from the tip and 1 - t from the surface, each exact where it is small."""
+
+    t: Array
+    w: Array
+    from_tip: Array
+    from_top: Array
+
+
+@cache
+def end_rule(a: float, b: float) -> EndRule:
+    """:class:`EndRule` split at t = 0: u = 1 + t graded at the tip (weight u^b, the factor
+    (2 - u)^a smooth there) and v = 1 - t at the surface (weight v^a)."""
+    u, wu = graded(b, END_PANELS)
+    v, wv = graded(a, END_PANELS)
+    return EndRule(np.concatenate([-1 + u, 1 - v]), np.concatenate([wu * (2 - u) ** a, wv * (2 - v) ** b]),
+                   np.concatenate([u, 2 - v]), np.concatenate([2 - u, v]))
+
+
+@dataclass(frozen=True)
+class Correlation:
+    """C_ij(rho) = int phi_i(tau + rho) phi_j(tau) dtau on t in [-1, 1] (so rho in (0, 2)) at
+    the nodes ``rho`` of a rule with weights ``w`` for int_0^2 f(rho) C(rho) drho, graded
+    towards both ends; ``values`` has shape (len(rho), size, size)."""
+
+    rho: Array
+    w: Array
+    values: Array
+
+
+@cache
+def correlation(size: int, a: float, b: float) -> Correlation:
+    """:class:`Correlation` of the basis of beamgen.tank.basis with ``size`` functions.
+
+    For each rho the integral over tau in [-1, 1 - rho] is split at its middle; the left half
+    is graded towards tau = -1 (the weight (1 + tau)^b exact), the right half towards
+    tau = 1 - rho (the weight (1 - tau - rho)^a exact). The other singular factors,
+    (1 + tau + rho)^b and (1 - tau)^a, sit a distance rho outside the interval, which the
+    geometric panels resolve."""
+    r0, w0 = graded(0.0)
+    rho = np.concatenate([r0, 2 - r0])  # [0, 1] graded to 0 (the log), [1, 2] to 2
+    weights = np.concatenate([w0, w0])
+    u, wu = graded(b)
+    v, wv = graded(a)
+    values = np.empty((rho.size, size, size))
+    for start in range(0, rho.size, CHUNK):
+        r = rho[start:start + CHUNK, None]
+        h = 1 - r / 2  # half the interval's length
+        left = -1 + h * u[None, :]  # tau on the left half; (1 + tau)^b = (h u)^b
+        right = 1 - r - h * v[None, :]  # tau on the right half; (1 - tau - rho)^a = (h v)^a
+        tau = np.concatenate([left, right], axis=1)
+        w = np.concatenate([
+            wu * h ** (1 + b) * (1 - left) ** a * (1 - left - r) ** a * (1 + left + r) ** b,
+            wv * h ** (1 + a) * (1 + right + r) ** b * (1 - right) ** a * (1 + right) ** b], axis=1)
+        lower = basis(size, tau, a, b)  # phi_j's polynomial at tau
+        upper = basis(size, tau + r, a, b)  # phi_i's at tau + rho
+        values[start:start + CHUNK] = np.einsum("irk,jrk,rk->rij", upper, lower, w, optimize=True)
+    return Correlation(rho, weights, values)
