@@ -49,7 +49,7 @@ def build_parser() -> argparse.ArgumentParser:
                        help="tank: the last index of the kernel's series (default: 200, or more where the "
                             "Stokes layer needs it); paper: the largest fluid wavenumber index searched "
                             "(default: see docs/certification.md)")
-    solve.add_argument("--basis", type=int, help="tank: basis functions per force component (default 8)")
+    solve.add_argument("--basis", type=int, help="tank: basis functions per force component (default 12)")
     solve.add_argument("--quadrature", type=int,
                        help="tank: Gauss-Jacobi points of the kernel's smooth steady part (default 64)")
     solve.add_argument("--resolution", type=int, help="fem: cells across the tank width (default 64)")

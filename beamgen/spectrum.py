@@ -99,9 +99,9 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         How many, by abs(omega) (fem: nearest ``target``).
     **options
         tank: ``contour`` (a ``beamgen.roots.Box``: every mode in it, in place of the lowest
-        ``modes``), ``basis`` (functions per force component, 2..32, default 8),
+        ``modes``), ``basis`` (functions per force component, 2..32, default 12),
         ``quadrature`` (Gauss-Jacobi points, default 64), ``n_max`` (the series' last index,
-        default 200);
+        default 200, raised to resolve the Stokes layer over the region searched);
         paper: ``n_max`` (int, the largest index searched), ``contour`` (as for tank);
         fem: ``resolution`` (cells across the tank, 4..512, default 64), ``target``
         (complex rad/s, default 0), ``beam_shape`` ("cut" or "slot"), ``count`` (bool,

@@ -11,7 +11,9 @@
 5. `beamgen sweep` on Dask LocalClusters of 1 and 2 workers against the in-process run.
 6. The coupled tank model's certified 24 modes of the paper's case (beamgen.tank, default
    resolution) against the FEM's certified 24 at 64 cells, with each one's largest deviation
-   from the extrapolated FEM (docs/fem_convergence.csv).
+   from the extrapolated FEM (docs/fem_convergence.csv); and water's first beam mode by both,
+   the FEM at 128 cells, each with its deviation from the FEM's extrapolation
+   (docs/coupled_water_fem.csv).
 """
 
 from __future__ import annotations
@@ -224,13 +226,18 @@ def bench_dask() -> list[tuple[str, float]]:
 
 def bench_coupled() -> list[tuple[str, float]]:
     """Table 1 by the coupled model (`beamgen solve`'s search of the 24 lowest modes) and by the
-    FEM, each certified, one after the other."""
+    FEM, each certified, one after the other; then water's first beam mode by the coupled
+    model (certified in its box) and by the FEM at 128 cells (inverse iteration alone), each
+    with its deviation from the FEM's extrapolation (docs/coupled_water_fem.csv)."""
     import csv
 
-    from beamgen.fem.eigen import solve_fem
+    from beamgen.fem.eigen import inverse_iteration, solve_fem
+    from beamgen.fem.model import assemble
+    from beamgen.roots import Box
     from beamgen.spectrum import solve
 
-    rows = csv.DictReader(open(Path(__file__).resolve().parents[1] / "docs" / "fem_convergence.csv"))
+    docs = Path(__file__).resolve().parents[1] / "docs"
+    rows = csv.DictReader(open(docs / "fem_convergence.csv"))
     reference = np.array([float(r["cut_extrapolated"]) for r in rows])
     start = time.perf_counter()
     fem = solve_fem(TankParameters(), 24, resolution=64)
@@ -245,8 +252,26 @@ def bench_coupled() -> list[tuple[str, float]]:
     print(f"coupled: FEM 64 {t_fem:.1f} s, complete {fem.complete}, largest deviation {deviation(fem.modes):.1e}; "
           f"coupled {t_coupled:.1f} s, complete {coupled.complete}, "
           f"largest deviation {deviation(coupled.modes):.1e}")
+
+    water = TankParameters(viscosity=1e-3, rho_fluid=1000.0)
+    extrapolated = next(r for r in csv.DictReader(open(docs / "coupled_water_fem.csv")) if r["cells"] == "extrapolated")
+    re, q = float(extrapolated["omega_re"]), float(extrapolated["Q"])
+
+    def errors(omega: complex) -> str:
+        return f"Re omega {abs(omega.real / re - 1):.1e}, Q {abs(omega.real / (2 * omega.imag) / q - 1):.1e}"
+
+    start = time.perf_counter()
+    fem_mode = inverse_iteration(assemble(water, 128, bottom=True), 1j * (263.4 + 3.6j))
+    t_fem_water = time.perf_counter() - start
+    start = time.perf_counter()
+    beam = solve(water, model="tank", contour=Box(150.0, 400.0, -30.0, 60.0))
+    t_water = time.perf_counter() - start
+    print(f"water beam mode 1: FEM 128 {t_fem_water:.1f} s, {errors(fem_mode.omega)}; coupled {t_water:.1f} s, "
+          f"complete {beam.complete}, {errors(beam.modes[0].omega)}")
     return [("coupled: FEM, 64 cells, 24 modes certified (time)", 1.0),
-            ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem)]
+            ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem),
+            ("coupled: water beam mode 1, FEM at 128 cells (time)", 1.0),
+            ("coupled: the same by the coupled model, certified", t_water / t_fem_water)]
 
 
 def main() -> int:

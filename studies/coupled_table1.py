@@ -10,7 +10,8 @@ Method: beamgen.tank.solver.solve on the box -3 <= Re omega <= 5, 1 <= Im omega 
 default resolution (certified: counted == found, the indices beyond the cancelled ones
 checked). A mode's family is read from T's null vector: no F_x means the beam stays at rest.
 Then Newton (on det T, from the certified root) at other resolutions, one parameter at a
-time, for four of the modes and for the first beam mode (near 237.6 + 27.3j rad/s).
+time, for four of the modes and for the two beam modes (near 237.6 + 27.3j and
+3088.2 + 89.7j rad/s).
 
 Cost: a few minutes on one core (the certified solve about 25 s, the rest the convergence
 runs). Backs: the Table 1 and convergence figures of docs/coupled_model.md. Run: python studies/coupled_table1.py
@@ -72,8 +73,8 @@ def table() -> list[complex]:
 
 def convergence(roots: list[complex]) -> None:
     picks = {"mode 1": roots[0], "mode 3": roots[2], "mode 13": roots[12], "mode 21": roots[20],
-             "beam mode 1": complex(237.6, 27.27)}
-    variants = [("size", [6, 8, 10, 12]), ("points", [32, 48, 96, 144]), ("n_max", [51, 101, 201, 401])]
+             "beam mode 1": complex(237.6, 27.27), "beam mode 2": complex(3088.2, 89.7)}
+    variants = [("size", [8, 10, 14, 16]), ("points", [32, 48, 96, 144]), ("n_max", [100, 400, 800])]
     print("\nRelative change of each root from the default resolution, one parameter varied at a time:")
     print("| parameter | value | " + " | ".join(picks) + " |")
     print("|---|---|" + "---|" * len(picks))
@@ -83,9 +84,10 @@ def convergence(roots: list[complex]) -> None:
             operator = Operator(PAPER, replace(DEFAULT, **{field: value}))
             cells = [f"{abs(newton(operator, z) / reference[name] - 1):.1e}" for name, z in reference.items()]
             print(f"| {field} | {value} | " + " | ".join(cells) + " |")
-    beam = reference["beam mode 1"]
-    print(f"\nbeam mode 1 at the default resolution: omega = {beam.real:.4f} + {beam.imag:.4f}j rad/s, "
-          f"Q = {beam.real / (2 * beam.imag):.4f}")
+    for name in ("beam mode 1", "beam mode 2"):
+        beam = reference[name]
+        print(f"\n{name} at the default resolution: omega = {beam.real:.4f} + {beam.imag:.4f}j rad/s, "
+              f"Q = {beam.real / (2 * beam.imag):.4f}")
 
 
 if __name__ == "__main__":

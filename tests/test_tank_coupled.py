@@ -18,12 +18,12 @@ from beamgen.derive import tank_green as g
 from beamgen.derive.corner import corner_exponent, corner_matrix
 from beamgen.generated_modules import load
 from beamgen.parameters import TankParameters
-from beamgen.roots import Box, winding_number
+from beamgen.roots import Box, batched_newton, winding_number
 from beamgen.tank import solver
 from beamgen.tank.basis import CORNER
 from beamgen.tank.locate import estimates
 from beamgen.tank.model import CoupledModel
-from beamgen.tank.operator import Operator, Resolution, log_integrals
+from beamgen.tank.operator import LAYER_RESOLVED, LAYER_TARGET, Operator, Resolution, layer_resolution, log_integrals
 from beamgen.tank.solver import solve
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -255,3 +255,43 @@ def test_cancelled_indices_grow_past_the_first_guess_until_two_hold_no_tank_mode
     box = Box(-3.0, 5.0, 1.0, 21.0)
     assert solver.pole_indices(PAPER, box) == (3, ((4, 0), (5, 0)))
     assert solver.pole_indices(PAPER, box, n_poles=2) == (2, ((3, 1), (4, 0)))
+
+
+WATER = TankParameters(viscosity=1e-3, rho_fluid=1000.0)
+
+
+def _water_fem() -> dict:
+    """The FEM's water beam mode 1 (cut mesh crowded to the beam, the tip and the bottom), at
+    32-128 cells and extrapolated: docs/coupled_water_fem.csv, from studies/coupled_water.py."""
+    rows = list(csv.DictReader(open(ROOT / "docs" / "coupled_water_fem.csv")))
+    return {r["cells"]: r for r in rows}
+
+
+def test_automatic_series_covers_the_stokes_layer_and_a_short_one_is_flagged():
+    """Resolution.covering raises n_max just to LAYER_TARGET at the reach and never lowers it;
+    glycerine's Table 1 needs no more than the default. With n_max = 100 in water
+    (layer_resolution 0.8 at beam mode 1) the mode is off by more than 5% in Q, and flagged."""
+    reach = 300.0
+    automatic = Resolution().covering(WATER, reach)
+    assert layer_resolution(WATER, automatic.n_max, reach) >= LAYER_TARGET
+    assert layer_resolution(WATER, automatic.n_max - 1, reach) < LAYER_TARGET
+    assert Resolution(n_max=5000).covering(WATER, reach).n_max == 5000
+    assert Resolution().covering(PAPER, 100.0) == Resolution()
+    fem = _water_fem()["extrapolated"]
+    model = CoupledModel(WATER, Resolution(8, 32, 100))
+    root, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], np.array([263.4 + 3.6j]), 1e-13, 1e-10, 40)
+    assert ok[0] and abs(root[0].real / (2 * root[0].imag) / float(fem["Q"]) - 1) > 0.05
+    assert layer_resolution(WATER, 100, root[0]) < LAYER_RESOLVED
+
+
+def test_water_beam_mode_is_the_graded_fems_extrapolation():
+    """Water's first beam mode, certified at a coarse basis with the automatic series: within
+    0.1% of the FEM's extrapolated Re omega and 1% of its Q (the issue's bounds; the default
+    resolution lies 1.9e-5 and 0.05% from them, docs/coupled_model.md), and resolved."""
+    box = Box(150.0, 400.0, -30.0, 60.0)
+    solution = solve(WATER, box, Resolution(8, 32).covering(WATER, box.reach))
+    assert solution.certificate.complete and len(solution.modes) == 1
+    mode, fem = solution.modes[0], _water_fem()["extrapolated"]
+    assert abs(mode.omega.real / float(fem["omega_re"]) - 1) < 1e-3
+    assert abs(mode.omega.real / (2 * mode.omega.imag) / float(fem["Q"]) - 1) < 1e-2
+    assert mode.layer_resolved

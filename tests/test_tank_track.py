@@ -76,11 +76,12 @@ def test_the_step_certificate_catches_a_jump_to_the_neighbouring_mode():
     assert near.tolist() == [1] and jumped[0] >= 2
 
 
-@pytest.mark.parametrize("points, status", [(16, "layer-unresolved"), (64, "ok")])
-def test_the_first_beam_mode_is_continued_in_viscosity_to_an_independent_solve(points, status):
-    """Every step certified, the end equal to a search of its own; at 16 points the Stokes
-    layer (3.7 node spacings at 64 points) is thinner than the nodes, and every point says so."""
-    resolution = Resolution(4, points, 10)
+@pytest.mark.parametrize("n_max, status", [(10, "layer-unresolved"), (40, "ok")])
+def test_the_first_beam_mode_is_continued_in_viscosity_to_an_independent_solve(n_max, status):
+    """Every step certified, the end equal to a search of its own; with n_max = 10 the series
+    stops short of the Stokes layer (layer_resolution about 1 at 0.1 Pa s, 4 with n_max = 40),
+    and every point says so."""
+    resolution = Resolution(4, 32, n_max)
     start = solver.solve(PAPER, Box(150.0, 400.0, 5.0, 60.0), resolution).modes
     values = np.geomspace(0.1, 0.2, 4)
     omega, found = track(PAPER, "viscosity", values, np.array([m.omega for m in start]), resolution)

@@ -91,9 +91,10 @@ def _mode(pencil: Pencil, value: complex, x: NDArray[np.complex128]) -> FemMode:
     return FemMode(complex(-1j * value), x, float(residual), beam_share(pencil, x))
 
 
-# Inverse iteration stops at this backward error (in water at 32 cells it levels off near 4e-12
-# after 15 steps), and gives up after INVERSE_STEPS.
-INVERSE_TOLERANCE = 1e-10
+# Inverse iteration stops at this backward error, and gives up after INVERSE_STEPS. In water it
+# levels off near 4e-12 at 32 cells after 15 steps, but near 2.4e-10 at 128 cells (rounding in
+# the factorisation of 148543 unknowns; studies/coupled_water.py)
+INVERSE_TOLERANCE = 1e-9
 INVERSE_STEPS = 200
 
 

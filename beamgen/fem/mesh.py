@@ -35,15 +35,17 @@ GRADING = 2.0
 BEAMS = ("cut", "slot")  # the wetted beam as a line cut into the mesh, or as a slot of its thickness
 
 
-def grid_lines(breaks: list[float], cells: int, grading: float = GRADING) -> NDArray[np.float64]:
+def grid_lines(breaks: list[float], cells: int, grading: float = GRADING, first: bool = False) -> NDArray[np.float64]:
     """Grid lines through every break, about ``cells`` cells in all, shared out by length
-    and crowded towards the interior breaks (the beam's lines) as t**grading."""
+    and crowded towards the interior breaks (the beam's lines) as t**grading; with ``first``
+    towards the first break too (the no-slip bottom, whose Stokes layer is as thin as the
+    beam's)."""
     total = breaks[-1] - breaks[0]
     lines = [breaks[0]]
     last = len(breaks) - 2
     for k, (a, b) in enumerate(zip(breaks[:-1], breaks[1:])):
         t = np.linspace(0.0, 1.0, max(1, round(cells * (b - a) / total)) + 1)
-        if 0 < k < last:
+        if 0 < k < last or (k == 0 and first and last > 0):
             t = t**grading / (t**grading + (1 - t) ** grading)
         elif k > 0:
             t = t**grading
@@ -53,19 +55,21 @@ def grid_lines(breaks: list[float], cells: int, grading: float = GRADING) -> NDA
     return np.array(lines)
 
 
-def build(parameters: TankParameters, resolution: int, grading: float = GRADING, beam: str = "cut") -> CutMesh:
+def build(parameters: TankParameters, resolution: int, grading: float = GRADING, beam: str = "cut",
+          bottom: bool = False) -> CutMesh:
     """Triangulate the tank with ``resolution`` cells across its width (at least 4).
 
     beam = "cut": the wetted beam is the line x = position, tip <= y <= H, with the vertices
     on it doubled. beam = "slot": it is the rectangle |x - position| <= thickness/2,
-    tip <= y <= H, left out of the fluid (the beam's true cross-section)."""
+    tip <= y <= H, left out of the fluid (the beam's true cross-section). ``bottom``: the rows
+    crowd towards the bottom too (for a thin Stokes layer, as in water)."""
     W, H = parameters.tank_width, parameters.tank_depth
     x0, tip = parameters.position, H - parameters.immersion
     half = parameters.thickness / 2 if beam == "slot" else 0.0
     x_breaks = [0.0, x0 - half, x0 + half, W] if half else [0.0, x0, W]
     xs = grid_lines(x_breaks, resolution, grading)
     y_breaks = [0.0, tip, H] if parameters.immersion > 0 else [0.0, H]
-    ys = grid_lines(y_breaks, max(2, round(resolution * H / W)), grading)
+    ys = grid_lines(y_breaks, max(2, round(resolution * H / W)), grading, first=bottom)
     nx, ny = len(xs), len(ys)
     X, Y = np.meshgrid(xs, ys, indexing="ij")
     points = [X.ravel(), Y.ravel()]

@@ -103,11 +103,11 @@ def beam_nodes(parameters: TankParameters, resolution: int) -> NDArray[np.float6
     return np.concatenate([wet, dry])
 
 
-def assemble(parameters: TankParameters, resolution: int, beam_shape: str = "cut") -> Pencil:
+def assemble(parameters: TankParameters, resolution: int, beam_shape: str = "cut", bottom: bool = False) -> Pencil:
     """The pencil of the coupled problem, ``resolution`` cells across the tank; ``beam_shape``
-    as in :func:`beamgen.fem.mesh.build`."""
+    and ``bottom`` as in :func:`beamgen.fem.mesh.build`."""
     check_geometry(parameters)
-    cut = build(parameters, resolution, beam=beam_shape)
+    cut = build(parameters, resolution, beam=beam_shape, bottom=bottom)
     fluid = Basis(cut.mesh, ElementVector(ElementTriP2()), intorder=4)
     pressure = fluid.with_element(ElementTriP1())
     M = asm(_mass, fluid).tocsr() * parameters.rho_fluid

@@ -9,8 +9,10 @@ integrated over s, and
     vx = sum_n sin(beta_n x) X_n(y),  vy = sum_n cos(beta_n x) Y_n(y),
     psi = -sum_n sin(beta_n x) Y_n(y)/beta_n  (vx = d psi/dy, vy = -d psi/dx).
 
-The integral over s has its own Gauss-Jacobi rule, finer than the operator's, so that
-exp(-beta_n |y - s|) stays resolved up to the last index. The velocity's x-derivative jumps
+The reflections' integral over s is by the product rules (Operator.moments); the
+free-space part's has its own Gauss-Jacobi rule, finer than the operator's, so that
+exp(-beta_n |y - s|) stays resolved up to the last index (not water's exp(-q |y - s|) near the
+beam's line). The velocity's x-derivative jumps
 across the beam's line with the traction, so the terms fall like n^-2 for the velocity and
 n^-3 for psi, and the sums' errors like 1/n_max and 1/n_max^2. On the line itself no slip holds
 only to that 1/n_max (docs/coupled_model.md, "The flow").
@@ -70,7 +72,7 @@ def amplitudes(operator: Operator, omega: complex, c: Array, heights: NDArray[np
         k = n[active]
         M = m.reflection_matrix(omega, k, *args)
         source = getattr(m, f"reflection_source_{b}")(omega, k, *args)  # (n, 4, 4)
-        # the right-hand side S int BASIS(s) F_b(s) ds, integrated exactly (Operator.moments)
+        # the right-hand side S int BASIS(s) F_b(s) ds, integrated by the product rules (Operator.moments)
         moments = operator.moments(omega, k) @ c[slice(0, size) if b == "x" else slice(size, 2 * size)]
         reflection = np.linalg.solve(M, np.einsum("nre,ne->nr", source, moments)[:, :, None])[:, :, 0]  # (n, 4)
         for a in COMPONENTS:

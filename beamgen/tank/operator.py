@@ -19,9 +19,10 @@ K_ab(y, s) (velocity a of a force b) is the series over n of the tank's Green's 
   quadrature with ``points`` nodes;
 - the remainder, sum over n <= n_max of the term less its limit: exponentials of the
   distances times coefficients of (omega, n) (generated direct_* and reflection_*), whose
-  exponentials are integrated against the basis exactly, by product integration
+  exponentials are integrated against the basis by graded product rules
   (beamgen.tank.product). So a Stokes layer sqrt(2 nu/|omega|) much thinner than the
-  quadrature's spacing, as in water, costs nothing more.
+  quadrature's spacing, as in water, is integrated as well as a thick one; what grows at low
+  viscosity is the series' n_max (:func:`layer_resolution`).
 Blocks whose x-weight sin or cos of beta x0 vanishes to rounding for an index are skipped there
 (at the centre: xx keeps the odd n, yy the even n, xy and yx none).
 """
@@ -50,13 +51,11 @@ LOG_BLOCKS = ("xx", "yy")  # the blocks whose kernel has the Stokeslet's log on 
 LOG_NODES = 240  # Gauss-Jacobi nodes of the outer integral in log_integrals
 # log_integrals is computed once for this many functions and sliced: the default size and the
 # 2 more of the error estimate (beamgen.tank.accuracy.FINER_BASIS)
-LOG_SIZE = 10
+LOG_SIZE = 14
 # The series resolves the Stokes layer when its last wavenumber beta_n_max is several times the
-# layer's sqrt(|omega|/nu): the remainder's terms fall like (k/beta)^2 only beyond it. Water's
-# two beam modes at the default size (studies/coupled_water.py): at beta_n_max sqrt(nu/|omega|)
-# = 1.1, 2.2 and 4.4 beam mode 2's Q is off by 4.7%, 0.2% and 0.02%, Re omega by 1.9e-4, 9e-6
-# and 4e-7. A mode below LAYER_RESOLVED is flagged; LAYER_TARGET is what an automatic n_max
-# (Resolution.covering) reaches
+# layer's sqrt(|omega|/nu): the remainder's terms fall like (k/beta)^2 only beyond it. A mode
+# below LAYER_RESOLVED is flagged; LAYER_TARGET is what an automatic n_max (Resolution.covering)
+# reaches. What each costs in accuracy, for water's two beam modes: studies/coupled_water.py
 LAYER_RESOLVED = 2.0
 LAYER_TARGET = 4.0
 
@@ -70,7 +69,7 @@ class Resolution:
     smooth steady part and of the beam's compliance, the largest index of the remainder
     series, and the terms of the cantilever's modal sum."""
 
-    size: int = 8
+    size: int = 12
     points: int = 64
     n_max: int = 200
     beam_modes: int = 30
@@ -130,7 +129,7 @@ def wavenumbers(parameters: TankParameters, omega: complex, n: NDArray[np.float6
 def layer_resolution(parameters: TankParameters, n_max: int, omega: complex) -> float:
     """beta_n_max sqrt(nu/|omega|): the series' last wavenumber over the Stokes layer's. Below
     LAYER_RESOLVED the terms n > n_max, left out, still differ from their steady limit, and the
-    modes lose accuracy (the exponentials themselves are integrated exactly at any |omega|)."""
+    modes lose accuracy (the exponentials themselves are integrated at any |omega| by the product rules)."""
     return n_max * math.pi / parameters.tank_width * math.sqrt(parameters.kinematic_viscosity / abs(omega))
 
 

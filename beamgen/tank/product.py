@@ -31,33 +31,40 @@ from scipy import special
 from .basis import basis
 
 Array = NDArray[np.float64]
-# panels [2^-(k+1), 2^-k] of the graded rules. The correlation's rule reaches 2^-46 of the
-# segment, where its log singularity leaves less than 1e-12; the end rule's first panel needs
-# only |kappa| immersion 2^-(panels + 1) < 1 to hold a smooth exponential: 24 panels serve up to
-# |kappa| immersion of 3e7 (water's beam mode 2 has |q| immersion of about 560)
-CORRELATION_PANELS = 46
-END_PANELS = 24
-ORDER = 10  # Gauss-Legendre nodes per panel
+# The graded rules: (panels, ratio, Gauss nodes per panel); the panels shrink by the ratio
+# towards the singular point. Inside the correlation (computed once) they halve 46 times, to
+# 2^-46 of the segment, so that the factors that meet as r -> 0 stay resolved. The correlation's
+# rule in r, applied at every omega, has panels of ratio 4 with 12 nodes (23 of them, to 2^-46,
+# where its log singularity leaves less than 1e-12): 40% fewer nodes than halving with 10, and
+# T moves by under 1e-9. The end rule halves 24 times with 10 nodes: its first panel then needs
+# only |kappa| immersion 2^-25 < 1 to hold a smooth exponential (water's beam mode 2 has |q|
+# immersion of about 560); ratio 4 with 12 nodes there is off by 2e-9 at kappa = 40 + 40j
+# (tests/test_tank_product.py holds it to 1e-12)
+INNER = (46, 2.0, 10)
+SEPARATION = (23, 4.0, 12)
+END = (24, 2.0, 10)
 # exp(-x) with Re x beyond this is left out as zero: below 1e-19 of the O(1) terms beside it,
 # and computed it would underflow through the slow path of exp
 CUTOFF = 45.0
-CHUNK = 64  # correlation nodes per vectorised batch (memory: CHUNK x 2 (CORRELATION_PANELS + 1) ORDER x size)
+CHUNK = 64  # correlation nodes per vectorised batch (memory: CHUNK x 2 (panels + 1) nodes x size, INNER)
 
 
 @cache
-def graded(exponent: float, panels: int = CORRELATION_PANELS) -> tuple[Array, Array]:
+def graded(exponent: float, rule: tuple[int, float, int] = INNER) -> tuple[Array, Array]:
     """Nodes u in (0, 1] and weights w with sum w f(u) = int_0^1 u^exponent f(u) du for f smooth
-    on each panel [2^-(k+1), 2^-k], k < panels (Gauss-Legendre, u^exponent in the weights) and
-    on the last, [0, 2^-panels] (Gauss-Jacobi with the weight u^exponent)."""
-    x, w = special.roots_legendre(ORDER)
+    on each panel [ratio^-(k+1), ratio^-k], k < panels (Gauss-Legendre, u^exponent in the
+    weights) and on the last, [0, ratio^-panels] (Gauss-Jacobi with the weight u^exponent);
+    ``rule`` = (panels, ratio, nodes per panel)."""
+    panels, ratio, order = rule
+    x, w = special.roots_legendre(order)
     nodes, weights = [], []
     for k in range(panels):
-        lo, hi = 2.0 ** -(k + 1), 2.0**-k
+        lo, hi = ratio ** -(k + 1), ratio**-k
         u = lo + (hi - lo) * (x + 1) / 2
         nodes.append(u)
         weights.append(w * (hi - lo) / 2 * u**exponent)
-    xj, wj = special.roots_jacobi(ORDER, 0.0, exponent)  # the weight (1 + x)^exponent on [-1, 1]
-    d = 2.0**-panels
+    xj, wj = special.roots_jacobi(order, 0.0, exponent)  # the weight (1 + x)^exponent on [-1, 1]
+    d = ratio**-panels
     nodes.append(d * (xj + 1) / 2)
     weights.append(wj * (d / 2) ** (exponent + 1))
     return np.concatenate(nodes), np.concatenate(weights)
@@ -87,8 +94,8 @@ class EndRule:
 def end_rule(a: float, b: float) -> EndRule:
     """:class:`EndRule` split at t = 0: u = 1 + t graded at the tip (weight u^b, the factor
     (2 - u)^a smooth there) and v = 1 - t at the surface (weight v^a)."""
-    u, wu = graded(b, END_PANELS)
-    v, wv = graded(a, END_PANELS)
+    u, wu = graded(b, END)
+    v, wv = graded(a, END)
     return EndRule(np.concatenate([-1 + u, 1 - v]), np.concatenate([wu * (2 - u) ** a, wv * (2 - v) ** b]),
                    np.concatenate([u, 2 - v]), np.concatenate([2 - u, v]))
 
@@ -113,7 +120,7 @@ def correlation(size: int, a: float, b: float) -> Correlation:
     tau = 1 - rho (the weight (1 - tau - rho)^a exact). The other singular factors,
     (1 + tau + rho)^b and (1 - tau)^a, sit a distance rho outside the interval, which the
     geometric panels resolve."""
-    r0, w0 = graded(0.0)
+    r0, w0 = graded(0.0, SEPARATION)
     rho = np.concatenate([r0, 2 - r0])  # [0, 1] graded to 0 (the log), [1, 2] to 2
     weights = np.concatenate([w0, w0])
     u, wu = graded(b)
