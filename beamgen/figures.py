@@ -63,7 +63,7 @@ def sweep_figure(rows: list[dict], names: list[str], path: Path, title: str) -> 
     of the purely damped ones (omega = j s), one panel each; line style by mode, colour by the
     other varied parameters (a labelled colour scale for one, numbered combinations for
     several). Failed points are left out; certified points that the coupled model marks
-    ``layer-unresolved`` (its Stokes layer thinner than the quadrature) are drawn as faint
+    ``layer-unresolved`` (its series short of the Stokes layer) are drawn as faint
     crosses, off the lines."""
     plt = _pyplot()
     from matplotlib import cm, colors
