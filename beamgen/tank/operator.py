@@ -162,7 +162,6 @@ class Operator:
         self._steady = {block: self._steady_block(block) for block in self._indices}
         # the product-integration rules (beamgen.tank.product), sliced to this basis
         rule = product.end_rule(CORNER, TIP)
-        self._rule = rule
         self._end_basis = basis(size, rule.t) * rule.w * half  # row i: int phi_i(y) g(y) dy at the rule's nodes
         self._from_top, self._from_tip = rule.from_top * half, rule.from_tip * half  # H - y and y - tip
         correlation = product.correlation(max(size, LOG_SIZE), CORNER, TIP)  # sliced: the basis is hierarchical
