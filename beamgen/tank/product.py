@@ -4,7 +4,7 @@ The kernel's terms of index n are exponentials times powers of the distances:
 exp(-kappa |y - s|) (the free-space part, kappa = q or beta), exp(-kappa (H - y)) and
 exp(-kappa (y - tip)) (the surface and the bottom, in the reflections and the surface image).
 In water the Stokes layer 1/Re(q) is a fraction of a quadrature node's spacing, so these are
-integrated here against the basis phi_i of beamgen.tank.operator by rules graded geometrically
+integrated here against the basis phi_i of beamgen.tank.basis by rules graded geometrically
 towards the points where they vary fastest, which are also where the basis is singular (the
 segment's ends, and the diagonal y = s). The rules are fixed, so every integral is a sum over
 the same nodes for any kappa with Re kappa >= 0:
