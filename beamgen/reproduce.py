@@ -31,17 +31,21 @@ from .paper.table1 import ERRATA, TABLE1_FEM, TABLE1_PRESENT
 from .parameters import TankParameters
 from .roots import Box
 from .table import LAYER_UNRESOLVED, VALUED, write_table
+from .tank.operator import Resolution
 
 MODES = len(TABLE1_PRESENT)
 # The coupled model's beam-mode sweep: the viscosities of docs/coupled_model.md's figure, and a
 # box that holds the paper's first two beam modes over them and no other mode (at 0.1 Pa s they
-# are 237.7 + 27.3j and 3107 + 88j rad/s; the Table 1 modes lie on the imaginary axis, Re = 0)
+# are 237.6 + 27.3j and 3088 + 90j rad/s; the Table 1 modes lie on the imaginary axis, Re = 0)
 BEAM_VISCOSITIES = (0.02, 2.0)
 BEAM_BOX = Box(150.0, 3500.0, 1.0, 300.0)
 DEFAULT_POINTS = {"tank": 30, "paper": 200}
 # The streamline figures' grid and series: psi moves by at most 4.4e-4 of its largest value from
 # these to 200 indices and 512 nodes (modes 1, 2, 3, 13, 24; docs/coupled_model.md, "The flow")
 FLOW_GRID, FLOW_INDICES, FLOW_NODES = 41, 100, 256
+# The coupled model's resolution for Table 1, its shapes and flows: the default (the tests use a
+# coarser one)
+TABLE1_RESOLUTION = Resolution()
 
 
 @dataclass(frozen=True)
@@ -99,8 +103,8 @@ def _coupled(out: Path, resolution: int, points: int) -> list[Path]:
     from .tank.solver import lowest
 
     p = TankParameters()
-    operator = Operator(p)
-    found = lowest(p, MODES, operator=operator)
+    operator = Operator(p, TABLE1_RESOLUTION)
+    found = lowest(p, MODES, TABLE1_RESOLUTION, operator=operator)
     shapes = [deflection(operator, m.omega) for m in found.modes]
     family = ["beam at rest" if shape.at_rest else "beam moves" for shape in shapes]
     markdown = table1(out, resolution, [

@@ -21,14 +21,17 @@ def reproduced(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def coupled_reproduced(tmp_path_factory):
-    """`beamgen reproduce` (the coupled model) with a coarse FEM and its beam-mode sweep over two
-    viscosities of a short range: the default range takes minutes."""
+    """`beamgen reproduce` (the coupled model) with a coarse FEM, a coarse coupled resolution and
+    its beam-mode sweep over two viscosities of a short range: the defaults take minutes."""
     from beamgen import reproduce
     from beamgen.cli import main
+    from beamgen.tank.operator import Resolution
 
     out = tmp_path_factory.mktemp("reproduce") / "coupled"
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(reproduce, "BEAM_VISCOSITIES", (0.1, 0.12))
+        # Table 1 at a coarse resolution, within 4.3e-4 of the default (docs/coupled_model.md)
+        patch.setattr(reproduce, "TABLE1_RESOLUTION", Resolution(6, 32, 50))
         assert main(["reproduce", "--out", str(out), "--resolution", "8", "--points", "2"]) == 0
     return out
 
