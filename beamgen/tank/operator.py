@@ -146,7 +146,7 @@ class Operator:
         self.y = p.tank_depth - p.immersion + (1 + t) * half
         # row i: the quadrature of int phi_i(y) g(y) dy at the nodes
         self._projection = basis(size, t) * weights * half
-        self._moments = self._projection.sum(axis=1) / half  # int phi_i dt
+        self._means = self._projection.sum(axis=1) / half  # int phi_i dt
         self._Y, self._S = np.meshgrid(self.y, self.y, indexing="ij")  # rows y, columns s
         self._distance = np.abs(self._Y - self._S)
         self._tip = p.tank_depth - p.immersion
@@ -220,7 +220,7 @@ class Operator:
         n = self._indices[block]
         # the number of powers, read at an arbitrary omega
         powers = getattr(self._module, f"direct_{block}_{side}_free")(1j, 1.0, *self._arguments).shape[-1]
-        decay = np.exp(-n[:, None] * np.pi / self.parameters.tank_width * self._r[None, :])
+        decay = product.decay(n * np.pi / self.parameters.tank_width, self._r)
         rows = np.stack([decay * self._r**m for m in range(powers)], axis=1)  # (n, m, r)
         return (rows.reshape(-1, self._r.size) @ self._correlation[side]).real
 
@@ -229,7 +229,7 @@ class Operator:
         sum_kl image[k, l] (H - y)^k (H - s)^l exp(-beta (2 H - y - s)): separable, and free of omega."""
         n = self._indices[block]
         coefficients = getattr(self._module, f"direct_{block}_image")(0.0, n, *self._arguments).real  # (n, k, l)
-        decay = np.exp(-n[:, None] * np.pi / self.parameters.tank_width * self._from_top[None, :])
+        decay = product.decay(n * np.pi / self.parameters.tank_width, self._from_top)
         moments = np.stack([self._transform(decay * self._from_top**k) for k in range(coefficients.shape[-1])], axis=1)
         return np.einsum("nkl,nki,nlj->ij", coefficients, moments, moments).astype(complex)
 
@@ -252,7 +252,7 @@ class Operator:
         np.fill_diagonal(distance, h)
         half = p.immersion / 2
         # log|y - s| = log(immersion/2) + log|t - tau|
-        exact = log_integrals(self.resolution.size) + np.log(half) * np.outer(self._moments, self._moments)
+        exact = log_integrals(self.resolution.size) + np.log(half) * np.outer(self._means, self._means)
         return self._project(summed - log * np.log(distance)) + log * half**2 * exact
 
     def _direct(self, block: str, omega: complex, q: Array, dq: Array) -> tuple[Matrix, Matrix]:
@@ -281,9 +281,9 @@ class Operator:
     def _steady_moments(self, n: NDArray[np.float64]) -> Array:
         """int phi_i(y) exp(-beta y) dy and int phi_i(y) exp(-beta (H - y)) dy, the first two
         entries of the reflection basis against the basis: (n, 2, size), free of omega."""
-        beta = n[:, None] * np.pi / self.parameters.tank_width
-        return np.stack([np.exp(-beta * self._tip) * self._transform(np.exp(-beta * self._from_tip)),
-                         self._transform(np.exp(-beta * self._from_top))], axis=1)
+        beta = n * np.pi / self.parameters.tank_width
+        return np.stack([np.exp(-beta * self._tip)[:, None] * self._transform(product.decay(beta, self._from_tip)),
+                         self._transform(product.decay(beta, self._from_top))], axis=1)
 
     def _exponential_moments(self, q: Array, dq: Array, steady: Array) -> tuple[Array, Array]:
         """BASIS(y) = exp(-beta y), exp(-beta (H - y)), exp(-q y), exp(-q (H - y)) against the

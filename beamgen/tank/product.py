@@ -70,11 +70,11 @@ def graded(exponent: float, rule: tuple[int, float, int] = INNER) -> tuple[Array
     return np.concatenate(nodes), np.concatenate(weights)
 
 
-def decay(rate: NDArray[np.complex128], distance: Array) -> NDArray[np.complex128]:
-    """exp(-rate_n distance_k): shape (len(rate), len(distance)), zero where Re(rate distance)
-    exceeds CUTOFF (Re rate >= 0 and distance >= 0)."""
+def decay(rate: NDArray, distance: Array) -> NDArray:
+    """exp(-rate_n distance_k): shape (len(rate), len(distance)), real for a real rate, zero
+    where Re(rate distance) exceeds CUTOFF (Re rate >= 0 and distance >= 0)."""
     exponent = -np.multiply.outer(rate, distance)
-    out = np.zeros(exponent.shape, dtype=complex)
+    out = np.zeros(exponent.shape, dtype=exponent.dtype)
     return np.exp(exponent, out=out, where=exponent.real > -CUTOFF)
 
 
