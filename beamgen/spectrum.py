@@ -206,7 +206,7 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
           quadrature: int | None = None, n_max: int | None = None) -> Spectrum:
     from .tank.accuracy import error_estimates
     from .tank.operator import Resolution
-    from .tank.solver import first_reach, lowest
+    from .tank.solver import corner, first_reach, lowest
     from .tank.solver import solve as solve_tank
 
     if parameters.immersion == 0:
@@ -220,7 +220,7 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
     _integer("n_max", resolution.n_max, 1, 20000, "--n-max")
     if n_max is None:  # automatic: the series resolves the Stokes layer over the region searched
         resolution = resolution.covering(parameters, contour.reach if contour is not None
-                                         else math.sqrt(2) * first_reach(parameters, modes))
+                                         else corner(first_reach(parameters, modes)))
     if contour is not None:
         solution = solve_tank(parameters, contour, resolution)
         if solution.certificate.counted == 0:

@@ -161,6 +161,12 @@ def first_reach(parameters: TankParameters, count: int) -> float:
     return 1.25 * 4 * math.pi * p.kinematic_viscosity * (count + 4) / (p.tank_width * p.tank_depth)
 
 
+def corner(reach: float) -> float:
+    """The largest |omega| of the square -reach/100 <= Re omega, Im omega <= reach that
+    :func:`lowest` searches first: its corner's."""
+    return math.sqrt(2) * reach
+
+
 GROWTH = 1.5  # the reach grows by this factor until it holds the modes asked for
 ROUNDS = 8  # at most this many reaches are tried
 
@@ -195,7 +201,7 @@ def lowest(parameters: TankParameters, count: int, resolution: Resolution | None
     reach = reach or first_reach(parameters, count)
     margin = reach / 100
     boxes, certificates, modes = [Box(-margin, reach, -margin, reach)], [], []
-    resolution = resolution or Resolution().covering(parameters, math.sqrt(2) * reach)
+    resolution = resolution or Resolution().covering(parameters, corner(reach))
     operator = operator or Operator(parameters, resolution)
     for _ in range(ROUNDS):
         for box in boxes[len(certificates):]:
