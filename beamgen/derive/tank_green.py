@@ -284,7 +284,7 @@ class KernelFunction:
 def kernel_functions() -> tuple[KernelFunction, ...]:
     """Everything the runtime needs to sum the kernel's series over n (weights included). Each
     term is a coefficient of (omega, n) times a known exponential and a power of the distances,
-    so that the runtime integrates the exponentials against the basis exactly
+    so that the runtime integrates the exponentials against the basis by product rules
     (beamgen.tank.product) and takes only the coefficients from here."""
     system = reflection_system()
     out = [KernelFunction("reflection_matrix",
