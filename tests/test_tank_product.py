@@ -92,3 +92,24 @@ def test_triangle_integral_of_legendre_polynomials_is_the_duffy_rule():
     Q = basis(SIZE, tau, 0.0, 0.0)
     want = np.einsum("ikl,jkl,kl->ij", P, Q, weights * jacobian * np.exp(-kappa * (t - tau)))
     assert np.abs(got - want).max() <= 1e-12 * np.abs(want).max()
+
+
+@pytest.mark.parametrize("rates", [
+    np.array([1e-3, 0.5 + 0.2j]),  # every node by the Taylor series
+    np.array([1.0, 20 + 5j, 3 + 8j, 230 + 230j]),  # the series, exponentials and their mirrors
+    np.array([50.0, 3e3 + 3e3j, 1e4 + 1e4j, 4e2 - 1e2j]),  # most mirrors below CUTOFF, exp(-kappa span) under
+])
+def test_mirrored_sum_is_the_plain_exponential_sum(rates):
+    """Mirrored (the mirror images by division, the nodes near d = 0 by their Taylor moments)
+    against numpy's exponentials at every node and mirror, on the correlation rule's distances."""
+    C = product.correlation(SIZE, CORNER, TIP)
+    d = C.near
+    rng = np.random.default_rng(7)
+    X, Y = rng.standard_normal((d.size, 3)), rng.standard_normal((d.size, 3))
+    mirrored = product.Mirrored(d, 2.0, X, Y)
+    G, split = mirrored.exponentials(rates)
+    got = G @ mirrored.matrix(split)
+    with np.errstate(under="ignore"):
+        want = np.exp(-np.multiply.outer(rates, d)) @ X + np.exp(-np.multiply.outer(rates, 2 - d)) @ Y
+    assert 0 < split <= d.size
+    assert np.abs(got - want).max() <= 1e-13 * np.abs(want).max()

@@ -133,6 +133,13 @@ def layer_resolution(parameters: TankParameters, n_max: int, omega: complex) -> 
     return n_max * math.pi / parameters.tank_width * math.sqrt(parameters.kinematic_viscosity / abs(omega))
 
 
+def _real_product(values: Array, matrix: NDArray[np.float64]) -> Array:
+    """values @ matrix for a real ``matrix``, as one real product of the stacked real and
+    imaginary parts (numpy would otherwise copy the matrix to complex at every call)."""
+    stacked = np.concatenate([values.real, values.imag]) @ matrix
+    return stacked[:len(values)] + 1j * stacked[len(values):]
+
+
 class Operator:
     """T(omega) and dT/domega for one set of parameters at one resolution."""
 
@@ -164,12 +171,19 @@ class Operator:
         rule = product.end_rule(CORNER, TIP)
         self._end_basis = basis(size, rule.t) * rule.w * half  # row i: int phi_i(y) g(y) dy at the rule's nodes
         self._from_top, self._from_tip = rule.from_top * half, rule.from_tip * half  # H - y and y - tip
+        self._ends = self._end_operators(rule)
         correlation = product.correlation(max(size, LOG_SIZE), CORNER, TIP)  # sliced: the basis is hierarchical
         self._r = correlation.rho * half  # |y - s| at the correlation's nodes
         above = correlation.values[:, :size, :size] * (correlation.w * half**2)[:, None, None]
         # rows i of y, columns j of s: above (y > s) is C_ij(r); below (y < s) its transpose
         self._correlation = {"above": above.reshape(self._r.size, -1),
                              "below": above.transpose(0, 2, 1).reshape(self._r.size, -1)}
+        # the Stokes part's sum over the correlation, and its r-weighted twin (the q-derivative),
+        # at the rule's first half of nodes and their mirror images immersion - r
+        near, C = correlation.near.size, self._correlation["above"]
+        weighted = C * self._r[:, None]
+        X, Y = (np.concatenate([C[rows], weighted[rows]], axis=1) for rows in (slice(0, near), slice(near, None)))
+        self._separation = product.Mirrored(self._r[:near], p.immersion, X, Y)
         self._free = {(block, side): self._free_integrals(block, side) for block in self._indices for side in SIDES}
         self._image = {block: self._image_block(block) for block in self._indices}
         self._beta_moments = {block: self._steady_moments(n) for block, n in self._indices.items()}
@@ -259,23 +273,28 @@ class Operator:
         """The Galerkin matrix of the direct terms of the block's indices n <= n_max: the
         Stokes part c_n exp(-q_n |y - s|) and the free-space shapes, both integrated against the
         basis' correlation (beamgen.tank.product), and the surface images; with the
-        omega-derivative."""
+        omega-derivative. Below the source the correlation is the transpose of above's."""
         n, args, m = self._indices[block], self._arguments, self._module
-        decay = product.decay(q, self._r)  # (n, r)
-        size = self.resolution.size
-        value = self._image[block].copy()
-        dvalue = np.zeros_like(value)
+        G, split = self._separation.exponentials(q)
+        rows = []
         for side in SIDES:
             c = getattr(m, f"direct_{block}_{side}_stokes")(omega, n, *args)
-            dc = getattr(m, f"direct_{block}_{side}_stokes_domega")(omega, n, *args)
-            summed = c @ decay
-            dsummed = dc @ decay - ((c * dq) @ decay) * self._r
-            correlation = self._correlation[side]
-            free = self._free[(block, side)]
-            coefficients, dcoefficients = (getattr(m, f"direct_{block}_{side}_free{d}")(omega, n, *args).reshape(-1)
-                                           for d in ("", "_domega"))
-            value += (summed @ correlation + coefficients @ free).reshape(size, size)
-            dvalue += (dsummed @ correlation + dcoefficients @ free).reshape(size, size)
+            rows += [c, getattr(m, f"direct_{block}_{side}_stokes_domega")(omega, n, *args), -c * dq]
+        # per side: sum_n c_n exp(-q_n r), its omega-derivative less the r-weighted part, and that
+        stokes = _real_product(np.stack(rows) @ G, self._separation.matrix(split))
+        size = self.resolution.size
+        cells = size * size
+        value = self._image[block].copy()
+        dvalue = np.zeros_like(value)
+        for k, side in enumerate(SIDES):
+            coefficients = np.stack([getattr(m, f"direct_{block}_{side}_free{d}")(omega, n, *args).reshape(-1)
+                                     for d in ("", "_domega")])
+            free = _real_product(coefficients, self._free[(block, side)])
+            part = [stokes[3 * k, :cells], stokes[3 * k + 1, :cells] + stokes[3 * k + 2, cells:]]
+            if side == "below":
+                part = [p.reshape(size, size).T.reshape(-1) for p in part]
+            value += (part[0] + free[0]).reshape(size, size)
+            dvalue += (part[1] + free[1]).reshape(size, size)
         return value, dvalue
 
     def _steady_moments(self, n: NDArray[np.float64]) -> Array:
@@ -285,17 +304,36 @@ class Operator:
         return np.stack([np.exp(-beta * self._tip)[:, None] * self._transform(product.decay(beta, self._from_tip)),
                          self._transform(product.decay(beta, self._from_top))], axis=1)
 
+    def _end_operators(self, rule: product.EndRule) -> product.Mirrored:
+        """The end rule as a product.Mirrored over its distinct distances d to the nearer end
+        (the two halves share every panel but the last), whose four groups of ``size`` columns
+        are int phi_i(y) g(y) dy for g = exp(-q (y - tip)), y exp(-q (y - tip)),
+        exp(-q (H - y)) and (H - y) exp(-q (H - y)), y the height above the bottom (the last
+        two's q-derivatives)."""
+        size, tip = self.resolution.size, rule.tip_nodes
+        distances, index = np.unique(rule.near * self.parameters.immersion / 2, return_inverse=True)
+        B = self._end_basis
+        up = np.concatenate([B, B * (self._tip + self._from_tip)]).T  # (nodes, 2 size)
+        down = np.concatenate([B, B * self._from_top]).T
+        X, Y = np.zeros((distances.size, 4 * size)), np.zeros((distances.size, 4 * size))
+        # on the tip's half the near distance is y - tip; on the surface's, H - y
+        np.add.at(X, index[:tip], np.concatenate([up[:tip], np.zeros_like(up[:tip])], axis=1))
+        np.add.at(Y, index[:tip], np.concatenate([np.zeros_like(down[:tip]), down[:tip]], axis=1))
+        np.add.at(Y, index[tip:], np.concatenate([up[tip:], np.zeros_like(up[tip:])], axis=1))
+        np.add.at(X, index[tip:], np.concatenate([np.zeros_like(down[tip:]), down[tip:]], axis=1))
+        return product.Mirrored(distances, self.parameters.immersion, X, Y)
+
     def _exponential_moments(self, q: Array, dq: Array, steady: Array) -> tuple[Array, Array]:
         """BASIS(y) = exp(-beta y), exp(-beta (H - y)), exp(-q y), exp(-q (H - y)) against the
         basis, int phi_i(y) BASIS_e(y) dy, by the end rule: (n, 4, size), and its
         omega-derivative; ``steady`` holds the first two (:meth:`_steady_moments`)."""
-        up = product.decay(q, self._from_tip)  # exp(-q (y - tip))
-        down = product.decay(q, self._from_top)  # exp(-q (H - y))
+        G, split = self._ends.exponentials(q)
+        up, height, down, depth = np.split(_real_product(G, self._ends.matrix(split)), 4, axis=1)
         bottom = np.exp(-q * self._tip)[:, None]
-        E = np.concatenate([steady, np.stack([bottom * self._transform(up), self._transform(down)], axis=1)], axis=1)
+        E = np.concatenate([steady, np.stack([bottom * up, down], axis=1)], axis=1)
         dE = np.zeros_like(E)
-        dE[:, 2] = -dq[:, None] * bottom * self._transform(up * (self._tip + self._from_tip))
-        dE[:, 3] = -dq[:, None] * self._transform(down * self._from_top)
+        dE[:, 2] = -dq[:, None] * bottom * height
+        dE[:, 3] = -dq[:, None] * depth
         return E, dE
 
     def moments(self, omega: complex, n: NDArray[np.float64]) -> Array:
@@ -307,18 +345,19 @@ class Operator:
         """The Galerkin matrix of the bottom's and the surface's reflections of the block's
         indices n <= n_max, row_a(y) M^-1 S_b BASIS(s) (generated reflection_row, _matrix and
         _source), BASIS integrated against the basis on both sides (:meth:`_exponential_moments`); with
-        the omega-derivative."""
+        the omega-derivative: sum_n E^T Q E with Q = diag(row) M^-1 S (4 x 4) and E the moments."""
         a, b = block
         n, args, m = self._indices[block], self._arguments, self._module
         E, dE = self._exponential_moments(q, dq, self._beta_moments[block])
         M, dM = m.reflection_matrix(omega, n, *args), m.reflection_matrix_domega(omega, n, *args)
         R, dR = (getattr(m, f"reflection_row_{a}{d}")(omega, n, *args)[:, :, None] for d in ("", "_domega"))
         S, dS = (getattr(m, f"reflection_source_{b}{d}")(omega, n, *args) for d in ("", "_domega"))
-        row, drow = R * E, dR * E + R * dE
-        c = np.linalg.solve(M, S @ E)
-        dc = np.linalg.solve(M, dS @ E + S @ dE - dM @ c)
-        return (np.einsum("nri,nrj->ij", row, c),
-                np.einsum("nri,nrj->ij", drow, c) + np.einsum("nri,nrj->ij", row, dc))
+        P = np.linalg.solve(M, S)
+        dP = np.linalg.solve(M, dS - dM @ P)
+        Q, dQ = R * P, dR * P + R * dP
+        QE = Q @ E
+        return (np.tensordot(E, QE, axes=([0, 1], [0, 1])),
+                np.tensordot(dE, QE, axes=([0, 1], [0, 1])) + np.tensordot(E, Q @ dE + dQ @ E, axes=([0, 1], [0, 1])))
 
     def _remainder(self, block: str, omega: complex) -> tuple[Matrix, Matrix]:
         """The Galerkin matrix of sum over the block's indices n <= n_max of (term - steady

@@ -46,6 +46,10 @@ END = (24, 2.0, 10)
 # exp(-x) with Re x beyond this is left out as zero: below 1e-19 of the O(1) terms beside it,
 # and computed it would underflow through the slow path of exp
 CUTOFF = 45.0
+# Mirrored: exp(-kappa d) with |kappa| d <= TAYLOR_REACH by TAYLOR_TERMS terms of its Taylor
+# series, truncated at 0.25^14/14! < 1e-19 of the leading term
+TAYLOR_REACH = 0.25
+TAYLOR_TERMS = 14
 CHUNK = 64  # correlation nodes per vectorised batch (memory: CHUNK x 2 (panels + 1) nodes x size, INNER)
 
 
@@ -78,16 +82,83 @@ def decay(rate: NDArray, distance: Array) -> NDArray:
     return np.exp(exponent, out=out, where=exponent.real > -CUTOFF)
 
 
+def mirrored(rate: NDArray, near: Array, span: float) -> tuple[NDArray, NDArray]:
+    """:func:`decay` at the distances ``near`` (each at most span/2) and at their mirror images
+    span - near. The second is exp(-rate span)/exp(-rate near), one division in place of a
+    complex exponential, which costs some 20 times more (the rules below are symmetric, so this
+    halves the exponentials of T). Where the mirror's exponential is kept, Re(rate near) is
+    below CUTOFF too, so the divisor is not zero; where exp(-rate span) underflows, the mirror's
+    exponent is beyond CUTOFF."""
+    close = decay(rate, near)
+    with np.errstate(under="ignore"):
+        whole = np.exp(-rate * span)[:, None]
+    far = np.zeros_like(close)
+    np.divide(whole, close, out=far, where=np.multiply.outer(rate.real, span - near) < CUTOFF)
+    return close, far
+
+
+class Mirrored:
+    """S(kappa) = sum_k exp(-kappa d_k) X_k + exp(-kappa (span - d_k)) Y_k for many rates kappa
+    at once, for fixed distances d_k <= span/2 and real matrices X_k, Y_k (the rows of X and Y):
+    a product rule applied to the exponentials of a node and of its mirror image.
+
+    The graded rules crowd their nodes towards d = 0, where exp(-kappa d) is nearly 1; there
+    the exponentials, some 20 times dearer than a product, are replaced by their Taylor series
+    in kappa d, whose moments sum_k d_k^j X_k over the nodes below a split are summed in advance
+    (and those of Y, with exp(-kappa span) exp(kappa d)). The split is the largest d with
+    max |kappa| d <= TAYLOR_REACH; the rule is the same, only its exponentials are
+    evaluated otherwise, to within the series' truncation."""
+
+    def __init__(self, distances: Array, span: float, X: Array, Y: Array) -> None:
+        order = np.argsort(distances)
+        self.distances, self.span = distances[order], span
+        self._X, self._Y = X[order], Y[order]
+        powers = self.distances[None, :, None] ** np.arange(TAYLOR_TERMS)[:, None, None]
+        zero = np.zeros((TAYLOR_TERMS, 1, X.shape[1]))
+        # [:, p]: the moments of the nodes below index p
+        self._moments = tuple(np.concatenate([zero, np.cumsum(powers * M, axis=1)], axis=1) for M in (self._X, self._Y))
+        self._matrices: dict[int, Array] = {}
+
+    def exponentials(self, rate: NDArray) -> tuple[NDArray, int]:
+        """The rows G (one per rate) and the split p with S(rate) = G @ matrix(p)."""
+        with np.errstate(divide="ignore"):  # all rates zero: every node by the series
+            reach = TAYLOR_REACH / np.abs(rate).max()
+        split = int(np.searchsorted(self.distances, reach, side="right"))
+        close, far = mirrored(rate, self.distances[split:], self.span)
+        steps = np.multiply.outer(rate, 1 / np.arange(1, TAYLOR_TERMS))  # kappa/j
+        series = np.cumprod(np.concatenate([np.ones((rate.size, 1)), steps], axis=1), axis=1)  # kappa^j/j!
+        sign = (-1.0) ** np.arange(TAYLOR_TERMS)
+        with np.errstate(under="ignore"):
+            whole = np.exp(-rate * self.span)[:, None]
+        return np.concatenate([close, far, series * sign, whole * series], axis=1), split
+
+    def matrix(self, split: int) -> Array:
+        """The rows that :meth:`exponentials`' G multiplies at ``split``: X and Y of the nodes
+        beyond it, then the moments of those below."""
+        if split not in self._matrices:
+            self._matrices[split] = np.concatenate([self._X[split:], self._Y[split:],
+                                                    self._moments[0][:, split], self._moments[1][:, split]])
+        return self._matrices[split]
+
+
 @dataclass(frozen=True)
 class EndRule:
     """A rule on t in [-1, 1] for int (1 - t)^a (1 + t)^b g(t) dt, graded towards both ends:
     nodes ``t``, weights ``w`` (the weight function included), and the nodes' distances
-    1 + t from the tip and 1 - t from the surface, each exact where it is small."""
+    1 + t from the tip and 1 - t from the surface, each exact where it is small. The first
+    ``tip_nodes`` nodes are the tip's half, t <= 0; the rest the surface's."""
 
     t: Array
     w: Array
     from_tip: Array
     from_top: Array
+    tip_nodes: int
+
+    @property
+    def near(self) -> Array:
+        """Each node's distance to its half's end: from_tip on the tip's half, from_top on the
+        surface's; the other distance is 2 minus it (:func:`mirrored`)."""
+        return np.concatenate([self.from_tip[:self.tip_nodes], self.from_top[self.tip_nodes:]])
 
 
 @cache
@@ -97,18 +168,24 @@ def end_rule(a: float, b: float) -> EndRule:
     u, wu = graded(b, END)
     v, wv = graded(a, END)
     return EndRule(np.concatenate([-1 + u, 1 - v]), np.concatenate([wu * (2 - u) ** a, wv * (2 - v) ** b]),
-                   np.concatenate([u, 2 - v]), np.concatenate([2 - u, v]))
+                   np.concatenate([u, 2 - v]), np.concatenate([2 - u, v]), u.size)
 
 
 @dataclass(frozen=True)
 class Correlation:
     """C_ij(rho) = int phi_i(tau + rho) phi_j(tau) dtau on t in [-1, 1] (so rho in (0, 2)) at
     the nodes ``rho`` of a rule with weights ``w`` for int_0^2 f(rho) C(rho) drho, graded
-    towards both ends; ``values`` has shape (len(rho), size, size)."""
+    towards both ends; ``values`` has shape (len(rho), size, size). The rule is symmetric: its
+    second half of nodes is 2 minus the first (:func:`mirrored`)."""
 
     rho: Array
     w: Array
     values: Array
+
+    @property
+    def near(self) -> Array:
+        """The first half of the nodes, rho <= 1."""
+        return self.rho[:self.rho.size // 2]
 
 
 @cache
