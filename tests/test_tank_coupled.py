@@ -42,9 +42,11 @@ def test_corner_exponent_is_the_only_root_in_one_to_two_and_the_basis_uses_it():
 def test_log_integrals_in_the_chebyshev_weight_are_the_closed_form():
     """With both exponents -1/2 the basis is T_i normalised, and int int T_i T_j log|t - tau| w w
     is known: -pi^2 log 2 (i = j = 0), -pi^2/(2 i) (i = j >= 1): the quadrature machinery of
-    the Jacobi basis, checked where it has a closed form."""
+    the Jacobi basis, checked where it has a closed form. (The correlation's rule leaves some
+    1e-11 of the log^2 rho at rho = 0: for the corner basis' first entry, -2.11658494771,
+    mpmath's double quadrature gives the same to 8e-12.)"""
     exact = np.diag([-np.pi * np.log(2)] + [-np.pi / i for i in range(1, 6)])  # normalised by pi, pi/2
-    assert np.abs(log_integrals(6, -0.5, -0.5) - exact).max() < 1e-12
+    assert np.abs(log_integrals(6, -0.5, -0.5) - exact).max() < 1e-11
     jacobi = log_integrals(6)
     assert np.abs(jacobi - jacobi.T).max() < 1e-12 and np.all(np.linalg.eigvalsh(jacobi) < 0)
 

@@ -14,8 +14,8 @@ K_ab(y, s) (velocity a of a force b) is the series over n of the tank's Green's 
 (beamgen.derive.tank_green), summed by Kummer's method:
 - the steady half-space limit of every term, summed over n >= 1 in closed form (generated
   steady_sum_*), independent of omega. Its log singularity on the diagonal,
-  -log|y - s|/(4 pi eta) in the xx and yy blocks (the 2-D Stokeslet), is integrated by
-  QUADPACK's log-weighted rules (:func:`log_integrals`); the rest, smooth, by Gauss-Jacobi
+  -log|y - s|/(4 pi eta) in the xx and yy blocks (the 2-D Stokeslet), is integrated through
+  the basis' correlation (:func:`log_integrals`); the rest, smooth, by Gauss-Jacobi
   quadrature with ``points`` nodes;
 - the remainder, sum over n <= n_max of the term less its limit: exponentials of the
   distances times coefficients of (omega, n) (generated direct_* and reflection_*), whose
@@ -31,26 +31,24 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from functools import cache
 from types import ModuleType
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy import integrate, special
+from scipy import special
 
 from ..generated_modules import load
 from ..parameters import TankParameters
 from . import product
-from .basis import CORNER, TIP, basis, norms
+from .basis import CORNER, TIP, basis
 from .beam import Compliance
 
 COMPONENTS = ("x", "y")
 SIDES = ("above", "below")
 ZERO_WEIGHT = 1e-12  # |w_a w_b| below this: the block's term of that index is zero to rounding
 LOG_BLOCKS = ("xx", "yy")  # the blocks whose kernel has the Stokeslet's log on the diagonal
-LOG_NODES = 240  # Gauss-Jacobi nodes of the outer integral in log_integrals
-# log_integrals is computed once for this many functions and sliced: the default size and the
-# 2 more of the error estimate (beamgen.tank.accuracy.FINER_BASIS)
+# the basis' correlation is computed once for this many functions and sliced: the default size
+# and the 2 more of the error estimate (beamgen.tank.accuracy.FINER_BASIS)
 LOG_SIZE = 14
 # The series resolves the Stokes layer when its last wavenumber beta_n_max is several times the
 # layer's sqrt(|omega|/nu): the remainder's terms fall like (k/beta)^2 only beyond it. A mode
@@ -83,40 +81,14 @@ class Resolution:
 
 
 def log_integrals(size: int, a: float = CORNER, b: float = TIP) -> NDArray[np.float64]:
-    """int int phi_i(t) phi_j(tau) log|t - tau| dt dtau in the basis of :func:`basis`. The
-    basis is hierarchical, so this is the leading block of the matrix for more functions: that
-    is computed once, for max(size, LOG_SIZE) of them (:func:`_log_integrals`)."""
-    return _log_integrals(max(size, LOG_SIZE), a, b)[:size, :size]
-
-
-@cache
-def _log_integrals(size: int, a: float, b: float) -> NDArray[np.float64]:
-    """:func:`log_integrals`: the inner integral at the outer rule's nodes by QUADPACK's
-    algebraic-logarithmic weights on either side of t, the outer one by Gauss-Jacobi with
-    LOG_NODES nodes (the inner integral goes like (1 - t)^(a + 1) at the surface, so the outer
-    rule converges only like a power of LOG_NODES: the entries change by about 1e-6 from 160
-    to 320 nodes)."""
-    nodes, weights = special.roots_jacobi(LOG_NODES, a, b)
-    scale = norms(size, a, b)
-    inner = np.empty((size, LOG_NODES))
-    for j in range(size):
-        # P_j/norm_j by Horner's rule on its monomial coefficients (QUADPACK calls it on one x at
-        # a time, where this is 5 times faster than scipy.special.eval_jacobi)
-        coefficients = (special.jacobi(j, a, b).coeffs / scale[j]).tolist()
-
-        def p(x: float, coefficients: list[float] = coefficients) -> float:
-            value = 0.0
-            for c in coefficients:
-                value = value * x + c
-            return value
-        for k, t in enumerate(nodes):
-            # [-1, t]: (x + 1)^b log(t - x) is the weight, (1 - x)^a part of the integrand;
-            # [t, 1]: (1 - x)^a log(x - t) the weight, (1 + x)^b part of the integrand
-            left = integrate.quad(lambda x: p(x) * (1 - x) ** a, -1, t, weight="alg-logb", wvar=(b, 0))[0]
-            right = integrate.quad(lambda x: p(x) * (1 + x) ** b, t, 1, weight="alg-loga", wvar=(0, a))[0]
-            inner[j, k] = left + right
-    L = (basis(size, nodes, a, b) * weights) @ inner.T
-    return 0.5 * (L + L.T)
+    """int int phi_i(t) phi_j(tau) log|t - tau| dt dtau in the basis of :func:`basis`: the
+    basis' correlation C_ij(rho) (beamgen.tank.product) against log rho, plus its transpose
+    (the triangle tau > t). Near rho = 0 the integrand goes like log^2 rho; the rule's graded
+    panels leave under 1e-11 of it. The basis is hierarchical, so this is the leading block of
+    the matrix for more functions, and the correlation of LOG_SIZE functions serves both."""
+    correlation = product.correlation(max(size, LOG_SIZE), a, b)
+    L = np.einsum("r,rij->ij", correlation.w * np.log(correlation.rho), correlation.values[:, :size, :size])
+    return L + L.T
 
 
 def wavenumbers(parameters: TankParameters, omega: complex, n: NDArray[np.float64]) -> tuple[Array, Array]:
