@@ -39,8 +39,8 @@ from .operator import Operator, Resolution, wavenumbers
 Array = NDArray[np.complex128]
 
 
-def tank_factor(parameters: TankParameters, omega: complex, n: ArrayLike, cut: bool = False) -> tuple[Array, Array]:
-    """log f_n and f_n'/f_n at one omega (not 0) for the indices ``n``,
+def tank_factor(parameters: TankParameters, omega: ArrayLike, n: ArrayLike, cut: bool = False) -> tuple[Array, Array]:
+    """log f_n and f_n'/f_n at omega (not 0) and the indices ``n``, broadcast against each other,
     f_n = exp(q H) det M_n/(q omega^2); with ``cut``, without exp(q H) (for contours off the
     imaginary axis, the module docstring)."""
     p, module = parameters, load("tank_green")

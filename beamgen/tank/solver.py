@@ -101,9 +101,7 @@ def off_axis(box: Box) -> bool:
 
 def _tank_factor(parameters: TankParameters, n: int, cut: bool) -> Characteristic:
     def both(omega, p):
-        omega = np.atleast_1d(np.asarray(omega, dtype=complex))
-        values = [tank_factor(parameters, w, [n], cut) for w in omega]
-        return np.array([v[0][0] for v in values]), np.array([v[1][0] for v in values])
+        return tank_factor(parameters, np.asarray(omega, dtype=complex), n, cut)
     return Characteristic(lambda w, p: both(w, p)[0], lambda w, p: both(w, p)[1], both)
 
 

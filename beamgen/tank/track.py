@@ -23,7 +23,7 @@ from ..roots import Box, batched_newton, step_counts, step_radii, step_status
 from ..table import LAYER_UNRESOLVED
 from .model import CoupledModel
 from .operator import LAYER_RESOLVED, Resolution, layer_resolution
-from .solver import pole_indices
+from .solver import off_axis, pole_indices
 
 REACH = 1.25  # an automatic resolution covers this times the largest |omega| a track starts from
 
@@ -36,11 +36,15 @@ def disk_counts(model: CoupledModel, guess: NDArray[np.complex128], root: NDArra
     radii = step_radii(guess, root)
     cancel = np.zeros(root.size, dtype=np.int64)
     clear = np.ones(root.size, dtype=bool)
-    for j, (z, r) in enumerate(zip(root, radii)):
-        cancel[j], beyond = pole_indices(model.parameters, Box(z.real - r, z.real + r, z.imag - r, z.imag + r),
-                                         last=model.operator.resolution.n_max)
+    boxes = [Box(z.real - r, z.real + r, z.imag - r, z.imag + r) for z, r in zip(root, radii)]
+    for j, box in enumerate(boxes):
+        cancel[j], beyond = pole_indices(model.parameters, box, last=model.operator.resolution.n_max)
         clear[j] = all(count == 0 for _, count in beyond)
-    counted = step_counts(None, None, guess, root, both=lambda z, rows: model.log_and_dlog(z, cancel[rows, None]))
+    # off the imaginary axis, the tank factors without exp(q H) (beamgen.tank.model), whose
+    # steady turn would otherwise make the circles resample many times over (in water, ten)
+    cut = all(off_axis(box) for box in boxes)
+    counting = model if model.cut == cut else CoupledModel(model.parameters, cut=cut, operator=model.operator)
+    counted = step_counts(None, None, guess, root, both=lambda z, rows: counting.log_and_dlog(z, cancel[rows, None]))
     return np.where(clear, counted, 0)
 
 
