@@ -228,11 +228,13 @@ def bench_coupled() -> list[tuple[str, float]]:
     """Table 1 by the coupled model (`beamgen solve`'s search of the 24 lowest modes) and by the
     FEM, each certified, one after the other; then water's first beam mode by the coupled
     model (certified in its box) and by the FEM at 128 cells (inverse iteration alone), each
-    with its deviation from the FEM's extrapolation (docs/coupled_water_fem.csv)."""
+    with its deviation from the FEM's extrapolation (docs/coupled_water_fem.csv); then the
+    water sweep of both beam modes over 50 viscosities, in seconds."""
     import csv
 
     from beamgen.fem.eigen import inverse_iteration, solve_fem
     from beamgen.fem.model import assemble
+    from beamgen.grid import sweep
     from beamgen.roots import Box
     from beamgen.spectrum import solve
 
@@ -268,10 +270,18 @@ def bench_coupled() -> list[tuple[str, float]]:
     t_water = time.perf_counter() - start
     print(f"water beam mode 1: FEM 128 {t_fem_water:.1f} s, {errors(fem_mode.omega)}; coupled {t_water:.1f} s, "
           f"complete {beam.complete}, {errors(beam.modes[0].omega)}")
+
+    # `beamgen sweep --contour=150:3500:1:300 --set rho_fluid=1000 --vary viscosity=1e-3:1:50:log`
+    start = time.perf_counter()
+    rows = sweep(TankParameters(rho_fluid=1000.0), vary={"viscosity": np.geomspace(1e-3, 1.0, 50)},
+                 contour=Box(150.0, 3500.0, 1.0, 300.0))
+    t_sweep = time.perf_counter() - start
+    print(f"water sweep: {len(rows)} rows, {sum(r['status'] == 'ok' for r in rows)} certified and resolved")
     return [("coupled: FEM, 64 cells, 24 modes certified (time)", 1.0),
             ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem),
             ("coupled: water beam mode 1, FEM at 128 cells (time)", 1.0),
-            ("coupled: the same by the coupled model, certified", t_water / t_fem_water)]
+            ("coupled: the same by the coupled model, certified", t_water / t_fem_water),
+            ("coupled: 2 beam modes x 50 viscosities 1e-3..1 Pa s, certified, seconds", t_sweep)]
 
 
 def main() -> int:
@@ -280,7 +290,7 @@ def main() -> int:
     width = max(len(name) for name, _ in rows)
     print(f"{'benchmark':<{width}}  ratio")
     for name, ratio in rows:
-        print(f"{name:<{width}}  {ratio:10.1f}")
+        print(f"{name:<{width}}  {ratio:10.3g}")
     return 0
 
 

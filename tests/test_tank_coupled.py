@@ -18,7 +18,7 @@ from beamgen.derive import tank_green as g
 from beamgen.derive.corner import corner_exponent, corner_matrix
 from beamgen.generated_modules import load
 from beamgen.parameters import TankParameters
-from beamgen.roots import Box, batched_newton, winding_number
+from beamgen.roots import Box, Winding, batched_newton, winding_number
 from beamgen.tank import solver
 from beamgen.tank.basis import CORNER
 from beamgen.tank.locate import estimates
@@ -237,6 +237,25 @@ def test_solver_falls_back_on_quadrisection_when_the_estimates_are_wrong(monkeyp
     monkeypatch.setattr(solver, "estimates", lambda matrix, box, count: np.full(count, complex(1.0, 12.0)))
     solution = solver.solve(PAPER, BOX, COARSE)
     assert solution.certificate.complete and len(solution.modes) == 5
+
+
+def test_a_single_zero_starts_from_the_contour_moments_and_falls_back_on_beyn(monkeypatch):
+    """A box with one zero (the paper's first beam mode) is polished from the count's own
+    moments, without beamgen.tank.locate; when those moments point outside the box, the
+    search goes on to locate's estimates and still finds the mode."""
+    box = Box(150.0, 400.0, 1.0, 60.0)
+    calls = []
+
+    def counted(matrix, box, count):
+        calls.append(count)
+        return estimates(matrix, box, count)
+    monkeypatch.setattr(solver, "estimates", counted)
+    first = solver.solve(PAPER, box, COARSE)
+    assert first.certificate.complete and len(first.modes) == 1 and calls == []
+    monkeypatch.setattr(Winding, "zeros", lambda self: np.array([box.x1 + 1000.0 + 0j]))
+    second = solver.solve(PAPER, box, COARSE)
+    assert second.certificate.complete and calls == [1 + solver.EXTRA]
+    assert abs(second.modes[0].omega - first.modes[0].omega) < 1e-9 * abs(first.modes[0].omega)
 
 
 def test_lower_half_plane_holds_no_zero_even_at_a_coarse_quadrature():

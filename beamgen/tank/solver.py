@@ -25,6 +25,9 @@ from .operator import LAYER_RESOLVED, Operator, Resolution
 SINGULAR = 1e-9  # sigma_min/sigma_max of T below this: T is singular there, a mode
 POLISH = 4  # regions with up to this many zeros are polished from their moments (roots.find_roots)
 EXTRA = 4  # contour estimates taken beyond the count (_located)
+# up to this many zeros, Newton starts from the count's contour moments (_located): in water's
+# beam-mode box that saves the 65 evaluations of T of beamgen.tank.locate, 40% of the search
+MOMENTS = 2
 
 
 def pole_indices(parameters: TankParameters, box: Box, n_poles: int | None = None,
@@ -105,24 +108,33 @@ def _tank_factor(parameters: TankParameters, n: int, cut: bool) -> Characteristi
     return Characteristic(lambda w, p: both(w, p)[0], lambda w, p: both(w, p)[1], both)
 
 
-def _located(model: CoupledModel, member, box: Box) -> Search | None:
-    """The box's zeros from its count and the contour estimates of beamgen.tank.locate, each
-    polished by Newton on F. EXTRA more estimates than zeros are taken (a zero just outside
-    the box, or near its edge, spoils some; in the paper's case a square of side 31.3 1/s with a
-    zero 0.15 above its top got two estimates on one zero and none on the lowest mode), and
-    the distinct converged ones inside are kept; None unless they are as many as counted, so
-    that the caller falls back on quadrisection."""
-    winding = winding_number(member, box.vertices())
-    if winding.count == 0:
-        return Search([], 0, [], winding.evaluations)
-    guesses = estimates(lambda z: model.operator.matrix(z)[0], box, winding.count + EXTRA)
-    roots, converged = batched_newton(lambda z, rows: member.dlog_f(z), guesses, 1e-14, 1e-8, 40,
-                                      floor=box.size, inside=lambda z: box.contains(z, 0.05 * box.size))
+def _polished(member, box: Box, guesses, count: int) -> list[complex] | None:
+    """Newton on F from each guess; the distinct converged zeros inside the box, or None
+    unless they are ``count`` (roots.accepted)."""
+    roots, converged = batched_newton(lambda z, rows: member.dlog_f(z), np.asarray(guesses, dtype=complex), 1e-14,
+                                      1e-8, 40, floor=box.size, inside=lambda z: box.contains(z, 0.05 * box.size))
     distinct: list[complex] = []
     for root in (complex(r) for r, ok in zip(roots, converged) if ok):
         if box.contains(root) and all(abs(root - other) > 1e-8 * box.size for other in distinct):
             distinct.append(root)
-    kept = accepted(distinct, box, winding.count)
+    return accepted(distinct, box, count)
+
+
+def _located(model: CoupledModel, member, box: Box) -> Search | None:
+    """The box's zeros from its count, each polished by Newton on F from estimates: for up to
+    MOMENTS zeros, the count's own contour moments (roots.Winding.zeros, no evaluation more);
+    else, or when those do not converge to as many distinct zeros, beamgen.tank.locate's. EXTRA
+    more of those are taken than zeros (a zero just outside the box, or near its edge, spoils
+    some; in the paper's case a square of side 31.3 1/s with a zero 0.15 above its top got two
+    estimates on one zero and none on the lowest mode). None unless the zeros found are as
+    many as counted, so that the caller falls back on quadrisection."""
+    winding = winding_number(member, box.vertices())
+    if winding.count == 0:
+        return Search([], 0, [], winding.evaluations)
+    kept = _polished(member, box, winding.zeros(), winding.count) if winding.count <= MOMENTS else None
+    if kept is None:
+        guesses = estimates(lambda z: model.operator.matrix(z)[0], box, winding.count + EXTRA)
+        kept = _polished(member, box, guesses, winding.count)
     return None if kept is None else Search(kept, winding.count, [], winding.evaluations)
 
 
