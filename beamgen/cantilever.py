@@ -7,10 +7,12 @@ form cos(x) + 1/cosh(x) = 0 near (k - 1/2) pi; omega_k = (beta_k l)^2 sqrt(EI/(r
 from __future__ import annotations
 
 import math
+from functools import cache
 
 import mpmath
 
 
+@cache  # the coupled model's compliance asks for the first 30 at every operator it builds
 def eigenvalue(k: int, digits: int = 30) -> mpmath.mpf:
     """beta_k l of the k-th clamped-free mode (k >= 1)."""
     if k < 1:

@@ -28,6 +28,9 @@ EXTRA = 4  # contour estimates taken beyond the count (_located)
 # up to this many zeros, Newton starts from the count's contour moments (_located): in water's
 # beam-mode box that saves the 65 evaluations of T of beamgen.tank.locate, 40% of the search
 MOMENTS = 2
+# Newton steps from those: a good start converges in 3-5, and a poor one (the power sums of a
+# long box's sparse contour put water's first beam mode 44 1/s off) then costs 16 evaluations, not 80
+MOMENT_STEPS = 8
 
 
 def pole_indices(parameters: TankParameters, box: Box, n_poles: int | None = None,
@@ -108,11 +111,12 @@ def _tank_factor(parameters: TankParameters, n: int, cut: bool) -> Characteristi
     return Characteristic(lambda w, p: both(w, p)[0], lambda w, p: both(w, p)[1], both)
 
 
-def _polished(member, box: Box, guesses, count: int) -> list[complex] | None:
-    """Newton on F from each guess; the distinct converged zeros inside the box, or None
-    unless they are ``count`` (roots.accepted)."""
+def _polished(member, box: Box, guesses, count: int, iterations: int = 40) -> list[complex] | None:
+    """Newton on F from each guess, up to ``iterations`` steps; the distinct converged zeros
+    inside the box, or None unless they are ``count`` (roots.accepted)."""
     roots, converged = batched_newton(lambda z, rows: member.dlog_f(z), np.asarray(guesses, dtype=complex), 1e-14,
-                                      1e-8, 40, floor=box.size, inside=lambda z: box.contains(z, 0.05 * box.size))
+                                      1e-8, iterations, floor=box.size,
+                                      inside=lambda z: box.contains(z, 0.05 * box.size))
     distinct: list[complex] = []
     for root in (complex(r) for r, ok in zip(roots, converged) if ok):
         if box.contains(root) and all(abs(root - other) > 1e-8 * box.size for other in distinct):
@@ -131,7 +135,8 @@ def _located(model: CoupledModel, member, box: Box) -> Search | None:
     winding = winding_number(member, box.vertices())
     if winding.count == 0:
         return Search([], 0, [], winding.evaluations)
-    kept = _polished(member, box, winding.zeros(), winding.count) if winding.count <= MOMENTS else None
+    kept = (_polished(member, box, winding.zeros(), winding.count, MOMENT_STEPS) if winding.count <= MOMENTS
+            else None)
     if kept is None:
         guesses = estimates(lambda z: model.operator.matrix(z)[0], box, winding.count + EXTRA)
         kept = _polished(member, box, guesses, winding.count)
