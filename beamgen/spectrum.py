@@ -16,7 +16,7 @@ MODELS = {"tank": "the coupled tank model (no slip on both faces, every wavenumb
           "fem": "the finite-element reference (scikit-fem)",
           "strip": "Sader's hydrodynamic-function model of a beam in open fluid"}
 # The options each model accepts beside its parameters (solve's keyword arguments).
-OPTIONS = {"tank": ("contour", "basis", "quadrature", "n_max"), "paper": ("n_max", "contour"),
+OPTIONS = {"tank": ("contour", "basis", "quadrature", "n_max", "verify"), "paper": ("n_max", "contour"),
            "fem": ("resolution", "target", "beam_shape", "count"), "strip": ("extrapolate",)}
 
 
@@ -101,7 +101,10 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         tank: ``contour`` (a ``beamgen.roots.Box``: every mode in it, in place of the lowest
         ``modes``), ``basis`` (functions per force component, 2..32, default 12),
         ``quadrature`` (Gauss-Jacobi points, default 64), ``n_max`` (the series' last index,
-        default 200, raised to resolve the Stokes layer over the region searched);
+        default 200, raised to resolve the Stokes layer over the region searched), ``verify``
+        (bool: each mode's ``verified_residual``, sigma_min/sigma_max of T recomputed at 30
+        digits by beamgen.tank.precise; about 40 s a mode at the default resolution, more
+        with n_max);
         paper: ``n_max`` (int, the largest index searched), ``contour`` (as for tank);
         fem: ``resolution`` (cells across the tank, 4..512, default 64), ``target``
         (complex rad/s, default 0), ``beam_shape`` ("cut" or "slot"), ``count`` (bool,
@@ -203,9 +206,10 @@ def _integer(name: str, value, low: int, high: int, flag: str) -> None:
 
 
 def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | None = None,
-          quadrature: int | None = None, n_max: int | None = None) -> Spectrum:
+          quadrature: int | None = None, n_max: int | None = None, verify: bool = False) -> Spectrum:
+    from .tank import precise
     from .tank.accuracy import error_estimates
-    from .tank.operator import Resolution
+    from .tank.operator import Operator, Resolution
     from .tank.solver import corner, first_reach, lowest
     from .tank.solver import solve as solve_tank
 
@@ -234,6 +238,9 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
         where = f"in the square {boxes[0].x0:.4g} <= Re, Im <= {lowest_modes.reach:.4g} rad/s"
     moved = error_estimates(parameters, resolution, np.array([m.omega for m in found]))
     found = [replace(m, error_estimate=float(e)) for m, e in zip(found, moved)]
+    if verify:
+        operator = Operator(parameters, resolution)
+        found = [replace(m, verified_residual=precise.residual(operator, m.omega)) for m in found]
     certificate = _coupled_certificate(boxes, certificates, "rectangle" if contour is not None
                                        else "square holding |omega| <= its side")
     return Spectrum("tank", parameters, found, certificate,
@@ -262,8 +269,8 @@ def _coupled_certificate(boxes: list, certificates: list, shape: str) -> dict:
 
 
 def _coupled_summary(certificate: dict, certificates: list, where: str, modes: list, resolution) -> str:
-    """The certificate in words, then the largest error estimate and the modes whose Stokes
-    layer the quadrature does not resolve."""
+    """The certificate in words, then the largest error estimate, the largest verified
+    residual (where verified) and the modes whose Stokes layer the quadrature does not resolve."""
     from .tank.accuracy import finer
     from .tank.operator import LAYER_RESOLVED
 
@@ -283,6 +290,10 @@ def _coupled_summary(certificate: dict, certificates: list, where: str, modes: l
         summary += (f"\ndiscretisation: the modes move by at most {largest:.1e} (mode {worst + 1}) at "
                     f"{refined.size} functions, {refined.points} points and n <= {refined.n_max}"
                     + ("" if math.isfinite(largest) else " (inf: no mode near it there; refine)"))
+    verified = [m.verified_residual for m in modes if math.isfinite(m.verified_residual)]
+    if verified:
+        summary += (f"\nverified: sigma_min/sigma_max of T recomputed at 30 digits (no fast path) is at most "
+                    f"{max(verified):.1e} over {len(verified)} mode{'s' if len(verified) > 1 else ''}")
     thin = [i for i, m in enumerate(modes, start=1) if not m.layer_resolved]
     if thin:
         summary += (f"\nStokes layer under-resolved at modes {thin} (layer_resolution < {LAYER_RESOLVED:g}: expect "

@@ -283,6 +283,7 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--quadrature", "4"], "quadrature"),
     (["solve", "--set", "immersion=0"], "immersion"),
     (["solve", "--model", "fem", "--n-max", "4"], "n-max"),
+    (["solve", "--model", "paper", "--verify"], "verify"),
     (["solve", "--model", "strip", "--contour", "1:2:3:4"], "contour"),
     (["solve", "--model", "fem", "--resolution", "3"], "resolution"),
     (["solve", "--model", "fem", "--target", "abc"], "target"),

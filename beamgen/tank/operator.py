@@ -183,6 +183,19 @@ class Operator:
         """int phi_i psi_k over the wetted segment: (size, beam modes)."""
         return self._beam_shapes
 
+    def parts(self) -> dict:
+        """The omega-free parts T is assembled from, for beamgen.tank.precise: the blocks'
+        indices, steady blocks and surface images; the correlation's nodes r (|y - s|) and its
+        rows per side; the free-space shapes' integrals; the end rule's basis rows and the
+        distances y - tip, H - y of its nodes; the height of the tip; the moments of
+        exp(-beta y) and exp(-beta (H - y)); the beam's projected shapes, frequencies and
+        modal mass."""
+        return {"indices": self._indices, "steady": self._steady, "image": self._image, "r": self._r,
+                "correlation": self._correlation, "free": self._free, "end_basis": self._end_basis,
+                "from_tip": self._from_tip, "from_top": self._from_top, "tip": np.float64(self._tip),
+                "beta_moments": self._beta_moments, "beam_shapes": self._beam_shapes,
+                "beam_frequencies": self._beam.omega_k, "modal_mass": self._beam.modal_mass}
+
     def layer_resolution(self, omega: complex) -> float:
         """:func:`layer_resolution` at this operator's parameters and series."""
         return layer_resolution(self.parameters, self.resolution.n_max, omega)

@@ -57,10 +57,12 @@ def pole_indices(parameters: TankParameters, box: Box, n_poles: int | None = Non
 @dataclass(frozen=True)
 class CoupledMode(Mode):
     """A mode with the Stokes layer's resolution at it (Operator.layer_resolution) and, once
-    estimated, how far it moves at a finer resolution (beamgen.tank.accuracy)."""
+    estimated, how far it moves at a finer resolution (beamgen.tank.accuracy) and its residual
+    recomputed in high precision (beamgen.tank.precise)."""
 
     layer_resolution: float = math.inf
     error_estimate: float = math.nan  # beamgen.tank.accuracy; nan: not estimated
+    verified_residual: float = math.nan  # beamgen.tank.precise; nan: not verified
 
     @property
     def layer_resolved(self) -> bool:
@@ -68,8 +70,9 @@ class CoupledMode(Mode):
 
     def to_dict(self) -> dict:
         estimate = self.error_estimate if math.isfinite(self.error_estimate) else None
+        verified = self.verified_residual if math.isfinite(self.verified_residual) else None
         return {**super().to_dict(), "layer_resolution": self.layer_resolution,
-                "layer_resolved": self.layer_resolved, "error_estimate": estimate}
+                "layer_resolved": self.layer_resolved, "error_estimate": estimate, "verified_residual": verified}
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,39 @@
+"""The coupled model's T recomputed at 30 digits (beamgen.tank.precise): plain exponentials at
+every node and a 4 x 4 solve per index, against the double-precision fast path (mirror images
+by division, Taylor moments near the ends, batched algebra), and the verified residual of a
+mode, which must also be able to fail."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from beamgen import TankParameters
+from beamgen.roots import Box
+from beamgen.spectrum import solve
+from beamgen.tank import precise
+from beamgen.tank.operator import Operator, Resolution
+
+SMALL = Resolution(4, 32, 15)
+BEAM_BOX = Box(150.0, 400.0, 1.0, 60.0)  # the paper's first beam mode
+
+
+@pytest.mark.parametrize("omega", [237.5 + 27j, 3 + 20j])
+def test_precise_matrix_is_the_fast_paths(omega):
+    """At a beam mode's omega (q decays, the Taylor split in use) and on a fluid mode's side
+    (q nearly imaginary: the exponentials oscillate along the segment)."""
+    operator = Operator(TankParameters(), SMALL)
+    fast = operator.matrix(omega)[0]
+    slow = np.array(precise.matrix(operator, omega).tolist(), dtype=complex)
+    assert np.abs(slow - fast).max() <= 1e-12 * np.abs(fast).max()
+
+
+def test_verified_residual_is_rounding_at_a_mode_and_not_beside_it():
+    spectrum = solve(TankParameters(), model="tank", contour=BEAM_BOX, basis=SMALL.size,
+                     quadrature=SMALL.points, n_max=SMALL.n_max, verify=True)
+    mode = spectrum.modes[0]
+    assert mode.verified_residual < 1e-13
+    assert spectrum.to_dict()["modes"][0]["verified_residual"] == mode.verified_residual
+    assert "verified:" in spectrum.summary
+    operator = Operator(TankParameters(), SMALL)
+    assert precise.residual(operator, mode.omega * (1 + 1e-6)) > 1e-9
