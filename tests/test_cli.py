@@ -31,8 +31,8 @@ def test_coupled_json_contract(capsys):
     assert {"basis": 4, "quadrature": 16, "n_max": 10}.items() <= data["parameters"].items()
     for mode in data["modes"]:
         assert set(mode) == {"omega_re", "omega_im", "frequency_hz", "quality_factor", "n", "kind", "residual",
-                             "layer_resolution", "layer_resolved", "error_estimate"}
-        assert mode["n"] is None and mode["residual"] < 1e-9
+                             "layer_resolution", "layer_resolved", "error_estimate", "verified_residual"}
+        assert mode["n"] is None and mode["residual"] < 1e-9 and mode["verified_residual"] is None  # no --verify
     # the estimates: the move at a finer resolution; mode 2 is too coarse here to be paired with one
     assert [m["error_estimate"] is None for m in data["modes"]] == [False, True, False]
     assert all(0 < m["error_estimate"] < 1e-2 for m in data["modes"] if m["error_estimate"] is not None)
