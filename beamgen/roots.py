@@ -434,8 +434,9 @@ def step_radii(guess: NDArray[np.complex128], root: NDArray[np.complex128]) -> N
 
 
 def step_counts(log_f: Callable | None, dlog_f: Callable | None, guess: NDArray[np.complex128],
-                root: NDArray[np.complex128], both: Callable | None = None) -> NDArray[np.int64]:
+                root: NDArray[np.complex128], both: Callable | None = None, points: int = 16) -> NDArray[np.int64]:
     """The step certificate: zeros of f (``log_f(z, rows)``, ``dlog_f(z, rows)`` or ``both``
-    as in roots.circle_counts) in the disk of :func:`step_radii` around each root, so that a
-    count of 1 makes it the zero nearest the prediction."""
-    return circle_counts(log_f, dlog_f, root, step_radii(guess, root), points=16, both=both)
+    as in roots.circle_counts, starting from ``points`` samples a circle) in the disk of
+    :func:`step_radii` around each root, so that a count of 1 makes it the zero nearest the
+    prediction."""
+    return circle_counts(log_f, dlog_f, root, step_radii(guess, root), points=points, both=both)

@@ -26,6 +26,13 @@ from .operator import LAYER_RESOLVED, Resolution, layer_resolution
 from .solver import off_axis, pole_indices
 
 REACH = 1.25  # an automatic resolution covers this times the largest |omega| a track starts from
+# A step's disk is first sampled at this many points. The disk is centred on its root, so a lone
+# zero turns arg F by pi/4 a step, which the resolution test of roots.circle_counts passes
+# (the trapezoid of F'/F gives sin(pi/4), 0.08 from the turn, under its 0.3); a second zero or
+# a nearby pole fails it and the circle is sampled again at twice the points. Each evaluation
+# of T costs 10-60 ms, so the 16 that the other models start from would double the sweep's
+# certificates
+STEP_POINTS = 8
 
 
 def disk_counts(model: CoupledModel, guess: NDArray[np.complex128], root: NDArray[np.complex128]
@@ -44,7 +51,8 @@ def disk_counts(model: CoupledModel, guess: NDArray[np.complex128], root: NDArra
     # steady turn would otherwise make the circles resample many times over (in water, ten)
     cut = all(off_axis(box) for box in boxes)
     counting = model if model.cut == cut else CoupledModel(model.parameters, cut=cut, operator=model.operator)
-    counted = step_counts(None, None, guess, root, both=lambda z, rows: counting.log_and_dlog(z, cancel[rows, None]))
+    counted = step_counts(None, None, guess, root, both=lambda z, rows: counting.log_and_dlog(z, cancel[rows, None]),
+                          points=STEP_POINTS)
     return np.where(clear, counted, 0)
 
 
