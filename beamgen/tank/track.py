@@ -79,21 +79,27 @@ def track(parameters: TankParameters, name: str, values, roots: NDArray[np.compl
     where a step failed) and each one's status: "ok" when certified, "layer-unresolved" when
     certified where the series does not resolve the Stokes layer (Operator.layer_resolution).
     ``resolution`` None: the default, with n_max raised at each step to cover REACH times the
-    largest |omega| of ``roots`` (Resolution.covering), so that a sweep into water keeps its
-    layers resolved."""
+    mode's |omega| at the start (Resolution.covering), so that a sweep into water keeps its
+    layers resolved; each mode is then continued at its own n_max (in water the first beam
+    mode needs a quarter of the second's). A given ``resolution`` continues all together."""
     values = np.asarray(values, dtype=float)
     roots = np.asarray(roots, dtype=complex)
-    reach = REACH * float(np.abs(roots).max(initial=0.0))
+    groups = [roots] if resolution is not None else [roots[j:j + 1] for j in range(roots.size)]
+    omega, status = [], []
+    for group in groups:
+        reach = REACH * float(np.abs(group).max(initial=0.0))
 
-    def resolution_at(here: TankParameters) -> Resolution:
-        return resolution or Resolution().covering(here, reach)
+        def resolution_at(here: TankParameters, reach: float = reach) -> Resolution:
+            return resolution or Resolution().covering(here, reach)
 
-    omega, converged, counted = continue_roots(corrector(resolution_at), parameters, name, values, roots)
-    status = step_status(converged, counted).astype(object)
-    for i, value in enumerate(values):
-        here = replace(parameters, **{name: float(value)})
-        n_max = resolution_at(here).n_max
-        for j, w in enumerate(omega[i]):
-            if status[i, j] == "ok" and layer_resolution(here, n_max, w) < LAYER_RESOLVED:
-                status[i, j] = LAYER_UNRESOLVED
-    return omega, status.astype(str)
+        w, converged, counted = continue_roots(corrector(resolution_at), parameters, name, values, group)
+        marks = step_status(converged, counted).astype(object)
+        for i, value in enumerate(values):
+            here = replace(parameters, **{name: float(value)})
+            n_max = resolution_at(here).n_max
+            for j, root in enumerate(w[i]):
+                if marks[i, j] == "ok" and layer_resolution(here, n_max, root) < LAYER_RESOLVED:
+                    marks[i, j] = LAYER_UNRESOLVED
+        omega.append(w)
+        status.append(marks)
+    return np.concatenate(omega, axis=1), np.concatenate(status, axis=1).astype(str)
