@@ -270,6 +270,25 @@ def test_lower_half_plane_holds_no_zero_even_at_a_coarse_quadrature():
     assert winding_number(F, Box(150.0, 400.0, 1.0, 60.0).vertices()).count == 1
 
 
+def test_the_hermitian_part_of_T_is_positive_definite_below_the_real_axis():
+    """Passive by construction: where Im omega < 0, Re(c^H T c) > 0 for every c, so T is not
+    singular there. The beam's j omega G_b = sum psi psi^T s/(m l (omega_k^2 + s^2)),
+    s = j omega, has a real part >= 0 where Re s > 0; the fluid's Galerkin block (test functions
+    equal to the trial ones) is the power put into a viscous fluid. Sampled on the passivity
+    box; and it can fail: at the first beam mode T is singular, so (T + T^H)/2 is not definite."""
+    operator = Operator(PAPER, Resolution(6, 32, 51))
+
+    def margin(omega: complex) -> float:
+        T = operator.matrix(omega)[0]
+        return float(np.linalg.eigvalsh((T + T.conj().T) / 2).min() / np.abs(T).max())
+
+    depths = (-0.01, -1.0, -10.0, -100.0, -1e3, -1.2e4)
+    grid = [complex(x, y) for x in np.linspace(-12000.0, 12000.0, 13) for y in depths]
+    assert min(margin(w) for w in grid) > 1e-4
+    root = solve(PAPER, Box(150.0, 400.0, 1.0, 60.0), operator.resolution, operator=operator).modes[0].omega
+    assert margin(root) < -1e-3
+
+
 def test_cancelled_indices_grow_past_the_first_guess_until_two_hold_no_tank_mode():
     """Up to 21 1/s, nu beta_n^2 <= 21 only for n <= 2, but index 3's lowest tank mode lies at
     20.27 1/s: pole_indices takes index 3 in, and leaves a given n_poles as it is."""
