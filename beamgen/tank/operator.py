@@ -265,7 +265,8 @@ class Operator:
         for side in SIDES:
             c = getattr(m, f"direct_{block}_{side}_stokes")(omega, n, *args)
             rows += [c, getattr(m, f"direct_{block}_{side}_stokes_domega")(omega, n, *args), -c * dq]
-        # per side: sum_n c_n exp(-q_n r), its omega-derivative less the r-weighted part, and that
+        # three rows per side against the correlation and its r-weighted twin: c_n (the value),
+        # dc_n/domega, and -c_n dq_n/domega (for the twin: d exp(-q r)/dq = -r exp(-q r))
         stokes = _real_product(np.stack(rows) @ G, self._separation.matrix(split))
         size = self.resolution.size
         cells = size * size
