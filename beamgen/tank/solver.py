@@ -29,7 +29,7 @@ EXTRA = 4  # contour estimates taken beyond the count (_located)
 # beam-mode box that saves the 65 evaluations of T of beamgen.tank.locate, 40% of the search
 MOMENTS = 2
 # Newton steps from those: a good start converges in 3-5, and a poor one (the power sums of a
-# long box's sparse contour put water's first beam mode 44 1/s off) then costs 16 evaluations, not 80
+# long box's sparse contour put water's first beam mode 47 rad/s off) then costs 16 evaluations, not 80
 MOMENT_STEPS = 8
 
 
