@@ -225,21 +225,21 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
     if n_max is None:  # automatic: the series resolves the Stokes layer over the region searched
         resolution = resolution.covering(parameters, contour.reach if contour is not None
                                          else corner(first_reach(parameters, modes)))
+    operator = Operator(parameters, resolution)  # T, built once for the search and the verification
     if contour is not None:
-        solution = solve_tank(parameters, contour, resolution)
+        solution = solve_tank(parameters, contour, resolution, operator=operator)
         if solution.certificate.counted == 0:
             raise ParameterError(f"contour {contour.x0:g}:{contour.x1:g}:{contour.y0:g}:{contour.y1:g}: the argument "
                                  f"principle counts no modes there; widen it")
         found, boxes, certificates = solution.modes, [contour], [solution.certificate]
         where = "in the contour"
     else:
-        lowest_modes = lowest(parameters, modes, resolution)
+        lowest_modes = lowest(parameters, modes, resolution, operator=operator)
         found, boxes, certificates = lowest_modes.modes, lowest_modes.boxes, lowest_modes.certificates
         where = f"in the square {boxes[0].x0:.4g} <= Re, Im <= {lowest_modes.reach:.4g} rad/s"
     moved = error_estimates(parameters, resolution, np.array([m.omega for m in found]))
     found = [replace(m, error_estimate=float(e)) for m, e in zip(found, moved)]
     if verify:
-        operator = Operator(parameters, resolution)
         found = [replace(m, verified_residual=precise.residual(operator, m.omega)) for m in found]
     certificate = _coupled_certificate(boxes, certificates, "rectangle" if contour is not None
                                        else "square holding |omega| <= its side")
