@@ -1,9 +1,9 @@
 """The `beamgen` command line (contract in the project's design notes).
 
-    beamgen solve [--model NAME] [--config FILE.toml] [--set NAME=VALUE]... [--modes K] [--json]
+    beamgen solve [--model NAME] [--config FILE.toml] [--set NAME=VALUE]... [--modes K] [--hydro 2d|3d|thick] [--json]
     beamgen sweep [--model tank|paper|strip] [--contour R0:R1:I0:I1] --vary NAME=START:STOP:COUNT[:log]...
                   [--out FILE.csv] [--plot FILE.png]
-    beamgen identify --resonance MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]... [--set NAME=VALUE]... [--json]
+    beamgen identify --resonance MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]... [--set NAME=VALUE]... [--hydro H] [--json]
     beamgen reproduce [--model tank|paper] [--out FOLDER] [--resolution N] [--points N]
     beamgen regenerate
 
@@ -25,6 +25,10 @@ from pathlib import Path
 
 from .parameters import UNITS, BeamInFluid, ParameterError, TankParameters, parameter_class
 from .spectrum import MODELS, Spectrum, solve
+from .strip import hydrodynamic
+
+HYDRO_HELP = ("strip: the hydrodynamic function, 2d (Sader's thin blade, default), 3d (Van Eysden & Sader's "
+              "plate table) or thick (Brumley, Willcox & Sader's table at thickness/width)")
 
 
 class UsageError(Exception):
@@ -69,6 +73,7 @@ def build_parser() -> argparse.ArgumentParser:
                             "--json")
     solve.add_argument("--extrapolate", action="store_true",
                        help="strip: accept modes whose Reynolds number lies outside Sader's fit (1e-6..1e4)")
+    solve.add_argument("--hydro", default="2d", help=HYDRO_HELP)
     solve.add_argument("--json", action="store_true", help="one JSON object on stdout")
     solve.add_argument("--paper-table", action="store_true", help="print the paper's Table 1 beside the modes")
     sweep = commands.add_parser("sweep", help="modes tracked over a grid of parameters")
@@ -81,6 +86,7 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--contour", metavar="RE_MIN:RE_MAX:IM_MIN:IM_MAX",
                        help="tank: track every mode in this rectangle (rad/s) at the first point, in place of "
                             "the lowest --modes")
+    sweep.add_argument("--hydro", default="2d", help=HYDRO_HELP)
     sweep.add_argument("--out", type=Path, help="table, one row per point and mode (.csv, or .parquet with pyarrow)")
     sweep.add_argument("--plot", type=Path, help="PNG of the tracked modes' frequency and Q (or decay rate) "
                                                  "against the last --vary (needs matplotlib)")
@@ -93,6 +99,7 @@ def build_parser() -> argparse.ArgumentParser:
                           help="a measured resonance; default sigmas 1e-4 f and 1e-2 Q")
     identify.add_argument("--config", type=Path, help="TOML file of the beam's parameters")
     identify.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a beam parameter")
+    identify.add_argument("--hydro", default="2d", help=HYDRO_HELP)
     identify.add_argument("--json", action="store_true", help="one JSON object on stdout")
     reproduce = commands.add_parser("reproduce", help="every comparison with the paper into one folder")
     reproduce.add_argument("--out", type=Path, default=Path("paper_comparison"),
@@ -150,6 +157,7 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError("--shapes POINTS (2..10000) goes with --json and --model tank, paper or strip")
     if args.extrapolate and args.model != "strip":
         raise UsageError("--extrapolate applies to --model strip only")
+    hydrodynamic.check_hydro(args.model, args.hydro)
     if args.contour is not None and args.model not in ("tank", "paper"):
         raise UsageError("--contour applies to --model tank or paper only")
     if args.model != "fem" and ((args.resolution, args.target, args.beam_shape) != (None, None, None)
@@ -166,7 +174,7 @@ def run_solve(args: argparse.Namespace) -> int:
                "paper": {"n_max": args.n_max, "contour": contour},
                "fem": {"resolution": args.resolution, "target": parse_target(args.target),
                        "beam_shape": args.beam_shape, "count": not args.no_count},
-               "strip": {"extrapolate": args.extrapolate}}[args.model]
+               "strip": {"extrapolate": args.extrapolate, "hydro": args.hydro}}[args.model]
     try:
         spectrum = solve(parameters, model=args.model, modes=args.modes, **options)
     except ImportError as exc:
@@ -248,6 +256,7 @@ def run_sweep(args: argparse.Namespace) -> int:
         raise UsageError(f"sweep supports --model tank, paper or strip, got {args.model!r}")
     if args.contour is not None and args.model != "tank":
         raise UsageError("sweep --contour applies to --model tank only")
+    hydrodynamic.check_hydro(args.model, args.hydro)
     contour = None if args.contour is None else parse_contour(args.contour)
     if not args.vary:
         raise UsageError("sweep needs at least one --vary NAME=START:STOP:COUNT[:log]")
@@ -278,7 +287,7 @@ def run_sweep(args: argparse.Namespace) -> int:
 
     total = math.prod(len(r.values) for r in ranges)
     with tqdm(total=total, unit="point", disable=args.quiet or not sys.stderr.isatty()) as bar:
-        rows = run(args.model, base, ranges, args.modes, args.scheduler, args.workers, bar.update, contour)
+        rows = run(args.model, base, ranges, args.modes, args.scheduler, args.workers, bar.update, contour, args.hydro)
     if args.out:
         write_table(rows, args.out)
     if args.plot:
@@ -315,10 +324,12 @@ def run_reproduce(args: argparse.Namespace) -> int:
 def run_identify(args: argparse.Namespace) -> int:
     from .strip.identify import Resonance, identify
 
+    hydrodynamic.check_hydro("strip", args.hydro)
     beam = load_parameters(args.config, args.set, parameter_class("strip"))
-    result = identify(beam, [Resonance.parse(text) for text in args.resonance])
+    result = identify(beam, [Resonance.parse(text) for text in args.resonance], args.hydro)
     if args.json:
-        print(json.dumps({"model": "strip", "parameters": beam.to_dict(), "rho_fluid": result.rho_fluid.to_dict(),
+        print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),
+                          "rho_fluid": result.rho_fluid.to_dict(),
                           "viscosity": result.viscosity.to_dict(), "chi2": result.chi2,
                           "resonances": result.resonances, "modes_outside_fit_range": list(result.outside_fit)},
                          indent=2))

@@ -68,7 +68,7 @@ def outer_points(ranges: list[Vary]) -> Iterator[dict[str, float]]:
         yield {r.name: float(v) for r, v in zip(ranges[:-1], combination)}
 
 
-def _tank_track(parameters, inner: Vary, modes: int, contour=None) -> tuple[np.ndarray, np.ndarray]:
+def _tank_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d") -> tuple[np.ndarray, np.ndarray]:
     from .tank.solver import lowest, solve
     from .tank.track import track
 
@@ -81,7 +81,7 @@ def _tank_track(parameters, inner: Vary, modes: int, contour=None) -> tuple[np.n
     return track(parameters, inner.name, inner.values, np.array([m.omega for m in start]))
 
 
-def _paper_track(parameters, inner: Vary, modes: int, contour=None) -> tuple[np.ndarray, np.ndarray]:
+def _paper_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d") -> tuple[np.ndarray, np.ndarray]:
     from .paper.continuation import track
     from .paper.solver import solve
 
@@ -90,10 +90,10 @@ def _paper_track(parameters, inner: Vary, modes: int, contour=None) -> tuple[np.
     return result.omega, result.status
 
 
-def _strip_track(parameters, inner: Vary, modes: int, contour=None) -> tuple[np.ndarray, np.ndarray]:
+def _strip_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d") -> tuple[np.ndarray, np.ndarray]:
     from .strip.model import track
 
-    result = track(parameters, inner.name, inner.values, list(range(1, modes + 1)))
+    result = track(parameters, inner.name, inner.values, list(range(1, modes + 1)), hydro=hydro)
     return result.omega, result.status
 
 
@@ -101,12 +101,12 @@ TRACKS: dict[str, Callable] = {"tank": _tank_track, "paper": _paper_track, "stri
 
 
 def sweep_point(model: str, base: BeamInFluid, point: dict[str, float], inner: Vary, modes: int,
-                contour=None) -> list[dict]:
+                contour=None, hydro: str = "2d") -> list[dict]:
     """The rows of one outer point: its modes continued along the inner range; a failure
     (a bad parameter value, no convergence) becomes that point's status, not an exception."""
     try:
         parameters = replace(base, **point, **{inner.name: inner.values[0]})
-        omegas, status = TRACKS[model](parameters, inner, modes, contour)
+        omegas, status = TRACKS[model](parameters, inner, modes, contour, hydro)
         return mode_rows(point, inner.name, inner.values, omegas, status)
     except (ParameterError, ArithmeticError, RuntimeError, np.linalg.LinAlgError) as exc:
         empty = np.full((len(inner.values), modes), np.nan, dtype=complex)
@@ -115,7 +115,8 @@ def sweep_point(model: str, base: BeamInFluid, point: dict[str, float], inner: V
 
 
 def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler: str | None = None,
-        workers: int | None = None, progress: Callable[[int], None] | None = None, contour=None) -> list[dict]:
+        workers: int | None = None, progress: Callable[[int], None] | None = None, contour=None,
+        hydro: str = "2d") -> list[dict]:
     """Every row of the grid, in grid order. ``scheduler``: None (in this process), "local"
     (a new Dask LocalCluster of ``workers`` processes) or the address of a running Dask
     scheduler ("tcp://host:port"). One task per outer point; the rows are the same either way."""
@@ -125,7 +126,7 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
     if scheduler is None:
         rows: list[dict] = []
         for point in points:
-            rows += sweep_point(model, base, point, inner, modes, contour)
+            rows += sweep_point(model, base, point, inner, modes, contour, hydro)
             tick(len(inner.values))
         return rows
     try:
@@ -137,7 +138,7 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
         with Client(cluster or scheduler, timeout="20s") as client:
             futures = client.map(sweep_point, [model] * len(points), [base] * len(points), points,
                                  [inner] * len(points), [modes] * len(points), [contour] * len(points),
-                                 pure=False)
+                                 [hydro] * len(points), pure=False)
             for _ in as_completed(futures):
                 tick(len(inner.values))
             return [row for part in client.gather(futures) for row in part]
@@ -149,7 +150,8 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
 
 
 def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: Mapping[str, ArrayLike],
-          modes: int = 3, scheduler: str | None = None, workers: int | None = None, contour=None) -> list[dict]:
+          modes: int = 3, scheduler: str | None = None, workers: int | None = None, contour=None,
+          hydro: str = "2d") -> list[dict]:
     """The lowest ``modes`` modes (or those in ``contour``) tracked over a grid of parameters.
 
     Parameters
@@ -170,6 +172,8 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
     contour : beamgen.roots.Box, optional
         tank only: track every mode in this rectangle at the first point (a beam mode, say)
         in place of the lowest ``modes``; ``modes`` then only shapes a failed point's rows.
+    hydro : {"2d", "3d", "thick"}
+        strip only: the hydrodynamic function (beamgen.strip.hydrodynamic.HYDRO).
 
     Returns
     -------
@@ -195,5 +199,8 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
         raise ParameterError("sweep: vary at least one parameter")
     if contour is not None and model != "tank":
         raise ParameterError("sweep: contour applies to model tank only")
+    from .strip.hydrodynamic import check_hydro
+
+    check_hydro(model, hydro)
     check_corners(base, ranges)
-    return run(model, base, ranges, modes, scheduler, workers, contour=contour)
+    return run(model, base, ranges, modes, scheduler, workers, contour=contour, hydro=hydro)

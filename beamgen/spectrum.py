@@ -17,7 +17,7 @@ MODELS = {"tank": "the coupled tank model (no slip on both faces, every wavenumb
           "strip": "Sader's hydrodynamic-function model of a beam in open fluid"}
 # The options each model accepts beside its parameters (solve's keyword arguments).
 OPTIONS = {"tank": ("contour", "basis", "quadrature", "n_max", "verify"), "paper": ("n_max", "contour"),
-           "fem": ("resolution", "target", "beam_shape", "count"), "strip": ("extrapolate",)}
+           "fem": ("resolution", "target", "beam_shape", "count"), "strip": ("extrapolate", "hydro")}
 
 
 @dataclass(frozen=True)
@@ -108,7 +108,10 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         paper: ``n_max`` (int, the largest index searched), ``contour`` (as for tank);
         fem: ``resolution`` (cells across the tank, 4..512, default 64), ``target``
         (complex rad/s, default 0), ``beam_shape`` ("cut" or "slot"), ``count`` (bool,
-        default True); strip: ``extrapolate`` (bool: accept Reynolds numbers outside Sader's fit).
+        default True); strip: ``extrapolate`` (bool: accept Reynolds numbers outside Sader's fit),
+        ``hydro`` (the hydrodynamic function: "2d", Sader's thin blade, the default; "3d", Van
+        Eysden & Sader's plate table at each mode's kappa; "thick", Brumley, Willcox & Sader's
+        table at thickness/width; beamgen.strip.hydrodynamic.HYDRO).
 
     Returns
     -------
@@ -328,10 +331,10 @@ def _fem(parameters: TankParameters, modes: int, resolution: int | None = None, 
                     {"resolution": resolution, "beam_shape": shape}, result)
 
 
-def _strip(parameters: StripParameters, modes: int, extrapolate: bool = False) -> Spectrum:
+def _strip(parameters: StripParameters, modes: int, extrapolate: bool = False, hydro: str = "2d") -> Spectrum:
     from .strip.model import ORDER_SHELL, solve_strip
 
-    found = solve_strip(parameters, modes, extrapolate=extrapolate)
+    found = solve_strip(parameters, modes, extrapolate=extrapolate, hydro=hydro)
     certified = [m for m in found if m.order_certified]
     certificate = {
         "method": "fixed point Gamma = Gamma(Re omega), continued from the in-vacuo modes with adaptive steps; "
@@ -346,11 +349,12 @@ def _strip(parameters: StripParameters, modes: int, extrapolate: bool = False) -
         "orders_certified": [m.order for m in certified],
     }
     outside = [m.order for m in found if not m.in_fit_range]
-    summary = (f"strip: argument principle counted {found[-1].counted} zeros up to mode {found[-1].order} of its "
-               f"frozen problem; {len(certified)} of {len(found)} modes proven to be modes 1..{len(found)} in order"
+    summary = (f"strip, Gamma {hydro}: argument principle counted {found[-1].counted} zeros up to mode "
+               f"{found[-1].order} of its frozen problem; {len(certified)} of {len(found)} modes proven to be "
+               f"modes 1..{len(found)} in order"
                + (f"; modes {outside} lie outside Re in [1e-6, 1e4], Gamma extrapolated (--extrapolate)" if outside
                   else ""))
-    return Spectrum("strip", parameters, found, certificate, summary, native=found)
+    return Spectrum("strip", parameters, found, certificate, summary, {"hydro": hydro}, native=found)
 
 
 __all__ = ["MODELS", "OPTIONS", "Spectrum", "solve"]

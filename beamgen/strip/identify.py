@@ -4,10 +4,11 @@ Each resonance is (mode k, frequency f in Hz, quality factor Q) with standard de
 the beam's geometry, material and immersion are known. The unknowns are p = (log rho,
 log eta), so both stay positive. They minimise the weighted misfit
 sum_k ((f_k(p) - f_k)/sigma_f)^2 + ((Q_k(p) - Q_k)/sigma_Q)^2, with f_k and Q_k from the strip
-model's modes (beamgen.strip): a coarse grid over water-to-glycerol fluids for the start,
-then scipy.optimize.least_squares. The covariance is (J^T W J)^-1 at the optimum (linear
-propagation of the input deviations); the intervals are p +- 1.96 sigma mapped back through
-exp, so they are about 95% ones where the model is close to linear over them.
+model's modes (beamgen.strip): a coarse grid over water-to-glycerol fluids for the start (by
+the 2-D function whatever the model's), then scipy.optimize.least_squares. The covariance
+is (J^T W J)^-1 at the optimum (linear propagation of the input deviations); the intervals
+are p +- 1.96 sigma mapped back through exp, so they are about 95% ones where the model is
+close to linear over them.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ import numpy as np
 
 from ..parameters import ParameterError
 from .hydrodynamic import REYNOLDS_RANGE, reynolds
-from .model import StripModel, StripParameters, from_vacuum, settle
+from .model import StripModel, StripParameters, settle, starts
 
 # Default standard deviations when a resonance gives none: relative, of f and of Q.
 DEFAULT_SIGMA_F = 1e-4
@@ -97,18 +98,18 @@ class Identification:
 class _Forward:
     """f_k and Q_k for trial (log rho, log eta), each mode continued from the last solution."""
 
-    def __init__(self, beam: StripParameters, orders: list[int]) -> None:
-        self.beam, self.orders = beam, orders
+    def __init__(self, beam: StripParameters, orders: list[int], hydro: str = "2d") -> None:
+        self.beam, self.orders, self.hydro = beam, orders, hydro
         self.last: dict[int, complex] = {}
 
     def __call__(self, p: np.ndarray) -> np.ndarray:
         trial = replace(self.beam, rho_fluid=float(math.exp(p[0])), viscosity=float(math.exp(p[1])))
-        model = StripModel(trial)
+        model = StripModel(trial, self.hydro)
         known = [k for k in self.orders if k in self.last]
         roots, _, settled = settle(model, [self.last[k] for k in known])
         self.last = {k: complex(root) for k, root, ok in zip(known, roots, settled) if ok}
         again = [k for k in self.orders if k not in self.last]
-        for k, start in zip(again, from_vacuum(model, again) if again else []):
+        for k, start in zip(again, starts(model, again) if again else []):
             if start is None:
                 raise ArithmeticError(f"continuation of mode {k} from vacuum stalled")
             self.last[k] = start[0]
@@ -116,7 +117,7 @@ class _Forward:
                          for value in (self.last[k].real / (2 * math.pi), self.last[k].real / (2 * self.last[k].imag))])
 
 
-def identify(beam: StripParameters, resonances: list[Resonance]) -> Identification:
+def identify(beam: StripParameters, resonances: list[Resonance], hydro: str = "2d") -> Identification:
     """The fluid's density and viscosity from measured resonances of a partly immersed beam.
 
     Weighted least squares in (log rho_fluid, log viscosity) of the strip model's f and Q
@@ -129,6 +130,8 @@ def identify(beam: StripParameters, resonances: list[Resonance]) -> Identificati
         The beam and its immersion; its rho_fluid and viscosity are ignored.
     resonances : list of Resonance
         Mode order, f (Hz), Q and their standard deviations; two or more numbers in all.
+    hydro : {"2d", "3d", "thick"}
+        The hydrodynamic function of the forward model (beamgen.strip.hydrodynamic.HYDRO).
 
     Returns
     -------
@@ -154,13 +157,23 @@ def identify(beam: StripParameters, resonances: list[Resonance]) -> Identificati
     sigma = np.array([v for r in resonances for v in (r.sigma_f, r.sigma_q)])
     index = {k: i for i, k in enumerate(orders)}
     rows = np.array([2 * index[r.k] + j for r in resonances for j in (0, 1)])
-    forward = _Forward(beam, orders)
+    forward = _Forward(beam, orders, hydro)
 
     def residual(p: np.ndarray) -> np.ndarray:
         return (forward(p)[rows] - data) / sigma
 
-    starts = [np.log([rho, eta]) for rho in START_RHO for eta in START_ETA]
-    best = min(starts, key=lambda p: float(np.sum(residual(p) ** 2)))
+    # the start: the best fluid of the grid by the 2-D function, which is cheap to continue from
+    # vacuum over the whole grid and within a few percent of the tabulated ones
+    start = forward if hydro == "2d" else _Forward(beam, orders)
+
+    def misfit(p: np.ndarray) -> float:
+        try:
+            return float(np.sum(((start(p)[rows] - data) / sigma) ** 2))
+        except ArithmeticError:  # the continuation from vacuum stalled at an extreme fluid
+            start.last.clear()
+            return math.inf
+
+    best = min((np.log([rho, eta]) for rho in START_RHO for eta in START_ETA), key=misfit)
     forward.last.clear()
     fit = least_squares(residual, best, x_scale=1.0, diff_step=1e-6, xtol=1e-12, ftol=1e-12, gtol=1e-12)
     J = fit.jac

@@ -15,6 +15,7 @@ resonance of the frequency response (checked against :func:`frequency_response`)
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -36,7 +37,10 @@ from ..roots import (
     verified_residual,
     winding_number,
 )
-from .hydrodynamic import REYNOLDS_RANGE, hydrodynamic_function, reynolds
+from .hydrodynamic import HYDRO, REYNOLDS_RANGE, gamma_thick, gamma_three_d, hydrodynamic_function, reynolds
+from .tables import ASPECT_MAX, TableRangeError
+
+KAPPA_ITERATIONS = 60  # StripModel._three_d: its contraction gains 1e-13 in about 25
 
 
 class FitRangeError(ParameterError):
@@ -53,6 +57,7 @@ class StripMode(Mode):
     reynolds: float = 0.0
     counted: int = 0  # zeros of the frozen problem up to (1 + ORDER_SHELL) |omega| (order: k)
     below: int = 0  # and below (1 - ORDER_SHELL) |omega| (order: k - 1)
+    kappa: float = math.nan  # the 3-D Gamma's kappa (StripModel.kappa); nan for the 2-D functions
 
     @property
     def order_certified(self) -> bool:
@@ -65,14 +70,22 @@ class StripMode(Mode):
     def to_dict(self) -> dict:
         return {**super().to_dict(), "order": self.order, "reynolds": self.reynolds, "gamma_re": self.gamma.real,
                 "gamma_im": self.gamma.imag, "reynolds_in_fit_range": self.in_fit_range,
-                "order_below": self.below, "order_within": self.counted}
+                "order_below": self.below, "order_within": self.counted,
+                "kappa": self.kappa if math.isfinite(self.kappa) else None}
 
 
 class StripModel:
-    """The generated strip matrix bound to one set of parameters."""
+    """The generated strip matrix bound to one set of parameters and one hydrodynamic function
+    (beamgen.strip.hydrodynamic.HYDRO: "2d", "3d" or "thick")."""
 
-    def __init__(self, parameters: StripParameters) -> None:
-        self.parameters = parameters
+    def __init__(self, parameters: StripParameters, hydro: str = "2d") -> None:
+        if hydro not in HYDRO:
+            raise ParameterError(f"unknown hydrodynamic function {hydro!r}; available: {', '.join(HYDRO)}")
+        if hydro == "thick" and parameters.thickness > ASPECT_MAX * parameters.width:
+            raise ParameterError(f"hydro thick: thickness/width = {parameters.thickness / parameters.width:.3g} "
+                                 f"exceeds {ASPECT_MAX:g}, the table's largest interpolated aspect")
+        self.parameters, self.hydro = parameters, hydro
+        self.viscosity: float | NDArray[np.float64] = parameters.viscosity  # one per point in a _Batch
         self._module = load("strip")
 
     def _arguments(self, hydro: ArrayLike) -> tuple:
@@ -82,13 +95,43 @@ class StripModel:
         return (p.E, p.rho_beam, p.width, p.thickness, p.length, p.rho_fluid, p.immersion,
                 hydro.real[()], hydro.imag[()])
 
-    def gamma(self, omega_real: ArrayLike) -> NDArray[np.complex128]:
-        """Gamma at real angular frequencies; 0 when nothing is wetted or there is no fluid."""
+    def gamma(self, omega: ArrayLike, scale: ArrayLike = 1.0) -> NDArray[np.complex128]:
+        """Gamma at each omega, evaluated at |Re omega| (0 when nothing is wetted or there is no
+        fluid). ``scale``: the load's scale c (continuation from vacuum, :func:`from_vacuum`), which
+        the 3-D function's wavenumber depends on (:meth:`_three_d`)."""
         p = self.parameters
-        w = np.abs(np.asarray(omega_real, dtype=float))
+        omega = np.asarray(omega, dtype=complex)
+        w = np.abs(omega.real)
         if not p.loaded:
             return np.zeros(w.shape, dtype=complex)
-        return hydrodynamic_function(w, p.rho_fluid, p.viscosity, p.width)
+        if self.hydro == "3d":
+            return self._three_d(omega, scale)
+        if self.hydro == "thick":
+            return gamma_thick(w, p.rho_fluid, self.viscosity, p.width, p.thickness / p.width)
+        return hydrodynamic_function(w, p.rho_fluid, self.viscosity, p.width)
+
+    def _three_d(self, omega: NDArray[np.complex128], scale: ArrayLike) -> NDArray[np.complex128]:
+        """The 3-D Gamma at kappa = k b, k the wetted segment's flexural wavenumber:
+        k^4 = m (1 + c T Gamma) omega^2/EI (m = rho_beam b h, EI = E b h^3/12), so kappa is
+        b (12 rho_beam/(E h^2))^(1/4) |omega|^(1/2) |1 + c T Gamma|^(1/4). Fully immersed, a root
+        of the frozen problem has omega^2 (1 + T Gamma) = omega_vac,n^2, so kappa is Van Eysden &
+        Sader's C_n b/length there exactly. Gamma depends on kappa and kappa on Gamma: iterated
+        from the dry beam's kappa (a contraction: d log kappa/d log Gamma <= 1/4)."""
+        p = self.parameters
+        w = np.abs(omega.real)
+        gamma = gamma_three_d(w, p.rho_fluid, self.viscosity, p.width, self.kappa(omega, 0j))
+        for _ in range(KAPPA_ITERATIONS):
+            new = gamma_three_d(w, p.rho_fluid, self.viscosity, p.width, self.kappa(omega, gamma, scale))
+            if np.all(~np.isfinite(new) | (np.abs(new - gamma) <= 1e-13 * np.abs(new))):
+                return new
+            gamma = new
+        raise ArithmeticError("the 3-D Gamma's wavenumber iteration did not settle")
+
+    def kappa(self, omega: ArrayLike, gamma: ArrayLike, scale: ArrayLike = 1.0) -> NDArray[np.float64]:
+        """kappa = k b of the wetted segment at omega loaded by scale * gamma (:meth:`_three_d`)."""
+        p = self.parameters
+        dry = p.width * (12 * p.rho_beam / (p.E * p.thickness**2)) ** 0.25 * np.sqrt(np.abs(omega))
+        return dry * np.abs(1 + p.added_mass_ratio * np.asarray(scale, dtype=float) * gamma) ** 0.25
 
     def matrix(self, omega: ArrayLike, hydro: complex) -> NDArray[np.complex128]:
         return self._module.matrix(omega, *self._arguments(hydro))
@@ -153,7 +196,7 @@ def settle(model: StripModel, omega: ArrayLike, scale: ArrayLike = 1.0, iteratio
         rows = np.flatnonzero(active)
         if rows.size == 0:
             break
-        hydro = scale[rows] * model.gamma(omega[rows].real)
+        hydro = scale[rows] * model.gamma(omega[rows], scale[rows])
         new, converged = _frozen_roots(model, omega[rows], hydro)
         done = converged & (np.abs(new - omega[rows]) <= 1e-13 * np.abs(new))
         roots[rows[done]], hydros[rows[done]], settled[rows[done]] = new[done], hydro[done], True
@@ -208,7 +251,7 @@ class StripTrack:
 
 
 def track(parameters: StripParameters, name: str, values: ArrayLike, orders: list[int],
-          starts: ArrayLike | None = None) -> StripTrack:
+          starts: ArrayLike | None = None, hydro: str = "2d") -> StripTrack:
     """Modes ``orders`` (columns) continued along ``name`` = each of ``values`` (rows), all
     advanced together from a linear predictor in the parameter (in its logarithm where the
     values are positive); ``starts``: the modes at values[0], if known (else :func:`modes`).
@@ -217,7 +260,8 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
     problem frozen at the root's Gamma, and that problem's order certificate
     (:func:`order_counts`) proves the root to be of the tracked order, so a mode never
     takes a neighbour's place. A mode that fails is NaN on that row (its status says why)
-    and goes on from its last root."""
+    and goes on from its last root. ``hydro``: the hydrodynamic function (HYDRO); a step whose
+    Gamma leaves its table fails (NaN) like one that does not converge."""
     values = np.asarray(values, dtype=float)
     x = np.log(values) if np.all(values > 0) else values
     out = np.empty((values.size, len(orders)), dtype=complex)
@@ -225,20 +269,20 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
     counted = np.zeros(out.shape, dtype=np.int64)
     ordered = np.zeros(out.shape, dtype=bool)
     in_fit = np.ones(out.shape, dtype=bool)
-    first = StripModel(replace(parameters, **{name: float(values[0])}))
+    first = StripModel(replace(parameters, **{name: float(values[0])}), hydro)
     out[0] = starts if starts is not None else [m.omega for m in modes(first.parameters, orders, first)]
     counted[0] = _disk_counts(first, out[0], out[0])  # the smallest disk: a simple zero
     known, known_x = out[0].copy(), np.full(len(orders), x[0])  # each mode's last root, and the one before
     before, before_x = known.copy(), known_x.copy()
     for i in range(values.size):
-        model = first if i == 0 else StripModel(replace(parameters, **{name: float(values[i])}))
+        model = first if i == 0 else StripModel(replace(parameters, **{name: float(values[i])}), hydro)
         if i:
             with np.errstate(invalid="ignore", divide="ignore"):
                 slope = (known - before) / (known_x - before_x)
             guess = np.where(known_x != before_x, known + slope * (x[i] - known_x), known)
             try:
                 root = fixed_points(model, guess)[0]
-            except ArithmeticError:
+            except (ArithmeticError, TableRangeError):
                 root = np.array([_fixed_point_or_nan(model, g) for g in guess])
             converged[i] = np.isfinite(root)
             mine = np.flatnonzero(converged[i])
@@ -246,9 +290,9 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
                 counted[i, mine] = _disk_counts(model, guess[mine], root[mine])
         else:
             root = out[0]
-        hydro = model.gamma(root.real)
+        frozen = model.gamma(root)
         for j in np.flatnonzero(converged[i] & (counted[i] == 1)):
-            ordered[i, j] = order_counts(model, complex(root[j]), complex(hydro[j])).proves(orders[j])
+            ordered[i, j] = order_counts(model, complex(root[j]), complex(frozen[j])).proves(orders[j])
         p = model.parameters
         re = reynolds(np.abs(np.where(np.isfinite(root), root.real, 0.0)), p.rho_fluid, p.viscosity, p.width)
         in_fit[i] = ~p.loaded | ((REYNOLDS_RANGE[0] <= re) & (re <= REYNOLDS_RANGE[1]))
@@ -264,7 +308,7 @@ def _disk_counts(model: StripModel, guess: NDArray[np.complex128], root: NDArray
                  scale: ArrayLike = 1.0) -> NDArray[np.int64]:
     """Zeros of the problem frozen at each root's Gamma (times ``scale``) in the step's disk
     (roots.step_counts)."""
-    hydro = scale * model.gamma(root.real)
+    hydro = scale * model.gamma(root, scale)
     return step_counts(lambda z, rows: model.log_f(z, hydro[rows, None]),
                        lambda z, rows: model.log_derivative(z, hydro[rows, None]), guess, root)
 
@@ -272,12 +316,13 @@ def _disk_counts(model: StripModel, guess: NDArray[np.complex128], root: NDArray
 def _fixed_point_or_nan(model: StripModel, omega: complex) -> complex:
     try:
         return fixed_point(model, omega)[0]
-    except ArithmeticError:
+    except (ArithmeticError, TableRangeError):
         return complex(np.nan, np.nan)
 
 
 def sweep_viscosity(parameters: StripParameters, viscosities: ArrayLike, orders: list[int],
-                    coarse_decades: float = 0.15, starts: ArrayLike | None = None) -> NDArray[np.complex128]:
+                    coarse_decades: float = 0.15, starts: ArrayLike | None = None,
+                    hydro: str = "2d") -> NDArray[np.complex128]:
     """omega of modes ``orders`` (columns) at each viscosity (rows, monotonic).
 
     Viscosities about ``coarse_decades`` apart are reached by :func:`track`; the points
@@ -288,11 +333,11 @@ def sweep_viscosity(parameters: StripParameters, viscosities: ArrayLike, orders:
     decades = np.abs(np.log10(etas[-1] / etas[0])) / max(etas.size - 1, 1)
     stride = max(1, int(coarse_decades / decades)) if decades > 0 else etas.size
     coarse = np.unique(np.r_[np.arange(0, etas.size, stride), etas.size - 1])
-    coarse_track = track(parameters, "viscosity", etas[coarse], orders, starts).omega
+    coarse_track = track(parameters, "viscosity", etas[coarse], orders, starts, hydro).omega
     x, xs = np.log(etas[coarse]), np.log(etas)
     guess = np.stack([np.interp(xs, x, coarse_track[:, j].real) + 1j * np.interp(xs, x, coarse_track[:, j].imag)
                       for j in range(len(orders))], axis=1)
-    batch = _Batch(parameters, np.repeat(etas, len(orders)))
+    batch = _Batch(parameters, np.repeat(etas, len(orders)), hydro)
     out = fixed_points(batch, guess.ravel())[0].reshape(guess.shape)
     if np.any(np.abs(out - guess) > 0.02 * np.abs(guess)):
         raise ArithmeticError("a sweep point moved more than 2% from its interpolated start; "
@@ -303,13 +348,9 @@ def sweep_viscosity(parameters: StripParameters, viscosities: ArrayLike, orders:
 class _Batch(StripModel):
     """The strip model at one viscosity per evaluation point (a flat batch of points)."""
 
-    def __init__(self, parameters: StripParameters, viscosities: NDArray[np.float64]) -> None:
-        super().__init__(parameters)
-        self.viscosities = viscosities
-
-    def gamma(self, omega_real: ArrayLike) -> NDArray[np.complex128]:
-        p = self.parameters
-        return hydrodynamic_function(np.abs(omega_real), p.rho_fluid, self.viscosities, p.width)
+    def __init__(self, parameters: StripParameters, viscosities: NDArray[np.float64], hydro: str = "2d") -> None:
+        super().__init__(parameters, hydro)
+        self.viscosity = viscosities
 
 
 def strip_residual(model: StripModel, omega: complex, hydro: complex, digits: int = 30) -> float:
@@ -346,7 +387,7 @@ def from_vacuum(model: StripModel, orders: list[int]) -> list[tuple[complex, com
     hydro = np.zeros(omega.shape, dtype=complex)
     if parameters.loaded:
         t = parameters.added_mass_ratio
-        hydro = model.gamma(np.where(ok, omega.real, vacuum.real))
+        hydro = model.gamma(np.where(ok, omega, vacuum))
         a = t * np.abs(hydro)
         total = np.log1p(a)
         here, step = np.zeros(omega.shape), np.full(omega.shape, FIRST_STEP)
@@ -455,7 +496,7 @@ def kth_fixed_point(model: StripModel, k: int, omega: complex, iterations: int =
     the problem frozen at Gamma (:func:`frozen_zeros`), iterated from ``omega``: the slow,
     sure path for a mode whose continuation failed its order certificate."""
     for _ in range(iterations):
-        hydro = complex(model.gamma(omega.real))
+        hydro = complex(model.gamma(omega))
         zeros = frozen_zeros(model, hydro, 2 * max(abs(omega), model.parameters.vacuum_frequency(k)))
         if len(zeros) < k:
             raise ArithmeticError(f"the frozen problem has fewer than {k} zeros in reach")
@@ -466,18 +507,38 @@ def kth_fixed_point(model: StripModel, k: int, omega: complex, iterations: int =
     raise ArithmeticError(f"the k-th zero iteration for mode {k} did not settle")
 
 
-def modes(parameters: StripParameters, orders: list[int], model: StripModel | None = None) -> list[StripMode]:
+def modes(parameters: StripParameters, orders: list[int], model: StripModel | None = None,
+          hydro: str = "2d") -> list[StripMode]:
     """Modes ``orders``: by :func:`from_vacuum` (all at once), then each certified as the k-th
     zero of the problem frozen at its Gamma (:func:`order_counts`); where the continuation
     failed or landed on another order, by :func:`kth_fixed_point` from there. With their
-    30-digit residuals and order counts."""
-    model = model or StripModel(parameters)
-    return [_certified(model, k, start) for k, start in zip(orders, from_vacuum(model, orders))]
+    30-digit residuals and order counts. ``hydro`` (HYDRO) where no ``model`` is given."""
+    model = model or StripModel(parameters, hydro)
+    return [_certified(model, k, start) for k, start in zip(orders, starts(model, orders))]
 
 
-def mode(parameters: StripParameters, k: int, model: StripModel | None = None) -> StripMode:
+def starts(model: StripModel, orders: list[int]) -> list[tuple[complex, complex] | None]:
+    """(omega, Gamma) of each mode of ``orders`` as :func:`from_vacuum` gives it; with a
+    tabulated Gamma ("3d", "thick"), the 2-D function's modes, each then settled on the
+    table's Gamma (a table ends before the vacuum's Reynolds number of the higher modes,
+    which the load's continuation from vacuum would pass through). None where either fails."""
+    if model.hydro == "2d":
+        return from_vacuum(model, orders)
+    two_d = StripModel(model.parameters)
+    two_d.viscosity = model.viscosity
+    found = from_vacuum(two_d, orders)
+    known = [i for i, start in enumerate(found) if start is not None]
+    out: list[tuple[complex, complex] | None] = [None] * len(orders)
+    if known:
+        roots, hydros, settled = settle(model, [found[i][0] for i in known])
+        for i, root, hydro, ok in zip(known, roots, hydros, settled):
+            out[i] = (complex(root), complex(hydro)) if ok else None
+    return out
+
+
+def mode(parameters: StripParameters, k: int, model: StripModel | None = None, hydro: str = "2d") -> StripMode:
     """Mode k (:func:`modes`)."""
-    return modes(parameters, [k], model)[0]
+    return modes(parameters, [k], model, hydro)[0]
 
 
 def _certified(model: StripModel, k: int, start: tuple[complex, complex] | None) -> StripMode:
@@ -494,14 +555,18 @@ def _certified(model: StripModel, k: int, start: tuple[complex, complex] | None)
         omega, hydro = kth_fixed_point(model, k, omega)
         order = order_counts(model, omega, hydro)
     re = float(reynolds(abs(omega.real), parameters.rho_fluid, parameters.viscosity, parameters.width))
+    kappa = float(model.kappa(omega, hydro)) if model.hydro == "3d" and parameters.loaded else math.nan
     return StripMode(omega, None, strip_residual(model, omega, hydro), "beam", k, hydro,
-                     re if parameters.loaded else 0.0, order.within, order.below)
+                     re if parameters.loaded else 0.0, order.within, order.below, kappa)
 
 
-def solve_strip(parameters: StripParameters, count: int, extrapolate: bool = False) -> list[StripMode]:
-    """Modes 1..``count`` (:func:`modes`). Raises FitRangeError when a mode's Reynolds number
-    lies outside REYNOLDS_RANGE, where Gamma was fitted, unless ``extrapolate``."""
-    found = modes(parameters, list(range(1, count + 1)))
+def solve_strip(parameters: StripParameters, count: int, extrapolate: bool = False,
+                hydro: str = "2d") -> list[StripMode]:
+    """Modes 1..``count`` (:func:`modes`) with the hydrodynamic function ``hydro`` (HYDRO).
+    Raises FitRangeError when a mode's Reynolds number lies outside REYNOLDS_RANGE, where
+    Sader's Gamma was fitted, unless ``extrapolate``; TableRangeError when a tabulated Gamma
+    ("3d", "thick") is asked for outside its table."""
+    found = modes(parameters, list(range(1, count + 1)), hydro=hydro)
     outside = [m for m in found if not m.in_fit_range]
     if outside and not extrapolate:
         raise FitRangeError(outside_message(outside))
@@ -516,12 +581,12 @@ def outside_message(outside: list[StripMode]) -> str:
             f"(API: extrapolate=True)")
 
 
-def frequency_response(parameters: StripParameters, omegas: ArrayLike) -> NDArray[np.complex128]:
+def frequency_response(parameters: StripParameters, omegas: ArrayLike, hydro: str = "2d") -> NDArray[np.complex128]:
     """Tip deflection per unit tip force at real omegas, all at once, Gamma evaluated at each
     omega: the free-tip shear row carries the force, EI u'''(0) = F (the other rows are
     unchanged); the tip is t = 0 of the wetted segment (of zero length when dry)."""
     p = parameters
-    model = StripModel(p)
+    model = StripModel(p, hydro)
     module = load("strip")
     w = np.atleast_1d(np.asarray(omegas, dtype=float))
     args = model._arguments(model.gamma(w))
