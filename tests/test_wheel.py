@@ -28,6 +28,8 @@ codes = [main(argv) for argv in (
     ["solve", "--modes", "2", "--basis", "4", "--quadrature", "16", "--n-max", "10", "--json"],
     ["solve", "--model", "paper", "--modes", "2", "--json"],
     ["solve", "--model", "strip", "--modes", "2", "--json"],
+    ["solve", "--model", "strip", "--modes", "1", "--hydro", "3d", "--json"],
+    ["solve", "--model", "strip", "--modes", "1", "--hydro", "thick", "--json"],
     ["solve", "--model", "fem", "--resolution", "8", "--modes", "1", "--json"],
     ["sweep", "--model", "strip", "--vary", "viscosity=0.5:1:2", "--modes", "1"],
 )]
@@ -51,7 +53,9 @@ def test_wheel_ships_the_generated_modules_and_templates(wheel):
     names = set(zipfile.ZipFile(wheel).namelist())
     assert {"beamgen/generated/tank.py", "beamgen/generated/tank_mp.py", "beamgen/generated/strip.py",
             "beamgen/generated/tank_green.py", "beamgen/generated/tank_green_mp.py",
-            "beamgen/templates/numpy_module.py.jinja", "beamgen/py.typed"} <= names
+            "beamgen/templates/numpy_module.py.jinja", "beamgen/py.typed",
+            "beamgen/strip/data/van_eysden_sader_2007_gamma.csv",
+            "beamgen/strip/data/brumley_willcox_sader_2010_gamma.csv"} <= names
     assert not any(name.startswith(("tests/", "studies/", "benchmarks/")) for name in names)
 
 
@@ -71,6 +75,6 @@ def test_installed_wheel_solves_every_model_without_the_derive_extra(wheel, tmp_
                           text=True, timeout=600)
     assert done.returncode == 0, done.stderr
     report = json.loads(done.stdout.strip().splitlines()[-1])
-    assert report["codes"] == [0, 0, 0, 0, 0] and not report["sympy"]  # the coupled model's exit 0: certified
+    assert report["codes"] == [0] * 7 and not report["sympy"]  # the coupled model's exit 0: certified
     assert Path(report["package"]).is_relative_to(target)
     assert report["regenerate"] == 2 and "pip install 'beamgen[derive]'" in done.stderr

@@ -13,8 +13,9 @@ Both are in Sader's exp(-i omega t) convention: Gamma_r + i Gamma_i with Gamma_i
 The real and the imaginary part are interpolated apart, each as log|value|, by a bicubic
 spline (scipy's RectBivariateSpline) over (log10 Re, log(kappa + KAPPA_SHIFT)) or (log10 Re,
 log(A + ASPECT_SHIFT)): the shifted logarithms spread the columns bunched at small kappa and A
-evenly, which cuts the leave-one-out error of the spline by 4x (3-D) and 30x (thick) against
-plain kappa and A (studies/hydro_tables.py).
+evenly, which cuts the spline's largest leave-one-out error from 1.17 to 0.23 (3-D) and from
+0.089 to 0.0019 (thick) against plain kappa and A. Each shift is the table's first nonzero
+column; half of it gives 0.155 for the 3-D table, twice it 0.42 (studies/hydro_tables.py).
 """
 
 from __future__ import annotations
