@@ -4,6 +4,8 @@
     beamgen sweep [--model tank|paper|strip] [--contour R0:R1:I0:I1] --vary NAME=START:STOP:COUNT[:log]...
                   [--out FILE.csv] [--plot FILE.png]
     beamgen identify --resonance MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]... [--set NAME=VALUE]... [--hydro H] [--json]
+    beamgen response [--set NAME=VALUE]... [--hydro H] [--modes K] [--from HZ --to HZ] [--point S] [--out FILE.csv]
+                     [--plot FILE.png] [--json]
     beamgen reproduce [--model tank|paper] [--out FOLDER] [--resolution N] [--points N]
     beamgen regenerate
 
@@ -101,6 +103,21 @@ def build_parser() -> argparse.ArgumentParser:
     identify.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a beam parameter")
     identify.add_argument("--hydro", default="2d", help=HYDRO_HELP)
     identify.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    response = commands.add_parser("response", help="thermal and driven spectra of the strip model, and what f "
+                                                    "and Q each definition gives")
+    response.add_argument("--config", type=Path, help="TOML file of parameters (top-level NAME = VALUE)")
+    response.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
+    response.add_argument("--hydro", default="2d", help=HYDRO_HELP)
+    response.add_argument("--modes", type=int, default=2, help="modes whose f and Q are reported (default 2)")
+    response.add_argument("--from", dest="f_from", type=float, help="lowest frequency, Hz (default: mode 1's / 10)")
+    response.add_argument("--to", dest="f_to", type=float, help="highest frequency, Hz (default: 2x the last mode's)")
+    response.add_argument("--points", type=int, default=2000, help="log-spaced frequencies (default 2000)")
+    response.add_argument("--point", type=float, default=0.0,
+                          help="where the driven response is read, m from the tip (default 0: the tip)")
+    response.add_argument("--temperature", type=float, default=293.15, help="K (default 293.15)")
+    response.add_argument("--out", type=Path, help="CSV, one row per frequency")
+    response.add_argument("--plot", type=Path, help="PNG of the thermal spectrum and the driven response")
+    response.add_argument("--json", action="store_true", help="one JSON object on stdout (not the rows)")
     reproduce = commands.add_parser("reproduce", help="every comparison with the paper into one folder")
     reproduce.add_argument("--out", type=Path, default=Path("paper_comparison"),
                            help="folder (default paper_comparison)")
@@ -302,6 +319,71 @@ def run_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def run_response(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from .strip.response import resonances, spectrum_rows
+    from .table import write_table
+
+    hydrodynamic.check_hydro("strip", args.hydro)
+    if not 1 <= args.modes <= 20:
+        raise UsageError(f"--modes must be in [1, 20] for a response, got {args.modes}")
+    if not 2 <= args.points <= 1_000_000:
+        raise UsageError(f"--points must be in [2, 1000000], got {args.points}")
+    if not (math.isfinite(args.temperature) and args.temperature > 0):
+        raise UsageError(f"--temperature must be > 0 K, got {args.temperature}")
+    for out in (args.out, args.plot):
+        if out is not None and not out.parent.exists():
+            raise UsageError(f"cannot write {out}: folder {out.parent} does not exist")
+    if args.plot is not None:
+        from .figures import check_plotting
+
+        try:
+            check_plotting()
+        except ImportError as exc:
+            raise UsageError(f"--plot: {exc}") from None
+    beam = load_parameters(args.config, args.set, parameter_class("strip"))
+    found = resonances(beam, args.modes, args.temperature, args.hydro)
+    low = args.f_from if args.f_from is not None else found[0].root.frequency_hz / 10
+    high = args.f_to if args.f_to is not None else 2 * found[-1].root.frequency_hz
+    if not (math.isfinite(low) and math.isfinite(high) and 0 < low < high):
+        raise UsageError(f"--from and --to must satisfy 0 < from < to, got {low:g} and {high:g} Hz")
+    rows = spectrum_rows(beam, np.geomspace(low, high, args.points), args.temperature, args.hydro, args.point)
+    if args.out:
+        write_table(rows, args.out)
+    if args.plot:
+        from .figures import response_figure
+
+        title = (f"beamgen response, strip model, Gamma {args.hydro}, T = {args.temperature:g} K, driven at the tip, "
+                 f"read at {args.point:g} m from it; " + ", ".join(f"{k} = {v:g}" for k, v in beam.to_dict().items()))
+        response_figure(rows, found, args.plot, "\n".join(textwrap.wrap(title, 100)))
+    if args.json:
+        print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),
+                          "temperature": args.temperature, "point": args.point,
+                          "definitions": RESPONSE_DEFINITIONS, "resonances": [r.to_dict() for r in found]}, indent=2))
+        return 0
+    print("mode  definition     f (Hz)          Q")
+    for r in found:
+        for key, label in RESPONSE_DEFINITIONS.items():
+            d = getattr(r, key)
+            f = "-" if d.frequency_hz is None else f"{d.frequency_hz:.6g}"
+            q = "-" if d.quality_factor is None else f"{d.quality_factor:.4g}"
+            print(f"{r.mode:>4}  {key:<13} {f:>10} {q:>10}   {label}")
+    print(f"{len(rows)} frequencies {low:.4g}..{high:.4g} Hz" + (f"; wrote {args.out}" if args.out else "")
+          + (f", {args.plot}" if args.plot else ""))
+    return 0
+
+
+# What each definition of f and Q in `beamgen response` is (beamgen.strip.response).
+RESPONSE_DEFINITIONS = {
+    "root": "Re(omega)/2pi and Re/(2 Im) of the complex root",
+    "thermal_peak": "maximum of the tip's thermal PSD; Q = f/(full width at half maximum)",
+    "driven_peak": "maximum of |u/F|^2 for a tip force; Q = f/(full width at half maximum)",
+    "sho_fit": "SHO + white floor fitted to the thermal PSD over f (1 -+ 1/Q)",
+    "closed_form": "Sader (1998), Q >> 1, fully immersed only",
+}
+
+
 def run_reproduce(args: argparse.Namespace) -> int:
     from .reproduce import reproduce
 
@@ -381,6 +463,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return run_sweep(args)
         if args.command == "reproduce":
             return run_reproduce(args)
+        if args.command == "response":
+            return run_response(args)
         return run_regenerate()
     except (UsageError, ParameterError) as exc:
         print(f"beamgen: error: {exc}", file=sys.stderr)

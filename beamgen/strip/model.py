@@ -581,21 +581,34 @@ def outside_message(outside: list[StripMode]) -> str:
             f"(API: extrapolate=True)")
 
 
-def frequency_response(parameters: StripParameters, omegas: ArrayLike, hydro: str = "2d") -> NDArray[np.complex128]:
-    """Tip deflection per unit tip force at real omegas, all at once, Gamma evaluated at each
-    omega: the free-tip shear row carries the force, EI u'''(0) = F (the other rows are
-    unchanged); the tip is t = 0 of the wetted segment (of zero length when dry)."""
+def frequency_response(parameters: StripParameters, omegas: ArrayLike, hydro: str = "2d",
+                       point: float = 0.0) -> NDArray[np.complex128]:
+    """Deflection at ``point`` (distance from the tip, m) per unit tip force at real omegas,
+    all at once, Gamma evaluated at each omega: the free-tip shear row carries the force,
+    EI u'''(0) = F (the other rows are unchanged); the tip is t = 0 of the wetted segment (of
+    zero length when dry). At omega -> 0 it tends to the static compliance; at the tip
+    Im <= 0, the passive sign in exp(+j omega t)."""
     p = parameters
+    if not 0.0 <= point <= p.length:
+        raise ParameterError(f"point must be in [0, length] = [0, {p.length}] m from the tip, got {point}")
     model = StripModel(p, hydro)
-    module = load("strip")
     w = np.atleast_1d(np.asarray(omegas, dtype=float))
     args = model._arguments(model.gamma(w))
     EI = p.E * p.width * p.thickness**3 / 12
     Omega = (p.rho_beam * p.width * p.thickness / EI) ** 0.25 * np.sqrt(w)
     rhs = np.zeros(w.shape + (8, 1), dtype=complex)
     rhs[:, 5, 0] = 1 / (EI * Omega**3)
-    x = np.linalg.solve(module.matrix(w, *args), rhs)[..., 0]
-    return np.sum(module.wet_row(w, 0.0, *args) * x, axis=-1)
+    x = np.linalg.solve(model._module.matrix(w, *args), rhs)[..., 0]
+    return np.sum(_row(model, w, np.full(w.shape, float(point)), args) * x, axis=-1)
+
+
+def _row(model: StripModel, omega: ArrayLike, s: NDArray[np.float64], args: tuple) -> NDArray[np.complex128]:
+    """The generated rows that give u at distances ``s`` from the tip from the 8 coefficients:
+    the wetted segment's up to the surface, the dry one's beyond."""
+    module, immersion = model._module, model.parameters.immersion
+    wet = s <= immersion
+    return np.where(wet[..., None], module.wet_row(omega, np.where(wet, s, 0.0), *args),
+                    module.dry_row(omega, np.where(wet, 0.0, s - immersion), *args))
 
 
 def shape(parameters: StripParameters, found: StripMode,
@@ -616,12 +629,7 @@ def shape(parameters: StripParameters, found: StripMode,
         Distance from the free tip (m) and the complex deflection there, 1 at the tip.
     """
     model = StripModel(parameters)
-    args = model._arguments(found.gamma)
     x = null_vector(model.matrix(found.omega, found.gamma))
     s = np.linspace(0.0, parameters.length, points)
-    module = load("strip")
-    wet = s <= parameters.immersion
-    u = np.empty(points, dtype=complex)
-    u[wet] = module.wet_row(found.omega, s[wet], *args) @ x
-    u[~wet] = module.dry_row(found.omega, s[~wet] - parameters.immersion, *args) @ x
+    u = _row(model, found.omega, s, model._arguments(found.gamma)) @ x
     return s, u / u[0]
