@@ -4,6 +4,7 @@
     beamgen sweep [--model tank|paper|strip] [--contour R0:R1:I0:I1] --vary NAME=START:STOP:COUNT[:log]...
                   [--out FILE.csv] [--plot FILE.png]
     beamgen identify --resonance MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]... [--set NAME=VALUE]... [--hydro H] [--json]
+    beamgen identify --spectrum FILE.csv [--window F0:F1] [--averages K] [--temperature T] [--set NAME=VALUE]...
     beamgen response [--set NAME=VALUE]... [--hydro H] [--modes K] [--from HZ --to HZ] [--point S] [--out FILE.csv]
                      [--plot FILE.png] [--json]
     beamgen reproduce [--model tank|paper] [--out FOLDER] [--resolution N] [--points N]
@@ -101,6 +102,13 @@ def build_parser() -> argparse.ArgumentParser:
                           help="a measured resonance; default sigmas 1e-4 f and 1e-2 Q")
     identify.add_argument("--config", type=Path, help="TOML file of the beam's parameters")
     identify.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a beam parameter")
+    identify.add_argument("--spectrum", type=Path, metavar="FILE.csv",
+                          help="a measured thermal spectrum of the tip (columns frequency_hz,psd; a header line) "
+                               "in place of --resonance")
+    identify.add_argument("--window", metavar="F0:F1", help="with --spectrum: fit only F0 <= f <= F1 (Hz)")
+    identify.add_argument("--averages", type=float,
+                          help="with --spectrum: spectra averaged per bin (default: estimated from the scatter)")
+    identify.add_argument("--temperature", type=float, default=293.15, help="with --spectrum: K (default 293.15)")
     identify.add_argument("--hydro", default="2d", help=HYDRO_HELP)
     identify.add_argument("--json", action="store_true", help="one JSON object on stdout")
     response = commands.add_parser("response", help="thermal and driven spectra of the strip model, and what f "
@@ -403,11 +411,45 @@ def run_reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
+def run_identify_spectrum(args: argparse.Namespace, beam) -> int:
+    from .strip.spectrum_fit import MeasuredSpectrum, identify_spectrum
+
+    if args.resonance:
+        raise UsageError("identify takes --resonance or --spectrum, not both")
+    if not (math.isfinite(args.temperature) and args.temperature > 0):
+        raise UsageError(f"--temperature must be > 0 K, got {args.temperature}")
+    measured = MeasuredSpectrum.read(args.spectrum)
+    if args.window is not None:
+        try:
+            low, high = (float(v) for v in args.window.split(":"))
+        except ValueError:
+            raise UsageError(f"--window expects F0:F1 in Hz, got {args.window!r}") from None
+        if not 0 <= low < high:
+            raise UsageError(f"--window F0:F1 needs 0 <= F0 < F1, got {args.window!r}")
+        measured = measured.window(low, high)
+    result = identify_spectrum(beam, measured, args.temperature, args.averages, args.hydro)
+    if args.json:
+        print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),
+                          "temperature": args.temperature, **result.to_dict()}, indent=2))
+        return 0
+    for name, e, unit in (("rho_fluid", result.rho_fluid, "kg/m^3"), ("viscosity", result.viscosity, "Pa s"),
+                          ("scale", result.scale, "data per m^2/Hz"), ("floor", result.floor, "data units")):
+        print(f"{name:>10} = {e.value:.6g} {unit}   95% interval [{e.low:.6g}, {e.high:.6g}]")
+    source = "estimated from the scatter" if result.averages_estimated else "given"
+    print(f"averages K = {result.averages:.3g} ({source}); {result.points} bins, maximum likelihood of the "
+          f"averaged periodogram (strip model, Gamma {args.hydro})")
+    return 0
+
+
 def run_identify(args: argparse.Namespace) -> int:
     from .strip.identify import Resonance, identify
 
     hydrodynamic.check_hydro("strip", args.hydro)
     beam = load_parameters(args.config, args.set, parameter_class("strip"))
+    if args.spectrum is not None:
+        return run_identify_spectrum(args, beam)
+    if (args.window, args.averages) != (None, None):
+        raise UsageError("--window and --averages go with --spectrum")
     result = identify(beam, [Resonance.parse(text) for text in args.resonance], args.hydro)
     if args.json:
         print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),
