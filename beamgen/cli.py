@@ -121,7 +121,7 @@ def build_parser() -> argparse.ArgumentParser:
     response.add_argument("--to", dest="f_to", type=float, help="highest frequency, Hz (default: 2x the last mode's)")
     response.add_argument("--points", type=int, default=2000, help="log-spaced frequencies (default 2000)")
     response.add_argument("--point", type=float, default=0.0,
-                          help="where the driven response is read, m from the tip (default 0: the tip)")
+                          help="where the spectra are read, m from the tip (default 0); the drive is at the tip")
     response.add_argument("--temperature", type=float, default=293.15, help="K (default 293.15)")
     response.add_argument("--out", type=Path, help="CSV, one row per frequency")
     response.add_argument("--plot", type=Path, help="PNG of the thermal spectrum and the driven response")
@@ -351,7 +351,7 @@ def run_response(args: argparse.Namespace) -> int:
         except ImportError as exc:
             raise UsageError(f"--plot: {exc}") from None
     beam = load_parameters(args.config, args.set, parameter_class("strip"))
-    found = resonances(beam, args.modes, args.temperature, args.hydro)
+    found = resonances(beam, args.modes, args.temperature, args.hydro, args.point)
     low = args.f_from if args.f_from is not None else found[0].root.frequency_hz / 10
     high = args.f_to if args.f_to is not None else 2 * found[-1].root.frequency_hz
     if not (math.isfinite(low) and math.isfinite(high) and 0 < low < high):
@@ -385,7 +385,7 @@ def run_response(args: argparse.Namespace) -> int:
 # What each definition of f and Q in `beamgen response` is (beamgen.strip.response).
 RESPONSE_DEFINITIONS = {
     "root": "Re(omega)/2pi and Re/(2 Im) of the complex root",
-    "thermal_peak": "maximum of the tip's thermal PSD; Q = f/(full width at half maximum)",
+    "thermal_peak": "maximum of the thermal PSD; Q = f/(full width at half maximum)",
     "driven_peak": "maximum of |u/F|^2 for a tip force; Q = f/(full width at half maximum)",
     "sho_fit": "SHO + white floor fitted to the thermal PSD over f (1 -+ 1/Q)",
     "closed_form": "Sader (1998), Q >> 1, fully immersed only",

@@ -241,7 +241,7 @@ def mode_figures(out: Path, parameters: TankParameters | None = None, modes: lis
 
 
 def response_figure(rows: list[dict], found: list, path: Path, title: str) -> Path:
-    """`beamgen response --plot`: the tip's thermal spectrum (log-log) over the driven
+    """`beamgen response --plot`: the thermal spectrum (log-log) over the driven
     response's modulus and phase, each mode's root, thermal peak and SHO-fit frequencies marked."""
     plt = _pyplot()
     f = np.array([r["frequency_hz"] for r in rows])
@@ -259,7 +259,7 @@ def response_figure(rows: list[dict], found: list, path: Path, title: str) -> Pa
                 for axis in (thermal, modulus, phase):
                     axis.axvline(value, color=color, ls=style, lw=0.8, label=label if j == 0 and axis is thermal
                                  else None)
-    thermal.set_ylabel("tip thermal PSD (m$^2$/Hz)")
+    thermal.set_ylabel("thermal PSD (m$^2$/Hz)")
     modulus.set_ylabel("|u/F| (m/N)")
     phase.set_ylabel("phase (deg)")
     phase.set_xlabel("frequency (Hz)")

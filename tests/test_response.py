@@ -18,32 +18,45 @@ from beamgen.strip.response import BOLTZMANN, resonances, thermal_psd
 AFM = {"E": 169e9, "rho_beam": 2330.0, "width": 29e-6, "thickness": 2e-6, "length": 397e-6, "immersion": 397e-6}
 
 
-def compliance(p: StripParameters) -> float:
-    return p.length**3 / (3 * p.E * p.width * p.thickness**3 / 12)
-
-
-@pytest.mark.parametrize("immersion", [1.02e-2, 3.06e-2])
-def test_thermal_spectrum_integrates_to_kt_times_the_static_compliance(immersion):
-    """int S df = k_B T H(0) = k_B T L^3/(3 EI) (Kramers-Kronig on a passive H): up to 300 f_1
-    the paper's beam in oil gives it to 5e-5 (the rest lies beyond), partly and fully immersed;
-    and S > 0 everywhere (passive)."""
+@pytest.mark.parametrize("immersion, point, top", [(1.02e-2, 0.0, 300), (3.06e-2, 0.0, 300), (1.02e-2, 0.02, 1000)])
+def test_thermal_spectrum_integrates_to_kt_times_the_static_compliance(immersion, point, top):
+    """int S df = k_B T H(0) = k_B T a^3/(3 EI), a the point's distance from the clamp
+    (Kramers-Kronig on a passive H): the paper's beam in oil gives it to 1.5e-4 at the tip up to
+    300 f_1, partly and fully immersed, and at a point of the dry segment up to 1000 f_1 (the
+    higher modes weigh more there: 8e-4 short at 300 f_1); S > 0 everywhere."""
     p = StripParameters(immersion=immersion)
     f1 = mode(p, 1).frequency_hz
-    f = np.geomspace(f1 / 1e4, 300 * f1, 40001)
-    psd = thermal_psd(p, f, 300.0)
+    f = np.geomspace(f1 / 1e4, top * f1, 40001)
+    psd = thermal_psd(p, f, 300.0, point=point)
     assert np.all(psd > 0)
     total = simpson(psd * f, x=np.log(f))
-    assert total / (BOLTZMANN * 300.0 * compliance(p)) == pytest.approx(1.0, abs=1.5e-4)
+    static = (p.length - point) ** 3 / (3 * p.E * p.width * p.thickness**3 / 12)
+    assert total / (BOLTZMANN * 300.0 * static) == pytest.approx(1.0, abs=1.5e-4)
 
 
 def test_driven_response_has_the_cantilevers_static_deflections():
-    """At omega -> 0 a tip force F bends the tip by F L^3/(3 EI) and the point a from the
-    clamp by F a^2 (3 L - a)/(6 EI); here a = L/2, read at L/2 from the tip. (At 1e-4 rad/s
-    the oil's viscous load, which vanishes like omega, still moves them by 8e-8.)"""
+    """As omega -> 0 a unit force at b from the clamp bends the point a from it by
+    min(a, b)^2 (3 max(a, b) - min(a, b))/(6 EI), for points and forces on either segment. (The
+    8x8 loses digits there, where its four exponentials merge: 1e-8 at 1e-3 rad/s.)"""
     p = StripParameters()
-    tip, middle = frequency_response(p, [1e-4]), frequency_response(p, [1e-4], point=p.length / 2)
-    assert tip[0].real == pytest.approx(compliance(p), rel=1e-6)
-    assert middle[0].real == pytest.approx(compliance(p) * 5 / 16, rel=1e-6)
+    EI = p.E * p.width * p.thickness**3 / 12
+    for point, force in ((0.0, 0.0), (p.length / 2, 0.0), (0.005, 0.02), (0.02, 0.005), (0.015, 0.015)):
+        a, b = sorted((p.length - point, p.length - force))
+        static = a**2 * (3 * b - a) / (6 * EI)
+        assert frequency_response(p, [1e-3], point=point, force_at=force)[0].real == pytest.approx(static, rel=1e-7)
+
+
+def test_point_forces_are_reciprocal_and_passive():
+    """Maxwell-Betti: the deflection at a of a force at b is that at b of a force at a, to 1e-11
+    at the beam's frequencies, for pairs within and across the segments (the tip included);
+    and a point's response to its own force has Im <= 0 (it absorbs power)."""
+    p = StripParameters()
+    omega = np.array([1.0, 100.0, 262.0, 2900.0, 3e4])
+    for a, b in ((0.005, 0.02), (0.003, 0.008), (0.0, 0.015), (0.012, 0.025)):
+        forward = frequency_response(p, omega, point=a, force_at=b)
+        assert np.max(np.abs(forward / frequency_response(p, omega, point=b, force_at=a) - 1)) < 1e-11
+    for s in (0.003, 0.015, 0.025):
+        assert np.all(frequency_response(p, np.geomspace(1, 1e4, 300), point=s, force_at=s).imag < 0)
 
 
 def test_definitions_agree_at_high_q_and_part_at_low_q():

@@ -581,25 +581,54 @@ def outside_message(outside: list[StripMode]) -> str:
             f"(API: extrapolate=True)")
 
 
-def frequency_response(parameters: StripParameters, omegas: ArrayLike, hydro: str = "2d",
-                       point: float = 0.0) -> NDArray[np.complex128]:
-    """Deflection at ``point`` (distance from the tip, m) per unit tip force at real omegas,
-    all at once, Gamma evaluated at each omega: the free-tip shear row carries the force,
-    EI u'''(0) = F (the other rows are unchanged); the tip is t = 0 of the wetted segment (of
-    zero length when dry). At omega -> 0 it tends to the static compliance; at the tip
-    Im <= 0, the passive sign in exp(+j omega t)."""
+def frequency_response(parameters: StripParameters, omegas: ArrayLike, hydro: str = "2d", point: float = 0.0,
+                       force_at: float = 0.0) -> NDArray[np.complex128]:
+    """Deflection at ``point`` per unit force at ``force_at`` (both distances from the tip, m)
+    at real omegas, all at once, Gamma evaluated at each omega. A tip force is the free tip's
+    shear row, EI u'''(0) = F. A force inside a segment of wavenumber K adds
+    H(t - s) g(t - s) to its deflection, g = (F/EI) (sinh K t - sin K t)/(2 K^3): g, g', g'' vanish at
+    t = s and EI g''' = F there, the jump a point force makes; the rows at the segment's far end
+    (the surface's continuity for the wetted one, the clamp for the dry one) take g's values
+    there to their right-hand side. g depends on K^4 only, so on no branch of K. At omega -> 0
+    the response tends to the static cantilever's; at point = force_at, Im <= 0 (passive in
+    exp(+j omega t))."""
     p = parameters
-    if not 0.0 <= point <= p.length:
-        raise ParameterError(f"point must be in [0, length] = [0, {p.length}] m from the tip, got {point}")
+    for name, where in (("point", point), ("force_at", force_at)):
+        if not 0.0 <= where <= p.length:
+            raise ParameterError(f"{name} must be in [0, length] = [0, {p.length}] m from the tip, got {where}")
     model = StripModel(p, hydro)
     w = np.atleast_1d(np.asarray(omegas, dtype=float))
-    args = model._arguments(model.gamma(w))
+    gamma = model.gamma(w)
+    args = model._arguments(gamma)
     EI = p.E * p.width * p.thickness**3 / 12
     Omega = (p.rho_beam * p.width * p.thickness / EI) ** 0.25 * np.sqrt(w)
+    wet = force_at <= p.immersion
+    # the loaded segment's K^4; (1 + T Gamma) is the wetted one's mass ratio (Sader 1998, Eq. 9)
+    k4 = Omega**4 * ((1 + p.added_mass_ratio * gamma) if wet and p.loaded else 1.0)
     rhs = np.zeros(w.shape + (8, 1), dtype=complex)
-    rhs[:, 5, 0] = 1 / (EI * Omega**3)
+    if force_at == 0.0:
+        rhs[:, 5, 0] = 1 / (EI * Omega**3)
+    elif wet:  # the surface's continuity rows k = 0..3, at t = immersion of the wetted segment
+        rhs[:, 0:4, 0] = -_jump(k4, p.immersion - force_at, EI, 4) / Omega[:, None] ** np.arange(4)
+    else:  # the clamp's rows k = 0, 1, at the dry segment's far end
+        rhs[:, 6:8, 0] = -_jump(k4, p.length - force_at, EI, 2) / Omega[:, None] ** np.arange(2)
     x = np.linalg.solve(model._module.matrix(w, *args), rhs)[..., 0]
-    return np.sum(_row(model, w, np.full(w.shape, float(point)), args) * x, axis=-1)
+    u = np.sum(_row(model, w, np.full(w.shape, float(point)), args) * x, axis=-1)
+    same = (point <= p.immersion) == wet or force_at == 0.0
+    if force_at > 0.0 and same and point > force_at:
+        u = u + _jump(k4, point - force_at, EI, 1)[:, 0]
+    return u
+
+
+def _jump(k4: NDArray[np.complex128], t: float, EI: float, orders: int) -> NDArray[np.complex128]:
+    """g, g', g'', g''' (the first ``orders``) at distance t past a unit point force, per
+    frequency: (sinh K t - sin K t)/(2 K^3), (cosh - cos)/(2 K^2), (sinh + sin)/(2 K),
+    (cosh + cos)/2, over EI; K any fourth root of k4."""
+    K = np.asarray(k4, dtype=complex) ** 0.25
+    z = K * t
+    values = [(np.sinh(z) - np.sin(z)) / (2 * K**3), (np.cosh(z) - np.cos(z)) / (2 * K**2),
+              (np.sinh(z) + np.sin(z)) / (2 * K), (np.cosh(z) + np.cos(z)) / 2]
+    return np.stack(values[:orders], axis=-1) / EI
 
 
 def _row(model: StripModel, omega: ArrayLike, s: NDArray[np.float64], args: tuple) -> NDArray[np.complex128]:

@@ -1,13 +1,14 @@
 """Spectra of the strip model on the real frequency axis (`beamgen response`): the driven
 response to a tip force, the thermal spectrum of the tip, and the four numbers that are each
-called "the" resonance frequency and Q.
+called "the" resonance frequency and Q, at the tip or at any point of the beam.
 
 * Driven: u(point)/F, F a harmonic force at the tip (beamgen.strip.model.frequency_response),
   Gamma evaluated at each frequency.
-* Thermal: the fluctuation-dissipation theorem for the tip deflection, one-sided, per Hz:
-  S(f) = 4 k_B T (-Im H(omega))/omega, H the tip's response to the tip force (Callen & Welton
-  1951; exp(+j omega t), so a passive H has Im H <= 0). Its integral over f is k_B T H(0), the
-  static compliance L^3/(3 EI) times k_B T (Kramers-Kronig; tested).
+* Thermal: the fluctuation-dissipation theorem for the deflection at the point, one-sided, per
+  Hz: S(f) = 4 k_B T (-Im H(omega))/omega, H the point's response to a force at the point
+  (Callen & Welton 1951; exp(+j omega t), so a passive H has Im H <= 0). Its integral over f is
+  k_B T H(0), the static compliance there, a^3/(3 EI) at a from the clamp, times k_B T
+  (Kramers-Kronig; tested).
 * The definitions of f and Q, per mode:
   - root: Re(omega)/(2 pi) and Re(omega)/(2 Im(omega)) of the complex root (beamgen solve);
   - thermal peak: the local maximum of S(f) nearest the root, and f over the width at half
@@ -39,11 +40,13 @@ WINDOW_POINTS = 2001  # log-spaced frequencies per mode's window for its peaks a
 
 
 def thermal_psd(parameters: StripParameters, frequency_hz: ArrayLike, temperature: float,
-                hydro: str = "2d") -> NDArray[np.float64]:
-    """The tip deflection's thermal spectrum (m^2/Hz, one-sided) at each frequency > 0."""
+                hydro: str = "2d", point: float = 0.0) -> NDArray[np.float64]:
+    """The thermal spectrum (m^2/Hz, one-sided) of the deflection at ``point`` (m from the tip)
+    at each frequency > 0, from H there to a force there."""
     f = np.asarray(frequency_hz, dtype=float)
     omega = 2 * np.pi * f
-    return 4 * BOLTZMANN * temperature * (-frequency_response(parameters, omega, hydro).imag) / omega
+    response = frequency_response(parameters, omega, hydro, point, point)
+    return 4 * BOLTZMANN * temperature * (-response.imag) / omega
 
 
 @dataclass(frozen=True)
@@ -126,10 +129,10 @@ def _closed_form(parameters: StripParameters, k: int, model: StripModel) -> Defi
 
 
 def resonances(parameters: StripParameters, count: int, temperature: float = 293.15,
-               hydro: str = "2d") -> list[Resonance]:
-    """The five definitions of f and Q for modes 1..``count``; each mode's window runs between
-    the geometric means of its root's frequency and its neighbours' (a third and three times
-    the root's at the ends)."""
+               hydro: str = "2d", point: float = 0.0) -> list[Resonance]:
+    """The five definitions of f and Q for modes 1..``count``, the peaks and the SHO fit read
+    at ``point`` (m from the tip); each mode's window runs between the geometric means of its
+    root's frequency and its neighbours' (a third and three times the root's at the ends)."""
     if not parameters.loaded:
         raise ParameterError("response: the beam is dry (immersion or rho_fluid is 0); no fluid, no spectrum")
     found = solve_strip(parameters, count + 1, hydro=hydro)
@@ -140,8 +143,8 @@ def resonances(parameters: StripParameters, count: int, temperature: float = 293
         f = roots[k - 1]
         low = math.sqrt(roots[k - 2] * f) if k > 1 else f / 3
         window = np.geomspace(low, math.sqrt(f * roots[k]), WINDOW_POINTS)
-        psd = thermal_psd(parameters, window, temperature, hydro)
-        driven = np.abs(frequency_response(parameters, 2 * np.pi * window, hydro)) ** 2
+        psd = thermal_psd(parameters, window, temperature, hydro, point)
+        driven = np.abs(frequency_response(parameters, 2 * np.pi * window, hydro, point)) ** 2
         root = found[k - 1]
         q = root.quality_factor
         near = (window >= f * (1 - 1 / q)) & (window <= f * (1 + 1 / q)) if q > 1 else np.ones(window.size, bool)
@@ -153,12 +156,12 @@ def resonances(parameters: StripParameters, count: int, temperature: float = 293
 
 def spectrum_rows(parameters: StripParameters, frequency_hz: ArrayLike, temperature: float = 293.15,
                   hydro: str = "2d", point: float = 0.0) -> list[dict]:
-    """One row per frequency: the tip's thermal spectrum (m^2/Hz) and the driven response at
-    ``point`` (m from the tip) per unit tip force (m/N): real, imaginary, modulus, phase (deg)."""
+    """One row per frequency: the thermal spectrum at ``point`` (m from the tip; m^2/Hz) and
+    the driven response there per unit tip force (m/N): real, imaginary, modulus, phase (deg)."""
     f = np.asarray(frequency_hz, dtype=float)
     if f.ndim != 1 or f.size < 2 or not np.all(np.isfinite(f)) or np.any(f <= 0):
         raise ParameterError("response: frequencies must be two or more finite values > 0 Hz")
-    psd = thermal_psd(parameters, f, temperature, hydro)
+    psd = thermal_psd(parameters, f, temperature, hydro, point)
     driven = frequency_response(parameters, 2 * np.pi * f, hydro, point)
     return [{"frequency_hz": float(a), "thermal_psd_m2_per_hz": float(b), "driven_re_m_per_n": float(c.real),
              "driven_im_m_per_n": float(c.imag), "driven_abs_m_per_n": float(abs(c)),
