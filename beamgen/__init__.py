@@ -1,7 +1,9 @@
 """beamgen: vibration of a cantilever partially immersed in a viscous fluid.
 
 The public API: parameters, :func:`solve` (every model, one :class:`Spectrum`),
-:func:`sweep`, :func:`identify` and the mode shapes. The runtime imports numpy, scipy and
+:func:`sweep`, :func:`identify` (from resonances) and :func:`identify_spectrum` (from a thermal
+spectrum), the strip model's spectra (:func:`thermal_psd`, :func:`strip_response`,
+:func:`resonance_definitions`) and the mode shapes. The runtime imports numpy, scipy and
 mpmath only; SymPy and Jinja2 (the ``derive`` extra) are needed to regenerate. The names
 are imported on first use, so that ``import beamgen`` (and the CLI) stays light.
 """
@@ -10,6 +12,7 @@ from importlib import import_module
 
 # public name: (module, attribute)
 _PUBLIC = {
+    "MeasuredSpectrum": ("beamgen.strip.spectrum_fit", "MeasuredSpectrum"),
     "ParameterError": ("beamgen.parameters", "ParameterError"),
     "Resonance": ("beamgen.strip.identify", "Resonance"),
     "Spectrum": ("beamgen.spectrum", "Spectrum"),
@@ -17,10 +20,14 @@ _PUBLIC = {
     "TankModel": ("beamgen.paper.model", "TankModel"),
     "TankParameters": ("beamgen.parameters", "TankParameters"),
     "identify": ("beamgen.strip.identify", "identify"),
+    "identify_spectrum": ("beamgen.strip.spectrum_fit", "identify_spectrum"),
+    "resonance_definitions": ("beamgen.strip.response", "resonances"),
     "mode_shape": ("beamgen.paper.shapes", "mode_shape"),
     "solve": ("beamgen.spectrum", "solve"),
     "strip_shape": ("beamgen.strip.model", "shape"),
+    "strip_response": ("beamgen.strip.model", "frequency_response"),
     "sweep": ("beamgen.grid", "sweep"),
+    "thermal_psd": ("beamgen.strip.response", "thermal_psd"),
 }
 
 __all__ = sorted(_PUBLIC)

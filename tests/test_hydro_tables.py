@@ -169,3 +169,17 @@ def test_identify_with_the_three_d_function_gives_back_the_fluid():
     same = identify(p, data, hydro="3d")
     assert same.rho_fluid.value == pytest.approx(WATER["rho_fluid"], rel=1e-4)
     assert same.viscosity.value == pytest.approx(WATER["viscosity"], rel=1e-4)
+
+
+def test_sweep_takes_the_hydrodynamic_function():
+    """`sweep --hydro 3d` tracks the strip modes with the 3-D function (certified rows, above
+    the 2-D ones in f), and a model other than strip refuses it."""
+    from beamgen import sweep
+    from beamgen.parameters import ParameterError
+
+    p = beam(29e-6, 2e-6, 397e-6)
+    rows = {h: sweep(p, model="strip", vary={"viscosity": [8e-4, 9e-4, 1e-3]}, modes=2, hydro=h) for h in ("2d", "3d")}
+    assert all(r["status"] == "ok" for r in rows["3d"])
+    assert all(b["frequency_hz"] > a["frequency_hz"] for a, b in zip(rows["2d"], rows["3d"]))
+    with pytest.raises(ParameterError, match="strip only"):
+        sweep(model="paper", vary={"viscosity": [0.1]}, hydro="3d")
