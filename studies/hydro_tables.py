@@ -9,8 +9,10 @@ ASPECT_SHIFT, LEAVE_ONE_OUT_3D, LEAVE_ONE_OUT_THICK.)
 2. The 2-D -> 3-D change of f and Q for the silicon cantilevers 397 x 29 x 2 um (modes 1, 8)
    and 500 x 100 x 1 um (mode 2) fully immersed in water, by the bicubic spline and by a
    bilinear interpolation of log Gamma in (log10 Re, kappa).
+3. The thin blade computed by beamgen.strip.blade against both tables' zero columns and
+   against Sader's rational fit, over each table's whole range of Re.
 
-A few seconds.
+About half a minute (the blade at Re >= 1e3 takes a few seconds a point).
 """
 
 from __future__ import annotations
@@ -25,6 +27,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from beamgen import StripParameters, solve  # noqa: E402
 from beamgen.strip import tables  # noqa: E402
+from beamgen.strip.blade import gamma_blade  # noqa: E402
+from beamgen.strip.hydrodynamic import gamma_rectangular  # noqa: E402
 
 
 class Shifted(tables.Interpolant):
@@ -87,6 +91,27 @@ def changes() -> None:
             print(f"  {name} mode {k}: {line}")
 
 
+def blade_against_the_tables() -> None:
+    print("thin blade against the zero columns (real / imag, relative) and Sader's fit against the blade")
+    for name, table, sader in (("3-D kappa = 0", tables.three_d().table, 0.25),
+                               ("thick A = 0", tables.thick().table, 1.0)):
+        worst_table, worst_fit = np.zeros(2), np.zeros(2)
+        for x, real, imag in zip(table.log_re, table.real[:, 0], table.imag[:, 0]):
+            if x > 10:  # the thick table's inviscid row
+                continue
+            re = sader * 10**x
+            blade, _ = gamma_blade(re)
+            fit = gamma_rectangular(re)
+            worst_table = np.maximum(worst_table, [abs(blade.real / real - 1), abs(blade.imag / imag - 1)])
+            worst_fit = np.maximum(worst_fit, [abs(fit.real / blade.real - 1), abs(fit.imag / blade.imag - 1)])
+            print(f"  {name:14s} Sader Re {re:9.3g}: table {abs(blade.real / real - 1):.1e} / "
+                  f"{abs(blade.imag / imag - 1):.1e}, fit {abs(fit.real / blade.real - 1):.1e} / "
+                  f"{abs(fit.imag / blade.imag - 1):.1e}")
+        print(f"  {name}: worst table {worst_table[0]:.1e} / {worst_table[1]:.1e}, "
+              f"worst fit {worst_fit[0]:.1e} / {worst_fit[1]:.1e}")
+
+
 if __name__ == "__main__":
     leave_one_out_table()
     changes()
+    blade_against_the_tables()

@@ -1,5 +1,5 @@
 """The strip model's tabulated hydrodynamic functions (beamgen.strip.tables): the published
-tables against Sader's 2-D function and against the infinite plate derived here, the stated
+tables against the thin blade and the infinite plate computed and derived here, the stated
 interpolation error, what the 3-D and thick functions change, and the errors outside a table."""
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ from beamgen import StripParameters, solve
 from beamgen.cantilever import eigenvalue
 from beamgen.cli import main
 from beamgen.strip import tables
+from beamgen.strip.blade import gamma_blade, kernel
 from beamgen.strip.hydrodynamic import gamma_plate, gamma_rectangular, gamma_three_d
 from beamgen.strip.identify import Resonance, identify
 from beamgen.strip.model import StripModel
@@ -26,19 +27,44 @@ def beam(width: float, thickness: float, length: float, immersion: float | None 
                            immersion=length if immersion is None else immersion)
 
 
-def test_zero_kappa_and_zero_thickness_columns_are_sader_2d_function():
-    """kappa = 0 (3-D table, Re four times Sader's) and A = 0 (thick table) are the thin blade:
-    Sader's fit (Eq. 21) gives both columns to 1.1e-4 in Gamma_r everywhere and in Gamma_i
-    below Sader's Re = 100; from there on the fit itself runs 0.05-0.15% low (measured here: 1.5e-3 at
-    most), so that is where the agreement stops, not at the tables' six digits."""
+def test_zero_kappa_and_zero_thickness_columns_are_the_thin_blade():
+    """kappa = 0 (3-D table, Re four times Sader's) and A = 0 (thick table) are the 2-D thin
+    blade: computed here (beamgen.strip.blade, Tuck's integral equation), it gives both columns
+    to their six digits (5e-6) for Sader's Re <= 100 (to 1e3: studies/hydro_tables.py). Sader's
+    rational fit, the default 2-D function, is within 1.5e-4 of the blade there in Gamma_r and
+    Gamma_i; above, its Gamma_i runs low (7.6e-4 at Re = 1e3)."""
     three_d, thick = tables.three_d().table, tables.thick().table
     for log_re, real, imag in ((three_d.log_re - math.log10(4), three_d.real[:, 0], three_d.imag[:, 0]),
                                (thick.log_re[:-1], thick.real[:-1, 0], thick.imag[:-1, 0])):
-        fit = gamma_rectangular(10**log_re)
-        assert np.max(np.abs(real / fit.real - 1)) < 1.1e-4
-        low = log_re < 2
-        assert np.max(np.abs(imag[low] / fit.imag[low] - 1)) < 1.1e-4
-        assert np.max(np.abs(imag[~low] / fit.imag[~low] - 1)) < 1.6e-3
+        for x, r, i in zip(log_re, real, imag):
+            if x > 2:
+                continue
+            blade, estimate = gamma_blade(10**x)
+            assert estimate < 1e-4
+            assert abs(blade.real / r - 1) < 5e-6 and abs(blade.imag / i - 1) < 5e-6, x
+            fit = gamma_rectangular(10**x)
+            assert abs(fit.real / blade.real - 1) < 1.5e-4 and abs(fit.imag / blade.imag - 1) < 1.5e-4, x
+
+
+def test_the_blade_kernel_and_its_log_identity():
+    """The blade's kernel series below SERIES_BELOW joins scipy's Bessel functions (1e-9), and
+    the identity its Galerkin rests on, int log|x - y| T_n(y)/sqrt(1 - y^2) dy = -pi log 2
+    (n = 0), -(pi/n) T_n(x), holds by quadrature (the substitution y = cos t removes the
+    weight; 1e-8)."""
+    from scipy.integrate import quad
+    from scipy.special import kv
+
+    for r in (0.0099, 0.005):
+        for phase in (1.0, np.exp(-1j * np.pi / 4)):
+            z = np.array([r * phase])
+            exact = kv(0, z) + kv(1, z) / z - 1 / z**2 + 0.5 * np.log(z / 2)
+            assert abs(kernel(z) - exact)[0] < 1e-9
+    x = 0.37
+    for n in range(4):
+        value = quad(lambda t: math.log(abs(x - math.cos(t))) * math.cos(n * t), 0, math.pi,
+                     points=[math.acos(x)], limit=200)[0]
+        expected = -math.pi * math.log(2) if n == 0 else -(math.pi / n) * math.cos(n * math.acos(x))
+        assert value == pytest.approx(expected, abs=1e-8)
 
 
 def test_large_kappa_columns_tend_to_the_infinite_plate():
