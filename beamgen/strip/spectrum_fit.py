@@ -37,8 +37,8 @@ FREQUENCY_NAMES = ("frequency_hz", "frequency", "freq", "f", "frequency (hz)", "
 PSD_NAMES = ("psd", "thermal_psd_m2_per_hz", "psd_m2_per_hz", "psd_v2_per_hz", "power", "s")
 STEP = 1e-6  # the finite-difference step in log rho and log eta
 # Start grid, gases to glycerol: densities 1..2000 kg/m^3, viscosities 1e-5..10 Pa s.
-START_RHO = np.geomspace(1.0, 2000.0, 7)
-START_ETA = np.geomspace(1e-5, 10.0, 13)
+START_RHO = np.geomspace(1.0, 2000.0, 4)
+START_ETA = np.geomspace(1e-5, 10.0, 7)
 
 
 @dataclass(frozen=True)
