@@ -57,13 +57,17 @@ def test_noisy_spectra_give_the_fluid_back_inside_their_intervals(case):
     assert np.median(averages) == pytest.approx(AVERAGES, rel=0.2)
 
 
-def test_a_spectrum_written_by_response_is_read_back_to_its_fluid(tmp_path, capsys):
+@pytest.mark.parametrize("hydro", ["2d", "3d"])
+def test_a_spectrum_written_by_response_is_read_back_to_its_fluid(tmp_path, capsys, hydro):
     """`beamgen response --out` writes the model's thermal spectrum; `identify --spectrum` on
-    that file gives the fluid back to 1e-6, the scale 1 and no floor."""
+    that file, with the same hydrodynamic function, gives the fluid back to 1e-6, the scale 1
+    and no floor (with "3d" its start grid and its steps pass fluids beyond the table, which
+    are skipped)."""
     out = tmp_path / "thermal.csv"
-    assert main(["response", "--modes", "1", "--points", "300", "--temperature", "300", "--out", str(out)]) == 0
+    assert main(["response", "--modes", "1", "--points", "300", "--temperature", "300", "--hydro", hydro,
+                 "--out", str(out)]) == 0
     capsys.readouterr()
-    assert main(["identify", "--spectrum", str(out), "--temperature", "300", "--json"]) == 0
+    assert main(["identify", "--spectrum", str(out), "--temperature", "300", "--hydro", hydro, "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
     truth = StripParameters()
     assert result["rho_fluid"]["value"] == pytest.approx(truth.rho_fluid, rel=1e-6)

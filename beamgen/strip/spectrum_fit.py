@@ -32,6 +32,7 @@ from numpy.typing import NDArray
 from ..parameters import ParameterError, StripParameters
 from .identify import Estimate
 from .response import thermal_psd
+from .tables import TableRangeError
 
 FREQUENCY_NAMES = ("frequency_hz", "frequency", "freq", "f", "frequency (hz)", "freq_hz")
 PSD_NAMES = ("psd", "thermal_psd_m2_per_hz", "psd_m2_per_hz", "psd_v2_per_hz", "power", "s")
@@ -146,7 +147,10 @@ def _start(beam: StripParameters, f: NDArray[np.float64], data: NDArray[np.float
     best, theta = math.inf, None
     for rho in START_RHO:
         for eta in START_ETA:
-            shape = _thermal(beam, f, math.log(rho), math.log(eta), temperature, hydro)
+            try:
+                shape = _thermal(beam, f, math.log(rho), math.log(eta), temperature, hydro)
+            except TableRangeError:  # a tabulated Gamma's table does not reach this fluid
+                continue
             if not np.all(np.isfinite(shape)):
                 continue
             a, b = nnls(np.stack([shape / data, np.ones(f.size) / data], axis=1), np.ones(f.size))[0]
@@ -202,7 +206,10 @@ def identify_spectrum(beam: StripParameters, measured: MeasuredSpectrum, tempera
             return np.exp(theta[2]) * shape + theta[3] * level, shape
 
     def residuals(theta: NDArray[np.float64]) -> NDArray[np.float64]:
-        model = model_of(theta)[0]
+        try:
+            model = model_of(theta)[0]
+        except TableRangeError:  # a trial fluid beyond a tabulated Gamma's table: no model there
+            return np.full(f.size, 1e10)
         usable = np.all(np.isfinite(model)) and np.all(model > 0)
         return _deviance(data, model, weight) if usable else np.full(f.size, 1e10)
 
