@@ -28,10 +28,17 @@ from pathlib import Path
 
 from .parameters import UNITS, BeamInFluid, ParameterError, TankParameters, parameter_class
 from .spectrum import MODELS, Spectrum, solve
-from .strip import hydrodynamic
 
 HYDRO_HELP = ("strip: the hydrodynamic function, 2d (Sader's thin blade, default), 3d (Van Eysden & Sader's "
               "plate table) or thick (Brumley, Willcox & Sader's table at thickness/width)")
+
+
+def check_hydro(model: str, hydro: str) -> None:
+    """beamgen.strip.hydrodynamic.check_hydro, imported when a command needs it (it loads SciPy's
+    interpolation, which the other commands do not)."""
+    from .strip.hydrodynamic import check_hydro as check
+
+    check(model, hydro)
 
 
 class UsageError(Exception):
@@ -182,7 +189,7 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError("--shapes POINTS (2..10000) goes with --json and --model tank, paper or strip")
     if args.extrapolate and args.model != "strip":
         raise UsageError("--extrapolate applies to --model strip only")
-    hydrodynamic.check_hydro(args.model, args.hydro)
+    check_hydro(args.model, args.hydro)
     if args.contour is not None and args.model not in ("tank", "paper"):
         raise UsageError("--contour applies to --model tank or paper only")
     if args.model != "fem" and ((args.resolution, args.target, args.beam_shape) != (None, None, None)
@@ -281,7 +288,7 @@ def run_sweep(args: argparse.Namespace) -> int:
         raise UsageError(f"sweep supports --model tank, paper or strip, got {args.model!r}")
     if args.contour is not None and args.model != "tank":
         raise UsageError("sweep --contour applies to --model tank only")
-    hydrodynamic.check_hydro(args.model, args.hydro)
+    check_hydro(args.model, args.hydro)
     contour = None if args.contour is None else parse_contour(args.contour)
     if not args.vary:
         raise UsageError("sweep needs at least one --vary NAME=START:STOP:COUNT[:log]")
@@ -330,10 +337,10 @@ def run_sweep(args: argparse.Namespace) -> int:
 def run_response(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from .strip.response import resonances, spectrum_rows
+    from .strip.response import DEFINITIONS, resonances, spectrum_rows
     from .table import write_table
 
-    hydrodynamic.check_hydro("strip", args.hydro)
+    check_hydro("strip", args.hydro)
     if not 1 <= args.modes <= 20:
         raise UsageError(f"--modes must be in [1, 20] for a response, got {args.modes}")
     if not 2 <= args.points <= 1_000_000:
@@ -368,11 +375,11 @@ def run_response(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),
                           "temperature": args.temperature, "point": args.point,
-                          "definitions": RESPONSE_DEFINITIONS, "resonances": [r.to_dict() for r in found]}, indent=2))
+                          "definitions": DEFINITIONS, "resonances": [r.to_dict() for r in found]}, indent=2))
         return 0
     print("mode  definition     f (Hz)          Q")
     for r in found:
-        for key, label in RESPONSE_DEFINITIONS.items():
+        for key, label in DEFINITIONS.items():
             d = getattr(r, key)
             f = "-" if d.frequency_hz is None else f"{d.frequency_hz:.6g}"
             q = "-" if d.quality_factor is None else f"{d.quality_factor:.4g}"
@@ -380,16 +387,6 @@ def run_response(args: argparse.Namespace) -> int:
     print(f"{len(rows)} frequencies {low:.4g}..{high:.4g} Hz" + (f"; wrote {args.out}" if args.out else "")
           + (f", {args.plot}" if args.plot else ""))
     return 0
-
-
-# What each definition of f and Q in `beamgen response` is (beamgen.strip.response).
-RESPONSE_DEFINITIONS = {
-    "root": "Re(omega)/2pi and Re/(2 Im) of the complex root",
-    "thermal_peak": "maximum of the thermal PSD; Q = f/(full width at half maximum)",
-    "driven_peak": "maximum of |u/F|^2 for a tip force; Q = f/(full width at half maximum)",
-    "sho_fit": "SHO + white floor fitted to the thermal PSD over f (1 -+ 1/Q)",
-    "closed_form": "Sader (1998), Q >> 1, fully immersed only",
-}
 
 
 def run_reproduce(args: argparse.Namespace) -> int:
@@ -444,7 +441,7 @@ def run_identify_spectrum(args: argparse.Namespace, beam) -> int:
 def run_identify(args: argparse.Namespace) -> int:
     from .strip.identify import Resonance, identify
 
-    hydrodynamic.check_hydro("strip", args.hydro)
+    check_hydro("strip", args.hydro)
     beam = load_parameters(args.config, args.set, parameter_class("strip"))
     if args.spectrum is not None:
         return run_identify_spectrum(args, beam)

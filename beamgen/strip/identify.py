@@ -20,7 +20,7 @@ import numpy as np
 
 from ..parameters import ParameterError
 from .hydrodynamic import REYNOLDS_RANGE, reynolds
-from .model import StripModel, StripParameters, settle, starts
+from .model import StripModel, StripParameters, settle, starting_points
 
 # Default standard deviations when a resonance gives none: relative, of f and of Q.
 DEFAULT_SIGMA_F = 1e-4
@@ -109,7 +109,7 @@ class _Forward:
         roots, _, settled = settle(model, [self.last[k] for k in known])
         self.last = {k: complex(root) for k, root, ok in zip(known, roots, settled) if ok}
         again = [k for k in self.orders if k not in self.last]
-        for k, start in zip(again, starts(model, again) if again else []):
+        for k, start in zip(again, starting_points(model, again) if again else []):
             if start is None:
                 raise ArithmeticError(f"continuation of mode {k} from vacuum stalled")
             self.last[k] = start[0]

@@ -514,10 +514,10 @@ def modes(parameters: StripParameters, orders: list[int], model: StripModel | No
     failed or landed on another order, by :func:`kth_fixed_point` from there. With their
     30-digit residuals and order counts. ``hydro`` (HYDRO) where no ``model`` is given."""
     model = model or StripModel(parameters, hydro)
-    return [_certified(model, k, start) for k, start in zip(orders, starts(model, orders))]
+    return [_certified(model, k, start) for k, start in zip(orders, starting_points(model, orders))]
 
 
-def starts(model: StripModel, orders: list[int]) -> list[tuple[complex, complex] | None]:
+def starting_points(model: StripModel, orders: list[int]) -> list[tuple[complex, complex] | None]:
     """(omega, Gamma) of each mode of ``orders`` as :func:`from_vacuum` gives it; with a
     tabulated Gamma ("3d", "thick"), the 2-D function's modes, each then settled on the
     table's Gamma (a table ends before the vacuum's Reynolds number of the higher modes,

@@ -35,6 +35,14 @@ from scipy.optimize import least_squares
 from ..parameters import ParameterError, StripParameters
 from .model import StripModel, frequency_response, solve_strip
 
+# What each definition of f and Q is, in words (`beamgen response` prints them beside the numbers).
+DEFINITIONS = {
+    "root": "Re(omega)/2pi and Re/(2 Im) of the complex root",
+    "thermal_peak": "maximum of the thermal PSD; Q = f/(full width at half maximum)",
+    "driven_peak": "maximum of |u/F|^2 for a tip force; Q = f/(full width at half maximum)",
+    "sho_fit": "SHO + white floor fitted to the thermal PSD over f (1 -+ 1/Q)",
+    "closed_form": "Sader (1998), Q >> 1, fully immersed only",
+}
 BOLTZMANN = 1.380649e-23  # J/K, exact since the 2019 SI
 WINDOW_POINTS = 2001  # log-spaced frequencies per mode's window for its peaks and SHO fit
 
