@@ -106,12 +106,13 @@ class SpectrumFit:
     averages: float  # K, given or estimated
     averages_estimated: bool
     points: int
-    iterations: int
+    evaluations: int  # of the residuals by least_squares
 
     def to_dict(self) -> dict:
         return {"rho_fluid": self.rho_fluid.to_dict(), "viscosity": self.viscosity.to_dict(),
                 "scale": self.scale.to_dict(), "floor": self.floor.to_dict(), "averages": self.averages,
-                "averages_estimated": self.averages_estimated, "points": self.points, "iterations": self.iterations}
+                "averages_estimated": self.averages_estimated, "points": self.points,
+                "evaluations": self.evaluations}
 
 
 def _thermal(beam: StripParameters, f: NDArray[np.float64], log_rho: float, log_eta: float, temperature: float,
@@ -121,21 +122,22 @@ def _thermal(beam: StripParameters, f: NDArray[np.float64], log_rho: float, log_
     return thermal_psd(trial, f, temperature, hydro)
 
 
-def _deviance(data: NDArray[np.float64], model: NDArray[np.float64], k: float) -> NDArray[np.float64]:
-    """The Gamma likelihood's deviance residuals, sign(P - S) sqrt(2 K (P/S - 1 - log(P/S))):
-    their sum of squares is 2 (-log L) up to a constant, so least squares on them is the
-    maximum-likelihood fit (McCullagh & Nelder, Generalized Linear Models, Sec. 2.4)."""
+def _deviance(data: NDArray[np.float64], model: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The Gamma likelihood's deviance residuals over sqrt(K), sign(P - S) sqrt(2 (P/S - 1 -
+    log(P/S))): K times their sum of squares is 2 (-log L) up to a constant, so least squares
+    on them is the maximum-likelihood fit whatever K is (the deviance of a Gamma generalised
+    linear model; McCullagh & Nelder, Generalized Linear Models)."""
     ratio = data / model
-    return np.sign(ratio - 1) * np.sqrt(2 * k * np.maximum(ratio - 1 - np.log(ratio), 0.0))
+    return np.sign(ratio - 1) * np.sqrt(2 * np.maximum(ratio - 1 - np.log(ratio), 0.0))
 
 
-def _deviance_slope(data: NDArray[np.float64], model: NDArray[np.float64], k: float) -> NDArray[np.float64]:
-    """d(deviance residual)/dS: K (S - P)/(d S^2), which tends to -sqrt(K) P/S^2 as P -> S."""
-    d = _deviance(data, model, k)
+def _deviance_slope(data: NDArray[np.float64], model: NDArray[np.float64]) -> NDArray[np.float64]:
+    """d(deviance residual)/dS: (S - P)/(d S^2), which tends to -P/S^2 as P -> S."""
+    d = _deviance(data, model)
     near = np.abs(d) < 1e-6
     with np.errstate(divide="ignore", invalid="ignore"):
-        slope = k * (model - data) / (d * model**2)
-    return np.where(near, -math.sqrt(k) * data / model**2, slope)
+        slope = (model - data) / (d * model**2)
+    return np.where(near, -data / model**2, slope)
 
 
 def _start(beam: StripParameters, f: NDArray[np.float64], data: NDArray[np.float64], temperature: float,
@@ -157,7 +159,7 @@ def _start(beam: StripParameters, f: NDArray[np.float64], data: NDArray[np.float
             model = a * shape + b
             if a <= 0 or np.any(model <= 0):
                 continue
-            misfit = float(np.sum(_deviance(data, model, 1.0) ** 2))
+            misfit = float(np.sum(_deviance(data, model) ** 2))
             if misfit < best:
                 # a floor of at least 1e-3 of the median datum: the fit starts off its boundary
                 best, theta = misfit, np.array([math.log(rho), math.log(eta), math.log(a), max(b / level, 1e-3)])
@@ -198,7 +200,6 @@ def identify_spectrum(beam: StripParameters, measured: MeasuredSpectrum, tempera
         raise ParameterError(f"--averages must be >= 1, got {averages}")
     f, data = measured.frequency_hz, measured.psd
     level = float(np.median(data))
-    weight = 1.0 if averages is None else float(averages)  # the optimum does not depend on K
 
     def model_of(theta: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         shape = _thermal(beam, f, theta[0], theta[1], temperature, hydro)
@@ -211,26 +212,26 @@ def identify_spectrum(beam: StripParameters, measured: MeasuredSpectrum, tempera
         except TableRangeError:  # a trial fluid beyond a tabulated Gamma's table: no model there
             return np.full(f.size, 1e10)
         usable = np.all(np.isfinite(model)) and np.all(model > 0)
-        return _deviance(data, model, weight) if usable else np.full(f.size, 1e10)
+        return _deviance(data, model) if usable else np.full(f.size, 1e10)
 
-    def slopes(theta: NDArray[np.float64]) -> NDArray[np.float64]:
-        """dS/dtheta: log rho and log eta by forward differences, A and b exactly."""
+    def slopes(theta: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """S and dS/dtheta: log rho and log eta by forward differences, A and b exactly."""
         model, shape = model_of(theta)
         columns = [(model_of(theta + STEP * np.eye(4)[i])[0] - model) / STEP for i in (0, 1)]
-        return np.stack(columns + [math.exp(theta[2]) * shape, np.full(f.size, level)], axis=1)
+        return model, np.stack(columns + [math.exp(theta[2]) * shape, np.full(f.size, level)], axis=1)
 
     def jacobian(theta: NDArray[np.float64]) -> NDArray[np.float64]:
-        model = model_of(theta)[0]
-        return _deviance_slope(data, model, weight)[:, None] * slopes(theta)
+        model, dS = slopes(theta)
+        return _deviance_slope(data, model)[:, None] * dS
 
     fit = least_squares(residuals, _start(beam, f, data, temperature, hydro, level), jac=jacobian,
                         x_scale="jac", xtol=1e-12, ftol=1e-12, gtol=1e-12, max_nfev=200)
     theta = fit.x
-    model = model_of(theta)[0]
+    model, dS = slopes(theta)
     estimated = averages is None
     # 1/K is the variance of P/S; the four fitted parameters take four degrees of freedom
     k = (f.size - 4) / float(np.sum((data / model - 1) ** 2)) if estimated else float(averages)
-    J = slopes(theta) / model[:, None]  # d log S/d theta
+    J = dS / model[:, None]  # d log S/d theta
     information = k * J.T @ J
     if not fit.success or np.linalg.cond(information) > 1e12:
         raise ParameterError("identify: this spectrum cannot fix rho_fluid, viscosity, scale and floor together "
@@ -243,5 +244,4 @@ def identify_spectrum(beam: StripParameters, measured: MeasuredSpectrum, tempera
 
     floor = Estimate(float(theta[3] * level), float((theta[3] - spread[3]) * level),
                      float((theta[3] + spread[3]) * level))
-    iterations = int(fit.nfev)
-    return SpectrumFit(estimate(0), estimate(1), estimate(2), floor, k, estimated, f.size, iterations)
+    return SpectrumFit(estimate(0), estimate(1), estimate(2), floor, k, estimated, f.size, int(fit.nfev))
