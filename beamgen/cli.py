@@ -116,6 +116,9 @@ def build_parser() -> argparse.ArgumentParser:
     identify.add_argument("--averages", type=float,
                           help="with --spectrum: spectra averaged per bin (default: estimated from the scatter)")
     identify.add_argument("--temperature", type=float, default=293.15, help="with --spectrum: K (default 293.15)")
+    identify.add_argument("--point", type=float, default=0.0, help="with --spectrum: where it was read, m from the tip")
+    identify.add_argument("--observable", default="deflection", choices=("deflection", "slope"),
+                          help="with --spectrum: of the deflection (default) or of the slope (optical lever)")
     identify.add_argument("--hydro", default="2d", help=HYDRO_HELP)
     identify.add_argument("--json", action="store_true", help="one JSON object on stdout")
     response = commands.add_parser("response", help="thermal and driven spectra of the strip model, and what f "
@@ -130,6 +133,8 @@ def build_parser() -> argparse.ArgumentParser:
     response.add_argument("--point", type=float, default=0.0,
                           help="where the spectra are read, m from the tip (default 0); the drive is at the tip")
     response.add_argument("--temperature", type=float, default=293.15, help="K (default 293.15)")
+    response.add_argument("--observable", default="deflection", choices=("deflection", "slope"),
+                          help="the deflection (m, default) or its slope (rad, what an optical lever reads)")
     response.add_argument("--out", type=Path, help="CSV, one row per frequency")
     response.add_argument("--plot", type=Path, help="PNG of the thermal spectrum and the driven response")
     response.add_argument("--json", action="store_true", help="one JSON object on stdout (not the rows)")
@@ -337,7 +342,7 @@ def run_sweep(args: argparse.Namespace) -> int:
 def run_response(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from .strip.response import DEFINITIONS, resonances, spectrum_rows
+    from .strip.response import DEFINITIONS, OBSERVABLES, resonances, spectrum_rows
     from .table import write_table
 
     check_hydro("strip", args.hydro)
@@ -358,20 +363,22 @@ def run_response(args: argparse.Namespace) -> int:
         except ImportError as exc:
             raise UsageError(f"--plot: {exc}") from None
     beam = load_parameters(args.config, args.set, parameter_class("strip"))
-    found = resonances(beam, args.modes, args.temperature, args.hydro, args.point)
+    found = resonances(beam, args.modes, args.temperature, args.hydro, args.point, args.observable)
     low = args.f_from if args.f_from is not None else found[0].root.frequency_hz / 10
     high = args.f_to if args.f_to is not None else 2 * found[-1].root.frequency_hz
     if not (math.isfinite(low) and math.isfinite(high) and 0 < low < high):
         raise UsageError(f"--from and --to must satisfy 0 < from < to, got {low:g} and {high:g} Hz")
-    rows = spectrum_rows(beam, np.geomspace(low, high, args.points), args.temperature, args.hydro, args.point)
+    rows = spectrum_rows(beam, np.geomspace(low, high, args.points), args.temperature, args.hydro, args.point,
+                         args.observable)
     if args.out:
         write_table(rows, args.out)
     if args.plot:
         from .figures import response_figure
 
+        fixed = ", ".join(f"{k} = {v:g}" for k, v in beam.to_dict().items())
         title = (f"beamgen response, strip model, Gamma {args.hydro}, T = {args.temperature:g} K, driven at the tip, "
-                 f"read at {args.point:g} m from it; " + ", ".join(f"{k} = {v:g}" for k, v in beam.to_dict().items()))
-        response_figure(rows, found, args.plot, "\n".join(textwrap.wrap(title, 100)))
+                 f"{args.observable} read at {args.point:g} m from it; {fixed}")
+        response_figure(rows, found, args.plot, "\n".join(textwrap.wrap(title, 100)), OBSERVABLES[args.observable][1])
     if args.json:
         print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),
                           "temperature": args.temperature, "point": args.point,
@@ -409,7 +416,7 @@ def run_reproduce(args: argparse.Namespace) -> int:
 
 
 def run_identify_spectrum(args: argparse.Namespace, beam) -> int:
-    from .strip.spectrum_fit import MeasuredSpectrum, identify_spectrum
+    from .strip.spectrum_fit import MeasuredSpectrum, Reading, identify_spectrum
 
     if args.resonance:
         raise UsageError("identify takes --resonance or --spectrum, not both")
@@ -424,7 +431,8 @@ def run_identify_spectrum(args: argparse.Namespace, beam) -> int:
         if not 0 <= low < high:
             raise UsageError(f"--window F0:F1 needs 0 <= F0 < F1, got {args.window!r}")
         measured = measured.window(low, high)
-    result = identify_spectrum(beam, measured, args.temperature, args.averages, args.hydro)
+    reading = Reading(args.temperature, args.hydro, args.point, args.observable)
+    result = identify_spectrum(beam, measured, reading, args.averages)
     if args.json:
         print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),
                           "temperature": args.temperature, **result.to_dict()}, indent=2))
@@ -445,8 +453,8 @@ def run_identify(args: argparse.Namespace) -> int:
     beam = load_parameters(args.config, args.set, parameter_class("strip"))
     if args.spectrum is not None:
         return run_identify_spectrum(args, beam)
-    if (args.window, args.averages) != (None, None):
-        raise UsageError("--window and --averages go with --spectrum")
+    if (args.window, args.averages, args.point, args.observable) != (None, None, 0.0, "deflection"):
+        raise UsageError("--window, --averages, --point and --observable go with --spectrum")
     result = identify(beam, [Resonance.parse(text) for text in args.resonance], args.hydro)
     if args.json:
         print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),

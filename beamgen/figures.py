@@ -240,15 +240,16 @@ def mode_figures(out: Path, parameters: TankParameters | None = None, modes: lis
     return [out / "figure2_mode_shapes.png", out / "streamlines_mode1.png"]
 
 
-def response_figure(rows: list[dict], found: list, path: Path, title: str) -> Path:
+def response_figure(rows: list[dict], found: list, path: Path, title: str, unit: str = "m") -> Path:
     """`beamgen response --plot`: the thermal spectrum (log-log) over the driven
-    response's modulus and phase, each mode's root, thermal peak and SHO-fit frequencies marked."""
+    response's modulus and phase, each mode's root, thermal peak and SHO-fit frequencies
+    marked; ``unit``: m for the deflection, rad for the slope."""
     plt = _pyplot()
     f = np.array([r["frequency_hz"] for r in rows])
     fig, (thermal, modulus, phase) = plt.subplots(3, 1, figsize=(7, 8), sharex=True,
                                                   gridspec_kw={"height_ratios": [2, 2, 1]})
-    thermal.loglog(f, [r["thermal_psd_m2_per_hz"] for r in rows], color="k", lw=1)
-    modulus.loglog(f, [r["driven_abs_m_per_n"] for r in rows], color="k", lw=1)
+    thermal.loglog(f, [r[f"thermal_psd_{unit}2_per_hz"] for r in rows], color="k", lw=1)
+    modulus.loglog(f, [r[f"driven_abs_{unit}_per_n"] for r in rows], color="k", lw=1)
     phase.semilogx(f, [r["driven_phase_deg"] for r in rows], color="k", lw=1)
     marks = (("root", "root", "C0", "-"), ("thermal_peak", "thermal peak", "C1", "--"),
              ("driven_peak", "driven peak", "C2", ":"), ("sho_fit", "SHO fit", "C3", "-."))
@@ -259,8 +260,8 @@ def response_figure(rows: list[dict], found: list, path: Path, title: str) -> Pa
                 for axis in (thermal, modulus, phase):
                     axis.axvline(value, color=color, ls=style, lw=0.8, label=label if j == 0 and axis is thermal
                                  else None)
-    thermal.set_ylabel("thermal PSD (m$^2$/Hz)")
-    modulus.set_ylabel("|u/F| (m/N)")
+    thermal.set_ylabel(f"thermal PSD ({unit}$^2$/Hz)")
+    modulus.set_ylabel(f"|response/F| ({unit}/N)")
     phase.set_ylabel("phase (deg)")
     phase.set_xlabel("frequency (Hz)")
     thermal.legend(fontsize=8)

@@ -308,3 +308,55 @@ def dry_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersio
     out[..., 6] = numpy.exp(-_c0)
     out[..., 7] = numpy.exp(_c1)
     return out
+
+
+def wet_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+    """Row r'(t) with du/dt = r'(t) . X on the wetted segment, t from the tip.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    t = numpy.asarray(t, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, t.shape, )
+    _c0 = Omega*wet_ratio
+    _c1 = _c0*t
+    _c2 = 1j*_c0
+    _c3 = _c0*(-immersion + t)
+    _k0 = -1j
+    if out is None:
+        out = numpy.zeros(shape + (8,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 4] = 0
+        out[..., 5] = 0
+        out[..., 6] = 0
+        out[..., 7] = 0
+    out[..., 0] = _c2*numpy.exp(1j*_c1)
+    out[..., 1] = -_c2*numpy.exp(_c3*_k0)
+    out[..., 2] = -_c0*numpy.exp(-_c1)
+    out[..., 3] = _c0*numpy.exp(_c3)
+    return out
+
+
+def dry_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+    """Row r'(t) with du/dt = r'(t) . X on the dry segment, t from the surface.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
+    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    t = numpy.asarray(t, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, t.shape, )
+    _c0 = Omega*t
+    _c1 = 1j*Omega
+    _k0 = immersion - length
+    _c2 = Omega*(_k0 + t)
+    _k1 = -1j
+    if out is None:
+        out = numpy.zeros(shape + (8,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+        out[..., 1] = 0
+        out[..., 2] = 0
+        out[..., 3] = 0
+    out[..., 4] = _c1*numpy.exp(1j*_c0)
+    out[..., 5] = -_c1*numpy.exp(_c2*_k1)
+    out[..., 6] = -Omega*numpy.exp(-_c0)
+    out[..., 7] = Omega*numpy.exp(_c2)
+    return out

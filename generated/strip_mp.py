@@ -205,3 +205,34 @@ def dry_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersio
     out[6] = mpmath.exp(-_c0)
     out[7] = mpmath.exp(_c1)
     return out
+
+
+def wet_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+    """Row r'(t) with du/dt = r'(t) . X on the wetted segment, t from the tip."""
+    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    t = mpmath.mpf(t)
+    _c0 = Omega*wet_ratio
+    _c1 = _c0*t
+    _c2 = 1j*_c0
+    _c3 = _c0*(-immersion + t)
+    out = [mpmath.mpc(0)] * 8
+    out[0] = _c2*mpmath.exp(1j*_c1)
+    out[1] = -_c2*mpmath.exp(-1j*_c3)
+    out[2] = -_c0*mpmath.exp(-_c1)
+    out[3] = _c0*mpmath.exp(_c3)
+    return out
+
+
+def dry_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+    """Row r'(t) with du/dt = r'(t) . X on the dry segment, t from the surface."""
+    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    t = mpmath.mpf(t)
+    _c0 = Omega*t
+    _c1 = 1j*Omega
+    _c2 = Omega*(immersion - length + t)
+    out = [mpmath.mpc(0)] * 8
+    out[4] = _c1*mpmath.exp(1j*_c0)
+    out[5] = -_c1*mpmath.exp(-1j*_c2)
+    out[6] = -Omega*mpmath.exp(-_c0)
+    out[7] = Omega*mpmath.exp(_c2)
+    return out

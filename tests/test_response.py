@@ -46,6 +46,42 @@ def test_driven_response_has_the_cantilevers_static_deflections():
         assert frequency_response(p, [1e-3], point=point, force_at=force)[0].real == pytest.approx(static, rel=1e-7)
 
 
+def test_slopes_and_moments_are_reciprocal_static_and_passive():
+    """The slope du/dt (what an optical lever reads) against a point moment: the slope at a
+    under a force at b is the deflection at b under a moment at a, and slopes under moments are
+    reciprocal too (1e-11); statically a moment at a from the clamp turns the beam there by
+    a/EI, a tip force by -(2 L x - x^2)/(2 EI) at x from the clamp (t runs from the tip); and a
+    point's slope under its own moment has Im <= 0. The slope rows are the t-derivatives of the
+    deflection rows (finite differences, 1e-6)."""
+    p = StripParameters()
+    EI = p.E * p.width * p.thickness**3 / 12
+    omega = np.array([1.0, 262.0, 2900.0])
+    for a, b in ((0.005, 0.02), (0.0, 0.015), (0.012, 0.025), (0.003, 0.0)):
+        slope = frequency_response(p, omega, point=a, force_at=b, read="slope")
+        assert np.max(np.abs(slope / frequency_response(p, omega, point=b, force_at=a, load="moment") - 1)) < 1e-11
+        turn = frequency_response(p, omega, point=a, force_at=b, load="moment", read="slope")
+        back = frequency_response(p, omega, point=b, force_at=a, load="moment", read="slope")
+        assert np.max(np.abs(turn / back - 1)) < 1e-11
+    for s in (0.0, 0.005, 0.02):
+        own = frequency_response(p, [1e-2], point=s, force_at=s, load="moment", read="slope")[0]
+        assert own.real == pytest.approx((p.length - s) / EI, rel=1e-6)
+        x = p.length - s
+        tip = frequency_response(p, [1e-2], point=s, read="slope")[0]
+        assert tip.real == pytest.approx(-(2 * p.length * x - x**2) / (2 * EI), rel=1e-6)
+        assert np.all(frequency_response(p, np.geomspace(1, 1e4, 300), point=s, force_at=s, load="moment",
+                                         read="slope").imag < 0)
+    from beamgen.generated_modules import load
+    from beamgen.strip.model import StripModel
+
+    module, args = load("strip"), StripModel(p)._arguments(1.3 - 0.4j)
+    for row, slope_row, t in ((module.wet_row, module.wet_slope_row, 0.004),
+                              (module.dry_row, module.dry_slope_row, 0.01)):
+        h = 1e-7
+        numeric = (row(300.0, t + h, *args) - row(300.0, t - h, *args)) / (2 * h)
+        exact = slope_row(300.0, t, *args)
+        assert np.max(np.abs(numeric - exact)) < 1e-6 * np.max(np.abs(exact))
+
+
 def test_point_forces_are_reciprocal_and_passive():
     """Maxwell-Betti: the deflection at a of a force at b is that at b of a force at a, to 1e-11
     at the beam's frequencies, for pairs within and across the segments (the tip included);

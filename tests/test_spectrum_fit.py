@@ -13,7 +13,7 @@ from beamgen import StripParameters
 from beamgen.cli import main
 from beamgen.strip.model import mode
 from beamgen.strip.response import thermal_psd
-from beamgen.strip.spectrum_fit import MeasuredSpectrum, identify_spectrum
+from beamgen.strip.spectrum_fit import MeasuredSpectrum, Reading, identify_spectrum
 
 SCALE, AVERAGES, DRAWS = 2.5, 20, 50
 
@@ -47,7 +47,7 @@ def test_noisy_spectra_give_the_fluid_back_inside_their_intervals(case):
     inside, averages = [], []
     for _ in range(DRAWS):
         data = expected * rng.gamma(AVERAGES, 1 / AVERAGES, size=f.size)
-        fit = identify_spectrum(p, MeasuredSpectrum.checked(f, data), 300.0)
+        fit = identify_spectrum(p, MeasuredSpectrum.checked(f, data), Reading(300.0))
         inside.append((fit.rho_fluid.low <= p.rho_fluid <= fit.rho_fluid.high,
                        fit.viscosity.low <= p.viscosity <= fit.viscosity.high,
                        fit.scale.low <= SCALE <= fit.scale.high))
@@ -57,17 +57,19 @@ def test_noisy_spectra_give_the_fluid_back_inside_their_intervals(case):
     assert np.median(averages) == pytest.approx(AVERAGES, rel=0.2)
 
 
-@pytest.mark.parametrize("hydro", ["2d", "3d"])
-def test_a_spectrum_written_by_response_is_read_back_to_its_fluid(tmp_path, capsys, hydro):
+@pytest.mark.parametrize("hydro, reading", [("2d", []), ("3d", []), ("2d", ["--observable", "slope"]),
+                                             ("2d", ["--point", "0.004"])])
+def test_a_spectrum_written_by_response_is_read_back_to_its_fluid(tmp_path, capsys, hydro, reading):
     """`beamgen response --out` writes the model's thermal spectrum; `identify --spectrum` on
-    that file, with the same hydrodynamic function, gives the fluid back to 1e-6, the scale 1
-    and no floor (with "3d" its start grid and its steps pass fluids beyond the table, which
-    are skipped)."""
+    that file, read as it was written, gives the fluid back to 1e-6, the scale 1 and no floor:
+    of the tip's deflection, with "3d" (its start grid and steps pass fluids beyond the table,
+    which are skipped), of the slope an optical lever reads, and of another point."""
     out = tmp_path / "thermal.csv"
     assert main(["response", "--modes", "1", "--points", "300", "--temperature", "300", "--hydro", hydro,
-                 "--out", str(out)]) == 0
+                 *reading, "--out", str(out)]) == 0
     capsys.readouterr()
-    assert main(["identify", "--spectrum", str(out), "--temperature", "300", "--hydro", hydro, "--json"]) == 0
+    assert main(["identify", "--spectrum", str(out), "--temperature", "300", "--hydro", hydro, *reading,
+                 "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
     truth = StripParameters()
     assert result["rho_fluid"]["value"] == pytest.approx(truth.rho_fluid, rel=1e-6)

@@ -139,6 +139,16 @@ def strip_spec() -> ModuleSpec:
             "Row r(t) with u = r(t) . X on the dry segment, t from the surface.",
             system.dry_row, extra=(strip.T,),
         ),
+        GeneratedFunction(
+            "wet_slope_row",
+            "Row r'(t) with du/dt = r'(t) . X on the wetted segment, t from the tip.",
+            system.wet_row.diff(strip.T), extra=(strip.T,),
+        ),
+        GeneratedFunction(
+            "dry_slope_row",
+            "Row r'(t) with du/dt = r'(t) . X on the dry segment, t from the surface.",
+            system.dry_row.diff(strip.T), extra=(strip.T,),
+        ),
     )
     return ModuleSpec(
         name="strip",

@@ -581,21 +581,32 @@ def outside_message(outside: list[StripMode]) -> str:
             f"(API: extrapolate=True)")
 
 
+LOADS = ("force", "moment")
+READS = ("deflection", "slope")
+
+
 def frequency_response(parameters: StripParameters, omegas: ArrayLike, hydro: str = "2d", point: float = 0.0,
-                       force_at: float = 0.0) -> NDArray[np.complex128]:
-    """Deflection at ``point`` per unit force at ``force_at`` (both distances from the tip, m)
-    at real omegas, all at once, Gamma evaluated at each omega. A tip force is the free tip's
-    shear row, EI u'''(0) = F. A force inside a segment of wavenumber K adds
-    H(t - s) g(t - s) to its deflection, g = (F/EI) (sinh K t - sin K t)/(2 K^3): g, g', g'' vanish at
-    t = s and EI g''' = F there, the jump a point force makes; the rows at the segment's far end
-    (the surface's continuity for the wetted one, the clamp for the dry one) take g's values
-    there to their right-hand side. g depends on K^4 only, so on no branch of K. At omega -> 0
-    the response tends to the static cantilever's; at point = force_at, Im <= 0 (passive in
+                       force_at: float = 0.0, load: str = "force", read: str = "deflection") -> NDArray[np.complex128]:
+    """The deflection (``read`` = "deflection") or the slope du/dt ("slope") at ``point`` per
+    unit ``load`` ("force", or "moment", conjugate to du/dt) at ``force_at``, both distances t
+    from the tip (m), at real omegas, all at once, Gamma evaluated at each omega.
+
+    At the tip the load is the free tip's shear or moment row, EI u'''(0) = F or EI u''(0) = -M.
+    Inside a segment of wavenumber K a point force adds H(t - s) g(t - s) to its deflection,
+    g = (sinh K t - sin K t)/(2 EI K^3): g, g', g'' vanish at t = s and EI g''' = 1 there, the
+    jump a point force makes; a point moment adds -g' (g', g''' vanish, EI g'' = 1: a moment
+    that does work on du/dt, t running towards the clamp, lowers u''). The rows at
+    the segment's far end (the surface's continuity for the wetted one, the clamp for the dry
+    one) take those values there to their right-hand side. g depends on K^4 only, so on no
+    branch of K. At omega -> 0 the response tends to the static cantilever's; for a point's
+    deflection under its own force, or its slope under its own moment, Im <= 0 (passive in
     exp(+j omega t))."""
     p = parameters
     for name, where in (("point", point), ("force_at", force_at)):
         if not 0.0 <= where <= p.length:
             raise ParameterError(f"{name} must be in [0, length] = [0, {p.length}] m from the tip, got {where}")
+    if load not in LOADS or read not in READS:
+        raise ParameterError(f"load must be one of {LOADS} and read one of {READS}, got {load!r} and {read!r}")
     model = StripModel(p, hydro)
     w = np.atleast_1d(np.asarray(omegas, dtype=float))
     gamma = model.gamma(w)
@@ -605,39 +616,47 @@ def frequency_response(parameters: StripParameters, omegas: ArrayLike, hydro: st
     wet = force_at <= p.immersion
     # the loaded segment's K^4; (1 + T Gamma) is the wetted one's mass ratio (Sader 1998, Eq. 9)
     k4 = Omega**4 * ((1 + p.added_mass_ratio * gamma) if wet and p.loaded else 1.0)
+    first = LOADS.index(load)  # the load's jump function is g's derivative of this order
+    # a moment conjugate to du/dt, t running from the tip to the clamp, bends u'' the other way
+    sign = 1.0 if load == "force" else -1.0
     rhs = np.zeros(w.shape + (8, 1), dtype=complex)
     if force_at == 0.0:
-        rhs[:, 5, 0] = 1 / (EI * Omega**3)
+        rhs[:, 5 - first, 0] = sign / (EI * Omega ** (3 - first))  # the tip's u''' (force) or u'' (moment) row
     elif wet:  # the surface's continuity rows k = 0..3, at t = immersion of the wetted segment
-        rhs[:, 0:4, 0] = -_jump(k4, p.immersion - force_at, EI, 4) / Omega[:, None] ** np.arange(4)
+        rhs[:, 0:4, 0] = -sign * _jump(k4, p.immersion - force_at, EI, first, 4) / Omega[:, None] ** np.arange(4)
     else:  # the clamp's rows k = 0, 1, at the dry segment's far end
-        rhs[:, 6:8, 0] = -_jump(k4, p.length - force_at, EI, 2) / Omega[:, None] ** np.arange(2)
+        rhs[:, 6:8, 0] = -sign * _jump(k4, p.length - force_at, EI, first, 2) / Omega[:, None] ** np.arange(2)
     x = np.linalg.solve(model._module.matrix(w, *args), rhs)[..., 0]
-    u = np.sum(_row(model, w, np.full(w.shape, float(point)), args) * x, axis=-1)
+    order = READS.index(read)
+    u = np.sum(_row(model, w, np.full(w.shape, float(point)), args, order) * x, axis=-1)
     same = (point <= p.immersion) == wet or force_at == 0.0
     if force_at > 0.0 and same and point > force_at:
-        u = u + _jump(k4, point - force_at, EI, 1)[:, 0]
+        u = u + sign * _jump(k4, point - force_at, EI, first + order, 1)[:, 0]
     return u
 
 
-def _jump(k4: NDArray[np.complex128], t: float, EI: float, orders: int) -> NDArray[np.complex128]:
-    """g, g', g'', g''' (the first ``orders``) at distance t past a unit point force, per
-    frequency: (sinh K t - sin K t)/(2 K^3), (cosh - cos)/(2 K^2), (sinh + sin)/(2 K),
-    (cosh + cos)/2, over EI; K any fourth root of k4."""
+def _jump(k4: NDArray[np.complex128], t: float, EI: float, first: int, count: int) -> NDArray[np.complex128]:
+    """Derivatives ``first`` .. ``first + count - 1`` of g at distance t past a unit point
+    force, per frequency: g = (sinh K t - sin K t)/(2 K^3), then (cosh - cos)/(2 K^2),
+    (sinh + sin)/(2 K), (cosh + cos)/2 and K (sinh - sin)/2 = K^4 g, over EI; K any fourth
+    root of k4."""
     K = np.asarray(k4, dtype=complex) ** 0.25
     z = K * t
     values = [(np.sinh(z) - np.sin(z)) / (2 * K**3), (np.cosh(z) - np.cos(z)) / (2 * K**2),
-              (np.sinh(z) + np.sin(z)) / (2 * K), (np.cosh(z) + np.cos(z)) / 2]
-    return np.stack(values[:orders], axis=-1) / EI
+              (np.sinh(z) + np.sin(z)) / (2 * K), (np.cosh(z) + np.cos(z)) / 2, K * (np.sinh(z) - np.sin(z)) / 2]
+    return np.stack(values[first:first + count], axis=-1) / EI
 
 
-def _row(model: StripModel, omega: ArrayLike, s: NDArray[np.float64], args: tuple) -> NDArray[np.complex128]:
-    """The generated rows that give u at distances ``s`` from the tip from the 8 coefficients:
-    the wetted segment's up to the surface, the dry one's beyond."""
+def _row(model: StripModel, omega: ArrayLike, s: NDArray[np.float64], args: tuple,
+         order: int = 0) -> NDArray[np.complex128]:
+    """The generated rows that give u (``order`` 0) or du/dt (1) at distances ``s`` from the
+    tip from the 8 coefficients: the wetted segment's up to the surface, the dry one's beyond."""
     module, immersion = model._module, model.parameters.immersion
+    wet_row, dry_row = (module.wet_row, module.dry_row) if order == 0 else (module.wet_slope_row,
+                                                                             module.dry_slope_row)
     wet = s <= immersion
-    return np.where(wet[..., None], module.wet_row(omega, np.where(wet, s, 0.0), *args),
-                    module.dry_row(omega, np.where(wet, 0.0, s - immersion), *args))
+    return np.where(wet[..., None], wet_row(omega, np.where(wet, s, 0.0), *args),
+                    dry_row(omega, np.where(wet, 0.0, s - immersion), *args))
 
 
 def shape(parameters: StripParameters, found: StripMode,

@@ -4,8 +4,9 @@ called "the" resonance frequency and Q, at the tip or at any point of the beam.
 
 * Driven: u(point)/F, F a harmonic force at the tip (beamgen.strip.model.frequency_response),
   Gamma evaluated at each frequency.
-* Thermal: the fluctuation-dissipation theorem for the deflection at the point, one-sided, per
-  Hz: S(f) = 4 k_B T (-Im H(omega))/omega, H the point's response to a force at the point
+* Thermal: the fluctuation-dissipation theorem for the deflection at the point (or its slope,
+  what an optical lever reads), one-sided, per Hz: S(f) = 4 k_B T (-Im H(omega))/omega, H the
+  point's response to a force at the point (the slope's to a moment there)
   (Callen & Welton 1951; exp(+j omega t), so a passive H has Im H <= 0). Its integral over f is
   k_B T H(0), the static compliance there, a^3/(3 EI) at a from the clamp, times k_B T
   (Kramers-Kronig; tested).
@@ -39,7 +40,7 @@ from .model import StripModel, frequency_response, solve_strip
 DEFINITIONS = {
     "root": "Re(omega)/2pi and Re/(2 Im) of the complex root",
     "thermal_peak": "maximum of the thermal PSD; Q = f/(full width at half maximum)",
-    "driven_peak": "maximum of |u/F|^2 for a tip force; Q = f/(full width at half maximum)",
+    "driven_peak": "maximum of |response/F|^2 for a tip force; Q = f/(full width at half maximum)",
     "sho_fit": "SHO + white floor fitted to the thermal PSD over f (1 -+ 1/Q)",
     "closed_form": "Sader (1998), Q >> 1, fully immersed only",
 }
@@ -47,13 +48,21 @@ BOLTZMANN = 1.380649e-23  # J/K, exact since the 2019 SI
 WINDOW_POINTS = 2001  # log-spaced frequencies per mode's window for its peaks and SHO fit
 
 
+# what a spectrum is of: the deflection (m), read against a force, or the slope du/dt (rad,
+# what an optical lever sees), read against a moment; and the units of each
+OBSERVABLES = {"deflection": ("force", "m"), "slope": ("moment", "rad")}
+
+
 def thermal_psd(parameters: StripParameters, frequency_hz: ArrayLike, temperature: float,
-                hydro: str = "2d", point: float = 0.0) -> NDArray[np.float64]:
-    """The thermal spectrum (m^2/Hz, one-sided) of the deflection at ``point`` (m from the tip)
-    at each frequency > 0, from H there to a force there."""
+                hydro: str = "2d", point: float = 0.0, observable: str = "deflection") -> NDArray[np.float64]:
+    """The thermal spectrum (one-sided, per Hz: m^2/Hz of the deflection, rad^2/Hz of the
+    slope) at ``point`` (m from the tip) at each frequency > 0, from H there to its conjugate
+    load there (OBSERVABLES)."""
+    if observable not in OBSERVABLES:
+        raise ParameterError(f"observable must be one of {', '.join(OBSERVABLES)}, got {observable!r}")
     f = np.asarray(frequency_hz, dtype=float)
     omega = 2 * np.pi * f
-    response = frequency_response(parameters, omega, hydro, point, point)
+    response = frequency_response(parameters, omega, hydro, point, point, OBSERVABLES[observable][0], observable)
     return 4 * BOLTZMANN * temperature * (-response.imag) / omega
 
 
@@ -137,7 +146,7 @@ def _closed_form(parameters: StripParameters, k: int, model: StripModel) -> Defi
 
 
 def resonances(parameters: StripParameters, count: int, temperature: float = 293.15,
-               hydro: str = "2d", point: float = 0.0) -> list[Resonance]:
+               hydro: str = "2d", point: float = 0.0, observable: str = "deflection") -> list[Resonance]:
     """The five definitions of f and Q for modes 1..``count``, the peaks and the SHO fit read
     at ``point`` (m from the tip); each mode's window runs between the geometric means of its
     root's frequency and its neighbours' (a third and three times the root's at the ends)."""
@@ -151,8 +160,8 @@ def resonances(parameters: StripParameters, count: int, temperature: float = 293
         f = roots[k - 1]
         low = math.sqrt(roots[k - 2] * f) if k > 1 else f / 3
         window = np.geomspace(low, math.sqrt(f * roots[k]), WINDOW_POINTS)
-        psd = thermal_psd(parameters, window, temperature, hydro, point)
-        driven = np.abs(frequency_response(parameters, 2 * np.pi * window, hydro, point)) ** 2
+        psd = thermal_psd(parameters, window, temperature, hydro, point, observable)
+        driven = np.abs(frequency_response(parameters, 2 * np.pi * window, hydro, point, read=observable)) ** 2
         root = found[k - 1]
         q = root.quality_factor
         near = (window >= f * (1 - 1 / q)) & (window <= f * (1 + 1 / q)) if q > 1 else np.ones(window.size, bool)
@@ -163,14 +172,17 @@ def resonances(parameters: StripParameters, count: int, temperature: float = 293
 
 
 def spectrum_rows(parameters: StripParameters, frequency_hz: ArrayLike, temperature: float = 293.15,
-                  hydro: str = "2d", point: float = 0.0) -> list[dict]:
-    """One row per frequency: the thermal spectrum at ``point`` (m from the tip; m^2/Hz) and
-    the driven response there per unit tip force (m/N): real, imaginary, modulus, phase (deg)."""
+                  hydro: str = "2d", point: float = 0.0, observable: str = "deflection") -> list[dict]:
+    """One row per frequency: the thermal spectrum of ``observable`` at ``point`` (m from the
+    tip) and its driven response there per unit tip force: real, imaginary, modulus, phase
+    (deg), each column named with its unit (m or rad)."""
     f = np.asarray(frequency_hz, dtype=float)
     if f.ndim != 1 or f.size < 2 or not np.all(np.isfinite(f)) or np.any(f <= 0):
         raise ParameterError("response: frequencies must be two or more finite values > 0 Hz")
-    psd = thermal_psd(parameters, f, temperature, hydro, point)
-    driven = frequency_response(parameters, 2 * np.pi * f, hydro, point)
-    return [{"frequency_hz": float(a), "thermal_psd_m2_per_hz": float(b), "driven_re_m_per_n": float(c.real),
-             "driven_im_m_per_n": float(c.imag), "driven_abs_m_per_n": float(abs(c)),
-             "driven_phase_deg": float(np.degrees(np.angle(c)))} for a, b, c in zip(f, psd, driven)]
+    psd = thermal_psd(parameters, f, temperature, hydro, point, observable)
+    driven = frequency_response(parameters, 2 * np.pi * f, hydro, point, read=observable)
+    unit = OBSERVABLES[observable][1]
+    return [{"frequency_hz": float(a), f"thermal_psd_{unit}2_per_hz": float(b),
+             f"driven_re_{unit}_per_n": float(c.real), f"driven_im_{unit}_per_n": float(c.imag),
+             f"driven_abs_{unit}_per_n": float(abs(c)), "driven_phase_deg": float(np.degrees(np.angle(c)))}
+            for a, b, c in zip(f, psd, driven)]

@@ -35,7 +35,8 @@ from .response import thermal_psd
 from .tables import TableRangeError
 
 FREQUENCY_NAMES = ("frequency_hz", "frequency", "freq", "f", "frequency (hz)", "freq_hz")
-PSD_NAMES = ("psd", "thermal_psd_m2_per_hz", "psd_m2_per_hz", "psd_v2_per_hz", "power", "s")
+PSD_NAMES = ("psd", "thermal_psd_m2_per_hz", "thermal_psd_rad2_per_hz", "psd_m2_per_hz", "psd_rad2_per_hz",
+             "psd_v2_per_hz", "power", "s")
 STEP = 1e-6  # the finite-difference step in log rho and log eta
 # Start grid, gases to glycerol: densities 1..2000 kg/m^3, viscosities 1e-5..10 Pa s.
 START_RHO = np.geomspace(1.0, 2000.0, 4)
@@ -52,7 +53,8 @@ class MeasuredSpectrum:
     @classmethod
     def read(cls, path: Path) -> MeasuredSpectrum:
         """A CSV with a header line naming a frequency column (frequency_hz, frequency, freq, f)
-        and a PSD column (psd, thermal_psd_m2_per_hz, psd_m2_per_hz, psd_v2_per_hz, power, s),
+        and a PSD column (psd, thermal_psd_m2_per_hz or _rad2_per_hz, psd_m2_per_hz, psd_rad2_per_hz,
+        psd_v2_per_hz, power, s),
         any case; separated by commas, semicolons, tabs or spaces; lines starting with '#'
         skipped (so `beamgen response --out` files are read as they are)."""
         try:
@@ -115,11 +117,22 @@ class SpectrumFit:
                 "evaluations": self.evaluations}
 
 
-def _thermal(beam: StripParameters, f: NDArray[np.float64], log_rho: float, log_eta: float, temperature: float,
-             hydro: str) -> NDArray[np.float64]:
+@dataclass(frozen=True)
+class Reading:
+    """What the spectrum was measured of: the temperature (K), the hydrodynamic function, the
+    point (m from the tip) and the observable (beamgen.strip.response.OBSERVABLES)."""
+
+    temperature: float = 293.15
+    hydro: str = "2d"
+    point: float = 0.0
+    observable: str = "deflection"
+
+
+def _thermal(beam: StripParameters, f: NDArray[np.float64], log_rho: float, log_eta: float,
+             reading: Reading) -> NDArray[np.float64]:
     trial = StripParameters(**{**beam.to_dict(), "rho_fluid": float(np.exp(np.clip(log_rho, -50, 50))),
                                "viscosity": float(np.exp(np.clip(log_eta, -50, 50)))})
-    return thermal_psd(trial, f, temperature, hydro)
+    return thermal_psd(trial, f, reading.temperature, reading.hydro, reading.point, reading.observable)
 
 
 def _deviance(data: NDArray[np.float64], model: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -140,8 +153,8 @@ def _deviance_slope(data: NDArray[np.float64], model: NDArray[np.float64]) -> ND
     return np.where(near, -data / model**2, slope)
 
 
-def _start(beam: StripParameters, f: NDArray[np.float64], data: NDArray[np.float64], temperature: float,
-           hydro: str, level: float) -> NDArray[np.float64]:
+def _start(beam: StripParameters, f: NDArray[np.float64], data: NDArray[np.float64], reading: Reading,
+           level: float) -> NDArray[np.float64]:
     """theta of the grid fluid whose thermal shape fits best, each with its A, B >= 0 from the
     non-negative least squares of (A S_th + B - P)/P (the deviance to second order)."""
     from scipy.optimize import nnls
@@ -150,7 +163,7 @@ def _start(beam: StripParameters, f: NDArray[np.float64], data: NDArray[np.float
     for rho in START_RHO:
         for eta in START_ETA:
             try:
-                shape = _thermal(beam, f, math.log(rho), math.log(eta), temperature, hydro)
+                shape = _thermal(beam, f, math.log(rho), math.log(eta), reading)
             except TableRangeError:  # a tabulated Gamma's table does not reach this fluid
                 continue
             if not np.all(np.isfinite(shape)):
@@ -168,10 +181,10 @@ def _start(beam: StripParameters, f: NDArray[np.float64], data: NDArray[np.float
     return theta
 
 
-def identify_spectrum(beam: StripParameters, measured: MeasuredSpectrum, temperature: float = 293.15,
-                      averages: float | None = None, hydro: str = "2d") -> SpectrumFit:
+def identify_spectrum(beam: StripParameters, measured: MeasuredSpectrum, reading: Reading = Reading(),
+                      averages: float | None = None) -> SpectrumFit:
     """The fluid's density and viscosity, with the spectrum's scale and noise floor, from a
-    measured thermal spectrum of the beam's tip, by maximum likelihood (module docstring).
+    measured thermal spectrum, by maximum likelihood (module docstring).
 
     Parameters
     ----------
@@ -179,12 +192,12 @@ def identify_spectrum(beam: StripParameters, measured: MeasuredSpectrum, tempera
         The beam and its immersion; its rho_fluid and viscosity are ignored.
     measured : MeasuredSpectrum
         The spectrum over the window to fit.
-    temperature : float
-        K.
+    reading : Reading
+        The temperature, the hydrodynamic function, the point and the observable (the
+        deflection, or the slope an optical lever reads) the spectrum is of; the tip's
+        deflection at 293.15 K by Sader's 2-D function by default.
     averages : float, optional
         K, the spectra averaged per bin (more for bins merged); estimated from the scatter if None.
-    hydro : {"2d", "3d", "thick"}
-        The hydrodynamic function (beamgen.strip.hydrodynamic.HYDRO).
 
     Returns
     -------
@@ -202,7 +215,7 @@ def identify_spectrum(beam: StripParameters, measured: MeasuredSpectrum, tempera
     level = float(np.median(data))
 
     def model_of(theta: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        shape = _thermal(beam, f, theta[0], theta[1], temperature, hydro)
+        shape = _thermal(beam, f, theta[0], theta[1], reading)
         with np.errstate(over="ignore"):
             return np.exp(theta[2]) * shape + theta[3] * level, shape
 
@@ -224,7 +237,7 @@ def identify_spectrum(beam: StripParameters, measured: MeasuredSpectrum, tempera
         model, dS = slopes(theta)
         return _deviance_slope(data, model)[:, None] * dS
 
-    fit = least_squares(residuals, _start(beam, f, data, temperature, hydro, level), jac=jacobian,
+    fit = least_squares(residuals, _start(beam, f, data, reading, level), jac=jacobian,
                         x_scale="jac", xtol=1e-12, ftol=1e-12, gtol=1e-12, max_nfev=200)
     theta = fit.x
     model, dS = slopes(theta)
