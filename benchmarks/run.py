@@ -8,8 +8,10 @@
 3. The Figure 3-4 sweep: 10 modes continued over 200 viscosities (seconds).
 4. The strip model: a full-immersion viscosity sweep, 200 points x 5 modes, against the
    same continuation on a plain lambdified determinant.
-5. `beamgen sweep` on Dask LocalClusters of 1 and 2 workers against the in-process run.
-6. The coupled tank model's certified 24 modes of the paper's case (beamgen.tank, default
+5. The strip model's 3-D and thickness tables against Sader's 2-D function (4 modes), and
+   `identify --spectrum` (a 200-bin thermal spectrum) against `identify` from two resonances.
+6. `beamgen sweep` on Dask LocalClusters of 1 and 2 workers against the in-process run.
+7. The coupled tank model's certified 24 modes of the paper's case (beamgen.tank, default
    resolution) against the FEM's certified 24 at 64 cells, with each one's largest deviation
    from the extrapolated FEM (docs/fem_convergence.csv); and water's first beam mode by both,
    the FEM at 128 cells, each with its deviation from the FEM's extrapolation
@@ -196,6 +198,38 @@ def bench_strip() -> list[tuple[str, float]]:
             ("strip: the same with a secant on a lambdified determinant", t_theirs / t_ours)]
 
 
+def bench_hydro() -> list[tuple[str, float]]:
+    """The strip model's tabulated hydrodynamic functions and its spectrum fit: 4 modes of a
+    397 x 29 x 2 um silicon cantilever in water by the 2-D, 3-D and thick functions; and the
+    fluid identified from its two first resonances (f, Q) against the same fluid from a
+    200-bin noisy thermal spectrum (`identify --spectrum`)."""
+    from beamgen import StripParameters, solve
+    from beamgen.strip.identify import Resonance, identify
+    from beamgen.strip.response import thermal_psd
+    from beamgen.strip.spectrum_fit import MeasuredSpectrum, Reading, identify_spectrum
+
+    beam = StripParameters(E=169e9, rho_beam=2330.0, width=29e-6, thickness=2e-6, length=397e-6, immersion=397e-6,
+                           rho_fluid=997.0, viscosity=8.9e-4)
+    times = {hydro: best_of(lambda hydro=hydro: solve(beam, model="strip", modes=4, hydro=hydro))
+             for hydro in ("2d", "3d", "thick")}
+    modes = solve(beam, model="strip", modes=2).modes
+    resonances = [Resonance(m.order, m.frequency_hz, m.quality_factor, 1e-4 * m.frequency_hz, 1e-2 * m.quality_factor)
+                  for m in modes]
+    f1 = modes[0].frequency_hz
+    f = np.linspace(f1 / 5, 2.5 * f1, 200)
+    expected = thermal_psd(beam, f, 300.0)
+    data = expected * np.random.default_rng(1).gamma(20, 1 / 20, size=f.size) + 1e-3 * expected.max()
+    t_resonances = best_of(lambda: identify(beam, resonances))
+    t_spectrum = best_of(lambda: identify_spectrum(beam, MeasuredSpectrum.checked(f, data), Reading(300.0)))
+    print(f"hydro: 4 strip modes in {times['2d']:.2f} s (2d); identify from resonances {t_resonances:.2f} s, "
+          f"from a spectrum {t_spectrum:.2f} s")
+    return [("hydro: 4 strip modes, Sader's 2-D function (time)", 1.0),
+            ("hydro: the same, 3-D table", times["3d"] / times["2d"]),
+            ("hydro: the same, thick table", times["thick"] / times["2d"]),
+            ("identify: from 2 resonances (time)", 1.0),
+            ("identify: from a 200-bin thermal spectrum", t_spectrum / t_resonances)]
+
+
 def bench_dask() -> list[tuple[str, float]]:
     """`beamgen sweep` throughput: a 24 x 40 strip grid (3 modes), in process and on Dask
     LocalClusters of 1 and 2 worker processes (started before the clock; one task per row
@@ -285,7 +319,7 @@ def bench_coupled() -> list[tuple[str, float]]:
 
 
 def main() -> int:
-    rows = (bench_determinant() + bench_roots() + bench_sweep() + bench_strip() + bench_dask()
+    rows = (bench_determinant() + bench_roots() + bench_sweep() + bench_strip() + bench_hydro() + bench_dask()
             + bench_coupled())
     width = max(len(name) for name, _ in rows)
     print(f"{'benchmark':<{width}}  ratio")
