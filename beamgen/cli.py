@@ -4,9 +4,10 @@
     beamgen sweep [--model tank|paper|strip] [--contour R0:R1:I0:I1] --vary NAME=START:STOP:COUNT[:log]...
                   [--out FILE.csv] [--plot FILE.png]
     beamgen identify --resonance MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]... [--set NAME=VALUE]... [--hydro H] [--json]
-    beamgen identify --spectrum FILE.csv [--window F0:F1] [--averages K] [--temperature T] [--set NAME=VALUE]...
-    beamgen response [--set NAME=VALUE]... [--hydro H] [--modes K] [--from HZ --to HZ] [--point S] [--out FILE.csv]
-                     [--plot FILE.png] [--json]
+    beamgen identify --spectrum FILE.csv [--window F0:F1] [--averages K] [--temperature T] [--point S]
+                     [--observable deflection|slope] [--set NAME=VALUE]... [--hydro H] [--json]
+    beamgen response [--set NAME=VALUE]... [--hydro H] [--modes K] [--from HZ --to HZ] [--point S]
+                     [--observable deflection|slope] [--temperature T] [--out FILE.csv] [--plot FILE.png] [--json]
     beamgen reproduce [--model tank|paper] [--out FOLDER] [--resolution N] [--points N]
     beamgen regenerate
 
@@ -31,6 +32,11 @@ from .spectrum import MODELS, Spectrum, solve
 
 HYDRO_HELP = ("strip: the hydrodynamic function, 2d (Sader's thin blade, default), 3d (Van Eysden & Sader's "
               "plate table) or thick (Brumley, Willcox & Sader's table at thickness/width)")
+
+
+def check_temperature(kelvin: float) -> None:
+    if not (math.isfinite(kelvin) and kelvin > 0):
+        raise UsageError(f"--temperature must be > 0 K, got {kelvin}")
 
 
 def check_hydro(model: str, hydro: str) -> None:
@@ -346,12 +352,11 @@ def run_response(args: argparse.Namespace) -> int:
     from .table import write_table
 
     check_hydro("strip", args.hydro)
+    check_temperature(args.temperature)
     if not 1 <= args.modes <= 20:
         raise UsageError(f"--modes must be in [1, 20] for a response, got {args.modes}")
     if not 2 <= args.points <= 1_000_000:
         raise UsageError(f"--points must be in [2, 1000000], got {args.points}")
-    if not (math.isfinite(args.temperature) and args.temperature > 0):
-        raise UsageError(f"--temperature must be > 0 K, got {args.temperature}")
     for out in (args.out, args.plot):
         if out is not None and not out.parent.exists():
             raise UsageError(f"cannot write {out}: folder {out.parent} does not exist")
@@ -381,7 +386,7 @@ def run_response(args: argparse.Namespace) -> int:
         response_figure(rows, found, args.plot, "\n".join(textwrap.wrap(title, 100)), OBSERVABLES[args.observable][1])
     if args.json:
         print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),
-                          "temperature": args.temperature, "point": args.point,
+                          "temperature": args.temperature, "point": args.point, "observable": args.observable,
                           "definitions": DEFINITIONS, "resonances": [r.to_dict() for r in found]}, indent=2))
         return 0
     print("mode  definition     f (Hz)          Q")
@@ -420,8 +425,7 @@ def run_identify_spectrum(args: argparse.Namespace, beam) -> int:
 
     if args.resonance:
         raise UsageError("identify takes --resonance or --spectrum, not both")
-    if not (math.isfinite(args.temperature) and args.temperature > 0):
-        raise UsageError(f"--temperature must be > 0 K, got {args.temperature}")
+    check_temperature(args.temperature)
     measured = MeasuredSpectrum.read(args.spectrum)
     if args.window is not None:
         try:
@@ -435,10 +439,12 @@ def run_identify_spectrum(args: argparse.Namespace, beam) -> int:
     result = identify_spectrum(beam, measured, reading, args.averages)
     if args.json:
         print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),
-                          "temperature": args.temperature, **result.to_dict()}, indent=2))
+                          "temperature": args.temperature, "point": args.point, "observable": args.observable,
+                          **result.to_dict()}, indent=2))
         return 0
+    squared = "rad^2/Hz" if args.observable == "slope" else "m^2/Hz"
     for name, e, unit in (("rho_fluid", result.rho_fluid, "kg/m^3"), ("viscosity", result.viscosity, "Pa s"),
-                          ("scale", result.scale, "data per m^2/Hz"), ("floor", result.floor, "data units")):
+                          ("scale", result.scale, f"data per {squared}"), ("floor", result.floor, "data units")):
         print(f"{name:>10} = {e.value:.6g} {unit}   95% interval [{e.low:.6g}, {e.high:.6g}]")
     source = "estimated from the scatter" if result.averages_estimated else "given"
     print(f"averages K = {result.averages:.3g} ({source}); {result.points} bins, maximum likelihood of the "
