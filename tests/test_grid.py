@@ -77,8 +77,9 @@ def test_sweep_usage_errors_exit_2(capsys, argv, needle):
     assert err.count("\n") == 1 and needle in err
 
 
-COMMAND_WORDS = st.sampled_from(["solve", "sweep", "identify", "regenerate", "--set", "--vary", "--model",
-                                 "--modes", "--config", "--resonance", "--json", "--out", "=", ":", "nan", "-1"])
+COMMAND_WORDS = st.sampled_from(["solve", "sweep", "identify", "response", "regenerate", "--set", "--vary", "--model",
+                                 "--modes", "--config", "--resonance", "--spectrum", "--window", "--hydro",
+                                 "--observable", "--point", "--json", "--out", "=", ":", "nan", "-1"])
 
 
 @settings(max_examples=300, deadline=None)
@@ -105,8 +106,8 @@ def test_value_and_spec_parsers_never_raise_uncaught(name, text):
 
 
 @settings(max_examples=100, deadline=None)
-@given(st.lists(st.text(max_size=10), min_size=1, max_size=4).filter(lambda a: a[0] not in ("solve", "sweep",
-                                                                                          "identify", "regenerate")))
+@given(st.lists(st.text(max_size=10), min_size=1, max_size=4).filter(
+    lambda a: a[0] not in ("solve", "sweep", "identify", "response", "reproduce", "regenerate")))
 def test_main_answers_garbage_with_exit_2(argv):
     """Anything that is not a command: exit status 2, no traceback."""
     assert main(argv) == 2
