@@ -180,7 +180,8 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
     list of dict
         One row per point and mode, in grid order: the varied parameters, ``mode``,
         ``omega_re``, ``omega_im``, ``frequency_hz``, ``quality_factor`` and ``status``
-        (``ok``, ``no-convergence``, ``uncertified``, ``out-of-order``, ``outside-fit`` or
+        (``ok``, ``no-convergence``, ``uncertified``, ``out-of-order``, ``outside-fit``,
+        ``outside-table`` or
         ``failed: <reason>``).
     """
     if model not in TRACKS:

@@ -209,3 +209,13 @@ def test_sweep_takes_the_hydrodynamic_function():
     assert all(b["frequency_hz"] > a["frequency_hz"] for a, b in zip(rows["2d"], rows["3d"]))
     with pytest.raises(ParameterError, match="strip only"):
         sweep(model="paper", vary={"viscosity": [0.1]}, hydro="3d")
+
+
+def test_a_sweep_that_leaves_the_table_says_so():
+    """Continued in viscosity up to 1 Pa s, the 397 um beam's mode 1 leaves the 3-D table (Re
+    below 1e-4) at the last step: that row is `outside-table`, the others are certified."""
+    from beamgen import sweep
+
+    rows = sweep(beam(29e-6, 2e-6, 397e-6), model="strip", vary={"viscosity": np.geomspace(1e-3, 1.0, 13)},
+                 modes=1, hydro="3d")
+    assert [r["status"] for r in rows] == ["ok"] * 12 + ["outside-table"]

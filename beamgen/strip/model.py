@@ -240,13 +240,16 @@ class StripTrack:
     counted: NDArray[np.int64]  # zeros of the frozen problem in the step's disk (1 certifies)
     ordered: NDArray[np.bool_]  # the order certificate (order_counts) proves the tracked order
     in_fit: NDArray[np.bool_]  # Re within REYNOLDS_RANGE
+    outside_table: NDArray[np.bool_]  # the step failed because a tabulated Gamma left its table
 
     @property
     def status(self) -> NDArray[np.str_]:
-        """step_status, then 'out-of-order' where the root is another order's and
-        'outside-fit' where Re lies outside Sader's fit (the root is kept)."""
+        """step_status, then 'out-of-order' where the root is another order's,
+        'outside-fit' where Re lies outside Sader's fit (the root is kept) and 'outside-table'
+        where a tabulated Gamma ("3d", "thick") left its table (no root)."""
         steps = step_status(self.converged, self.counted)
         steps = np.where((steps == "ok") & ~self.ordered, "out-of-order", steps)
+        steps = np.where(self.outside_table, "outside-table", steps)
         return np.where((steps == "ok") & ~self.in_fit, "outside-fit", steps)
 
 
@@ -269,6 +272,7 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
     counted = np.zeros(out.shape, dtype=np.int64)
     ordered = np.zeros(out.shape, dtype=bool)
     in_fit = np.ones(out.shape, dtype=bool)
+    outside = np.zeros(out.shape, dtype=bool)
     first = StripModel(replace(parameters, **{name: float(values[0])}), hydro)
     out[0] = starts if starts is not None else [m.omega for m in modes(first.parameters, orders, first)]
     counted[0] = _disk_counts(first, out[0], out[0])  # the smallest disk: a simple zero
@@ -283,7 +287,8 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
             try:
                 root = fixed_points(model, guess)[0]
             except (ArithmeticError, TableRangeError):
-                root = np.array([_fixed_point_or_nan(model, g) for g in guess])
+                alone = [_fixed_point_or_nan(model, g) for g in guess]
+                root, outside[i] = np.array([r for r, _ in alone]), [left for _, left in alone]
             converged[i] = np.isfinite(root)
             mine = np.flatnonzero(converged[i])
             if mine.size:
@@ -301,7 +306,7 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
         if i:
             before[good], before_x[good] = known[good], known_x[good]
             known[good], known_x[good] = root[good], x[i]
-    return StripTrack(values, out, converged, counted, ordered, in_fit)
+    return StripTrack(values, out, converged, counted, ordered, in_fit, outside)
 
 
 def _disk_counts(model: StripModel, guess: NDArray[np.complex128], root: NDArray[np.complex128],
@@ -313,11 +318,14 @@ def _disk_counts(model: StripModel, guess: NDArray[np.complex128], root: NDArray
                        lambda z, rows: model.log_derivative(z, hydro[rows, None]), guess, root)
 
 
-def _fixed_point_or_nan(model: StripModel, omega: complex) -> complex:
+def _fixed_point_or_nan(model: StripModel, omega: complex) -> tuple[complex, bool]:
+    """The fixed point from ``omega``, or NaN; and whether it failed by leaving a table."""
     try:
-        return fixed_point(model, omega)[0]
-    except (ArithmeticError, TableRangeError):
-        return complex(np.nan, np.nan)
+        return fixed_point(model, omega)[0], False
+    except ArithmeticError:
+        return complex(np.nan, np.nan), False
+    except TableRangeError:
+        return complex(np.nan, np.nan), True
 
 
 def sweep_viscosity(parameters: StripParameters, viscosities: ArrayLike, orders: list[int],
