@@ -473,8 +473,11 @@ def run_identify(args: argparse.Namespace) -> int:
         print(f"{name:>10} = {e.value:.6g} {unit}   95% interval [{e.low:.6g}, {e.high:.6g}]")
     print(f"misfit chi^2 = {result.chi2:.3g} over {2 * result.resonances} data (strip model)")
     if result.outside_fit:
-        print(f"note: modes {list(result.outside_fit)} lie outside 1e-6 <= Re <= 1e4, where Sader's Gamma was "
-              f"fitted; their Gamma is extrapolated")
+        from .strip.hydrodynamic import fit_range
+
+        low, high = fit_range(args.hydro)
+        print(f"note: modes {list(result.outside_fit)} lie outside {low:.3g} <= Re <= {high:.3g}, where their "
+              f"Gamma was fitted or tabulated; it is extrapolated there")
     return 0
 
 

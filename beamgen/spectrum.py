@@ -348,12 +348,12 @@ def _strip(parameters: StripParameters, modes: int, extrapolate: bool = False, h
         "found": len(certified),
         "orders_certified": [m.order for m in certified],
     }
-    outside = [m.order for m in found if not m.in_fit_range]
+    outside = [m for m in found if not m.in_fit_range]
     summary = (f"strip, Gamma {hydro}: argument principle counted {found[-1].counted} zeros up to mode "
                f"{found[-1].order} of its frozen problem; {len(certified)} of {len(found)} modes proven to be "
                f"modes 1..{len(found)} in order"
-               + (f"; modes {outside} lie outside Re in [1e-6, 1e4], Gamma extrapolated (--extrapolate)" if outside
-                  else ""))
+               + (f"; modes {[m.order for m in outside]} lie outside Re in [{outside[0].fit_range[0]:.3g}, "
+                  f"{outside[0].fit_range[1]:.3g}], Gamma extrapolated (--extrapolate)" if outside else ""))
     return Spectrum("strip", parameters, found, certificate, summary, {"hydro": hydro}, native=found)
 
 

@@ -191,9 +191,9 @@ def test_strip_order_certificate_fails_in_the_cli(monkeypatch, capsys):
 
     original = strip.modes
 
-    def swapped(parameters, orders, model=None, hydro="2d"):
+    def swapped(parameters, orders, model=None, hydro="2d", extrapolate=False):
         return [replace(m, below=m.below + 1) if m.order == 2 else m
-                for m in original(parameters, orders, model, hydro)]
+                for m in original(parameters, orders, model, hydro, extrapolate)]
 
     monkeypatch.setattr(strip, "modes", swapped)
     assert main(["solve", "--model", "strip", "--modes", "3", "--json"]) == 1

@@ -4,6 +4,7 @@ interpolation error, what the 3-D and thick functions change, and the errors out
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -219,3 +220,35 @@ def test_a_sweep_that_leaves_the_table_says_so():
     rows = sweep(beam(29e-6, 2e-6, 397e-6), model="strip", vary={"viscosity": np.geomspace(1e-3, 1.0, 13)},
                  modes=1, hydro="3d")
     assert [r["status"] for r in rows] == ["ok"] * 12 + ["outside-table"]
+
+
+def test_the_high_re_extension_predicts_the_tables_last_row():
+    """Above its largest Re the 3-D table is extended by its ratio to Sader's 2-D function,
+    frozen at that row, part by part (tables.frozen_ratio, with extrapolate). Built from the
+    table without its last row (Re = 1e4), the extension predicts that row to 0.53% in Gamma_r
+    and 0.8% in Gamma_i for kappa <= 2; at larger kappa the 3-D correction still moves with Re
+    at the table's end (Gamma_i: 2.4% at kappa = 3, 6% at 5), so the error grows with kappa."""
+    full = tables.three_d()
+    table = full.table
+    cut = tables.Table(table.log_re[:-1], table.columns, table.real[:-1], table.imag[:-1])
+    shorter = tables.Interpolant(cut, full.name, full.shift)
+    kappa = table.columns
+    predicted = tables.frozen_ratio(shorter, np.full(kappa.size, 1e4), kappa, lambda r: gamma_rectangular(r / 4),
+                                    "test")
+    small = kappa <= 2
+    assert np.max(np.abs(predicted.real[small] / table.real[-1, small] - 1)) < 6e-3
+    assert np.max(np.abs(predicted.imag[small] / table.imag[-1, small] - 1)) < 1e-2
+    assert abs(predicted.imag[kappa == 5][0] / table.imag[-1, kappa == 5][0] - 1) > 0.03
+
+
+def test_extrapolate_extends_the_3d_table_and_flags_the_modes_beyond(capsys):
+    """The paper's 4.6 mm beam in water: mode 2 lies above the 3-D table. Without --extrapolate
+    the solve stops (exit 2, naming --extrapolate); with it both modes are solved and certified,
+    mode 2 flagged outside the table's range."""
+    water = ["--set", "rho_fluid=997", "--set", "viscosity=8.9e-4"]
+    assert main(["solve", "--model", "strip", "--hydro", "3d", "--modes", "2", *water]) == 2
+    assert "--extrapolate" in capsys.readouterr().err
+    assert main(["solve", "--model", "strip", "--hydro", "3d", "--modes", "2", *water, "--extrapolate", "--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert [m["reynolds_in_fit_range"] for m in document["modes"]] == [True, False]
+    assert document["certificate"]["orders_certified"] == [1, 2]

@@ -91,11 +91,26 @@ def gamma_plate(kappa: ArrayLike, re: ArrayLike) -> NDArray[np.complex128]:
 
 
 def gamma_three_d(omega: ArrayLike, rho_fluid: float, viscosity: ArrayLike, width: float,
-                  kappa: ArrayLike) -> NDArray[np.complex128]:
+                  kappa: ArrayLike, extend: bool = False) -> NDArray[np.complex128]:
     """Van Eysden & Sader's (2007) 3-D Gamma(kappa, Re) at real omega, in beamgen's convention;
-    their Re = rho omega b^2/eta is four times Sader's (Eq. 4). TableRangeError outside their table."""
+    their Re = rho omega b^2/eta is four times Sader's (Eq. 4). TableRangeError outside their
+    table; with ``extend``, above its largest Re the ratio to Sader's 2-D function frozen at
+    that row (tables.frozen_ratio)."""
     re = 4 * reynolds(omega, rho_fluid, viscosity, width)
-    return np.conj(tables.checked(tables.three_d(), re, kappa, "the 3-D hydrodynamic function"))
+    what = "the 3-D hydrodynamic function"
+    if extend:
+        return np.conj(tables.frozen_ratio(tables.three_d(), re, kappa, lambda r: gamma_rectangular(r / 4), what))
+    return np.conj(tables.checked(tables.three_d(), re, kappa, what,
+                                  "; --extrapolate (API: extrapolate=True) extends it above its largest Re"))
+
+
+def fit_range(hydro: str) -> tuple[float, float]:
+    """Sader's Re (Eq. 4) where the hydrodynamic function ``hydro`` holds without
+    extrapolation: Sader's fit, or the table's rows."""
+    if hydro == "3d":
+        low, high = tables.three_d().re_range
+        return low / 4, high / 4
+    return tables.thick().re_range if hydro == "thick" else REYNOLDS_RANGE
 
 
 def gamma_thick(omega: ArrayLike, rho_fluid: float, viscosity: ArrayLike, width: float,

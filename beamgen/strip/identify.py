@@ -19,7 +19,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..parameters import ParameterError
-from .hydrodynamic import REYNOLDS_RANGE, reynolds
+from .hydrodynamic import fit_range, reynolds
 from .model import StripModel, StripParameters, settle, starting_points
 
 # Default standard deviations when a resonance gives none: relative, of f and of Q.
@@ -92,7 +92,7 @@ class Identification:
     viscosity: Estimate
     chi2: float  # weighted misfit at the optimum
     resonances: int
-    outside_fit: tuple[int, ...] = ()  # modes whose Re at the estimate lies outside Sader's fit range
+    outside_fit: tuple[int, ...] = ()  # modes whose Re at the estimate lies outside hydrodynamic.fit_range
 
 
 class _Forward:
@@ -138,7 +138,7 @@ def identify(beam: StripParameters, resonances: list[Resonance], hydro: str = "2
     Identification
         ``rho_fluid`` and ``viscosity`` (each an ``Estimate``: value and 95% interval
         exp(p +- 1.96 sigma_p) from (J^T W J)^-1), ``chi2`` (the weighted misfit) and
-        ``outside_fit`` (modes whose Reynolds number leaves Sader's fit at the estimate).
+        ``outside_fit`` (modes whose Reynolds number leaves hydrodynamic.fit_range at the estimate).
 
     Raises
     ------
@@ -192,7 +192,7 @@ def identify(beam: StripParameters, resonances: list[Resonance], hydro: str = "2
                         float(math.exp(fit.x[i] + spread[i])))
 
     rho, eta = estimate(0), estimate(1)
+    low, high = fit_range(hydro)
     outside = tuple(k for k in orders
-                    if not REYNOLDS_RANGE[0] <= reynolds(forward.last[k].real, rho.value, eta.value, beam.width)
-                    <= REYNOLDS_RANGE[1])
+                    if not low <= reynolds(forward.last[k].real, rho.value, eta.value, beam.width) <= high)
     return Identification(rho, eta, float(2 * fit.cost), len(resonances), outside)

@@ -37,7 +37,15 @@ from ..roots import (
     verified_residual,
     winding_number,
 )
-from .hydrodynamic import HYDRO, REYNOLDS_RANGE, gamma_thick, gamma_three_d, hydrodynamic_function, reynolds
+from .hydrodynamic import (
+    HYDRO,
+    REYNOLDS_RANGE,
+    fit_range,
+    gamma_thick,
+    gamma_three_d,
+    hydrodynamic_function,
+    reynolds,
+)
 from .tables import ASPECT_MAX, TableRangeError
 
 KAPPA_ITERATIONS = 60  # StripModel._three_d: its contraction gains 1e-13 in about 25
@@ -58,6 +66,7 @@ class StripMode(Mode):
     counted: int = 0  # zeros of the frozen problem up to (1 + ORDER_SHELL) |omega| (order: k)
     below: int = 0  # and below (1 - ORDER_SHELL) |omega| (order: k - 1)
     kappa: float = math.nan  # the 3-D Gamma's kappa (StripModel.kappa); nan for the 2-D functions
+    fit_range: tuple[float, float] = REYNOLDS_RANGE  # Sader's Re where its Gamma holds unextrapolated
 
     @property
     def order_certified(self) -> bool:
@@ -65,7 +74,7 @@ class StripMode(Mode):
 
     @property
     def in_fit_range(self) -> bool:
-        return not self.gamma or REYNOLDS_RANGE[0] <= self.reynolds <= REYNOLDS_RANGE[1]
+        return not self.gamma or self.fit_range[0] <= self.reynolds <= self.fit_range[1]
 
     def to_dict(self) -> dict:
         return {**super().to_dict(), "order": self.order, "reynolds": self.reynolds, "gamma_re": self.gamma.real,
@@ -78,13 +87,14 @@ class StripModel:
     """The generated strip matrix bound to one set of parameters and one hydrodynamic function
     (beamgen.strip.hydrodynamic.HYDRO: "2d", "3d" or "thick")."""
 
-    def __init__(self, parameters: StripParameters, hydro: str = "2d") -> None:
+    def __init__(self, parameters: StripParameters, hydro: str = "2d", extrapolate: bool = False) -> None:
         if hydro not in HYDRO:
             raise ParameterError(f"unknown hydrodynamic function {hydro!r}; available: {', '.join(HYDRO)}")
         if hydro == "thick" and parameters.thickness > ASPECT_MAX * parameters.width:
             raise ParameterError(f"hydro thick: thickness/width = {parameters.thickness / parameters.width:.3g} "
                                  f"exceeds {ASPECT_MAX:g}, the table's largest interpolated aspect")
-        self.parameters, self.hydro = parameters, hydro
+        # extrapolate: the 3-D table beyond its largest Re (hydrodynamic.gamma_three_d's extend)
+        self.parameters, self.hydro, self.extrapolate = parameters, hydro, extrapolate
         self.viscosity: float | NDArray[np.float64] = parameters.viscosity  # one per point in a _Batch
         self._module = load("strip")
 
@@ -119,9 +129,10 @@ class StripModel:
         from the dry beam's kappa (a contraction: d log kappa/d log Gamma <= 1/4)."""
         p = self.parameters
         w = np.abs(omega.real)
-        gamma = gamma_three_d(w, p.rho_fluid, self.viscosity, p.width, self.kappa(omega, 0j))
+        extend = self.extrapolate
+        gamma = gamma_three_d(w, p.rho_fluid, self.viscosity, p.width, self.kappa(omega, 0j), extend)
         for _ in range(KAPPA_ITERATIONS):
-            new = gamma_three_d(w, p.rho_fluid, self.viscosity, p.width, self.kappa(omega, gamma, scale))
+            new = gamma_three_d(w, p.rho_fluid, self.viscosity, p.width, self.kappa(omega, gamma, scale), extend)
             if np.all(~np.isfinite(new) | (np.abs(new - gamma) <= 1e-13 * np.abs(new))):
                 return new
             gamma = new
@@ -300,7 +311,8 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
             ordered[i, j] = order_counts(model, complex(root[j]), complex(frozen[j])).proves(orders[j])
         p = model.parameters
         re = reynolds(np.abs(np.where(np.isfinite(root), root.real, 0.0)), p.rho_fluid, p.viscosity, p.width)
-        in_fit[i] = ~p.loaded | ((REYNOLDS_RANGE[0] <= re) & (re <= REYNOLDS_RANGE[1]))
+        low, high = fit_range(hydro)
+        in_fit[i] = ~p.loaded | ((low <= re) & (re <= high))
         good = converged[i] & (counted[i] == 1) & ordered[i]
         out[i] = np.where(good, root, np.nan)
         if i:
@@ -516,12 +528,13 @@ def kth_fixed_point(model: StripModel, k: int, omega: complex, iterations: int =
 
 
 def modes(parameters: StripParameters, orders: list[int], model: StripModel | None = None,
-          hydro: str = "2d") -> list[StripMode]:
+          hydro: str = "2d", extrapolate: bool = False) -> list[StripMode]:
     """Modes ``orders``: by :func:`from_vacuum` (all at once), then each certified as the k-th
     zero of the problem frozen at its Gamma (:func:`order_counts`); where the continuation
     failed or landed on another order, by :func:`kth_fixed_point` from there. With their
-    30-digit residuals and order counts. ``hydro`` (HYDRO) where no ``model`` is given."""
-    model = model or StripModel(parameters, hydro)
+    30-digit residuals and order counts. ``hydro`` (HYDRO) and ``extrapolate`` (StripModel)
+    where no ``model`` is given."""
+    model = model or StripModel(parameters, hydro, extrapolate)
     return [_certified(model, k, start) for k, start in zip(orders, starting_points(model, orders))]
 
 
@@ -565,16 +578,17 @@ def _certified(model: StripModel, k: int, start: tuple[complex, complex] | None)
     re = float(reynolds(abs(omega.real), parameters.rho_fluid, parameters.viscosity, parameters.width))
     kappa = float(model.kappa(omega, hydro)) if model.hydro == "3d" and parameters.loaded else math.nan
     return StripMode(omega, None, strip_residual(model, omega, hydro), "beam", k, hydro,
-                     re if parameters.loaded else 0.0, order.within, order.below, kappa)
+                     re if parameters.loaded else 0.0, order.within, order.below, kappa, fit_range(model.hydro))
 
 
 def solve_strip(parameters: StripParameters, count: int, extrapolate: bool = False,
                 hydro: str = "2d") -> list[StripMode]:
     """Modes 1..``count`` (:func:`modes`) with the hydrodynamic function ``hydro`` (HYDRO).
-    Raises FitRangeError when a mode's Reynolds number lies outside REYNOLDS_RANGE, where
-    Sader's Gamma was fitted, unless ``extrapolate``; TableRangeError when a tabulated Gamma
-    ("3d", "thick") is asked for outside its table."""
-    found = modes(parameters, list(range(1, count + 1)), hydro=hydro)
+    Raises FitRangeError when a mode's Reynolds number lies outside where its Gamma holds
+    (hydrodynamic.fit_range: Sader's fit, or a table's rows), unless ``extrapolate``, which
+    also extends the 3-D table above its largest Re (hydrodynamic.gamma_three_d); and
+    TableRangeError when a tabulated Gamma is asked for outside its table otherwise."""
+    found = modes(parameters, list(range(1, count + 1)), hydro=hydro, extrapolate=extrapolate)
     outside = [m for m in found if not m.in_fit_range]
     if outside and not extrapolate:
         raise FitRangeError(outside_message(outside))
@@ -582,11 +596,12 @@ def solve_strip(parameters: StripParameters, count: int, extrapolate: bool = Fal
 
 
 def outside_message(outside: list[StripMode]) -> str:
-    """One line naming the modes whose Re lies outside Sader's fit."""
+    """One line naming the modes whose Re lies outside where their Gamma holds."""
     listed = ", ".join(f"{m.order} (Re = {m.reynolds:.3g})" for m in outside)
-    return (f"strip: mode{'s' if len(outside) > 1 else ''} {listed} outside 1e-6 <= Re <= 1e4, where Sader's "
-            f"Gamma was fitted, and its extrapolation can make a mode grow; accept it with --extrapolate "
-            f"(API: extrapolate=True)")
+    low, high = outside[0].fit_range
+    return (f"strip: mode{'s' if len(outside) > 1 else ''} {listed} outside {low:.3g} <= Re <= {high:.3g}, where "
+            f"its Gamma was fitted or tabulated, and its extrapolation can make a mode grow; accept it with "
+            f"--extrapolate (API: extrapolate=True)")
 
 
 LOADS = ("force", "moment")

@@ -21,6 +21,7 @@ column; half of it gives 0.155 for the 3-D table, twice it 0.42 (studies/hydro_t
 from __future__ import annotations
 
 import csv
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
 from importlib import resources
@@ -117,7 +118,7 @@ class TableRangeError(ParameterError):
     """A point outside a published table: the table is not extrapolated."""
 
 
-def checked(interpolant: Interpolant, re: ArrayLike, p: ArrayLike, what: str) -> NDArray[np.complex128]:
+def checked(interpolant: Interpolant, re: ArrayLike, p: ArrayLike, what: str, hint: str = "") -> NDArray[np.complex128]:
     """``interpolant`` at (Re, p), NaN where either is NaN, or TableRangeError naming the first
     point outside its table."""
     re, p = np.broadcast_arrays(np.asarray(re, dtype=float), np.asarray(p, dtype=float))
@@ -129,10 +130,32 @@ def checked(interpolant: Interpolant, re: ArrayLike, p: ArrayLike, what: str) ->
         name = interpolant.name
         raise TableRangeError(f"{what}: Re = {re.ravel()[i]:.4g} and {name} = {p.ravel()[i]:.4g} lie outside its "
                               f"table ({r0:.3g} <= Re <= {r1:.3g}, {p0:g} <= {name} <= {p1:g}), which is not "
-                              f"extrapolated")
+                              f"extrapolated{hint}")
     out = np.full(re.shape, np.nan + 0j)
     out[known] = interpolant(re[known], p[known])
     return out
+
+
+Reference = Callable[[NDArray[np.float64]], NDArray[np.complex128]]
+
+
+def frozen_ratio(interpolant: Interpolant, re: ArrayLike, p: ArrayLike, reference: Reference,
+                 what: str) -> NDArray[np.complex128]:
+    """``interpolant`` at (Re, p), and above the table's largest Re its ratio to ``reference``
+    (a function of Re in the table's convention) frozen at that row, for the real and the
+    imaginary part apart: Re reference(Re) Re Gamma(Re_top, p)/Re reference(Re_top), and the
+    same for Im. The documented extension of the 3-D table to high Re,
+    against the 2-D function: in the table itself it predicts the last row from the one before
+    to 0.53% in Gamma_r and 0.8% in Gamma_i for kappa <= 2, 2.4% in Gamma_i at kappa = 3 and 6%
+    at 5 (tests/test_hydro_tables.py). Below the table, or outside its
+    columns, TableRangeError as :func:`checked`."""
+    re, p = np.broadcast_arrays(np.asarray(re, dtype=float), np.asarray(p, dtype=float))
+    top = interpolant.re_range[1]
+    within = checked(interpolant, np.minimum(re, top), p, what)
+    at_top, beyond = reference(np.full(re.shape, top)), reference(np.maximum(re, top))
+    with np.errstate(invalid="ignore"):
+        above = (within.real / at_top.real * beyond.real) + 1j * (within.imag / at_top.imag * beyond.imag)
+    return np.where(re > top, above, within)
 
 
 def leave_one_out(interpolant: Interpolant, along: str) -> NDArray[np.float64]:
