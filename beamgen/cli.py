@@ -88,7 +88,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="tank, paper, strip: add each mode's shape u(s), s from the tip, at POINTS points to "
                             "--json")
     solve.add_argument("--extrapolate", action="store_true",
-                       help="strip: accept modes whose Reynolds number lies outside Sader's fit (1e-6..1e4)")
+                       help="strip: accept modes whose Reynolds number lies outside Sader's fit (1e-6..1e4) or "
+                            "a table's rows; with --hydro 3d, extend the table above its largest Re")
     solve.add_argument("--hydro", default="2d", help=HYDRO_HELP)
     solve.add_argument("--json", action="store_true", help="one JSON object on stdout")
     solve.add_argument("--paper-table", action="store_true", help="print the paper's Table 1 beside the modes")

@@ -108,7 +108,8 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         paper: ``n_max`` (int, the largest index searched), ``contour`` (as for tank);
         fem: ``resolution`` (cells across the tank, 4..512, default 64), ``target``
         (complex rad/s, default 0), ``beam_shape`` ("cut" or "slot"), ``count`` (bool,
-        default True); strip: ``extrapolate`` (bool: accept Reynolds numbers outside Sader's fit),
+        default True); strip: ``extrapolate`` (bool: accept Reynolds numbers outside where Gamma holds,
+        and extend the 3-D table above its largest Re; beamgen.strip.tables.frozen_ratio),
         ``hydro`` (the hydrodynamic function: "2d", Sader's thin blade, the default; "3d", Van
         Eysden & Sader's plate table at each mode's kappa; "thick", Brumley, Willcox & Sader's
         table at thickness/width; beamgen.strip.hydrodynamic.HYDRO).
