@@ -20,7 +20,10 @@ def _branches(omega, EI, mass):
     return Omega, dOmega
 
 
-def _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+def prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+    """The arguments as broadcast arrays and the quantities derived from them, which every
+    function below forms first: formed once and passed as ``prepared`` to several functions
+    of the same arguments, they are not formed again."""
     omega = numpy.asarray(omega, dtype=numpy.complex128)
     E = numpy.asarray(E, dtype=numpy.float64)
     rho_beam = numpy.asarray(rho_beam, dtype=numpy.float64)
@@ -39,11 +42,12 @@ def _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, 
     return (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega)
 
 
-def matrix(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+def matrix(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None, prepared=None):
     """8x8 of the free tip, the surface continuity and the clamp, local scaled bases, Gamma frozen.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega and parameters, to skip forming it again."""
+    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared if prepared is not None else prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
     _c0 = 1j*wet_ratio
     _c1 = Omega*immersion
     _c2 = numpy.exp(_c0*_c1)
@@ -137,11 +141,12 @@ def matrix(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, h
     return out
 
 
-def matrix_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+def matrix_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None, prepared=None):
     """d(matrix)/d(omega) at fixed Gamma.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega and parameters, to skip forming it again."""
+    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared if prepared is not None else prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
     _c0 = immersion*wet_ratio
     _c1 = Omega*_c0
     _c2 = dOmega*numpy.exp(1j*_c1)
@@ -236,11 +241,12 @@ def matrix_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immer
     return out
 
 
-def log_scale(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+def log_scale(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None, prepared=None):
     """log D - log det(matrix): D, the determinant in the paper's bases, is entire in omega.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega and parameters, to skip forming it again."""
+    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared if prepared is not None else prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
     _k0 = -immersion + length
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
@@ -248,11 +254,12 @@ def log_scale(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion
     return out
 
 
-def log_scale_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+def log_scale_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None, prepared=None):
     """d(log_scale)/d(omega) at fixed Gamma.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega and parameters, to skip forming it again."""
+    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared if prepared is not None else prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
     _k0 = -immersion + length
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
@@ -260,11 +267,12 @@ def log_scale_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, im
     return out
 
 
-def wet_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+def wet_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None, prepared=None):
     """Row r(t) with u = r(t) . X on the wetted segment, t from the tip.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega and parameters, to skip forming it again."""
+    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared if prepared is not None else prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
     t = numpy.asarray(t, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, t.shape, )
     _c0 = Omega*wet_ratio
@@ -285,11 +293,12 @@ def wet_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersio
     return out
 
 
-def dry_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+def dry_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None, prepared=None):
     """Row r(t) with u = r(t) . X on the dry segment, t from the surface.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega and parameters, to skip forming it again."""
+    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared if prepared is not None else prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
     t = numpy.asarray(t, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, t.shape, )
     _c0 = Omega*t
@@ -310,11 +319,12 @@ def dry_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersio
     return out
 
 
-def wet_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+def wet_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None, prepared=None):
     """Row r'(t) with du/dt = r'(t) . X on the wetted segment, t from the tip.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega and parameters, to skip forming it again."""
+    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared if prepared is not None else prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
     t = numpy.asarray(t, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, t.shape, )
     _c0 = Omega*wet_ratio
@@ -336,11 +346,12 @@ def wet_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, im
     return out
 
 
-def dry_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None):
+def dry_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None, prepared=None):
     """Row r'(t) with du/dt = r'(t) . X on the dry segment, t from the surface.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega and parameters, to skip forming it again."""
+    (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared if prepared is not None else prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
     t = numpy.asarray(t, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, t.shape, )
     _c0 = Omega*t

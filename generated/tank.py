@@ -78,7 +78,10 @@ def _branches(omega, beta, nu, EI, mass):
     return Omega, q, dOmega, dq
 
 
-def _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The arguments as broadcast arrays and the quantities derived from them, which every
+    function below forms first: formed once and passed as ``prepared`` to several functions
+    of the same arguments, they are not formed again."""
     omega = numpy.asarray(omega, dtype=numpy.complex128)
     n = numpy.asarray(n, dtype=numpy.float64)
     E = numpy.asarray(E, dtype=numpy.float64)
@@ -102,11 +105,12 @@ def _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosit
     return (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq)
 
 
-def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """M9 (9x9): beam conditions (41)-(42) and the mean velocity matching (38), local scaled bases; det vanishes exactly at the coupled frequencies.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = Omega*immersion
     _c1 = 1j*_c0
     _c2 = numpy.exp(_c1)
@@ -438,11 +442,12 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(augmented_matrix)/d(omega), entry by entry, for Newton steps (Jacobi's formula).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = Omega*immersion
     _c1 = 1j*_c0
     _c2 = dOmega*immersion
@@ -1189,11 +1194,12 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     return out
 
 
-def augmented_matrix_quasi_static(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def augmented_matrix_quasi_static(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """M9 with its fluid column free of the cancellation as q -> beta (beamgen.derive.quasi_static): for nu beta^2/|omega| >= 100.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = Omega*immersion
     _c1 = 1j*_c0
     _c2 = numpy.exp(_c1)
@@ -2012,11 +2018,12 @@ def augmented_matrix_quasi_static(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def augmented_matrix_quasi_static_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def augmented_matrix_quasi_static_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(augmented_matrix_quasi_static)/d(omega), entry by entry.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = Omega*immersion
     _c1 = 1j*_c0
     _c2 = dOmega*immersion
@@ -3920,11 +3927,12 @@ def augmented_matrix_quasi_static_domega(omega, n, E, rho_beam, width, thickness
     return out
 
 
-def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """M (8x8) of (F.1)-(F.3) in the local scaled bases: the Schur complement of M9.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = Omega*immersion
     _c1 = 1j*_c0
     _c2 = numpy.exp(_c1)
@@ -4259,11 +4267,12 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """log D - log det(M9), D = den(Phi) sin(beta x0) Upsilon det M / immersion, entire.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = Omega*length
     _k0 = -1j
     _k1 = beta*tank_depth - 4*numpy.log(2) + 1j*numpy.pi
@@ -4273,11 +4282,12 @@ def log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscos
     return out
 
 
-def log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(log_scale)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _k0 = length - 1j*length
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
@@ -4285,11 +4295,12 @@ def log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def paper_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def paper_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """log det M (paper's global bases, (F.3)) - log det(frequency_matrix); also the scaling of the in-vacuo block M9[:8, :8].
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = Omega*length
     _k0 = -1j
     _k1 = -4*numpy.log(2) + 1j*numpy.pi
@@ -4299,11 +4310,12 @@ def paper_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
     return out
 
 
-def paper_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def paper_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(paper_log_scale)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _k0 = length - 1j*length
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
@@ -4311,11 +4323,12 @@ def paper_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def wet_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def wet_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Row r(y) with u1(y) = r(y) . X on the wetted segment (tip <= y <= H), X M9's null vector.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, )
     _k0 = immersion - tank_depth
@@ -4378,11 +4391,12 @@ def wet_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def dry_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def dry_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Row r(y) with u2(y) = r(y) . X on the dry segment (H <= y <= clamp).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, )
     _c0 = Omega*(-tank_depth + y)
@@ -4404,11 +4418,12 @@ def dry_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def fluid_field(omega, n, x, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def fluid_field(omega, n, x, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """(psi, vx, vy) at (x, y) per unit of the ninth unknown of M9, (23)-(27).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     x = numpy.asarray(x, dtype=numpy.float64)
     y = numpy.asarray(y, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, x.shape, y.shape, )
@@ -4490,11 +4505,12 @@ def fluid_field(omega, n, x, y, E, rho_beam, width, thickness, length, rho_fluid
     return out
 
 
-def rigid_tank_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def rigid_tank_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The tank with no beam (4x4): no slip at y = 0, sigma_yy = sigma_xy = 0 at y = H; columns A, q B, C, D.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = -beta
     _c1 = 1j*beta
     _c2 = 2*viscosity
@@ -4539,11 +4555,12 @@ def rigid_tank_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid
     return out
 
 
-def rigid_tank_determinant(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def rigid_tank_determinant(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """det(rigid_tank_matrix) exp(-(q + beta) H), every exponential bounded.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = nu**(-1.0)
     _c1 = beta*tank_depth
     _c2 = q*tank_depth
@@ -4578,11 +4595,12 @@ def rigid_tank_determinant(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def rigid_tank_determinant_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def rigid_tank_determinant_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(rigid_tank_determinant)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = nu**(-1.0)
     _c1 = beta*tank_depth
     _c2 = q*tank_depth
@@ -4652,22 +4670,24 @@ def rigid_tank_determinant_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def rigid_tank_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def rigid_tank_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """(q + beta) H: log det(rigid_tank_matrix) - log rigid_tank_determinant.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
     out[...] = tank_depth*(beta + q)
     return out
 
 
-def rigid_tank_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def rigid_tank_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(rigid_tank_log_scale)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
     out[...] = dq*tank_depth

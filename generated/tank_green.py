@@ -23,7 +23,10 @@ def _branches(omega, beta, nu, EI, mass):
     return Omega, q, dOmega, dq
 
 
-def _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The arguments as broadcast arrays and the quantities derived from them, which every
+    function below forms first: formed once and passed as ``prepared`` to several functions
+    of the same arguments, they are not formed again."""
     omega = numpy.asarray(omega, dtype=numpy.complex128)
     n = numpy.asarray(n, dtype=numpy.float64)
     E = numpy.asarray(E, dtype=numpy.float64)
@@ -47,11 +50,12 @@ def _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosit
     return (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq)
 
 
-def reflection_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def reflection_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """M (4x4): the tank's four conditions on the reflection basis; singular at the modes of the tank with no beam.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = numpy.exp(-beta*tank_depth)
     _k0 = -tank_depth
     _c1 = numpy.exp(_k0*q)
@@ -83,11 +87,12 @@ def reflection_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid
     return out
 
 
-def reflection_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def reflection_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(reflection_matrix)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = q*tank_depth
     _c1 = numpy.exp(-_c0)
     _c2 = _c1*tank_depth
@@ -121,11 +126,12 @@ def reflection_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rh
     return out
 
 
-def reflection_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def reflection_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """S (4x4): w_x B_x of minus the free-space part's conditions for a unit force along x at height source is S @ BASIS(source), BASIS = exp(-beta s), exp(-beta (H - s)), exp(-q s), exp(-q (H - s)).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _k0 = numpy.sin(beta*position)/viscosity
     _c0 = _k0/((-beta + q)*(beta + q))
     _c1 = (1/2)*_c0
@@ -156,11 +162,12 @@ def reflection_source_x(omega, n, E, rho_beam, width, thickness, length, rho_flu
     return out
 
 
-def reflection_source_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def reflection_source_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(reflection_source_x)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = viscosity**(-1.0)
     _c1 = numpy.sin(beta*position)
     _c2 = _c0*_c1
@@ -210,11 +217,12 @@ def reflection_source_x_domega(omega, n, E, rho_beam, width, thickness, length, 
     return out
 
 
-def reflection_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def reflection_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """S (4x4): w_y B_y of minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source), BASIS = exp(-beta s), exp(-beta (H - s)), exp(-q s), exp(-q (H - s)).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _k0 = numpy.cos(beta*position)/viscosity
     _c0 = _k0/((-beta + q)*(beta + q))
     _c1 = (1/2)*_c0
@@ -246,11 +254,12 @@ def reflection_source_y(omega, n, E, rho_beam, width, thickness, length, rho_flu
     return out
 
 
-def reflection_source_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def reflection_source_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(reflection_source_y)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta + q
     _c1 = _c0**(-1.0)
     _c2 = -beta + q
@@ -301,11 +310,12 @@ def reflection_source_y_domega(omega, n, E, rho_beam, width, thickness, length, 
     return out
 
 
-def reflection_row_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def reflection_row_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """(2/L) w_x A_x of the reflection basis is this times BASIS(y): the x-velocity row.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = 2*numpy.sin(beta*position)/tank_width
     _k0 = _c0/beta
     _c1 = _k0*q
@@ -318,11 +328,12 @@ def reflection_row_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def reflection_row_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def reflection_row_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(reflection_row_x)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _k0 = 2*numpy.sin(beta*position)/(beta*tank_width)
     _c0 = _k0*dq
     if out is None:
@@ -335,11 +346,12 @@ def reflection_row_x_domega(omega, n, E, rho_beam, width, thickness, length, rho
     return out
 
 
-def reflection_row_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def reflection_row_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """(2/L) w_y A_y of the reflection basis is this times BASIS(y): the y-velocity row.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = 2*numpy.cos(beta*position)/tank_width
     if out is None:
         out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
@@ -350,11 +362,12 @@ def reflection_row_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def reflection_row_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def reflection_row_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(reflection_row_y)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     if out is None:
         out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
@@ -365,11 +378,12 @@ def reflection_row_y_domega(omega, n, E, rho_beam, width, thickness, length, rho
     return out
 
 
-def direct_xx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xx, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _k0 = numpy.sin(beta*position)**2/(tank_width*viscosity)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
@@ -377,11 +391,12 @@ def direct_xx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def direct_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_xx_below_stokes)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = tank_width**(-1.0)
     _c1 = viscosity**(-1.0)
     _c2 = beta + q
@@ -397,11 +412,12 @@ def direct_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_xx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xx, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = (1/2)*numpy.sin(beta*position)**2/(tank_width*viscosity)
     _k0 = -_c0/beta
     if out is None:
@@ -411,11 +427,12 @@ def direct_xx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_xx_below_free)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = -beta + q
     _c1 = _c0**(-1.0)
     _c2 = beta**(-1.0)
@@ -434,11 +451,12 @@ def direct_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def steady_sum_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def steady_sum_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xx, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -511,11 +529,12 @@ def steady_sum_xx_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_xx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xx, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _k0 = numpy.sin(beta*position)**2/(tank_width*viscosity)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
@@ -523,11 +542,12 @@ def direct_xx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def direct_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_xx_above_stokes)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = tank_width**(-1.0)
     _c1 = viscosity**(-1.0)
     _c2 = beta + q
@@ -543,11 +563,12 @@ def direct_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_xx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xx, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = (1/2)*numpy.sin(beta*position)**2/(tank_width*viscosity)
     _k0 = -_c0/beta
     if out is None:
@@ -557,11 +578,12 @@ def direct_xx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_xx_above_free)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = -beta + q
     _c1 = _c0**(-1.0)
     _c2 = beta**(-1.0)
@@ -580,11 +602,12 @@ def direct_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def steady_sum_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def steady_sum_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xx, y above the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -657,11 +680,12 @@ def steady_sum_xx_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_xx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xx, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = numpy.sin(beta*position)**2/(tank_width*viscosity)
     _c1 = (1/2)*_c0
     if out is None:
@@ -673,11 +697,12 @@ def direct_xx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
     return out
 
 
-def direct_xy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xy, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _k0 = beta*numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     if out is None:
@@ -686,11 +711,12 @@ def direct_xy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def direct_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_xy_below_stokes)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -702,11 +728,12 @@ def direct_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_xy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xy, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     _k0 = -_c1*beta
@@ -717,11 +744,12 @@ def direct_xy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_xy_below_free)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -734,11 +762,12 @@ def direct_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def steady_sum_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def steady_sum_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xy, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -789,11 +818,12 @@ def steady_sum_xy_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_xy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xy, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _k0 = -beta*numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     if out is None:
@@ -802,11 +832,12 @@ def direct_xy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def direct_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_xy_above_stokes)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -817,11 +848,12 @@ def direct_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_xy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xy, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     _k0 = _c1*beta
@@ -832,11 +864,12 @@ def direct_xy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_xy_above_free)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -850,11 +883,12 @@ def direct_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def steady_sum_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def steady_sum_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xy, y above the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -905,11 +939,12 @@ def steady_sum_xy_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_xy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_xy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xy, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     _c2 = (1/2)*_c1
@@ -923,11 +958,12 @@ def direct_xy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
     return out
 
 
-def direct_yx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yx, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _k0 = -beta*numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     if out is None:
@@ -936,11 +972,12 @@ def direct_yx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def direct_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_yx_below_stokes)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -951,11 +988,12 @@ def direct_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_yx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yx, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     _k0 = _c1*beta
@@ -966,11 +1004,12 @@ def direct_yx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_yx_below_free)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -984,11 +1023,12 @@ def direct_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def steady_sum_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def steady_sum_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yx, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -1039,11 +1079,12 @@ def steady_sum_yx_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_yx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yx, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _k0 = beta*numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     if out is None:
@@ -1052,11 +1093,12 @@ def direct_yx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def direct_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_yx_above_stokes)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -1068,11 +1110,12 @@ def direct_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_yx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yx, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     _k0 = -_c1*beta
@@ -1083,11 +1126,12 @@ def direct_yx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_yx_above_free)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -1100,11 +1144,12 @@ def direct_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def steady_sum_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def steady_sum_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yx, y above the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -1155,11 +1200,12 @@ def steady_sum_yx_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_yx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yx, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta*position
     _c1 = numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     _c2 = (1/2)*_c1
@@ -1173,11 +1219,12 @@ def direct_yx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
     return out
 
 
-def direct_yy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yy, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _k0 = -beta**2*numpy.cos(beta*position)**2/(tank_width*viscosity)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
@@ -1185,11 +1232,12 @@ def direct_yy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def direct_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_yy_below_stokes)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta**2
     _c1 = tank_width**(-1.0)
     _c2 = viscosity**(-1.0)
@@ -1206,11 +1254,12 @@ def direct_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_yy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yy, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = (1/2)*numpy.cos(beta*position)**2/(tank_width*viscosity)
     _k0 = -_c0/beta
     if out is None:
@@ -1220,11 +1269,12 @@ def direct_yy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_yy_below_free)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = -beta + q
     _c1 = _c0**(-1.0)
     _c2 = beta**(-1.0)
@@ -1243,11 +1293,12 @@ def direct_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def steady_sum_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def steady_sum_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yy, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -1325,11 +1376,12 @@ def steady_sum_yy_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_yy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yy, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _k0 = -beta**2*numpy.cos(beta*position)**2/(tank_width*viscosity)
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
@@ -1337,11 +1389,12 @@ def direct_yy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def direct_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_yy_above_stokes)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = beta**2
     _c1 = tank_width**(-1.0)
     _c2 = viscosity**(-1.0)
@@ -1358,11 +1411,12 @@ def direct_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def direct_yy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yy, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = (1/2)*numpy.cos(beta*position)**2/(tank_width*viscosity)
     _k0 = -_c0/beta
     if out is None:
@@ -1372,11 +1426,12 @@ def direct_yy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """d(direct_yy_above_free)/d(omega).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = -beta + q
     _c1 = _c0**(-1.0)
     _c2 = beta**(-1.0)
@@ -1395,11 +1450,12 @@ def direct_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def steady_sum_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def steady_sum_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yy, y above the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -1477,11 +1533,12 @@ def steady_sum_yy_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return out
 
 
-def direct_yy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def direct_yy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yy, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused).
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = numpy.cos(beta*position)**2/(tank_width*viscosity)
     _c1 = (1/2)*_c0
     _c2 = -_c1
@@ -1494,11 +1551,12 @@ def direct_yy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
     return out
 
 
-def field_basis_x(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def field_basis_x(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """(2/L) A_x of the reflection basis at height y, without the observation point's weight.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, )
     _c0 = 2/tank_width
@@ -1516,11 +1574,12 @@ def field_basis_x(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def field_basis_y(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def field_basis_y(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """(2/L) A_y of the reflection basis at height y, without the observation point's weight.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, )
     _c0 = 2/tank_width
@@ -1535,11 +1594,12 @@ def field_basis_y(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def field_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def field_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The x-velocity amplitude at height y below a unit force along x at height source: the free-space part, without the observation point's weight.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -1557,11 +1617,12 @@ def field_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return out
 
 
-def field_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def field_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The x-velocity amplitude at height y above a unit force along x at height source: the free-space part, without the observation point's weight.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -1580,11 +1641,12 @@ def field_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return out
 
 
-def field_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def field_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The x-velocity amplitude at height y below a unit force along y at height source: the free-space part, without the observation point's weight.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -1602,11 +1664,12 @@ def field_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return out
 
 
-def field_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def field_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The x-velocity amplitude at height y above a unit force along y at height source: the free-space part, without the observation point's weight.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -1625,11 +1688,12 @@ def field_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return out
 
 
-def field_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def field_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The y-velocity amplitude at height y below a unit force along x at height source: the free-space part, without the observation point's weight.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -1642,11 +1706,12 @@ def field_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return out
 
 
-def field_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def field_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The y-velocity amplitude at height y above a unit force along x at height source: the free-space part, without the observation point's weight.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -1660,11 +1725,12 @@ def field_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return out
 
 
-def field_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def field_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The y-velocity amplitude at height y below a unit force along y at height source: the free-space part, without the observation point's weight.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
@@ -1682,11 +1748,12 @@ def field_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return out
 
 
-def field_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None):
+def field_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The y-velocity amplitude at height y above a unit force along y at height source: the free-space part, without the observation point's weight.
 
-    ``out``: an array of the result's shape to write into (it is overwritten in full)."""
-    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     y = numpy.asarray(y, dtype=numpy.float64)
     source = numpy.asarray(source, dtype=numpy.float64)
     shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )

@@ -30,6 +30,7 @@ Blocks whose x-weight sin or cos of beta x0 vanishes to rounding for an index ar
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from types import ModuleType
 
@@ -254,17 +255,23 @@ class Operator:
         exact = log_integrals(self.resolution.size) + np.log(half) * np.outer(self._means, self._means)
         return self._project(summed - log * np.log(distance)) + log * half**2 * exact
 
-    def _direct(self, block: str, omega: complex, q: Array, dq: Array) -> tuple[Matrix, Matrix]:
+    def _kernel(self, omega: complex, n: NDArray[np.float64]) -> Callable[[str], Array]:
+        """The generated kernel functions at (omega, the indices ``n``), by name, sharing one
+        prepare() of their arguments."""
+        module, args = self._module, self._arguments
+        prepared = module.prepare(omega, n, *args)
+        return lambda name: getattr(module, name)(omega, n, *args, prepared=prepared)
+
+    def _direct(self, block: str, kernel: Callable[[str], Array], q: Array, dq: Array) -> tuple[Matrix, Matrix]:
         """The Galerkin matrix of the direct terms of the block's indices n <= n_max: the
         Stokes part c_n exp(-q_n |y - s|) and the free-space shapes, both integrated against the
         basis' correlation (beamgen.tank.product), and the surface images; with the
         omega-derivative. Below the source the correlation is the transpose of above's."""
-        n, args, m = self._indices[block], self._arguments, self._module
         G, split = self._separation.exponentials(q)
         rows = []
         for side in SIDES:
-            c = getattr(m, f"direct_{block}_{side}_stokes")(omega, n, *args)
-            rows += [c, getattr(m, f"direct_{block}_{side}_stokes_domega")(omega, n, *args), -c * dq]
+            c = kernel(f"direct_{block}_{side}_stokes")
+            rows += [c, kernel(f"direct_{block}_{side}_stokes_domega"), -c * dq]
         # three rows per side against the correlation and its r-weighted twin: c_n (the value),
         # dc_n/domega, and -c_n dq_n/domega (for the twin: d exp(-q r)/dq = -r exp(-q r))
         stokes = _real_product(np.stack(rows) @ G, self._separation.matrix(split))
@@ -273,8 +280,7 @@ class Operator:
         value = self._image[block].copy()
         dvalue = np.zeros_like(value)
         for k, side in enumerate(SIDES):
-            coefficients = np.stack([getattr(m, f"direct_{block}_{side}_free{d}")(omega, n, *args).reshape(-1)
-                                     for d in ("", "_domega")])
+            coefficients = np.stack([kernel(f"direct_{block}_{side}_free{d}").reshape(-1) for d in ("", "_domega")])
             free = _real_product(coefficients, self._free[(block, side)])
             part = [stokes[3 * k, :cells], stokes[3 * k + 1, :cells] + stokes[3 * k + 2, cells:]]
             if side == "below":
@@ -327,17 +333,16 @@ class Operator:
         q, dq = wavenumbers(self.parameters, omega, n)
         return self._exponential_moments(q, dq, self._steady_moments(n))[0]
 
-    def _reflected(self, block: str, omega: complex, q: Array, dq: Array) -> tuple[Matrix, Matrix]:
+    def _reflected(self, block: str, kernel: Callable[[str], Array], q: Array, dq: Array) -> tuple[Matrix, Matrix]:
         """The Galerkin matrix of the bottom's and the surface's reflections of the block's
         indices n <= n_max, row_a(y) M^-1 S_b BASIS(s) (generated reflection_row, _matrix and
         _source), BASIS integrated against the basis on both sides (:meth:`_exponential_moments`); with
         the omega-derivative: sum_n E^T Q E with Q = diag(row) M^-1 S (4 x 4) and E the moments."""
         a, b = block
-        n, args, m = self._indices[block], self._arguments, self._module
         E, dE = self._exponential_moments(q, dq, self._beta_moments[block])
-        M, dM = m.reflection_matrix(omega, n, *args), m.reflection_matrix_domega(omega, n, *args)
-        R, dR = (getattr(m, f"reflection_row_{a}{d}")(omega, n, *args)[:, :, None] for d in ("", "_domega"))
-        S, dS = (getattr(m, f"reflection_source_{b}{d}")(omega, n, *args) for d in ("", "_domega"))
+        M, dM = kernel("reflection_matrix"), kernel("reflection_matrix_domega")
+        R, dR = (kernel(f"reflection_row_{a}{d}")[:, :, None] for d in ("", "_domega"))
+        S, dS = (kernel(f"reflection_source_{b}{d}") for d in ("", "_domega"))
         P = np.linalg.solve(M, S)
         dP = np.linalg.solve(M, dS - dM @ P)
         Q, dQ = R * P, dR * P + R * dP
@@ -348,9 +353,11 @@ class Operator:
     def _remainder(self, block: str, omega: complex) -> tuple[Matrix, Matrix]:
         """The Galerkin matrix of sum over the block's indices n <= n_max of (term - steady
         limit), and its omega-derivative."""
-        q, dq = wavenumbers(self.parameters, omega, self._indices[block])
-        direct, ddirect = self._direct(block, omega, q, dq)
-        reflected, dreflected = self._reflected(block, omega, q, dq)
+        n = self._indices[block]
+        q, dq = wavenumbers(self.parameters, omega, n)
+        kernel = self._kernel(omega, n)
+        direct, ddirect = self._direct(block, kernel, q, dq)
+        reflected, dreflected = self._reflected(block, kernel, q, dq)
         return direct + reflected, ddirect + dreflected
 
     def matrix(self, omega: complex) -> tuple[Matrix, Matrix]:
