@@ -32,6 +32,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from functools import lru_cache
 from types import ModuleType
 
 import numpy as np
@@ -113,23 +114,85 @@ def _real_product(values: Array, matrix: NDArray[np.float64]) -> Array:
     return stacked[:len(values)] + 1j * stacked[len(values):]
 
 
+def _end_operators(rule: product.EndRule, size: int, immersion: float, tip: float, end_basis: NDArray[np.float64],
+                   from_top: NDArray[np.float64]) -> product.Mirrored:
+    """The end rule as a product.Mirrored over its distinct distances d to the nearer end
+    (the two halves share every panel but the last), whose four groups of ``size`` columns
+    are int phi_i(y) g(y) dy for g = exp(-q (y - tip)), y exp(-q (y - tip)),
+    exp(-q (H - y)) and (H - y) exp(-q (H - y)), y the height above the bottom (the last
+    two's q-derivatives)."""
+    half_nodes = rule.tip_nodes
+    distances, index = np.unique(rule.near * immersion / 2, return_inverse=True)
+    B = end_basis
+    up = np.concatenate([B, B * (tip + rule.from_tip * immersion / 2)]).T  # (nodes, 2 size)
+    down = np.concatenate([B, B * from_top]).T
+    X, Y = np.zeros((distances.size, 4 * size)), np.zeros((distances.size, 4 * size))
+    # on the tip's half the near distance is y - tip; on the surface's, H - y
+    np.add.at(X, index[:half_nodes], np.concatenate([up[:half_nodes], np.zeros_like(up[:half_nodes])], axis=1))
+    np.add.at(Y, index[:half_nodes], np.concatenate([np.zeros_like(down[:half_nodes]), down[:half_nodes]], axis=1))
+    np.add.at(Y, index[half_nodes:], np.concatenate([up[half_nodes:], np.zeros_like(up[half_nodes:])], axis=1))
+    np.add.at(X, index[half_nodes:], np.concatenate([np.zeros_like(down[half_nodes:]), down[half_nodes:]], axis=1))
+    return product.Mirrored(distances, immersion, X, Y)
+
+
+@dataclass(frozen=True)
+class _Rules:
+    """The parts of an operator fixed by the basis size, the quadrature and the wetted
+    segment alone (free of omega, of the fluid and of the series): the nodes y of the smooth
+    part's quadrature and its projection onto the basis, and the product rules
+    (beamgen.tank.product) sliced to the basis and scaled to the segment. A sweep over the
+    fluid's properties builds them once (:meth:`of` keeps the last few)."""
+
+    y: NDArray[np.float64]  # the quadrature's nodes, heights above the bottom
+    projection: NDArray[np.float64]  # row i: the quadrature of int phi_i(y) g(y) dy at the nodes
+    means: NDArray[np.float64]  # int phi_i dt
+    distance: NDArray[np.float64]  # |y - s| between the nodes, rows y, columns s
+    tip: float  # the tip's height above the bottom
+    end_basis: NDArray[np.float64]  # row i: int phi_i(y) g(y) dy at the end rule's nodes
+    from_top: NDArray[np.float64]  # H - y at the end rule's nodes
+    from_tip: NDArray[np.float64]  # y - tip at the end rule's nodes
+    ends: product.Mirrored  # the end rule's exponentials (_end_operators)
+    r: NDArray[np.float64]  # |y - s| at the correlation's nodes
+    correlation: dict[str, NDArray[np.float64]]  # per side, C_ij(r) flattened along (i, j)
+    separation: product.Mirrored  # the Stokes part's sum over the correlation and its r-weighted twin
+
+    @staticmethod
+    @lru_cache(maxsize=8)
+    def of(size: int, points: int, immersion: float, tank_depth: float) -> _Rules:
+        t, weights = special.roots_jacobi(points, CORNER, TIP)
+        half = immersion / 2
+        tip = tank_depth - immersion
+        y = tip + (1 + t) * half
+        projection = basis(size, t) * weights * half
+        Y, S = np.meshgrid(y, y, indexing="ij")
+        rule = product.end_rule(CORNER, TIP)
+        end_basis = basis(size, rule.t) * rule.w * half
+        from_top, from_tip = rule.from_top * half, rule.from_tip * half
+        correlation = product.correlation(max(size, LOG_SIZE), CORNER, TIP)  # sliced: the basis is hierarchical
+        r = correlation.rho * half
+        above = correlation.values[:, :size, :size] * (correlation.w * half**2)[:, None, None]
+        # rows i of y, columns j of s: above (y > s) is C_ij(r); below (y < s) its transpose
+        sides = {"above": above.reshape(r.size, -1), "below": above.transpose(0, 2, 1).reshape(r.size, -1)}
+        # the Stokes part's sum over the correlation, and its r-weighted twin (the q-derivative),
+        # at the rule's first half of nodes and their mirror images immersion - r
+        near, C = correlation.near.size, sides["above"]
+        weighted = C * r[:, None]
+        X, Z = (np.concatenate([C[rows], weighted[rows]], axis=1) for rows in (slice(0, near), slice(near, None)))
+        return _Rules(y, projection, projection.sum(axis=1) / half, np.abs(Y - S), tip, end_basis, from_top,
+                      from_tip, _end_operators(rule, size, immersion, tip, end_basis, from_top), r, sides,
+                      product.Mirrored(r[:near], immersion, X, Z))
+
+
 class Operator:
     """T(omega) and dT/domega for one set of parameters at one resolution."""
 
     def __init__(self, parameters: TankParameters, resolution: Resolution = Resolution()) -> None:
         self.parameters, self.resolution = parameters, resolution
-        p, size, points = parameters, resolution.size, resolution.points
+        p = parameters
         self._module = load("tank_green")
         self._arguments = p.as_arguments()
-        t, weights = special.roots_jacobi(points, CORNER, TIP)
-        half = p.immersion / 2
-        self.y = p.tank_depth - p.immersion + (1 + t) * half
-        # row i: the quadrature of int phi_i(y) g(y) dy at the nodes
-        self._projection = basis(size, t) * weights * half
-        self._means = self._projection.sum(axis=1) / half  # int phi_i dt
-        self._Y, self._S = np.meshgrid(self.y, self.y, indexing="ij")  # rows y, columns s
-        self._distance = np.abs(self._Y - self._S)
-        self._tip = p.tank_depth - p.immersion
+        self._rules = rules = _Rules.of(resolution.size, resolution.points, p.immersion, p.tank_depth)
+        self.y, self._tip = rules.y, rules.tip
         n = np.arange(1, resolution.n_max + 1)
         beta = n * np.pi / p.tank_width
         weight = {"x": np.sin(beta * p.position), "y": np.cos(beta * p.position)}
@@ -140,29 +203,12 @@ class Operator:
                 if active.size:
                     self._indices[a + b] = active.astype(float)
         self._steady = {block: self._steady_block(block) for block in self._indices}
-        # the product-integration rules (beamgen.tank.product), sliced to this basis
-        rule = product.end_rule(CORNER, TIP)
-        self._end_basis = basis(size, rule.t) * rule.w * half  # row i: int phi_i(y) g(y) dy at the rule's nodes
-        self._from_top, self._from_tip = rule.from_top * half, rule.from_tip * half  # H - y and y - tip
-        self._ends = self._end_operators(rule)
-        correlation = product.correlation(max(size, LOG_SIZE), CORNER, TIP)  # sliced: the basis is hierarchical
-        self._r = correlation.rho * half  # |y - s| at the correlation's nodes
-        above = correlation.values[:, :size, :size] * (correlation.w * half**2)[:, None, None]
-        # rows i of y, columns j of s: above (y > s) is C_ij(r); below (y < s) its transpose
-        self._correlation = {"above": above.reshape(self._r.size, -1),
-                             "below": above.transpose(0, 2, 1).reshape(self._r.size, -1)}
-        # the Stokes part's sum over the correlation, and its r-weighted twin (the q-derivative),
-        # at the rule's first half of nodes and their mirror images immersion - r
-        near, C = correlation.near.size, self._correlation["above"]
-        weighted = C * self._r[:, None]
-        X, Y = (np.concatenate([C[rows], weighted[rows]], axis=1) for rows in (slice(0, near), slice(near, None)))
-        self._separation = product.Mirrored(self._r[:near], p.immersion, X, Y)
         self._free = {(block, side): self._free_integrals(block, side) for block in self._indices for side in SIDES}
         self._image = {block: self._image_block(block) for block in self._indices}
         self._beta_moments = {block: self._steady_moments(n) for block, n in self._indices.items()}
         beam = Compliance(p, self.y, resolution.beam_modes)
         self._beam = beam
-        self._beam_shapes = self._projection @ beam.shapes.T  # (size, modes)
+        self._beam_shapes = rules.projection @ beam.shapes.T  # (size, modes)
 
     @property
     def blocks(self) -> tuple[str, ...]:
@@ -191,9 +237,9 @@ class Operator:
         distances y - tip, H - y of its nodes; the height of the tip; the moments of
         exp(-beta y) and exp(-beta (H - y)); the beam's projected shapes, frequencies and
         modal mass."""
-        return {"indices": self._indices, "steady": self._steady, "image": self._image, "r": self._r,
-                "correlation": self._correlation, "free": self._free, "end_basis": self._end_basis,
-                "from_tip": self._from_tip, "from_top": self._from_top, "tip": np.float64(self._tip),
+        return {"indices": self._indices, "steady": self._steady, "image": self._image, "r": self._rules.r,
+                "correlation": self._rules.correlation, "free": self._free, "end_basis": self._rules.end_basis,
+                "from_tip": self._rules.from_tip, "from_top": self._rules.from_top, "tip": np.float64(self._tip),
                 "beta_moments": self._beta_moments, "beam_shapes": self._beam_shapes,
                 "beam_frequencies": self._beam.omega_k, "modal_mass": self._beam.modal_mass}
 
@@ -207,11 +253,11 @@ class Operator:
         return float(singular[-1] / singular[0])
 
     def _project(self, kernel: Matrix) -> Matrix:
-        return self._projection @ kernel @ self._projection.T
+        return self._rules.projection @ kernel @ self._rules.projection.T
 
     def _transform(self, values: Array) -> Array:
         """int phi_i(y) g(y) dy for g given at the end rule's nodes, one row per index: (n, size)."""
-        return values @ self._end_basis.T
+        return values @ self._rules.end_basis.T
 
     def _free_integrals(self, block: str, side: str) -> Matrix:
         """int int_side phi_i(y) phi_j(s) |y - s|^m exp(-beta_n |y - s|) dy ds, free of omega:
@@ -220,17 +266,18 @@ class Operator:
         n = self._indices[block]
         # the number of powers, read at an arbitrary omega
         powers = getattr(self._module, f"direct_{block}_{side}_free")(1j, 1.0, *self._arguments).shape[-1]
-        decay = product.decay(n * np.pi / self.parameters.tank_width, self._r)
-        rows = np.stack([decay * self._r**m for m in range(powers)], axis=1)  # (n, m, r)
-        return (rows.reshape(-1, self._r.size) @ self._correlation[side]).real
+        decay = product.decay(n * np.pi / self.parameters.tank_width, self._rules.r)
+        rows = np.stack([decay * self._rules.r**m for m in range(powers)], axis=1)  # (n, m, r)
+        return (rows.reshape(-1, self._rules.r.size) @ self._rules.correlation[side]).real
 
     def _image_block(self, block: str) -> Matrix:
         """The Galerkin matrix of the direct terms' surface images summed over n <= n_max,
         sum_kl image[k, l] (H - y)^k (H - s)^l exp(-beta (2 H - y - s)): separable, and free of omega."""
         n = self._indices[block]
         coefficients = getattr(self._module, f"direct_{block}_image")(0.0, n, *self._arguments).real  # (n, k, l)
-        decay = product.decay(n * np.pi / self.parameters.tank_width, self._from_top)
-        moments = np.stack([self._transform(decay * self._from_top**k) for k in range(coefficients.shape[-1])], axis=1)
+        top = self._rules.from_top
+        decay = product.decay(n * np.pi / self.parameters.tank_width, top)
+        moments = np.stack([self._transform(decay * top**k) for k in range(coefficients.shape[-1])], axis=1)
         return np.einsum("nkl,nki,nlj->ij", coefficients, moments, moments).astype(complex)
 
     def _steady_block(self, block: str) -> Matrix:
@@ -239,7 +286,7 @@ class Operator:
         # off the diagonal at the nodes; on it, the mean of the two one-sided values a hair away
         # (the sum less its log is continuous there, and the log is integrated exactly)
         h = 1e-7 * p.immersion
-        Y, S = self._Y, self._S
+        Y, S = np.meshgrid(self.y, self.y, indexing="ij")  # rows y, columns s
         summed = np.zeros(Y.shape, dtype=complex)
         for side, mask, shift in (("above", Y > S, h), ("below", Y < S, -h)):
             function = getattr(self._module, f"steady_sum_{block}_{side}")
@@ -248,11 +295,11 @@ class Operator:
         if block not in LOG_BLOCKS:
             return self._project(summed)
         log = -1 / (4 * np.pi * p.viscosity)
-        distance = self._distance.copy()
+        distance = self._rules.distance.copy()
         np.fill_diagonal(distance, h)
         half = p.immersion / 2
         # log|y - s| = log(immersion/2) + log|t - tau|
-        exact = log_integrals(self.resolution.size) + np.log(half) * np.outer(self._means, self._means)
+        exact = log_integrals(self.resolution.size) + np.log(half) * np.outer(self._rules.means, self._rules.means)
         return self._project(summed - log * np.log(distance)) + log * half**2 * exact
 
     def _kernel(self, omega: complex, n: NDArray[np.float64]) -> Callable[[str], Array]:
@@ -267,14 +314,14 @@ class Operator:
         Stokes part c_n exp(-q_n |y - s|) and the free-space shapes, both integrated against the
         basis' correlation (beamgen.tank.product), and the surface images; with the
         omega-derivative. Below the source the correlation is the transpose of above's."""
-        G, split = self._separation.exponentials(q)
+        G, split = self._rules.separation.exponentials(q)
         rows = []
         for side in SIDES:
             c = kernel(f"direct_{block}_{side}_stokes")
             rows += [c, kernel(f"direct_{block}_{side}_stokes_domega"), -c * dq]
         # three rows per side against the correlation and its r-weighted twin: c_n (the value),
         # dc_n/domega, and -c_n dq_n/domega (for the twin: d exp(-q r)/dq = -r exp(-q r))
-        stokes = _real_product(np.stack(rows) @ G, self._separation.matrix(split))
+        stokes = _real_product(np.stack(rows) @ G, self._rules.separation.matrix(split))
         size = self.resolution.size
         cells = size * size
         value = self._image[block].copy()
@@ -293,34 +340,16 @@ class Operator:
         """int phi_i(y) exp(-beta y) dy and int phi_i(y) exp(-beta (H - y)) dy, the first two
         entries of the reflection basis against the basis: (n, 2, size), free of omega."""
         beta = n * np.pi / self.parameters.tank_width
-        return np.stack([np.exp(-beta * self._tip)[:, None] * self._transform(product.decay(beta, self._from_tip)),
-                         self._transform(product.decay(beta, self._from_top))], axis=1)
-
-    def _end_operators(self, rule: product.EndRule) -> product.Mirrored:
-        """The end rule as a product.Mirrored over its distinct distances d to the nearer end
-        (the two halves share every panel but the last), whose four groups of ``size`` columns
-        are int phi_i(y) g(y) dy for g = exp(-q (y - tip)), y exp(-q (y - tip)),
-        exp(-q (H - y)) and (H - y) exp(-q (H - y)), y the height above the bottom (the last
-        two's q-derivatives)."""
-        size, tip = self.resolution.size, rule.tip_nodes
-        distances, index = np.unique(rule.near * self.parameters.immersion / 2, return_inverse=True)
-        B = self._end_basis
-        up = np.concatenate([B, B * (self._tip + self._from_tip)]).T  # (nodes, 2 size)
-        down = np.concatenate([B, B * self._from_top]).T
-        X, Y = np.zeros((distances.size, 4 * size)), np.zeros((distances.size, 4 * size))
-        # on the tip's half the near distance is y - tip; on the surface's, H - y
-        np.add.at(X, index[:tip], np.concatenate([up[:tip], np.zeros_like(up[:tip])], axis=1))
-        np.add.at(Y, index[:tip], np.concatenate([np.zeros_like(down[:tip]), down[:tip]], axis=1))
-        np.add.at(Y, index[tip:], np.concatenate([up[tip:], np.zeros_like(up[tip:])], axis=1))
-        np.add.at(X, index[tip:], np.concatenate([np.zeros_like(down[tip:]), down[tip:]], axis=1))
-        return product.Mirrored(distances, self.parameters.immersion, X, Y)
+        rules = self._rules
+        return np.stack([np.exp(-beta * self._tip)[:, None] * self._transform(product.decay(beta, rules.from_tip)),
+                         self._transform(product.decay(beta, rules.from_top))], axis=1)
 
     def _exponential_moments(self, q: Array, dq: Array, steady: Array) -> tuple[Array, Array]:
         """BASIS(y) = exp(-beta y), exp(-beta (H - y)), exp(-q y), exp(-q (H - y)) against the
         basis, int phi_i(y) BASIS_e(y) dy, by the end rule: (n, 4, size), and its
         omega-derivative; ``steady`` holds the first two (:meth:`_steady_moments`)."""
-        G, split = self._ends.exponentials(q)
-        up, height, down, depth = np.split(_real_product(G, self._ends.matrix(split)), 4, axis=1)
+        G, split = self._rules.ends.exponentials(q)
+        up, height, down, depth = np.split(_real_product(G, self._rules.ends.matrix(split)), 4, axis=1)
         bottom = np.exp(-q * self._tip)[:, None]
         E = np.concatenate([steady, np.stack([bottom * up, down], axis=1)], axis=1)
         dE = np.zeros_like(E)
