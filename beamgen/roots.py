@@ -170,8 +170,10 @@ def circle_counts(log_f: Callable[[Array, NDArray[np.intp]], Array] | None,
         turn = np.exp(2j * np.pi * np.arange(points + 1) / points)
         turn[-1] = 1.0
         path = centres[rows, None] + radii[rows, None] * turn
+        sampled = path[:, :-1]  # the last point closes the circle: its values are the first's
         with np.errstate(all="ignore"):
-            logs, dlogs = both(path, rows) if both is not None else (log_f(path, rows), dlog_f(path, rows))
+            logs, dlogs = both(sampled, rows) if both is not None else (log_f(sampled, rows), dlog_f(sampled, rows))
+        logs, dlogs = (np.concatenate([v, v[:, :1]], axis=1) for v in (logs, dlogs))
         phase, bad = _phase_steps(np.diff(path, axis=-1), logs, dlogs)
         done = np.isfinite(logs).all(axis=-1) & np.isfinite(dlogs).all(axis=-1) & ~bad.any(axis=-1)
         total = phase.sum(axis=-1) / (2 * np.pi)

@@ -222,19 +222,19 @@ def test_contour_estimates_find_more_zeros_than_the_matrix_has_columns():
     not see), located to near rounding from one contour."""
     zeros = np.array([0.3 + 1.2j, -0.5 + 0.4j, 0.8 + 0.7j, 0.1 + 1.9j, -0.9 + 1.5j])
 
-    def matrix(z: complex) -> np.ndarray:
-        first = np.prod(z - zeros[:3])
-        second = np.prod(z - zeros[3:]) / (z - (0.2 + 0.9j))  # a pole of T inside the box
-        return np.array([[first, 0.1 * first], [0.0, second]])
+    def matrices(z: np.ndarray) -> np.ndarray:
+        first = np.prod(z[:, None] - zeros[:3], axis=1)
+        second = np.prod(z[:, None] - zeros[3:], axis=1) / (z - (0.2 + 0.9j))  # a pole of T inside the box
+        return np.stack([np.stack([first, 0.1 * first], axis=-1), np.stack([0 * z, second], axis=-1)], axis=1)
 
-    found = estimates(matrix, Box(-1.5, 1.5, 0.1, 2.4), 5)
+    found = estimates(matrices, Box(-1.5, 1.5, 0.1, 2.4), 5)
     assert max(np.min(np.abs(found - z)) for z in zeros) < 1e-8
 
 
 def test_solver_falls_back_on_quadrisection_when_the_estimates_are_wrong(monkeypatch):
     """Estimates that are all one point cannot converge to five different zeros: the search
     falls back on quadrisection and still finds the five, certified."""
-    monkeypatch.setattr(solver, "estimates", lambda matrix, box, count: np.full(count, complex(1.0, 12.0)))
+    monkeypatch.setattr(solver, "estimates", lambda matrices, box, count: np.full(count, complex(1.0, 12.0)))
     solution = solver.solve(PAPER, BOX, COARSE)
     assert solution.certificate.complete and len(solution.modes) == 5
 
@@ -246,9 +246,9 @@ def test_a_single_zero_starts_from_the_contour_moments_and_falls_back_on_beyn(mo
     box = Box(150.0, 400.0, 1.0, 60.0)
     calls = []
 
-    def counted(matrix, box, count):
+    def counted(matrices, box, count):
         calls.append(count)
-        return estimates(matrix, box, count)
+        return estimates(matrices, box, count)
     monkeypatch.setattr(solver, "estimates", counted)
     first = solver.solve(PAPER, box, COARSE)
     assert first.certificate.complete and len(first.modes) == 1 and calls == []

@@ -23,8 +23,9 @@ Array = NDArray[np.complex128]
 SPACING = 0.25  # Gauss-Legendre nodes per edge: about one per SPACING x the box's width
 
 
-def estimates(matrix: Callable[[complex], Array], box: Box, count: int, seed: int = 0) -> Array:
-    """``count`` estimates of the zeros of det matrix(z) inside ``box`` (T^-1's poles)."""
+def estimates(matrices: Callable[[Array], Array], box: Box, count: int, seed: int = 0) -> Array:
+    """``count`` estimates of the zeros of det T(z) inside ``box`` (T^-1's poles);
+    ``matrices(z)`` gives T at each point of z, stacked."""
     if count == 0:
         return np.zeros(0, dtype=complex)
     corners = box.vertices()
@@ -38,13 +39,14 @@ def estimates(matrix: Callable[[complex], Array], box: Box, count: int, seed: in
     z, dz = np.concatenate(points), np.concatenate(weights)
     centre, radius = complex(np.mean(corners)), box.size / 2
     zeta = (z - centre) / radius
-    size = matrix(z[0]).shape[0]
+    T = matrices(z)
+    size = T.shape[-1]
     blocks = math.ceil((count + 1) / size)  # block-Hankel order K: rank up to K x size >= count
     rng = np.random.default_rng(seed)
     V = rng.standard_normal((size, size)) + 1j * rng.standard_normal((size, size))
     moments = np.zeros((2 * blocks, size, size), dtype=complex)
-    for point, step, scaled in zip(z, dz, zeta):
-        solved = np.linalg.solve(matrix(point), V) * (step / radius / (2j * np.pi))
+    for value, step, scaled in zip(T, dz, zeta):
+        solved = np.linalg.solve(value, V) * (step / radius / (2j * np.pi))
         for p in range(2 * blocks):
             moments[p] += scaled**p * solved
     H0 = np.block([[moments[i + j] for j in range(blocks)] for i in range(blocks)])

@@ -67,7 +67,7 @@ class CoupledModel:
         self.cut = cut  # the tank factors without exp(q H): for contours off the imaginary axis
         self._omega_k = self.operator.beam_frequencies
 
-    def tank_factor(self, omega: complex, n: ArrayLike) -> tuple[Array, Array]:
+    def tank_factor(self, omega: ArrayLike, n: ArrayLike) -> tuple[Array, Array]:
         """:func:`tank_factor` for these parameters."""
         return tank_factor(self.parameters, omega, n, self.cut)
 
@@ -76,19 +76,19 @@ class CoupledModel:
         model's count of cancelled indices point by point."""
         omega = np.asarray(omega, dtype=complex)
         cancelled = np.broadcast_to(self.n_poles if n_poles is None else np.asarray(n_poles, dtype=int), omega.shape)
-        logs, dlogs = np.empty(omega.shape, dtype=complex), np.empty(omega.shape, dtype=complex)
-        for i, w in np.ndenumerate(omega):
-            T, dT = self.operator.matrix(w)
-            sign, log = np.linalg.slogdet(T)
-            dlog = np.trace(np.linalg.solve(T, dT))
-            beam = 1 - w**2 / self._omega_k**2
-            log += np.log(sign) + np.sum(np.log(beam))
-            dlog += np.sum(-2 * w / self._omega_k**2 / beam)
-            if cancelled[i]:
-                tank_log, tank_dlog = self.tank_factor(w, np.arange(1, cancelled[i] + 1))
-                log, dlog = log + tank_log.sum(), dlog + tank_dlog.sum()
-            logs[i], dlogs[i] = log, dlog
-        return logs, dlogs
+        w, cancelled = omega.reshape(-1), cancelled.reshape(-1)
+        T, dT = self.operator.matrices(w)
+        sign, log = np.linalg.slogdet(T)
+        logs, dlogs = log + np.log(sign), np.trace(np.linalg.solve(T, dT), axis1=-2, axis2=-1)
+        beam = 1 - w[:, None] ** 2 / self._omega_k**2
+        logs += np.sum(np.log(beam), axis=-1)
+        dlogs += np.sum(-2 * w[:, None] / self._omega_k**2 / beam, axis=-1)
+        for count in np.unique(cancelled[cancelled > 0]):
+            rows = np.flatnonzero(cancelled == count)
+            tank_log, tank_dlog = self.tank_factor(w[rows, None], np.arange(1, count + 1))
+            logs[rows] += tank_log.sum(axis=-1)
+            dlogs[rows] += tank_dlog.sum(axis=-1)
+        return logs.reshape(omega.shape), dlogs.reshape(omega.shape)
 
     def characteristic(self) -> Characteristic:
         """F as a roots.Characteristic whose parameter is the count of cancelled indices (None:

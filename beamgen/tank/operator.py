@@ -36,7 +36,7 @@ from functools import lru_cache
 from types import ModuleType
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 from scipy import special
 
 from ..generated_modules import load
@@ -58,6 +58,9 @@ LOG_SIZE = 14
 # reaches. What each costs in accuracy, for water's two beam modes: studies/coupled_water.py
 LAYER_RESOLVED = 2.0
 LAYER_TARGET = 4.0
+# points of T evaluated together (Operator.matrices): a circle's, or a contour edge's; in water's
+# longest series their exponentials take some tens of megabytes
+BATCH = 16
 
 Matrix = NDArray[np.complex128]
 Array = NDArray[np.complex128]
@@ -302,9 +305,9 @@ class Operator:
         exact = log_integrals(self.resolution.size) + np.log(half) * np.outer(self._rules.means, self._rules.means)
         return self._project(summed - log * np.log(distance)) + log * half**2 * exact
 
-    def _kernel(self, omega: complex, n: NDArray[np.float64]) -> Callable[[str], Array]:
-        """The generated kernel functions at (omega, the indices ``n``), by name, sharing one
-        prepare() of their arguments."""
+    def _kernel(self, omega: Array, n: NDArray[np.float64]) -> Callable[[str], Array]:
+        """The generated kernel functions at (omega, the indices ``n``), broadcast against each
+        other, by name, sharing one prepare() of their arguments."""
         module, args = self._module, self._arguments
         prepared = module.prepare(omega, n, *args)
         return lambda name: getattr(module, name)(omega, n, *args, prepared=prepared)
@@ -313,27 +316,32 @@ class Operator:
         """The Galerkin matrix of the direct terms of the block's indices n <= n_max: the
         Stokes part c_n exp(-q_n |y - s|) and the free-space shapes, both integrated against the
         basis' correlation (beamgen.tank.product), and the surface images; with the
-        omega-derivative. Below the source the correlation is the transpose of above's."""
-        G, split = self._rules.separation.exponentials(q)
+        omega-derivative. Below the source the correlation is the transpose of above's.
+        ``q``: (points, indices); the matrices: (points, size, size)."""
+        separation = self._rules.separation
+        points = q.shape[0]
+        G, split = separation.exponentials(q.ravel())
         rows = []
         for side in SIDES:
             c = kernel(f"direct_{block}_{side}_stokes")
             rows += [c, kernel(f"direct_{block}_{side}_stokes_domega"), -c * dq]
         # three rows per side against the correlation and its r-weighted twin: c_n (the value),
         # dc_n/domega, and -c_n dq_n/domega (for the twin: d exp(-q r)/dq = -r exp(-q r))
-        stokes = _real_product(np.stack(rows) @ G, self._rules.separation.matrix(split))
+        summed = np.stack(rows, axis=1) @ G.reshape(q.shape + (-1,))  # (points, 6, nodes' columns)
+        stokes = _real_product(summed.reshape(6 * points, -1), separation.matrix(split)).reshape(points, 6, -1)
         size = self.resolution.size
         cells = size * size
-        value = self._image[block].copy()
+        value = np.repeat(self._image[block][None], points, axis=0)
         dvalue = np.zeros_like(value)
         for k, side in enumerate(SIDES):
-            coefficients = np.stack([kernel(f"direct_{block}_{side}_free{d}").reshape(-1) for d in ("", "_domega")])
-            free = _real_product(coefficients, self._free[(block, side)])
-            part = [stokes[3 * k, :cells], stokes[3 * k + 1, :cells] + stokes[3 * k + 2, cells:]]
+            coefficients = np.stack([kernel(f"direct_{block}_{side}_free{d}").reshape(points, -1)
+                                     for d in ("", "_domega")], axis=1)
+            free = _real_product(coefficients.reshape(2 * points, -1), self._free[(block, side)]).reshape(points, 2, -1)
+            part = [stokes[:, 3 * k, :cells], stokes[:, 3 * k + 1, :cells] + stokes[:, 3 * k + 2, cells:]]
             if side == "below":
-                part = [p.reshape(size, size).T.reshape(-1) for p in part]
-            value += (part[0] + free[0]).reshape(size, size)
-            dvalue += (part[1] + free[1]).reshape(size, size)
+                part = [p.reshape(points, size, size).transpose(0, 2, 1).reshape(points, -1) for p in part]
+            value += (part[0] + free[:, 0]).reshape(points, size, size)
+            dvalue += (part[1] + free[:, 1]).reshape(points, size, size)
         return value, dvalue
 
     def _steady_moments(self, n: NDArray[np.float64]) -> Array:
@@ -346,15 +354,18 @@ class Operator:
 
     def _exponential_moments(self, q: Array, dq: Array, steady: Array) -> tuple[Array, Array]:
         """BASIS(y) = exp(-beta y), exp(-beta (H - y)), exp(-q y), exp(-q (H - y)) against the
-        basis, int phi_i(y) BASIS_e(y) dy, by the end rule: (n, 4, size), and its
+        basis, int phi_i(y) BASIS_e(y) dy, by the end rule: q.shape + (4, size), and its
         omega-derivative; ``steady`` holds the first two (:meth:`_steady_moments`)."""
-        G, split = self._rules.ends.exponentials(q)
-        up, height, down, depth = np.split(_real_product(G, self._rules.ends.matrix(split)), 4, axis=1)
-        bottom = np.exp(-q * self._tip)[:, None]
-        E = np.concatenate([steady, np.stack([bottom * up, down], axis=1)], axis=1)
+        ends = self._rules.ends
+        G, split = ends.exponentials(q.ravel())
+        parts = _real_product(G, ends.matrix(split)).reshape(q.shape + (4, -1))
+        up, height, down, depth = (parts[..., j, :] for j in range(4))
+        bottom = np.exp(-q * self._tip)[..., None]
+        E = np.concatenate([np.broadcast_to(steady, q.shape + steady.shape[-2:]),
+                            np.stack([bottom * up, down], axis=-2)], axis=-2)
         dE = np.zeros_like(E)
-        dE[:, 2] = -dq[:, None] * bottom * height
-        dE[:, 3] = -dq[:, None] * depth
+        dE[..., 2, :] = -dq[..., None] * bottom * height
+        dE[..., 3, :] = -dq[..., None] * depth
         return E, dE
 
     def moments(self, omega: complex, n: NDArray[np.float64]) -> Array:
@@ -366,42 +377,57 @@ class Operator:
         """The Galerkin matrix of the bottom's and the surface's reflections of the block's
         indices n <= n_max, row_a(y) M^-1 S_b BASIS(s) (generated reflection_row, _matrix and
         _source), BASIS integrated against the basis on both sides (:meth:`_exponential_moments`); with
-        the omega-derivative: sum_n E^T Q E with Q = diag(row) M^-1 S (4 x 4) and E the moments."""
+        the omega-derivative: sum_n E^T Q E with Q = diag(row) M^-1 S (4 x 4) and E the moments.
+        ``q``: (points, indices); the matrices: (points, size, size)."""
         a, b = block
         E, dE = self._exponential_moments(q, dq, self._beta_moments[block])
         M, dM = kernel("reflection_matrix"), kernel("reflection_matrix_domega")
-        R, dR = (kernel(f"reflection_row_{a}{d}")[:, :, None] for d in ("", "_domega"))
+        R, dR = (kernel(f"reflection_row_{a}{d}")[..., None] for d in ("", "_domega"))
         S, dS = (kernel(f"reflection_source_{b}{d}") for d in ("", "_domega"))
         P = np.linalg.solve(M, S)
         dP = np.linalg.solve(M, dS - dM @ P)
         Q, dQ = R * P, dR * P + R * dP
         QE = Q @ E
-        return (np.tensordot(E, QE, axes=([0, 1], [0, 1])),
-                np.tensordot(dE, QE, axes=([0, 1], [0, 1])) + np.tensordot(E, Q @ dE + dQ @ E, axes=([0, 1], [0, 1])))
+        pairs = "pnei,pnej->pij"  # per point p, summed over the indices n and the basis entries e
+        return (np.einsum(pairs, E, QE, optimize=True),
+                np.einsum(pairs, dE, QE, optimize=True) + np.einsum(pairs, E, Q @ dE + dQ @ E, optimize=True))
 
-    def _remainder(self, block: str, omega: complex) -> tuple[Matrix, Matrix]:
+    def _remainder(self, block: str, omega: Array) -> tuple[Matrix, Matrix]:
         """The Galerkin matrix of sum over the block's indices n <= n_max of (term - steady
-        limit), and its omega-derivative."""
+        limit), and its omega-derivative, at each of the points ``omega``: (points, size, size)."""
         n = self._indices[block]
-        q, dq = wavenumbers(self.parameters, omega, n)
-        kernel = self._kernel(omega, n)
+        w = omega[:, None]
+        q, dq = wavenumbers(self.parameters, w, n)
+        kernel = self._kernel(w, n)
         direct, ddirect = self._direct(block, kernel, q, dq)
         reflected, dreflected = self._reflected(block, kernel, q, dq)
         return direct + reflected, ddirect + dreflected
 
-    def matrix(self, omega: complex) -> tuple[Matrix, Matrix]:
-        """T(omega) and dT/domega, components (x, y) in that order, each ``size`` rows."""
+    def matrices(self, omega: ArrayLike) -> tuple[Matrix, Matrix]:
+        """T and dT/domega at each of the points ``omega`` (1-D): (points, 2 size, 2 size),
+        components (x, y) in that order, each ``size`` rows. BATCH points at a time share
+        every step, so a batch costs much less than its points one at a time."""
+        omega = np.asarray(omega, dtype=complex).reshape(-1)
         size = self.resolution.size
-        T = np.zeros((2 * size, 2 * size), dtype=complex)
+        T = np.zeros((omega.size, 2 * size, 2 * size), dtype=complex)
         dT = np.zeros_like(T)
-        for block in self._indices:
-            rows = slice(0, size) if block[0] == "x" else slice(size, 2 * size)
-            cols = slice(0, size) if block[1] == "x" else slice(size, 2 * size)
-            value, dvalue = self._remainder(block, omega)
-            if block == "xx":
-                weight, dweight = self._beam.weights(omega)
-                value = value + (self._beam_shapes * weight) @ self._beam_shapes.T
-                dvalue = dvalue + (self._beam_shapes * dweight) @ self._beam_shapes.T
-            T[rows, cols] = self._steady[block] + value
-            dT[rows, cols] = dvalue
+        shapes = self._beam_shapes
+        for start in range(0, omega.size, BATCH):
+            part = slice(start, start + BATCH)
+            w = omega[part]
+            for block in self._indices:
+                rows = slice(0, size) if block[0] == "x" else slice(size, 2 * size)
+                cols = slice(0, size) if block[1] == "x" else slice(size, 2 * size)
+                value, dvalue = self._remainder(block, w)
+                if block == "xx":
+                    weight, dweight = self._beam.weights(w[:, None])
+                    value = value + (shapes * weight[:, None, :]) @ shapes.T
+                    dvalue = dvalue + (shapes * dweight[:, None, :]) @ shapes.T
+                T[part, rows, cols] = self._steady[block] + value
+                dT[part, rows, cols] = dvalue
         return T, dT
+
+    def matrix(self, omega: complex) -> tuple[Matrix, Matrix]:
+        """T(omega) and dT/domega at one point (:meth:`matrices`)."""
+        T, dT = self.matrices([omega])
+        return T[0], dT[0]

@@ -14,6 +14,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ..mode import AXIS, Mode, on_axes
 from ..parameters import TankParameters
@@ -28,8 +29,8 @@ EXTRA = 4  # contour estimates taken beyond the count (_located)
 # up to this many zeros, Newton starts from the count's contour moments (_located): in water's
 # beam-mode box that saves the 65 evaluations of T of beamgen.tank.locate, 40% of the search
 MOMENTS = 2
-# Newton steps from those: a good start converges in 3-5, and a poor one (the power sums of a
-# long box's sparse contour put water's first beam mode 47 rad/s off) then costs 16 evaluations, not 80
+# Newton steps from those (brought into the box, _into): a good start converges in 3-5, and a
+# poor one then costs 16 evaluations before beamgen.tank.locate's 80 or more
 MOMENT_STEPS = 8
 
 
@@ -127,6 +128,16 @@ def _polished(member, box: Box, guesses, count: int, iterations: int = 40) -> li
     return accepted(distinct, box, count)
 
 
+def _into(box: Box, z: NDArray[np.complex128]) -> NDArray[np.complex128]:
+    """Each estimate, or where it lies outside ``box`` (or within a twentieth of its shorter
+    side from an edge) its nearest point that far inside: a long box's sparse contour can put
+    a moment estimate outside, where Newton, held to the box, does not start (water's first
+    beam mode: 246.5 - 40.5j for 263.4 + 3.6j)."""
+    margin = 0.05 * min(box.x1 - box.x0, box.y1 - box.y0)
+    return (np.clip(z.real, box.x0 + margin, box.x1 - margin)
+            + 1j * np.clip(z.imag, box.y0 + margin, box.y1 - margin))
+
+
 def _located(model: CoupledModel, member, box: Box) -> Search | None:
     """The box's zeros from its count, each polished by Newton on F from estimates: for up to
     MOMENTS zeros, the count's own contour moments (roots.Winding.zeros, no evaluation more);
@@ -138,10 +149,10 @@ def _located(model: CoupledModel, member, box: Box) -> Search | None:
     winding = winding_number(member, box.vertices())
     if winding.count == 0:
         return Search([], 0, [], winding.evaluations)
-    kept = (_polished(member, box, winding.zeros(), winding.count, MOMENT_STEPS) if winding.count <= MOMENTS
-            else None)
+    kept = (_polished(member, box, _into(box, winding.zeros()), winding.count, MOMENT_STEPS)
+            if winding.count <= MOMENTS else None)
     if kept is None:
-        guesses = estimates(lambda z: model.operator.matrix(z)[0], box, winding.count + EXTRA)
+        guesses = estimates(lambda z: model.operator.matrices(z)[0], box, winding.count + EXTRA)
         kept = _polished(member, box, guesses, winding.count)
     return None if kept is None else Search(kept, winding.count, [], winding.evaluations)
 
