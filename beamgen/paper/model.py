@@ -92,12 +92,13 @@ class TankModel:
             part = slice(start, start + self.CHUNK)
             size = w[part].size
             blocks = []
+            prepared = self._module.prepare(w[part], n_of(part), *self._arguments)
             for j, function in enumerate(functions):
                 if reduce is None:
                     target = None if result is None else result[part]
                 else:
                     target = None if buffers[j] is None else buffers[j][:size]
-                block = function(w[part], n_of(part), *self._arguments, out=target)
+                block = function(w[part], n_of(part), *self._arguments, out=target, prepared=prepared)
                 self._redo_quasi_static(names[j], block, w[part], k[part], hard[part])
                 if reduce is not None and buffers[j] is None:
                     buffers[j] = block

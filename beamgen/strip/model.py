@@ -149,14 +149,18 @@ class StripModel:
 
     def log_derivative(self, omega: ArrayLike, hydro: complex) -> NDArray[np.complex128]:
         """D'/D at frozen Gamma (Jacobi's formula)."""
-        args = self._arguments(hydro)
-        return (trace_solve(self._module.matrix(omega, *args), self._module.matrix_domega(omega, *args))
-                + self._module.log_scale_domega(omega, *args))
+        module, args = self._module, self._arguments(hydro)
+        prepared = module.prepare(omega, *args)
+        return (trace_solve(module.matrix(omega, *args, prepared=prepared),
+                            module.matrix_domega(omega, *args, prepared=prepared))
+                + module.log_scale_domega(omega, *args, prepared=prepared))
 
     def log_f(self, omega: ArrayLike, hydro: complex) -> NDArray[np.complex128]:
         """log D, D the frozen determinant in the paper's bases (entire in omega)."""
-        sign, logabs = np.linalg.slogdet(self.matrix(omega, hydro))
-        return np.log(sign) + logabs + self._module.log_scale(omega, *self._arguments(hydro))
+        module, args = self._module, self._arguments(hydro)
+        prepared = module.prepare(omega, *args)
+        sign, logabs = np.linalg.slogdet(module.matrix(omega, *args, prepared=prepared))
+        return np.log(sign) + logabs + module.log_scale(omega, *args, prepared=prepared)
 
     def characteristic(self) -> Characteristic:
         """D(omega; Gamma) of the problem frozen at Gamma, through log D and D'/D."""
