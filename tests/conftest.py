@@ -16,19 +16,22 @@ DPS = 40  # digits for every mpmath check of a closed form
 
 # The files whose checks derive the same SymPy expressions (beamgen.derive caches each per
 # process), the drift check's in-process regeneration among them: `make test` (--dist loadgroup)
-# runs them on one worker, so each derivation is made once per run. Every other file is a group
-# of its own, as with --dist loadfile.
+# runs them on one worker, so each derivation is made once per run. The files that use the
+# session's paper_spectrum (7 s) share a worker likewise. Every other file is a group of its
+# own, as with --dist loadfile.
 SYMBOLIC = frozenset({
     "test_beam_derivation.py", "test_codegen.py", "test_errata.py", "test_fluid_derivation.py",
     "test_generated.py", "test_quasi_static.py", "test_rigid_tank.py", "test_safe_system.py",
     "test_tank_green.py",
 })
+PAPER_SPECTRUM = frozenset({"test_complete_spectra.py", "test_solver.py"})
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     for item in items:
         name = item.path.name
-        item.add_marker(pytest.mark.xdist_group("symbolic" if name in SYMBOLIC else name))
+        group = "symbolic" if name in SYMBOLIC else "paper-spectrum" if name in PAPER_SPECTRUM else name
+        item.add_marker(pytest.mark.xdist_group(group))
 
 
 @pytest.fixture(scope="session")
