@@ -98,6 +98,7 @@ def test_triangle_integral_of_legendre_polynomials_is_the_duffy_rule():
     np.array([1e-3, 0.5 + 0.2j]),  # every node by the Taylor series
     np.array([1.0, 20 + 5j, 3 + 8j, 230 + 230j]),  # the series, exponentials and their mirrors
     np.array([50.0, 3e3 + 3e3j, 1e4 + 1e4j, 4e2 - 1e2j]),  # most mirrors below CUTOFF, exp(-kappa span) under
+    np.array([60.0, 3e3 + 3e3j, 1e4 + 1e4j]),  # every mirror beyond CUTOFF: left out
 ])
 def test_mirrored_sum_is_the_plain_exponential_sum(rates):
     """Mirrored (the mirror images by division, the nodes near d = 0 by their Taylor moments)
@@ -107,9 +108,10 @@ def test_mirrored_sum_is_the_plain_exponential_sum(rates):
     rng = np.random.default_rng(7)
     X, Y = rng.standard_normal((d.size, 3)), rng.standard_normal((d.size, 3))
     mirrored = product.Mirrored(d, 2.0, X, Y)
-    G, split = mirrored.exponentials(rates)
-    got = G @ mirrored.matrix(split)
+    G, (split, mirrors) = mirrored.exponentials(rates)
+    got = G @ mirrored.matrix((split, mirrors))
     with np.errstate(under="ignore"):
         want = np.exp(-np.multiply.outer(rates, d)) @ X + np.exp(-np.multiply.outer(rates, 2 - d)) @ Y
     assert 0 < split <= d.size
+    assert mirrors == (rates.real.min() * (2 - d.max()) <= product.CUTOFF)
     assert np.abs(got - want).max() <= 1e-13 * np.abs(want).max()

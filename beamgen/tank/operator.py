@@ -320,7 +320,7 @@ class Operator:
         ``q``: (points, indices); the matrices: (points, size, size)."""
         separation = self._rules.separation
         points = q.shape[0]
-        G, split = separation.exponentials(q.ravel())
+        G, key = separation.exponentials(q.ravel())
         rows = []
         for side in SIDES:
             c = kernel(f"direct_{block}_{side}_stokes")
@@ -328,7 +328,7 @@ class Operator:
         # three rows per side against the correlation and its r-weighted twin: c_n (the value),
         # dc_n/domega, and -c_n dq_n/domega (for the twin: d exp(-q r)/dq = -r exp(-q r))
         summed = np.stack(rows, axis=1) @ G.reshape(q.shape + (-1,))  # (points, 6, nodes' columns)
-        stokes = _real_product(summed.reshape(6 * points, -1), separation.matrix(split)).reshape(points, 6, -1)
+        stokes = _real_product(summed.reshape(6 * points, -1), separation.matrix(key)).reshape(points, 6, -1)
         size = self.resolution.size
         cells = size * size
         value = np.repeat(self._image[block][None], points, axis=0)
@@ -357,8 +357,8 @@ class Operator:
         basis, int phi_i(y) BASIS_e(y) dy, by the end rule: q.shape + (4, size), and its
         omega-derivative; ``steady`` holds the first two (:meth:`_steady_moments`)."""
         ends = self._rules.ends
-        G, split = ends.exponentials(q.ravel())
-        parts = _real_product(G, ends.matrix(split)).reshape(q.shape + (4, -1))
+        G, key = ends.exponentials(q.ravel())
+        parts = _real_product(G, ends.matrix(key)).reshape(q.shape + (4, -1))
         up, height, down, depth = (parts[..., j, :] for j in range(4))
         bottom = np.exp(-q * self._tip)[..., None]
         E = np.concatenate([np.broadcast_to(steady, q.shape + steady.shape[-2:]),

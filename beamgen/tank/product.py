@@ -117,28 +117,35 @@ class Mirrored:
         zero = np.zeros((TAYLOR_TERMS, 1, X.shape[1]))
         # [:, p]: the moments of the nodes below index p
         self._moments = tuple(np.concatenate([zero, np.cumsum(powers * M, axis=1)], axis=1) for M in (self._X, self._Y))
-        self._matrices: dict[int, Array] = {}
+        self._matrices: dict[tuple[int, bool], Array] = {}
 
-    def exponentials(self, rate: NDArray) -> tuple[NDArray, int]:
-        """The rows G (one per rate) and the split p with S(rate) = G @ matrix(p)."""
+    def exponentials(self, rate: NDArray) -> tuple[NDArray, tuple[int, bool]]:
+        """The rows G (one per rate) and the key (split p, mirrors kept) with
+        S(rate) = G @ matrix(key). Where every mirror image lies beyond CUTOFF for every rate
+        (a thin Stokes layer: water), the mirrors and their moments are left out of both."""
         with np.errstate(divide="ignore"):  # all rates zero: every node by the series
             reach = TAYLOR_REACH / np.abs(rate).max()
         split = int(np.searchsorted(self.distances, reach, side="right"))
-        close, far = mirrored(rate, self.distances[split:], self.span)
         steps = np.multiply.outer(rate, 1 / np.arange(1, TAYLOR_TERMS))  # kappa/j
         series = np.cumprod(np.concatenate([np.ones((rate.size, 1)), steps], axis=1), axis=1)  # kappa^j/j!
         sign = (-1.0) ** np.arange(TAYLOR_TERMS)
+        nearest_mirror = self.span - (self.distances[-1] if self.distances.size else 0.0)
+        if rate.real.min() * nearest_mirror > CUTOFF:  # exp(-rate (span - d)) and exp(-rate span) all zero
+            return np.concatenate([decay(rate, self.distances[split:]), series * sign], axis=1), (split, False)
+        close, far = mirrored(rate, self.distances[split:], self.span)
         with np.errstate(under="ignore"):
             whole = np.exp(-rate * self.span)[:, None]
-        return np.concatenate([close, far, series * sign, whole * series], axis=1), split
+        return np.concatenate([close, far, series * sign, whole * series], axis=1), (split, True)
 
-    def matrix(self, split: int) -> Array:
-        """The rows that :meth:`exponentials`' G multiplies at ``split``: X and Y of the nodes
-        beyond it, then the moments of those below."""
-        if split not in self._matrices:
-            self._matrices[split] = np.concatenate([self._X[split:], self._Y[split:],
-                                                    self._moments[0][:, split], self._moments[1][:, split]])
-        return self._matrices[split]
+    def matrix(self, key: tuple[int, bool]) -> Array:
+        """The rows that :meth:`exponentials`' G multiplies at ``key``: X and Y of the nodes
+        beyond the split, then the moments of those below (X's alone without the mirrors)."""
+        if key not in self._matrices:
+            split, mirrors = key
+            parts = ([self._X[split:], self._Y[split:], self._moments[0][:, split], self._moments[1][:, split]]
+                     if mirrors else [self._X[split:], self._moments[0][:, split]])
+            self._matrices[key] = np.concatenate(parts)
+        return self._matrices[key]
 
 
 @dataclass(frozen=True)
