@@ -50,6 +50,9 @@ CUTOFF = 45.0
 # series, truncated at 0.25^14/14! < 1e-19 of the leading term
 TAYLOR_REACH = 0.25
 TAYLOR_TERMS = 14
+# Mirrored keeps the matrices of this many splits (about 1 MB each); an operator's rules serve a
+# whole sweep (beamgen.tank.operator._Rules.of), whose rates meet many splits
+KEPT_MATRICES = 32
 CHUNK = 64  # correlation nodes per vectorised batch (memory: CHUNK x 2 (panels + 1) nodes x size, INNER)
 
 
@@ -141,6 +144,8 @@ class Mirrored:
         """The rows that :meth:`exponentials`' G multiplies at ``key``: X and Y of the nodes
         beyond the split, then the moments of those below (X's alone without the mirrors)."""
         if key not in self._matrices:
+            if len(self._matrices) >= KEPT_MATRICES:  # a long sweep meets many splits
+                self._matrices.clear()
             split, mirrors = key
             parts = ([self._X[split:], self._Y[split:], self._moments[0][:, split], self._moments[1][:, split]]
                      if mirrors else [self._X[split:], self._moments[0][:, split]])
