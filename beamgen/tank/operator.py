@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from types import ModuleType
 
@@ -58,6 +58,10 @@ LOG_SIZE = 14
 # reaches. What each costs in accuracy, for water's two beam modes: studies/coupled_water.py
 LAYER_RESOLVED = 2.0
 LAYER_TARGET = 4.0
+# _Rules.per_index keeps this many tables (a few megabytes each in water's longest series),
+# computed this many indices at a time
+KEPT_TABLES = 16
+INDEX_CHUNK = 64
 # points of T evaluated together (Operator.matrices): a circle's, or a contour edge's; in water's
 # longest series their exponentials take some tens of megabytes
 BATCH = 16
@@ -158,6 +162,24 @@ class _Rules:
     r: NDArray[np.float64]  # |y - s| at the correlation's nodes
     correlation: dict[str, NDArray[np.float64]]  # per side, C_ij(r) flattened along (i, j)
     separation: product.Mirrored  # the Stokes part's sum over the correlation and its r-weighted twin
+    tables: dict = field(default_factory=dict)  # per_index's tables
+
+    def per_index(self, key: tuple, n: NDArray[np.float64], compute: Callable[[NDArray[np.float64]], Array]) -> Array:
+        """compute(n) for indices ``n`` (1, 2, ..., ascending), taken from a table of
+        compute(1..N) kept under ``key`` and extended when a larger index is asked for: the
+        series' omega- and fluid-free rows, which a sweep's operators share. The table is
+        computed INDEX_CHUNK indices at a time, always the same chunks, so that its values (to
+        the last bit) do not depend on which operators asked before."""
+        last = int(n[-1]) if n.size else 0
+        table = self.tables.get(key)
+        have = 0 if table is None else table.shape[0]
+        if have < last:
+            if table is None and len(self.tables) >= KEPT_TABLES:
+                self.tables.clear()
+            chunks = [compute(np.arange(start + 1.0, start + INDEX_CHUNK + 1))
+                      for start in range(have, last, INDEX_CHUNK)]
+            table = self.tables[key] = np.concatenate(([] if table is None else [table]) + chunks)
+        return table[n.astype(int) - 1]
 
     @staticmethod
     @lru_cache(maxsize=8)
@@ -266,21 +288,28 @@ class Operator:
         """int int_side phi_i(y) phi_j(s) |y - s|^m exp(-beta_n |y - s|) dy ds, free of omega:
         one row per (index, power), the size x size matrix flattened along it. A coefficient
         vector of direct_{block}_{side}_free times them is the free-space shapes' Galerkin matrix."""
-        n = self._indices[block]
+        rules, width = self._rules, self.parameters.tank_width
         # the number of powers, read at an arbitrary omega
         powers = getattr(self._module, f"direct_{block}_{side}_free")(1j, 1.0, *self._arguments).shape[-1]
-        decay = product.decay(n * np.pi / self.parameters.tank_width, self._rules.r)
-        rows = np.stack([decay * self._rules.r**m for m in range(powers)], axis=1)  # (n, m, r)
-        return (rows.reshape(-1, self._rules.r.size) @ self._rules.correlation[side]).real
+
+        def integrals(n: NDArray[np.float64]) -> Array:
+            decay = product.decay(n * np.pi / width, rules.r)
+            rows = np.stack([decay * rules.r**m for m in range(powers)], axis=1)  # (n, m, r)
+            return (rows.reshape(-1, rules.r.size) @ rules.correlation[side]).real.reshape(n.size, powers, -1)
+        table = rules.per_index(("free", width, side, powers), self._indices[block], integrals)
+        return table.reshape(-1, table.shape[-1])
 
     def _image_block(self, block: str) -> Matrix:
         """The Galerkin matrix of the direct terms' surface images summed over n <= n_max,
         sum_kl image[k, l] (H - y)^k (H - s)^l exp(-beta (2 H - y - s)): separable, and free of omega."""
-        n = self._indices[block]
+        n, width, top = self._indices[block], self.parameters.tank_width, self._rules.from_top
         coefficients = getattr(self._module, f"direct_{block}_image")(0.0, n, *self._arguments).real  # (n, k, l)
-        top = self._rules.from_top
-        decay = product.decay(n * np.pi / self.parameters.tank_width, top)
-        moments = np.stack([self._transform(decay * top**k) for k in range(coefficients.shape[-1])], axis=1)
+        powers = coefficients.shape[-1]
+
+        def moments_of(n: NDArray[np.float64]) -> Array:
+            decay = product.decay(n * np.pi / width, top)
+            return np.stack([self._transform(decay * top**k) for k in range(powers)], axis=1)
+        moments = self._rules.per_index(("image", width, powers), n, moments_of)
         return np.einsum("nkl,nki,nlj->ij", coefficients, moments, moments).astype(complex)
 
     def _steady_block(self, block: str) -> Matrix:
@@ -347,10 +376,13 @@ class Operator:
     def _steady_moments(self, n: NDArray[np.float64]) -> Array:
         """int phi_i(y) exp(-beta y) dy and int phi_i(y) exp(-beta (H - y)) dy, the first two
         entries of the reflection basis against the basis: (n, 2, size), free of omega."""
-        beta = n * np.pi / self.parameters.tank_width
-        rules = self._rules
-        return np.stack([np.exp(-beta * self._tip)[:, None] * self._transform(product.decay(beta, rules.from_tip)),
-                         self._transform(product.decay(beta, rules.from_top))], axis=1)
+        rules, width = self._rules, self.parameters.tank_width
+
+        def moments_of(n: NDArray[np.float64]) -> Array:
+            beta = n * np.pi / width
+            return np.stack([np.exp(-beta * rules.tip)[:, None] * self._transform(product.decay(beta, rules.from_tip)),
+                             self._transform(product.decay(beta, rules.from_top))], axis=1)
+        return rules.per_index(("beta", width), n, moments_of)
 
     def _exponential_moments(self, q: Array, dq: Array, steady: Array) -> tuple[Array, Array]:
         """BASIS(y) = exp(-beta y), exp(-beta (H - y)), exp(-q y), exp(-q (H - y)) against the
