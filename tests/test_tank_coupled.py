@@ -240,19 +240,26 @@ def test_solver_falls_back_on_quadrisection_when_the_estimates_are_wrong(monkeyp
     assert solution.certificate.complete and len(solution.modes) == 5
 
 
-def test_a_moment_estimate_outside_the_box_is_brought_inside_before_newton(monkeypatch):
+@pytest.fixture
+def beyn_calls(monkeypatch) -> list[int]:
+    """The counts asked of beamgen.tank.locate.estimates by the solver, call by call."""
+    calls: list[int] = []
+
+    def counted(matrices, box, count):
+        calls.append(count)
+        return estimates(matrices, box, count)
+    monkeypatch.setattr(solver, "estimates", counted)
+    return calls
+
+
+def test_a_moment_estimate_outside_the_box_is_brought_inside_before_newton(monkeypatch, beyn_calls):
     """A long box's sparse contour can put a zero's moment estimate outside the box; it is moved
     to the nearest point a twentieth of the shorter side inside, and Newton from there finds the
     zero without beamgen.tank.locate. Without the move, the same estimate goes to locate."""
     box = Box(150.0, 400.0, 1.0, 60.0)
     assert solver._into(box, np.array([263.4 - 40.5j, 500.0 + 70.0j, 200.0 + 30.0j])).tolist() == [
         263.4 + 3.95j, 397.05 + 57.05j, 200.0 + 30.0j]
-    calls = []
-
-    def counted(matrices, box, count):
-        calls.append(count)
-        return estimates(matrices, box, count)
-    monkeypatch.setattr(solver, "estimates", counted)
+    calls = beyn_calls
     first = solver.solve(PAPER, box, COARSE)
     outside = np.array([first.modes[0].omega.real - 40.0j])  # below the box, as in water
     monkeypatch.setattr(Winding, "zeros", lambda self: outside)
@@ -264,17 +271,13 @@ def test_a_moment_estimate_outside_the_box_is_brought_inside_before_newton(monke
     assert calls == [1 + solver.EXTRA]
 
 
-def test_a_single_zero_starts_from_the_contour_moments_and_falls_back_on_beyn(monkeypatch):
+def test_a_single_zero_starts_from_the_contour_moments_and_falls_back_on_beyn(monkeypatch, beyn_calls):
     """A box with one zero (the paper's first beam mode) is polished from the count's own
-    moments, without beamgen.tank.locate; when those moments point outside the box, the
-    search goes on to locate's estimates and still finds the mode."""
+    moments, without beamgen.tank.locate; when Newton from those moments fails (a point far
+    outside the box, brought to its corner), the search goes on to locate's estimates and
+    still finds the mode."""
     box = Box(150.0, 400.0, 1.0, 60.0)
-    calls = []
-
-    def counted(matrices, box, count):
-        calls.append(count)
-        return estimates(matrices, box, count)
-    monkeypatch.setattr(solver, "estimates", counted)
+    calls = beyn_calls
     first = solver.solve(PAPER, box, COARSE)
     assert first.certificate.complete and len(first.modes) == 1 and calls == []
     monkeypatch.setattr(Winding, "zeros", lambda self: np.array([box.x1 + 1000.0 + 0j]))

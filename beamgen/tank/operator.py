@@ -142,7 +142,7 @@ def _end_operators(rule: product.EndRule, size: int, immersion: float, tip: floa
     return product.Mirrored(distances, immersion, X, Y)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class _Rules:
     """The parts of an operator fixed by the basis size, the quadrature and the wetted
     segment alone (free of omega, of the fluid and of the series): the nodes y of the smooth
