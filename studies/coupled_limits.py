@@ -8,7 +8,7 @@ Method: beamgen.solve(model="tank") at the default resolution (the series automa
 lowest modes, then the modes of a wide box around the strip model's first beam mode (Sader's
 hydrodynamic function, the same beam in open fluid): 0.2 to 1.5 times its Re omega.
 
-Cost: about 5 minutes on one core. Backs: the limits paragraph of docs/coupled_model.md.
+Cost: about 2 minutes on one core. Backs: the limits paragraph of docs/coupled_model.md.
 Run: python studies/coupled_limits.py
 """
 
