@@ -148,7 +148,8 @@ class _Rules:
     segment alone (free of omega, of the fluid and of the series): the nodes y of the smooth
     part's quadrature and its projection onto the basis, and the product rules
     (beamgen.tank.product) sliced to the basis and scaled to the segment. A sweep over the
-    fluid's properties builds them once (:meth:`of` keeps the last few)."""
+    fluid's properties builds them once (:meth:`of` keeps the last four: a solve's resolution
+    and its error estimate's finer one, each with its tables of a few to some 40 megabytes)."""
 
     y: NDArray[np.float64]  # the quadrature's nodes, heights above the bottom
     projection: NDArray[np.float64]  # row i: the quadrature of int phi_i(y) g(y) dy at the nodes
@@ -182,7 +183,7 @@ class _Rules:
         return table[n.astype(int) - 1]
 
     @staticmethod
-    @lru_cache(maxsize=8)
+    @lru_cache(maxsize=4)
     def of(size: int, points: int, immersion: float, tank_depth: float) -> _Rules:
         t, weights = special.roots_jacobi(points, CORNER, TIP)
         half = immersion / 2
