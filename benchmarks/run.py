@@ -62,7 +62,7 @@ class Lambdified:
         self.calls = 0
 
     def _values(self, w):
-        _, *values = self.model._module._inputs(w, self.n, *self.args)
+        _, *values = self.model._module.prepare(w, self.n, *self.args)
         return (w, self.n, *self.args, *values[-8:])
 
     def f(self, w):
