@@ -169,8 +169,9 @@ def matrix_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immer
     _c18 = _c14*_c16
     _c19 = -_c4
     _c20 = Omega*_c19
-    _c21 = _c19*dOmega*numpy.exp(1j*_c20)
-    _c22 = _c6*numpy.exp(-_c20)
+    _c21 = _c19*dOmega
+    _c22 = _c21*numpy.exp(1j*_c20)
+    _c23 = _c21*numpy.exp(-_c20)
     if out is None:
         out = numpy.zeros(shape + (8, 8), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
@@ -234,10 +235,10 @@ def matrix_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immer
     out[..., 4, 3] = _c15
     out[..., 5, 1] = -_c17
     out[..., 5, 3] = -_c18
-    out[..., 6, 4] = 1j*_c21
-    out[..., 6, 6] = _c22
-    out[..., 7, 4] = -_c21
-    out[..., 7, 6] = -_c22
+    out[..., 6, 4] = 1j*_c22
+    out[..., 6, 6] = -_c23
+    out[..., 7, 4] = -_c22
+    out[..., 7, 6] = _c23
     return out
 
 

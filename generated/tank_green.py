@@ -95,15 +95,16 @@ def reflection_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rh
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = q*tank_depth
     _c1 = numpy.exp(-_c0)
-    _c2 = _c1*tank_depth
-    _c3 = _c0*_c1
-    _c4 = 2*q
+    _c2 = _c1*dq
+    _c3 = _c2*tank_depth
+    _c4 = _c0*_c2
     _c5 = beta**2
-    _c6 = _c4*dq
-    _c7 = _c6*beta
-    _c8 = 2*_c5
-    _k0 = -_c8
+    _c6 = 2*dq
+    _c7 = _c6*q
+    _c8 = _c7*beta
+    _k0 = -2*_c5
     _k1 = 2*_c5
+    _k2 = -_c5
     if out is None:
         out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
@@ -114,15 +115,15 @@ def reflection_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rh
         out[..., 1, 1] = 0
         out[..., 2, 0] = 0
         out[..., 2, 1] = 0
-    out[..., 0, 3] = -_c2*dq
+    out[..., 0, 3] = -_c3
     out[..., 1, 2] = -dq
-    out[..., 1, 3] = dq*(_c1 - _c3)
-    out[..., 2, 2] = dq*(_c1*_c4 - _c2*(_c5 + q**2))
-    out[..., 2, 3] = _c6
-    out[..., 3, 0] = _c7*numpy.exp(-beta*tank_depth)
-    out[..., 3, 1] = -_c7
-    out[..., 3, 2] = dq*(_c1*_k1 + _c3*_k0)
-    out[..., 3, 3] = _k0*dq
+    out[..., 1, 3] = _c1*dq - _c4
+    out[..., 2, 2] = 2*_c2*q - _c3*(_c5 + q**2)
+    out[..., 2, 3] = _c7
+    out[..., 3, 0] = _c8*numpy.exp(-beta*tank_depth)
+    out[..., 3, 1] = -_c8
+    out[..., 3, 2] = _c1*_k1*dq + _c4*_k0
+    out[..., 3, 3] = _c6*_k2
     return out
 
 
@@ -170,7 +171,8 @@ def reflection_source_x_domega(omega, n, E, rho_beam, width, thickness, length, 
     (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = viscosity**(-1.0)
     _c1 = numpy.sin(beta*position)
-    _c2 = _c0*_c1
+    _k0 = _c0*_c1
+    _c2 = _k0*dq
     _c3 = (1/2)*_c2
     _c4 = _c3*beta
     _c5 = beta + q
@@ -192,9 +194,9 @@ def reflection_source_x_domega(omega, n, E, rho_beam, width, thickness, length, 
     _c21 = _c20*_c8
     _c22 = _c12*_c19
     _c23 = _c15 + q**2
-    _k0 = (1/2)*_c0*_c1*beta
-    _k1 = -_c2*beta
-    _k2 = _c0*_c1*_c15
+    _k1 = (1/2)*_c0*_c1*beta
+    _k2 = -beta
+    _k3 = _c0*_c1*_c15
     if out is None:
         out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
@@ -206,14 +208,14 @@ def reflection_source_x_domega(omega, n, E, rho_beam, width, thickness, length, 
         out[..., 2, 2] = 0
         out[..., 3, 0] = 0
         out[..., 3, 2] = 0
-    out[..., 0, 0] = _c14*dq
-    out[..., 0, 2] = -_c14*dq
-    out[..., 1, 0] = dq*(_c17 + _c18)
-    out[..., 1, 2] = dq*(-_c10*q + _c11*_c6*_k0 - _c13*q)
-    out[..., 2, 1] = dq*(-_c21 - _c22)
-    out[..., 2, 3] = dq*(_c10*_c23 + _c11*_c6*_k1*q + _c13*_c23)
-    out[..., 3, 1] = dq*(_c11*_c6*_k2*q - _c17*_c23 - _c18*_c23)
-    out[..., 3, 3] = dq*(-_c11*_c20 + _c21*q + _c22*q)
+    out[..., 0, 0] = _c14
+    out[..., 0, 2] = -_c14
+    out[..., 1, 0] = _c17 + _c18
+    out[..., 1, 2] = -_c10*q + _c11*_c6*_k1*dq - _c13*q
+    out[..., 2, 1] = -_c21 - _c22
+    out[..., 2, 3] = _c10*_c23 + _c11*_c2*_c6*_k2*q + _c13*_c23
+    out[..., 3, 1] = _c11*_c6*_k3*dq*q - _c17*_c23 - _c18*_c23
+    out[..., 3, 3] = -_c11*_c20 + _c21*q + _c22*q
     return out
 
 
@@ -267,7 +269,8 @@ def reflection_source_y_domega(omega, n, E, rho_beam, width, thickness, length, 
     _c4 = (1/2)*_c3
     _c5 = viscosity**(-1.0)
     _c6 = numpy.cos(beta*position)
-    _c7 = _c5*_c6
+    _k0 = _c5*_c6
+    _c7 = _k0*dq
     _c8 = _c7*beta
     _c9 = _c2**(-1.0)
     _c10 = _c9/_c0**2
@@ -286,8 +289,7 @@ def reflection_source_y_domega(omega, n, E, rho_beam, width, thickness, length, 
     _c23 = _c7*beta**3
     _c24 = _c12 + _c13
     _c25 = _c7*beta**4
-    _k0 = _c13*_c5*_c6
-    _k1 = -_c25
+    _k1 = _c13*_c5*_c6
     if out is None:
         out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
@@ -299,14 +301,14 @@ def reflection_source_y_domega(omega, n, E, rho_beam, width, thickness, length, 
         out[..., 2, 2] = 0
         out[..., 3, 0] = 0
         out[..., 3, 2] = 0
-    out[..., 0, 0] = dq*(_c11*_c8 + _c4*_c8)
-    out[..., 0, 2] = dq*(-_c16 - _c19 - _c21)
-    out[..., 1, 0] = _c22*dq
-    out[..., 1, 2] = -_c22*dq
-    out[..., 2, 1] = dq*(_c10*_c23 + _c23*_c3)
-    out[..., 2, 3] = dq*(_c1*_c9*_k0 - _c16*_c24 - _c19*_c24 - _c21*_c24)
-    out[..., 3, 1] = dq*(-_c15*q + _c18*_c24 + _c20*_c24)
-    out[..., 3, 3] = dq*(_c10*_k1 + _c3*_k1)
+    out[..., 0, 0] = _c11*_c8 + _c4*_c8
+    out[..., 0, 2] = -_c16 - _c19 - _c21
+    out[..., 1, 0] = _c22
+    out[..., 1, 2] = -_c22
+    out[..., 2, 1] = _c10*_c23 + _c23*_c3
+    out[..., 2, 3] = _c1*_c9*_k1*dq - _c16*_c24 - _c19*_c24 - _c21*_c24
+    out[..., 3, 1] = -_c15*q + _c18*_c24 + _c20*_c24
+    out[..., 3, 3] = -_c10*_c25 - _c25*_c3
     return out
 
 
@@ -408,7 +410,7 @@ def direct_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _k1 = -_c0*_c1*_c4
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_c3*_c6*_k0 + _c3*_k1*q/_c5**2 + _c6*_k1*q/_c2**2)
+    out[...] = _c3*_c6*_k0*dq + _c3*_k1*dq*q/_c5**2 + _c6*_k1*dq*q/_c2**2
     return out
 
 
@@ -441,13 +443,13 @@ def direct_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c5 = beta + q
     _c6 = numpy.sin(beta*position)**2
     _k0 = _c2*_c3*_c4*_c6
-    _c7 = _k0/_c5
+    _c7 = _k0*dq/_c5
     _c8 = (1/2)*beta**2 + (1/2)*q**2
     if out is None:
         out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
         out[..., 1] = 0
-    out[..., 0] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
+    out[..., 0] = -_c1*_c7*q + _c1*_c8*_k0*dq/_c5**2 + _c7*_c8/_c0**2
     return out
 
 
@@ -559,7 +561,7 @@ def direct_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _k1 = -_c0*_c1*_c4
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_c3*_c6*_k0 + _c3*_k1*q/_c5**2 + _c6*_k1*q/_c2**2)
+    out[...] = _c3*_c6*_k0*dq + _c3*_k1*dq*q/_c5**2 + _c6*_k1*dq*q/_c2**2
     return out
 
 
@@ -592,13 +594,13 @@ def direct_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c5 = beta + q
     _c6 = numpy.sin(beta*position)**2
     _k0 = _c2*_c3*_c4*_c6
-    _c7 = _k0/_c5
+    _c7 = _k0*dq/_c5
     _c8 = (1/2)*beta**2 + (1/2)*q**2
     if out is None:
         out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
         out[..., 1] = 0
-    out[..., 0] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
+    out[..., 0] = -_c1*_c7*q + _c1*_c8*_k0*dq/_c5**2 + _c7*_c8/_c0**2
     return out
 
 
@@ -720,11 +722,11 @@ def direct_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
-    _k0 = -_c3
+    _k0 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _c3 = _k0*dq
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_k0/(_c0*_c1**2) + _k0/(_c0**2*_c1))
+    out[...] = -_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1)
     return out
 
 
@@ -753,12 +755,13 @@ def direct_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _k0 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _c3 = _k0*dq
     if out is None:
         out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
         out[..., 1] = 0
-    out[..., 0] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    out[..., 0] = _c3/(_c0*_c1**2) + _c3/(_c0**2*_c1)
     return out
 
 
@@ -841,10 +844,11 @@ def direct_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _k0 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _c3 = _k0*dq
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    out[...] = _c3/(_c0*_c1**2) + _c3/(_c0**2*_c1)
     return out
 
 
@@ -873,13 +877,13 @@ def direct_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
-    _k0 = -_c3
+    _k0 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _c3 = _k0*dq
     if out is None:
         out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
         out[..., 1] = 0
-    out[..., 0] = dq*(_k0/(_c0*_c1**2) + _k0/(_c0**2*_c1))
+    out[..., 0] = -_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1)
     return out
 
 
@@ -981,10 +985,11 @@ def direct_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _k0 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _c3 = _k0*dq
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    out[...] = _c3/(_c0*_c1**2) + _c3/(_c0**2*_c1)
     return out
 
 
@@ -1013,13 +1018,13 @@ def direct_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
-    _k0 = -_c3
+    _k0 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _c3 = _k0*dq
     if out is None:
         out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
         out[..., 1] = 0
-    out[..., 0] = dq*(_k0/(_c0*_c1**2) + _k0/(_c0**2*_c1))
+    out[..., 0] = -_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1)
     return out
 
 
@@ -1102,11 +1107,11 @@ def direct_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
-    _k0 = -_c3
+    _k0 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _c3 = _k0*dq
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_k0/(_c0*_c1**2) + _k0/(_c0**2*_c1))
+    out[...] = -_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1)
     return out
 
 
@@ -1135,12 +1140,13 @@ def direct_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _k0 = beta*numpy.sin(_c2)*numpy.cos(_c2)/(tank_width*viscosity)
+    _c3 = _k0*dq
     if out is None:
         out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
         out[..., 1] = 0
-    out[..., 0] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    out[..., 0] = _c3/(_c0*_c1**2) + _c3/(_c0**2*_c1)
     return out
 
 
@@ -1247,10 +1253,10 @@ def direct_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c6 = -beta + q
     _c7 = _c6**(-1.0)
     _k0 = _c0*_c1*_c2*_c5
-    _c8 = _k0/q
+    _c8 = _k0*dq/q
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_c4*_c7*_k0/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2)
+    out[...] = _c4*_c7*_k0*dq/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2
     return out
 
 
@@ -1283,13 +1289,13 @@ def direct_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c5 = beta + q
     _c6 = numpy.cos(beta*position)**2
     _k0 = _c2*_c3*_c4*_c6
-    _c7 = _k0/_c5
+    _c7 = _k0*dq/_c5
     _c8 = -3/2*beta**2 + (1/2)*q**2
     if out is None:
         out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
         out[..., 1] = 0
-    out[..., 0] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
+    out[..., 0] = -_c1*_c7*q + _c1*_c8*_k0*dq/_c5**2 + _c7*_c8/_c0**2
     return out
 
 
@@ -1404,10 +1410,10 @@ def direct_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c6 = -beta + q
     _c7 = _c6**(-1.0)
     _k0 = _c0*_c1*_c2*_c5
-    _c8 = _k0/q
+    _c8 = _k0*dq/q
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
-    out[...] = dq*(_c4*_c7*_k0/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2)
+    out[...] = _c4*_c7*_k0*dq/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2
     return out
 
 
@@ -1440,13 +1446,13 @@ def direct_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c5 = beta + q
     _c6 = numpy.cos(beta*position)**2
     _k0 = _c2*_c3*_c4*_c6
-    _c7 = _k0/_c5
+    _c7 = _k0*dq/_c5
     _c8 = -3/2*beta**2 + (1/2)*q**2
     if out is None:
         out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
     else:  # the structural zeros, which the entries below leave alone
         out[..., 1] = 0
-    out[..., 0] = dq*(-_c1*_c7*q + _c1*_c8*_k0/_c5**2 + _c7*_c8/_c0**2)
+    out[..., 0] = -_c1*_c7*q + _c1*_c8*_k0*dq/_c5**2 + _c7*_c8/_c0**2
     return out
 
 

@@ -77,23 +77,23 @@ def reflection_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rh
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = q*tank_depth
     _c1 = mpmath.exp(-_c0)
-    _c2 = _c1*tank_depth
-    _c3 = _c0*_c1
-    _c4 = 2*q
+    _c2 = _c1*dq
+    _c3 = _c2*tank_depth
+    _c4 = _c0*_c2
     _c5 = beta**2
-    _c6 = _c4*dq
-    _c7 = _c6*beta
-    _c8 = 2*_c5
+    _c6 = 2*dq
+    _c7 = _c6*q
+    _c8 = _c7*beta
     out = mpmath.matrix(4, 4)
-    out[0, 3] = -_c2*dq
+    out[0, 3] = -_c3
     out[1, 2] = -dq
-    out[1, 3] = dq*(_c1 - _c3)
-    out[2, 2] = dq*(_c1*_c4 - _c2*(_c5 + q**2))
-    out[2, 3] = _c6
-    out[3, 0] = _c7*mpmath.exp(-beta*tank_depth)
-    out[3, 1] = -_c7
-    out[3, 2] = dq*(2*_c1*_c5 - _c3*_c8)
-    out[3, 3] = -_c8*dq
+    out[1, 3] = _c1*dq - _c4
+    out[2, 2] = 2*_c2*q - _c3*(_c5 + q**2)
+    out[2, 3] = _c7
+    out[3, 0] = _c8*mpmath.exp(-beta*tank_depth)
+    out[3, 1] = -_c8
+    out[3, 2] = 2*_c1*_c5*dq - 2*_c4*_c5
+    out[3, 3] = -_c5*_c6
     return out
 
 
@@ -124,7 +124,7 @@ def reflection_source_x_domega(omega, n, E, rho_beam, width, thickness, length, 
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     _c0 = 1/viscosity
     _c1 = mpmath.sin(beta*position)
-    _c2 = _c0*_c1
+    _c2 = _c0*_c1*dq
     _c3 = (mpmath.mpf(1)/mpmath.mpf(2))*_c2
     _c4 = _c3*beta
     _c5 = beta + q
@@ -147,14 +147,14 @@ def reflection_source_x_domega(omega, n, E, rho_beam, width, thickness, length, 
     _c22 = _c12*_c19
     _c23 = _c15 + q**2
     out = mpmath.matrix(4, 4)
-    out[0, 0] = _c14*dq
-    out[0, 2] = -_c14*dq
-    out[1, 0] = dq*(_c17 + _c18)
-    out[1, 2] = dq*((mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c11*_c6*beta - _c10*q - _c13*q)
-    out[2, 1] = dq*(-_c21 - _c22)
-    out[2, 3] = dq*(_c10*_c23 - _c11*_c2*_c6*beta*q + _c13*_c23)
-    out[3, 1] = dq*(_c0*_c1*_c11*_c15*_c6*q - _c17*_c23 - _c18*_c23)
-    out[3, 3] = dq*(-_c11*_c20 + _c21*q + _c22*q)
+    out[0, 0] = _c14
+    out[0, 2] = -_c14
+    out[1, 0] = _c17 + _c18
+    out[1, 2] = (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c11*_c6*beta*dq - _c10*q - _c13*q
+    out[2, 1] = -_c21 - _c22
+    out[2, 3] = _c10*_c23 - _c11*_c2*_c6*beta*q + _c13*_c23
+    out[3, 1] = _c0*_c1*_c11*_c15*_c6*dq*q - _c17*_c23 - _c18*_c23
+    out[3, 3] = -_c11*_c20 + _c21*q + _c22*q
     return out
 
 
@@ -189,7 +189,7 @@ def reflection_source_y_domega(omega, n, E, rho_beam, width, thickness, length, 
     _c4 = (mpmath.mpf(1)/mpmath.mpf(2))*_c3
     _c5 = 1/viscosity
     _c6 = mpmath.cos(beta*position)
-    _c7 = _c5*_c6
+    _c7 = _c5*_c6*dq
     _c8 = _c7*beta
     _c9 = 1/_c2
     _c10 = _c9/_c0**2
@@ -209,14 +209,14 @@ def reflection_source_y_domega(omega, n, E, rho_beam, width, thickness, length, 
     _c24 = _c12 + _c13
     _c25 = _c7*beta**4
     out = mpmath.matrix(4, 4)
-    out[0, 0] = dq*(_c11*_c8 + _c4*_c8)
-    out[0, 2] = dq*(-_c16 - _c19 - _c21)
-    out[1, 0] = _c22*dq
-    out[1, 2] = -_c22*dq
-    out[2, 1] = dq*(_c10*_c23 + _c23*_c3)
-    out[2, 3] = dq*(_c1*_c13*_c5*_c6*_c9 - _c16*_c24 - _c19*_c24 - _c21*_c24)
-    out[3, 1] = dq*(-_c15*q + _c18*_c24 + _c20*_c24)
-    out[3, 3] = dq*(-_c10*_c25 - _c25*_c3)
+    out[0, 0] = _c11*_c8 + _c4*_c8
+    out[0, 2] = -_c16 - _c19 - _c21
+    out[1, 0] = _c22
+    out[1, 2] = -_c22
+    out[2, 1] = _c10*_c23 + _c23*_c3
+    out[2, 3] = _c1*_c13*_c5*_c6*_c9*dq - _c16*_c24 - _c19*_c24 - _c21*_c24
+    out[3, 1] = -_c15*q + _c18*_c24 + _c20*_c24
+    out[3, 3] = -_c10*_c25 - _c25*_c3
     return out
 
 
@@ -278,7 +278,7 @@ def direct_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c4 = mpmath.sin(beta*position)**2
     _c5 = -beta + q
     _c6 = 1/_c5
-    return dq*(_c0*_c1*_c3*_c4*_c6 - _c0*_c1*_c3*_c4*q/_c5**2 - _c0*_c1*_c4*_c6*q/_c2**2)
+    return _c0*_c1*_c3*_c4*_c6*dq - _c0*_c1*_c3*_c4*dq*q/_c5**2 - _c0*_c1*_c4*_c6*dq*q/_c2**2
 
 
 def direct_xx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -301,10 +301,10 @@ def direct_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c4 = 1/viscosity
     _c5 = beta + q
     _c6 = mpmath.sin(beta*position)**2
-    _c7 = _c2*_c3*_c4*_c6/_c5
+    _c7 = _c2*_c3*_c4*_c6*dq/_c5
     _c8 = (mpmath.mpf(1)/mpmath.mpf(2))*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
     out = [mpmath.mpc(0)] * 2
-    out[0] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
+    out[0] = _c1*_c2*_c3*_c4*_c6*_c8*dq/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2
     return out
 
 
@@ -389,7 +389,7 @@ def direct_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c4 = mpmath.sin(beta*position)**2
     _c5 = -beta + q
     _c6 = 1/_c5
-    return dq*(_c0*_c1*_c3*_c4*_c6 - _c0*_c1*_c3*_c4*q/_c5**2 - _c0*_c1*_c4*_c6*q/_c2**2)
+    return _c0*_c1*_c3*_c4*_c6*dq - _c0*_c1*_c3*_c4*dq*q/_c5**2 - _c0*_c1*_c4*_c6*dq*q/_c2**2
 
 
 def direct_xx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -412,10 +412,10 @@ def direct_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c4 = 1/viscosity
     _c5 = beta + q
     _c6 = mpmath.sin(beta*position)**2
-    _c7 = _c2*_c3*_c4*_c6/_c5
+    _c7 = _c2*_c3*_c4*_c6*dq/_c5
     _c8 = (mpmath.mpf(1)/mpmath.mpf(2))*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
     out = [mpmath.mpc(0)] * 2
-    out[0] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
+    out[0] = _c1*_c2*_c3*_c4*_c6*_c8*dq/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2
     return out
 
 
@@ -510,8 +510,8 @@ def direct_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
-    return dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
+    _c3 = beta*dq*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    return -_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1)
 
 
 def direct_xy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -531,9 +531,9 @@ def direct_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    _c3 = beta*dq*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
-    out[0] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    out[0] = _c3/(_c0*_c1**2) + _c3/(_c0**2*_c1)
     return out
 
 
@@ -592,8 +592,8 @@ def direct_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
-    return dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    _c3 = beta*dq*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    return _c3/(_c0*_c1**2) + _c3/(_c0**2*_c1)
 
 
 def direct_xy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -613,9 +613,9 @@ def direct_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    _c3 = beta*dq*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
-    out[0] = dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
+    out[0] = -_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1)
     return out
 
 
@@ -687,8 +687,8 @@ def direct_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
-    return dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    _c3 = beta*dq*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    return _c3/(_c0*_c1**2) + _c3/(_c0**2*_c1)
 
 
 def direct_yx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -708,9 +708,9 @@ def direct_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    _c3 = beta*dq*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
-    out[0] = dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
+    out[0] = -_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1)
     return out
 
 
@@ -769,8 +769,8 @@ def direct_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
-    return dq*(-_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1))
+    _c3 = beta*dq*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    return -_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1)
 
 
 def direct_yx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -790,9 +790,9 @@ def direct_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
-    _c3 = beta*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
+    _c3 = beta*dq*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
-    out[0] = dq*(_c3/(_c0*_c1**2) + _c3/(_c0**2*_c1))
+    out[0] = _c3/(_c0*_c1**2) + _c3/(_c0**2*_c1)
     return out
 
 
@@ -868,8 +868,8 @@ def direct_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c5 = mpmath.cos(beta*position)**2
     _c6 = -beta + q
     _c7 = 1/_c6
-    _c8 = _c0*_c1*_c2*_c5/q
-    return dq*(_c0*_c1*_c2*_c4*_c5*_c7/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2)
+    _c8 = _c0*_c1*_c2*_c5*dq/q
+    return _c0*_c1*_c2*_c4*_c5*_c7*dq/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2
 
 
 def direct_yy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -892,10 +892,10 @@ def direct_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c4 = 1/viscosity
     _c5 = beta + q
     _c6 = mpmath.cos(beta*position)**2
-    _c7 = _c2*_c3*_c4*_c6/_c5
+    _c7 = _c2*_c3*_c4*_c6*dq/_c5
     _c8 = -mpmath.mpf(3)/mpmath.mpf(2)*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
     out = [mpmath.mpc(0)] * 2
-    out[0] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
+    out[0] = _c1*_c2*_c3*_c4*_c6*_c8*dq/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2
     return out
 
 
@@ -978,8 +978,8 @@ def direct_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     _c5 = mpmath.cos(beta*position)**2
     _c6 = -beta + q
     _c7 = 1/_c6
-    _c8 = _c0*_c1*_c2*_c5/q
-    return dq*(_c0*_c1*_c2*_c4*_c5*_c7/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2)
+    _c8 = _c0*_c1*_c2*_c5*dq/q
+    return _c0*_c1*_c2*_c4*_c5*_c7*dq/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2
 
 
 def direct_yy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
@@ -1002,10 +1002,10 @@ def direct_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c4 = 1/viscosity
     _c5 = beta + q
     _c6 = mpmath.cos(beta*position)**2
-    _c7 = _c2*_c3*_c4*_c6/_c5
+    _c7 = _c2*_c3*_c4*_c6*dq/_c5
     _c8 = -mpmath.mpf(3)/mpmath.mpf(2)*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
     out = [mpmath.mpc(0)] * 2
-    out[0] = dq*(_c1*_c2*_c3*_c4*_c6*_c8/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2)
+    out[0] = _c1*_c2*_c3*_c4*_c6*_c8*dq/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2
     return out
 
 

@@ -86,6 +86,23 @@ def test_generated_equals_lambdify(module, name):
     assert worst <= 1e-10
 
 
+def test_total_derivative_is_sympys_chain_rule():
+    """tank.d_domega (one pass over the expression graph, memoised) equals the chain rule by
+    sp.diff, d/domega + dq/domega d/dq + dOmega/domega d/dOmega, on entries of M9 from each
+    kind of row and on the rigid tank's determinant, at random sample points."""
+    system = tank.safe_system()
+    chain = lambda e: sp.diff(e, s.omega) + sp.diff(e, s.q) * s.dq + sp.diff(e, s.Omega) * s.dOmega  # noqa: E731
+    memo: dict = {}
+    entries = [system.matrix[i, j] for i, j in ((0, 0), (2, 5), (5, 1), (7, 6), (3, 8), (8, 0), (8, 8))]
+    entries.append(rigid_tank.characteristic())
+    ours = lambdified(sp.Matrix([[tank.d_domega(e, memo) for e in entries]]))
+    theirs = lambdified(sp.Matrix([[chain(e) for e in entries]]))
+    omegas, params = sample_points(np.random.default_rng(2), 3)
+    worst = max(relative_difference(ours(omega, n, *params), theirs(omega, n, *params))
+                for omega in omegas for n in (1, 2))
+    assert worst <= 1e-12
+
+
 def test_broadcasting(module):
     """Functions broadcast over omega, n and every parameter."""
     params = list(TankParameters().as_arguments())

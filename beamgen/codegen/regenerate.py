@@ -23,7 +23,9 @@ SYMPY_VERSION = "1.14.0"
 def with_derivative(name: str, doc: str, value: sp.Expr | sp.MatrixBase,
                     about: str = "", extra: tuple[sp.Symbol, ...] = ()) -> tuple[GeneratedFunction, ...]:
     """A function and its total omega-derivative (entry by entry for a matrix)."""
-    derivative = value.applyfunc(tank.d_domega) if isinstance(value, sp.MatrixBase) else tank.d_domega(value)
+    memo: dict = {}  # shared by the entries of a matrix (tank.d_domega)
+    derivative = (value.applyfunc(lambda entry: tank.d_domega(entry, memo)) if isinstance(value, sp.MatrixBase)
+                  else tank.d_domega(value, memo))
     return (GeneratedFunction(name, doc, value, extra),
             GeneratedFunction(f"{name}_domega", f"d({name})/d(omega){about}.", derivative, extra))
 

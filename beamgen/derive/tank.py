@@ -328,9 +328,41 @@ def safe_system() -> SafeSystem:
     return SafeSystem(M, schur, log_scale, paper_log_scale)
 
 
-def d_domega(expr: sp.Expr) -> sp.Expr:
-    """Total derivative in omega, through q(omega) and Omega(omega) (chain rule)."""
-    return sp.diff(expr, s.omega) + sp.diff(expr, s.q) * s.dq + sp.diff(expr, s.Omega) * s.dOmega
+def d_domega(expr: sp.Expr, memo: dict | None = None) -> sp.Expr:
+    """Total derivative in omega, through q(omega) and Omega(omega) (chain rule): the sum rule,
+    the product rule, the power rule and each function's fdiff, applied once to every distinct
+    subexpression. ``memo`` (subexpression -> derivative), shared by the entries of a matrix,
+    makes the work that of the expression graph, not of its tree: the entries of M9 and of its
+    quasi-static form share most of their subexpressions (3 passes of sp.diff took 17 times
+    longer on the latter). tests/test_generated.py checks it against sp.diff."""
+    memo = {} if memo is None else memo
+    hit = memo.get(expr)
+    if hit is not None:
+        return hit
+    if not (expr.free_symbols & _CHAIN.keys()):
+        out = sp.Integer(0)
+    elif expr.is_Symbol:
+        out = _CHAIN[expr]
+    elif expr.is_Add:
+        out = sp.Add(*[d_domega(a, memo) for a in expr.args])
+    elif expr.is_Mul:
+        args = expr.args
+        out = sp.Add(*[sp.Mul(*args[:i], d_domega(a, memo), *args[i + 1:]) for i, a in enumerate(args)
+                       if a.free_symbols & _CHAIN.keys()])
+    elif expr.is_Pow:
+        base, exponent = expr.args
+        if exponent.free_symbols & _CHAIN.keys():
+            out = expr * (d_domega(exponent, memo) * sp.log(base) + exponent * d_domega(base, memo) / base)
+        else:
+            out = exponent * base ** (exponent - 1) * d_domega(base, memo)
+    else:  # a function of its arguments: exp, sin, Phi, ...
+        out = sp.Add(*[expr.fdiff(i + 1) * d_domega(a, memo) for i, a in enumerate(expr.args)
+                       if a.free_symbols & _CHAIN.keys()])
+    memo[expr] = out
+    return out
+
+
+_CHAIN = {s.omega: sp.Integer(1), s.q: s.dq, s.Omega: s.dOmega}  # d/domega of the omega-dependent symbols
 
 
 @dataclass(frozen=True)
