@@ -4,7 +4,7 @@ The function is seen through two vectorised callables: ``log_f(z)`` (log f, any 
 the imaginary part) and ``dlog_f(z)`` (f'/f). The number of zeros inside a polygon is its
 winding number, obtained by tracking arg f along the boundary: consecutive samples must
 agree with the trapezoidal integral of f'/f between them (to 0.3 rad in phase and modulus),
-or the interval is bisected. Regions holding one zero are polished by Newton steps
+or the interval is cut into pieces. Regions holding one zero are polished by Newton steps
 z <- z - f/f'; regions holding more are quadrisected. The count is the certificate: a
 search succeeds only when every counted zero has been found.
 """
@@ -207,9 +207,38 @@ def _winding(vertices: list[complex], path: Array, logs: Array, dlogs: Array, ph
 
 RowFunction = Callable[[Array, NDArray[np.intp]], tuple[Array, Array]]
 
+# An unresolved step is cut into 2 to MAX_PIECES equal pieces at once, as many as its own
+# samples ask for (_insertion_keys): the rounds of refinement, each one call of the function,
+# fell from 6.7 to 3.4 per polygon in the paper model's searches (1364 to 681 over
+# tests/test_solver.py's far-index screen) for 2% more points.
+MAX_PIECES = 8
+
+
+def _insertion_keys(path: Array, logs: Array, dlogs: Array, bad: NDArray[np.bool_]) -> NDArray[np.float64]:
+    """Where to sample the unresolved steps next, as positions along the path (step j + t,
+    0 < t < 1). A step is cut into k pieces such that each would turn the phase by at most
+    0.8 rad by the trapezoidal f'/f, and that the step's disagreement between the sampled
+    and the integrated change of log f, which falls as the cube of the step, would fall to
+    0.2 (the resolution test asks 0.3 and 1): k in [2, MAX_PIECES]. Far from a zero the
+    pieces then pass in one round; near one the estimate is poor, and the next round cuts
+    again."""
+    index = np.flatnonzero(bad)
+    trap = 0.5 * (dlogs[1:][index] + dlogs[:-1][index]) * np.diff(path)[index]
+    jump = np.diff(logs)[index]
+    miss = np.maximum(np.abs(np.angle(np.exp(1j * jump.imag)) - trap.imag), np.abs(jump.real - trap.real))
+    need = np.maximum(np.abs(trap.imag) / 0.8, np.cbrt(miss / 0.2))
+    pieces = np.clip(np.ceil(need), 2, MAX_PIECES).astype(np.intp)
+    return np.concatenate([j + np.arange(1, k) / k for j, k in zip(index, pieces)])
+
+
+def _points_at(path: Array, keys: NDArray[np.float64]) -> Array:
+    """The points of the path at positions ``keys`` (step j + t: t of the way along step j)."""
+    j = np.floor(keys).astype(np.intp)
+    return path[j] + (keys - j) * (path[j + 1] - path[j])
+
 # A step of the sampled path this much shorter than the perimeter that is still unresolved
-# stops the bisection: the path passes through a zero (or a pole), and bisecting towards it
-# would add a point or two per round without end (some 1e5 rounds to reach max_points).
+# stops the refinement: the path passes through a zero (or a pole), and cutting towards it
+# would add a few points per round without end (some 1e4 rounds to reach max_points).
 SHORTEST_STEP = 1e-12
 
 
@@ -217,7 +246,7 @@ def winding_numbers(evaluate: RowFunction, polygons: list[list[complex]], per_ed
                     max_points: int = 200_000) -> list[Winding | ContourError]:
     """Zeros minus poles of f inside each polygon (counter-clockwise vertices), all polygons
     tracked together: ``evaluate(z, rows)`` gives log f and f'/f at the points z, point i on
-    polygon ``rows[i]`` (f may differ from polygon to polygon), and each round of bisection
+    polygon ``rows[i]`` (f may differ from polygon to polygon), and each round of refinement
     of the unresolved steps of every polygon is one call. A polygon that cannot be resolved
     gets its ContourError in place of its Winding."""
     paths = [_closed_path(vertices, per_edge) for vertices in polygons]
@@ -240,20 +269,22 @@ def winding_numbers(evaluate: RowFunction, polygons: list[list[complex]], per_ed
             phase, bad = _phase_steps(step, logs[i], dlogs[i])
             if not bad.any():
                 results[i] = _winding(polygons[i], path, logs[i], dlogs[i], phase, evaluations[i])
-            elif path.size + bad.sum() > max_points or np.abs(step[bad]).min() < SHORTEST_STEP * perimeters[i]:
+            elif path.size + MAX_PIECES * bad.sum() > max_points or (
+                    np.abs(step[bad]).min() < SHORTEST_STEP * perimeters[i]):
                 results[i] = ContourError("contour not resolved: a zero may lie on it")
             else:
                 pending.append((i, bad))
         if not pending:
             return [result for result in results if result is not None]
-        mids = [0.5 * (paths[i][:-1][bad] + paths[i][1:][bad]) for i, bad in pending]
+        keys = [_insertion_keys(paths[i], logs[i], dlogs[i], bad) for i, bad in pending]
+        mids = [_points_at(paths[i], key) for (i, _), key in zip(pending, keys)]
         mid_rows = np.concatenate([np.full(mid.size, i, dtype=np.intp) for (i, _), mid in zip(pending, mids)])
         mid_logs_all, mid_dlogs_all = evaluate(np.concatenate(mids), mid_rows)
         cuts = np.cumsum([mid.size for mid in mids])[:-1]
-        for (i, bad), mid, mid_logs, mid_dlogs in zip(pending, mids, np.split(mid_logs_all, cuts),
-                                                      np.split(mid_dlogs_all, cuts)):
+        for (i, _), key, mid, mid_logs, mid_dlogs in zip(pending, keys, mids, np.split(mid_logs_all, cuts),
+                                                         np.split(mid_dlogs_all, cuts)):
             evaluations[i] += mid.size
-            order = np.concatenate([np.arange(paths[i].size), np.flatnonzero(bad) + 0.5])
+            order = np.concatenate([np.arange(paths[i].size), key])
             sort = np.argsort(order, kind="stable")
             paths[i] = np.concatenate([paths[i], mid])[sort]
             logs[i] = np.concatenate([logs[i], mid_logs])[sort]
@@ -409,9 +440,10 @@ def accepted(roots: list[complex | None], box: Box, count: int) -> list[complex]
 
 
 def trace_of_solve(M, dM, size: int):
-    """tr(M^-1 dM) of the leading ``size`` x ``size`` blocks, in mpmath: (log det M)'."""
-    product = mpmath.inverse(M[:size, :size]) * dM[:size, :size]
-    return sum(product[i, i] for i in range(size))
+    """tr(M^-1 dM) of the leading ``size`` x ``size`` blocks, in mpmath: (log det M)'. Only
+    the diagonal of the product is formed (size^2 products, not size^3)."""
+    inverse = mpmath.inverse(M[:size, :size])
+    return mpmath.fdot((inverse[i, k], dM[k, i]) for i in range(size) for k in range(size))
 
 
 def verified_residual(log_derivative: Callable, omega: complex, digits: int = 30) -> float:

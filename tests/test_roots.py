@@ -91,8 +91,8 @@ def test_zero_on_the_contour_is_refused():
         winding_number(Polynomial([1.0 + 0j]), Box(0, 1, -1, 1).vertices())
 
 
-def test_a_zero_on_an_edge_stops_the_bisection_early():
-    """A zero on an edge to float precision, never hit by a sample: the bisection closes in
+def test_a_zero_on_an_edge_stops_the_refinement_early():
+    """A zero on an edge to float precision, never hit by a sample: the refinement closes in
     on it until a step is SHORTEST_STEP of the perimeter. Without that stop it added a point
     per round towards max_points (the paper model's --contour 0:60:2:60 took minutes)."""
     f = Polynomial([1e-20 + 1j / 3])  # 1e-20 off the edge: never a sample, f finite on it
@@ -181,3 +181,52 @@ def test_newton_runs_on_at_a_double_zero():
     the entry runs until its step is below the tolerance."""
     roots, converged = batched_newton(lambda z, rows: 2 / (z - 1), np.array([1.5 + 0.5j]), 1e-14, 1e-8, 80)
     assert converged[0] and abs(roots[0] - 1) < 1e-13
+
+
+
+class Chirp(Polynomial):
+    """exp(a z^2) prod (z - r_k): the phase turns ever faster along the real axis, as the
+    tank model's D does with exp(q H), and a few zeros inside."""
+
+    def __init__(self, a, roots):
+        super().__init__(roots)
+        self.a = a
+
+    def log_f(self, z):
+        return self.a * np.asarray(z) ** 2 + super().log_f(z)
+
+    def dlog_f(self, z):
+        return 2 * self.a * np.asarray(z) + super().dlog_f(z)
+
+
+def test_a_step_is_cut_into_the_pieces_its_samples_ask_for(monkeypatch):
+    """A fast-turning phase (Chirp, 300 j z^2 over the unit square) beside a zero cluster:
+    cutting each unresolved step into the pieces its own samples ask for gives the counts of
+    plain bisection (MAX_PIECES = 2) in at most half its rounds of evaluation, with no more
+    points, and every step of the final path passes the resolution test."""
+    import beamgen.roots as roots
+
+    functions = [Chirp(300j, [0.5 + 0.5j, 0.2 + 0.8j, 0.7 + 0.1j]), Polynomial([0.5 + 0.5j, 0.52 + 0.5j, 3 + 3j])]
+    polygons = [Box(0, 1, 0, 1).vertices(), Box(0.4, 0.6, 0.4, 0.6).vertices()]
+
+    def run():
+        rounds = []
+
+        def evaluate(z, rows):
+            rounds.append(z.size)
+            out = [np.empty(z.shape, complex), np.empty(z.shape, complex)]
+            for k in (0, 1):
+                at = rows == k
+                out[0][at], out[1][at] = functions[k].log_f(z[at]), functions[k].dlog_f(z[at])
+            return out[0], out[1]
+
+        return winding_numbers(evaluate, polygons), rounds
+
+    cut, cut_rounds = run()
+    monkeypatch.setattr(roots, "MAX_PIECES", 2)
+    halved, halved_rounds = run()
+    assert [w.count for w in cut] == [w.count for w in halved] == [3, 2]
+    assert 2 * len(cut_rounds) <= len(halved_rounds) and sum(cut_rounds) <= sum(halved_rounds)
+    for f, w in zip(functions, cut):
+        _, bad = roots._phase_steps(np.diff(w.points), f.log_f(w.points), f.dlog_f(w.points))
+        assert not bad.any()
