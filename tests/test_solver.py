@@ -82,18 +82,17 @@ def test_default_index_range_ends_with_empty_indices(paper_spectrum):
 
 @pytest.mark.parametrize("position, n_max, upto", [(0.0102, 10, 40), (0.0071, 10, 90)])
 def test_no_roots_far_beyond_the_default_index_range(position, n_max, upto):
-    """Evidence for the default index range, index by index (a few seconds each, with the
-    screening count of each box): in the default region of R = 100 rad/s no index from 7
+    """Evidence for the default index range, by the screening count that certifies a tail
+    (every index and box in one batch): in the default region of R = 100 rad/s no index from 7
     up to four times the default range (10, the regular one) holds a root with the beam at
-    the centre, nor up to nine times it with the beam off centre."""
-    from beamgen.paper.solver import default_n_max, region_boxes
+    the centre, nor up to nine times it with the beam off centre; it flags 1..6, which do."""
+    from beamgen.paper.solver import default_n_max, region_boxes, screen
 
     p = TankParameters(position=position)
     R = 100.0
     boxes = region_boxes(p, R)
     assert default_n_max(p, R) == n_max
-    counts = [sum(search_box(p, box, n)[1] for box in boxes) for n in range(1, upto + 1)]
-    assert max(i + 1 for i, c in enumerate(counts) if c) <= 6
+    assert screen(p, boxes, list(range(1, upto + 1))) == [1, 2, 3, 4, 5, 6]
 
 
 def test_unloaded_index_repeats_the_cantilever_and_counts_as_empty():
