@@ -21,6 +21,7 @@ upper bound. No SHO model stands between the data and the fluid.
 from __future__ import annotations
 
 import csv
+import functools
 import io
 import math
 from dataclasses import dataclass
@@ -153,6 +154,26 @@ def _deviance_slope(data: NDArray[np.float64], model: NDArray[np.float64]) -> ND
     return np.where(near, -data / model**2, slope)
 
 
+@functools.lru_cache(maxsize=8)
+def _start_shapes(beam: StripParameters, frequencies: bytes,
+                  reading: Reading) -> tuple[tuple[float, float, NDArray[np.float64]], ...]:
+    """(rho, eta, thermal shape) of each fluid of the start grid with a finite shape, at the
+    frequencies ``np.frombuffer(frequencies)``: the same for every spectrum of one beam,
+    window and reading, so a series of them (or a coverage study) computes them once."""
+    f = np.frombuffer(frequencies)
+    grid = []
+    for rho in START_RHO:
+        for eta in START_ETA:
+            try:
+                shape = _thermal(beam, f, math.log(rho), math.log(eta), reading)
+            except TableRangeError:  # a tabulated Gamma's table does not reach this fluid
+                continue
+            if np.all(np.isfinite(shape)):
+                shape.flags.writeable = False
+                grid.append((float(rho), float(eta), shape))
+    return tuple(grid)
+
+
 def _start(beam: StripParameters, f: NDArray[np.float64], data: NDArray[np.float64], reading: Reading,
            level: float) -> NDArray[np.float64]:
     """theta of the grid fluid whose thermal shape fits best, each with its A, B >= 0 from the
@@ -160,22 +181,15 @@ def _start(beam: StripParameters, f: NDArray[np.float64], data: NDArray[np.float
     from scipy.optimize import nnls
 
     best, theta = math.inf, None
-    for rho in START_RHO:
-        for eta in START_ETA:
-            try:
-                shape = _thermal(beam, f, math.log(rho), math.log(eta), reading)
-            except TableRangeError:  # a tabulated Gamma's table does not reach this fluid
-                continue
-            if not np.all(np.isfinite(shape)):
-                continue
-            a, b = nnls(np.stack([shape / data, np.ones(f.size) / data], axis=1), np.ones(f.size))[0]
-            model = a * shape + b
-            if a <= 0 or np.any(model <= 0):
-                continue
-            misfit = float(np.sum(_deviance(data, model) ** 2))
-            if misfit < best:
-                # a floor of at least 1e-3 of the median datum: the fit starts off its boundary
-                best, theta = misfit, np.array([math.log(rho), math.log(eta), math.log(a), max(b / level, 1e-3)])
+    for rho, eta, shape in _start_shapes(beam, np.asarray(f, dtype=float).tobytes(), reading):
+        a, b = nnls(np.stack([shape / data, np.ones(f.size) / data], axis=1), np.ones(f.size))[0]
+        model = a * shape + b
+        if a <= 0 or np.any(model <= 0):
+            continue
+        misfit = float(np.sum(_deviance(data, model) ** 2))
+        if misfit < best:
+            # a floor of at least 1e-3 of the median datum: the fit starts off its boundary
+            best, theta = misfit, np.array([math.log(rho), math.log(eta), math.log(a), max(b / level, 1e-3)])
     if theta is None:
         raise ParameterError("identify: no fluid of the start grid gives a positive model spectrum")
     return theta
