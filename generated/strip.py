@@ -39,7 +39,9 @@ def prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, 
     mass = rho_beam*thickness*width
     wet_ratio = (1 + (1/4)*numpy.pi*rho_fluid*width**2*(1j*hydro_im + hydro_re)/mass)**(1/4)
     Omega, dOmega = _branches(omega, EI, mass)
-    return (shape, omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega)
+    # value[()] makes a 0-d array a NumPy scalar and leaves an array as it is: at a single
+    # point the functions' operations then take NumPy's scalar path (0.3 ms, not 0.4, for M9)
+    return (shape, *(value[()] for value in (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega)))
 
 
 def matrix(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, out=None, prepared=None):

@@ -102,7 +102,9 @@ def prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosit
     EI = (1/12)*E*thickness**3*width
     mass = rho_beam*thickness*width
     Omega, q, dOmega, dq = _branches(omega, beta, nu, EI, mass)
-    return (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq)
+    # value[()] makes a 0-d array a NumPy scalar and leaves an array as it is: at a single
+    # point the functions' operations then take NumPy's scalar path (0.3 ms, not 0.4, for M9)
+    return (shape, *(value[()] for value in (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq)))
 
 
 def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):

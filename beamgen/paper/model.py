@@ -82,8 +82,13 @@ class TankModel:
         are reused from block to block, so the full matrices never exist at once."""
         omega_b, n_b = np.broadcast_arrays(np.asarray(omega, dtype=complex), np.asarray(n, dtype=float))
         w, k = omega_b.ravel(), n_b.ravel()
-        # a single n stays a scalar, so that everything of n alone is computed once per block
-        n_of = (lambda part: n) if np.ndim(n) == 0 else (lambda part: k[part])
+        # a single n stays a scalar, so that everything of n alone is computed once per block;
+        # a single point is evaluated as scalars (0-d): NumPy's operations on them cost 2.5
+        # times less than on arrays of one entry (a Newton step's point)
+        single = w.size == 1
+        points = (lambda part: w[0]) if single else (lambda part: w[part])
+        n_of = (lambda part: n if np.ndim(n) == 0 else k[0]) if single else (
+            (lambda part: n) if np.ndim(n) == 0 else (lambda part: k[part]))
         functions = [getattr(self._module, name) for name in names]
         hard = self.quasi_static(w, k)
         buffers: list[NDArray | None] = [None] * len(names)
@@ -92,13 +97,16 @@ class TankModel:
             part = slice(start, start + self.CHUNK)
             size = w[part].size
             blocks = []
-            prepared = self._module.prepare(w[part], n_of(part), *self._arguments)
+            prepared = self._module.prepare(points(part), n_of(part), *self._arguments)
             for j, function in enumerate(functions):
-                if reduce is None:
+                if single:
+                    target = None
+                elif reduce is None:
                     target = None if result is None else result[part]
                 else:
                     target = None if buffers[j] is None else buffers[j][:size]
-                block = function(w[part], n_of(part), *self._arguments, out=target, prepared=prepared)
+                block = function(points(part), n_of(part), *self._arguments, out=target, prepared=prepared)
+                block = block[None] if single else block
                 self._redo_quasi_static(names[j], block, w[part], k[part], hard[part])
                 if reduce is not None and buffers[j] is None:
                     buffers[j] = block
