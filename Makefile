@@ -34,4 +34,4 @@ clean:
 	rm -rf $(VENV) .pytest_cache
 
 run: $(STAMP)
-	$(BIN)/beamgen solve --modes 24 --paper-table
+	$(BIN)/beamgen solve --modes 24 --paper-table --verify

@@ -1,7 +1,8 @@
-"""The coupled model's T recomputed at 30 digits (beamgen.tank.precise): plain exponentials at
-every node and a 4 x 4 solve per index, against the double-precision fast path (mirror images
-by division, Taylor moments near the ends, batched algebra), and the verified residual of a
-mode, which must also be able to fail."""
+"""The coupled model's T recomputed at 30 digits in ball arithmetic (beamgen.tank.precise):
+plain exponentials at every node and a 4 x 4 solve per index, against the double-precision
+fast path (mirror images by division, Taylor moments near the ends, batched algebra); the
+balls' width, which must be able to fail; and the verified residual of a mode, which must
+also be able to fail."""
 
 from __future__ import annotations
 
@@ -24,8 +25,22 @@ def test_precise_matrix_is_the_fast_paths(omega):
     (q nearly imaginary: the exponentials oscillate along the segment)."""
     operator = Operator(TankParameters(), SMALL)
     fast = operator.matrix(omega)[0]
-    slow = np.array(precise.matrix(operator, omega).tolist(), dtype=complex)
+    slow = np.array(precise.as_mpmath(precise.matrix(operator, omega)).tolist(), dtype=complex)
     assert np.abs(slow - fast).max() <= 1e-12 * np.abs(fast).max()
+
+
+def test_balls_too_wide_for_the_digits_are_refused_and_more_guard_digits_narrow_them(monkeypatch):
+    """Near the imaginary axis the node sums cancel about ten digits: without guard digits the
+    balls are wider than 10**-30 of max |T_ij| and refused, with the default guard they pass."""
+    operator = Operator(TankParameters(), SMALL)
+    omega = 3 + 20j
+    T = precise.matrix(operator, omega)
+    entries = [T[i, j] for i in range(T.nrows()) for j in range(T.ncols())]
+    largest = max(float(abs(e).mid()) for e in entries)
+    assert max(float(max(e.real.rad(), e.imag.rad())) for e in entries) <= 1e-30 * largest
+    monkeypatch.setattr(precise, "GUARD_DIGITS", (0,))
+    with pytest.raises(precise.PrecisionLost, match="radius"):
+        precise.matrix(operator, omega)
 
 
 def test_verified_residual_is_rounding_at_a_mode_and_not_beside_it():

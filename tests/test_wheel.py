@@ -1,5 +1,5 @@
 """The wheel is what `pip install beamgen` gives: built from this tree, installed into a bare
-environment that holds only the runtime dependencies (numpy, scipy, mpmath, tqdm) and the
+environment that holds only the runtime dependencies (numpy, scipy, mpmath, python-flint, tqdm) and the
 `fem` extra (scikit-fem), it solves every model it ships and sweeps from its own generated
 modules; SymPy and Jinja2 (the `derive` extra) are not there at all, and `beamgen regenerate`
 says which extra it needs."""
@@ -19,13 +19,13 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 # What the bare environment may see of this one's site-packages: the runtime's dependencies
 # (pyproject's [project] dependencies) and the fem extra, with their compiled libraries.
-ALLOWED = ("numpy", "scipy", "mpmath", "tqdm", "skfem", "scikit_fem")
+ALLOWED = ("numpy", "scipy", "mpmath", "flint", "python_flint", "tqdm", "skfem", "scikit_fem")
 
 SCRIPT = """
 import json, sys
 from beamgen.cli import main
 codes = [main(argv) for argv in (
-    ["solve", "--modes", "2", "--basis", "4", "--quadrature", "16", "--n-max", "10", "--json"],
+    ["solve", "--modes", "2", "--basis", "4", "--quadrature", "16", "--n-max", "10", "--verify", "--json"],
     ["solve", "--model", "paper", "--modes", "2", "--json"],
     ["solve", "--model", "strip", "--modes", "2", "--json"],
     ["solve", "--model", "strip", "--modes", "1", "--hydro", "3d", "--json"],
