@@ -24,7 +24,7 @@ SYMBOLIC = frozenset({
     "test_generated.py", "test_quasi_static.py", "test_rigid_tank.py", "test_safe_system.py",
     "test_tank_green.py",
 })
-PAPER_SPECTRUM = frozenset({"test_complete_spectra.py", "test_solver.py"})
+PAPER_SPECTRUM = frozenset({"test_complete_spectra.py", "test_figures.py", "test_solver.py"})
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:

@@ -9,13 +9,24 @@ import pytest
 
 
 @pytest.fixture(scope="module")
-def reproduced(tmp_path_factory):
+def reproduced(tmp_path_factory, paper_spectrum):
     """`beamgen reproduce --model paper --resolution 8 --points 20` once: every figure function of
-    the paper's model runs inside it."""
+    the paper's model runs inside it. Its Table 1 is the session's paper_spectrum (the same
+    solve, made once per run: conftest)."""
+    from beamgen import reproduce
     from beamgen.cli import main
+    from beamgen.parameters import TankParameters
+
+    original = reproduce.solve
+
+    def solve(parameters, modes):
+        same = parameters == TankParameters() and modes == len(paper_spectrum.modes)
+        return paper_spectrum if same else original(parameters, modes)
 
     out = tmp_path_factory.mktemp("reproduce") / "paper"
-    assert main(["reproduce", "--model", "paper", "--out", str(out), "--resolution", "8", "--points", "20"]) == 0
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(reproduce, "solve", solve)
+        assert main(["reproduce", "--model", "paper", "--out", str(out), "--resolution", "8", "--points", "20"]) == 0
     return out
 
 
