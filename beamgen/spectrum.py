@@ -213,7 +213,7 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
           quadrature: int | None = None, n_max: int | None = None, verify: bool = False) -> Spectrum:
     from .tank import precise
     from .tank.accuracy import error_estimates
-    from .tank.operator import Operator, Resolution
+    from .tank.operator import MAX_POINTS, Operator, Resolution, with_passive_quadrature
     from .tank.solver import corner, first_reach, lowest
     from .tank.solver import solve as solve_tank
 
@@ -224,12 +224,16 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
                             default.points if quadrature is None else quadrature,
                             default.n_max if n_max is None else n_max)
     _integer("basis", resolution.size, 2, 32, "--basis")
-    _integer("quadrature", resolution.points, 2 * resolution.size, 1024, "--quadrature")
+    _integer("quadrature", resolution.points, 2 * resolution.size, MAX_POINTS, "--quadrature")
     _integer("n_max", resolution.n_max, 1, 20000, "--n-max")
     if n_max is None:  # automatic: the series resolves the Stokes layer over the region searched
         resolution = resolution.covering(parameters, contour.reach if contour is not None
                                          else corner(first_reach(parameters, modes)))
-    operator = Operator(parameters, resolution)  # T, built once for the search and the verification
+    # T, built once for the search and the verification; an automatic quadrature is raised
+    # until the steady tail is positive definite (passivity)
+    operator = Operator(parameters, resolution) if quadrature is not None else with_passive_quadrature(
+        parameters, resolution)
+    resolution = operator.resolution
     if contour is not None:
         solution = solve_tank(parameters, contour, resolution, operator=operator)
         if solution.certificate.counted == 0:
@@ -246,19 +250,21 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
     if verify:
         found = [replace(m, verified_residual=precise.residual(operator, m.omega)) for m in found]
     certificate = _coupled_certificate(boxes, certificates, "rectangle" if contour is not None
-                                       else "square holding |omega| <= its side")
+                                       else "square holding |omega| <= its side", operator.passivity_margin())
     return Spectrum("tank", parameters, found, certificate,
                     _coupled_summary(certificate, certificates, where, found, resolution),
                     {"basis": resolution.size, "quadrature": resolution.points, "n_max": resolution.n_max},
                     certificates)
 
 
-def _coupled_certificate(boxes: list, certificates: list, shape: str) -> dict:
+def _coupled_certificate(boxes: list, certificates: list, shape: str, passivity_margin: float) -> dict:
     """The coupled model's certificate in the JSON contract: the region's bounds, the totals,
     and each box searched with its count, the indices whose beam-less tank modes F cancels
     there, the next two with their tank modes in the box (0 certifies), and the zeros of F
-    that are tank modes the beam does not feel."""
+    that are tank modes the beam does not feel; and the operator's passivity margin
+    (beamgen.tank.operator.Operator.passivity_margin: positive, T has no zero below the real axis)."""
     return {
+        "passivity_margin": passivity_margin,
         "contour": {"shape": shape, "re_min": min(b.x0 for b in boxes), "re_max": max(b.x1 for b in boxes),
                     "im_min": min(b.y0 for b in boxes), "im_max": max(b.y1 for b in boxes)},
         "counted": sum(c.counted for c in certificates),
@@ -294,6 +300,11 @@ def _coupled_summary(certificate: dict, certificates: list, where: str, modes: l
         summary += (f"\ndiscretisation: the modes move by at most {largest:.1e} (mode {worst + 1}) at "
                     f"{refined.size} functions, {refined.points} points and n <= {refined.n_max}"
                     + ("" if math.isfinite(largest) else " (inf: no mode near it there; refine)"))
+    margin = certificate["passivity_margin"]
+    summary += (f"\npassivity: the steady tail for n > {resolution.n_max} is positive definite (smallest eigenvalue "
+                f"{margin:.1e} of the largest)" if margin > 0 else
+                f"\npassivity: NOT SHOWN, the steady tail for n > {resolution.n_max} is not positive definite "
+                f"(smallest eigenvalue {margin:.1e} of the largest)")
     verified = [m.verified_residual for m in modes if math.isfinite(m.verified_residual)]
     if verified:
         summary += (f"\nverified: sigma_min/sigma_max of T recomputed at 30 digits (no fast path) is at most "

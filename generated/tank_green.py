@@ -455,6 +455,20 @@ def direct_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
+def direct_xx_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Block xx, y below the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = (1/2)*numpy.sin(beta*position)**2/(tank_width*viscosity)
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _c0/beta
+    out[..., 1] = -_c0
+    return out
+
+
 def steady_sum_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xx, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused).
 
@@ -603,6 +617,20 @@ def direct_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     else:  # the structural zeros, which the entries below leave alone
         out[..., 1] = 0
     out[..., 0] = -_c1*_c7*q + _c1*_c8*_k0*dq/_c5**2 + _c7*_c8/_c0**2
+    return out
+
+
+def direct_xx_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Block xx, y above the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = (1/2)*numpy.sin(beta*position)**2/(tank_width*viscosity)
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _c0/beta
+    out[..., 1] = -_c0
     return out
 
 
@@ -767,6 +795,21 @@ def direct_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
+def direct_xy_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Block xy, y below the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+    out[..., 1] = -1/2*numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
+    return out
+
+
 def steady_sum_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block xy, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused).
 
@@ -886,6 +929,21 @@ def direct_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     else:  # the structural zeros, which the entries below leave alone
         out[..., 1] = 0
     out[..., 0] = -_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1)
+    return out
+
+
+def direct_xy_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Block xy, y above the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+    out[..., 1] = (1/2)*numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     return out
 
 
@@ -1030,6 +1088,21 @@ def direct_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
+def direct_yx_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Block yx, y below the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+    out[..., 1] = (1/2)*numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
+    return out
+
+
 def steady_sum_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """Block yx, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused).
 
@@ -1149,6 +1222,21 @@ def direct_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     else:  # the structural zeros, which the entries below leave alone
         out[..., 1] = 0
     out[..., 0] = _c3/(_c0*_c1**2) + _c3/(_c0**2*_c1)
+    return out
+
+
+def direct_yx_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Block yx, y above the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+    out[..., 1] = -1/2*numpy.sin(_c0)*numpy.cos(_c0)/(tank_width*viscosity)
     return out
 
 
@@ -1298,6 +1386,20 @@ def direct_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     else:  # the structural zeros, which the entries below leave alone
         out[..., 1] = 0
     out[..., 0] = -_c1*_c7*q + _c1*_c8*_k0*dq/_c5**2 + _c7*_c8/_c0**2
+    return out
+
+
+def direct_yy_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Block yy, y below the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = (1/2)*numpy.cos(beta*position)**2/(tank_width*viscosity)
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _c0/beta
+    out[..., 1] = _c0
     return out
 
 
@@ -1455,6 +1557,20 @@ def direct_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     else:  # the structural zeros, which the entries below leave alone
         out[..., 1] = 0
     out[..., 0] = -_c1*_c7*q + _c1*_c8*_k0*dq/_c5**2 + _c7*_c8/_c0**2
+    return out
+
+
+def direct_yy_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Block yy, y above the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = (1/2)*numpy.cos(beta*position)**2/(tank_width*viscosity)
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _c0/beta
+    out[..., 1] = _c0
     return out
 
 

@@ -308,6 +308,16 @@ def direct_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
+def direct_xx_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xx, y below the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.sin(beta*position)**2/(tank_width*viscosity)
+    out = [mpmath.mpc(0)] * 2
+    out[0] = _c0/beta
+    out[1] = -_c0
+    return out
+
+
 def steady_sum_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
     """Block xx, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -416,6 +426,16 @@ def direct_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c8 = (mpmath.mpf(1)/mpmath.mpf(2))*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
     out = [mpmath.mpc(0)] * 2
     out[0] = _c1*_c2*_c3*_c4*_c6*_c8*dq/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2
+    return out
+
+
+def direct_xx_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xx, y above the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.sin(beta*position)**2/(tank_width*viscosity)
+    out = [mpmath.mpc(0)] * 2
+    out[0] = _c0/beta
+    out[1] = -_c0
     return out
 
 
@@ -537,6 +557,15 @@ def direct_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
+def direct_xy_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xy, y below the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    out = [mpmath.mpc(0)] * 2
+    out[1] = -mpmath.mpf(1)/mpmath.mpf(2)*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
+    return out
+
+
 def steady_sum_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
     """Block xy, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -616,6 +645,15 @@ def direct_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c3 = beta*dq*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
     out[0] = -_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1)
+    return out
+
+
+def direct_xy_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block xy, y above the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    out = [mpmath.mpc(0)] * 2
+    out[1] = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
     return out
 
 
@@ -714,6 +752,15 @@ def direct_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
+def direct_yx_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yx, y below the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    out = [mpmath.mpc(0)] * 2
+    out[1] = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
+    return out
+
+
 def steady_sum_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
     """Block yx, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused)."""
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -793,6 +840,15 @@ def direct_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c3 = beta*dq*mpmath.sin(_c2)*mpmath.cos(_c2)/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
     out[0] = _c3/(_c0*_c1**2) + _c3/(_c0**2*_c1)
+    return out
+
+
+def direct_yx_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yx, y above the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta*position
+    out = [mpmath.mpc(0)] * 2
+    out[1] = -mpmath.mpf(1)/mpmath.mpf(2)*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
     return out
 
 
@@ -896,6 +952,16 @@ def direct_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c8 = -mpmath.mpf(3)/mpmath.mpf(2)*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
     out = [mpmath.mpc(0)] * 2
     out[0] = _c1*_c2*_c3*_c4*_c6*_c8*dq/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2
+    return out
+
+
+def direct_yy_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yy, y below the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.cos(beta*position)**2/(tank_width*viscosity)
+    out = [mpmath.mpc(0)] * 2
+    out[0] = _c0/beta
+    out[1] = _c0
     return out
 
 
@@ -1006,6 +1072,16 @@ def direct_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     _c8 = -mpmath.mpf(3)/mpmath.mpf(2)*beta**2 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
     out = [mpmath.mpc(0)] * 2
     out[0] = _c1*_c2*_c3*_c4*_c6*_c8*dq/_c5**2 - _c1*_c7*q + _c7*_c8/_c0**2
+    return out
+
+
+def direct_yy_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """Block yy, y above the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.cos(beta*position)**2/(tank_width*viscosity)
+    out = [mpmath.mpc(0)] * 2
+    out[0] = _c0/beta
+    out[1] = _c0
     return out
 
 

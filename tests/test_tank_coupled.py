@@ -24,11 +24,20 @@ from beamgen.tank import solver
 from beamgen.tank.basis import CORNER
 from beamgen.tank.locate import estimates
 from beamgen.tank.model import CoupledModel
-from beamgen.tank.operator import LAYER_RESOLVED, LAYER_TARGET, Operator, Resolution, layer_resolution, log_integrals
+from beamgen.tank.operator import (
+    LAYER_RESOLVED,
+    LAYER_TARGET,
+    Operator,
+    Resolution,
+    layer_resolution,
+    log_integrals,
+    with_passive_quadrature,
+)
 from beamgen.tank.solver import solve
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = TankParameters()
+WATER = TankParameters(viscosity=1e-3, rho_fluid=1000.0)
 
 
 def test_corner_exponent_is_the_only_root_in_one_to_two_and_the_basis_uses_it():
@@ -104,7 +113,8 @@ def test_generated_kernel_equals_the_derivation(seed):
 
 def test_separated_direct_term_is_the_direct_term():
     """stokes exp(-q|y - s|) + free-space powers exp(-beta |y - s|) + surface images equals the
-    free-space part less its steady limit, block by block and side by side, at 30 digits."""
+    free-space part less its steady limit, block by block and side by side, at 30 digits; and
+    the steady powers (direct_*_steady) less the same images equal the steady limit alone."""
     rng = random.Random(3)
     point = _numbers(rng)
     steady = g.steady_half_space()
@@ -126,6 +136,12 @@ def test_separated_direct_term_is_the_direct_term():
                                    for k in range(image.rows) for m in range(image.cols)))
                     want = _exact(direct, point, omega)
                     assert abs(_exact(split, point, omega) - want) <= 1e-20 * abs(want), name
+                    limit = weight * g._velocity(a, g._force(b, steady[(sign + 1) // 2]))
+                    alone = (sum(c * r**m * sp.exp(-g.beta * r) for m, c in enumerate(functions[name + "_steady"]))
+                             - sum(image[k, m] * U**k * V**m * sp.exp(-g.beta * (U + V))
+                                   for k in range(image.rows) for m in range(image.cols)))
+                    want = _exact(limit, point, omega)
+                    assert abs(_exact(alone, point, omega) - want) <= 1e-20 * abs(want), name + "_steady"
 
 
 def test_reflection_coefficients_times_the_basis_are_the_reflection_rows_and_sources():
@@ -334,6 +350,47 @@ def test_the_hermitian_part_of_T_is_positive_definite_below_the_real_axis():
     assert margin(root) < -1e-3
 
 
+@pytest.mark.parametrize("parameters, resolution", [
+    (PAPER, Resolution(6, 32, 51)), (TankParameters(position=0.007), Resolution(6, 32, 51)),
+    (PAPER, Resolution(4, 8, 15)), (WATER, Resolution())])
+def test_the_steady_tail_is_positive_definite_and_the_rest_of_T_is_dissipative(parameters, resolution):
+    """T = tail + (T - tail): the tail (Operator.steady_tail, free of omega) stands for the
+    indices n > n_max and must be positive definite, which its discretisation is by a margin
+    far above rounding (at the centre, off centre with every block, coarse, in water); it is
+    symmetric to rounding. The rest, the kept indices' exact Green's functions and the beam's
+    lossless compliance, has a Hermitian part >= 0 below the real axis (sampled on the
+    passivity box), so Re(c^H T c) > 0 there for every c."""
+    operator = Operator(parameters, resolution)
+    tail = operator.steady_tail()
+    assert np.abs(tail - tail.T).max() <= 1e-10 * np.abs(tail).max()
+    assert operator.passivity_margin() > 1e-7
+    for omega in (-12000.0 - 0.01j, 240.0 - 1.0j, 3000.0 - 3000.0j, 0.0 - 12000.0j, 50.0 - 30.0j):
+        rest = operator.matrix(omega)[0] - tail
+        assert np.linalg.eigvalsh((rest + rest.conj().T) / 2).min() >= -1e-12 * np.abs(rest).max()
+
+
+def test_the_passivity_margin_catches_an_error_in_the_steady_sum():
+    """The tail is a small difference of the closed-form steady sum and its first terms: an
+    error of 1e-3 in the sum's Galerkin matrix (as a poor quadrature of its smooth part would
+    make) leaves it indefinite, and the margin says so."""
+    operator = Operator(PAPER, Resolution(6, 32, 51))
+    assert operator.passivity_margin() > 0
+    for block in operator.blocks:
+        operator._steady[block] = operator._steady[block] * (1 - 1e-3)
+    assert operator.passivity_margin() < 0
+
+
+def test_an_automatic_quadrature_is_raised_until_the_tail_is_positive_definite():
+    """In water at n_max 3000, 64 points leave the tail indefinite (the quadrature's error of the
+    steady sum decides its sign there); with_passive_quadrature doubles them once, and leaves
+    a resolution whose margin is already positive as it is."""
+    resolution = Resolution(12, 64, 3000)
+    assert Operator(WATER, resolution).passivity_margin() < 0
+    operator = with_passive_quadrature(WATER, resolution)
+    assert operator.resolution == replace(resolution, points=128) and operator.passivity_margin() > 0
+    assert with_passive_quadrature(PAPER, Resolution()).resolution == Resolution()
+
+
 def test_cancelled_indices_grow_past_the_first_guess_until_two_hold_no_tank_mode():
     """Up to 21 1/s, nu beta_n^2 <= 21 only for n <= 2, but index 3's lowest tank mode lies at
     20.27 1/s: pole_indices takes index 3 in, and leaves a given n_poles as it is."""
@@ -342,7 +399,6 @@ def test_cancelled_indices_grow_past_the_first_guess_until_two_hold_no_tank_mode
     assert solver.pole_indices(PAPER, box, n_poles=2) == (2, ((3, 1), (4, 0)))
 
 
-WATER = TankParameters(viscosity=1e-3, rho_fluid=1000.0)
 
 
 def _water_fem() -> dict:

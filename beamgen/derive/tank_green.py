@@ -313,6 +313,11 @@ def kernel_functions() -> tuple[KernelFunction, ...]:
                 out.append(KernelFunction(f"{name}_free", f"{about}: entry m is the coefficient of "
                                           "|y - s|^m exp(-beta |y - s|).", sp.Matrix([split[side].free]), ()))
                 out.append(KernelFunction(
+                    f"{name}_steady", f"Block {a}{b}, y {side} the source, the steady half-space limit alone: "
+                    "entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface "
+                    "image is minus direct_image).", sp.Matrix([steady_split(a + b)[side].free]), (),
+                    derivative=False))
+                out.append(KernelFunction(
                     f"steady_sum_{a}{b}_{side}",
                     f"Block {a}{b}, y {side} the source: the steady half-space limit summed over "
                     "n >= 1 in closed form (omega and n unused).", sums[(a + b, sign)][1], (y, source),
@@ -427,4 +432,25 @@ def direct_split(block: str) -> dict[str, Separated]:
     if out["above"].image.shape != out["below"].image.shape or any(
             sp.simplify(d) != 0 for d in out["above"].image - out["below"].image):
         raise ValueError(f"block {block}: the surface image differs between the two sides")
+    return out
+
+
+@cache
+def steady_split(block: str) -> dict[str, Separated]:
+    """The block's steady half-space limit (its term of index n, weights included) separated on
+    each side of the source like :func:`direct_split`: no exp(-q |y - s|) part, the same
+    powers of |y - s| as the direct term's, and the surface image the direct term's negative
+    (checked). The runtime sums it over n <= n_max to find the part of the closed-form steady
+    sum that the series leaves to it (beamgen.tank.operator.Operator.steady_tail)."""
+    a, b = block
+    steady = steady_half_space()
+    weight = 2 / L * _weight(a) * _weight(b)
+    direct = direct_split(block)
+    out = {}
+    for sign, side in SIDES.items():
+        split = separate(bounded(weight * _velocity(a, _force(b, steady[(sign + 1) // 2]))), sign)
+        if split.stokes != 0 or len(split.free) != len(direct[side].free) or any(
+                sp.simplify(d) != 0 for d in split.image + direct[side].image):
+            raise ValueError(f"block {block}, {side}: the steady limit does not separate as the direct term does")
+        out[side] = split
     return out

@@ -58,6 +58,7 @@ LOG_SIZE = 14
 # reaches. What each costs in accuracy, for water's two beam modes: studies/coupled_water.py
 LAYER_RESOLVED = 2.0
 LAYER_TARGET = 4.0
+MAX_POINTS = 1024  # the most quadrature points with_passive_quadrature takes (and --quadrature accepts)
 # _Rules.per_index keeps this many tables (a few megabytes each in water's longest series),
 # computed this many indices at a time
 KEPT_TABLES = 16
@@ -269,6 +270,36 @@ class Operator:
                 "beta_moments": self._beta_moments, "beam_shapes": self._beam_shapes,
                 "beam_frequencies": self._beam.omega_k, "modal_mass": self._beam.modal_mass}
 
+    def steady_tail(self) -> NDArray[np.float64]:
+        """What T holds for the indices n > n_max, free of omega: the closed-form steady sum
+        less its terms n <= n_max (their direct parts from the generated direct_*_steady
+        coefficients against the free-space integrals, their surface images by the image
+        block), (2 size, 2 size), components as in :meth:`matrices`. Its exact value is the
+        Galerkin matrix of the steady half-space Green's functions of n > n_max, positive
+        definite; :meth:`passivity_margin` checks the discretised one."""
+        size = self.resolution.size
+        tail = np.zeros((2 * size, 2 * size))
+        for block, n in self._indices.items():
+            value = self._steady[block] + self._image[block]
+            for side in SIDES:
+                coefficients = getattr(self._module, f"direct_{block}_{side}_steady")(0.0, n, *self._arguments)
+                terms = _real_product(coefficients.reshape(1, -1), self._free[(block, side)])
+                value = value - terms.reshape(size, size)
+            rows = slice(0, size) if block[0] == "x" else slice(size, 2 * size)
+            cols = slice(0, size) if block[1] == "x" else slice(size, 2 * size)
+            tail[rows, cols] = value.real
+        return tail
+
+    def passivity_margin(self) -> float:
+        """The smallest eigenvalue of :meth:`steady_tail`'s symmetric part over its largest in
+        modulus. Re(c^H T c) is that part's quadratic form plus the kept indices' terms' (the
+        exact index-n Green's functions, integrated by the product rules, dissipative where
+        Im omega < 0) plus the beam's (lossless): a positive margin, well above the product
+        rules' error, keeps T regular below the real axis (docs/coupled_model.md, Passivity)."""
+        tail = self.steady_tail()
+        values = np.linalg.eigvalsh((tail + tail.T) / 2)
+        return float(values[0] / np.abs(values).max())
+
     def layer_resolution(self, omega: complex) -> float:
         """:func:`layer_resolution` at this operator's parameters and series."""
         return layer_resolution(self.parameters, self.resolution.n_max, omega)
@@ -464,3 +495,18 @@ class Operator:
         """T(omega) and dT/domega at one point (:meth:`matrices`)."""
         T, dT = self.matrices([omega])
         return T[0], dT[0]
+
+
+def with_passive_quadrature(parameters: TankParameters, resolution: Resolution) -> Operator:
+    """The operator at ``resolution``, its quadrature doubled (up to MAX_POINTS) while its
+    passivity margin is not positive. The steady tail is a small difference of the
+    closed-form steady sum, whose smooth part Gauss-Jacobi integrates, and its first n_max
+    terms, which the product rules integrate; as n_max grows the tail shrinks and the
+    quadrature's error decides its sign. In water at 64 points the margin is 1.9e-8 at
+    n_max 2000 and -7.2e-7 at 3000; 128 points keep it positive up to 5000 at least
+    (tests/test_tank_coupled.py)."""
+    operator = Operator(parameters, resolution)
+    while operator.passivity_margin() <= 0 and 2 * resolution.points <= MAX_POINTS:
+        resolution = replace(resolution, points=2 * resolution.points)
+        operator = Operator(parameters, resolution)
+    return operator
