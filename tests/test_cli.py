@@ -39,6 +39,7 @@ def test_coupled_json_contract(capsys):
     cert = data["certificate"]
     assert cert["complete"] and cert["counted"] == cert["found"] >= 3
     assert cert["counted"] == sum(box["counted"] for box in cert["boxes"])
+    assert 0 < cert["passivity_margin"] < 1  # the steady tail positive definite (Operator.passivity_margin)
     contour = cert["contour"]
     assert contour["re_min"] == contour["im_min"] < 0 < contour["re_max"] == contour["im_max"]
     assert all(abs(complex(m["omega_re"], m["omega_im"])) <= contour["re_max"] for m in data["modes"])
