@@ -3,7 +3,9 @@
 
 High-precision twin of the NumPy module: scalar arguments, mpmath arithmetic at the
 working precision the caller sets (``mpmath.mp.dps``). Matrix-valued functions return
-``mpmath.matrix``, vector-valued ones a list.
+``mpmath.matrix``, vector-valued ones a list. ``prepare`` forms the inputs every function
+forms first; passed as ``prepared`` to several functions of the same arguments, at the same
+precision, they are not formed again.
 """
 
 import mpmath
@@ -18,7 +20,8 @@ def _branches(omega, EI, mass):
     return Omega, Omega / (2 * omega)
 
 
-def _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+def prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+    """The arguments as mpmath numbers and the quantities derived from them."""
     omega = mpmath.mpc(omega)
     E = mpmath.mpf(E)
     rho_beam = mpmath.mpf(rho_beam)
@@ -36,9 +39,11 @@ def _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, 
     return (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega)
 
 
-def matrix(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+def matrix(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, prepared=None):
     """8x8 of the free tip, the surface continuity and the clamp, local scaled bases, Gamma frozen."""
-    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    if prepared is None:
+        prepared = prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared
     _c0 = 1j*wet_ratio
     _c1 = Omega*immersion
     _c2 = mpmath.exp(_c0*_c1)
@@ -112,9 +117,11 @@ def matrix(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, h
     return out
 
 
-def matrix_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+def matrix_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, prepared=None):
     """d(matrix)/d(omega) at fixed Gamma."""
-    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    if prepared is None:
+        prepared = prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared
     _c0 = immersion*wet_ratio
     _c1 = Omega*_c0
     _c2 = dOmega*mpmath.exp(1j*_c1)
@@ -167,21 +174,27 @@ def matrix_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immer
     return out
 
 
-def log_scale(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+def log_scale(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, prepared=None):
     """log D - log det(matrix): D, the determinant in the paper's bases, is entire in omega."""
-    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    if prepared is None:
+        prepared = prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared
     return Omega*(1 - 1j)*(immersion*wet_ratio - immersion + length)
 
 
-def log_scale_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+def log_scale_domega(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, prepared=None):
     """d(log_scale)/d(omega) at fixed Gamma."""
-    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    if prepared is None:
+        prepared = prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared
     return dOmega*(1 - 1j)*(immersion*wet_ratio - immersion + length)
 
 
-def wet_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+def wet_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, prepared=None):
     """Row r(t) with u = r(t) . X on the wetted segment, t from the tip."""
-    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    if prepared is None:
+        prepared = prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared
     t = mpmath.mpf(t)
     _c0 = Omega*wet_ratio
     _c1 = _c0*t
@@ -194,9 +207,11 @@ def wet_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersio
     return out
 
 
-def dry_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+def dry_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, prepared=None):
     """Row r(t) with u = r(t) . X on the dry segment, t from the surface."""
-    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    if prepared is None:
+        prepared = prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared
     t = mpmath.mpf(t)
     _c0 = Omega*t
     _c1 = Omega*(immersion - length + t)
@@ -208,9 +223,11 @@ def dry_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersio
     return out
 
 
-def wet_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+def wet_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, prepared=None):
     """Row r'(t) with du/dt = r'(t) . X on the wetted segment, t from the tip."""
-    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    if prepared is None:
+        prepared = prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared
     t = mpmath.mpf(t)
     _c0 = Omega*wet_ratio
     _c1 = _c0*t
@@ -224,9 +241,11 @@ def wet_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, im
     return out
 
 
-def dry_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im):
+def dry_slope_row(omega, t, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, *, prepared=None):
     """Row r'(t) with du/dt = r'(t) . X on the dry segment, t from the surface."""
-    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = _inputs(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    if prepared is None:
+        prepared = prepare(omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im)
+    (omega, E, rho_beam, width, thickness, length, rho_fluid, immersion, hydro_re, hydro_im, EI, mass, wet_ratio, Omega, dOmega) = prepared
     t = mpmath.mpf(t)
     _c0 = Omega*t
     _c1 = 1j*Omega

@@ -3,7 +3,9 @@
 
 High-precision twin of the NumPy module: scalar arguments, mpmath arithmetic at the
 working precision the caller sets (``mpmath.mp.dps``). Matrix-valued functions return
-``mpmath.matrix``, vector-valued ones a list.
+``mpmath.matrix``, vector-valued ones a list. ``prepare`` forms the inputs every function
+forms first; passed as ``prepared`` to several functions of the same arguments, at the same
+precision, they are not formed again.
 """
 
 import mpmath
@@ -19,7 +21,8 @@ def _branches(omega, beta, nu, EI, mass):
     return Omega, q, Omega / (2 * omega), 1j / (2 * nu * q)
 
 
-def _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The arguments as mpmath numbers and the quantities derived from them."""
     omega = mpmath.mpc(omega)
     n = mpmath.mpf(n)
     E = mpmath.mpf(E)
@@ -42,9 +45,11 @@ def _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosit
     return (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq)
 
 
-def reflection_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def reflection_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """M (4x4): the tank's four conditions on the reflection basis; singular at the modes of the tank with no beam."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = mpmath.exp(-beta*tank_depth)
     _c1 = mpmath.exp(-q*tank_depth)
     _c2 = _c0*beta
@@ -72,9 +77,11 @@ def reflection_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid
     return out
 
 
-def reflection_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def reflection_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(reflection_matrix)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = q*tank_depth
     _c1 = mpmath.exp(-_c0)
     _c2 = _c1*dq
@@ -97,9 +104,11 @@ def reflection_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rh
     return out
 
 
-def reflection_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def reflection_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """S (4x4): w_x B_x of minus the free-space part's conditions for a unit force along x at height source is S @ BASIS(source), BASIS = exp(-beta s), exp(-beta (H - s)), exp(-q s), exp(-q (H - s))."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = mpmath.sin(beta*position)/(viscosity*(-beta + q)*(beta + q))
     _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
     _c2 = _c1*beta
@@ -119,9 +128,11 @@ def reflection_source_x(omega, n, E, rho_beam, width, thickness, length, rho_flu
     return out
 
 
-def reflection_source_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def reflection_source_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(reflection_source_x)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = 1/viscosity
     _c1 = mpmath.sin(beta*position)
     _c2 = _c0*_c1*dq
@@ -158,9 +169,11 @@ def reflection_source_x_domega(omega, n, E, rho_beam, width, thickness, length, 
     return out
 
 
-def reflection_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def reflection_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """S (4x4): w_y B_y of minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source), BASIS = exp(-beta s), exp(-beta (H - s)), exp(-q s), exp(-q (H - s))."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = mpmath.cos(beta*position)/(viscosity*(-beta + q)*(beta + q))
     _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
     _c2 = beta**2
@@ -179,9 +192,11 @@ def reflection_source_y(omega, n, E, rho_beam, width, thickness, length, rho_flu
     return out
 
 
-def reflection_source_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def reflection_source_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(reflection_source_y)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta + q
     _c1 = 1/_c0
     _c2 = -beta + q
@@ -220,9 +235,11 @@ def reflection_source_y_domega(omega, n, E, rho_beam, width, thickness, length, 
     return out
 
 
-def reflection_row_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def reflection_row_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """(2/L) w_x A_x of the reflection basis is this times BASIS(y): the x-velocity row."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = 2*mpmath.sin(beta*position)/tank_width
     _c1 = _c0*q/beta
     out = [mpmath.mpc(0)] * 4
@@ -233,9 +250,11 @@ def reflection_row_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def reflection_row_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def reflection_row_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(reflection_row_x)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = 2*dq*mpmath.sin(beta*position)/(beta*tank_width)
     out = [mpmath.mpc(0)] * 4
     out[2] = _c0
@@ -243,9 +262,11 @@ def reflection_row_x_domega(omega, n, E, rho_beam, width, thickness, length, rho
     return out
 
 
-def reflection_row_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def reflection_row_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """(2/L) w_y A_y of the reflection basis is this times BASIS(y): the y-velocity row."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = 2*mpmath.cos(beta*position)/tank_width
     out = [mpmath.mpc(0)] * 4
     out[0] = _c0
@@ -255,22 +276,28 @@ def reflection_row_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def reflection_row_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def reflection_row_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(reflection_row_y)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     out = [mpmath.mpc(0)] * 4
     return out
 
 
-def direct_xx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xx, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     return q*mpmath.sin(beta*position)**2/(tank_width*viscosity*(-beta + q)*(beta + q))
 
 
-def direct_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_xx_below_stokes)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = 1/tank_width
     _c1 = 1/viscosity
     _c2 = beta + q
@@ -281,9 +308,11 @@ def direct_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return _c0*_c1*_c3*_c4*_c6*dq - _c0*_c1*_c3*_c4*dq*q/_c5**2 - _c0*_c1*_c4*_c6*dq*q/_c2**2
 
 
-def direct_xx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xx, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.sin(beta*position)**2/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
     out[0] = -_c0*(beta**2 + q**2)/(beta*(-beta + q)*(beta + q))
@@ -291,9 +320,11 @@ def direct_xx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_xx_below_free)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = -beta + q
     _c1 = 1/_c0
     _c2 = 1/beta
@@ -308,9 +339,11 @@ def direct_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def direct_xx_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xx_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xx, y below the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.sin(beta*position)**2/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
     out[0] = _c0/beta
@@ -318,9 +351,11 @@ def direct_xx_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def steady_sum_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def steady_sum_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xx, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = 1/tank_width
@@ -383,15 +418,19 @@ def steady_sum_xx_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return _c19*mpmath.log(_c18) + _c19*mpmath.log(_c22) + _c19*mpmath.log(_c24) + _c19*mpmath.log(_c26) - _c29*_c30 + _c29*_c34 + _c30*_c32 + _c32*_c34 - _c33*_c35*_c36 - _c37*_c39 + _c37*_c42 + _c41*source - _c41*tank_depth + _c43*_c44 - _c43*_c46 + _c44*_c45 - _c44*_c47 - _c44*_c48 - _c45*_c46 - _c46*_c47 - _c46*_c48 + _c47*_c49 + _c48*_c49 + _c50*_c51 - _c50*_c54 + _c50*_c55 - _c50*_c56 + _c51*_c52 - _c52*_c54 + _c52*_c55 - _c52*_c56 - _c9*mpmath.log(_c15) - _c9*mpmath.log(_c6)
 
 
-def direct_xx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xx, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     return q*mpmath.sin(beta*position)**2/(tank_width*viscosity*(-beta + q)*(beta + q))
 
 
-def direct_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_xx_above_stokes)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = 1/tank_width
     _c1 = 1/viscosity
     _c2 = beta + q
@@ -402,9 +441,11 @@ def direct_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return _c0*_c1*_c3*_c4*_c6*dq - _c0*_c1*_c3*_c4*dq*q/_c5**2 - _c0*_c1*_c4*_c6*dq*q/_c2**2
 
 
-def direct_xx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xx, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.sin(beta*position)**2/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
     out[0] = -_c0*(beta**2 + q**2)/(beta*(-beta + q)*(beta + q))
@@ -412,9 +453,11 @@ def direct_xx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_xx_above_free)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = -beta + q
     _c1 = 1/_c0
     _c2 = 1/beta
@@ -429,9 +472,11 @@ def direct_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def direct_xx_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xx_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xx, y above the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.sin(beta*position)**2/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
     out[0] = _c0/beta
@@ -439,9 +484,11 @@ def direct_xx_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def steady_sum_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def steady_sum_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xx, y above the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = 1/tank_width
@@ -504,9 +551,11 @@ def steady_sum_xx_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return -_c10*mpmath.log(_c15) - _c10*mpmath.log(_c7) + _c20*mpmath.log(_c19) + _c20*mpmath.log(_c22) + _c20*mpmath.log(_c24) + _c20*mpmath.log(_c26) + _c27*_c30 - _c27*_c32 + _c30*_c34 + _c32*_c34 - _c33*_c35*_c36 - _c37*_c39 + _c37*_c42 + _c41*source - _c41*tank_depth - _c43*_c44 + _c43*_c46 - _c44*_c45 - _c44*_c47 - _c44*_c48 + _c45*_c46 - _c46*_c47 - _c46*_c48 + _c47*_c49 + _c48*_c49 + _c50*_c51 - _c50*_c54 + _c50*_c55 - _c50*_c56 + _c51*_c52 - _c52*_c54 + _c52*_c55 - _c52*_c56
 
 
-def direct_xx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xx, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = mpmath.sin(beta*position)**2/(tank_width*viscosity)
     _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
     out = mpmath.matrix(2, 2)
@@ -517,16 +566,20 @@ def direct_xx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
     return out
 
 
-def direct_xy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xy, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     return beta*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity*(-beta + q)*(beta + q))
 
 
-def direct_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_xy_below_stokes)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -534,9 +587,11 @@ def direct_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return -_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1)
 
 
-def direct_xy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xy, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
@@ -545,9 +600,11 @@ def direct_xy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_xy_below_free)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -557,18 +614,22 @@ def direct_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def direct_xy_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xy_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xy, y below the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     out = [mpmath.mpc(0)] * 2
     out[1] = -mpmath.mpf(1)/mpmath.mpf(2)*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
     return out
 
 
-def steady_sum_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def steady_sum_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xy, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = 1/tank_width
@@ -608,16 +669,20 @@ def steady_sum_xy_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c15*_c16*_c9*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c20*_c22*_c9*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c23*_c25*_c9*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c6*_c7*_c9*y - _c10*_c30*_c31*_c33 - _c11*_c29*_c30 - _c12*_c20*_c22 - _c12*_c6*_c7 - _c15*_c16*_c18 - _c18*_c23*_c25 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c20*_c26*_c27*_c9*source*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c20*_c26*_c27*_c9*tank_depth*y + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c23*_c26*_c28*_c33*_c9 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c23*_c26*_c28*_c9*source*y - _c29*_c32 - _c31*_c32*source
 
 
-def direct_xy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xy, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     return -beta*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity*(-beta + q)*(beta + q))
 
 
-def direct_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_xy_above_stokes)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -625,9 +690,11 @@ def direct_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return _c3/(_c0*_c1**2) + _c3/(_c0**2*_c1)
 
 
-def direct_xy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xy, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
@@ -636,9 +703,11 @@ def direct_xy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_xy_above_free)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -648,18 +717,22 @@ def direct_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def direct_xy_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xy_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xy, y above the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     out = [mpmath.mpc(0)] * 2
     out[1] = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
     return out
 
 
-def steady_sum_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def steady_sum_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xy, y above the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = 1/tank_width
@@ -699,9 +772,11 @@ def steady_sum_xy_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c15*_c16*_c9*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c20*_c22*_c9*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c23*_c25*_c9*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c6*_c7*_c9*y - _c10*_c30*_c31*_c33 - _c11*_c29*_c30 - _c12*_c20*_c22 - _c12*_c6*_c7 - _c15*_c16*_c18 - _c18*_c23*_c25 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c20*_c26*_c27*_c9*source*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c20*_c26*_c27*_c9*tank_depth*y + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c23*_c26*_c28*_c33*_c9 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c23*_c26*_c28*_c9*source*y - _c29*_c32 - _c31*_c32*source
 
 
-def direct_xy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_xy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block xy, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
     _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
@@ -712,16 +787,20 @@ def direct_xy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
     return out
 
 
-def direct_yx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yx, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     return -beta*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity*(-beta + q)*(beta + q))
 
 
-def direct_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_yx_below_stokes)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -729,9 +808,11 @@ def direct_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return _c3/(_c0*_c1**2) + _c3/(_c0**2*_c1)
 
 
-def direct_yx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yx, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
@@ -740,9 +821,11 @@ def direct_yx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_yx_below_free)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -752,18 +835,22 @@ def direct_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def direct_yx_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yx_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yx, y below the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     out = [mpmath.mpc(0)] * 2
     out[1] = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
     return out
 
 
-def steady_sum_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def steady_sum_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yx, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = 1/tank_width
@@ -803,16 +890,20 @@ def steady_sum_yx_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c11*_c12*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c20*_c22*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c23*_c25*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c7*_c8*source + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c20*_c26*_c27*source*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c20*_c26*_c27*tank_depth*y + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c23*_c26*_c28*_c33 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c23*_c26*_c28*source*y - _c11*_c12*_c16 - _c14*_c30*_c31*_c33 - _c15*_c29*_c30 - _c16*_c23*_c25 - _c18*_c20*_c22 - _c18*_c7*_c8 - _c29*_c32 - _c31*_c32*source
 
 
-def direct_yx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yx, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     return beta*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity*(-beta + q)*(beta + q))
 
 
-def direct_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_yx_above_stokes)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -820,9 +911,11 @@ def direct_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return -_c3/(_c0*_c1**2) - _c3/(_c0**2*_c1)
 
 
-def direct_yx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yx, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
@@ -831,9 +924,11 @@ def direct_yx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_yx_above_free)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta + q
     _c1 = -beta + q
     _c2 = beta*position
@@ -843,18 +938,22 @@ def direct_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def direct_yx_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yx_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yx, y above the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     out = [mpmath.mpc(0)] * 2
     out[1] = -mpmath.mpf(1)/mpmath.mpf(2)*mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
     return out
 
 
-def steady_sum_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def steady_sum_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yx, y above the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = 1/tank_width
@@ -894,9 +993,11 @@ def steady_sum_yx_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c11*_c12*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c20*_c22*source + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c23*_c25*y + (mpmath.mpf(1)/mpmath.mpf(8))*1j*_c0*_c1*_c7*_c8*source + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c20*_c26*_c27*source*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c20*_c26*_c27*tank_depth*y + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c23*_c26*_c28*_c33 + (mpmath.mpf(1)/mpmath.mpf(4))*1j*mpmath.pi*_c1*_c23*_c26*_c28*source*y - _c11*_c12*_c16 - _c14*_c30*_c31*_c33 - _c15*_c29*_c30 - _c16*_c23*_c25 - _c18*_c20*_c22 - _c18*_c7*_c8 - _c29*_c32 - _c31*_c32*source
 
 
-def direct_yx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yx, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta*position
     _c1 = mpmath.sin(_c0)*mpmath.cos(_c0)/(tank_width*viscosity)
     _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
@@ -907,15 +1008,19 @@ def direct_yx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
     return out
 
 
-def direct_yy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yy, y below the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     return -beta**2*mpmath.cos(beta*position)**2/(q*tank_width*viscosity*(-beta + q)*(beta + q))
 
 
-def direct_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_yy_below_stokes)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta**2
     _c1 = 1/tank_width
     _c2 = 1/viscosity
@@ -928,9 +1033,11 @@ def direct_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return _c0*_c1*_c2*_c4*_c5*_c7*dq/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2
 
 
-def direct_yy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yy, y below the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.cos(beta*position)**2/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
     out[0] = -_c0*(-3*beta**2 + q**2)/(beta*(-beta + q)*(beta + q))
@@ -938,9 +1045,11 @@ def direct_yy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_yy_below_free)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = -beta + q
     _c1 = 1/_c0
     _c2 = 1/beta
@@ -955,9 +1064,11 @@ def direct_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def direct_yy_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yy_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yy, y below the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.cos(beta*position)**2/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
     out[0] = _c0/beta
@@ -965,9 +1076,11 @@ def direct_yy_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def steady_sum_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def steady_sum_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yy, y below the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = 1/tank_width
@@ -1027,15 +1140,19 @@ def steady_sum_yy_below(omega, n, y, source, E, rho_beam, width, thickness, leng
     return (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c14*_c31*_c7*tank_depth + (mpmath.mpf(1)/mpmath.mpf(8))*_c0*_c17*_c40*_c7*source + (mpmath.mpf(1)/mpmath.mpf(8))*_c0*_c21*_c41*_c7*source + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c23*_c44*_c7*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c25*_c47*_c7*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c27*_c5*_c7*source + (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.pi*_c14*_c33*_c35*_c39*_c7 + (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.pi*_c14*_c33*_c35*_c7*source*y - _c17*_c40*_c43 - _c19*mpmath.log(_c18) - _c19*mpmath.log(_c22) - _c19*mpmath.log(_c24) - _c19*mpmath.log(_c26) - _c21*_c41*_c43 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c23*_c35*_c39*_c49*_c7 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c23*_c35*_c49*_c7*source*y + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c25*_c35*_c39*_c51*_c7 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c25*_c35*_c51*_c7*source*y - _c27*_c30*_c5 - _c29*_c32*source - _c30*_c32 - _c34*_c37 - _c34*_c38*tank_depth - _c37*_c50 - _c37*_c52 - _c43*_c45 - _c43*_c48 - _c45*_c46 - _c46*_c48 - _c50*_c53 - _c52*_c53 - _c9*mpmath.log(_c15) - _c9*mpmath.log(_c6)
 
 
-def direct_yy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yy, y above the source, the free-space part less its steady half-space limit: the coefficient of exp(-q |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     return -beta**2*mpmath.cos(beta*position)**2/(q*tank_width*viscosity*(-beta + q)*(beta + q))
 
 
-def direct_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_yy_above_stokes)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = beta**2
     _c1 = 1/tank_width
     _c2 = 1/viscosity
@@ -1048,9 +1165,11 @@ def direct_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, lengt
     return _c0*_c1*_c2*_c4*_c5*_c7*dq/q**2 + _c4*_c8/_c6**2 + _c7*_c8/_c3**2
 
 
-def direct_yy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yy, y above the source, the free-space part less its steady half-space limit: entry m is the coefficient of |y - s|^m exp(-beta |y - s|)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.cos(beta*position)**2/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
     out[0] = -_c0*(-3*beta**2 + q**2)/(beta*(-beta + q)*(beta + q))
@@ -1058,9 +1177,11 @@ def direct_yy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fl
     return out
 
 
-def direct_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(direct_yy_above_free)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = -beta + q
     _c1 = 1/_c0
     _c2 = 1/beta
@@ -1075,9 +1196,11 @@ def direct_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length,
     return out
 
 
-def direct_yy_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yy_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yy, y above the source, the steady half-space limit alone: entry m is the coefficient of |y - s|^m exp(-beta |y - s|) (omega unused; its surface image is minus direct_image)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.cos(beta*position)**2/(tank_width*viscosity)
     out = [mpmath.mpc(0)] * 2
     out[0] = _c0/beta
@@ -1085,9 +1208,11 @@ def direct_yy_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def steady_sum_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def steady_sum_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yy, y above the source: the steady half-space limit summed over n >= 1 in closed form (omega and n unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = 1/tank_width
@@ -1147,9 +1272,11 @@ def steady_sum_yy_above(omega, n, y, source, E, rho_beam, width, thickness, leng
     return (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c14*_c31*_c8*tank_depth + (mpmath.mpf(1)/mpmath.mpf(8))*_c0*_c18*_c42*_c8*y + (mpmath.mpf(1)/mpmath.mpf(8))*_c0*_c21*_c43*_c8*y + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c23*_c44*_c8*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c25*_c46*_c8*tank_depth + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c30*_c6*_c8*y - _c10*mpmath.log(_c15) - _c10*mpmath.log(_c7) + (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.pi*_c14*_c33*_c35*_c39*_c8 + (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.pi*_c14*_c33*_c35*_c8*source*y - _c18*_c41*_c42 - _c20*mpmath.log(_c19) - _c20*mpmath.log(_c22) - _c20*mpmath.log(_c24) - _c20*mpmath.log(_c26) - _c21*_c41*_c43 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c23*_c35*_c39*_c49*_c8 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c23*_c35*_c49*_c8*source*y + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c25*_c35*_c39*_c51*_c8 + (mpmath.mpf(1)/mpmath.mpf(4))*mpmath.pi*_c25*_c35*_c51*_c8*source*y - _c28*_c32*y - _c29*_c30*_c6 - _c29*_c32 - _c34*_c37 - _c34*_c38*tank_depth - _c37*_c50 - _c37*_c52 - _c41*_c45 - _c41*_c47 - _c45*_c48 - _c47*_c48 - _c50*_c53 - _c52*_c53
 
 
-def direct_yy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def direct_yy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Block yy, minus the steady limit's surface image, the same on both sides of the source: entry (k, l) is the coefficient of (H - y)^k (H - s)^l exp(-beta (2 H - y - s)) (omega unused)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = mpmath.cos(beta*position)**2/(tank_width*viscosity)
     _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
     _c2 = -_c1
@@ -1161,9 +1288,11 @@ def direct_yy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
     return out
 
 
-def field_basis_x(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def field_basis_x(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """(2/L) A_x of the reflection basis at height y, without the observation point's weight."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     _c0 = 2/tank_width
     _c1 = -tank_depth + y
@@ -1176,9 +1305,11 @@ def field_basis_x(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def field_basis_y(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def field_basis_y(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """(2/L) A_y of the reflection basis at height y, without the observation point's weight."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     _c0 = 2/tank_width
     _c1 = -tank_depth + y
@@ -1190,9 +1321,11 @@ def field_basis_y(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def field_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def field_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The x-velocity amplitude at height y below a unit force along x at height source: the free-space part, without the observation point's weight."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = -source + y
@@ -1204,9 +1337,11 @@ def field_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return -_c1*_c2*_c3*_c4*_c5*beta*mpmath.exp(_c0*beta) + _c1*_c2*_c3*_c4*_c5*q*mpmath.exp(_c0*q)
 
 
-def field_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def field_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The x-velocity amplitude at height y above a unit force along x at height source: the free-space part, without the observation point's weight."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = -source + y
@@ -1218,9 +1353,11 @@ def field_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return -_c1*_c2*_c3*_c4*_c5*beta*mpmath.exp(-_c0*beta) + _c1*_c2*_c3*_c4*_c5*q*mpmath.exp(-_c0*q)
 
 
-def field_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def field_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The x-velocity amplitude at height y below a unit force along y at height source: the free-space part, without the observation point's weight."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = -source + y
@@ -1232,9 +1369,11 @@ def field_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return -_c1*_c2*_c3*_c4*_c5*beta*mpmath.exp(_c0*beta) + _c1*_c2*_c3*_c4*_c5*beta*mpmath.exp(_c0*q)
 
 
-def field_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def field_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The x-velocity amplitude at height y above a unit force along y at height source: the free-space part, without the observation point's weight."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = -source + y
@@ -1246,9 +1385,11 @@ def field_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return -_c1*_c2*_c3*_c4*_c5*beta*mpmath.exp(-_c0*q) + _c1*_c2*_c3*_c4*_c5*beta*mpmath.exp(-_c0*beta)
 
 
-def field_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def field_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The y-velocity amplitude at height y below a unit force along x at height source: the free-space part, without the observation point's weight."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = -source + y
@@ -1256,9 +1397,11 @@ def field_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return _c1*mpmath.exp(_c0*beta) - _c1*mpmath.exp(_c0*q)
 
 
-def field_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def field_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The y-velocity amplitude at height y above a unit force along x at height source: the free-space part, without the observation point's weight."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = -source + y
@@ -1266,9 +1409,11 @@ def field_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return _c1*mpmath.exp(-_c0*q) - _c1*mpmath.exp(-_c0*beta)
 
 
-def field_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def field_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The y-velocity amplitude at height y below a unit force along y at height source: the free-space part, without the observation point's weight."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = 1/tank_width
@@ -1280,9 +1425,11 @@ def field_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, r
     return -_c0*_c1*_c2*_c3*_c4*beta**2*mpmath.exp(_c5*q)/q + _c0*_c1*_c2*_c3*_c4*beta*mpmath.exp(_c5*beta)
 
 
-def field_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def field_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The y-velocity amplitude at height y above a unit force along y at height source: the free-space part, without the observation point's weight."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     source = mpmath.mpf(source)
     _c0 = 1/tank_width

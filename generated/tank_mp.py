@@ -3,7 +3,9 @@
 
 High-precision twin of the NumPy module: scalar arguments, mpmath arithmetic at the
 working precision the caller sets (``mpmath.mp.dps``). Matrix-valued functions return
-``mpmath.matrix``, vector-valued ones a list.
+``mpmath.matrix``, vector-valued ones a list. ``prepare`` forms the inputs every function
+forms first; passed as ``prepared`` to several functions of the same arguments, at the same
+precision, they are not formed again.
 """
 
 import mpmath
@@ -46,7 +48,8 @@ def _branches(omega, beta, nu, EI, mass):
     return Omega, q, Omega / (2 * omega), 1j / (2 * nu * q)
 
 
-def _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The arguments as mpmath numbers and the quantities derived from them."""
     omega = mpmath.mpc(omega)
     n = mpmath.mpf(n)
     E = mpmath.mpf(E)
@@ -69,9 +72,11 @@ def _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosit
     return (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq)
 
 
-def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """M9 (9x9): beam conditions (41)-(42) and the mean velocity matching (38), local scaled bases; det vanishes exactly at the coupled frequencies."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = Omega*immersion
     _c1 = 1j*_c0
     _c2 = mpmath.exp(_c1)
@@ -349,9 +354,11 @@ def augmented_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(augmented_matrix)/d(omega), entry by entry, for Newton steps (Jacobi's formula)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = Omega*immersion
     _c1 = 1j*_c0
     _c2 = dOmega*immersion
@@ -901,9 +908,11 @@ def augmented_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho
     return out
 
 
-def augmented_matrix_quasi_static(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def augmented_matrix_quasi_static(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """M9 with its fluid column free of the cancellation as q -> beta (beamgen.derive.quasi_static): for nu beta^2/|omega| >= 100."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = Omega*immersion
     _c1 = 1j*_c0
     _c2 = mpmath.exp(_c1)
@@ -1498,9 +1507,11 @@ def augmented_matrix_quasi_static(omega, n, E, rho_beam, width, thickness, lengt
     return out
 
 
-def augmented_matrix_quasi_static_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def augmented_matrix_quasi_static_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(augmented_matrix_quasi_static)/d(omega), entry by entry."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = Omega*immersion
     _c1 = 1j*_c0
     _c2 = dOmega*immersion
@@ -2865,9 +2876,11 @@ def augmented_matrix_quasi_static_domega(omega, n, E, rho_beam, width, thickness
     return out
 
 
-def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """M (8x8) of (F.1)-(F.3) in the local scaled bases: the Schur complement of M9."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = Omega*immersion
     _c1 = 1j*_c0
     _c2 = mpmath.exp(_c1)
@@ -3158,37 +3171,47 @@ def frequency_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """log D - log det(M9), D = den(Phi) sin(beta x0) Upsilon det M / immersion, entire."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = Omega*length
     return _c0 - 1j*_c0 + beta*tank_depth + q*tank_depth + 12*mpmath.log(Omega) - 4*mpmath.log(2) + 1j*mpmath.pi
 
 
-def log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(log_scale)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = dOmega*length
     return _c0 - 1j*_c0 + dq*tank_depth + 12*dOmega/Omega
 
 
-def paper_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def paper_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """log det M (paper's global bases, (F.3)) - log det(frequency_matrix); also the scaling of the in-vacuo block M9[:8, :8]."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = Omega*length
     return _c0 - 1j*_c0 + 12*mpmath.log(Omega) - 4*mpmath.log(2) + 1j*mpmath.pi
 
 
-def paper_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def paper_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(paper_log_scale)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = dOmega*length
     return _c0 - 1j*_c0 + 12*dOmega/Omega
 
 
-def wet_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def wet_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Row r(y) with u1(y) = r(y) . X on the wetted segment (tip <= y <= H), X M9's null vector."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     _c0 = Omega*(immersion - tank_depth + y)
     _c1 = Omega*(-tank_depth + y)
@@ -3239,9 +3262,11 @@ def wet_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def dry_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def dry_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """Row r(y) with u2(y) = r(y) . X on the dry segment (H <= y <= clamp)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     y = mpmath.mpf(y)
     _c0 = Omega*(-tank_depth + y)
     _c1 = Omega*(immersion - length - tank_depth + y)
@@ -3253,9 +3278,11 @@ def dry_shape_row(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid,
     return out
 
 
-def fluid_field(omega, n, x, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def fluid_field(omega, n, x, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """(psi, vx, vy) at (x, y) per unit of the ninth unknown of M9, (23)-(27)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     x = mpmath.mpf(x)
     y = mpmath.mpf(y)
     _c0 = beta*tank_depth
@@ -3331,9 +3358,11 @@ def fluid_field(omega, n, x, y, E, rho_beam, width, thickness, length, rho_fluid
     return out
 
 
-def rigid_tank_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def rigid_tank_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The tank with no beam (4x4): no slip at y = 0, sigma_yy = sigma_xy = 0 at y = H; columns A, q B, C, D."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = -beta
     _c1 = 1j*beta
     _c2 = 2*viscosity
@@ -3366,9 +3395,11 @@ def rigid_tank_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid
     return out
 
 
-def rigid_tank_determinant(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def rigid_tank_determinant(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """det(rigid_tank_matrix) exp(-(q + beta) H), every exponential bounded."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = 1/nu
     _c1 = beta*tank_depth
     _c2 = q*tank_depth
@@ -3397,9 +3428,11 @@ def rigid_tank_determinant(omega, n, E, rho_beam, width, thickness, length, rho_
     return _c0*(_c10*_c12 + _c6 + 2*_c9)*mpmath.exp(-_c1 - _c2) + _c21*mpmath.exp(-_c22 - _c24) + _c21 + _c23*mpmath.exp(-_c24) + _c23*mpmath.exp(-_c22)
 
 
-def rigid_tank_determinant_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def rigid_tank_determinant_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(rigid_tank_determinant)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     _c0 = 1/nu
     _c1 = beta*tank_depth
     _c2 = q*tank_depth
@@ -3454,13 +3487,17 @@ def rigid_tank_determinant_domega(omega, n, E, rho_beam, width, thickness, lengt
     return -_c0*_c17*_c3*(_c13 + _c14*_c16 + _c8*omega) + _c0*_c3*(4*_c11*_c9 + _c8) + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c36*_c42*_c50 + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c40*_c42*_c50 + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c42*_c44*_c49 + (mpmath.mpf(1)/mpmath.mpf(4))*_c0*_c42*_c49 - _c17*_c41*_c43 - _c32*_c43*_c44*tank_depth - _c34*_c44 - _c34 - _c36*_c37*_c38 - _c38*_c41
 
 
-def rigid_tank_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def rigid_tank_log_scale(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """(q + beta) H: log det(rigid_tank_matrix) - log rigid_tank_determinant."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     return tank_depth*(beta + q)
 
 
-def rigid_tank_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+def rigid_tank_log_scale_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """d(rigid_tank_log_scale)/d(omega)."""
-    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = _inputs(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     return dq*tank_depth

@@ -79,12 +79,17 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
         for block, indices in parts["indices"].items():
             a, b = block
             ns = [int(n) for n in indices]
+            inputs = [module.prepare(w, n, *arguments) for n in ns]  # shared by the index's functions
+
+            def coefficients(name: str, k: int):
+                return getattr(module, name)(w, ns[k], *arguments, prepared=inputs[k])
+
             q = [((arb.pi() * n / arb(p.tank_width)) ** 2 + j_omega_over_nu).sqrt() for n in ns]
             value = _balls(parts["steady"][block] + parts["image"][block])
             for side in SIDES:
-                c = _row([getattr(module, f"direct_{block}_{side}_stokes")(w, n, *arguments) for n in ns])
+                c = _row([coefficients(f"direct_{block}_{side}_stokes", k) for k in range(len(ns))])
                 decays = acb_mat([[(-qn * rk).exp() for rk in r] for qn in q])  # (indices, nodes)
-                free = _row([x for n in ns for x in getattr(module, f"direct_{block}_{side}_free")(w, n, *arguments)])
+                free = _row([x for k in range(len(ns)) for x in coefficients(f"direct_{block}_{side}_free", k)])
                 entries = c * decays * correlation[side] + free * _balls(parts["free"][(block, side)])
                 for k in range(size * size):
                     value[k // size, k % size] += entries[0, k]
@@ -92,16 +97,16 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
             up = end_basis * acb_mat([[(-qn * d).exp() for qn in q] for d in from_tip])  # (size, indices)
             down = end_basis * acb_mat([[(-qn * d).exp() for qn in q] for d in from_top])
             steady_moments = parts["beta_moments"][block]
-            for k, n in enumerate(ns):
+            for k in range(len(ns)):
                 bottom = (-q[k] * tip).exp()
                 E = acb_mat(4, size)
                 for i in range(size):
                     E[0, i], E[1, i] = (acb(float(x)) for x in steady_moments[k, :, i])
                     E[2, i] = bottom * up[i, k]
                     E[3, i] = down[i, k]
-                M = acb_mat(module.reflection_matrix(w, n, *arguments).tolist())
-                row = getattr(module, f"reflection_row_{a}")(w, n, *arguments)
-                P = M.solve(acb_mat(getattr(module, f"reflection_source_{b}")(w, n, *arguments).tolist()))
+                M = acb_mat(coefficients("reflection_matrix", k).tolist())
+                row = coefficients(f"reflection_row_{a}", k)
+                P = M.solve(acb_mat(coefficients(f"reflection_source_{b}", k).tolist()))
                 Q = acb_mat([[acb(row[i]) * P[i, j] for j in range(4)] for i in range(4)])
                 value += E.transpose() * Q * E
             if block == "xx":
@@ -137,9 +142,16 @@ def as_mpmath(T: acb_mat) -> mpmath.matrix:
 
 def residual(operator: Operator, omega: complex, digits: int = 30) -> float:
     """sigma_min/sigma_max of :func:`matrix` at ``omega``: at a mode, the distance to a
-    singular T in units of its size, computed without the double-precision fast path."""
+    singular T in units of its size, computed without the double-precision fast path. The
+    singular values are the moduli of the eigenvalues of the Hermitian [[0, T], [T^H, 0]],
+    found by Arb's QR iteration on the balls' midpoints."""
     T = matrix(operator, omega, digits)
-    with mpmath.workdps(digits):
-        singular = mpmath.svd_c(as_mpmath(T), compute_uv=False)
-        values = [abs(s) for s in singular]
+    size = T.nrows()
+    with ctx.workdps(digits + GUARD_DIGITS[0]):
+        H = acb_mat(2 * size, 2 * size)
+        for i in range(size):
+            for j in range(size):
+                H[i, size + j] = T[i, j].mid()
+                H[size + j, i] = T[i, j].mid().conjugate()
+        values = [abs(e).mid() for e in H.eig(algorithm="approx")]
         return float(min(values) / max(values))
