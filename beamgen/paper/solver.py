@@ -87,9 +87,10 @@ def tank_residual(parameters: TankParameters, omega: complex, n: int | None, dig
     size, scale = (8, twin.paper_log_scale_domega) if n is None else (9, twin.log_scale_domega)
 
     def log_derivative(z):
-        return (trace_of_solve(twin.augmented_matrix(z, n or 1, *arguments),
-                               twin.augmented_matrix_domega(z, n or 1, *arguments), size)
-                + scale(z, n or 1, *arguments))
+        inputs = twin.prepare(z, n or 1, *arguments)  # shared by the three functions
+        return (trace_of_solve(twin.augmented_matrix(z, n or 1, *arguments, prepared=inputs),
+                               twin.augmented_matrix_domega(z, n or 1, *arguments, prepared=inputs), size)
+                + scale(z, n or 1, *arguments, prepared=inputs))
 
     return verified_residual(log_derivative, omega, digits)
 
