@@ -86,9 +86,9 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
 
             q = [((arb.pi() * n / arb(p.tank_width)) ** 2 + j_omega_over_nu).sqrt() for n in ns]
             value = _balls(parts["steady"][block] + parts["image"][block])
+            decays = acb_mat([[(-qn * rk).exp() for rk in r] for qn in q])  # (indices, nodes), both sides'
             for side in SIDES:
                 c = _row([coefficients(f"direct_{block}_{side}_stokes", k) for k in range(len(ns))])
-                decays = acb_mat([[(-qn * rk).exp() for rk in r] for qn in q])  # (indices, nodes)
                 free = _row([x for k in range(len(ns)) for x in coefficients(f"direct_{block}_{side}_free", k)])
                 entries = c * decays * correlation[side] + free * _balls(parts["free"][(block, side)])
                 for k in range(size * size):
