@@ -112,9 +112,9 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
             if block == "xx":
                 shapes = _balls(parts["beam_shapes"])
                 W = acb(complex(omega))
-                weighted = acb_mat([[shapes[i, m] * acb(0, 1) * W
-                                     / (arb(float(parts["modal_mass"])) * (arb(float(wk)) ** 2 - W**2))
-                                     for m, wk in enumerate(parts["beam_frequencies"])] for i in range(size)])
+                weights = [acb(0, 1) * W / (arb(float(parts["modal_mass"])) * (arb(float(wk)) ** 2 - W**2))
+                           for wk in parts["beam_frequencies"]]
+                weighted = acb_mat([[shapes[i, m] * wm for m, wm in enumerate(weights)] for i in range(size)])
                 value += weighted * shapes.transpose()
             rows = 0 if a == "x" else size
             cols = 0 if b == "x" else size
