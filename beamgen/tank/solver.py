@@ -21,7 +21,7 @@ from ..parameters import TankParameters
 from ..roots import Box, Characteristic, Search, accepted, batched_newton, find_roots, winding_number
 from .locate import estimates
 from .model import CoupledModel, tank_factor
-from .operator import LAYER_RESOLVED, Operator, Resolution
+from .operator import LAYER_RESOLVED, Operator, Resolution, with_passive_quadrature
 
 SINGULAR = 1e-9  # sigma_min/sigma_max of T below this: T is singular there, a mode
 POLISH = 4  # regions with up to this many zeros are polished from their moments (roots.find_roots)
@@ -161,10 +161,13 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution | None = 
           n_poles: int | None = None, operator: Operator | None = None) -> Solution:
     """Every mode of the coupled model in ``box``, sorted by |omega|, with the certificate.
     ``resolution`` None: the default, with n_max covering the box's largest |omega|
-    (Resolution.covering). ``n_poles`` (default: :func:`pole_indices`) is exposed so that a
+    (Resolution.covering) and the quadrature raised until T is passive
+    (operator.with_passive_quadrature). ``n_poles`` (default: :func:`pole_indices`) is exposed so that a
     test can leave an index's tank modes uncancelled and see the certificate fail;
     ``operator``, T already built for these parameters and resolution, saves building it again."""
-    resolution = resolution or Resolution().covering(parameters, box.reach)
+    if resolution is None:
+        operator = operator or with_passive_quadrature(parameters, Resolution().covering(parameters, box.reach))
+        resolution = operator.resolution
     n_poles, beyond = pole_indices(parameters, box, n_poles, resolution.n_max)
     model = CoupledModel(parameters, resolution, n_poles, cut=off_axis(box), operator=operator)
     member = model.characteristic().at(None)
@@ -225,12 +228,15 @@ def lowest(parameters: TankParameters, count: int, resolution: Resolution | None
     certified); when fewer than ``count`` lie within the reach, the reach grows by GROWTH and
     only the two new strips (above and to the right) are searched. The reach starts at
     :func:`first_reach`. ``resolution`` None: the default, with n_max covering the first reach
-    (Resolution.covering; the modes beyond it are flagged if the series falls short there).
+    (Resolution.covering; the modes beyond it are flagged if the series falls short there) and
+    the quadrature raised until T is passive.
     ``operator``: as in :func:`solve`."""
     reach = reach or first_reach(parameters, count)
     margin = reach / 100
     boxes, certificates, modes = [Box(-margin, reach, -margin, reach)], [], []
-    resolution = resolution or Resolution().covering(parameters, corner(reach))
+    if resolution is None:
+        operator = operator or with_passive_quadrature(parameters, Resolution().covering(parameters, corner(reach)))
+        resolution = operator.resolution
     operator = operator or Operator(parameters, resolution)
     for _ in range(ROUNDS):
         for box in boxes[len(certificates):]:

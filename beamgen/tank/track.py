@@ -22,7 +22,7 @@ from ..parameters import TankParameters
 from ..roots import Box, batched_newton, step_counts, step_radii, step_status
 from ..table import LAYER_UNRESOLVED
 from .model import CoupledModel
-from .operator import LAYER_RESOLVED, Resolution, layer_resolution
+from .operator import LAYER_RESOLVED, Operator, Resolution, layer_resolution, with_passive_quadrature
 from .solver import off_axis, pole_indices
 
 REACH = 1.25  # an automatic resolution covers this times the largest |omega| a track starts from
@@ -56,11 +56,14 @@ def disk_counts(model: CoupledModel, guess: NDArray[np.complex128], root: NDArra
     return np.where(clear, counted, 0)
 
 
-def corrector(resolution_at: Callable[[TankParameters], Resolution]):
+def corrector(resolution_at: Callable[[TankParameters], Resolution], passive: bool = False):
     """The coupled model's step for beamgen.continuation: Newton on det T from the
-    predictions, then each converged root's :func:`disk_counts`, at the step's resolution."""
+    predictions, then each converged root's :func:`disk_counts`, at the step's resolution
+    (``passive``: its quadrature raised until T is passive, operator.with_passive_quadrature)."""
     def correct(parameters: TankParameters, guess: NDArray[np.complex128]):
-        model = CoupledModel(parameters, resolution_at(parameters))
+        resolution = resolution_at(parameters)
+        operator = (with_passive_quadrature if passive else Operator)(parameters, resolution)
+        model = CoupledModel(parameters, operator=operator)
         root, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], guess, 1e-13, 1e-8, 30)
         root = snap_to_axis(root)
         ok = distinct(root, ok, np.zeros(root.size, dtype=np.int64))
@@ -80,7 +83,7 @@ def track(parameters: TankParameters, name: str, values, roots: NDArray[np.compl
     certified where the series does not resolve the Stokes layer (Operator.layer_resolution).
     ``resolution`` None: the default, with n_max raised at each step to cover REACH times the
     mode's |omega| at the start (Resolution.covering), so that a sweep into water keeps its
-    layers resolved; each mode is then continued at its own n_max (in water the first beam
+    layers resolved, and the quadrature raised where T would not be passive; each mode is then continued at its own n_max (in water the first beam
     mode needs a quarter of the second's). A given ``resolution`` continues all together."""
     values = np.asarray(values, dtype=float)
     roots = np.asarray(roots, dtype=complex)
@@ -92,7 +95,8 @@ def track(parameters: TankParameters, name: str, values, roots: NDArray[np.compl
         def resolution_at(here: TankParameters, reach: float = reach) -> Resolution:
             return resolution or Resolution().covering(here, reach)
 
-        w, converged, counted = continue_roots(corrector(resolution_at), parameters, name, values, group)
+        w, converged, counted = continue_roots(corrector(resolution_at, passive=resolution is None), parameters,
+                                               name, values, group)
         marks = step_status(converged, counted).astype(object)
         for i, value in enumerate(values):
             here = replace(parameters, **{name: float(value)})
