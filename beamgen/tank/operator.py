@@ -502,9 +502,10 @@ def with_passive_quadrature(parameters: TankParameters, resolution: Resolution) 
     passivity margin is not positive. The steady tail is a small difference of the
     closed-form steady sum, whose smooth part Gauss-Jacobi integrates, and its first n_max
     terms, which the product rules integrate; as n_max grows the tail shrinks and the
-    quadrature's error decides its sign. In water at 64 points the margin is 1.9e-8 at
-    n_max 2000 and -7.2e-7 at 3000; 128 points keep it positive up to 5000 at least
-    (tests/test_tank_coupled.py)."""
+    quadrature's error decides its sign. In the paper's geometry at 64 points the margin is
+    1.9e-8 at n_max 2000 and -7.2e-7 at 3000, in oil as in water (the steady parts scale as
+    1/viscosity, so the margin is the fluid's alone); 128 points keep it positive up to 5000
+    at least (studies/passivity_margin.py)."""
     operator = Operator(parameters, resolution)
     while operator.passivity_margin() <= 0 and 2 * resolution.points <= MAX_POINTS:
         resolution = replace(resolution, points=2 * resolution.points)

@@ -83,8 +83,9 @@ def track(parameters: TankParameters, name: str, values, roots: NDArray[np.compl
     certified where the series does not resolve the Stokes layer (Operator.layer_resolution).
     ``resolution`` None: the default, with n_max raised at each step to cover REACH times the
     mode's |omega| at the start (Resolution.covering), so that a sweep into water keeps its
-    layers resolved, and the quadrature raised where T would not be passive; each mode is then continued at its own n_max (in water the first beam
-    mode needs a quarter of the second's). A given ``resolution`` continues all together."""
+    layers resolved, and the quadrature raised where T would not be passive; each mode is
+    then continued at its own n_max (in water the first beam mode needs a quarter of the
+    second's). A given ``resolution`` continues all together."""
     values = np.asarray(values, dtype=float)
     roots = np.asarray(roots, dtype=complex)
     groups = [roots] if resolution is not None else [roots[j:j + 1] for j in range(roots.size)]
