@@ -373,8 +373,8 @@ def test_the_passivity_margin_catches_an_error_in_the_steady_sum():
     """The tail is a small difference of the closed-form steady sum and its first terms: an
     error of 1e-3 in the sum's Galerkin matrix (as a poor quadrature of its smooth part would
     make) leaves it indefinite, and the margin says so."""
+    assert Operator(PAPER, Resolution(6, 32, 51)).passivity_margin() > 0
     operator = Operator(PAPER, Resolution(6, 32, 51))
-    assert operator.passivity_margin() > 0
     for block in operator.blocks:
         operator._steady[block] = operator._steady[block] * (1 - 1e-3)
     assert operator.passivity_margin() < 0

@@ -236,6 +236,7 @@ class Operator:
         beam = Compliance(p, self.y, resolution.beam_modes)
         self._beam = beam
         self._beam_shapes = rules.projection @ beam.shapes.T  # (size, modes)
+        self._margin: float | None = None  # passivity_margin, formed on first use
 
     @property
     def blocks(self) -> tuple[str, ...]:
@@ -296,9 +297,11 @@ class Operator:
         exact index-n Green's functions, integrated by the product rules, dissipative where
         Im omega < 0) plus the beam's (lossless): a positive margin, well above the product
         rules' error, keeps T regular below the real axis (docs/coupled_model.md, Passivity)."""
-        tail = self.steady_tail()
-        values = np.linalg.eigvalsh((tail + tail.T) / 2)
-        return float(values[0] / np.abs(values).max())
+        if self._margin is None:
+            tail = self.steady_tail()
+            values = np.linalg.eigvalsh((tail + tail.T) / 2)
+            self._margin = float(values[0] / np.abs(values).max())
+        return self._margin
 
     def layer_resolution(self, omega: complex) -> float:
         """:func:`layer_resolution` at this operator's parameters and series."""
