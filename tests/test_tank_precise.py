@@ -19,11 +19,14 @@ SMALL = Resolution(4, 32, 15)
 BEAM_BOX = Box(150.0, 400.0, 1.0, 60.0)  # the paper's first beam mode
 
 
-@pytest.mark.parametrize("omega", [237.5 + 27j, 3 + 20j])
-def test_precise_matrix_is_the_fast_paths(omega):
+@pytest.mark.parametrize("position, omega", [(None, 237.5 + 27j), (None, 3 + 20j), (0.007, 237.5 + 27j)])
+def test_precise_matrix_is_the_fast_paths(position, omega):
     """At a beam mode's omega (q decays, the Taylor split in use) and on a fluid mode's side
-    (q nearly imaginary: the exponentials oscillate along the segment)."""
-    operator = Operator(TankParameters(), SMALL)
+    (q nearly imaginary: the exponentials oscillate along the segment); off centre, every
+    block (xy and yx too)."""
+    parameters = TankParameters() if position is None else TankParameters(position=position)
+    operator = Operator(parameters, SMALL)
+    assert len(operator.blocks) == (2 if position is None else 4)
     fast = operator.matrix(omega)[0]
     slow = np.array(precise.as_mpmath(precise.matrix(operator, omega)).tolist(), dtype=complex)
     assert np.abs(slow - fast).max() <= 1e-12 * np.abs(fast).max()
