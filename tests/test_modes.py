@@ -32,7 +32,9 @@ def test_mean_velocity_matching_38(case):
     """The ninth row: mean of vx(x0, y) over the wetted segment = j omega mean of u1."""
     p, modes = case
     for m in modes:
-        shape = mode_shape(p, m.omega, m.n, points=4001, grid=2041)
+        # x0 = 7.1 mm is 71/204 of the width: 205 points across x put a column on it; 2041
+        # along y resolve the mean
+        shape = mode_shape(p, m.omega, m.n, points=4001, grid=(205, 2041))
         column = np.argmin(np.abs(shape.x_grid - p.position))
         assert abs(shape.x_grid[column] - p.position) < 1e-5  # grid passes through x0 closely
         wet = shape.y_grid >= p.tank_depth - p.immersion

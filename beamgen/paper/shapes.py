@@ -39,7 +39,7 @@ class ModeShape:
 
 
 def mode_shape(parameters: TankParameters, omega: complex, n: int | None, points: int = 201,
-               grid: int = 61) -> ModeShape:
+               grid: int | tuple[int, int] = 61) -> ModeShape:
     """Beam deflection and fluid field of the tank model's mode at ``omega``.
 
     From the null vector of M9 at the root: u(y) on each beam segment (the paper's (41)-(42)
@@ -52,8 +52,10 @@ def mode_shape(parameters: TankParameters, omega: complex, n: int | None, points
         A root (rad/s), e.g. ``spectrum.modes[k].omega``.
     n : int or None
         Its fluid wavenumber index; None in vacuo.
-    points, grid : int
-        Points along the beam; grid points across the tank per direction.
+    points : int
+        Points along the beam.
+    grid : int or (int, int)
+        Grid points across the tank per direction, or (across x, across y).
 
     Returns
     -------
@@ -77,8 +79,9 @@ def mode_shape(parameters: TankParameters, omega: complex, n: int | None, points
     u = np.empty(points, dtype=complex)
     u[wet] = module.wet_shape_row(omega, index, y[wet], *args) @ X
     u[~wet] = module.dry_shape_row(omega, index, y[~wet], *args) @ X
-    x_grid = np.linspace(0.0, p.tank_width, grid)
-    y_grid = np.linspace(0.0, p.tank_depth, grid)
+    nx, ny = (grid, grid) if isinstance(grid, int) else grid
+    x_grid = np.linspace(0.0, p.tank_width, nx)
+    y_grid = np.linspace(0.0, p.tank_depth, ny)
     field = module.fluid_field(omega, index, x_grid[None, :], y_grid[:, None], *args) * X[8]
     # Normalise by the largest displacement amplitude, of the beam (|u|) or of the fluid
     # (|v|/|omega|), with the phase of that largest value.
