@@ -420,15 +420,20 @@ def _collect(into: dict, local: sp.Expr, variables: tuple[sp.Symbol, ...], term:
         into[powers] = into.get(powers, sp.Integer(0)) + c
 
 
+def _separated_term(block: str, gamma: sp.Expr, sign: int) -> Separated:
+    """The block's term (weights, velocity a of a force b) for Gamma = ``gamma`` on one side of
+    the source, separated (:func:`separate`)."""
+    a, b = block
+    return separate(bounded(2 / L * _weight(a) * _weight(b) * _velocity(a, _force(b, gamma))), sign)
+
+
 @cache
 def direct_split(block: str) -> dict[str, Separated]:
     """The block's direct term, the free-space part less its steady half-space limit, separated
     on each side of the source; the surface image, the same on both sides, is checked to be."""
-    a, b = block
     steady = steady_half_space()
-    weight = 2 / L * _weight(a) * _weight(b)
-    out = {side: separate(bounded(weight * _velocity(a, _force(b, free_space_side(sign) - steady[(sign + 1) // 2]))),
-                          sign) for sign, side in SIDES.items()}
+    out = {side: _separated_term(block, free_space_side(sign) - steady[(sign + 1) // 2], sign)
+           for sign, side in SIDES.items()}
     if out["above"].image.shape != out["below"].image.shape or any(
             sp.simplify(d) != 0 for d in out["above"].image - out["below"].image):
         raise ValueError(f"block {block}: the surface image differs between the two sides")
@@ -442,13 +447,11 @@ def steady_split(block: str) -> dict[str, Separated]:
     powers of |y - s| as the direct term's, and the surface image the direct term's negative
     (checked). The runtime sums it over n <= n_max to find the part of the closed-form steady
     sum that the series leaves to it (beamgen.tank.operator.Operator.steady_tail)."""
-    a, b = block
     steady = steady_half_space()
-    weight = 2 / L * _weight(a) * _weight(b)
     direct = direct_split(block)
     out = {}
     for sign, side in SIDES.items():
-        split = separate(bounded(weight * _velocity(a, _force(b, steady[(sign + 1) // 2]))), sign)
+        split = _separated_term(block, steady[(sign + 1) // 2], sign)
         if split.stokes != 0 or len(split.free) != len(direct[side].free) or any(
                 sp.simplify(d) != 0 for d in split.image + direct[side].image):
             raise ValueError(f"block {block}, {side}: the steady limit does not separate as the direct term does")
