@@ -181,8 +181,7 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
         One row per point and mode, in grid order: the varied parameters, ``mode``,
         ``omega_re``, ``omega_im``, ``frequency_hz``, ``quality_factor`` and ``status``
         (``ok``, ``no-convergence``, ``uncertified``, ``out-of-order``, ``outside-fit``,
-        ``outside-table`` or
-        ``failed: <reason>``).
+        ``outside-table``, ``layer-unresolved``, ``not-passive`` or ``failed: <reason>``).
     """
     if model not in TRACKS:
         raise ParameterError(f"sweep: model must be one of {', '.join(TRACKS)}, got {model!r}")

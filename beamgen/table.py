@@ -21,6 +21,9 @@ from .parameters import ParameterError
 # A certified point of the coupled tank model whose Stokes layer the quadrature does not
 # resolve (beamgen.tank.track): its root is kept, marked.
 LAYER_UNRESOLVED = "layer-unresolved"
+# A step of the coupled tank model whose operator is not shown passive (its steady tail's
+# margin <= 0, beamgen.tank.operator.Operator.passivity_margin): not certified, its root left out.
+NOT_PASSIVE = "not-passive"
 VALUED = ("ok", LAYER_UNRESOLVED)  # the statuses whose rows carry their omega
 
 
@@ -62,4 +65,4 @@ def write_table(rows: list[dict], path: Path) -> None:
                           (f"{r[c]:.10g}" if isinstance(r[c], float) else r[c]) for c in columns])
 
 
-__all__ = ["LAYER_UNRESOLVED", "VALUED", "mode_rows", "write_table"]
+__all__ = ["LAYER_UNRESOLVED", "NOT_PASSIVE", "VALUED", "mode_rows", "write_table"]

@@ -11,9 +11,13 @@ Method: beamgen.tank.solver.solve at the default resolution on a box around omeg
 for each immersion; prints the mode, its relative distance from omega_1 and the local rate
 d log|omega - omega_1| / d log l_w. Immersion = 0 itself is refused by the model (no wetted
 segment); the paper's model gives the in-vacuo cantilever there (--model paper). The last
-column is the slope of 1/d against log(1/l_w) between neighbouring rows.
+column is the slope of 1/d against log(1/l_w) between neighbouring rows, and the last line its
+leading-order limit: the wetted segment at the tip (where the mode, normalised to int psi^2 = l,
+is psi(l) = 2) and its image across the surface carry the force Z u' with Z = 2 pi mu/log(1/(k l_w))
+(the 2-D oscillating Stokes drag of a small body, Stokes 1851), so that
+omega - omega_1 = j Z psi(l)^2/(2 m l) and the slope is m l omega_1/(4 pi mu).
 
-Cost: about a minute on one core. Backs: the immersion -> 0 row of docs/coupled_model.md.
+Cost: a few seconds. Backs: the immersion -> 0 row of docs/coupled_model.md.
 Run: python studies/coupled_shallow.py
 """
 
@@ -58,6 +62,8 @@ def main() -> None:
         print(f"| {immersion:g} | {omega.real:.6f}{omega.imag:+.6f}j | {found.certificate.complete} | {distance:.2e} "
               f"| {rate} | {slope} |")
         last = (immersion, distance)
+    mass = p.rho_beam * p.thickness
+    print(f"leading-order slope m l omega_1/(4 pi mu) = {mass * p.length * vacuum / (4 * math.pi * p.viscosity):.2f}")
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ import pytest
 import sympy as sp
 from conftest import evaluate
 
+from beamgen import cantilever
 from beamgen.derive import symbols as s
 from beamgen.derive import tank_green as g
 from beamgen.derive.corner import corner_exponent, corner_matrix
@@ -436,3 +437,22 @@ def test_water_beam_mode_is_the_graded_fems_extrapolation():
     assert abs(mode.omega.real / float(fem["omega_re"]) - 1) < 1e-3
     assert abs(mode.omega.real / (2 * mode.omega.imag) / float(fem["Q"]) - 1) < 1e-2
     assert mode.layer_resolved
+
+
+def test_a_shallow_beam_tends_to_the_cantilever_like_one_over_log_immersion():
+    """Stokes' paradox: a wetted length l_w at the tip (mode value psi(l) = 2 for int psi^2 = l)
+    with its image across the surface loads the beam with Z = 2 pi mu/log(1/(k l_w)) to leading
+    order, so d = |omega/omega_1 - 1| = 4 pi mu/(m l omega_1 log(1/(k l_w))) and 1/d grows
+    linearly in log(1/l_w) with slope m l omega_1/(4 pi mu), 18.5 in the paper's case. The
+    model's slope between 3 um and 1 um is within 2% of it, below (the next order raises it
+    towards the limit); no power law fits (d falls by only 16% over the decade)."""
+    p = PAPER
+    vacuum = float(cantilever.angular_frequency(1, p.E, p.width, p.thickness, p.rho_beam, p.length))
+    distance = []
+    for immersion in (3e-6, 1e-6):
+        modes = solve(replace(p, immersion=immersion), Box(0.8 * vacuum, 1.2 * vacuum, -0.05 * vacuum, 0.3 * vacuum))
+        assert modes.certificate_complete and len(modes.modes) == 1
+        distance.append(abs(modes.modes[0].omega / vacuum - 1))
+    slope = (1 / distance[1] - 1 / distance[0]) / np.log(3.0)
+    predicted = p.rho_beam * p.thickness * p.length * vacuum / (4 * np.pi * p.viscosity)
+    assert 0.98 * predicted < slope < predicted and 0.8 < distance[1] / distance[0] < 0.9

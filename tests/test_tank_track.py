@@ -14,7 +14,7 @@ from beamgen.roots import Box, batched_newton, winding_number
 from beamgen.tank import solver
 from beamgen.tank.accuracy import error_estimates
 from beamgen.tank.model import CoupledModel
-from beamgen.tank.operator import Resolution
+from beamgen.tank.operator import Operator, Resolution
 from beamgen.tank.track import disk_counts, track
 
 PAPER = TankParameters()
@@ -88,6 +88,21 @@ def test_the_first_beam_mode_is_continued_in_viscosity_to_an_independent_solve(n
     assert (found == status).all()
     end = solver.solve(replace(PAPER, viscosity=0.2), Box(150.0, 400.0, 5.0, 80.0), resolution).modes
     assert len(end) == 1 and abs(omega[-1, 0] / end[0].omega - 1) < 1e-9
+
+
+def test_a_step_whose_operator_is_not_shown_passive_is_not_certified(monkeypatch):
+    """The sweep checks each step's passivity margin: with the margin made negative above
+    0.15 Pa s on purpose, those steps are marked not-passive and carry no root, the others
+    stay certified."""
+    resolution = Resolution(4, 32, 40)
+    start = solver.solve(PAPER, Box(150.0, 400.0, 5.0, 60.0), resolution).modes
+    real = Operator.passivity_margin
+    monkeypatch.setattr(Operator, "passivity_margin",
+                        lambda self: -1e-6 if self.parameters.viscosity > 0.15 else real(self))
+    values = np.geomspace(0.1, 0.2, 4)
+    omega, found = track(PAPER, "viscosity", values, np.array([m.omega for m in start]), resolution)
+    assert found[:, 0].tolist() == ["ok", "ok", "not-passive", "not-passive"]
+    assert np.isfinite(omega[:2]).all() and np.isnan(omega[2:]).all()
 
 
 def test_error_estimates_track_the_distance_to_a_much_finer_resolution():

@@ -6,7 +6,8 @@ is the argument principle on the step's disk (beamgen.roots.step_radii) for F wi
 indices cancelled that pole_indices finds for the disk's bounding square: it must hold exactly
 one zero of F, and the two indices after the cancelled ones no tank mode. Then no pole of T
 lies in the disk uncounted, and the root is the zero nearest the prediction: the track has not
-jumped to another branch.
+jumped to another branch. A step is also certified only where its operator's passivity margin
+is positive (Operator.passivity_margin): else it is marked "not-passive".
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from numpy.typing import NDArray
 from ..continuation import continue_roots, distinct, snap_to_axis
 from ..parameters import TankParameters
 from ..roots import Box, batched_newton, step_counts, step_radii, step_status
-from ..table import LAYER_UNRESOLVED
+from ..table import LAYER_UNRESOLVED, NOT_PASSIVE
 from .model import CoupledModel
 from .operator import LAYER_RESOLVED, Operator, Resolution, layer_resolution, with_passive_quadrature
 from .solver import off_axis, pole_indices
@@ -56,13 +57,17 @@ def disk_counts(model: CoupledModel, guess: NDArray[np.complex128], root: NDArra
     return np.where(clear, counted, 0)
 
 
-def corrector(resolution_at: Callable[[TankParameters], Resolution], passive: bool = False):
+def corrector(resolution_at: Callable[[TankParameters], Resolution], passive: bool = False,
+              margins: dict[float, float] | None = None, name: str = ""):
     """The coupled model's step for beamgen.continuation: Newton on det T from the
     predictions, then each converged root's :func:`disk_counts`, at the step's resolution
-    (``passive``: its quadrature raised until T is passive, operator.with_passive_quadrature)."""
+    (``passive``: its quadrature raised until T is passive, operator.with_passive_quadrature).
+    Each step's passivity margin is recorded in ``margins``, by its value of parameter ``name``."""
     def correct(parameters: TankParameters, guess: NDArray[np.complex128]):
         resolution = resolution_at(parameters)
         operator = (with_passive_quadrature if passive else Operator)(parameters, resolution)
+        if margins is not None:
+            margins[float(getattr(parameters, name))] = operator.passivity_margin()
         model = CoupledModel(parameters, operator=operator)
         root, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], guess, 1e-13, 1e-8, 30)
         root = snap_to_axis(root)
@@ -80,7 +85,8 @@ def track(parameters: TankParameters, name: str, values, roots: NDArray[np.compl
     """``roots`` (modes at ``parameters``) continued along ``name`` = each of ``values``
     (``values[0]`` the parameter's value in ``parameters``): the roots per value and mode (NaN
     where a step failed) and each one's status: "ok" when certified, "layer-unresolved" when
-    certified where the series does not resolve the Stokes layer (Operator.layer_resolution).
+    certified where the series does not resolve the Stokes layer (Operator.layer_resolution),
+    "not-passive" when the step's operator has a passivity margin <= 0 (T not shown passive).
     ``resolution`` None: the default, with n_max raised at each step to cover REACH times the
     mode's |omega| at the start (Resolution.covering), so that a sweep into water keeps its
     layers resolved, and the quadrature raised where T would not be passive; each mode is
@@ -96,14 +102,17 @@ def track(parameters: TankParameters, name: str, values, roots: NDArray[np.compl
         def resolution_at(here: TankParameters, reach: float = reach) -> Resolution:
             return resolution or Resolution().covering(here, reach)
 
-        w, converged, counted = continue_roots(corrector(resolution_at, passive=resolution is None), parameters,
-                                               name, values, group)
+        margins: dict[float, float] = {}
+        w, converged, counted = continue_roots(corrector(resolution_at, resolution is None, margins, name),
+                                               parameters, name, values, group)
         marks = step_status(converged, counted).astype(object)
         for i, value in enumerate(values):
             here = replace(parameters, **{name: float(value)})
             n_max = resolution_at(here).n_max
             for j, root in enumerate(w[i]):
-                if marks[i, j] == "ok" and layer_resolution(here, n_max, root) < LAYER_RESOLVED:
+                if marks[i, j] == "ok" and margins[float(value)] <= 0:
+                    marks[i, j], w[i, j] = NOT_PASSIVE, np.nan
+                elif marks[i, j] == "ok" and layer_resolution(here, n_max, root) < LAYER_RESOLVED:
                     marks[i, j] = LAYER_UNRESOLVED
         omega.append(w)
         status.append(marks)
