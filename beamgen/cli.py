@@ -313,7 +313,7 @@ def run_sweep(args: argparse.Namespace) -> int:
     names = [r.name for r in ranges]
     if len(set(names)) != len(names):
         raise UsageError(f"--vary names a parameter twice: {', '.join(names)}")
-    check_corners(base, ranges)
+    check_corners(base, ranges, args.model)
     if args.plot is not None:
         from .figures import check_plotting, sweep_figure
 

@@ -49,10 +49,18 @@ class Vary:
         return cls(name, tuple(np.linspace(start, stop, count)))
 
 
-def check_corners(base: BeamInFluid, ranges: list[Vary]) -> None:
+def check_corners(base: BeamInFluid, ranges: list[Vary], model: str) -> None:
     """Refuse a grid that leaves the allowed parameter region before anything is solved.
     Every parameter constraint is linear (x > 0, immersion <= length, 0 < position <
-    tank_width, ...), so the region is convex and the corners of the box of ranges decide."""
+    tank_width, ...), so the region is convex and the corners of the box of ranges decide.
+    Models tank and paper also need immersion > 0 at every point: the coupled model has no
+    wetted segment at 0 (beamgen.tank.operator.IN_VACUO), and the paper's modes in vacuo carry
+    no fluid index n to continue."""
+    immersions = [v for r in ranges if r.name == "immersion" for v in r.values] or [base.immersion]
+    if model in ("tank", "paper") and min(immersions) == 0:
+        raise ParameterError(f"the sweep reaches immersion=0, where model {model} cannot track modes (model tank has "
+                             f"no wetted segment, model paper's modes in vacuo no fluid index n); start above 0, "
+                             f"or solve immersion 0 alone with --model paper")
     for corner in itertools.product(*[(min(r.values), max(r.values)) for r in ranges]):
         point = {r.name: float(v) for r, v in zip(ranges, corner)}
         try:
@@ -202,5 +210,5 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
     from .strip.hydrodynamic import check_hydro
 
     check_hydro(model, hydro)
-    check_corners(base, ranges)
+    check_corners(base, ranges, model)
     return run(model, base, ranges, modes, scheduler, workers, contour=contour, hydro=hydro)

@@ -55,3 +55,13 @@ def test_sweep_rows():
     assert [r["viscosity"] for r in rows] == [0.05, 0.1] and {r["status"] for r in rows} == {"ok"}
     with pytest.raises(ParameterError, match="unknown parameter"):
         beamgen.sweep(TankParameters(), vary={"colour": [1.0]})
+    with pytest.raises(ParameterError, match="reaches immersion=0"):
+        beamgen.sweep(TankParameters(), vary={"immersion": [0.0, 0.01]})
+
+
+def test_the_coupled_operator_refuses_a_dry_beam():
+    """At immersion 0 there is no wetted segment: a clear error, not NaNs from the kernel."""
+    from beamgen.tank.operator import Operator
+
+    with pytest.raises(ParameterError, match="immersion > 0"):
+        Operator(TankParameters(immersion=0.0))

@@ -283,6 +283,8 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--basis", "1"], "basis"),
     (["solve", "--quadrature", "4"], "quadrature"),
     (["solve", "--set", "immersion=0"], "immersion"),
+    (["sweep", "--vary", "immersion=0:0.01:3"], "immersion=0"),
+    (["sweep", "--model", "paper", "--set", "immersion=0", "--vary", "viscosity=0.1:0.2:2"], "immersion=0"),
     (["solve", "--model", "fem", "--n-max", "4"], "n-max"),
     (["solve", "--model", "paper", "--verify"], "verify"),
     (["solve", "--model", "strip", "--contour", "1:2:3:4"], "contour"),

@@ -40,11 +40,14 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import special
 
 from ..generated_modules import load
-from ..parameters import TankParameters
+from ..parameters import ParameterError, TankParameters
 from . import product
 from .basis import CORNER, TIP, basis
 from .beam import Compliance
 
+# the coupled model has no wetted segment to solve for at immersion 0 (studies/coupled_shallow.py:
+# it approaches the cantilever there only like 1/log(1/immersion))
+IN_VACUO = "model tank needs the beam in the fluid (immersion > 0); in vacuo use --model paper"
 COMPONENTS = ("x", "y")
 SIDES = ("above", "below")
 ZERO_WEIGHT = 1e-12  # |w_a w_b| below this: the block's term of that index is zero to rounding
@@ -214,6 +217,8 @@ class Operator:
     """T(omega) and dT/domega for one set of parameters at one resolution."""
 
     def __init__(self, parameters: TankParameters, resolution: Resolution = Resolution()) -> None:
+        if parameters.immersion == 0:
+            raise ParameterError(IN_VACUO)
         self.parameters, self.resolution = parameters, resolution
         p = parameters
         self._module = load("tank_green")
