@@ -27,6 +27,8 @@ import tomllib
 from collections.abc import Sequence
 from pathlib import Path
 
+from numpy.linalg import LinAlgError
+
 from .parameters import UNITS, BeamInFluid, ParameterError, TankParameters, parameter_class
 from .spectrum import MODELS, Spectrum, solve
 
@@ -527,8 +529,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (UsageError, ParameterError) as exc:
         print(f"beamgen: error: {exc}", file=sys.stderr)
         return 2
-    except ArithmeticError as exc:  # the input was valid, the solver could not answer it
-        print(f"beamgen: solver failed: {exc}", file=sys.stderr)
+    except (ArithmeticError, RuntimeError, LinAlgError) as exc:  # valid input the solver could not answer
+        # (RuntimeError: a contour the argument principle could not resolve, beamgen.roots.ContourError)
+        print(f"beamgen: solver failed: {str(exc).splitlines()[0] if str(exc) else type(exc).__name__}",
+              file=sys.stderr)
         return 1
 
 

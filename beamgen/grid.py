@@ -53,21 +53,22 @@ def check_corners(base: BeamInFluid, ranges: list[Vary], model: str) -> None:
     """Refuse a grid that leaves the allowed parameter region before anything is solved.
     Every parameter constraint is linear (x > 0, immersion <= length, 0 < position <
     tank_width, ...), so the region is convex and the corners of the box of ranges decide.
-    Models tank and paper also need immersion > 0 at every point: the coupled model has no
-    wetted segment at 0 (beamgen.tank.operator.IN_VACUO), and the paper's modes in vacuo carry
-    no fluid index n to continue."""
-    immersions = [v for r in ranges if r.name == "immersion" for v in r.values] or [base.immersion]
-    if model in ("tank", "paper") and min(immersions) == 0:
-        raise ParameterError(f"the sweep reaches immersion=0, where model {model} cannot track modes (model tank has "
-                             f"no wetted segment, model paper's modes in vacuo no fluid index n); start above 0, "
-                             f"or solve immersion 0 alone with --model paper")
+    Model tank's immersion has a floor (beamgen.tank.operator.check_wetted), and model paper
+    tracks no mode at immersion 0 (its modes in vacuo carry no fluid index n to continue)."""
     for corner in itertools.product(*[(min(r.values), max(r.values)) for r in ranges]):
         point = {r.name: float(v) for r, v in zip(ranges, corner)}
         try:
-            replace(base, **point)
+            here = replace(base, **point)
+            if model == "tank":
+                from .tank.operator import check_wetted
+
+                check_wetted(here)
+            if model == "paper" and here.immersion == 0:
+                raise ParameterError("model paper tracks no mode at immersion 0 (in vacuo its modes carry no fluid "
+                                     "index n to continue); start above 0")
         except ParameterError as exc:
             where = ", ".join(f"{name}={value:g}" for name, value in point.items())
-            raise ParameterError(f"--vary reaches {where}: {exc}") from None
+            raise ParameterError(f"the sweep reaches {where}: {exc}") from None
 
 
 def outer_points(ranges: list[Vary]) -> Iterator[dict[str, float]]:

@@ -59,9 +59,19 @@ def test_sweep_rows():
         beamgen.sweep(TankParameters(), vary={"immersion": [0.0, 0.01]})
 
 
-def test_the_coupled_operator_refuses_a_dry_beam():
-    """At immersion 0 there is no wetted segment: a clear error, not NaNs from the kernel."""
-    from beamgen.tank.operator import Operator
+def test_the_coupled_operator_refuses_a_dry_or_nearly_dry_beam(monkeypatch):
+    """At immersion 0 there is no wetted segment, and below MIN_IMMERSION of the depth the
+    steady tail loses its positive definiteness: with the floor lifted, 1e-7 m (4.9e-6 of the
+    depth) gives a negative margin where 1e-6 m does not. A clear error, not NaNs from the
+    kernel or a non-passive operator."""
+    from beamgen.tank import operator
 
     with pytest.raises(ParameterError, match="immersion > 0"):
-        Operator(TankParameters(immersion=0.0))
+        operator.Operator(TankParameters(immersion=0.0))
+    floor = operator.MIN_IMMERSION * TankParameters().tank_depth
+    with pytest.raises(ParameterError, match="of the tank depth"):
+        operator.Operator(TankParameters(immersion=0.99 * floor))
+    monkeypatch.setattr(operator, "MIN_IMMERSION", 0.0)
+    assert operator.Operator(TankParameters(immersion=1e-6)).passivity_margin() > 0
+    assert operator.Operator(TankParameters(immersion=1e-7)).passivity_margin() < 0
+    assert 1e-7 < floor < 1e-6

@@ -283,8 +283,10 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--basis", "1"], "basis"),
     (["solve", "--quadrature", "4"], "quadrature"),
     (["solve", "--set", "immersion=0"], "immersion"),
-    (["sweep", "--vary", "immersion=0:0.01:3"], "immersion=0"),
-    (["sweep", "--model", "paper", "--set", "immersion=0", "--vary", "viscosity=0.1:0.2:2"], "immersion=0"),
+    (["solve", "--set", "immersion=1e-12"], "immersion >= 2e-05 of the tank depth"),
+    (["sweep", "--vary", "immersion=0:0.01:3"], "immersion > 0"),
+    (["sweep", "--vary", "immersion=1e-7:0.01:3"], "immersion >= 2e-05 of the tank depth"),
+    (["sweep", "--model", "paper", "--set", "immersion=0", "--vary", "viscosity=0.1:0.2:2"], "immersion 0"),
     (["solve", "--model", "fem", "--n-max", "4"], "n-max"),
     (["solve", "--model", "paper", "--verify"], "verify"),
     (["solve", "--model", "strip", "--contour", "1:2:3:4"], "contour"),
@@ -327,3 +329,18 @@ def test_a_solver_failure_is_one_line_and_exit_1(monkeypatch, capsys):
     assert main(["solve", "--model", "strip", "--modes", "1"]) == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert err == ["beamgen: solver failed: continuation of mode 1 from vacuum stalled at load scale 0.5"]
+
+
+def test_an_unresolved_contour_is_a_solver_failure_too(monkeypatch, capsys):
+    """A contour the argument principle cannot resolve (a zero on it; seen in a tank 100 m
+    deep) is one line and exit status 1, not a traceback."""
+    import beamgen.tank.solver as solver
+    from beamgen.roots import ContourError
+
+    def unresolved(*args, **kwargs):
+        raise ContourError("contour not resolved: a zero may lie on it")
+
+    monkeypatch.setattr(solver, "lowest", unresolved)
+    assert main(["solve", "--modes", "1", *COARSE]) == 1
+    assert capsys.readouterr().err.strip().splitlines() == ["beamgen: solver failed: contour not resolved: a zero "
+                                                            "may lie on it"]

@@ -48,6 +48,11 @@ from .beam import Compliance
 # the coupled model has no wetted segment to solve for at immersion 0 (studies/coupled_shallow.py:
 # it approaches the cantilever there only like 1/log(1/immersion))
 IN_VACUO = "model tank needs the beam in the fluid (immersion > 0); in vacuo use --model paper"
+# The smallest immersion taken, as a fraction of the tank depth. The nodes' heights y are
+# doubles near the depth, so distances along the segment lose depth/immersion in relative
+# accuracy, and below about 5e-6 of the depth the steady tail is no longer positive definite
+# (passivity_margin; measured in four tanks of width 5-82 mm and depth 20-82 mm)
+MIN_IMMERSION = 2e-5
 COMPONENTS = ("x", "y")
 SIDES = ("above", "below")
 ZERO_WEIGHT = 1e-12  # |w_a w_b| below this: the block's term of that index is zero to rounding
@@ -72,6 +77,16 @@ BATCH = 16
 
 Matrix = NDArray[np.complex128]
 Array = NDArray[np.complex128]
+
+
+def check_wetted(parameters: TankParameters) -> None:
+    """ParameterError unless the immersion is at least MIN_IMMERSION of the tank depth."""
+    if parameters.immersion == 0:
+        raise ParameterError(IN_VACUO)
+    if parameters.immersion < MIN_IMMERSION * parameters.tank_depth:
+        raise ParameterError(f"model tank takes immersion >= {MIN_IMMERSION:g} of the tank depth "
+                             f"({MIN_IMMERSION * parameters.tank_depth:.3g} m here), got {parameters.immersion:g} m: "
+                             f"below it the operator loses accuracy (its passivity margin turns negative)")
 
 
 @dataclass(frozen=True)
@@ -217,8 +232,7 @@ class Operator:
     """T(omega) and dT/domega for one set of parameters at one resolution."""
 
     def __init__(self, parameters: TankParameters, resolution: Resolution = Resolution()) -> None:
-        if parameters.immersion == 0:
-            raise ParameterError(IN_VACUO)
+        check_wetted(parameters)
         self.parameters, self.resolution = parameters, resolution
         p = parameters
         self._module = load("tank_green")
