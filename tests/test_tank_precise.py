@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from flint import acb, arb, ctx
 
 from beamgen import TankParameters
 from beamgen.roots import Box
@@ -44,6 +45,24 @@ def test_balls_too_wide_for_the_digits_are_refused_and_more_guard_digits_narrow_
     monkeypatch.setattr(precise, "GUARD_DIGITS", (0,))
     with pytest.raises(precise.PrecisionLost, match="radius"):
         precise.matrix(operator, omega)
+
+
+def test_the_exponentials_left_out_are_held_by_their_balls(monkeypatch):
+    """exp(-q d) beyond the cut is a ball about 0 that still holds its value (checked at 60
+    digits), the others are the exponentials; with the cut pulled down to Re(q) d = 5 the
+    left-out terms are too large for 30 digits and T is refused at every guard."""
+    q = acb(3000.0, 400.0)
+    distances = np.array([1e-4, 1e-3, 0.02, 0.05])
+    with ctx.workdps(42):
+        row = precise._decays([q], (distances, [arb(float(d)) for d in distances]), precise._negligible(42))
+    with ctx.workdps(60):
+        exact = [(-q * arb(float(d))).exp() for d in distances]
+    assert [row[0, k].overlaps(exact[k]) for k in range(4)] == [True] * 4
+    assert row[0, 0].mid() != 0 and row[0, 3].mid() == 0 and float(row[0, 3].real.rad()) <= 1.01e-42
+    operator = Operator(TankParameters(), SMALL)
+    monkeypatch.setattr(precise, "_negligible", lambda digits: 5.0)
+    with pytest.raises(precise.PrecisionLost, match="radius"):
+        precise.matrix(operator, 237.5 + 27j)
 
 
 def test_verified_residual_is_rounding_at_a_mode_and_not_beside_it():

@@ -13,6 +13,11 @@ at every node of the product rules and a 4 x 4 solve per index:
   the end rule, then E^T diag(row) M^-1 S E per index;
 - the beam: j omega G_b's modal weights.
 
+An exponential exp(-q d) below 10**-(working digits) (Re(q) d beyond ``negligible``) is not
+computed: it enters as a ball about 0 of radius exp(-Re(q) d0) >= |exp(-q d)|, d0 <= d the
+cut, and so does a bottom reflection's row when exp(-q tip) is that small. The balls carry
+what is left out; in the paper's case a third of the exponentials are, in water half.
+
 The omega-free parts (the steady blocks, the free-space shapes' and the surface images'
 integrals, the basis' moments of exp(-beta y), the rules' nodes and weights, the beam's
 shapes) are the operator's, taken as exact: this checks the evaluation of the discretised
@@ -22,6 +27,10 @@ sigma_min/sigma_max of T there.
 """
 
 from __future__ import annotations
+
+import math
+import weakref
+from dataclasses import dataclass
 
 import mpmath
 import numpy as np
@@ -51,6 +60,71 @@ def _row(values) -> acb_mat:
     return acb_mat([[acb(v) for v in values]])
 
 
+@dataclass(frozen=True)
+class _Exact:
+    """An operator's omega-free parts as exact balls, made once per operator: every double is
+    a ball of radius 0, valid at any working precision."""
+
+    parts: dict
+    distances: dict  # "r", "from_tip", "from_top": (the doubles, their balls)
+    tip: arb
+    end_basis: acb_mat
+    end_basis_sums: list  # sum_j |end_basis_ij| per function i: a bound on each moment (|exp| <= 1)
+    correlation: dict
+    free: dict
+    fixed: dict  # per block: the steady block plus the surface image
+    beta_moments: dict  # per block: per index, the two rows of moments of exp(-beta y), exp(-beta (H - y))
+    beam_shapes: acb_mat
+    beam_frequencies: list
+    modal_mass: arb
+
+    @classmethod
+    def of(cls, operator: Operator) -> _Exact:
+        kept = _EXACT.get(operator)
+        if kept is None:
+            parts = operator.parts()
+            distances = {k: (np.asarray(parts[k], dtype=float), [arb(float(x)) for x in parts[k]])
+                         for k in ("r", "from_tip", "from_top")}
+            kept = cls(parts, distances, arb(float(parts["tip"])), _balls(parts["end_basis"]),
+                       [arb(float(s)) for s in np.abs(parts["end_basis"]).sum(axis=1) * (1 + 1e-12)],
+                       {side: _balls(parts["correlation"][side]) for side in SIDES},
+                       {key: _balls(value) for key, value in parts["free"].items()},
+                       {block: _balls(parts["steady"][block] + parts["image"][block]) for block in parts["indices"]},
+                       {block: [[[acb(float(x)) for x in row] for row in moments[k]] for k in range(len(moments))]
+                        for block, moments in parts["beta_moments"].items()},
+                       _balls(parts["beam_shapes"]), [arb(float(w)) for w in parts["beam_frequencies"]],
+                       arb(float(parts["modal_mass"])))
+            _EXACT[operator] = kept
+        return kept
+
+
+_EXACT: weakref.WeakKeyDictionary[Operator, _Exact] = weakref.WeakKeyDictionary()
+
+
+def _small(bound: arb) -> acb:
+    """A complex ball about 0 that holds every z with |z| <= ``bound``."""
+    radius = arb(0, bound.upper())
+    return acb(radius, radius)
+
+
+def _negligible(working_digits: int) -> float:
+    """Re(q) d beyond which exp(-q d) is below 10**-working_digits: left to a ball (:func:`_decays`)."""
+    return working_digits * math.log(10)
+
+
+def _decays(q: list[acb], distances: tuple[np.ndarray, list], negligible: float) -> acb_mat:
+    """exp(-q_n d_k), index by row and distance by column; where Re(q_n) d_k > ``negligible``,
+    the ball about 0 of radius exp(-Re(q_n) cut) (|exp(-q d)| = exp(-Re(q) d) falls with d)."""
+    values, balls = distances
+    rows = []
+    for qn in q:
+        real, rate = float(qn.real.mid()), -qn
+        cut = negligible / real if real > 0 else math.inf
+        tiny = _small((-qn.real * arb(cut)).exp()) if math.isfinite(cut) else None
+        rows.append([(rate * b).exp() if d <= cut else tiny for d, b in zip(values, balls)])
+    return acb_mat(rows)
+
+
 def matrix(operator: Operator, omega: complex, digits: int = 30) -> acb_mat:
     """T(omega) as balls at ``digits`` digits, components (x, y) as in Operator.matrix: each
     ball narrower than 10**-digits of max |T_ij| (PrecisionLost if no GUARD_DIGITS gives it)."""
@@ -64,17 +138,15 @@ def matrix(operator: Operator, omega: complex, digits: int = 30) -> acb_mat:
 
 def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_mat:
     """:func:`matrix` at Arb's and mpmath's working precision digits + guard."""
-    parts = operator.parts()
+    exact = _Exact.of(operator)
+    parts = exact.parts
     p, size = operator.parameters, operator.resolution.size
     module = load("tank_green_mp")
     arguments = p.as_arguments()
+    negligible = _negligible(digits + guard)
     with mpmath.workdps(digits + guard), ctx.workdps(digits + guard):
         w = mpmath.mpc(omega)
         j_omega_over_nu = acb(0, 1) * acb(complex(omega)) * arb(p.rho_fluid) / arb(p.viscosity)
-        r, from_tip, from_top = ([arb(float(x)) for x in parts[k]] for k in ("r", "from_tip", "from_top"))
-        tip = arb(float(parts["tip"]))
-        end_basis = _balls(parts["end_basis"])
-        correlation = {side: _balls(parts["correlation"][side]) for side in SIDES}
         T = acb_mat(2 * size, 2 * size)
         for block, indices in parts["indices"].items():
             a, b = block
@@ -85,24 +157,27 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
                 return getattr(module, name)(w, ns[k], *arguments, prepared=inputs[k])
 
             q = [((arb.pi() * n / arb(p.tank_width)) ** 2 + j_omega_over_nu).sqrt() for n in ns]
-            value = _balls(parts["steady"][block] + parts["image"][block])
-            decays = acb_mat([[(-qn * rk).exp() for rk in r] for qn in q])  # (indices, nodes), both sides'
+            value = exact.fixed[block]
+            decays = _decays(q, exact.distances["r"], negligible)  # (indices, nodes), both sides'
             for side in SIDES:
                 c = _row([coefficients(f"direct_{block}_{side}_stokes", k) for k in range(len(ns))])
                 free = _row([x for k in range(len(ns)) for x in coefficients(f"direct_{block}_{side}_free", k)])
-                entries = c * decays * correlation[side] + free * _balls(parts["free"][(block, side)])
-                for k in range(size * size):
-                    value[k // size, k % size] += entries[0, k]
-            # the end rule's moments of exp(-q (y - tip)) and exp(-q (H - y)), all indices at once
-            up = end_basis * acb_mat([[(-qn * d).exp() for qn in q] for d in from_tip])  # (size, indices)
-            down = end_basis * acb_mat([[(-qn * d).exp() for qn in q] for d in from_top])
-            steady_moments = parts["beta_moments"][block]
+                entries = c * decays * exact.correlation[side] + free * exact.free[(block, side)]
+                value = value + acb_mat(size, size, entries.entries())
+            # the end rule's moments of exp(-q (y - tip)) for the indices whose bottom reflection
+            # exp(-q tip) is not negligible, and of exp(-q (H - y)) for all, all indices at once
+            bottoms = [(-qn * exact.tip).exp() for qn in q]
+            felt = [k for k, qn in enumerate(q) if float(qn.real.mid()) * float(parts["tip"]) <= negligible]
+            up = (exact.end_basis * _decays([q[k] for k in felt], exact.distances["from_tip"], negligible).transpose()
+                  if felt else None)  # (size, felt indices)
+            down = exact.end_basis * _decays(q, exact.distances["from_top"], negligible).transpose()
+            column = {k: i for i, k in enumerate(felt)}
             for k in range(len(ns)):
-                bottom = (-q[k] * tip).exp()
                 E = acb_mat(4, size)
                 for i in range(size):
-                    E[0, i], E[1, i] = (acb(float(x)) for x in steady_moments[k, :, i])
-                    E[2, i] = bottom * up[i, k]
+                    E[0, i], E[1, i] = exact.beta_moments[block][k][0][i], exact.beta_moments[block][k][1][i]
+                    E[2, i] = (bottoms[k] * up[i, column[k]] if k in column
+                               else _small(bottoms[k].abs_upper() * exact.end_basis_sums[i]))
                     E[3, i] = down[i, k]
                 M = acb_mat(coefficients("reflection_matrix", k).tolist())
                 row = coefficients(f"reflection_row_{a}", k)
@@ -110,10 +185,9 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
                 Q = acb_mat([[acb(row[i]) * P[i, j] for j in range(4)] for i in range(4)])
                 value += E.transpose() * Q * E
             if block == "xx":
-                shapes = _balls(parts["beam_shapes"])
                 W = acb(complex(omega))
-                weights = [acb(0, 1) * W / (arb(float(parts["modal_mass"])) * (arb(float(wk)) ** 2 - W**2))
-                           for wk in parts["beam_frequencies"]]
+                weights = [acb(0, 1) * W / (exact.modal_mass * (wk ** 2 - W**2)) for wk in exact.beam_frequencies]
+                shapes = exact.beam_shapes
                 weighted = acb_mat([[shapes[i, m] * wm for m, wm in enumerate(weights)] for i in range(size)])
                 value += weighted * shapes.transpose()
             rows = 0 if a == "x" else size
@@ -121,8 +195,9 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
             for i in range(size):
                 for j in range(size):
                     T[rows + i, cols + j] = value[i, j]
-        largest = max(abs(T[i, j]).mid() for i in range(2 * size) for j in range(2 * size))
-        widest = max(max(T[i, j].real.rad(), T[i, j].imag.rad()) for i in range(2 * size) for j in range(2 * size))
+        entries = T.entries()
+        largest = max(abs(e).mid() for e in entries)
+        widest = max(max(e.real.rad(), e.imag.rad()) for e in entries)
         if widest > largest * arb(10) ** -digits:
             raise PrecisionLost(f"T at omega = {omega}: a ball of radius {float(widest):.3g} against "
                                 f"max |T_ij| = {float(largest):.3g} at {digits + guard} digits")
@@ -143,15 +218,12 @@ def as_mpmath(T: acb_mat) -> mpmath.matrix:
 def residual(operator: Operator, omega: complex, digits: int = 30) -> float:
     """sigma_min/sigma_max of :func:`matrix` at ``omega``: at a mode, the distance to a
     singular T in units of its size, computed without the double-precision fast path. The
-    singular values are the moduli of the eigenvalues of the Hermitian [[0, T], [T^H, 0]],
-    found by Arb's QR iteration on the balls' midpoints."""
+    squared singular values are the eigenvalues of the Hermitian T^H T of the balls' midpoints,
+    found by Arb's QR iteration at digits + GUARD_DIGITS[0] digits: a ratio is resolved down to
+    about 10**-((digits + GUARD_DIGITS[0])/2 - 3)."""
     T = matrix(operator, omega, digits)
     size = T.nrows()
     with ctx.workdps(digits + GUARD_DIGITS[0]):
-        H = acb_mat(2 * size, 2 * size)
-        for i in range(size):
-            for j in range(size):
-                H[i, size + j] = T[i, j].mid()
-                H[size + j, i] = T[i, j].mid().conjugate()
-        values = [abs(e).mid() for e in H.eig(algorithm="approx")]
-        return float(min(values) / max(values))
+        mid = acb_mat(size, size, [e.mid() for e in T.entries()])
+        values = [abs(e.real).mid() for e in (mid.conjugate().transpose() * mid).eig(algorithm="approx")]
+        return float((min(values) / max(values)).sqrt())
