@@ -213,11 +213,10 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
           quadrature: int | None = None, n_max: int | None = None, verify: bool = False) -> Spectrum:
     from .tank import precise
     from .tank.accuracy import error_estimates
-    from .tank.operator import MAX_POINTS, Operator, Resolution, check_wetted, with_passive_quadrature
+    from .tank.operator import MAX_POINTS, Operator, Resolution, with_passive_quadrature
     from .tank.solver import corner, first_reach, lowest
     from .tank.solver import solve as solve_tank
 
-    check_wetted(parameters)
     default = Resolution()
     resolution = Resolution(default.size if basis is None else basis,
                             default.points if quadrature is None else quadrature,

@@ -13,7 +13,8 @@
 6. `beamgen sweep` on Dask LocalClusters of 1 and 2 workers against the in-process run.
 7. The coupled tank model's certified 24 modes of the paper's case (beamgen.tank, default
    resolution) against the FEM's certified 24 at 64 cells, with each one's largest deviation
-   from the extrapolated FEM (docs/fem_convergence.csv); and water's first beam mode by both,
+   from the extrapolated FEM (docs/fem_convergence.csv), and the same with every residual
+   verified in ball arithmetic (--verify); and water's first beam mode by both,
    the FEM at 128 cells, each with its deviation from the FEM's extrapolation
    (docs/coupled_water_fem.csv).
 """
@@ -281,6 +282,11 @@ def bench_coupled() -> list[tuple[str, float]]:
     start = time.perf_counter()
     coupled = solve(TankParameters(), model="tank", modes=24)
     t_coupled = time.perf_counter() - start
+    start = time.perf_counter()
+    verified = solve(TankParameters(), model="tank", modes=24, verify=True)
+    t_verified = time.perf_counter() - start
+    print(f"coupled with --verify: {t_verified:.1f} s, largest verified residual "
+          f"{max(m.verified_residual for m in verified.modes):.1e}")
 
     def deviation(modes) -> float:
         return float(np.max(np.abs(np.array([m.omega.imag for m in modes[:24]]) / reference - 1)))
@@ -313,6 +319,7 @@ def bench_coupled() -> list[tuple[str, float]]:
     print(f"water sweep: {len(rows)} rows, {sum(r['status'] == 'ok' for r in rows)} certified and resolved")
     return [("coupled: FEM, 64 cells, 24 modes certified (time)", 1.0),
             ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem),
+            ("coupled: the same, each residual verified at 30 digits (--verify)", t_verified / t_fem),
             ("coupled: water beam mode 1, FEM at 128 cells (time)", 1.0),
             ("coupled: the same by the coupled model, certified", t_water / t_fem_water),
             ("coupled: 2 beam modes x 50 viscosities 1e-3..1 Pa s, certified, seconds", t_sweep)]
