@@ -12,7 +12,7 @@
     beamgen regenerate
 
 User errors (bad numbers, unknown names, unreadable files) print one line on stderr and
-exit with status 2.
+exit with status 2; an incomplete certificate, or valid input the solver cannot answer, exits 1.
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 A grid is the Cartesian product of the --vary ranges. The last one is the continuation axis:
 for every combination of the others the modes are solved at its first value (certified) and
-continued along it (beamgen.tank.track, beamgen.paper.continuation.track, beamgen.strip.track).
+continued along it (beamgen.tank.track, beamgen.paper.continuation.track, beamgen.strip.model.track).
 A point where that fails is recorded with its status; the rest of the grid goes on.
 """
 

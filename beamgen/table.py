@@ -18,8 +18,8 @@ from numpy.typing import NDArray
 
 from .parameters import ParameterError
 
-# A certified point of the coupled tank model whose Stokes layer the quadrature does not
-# resolve (beamgen.tank.track): its root is kept, marked.
+# A certified point of the coupled tank model whose series does not resolve the Stokes layer
+# (its n_max, Operator.layer_resolution; beamgen.tank.track): its root is kept, marked.
 LAYER_UNRESOLVED = "layer-unresolved"
 # A step of the coupled tank model whose operator is not shown passive (its steady tail's
 # margin <= 0, beamgen.tank.operator.Operator.passivity_margin): not certified, its root left out.

@@ -4,8 +4,8 @@ beamgen.tank.operator evaluates T in double precision through the fast path of
 beamgen.tank.product (a node's mirror image by a division, the nodes near the ends by Taylor
 moments) and batched linear algebra. Here every omega-dependent part of T is computed again
 in ball arithmetic (Arb, through python-flint) at ``digits`` digits, the coefficients of each
-index from the generated mpmath twins (generated/tank_green_mp.py), with a plain exponential
-at every node of the product rules and a 4 x 4 solve per index:
+index from the generated mpmath twins (generated/tank_green_mp.py), with an exponential at
+every node of the product rules (no mirror image, no Taylor moment) and a 4 x 4 solve per index:
 
 - the direct terms: sum_n c_n exp(-q_n r) at the correlation's nodes, against the correlation,
   and the free-space shapes' coefficients against their integrals;
@@ -22,8 +22,9 @@ The omega-free parts (the steady blocks, the free-space shapes' and the surface 
 integrals, the basis' moments of exp(-beta y), the rules' nodes and weights, the beam's
 shapes) are the operator's, taken as exact: this checks the evaluation of the discretised
 problem, not the discretisation (beamgen.tank.accuracy estimates that). Each entry of T comes
-as a ball that holds the exact value of that evaluation; the residual of a root is
-sigma_min/sigma_max of T there.
+as a ball that holds the exact value of that evaluation from the mpmath coefficients, taken as
+exact balls (they are correct to mpmath's working precision but carry no bound of their own);
+the residual of a root is sigma_min/sigma_max of T there.
 """
 
 from __future__ import annotations
@@ -56,7 +57,7 @@ def _balls(values: np.ndarray) -> acb_mat:
 
 
 def _row(values) -> acb_mat:
-    """mpmath numbers (a list or an mpmath.matrix) as one row of balls (exact at Arb's precision)."""
+    """mpmath numbers (a list or an mpmath.matrix) as one row of balls of radius 0."""
     return acb_mat([[acb(v) for v in values]])
 
 
