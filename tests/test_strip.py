@@ -184,6 +184,21 @@ def test_viscosity_sweep_matches_independent_solves():
             assert abs(track[i, j] / exact - 1) < 1e-10
 
 
+def test_a_batch_whose_entries_settle_at_different_steps():
+    """One viscosity per point: a start already at its fixed point settles at once while the
+    other, 1% off, needs more updates; each keeps its own viscosity to the end (this crashed
+    with a shape mismatch once the first left the batch)."""
+    from dataclasses import replace
+
+    from beamgen.strip.model import _Batch, settle
+
+    beam = StripParameters(immersion=PAPER_BEAM.length, rho_fluid=1000.0)
+    etas = np.array([1e-3, 1e-2])
+    exact = np.array([mode(replace(beam, viscosity=float(eta)), 1).omega for eta in etas])
+    roots, _, settled = settle(_Batch(beam, etas), np.array([exact[0], exact[1] * 1.01]))
+    assert settled.all() and np.all(np.abs(roots / exact - 1) < 1e-10)
+
+
 def test_track_loses_only_the_failing_mode_and_step(monkeypatch):
     """A step whose batched fixed point fails is retried mode by mode: the mode that fails
     alone is NaN on that row only, the other mode keeps its root, and every later row equals

@@ -15,6 +15,7 @@ resonance of the frequency response (checked against :func:`frequency_response`)
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass, replace
 
@@ -104,6 +105,10 @@ class StripModel:
         # [()] turns a 0-d array into a scalar (the mpmath twin takes scalars only)
         return (p.E, p.rho_beam, p.width, p.thickness, p.length, p.rho_fluid, p.immersion,
                 hydro.real[()], hydro.imag[()])
+
+    def at_rows(self, rows: NDArray[np.int64]) -> StripModel:
+        """The model for the points ``rows`` of an evaluation: itself (one viscosity for all)."""
+        return self
 
     def gamma(self, omega: ArrayLike, scale: ArrayLike = 1.0) -> NDArray[np.complex128]:
         """Gamma at each omega, evaluated at |Re omega| (0 when nothing is wetted or there is no
@@ -211,8 +216,9 @@ def settle(model: StripModel, omega: ArrayLike, scale: ArrayLike = 1.0, iteratio
         rows = np.flatnonzero(active)
         if rows.size == 0:
             break
-        hydro = scale[rows] * model.gamma(omega[rows], scale[rows])
-        new, converged = _frozen_roots(model, omega[rows], hydro)
+        here = model.at_rows(rows)  # a batch's entries settle at their own pace
+        hydro = scale[rows] * here.gamma(omega[rows], scale[rows])
+        new, converged = _frozen_roots(here, omega[rows], hydro)
         done = converged & (np.abs(new - omega[rows]) <= 1e-13 * np.abs(new))
         roots[rows[done]], hydros[rows[done]], settled[rows[done]] = new[done], hydro[done], True
         active[rows[~converged | done]] = False
@@ -375,6 +381,12 @@ class _Batch(StripModel):
     def __init__(self, parameters: StripParameters, viscosities: NDArray[np.float64], hydro: str = "2d") -> None:
         super().__init__(parameters, hydro)
         self.viscosity = viscosities
+
+    def at_rows(self, rows: NDArray[np.int64]) -> _Batch:
+        """The batch of the points ``rows`` alone."""
+        subset = copy.copy(self)
+        subset.viscosity = self.viscosity[rows]
+        return subset
 
 
 def strip_residual(model: StripModel, omega: complex, hydro: complex, digits: int = 30) -> float:
