@@ -260,12 +260,16 @@ def mode_shapes(spectrum: Spectrum, points: int) -> list[dict]:
     (tank: also whether the mode leaves the beam at rest, where u is 0)."""
     parameters = spectrum.parameters
     if spectrum.model == "tank":
+        from .tank import dry
         from .tank.operator import Operator, Resolution
         from .tank.shapes import deflection
 
         settings = spectrum.settings
-        operator = Operator(parameters, Resolution(settings["basis"], settings["quadrature"], settings["n_max"]))
-        shapes = [deflection(operator, m.omega, points) for m in spectrum.modes]
+        if parameters.immersion == 0:  # the beam out of the fluid: the cantilever's shapes, or at rest
+            shapes = [dry.deflection(parameters, m, points) for m in spectrum.modes]
+        else:
+            operator = Operator(parameters, Resolution(settings["basis"], settings["quadrature"], settings["n_max"]))
+            shapes = [deflection(operator, m.omega, points) for m in spectrum.modes]
         return [{"s": d.s.tolist(), "u_re": d.u.real.tolist(), "u_im": d.u.imag.tolist(), "beam_at_rest": d.at_rest}
                 for d in shapes]
     entries = []

@@ -53,19 +53,21 @@ def check_corners(base: BeamInFluid, ranges: list[Vary], model: str) -> None:
     """Refuse a grid that leaves the allowed parameter region before anything is solved.
     Every parameter constraint is linear (x > 0, immersion <= length, 0 < position <
     tank_width, ...), so the region is convex and the corners of the box of ranges decide.
-    Model tank's immersion has a floor (beamgen.tank.operator.check_wetted), and model paper
-    tracks no mode at immersion 0 (its modes in vacuo carry no fluid index n to continue)."""
+    Model tank's immersion has a floor above 0 (beamgen.tank.operator.check_wetted), and
+    models tank and paper track no mode from or to immersion 0."""
     for corner in itertools.product(*[(min(r.values), max(r.values)) for r in ranges]):
         point = {r.name: float(v) for r, v in zip(ranges, corner)}
         try:
             here = replace(base, **point)
-            if model == "tank":
+            if model == "tank" and here.immersion > 0:
                 from .tank.operator import check_wetted
 
                 check_wetted(here)
-            if model == "paper" and here.immersion == 0:
-                raise ParameterError("model paper tracks no mode at immersion 0 (in vacuo its modes carry no fluid "
-                                     "index n to continue); start above 0")
+            if model in ("tank", "paper") and here.immersion == 0:
+                raise ParameterError(f"model {model} tracks no mode from or to immersion 0 (" + (
+                    "the beam leaves the fluid there, and its modes approach it like 1/log(1/immersion)"
+                    if model == "tank" else "in vacuo its modes carry no fluid index n to continue")
+                    + "); start above 0, or solve immersion 0 alone")
         except ParameterError as exc:
             where = ", ".join(f"{name}={value:g}" for name, value in point.items())
             raise ParameterError(f"the sweep reaches {where}: {exc}") from None

@@ -211,27 +211,17 @@ def _integer(name: str, value, low: int, high: int, flag: str) -> None:
 
 def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | None = None,
           quadrature: int | None = None, n_max: int | None = None, verify: bool = False) -> Spectrum:
-    from .tank import precise
+    from .tank import dry, precise
     from .tank.accuracy import error_estimates
-    from .tank.operator import MAX_POINTS, Operator, Resolution, with_passive_quadrature
-    from .tank.solver import corner, first_reach, lowest
+    from .tank.solver import lowest
     from .tank.solver import solve as solve_tank
 
-    default = Resolution()
-    resolution = Resolution(default.size if basis is None else basis,
-                            default.points if quadrature is None else quadrature,
-                            default.n_max if n_max is None else n_max)
-    _integer("basis", resolution.size, 2, 32, "--basis")
-    _integer("quadrature", resolution.points, 2 * resolution.size, MAX_POINTS, "--quadrature")
-    _integer("n_max", resolution.n_max, 1, 20000, "--n-max")
-    if n_max is None:  # automatic: the series resolves the Stokes layer over the region searched
-        resolution = resolution.covering(parameters, contour.reach if contour is not None
-                                         else corner(first_reach(parameters, modes)))
-    # T, built once for the search and the verification; an automatic quadrature is raised
-    # until the steady tail is positive definite (passivity)
-    operator = Operator(parameters, resolution) if quadrature is not None else with_passive_quadrature(
-        parameters, resolution)
-    resolution = operator.resolution
+    wetted = parameters.immersion > 0  # else the beam is out of the fluid (beamgen.tank.dry)
+    if not wetted and (basis, quadrature, n_max) != (None, None, None):
+        raise ParameterError("basis, quadrature and n_max discretise the wetted segment; at immersion 0 there is none")
+    # T, built once for the search and the verification
+    operator = _tank_operator(parameters, modes, contour, basis, quadrature, n_max) if wetted else None
+    resolution = operator.resolution if wetted else None
     if contour is not None:
         solution = solve_tank(parameters, contour, resolution, operator=operator)
         if solution.certificate.counted == 0:
@@ -243,24 +233,49 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
         lowest_modes = lowest(parameters, modes, resolution, operator=operator)
         found, boxes, certificates = lowest_modes.modes, lowest_modes.boxes, lowest_modes.certificates
         where = f"in the square {boxes[0].x0:.4g} <= Re, Im <= {lowest_modes.reach:.4g} rad/s"
-    moved = error_estimates(parameters, resolution, np.array([m.omega for m in found]))
-    found = [replace(m, error_estimate=float(e)) for m, e in zip(found, moved)]
+    if wetted:
+        moved = error_estimates(parameters, resolution, np.array([m.omega for m in found]))
+        found = [replace(m, error_estimate=float(e)) for m, e in zip(found, moved)]
     if verify:
-        found = [replace(m, verified_residual=precise.residual(operator, m.omega)) for m in found]
+        found = [replace(m, verified_residual=precise.residual(operator, m.omega) if wetted
+                         else dry.verified_residual(parameters, m)) for m in found]
     certificate = _coupled_certificate(boxes, certificates, "rectangle" if contour is not None
-                                       else "square holding |omega| <= its side", operator.passivity_margin())
+                                       else "square holding |omega| <= its side",
+                                       operator.passivity_margin() if wetted else None)
+    settings = {"basis": resolution.size, "quadrature": resolution.points, "n_max": resolution.n_max} if wetted else {}
     return Spectrum("tank", parameters, found, certificate,
-                    _coupled_summary(certificate, certificates, where, found, resolution),
-                    {"basis": resolution.size, "quadrature": resolution.points, "n_max": resolution.n_max},
-                    certificates)
+                    _coupled_summary(certificate, certificates, where, found, resolution), settings, certificates)
 
 
-def _coupled_certificate(boxes: list, certificates: list, shape: str, passivity_margin: float) -> dict:
+def _tank_operator(parameters: TankParameters, modes: int, contour, basis: int | None, quadrature: int | None,
+                   n_max: int | None):
+    """The coupled model's operator for a search: the resolution given, or the default with
+    n_max covering the region searched (the Stokes layer resolved there) and the quadrature
+    raised until the steady tail is positive definite (passivity)."""
+    from .tank.operator import MAX_POINTS, Operator, Resolution, with_passive_quadrature
+    from .tank.solver import corner, first_reach
+
+    default = Resolution()
+    resolution = Resolution(default.size if basis is None else basis,
+                            default.points if quadrature is None else quadrature,
+                            default.n_max if n_max is None else n_max)
+    _integer("basis", resolution.size, 2, 32, "--basis")
+    _integer("quadrature", resolution.points, 2 * resolution.size, MAX_POINTS, "--quadrature")
+    _integer("n_max", resolution.n_max, 1, 20000, "--n-max")
+    if n_max is None:
+        resolution = resolution.covering(parameters, contour.reach if contour is not None
+                                         else corner(first_reach(parameters, modes)))
+    return Operator(parameters, resolution) if quadrature is not None else with_passive_quadrature(
+        parameters, resolution)
+
+
+def _coupled_certificate(boxes: list, certificates: list, shape: str, passivity_margin: float | None) -> dict:
     """The coupled model's certificate in the JSON contract: the region's bounds, the totals,
     and each box searched with its count, the indices whose beam-less tank modes F cancels
     there, the next two with their tank modes in the box (0 certifies), and the zeros of F
     that are tank modes the beam does not feel; and the operator's passivity margin
-    (beamgen.tank.operator.Operator.passivity_margin: positive, T has no zero below the real axis)."""
+    (beamgen.tank.operator.Operator.passivity_margin: positive, T has no zero below the real axis;
+    None at immersion 0, where there is no T)."""
     return {
         "passivity_margin": passivity_margin,
         "contour": {"shape": shape, "re_min": min(b.x0 for b in boxes), "re_max": max(b.x1 for b in boxes),
@@ -277,8 +292,9 @@ def _coupled_certificate(boxes: list, certificates: list, shape: str, passivity_
 
 
 def _coupled_summary(certificate: dict, certificates: list, where: str, modes: list, resolution) -> str:
-    """The certificate in words, then the largest error estimate, the largest verified
-    residual (where verified) and the modes whose Stokes layer the quadrature does not resolve."""
+    """The certificate in words, then the largest error estimate and the passivity margin (or,
+    with ``resolution`` None, what immersion 0 means), the largest verified residual (where
+    verified) and the modes whose Stokes layer the series does not resolve."""
     from .tank.accuracy import finer
     from .tank.operator import LAYER_RESOLVED
 
@@ -292,20 +308,26 @@ def _coupled_summary(certificate: dict, certificates: list, where: str, modes: l
                + (", the next two hold no tank mode)" if clear else ", a later index holds tank modes it leaves "
                   "uncancelled)")
                + ("" if certificate["complete"] else "; INCOMPLETE"))
-    if modes:
-        worst = max(range(len(modes)), key=lambda i: modes[i].error_estimate)
-        refined, largest = finer(resolution), modes[worst].error_estimate
-        summary += (f"\ndiscretisation: the modes move by at most {largest:.1e} (mode {worst + 1}) at "
-                    f"{refined.size} functions, {refined.points} points and n <= {refined.n_max}"
-                    + ("" if math.isfinite(largest) else " (inf: no mode near it there; refine)"))
-    margin = certificate["passivity_margin"]
-    summary += (f"\npassivity: the steady tail for n > {resolution.n_max} is positive definite (smallest eigenvalue "
-                f"{margin:.1e} of the largest)" if margin > 0 else
-                f"\npassivity: NOT SHOWN, the steady tail for n > {resolution.n_max} is not positive definite "
-                f"(smallest eigenvalue {margin:.1e} of the largest)")
+    if resolution is None:  # immersion 0 (beamgen.tank.dry)
+        summary += ("\nimmersion 0: the beam is out of the fluid; the modes are the cantilever's in vacuo (on the real "
+                    "axis) and the tank's own (on the positive imaginary axis), in closed form, nothing discretised")
+    else:
+        if modes:
+            worst = max(range(len(modes)), key=lambda i: modes[i].error_estimate)
+            refined, largest = finer(resolution), modes[worst].error_estimate
+            summary += (f"\ndiscretisation: the modes move by at most {largest:.1e} (mode {worst + 1}) at "
+                        f"{refined.size} functions, {refined.points} points and n <= {refined.n_max}"
+                        + ("" if math.isfinite(largest) else " (inf: no mode near it there; refine)"))
+        margin = certificate["passivity_margin"]
+        summary += (f"\npassivity: the steady tail for n > {resolution.n_max} is positive definite (smallest "
+                    f"eigenvalue {margin:.1e} of the largest)" if margin > 0 else
+                    f"\npassivity: NOT SHOWN, the steady tail for n > {resolution.n_max} is not positive definite "
+                    f"(smallest eigenvalue {margin:.1e} of the largest)")
     verified = [m.verified_residual for m in modes if math.isfinite(m.verified_residual)]
     if verified:
-        summary += (f"\nverified: sigma_min/sigma_max of T recomputed at 30 digits (no fast path) is at most "
+        what = "T recomputed at 30 digits (no fast path)" if resolution is not None else (
+            "each mode's 2 x 2 or 4 x 4 recomputed at 30 digits")
+        summary += (f"\nverified: sigma_min/sigma_max of {what} is at most "
                     f"{max(verified):.1e} over {len(verified)} mode{'s' if len(verified) > 1 else ''}")
     thin = [i for i, m in enumerate(modes, start=1) if not m.layer_resolved]
     if thin:

@@ -39,7 +39,7 @@ def test_solve_is_what_the_cli_prints(capsys, model, options, argv):
     ({"model": "paper", "basis": 3}, "basis applies to model tank only"),
     ({"basis": 1}, "basis (--basis) must be an integer in [2, 32]"),
     ({"basis": 8, "quadrature": 10}, "quadrature (--quadrature) must be an integer in [16, 1024]"),
-    ({"parameters": TankParameters(immersion=0.0)}, "immersion > 0"),
+    ({"parameters": TankParameters(immersion=0.0), "n_max": 10}, "at immersion 0 there is none"),
     ({"model": "fem", "colour": 3}, "unknown option 'colour'"),
     ({"parameters": StripParameters(), "model": "tank"}, "takes TankParameters"),
     ({"model": "fem", "resolution": 2}, "resolution (--resolution) must be in [4, 512]"),
@@ -55,12 +55,13 @@ def test_sweep_rows():
     assert [r["viscosity"] for r in rows] == [0.05, 0.1] and {r["status"] for r in rows} == {"ok"}
     with pytest.raises(ParameterError, match="unknown parameter"):
         beamgen.sweep(TankParameters(), vary={"colour": [1.0]})
-    with pytest.raises(ParameterError, match="reaches immersion=0"):
+    with pytest.raises(ParameterError, match="reaches immersion=0: model tank tracks no mode"):
         beamgen.sweep(TankParameters(), vary={"immersion": [0.0, 0.01]})
 
 
 def test_the_coupled_operator_refuses_a_dry_or_nearly_dry_beam(monkeypatch):
-    """At immersion 0 there is no wetted segment, and below MIN_IMMERSION of the depth the
+    """At immersion 0 there is no wetted segment (beamgen.tank.dry solves that case without
+    T), and below MIN_IMMERSION of the depth the
     steady tail loses its positive definiteness: with the floor lifted, 1e-7 m (4.9e-6 of the
     depth) gives a negative margin where 1e-6 m does not. A clear error, not NaNs from the
     kernel or a non-passive operator."""

@@ -77,9 +77,7 @@ class CoupledModel:
         omega = np.asarray(omega, dtype=complex)
         cancelled = np.broadcast_to(self.n_poles if n_poles is None else np.asarray(n_poles, dtype=int), omega.shape)
         w, cancelled = omega.reshape(-1), cancelled.reshape(-1)
-        T, dT = self.operator.matrices(w)
-        sign, log = np.linalg.slogdet(T)
-        logs, dlogs = log + np.log(sign), np.trace(np.linalg.solve(T, dT), axis1=-2, axis2=-1)
+        logs, dlogs = self._coupling(w)
         beam = 1 - w[:, None] ** 2 / self._omega_k**2
         logs += np.sum(np.log(beam), axis=-1)
         dlogs += np.sum(-2 * w[:, None] / self._omega_k**2 / beam, axis=-1)
@@ -89,6 +87,12 @@ class CoupledModel:
             logs[rows] += tank_log.sum(axis=-1)
             dlogs[rows] += tank_dlog.sum(axis=-1)
         return logs.reshape(omega.shape), dlogs.reshape(omega.shape)
+
+    def _coupling(self, w: Array) -> tuple[Array, Array]:
+        """log det T and its omega-derivative at the points ``w`` (1-d)."""
+        T, dT = self.operator.matrices(w)
+        sign, log = np.linalg.slogdet(T)
+        return log + np.log(sign), np.trace(np.linalg.solve(T, dT), axis1=-2, axis2=-1)
 
     def characteristic(self) -> Characteristic:
         """F as a roots.Characteristic whose parameter is the count of cancelled indices (None:

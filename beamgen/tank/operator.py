@@ -45,9 +45,8 @@ from . import product
 from .basis import CORNER, TIP, basis
 from .beam import Compliance
 
-# the coupled model has no wetted segment to solve for at immersion 0 (studies/coupled_shallow.py:
-# it approaches the cantilever there only like 1/log(1/immersion))
-IN_VACUO = "model tank needs the beam in the fluid (immersion > 0); in vacuo use --model paper"
+# T lives on the wetted segment: at immersion 0 there is none (beamgen.tank.dry solves that case)
+IN_VACUO = "the coupled operator needs a wetted segment (immersion > 0)"
 # The smallest immersion taken, as a fraction of the tank depth. The nodes' heights y are
 # doubles near the depth, so distances along the segment lose depth/immersion in relative
 # accuracy, and below about 5e-6 of the depth the steady tail is no longer positive definite
@@ -84,7 +83,8 @@ def check_wetted(parameters: TankParameters) -> None:
     if parameters.immersion == 0:
         raise ParameterError(IN_VACUO)
     if parameters.immersion < MIN_IMMERSION * parameters.tank_depth:
-        raise ParameterError(f"model tank takes immersion >= {MIN_IMMERSION:g} of the tank depth "
+        raise ParameterError(f"model tank takes immersion 0 (the beam out of the fluid) or at least "
+                             f"{MIN_IMMERSION:g} of the tank depth "
                              f"({MIN_IMMERSION * parameters.tank_depth:.3g} m here), got {parameters.immersion:g} m: "
                              f"below it the operator loses accuracy (its passivity margin turns negative)")
 

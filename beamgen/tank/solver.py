@@ -61,7 +61,7 @@ class CoupledMode(Mode):
     estimated, how far it moves at a finer resolution (beamgen.tank.accuracy) and its residual
     recomputed in high precision (beamgen.tank.precise)."""
 
-    layer_resolution: float = math.inf
+    layer_resolution: float = math.inf  # inf: no series to resolve it (immersion 0, beamgen.tank.dry)
     error_estimate: float = math.nan  # beamgen.tank.accuracy; nan: not estimated
     verified_residual: float = math.nan  # beamgen.tank.precise; nan: not verified
 
@@ -72,7 +72,8 @@ class CoupledMode(Mode):
     def to_dict(self) -> dict:
         estimate = self.error_estimate if math.isfinite(self.error_estimate) else None
         verified = self.verified_residual if math.isfinite(self.verified_residual) else None
-        return {**super().to_dict(), "layer_resolution": self.layer_resolution,
+        layer = self.layer_resolution if math.isfinite(self.layer_resolution) else None  # None: no series (dry)
+        return {**super().to_dict(), "layer_resolution": layer,
                 "layer_resolved": self.layer_resolved, "error_estimate": estimate, "verified_residual": verified}
 
 
@@ -164,7 +165,12 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution | None = 
     (Resolution.covering) and the quadrature raised until T is passive
     (operator.with_passive_quadrature). ``n_poles`` (default: :func:`pole_indices`) is exposed so that a
     test can leave an index's tank modes uncancelled and see the certificate fail;
-    ``operator``, T already built for these parameters and resolution, saves building it again."""
+    ``operator``, T already built for these parameters and resolution, saves building it again.
+    At immersion 0 the beam is out of the fluid: beamgen.tank.dry.solve_dry."""
+    if parameters.immersion == 0:
+        from .dry import solve_dry  # which builds on this module
+
+        return solve_dry(parameters, box, n_poles)
     if resolution is None:
         operator = operator or with_passive_quadrature(parameters, Resolution().covering(parameters, box.reach))
         resolution = operator.resolution
@@ -234,10 +240,13 @@ def lowest(parameters: TankParameters, count: int, resolution: Resolution | None
     reach = reach or first_reach(parameters, count)
     margin = reach / 100
     boxes, certificates, modes = [Box(-margin, reach, -margin, reach)], [], []
-    if resolution is None:
+    if parameters.immersion == 0:  # no operator: the beam is out of the fluid (beamgen.tank.dry)
+        pass
+    elif resolution is None:
         operator = operator or with_passive_quadrature(parameters, Resolution().covering(parameters, corner(reach)))
         resolution = operator.resolution
-    operator = operator or Operator(parameters, resolution)
+    else:
+        operator = operator or Operator(parameters, resolution)
     for _ in range(ROUNDS):
         for box in boxes[len(certificates):]:
             solution = solve(parameters, box, resolution, operator=operator)
