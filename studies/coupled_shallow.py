@@ -9,8 +9,8 @@ goes like A/log(B/l_w), then 1/d is linear in log(1/l_w).
 
 Method: beamgen.tank.solver.solve at the default resolution on a box around omega_1 (certified),
 for each immersion; prints the mode, its relative distance from omega_1 and the local rate
-d log|omega - omega_1| / d log l_w. Immersion = 0 itself is refused by the model (no wetted
-segment); the paper's model gives the in-vacuo cantilever there (--model paper). The last
+d log|omega - omega_1| / d log l_w. At immersion = 0 itself the model gives omega_1 exactly
+(beamgen.tank.dry). The last
 column is the slope of 1/d against log(1/l_w) between neighbouring rows, and the last line its
 leading-order limit: the wetted segment at the tip (where the mode, normalised to int psi^2 = l,
 is psi(l) = 2) and its image across the surface carry the force Z u' with Z = 2 pi mu/log(1/(k l_w))
