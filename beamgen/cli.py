@@ -215,6 +215,10 @@ def run_solve(args: argparse.Namespace) -> int:
     if args.model != "tank" and ((args.basis, args.quadrature) != (None, None) or args.verify):
         raise UsageError("--basis, --quadrature and --verify apply to --model tank only")
     parameters = load_parameters(args.config, args.set, parameter_class(args.model))
+    paper_case = TankParameters().to_dict()
+    changed = [f"{k}={v:g}" for k, v in parameters.to_dict().items() if v != paper_case.get(k)]
+    if args.paper_table and changed:
+        raise UsageError(f"--paper-table sets Table 1 beside the paper's case only; these differ: {', '.join(changed)}")
     contour = None if args.contour is None else parse_contour(args.contour)
     options = {"tank": {"contour": contour, "basis": args.basis, "quadrature": args.quadrature, "n_max": args.n_max,
                         "verify": args.verify},

@@ -271,6 +271,7 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--model", "strip", "--set", "immersion=0.04"], "immersion"),
     (["solve", "--model", "strip", "--set", "rho_fluid=-1"], "rho_fluid"),
     (["solve", "--model", "strip", "--paper-table"], "paper-table"),
+    (["solve", "--paper-table", "--set", "immersion=0"], "these differ: immersion=0"),
     (["identify"], "resonance"),
     (["solve", "--shapes", "20"], "shapes"),
     (["solve", "--model", "fem", "--shapes", "20", "--json"], "shapes"),
