@@ -219,6 +219,10 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
     wetted = parameters.immersion > 0  # else the beam is out of the fluid (beamgen.tank.dry)
     if not wetted and (basis, quadrature, n_max) != (None, None, None):
         raise ParameterError("basis, quadrature and n_max discretise the wetted segment; at immersion 0 there is none")
+    if contour is not None and _on_the_axis(contour):
+        raise ParameterError(f"contour {contour.x0:g}:{contour.x1:g}:{contour.y0:g}:{contour.y1:g}: an edge lies on "
+                             f"the imaginary axis or passes through 0, where the purely damped modes and q's branch "
+                             f"point lie; move it off (e.g. --contour=-1:{contour.x1:g}:-1:{contour.y1:g})")
     # T, built once for the search and the verification
     operator = _tank_operator(parameters, modes, contour, basis, quadrature, n_max) if wetted else None
     resolution = operator.resolution if wetted else None
@@ -245,6 +249,14 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
     settings = {"basis": resolution.size, "quadrature": resolution.points, "n_max": resolution.n_max} if wetted else {}
     return Spectrum("tank", parameters, found, certificate,
                     _coupled_summary(certificate, certificates, where, found, resolution), settings, certificates)
+
+
+def _on_the_axis(box) -> bool:
+    """An edge of ``box`` on the half axis omega = j s, s >= 0 (the coupled model's purely damped
+    modes, the tank's own and q's branch cut), or through omega = 0."""
+    vertical = (box.x0 == 0 or box.x1 == 0) and box.y1 >= 0
+    horizontal = (box.y0 == 0 or box.y1 == 0) and box.x0 <= 0 <= box.x1
+    return vertical or horizontal
 
 
 def _tank_operator(parameters: TankParameters, modes: int, contour, basis: int | None, quadrature: int | None,

@@ -280,6 +280,8 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--model", "paper", "--contour", "200:300:0.5:3", "--n-max", "2"], "no roots"),
     (["solve", "--model", "paper", "--contour=-1:3:-1:30"], "excluded corner"),
     (["solve", "--contour", "1000:1100:0.5:3", *COARSE], "no modes"),
+    (["solve", "--contour", "0:100:1:30"], "imaginary axis"),
+    (["solve", "--contour=-5:5:0:30"], "passes through 0"),
     (["solve", "--model", "paper", "--basis", "4"], "basis"),
     (["solve", "--basis", "1"], "basis"),
     (["solve", "--quadrature", "4"], "quadrature"),
