@@ -240,12 +240,11 @@ def lowest(parameters: TankParameters, count: int, resolution: Resolution | None
     reach = reach or first_reach(parameters, count)
     margin = reach / 100
     boxes, certificates, modes = [Box(-margin, reach, -margin, reach)], [], []
-    if parameters.immersion == 0:  # no operator: the beam is out of the fluid (beamgen.tank.dry)
-        pass
-    elif resolution is None:
-        operator = operator or with_passive_quadrature(parameters, Resolution().covering(parameters, corner(reach)))
-        resolution = operator.resolution
-    else:
+    if parameters.immersion > 0:  # at immersion 0 there is no operator (beamgen.tank.dry)
+        if resolution is None:
+            operator = operator or with_passive_quadrature(parameters, Resolution().covering(parameters,
+                                                                                               corner(reach)))
+            resolution = operator.resolution
         operator = operator or Operator(parameters, resolution)
     for _ in range(ROUNDS):
         for box in boxes[len(certificates):]:
