@@ -442,7 +442,8 @@ def test_water_beam_mode_is_the_graded_fems_extrapolation():
 def test_a_shallow_beam_tends_to_the_cantilever_like_one_over_log_immersion():
     """Stokes' paradox: a wetted length l_w at the tip (mode value psi(l) = 2 for int psi^2 = l)
     with its image across the surface loads the beam with Z = 2 pi mu/log(1/(k l_w)) to leading
-    order, so d = |omega/omega_1 - 1| = 4 pi mu/(m l omega_1 log(1/(k l_w))) and 1/d grows
+    order (half the oscillating 2-D Stokes drag 4 pi mu/log(1/(k a)) of a small body, Stokes
+    1851), so d = |omega/omega_1 - 1| = 4 pi mu/(m l omega_1 log(1/(k l_w))) and 1/d grows
     linearly in log(1/l_w) with slope m l omega_1/(4 pi mu), 18.5 in the paper's case. The
     model's slope between 3 um and 1 um is within 2% of it, below (the next order raises it
     towards the limit); no power law fits (d falls by only 16% over the decade)."""

@@ -46,7 +46,8 @@ class DryModel(CoupledModel):
 
 def _free_end(parameters: TankParameters, omega: complex | mpmath.mpc, lib=np) -> list:
     """The clamped-free cantilever's 2 x 2 (u = A (cosh - cos) + B (sinh - sin) in x = beta y,
-    u'' = u''' = 0 at the free end), x = beta l with beta^4 = m omega^2/EI, in ``lib``
+    u'' = u''' = 0 at the free end; the classical Euler-Bernoulli frequency matrix, e.g. Rao,
+    Vibration of Continuous Systems, 2007, Sec. 11.5), x = beta l with beta^4 = m omega^2/EI, in ``lib``
     (numpy or mpmath); its determinant is 2 (1 + cos x cosh x)."""
     p = parameters
     x = (p.rho_beam * p.thickness * omega**2 / (p.E * p.thickness**3 / 12)) ** 0.25 * p.length
