@@ -76,7 +76,7 @@ def build_parser() -> argparse.ArgumentParser:
                        help="tank: Gauss-Jacobi points of the kernel's smooth steady part (default 64)")
     solve.add_argument("--verify", action="store_true",
                        help="tank: each mode's residual recomputed at 30 digits in ball arithmetic "
-                            "(verified_residual; ~0.75 s a mode at the default resolution)")
+                            "(verified_residual; ~0.6 s a mode at the default resolution)")
     solve.add_argument("--resolution", type=int, help="fem: cells across the tank width (default 64)")
     solve.add_argument("--beam-shape", help="fem: the wetted beam as a 'cut' (zero thickness, default) or a 'slot' "
                                             "of its thickness")

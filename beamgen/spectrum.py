@@ -103,7 +103,7 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         ``quadrature`` (Gauss-Jacobi points, default 64), ``n_max`` (the series' last index,
         default 200, raised to resolve the Stokes layer over the region searched), ``verify``
         (bool: each mode's ``verified_residual``, sigma_min/sigma_max of T recomputed at 30
-        digits in ball arithmetic by beamgen.tank.precise; about 0.75 s a mode at the default
+        digits in ball arithmetic by beamgen.tank.precise; about 0.6 s a mode at the default
         resolution, more with n_max);
         paper: ``n_max`` (int, the largest index searched), ``contour`` (as for tank);
         fem: ``resolution`` (cells across the tank, 4..512, default 64), ``target``

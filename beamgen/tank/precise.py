@@ -115,7 +115,10 @@ def _negligible(working_digits: int) -> float:
 
 def _decays(q: list[acb], distances: tuple[np.ndarray, list], negligible: float) -> acb_mat:
     """exp(-q_n d_k), index by row and distance by column; where Re(q_n) d_k > ``negligible``,
-    the ball about 0 of radius exp(-Re(q_n) cut) (|exp(-q d)| = exp(-Re(q) d) falls with d)."""
+    the ball about 0 of radius exp(-Re(q_n) cut) (|exp(-q d)| = exp(-Re(q) d) falls with d).
+    Formed with half the guard digits: the sums that cancel are the coefficients' and the 4 x 4
+    solves', not these (at the first guard, 36 digits, two limbs in place of three, cost 0.84 of
+    42 on Table 1's 24 modes, every ball still within the bound); the bound on T's balls checks it."""
     values, balls = distances
     rows = []
     for qn in q:
@@ -124,6 +127,12 @@ def _decays(q: list[acb], distances: tuple[np.ndarray, list], negligible: float)
         tiny = _small((-qn.real * arb(cut)).exp()) if math.isfinite(cut) else None
         rows.append([(rate * b).exp() if d <= cut else tiny for d, b in zip(values, balls)])
     return acb_mat(rows)
+
+
+def _exponentials(q: list[acb], distances: tuple[np.ndarray, list], digits: int, guard: int) -> acb_mat:
+    """:func:`_decays` at digits + guard // 2 digits, its cut at the full working precision's."""
+    with ctx.workdps(digits + guard // 2):
+        return _decays(q, distances, _negligible(digits + guard))
 
 
 def matrix(operator: Operator, omega: complex, digits: int = 30) -> acb_mat:
@@ -159,7 +168,7 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
 
             q = [((arb.pi() * n / arb(p.tank_width)) ** 2 + j_omega_over_nu).sqrt() for n in ns]
             value = exact.fixed[block]
-            decays = _decays(q, exact.distances["r"], negligible)  # (indices, nodes), both sides'
+            decays = _exponentials(q, exact.distances["r"], digits, guard)  # (indices, nodes), both sides'
             for side in SIDES:
                 c = _row([coefficients(f"direct_{block}_{side}_stokes", k) for k in range(len(ns))])
                 free = _row([x for k in range(len(ns)) for x in coefficients(f"direct_{block}_{side}_free", k)])
@@ -169,9 +178,10 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
             # exp(-q tip) is not negligible, and of exp(-q (H - y)) for all, all indices at once
             bottoms = [(-qn * exact.tip).exp() for qn in q]
             felt = [k for k, qn in enumerate(q) if float(qn.real.mid()) * float(parts["tip"]) <= negligible]
-            up = (exact.end_basis * _decays([q[k] for k in felt], exact.distances["from_tip"], negligible).transpose()
+            up = (exact.end_basis * _exponentials([q[k] for k in felt], exact.distances["from_tip"], digits,
+                                                  guard).transpose()
                   if felt else None)  # (size, felt indices)
-            down = exact.end_basis * _decays(q, exact.distances["from_top"], negligible).transpose()
+            down = exact.end_basis * _exponentials(q, exact.distances["from_top"], digits, guard).transpose()
             column = {k: i for i, k in enumerate(felt)}
             for k in range(len(ns)):
                 E = acb_mat(4, size)
