@@ -45,8 +45,6 @@ from . import product
 from .basis import CORNER, TIP, basis
 from .beam import Compliance
 
-# T lives on the wetted segment: at immersion 0 there is none (beamgen.tank.dry solves that case)
-IN_VACUO = "the coupled operator needs a wetted segment (immersion > 0)"
 # The smallest immersion taken, as a fraction of the tank depth. The nodes' heights y are
 # doubles near the depth, so distances along the segment lose depth/immersion in relative
 # accuracy, and below about 5e-6 of the depth the steady tail is no longer positive definite
@@ -79,9 +77,10 @@ Array = NDArray[np.complex128]
 
 
 def check_wetted(parameters: TankParameters) -> None:
-    """ParameterError unless the immersion is at least MIN_IMMERSION of the tank depth."""
+    """ParameterError unless the immersion is at least MIN_IMMERSION of the tank depth. T lives on
+    the wetted segment: at immersion 0 there is none (beamgen.tank.dry solves that case)."""
     if parameters.immersion == 0:
-        raise ParameterError(IN_VACUO)
+        raise ParameterError("the coupled operator needs a wetted segment (immersion > 0)")
     if parameters.immersion < MIN_IMMERSION * parameters.tank_depth:
         raise ParameterError(f"model tank takes immersion 0 (the beam out of the fluid) or at least "
                              f"{MIN_IMMERSION:g} of the tank depth "

@@ -115,10 +115,7 @@ def _negligible(working_digits: int) -> float:
 
 def _decays(q: list[acb], distances: tuple[np.ndarray, list], negligible: float) -> acb_mat:
     """exp(-q_n d_k), index by row and distance by column; where Re(q_n) d_k > ``negligible``,
-    the ball about 0 of radius exp(-Re(q_n) cut) (|exp(-q d)| = exp(-Re(q) d) falls with d).
-    Formed with half the guard digits: the sums that cancel are the coefficients' and the 4 x 4
-    solves', not these (at the first guard, 36 digits, two limbs in place of three, cost 0.84 of
-    42 on Table 1's 24 modes, every ball still within the bound); the bound on T's balls checks it."""
+    the ball about 0 of radius exp(-Re(q_n) cut) (|exp(-q d)| = exp(-Re(q) d) falls with d)."""
     values, balls = distances
     rows = []
     for qn in q:
@@ -130,7 +127,10 @@ def _decays(q: list[acb], distances: tuple[np.ndarray, list], negligible: float)
 
 
 def _exponentials(q: list[acb], distances: tuple[np.ndarray, list], digits: int, guard: int) -> acb_mat:
-    """:func:`_decays` at digits + guard // 2 digits, its cut at the full working precision's."""
+    """:func:`_decays` at digits + guard // 2 digits, its cut at the full working precision's.
+    Half the guard digits serve: the sums that cancel are the coefficients' and the 4 x 4
+    solves', not these (at the first guard, 36 digits, two limbs in place of three, cost 0.84 of
+    42 on Table 1's 24 modes, every ball still within the bound); the bound on T's balls checks it."""
     with ctx.workdps(digits + guard // 2):
         return _decays(q, distances, _negligible(digits + guard))
 
