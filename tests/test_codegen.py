@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from beamgen.codegen.printers import GeneratedNumPyPrinter
+from beamgen.codegen.printers import GeneratedArbPrinter, GeneratedNumPyPrinter
 from beamgen.codegen.regenerate import SYMPY_VERSION, render_all, write
 from beamgen.paths import generated_dir, template_dir
 
@@ -58,6 +58,18 @@ def test_printer_is_strict():
     """An expression the NumPy printer cannot express is an error, not silent Python code."""
     with pytest.raises(NotImplementedError):  # SymPy's PrintMethodNotImplementedError
         GeneratedNumPyPrinter().doprint(sp.Function("unknown_f")(sp.Symbol("x")))
+
+
+def test_ball_printer_refuses_inexact_literals_and_unknown_functions():
+    """The ball twin must hold exact values: a Float has no exact ball, and a function outside
+    the elementary ones has no Arb name here; rationals and pi become Arb's balls."""
+    x = sp.Symbol("x")
+    printer = GeneratedArbPrinter()
+    with pytest.raises(NotImplementedError, match="inexact"):
+        printer.doprint(sp.Float("0.1") * x)
+    with pytest.raises(NotImplementedError):
+        printer.doprint(sp.besselj(0, x))
+    assert printer.doprint(sp.Rational(1, 12) * sp.pi * sp.sqrt(x)) == "(acb(1)/12)*acb.pi()*acb.sqrt(x)"
 
 
 def test_runtime_does_not_import_sympy():

@@ -1,16 +1,22 @@
 """The coupled model's T recomputed at 30 digits in ball arithmetic (beamgen.tank.precise):
-plain exponentials at every node and a 4 x 4 solve per index, against the double-precision
-fast path (mirror images by division, Taylor moments near the ends, batched algebra); the
-balls' width, which must be able to fail; and the verified residual of a mode, which must
-also be able to fail."""
+the generated ball twin's coefficients (generated/tank_green_arb.py) against the mpmath twin,
+the Taylor polynomials with their remainders near the ends of each segment and exponentials
+elsewhere, a 4 x 4 solve per index, against the double-precision fast path (mirror images by
+division, Taylor moments near the ends, batched algebra); the balls' width, which must be able
+to fail; and the verified residual of a mode, which must also be able to fail."""
 
 from __future__ import annotations
 
+import math
+
+import mpmath
 import numpy as np
 import pytest
 from flint import acb, arb, ctx
 
 from beamgen import TankParameters
+from beamgen.derive.tank_green import CHECKED
+from beamgen.generated_modules import load
 from beamgen.roots import Box
 from beamgen.spectrum import solve
 from beamgen.tank import precise
@@ -74,3 +80,76 @@ def test_verified_residual_is_rounding_at_a_mode_and_not_beside_it():
     assert "verified:" in spectrum.summary
     operator = Operator(TankParameters(), SMALL)
     assert precise.residual(operator, mode.omega * (1 + 1e-6)) > 1e-9
+
+
+@pytest.mark.parametrize("position, omega, n", [(None, 237.5 + 27j, 1), (None, 237.5 + 27j, 57),
+                                                (None, 3 + 20j, 4), (0.007, 44.5 + 0.3j, 3)])
+def test_ball_twin_holds_the_mpmath_twins_values(position, omega, n):
+    """Every coefficient the check takes from generated/tank_green_arb.py, at 40 digits, is a
+    ball that holds the mpmath twin's value at 60 digits, and where the check uses it narrower
+    than 1e-35 of the function's largest entry (an entry that cancels to far below the others
+    keeps their absolute error)."""
+    parameters = TankParameters() if position is None else TankParameters(position=position)
+    arguments = parameters.as_arguments()
+    balls, twin = load("tank_green_arb"), load("tank_green_mp")
+    with mpmath.workdps(60), ctx.workdps(60):
+        expected = {name: [acb(v) for v in _entries(getattr(twin, name)(mpmath.mpc(omega), n, *arguments))]
+                    for name in CHECKED}
+    with ctx.workdps(40):
+        for name in CHECKED:
+            values = _entries(getattr(balls, name)(omega, n, *arguments))
+            assert len(values) == len(expected[name]), name
+            assert all(ball.overlaps(exact) for ball, exact in zip(values, expected[name])), name
+            if _weighted(name, n, position):
+                scale = max(float(abs(exact).mid()) for exact in expected[name])
+                assert max(float(max(ball.real.rad(), ball.imag.rad())) for ball in values) <= 1e-35 * scale, name
+
+
+def _weighted(name: str, n: int, position: float | None) -> bool:
+    """Whether the check uses ``name`` at index n: with the beam at the centre the weight
+    cos(beta_n x0) of the y components vanishes at odd n and sin(beta_n x0) of the x ones at
+    even n, so those functions are zero balls there (held, but with nothing to be narrow about)."""
+    if position is not None or name == "reflection_matrix":
+        return True
+    component = "x" if n % 2 else "y"
+    return name.endswith(f"_{component}") or f"_{component}{component}_" in name
+
+
+def _entries(value) -> list:
+    """A generated function's value (a scalar, a list, an mpmath matrix or an acb_mat) as a flat list."""
+    if isinstance(value, mpmath.matrix):
+        return [value[i, j] for i in range(value.rows) for j in range(value.cols)]
+    if hasattr(value, "entries"):
+        return value.entries()
+    return list(value) if isinstance(value, list) else [value]
+
+
+def test_taylor_polynomials_near_the_ends_hold_the_exponentials_and_need_their_remainder(monkeypatch):
+    """Within reach of either end of a segment exp(-q d) comes from a Taylor polynomial whose
+    remainder is a ball: each entry of X L (X_nk = exp(-q_n d_k)) holds the sum of the
+    exponentials at 60 digits. With three terms the remainder widens the balls to hold it
+    still; with three terms and no remainder they miss it."""
+    span = 0.0102
+    distances = np.array([0.0, 3e-6, 1e-5, 4e-3, span - 1e-5, span - 3e-6, span])
+    weights = {"w": np.random.default_rng(7).standard_normal((distances.size, 3))}
+    q = [acb(3000.0, 400.0), acb(20000.0, -50.0)]
+    reach = 2.0 ** math.floor(math.log2(precise.TAYLOR_REACH / 20000.0))
+    with ctx.workdps(60):
+        exact = [[sum((-qn * arb(float(d))).exp() * float(weights["w"][k, j]) for k, d in enumerate(distances))
+                  for j in range(3)] for qn in q]
+
+    def product(terms: int):
+        with ctx.workdps(42):
+            split = precise._Split.of(distances, weights, reach, terms)
+            return split, precise._Expansion(split, q, precise._negligible(42)).times("w")
+
+    split, held = product(precise._taylor_terms(precise.TAYLOR_REACH, 42))
+    assert split.far[0].size == 3  # two nodes near each end
+    assert all(held[n, j].overlaps(exact[n][j]) for n in range(2) for j in range(3))
+    assert max(float(held[n, j].real.rad()) for n in range(2) for j in range(3)) < 1e-38
+    _, wide = product(3)
+    assert all(wide[n, j].overlaps(exact[n][j]) for n in range(2) for j in range(3))
+    assert max(float(wide[n, j].real.rad()) for n in range(2) for j in range(3)) > 1e-6
+    monkeypatch.setattr(precise, "_remainder", lambda reach, terms: arb(0))
+    _, missed = product(3)
+    assert not all(missed[n, j].overlaps(exact[n][j]) for n in range(2) for j in range(3))

@@ -53,7 +53,8 @@ def test_wheel_ships_the_generated_modules_and_templates(wheel):
     names = set(zipfile.ZipFile(wheel).namelist())
     assert {"beamgen/generated/tank.py", "beamgen/generated/tank_mp.py", "beamgen/generated/strip.py",
             "beamgen/generated/tank_green.py", "beamgen/generated/tank_green_mp.py",
-            "beamgen/templates/numpy_module.py.jinja", "beamgen/py.typed",
+            "beamgen/generated/tank_green_arb.py", "beamgen/templates/numpy_module.py.jinja",
+            "beamgen/templates/arb_module.py.jinja", "beamgen/py.typed",
             "beamgen/strip/data/van_eysden_sader_2007_gamma.csv",
             "beamgen/strip/data/brumley_willcox_sader_2010_gamma.csv"} <= names
     assert not any(name.startswith(("tests/", "studies/", "benchmarks/")) for name in names)

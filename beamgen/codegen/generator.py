@@ -15,7 +15,7 @@ import jinja2
 import sympy as sp
 
 from ..derive import symbols as s
-from .printers import GeneratedMpmathPrinter, GeneratedNumPyPrinter
+from .printers import GeneratedArbPrinter, GeneratedMpmathPrinter, GeneratedNumPyPrinter
 
 # Symbols that vary along a batch in every module: omega and its branches.
 POINTWISE = (s.omega, s.Omega, s.q, s.dOmega, s.dq)
@@ -44,6 +44,8 @@ class ModuleSpec:
     # arguments that change from point to point in a batch (omega, the branches, coordinates
     # come on top); the rest are one value per call, so their products are formed once
     pointwise: tuple[sp.Symbol, ...] = ()
+    # the functions of the ball-arithmetic twin (a check's, in Arb), by name; none: no twin
+    checked: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -123,6 +125,14 @@ class ModuleGenerator:
     def filename(self, spec: ModuleSpec) -> str:
         return f"{spec.name}{self.suffix}.py"
 
+    def emits(self, spec: ModuleSpec) -> bool:
+        """Whether ``spec`` has a module in this backend."""
+        return True
+
+    def functions(self, spec: ModuleSpec) -> tuple[GeneratedFunction, ...]:
+        """The functions of ``spec`` this backend emits."""
+        return spec.functions
+
     def render_function(self, function: GeneratedFunction,
                         pointwise: frozenset[sp.Symbol] = frozenset()) -> RenderedFunction:
         printer = self.printer_class()
@@ -154,7 +164,7 @@ class ModuleGenerator:
         for sym, expr in spec.derived:
             if expr.free_symbols & pointwise:
                 pointwise.add(sym)
-        functions = [self.render_function(f, frozenset(pointwise)) for f in spec.functions]
+        functions = [self.render_function(f, frozenset(pointwise)) for f in self.functions(spec)]
         source = self.environment.get_template(self.template).render(
             title=spec.title,
             template=self.template,
@@ -183,3 +193,22 @@ class MpmathModuleGenerator(ModuleGenerator):
     template = "mpmath_module.py.jinja"
     printer_class = GeneratedMpmathPrinter
     suffix = "_mp"
+
+
+class ArbModuleGenerator(ModuleGenerator):
+    """Scalar ball-arithmetic twin (python-flint's acb) of the functions ``spec.checked``: every
+    value a ball that holds the exact one, for the checks that must bound their own error."""
+
+    template = "arb_module.py.jinja"
+    printer_class = GeneratedArbPrinter
+    suffix = "_arb"
+
+    def emits(self, spec: ModuleSpec) -> bool:
+        return bool(spec.checked)
+
+    def functions(self, spec: ModuleSpec) -> tuple[GeneratedFunction, ...]:
+        chosen = tuple(f for f in spec.functions if f.name in spec.checked)
+        missing = set(spec.checked) - {f.name for f in chosen}
+        if missing or not spec.indexed:
+            raise ValueError(f"{spec.name}: no ball twin of {sorted(missing) or 'a module without an index'}")
+        return chosen

@@ -13,7 +13,14 @@ import sympy as sp
 
 from ..derive import quasi_static, rigid_tank, strip, tank, tank_green
 from ..derive import symbols as s
-from .generator import GeneratedFunction, ModuleGenerator, ModuleSpec, MpmathModuleGenerator, NumpyModuleGenerator
+from .generator import (
+    ArbModuleGenerator,
+    GeneratedFunction,
+    ModuleGenerator,
+    ModuleSpec,
+    MpmathModuleGenerator,
+    NumpyModuleGenerator,
+)
 
 # Regeneration is pinned to this SymPy: cse and printers change between releases, and
 # the committed generated/ must be reproducible byte for byte.
@@ -114,6 +121,7 @@ def tank_green_spec() -> ModuleSpec:
         arguments=s.TANK_PARAMETERS,
         derived=tuple((sym, s.DERIVED[sym]) for sym in (s.beta, s.nu, s.EI, s.mass)),
         functions=tuple(functions),
+        checked=tank_green.CHECKED,
     )
 
 
@@ -163,7 +171,7 @@ def strip_spec() -> ModuleSpec:
     )
 
 
-GENERATORS: tuple[type[ModuleGenerator], ...] = (NumpyModuleGenerator, MpmathModuleGenerator)
+GENERATORS: tuple[type[ModuleGenerator], ...] = (NumpyModuleGenerator, MpmathModuleGenerator, ArbModuleGenerator)
 
 
 SPECS = (tank_spec, tank_green_spec, strip_spec)
@@ -176,7 +184,8 @@ def render_spec(index: int, template_dir: Path) -> dict[str, tuple[str, dict[str
     rendered = {}
     for generator_class in GENERATORS:
         generator = generator_class(template_dir)
-        rendered[generator.filename(spec)] = generator.render(spec)
+        if generator.emits(spec):
+            rendered[generator.filename(spec)] = generator.render(spec)
     return rendered
 
 

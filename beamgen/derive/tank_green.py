@@ -280,6 +280,13 @@ class KernelFunction:
     derivative: bool = True
 
 
+# What beamgen.tank.precise recomputes in ball arithmetic (generated/tank_green_arb.py): the
+# reflection system and the direct parts' omega-dependent coefficients.
+CHECKED = ("reflection_matrix", *(f"reflection_{k}_{c}" for k in ("source", "row") for c in COMPONENTS),
+           *(f"direct_{a}{b}_{side}_{part}" for a in COMPONENTS for b in COMPONENTS
+             for side in SIDES.values() for part in ("stokes", "free")))
+
+
 @cache
 def kernel_functions() -> tuple[KernelFunction, ...]:
     """Everything the runtime needs to sum the kernel's series over n (weights included). Each

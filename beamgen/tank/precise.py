@@ -4,8 +4,8 @@ beamgen.tank.operator evaluates T in double precision through the fast path of
 beamgen.tank.product (a node's mirror image by a division, the nodes near the ends by Taylor
 moments) and batched linear algebra. Here every omega-dependent part of T is computed again
 in ball arithmetic (Arb, through python-flint) at ``digits`` digits, the coefficients of each
-index from the generated mpmath twins (generated/tank_green_mp.py), with an exponential at
-every node of the product rules (no mirror image, no Taylor moment) and a 4 x 4 solve per index:
+index from the generated ball twin (generated/tank_green_arb.py, balls that hold the exact
+coefficients), and a 4 x 4 solve per index:
 
 - the direct terms: sum_n c_n exp(-q_n r) at the correlation's nodes, against the correlation,
   and the free-space shapes' coefficients against their integrals;
@@ -13,18 +13,20 @@ every node of the product rules (no mirror image, no Taylor moment) and a 4 x 4 
   the end rule, then E^T diag(row) M^-1 S E per index;
 - the beam: j omega G_b's modal weights.
 
-An exponential exp(-q d) below 10**-(working digits) (Re(q) d beyond ``negligible``) is not
+Each exp(-q d) at a node within TAYLOR_REACH/max|q| of an end of its segment comes from its
+Taylor polynomial about that end, with a ball for the remainder, summed against the rule's
+weights once per operator (:class:`_Expansion`); every other node has an exponential of its
+own. An exponential below 10**-(working digits) (Re(q) d beyond ``negligible``) is not
 computed: it enters as a ball about 0 of radius exp(-Re(q) d0) >= |exp(-q d)|, d0 <= d the
-cut, and so does a bottom reflection's row when exp(-q tip) is that small. The balls carry
-what is left out; in the paper's case a third of the exponentials are, in water half.
+cut, and so does a bottom reflection's row when exp(-q tip) is that small. In the paper's case
+four fifths of the correlation's nodes and three fifths of the end rule's are expanded.
 
 The omega-free parts (the steady blocks, the free-space shapes' and the surface images'
 integrals, the basis' moments of exp(-beta y), the rules' nodes and weights, the beam's
 shapes) are the operator's, taken as exact: this checks the evaluation of the discretised
 problem, not the discretisation (beamgen.tank.accuracy estimates that). Each entry of T comes
-as a ball that holds the exact value of that evaluation from the mpmath coefficients, taken as
-exact balls (they are correct to mpmath's working precision but carry no bound of their own);
-the residual of a root is sigma_min/sigma_max of T there.
+as a ball that holds the exact value of that evaluation; the residual of a root is
+sigma_min/sigma_max of T there.
 """
 
 from __future__ import annotations
@@ -51,14 +53,11 @@ class PrecisionLost(ArithmeticError):
 
 def _balls(values: np.ndarray) -> acb_mat:
     """A 2-d array of doubles as a matrix of exact balls (every double is representable)."""
+    if values.size == 0:
+        return acb_mat(*values.shape)
     if np.iscomplexobj(values):
         return acb_mat([[acb(float(z.real), float(z.imag)) for z in row] for row in values])
     return acb_mat([[acb(float(x)) for x in row] for row in values])
-
-
-def _row(values) -> acb_mat:
-    """mpmath numbers (a list or an mpmath.matrix) as one row of balls of radius 0."""
-    return acb_mat([[acb(v) for v in values]])
 
 
 @dataclass(frozen=True)
@@ -67,11 +66,11 @@ class _Exact:
     a ball of radius 0, valid at any working precision."""
 
     parts: dict
-    distances: dict  # "r", "from_tip", "from_top": (the doubles, their balls)
+    distances: dict  # "r", "from_tip", "from_top": the doubles
+    weights: dict  # per family of distances: the matrices its exponentials are applied to (nodes by rows)
+    splits: dict  # (family, reach, precision, digits): its _Split, made on first use
     tip: arb
-    end_basis: acb_mat
     end_basis_sums: list  # sum_j |end_basis_ij| per function i: a bound on each moment (|exp| <= 1)
-    correlation: dict
     free: dict
     fixed: dict  # per block: the steady block plus the surface image
     beta_moments: dict  # per block: per index, the two rows of moments of exp(-beta y), exp(-beta (H - y))
@@ -84,11 +83,11 @@ class _Exact:
         kept = _EXACT.get(operator)
         if kept is None:
             parts = operator.parts()
-            distances = {k: (np.asarray(parts[k], dtype=float), [arb(float(x)) for x in parts[k]])
-                         for k in ("r", "from_tip", "from_top")}
-            kept = cls(parts, distances, arb(float(parts["tip"])), _balls(parts["end_basis"]),
+            end_rule = {"basis": np.asarray(parts["end_basis"]).T}
+            kept = cls(parts, {k: np.asarray(parts[k], dtype=float) for k in ("r", "from_tip", "from_top")},
+                       {"r": dict(parts["correlation"]), "from_tip": end_rule, "from_top": end_rule}, {},
+                       arb(float(parts["tip"])),
                        [arb(float(s)) for s in np.abs(parts["end_basis"]).sum(axis=1) * (1 + 1e-12)],
-                       {side: _balls(parts["correlation"][side]) for side in SIDES},
                        {key: _balls(value) for key, value in parts["free"].items()},
                        {block: _balls(parts["steady"][block] + parts["image"][block]) for block in parts["indices"]},
                        {block: [[[acb(float(x)) for x in row] for row in moments[k]] for k in range(len(moments))]
@@ -126,13 +125,120 @@ def _decays(q: list[acb], distances: tuple[np.ndarray, list], negligible: float)
     return acb_mat(rows)
 
 
-def _exponentials(q: list[acb], distances: tuple[np.ndarray, list], digits: int, guard: int) -> acb_mat:
-    """:func:`_decays` at digits + guard // 2 digits, its cut at the full working precision's.
-    Half the guard digits serve: the sums that cancel are the coefficients' and the 4 x 4
-    solves', not these (at the first guard, 36 digits, two limbs in place of three, cost 0.84 of
-    42 on Table 1's 24 modes, every ball still within the bound); the bound on T's balls checks it."""
+# The nodes within TAYLOR_REACH / max|q_n| of either end of their segment (the product rules
+# grade towards both ends: in the paper's case 80% of the correlation's and 60% of the end
+# rule's nodes) take exp(-q d) from its Taylor polynomial, summed against the rule's weights
+# once per operator, so that only the others need an exponential of their own.
+TAYLOR_REACH = 0.25
+
+
+def _taylor_terms(reach: float, working_digits: int) -> int:
+    """The smallest M > reach - 1 with reach**M/M! (M + 1)/(M + 1 - reach) <= 10**-working_digits:
+    the bound :func:`_remainder` gives on the Taylor polynomial's error for |x| <= reach."""
+    terms = max(1, math.floor(reach))
+    while (terms * math.log(reach) - math.lgamma(terms + 1) + math.log((terms + 1) / (terms + 1 - reach))
+           > -working_digits * math.log(10)):
+        terms += 1
+    return terms
+
+
+def _remainder(reach: arb, terms: int) -> arb:
+    """A bound on |exp(x) - sum_{m < terms} x**m/m!| for |x| <= reach < terms + 1: the tail
+    sum_{m >= terms} reach**m/m!, at most reach**terms/terms! times a geometric series."""
+    return reach ** terms / arb(terms).fac() * (terms + 1) / (terms + 1 - reach)
+
+
+@dataclass(frozen=True)
+class _Split:
+    """One family of node distances d_k (in [0, span]) split for :class:`_Expansion`: ``near``
+    (d <= reach, expanded about 0), ``mirrored`` (span - d <= reach, expanded about span) and
+    ``far``; per weight matrix L (nodes by columns), sum_k d_k**m/m! L_k, the same of
+    (span - d_k), and L's far rows, as balls."""
+
+    reach: float
+    span: float
+    terms: int
+    far: tuple[np.ndarray, list]
+    weights: dict  # name: (near moments (terms, columns), mirrored moments, far rows (far, columns))
+
+    @classmethod
+    def of(cls, distances: np.ndarray, weights: dict, reach: float, terms: int) -> _Split:
+        span = float(distances.max())
+        near = distances <= reach
+        mirrored = ~near & (span - distances <= reach)
+        far = ~near & ~mirrored
+
+        def powers(values: list) -> acb_mat:  # (terms, nodes): d**m/m!
+            columns = []
+            for d in values:
+                column, v = [], acb(1)
+                for m in range(terms):
+                    column.append(v)
+                    v = v * d / (m + 1)
+                columns.append(column)
+            return acb_mat(terms, len(values), [columns[k][m] for m in range(terms) for k in range(len(values))])
+
+        p_near = powers([arb(float(d)) for d in distances[near]])
+        p_mirrored = powers([arb(span) - arb(float(d)) for d in distances[mirrored]])
+        moments = {name: (p_near * _balls(w[near]), p_mirrored * _balls(w[mirrored]), _balls(w[far]))
+                   for name, w in weights.items()}
+        return cls(reach, span, terms, (distances[far], [arb(float(d)) for d in distances[far]]), moments)
+
+
+class _Expansion:
+    """exp(-q_n d_k) for one list of q over one :class:`_Split`, never formed whole: applied to
+    the split's weights. Near 0 it is sum_m (-q_n)**m d**m/m!, near the span exp(-q_n span)
+    sum_m q_n**m (span - d)**m/m!, each with its remainder (:func:`_remainder`, |q_n| reach
+    at most TAYLOR_REACH) as a ball on the m = 0 term; elsewhere the exponentials of
+    :func:`_decays`, cut at ``negligible`` as there."""
+
+    def __init__(self, split: _Split, q: list[acb], negligible: float) -> None:
+        self.split = split
+        near, mirrored = [], []
+        for qn in q:
+            rho = qn.abs_upper() * arb(split.reach)
+            error = _remainder(rho, split.terms)
+            row, v = [acb(1) + _small(error)], acb(1)
+            for _ in range(1, split.terms):
+                v = -v * qn
+                row.append(v)
+            near.append(row)
+            if float(qn.real.mid()) * (split.span - split.reach) > negligible:  # all below the cut
+                bound = (-qn.real * (arb(split.span) - arb(split.reach))).exp()
+                mirrored.append([_small(bound)] + [acb(0)] * (split.terms - 1))
+                continue
+            at_span = (-qn * arb(split.span)).exp()
+            row, v = [at_span + _small(at_span.abs_upper() * error)], at_span
+            for _ in range(1, split.terms):
+                v = v * qn
+                row.append(v)
+            mirrored.append(row)
+        self.near, self.mirrored = acb_mat(near), acb_mat(mirrored)
+        self.far = _decays(q, split.far, negligible) if split.far[0].size else acb_mat(len(q), 0)
+
+    def times(self, name: str, left: acb_mat | None = None) -> acb_mat:
+        """left X L, X_nk = exp(-q_n d_k), L the split's weights ``name``; left None: X L."""
+        near, mirrored, far = self.split.weights[name]
+        if left is None:
+            return self.near * near + self.mirrored * mirrored + self.far * far
+        return (left * self.near) * near + (left * self.mirrored) * mirrored + (left * self.far) * far
+
+
+def _expansion(exact: _Exact, family: str, q: list[acb], digits: int, guard: int) -> _Expansion:
+    """:class:`_Expansion` of the distances ``family`` at digits + guard // 2 digits, its cut
+    and its remainders at the full working precision's. Half the guard digits serve: the sums
+    that cancel are the coefficients' and the 4 x 4 solves', not these; the bound on T's balls
+    checks it. The reach is TAYLOR_REACH / max|q_n| rounded down to a power of 2, so that
+    nearby omegas share the split (made once per operator, reach and precision)."""
+    largest = max(float(qn.abs_upper()) for qn in q)
+    reach = 2.0 ** math.floor(math.log2(TAYLOR_REACH / largest))
     with ctx.workdps(digits + guard // 2):
-        return _decays(q, distances, _negligible(digits + guard))
+        key = (family, reach, ctx.prec, digits + guard)
+        split = exact.splits.get(key)
+        if split is None:
+            split = exact.splits[key] = _Split.of(exact.distances[family], exact.weights[family], reach,
+                                                   _taylor_terms(TAYLOR_REACH, digits + guard))
+        return _Expansion(split, q, _negligible(digits + guard))
 
 
 def matrix(operator: Operator, omega: complex, digits: int = 30) -> acb_mat:
@@ -147,16 +253,16 @@ def matrix(operator: Operator, omega: complex, digits: int = 30) -> acb_mat:
 
 
 def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_mat:
-    """:func:`matrix` at Arb's and mpmath's working precision digits + guard."""
+    """:func:`matrix` at Arb's working precision digits + guard."""
     exact = _Exact.of(operator)
     parts = exact.parts
     p, size = operator.parameters, operator.resolution.size
-    module = load("tank_green_mp")
+    module = load("tank_green_arb")
     arguments = p.as_arguments()
     negligible = _negligible(digits + guard)
-    with mpmath.workdps(digits + guard), ctx.workdps(digits + guard):
-        w = mpmath.mpc(omega)
-        j_omega_over_nu = acb(0, 1) * acb(complex(omega)) * arb(p.rho_fluid) / arb(p.viscosity)
+    with ctx.workdps(digits + guard):
+        w = complex(omega)
+        j_omega_over_nu = acb(0, 1) * acb(w) * arb(p.rho_fluid) / arb(p.viscosity)
         T = acb_mat(2 * size, 2 * size)
         for block, indices in parts["indices"].items():
             a, b = block
@@ -168,20 +274,19 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
 
             q = [((arb.pi() * n / arb(p.tank_width)) ** 2 + j_omega_over_nu).sqrt() for n in ns]
             value = exact.fixed[block]
-            decays = _exponentials(q, exact.distances["r"], digits, guard)  # (indices, nodes), both sides'
+            decays = _expansion(exact, "r", q, digits, guard)  # exp(-q_n r_k), applied to both sides' rows
             for side in SIDES:
-                c = _row([coefficients(f"direct_{block}_{side}_stokes", k) for k in range(len(ns))])
-                free = _row([x for k in range(len(ns)) for x in coefficients(f"direct_{block}_{side}_free", k)])
-                entries = c * decays * exact.correlation[side] + free * exact.free[(block, side)]
+                c = acb_mat([[coefficients(f"direct_{block}_{side}_stokes", k) for k in range(len(ns))]])
+                free = acb_mat([[x for k in range(len(ns)) for x in coefficients(f"direct_{block}_{side}_free", k)]])
+                entries = decays.times(side, c) + free * exact.free[(block, side)]
                 value = value + acb_mat(size, size, entries.entries())
             # the end rule's moments of exp(-q (y - tip)) for the indices whose bottom reflection
             # exp(-q tip) is not negligible, and of exp(-q (H - y)) for all, all indices at once
             bottoms = [(-qn * exact.tip).exp() for qn in q]
             felt = [k for k, qn in enumerate(q) if float(qn.real.mid()) * float(parts["tip"]) <= negligible]
-            up = (exact.end_basis * _exponentials([q[k] for k in felt], exact.distances["from_tip"], digits,
-                                                  guard).transpose()
+            up = (_expansion(exact, "from_tip", [q[k] for k in felt], digits, guard).times("basis").transpose()
                   if felt else None)  # (size, felt indices)
-            down = exact.end_basis * _exponentials(q, exact.distances["from_top"], digits, guard).transpose()
+            down = _expansion(exact, "from_top", q, digits, guard).times("basis").transpose()
             column = {k: i for i, k in enumerate(felt)}
             for k in range(len(ns)):
                 E = acb_mat(4, size)
@@ -190,10 +295,9 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
                     E[2, i] = (bottoms[k] * up[i, column[k]] if k in column
                                else _small(bottoms[k].abs_upper() * exact.end_basis_sums[i]))
                     E[3, i] = down[i, k]
-                M = acb_mat(coefficients("reflection_matrix", k).tolist())
                 row = coefficients(f"reflection_row_{a}", k)
-                P = M.solve(acb_mat(coefficients(f"reflection_source_{b}", k).tolist()))
-                Q = acb_mat([[acb(row[i]) * P[i, j] for j in range(4)] for i in range(4)])
+                P = coefficients("reflection_matrix", k).solve(coefficients(f"reflection_source_{b}", k))
+                Q = acb_mat([[row[i] * P[i, j] for j in range(4)] for i in range(4)])
                 value += E.transpose() * Q * E
             if block == "xx":
                 W = acb(complex(omega))
