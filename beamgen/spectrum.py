@@ -102,9 +102,9 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         ``modes``), ``basis`` (functions per force component, 2..32, default 12),
         ``quadrature`` (Gauss-Jacobi points, default 64), ``n_max`` (the series' last index,
         default 200, raised to resolve the Stokes layer over the region searched), ``verify``
-        (bool: each mode's ``verified_residual``, sigma_min/sigma_max of T recomputed at 30
-        digits in ball arithmetic by beamgen.tank.precise; about 0.6 s a mode at the default
-        resolution, more with n_max);
+        (bool, default True: each mode's ``verified_residual``, sigma_min/sigma_max of T
+        recomputed at 30 digits in ball arithmetic by beamgen.tank.precise, NaN where its balls
+        stay too wide; about 0.2 s a mode at the default resolution, more with n_max);
         paper: ``n_max`` (int, the largest index searched), ``contour`` (as for tank);
         fem: ``resolution`` (cells across the tank, 4..512, default 64), ``target``
         (complex rad/s, default 0), ``beam_shape`` ("cut" or "slot"), ``count`` (bool,
@@ -210,8 +210,8 @@ def _integer(name: str, value, low: int, high: int, flag: str) -> None:
 
 
 def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | None = None,
-          quadrature: int | None = None, n_max: int | None = None, verify: bool = False) -> Spectrum:
-    from .tank import dry, precise
+          quadrature: int | None = None, n_max: int | None = None, verify: bool = True) -> Spectrum:
+    from .tank import dry
     from .tank.accuracy import error_estimates
     from .tank.solver import lowest
     from .tank.solver import solve as solve_tank
@@ -241,14 +241,26 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
         moved = error_estimates(parameters, resolution, np.array([m.omega for m in found]))
         found = [replace(m, error_estimate=float(e)) for m, e in zip(found, moved)]
     if verify:
-        found = [replace(m, verified_residual=precise.residual(operator, m.omega) if wetted
+        found = [replace(m, verified_residual=_verified(operator, parameters, m) if wetted
                          else dry.verified_residual(parameters, m)) for m in found]
     certificate = _coupled_certificate(boxes, certificates, "rectangle" if contour is not None
                                        else "square holding |omega| <= its side",
                                        operator.passivity_margin() if wetted else None)
     settings = {"basis": resolution.size, "quadrature": resolution.points, "n_max": resolution.n_max} if wetted else {}
     return Spectrum("tank", parameters, found, certificate,
-                    _coupled_summary(certificate, certificates, where, found, resolution), settings, certificates)
+                    _coupled_summary(certificate, certificates, where, found, resolution, verify), settings,
+                    certificates)
+
+
+def _verified(operator, parameters: TankParameters, mode) -> float:
+    """sigma_min/sigma_max of T recomputed in ball arithmetic at ``mode`` (beamgen.tank.precise),
+    or NaN (not verified) where its balls stay wider than 30 digits allow at every guard."""
+    from .tank import precise
+
+    try:
+        return precise.residual(operator, mode.omega)
+    except precise.PrecisionLost:
+        return math.nan
 
 
 def _on_the_axis(box) -> bool:
@@ -303,10 +315,12 @@ def _coupled_certificate(boxes: list, certificates: list, shape: str, passivity_
     }
 
 
-def _coupled_summary(certificate: dict, certificates: list, where: str, modes: list, resolution) -> str:
+def _coupled_summary(certificate: dict, certificates: list, where: str, modes: list, resolution,
+                     verify: bool) -> str:
     """The certificate in words, then the largest error estimate and the passivity margin (or,
-    with ``resolution`` None, what immersion 0 means), the largest verified residual (where
-    verified) and the modes whose Stokes layer the series does not resolve."""
+    with ``resolution`` None, what immersion 0 means), the largest verified residual and, with
+    ``verify``, the modes it could not verify, and the modes whose Stokes layer the series does
+    not resolve."""
     from .tank.accuracy import finer
     from .tank.operator import LAYER_RESOLVED
 
@@ -341,6 +355,10 @@ def _coupled_summary(certificate: dict, certificates: list, where: str, modes: l
             "each mode's 2 x 2 or 4 x 4 recomputed at 30 digits")
         summary += (f"\nverified: sigma_min/sigma_max of {what} is at most "
                     f"{max(verified):.1e} over {len(verified)} mode{'s' if len(verified) > 1 else ''}")
+    unverified = [i for i, m in enumerate(modes, start=1) if not math.isfinite(m.verified_residual)]
+    if verify and unverified:
+        summary += (f"\nNOT VERIFIED at modes {unverified}: T's balls stay wider than 30 digits allow at every "
+                    f"guard (verified_residual null)")
     thin = [i for i, m in enumerate(modes, start=1) if not m.layer_resolved]
     if thin:
         summary += (f"\nStokes layer under-resolved at modes {thin} (layer_resolution < {LAYER_RESOLVED:g}: expect "

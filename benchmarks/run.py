@@ -260,9 +260,10 @@ def bench_dask() -> list[tuple[str, float]]:
 
 
 def bench_coupled() -> list[tuple[str, float]]:
-    """Table 1 by the coupled model (`beamgen solve`'s search of the 24 lowest modes) and by the
-    FEM, each certified, one after the other; then water's first beam mode by the coupled
-    model (certified in its box) and by the FEM at 128 cells (inverse iteration alone), each
+    """Table 1 by the coupled model (`beamgen solve`'s search of the 24 lowest modes, without and
+    with the verified residuals) and by the FEM, each certified, one after the other; then
+    water's first beam mode by the coupled model (certified in its box and verified, as
+    `beamgen solve` does) and by the FEM at 128 cells (inverse iteration alone), each
     with its deviation from the FEM's extrapolation (docs/coupled_water_fem.csv); then the
     water sweep of both beam modes over 50 viscosities, in seconds."""
     import csv
@@ -280,7 +281,7 @@ def bench_coupled() -> list[tuple[str, float]]:
     fem = solve_fem(TankParameters(), 24, resolution=64)
     t_fem = time.perf_counter() - start
     start = time.perf_counter()
-    coupled = solve(TankParameters(), model="tank", modes=24)
+    coupled = solve(TankParameters(), model="tank", modes=24, verify=False)
     t_coupled = time.perf_counter() - start
     start = time.perf_counter()
     verified = solve(TankParameters(), model="tank", modes=24, verify=True)
@@ -306,7 +307,7 @@ def bench_coupled() -> list[tuple[str, float]]:
     fem_mode = inverse_iteration(assemble(water, 128, bottom=True), 1j * (263.4 + 3.6j))
     t_fem_water = time.perf_counter() - start
     start = time.perf_counter()
-    beam = solve(water, model="tank", contour=Box(150.0, 400.0, -30.0, 60.0))
+    beam = solve(water, model="tank", contour=Box(150.0, 400.0, -30.0, 60.0))  # verified, as by default
     t_water = time.perf_counter() - start
     print(f"water beam mode 1: FEM 128 {t_fem_water:.1f} s, {errors(fem_mode.omega)}; coupled {t_water:.1f} s, "
           f"complete {beam.complete}, {errors(beam.modes[0].omega)}")
@@ -319,9 +320,9 @@ def bench_coupled() -> list[tuple[str, float]]:
     print(f"water sweep: {len(rows)} rows, {sum(r['status'] == 'ok' for r in rows)} certified and resolved")
     return [("coupled: FEM, 64 cells, 24 modes certified (time)", 1.0),
             ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem),
-            ("coupled: the same, each residual verified at 30 digits (--verify)", t_verified / t_fem),
+            ("coupled: the same, each residual verified at 30 digits (the default)", t_verified / t_fem),
             ("coupled: water beam mode 1, FEM at 128 cells (time)", 1.0),
-            ("coupled: the same by the coupled model, certified", t_water / t_fem_water),
+            ("coupled: the same by the coupled model, certified and verified", t_water / t_fem_water),
             ("coupled: 2 beam modes x 50 viscosities 1e-3..1 Pa s, certified, seconds", t_sweep)]
 
 

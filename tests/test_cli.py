@@ -32,7 +32,7 @@ def test_coupled_json_contract(capsys):
     for mode in data["modes"]:
         assert set(mode) == {"omega_re", "omega_im", "frequency_hz", "quality_factor", "n", "kind", "residual",
                              "layer_resolution", "layer_resolved", "error_estimate", "verified_residual"}
-        assert mode["n"] is None and mode["residual"] < 1e-9 and mode["verified_residual"] is None  # no --verify
+        assert mode["n"] is None and mode["residual"] < 1e-9 and mode["verified_residual"] < 1e-9  # on by default
     # the estimates: the move at a finer resolution; mode 2 is too coarse here to be paired with one
     assert [m["error_estimate"] is None for m in data["modes"]] == [False, True, False]
     assert all(0 < m["error_estimate"] < 1e-2 for m in data["modes"] if m["error_estimate"] is not None)
@@ -44,6 +44,26 @@ def test_coupled_json_contract(capsys):
     assert contour["re_min"] == contour["im_min"] < 0 < contour["re_max"] == contour["im_max"]
     assert all(abs(complex(m["omega_re"], m["omega_im"])) <= contour["re_max"] for m in data["modes"])
     assert all(entry["tank_modes"] == 0 for box in cert["boxes"] for entry in box["beyond"])
+
+
+def test_verification_is_on_by_default_off_on_request_and_says_which_modes_it_could_not_verify(capsys, monkeypatch):
+    """--no-verify leaves the double-precision residual alone (verified_residual null); where
+    T's balls stay too wide at every guard the mode is left unverified and the summary names it."""
+    from beamgen.tank import precise
+
+    code, out, _ = run(capsys, "solve", "--modes", "2", *COARSE, "--no-verify", "--json")
+    assert code == 0 and [m["verified_residual"] for m in json.loads(out)["modes"]] == [None, None]
+    calls, original = [], precise.residual
+
+    def lose_the_second(operator, omega, digits=30):
+        calls.append(omega)
+        if len(calls) == 2:
+            raise precise.PrecisionLost("too wide")
+        return original(operator, omega, digits)
+
+    monkeypatch.setattr(precise, "residual", lose_the_second)
+    code, out, _ = run(capsys, "solve", "--modes", "2", *COARSE)
+    assert code == 0 and "NOT VERIFIED at modes [2]" in out and "verified: sigma_min/sigma_max" in out
 
 
 def test_paper_json_contract(capsys):
@@ -292,6 +312,7 @@ def test_config_file(tmp_path, capsys):
     (["sweep", "--model", "paper", "--set", "immersion=0", "--vary", "viscosity=0.1:0.2:2"], "immersion 0"),
     (["solve", "--model", "fem", "--n-max", "4"], "n-max"),
     (["solve", "--model", "paper", "--verify"], "verify"),
+    (["solve", "--model", "strip", "--no-verify"], "verify"),
     (["solve", "--model", "strip", "--contour", "1:2:3:4"], "contour"),
     (["solve", "--model", "fem", "--resolution", "3"], "resolution"),
     (["solve", "--model", "fem", "--target", "abc"], "target"),
