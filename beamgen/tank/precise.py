@@ -284,17 +284,16 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
             # exp(-q tip) is not negligible, and of exp(-q (H - y)) for all, all indices at once
             bottoms = [(-qn * exact.tip).exp() for qn in q]
             felt = [k for k, qn in enumerate(q) if float(qn.real.mid()) * float(parts["tip"]) <= negligible]
-            up = (_expansion(exact, "from_tip", [q[k] for k in felt], digits, guard).times("basis").transpose()
-                  if felt else None)  # (size, felt indices)
-            down = _expansion(exact, "from_top", q, digits, guard).times("basis").transpose()
+            up = (_expansion(exact, "from_tip", [q[k] for k in felt], digits, guard).times("basis")
+                  if felt else None)  # (felt indices, size)
+            down = _expansion(exact, "from_top", q, digits, guard).times("basis")
             column = {k: i for i, k in enumerate(felt)}
+            ups = up.tolist() if felt else []  # per felt index, its row of moments
+            downs = down.tolist()
             for k in range(len(ns)):
-                E = acb_mat(4, size)
-                for i in range(size):
-                    E[0, i], E[1, i] = exact.beta_moments[block][k][0][i], exact.beta_moments[block][k][1][i]
-                    E[2, i] = (bottoms[k] * up[i, column[k]] if k in column
-                               else _small(bottoms[k].abs_upper() * exact.end_basis_sums[i]))
-                    E[3, i] = down[i, k]
+                bottom = ([bottoms[k] * x for x in ups[column[k]]] if k in column
+                          else [_small(bottoms[k].abs_upper() * total) for total in exact.end_basis_sums])
+                E = acb_mat([*exact.beta_moments[block][k], bottom, downs[k]])
                 row = coefficients(f"reflection_row_{a}", k)
                 P = coefficients("reflection_matrix", k).solve(coefficients(f"reflection_source_{b}", k))
                 Q = acb_mat([[row[i] * P[i, j] for j in range(4)] for i in range(4)])
