@@ -297,7 +297,8 @@ def bench_coupled() -> list[tuple[str, float]]:
           f"largest deviation {deviation(coupled.modes):.1e}")
 
     water = TankParameters(viscosity=1e-3, rho_fluid=1000.0)
-    extrapolated = next(r for r in csv.DictReader(open(docs / "coupled_water_fem.csv")) if r["cells"] == "extrapolated")
+    extrapolated = next(r for r in csv.DictReader(open(docs / "coupled_water_fem.csv"))
+                        if (r["mode"], r["cells"]) == ("1", "extrapolated"))
     re, q = float(extrapolated["omega_re"]), float(extrapolated["Q"])
 
     def errors(omega: complex) -> str:

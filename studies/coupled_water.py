@@ -9,10 +9,11 @@ crowded to the bottom as well as to the beam) converge to?
 
 Method: Newton on det T from rough guesses, at sizes 8-14 and at layer_resolution 1-8 (n_max
 from it), against 16 functions at 8; `beamgen.tank.solver.solve` on a box around beam mode 1 at the automatic
-resolution; the FEM's beam mode 1 by inverse iteration from a shift at 32, 48, 64, 96 and 128
-cells across, and Richardson's extrapolation from the last three at the order they show.
+resolution; the FEM's two beam modes by inverse iteration from a shift at 32 to 128 cells
+across (mode 2 to 256), and Richardson's extrapolation from the last three at the order they
+show.
 
-Cost: about 6 minutes on one core (the FEM at 128 cells most of it). Backs: LAYER_RESOLVED
+Cost: about 25 minutes on one core (the FEM at 256 cells most of it). Backs: LAYER_RESOLVED
 and LAYER_TARGET of beamgen/tank/operator.py and the water section of docs/coupled_model.md.
 Run: python studies/coupled_water.py
 """
@@ -41,6 +42,9 @@ from beamgen.tank.solver import solve  # noqa: E402
 
 WATER = TankParameters(viscosity=1e-3, rho_fluid=1000.0)
 GUESSES = {"beam mode 1": complex(263.4, 3.6), "beam mode 2": complex(3155.5, 10.4)}
+# FEM cells across per beam mode: mode 2's Q is still far from its asymptotic rate at 128
+# cells (its increments shrink like h^0.4 there), so it goes on to 256
+FEM_LEVELS = {"beam mode 1": (32, 48, 64, 96, 128), "beam mode 2": (32, 48, 64, 96, 128, 160, 192, 256)}
 
 
 def newton(resolution: Resolution, z: complex) -> complex:
@@ -82,38 +86,46 @@ def coupled() -> None:
 
 
 def fem() -> None:
-    """The FEM's beam mode 1 at 32-128 cells, printed and written to docs/coupled_water_fem.csv
-    (tests/test_tank_coupled.py holds the coupled model to its extrapolation)."""
-    print("\n| FEM cells across (unknowns) | beam mode 1 (rad/s) | Q | time |")
-    print("|---|---|---|---|")
-    found, rows = [], []
-    for cells in (32, 48, 64, 96, 128):
-        start = time.perf_counter()
-        pencil = assemble(WATER, cells, bottom=True)
-        mode = inverse_iteration(pencil, 1j * GUESSES["beam mode 1"])
-        if mode is None:
-            print(f"| {cells} | inverse iteration did not converge | | |")
-            continue
-        found.append((cells, mode.omega))
-        rows.append({"cells": cells, "unknowns": pencil.A.shape[0], "omega_re": mode.omega.real,
-                     "omega_im": mode.omega.imag, "Q": quality(mode.omega)})
-        print(f"| {cells} ({pencil.A.shape[0]}) | {mode.omega:.5f} | {quality(mode.omega):.4f} | "
-              f"{time.perf_counter() - start:.0f} s |", flush=True)
-    if len(found) >= 3:
-        (h1, a), (h2, b), (h3, c) = found[-3:]
-        extrapolated = {"cells": "extrapolated", "unknowns": "", "omega_im": ""}
-        for label, f in (("omega_re", lambda w: w.real), ("Q", quality)):
-            x, y, z = f(a), f(b), f(c)
-            # e(h) = C h^-p through the three levels: (x - y)/(y - z) fixes p
-            order = optimize.brentq(lambda p: (h1**-p - h2**-p) / (h2**-p - h3**-p) - (x - y) / (y - z), 0.2, 8)
-            limit = z - (y - z) * h3**-order / (h2**-order - h3**-order)
-            print(f"FEM {label}: order {order:.2f} over {h1}, {h2}, {h3} cells, extrapolated {limit:.4f}")
-            extrapolated[label] = limit
-        rows.append(extrapolated)
+    """The FEM's two beam modes at 32-128 cells (mode 2 to 256), printed and written to docs/coupled_water_fem.csv
+    (tests/test_tank_coupled.py holds the coupled model to their extrapolations)."""
+    rows = []
+    for number, (name, guess) in enumerate(GUESSES.items(), start=1):
+        print(f"\n| FEM cells across (unknowns) | {name} (rad/s) | Q | time |")
+        print("|---|---|---|---|")
+        found = []
+        for cells in FEM_LEVELS[name]:
+            start = time.perf_counter()
+            pencil = assemble(WATER, cells, bottom=True)
+            mode = inverse_iteration(pencil, 1j * guess)
+            if mode is None:
+                print(f"| {cells} | inverse iteration did not converge | | |")
+                continue
+            found.append((cells, mode.omega))
+            rows.append({"mode": number, "cells": cells, "unknowns": pencil.A.shape[0], "omega_re": mode.omega.real,
+                         "omega_im": mode.omega.imag, "Q": quality(mode.omega)})
+            print(f"| {cells} ({pencil.A.shape[0]}) | {mode.omega:.5f} | {quality(mode.omega):.4f} | "
+                  f"{time.perf_counter() - start:.0f} s |", flush=True)
+        if len(found) >= 3:
+            rows.append(extrapolation(number, found[-3:]))
     with open(ROOT / "docs" / "coupled_water_fem.csv", "w", newline="") as out:
-        writer = csv.DictWriter(out, fieldnames=["cells", "unknowns", "omega_re", "omega_im", "Q"])
+        writer = csv.DictWriter(out, fieldnames=["mode", "cells", "unknowns", "omega_re", "omega_im", "Q"])
         writer.writeheader()
         writer.writerows(rows)
+
+
+def extrapolation(number: int, levels: list[tuple[int, complex]]) -> dict:
+    """Richardson's extrapolation of Re omega and Q from three levels, e(h) = C h^-p with p
+    from (x - y)/(y - z)."""
+    (h1, a), (h2, b), (h3, c) = levels
+    extrapolated = {"mode": number, "cells": "extrapolated", "unknowns": "", "omega_im": ""}
+    for label, f in (("omega_re", lambda w: w.real), ("Q", quality)):
+        x, y, z = f(a), f(b), f(c)
+        order = optimize.brentq(lambda p: (h1**-p - h2**-p) / (h2**-p - h3**-p) - (x - y) / (y - z), 0.2, 8)
+        limit = z - (y - z) * h3**-order / (h2**-order - h3**-order)
+        print(f"FEM {label}: order {order:.2f} over {h1}, {h2}, {h3} cells, extrapolated {limit:.4f}")
+        extrapolated[label] = limit
+    return extrapolated
+
 
 if __name__ == "__main__":
     coupled()

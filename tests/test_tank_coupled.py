@@ -402,11 +402,11 @@ def test_cancelled_indices_grow_past_the_first_guess_until_two_hold_no_tank_mode
 
 
 
-def _water_fem() -> dict:
-    """The FEM's water beam mode 1 (cut mesh crowded to the beam, the tip and the bottom), at
-    32-128 cells and extrapolated: docs/coupled_water_fem.csv, from studies/coupled_water.py."""
+def _water_fem(mode: int = 1) -> dict:
+    """The FEM's water beam mode ``mode`` (cut mesh crowded to the beam, the tip and the bottom),
+    at 32-128 cells and extrapolated: docs/coupled_water_fem.csv, from studies/coupled_water.py."""
     rows = list(csv.DictReader(open(ROOT / "docs" / "coupled_water_fem.csv")))
-    return {r["cells"]: r for r in rows}
+    return {r["cells"]: r for r in rows if r["mode"] == str(mode)}
 
 
 def test_automatic_series_covers_the_stokes_layer_and_a_short_one_is_flagged():
@@ -426,14 +426,14 @@ def test_automatic_series_covers_the_stokes_layer_and_a_short_one_is_flagged():
     assert layer_resolution(WATER, 100, root[0]) < LAYER_RESOLVED
 
 
-def test_water_beam_mode_is_the_graded_fems_extrapolation():
-    """Water's first beam mode, certified at a coarse basis with the automatic series: within
-    0.1% of the FEM's extrapolated Re omega and 1% of its Q (the issue's bounds; the default
-    resolution lies 1.9e-5 and 0.05% from them, docs/coupled_model.md), and resolved."""
-    box = Box(150.0, 400.0, -30.0, 60.0)
+@pytest.mark.parametrize("number, box", [(1, Box(150.0, 400.0, -30.0, 60.0)), (2, Box(3000.0, 3300.0, -30.0, 60.0))])
+def test_water_beam_modes_are_the_graded_fems_extrapolation(number, box):
+    """Water's two beam modes, each certified at a coarse basis with the automatic series: within
+    0.1% of the FEM's extrapolated Re omega and 1% of its Q (the issue's bounds; how far the
+    default resolution lies from them is in docs/coupled_model.md), and resolved."""
     solution = solve(WATER, box, Resolution(8, 32).covering(WATER, box.reach))
     assert solution.certificate.complete and len(solution.modes) == 1
-    mode, fem = solution.modes[0], _water_fem()["extrapolated"]
+    mode, fem = solution.modes[0], _water_fem(number)["extrapolated"]
     assert abs(mode.omega.real / float(fem["omega_re"]) - 1) < 1e-3
     assert abs(mode.omega.real / (2 * mode.omega.imag) / float(fem["Q"]) - 1) < 1e-2
     assert mode.layer_resolved
