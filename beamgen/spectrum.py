@@ -241,7 +241,7 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
         moved = error_estimates(parameters, resolution, np.array([m.omega for m in found]))
         found = [replace(m, error_estimate=float(e)) for m, e in zip(found, moved)]
     if verify:
-        found = [replace(m, verified_residual=_verified(operator, parameters, m) if wetted
+        found = [replace(m, verified_residual=_verified(operator, m) if wetted
                          else dry.verified_residual(parameters, m)) for m in found]
     certificate = _coupled_certificate(boxes, certificates, "rectangle" if contour is not None
                                        else "square holding |omega| <= its side",
@@ -252,7 +252,7 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
                     certificates)
 
 
-def _verified(operator, parameters: TankParameters, mode) -> float:
+def _verified(operator, mode) -> float:
     """sigma_min/sigma_max of T recomputed in ball arithmetic at ``mode`` (beamgen.tank.precise),
     or NaN (not verified) where its balls stay wider than 30 digits allow at every guard."""
     from .tank import precise
