@@ -241,6 +241,8 @@ def run_solve(args: argparse.Namespace) -> int:
     certificate = spectrum.certificate
     if spectrum.incomplete:
         print(f"beamgen: incomplete: counted {certificate['counted']}, found {certificate['found']}"
+              + (f" and {certificate['uncoupled']} tank modes the beam does not feel" if certificate.get("uncoupled")
+                 else "")
               + ("" if certificate.get("count_resolved", True) else " (the count is unresolved)"), file=sys.stderr)
         return 1
     return 0

@@ -62,16 +62,23 @@ class Spectrum:
         return self.certificate.get("found")
 
     @property
+    def accounted(self) -> int | None:
+        """The zeros the search accounts for: the roots found, and for the coupled model also
+        the zeros of F that are tank modes the beam does not feel (``uncoupled``)."""
+        return None if self.found is None else self.found + self.certificate.get("uncoupled", 0)
+
+    @property
     def complete(self) -> bool:
-        """The count is a number and equals the roots found (the FEM's, also resolved)."""
-        return self.counted is not None and self.counted == self.found and self.certificate.get("complete") is not False
+        """The count is a number and equals the zeros accounted for (the FEM's, also resolved)."""
+        return (self.counted is not None and self.counted == self.accounted
+                and self.certificate.get("complete") is not False)
 
     @property
     def incomplete(self) -> bool:
         """The certificate shows a failure: its ``complete`` is False or its count is not the
-        roots found (the FEM's --no-count has no count: neither complete nor incomplete)."""
+        zeros accounted for (the FEM's --no-count has no count: neither complete nor incomplete)."""
         failed = self.certificate.get("complete") is False
-        return failed or (self.counted is not None and self.found is not None and self.counted != self.found)
+        return failed or (self.counted is not None and self.found is not None and self.counted != self.accounted)
 
     def to_dict(self) -> dict:
         """The JSON contract of ``beamgen solve --json``."""
@@ -297,7 +304,8 @@ def _coupled_certificate(boxes: list, certificates: list, shape: str, passivity_
     """The coupled model's certificate in the JSON contract: the region's bounds, the totals,
     and each box searched with its count, the indices whose beam-less tank modes F cancels
     there, the next two with their tank modes in the box (0 certifies), and the zeros of F
-    that are tank modes the beam does not feel; and the operator's passivity margin
+    that are tank modes the beam does not feel (and their total, ``uncoupled``: counted is found
+    plus it); and the operator's passivity margin
     (beamgen.tank.operator.Operator.passivity_margin: positive, T has no zero below the real axis;
     None at immersion 0, where there is no T)."""
     return {
@@ -306,6 +314,7 @@ def _coupled_certificate(boxes: list, certificates: list, shape: str, passivity_
                     "im_min": min(b.y0 for b in boxes), "im_max": max(b.y1 for b in boxes)},
         "counted": sum(c.counted for c in certificates),
         "found": sum(c.found for c in certificates),
+        "uncoupled": sum(len(c.uncoupled) for c in certificates),
         "complete": all(c.complete for c in certificates),
         "boxes": [{"re_min": b.x0, "re_max": b.x1, "im_min": b.y0, "im_max": b.y1, "counted": c.counted,
                    "found": c.found, "cancelled_indices": c.n_poles,

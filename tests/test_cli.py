@@ -66,6 +66,17 @@ def test_verification_is_on_by_default_off_on_request_and_says_which_modes_it_co
     assert code == 0 and "NOT VERIFIED at modes [2]" in out and "verified: sigma_min/sigma_max" in out
 
 
+def test_tank_modes_the_beam_does_not_feel_are_accounted_for_not_missing(capsys):
+    """In a tank 500 times as deep as wide the index-1 tank modes crowd 1e-4 1/s apart; one in
+    this box is a zero of F where T is regular (a tank mode the beam does not feel). It is
+    counted and accounted for: the run is complete (exit 0), counted = found + uncoupled."""
+    code, out, err = run(capsys, "solve", "--set", "tank_depth=10", "--contour=-0.002:0.002:2.4572:2.4580",
+                         "--no-verify", "--json")
+    cert = json.loads(out)["certificate"]
+    assert code == 0 and "incomplete" not in err
+    assert cert["uncoupled"] == 1 and cert["counted"] == cert["found"] + cert["uncoupled"] and cert["complete"]
+
+
 def test_paper_json_contract(capsys):
     code, out, _ = run(capsys, "solve", "--model", "paper", "--modes", "3", "--json")
     assert code == 0
