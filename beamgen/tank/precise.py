@@ -185,6 +185,14 @@ class _Split:
         return cls(reach, span, terms, (distances[far], [arb(float(d)) for d in distances[far]]), moments)
 
 
+def _powers(first: acb, ratio: acb, terms: int) -> list:
+    """first, first ratio, ..., first ratio**(terms - 1)."""
+    out = [first]
+    for _ in range(1, terms):
+        out.append(out[-1] * ratio)
+    return out
+
+
 class _Expansion:
     """exp(-q_n d_k) for one list of q over one :class:`_Split`, never formed whole: applied to
     the split's weights. Near 0 it is sum_m (-q_n)**m d**m/m!, near the span exp(-q_n span)
@@ -196,23 +204,16 @@ class _Expansion:
         self.split = split
         near, mirrored = [], []
         for qn in q:
-            rho = qn.abs_upper() * arb(split.reach)
-            error = _remainder(rho, split.terms)
-            row, v = [acb(1) + _small(error)], acb(1)
-            for _ in range(1, split.terms):
-                v = -v * qn
-                row.append(v)
-            near.append(row)
+            error = _remainder(qn.abs_upper() * arb(split.reach), split.terms)
+            row = _powers(acb(1), -qn, split.terms)
+            near.append([row[0] + _small(error), *row[1:]])
             if float(qn.real.mid()) * (split.span - split.reach) > negligible:  # all below the cut
                 bound = (-qn.real * (arb(split.span) - arb(split.reach))).exp()
                 mirrored.append([_small(bound)] + [acb(0)] * (split.terms - 1))
                 continue
             at_span = (-qn * arb(split.span)).exp()
-            row, v = [at_span + _small(at_span.abs_upper() * error)], at_span
-            for _ in range(1, split.terms):
-                v = v * qn
-                row.append(v)
-            mirrored.append(row)
+            row = _powers(at_span, qn, split.terms)
+            mirrored.append([row[0] + _small(at_span.abs_upper() * error), *row[1:]])
         self.near, self.mirrored = acb_mat(near), acb_mat(mirrored)
         self.far = _decays(q, split.far, negligible) if split.far[0].size else acb_mat(len(q), 0)
 
