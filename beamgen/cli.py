@@ -2,7 +2,7 @@
 
     beamgen solve [--model NAME] [--config FILE.toml] [--set NAME=VALUE]... [--modes K] [--hydro 2d|3d|thick] [--json]
     beamgen sweep [--model tank|paper|strip] [--contour R0:R1:I0:I1] --vary NAME=START:STOP:COUNT[:log]...
-                  [--out FILE.csv] [--plot FILE.png]
+                  [--out FILE.csv] [--plot FILE.png] [--verify] [--scheduler local|tcp://HOST:PORT] [--workers N]
     beamgen identify --resonance MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]... [--set NAME=VALUE]... [--hydro H] [--json]
     beamgen identify --spectrum FILE.csv [--window F0:F1] [--averages K] [--temperature T] [--point S]
                      [--observable deflection|slope] [--set NAME=VALUE]... [--hydro H] [--json]
@@ -112,7 +112,10 @@ def build_parser() -> argparse.ArgumentParser:
                                                  "against the last --vary (needs matplotlib)")
     sweep.add_argument("--quiet", action="store_true", help="no progress bar")
     sweep.add_argument("--scheduler", help="run on Dask: 'local' (a LocalCluster) or tcp://HOST:PORT")
-    sweep.add_argument("--workers", type=int, help="with --scheduler local: worker processes (default: the cores)")
+    sweep.add_argument("--workers", type=int, help="with --scheduler local: worker processes; with --verify alone: "
+                       "verifying processes (default: the cores)")
+    sweep.add_argument("--verify", action="store_true", help="a residual column: each root's residual recomputed "
+                       "in high precision, in parallel over the grid's points")
     identify = commands.add_parser("identify", help="fluid density and viscosity from measured resonances "
                                                     "(strip model)")
     identify.add_argument("--resonance", action="append", default=[], metavar="MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]",
@@ -336,15 +339,16 @@ def run_sweep(args: argparse.Namespace) -> int:
     for out in (args.out, args.plot):
         if out is not None and not out.parent.exists():
             raise UsageError(f"cannot write {out}: folder {out.parent} does not exist")
-    if args.workers is not None and (args.scheduler != "local" or args.workers < 1):
-        raise UsageError("--workers N (N >= 1) goes with --scheduler local")
+    if args.workers is not None and ((args.scheduler != "local" and not args.verify) or args.workers < 1):
+        raise UsageError("--workers N (N >= 1) goes with --scheduler local or --verify")
     if args.scheduler not in (None, "local") and not args.scheduler.startswith("tcp://"):
         raise UsageError(f"--scheduler must be 'local' or tcp://HOST:PORT, got {args.scheduler!r}")
     from tqdm import tqdm
 
     total = math.prod(len(r.values) for r in ranges)
     with tqdm(total=total, unit="point", disable=args.quiet or not sys.stderr.isatty()) as bar:
-        rows = run(args.model, base, ranges, args.modes, args.scheduler, args.workers, bar.update, contour, args.hydro)
+        rows = run(args.model, base, ranges, args.modes, args.scheduler, args.workers, bar.update, contour, args.hydro,
+                   args.verify)
     if args.out:
         write_table(rows, args.out)
     if args.plot:

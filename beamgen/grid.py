@@ -2,7 +2,7 @@
 
 A grid is the Cartesian product of the --vary ranges. The last one is the continuation axis:
 for every combination of the others the modes are solved at its first value (certified) and
-continued along it (beamgen.tank.track, beamgen.paper.continuation.track, beamgen.strip.model.track).
+continued along it by the one tracker of every model (beamgen.tracking).
 A point where that fails is recorded with its status; the rest of the grid goes on.
 """
 
@@ -10,14 +10,18 @@ from __future__ import annotations
 
 import itertools
 import math
+import os
 from collections.abc import Callable, Iterator, Mapping
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
+from multiprocessing import get_context
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .parameters import BeamInFluid, ParameterError, parameter_class
 from .table import mode_rows
+from .tracking import Tracked
 
 
 @dataclass(frozen=True)
@@ -79,7 +83,7 @@ def outer_points(ranges: list[Vary]) -> Iterator[dict[str, float]]:
         yield {r.name: float(v) for r, v in zip(ranges[:-1], combination)}
 
 
-def _tank_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d") -> tuple[np.ndarray, np.ndarray]:
+def _tank_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False) -> Tracked:
     from .tank.solver import lowest, solve
     from .tank.track import track
 
@@ -89,56 +93,96 @@ def _tank_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = 
     start = found.modes
     if not start:
         raise ParameterError("the contour holds no mode at the first point")
-    return track(parameters, inner.name, inner.values, np.array([m.omega for m in start]))
+    return track(parameters, inner.name, inner.values, np.array([m.omega for m in start]), verify=verify)
 
 
-def _paper_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d") -> tuple[np.ndarray, np.ndarray]:
+def _paper_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False) -> Tracked:
     from .paper.continuation import track
     from .paper.solver import solve
 
     start = solve(parameters, modes).modes
-    result = track(parameters, inner.name, inner.values, start)
-    return result.omega, result.status
+    return track(parameters, inner.name, inner.values, start, verify=verify).tracked
 
 
-def _strip_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d") -> tuple[np.ndarray, np.ndarray]:
-    from .strip.model import track
+def _strip_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False) -> Tracked:
+    from .strip.track import track
 
-    result = track(parameters, inner.name, inner.values, list(range(1, modes + 1)), hydro=hydro)
-    return result.omega, result.status
+    return track(parameters, inner.name, inner.values, list(range(1, modes + 1)), hydro=hydro, verify=verify)
 
 
-TRACKS: dict[str, Callable] = {"tank": _tank_track, "paper": _paper_track, "strip": _strip_track}
+TRACKS: dict[str, Callable[..., Tracked]] = {"tank": _tank_track, "paper": _paper_track, "strip": _strip_track}
+# (rows of the point that a task verifies, the task): beamgen.tracking.Point.verification
+Task = tuple[list[int], Callable[[], list[float]]]
 
 
 def sweep_point(model: str, base: BeamInFluid, point: dict[str, float], inner: Vary, modes: int,
-                contour=None, hydro: str = "2d") -> list[dict]:
-    """The rows of one outer point: its modes continued along the inner range; a failure
-    (a bad parameter value, no convergence) becomes that point's status, not an exception."""
+                contour=None, hydro: str = "2d", verify: bool = False) -> tuple[list[dict], list[Task]]:
+    """The rows of one outer point, its modes continued along the inner range, and (with
+    ``verify``) the tasks that verify their roots; a failure (a bad parameter value, no
+    convergence) becomes that point's status, not an exception."""
     try:
         parameters = replace(base, **point, **{inner.name: inner.values[0]})
-        omegas, status = TRACKS[model](parameters, inner, modes, contour, hydro)
-        return mode_rows(point, inner.name, inner.values, omegas, status)
+        result = TRACKS[model](parameters, inner, modes, contour, hydro, verify)
+        width = result.omega.shape[1]
+        tasks = [([i * width + int(k) for k in columns], task) for i, columns, task in result.verifications]
+        return mode_rows(point, inner.name, inner.values, result.omega, result.status), tasks
     except (ParameterError, ArithmeticError, RuntimeError, np.linalg.LinAlgError) as exc:
         empty = np.full((len(inner.values), modes), np.nan, dtype=complex)
         reason = str(exc).splitlines()[0][:120] if str(exc) else type(exc).__name__
-        return mode_rows(point, inner.name, inner.values, empty, np.full(empty.shape, f"failed: {reason}"))
+        return mode_rows(point, inner.name, inner.values, empty, np.full(empty.shape, f"failed: {reason}")), []
+
+
+def _call(task: Callable[[], list[float]]) -> list[float]:
+    return task()
+
+
+def verify_rows(rows: list[dict], tasks: list[Task], client=None, workers: int | None = None) -> None:
+    """Give every row its ``residual`` (NaN where it has no root or cannot be verified): the
+    tasks run in parallel, on the Dask ``client`` where there is one, else in a pool of
+    ``workers`` processes (default: the cores), else here (one task or one worker)."""
+    calls = [task for _, task in tasks]
+    if client is not None:
+        results = client.gather(client.map(_call, calls, pure=False))
+    elif len(calls) > 1 and (workers or os.cpu_count() or 1) > 1:
+        with ProcessPoolExecutor(max_workers=workers or os.cpu_count(), mp_context=get_context("spawn")) as pool:
+            results = list(pool.map(_call, calls))
+    else:
+        results = [task() for task in calls]
+    for row in rows:
+        row["residual"] = math.nan
+    for (indices, _), values in zip(tasks, results):
+        for index, value in zip(indices, values):
+            rows[index]["residual"] = float(value)
 
 
 def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler: str | None = None,
         workers: int | None = None, progress: Callable[[int], None] | None = None, contour=None,
-        hydro: str = "2d") -> list[dict]:
+        hydro: str = "2d", verify: bool = False) -> list[dict]:
     """Every row of the grid, in grid order. ``scheduler``: None (in this process), "local"
     (a new Dask LocalCluster of ``workers`` processes) or the address of a running Dask
-    scheduler ("tcp://host:port"). One task per outer point; the rows are the same either way."""
+    scheduler ("tcp://host:port"). One task per outer point; the rows are the same either way.
+    ``verify``: a ``residual`` column, verified in parallel over the grid's points
+    (:func:`verify_rows`: on the Dask cluster, else in ``workers`` processes)."""
     points = list(outer_points(ranges))
     inner = ranges[-1]
     tick = progress or (lambda count: None)
-    if scheduler is None:
+
+    def gathered(parts: list[tuple[list[dict], list[Task]]]) -> tuple[list[dict], list[Task]]:
         rows: list[dict] = []
+        tasks: list[Task] = []
+        for part_rows, part_tasks in parts:
+            tasks += [([len(rows) + i for i in indices], task) for indices, task in part_tasks]
+            rows += part_rows
+        return rows, tasks
+
+    if scheduler is None:
+        parts = []
         for point in points:
-            rows += sweep_point(model, base, point, inner, modes, contour, hydro)
+            parts.append(sweep_point(model, base, point, inner, modes, contour, hydro, verify))
             tick(len(inner.values))
+        rows, tasks = gathered(parts)
+        if verify:
+            verify_rows(rows, tasks, workers=workers)
         return rows
     try:
         from distributed import Client, LocalCluster, as_completed
@@ -149,10 +193,13 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
         with Client(cluster or scheduler, timeout="20s") as client:
             futures = client.map(sweep_point, [model] * len(points), [base] * len(points), points,
                                  [inner] * len(points), [modes] * len(points), [contour] * len(points),
-                                 [hydro] * len(points), pure=False)
+                                 [hydro] * len(points), [verify] * len(points), pure=False)
             for _ in as_completed(futures):
                 tick(len(inner.values))
-            return [row for part in client.gather(futures) for row in part]
+            rows, tasks = gathered(client.gather(futures))
+            if verify:
+                verify_rows(rows, tasks, client)
+            return rows
     except OSError as exc:
         raise ParameterError(f"--scheduler {scheduler}: cannot connect ({exc})") from None
     finally:
@@ -162,7 +209,7 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
 
 def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: Mapping[str, ArrayLike],
           modes: int = 3, scheduler: str | None = None, workers: int | None = None, contour=None,
-          hydro: str = "2d") -> list[dict]:
+          hydro: str = "2d", verify: bool = False) -> list[dict]:
     """The lowest ``modes`` modes (or those in ``contour``) tracked over a grid of parameters.
 
     Parameters
@@ -170,9 +217,9 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
     parameters : TankParameters or StripParameters, optional
         The fixed values (default: the paper's case in the model's parameter class).
     model : {"tank", "paper", "strip"}
-        The tank and paper models' roots are continued by Newton with a secant predictor
-        (beamgen.continuation), the strip model's fixed points likewise; every step is certified
-        by a disk count (and, for the strip model, by its order certificate).
+        Every model's modes are followed by the one tracker (beamgen.tracking): a secant
+        predictor, the model's corrector, a disk count that certifies each step, no two modes on
+        one root, failing steps subdivided, and a lost mode found again by the model's search.
     vary : mapping of parameter name to values
         The grid is their product; the last one is the continuation axis.
     modes : int
@@ -180,6 +227,9 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
     scheduler, workers
         None (in this process), "local" (a Dask LocalCluster of ``workers`` processes) or a
         running scheduler's "tcp://host:port".
+    verify : bool
+        Add a ``residual`` column, each root's residual recomputed in high precision (the
+        model's own, as ``beamgen.solve`` reports it), in parallel over the grid's points.
     contour : beamgen.roots.Box, optional
         tank only: track every mode in this rectangle at the first point (a beam mode, say)
         in place of the lowest ``modes``; ``modes`` then only shapes a failed point's rows.
@@ -190,9 +240,10 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
     -------
     list of dict
         One row per point and mode, in grid order: the varied parameters, ``mode``,
-        ``omega_re``, ``omega_im``, ``frequency_hz``, ``quality_factor`` and ``status``
-        (``ok``, ``no-convergence``, ``uncertified``, ``out-of-order``, ``outside-fit``,
-        ``outside-table``, ``layer-unresolved``, ``not-passive`` or ``failed: <reason>``).
+        ``omega_re``, ``omega_im``, ``frequency_hz``, ``quality_factor``, ``status``
+        (``ok``, ``no-convergence``, ``uncertified``, ``repeated``, ``out-of-order``,
+        ``outside-fit``, ``outside-table``, ``layer-unresolved``, ``not-passive`` or
+        ``failed: <reason>``) and, with ``verify``, ``residual``.
     """
     if model not in TRACKS:
         raise ParameterError(f"sweep: model must be one of {', '.join(TRACKS)}, got {model!r}")
@@ -214,4 +265,4 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
 
     check_hydro(model, hydro)
     check_corners(base, ranges, model)
-    return run(model, base, ranges, modes, scheduler, workers, contour=contour, hydro=hydro)
+    return run(model, base, ranges, modes, scheduler, workers, contour=contour, hydro=hydro, verify=verify)

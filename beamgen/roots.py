@@ -455,12 +455,6 @@ def verified_residual(log_derivative: Callable, omega: complex, digits: int = 30
         return float(1 / abs(z * log_derivative(z)))
 
 
-def step_status(converged: NDArray[np.bool_], counted: NDArray[np.int64]) -> NDArray[np.str_]:
-    """'ok', 'no-convergence' or 'uncertified' (converged, but the step's disk does not hold
-    exactly one zero)."""
-    return np.where(converged & (counted == 1), "ok", np.where(converged, "uncertified", "no-convergence"))
-
-
 def step_radii(guess: NDArray[np.complex128], root: NDArray[np.complex128]) -> NDArray[np.float64]:
     """The radius of each step's disk: twice the root's distance from its prediction, at least
     1e-6 |root|."""

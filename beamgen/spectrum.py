@@ -41,7 +41,7 @@ class Spectrum:
     settings : dict
         Options reported beside the parameters (fem: ``resolution``, ``beam_shape``).
     native : object
-        The model's own result (``beamgen.tank.solver.Solution``, ``beamgen.paper.solver.Spectrum``,
+        The model's own result (``beamgen.tank.certificate.Solution``, ``beamgen.paper.solver.Spectrum``,
         a list of ``StripMode``, a ``FemResult``), for what this type does not carry.
     """
 

@@ -25,6 +25,10 @@ LAYER_UNRESOLVED = "layer-unresolved"
 # margin <= 0, beamgen.tank.operator.Operator.passivity_margin): not certified, its root left out.
 NOT_PASSIVE = "not-passive"
 VALUED = ("ok", LAYER_UNRESOLVED)  # the statuses whose rows carry their omega
+# A certified point of the strip model whose Reynolds number lies outside where its Gamma holds
+# (beamgen.strip.track): the tracker keeps its root, a table leaves it out.
+OUTSIDE_FIT = "outside-fit"
+CERTIFIED = (*VALUED, OUTSIDE_FIT)  # the statuses of certified roots (beamgen.tracking)
 
 
 def mode_rows(point: Mapping[str, float], name: str, values: Sequence[float], omegas: NDArray[np.complex128],
@@ -34,7 +38,7 @@ def mode_rows(point: Mapping[str, float], name: str, values: Sequence[float], om
     rows = []
     for i, value in enumerate(values):
         for k in range(omegas.shape[1]):
-            w = omegas[i, k]
+            w = complex(omegas[i, k])  # plain floats in the rows, not NumPy scalars
             good = status[i, k] in VALUED
             rows.append({**point, name: float(value), "mode": k + 1,
                          **{column: per_mode[k] for column, per_mode in (extra or {}).items()},
@@ -65,4 +69,4 @@ def write_table(rows: list[dict], path: Path) -> None:
                           (f"{r[c]:.10g}" if isinstance(r[c], float) else r[c]) for c in columns])
 
 
-__all__ = ["LAYER_UNRESOLVED", "NOT_PASSIVE", "VALUED", "mode_rows", "write_table"]
+__all__ = ["CERTIFIED", "LAYER_UNRESOLVED", "NOT_PASSIVE", "OUTSIDE_FIT", "VALUED", "mode_rows", "write_table"]

@@ -157,7 +157,8 @@ def bench_strip() -> list[tuple[str, float]]:
 
     from beamgen.derive import strip as derivation
     from beamgen.derive import symbols as s
-    from beamgen.strip.model import StripModel, StripParameters, mode, sweep_viscosity
+    from beamgen.strip.model import StripModel, StripParameters, mode
+    from beamgen.strip.track import sweep_viscosity
 
     beam = StripParameters(immersion=StripParameters().length, rho_fluid=1000.0, viscosity=1e-3)
     viscosities = np.geomspace(1e-3, 1.0, 200)

@@ -203,10 +203,10 @@ def test_paper_count_that_the_roots_do_not_match_exits_1(capsys, monkeypatch):
     last one) prints what it found, and exits 1 with one line: counted is not found."""
     from dataclasses import replace
 
-    from beamgen.paper import solver
+    from beamgen.paper import box_search
 
-    real = solver.find_roots
-    monkeypatch.setattr(solver, "find_roots", lambda f, box: replace(r := real(f, box), roots=r.roots[:-1]))
+    real = box_search.find_roots
+    monkeypatch.setattr(box_search, "find_roots", lambda f, box: replace(r := real(f, box), roots=r.roots[:-1]))
     code, out, err = run(capsys, "solve", "--model", "paper", "--contour=-0.1:60:2:60", "--n-max", "1", "--json")
     cert = json.loads(out)["certificate"]
     assert code == 1 and cert["counted"] == cert["found"] + 1 >= 2

@@ -218,29 +218,35 @@ def test_strip_outside_the_fit_is_an_error_unless_extrapolation_is_asked(capsys)
 
 
 def test_strip_track_flags_a_step_onto_another_order(monkeypatch):
-    """Along a sweep, a step whose root is another order's (its frozen problem's counts say so)
-    is marked 'out-of-order' and NaN, and the mode goes on from its last root."""
+    """Along a sweep, a step whose root is another order's is caught: by the step's disk (it
+    holds the mode's own zero too) and, with the disk blinded and the other order untracked, by
+    the order certificate ('out-of-order'). Without a search the row is NaN and the mode goes on
+    from its last root; with the strip model's search (its k-th mode) the row gets its root back."""
     import beamgen.strip.model as strip
+    import beamgen.strip.track as strip_track
 
     p = _strip("paper", "water", 1 / 3)
     depths = np.linspace(0.009, 0.011, 4)
-    clean = strip.track(p, "immersion", depths, [1, 2])
+    clean = strip_track.track(p, "immersion", depths, [1, 2])
     assert (clean.status == "ok").all()
     original = strip.fixed_points
 
     def jump(model, omega, *args, **kwargs):
         roots, hydro = original(model, omega, *args, **kwargs)
-        if model.parameters.immersion == depths[2] and np.size(roots) == 2:
-            roots = np.array([roots[1], roots[1]])  # mode 1 lands on mode 2
+        if model.parameters.immersion == depths[2] and abs(roots[0] / clean.omega[2, 0] - 1) < 1e-6:
+            roots = np.r_[clean.omega[2, 1], roots[1:]]  # mode 1 lands on mode 2
         return roots, hydro
 
-    monkeypatch.setattr(strip, "fixed_points", jump)
-    hurt = strip.track(p, "immersion", depths, [1, 2])
-    assert hurt.status[2, 0] == "uncertified" and np.isnan(hurt.omega[2, 0])  # the step's disk holds two
+    monkeypatch.setattr(strip_track, "fixed_points", jump)
+    found = strip_track.track(p, "immersion", depths, [1, 2])
+    assert (found.status == "ok").all() and found.searched[2].tolist() == [True, False]
+    assert np.all(np.abs(found.omega / clean.omega - 1) < 1e-10)
+    monkeypatch.setattr(strip_track.StripPoint, "search", lambda self, *args: None)
+    hurt = strip_track.track(p, "immersion", depths, [1, 2])
+    assert hurt.status[2, 0] == "uncertified" and np.isnan(hurt.omega[2, 0])
     assert hurt.status[2, 1] == "ok" and hurt.status[3].tolist() == ["ok", "ok"]
-    # with the disk check blinded, the order certificate alone catches the jump
-    monkeypatch.setattr(strip, "_disk_counts", lambda model, guess, root, scale=1.0: np.ones(np.size(root), int))
-    hurt = strip.track(p, "immersion", depths, [1, 2])
-    assert hurt.status[2, 0] == "out-of-order" and np.isnan(hurt.omega[2, 0])
-    assert hurt.status[2, 1] == "ok" and hurt.status[3].tolist() == ["ok", "ok"]
-    assert abs(hurt.omega[3, 0] / clean.omega[3, 0] - 1) < 1e-10
+    # with the disk check blinded and mode 2 untracked, the order certificate alone catches it
+    monkeypatch.setattr(strip_track.StripPoint, "count", lambda self, centres, radii, rows: np.ones(centres.size, int))
+    alone = strip_track.track(p, "immersion", depths, [1])
+    assert alone.status[:, 0].tolist() == ["ok", "ok", "out-of-order", "ok"] and np.isnan(alone.omega[2, 0])
+    assert abs(alone.omega[3, 0] / clean.omega[3, 0] - 1) < 1e-10

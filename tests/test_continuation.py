@@ -47,18 +47,19 @@ def test_coarse_steps_are_split_until_newton_converges():
 
 
 def test_step_certificate_flags_a_jump_to_another_branch():
-    """The step's disk (radius twice the distance from prediction to root) holds one zero
-    when Newton lands on the zero nearest the prediction, and more when it lands on a
-    farther zero of the same n: a jump between branches cannot pass as certified."""
-    from beamgen.paper.continuation import _certify
-    from beamgen.paper.model import TankModel
+    """The step's disk (radius twice the larger of the root's distances from the prediction and
+    from the mode's last root) holds one zero when Newton lands on the zero nearest the
+    prediction, and more when it lands on a farther zero of the same n, or when the mode came
+    from that zero: a jump between branches cannot pass as certified."""
+    from beamgen.paper.continuation import PaperPoint
+    from beamgen.tracking import disk_radii
 
     start = TankParameters(viscosity=0.1)
     modes = [m for m in solve(start, 8).modes if m.n == 2][:2]
     assert len(modes) == 2
-    a, b = (m.omega for m in modes)
-    model, n = TankModel(start), np.array([2])
-    near = _certify(model, n, np.array([a + 0.1 * (b - a)]), np.array([a]), np.array([True]))
-    jumped = _certify(model, n, np.array([b + 0.1 * (a - b)]), np.array([a]), np.array([True]))
-    assert near.tolist() == [1]
-    assert jumped[0] >= 2
+    a, b = (np.array([m.omega]) for m in modes)
+    point, rows = PaperPoint(start, np.array([2])), np.array([0])
+    near = point.count(a, disk_radii(a + 0.1 * (b - a), a, a), rows)
+    jumped = point.count(a, disk_radii(b + 0.1 * (a - b), a, a), rows)
+    moved = point.count(a, disk_radii(a, b, a), rows)
+    assert near.tolist() == [1] and jumped[0] >= 2 and moved[0] >= 2

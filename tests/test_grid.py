@@ -54,7 +54,7 @@ def test_a_failing_point_is_recorded_not_fatal():
     """An outer point with an impossible value (immersion beyond the beam) gets a 'failed: ...'
     status on its rows; the function returns normally."""
     inner = Vary.parse("viscosity=0.05:0.1:2", KNOWN)
-    rows = sweep_point("strip", StripParameters(), {"immersion": 1.0}, inner, 2)
+    rows, _ = sweep_point("strip", StripParameters(), {"immersion": 1.0}, inner, 2)
     assert len(rows) == 4 and all(r["status"].startswith("failed: immersion") for r in rows)
     assert all(math.isnan(r["omega_re"]) for r in rows)
 

@@ -41,22 +41,43 @@ def runtime_modules() -> list[Path]:
     return [p for p in PACKAGE.rglob("*.py") if not {"derive", "codegen"} & set(p.parts)]
 
 
-def test_no_import_cycles_at_module_level():
-    graph = {module_name(p): imports(p, everywhere=False) for p in runtime_modules()}
+def cycle(graph: dict[str, set[str]]) -> list[str]:
+    """One import cycle of ``graph`` (module -> the modules it imports), as a path that ends
+    where it starts; [] where there is none (depth-first search)."""
     state: dict[str, int] = {}
 
-    def visit(node: str, path: list[str]) -> None:
+    def visit(node: str, path: list[str]) -> list[str]:
         state[node] = 1
-        for nxt in graph.get(node, ()):
+        for nxt in sorted(graph.get(node, ())):
             if state.get(nxt) == 1:
-                raise AssertionError("import cycle: " + " -> ".join(path[path.index(nxt):] + [nxt]))
-            if nxt not in state:
-                visit(nxt, path + [nxt])
+                return path[path.index(nxt):] + [nxt]
+            if nxt not in state and (found := visit(nxt, path + [nxt])):
+                return found
         state[node] = 2
+        return []
 
-    for node in graph:
-        if node not in state:
-            visit(node, [node])
+    for node in sorted(graph):
+        if node not in state and (found := visit(node, [node])):
+            return found
+    return []
+
+
+def test_no_import_cycles_anywhere():
+    """Every module of the package, its imports inside functions counted too: a cycle that a
+    late import hides at load time is still a cycle of the design."""
+    graph = {module_name(p): imports(p, everywhere=True) for p in PACKAGE.rglob("*.py")}
+    assert cycle(graph) == [], "import cycle: " + " -> ".join(cycle(graph))
+
+
+def test_the_cycle_check_can_fail():
+    """A late import of the tank solver from beamgen.tank.dry (the cycle the package once had)
+    is seen, and so is a loop of three."""
+    probe = PACKAGE / "tank" / "dry.py"
+    text = probe.read_text(encoding="utf-8") + "\n\ndef _probe():\n    from .solver import solve\n"
+    graph = {module_name(p): imports(p, everywhere=True) for p in PACKAGE.rglob("*.py")}
+    graph[module_name(probe)] = imports(probe, everywhere=True, text=text)
+    assert cycle(graph)[0] == cycle(graph)[-1] and "beamgen.tank.solver" in cycle(graph)
+    assert cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
 
 
 def trespasses(path: Path, text: str | None = None) -> list[str]:

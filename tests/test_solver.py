@@ -151,7 +151,7 @@ def test_float64_keeps_its_digits_up_to_the_screening_ratios(n):
 
     import numpy as np
 
-    from beamgen.paper.solver import SCREEN_RATIOS
+    from beamgen.paper.box_search import SCREEN_RATIOS
 
     p = TankParameters(immersion=0.003, position=0.0071)
     plain, form = SCREEN_RATIOS

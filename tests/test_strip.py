@@ -173,7 +173,7 @@ def test_viscosity_sweep_matches_independent_solves():
     sampled point to 1e-10 relative, full immersion in 1e-3..1 Pa s, modes 1-3."""
     from dataclasses import replace
 
-    from beamgen.strip.model import sweep_viscosity
+    from beamgen.strip.track import sweep_viscosity
 
     beam = StripParameters(immersion=PAPER_BEAM.length, rho_fluid=1000.0)
     etas = np.geomspace(1e-3, 1.0, 40)
@@ -199,14 +199,16 @@ def test_a_batch_whose_entries_settle_at_different_steps():
     assert settled.all() and np.all(np.abs(roots / exact - 1) < 1e-10)
 
 
-def test_track_loses_only_the_failing_mode_and_step(monkeypatch):
-    """A step whose batched fixed point fails is retried mode by mode: the mode that fails
-    alone is NaN on that row only, the other mode keeps its root, and every later row equals
-    an undisturbed track to 1e-10."""
+def test_a_mode_whose_fixed_point_fails_is_found_again_by_its_search(monkeypatch):
+    """A step whose fixed point fails for mode 2 at one immersion, batched, alone and in every
+    substep, leaves that mode to the strip model's search (its 2nd mode by order, certified by the
+    order count): every row then has its root, equal to an undisturbed track to 1e-10, and only
+    that one came from the search."""
     import beamgen.strip.model as strip_module
+    import beamgen.strip.track as strip_track
 
     depths = np.linspace(0.004, 0.012, 6)
-    clean = strip_module.track(PAPER_BEAM, "immersion", depths, [1, 2]).omega
+    clean = strip_track.track(PAPER_BEAM, "immersion", depths, [1, 2]).omega
     original = strip_module.fixed_points
 
     def failing(model, omega, *args, **kwargs):
@@ -215,12 +217,13 @@ def test_track_loses_only_the_failing_mode_and_step(monkeypatch):
             raise ArithmeticError("injected failure")
         return original(model, omega, *args, **kwargs)
 
-    monkeypatch.setattr(strip_module, "fixed_points", failing)
-    hurt = strip_module.track(PAPER_BEAM, "immersion", depths, [1, 2])
-    assert hurt.status[2].tolist() == ["ok", "no-convergence"] and (np.delete(hurt.counted, 2, axis=0) == 1).all()
-    hurt = hurt.omega
-    assert np.isnan(hurt[2, 1]) and abs(hurt[2, 0] / clean[2, 0] - 1) < 1e-10
-    assert np.all(np.abs(np.delete(hurt, 2, axis=0) / np.delete(clean, 2, axis=0) - 1) < 1e-10)
+    monkeypatch.setattr(strip_track, "fixed_points", failing)
+    monkeypatch.setattr(strip_track, "fixed_point", lambda model, omega, scale=1.0: (
+        (_ for _ in ()).throw(ArithmeticError("injected")) if model.parameters.immersion == depths[2]
+        and abs(omega - clean[2, 1]) < 0.1 * abs(clean[2, 1]) else strip_module.fixed_point(model, omega, scale)))
+    hurt = strip_track.track(PAPER_BEAM, "immersion", depths, [1, 2])
+    assert (hurt.status == "ok").all() and np.flatnonzero(hurt.searched.ravel()).tolist() == [5]
+    assert np.all(np.abs(hurt.omega / clean - 1) < 1e-10)
 
 
 def test_mode_shape_fully_immersed_is_the_cantilever_shape():

@@ -21,7 +21,7 @@ from beamgen.derive.corner import corner_exponent, corner_matrix
 from beamgen.generated_modules import load
 from beamgen.parameters import TankParameters
 from beamgen.roots import Box, Winding, batched_newton, winding_number
-from beamgen.tank import solver
+from beamgen.tank import certificate, solver
 from beamgen.tank.basis import CORNER
 from beamgen.tank.locate import estimates
 from beamgen.tank.model import CoupledModel
@@ -396,8 +396,8 @@ def test_cancelled_indices_grow_past_the_first_guess_until_two_hold_no_tank_mode
     """Up to 21 1/s, nu beta_n^2 <= 21 only for n <= 2, but index 3's lowest tank mode lies at
     20.27 1/s: pole_indices takes index 3 in, and leaves a given n_poles as it is."""
     box = Box(-3.0, 5.0, 1.0, 21.0)
-    assert solver.pole_indices(PAPER, box) == (3, ((4, 0), (5, 0)))
-    assert solver.pole_indices(PAPER, box, n_poles=2) == (2, ((3, 1), (4, 0)))
+    assert certificate.pole_indices(PAPER, box) == (3, ((4, 0), (5, 0)))
+    assert certificate.pole_indices(PAPER, box, n_poles=2) == (2, ((3, 1), (4, 0)))
 
 
 

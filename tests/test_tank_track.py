@@ -11,11 +11,12 @@ import pytest
 
 from beamgen.parameters import TankParameters
 from beamgen.roots import Box, batched_newton, winding_number
-from beamgen.tank import solver
+from beamgen.tank import certificate, solver
 from beamgen.tank.accuracy import error_estimates
 from beamgen.tank.model import CoupledModel
 from beamgen.tank.operator import Operator, Resolution
-from beamgen.tank.track import disk_counts, track
+from beamgen.tank.track import TankPoint, track
+from beamgen.tracking import disk_radii
 
 PAPER = TankParameters()
 COARSE = Resolution(4, 16, 10)
@@ -27,7 +28,7 @@ def test_tank_factor_has_no_zero_at_the_origin(n):
     half-side nu beta_n^2/2 around the origin (below index n's lowest tank mode, near 0.91
     nu beta_n^2) holds no zero of f_n. With omega in place of omega^2 it would hold one."""
     h = 0.5 * PAPER.kinematic_viscosity * (n * np.pi / PAPER.tank_width) ** 2
-    f = solver._tank_factor(PAPER, n, cut=False).at(None)
+    f = certificate._tank_factor(PAPER, n, cut=False).at(None)
     assert winding_number(f, Box(-h, h, -h, h).vertices()).count == 0
 
 
@@ -37,7 +38,7 @@ def test_both_forms_of_the_tank_factors_count_the_same_off_the_axis():
     box = Box(150.0, 400.0, 5.0, 60.0)
     counts = [winding_number(CoupledModel(PAPER, COARSE, 4, cut=cut).characteristic().at(None),
                              box.vertices()).count for cut in (False, True)]
-    assert counts == [1, 1] and solver.off_axis(box) and not solver.off_axis(Box(-1.0, 1.0, 1.0, 2.0))
+    assert counts == [1, 1] and certificate.off_axis(box) and not certificate.off_axis(Box(-1.0, 1.0, 1.0, 2.0))
 
 
 def test_lowest_modes_grow_the_square_by_strips_until_enough_lie_within():
@@ -67,13 +68,15 @@ def test_lowest_stops_at_an_incomplete_box(monkeypatch):
 def test_the_step_certificate_catches_a_jump_to_the_neighbouring_mode():
     """Two of the paper's modes lie 0.82 1/s apart (20.04j, 20.86j). A root reached from a
     prediction near it counts 1 in its disk; the same root reached from a prediction near its
-    neighbour counts both."""
-    model = CoupledModel(PAPER, COARSE)
+    neighbour counts both, and so does a root that moved from its neighbour's place."""
+    point = TankPoint(PAPER, [COARSE], passive=False)
     modes = solver.solve(PAPER, Box(-1.0, 1.0, 19.5, 21.5), COARSE).modes
-    a, b = (m.omega for m in modes)
-    near = disk_counts(model, np.array([a + 0.1 * (b - a)]), np.array([a]))
-    jumped = disk_counts(model, np.array([b + 0.1 * (a - b)]), np.array([a]))
-    assert near.tolist() == [1] and jumped[0] >= 2
+    a, b = (np.array([m.omega]) for m in modes)
+    rows = np.array([0])
+    near = point.count(a, disk_radii(a + 0.1 * (b - a), a, a), rows)
+    jumped = point.count(a, disk_radii(b + 0.1 * (a - b), a, a), rows)
+    moved = point.count(a, disk_radii(a, b, a), rows)
+    assert near.tolist() == [1] and jumped[0] >= 2 and moved[0] >= 2
 
 
 @pytest.mark.parametrize("n_max, status", [(10, "layer-unresolved"), (40, "ok")])
@@ -84,7 +87,8 @@ def test_the_first_beam_mode_is_continued_in_viscosity_to_an_independent_solve(n
     resolution = Resolution(4, 32, n_max)
     start = solver.solve(PAPER, Box(150.0, 400.0, 5.0, 60.0), resolution).modes
     values = np.geomspace(0.1, 0.2, 4)
-    omega, found = track(PAPER, "viscosity", values, np.array([m.omega for m in start]), resolution)
+    result = track(PAPER, "viscosity", values, np.array([m.omega for m in start]), resolution)
+    omega, found = result.omega, result.status
     assert (found == status).all()
     end = solver.solve(replace(PAPER, viscosity=0.2), Box(150.0, 400.0, 5.0, 80.0), resolution).modes
     assert len(end) == 1 and abs(omega[-1, 0] / end[0].omega - 1) < 1e-9
@@ -100,7 +104,8 @@ def test_a_step_whose_operator_is_not_shown_passive_is_not_certified(monkeypatch
     monkeypatch.setattr(Operator, "passivity_margin",
                         lambda self: -1e-6 if self.parameters.viscosity > 0.15 else real(self))
     values = np.geomspace(0.1, 0.2, 4)
-    omega, found = track(PAPER, "viscosity", values, np.array([m.omega for m in start]), resolution)
+    result = track(PAPER, "viscosity", values, np.array([m.omega for m in start]), resolution)
+    omega, found = result.omega, result.status
     assert found[:, 0].tolist() == ["ok", "ok", "not-passive", "not-passive"]
     assert np.isfinite(omega[:2]).all() and np.isnan(omega[2:]).all()
 

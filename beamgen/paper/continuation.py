@@ -1,29 +1,29 @@
-"""Tracking modes by continuation as one parameter varies (Figures 3-4 of the paper).
+"""Tracking the paper model's modes as one parameter varies (Figures 3-4 of the paper), by the
+shared tracker (beamgen.tracking) on :class:`PaperPoint`.
 
-Each mode keeps its fluid index n. From one parameter value to the next, the root is
-predicted (beamgen.continuation) and corrected by Newton steps on D/D' (all tracked modes in
-one batched evaluation per step). Each step is certified by the argument principle: the disk
-centred on the new root with radius twice its distance from the prediction (at least 1e-6 of
-|omega|) must hold exactly one zero of D(.; n). Then the root is simple and is the zero
-nearest the prediction, so the track has not jumped to another branch. Where Newton fails or
-the count is not 1 the step is halved, up to five times. A point still failing is recorded with status
-"no-convergence" or "uncertified" and the mode keeps its last root as the next
-prediction; the sweep goes on.
+Each mode keeps its fluid index n. Its corrector is Newton on D(.; n) (all tracked modes in one
+batched evaluation per step), its disk counts the argument principle on D(.; n), and its search,
+for a mode the continuation lost, the certified search of a square for that n
+(beamgen.paper.solver.search_box).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
+from functools import partial
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ..continuation import continue_roots, distinct, snap_to_axis
 from ..parameters import TankParameters
-from ..roots import batched_newton, step_counts, step_status
+from ..roots import batched_newton, circle_counts
 from ..table import mode_rows, write_table
+from ..tracking import Rows, Tracked, Tracker, failures, nearest, search_box, with_mirrors
+from .box_search import search_box as search_square
+from .box_search import tank_residual
 from .model import TankModel
 
 if TYPE_CHECKING:
@@ -33,65 +33,82 @@ if TYPE_CHECKING:
 @dataclass(frozen=True)
 class Track:
     name: str
-    values: NDArray[np.float64]
     n: NDArray[np.int64]  # per mode
-    omega: NDArray[np.complex128]  # (len(values), modes); NaN where the status is not "ok"
-    converged: NDArray[np.bool_]  # Newton converged (to a root distinct from the other modes')
-    counted: NDArray[np.int64]  # zeros in the step's disk; 1 certifies, -1 unresolved, 0 unchecked
+    tracked: Tracked
 
     @property
-    def certified(self) -> NDArray[np.bool_]:
-        return self.converged & (self.counted == 1)
+    def values(self) -> NDArray[np.float64]:
+        return self.tracked.values
+
+    @property
+    def omega(self) -> NDArray[np.complex128]:
+        return self.tracked.omega
 
     @property
     def status(self) -> NDArray[np.str_]:
-        return step_status(self.converged, self.counted)
+        return self.tracked.status
+
+    @property
+    def certified(self) -> NDArray[np.bool_]:
+        return self.tracked.certified
 
 
-def _newton(model: TankModel, z: NDArray[np.complex128], n: NDArray[np.int64], iterations: int = 30):
-    """Batched Newton on D/D' (roots.batched_newton). Converged: a step below 1e-13 |z|; where
-    D is known to fewer digits (near omega = 0) a smallest step below 1e-8 |z| is accepted, as in
-    roots.newton."""
-    D = model.characteristic()
-    return batched_newton(lambda w, rows: D.dlog(w, n[rows]), z, 1e-13, 1e-8, iterations)
+class PaperPoint:
+    """The paper model at one parameter point, its modes' indices ``n`` (per row)."""
+
+    def __init__(self, parameters: TankParameters, n: NDArray[np.int64]) -> None:
+        self.parameters, self.n = parameters, n
+        self.model = TankModel(parameters)
+        self.D = self.model.characteristic()
+
+    def correct(self, guess: NDArray[np.complex128], rows: Rows) -> tuple[NDArray[np.complex128], NDArray[np.str_]]:
+        """Batched Newton on D/D' (roots.batched_newton). Converged: a step below 1e-13 |z|;
+        where D is known to fewer digits (near omega = 0) a smallest step below 1e-8 |z| is
+        accepted, as in roots.newton."""
+        n = self.n[rows]
+        root, converged = batched_newton(lambda w, r: self.D.dlog(w, n[r]), guess, 1e-13, 1e-8, 30)
+        return root, failures(converged)
+
+    def count(self, centres: NDArray[np.complex128], radii: NDArray[np.float64], rows: Rows) -> NDArray[np.int64]:
+        n = self.n[rows]
+        return circle_counts(lambda z, r: self.D.log(z, n[r, None]), lambda z, r: self.D.dlog(z, n[r, None]),
+                             centres, radii, points=16)
+
+    def check(self, roots: NDArray[np.complex128], rows: Rows) -> NDArray[np.str_]:
+        return np.full(roots.size, "ok")
+
+    def search(self, last: NDArray[np.complex128], reach: NDArray[np.float64], rows: Rows,
+               taken: NDArray[np.complex128]) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
+
+        roots, certified = np.full(last.size, np.nan, dtype=complex), np.zeros(last.size, dtype=bool)
+        for j, row in enumerate(rows):
+            box = search_box(complex(last[j]), float(reach[j]))
+            found, counted, located = search_square(self.parameters, box, int(self.n[row]), self.model, verify=False)
+            if counted == located:
+                roots[j], certified[j] = nearest(with_mirrors([m.omega for m in found], box), complex(last[j]),
+                                                 float(reach[j]), np.r_[taken, roots[:j][certified[:j]]])
+        return roots, certified
 
 
-def corrector(n: NDArray[np.int64]):
-    """The paper model's step: Newton on D(.; n) from the prediction, then the disk count of
-    each converged root (beamgen.continuation)."""
-    def correct(parameters: TankParameters, guess: NDArray[np.complex128]):
-        model = TankModel(parameters)
-        root, ok = _newton(model, guess, n)
-        root = snap_to_axis(root)
-        ok = distinct(root, ok, n)
-        return root, ok, _certify(model, n, guess, root, ok)
-    return correct
+    def verification(self, roots: NDArray[np.complex128], rows: Rows) -> Callable[[], list[float]]:
+        return partial(residuals, self.parameters, roots, [int(self.n[r]) for r in rows])
 
 
-def _certify(model: TankModel, n: NDArray[np.int64], guess: NDArray[np.complex128], root: NDArray[np.complex128],
-             ok: NDArray[np.bool_]) -> NDArray[np.int64]:
-    """Zeros of D(.; n) in the disk |omega - root| < max(2 |root - guess|, 1e-6 |root|),
-    for the converged modes (0 for the others)."""
-    counted = np.zeros(root.shape, dtype=np.int64)
-    mine = np.flatnonzero(ok)
-    if mine.size:
-        n, D = n[mine], model.characteristic()
-        counted[mine] = step_counts(lambda z, rows: D.log(z, n[rows, None]),
-                                    lambda z, rows: D.dlog(z, n[rows, None]), guess[mine], root[mine])
-    return counted
+def residuals(parameters: TankParameters, roots: NDArray[np.complex128], n: list[int]) -> list[float]:
+    """Each root's 30-digit residual of D(.; n) (beamgen.paper.box_search.tank_residual)."""
+    return [tank_residual(parameters, complex(root), index) for root, index in zip(roots, n)]
 
 
-def track(parameters: TankParameters, name: str, values, modes: list[Mode]) -> Track:
+def track(parameters: TankParameters, name: str, values, modes: list[Mode], verify: bool = False,
+          tracker: type[Tracker] = Tracker) -> Track:
     """Continue ``modes`` (roots at ``parameters``) along ``name`` = each of ``values``
-    (``values[0]`` should be the parameter's value in ``parameters``). Where Newton fails from
-    one value to the next, or the step's disk does not hold exactly one zero, the step is
-    halved, up to five times; two modes of the same n that land on one root are both marked
-    unconverged there."""
-    values = np.asarray(values, dtype=float)
+    (``values[0]`` should be the parameter's value in ``parameters``) by beamgen.tracking;
+    ``verify``: each row's residuals to verify (Tracked.verifications)."""
     n = np.array([m.n for m in modes], dtype=np.int64)
     roots = np.array([m.omega for m in modes], dtype=complex)
-    omega, converged, counted = continue_roots(corrector(n), parameters, name, values, roots)
-    return Track(name, values, n, omega, converged, counted)
+    result = tracker(lambda value: PaperPoint(replace(parameters, **{name: value}), n),
+                     verify=verify).track(values, roots)
+    return Track(name, n, result)
 
 
 def write_csv(result: Track, path: Path) -> None:

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import copy
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -33,7 +33,6 @@ from ..roots import (
     batched_newton,
     find_roots,
     step_counts,
-    step_status,
     trace_of_solve,
     verified_residual,
     winding_number,
@@ -47,7 +46,7 @@ from .hydrodynamic import (
     hydrodynamic_function,
     reynolds,
 )
-from .tables import ASPECT_MAX, TableRangeError
+from .tables import ASPECT_MAX
 
 KAPPA_ITERATIONS = 60  # StripModel._three_d: its contraction gains 1e-13 in about 25
 
@@ -251,86 +250,6 @@ def fixed_point(model: StripModel, omega: complex, scale: float = 1.0) -> tuple[
     return complex(root[0]), complex(hydro[0])
 
 
-@dataclass(frozen=True)
-class StripTrack:
-    """Modes of the strip model continued along one parameter."""
-
-    values: NDArray[np.float64]
-    omega: NDArray[np.complex128]  # (len(values), modes); NaN where the step failed
-    converged: NDArray[np.bool_]
-    counted: NDArray[np.int64]  # zeros of the frozen problem in the step's disk (1 certifies)
-    ordered: NDArray[np.bool_]  # the order certificate (order_counts) proves the tracked order
-    in_fit: NDArray[np.bool_]  # Re within REYNOLDS_RANGE
-    outside_table: NDArray[np.bool_]  # the step failed because a tabulated Gamma left its table
-
-    @property
-    def status(self) -> NDArray[np.str_]:
-        """step_status, then 'out-of-order' where the root is another order's,
-        'outside-fit' where Re lies outside Sader's fit (the root is kept) and 'outside-table'
-        where a tabulated Gamma ("3d", "thick") left its table (no root)."""
-        steps = step_status(self.converged, self.counted)
-        steps = np.where((steps == "ok") & ~self.ordered, "out-of-order", steps)
-        steps = np.where(self.outside_table, "outside-table", steps)
-        return np.where((steps == "ok") & ~self.in_fit, "outside-fit", steps)
-
-
-def track(parameters: StripParameters, name: str, values: ArrayLike, orders: list[int],
-          starts: ArrayLike | None = None, hydro: str = "2d") -> StripTrack:
-    """Modes ``orders`` (columns) continued along ``name`` = each of ``values`` (rows), all
-    advanced together from a linear predictor in the parameter (in its logarithm where the
-    values are positive); ``starts``: the modes at values[0], if known (else :func:`modes`).
-    Where the batched step fails, each mode is tried alone. Each step is certified twice:
-    the disk around the new root, as in roots.step_counts, holds exactly one zero of the
-    problem frozen at the root's Gamma, and that problem's order certificate
-    (:func:`order_counts`) proves the root to be of the tracked order, so a mode never
-    takes a neighbour's place. A mode that fails is NaN on that row (its status says why)
-    and goes on from its last root. ``hydro``: the hydrodynamic function (HYDRO); a step whose
-    Gamma leaves its table fails (NaN) like one that does not converge."""
-    values = np.asarray(values, dtype=float)
-    x = np.log(values) if np.all(values > 0) else values
-    out = np.empty((values.size, len(orders)), dtype=complex)
-    converged = np.ones(out.shape, dtype=bool)
-    counted = np.zeros(out.shape, dtype=np.int64)
-    ordered = np.zeros(out.shape, dtype=bool)
-    in_fit = np.ones(out.shape, dtype=bool)
-    outside = np.zeros(out.shape, dtype=bool)
-    first = StripModel(replace(parameters, **{name: float(values[0])}), hydro)
-    out[0] = starts if starts is not None else [m.omega for m in modes(first.parameters, orders, first)]
-    counted[0] = _disk_counts(first, out[0], out[0])  # the smallest disk: a simple zero
-    known, known_x = out[0].copy(), np.full(len(orders), x[0])  # each mode's last root, and the one before
-    before, before_x = known.copy(), known_x.copy()
-    for i in range(values.size):
-        model = first if i == 0 else StripModel(replace(parameters, **{name: float(values[i])}), hydro)
-        if i:
-            with np.errstate(invalid="ignore", divide="ignore"):
-                slope = (known - before) / (known_x - before_x)
-            guess = np.where(known_x != before_x, known + slope * (x[i] - known_x), known)
-            try:
-                root = fixed_points(model, guess)[0]
-            except (ArithmeticError, TableRangeError):
-                alone = [_fixed_point_or_nan(model, g) for g in guess]
-                root, outside[i] = np.array([r for r, _ in alone]), [left for _, left in alone]
-            converged[i] = np.isfinite(root)
-            mine = np.flatnonzero(converged[i])
-            if mine.size:
-                counted[i, mine] = _disk_counts(model, guess[mine], root[mine])
-        else:
-            root = out[0]
-        frozen = model.gamma(root)
-        for j in np.flatnonzero(converged[i] & (counted[i] == 1)):
-            ordered[i, j] = order_counts(model, complex(root[j]), complex(frozen[j])).proves(orders[j])
-        p = model.parameters
-        re = reynolds(np.abs(np.where(np.isfinite(root), root.real, 0.0)), p.rho_fluid, p.viscosity, p.width)
-        low, high = fit_range(hydro)
-        in_fit[i] = ~p.loaded | ((low <= re) & (re <= high))
-        good = converged[i] & (counted[i] == 1) & ordered[i]
-        out[i] = np.where(good, root, np.nan)
-        if i:
-            before[good], before_x[good] = known[good], known_x[good]
-            known[good], known_x[good] = root[good], x[i]
-    return StripTrack(values, out, converged, counted, ordered, in_fit, outside)
-
-
 def _disk_counts(model: StripModel, guess: NDArray[np.complex128], root: NDArray[np.complex128],
                  scale: ArrayLike = 1.0) -> NDArray[np.int64]:
     """Zeros of the problem frozen at each root's Gamma (times ``scale``) in the step's disk
@@ -338,41 +257,6 @@ def _disk_counts(model: StripModel, guess: NDArray[np.complex128], root: NDArray
     hydro = scale * model.gamma(root, scale)
     return step_counts(lambda z, rows: model.log_f(z, hydro[rows, None]),
                        lambda z, rows: model.log_derivative(z, hydro[rows, None]), guess, root)
-
-
-def _fixed_point_or_nan(model: StripModel, omega: complex) -> tuple[complex, bool]:
-    """The fixed point from ``omega``, or NaN; and whether it failed by leaving a table."""
-    try:
-        return fixed_point(model, omega)[0], False
-    except ArithmeticError:
-        return complex(np.nan, np.nan), False
-    except TableRangeError:
-        return complex(np.nan, np.nan), True
-
-
-def sweep_viscosity(parameters: StripParameters, viscosities: ArrayLike, orders: list[int],
-                    coarse_decades: float = 0.15, starts: ArrayLike | None = None,
-                    hydro: str = "2d") -> NDArray[np.complex128]:
-    """omega of modes ``orders`` (columns) at each viscosity (rows, monotonic).
-
-    Viscosities about ``coarse_decades`` apart are reached by :func:`track`; the points
-    between are then solved all at once from the interpolation of that track. A point whose
-    fixed point lands more than 2% from its interpolated start is refused (it may have jumped
-    to another mode): pass a smaller ``coarse_decades``."""
-    etas = np.asarray(viscosities, dtype=float)
-    decades = np.abs(np.log10(etas[-1] / etas[0])) / max(etas.size - 1, 1)
-    stride = max(1, int(coarse_decades / decades)) if decades > 0 else etas.size
-    coarse = np.unique(np.r_[np.arange(0, etas.size, stride), etas.size - 1])
-    coarse_track = track(parameters, "viscosity", etas[coarse], orders, starts, hydro).omega
-    x, xs = np.log(etas[coarse]), np.log(etas)
-    guess = np.stack([np.interp(xs, x, coarse_track[:, j].real) + 1j * np.interp(xs, x, coarse_track[:, j].imag)
-                      for j in range(len(orders))], axis=1)
-    batch = _Batch(parameters, np.repeat(etas, len(orders)), hydro)
-    out = fixed_points(batch, guess.ravel())[0].reshape(guess.shape)
-    if np.any(np.abs(out - guess) > 0.02 * np.abs(guess)):
-        raise ArithmeticError("a sweep point moved more than 2% from its interpolated start; "
-                              "use a smaller coarse_decades")
-    return out
 
 
 class _Batch(StripModel):

@@ -27,9 +27,9 @@ from ..mode import AXIS, on_axes
 from ..parameters import TankParameters
 from ..roots import Box, find_roots
 from .beam import Compliance
+from .certificate import POLISH, Certificate, CoupledMode, Solution, off_axis, pole_indices
 from .model import Array, CoupledModel
 from .shapes import Deflection
-from .solver import POLISH, Certificate, CoupledMode, Solution, off_axis, pole_indices
 
 
 class DryModel(CoupledModel):

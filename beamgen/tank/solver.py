@@ -11,20 +11,21 @@ The zeros are located by beamgen.tank.locate and polished by Newton on F; quadri
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ..mode import AXIS, Mode, on_axes
+from ..mode import AXIS, on_axes
 from ..parameters import TankParameters
-from ..roots import Box, Characteristic, Search, accepted, batched_newton, find_roots, winding_number
+from ..roots import Box, Search, accepted, batched_newton, find_roots, winding_number
+from .certificate import POLISH, Certificate, CoupledMode, Solution, off_axis, pole_indices
+from .dry import solve_dry
 from .locate import estimates
-from .model import CoupledModel, tank_factor
-from .operator import LAYER_RESOLVED, Operator, Resolution, with_passive_quadrature
+from .model import CoupledModel
+from .operator import Operator, Resolution, with_passive_quadrature
 
 SINGULAR = 1e-9  # sigma_min/sigma_max of T below this: T is singular there, a mode
-POLISH = 4  # regions with up to this many zeros are polished from their moments (roots.find_roots)
 EXTRA = 4  # contour estimates taken beyond the count (_located)
 # up to this many zeros, Newton starts from the count's contour moments (_located): in water's
 # beam-mode box that saves the 65 evaluations of T of beamgen.tank.locate, 40% of the search
@@ -32,88 +33,6 @@ MOMENTS = 2
 # Newton steps from those (brought into the box, _into): a good start converges in 3-5, and a
 # poor one then costs 16 evaluations before beamgen.tank.locate's 80 or more
 MOMENT_STEPS = 8
-
-
-def pole_indices(parameters: TankParameters, box: Box, n_poles: int | None = None,
-                 last: int = 1000) -> tuple[int, tuple[tuple[int, int], ...]]:
-    """The indices 1..N whose tank modes F cancels, and (n, tank modes in the box) for the two
-    indices after N. N starts from the largest n with nu beta_n^2 <= the box's top (where the
-    modes of an index begin for large n; not a bound: in the paper's case index 3's lowest mode
-    lies at 20.27 1/s, below nu beta_3^2 = 22.12) and grows until those two hold none, up to
-    ``last``. A given ``n_poles`` is taken as it is (a test leaves an index out on purpose)."""
-    def count(n: int) -> int:
-        return winding_number(_tank_factor(parameters, n, off_axis(box)).at(None), box.vertices()).count
-
-    grow = n_poles is None
-    if n_poles is None:
-        top = max(box.y1, 0.0)  # the tank's modes lie on the positive imaginary axis
-        n_poles = int(math.floor(parameters.tank_width / math.pi * math.sqrt(top / parameters.kinematic_viscosity)))
-    beyond = ((n_poles + 1, count(n_poles + 1)), (n_poles + 2, count(n_poles + 2)))
-    while grow and any(c for _, c in beyond) and n_poles < last:
-        n_poles += 1
-        beyond = (beyond[1], (n_poles + 2, count(n_poles + 2)))
-    return n_poles, beyond
-
-
-@dataclass(frozen=True)
-class CoupledMode(Mode):
-    """A mode with the Stokes layer's resolution at it (Operator.layer_resolution) and, once
-    estimated, how far it moves at a finer resolution (beamgen.tank.accuracy) and its residual
-    recomputed in high precision (beamgen.tank.precise)."""
-
-    layer_resolution: float = math.inf  # inf: no series to resolve it (immersion 0, beamgen.tank.dry)
-    error_estimate: float = math.nan  # beamgen.tank.accuracy; nan: not estimated
-    verified_residual: float = math.nan  # beamgen.tank.precise; nan: not verified
-
-    @property
-    def layer_resolved(self) -> bool:
-        return self.layer_resolution >= LAYER_RESOLVED
-
-    def to_dict(self) -> dict:
-        estimate = self.error_estimate if math.isfinite(self.error_estimate) else None
-        verified = self.verified_residual if math.isfinite(self.verified_residual) else None
-        layer = self.layer_resolution if math.isfinite(self.layer_resolution) else None  # None: no series (dry)
-        return {**super().to_dict(), "layer_resolution": layer,
-                "layer_resolved": self.layer_resolved, "error_estimate": estimate, "verified_residual": verified}
-
-
-@dataclass(frozen=True)
-class Certificate:
-    """What the search counted and found, and what it checked beyond its cancelled indices."""
-
-    counted: int
-    found: int
-    n_poles: int  # indices 1..n_poles have their tank modes cancelled in F
-    beyond: tuple[tuple[int, int], ...]  # (n, tank modes of index n in the box) for the next indices
-    uncoupled: tuple[complex, ...]  # zeros of F where T is regular: tank modes the beam does not feel
-    unresolved: int
-
-    @property
-    def complete(self) -> bool:
-        return (self.counted == self.found + len(self.uncoupled) and self.unresolved == 0
-                and all(count == 0 for _, count in self.beyond))
-
-
-@dataclass(frozen=True)
-class Solution:
-    modes: list[CoupledMode] = field(default_factory=list)  # Re omega >= 0 (mirror images left out)
-    certificate: Certificate | None = None
-
-    @property
-    def certificate_complete(self) -> bool:
-        return self.certificate is not None and self.certificate.complete
-
-
-def off_axis(box: Box) -> bool:
-    """The box does not meet the imaginary axis, where the tank's own modes and q's branch cut
-    lie: F may leave out exp(q H) there (beamgen.tank.model)."""
-    return box.x0 > 0 or box.x1 < 0
-
-
-def _tank_factor(parameters: TankParameters, n: int, cut: bool) -> Characteristic:
-    def both(omega, p):
-        return tank_factor(parameters, np.asarray(omega, dtype=complex), n, cut)
-    return Characteristic(lambda w, p: both(w, p)[0], lambda w, p: both(w, p)[1], both)
 
 
 def _polished(member, box: Box, guesses, count: int, iterations: int = 40) -> list[complex] | None:
@@ -168,8 +87,6 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution | None = 
     ``operator``, T already built for these parameters and resolution, saves building it again.
     At immersion 0 the beam is out of the fluid: beamgen.tank.dry.solve_dry."""
     if parameters.immersion == 0:
-        from .dry import solve_dry  # which builds on this module
-
         return solve_dry(parameters, box, n_poles)
     if resolution is None:
         operator = operator or with_passive_quadrature(parameters, Resolution().covering(parameters, box.reach))

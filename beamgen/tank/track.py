@@ -1,30 +1,35 @@
-"""Modes of the coupled tank model continued along one parameter (`beamgen sweep`).
+"""The coupled tank model's modes continued along one parameter (`beamgen sweep`), by the
+shared tracker (beamgen.tracking) on :class:`TankPoint`.
 
-The continuation is the shared one (beamgen.continuation): a secant prediction, Newton on
-det T (the zeros of F that are modes), and a certificate per step and mode. The certificate
-is the argument principle on the step's disk (beamgen.roots.step_radii) for F with the
-indices cancelled that pole_indices finds for the disk's bounding square: it must hold exactly
-one zero of F, and the two indices after the cancelled ones no tank mode. Then no pole of T
-lies in the disk uncounted, and the root is the zero nearest the prediction: the track has not
-jumped to another branch. A step is also certified only where its operator's passivity margin
-is positive (Operator.passivity_margin): else it is marked "not-passive".
+The corrector is Newton on F (beamgen.tank.model), the entire function whose tank modes are
+cancelled: det T has poles at the tank's own modes, and a fluid mode that lies near one (the
+paper's second, 8.95 1/s at 0.05 Pa s) leaves Newton on det T wandering off to other modes, where
+on F it converges in a few steps. The disk counts are the argument principle on F for the
+disk's bounding square (beamgen.tank.solver.pole_indices): a count stands only where the two
+indices after the cancelled ones hold no tank mode there. A root is certified only where its
+operator's passivity margin is positive (Operator.passivity_margin), else "not-passive", and
+marked "layer-unresolved" where the series does not resolve its Stokes layer. The search, for a
+mode the continuation lost, is the certified search of a square (beamgen.tank.solver.solve).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import replace
+from functools import partial
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
-from ..continuation import continue_roots, distinct, snap_to_axis
 from ..parameters import TankParameters
-from ..roots import Box, batched_newton, step_counts, step_radii, step_status
+from ..roots import Box, batched_newton, circle_counts
 from ..table import LAYER_UNRESOLVED, NOT_PASSIVE
+from ..tracking import Rows, Tracked, Tracker, failures, nearest, search_box, with_mirrors
+from .certificate import off_axis, pole_indices
 from .model import CoupledModel
 from .operator import LAYER_RESOLVED, Operator, Resolution, layer_resolution, with_passive_quadrature
-from .solver import off_axis, pole_indices
+from .solver import solve
 
 REACH = 1.25  # an automatic resolution covers this times the largest |omega| a track starts from
 # A step's disk is first sampled at this many points. The disk is centred on its root, so a lone
@@ -34,17 +39,20 @@ REACH = 1.25  # an automatic resolution covers this times the largest |omega| a 
 # of T costs 10-60 ms, so the 16 that the other models start from would double the sweep's
 # certificates
 STEP_POINTS = 8
+NEWTON_BOX = 0.5  # Newton's cancelled indices: those of the square of half-side this times |guess|
 
 
-def disk_counts(model: CoupledModel, guess: NDArray[np.complex128], root: NDArray[np.complex128]
-                ) -> NDArray[np.int64]:
-    """The step certificate of each root: zeros of F in its disk (beamgen.roots.step_radii),
-    with the indices cancelled that pole_indices finds for the disk's bounding square; 0 where
-    an index after those has a tank mode there (the count would not be F's zeros alone)."""
-    radii = step_radii(guess, root)
+def _square(centre: complex, half: float) -> Box:
+    return Box(centre.real - half, centre.real + half, centre.imag - half, centre.imag + half)
+
+
+def disk_counts(model: CoupledModel, root: NDArray[np.complex128], radii: NDArray[np.float64]) -> NDArray[np.int64]:
+    """Zeros of F in each disk |z - root| < radius, with the indices cancelled that pole_indices
+    finds for the disk's bounding square; 0 where an index after those has a tank mode there
+    (the count would not be F's zeros alone)."""
     cancel = np.zeros(root.size, dtype=np.int64)
     clear = np.ones(root.size, dtype=bool)
-    boxes = [Box(z.real - r, z.real + r, z.imag - r, z.imag + r) for z, r in zip(root, radii)]
+    boxes = [_square(z, r) for z, r in zip(root, radii)]
     for j, box in enumerate(boxes):
         cancel[j], beyond = pole_indices(model.parameters, box, last=model.operator.resolution.n_max)
         clear[j] = all(count == 0 for _, count in beyond)
@@ -52,68 +60,114 @@ def disk_counts(model: CoupledModel, guess: NDArray[np.complex128], root: NDArra
     # steady turn would otherwise make the circles resample many times over (in water, ten)
     cut = all(off_axis(box) for box in boxes)
     counting = model if model.cut == cut else CoupledModel(model.parameters, cut=cut, operator=model.operator)
-    counted = step_counts(None, None, guess, root, both=lambda z, rows: counting.log_and_dlog(z, cancel[rows, None]),
-                          points=STEP_POINTS)
+    counted = circle_counts(None, None, root, radii, points=STEP_POINTS,
+                            both=lambda z, rows: counting.log_and_dlog(z, cancel[rows, None]))
     return np.where(clear, counted, 0)
 
 
-def corrector(resolution_at: Callable[[TankParameters], Resolution], passive: bool = False,
-              margins: dict[float, float] | None = None, name: str = ""):
-    """The coupled model's step for beamgen.continuation: Newton on det T from the
-    predictions, then each converged root's :func:`disk_counts`, at the step's resolution
-    (``passive``: its quadrature raised until T is passive, operator.with_passive_quadrature).
-    Each step's passivity margin is recorded in ``margins``, by its value of parameter ``name``."""
-    def correct(parameters: TankParameters, guess: NDArray[np.complex128]):
-        resolution = resolution_at(parameters)
-        operator = (with_passive_quadrature if passive else Operator)(parameters, resolution)
-        if margins is not None:
-            margins[float(getattr(parameters, name))] = operator.passivity_margin()
-        model = CoupledModel(parameters, operator=operator)
-        root, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], guess, 1e-13, 1e-8, 30)
-        root = snap_to_axis(root)
-        ok = distinct(root, ok, np.zeros(root.size, dtype=np.int64))
-        counted = np.zeros(root.size, dtype=np.int64)
-        mine = np.flatnonzero(ok)
-        if mine.size:
-            counted[mine] = disk_counts(model, guess[mine], root[mine])
-        return root, ok, counted
-    return correct
+class TankPoint:
+    """The coupled model at one parameter point, as beamgen.tracking sees it: one operator per
+    resolution its modes ask for (``resolutions[row]``), built when first needed, its quadrature
+    raised until T is passive where ``passive``."""
+
+    def __init__(self, parameters: TankParameters, resolutions: list[Resolution], passive: bool) -> None:
+        self.parameters, self.resolutions, self.passive = parameters, resolutions, passive
+        self._models: dict[Resolution, CoupledModel] = {}
+
+    def model(self, row: int) -> CoupledModel:
+        resolution = self.resolutions[row]
+        if resolution not in self._models:
+            build = with_passive_quadrature if self.passive else Operator
+            self._models[resolution] = CoupledModel(self.parameters, operator=build(self.parameters, resolution))
+        return self._models[resolution]
+
+    def _groups(self, rows: Rows):
+        """(model, entries of ``rows``) for each resolution among them."""
+        for resolution in dict.fromkeys(self.resolutions[r] for r in rows):
+            entries = np.flatnonzero([self.resolutions[r] == resolution for r in rows])
+            yield self.model(int(rows[entries[0]])), entries
+
+    def correct(self, guess: NDArray[np.complex128], rows: Rows) -> tuple[NDArray[np.complex128], NDArray[np.str_]]:
+        root, converged = np.empty_like(guess), np.zeros(guess.size, dtype=bool)
+        for model, entries in self._groups(rows):
+            last = model.operator.resolution.n_max
+            cancel = np.array([pole_indices(self.parameters, _square(g, NEWTON_BOX * abs(g)), last=last)[0]
+                               for g in guess[entries]])
+            root[entries], converged[entries] = batched_newton(
+                lambda w, r: model.log_and_dlog(w, cancel[r])[1], guess[entries], 1e-13, 1e-8, 30)
+        return root, failures(converged)
+
+    def count(self, centres: NDArray[np.complex128], radii: NDArray[np.float64], rows: Rows) -> NDArray[np.int64]:
+        counted = np.zeros(centres.size, dtype=np.int64)
+        for model, entries in self._groups(rows):
+            counted[entries] = disk_counts(model, centres[entries], radii[entries])
+        return counted
+
+    def check(self, roots: NDArray[np.complex128], rows: Rows) -> NDArray[np.str_]:
+        status = np.full(roots.size, "ok", dtype=object)
+        for model, entries in self._groups(rows):
+            if model.operator.passivity_margin() <= 0:
+                status[entries] = NOT_PASSIVE
+                continue
+            n_max = model.operator.resolution.n_max
+            for e in entries:
+                if layer_resolution(self.parameters, n_max, roots[e]) < LAYER_RESOLVED:
+                    status[e] = LAYER_UNRESOLVED
+        return status.astype(str)
+
+    def search(self, last: NDArray[np.complex128], reach: NDArray[np.float64], rows: Rows,
+               taken: NDArray[np.complex128]) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
+        roots, certified = np.full(last.size, np.nan, dtype=complex), np.zeros(last.size, dtype=bool)
+        for j, row in enumerate(rows):
+            model, box = self.model(int(row)), search_box(complex(last[j]), float(reach[j]))
+            found = solve(self.parameters, box, model.operator.resolution, operator=model.operator)
+            if found.certificate_complete:
+                zeros = with_mirrors([m.omega for m in found.modes], box) + list(found.certificate.uncoupled)
+                roots[j], certified[j] = nearest(zeros, complex(last[j]), float(reach[j]),
+                                                 np.r_[taken, roots[:j][certified[:j]]])
+        return roots, certified
 
 
-def track(parameters: TankParameters, name: str, values, roots: NDArray[np.complex128],
-          resolution: Resolution | None = None) -> tuple[NDArray[np.complex128], NDArray[np.str_]]:
+    def verification(self, roots: NDArray[np.complex128], rows: Rows) -> Callable[[], list[float]]:
+        return partial(residuals, self.parameters, [self.resolutions[r] for r in rows], self.passive, roots)
+
+
+def residuals(parameters: TankParameters, resolutions: list[Resolution], passive: bool,
+              roots: NDArray[np.complex128]) -> list[float]:
+    """Each root's sigma_min/sigma_max of T in ball arithmetic (beamgen.tank.precise) at its
+    resolution, the operator built as the track built it; NaN where the balls stay too wide."""
+    from . import precise
+
+    operators: dict[Resolution, Operator] = {}
+    out = []
+    for resolution, root in zip(resolutions, roots):
+        if resolution not in operators:
+            operators[resolution] = (with_passive_quadrature if passive else Operator)(parameters, resolution)
+        try:
+            out.append(precise.residual(operators[resolution], complex(root)))
+        except precise.PrecisionLost:
+            out.append(math.nan)
+    return out
+
+
+def track(parameters: TankParameters, name: str, values: ArrayLike, roots: ArrayLike,
+          resolution: Resolution | None = None, verify: bool = False, tracker: type[Tracker] = Tracker) -> Tracked:
     """``roots`` (modes at ``parameters``) continued along ``name`` = each of ``values``
-    (``values[0]`` the parameter's value in ``parameters``): the roots per value and mode (NaN
-    where a step failed) and each one's status: "ok" when certified, "layer-unresolved" when
-    certified where the series does not resolve the Stokes layer (Operator.layer_resolution),
-    "not-passive" when the step's operator has a passivity margin <= 0 (T not shown passive).
-    ``resolution`` None: the default, with n_max raised at each step to cover REACH times the
-    mode's |omega| at the start (Resolution.covering), so that a sweep into water keeps its
-    layers resolved, and the quadrature raised where T would not be passive; each mode is
-    then continued at its own n_max (in water the first beam mode needs a quarter of the
-    second's). A given ``resolution`` continues all together."""
-    values = np.asarray(values, dtype=float)
+    (``values[0]`` the parameter's value in ``parameters``) by beamgen.tracking, with each
+    root's status: "ok" when certified, "layer-unresolved" when certified where the series does
+    not resolve the Stokes layer (Operator.layer_resolution), "not-passive" when the step's
+    operator has a passivity margin <= 0 (T not shown passive), or the tracker's failures.
+    ``resolution`` None: the default, each mode at n_max raised at each point to cover REACH
+    times its |omega| at the start (Resolution.covering), so that a sweep into water keeps its
+    layers resolved (in water the first beam mode needs a quarter of the second's n_max), and
+    the quadrature raised where T would not be passive. A given ``resolution`` serves all.
+    ``verify``: each row's residuals to verify (Tracked.verifications, :func:`residuals`)."""
     roots = np.asarray(roots, dtype=complex)
-    groups = [roots] if resolution is not None else [roots[j:j + 1] for j in range(roots.size)]
-    omega, status = [], []
-    for group in groups:
-        reach = REACH * float(np.abs(group).max(initial=0.0))
+    reaches = REACH * np.abs(roots)
 
-        def resolution_at(here: TankParameters, reach: float = reach) -> Resolution:
-            return resolution or Resolution().covering(here, reach)
+    def at(value: float) -> TankPoint:
+        here = replace(parameters, **{name: value})
+        resolutions = [resolution or Resolution().covering(here, float(r)) for r in reaches]
+        return TankPoint(here, resolutions, resolution is None)
 
-        margins: dict[float, float] = {}
-        w, converged, counted = continue_roots(corrector(resolution_at, resolution is None, margins, name),
-                                               parameters, name, values, group)
-        marks = step_status(converged, counted).astype(object)
-        for i, value in enumerate(values):
-            here = replace(parameters, **{name: float(value)})
-            n_max = resolution_at(here).n_max
-            for j, root in enumerate(w[i]):
-                if marks[i, j] == "ok" and margins[float(value)] <= 0:
-                    marks[i, j], w[i, j] = NOT_PASSIVE, np.nan
-                elif marks[i, j] == "ok" and layer_resolution(here, n_max, root) < LAYER_RESOLVED:
-                    marks[i, j] = LAYER_UNRESOLVED
-        omega.append(w)
-        status.append(marks)
-    return np.concatenate(omega, axis=1), np.concatenate(status, axis=1).astype(str)
+    return tracker(at, verify=verify).track(values, roots)
