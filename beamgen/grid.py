@@ -83,20 +83,23 @@ def outer_points(ranges: list[Vary]) -> Iterator[dict[str, float]]:
         yield {r.name: float(v) for r, v in zip(ranges[:-1], combination)}
 
 
-def _tank_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False) -> Tracked:
+def _tank_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,
+                resolution=None) -> Tracked:
     from .tank.solver import lowest, solve
     from .tank.track import track
 
-    found = solve(parameters, contour) if contour is not None else lowest(parameters, modes)
+    found = (solve(parameters, contour, resolution) if contour is not None
+             else lowest(parameters, modes, resolution))
     if not found.certificate_complete:
         raise ArithmeticError("the first point's search is not certified complete")
     start = found.modes
     if not start:
         raise ParameterError("the contour holds no mode at the first point")
-    return track(parameters, inner.name, inner.values, np.array([m.omega for m in start]), verify=verify)
+    return track(parameters, inner.name, inner.values, np.array([m.omega for m in start]), resolution, verify)
 
 
-def _paper_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False) -> Tracked:
+def _paper_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,
+                 resolution=None) -> Tracked:
     from .paper.continuation import track
     from .paper.solver import solve
 
@@ -104,7 +107,8 @@ def _paper_track(parameters, inner: Vary, modes: int, contour=None, hydro: str =
     return track(parameters, inner.name, inner.values, start, verify=verify).tracked
 
 
-def _strip_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False) -> Tracked:
+def _strip_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,
+                 resolution=None) -> Tracked:
     from .strip.track import track
 
     return track(parameters, inner.name, inner.values, list(range(1, modes + 1)), hydro=hydro, verify=verify)
@@ -116,13 +120,14 @@ Task = tuple[list[int], Callable[[], list[float]]]
 
 
 def sweep_point(model: str, base: BeamInFluid, point: dict[str, float], inner: Vary, modes: int,
-                contour=None, hydro: str = "2d", verify: bool = False) -> tuple[list[dict], list[Task]]:
+                contour=None, hydro: str = "2d", verify: bool = False,
+                resolution=None) -> tuple[list[dict], list[Task]]:
     """The rows of one outer point, its modes continued along the inner range, and (with
     ``verify``) the tasks that verify their roots; a failure (a bad parameter value, no
     convergence) becomes that point's status, not an exception."""
     try:
         parameters = replace(base, **point, **{inner.name: inner.values[0]})
-        result = TRACKS[model](parameters, inner, modes, contour, hydro, verify)
+        result = TRACKS[model](parameters, inner, modes, contour, hydro, verify, resolution)
         width = result.omega.shape[1]
         tasks = [([i * width + int(k) for k in columns], task) for i, columns, task in result.verifications]
         return mode_rows(point, inner.name, inner.values, result.omega, result.status), tasks
@@ -157,7 +162,7 @@ def verify_rows(rows: list[dict], tasks: list[Task], client=None, workers: int |
 
 def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler: str | None = None,
         workers: int | None = None, progress: Callable[[int], None] | None = None, contour=None,
-        hydro: str = "2d", verify: bool = False) -> list[dict]:
+        hydro: str = "2d", verify: bool = False, resolution=None) -> list[dict]:
     """Every row of the grid, in grid order. ``scheduler``: None (in this process), "local"
     (a new Dask LocalCluster of ``workers`` processes) or the address of a running Dask
     scheduler ("tcp://host:port"). One task per outer point; the rows are the same either way.
@@ -178,7 +183,7 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
     if scheduler is None:
         parts = []
         for point in points:
-            parts.append(sweep_point(model, base, point, inner, modes, contour, hydro, verify))
+            parts.append(sweep_point(model, base, point, inner, modes, contour, hydro, verify, resolution))
             tick(len(inner.values))
         rows, tasks = gathered(parts)
         if verify:
@@ -193,7 +198,8 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
         with Client(cluster or scheduler, timeout="20s") as client:
             futures = client.map(sweep_point, [model] * len(points), [base] * len(points), points,
                                  [inner] * len(points), [modes] * len(points), [contour] * len(points),
-                                 [hydro] * len(points), [verify] * len(points), pure=False)
+                                 [hydro] * len(points), [verify] * len(points), [resolution] * len(points),
+                                 pure=False)
             for _ in as_completed(futures):
                 tick(len(inner.values))
             rows, tasks = gathered(client.gather(futures))
@@ -209,7 +215,7 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
 
 def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: Mapping[str, ArrayLike],
           modes: int = 3, scheduler: str | None = None, workers: int | None = None, contour=None,
-          hydro: str = "2d", verify: bool = False) -> list[dict]:
+          hydro: str = "2d", verify: bool = False, resolution=None) -> list[dict]:
     """The lowest ``modes`` modes (or those in ``contour``) tracked over a grid of parameters.
 
     Parameters
@@ -235,6 +241,9 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
         in place of the lowest ``modes``; ``modes`` then only shapes a failed point's rows.
     hydro : {"2d", "3d", "thick"}
         strip only: the hydrodynamic function (beamgen.strip.hydrodynamic.HYDRO).
+    resolution : beamgen.tank.operator.Resolution, optional
+        tank only: the discretisation at every point (a coarse one for a quick look); default,
+        each mode's n_max raised to resolve its Stokes layer and the quadrature until T is passive.
 
     Returns
     -------
@@ -261,8 +270,11 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
         raise ParameterError("sweep: vary at least one parameter")
     if contour is not None and model != "tank":
         raise ParameterError("sweep: contour applies to model tank only")
+    if resolution is not None and model != "tank":
+        raise ParameterError("sweep: resolution applies to model tank only")
     from .strip.hydrodynamic import check_hydro
 
     check_hydro(model, hydro)
     check_corners(base, ranges, model)
-    return run(model, base, ranges, modes, scheduler, workers, contour=contour, hydro=hydro, verify=verify)
+    return run(model, base, ranges, modes, scheduler, workers, contour=contour, hydro=hydro, verify=verify,
+               resolution=resolution)

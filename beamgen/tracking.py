@@ -10,17 +10,17 @@ its own checks and, where it has one, a certified search. The rest is the same f
   (log parameter, log omega) where the values are positive (exact for omega proportional to a
   power of the parameter, as viscous decay rates are), else in (parameter, omega).
 - **The step certificate.** The corrected root z' of a mode last certified at z passes when the
-  disk centred on z' of radius GUARD max(|z' - prediction|, |z' - z|, m |z'|) holds exactly one
-  zero of the mode's function at the new value (:func:`disk_radii`), and the disk centred on z of
-  radius GUARD max(|z' - z|, m |z|) exactly one at the last value; m (:func:`parameter_move`) is
-  how far, relative to its modulus, the step may move any zero. Then z' is the zero nearest the
-  prediction, and no other zero lay, or lies, near either end: a predictor that lands on a
-  neighbour leaves the mode's own zero in the first disk, and a neighbour that moved into the
-  mode's place was in the second. Without m, a neighbour that moves far enough gets through: in
-  the first step of Figure 3's sweep (0.01 -> 0.0132 Pa s) Newton took the paper's index-4 mode
-  at 4.178j to 4.184j, the new place of the index-4 mode that lay at 3.166j, while its own moved
-  to 5.52j. m assumes that no zero's log moves further than the parameter's (exact for viscous
-  decay rates against the viscosity; beam modes move less).
+  disk centred on z' of radius 2 max(|z' - prediction|, |z' - z|, m max(|z'|, |z|)) holds exactly
+  one zero of the mode's function (:func:`disk_radii`); m bounds how far, relative to its
+  modulus, the step moves any zero: :func:`parameter_move` (no zero's log moving further than
+  the parameter's, exact for viscous decay rates against the viscosity), or the step's largest
+  relative move among its modes where one moved further. Then z' is the zero nearest the
+  prediction, and it is the mode's own: that zero lies within m |z| of z, so within the disk.
+  A predictor that lands on a neighbour leaves the mode's own zero in the disk, which counts
+  two; so does a neighbour that moved into the mode's place. Without m such a neighbour gets
+  through where zeros move far: in the first step of Figure 3's sweep (0.01 -> 0.0132 Pa s)
+  Newton took the paper's index-4 mode at 4.178j to 4.184j, the new place of the index-4 mode
+  that lay at 3.166j, while its own moved to 5.52j.
 - **The set.** No two modes stand on one root (within REPEATED relative), whatever index or
   order the model gives them: both are taken again (:func:`repeated`).
 - **Subdivision.** A mode that fails a step is taken again from its last root in shorter steps,
@@ -54,7 +54,7 @@ Rows = NDArray[np.intp]
 
 FLOOR = 1 / 64  # the shortest substep, as a fraction of the grid step it divides
 REPEATED = 1e-8  # two roots closer than this times |omega| are one
-GUARD = 3.0  # the step certificate's disks: this many times the distance the mode moved
+GUARD = 2.0  # the step certificate's disk: this many times the distance a zero may have moved
 SEARCH_GROWTH = 3  # a search's square grows fourfold this many times less one where it certifies none
 NO_CONVERGENCE, UNCERTIFIED, REPEAT = "no-convergence", "uncertified", "repeated"
 
@@ -78,11 +78,12 @@ class Point(Protocol):
         beamgen.table.CERTIFIED), or a failure (the root is left out and the step taken again)."""
         ...
 
-    def search(self, last: Roots, reach: NDArray[np.float64], rows: Rows,
-               taken: Roots) -> tuple[Roots, NDArray[np.bool_]] | None:
+    def search(self, last: Roots, reach: NDArray[np.float64], rows: Rows, taken: Roots,
+               move: NDArray[np.float64]) -> tuple[Roots, NDArray[np.bool_]] | None:
         """The modes ``rows``, lost by continuation, found by a certified search near their last
         roots (within ``reach``), none on a root of ``taken``: the roots and which are certified
-        the modes they were. None where the model has no search."""
+        the modes they were (:func:`nearest`, with each step's parameter_move ``move``). None
+        where the model has no search."""
         ...
 
     def verification(self, roots: Roots, rows: Rows) -> Callable[[], list[float]]:
@@ -127,25 +128,25 @@ def repeated(root: Roots) -> NDArray[np.bool_]:
     return close.any(axis=1)
 
 
-def parameter_move(start: NDArray[np.float64], value: float) -> NDArray[np.float64]:
-    """How far a step from ``start`` to ``value`` may move any zero, relative to its modulus:
-    |log(value/start)| for positive values (a viscous decay rate, proportional to the viscosity,
-    moves exactly that far in log omega), else the parameter's relative change."""
+def parameter_move(start: NDArray[np.float64], value: float, sensitivity: float = 1.0) -> NDArray[np.float64]:
+    """How far a step from ``start`` to ``value`` may move any zero, relative to its modulus,
+    if no zero's log moves further than ``sensitivity`` times the parameter's:
+    exp(sensitivity |log(value/start)|) - 1 for positive values (a viscous decay rate,
+    proportional to the viscosity, moves exactly that far at sensitivity 1), else that times the
+    parameter's relative change."""
     with np.errstate(all="ignore"):
-        logs = np.abs(np.log(value / start))
-        linear = np.abs(value - start) / np.maximum(np.maximum(np.abs(value), np.abs(start)), 1e-300)
+        logs = np.expm1(sensitivity * np.abs(np.log(value / start)))
+        linear = sensitivity * np.abs(value - start) / np.maximum(np.maximum(np.abs(value), np.abs(start)), 1e-300)
     return np.where((start > 0) & (value > 0), logs, linear)
 
 
-def disk_radii(guess: Roots, last: Roots, root: Roots, move: ArrayLike = 0.0, around: Roots | None = None
-               ) -> NDArray[np.float64]:
+def disk_radii(guess: Roots, last: Roots, root: Roots, move: ArrayLike = 0.0) -> NDArray[np.float64]:
     """The step certificate's disk radii: GUARD times the largest of the root's distances from
     its prediction and from the mode's last root, and ``move`` (:func:`parameter_move`) times
-    |``around``| (the disk's centre: the root, or at the last value the last root); at least
-    1e-6 of that."""
-    centre = root if around is None else around
-    distance = np.maximum(np.maximum(np.abs(root - guess), np.abs(root - last)), move * np.abs(centre))
-    return np.maximum(GUARD * distance, 1e-6 * np.abs(centre))
+    the larger of |root| and |last|; at least 1e-6 |root|."""
+    distance = np.maximum(np.abs(root - guess), np.abs(root - last))
+    distance = np.maximum(distance, move * np.maximum(np.abs(root), np.abs(last)))
+    return np.maximum(GUARD * distance, 1e-6 * np.abs(root))
 
 
 def search_box(centre: complex, reach: float) -> Box:
@@ -153,21 +154,19 @@ def search_box(centre: complex, reach: float) -> Box:
     return Box(centre.real - reach, centre.real + reach, centre.imag - reach, centre.imag + reach)
 
 
-def nearest(zeros: Sequence[complex], last: complex, reach: float, taken: Roots) -> tuple[complex, bool]:
+def nearest(zeros: Sequence[complex], last: complex, reach: float, taken: Roots, move: float = 0.0
+            ) -> tuple[complex, bool]:
     """The zero of ``zeros`` (every zero within ``reach`` of ``last``, as a complete search
-    gives them) nearest ``last`` and not on a root of ``taken``; NaN if none. Certified when the
-    disk centred on it of radius GUARD times its distance d from ``last`` lies in the searched
-    square ((1 + GUARD) d <= reach) and holds no other zero, and so does the disk of that radius
-    around ``last``: the step certificate with the last root as prediction, with the zeros at
-    the new value in place of the old ones in the second disk (the search knows only those)."""
+    gives them) nearest ``last`` and not on a root of ``taken``; NaN if none. Certified by the
+    step certificate with the last root as prediction (:func:`disk_radii`, ``move`` the step's
+    parameter_move), its disk inside the searched square."""
     free = [z for z in zeros if not np.any(np.abs(taken - z) <= REPEATED * abs(z))]
     if not free:
         return complex(np.nan, np.nan), False
     best = min(free, key=lambda z: abs(z - last))
-    d = abs(best - last)
-    radius = max(GUARD * d, 1e-6 * abs(best))
-    alone = sum(abs(z - best) < radius for z in zeros) == 1 and sum(abs(z - last) < radius for z in zeros) == 1
-    return best, bool(alone and d + radius <= reach)
+    radius = float(disk_radii(np.array(last), np.array(last), np.array(best), move))
+    alone = sum(abs(z - best) < radius for z in zeros) == 1
+    return best, bool(alone and abs(best - last) + radius <= reach)
 
 
 @dataclass(frozen=True)
@@ -212,19 +211,15 @@ class _State:
 class Tracker:
     """One continuation (module docstring): ``at(value)`` gives the model's Point there;
     ``floor``, the shortest substep as a fraction of a grid step; ``predictor``, :func:`secant`
-    unless a test breaks it on purpose; ``verify``, each row's verification task (not run)."""
+    unless a test breaks it on purpose; ``verify``, each row's verification task (not run);
+    ``sensitivity``, the bound on d log omega / d log parameter of :func:`parameter_move`."""
 
     def __init__(self, at: Callable[[float], Point], floor: float = FLOOR, predictor: Predictor = secant,
-                 verify: bool = False) -> None:
+                 verify: bool = False, sensitivity: float = 1.0) -> None:
         self.at, self.floor, self.predictor, self.verify = at, floor, predictor, verify
+        self.sensitivity = sensitivity
         self.steps = 0
         self.found: dict[int, str] = {}  # the modes the search found at this grid point's substeps
-        self._points: dict[float, Point] = {}  # by value: those that some mode was last certified at
-
-    def _point(self, value: float) -> Point:
-        if value not in self._points:
-            self._points[value] = self.at(value)
-        return self._points[value]
 
     def _step(self, point: Point, rows: Rows, value: float, state: _State) -> tuple[Roots, NDArray[np.str_]]:
         """One corrector step of ``rows`` to ``value``: their roots and statuses (CERTIFIED ones
@@ -236,15 +231,12 @@ class Tracker:
         status = np.where(why == "", UNCERTIFIED, why).astype(object)
         mine = np.flatnonzero(why == "")
         last = state.last[rows]
-        move = parameter_move(state.at[rows], value)
         if mine.size:
-            counted = point.count(root[mine], disk_radii(guess[mine], last[mine], root[mine], move[mine]), rows[mine])
+            # the bound, or the step's largest relative move where a mode moved further than it
+            move = np.maximum(parameter_move(state.at[rows[mine]], value, self.sensitivity),
+                              np.max(np.abs(root[mine] / last[mine] - 1)))
+            counted = point.count(root[mine], disk_radii(guess[mine], last[mine], root[mine], move), rows[mine])
             mine = mine[counted == 1]
-        for start in np.unique(state.at[rows[mine]]):  # the same test, back at the last value
-            back = mine[state.at[rows[mine]] == start]
-            if start != value and back.size:
-                radii = disk_radii(last[back], last[back], root[back], move[back], around=last[back])
-                mine = np.setdiff1d(mine, back[self._points[float(start)].count(last[back], radii, rows[back]) != 1])
         if mine.size:
             status[mine] = point.check(root[mine], rows[mine])
         kept = np.isin(status, CERTIFIED)  # two certified modes on one root: neither stands
@@ -256,23 +248,23 @@ class Tracker:
         """Take ``rows`` (certified at ``start``) to ``value`` together in substeps (in log
         parameter where both ends are positive): a substep stands when every row passes it;
         else it is halved, and at the floor the rows that still fail are left behind. A success
-        doubles the next substep, unless it came right after a halving. The rows that reach
+        doubles the next substep, up to 0.8 of the shortest that failed. The rows that reach
         ``value`` have their roots in ``state``; ``marks`` gets every row's status there (a
         failure's, the last substep's)."""
         logs = min(start, value) > 0
         x, x1 = (math.log(start), math.log(value)) if logs else (start, value)
         shortest = self.floor * abs(x1 - x)
         close = 1e-9 * abs(x1 - x)  # a substep ending this near the end is the end
-        length, halved = (x1 - x) / 2, True
+        length, failed = (x1 - x) / 2, math.inf  # failed: the shortest substep that failed
         going = np.asarray(rows, dtype=np.intp)
         while going.size:
             t = x1 if (x + length - x1) * (x1 - x) >= -close * abs(x1 - x) else x + length
             here = value if t == x1 else (math.exp(t) if logs else t)
-            at = point if t == x1 else self._point(here)
+            at = point if t == x1 else self.at(here)
             root, status = self._step(at, going, here, state)
             good = np.isin(status, CERTIFIED)
             if not good.all() and abs(length) / 2 >= shortest:
-                length, halved = length / 2, True
+                failed, length = min(failed, abs(length)), length / 2
                 continue
             state.advance(going[good], root[good], here)
             if not good.all():  # at the floor: the model's search, for the rows that fail
@@ -285,8 +277,9 @@ class Tracker:
                 marks.update({int(r): str(m) for r, m in zip(going, status)})
                 break
             marks.update({int(r): str(m) for r, m in zip(going[~good], status[~good])})
-            # a substep that passed right after a halving is about as long as passes: keep it
-            going, x, length, halved = going[good], t, length if halved else 2 * length, False
+            # doubled after a success, but kept below the shortest substep that failed
+            going, x = going[good], t
+            length = math.copysign(min(2 * abs(length), max(abs(length), 0.8 * failed)), length)
 
     def track(self, values: ArrayLike, roots: ArrayLike) -> Tracked:
         """``roots`` (the modes at ``values[0]``, distinct) followed along ``values``."""
@@ -302,7 +295,7 @@ class Tracker:
         state = _State(roots, float(values[0]))
         every = np.arange(roots.size, dtype=np.intp)
         for i, value in enumerate(float(v) for v in values):
-            point, saved = self._point(value), state.copy()
+            point, saved = self.at(value), state.copy()
             root, first = self._step(point, every, value, state)
             good = np.isin(first, CERTIFIED)
             state.advance(every[good], root[good], value)
@@ -326,24 +319,25 @@ class Tracker:
                     standing[r] = searched[i, r] = mark in CERTIFIED
             status[i] = [m if standing[r] or m not in CERTIFIED else UNCERTIFIED for r, m in sorted(marks.items())]
             omega[i, standing] = state.last[standing]
-            self._points = {v: p for v, p in self._points.items() if v == value or v in state.at}
             if self.verify and standing.any():
                 tasks.append((i, every[standing], point.verification(state.last[standing], every[standing])))
         return Tracked(values, omega, status.astype(str), searched, self.steps, tuple(tasks))
 
     def _search(self, point: Point, state: _State, lost: Rows, value: float, kept: Rows) -> dict[int, str]:
         """The model's certified search for the ``lost`` modes at ``value``, near their last
-        roots: within 2 (1 + GUARD) times the larger of their last move and their predicted one, then
-        four times wider where that certifies none (SEARCH_GROWTH). The status of each mode it
-        found (its root now in ``state`` where that is certified)."""
+        roots: within 2 (1 + GUARD) times the largest of their last move, their predicted one and
+        the step's bound (parameter_move), then four times wider where that certifies none
+        (SEARCH_GROWTH). The status of each mode it found (its root now in ``state`` where that
+        is certified)."""
         last = state.last[lost]
         guess = self.predictor(last, state.before[lost], state.at[lost], state.at_before[lost], value)
-        move = np.maximum(np.abs(guess - last), np.abs(last - state.before[lost]))
+        bound = parameter_move(state.at[lost], value, self.sensitivity)
+        move = np.maximum(np.maximum(np.abs(guess - last), np.abs(last - state.before[lost])), bound * np.abs(last))
         reach = 2 * (1 + GUARD) * np.maximum(np.where(np.isfinite(move), move, 0.0), 1e-3 * np.abs(last))
         taken = state.last[kept]
         marks: dict[int, str] = {}
         for _ in range(SEARCH_GROWTH):  # squares four times wider where none is certified
-            result = point.search(last, reach, lost, taken)
+            result = point.search(last, reach, lost, taken, bound)
             if result is None:
                 break
             root, certified = result
@@ -358,7 +352,7 @@ class Tracker:
             rest = ~good
             if not rest.any():
                 break
-            last, reach, lost = last[rest], 4 * reach[rest], lost[rest]
+            last, reach, lost, bound = last[rest], 4 * reach[rest], lost[rest], bound[rest]
         return marks
 
 

@@ -50,11 +50,11 @@ class Exact:
     def check(self, roots, rows):
         return np.full(roots.size, "ok")
 
-    def search(self, last, reach, rows, taken):
+    def search(self, last, reach, rows, taken, move):
         if not self.searches:
             return None
-        found = [nearest([z for z in zeros(self.p) if search_box(complex(c), r).contains(z)], complex(c), r, taken)
-                 for c, r in zip(last, reach)]
+        found = [nearest([z for z in zeros(self.p) if search_box(complex(c), r).contains(z)], complex(c), r, taken, m)
+                 for c, r, m in zip(last, reach, move)]
         return np.array([z for z, _ in found]), np.array([ok for _, ok in found])
 
     def verification(self, roots, rows):
@@ -66,6 +66,12 @@ VALUES = np.geomspace(1.0, 10.0, 6)
 
 def exact_track(values, modes):
     return np.array([zeros(p)[modes] for p in values])
+
+
+def assert_ok_rows_exact(result, modes):
+    """Whatever the tracker could not certify, every row it marks ok holds the mode's own zero."""
+    ok = result.status == "ok"
+    assert np.allclose(result.omega[ok], exact_track(result.values, modes)[ok], rtol=1e-12)
 
 
 def test_the_tracked_modes_are_the_exact_zeros_at_every_point():
@@ -95,12 +101,12 @@ def jumping(last, before, at, at_before, value):
 def test_a_predictor_that_jumps_to_the_neighbour_is_caught():
     """Mode 1 predicted onto mode 2's zero: whether mode 2 is tracked (two modes on one root) or
     not (the step's disk holds mode 1's own zero too), mode 1 never stands there. Without a
-    search it is left out from the second point on; with one it is found again, exact."""
+    search it is left out from the second point on, and no row marked ok is wrong; with one it
+    is found again, exact."""
     for modes in ([0, 1], [0]):
         blind = Tracker(partial(Exact, searches=False), predictor=jumping).track(VALUES, zeros(1.0)[modes])
         assert (blind.status[1:, 0] != "ok").all() and np.isnan(blind.omega[1:, 0]).all()
-        if len(modes) == 2:
-            assert (blind.status[:, 1] == "ok").all()
+        assert_ok_rows_exact(blind, modes)
         found = Tracker(Exact, predictor=jumping).track(VALUES, zeros(1.0)[modes])
         assert (found.status == "ok").all() and found.searched[1:, 0].all()
         assert np.allclose(found.omega, exact_track(VALUES, modes), rtol=1e-12)
@@ -108,15 +114,18 @@ def test_a_predictor_that_jumps_to_the_neighbour_is_caught():
 
 def test_two_modes_never_stand_on_one_root():
     """A corrector that puts every mode on mode 2's zero: the disks of modes 1 and 3 hold their
-    own zeros too, and they never stand; with the disk counts blinded as well, the three stand
-    on one root, and none of them does. The search gives each its own zero back."""
+    own zeros too, and they never stand (nor does mode 2 where their moves widen its disk); with
+    the disk counts blinded as well, the three stand on one root, and none of them does. No row
+    marked ok holds another mode's zero, and the search gives each its own zero back."""
     for blind in (False, True):
         hurt = Tracker(partial(Exact, broken=True, blind=blind, searches=False)).track(VALUES, zeros(1.0))
         for i in range(VALUES.size):
             ok = hurt.omega[i][hurt.status[i] == "ok"]
             assert ok.size == np.unique(np.round(ok, 9)).size
         assert (hurt.status[1:, [0, 2]] != "ok").all()
-        assert (hurt.status[1:, 1] == ("repeated" if blind else "ok")).all()
+        assert_ok_rows_exact(hurt, [0, 1, 2])
+        if blind:
+            assert (hurt.status[1:, 1] == "repeated").all()
         found = Tracker(partial(Exact, broken=True, blind=blind)).track(VALUES, zeros(1.0))
         assert (found.status == "ok").all() and np.allclose(found.omega, exact_track(VALUES, [0, 1, 2]), rtol=1e-12)
 

@@ -21,7 +21,7 @@ from numpy.typing import NDArray
 from ..parameters import TankParameters
 from ..roots import batched_newton, circle_counts
 from ..table import mode_rows, write_table
-from ..tracking import Rows, Tracked, Tracker, failures, nearest, search_box, with_mirrors
+from ..tracking import REPEATED, Rows, Tracked, Tracker, failures, nearest, search_box, with_mirrors
 from .box_search import search_box as search_square
 from .box_search import tank_residual
 from .model import TankModel
@@ -78,7 +78,8 @@ class PaperPoint:
         return np.full(roots.size, "ok")
 
     def search(self, last: NDArray[np.complex128], reach: NDArray[np.float64], rows: Rows,
-               taken: NDArray[np.complex128]) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
+               taken: NDArray[np.complex128], move: NDArray[np.float64]
+               ) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
 
         roots, certified = np.full(last.size, np.nan, dtype=complex), np.zeros(last.size, dtype=bool)
         for j, row in enumerate(rows):
@@ -86,9 +87,9 @@ class PaperPoint:
             found, counted, located = search_square(self.parameters, box, int(self.n[row]), self.model, verify=False)
             if counted == located:
                 roots[j], certified[j] = nearest(with_mirrors([m.omega for m in found], box), complex(last[j]),
-                                                 float(reach[j]), np.r_[taken, roots[:j][certified[:j]]])
+                                                 float(reach[j]), np.r_[taken, roots[:j][certified[:j]]],
+                                                 float(move[j]))
         return roots, certified
-
 
     def verification(self, roots: NDArray[np.complex128], rows: Rows) -> Callable[[], list[float]]:
         return partial(residuals, self.parameters, roots, [int(self.n[r]) for r in rows])
@@ -100,14 +101,15 @@ def residuals(parameters: TankParameters, roots: NDArray[np.complex128], n: list
 
 
 def track(parameters: TankParameters, name: str, values, modes: list[Mode], verify: bool = False,
-          tracker: type[Tracker] = Tracker) -> Track:
+          tracker: type[Tracker] = Tracker, sensitivity: float = 1.0) -> Track:
     """Continue ``modes`` (roots at ``parameters``) along ``name`` = each of ``values``
     (``values[0]`` should be the parameter's value in ``parameters``) by beamgen.tracking;
-    ``verify``: each row's residuals to verify (Tracked.verifications)."""
+    ``verify``: each row's residuals to verify (Tracked.verifications); ``sensitivity``: the
+    tracker's bound on d log omega / d log parameter."""
     n = np.array([m.n for m in modes], dtype=np.int64)
     roots = np.array([m.omega for m in modes], dtype=complex)
     result = tracker(lambda value: PaperPoint(replace(parameters, **{name: value}), n),
-                     verify=verify).track(values, roots)
+                     verify=verify, sensitivity=sensitivity).track(values, roots)
     return Track(name, n, result)
 
 
@@ -125,12 +127,15 @@ def classify(parameters: TankParameters, modes: list[Mode], steps: int = 40) -> 
     A root that cannot be continued keeps Mode.provisional_kind (overdamped or oscillating)."""
     from ..cantilever import frequencies_beyond
 
-    coupled = [m for m in modes if m.n is not None]
     kinds = {id(m): m.provisional_kind for m in modes}
+    # one of each root: an index on a node line holds copies of the in-vacuo modes (index_range)
+    coupled = [m for i, m in enumerate(modes) if m.n is not None
+               and not any(abs(m.omega - o.omega) <= REPEATED * abs(m.omega) for o in modes[:i] if o.n is not None)]
     if coupled:
         width = parameters.effective_load_width
         values = width * np.geomspace(1.0, 1e-10, steps)
-        result = track(replace(parameters, load_width=width), "load_width", values, coupled)
+        # the modes settle as the load vanishes: their own moves, not the load's, bound the step
+        result = track(replace(parameters, load_width=width), "load_width", values, coupled, sensitivity=0.0)
         p = parameters
         top = max(abs(m.omega) for m in coupled)
         vacuum = np.array(frequencies_beyond(2 * top, p.E, p.width, p.thickness, p.rho_beam, p.length))
@@ -138,4 +143,8 @@ def classify(parameters: TankParameters, modes: list[Mode], steps: int = 40) -> 
             if result.certified[:, j].all():
                 end = result.omega[-1, j]
                 kinds[id(m)] = "beam" if np.min(np.abs(end - vacuum) / vacuum) < 1e-6 else "fluid"
+    for m in modes:  # a copy takes its root's kind
+        twin = next((c for c in coupled if abs(m.omega - c.omega) <= REPEATED * abs(m.omega)), None)
+        if m.n is not None and twin is not None:
+            kinds[id(m)] = kinds[id(twin)]
     return [kinds[id(m)] for m in modes]

@@ -71,7 +71,8 @@ class StripPoint:
         return status.astype(str)
 
     def search(self, last: NDArray[np.complex128], reach: NDArray[np.float64], rows: Rows,
-               taken: NDArray[np.complex128]) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
+               taken: NDArray[np.complex128], move: NDArray[np.float64]
+               ) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
         roots, certified = np.full(last.size, np.nan, dtype=complex), np.zeros(last.size, dtype=bool)
         for j, row in enumerate(rows):
             try:

@@ -116,7 +116,8 @@ class TankPoint:
         return status.astype(str)
 
     def search(self, last: NDArray[np.complex128], reach: NDArray[np.float64], rows: Rows,
-               taken: NDArray[np.complex128]) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
+               taken: NDArray[np.complex128], move: NDArray[np.float64]
+               ) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
         roots, certified = np.full(last.size, np.nan, dtype=complex), np.zeros(last.size, dtype=bool)
         for j, row in enumerate(rows):
             model, box = self.model(int(row)), search_box(complex(last[j]), float(reach[j]))
@@ -124,7 +125,7 @@ class TankPoint:
             if found.certificate_complete:
                 zeros = with_mirrors([m.omega for m in found.modes], box) + list(found.certificate.uncoupled)
                 roots[j], certified[j] = nearest(zeros, complex(last[j]), float(reach[j]),
-                                                 np.r_[taken, roots[:j][certified[:j]]])
+                                                 np.r_[taken, roots[:j][certified[:j]]], float(move[j]))
         return roots, certified
 
 
