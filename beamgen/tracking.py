@@ -169,6 +169,21 @@ def nearest(zeros: Sequence[complex], last: complex, reach: float, taken: Roots,
     return best, bool(alone and abs(best - last) + radius <= reach)
 
 
+def search_squares(last: Roots, reach: NDArray[np.float64], rows: Rows, taken: Roots, move: NDArray[np.float64],
+                   zeros_in: Callable[[int, Box], list[complex] | None]) -> tuple[Roots, NDArray[np.bool_]]:
+    """Point.search for a model whose search finds every zero of a square: ``zeros_in(row,
+    box)`` those of mode ``row``'s function in ``box`` (None where the count is not complete).
+    Each lost mode takes the zero :func:`nearest` its last root, none taken twice."""
+    roots, certified = np.full(last.size, np.nan, dtype=complex), np.zeros(last.size, dtype=bool)
+    for j, row in enumerate(rows):
+        box = search_box(complex(last[j]), float(reach[j]))
+        zeros = zeros_in(int(row), box)
+        if zeros is not None:
+            roots[j], certified[j] = nearest(zeros, complex(last[j]), float(reach[j]),
+                                             np.r_[taken, roots[:j][certified[:j]]], float(move[j]))
+    return roots, certified
+
+
 @dataclass(frozen=True)
 class Tracked:
     """Modes (columns) along a parameter's values (rows)."""

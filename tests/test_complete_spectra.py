@@ -221,7 +221,8 @@ def test_strip_track_flags_a_step_onto_another_order(monkeypatch):
     """Along a sweep, a step whose root is another order's is caught: by the step's disk (it
     holds the mode's own zero too) and, with the disk blinded and the other order untracked, by
     the order certificate ('out-of-order'). Without a search the row is NaN and the mode goes on
-    from its last root; with the strip model's search (its k-th mode) the row gets its root back."""
+    from its last root; with the strip model's search (its k-th mode) the row gets its root
+    back. No row marked ok is ever another mode's."""
     import beamgen.strip.model as strip
     import beamgen.strip.track as strip_track
 
@@ -239,12 +240,15 @@ def test_strip_track_flags_a_step_onto_another_order(monkeypatch):
 
     monkeypatch.setattr(strip_track, "fixed_points", jump)
     found = strip_track.track(p, "immersion", depths, [1, 2])
-    assert (found.status == "ok").all() and found.searched[2].tolist() == [True, False]
+    # mode 1's jump widens mode 2's disk too (the step's largest move): both are searched there
+    assert (found.status == "ok").all() and found.searched[2, 0]
     assert np.all(np.abs(found.omega / clean.omega - 1) < 1e-10)
     monkeypatch.setattr(strip_track.StripPoint, "search", lambda self, *args: None)
     hurt = strip_track.track(p, "immersion", depths, [1, 2])
     assert hurt.status[2, 0] == "uncertified" and np.isnan(hurt.omega[2, 0])
-    assert hurt.status[2, 1] == "ok" and hurt.status[3].tolist() == ["ok", "ok"]
+    assert hurt.status[3].tolist() == ["ok", "ok"]
+    ok = hurt.status == "ok"
+    assert np.all(np.abs(hurt.omega[ok] / clean.omega[ok] - 1) < 1e-10)
     # with the disk check blinded and mode 2 untracked, the order certificate alone catches it
     monkeypatch.setattr(strip_track.StripPoint, "count", lambda self, centres, radii, rows: np.ones(centres.size, int))
     alone = strip_track.track(p, "immersion", depths, [1])

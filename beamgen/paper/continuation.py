@@ -19,9 +19,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..parameters import TankParameters
-from ..roots import batched_newton, circle_counts
+from ..roots import Box, batched_newton, circle_counts
 from ..table import mode_rows, write_table
-from ..tracking import REPEATED, Rows, Tracked, Tracker, failures, nearest, search_box, with_mirrors
+from ..tracking import REPEATED, Rows, Tracked, Tracker, failures, search_squares, with_mirrors
 from .box_search import search_box as search_square
 from .box_search import tank_residual
 from .model import TankModel
@@ -80,16 +80,11 @@ class PaperPoint:
     def search(self, last: NDArray[np.complex128], reach: NDArray[np.float64], rows: Rows,
                taken: NDArray[np.complex128], move: NDArray[np.float64]
                ) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
-
-        roots, certified = np.full(last.size, np.nan, dtype=complex), np.zeros(last.size, dtype=bool)
-        for j, row in enumerate(rows):
-            box = search_box(complex(last[j]), float(reach[j]))
+        def zeros_in(row: int, box: Box) -> list[complex] | None:
             found, counted, located = search_square(self.parameters, box, int(self.n[row]), self.model, verify=False)
-            if counted == located:
-                roots[j], certified[j] = nearest(with_mirrors([m.omega for m in found], box), complex(last[j]),
-                                                 float(reach[j]), np.r_[taken, roots[:j][certified[:j]]],
-                                                 float(move[j]))
-        return roots, certified
+            return with_mirrors([m.omega for m in found], box) if counted == located else None
+
+        return search_squares(last, reach, rows, taken, move, zeros_in)
 
     def verification(self, roots: NDArray[np.complex128], rows: Rows) -> Callable[[], list[float]]:
         return partial(residuals, self.parameters, roots, [int(self.n[r]) for r in rows])

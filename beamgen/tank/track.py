@@ -25,7 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..parameters import TankParameters
 from ..roots import Box, batched_newton, circle_counts
 from ..table import LAYER_UNRESOLVED, NOT_PASSIVE
-from ..tracking import Rows, Tracked, Tracker, failures, nearest, search_box, with_mirrors
+from ..tracking import Rows, Tracked, Tracker, failures, search_squares, with_mirrors
 from .certificate import off_axis, pole_indices
 from .model import CoupledModel
 from .operator import LAYER_RESOLVED, Operator, Resolution, layer_resolution, with_passive_quadrature
@@ -118,16 +118,14 @@ class TankPoint:
     def search(self, last: NDArray[np.complex128], reach: NDArray[np.float64], rows: Rows,
                taken: NDArray[np.complex128], move: NDArray[np.float64]
                ) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
-        roots, certified = np.full(last.size, np.nan, dtype=complex), np.zeros(last.size, dtype=bool)
-        for j, row in enumerate(rows):
-            model, box = self.model(int(row)), search_box(complex(last[j]), float(reach[j]))
-            found = solve(self.parameters, box, model.operator.resolution, operator=model.operator)
-            if found.certificate_complete:
-                zeros = with_mirrors([m.omega for m in found.modes], box) + list(found.certificate.uncoupled)
-                roots[j], certified[j] = nearest(zeros, complex(last[j]), float(reach[j]),
-                                                 np.r_[taken, roots[:j][certified[:j]]], float(move[j]))
-        return roots, certified
+        def zeros_in(row: int, box: Box) -> list[complex] | None:
+            operator = self.model(row).operator
+            found = solve(self.parameters, box, operator.resolution, operator=operator)
+            if not found.certificate_complete:
+                return None
+            return with_mirrors([m.omega for m in found.modes], box) + list(found.certificate.uncoupled)
 
+        return search_squares(last, reach, rows, taken, move, zeros_in)
 
     def verification(self, roots: NDArray[np.complex128], rows: Rows) -> Callable[[], list[float]]:
         return partial(residuals, self.parameters, [self.resolutions[r] for r in rows], self.passive, roots)
