@@ -11,16 +11,17 @@ its own checks and, where it has one, a certified search. The rest is the same f
   power of the parameter, as viscous decay rates are), else in (parameter, omega).
 - **The step certificate.** The corrected root z' of a mode last certified at z passes when the
   disk centred on z' of radius 2 max(|z' - prediction|, |z' - z|, m max(|z'|, |z|)) holds exactly
-  one zero of the mode's function (:func:`disk_radii`); m bounds how far, relative to its
-  modulus, the step moves any zero: :func:`parameter_move` (no zero's log moving further than
-  the parameter's, exact for viscous decay rates against the viscosity), or the step's largest
-  relative move among its modes where one moved further. Then z' is the zero nearest the
-  prediction, and it is the mode's own: that zero lies within m |z| of z, so within the disk.
-  A predictor that lands on a neighbour leaves the mode's own zero in the disk, which counts
-  two; so does a neighbour that moved into the mode's place. Without m such a neighbour gets
-  through where zeros move far: in the first step of Figure 3's sweep (0.01 -> 0.0132 Pa s)
-  Newton took the paper's index-4 mode at 4.178j to 4.184j, the new place of the index-4 mode
-  that lay at 3.166j, while its own moved to 5.52j.
+  one zero of the mode's function (:func:`disk_radii`); m, how far relative to its modulus the
+  step may have moved any zero, is the step's largest relative move |z'/z - 1| among its modes
+  (or, where the caller knows more, :func:`parameter_move`'s bound from the parameter's change).
+  Then z' is the zero nearest the prediction, and it is the mode's own if no zero moved further
+  than m allows: the mode's own zero lies within m |z| of z, so within the disk. A predictor
+  that lands on a neighbour leaves the mode's own zero in the disk, which counts two; so does a
+  neighbour that moved into the mode's place. Without m such a neighbour gets through where
+  zeros move far: in the first step of Figure 3's sweep (0.01 -> 0.0132 Pa s) Newton took the
+  paper's index-4 mode at 4.178j to 4.184j, the new place of the index-4 mode that lay at
+  3.166j, while its own moved to 5.52j. What m does not bound is an untracked zero that moves
+  much faster than every tracked one (a fluid mode sweeping past a tracked beam mode).
 - **The set.** No two modes stand on one root (within REPEATED relative), whatever index or
   order the model gives them: both are taken again (:func:`repeated`).
 - **Subdivision.** A mode that fails a step is taken again from its last root in shorter steps,
@@ -227,10 +228,11 @@ class Tracker:
     """One continuation (module docstring): ``at(value)`` gives the model's Point there;
     ``floor``, the shortest substep as a fraction of a grid step; ``predictor``, :func:`secant`
     unless a test breaks it on purpose; ``verify``, each row's verification task (not run);
-    ``sensitivity``, the bound on d log omega / d log parameter of :func:`parameter_move`."""
+    ``sensitivity``, a bound on d log omega / d log parameter for every zero
+    (:func:`parameter_move`; 0: none known, the step's own moves bound it)."""
 
     def __init__(self, at: Callable[[float], Point], floor: float = FLOOR, predictor: Predictor = secant,
-                 verify: bool = False, sensitivity: float = 1.0) -> None:
+                 verify: bool = False, sensitivity: float = 0.0) -> None:
         self.at, self.floor, self.predictor, self.verify = at, floor, predictor, verify
         self.sensitivity = sensitivity
         self.steps = 0

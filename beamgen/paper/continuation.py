@@ -96,15 +96,14 @@ def residuals(parameters: TankParameters, roots: NDArray[np.complex128], n: list
 
 
 def track(parameters: TankParameters, name: str, values, modes: list[Mode], verify: bool = False,
-          tracker: type[Tracker] = Tracker, sensitivity: float = 1.0) -> Track:
+          tracker: type[Tracker] = Tracker) -> Track:
     """Continue ``modes`` (roots at ``parameters``) along ``name`` = each of ``values``
     (``values[0]`` should be the parameter's value in ``parameters``) by beamgen.tracking;
-    ``verify``: each row's residuals to verify (Tracked.verifications); ``sensitivity``: the
-    tracker's bound on d log omega / d log parameter."""
+    ``verify``: each row's residuals to verify (Tracked.verifications)."""
     n = np.array([m.n for m in modes], dtype=np.int64)
     roots = np.array([m.omega for m in modes], dtype=complex)
     result = tracker(lambda value: PaperPoint(replace(parameters, **{name: value}), n),
-                     verify=verify, sensitivity=sensitivity).track(values, roots)
+                     verify=verify).track(values, roots)
     return Track(name, n, result)
 
 
@@ -129,8 +128,7 @@ def classify(parameters: TankParameters, modes: list[Mode], steps: int = 40) -> 
     if coupled:
         width = parameters.effective_load_width
         values = width * np.geomspace(1.0, 1e-10, steps)
-        # the modes settle as the load vanishes: their own moves, not the load's, bound the step
-        result = track(replace(parameters, load_width=width), "load_width", values, coupled, sensitivity=0.0)
+        result = track(replace(parameters, load_width=width), "load_width", values, coupled)
         p = parameters
         top = max(abs(m.omega) for m in coupled)
         vacuum = np.array(frequencies_beyond(2 * top, p.E, p.width, p.thickness, p.rho_beam, p.length))
