@@ -160,3 +160,14 @@ def test_every_model_tracks_with_the_one_tracker():
 
     for module in (tank_track, continuation, strip_track):
         assert module.Tracker is Tracker
+
+
+def test_a_parameter_bound_on_the_moves_widens_the_disks():
+    """With the bound that no zero's log moves faster than the parameter's (exact here, the
+    zeros being proportional to p), a long step is cut at least as finely as by the modes' own
+    moves, and lands on the same exact zeros."""
+    own = Tracker(Exact).track([1.0, 10.0], zeros(1.0)[:2])
+    bound = Tracker(Exact, sensitivity=1.0).track([1.0, 10.0], zeros(1.0)[:2])
+    assert (own.status == "ok").all() and (bound.status == "ok").all() and bound.steps >= own.steps
+    assert np.allclose(bound.omega, own.omega, rtol=1e-12)
+    assert tracking.parameter_move(np.array([1.0]), np.e, 1.0) == pytest.approx(np.e - 1)
