@@ -266,8 +266,8 @@ class Tracker:
         parameter where both ends are positive): a substep stands when every row passes it;
         else it is halved, and at the floor the rows that still fail are left behind. A success
         doubles the next substep, up to 0.8 of the shortest that failed. The rows that reach
-        ``value`` have their roots in ``state``; ``marks`` gets every row's status there (a
-        failure's, the last substep's)."""
+        ``value`` have their roots in ``state``, and their status there in ``marks`` (a row left
+        behind keeps the status it had at ``value``)."""
         logs = min(start, value) > 0
         x, x1 = (math.log(start), math.log(value)) if logs else (start, value)
         shortest = self.floor * abs(x1 - x)
@@ -290,10 +290,10 @@ class Tracker:
                 self.found.update(found)
                 status[~good] = [found.get(int(r), m) for r, m in zip(going[~good], status[~good])]
                 good = np.isin(status, CERTIFIED) & (state.at[going] == here)
-            if t == x1 or not good.any():
+            if t == x1:
                 marks.update({int(r): str(m) for r, m in zip(going, status)})
+            if t == x1 or not good.any():
                 break
-            marks.update({int(r): str(m) for r, m in zip(going[~good], status[~good])})
             # doubled after a success, but kept below the shortest substep that failed
             going, x = going[good], t
             length = math.copysign(min(2 * abs(length), max(abs(length), 0.8 * failed)), length)

@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import math
 
+import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -48,6 +49,27 @@ def test_strip_sweep_table(tmp_path, capsys):
                      int(row["mode"])).omega
         assert row["status"] == "ok"
         assert abs(complex(float(row["omega_re"]), float(row["omega_im"])) / exact - 1) < 1e-9
+
+
+def test_sweep_verify_writes_each_roots_residual(tmp_path):
+    """`beamgen sweep --verify --workers 2`: a residual column, verified in two worker processes,
+    equal to the residuals verified here in one (beamgen.sweep(workers=1)) and to the strip
+    model's own 30-digit residual of each row's root."""
+    import beamgen
+    from beamgen.strip.model import StripModel, strip_residual
+
+    out = tmp_path / "verified.csv"
+    code = main(["sweep", "--model", "strip", "--vary", "viscosity=0.05:0.2:3:log", "--modes", "2", "--verify",
+                 "--workers", "2", "--out", str(out), "--quiet"])
+    written = list(csv.DictReader(out.open()))
+    assert code == 0 and list(written[0])[-1] == "residual" and len(written) == 6
+    here = beamgen.sweep(StripParameters(), model="strip", vary={"viscosity": np.geomspace(0.05, 0.2, 3)},
+                         modes=2, verify=True, workers=1)
+    for row, mine in zip(written, here):
+        model = StripModel(StripParameters(viscosity=mine["viscosity"]))
+        omega = complex(mine["omega_re"], mine["omega_im"])
+        assert mine["residual"] == pytest.approx(strip_residual(model, omega, complex(model.gamma(omega))), rel=1e-9)
+        assert float(row["residual"]) == pytest.approx(mine["residual"], rel=1e-6) and mine["residual"] < 1e-12
 
 
 def test_a_failing_point_is_recorded_not_fatal():
