@@ -25,15 +25,16 @@ its own checks and, where it has one, a certified search. The rest is the same f
 - **The set.** No two modes stand on one root (within REPEATED relative), whatever index or
   order the model gives them: both are taken again (:func:`repeated`).
 - **Subdivision.** A mode that fails a step is taken again from its last root in shorter steps,
-  halved on each failure down to FLOOR of the grid's step and doubled after each success.
+  halved on each failure down to FLOOR of the grid's step and doubled after each success, up to
+  0.8 of the shortest that failed.
 - **Search.** A mode still failing a substep at the floor is sought there by the model's
   certified search, where it has one (the tank and paper models take the zero nearest the mode's
   last root, certified as :func:`nearest` says), and goes on from what it finds. A mode that the
   search does not find either is marked, and goes on from its last root at the next grid point.
 
-The certificate is conditional, as every continuation's is without a bound on how fast a root
-moves with the parameter: a mode is the branch it was, if it moved less than the distance to
-its new root within the step. Subdividing down to the floor is what makes that plausible.
+The certificate is conditional, as every continuation's is without a proven bound on how fast
+the zeros move with the parameter: a mode is the branch it was if no zero moved further than m
+allows within the step. Subdividing down to the floor is what makes that plausible.
 """
 
 from __future__ import annotations
