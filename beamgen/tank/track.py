@@ -39,6 +39,12 @@ REACH = 1.25  # an automatic resolution covers this times the largest |omega| a 
 # of T costs 10-60 ms, so the 16 that the other models start from would double the sweep's
 # certificates
 STEP_POINTS = 8
+# A step's circle still unresolved at this many samples is left so (the step fails, and a
+# shorter one draws a smaller circle, farther from the neighbour that made it hard): resolving
+# such circles cost up to 4000 evaluations of T each, three quarters of the time of the sweep of
+# the paper's three slowest fluid modes over 0.05-0.5 Pa s (126 s; 30 s with this cap, for 196
+# steps in place of 167; the water sweep of both beam modes is the same either way)
+STEP_MAX_POINTS = 32
 NEWTON_BOX = 0.5  # Newton's cancelled indices: those of the square of half-side this times |guess|
 
 
@@ -60,7 +66,7 @@ def disk_counts(model: CoupledModel, root: NDArray[np.complex128], radii: NDArra
     # steady turn would otherwise make the circles resample many times over (in water, ten)
     cut = all(off_axis(box) for box in boxes)
     counting = model if model.cut == cut else CoupledModel(model.parameters, cut=cut, operator=model.operator)
-    counted = circle_counts(None, None, root, radii, points=STEP_POINTS,
+    counted = circle_counts(None, None, root, radii, points=STEP_POINTS, max_points=STEP_MAX_POINTS,
                             both=lambda z, rows: counting.log_and_dlog(z, cancel[rows, None]))
     return np.where(clear, counted, 0)
 
