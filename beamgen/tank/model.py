@@ -13,7 +13,7 @@ q = beta_n, and the solutions exp(+-q y) of (D^2 - beta^2)(D^2 - q^2) merge with
 det M_n has a double zero there (counted for n = 1..150 in tests/test_tank_coupled.py), which
 omega^2 divides out. So f_n is zero exactly at the tank's modes of index n, and a contour may
 enclose omega = 0. Which indices need cancelling, the solver finds by counting the zeros of f_n
-in its box (beamgen.tank.solver.pole_indices).
+in its box (beamgen.tank.certificate.pole_indices).
 
 Off the imaginary axis, exp(q H) only adds a steady growth and turn (some 500 in modulus and
 phase over a beam mode's box, which the argument principle must then sample finely). The

@@ -5,7 +5,7 @@ The corrector is Newton on F (beamgen.tank.model), the entire function whose tan
 cancelled: det T has poles at the tank's own modes, and a fluid mode that lies near one (the
 paper's second, 8.95 1/s at 0.05 Pa s) leaves Newton on det T wandering off to other modes, where
 on F it converges in a few steps. The disk counts are the argument principle on F for the
-disk's bounding square (beamgen.tank.solver.pole_indices): a count stands only where the two
+disk's bounding square (beamgen.tank.certificate.pole_indices): a count stands only where the two
 indices after the cancelled ones hold no tank mode there. A root is certified only where its
 operator's passivity margin is positive (Operator.passivity_margin), else "not-passive", and
 marked "layer-unresolved" where the series does not resolve its Stokes layer. The search, for a
@@ -25,7 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..parameters import TankParameters
 from ..roots import Box, batched_newton, circle_counts
 from ..table import LAYER_UNRESOLVED, NOT_PASSIVE
-from ..tracking import Rows, Tracked, Tracker, failures, search_squares, with_mirrors
+from ..tracking import Rows, Tracked, Tracker, failures, search_box, search_squares, with_mirrors
 from .certificate import off_axis, pole_indices
 from .model import CoupledModel
 from .operator import LAYER_RESOLVED, Operator, Resolution, layer_resolution, with_passive_quadrature
@@ -48,17 +48,13 @@ STEP_MAX_POINTS = 32
 NEWTON_BOX = 0.5  # Newton's cancelled indices: those of the square of half-side this times |guess|
 
 
-def _square(centre: complex, half: float) -> Box:
-    return Box(centre.real - half, centre.real + half, centre.imag - half, centre.imag + half)
-
-
 def disk_counts(model: CoupledModel, root: NDArray[np.complex128], radii: NDArray[np.float64]) -> NDArray[np.int64]:
     """Zeros of F in each disk |z - root| < radius, with the indices cancelled that pole_indices
     finds for the disk's bounding square; 0 where an index after those has a tank mode there
     (the count would not be F's zeros alone)."""
     cancel = np.zeros(root.size, dtype=np.int64)
     clear = np.ones(root.size, dtype=bool)
-    boxes = [_square(z, r) for z, r in zip(root, radii)]
+    boxes = [search_box(z, r) for z, r in zip(root, radii)]
     for j, box in enumerate(boxes):
         cancel[j], beyond = pole_indices(model.parameters, box, last=model.operator.resolution.n_max)
         clear[j] = all(count == 0 for _, count in beyond)
@@ -97,7 +93,7 @@ class TankPoint:
         root, converged = np.empty_like(guess), np.zeros(guess.size, dtype=bool)
         for model, entries in self._groups(rows):
             last = model.operator.resolution.n_max
-            cancel = np.array([pole_indices(self.parameters, _square(g, NEWTON_BOX * abs(g)), last=last)[0]
+            cancel = np.array([pole_indices(self.parameters, search_box(g, NEWTON_BOX * abs(g)), last=last)[0]
                                for g in guess[entries]])
             root[entries], converged[entries] = batched_newton(
                 lambda w, r: model.log_and_dlog(w, cancel[r])[1], guess[entries], 1e-13, 1e-8, 30)
