@@ -66,7 +66,8 @@ def build_parser() -> argparse.ArgumentParser:
                                                        "equations as printed), fem or strip")
     solve.add_argument("--config", type=Path, help="TOML file of parameters (top-level NAME = VALUE)")
     solve.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
-    solve.add_argument("--modes", type=int, default=24, help="number of modes, by |omega| (default 24)")
+    solve.add_argument("--modes", type=int, help="number of modes, by |omega| (default 24; strip: up to 24, "
+                       "as far as its Gamma holds)")
     solve.add_argument("--n-max", type=int,
                        help="tank: the last index of the kernel's series (default: 200, or more where the "
                             "Stokes layer needs it); paper: the largest fluid wavenumber index searched "
@@ -197,7 +198,7 @@ def load_parameters(config: Path | None, settings: Sequence[str], kind: type[Bea
 def run_solve(args: argparse.Namespace) -> int:
     if args.model not in MODELS:
         raise UsageError(f"unknown model {args.model!r}; available: {', '.join(MODELS)}")
-    if args.modes < 1:
+    if args.modes is not None and args.modes < 1:
         raise UsageError(f"--modes must be >= 1, got {args.modes}")
     if args.n_max is not None and args.n_max < 1:
         raise UsageError(f"--n-max must be >= 1, got {args.n_max}")

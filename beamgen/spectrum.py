@@ -86,8 +86,11 @@ class Spectrum:
                 "modes": [m.to_dict() for m in self.modes], "certificate": self.certificate}
 
 
-def solve(parameters: TankParameters | StripParameters | None = None, *, model: str = "tank", modes: int = 24,
-          **options: Any) -> Spectrum:
+DEFAULT_MODES = 24  # modes asked for where none are named (the strip model: up to where Gamma holds)
+
+
+def solve(parameters: TankParameters | StripParameters | None = None, *, model: str = "tank",
+          modes: int | None = None, **options: Any) -> Spectrum:
     """The ``modes`` lowest modes of ``model`` for ``parameters``, certified.
 
     Parameters
@@ -102,8 +105,10 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         D = det M9 exp(log_scale)), by the argument principle per fluid index n.
         ``"fem"``: the finite-element pencil A x = lam B x, its disc counted.
         ``"strip"``: the fixed points of Sader's Gamma on the wetted segment, each order proven.
-    modes : int
-        How many, by abs(omega) (fem: nearest ``target``).
+    modes : int, optional
+        How many, by abs(omega) (fem: nearest ``target``). Default DEFAULT_MODES (24); for the
+        strip model, modes 1..24 up to the last whose Reynolds number lies where Gamma holds (the
+        summary names the first beyond).
     **options
         tank: ``contour`` (a ``beamgen.roots.Box``: every mode in it, in place of the lowest
         ``modes``), ``basis`` (functions per force component, 2..32, default 12),
@@ -134,7 +139,7 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
     """
     if model not in MODELS:
         raise ParameterError(f"unknown model {model!r}; available: {', '.join(MODELS)}")
-    if isinstance(modes, bool) or not isinstance(modes, int) or modes < 1:
+    if modes is not None and (isinstance(modes, bool) or not isinstance(modes, int) or modes < 1):
         raise ParameterError(f"modes must be an integer >= 1, got {modes!r}")
     foreign = sorted(set(options) - set(OPTIONS[model]))
     if foreign:
@@ -145,6 +150,8 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
     parameters = kind() if parameters is None else parameters
     if type(parameters) is not kind:
         raise ParameterError(f"model {model} takes {kind.__name__}, got {type(parameters).__name__}")
+    if modes is None and model != "strip":
+        modes = DEFAULT_MODES
     return {"tank": _tank, "paper": _paper, "fem": _fem, "strip": _strip}[model](parameters, modes, **options)
 
 
@@ -402,10 +409,14 @@ def _fem(parameters: TankParameters, modes: int, resolution: int | None = None, 
                     {"resolution": resolution, "beam_shape": shape}, result)
 
 
-def _strip(parameters: StripParameters, modes: int, extrapolate: bool = False, hydro: str = "2d") -> Spectrum:
-    from .strip.model import ORDER_SHELL, solve_strip
+def _strip(parameters: StripParameters, modes: int | None, extrapolate: bool = False, hydro: str = "2d") -> Spectrum:
+    from .strip.model import ORDER_SHELL, modes_in_range, outside_message, solve_strip
 
-    found = solve_strip(parameters, modes, extrapolate=extrapolate, hydro=hydro)
+    beyond = None
+    if modes is None and not extrapolate:
+        found, beyond = modes_in_range(parameters, DEFAULT_MODES, hydro)
+    else:
+        found = solve_strip(parameters, modes or DEFAULT_MODES, extrapolate=extrapolate, hydro=hydro)
     certified = [m for m in found if m.order_certified]
     certificate = {
         "method": "fixed point Gamma = Gamma(Re omega), continued from the in-vacuo modes with adaptive steps; "
@@ -424,7 +435,9 @@ def _strip(parameters: StripParameters, modes: int, extrapolate: bool = False, h
                f"{found[-1].order} of its frozen problem; {len(certified)} of {len(found)} modes proven to be "
                f"modes 1..{len(found)} in order"
                + (f"; modes {[m.order for m in outside]} lie outside Re in [{outside[0].fit_range[0]:.3g}, "
-                  f"{outside[0].fit_range[1]:.3g}], Gamma extrapolated (--extrapolate)" if outside else ""))
+                  f"{outside[0].fit_range[1]:.3g}], Gamma extrapolated (--extrapolate)" if outside else "")
+               + (f"\nstopped at mode {len(found)} of {DEFAULT_MODES}: "
+                  + outside_message([beyond]).removeprefix("strip: ") if beyond is not None else ""))
     return Spectrum("strip", parameters, found, certificate, summary, {"hydro": hydro}, native=found)
 
 

@@ -232,6 +232,20 @@ def test_strip_json_contract(capsys):
     assert data["certificate"]["counted"] == data["certificate"]["found"] == 2
 
 
+def test_strip_default_gives_the_modes_where_its_gamma_holds(capsys):
+    """`beamgen solve --model strip` with no --modes: modes 1..12, each within Sader's fit
+    (Re <= 1e4), and one line on mode 13, the first beyond it; with --shapes (the documented
+    example) too. Asked for 24 by name, it still refuses them without --extrapolate (exit 2)."""
+    code, out, _ = run(capsys, "solve", "--model", "strip")
+    assert code == 0 and "stopped at mode 12 of 24: mode 13 (Re = 1.09e+04) outside" in out
+    code, out, _ = run(capsys, "solve", "--model", "strip", "--shapes", "101", "--json")
+    data = json.loads(out)
+    assert code == 0 and [m["order"] for m in data["modes"]] == list(range(1, 13))
+    assert all(m["reynolds_in_fit_range"] for m in data["modes"]) and len(data["modes"][0]["shape"]["s"]) == 101
+    code, _, err = run(capsys, "solve", "--model", "strip", "--modes", "24")
+    assert code == 2 and "--extrapolate" in err
+
+
 def test_user_contour(capsys):
     """--contour: every root in the rectangle, certified (counted = found), here the purely
     damped roots of n = 1..3 with 5 < Im omega < 30 near the imaginary axis."""

@@ -46,7 +46,7 @@ from .hydrodynamic import (
     hydrodynamic_function,
     reynolds,
 )
-from .tables import ASPECT_MAX
+from .tables import ASPECT_MAX, TableRangeError
 
 KAPPA_ITERATIONS = 60  # StripModel._three_d: its contraction gains 1e-13 in about 25
 
@@ -493,6 +493,28 @@ def solve_strip(parameters: StripParameters, count: int, extrapolate: bool = Fal
     if outside and not extrapolate:
         raise FitRangeError(outside_message(outside))
     return found
+
+
+def modes_in_range(parameters: StripParameters, count: int,
+                   hydro: str = "2d") -> tuple[list[StripMode], StripMode | None]:
+    """Modes 1, 2, ... up to ``count``, stopping before the first whose Reynolds number lies
+    outside where its Gamma holds (hydrodynamic.fit_range): the modes, and that first one (None
+    where all ``count`` hold). FitRangeError where mode 1 is already outside; a tabulated Gamma
+    that leaves its table stops the list there too."""
+    model = StripModel(parameters, hydro, extrapolate=True)
+    found: list[StripMode] = []
+    for k in range(1, count + 1):
+        try:
+            (next_mode,) = modes(parameters, [k], model)
+        except TableRangeError:
+            next_mode = None
+        if next_mode is None or not next_mode.in_fit_range:
+            if not found:
+                raise FitRangeError(outside_message([next_mode]) if next_mode is not None
+                                    else "strip: mode 1 lies outside the tabulated Gamma")
+            return found, next_mode
+        found.append(next_mode)
+    return found, None
 
 
 def outside_message(outside: list[StripMode]) -> str:
