@@ -44,7 +44,8 @@ def mode_rows(point: Mapping[str, float], name: str, values: Sequence[float], om
                          **{column: per_mode[k] for column, per_mode in (extra or {}).items()},
                          "omega_re": w.real if good else math.nan, "omega_im": w.imag if good else math.nan,
                          "frequency_hz": w.real / (2 * math.pi) if good else math.nan,
-                         "quality_factor": w.real / (2 * w.imag) if good and w.imag != 0 else math.nan,
+                         # an undamped mode (no fluid) has Q infinite, written inf
+                         "quality_factor": (w.real / (2 * w.imag) if w.imag != 0 else math.inf) if good else math.nan,
                          "status": str(status[i, k])})
     return rows
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 
 import numpy as np
 import pytest
@@ -244,6 +245,24 @@ def test_strip_default_gives_the_modes_where_its_gamma_holds(capsys):
     assert all(m["reynolds_in_fit_range"] for m in data["modes"]) and len(data["modes"][0]["shape"]["s"]) == 101
     code, _, err = run(capsys, "solve", "--model", "strip", "--modes", "24")
     assert code == 2 and "--extrapolate" in err
+
+
+@pytest.mark.parametrize("setting", ["immersion=0", "rho_fluid=0"])
+def test_strip_without_fluid_is_undamped_exactly(capsys, setting):
+    """No fluid on the beam: Im omega exactly 0 and Q infinite (null in JSON), as in the paper's
+    model, not 4e15 or a negative 1e32 (a growing mode) from a root finder's last digit."""
+    code, out, _ = run(capsys, "solve", "--model", "strip", "--set", setting, "--modes", "3", "--json")
+    modes = json.loads(out)["modes"]
+    assert code == 0 and all(m["omega_im"] == 0.0 and m["quality_factor"] is None for m in modes)
+
+
+def test_a_strip_sweep_from_no_fluid_has_infinite_q():
+    import beamgen
+
+    rows = beamgen.sweep(model="strip", vary={"immersion": [0.0, 0.005]}, modes=2)
+    assert [r["status"] for r in rows] == ["ok"] * 4
+    assert [r["quality_factor"] for r in rows[:2]] == [math.inf, math.inf] and rows[0]["omega_im"] == 0.0
+    assert all(0 < r["quality_factor"] < math.inf for r in rows[2:])
 
 
 def test_user_contour(capsys):

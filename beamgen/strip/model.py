@@ -462,6 +462,13 @@ def mode(parameters: StripParameters, k: int, model: StripModel | None = None, h
     return modes(parameters, [k], model, hydro)[0]
 
 
+def in_vacuo(parameters: StripParameters, omega):
+    """``omega`` with its imaginary part exactly 0 where no fluid loads the beam (immersion 0
+    or rho_fluid 0): the cantilever's own problem is real, and its roots are real (root finders
+    leave about 1e-16 |omega|, which made Q 4e15, or negative: a growing mode)."""
+    return omega if parameters.loaded else np.real(omega) + 0j
+
+
 def _certified(model: StripModel, k: int, start: tuple[complex, complex] | None) -> StripMode:
     parameters = model.parameters
     order = Order(-1, -1)
@@ -475,6 +482,7 @@ def _certified(model: StripModel, k: int, start: tuple[complex, complex] | None)
     if not order.proves(k):
         omega, hydro = kth_fixed_point(model, k, omega)
         order = order_counts(model, omega, hydro)
+    omega = in_vacuo(parameters, omega)
     re = float(reynolds(abs(omega.real), parameters.rho_fluid, parameters.viscosity, parameters.width))
     kappa = float(model.kappa(omega, hydro)) if model.hydro == "3d" and parameters.loaded else math.nan
     return StripMode(omega, None, strip_residual(model, omega, hydro), "beam", k, hydro,

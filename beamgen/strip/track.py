@@ -26,7 +26,7 @@ from ..roots import circle_counts
 from ..table import OUTSIDE_FIT
 from ..tracking import NO_CONVERGENCE, Rows, Tracked, Tracker
 from .hydrodynamic import fit_range, reynolds
-from .model import StripModel, _Batch, fixed_point, fixed_points, modes, order_counts, strip_residual
+from .model import StripModel, _Batch, fixed_point, fixed_points, in_vacuo, modes, order_counts, strip_residual
 from .tables import TableRangeError
 
 OUT_OF_ORDER, OUTSIDE_TABLE = "out-of-order", "outside-table"
@@ -40,13 +40,13 @@ class StripPoint:
 
     def correct(self, guess: NDArray[np.complex128], rows: Rows) -> tuple[NDArray[np.complex128], NDArray[np.str_]]:
         try:
-            return fixed_points(self.model, guess)[0], np.full(guess.size, "")
+            return in_vacuo(self.model.parameters, fixed_points(self.model, guess)[0]), np.full(guess.size, "")
         except (ArithmeticError, TableRangeError):
             pass
         roots, why = np.full(guess.size, np.nan, dtype=complex), np.full(guess.size, "", dtype=object)
         for j, g in enumerate(guess):
             try:
-                roots[j] = fixed_point(self.model, complex(g))[0]
+                roots[j] = in_vacuo(self.model.parameters, fixed_point(self.model, complex(g))[0])
             except ArithmeticError:
                 why[j] = NO_CONVERGENCE
             except TableRangeError:
