@@ -323,12 +323,15 @@ def run_sweep(args: argparse.Namespace) -> int:
         raise UsageError("sweep needs at least one --vary NAME=START:STOP:COUNT[:log]")
     if not 1 <= args.modes <= 50:
         raise UsageError(f"--modes must be in [1, 50] for a sweep, got {args.modes}")
-    base = load_parameters(args.config, args.set, parameter_class(args.model))
-    known = set(base.to_dict())
+    known = set(parameter_class(args.model)().to_dict())
     ranges = [Vary.parse(text, known) for text in args.vary]
     names = [r.name for r in ranges]
     if len(set(names)) != len(names):
         raise UsageError(f"--vary names a parameter twice: {', '.join(names)}")
+    # the varied values replace the base point's before it is checked (a default immersion
+    # longer than a --set length is no objection to a sweep that varies the immersion)
+    base = load_parameters(args.config, [*args.set, *(f"{r.name}={float(r.values[0])!r}" for r in ranges)],
+                           parameter_class(args.model))
     check_corners(base, ranges, args.model)
     if args.plot is not None:
         from .figures import check_plotting, sweep_figure

@@ -72,6 +72,15 @@ def test_sweep_verify_writes_each_roots_residual(tmp_path):
         assert float(row["residual"]) == pytest.approx(mine["residual"], rel=1e-6) and mine["residual"] < 1e-12
 
 
+def test_the_varied_values_replace_the_base_point_before_it_is_checked(capsys):
+    """A 5 mm beam swept over immersions 0..5 mm: the default immersion (10.2 mm, longer than the
+    beam) is replaced by the sweep's before the base point is checked; it was refused with
+    'immersion must be in [0, 0.005] m, got 0.0102'."""
+    code = main(["sweep", "--model", "strip", "--set", "length=0.005", "--vary", "immersion=0:0.005:3",
+                 "--modes", "1", "--quiet"])
+    assert code == 0 and "3 rows" in capsys.readouterr().out
+
+
 def test_a_failing_point_is_recorded_not_fatal():
     """An outer point with an impossible value (immersion beyond the beam) gets a 'failed: ...'
     status on its rows; the function returns normally."""
