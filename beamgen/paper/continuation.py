@@ -4,7 +4,7 @@ shared tracker (beamgen.tracking) on :class:`PaperPoint`.
 Each mode keeps its fluid index n. Its corrector is Newton on D(.; n) (all tracked modes in one
 batched evaluation per step), its disk counts the argument principle on D(.; n), and its search,
 for a mode the continuation lost, the certified search of a square for that n
-(beamgen.paper.solver.search_box).
+(beamgen.paper.box_search.search_box).
 """
 
 from __future__ import annotations
@@ -95,14 +95,13 @@ def residuals(parameters: TankParameters, roots: NDArray[np.complex128], n: list
     return [tank_residual(parameters, complex(root), index) for root, index in zip(roots, n)]
 
 
-def track(parameters: TankParameters, name: str, values, modes: list[Mode], verify: bool = False,
-          tracker: type[Tracker] = Tracker) -> Track:
+def track(parameters: TankParameters, name: str, values, modes: list[Mode], verify: bool = False) -> Track:
     """Continue ``modes`` (roots at ``parameters``) along ``name`` = each of ``values``
     (``values[0]`` should be the parameter's value in ``parameters``) by beamgen.tracking;
     ``verify``: each row's residuals to verify (Tracked.verifications)."""
     n = np.array([m.n for m in modes], dtype=np.int64)
     roots = np.array([m.omega for m in modes], dtype=complex)
-    result = tracker(lambda value: PaperPoint(replace(parameters, **{name: value}), n),
+    result = Tracker(lambda value: PaperPoint(replace(parameters, **{name: value}), n),
                      verify=verify).track(values, roots)
     return Track(name, n, result)
 

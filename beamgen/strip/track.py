@@ -94,8 +94,7 @@ def residuals(parameters: StripParameters, hydro: str, roots: NDArray[np.complex
 
 
 def track(parameters: StripParameters, name: str, values: ArrayLike, orders: list[int],
-          starts: ArrayLike | None = None, hydro: str = "2d", verify: bool = False,
-          tracker: type[Tracker] = Tracker) -> Tracked:
+          starts: ArrayLike | None = None, hydro: str = "2d", verify: bool = False) -> Tracked:
     """Modes ``orders`` (columns) continued along ``name`` = each of ``values`` (rows) by
     beamgen.tracking; ``starts``: the modes at values[0], if known (else
     beamgen.strip.model.modes). ``hydro``: the hydrodynamic function (HYDRO). ``verify``: each
@@ -108,7 +107,7 @@ def track(parameters: StripParameters, name: str, values: ArrayLike, orders: lis
     if starts is None:
         first = at(float(values[0])).model
         starts = [m.omega for m in modes(first.parameters, orders, first)]
-    return tracker(at, verify=verify).track(values, starts)
+    return Tracker(at, verify=verify).track(values, starts)
 
 
 def sweep_viscosity(parameters: StripParameters, viscosities: ArrayLike, orders: list[int],

@@ -152,7 +152,7 @@ def residuals(parameters: TankParameters, resolutions: list[Resolution], passive
 
 
 def track(parameters: TankParameters, name: str, values: ArrayLike, roots: ArrayLike,
-          resolution: Resolution | None = None, verify: bool = False, tracker: type[Tracker] = Tracker) -> Tracked:
+          resolution: Resolution | None = None, verify: bool = False) -> Tracked:
     """``roots`` (modes at ``parameters``) continued along ``name`` = each of ``values``
     (``values[0]`` the parameter's value in ``parameters``) by beamgen.tracking, with each
     root's status: "ok" when certified, "layer-unresolved" when certified where the series does
@@ -171,4 +171,4 @@ def track(parameters: TankParameters, name: str, values: ArrayLike, roots: Array
         resolutions = [resolution or Resolution().covering(here, float(r)) for r in reaches]
         return TankPoint(here, resolutions, resolution is None)
 
-    return tracker(at, verify=verify).track(values, roots)
+    return Tracker(at, verify=verify).track(values, roots)
