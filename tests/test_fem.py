@@ -40,13 +40,16 @@ def test_rigid_tank_matches_the_analytic_4x4(rigid_reference):
 def test_beam_without_fluid_is_the_cantilever():
     """immersion = 0: the beam modes are the clamped-free cantilever's, (beta_k l)^2
     sqrt(EI/(rho S))/l^2 (per unit depth the width cancels): k = 1..3 within 5e-5 with 16
-    Hermite cells (resolution 8), and at least 10x closer with 32 (cubic elements: order h^4)."""
+    Hermite cells (resolution 8), and at least 10x closer with 32 (cubic elements: order h^4);
+    Im omega exactly 0."""
     exact = np.array([angular_frequency(k, DRY.E, DRY.width, DRY.thickness, DRY.rho_beam, DRY.length)
                       for k in (1, 2, 3)])
     errors = {}
     for cells in (16, 32):
         found = beam_modes(assemble(DRY, cells // 2), DRY, 3, candidates=1)
         assert all(m.beam_share > 0.99 for m in found)
+        # no fluid on the beam: undamped exactly, Q infinite (not ARPACK's ~1e-16 |omega| of Im)
+        assert all(m.omega.imag == 0 and m.as_mode().quality_factor == np.inf for m in found)
         errors[cells] = np.abs(np.array([m.omega for m in found]) / exact - 1)
     assert np.all(errors[16] < 5e-5)
     assert np.all(errors[32] < errors[16] / 10)

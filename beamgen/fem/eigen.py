@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 from scipy.sparse.linalg import LinearOperator, eigs, splu
 
 from ..cantilever import angular_frequency
-from ..mode import AXIS, Mode
+from ..mode import AXIS, Mode, on_axes
 from ..parameters import TankParameters
 from .count import MAX_POINTS, Count, count_inside
 from .model import Pencil, assemble
@@ -88,7 +88,10 @@ def _mode(pencil: Pencil, value: complex, x: NDArray[np.complex128]) -> FemMode:
     """The mode of eigenvalue lam = ``value`` and vector ``x`` of the unscaled pencil, with its backward error."""
     Ax, Bx = pencil.A @ x, pencil.B @ x
     residual = np.linalg.norm(Ax - value * Bx) / (np.linalg.norm(Ax) + abs(value) * np.linalg.norm(Bx))
-    return FemMode(complex(-1j * value), x, float(residual), beam_share(pencil, x))
+    omega = complex(-1j * value)
+    if not pencil.wetted:  # a dry beam: its block K_b d = omega^2 M_b d is real symmetric definite, so its
+        omega = on_axes(omega)  # omega is real, and ARPACK's ~1e-16 |omega| of Im would read as Q ~ 1e18
+    return FemMode(omega, x, float(residual), beam_share(pencil, x))
 
 
 # Inverse iteration stops at this backward error, and gives up after INVERSE_STEPS. In water it

@@ -75,6 +75,11 @@ class Pencil:
     beam_stiffness: sps.csr_matrix  # K_b over d
     cut: CutMesh
 
+    @property
+    def wetted(self) -> bool:
+        """Whether the beam touches the fluid; at immersion 0 the two blocks are uncoupled."""
+        return self.prolongation[:, self.velocity_dofs - self.beam_dofs:].count_nonzero() > 0
+
 
 def check_geometry(parameters: TankParameters) -> None:
     """The finite-element model's own limits on the shared parameters."""
