@@ -475,7 +475,7 @@ def run_identify_spectrum(args: argparse.Namespace, beam) -> int:
 
 
 def run_identify(args: argparse.Namespace) -> int:
-    from .strip.identify import Resonance, identify
+    from .strip.identify import Resonance, identify, relabellings
 
     check_hydro("strip", args.hydro)
     beam = load_parameters(args.config, args.set, parameter_class("strip"))
@@ -483,17 +483,33 @@ def run_identify(args: argparse.Namespace) -> int:
         return run_identify_spectrum(args, beam)
     if (args.window, args.averages, args.point, args.observable) != (None, None, 0.0, "deflection"):
         raise UsageError("--window, --averages, --point and --observable go with --spectrum")
-    result = identify(beam, [Resonance.parse(text) for text in args.resonance], args.hydro)
+    resonances = [Resonance.parse(text) for text in args.resonance]
+    result = identify(beam, resonances, args.hydro)
+    others = [] if result.fits else relabellings(beam, resonances, args.hydro)
     if args.json:
+        def estimate(e) -> dict:  # no interval where the model does not fit
+            return e.to_dict() if result.fits else {"value": e.value, "low": None, "high": None}
+
         print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),
-                          "rho_fluid": result.rho_fluid.to_dict(),
-                          "viscosity": result.viscosity.to_dict(), "chi2": result.chi2,
-                          "resonances": result.resonances, "modes_outside_fit_range": list(result.outside_fit)},
-                         indent=2))
-        return 0
+                          "rho_fluid": estimate(result.rho_fluid), "viscosity": estimate(result.viscosity),
+                          "chi2": result.chi2, "degrees_of_freedom": result.degrees_of_freedom,
+                          "probability": result.probability, "fits": result.fits,
+                          "resonances": result.resonances, "modes_outside_fit_range": list(result.outside_fit),
+                          "relabelled": [{"resonances": [r.text() for r in data], "chi2": fit.chi2}
+                                         for data, fit in others]}, indent=2))
+        return 0 if result.fits else 1
+    if not result.fits:
+        hint = (f"; numbered by frequency as {', '.join(str(r.k) for r in others[0][0])} they fit "
+                f"(chi^2 = {others[0][1].chi2:.3g}): " + " ".join(f"--resonance {r.text()}" for r in others[0][0])
+                if others else "; no other numbering of these modes fits either")
+        print(f"beamgen: the strip model cannot fit these resonances: chi^2 = {result.chi2:.3g} over "
+              f"{result.degrees_of_freedom} degrees of freedom (probability {result.probability:.2g}){hint}",
+              file=sys.stderr)
+        return 1
     for name, e, unit in (("rho_fluid", result.rho_fluid, "kg/m^3"), ("viscosity", result.viscosity, "Pa s")):
         print(f"{name:>10} = {e.value:.6g} {unit}   95% interval [{e.low:.6g}, {e.high:.6g}]")
-    print(f"misfit chi^2 = {result.chi2:.3g} over {2 * result.resonances} data (strip model)")
+    print(f"misfit chi^2 = {result.chi2:.3g} over {result.degrees_of_freedom} degrees of freedom "
+          f"(probability {result.probability:.2g}; strip model)")
     if result.outside_fit:
         from .strip.hydrodynamic import fit_range
 

@@ -9,7 +9,7 @@ import pytest
 
 from beamgen.cli import main
 from beamgen.parameters import ParameterError
-from beamgen.strip.identify import Resonance, identify
+from beamgen.strip.identify import Resonance, identify, relabellings
 from beamgen.strip.model import StripParameters, mode
 
 BEAM = StripParameters()  # the paper's beam, a third immersed, in 965 kg/m^3 at 0.1 Pa s
@@ -77,6 +77,42 @@ def test_identify_json_contract(capsys, measured):
         assert data[name]["low"] < data[name]["value"] < data[name]["high"]
     assert abs(data["viscosity"]["value"] / BEAM.viscosity - 1) < 1e-6
     assert data["modes_outside_fit_range"] == []
+    assert data["fits"] is True and data["degrees_of_freedom"] == 2 and data["relabelled"] == []
+
+
+def test_swapped_mode_numbers_do_not_fit_and_the_numbering_by_frequency_does(measured):
+    """Modes 1 and 2 given as 2 and 1: chi^2 ~ 1e8 over 2 degrees of freedom is no fit (it used to
+    print rho = 7e6 kg/m^3 with an interval of 0.1%); numbered by frequency they fit, and give the
+    fluid back."""
+    data = [Resonance(3 - m.order, m.frequency_hz, m.quality_factor, 1e-4 * m.frequency_hz, 1e-2 * m.quality_factor)
+            for m in measured]
+    result = identify(BEAM, data)
+    assert not result.fits and result.chi2 > 1e6 and result.probability < 1e-3
+    (best, fit), *_ = relabellings(BEAM, data)
+    assert [r.k for r in best] == [1, 2] and [r.frequency_hz for r in best] == [m.frequency_hz for m in measured]
+    assert fit.fits and abs(fit.rho_fluid.value / BEAM.rho_fluid - 1) < 1e-6
+
+
+def test_a_misfit_exits_1_in_one_line_with_no_interval(capsys):
+    """Mode 1 above the beam's frequency in vacuo (100.8 Hz): no fluid lowers it there, the fit
+    runs off; one line on stderr, nothing on stdout, exit 1, and the numbering that fits (mode 2,
+    in a dense fluid) named."""
+    assert main(["identify", "--resonance", "1:120:50"]) == 1
+    out, err = capsys.readouterr()
+    assert out == "" and err.count("\n") == 1
+    assert "cannot fit" in err and "--resonance 2:120:50" in err
+
+
+def test_a_mode_given_twice_is_refused(capsys):
+    assert main(["identify", "--resonance", "1:41.69:2.75", "--resonance", "1:41.7:2.8"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "mode 1 is given twice" in err
+
+
+def test_identify_with_nothing_names_both_ways(capsys):
+    assert main(["identify"]) == 2
+    err = capsys.readouterr().err
+    assert "--resonance" in err and "--spectrum" in err
 
 
 def test_modes_beyond_the_fit_range_are_named():

@@ -9,12 +9,20 @@ the 2-D function whatever the model's), then scipy.optimize.least_squares. The c
 is (J^T W J)^-1 at the optimum (linear propagation of the input deviations); the intervals
 are p +- 1.96 sigma mapped back through exp, so they are about 95% ones where the model is
 close to linear over them.
+
+The fit judges itself: with Gaussian deviations, chi^2 at the optimum follows the chi^2
+distribution of 2N - 2 degrees of freedom (N resonances, two properties). A chi^2 beyond that
+distribution's 1 - FIT_PROBABILITY quantile is no noise: the model cannot fit these data, the
+intervals mean nothing, and the data's mode numbers re-assigned in order of frequency are
+tried instead (:func:`relabellings`).
 """
 
 from __future__ import annotations
 
 import math
+from collections import Counter
 from dataclasses import dataclass, replace
+from itertools import combinations
 
 import numpy as np
 
@@ -25,6 +33,10 @@ from .model import StripModel, StripParameters, settle, starting_points
 # Default standard deviations when a resonance gives none: relative, of f and of Q.
 DEFAULT_SIGMA_F = 1e-4
 DEFAULT_SIGMA_Q = 1e-2
+# The misfit is judged against the chi^2 distribution's upper 1e-3 tail: a fit whose chi^2 is
+# that improbable is no fit. With one resonance (no degree of freedom left, where an exact fit is
+# expected) the quantile of one degree of freedom is used, chi^2 <= 10.8.
+FIT_PROBABILITY = 1e-3
 # Start grid: densities 500..2000 kg/m^3, viscosities 1e-4..10 Pa s.
 START_RHO = np.geomspace(500.0, 2000.0, 4)
 START_ETA = np.geomspace(1e-4, 10.0, 11)
@@ -71,6 +83,13 @@ class Resonance:
             raise ParameterError(f"--resonance {text!r}: Q must be > 1/2 for a resonance")
         return cls(k, f, q, sigma_f, sigma_q)
 
+    def text(self) -> str:
+        """As :meth:`parse` reads it (the sigmas only where they are not the defaults)."""
+        defaults = math.isclose(self.sigma_f, DEFAULT_SIGMA_F * self.frequency_hz) and math.isclose(
+            self.sigma_q, DEFAULT_SIGMA_Q * self.quality_factor)
+        sigmas = "" if defaults else f":{self.sigma_f:.6g}:{self.sigma_q:.6g}"
+        return f"{self.k}:{self.frequency_hz:.10g}:{self.quality_factor:.10g}{sigmas}"
+
 
 @dataclass(frozen=True)
 class Estimate:
@@ -93,6 +112,24 @@ class Identification:
     chi2: float  # weighted misfit at the optimum
     resonances: int
     outside_fit: tuple[int, ...] = ()  # modes whose Re at the estimate lies outside hydrodynamic.fit_range
+
+    @property
+    def degrees_of_freedom(self) -> int:
+        """2 data a resonance less the two fitted properties."""
+        return 2 * self.resonances - 2
+
+    @property
+    def probability(self) -> float:
+        """P(chi^2 >= this fit's) for Gaussian data that the model fits (of at least one
+        degree of freedom, as FIT_PROBABILITY says)."""
+        from scipy.stats import chi2
+
+        return float(chi2.sf(self.chi2, max(self.degrees_of_freedom, 1)))
+
+    @property
+    def fits(self) -> bool:
+        """Whether the misfit is what the data's deviations explain (probability >= FIT_PROBABILITY)."""
+        return self.probability >= FIT_PROBABILITY
 
 
 class _Forward:
@@ -149,7 +186,12 @@ def identify(beam: StripParameters, resonances: list[Resonance], hydro: str = "2
     from scipy.optimize import least_squares  # here: importing it costs a second, and only this needs it
 
     if not resonances:
-        raise ParameterError("identify needs at least one --resonance")
+        raise ParameterError("identify needs at least one --resonance MODE:FREQUENCY_HZ:Q, or a thermal "
+                             "spectrum, --spectrum FILE.csv")
+    repeated = sorted(k for k, count in Counter(r.k for r in resonances).items() if count > 1)
+    if repeated:
+        raise ParameterError(f"mode {repeated[0]} is given twice: one --resonance a mode (for repeated "
+                             f"measurements, their mean and its standard deviation)")
     if beam.immersion == 0:
         raise ParameterError("immersion is 0: a dry beam's resonances carry no information on the fluid")
     orders = sorted({r.k for r in resonances})
@@ -159,7 +201,10 @@ def identify(beam: StripParameters, resonances: list[Resonance], hydro: str = "2
     rows = np.array([2 * index[r.k] + j for r in resonances for j in (0, 1)])
     forward = _Forward(beam, orders, hydro)
 
+    trials: list[np.ndarray] = []
+
     def residual(p: np.ndarray) -> np.ndarray:
+        trials.append(p)
         return (forward(p)[rows] - data) / sigma
 
     # the start: the best fluid of the grid by the 2-D function, which is cheap to continue from
@@ -173,9 +218,17 @@ def identify(beam: StripParameters, resonances: list[Resonance], hydro: str = "2
             start.last.clear()
             return math.inf
 
-    best = min((np.log([rho, eta]) for rho in START_RHO for eta in START_ETA), key=misfit)
-    forward.last.clear()
-    fit = least_squares(residual, best, x_scale=1.0, diff_step=1e-6, xtol=1e-12, ftol=1e-12, gtol=1e-12)
+    # trial fluids far out (f above the beam's in vacuo) overflow Gamma's Bessel ratios; the
+    # continuation then stalls, which the start's misfit and the fit below both answer
+    with np.errstate(all="ignore"):
+        best = min((np.log([rho, eta]) for rho in START_RHO for eta in START_ETA), key=misfit)
+        forward.last.clear()
+        try:
+            fit = least_squares(residual, best, x_scale=1.0, diff_step=1e-6, xtol=1e-12, ftol=1e-12, gtol=1e-12)
+        except ArithmeticError:  # the fit ran off to fluids no mode continues to: no fluid fits
+            rho, eta = (float(math.exp(v)) for v in trials[-1])
+            return Identification(Estimate(rho, math.nan, math.nan), Estimate(eta, math.nan, math.nan), math.inf,
+                                  len(resonances))
     J = fit.jac
     singular = np.linalg.svd(J, compute_uv=False)
     if singular[-1] <= 1e-8 * singular[0]:
@@ -196,3 +249,24 @@ def identify(beam: StripParameters, resonances: list[Resonance], hydro: str = "2
     outside = tuple(k for k in orders
                     if not low <= reynolds(forward.last[k].real, rho.value, eta.value, beam.width) <= high)
     return Identification(rho, eta, float(2 * fit.cost), len(resonances), outside)
+
+
+def relabellings(beam: StripParameters, resonances: list[Resonance],
+                 hydro: str = "2d") -> list[tuple[list[Resonance], Identification]]:
+    """The other mode numbers that fit: the resonances sorted by frequency, given each rising
+    set of orders from 1 to one above their largest (the strip model's modes rise with k), each
+    identified; those that fit, best (least chi^2) first."""
+    ordered = sorted(resonances, key=lambda r: r.frequency_hz)
+    given = tuple(r.k for r in ordered)
+    fitted = []
+    for orders in combinations(range(1, max(given) + 2), len(ordered)):
+        if orders == given:
+            continue
+        relabelled = [replace(r, k=k) for r, k in zip(ordered, orders)]
+        try:
+            result = identify(beam, relabelled, hydro)
+        except (ParameterError, ArithmeticError):
+            continue
+        if result.fits:
+            fitted.append((relabelled, result))
+    return sorted(fitted, key=lambda pair: pair[1].chi2)
