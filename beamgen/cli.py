@@ -464,13 +464,25 @@ def run_identify_spectrum(args: argparse.Namespace, beam) -> int:
                           "temperature": args.temperature, "point": args.point, "observable": args.observable,
                           **result.to_dict()}, indent=2))
         return 0
-    squared = "rad^2/Hz" if args.observable == "slope" else "m^2/Hz"
-    for name, e, unit in (("rho_fluid", result.rho_fluid, "kg/m^3"), ("viscosity", result.viscosity, "Pa s"),
-                          ("scale", result.scale, f"data per {squared}"), ("floor", result.floor, "data units")):
-        print(f"{name:>10} = {e.value:.6g} {unit}   95% interval [{e.low:.6g}, {e.high:.6g}]")
+    squared, unit, prefix = ("rad^2/Hz", "urad", 1e6) if args.observable == "slope" else ("m^2/Hz", "nm", 1e9)
+    for name, e, unit_of in (("rho_fluid", result.rho_fluid, "kg/m^3"), ("viscosity", result.viscosity, "Pa s"),
+                             ("scale", result.scale, f"data units per {squared}")):
+        print(f"{name:>10} = {e.value:.6g} {unit_of}   95% interval [{e.low:.6g}, {e.high:.6g}]")
+    a = result.scale
+    if a.low * (1 - 1e-9) <= 1 <= a.high * (1 + 1e-9):
+        print(f"{'':>10}   the data are in {squared}")
+    else:
+        sensitivity = prefix / math.sqrt(a.value)
+        print(f"{'':>10}   for data in V^2/Hz, a sensitivity 1/sqrt(scale) = {sensitivity:.4g} {unit}/V")
+    floor = result.floor
+    print(f"{'floor':>10} " + (f"< {floor.high:.3g} data units (95% upper limit: the data show no floor)"
+                               if result.floor_upper_limit else
+                               f"= {floor.value:.6g} data units   95% interval [{floor.low:.6g}, {floor.high:.6g}]"))
     source = "estimated from the scatter" if result.averages_estimated else "given"
-    print(f"averages K = {result.averages:.3g} ({source}); {result.points} bins, maximum likelihood of the "
-          f"averaged periodogram (strip model, Gamma {args.hydro})")
+    smooth = "; no periodogram scatters this little: noise-free or smoothed data" if result.scatter < 1e-3 else ""
+    print(f"averages K = {result.averages:.3g} ({source}: the data scatter {result.scatter:.2g} rms about the model"
+          f"{smooth})")
+    print(f"{result.points} bins, maximum likelihood of the averaged periodogram (strip model, Gamma {args.hydro})")
     return 0
 
 

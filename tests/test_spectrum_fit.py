@@ -33,16 +33,18 @@ def test_noisy_spectra_give_the_fluid_back_inside_their_intervals(case):
     """50 seeded averaged periodograms (each bin the model times a chi-squared variable of 2K
     = 40 degrees of freedom over 40), with an unknown scale 2.5 and a white floor of 1e-3 of the
     peak, 200 bins over the resonance (f_1/5..2.5 f_1, or f_1 (1 -+ 5/Q) where Q > 20, 20 bins
-    a linewidth): the 95% intervals hold the true density and viscosity in at least 90% of the
-    draws, and K is estimated within 20%. (With 10 bins a linewidth at Q = 110 they held them
-    in 86-88%: the intervals are asymptotic, and need the peak resolved; docs/strip.md.)"""
+    a linewidth): the 95% intervals hold the true density, viscosity, scale and floor (most often
+    an upper limit: 1e-3 of the peak is barely seen) in at least 90% of the draws, and K is
+    estimated within 20%. (With 10 bins a linewidth at Q = 110 they held them in 86-88%: the
+    intervals are asymptotic, and need the peak resolved; docs/strip.md.)"""
     p = CASES[case]
     root = mode(p, 1)
     f1, q = root.frequency_hz, root.quality_factor
     assert {"Q1": 0.8 < q < 1.2, "Q2": 1.8 < q < 2.3, "Q100": 80 < q < 150}[case]
     f = np.linspace(f1 * (1 - 5 / q), f1 * (1 + 5 / q), 200) if q > 20 else np.linspace(f1 / 5, 2.5 * f1, 200)
     expected = SCALE * thermal_psd(p, f, 300.0)
-    expected += 1e-3 * expected.max()
+    floor = 1e-3 * expected.max()
+    expected += floor
     rng = np.random.default_rng(2026)
     inside, averages = [], []
     for _ in range(DRAWS):
@@ -50,7 +52,8 @@ def test_noisy_spectra_give_the_fluid_back_inside_their_intervals(case):
         fit = identify_spectrum(p, MeasuredSpectrum.checked(f, data), Reading(300.0))
         inside.append((fit.rho_fluid.low <= p.rho_fluid <= fit.rho_fluid.high,
                        fit.viscosity.low <= p.viscosity <= fit.viscosity.high,
-                       fit.scale.low <= SCALE <= fit.scale.high))
+                       fit.scale.low <= SCALE <= fit.scale.high,
+                       fit.floor.low <= floor <= fit.floor.high))  # an upper limit [0, high] or an interval
         averages.append(fit.averages)
     coverage = np.mean(inside, axis=0)
     assert np.all(coverage >= 0.9), coverage
@@ -75,7 +78,25 @@ def test_a_spectrum_written_by_response_is_read_back_to_its_fluid(tmp_path, caps
     assert result["rho_fluid"]["value"] == pytest.approx(truth.rho_fluid, rel=1e-6)
     assert result["viscosity"]["value"] == pytest.approx(truth.viscosity, rel=1e-6)
     assert result["scale"]["value"] == pytest.approx(1.0, rel=1e-6)
-    assert abs(result["floor"]["value"]) < 1e-9 * MeasuredSpectrum.read(out).psd.max()
+    # no floor in the data: B >= 0 (it was -1.6e-39 on an AFM beam), given as an upper limit
+    assert 0 <= result["floor"]["value"] < 1e-9 * MeasuredSpectrum.read(out).psd.max()
+    assert result["floor_upper_limit"] and result["floor"]["low"] == 0
+
+
+def test_noise_free_afm_spectrum_has_a_floor_of_zero_as_an_upper_limit(tmp_path, capsys):
+    """The AFM beam in water, noise-free: B >= 0 (it was -1.6e-39), given as an upper limit; scale 1
+    read as "the data are in m^2/Hz", and a scatter no periodogram has, said in words."""
+    p = CASES["Q2"]
+    f1 = mode(p, 1).frequency_hz
+    f = np.linspace(f1 / 5, 2.5 * f1, 200)
+    path = tmp_path / "afm.csv"
+    path.write_text("frequency_hz,psd\n" + "".join(f"{x:.17g},{y:.17g}\n" for x, y in zip(f, thermal_psd(p, f, 300.0))))
+    beam = [f"--set={k}={v!r}" for k, v in p.to_dict().items()]
+    assert main(["identify", "--spectrum", str(path), "--temperature", "300", *beam]) == 0
+    out = capsys.readouterr().out
+    assert "the data are in m^2/Hz" in out and "floor < " in out and "noise-free" in out
+    fit = identify_spectrum(p, MeasuredSpectrum.read(path), Reading(300.0))
+    assert 0 <= fit.floor.value < fit.floor.high and fit.floor_upper_limit and fit.floor.low == 0
 
 
 @pytest.mark.parametrize("separator", [",", ";", "\t", " "])

@@ -9,13 +9,15 @@ freedom over 2K: a Gamma variable of shape K and mean S_i. The model is
 S_th the strip model's thermal spectrum of the tip (beamgen.strip.response.thermal_psd), A the
 scale between the data's units and m^2/Hz (a detector's sensitivity squared; 1 for a spectrum
 in m^2/Hz at the stated temperature) and B the white noise floor. The unknowns are
-theta = (log rho, log eta, log A, log B). They maximise the likelihood,
--log L = K sum(P_i/S_i + log S_i) + const, by Fisher scoring: the expected information is
-K J^T J with J_i = d log S_i/d theta, so each step is the Gauss-Newton step of the residuals
-P_i/S_i - 1 against J, halved until -log L falls. K is given, or estimated at the optimum from
-the scatter, 1/K = sum((P_i/S_i - 1)^2)/(n - 4). The intervals are theta +- 1.96 sigma from
-(K J^T J)^-1, mapped back through exp; a floor the data cannot see is reported as 0 with an
-upper bound. No SHO model stands between the data and the fluid.
+theta = (log rho, log eta, log A, B/median(P)). They maximise the likelihood,
+-log L = K sum(P_i/S_i + log S_i) + const, by least squares on the deviance residuals
+(_deviance), whose minimum is the likelihood's maximum whatever K is. The expected information
+is K J^T J with J_i = d log S_i/d theta. K is given, or estimated at the optimum from the
+scatter, 1/K = sum((P_i/S_i - 1)^2)/(n - 4). The intervals are theta +- 1.96 sigma from
+(K J^T J)^-1, mapped back through exp. The floor is fitted as it is (not its log). Noise only
+adds power, so B >= 0: a maximum below 0 is fitted again with B held at 0, and where B's
+interval reaches 0 the data do not show it; it is then reported as an upper limit,
+B + 1.645 sigma (one-sided 95%). No SHO model stands between the data and the fluid.
 """
 
 from __future__ import annotations
@@ -105,16 +107,23 @@ class SpectrumFit:
     rho_fluid: Estimate
     viscosity: Estimate
     scale: Estimate  # A: data units per m^2/Hz
-    floor: Estimate  # B, in the data's units
+    floor: Estimate  # B, in the data's units; an upper limit [0, high] where floor_upper_limit
     averages: float  # K, given or estimated
     averages_estimated: bool
     points: int
     evaluations: int  # of the residuals by least_squares
+    floor_upper_limit: bool = False  # the data do not show a floor: high is its 95% upper limit
+
+    @property
+    def scatter(self) -> float:
+        """The relative rms scatter of the data about the model that K means, 1/sqrt(K)."""
+        return 1 / math.sqrt(self.averages)
 
     def to_dict(self) -> dict:
         return {"rho_fluid": self.rho_fluid.to_dict(), "viscosity": self.viscosity.to_dict(),
-                "scale": self.scale.to_dict(), "floor": self.floor.to_dict(), "averages": self.averages,
-                "averages_estimated": self.averages_estimated, "points": self.points,
+                "scale": self.scale.to_dict(), "floor": self.floor.to_dict(),
+                "floor_upper_limit": self.floor_upper_limit, "averages": self.averages,
+                "averages_estimated": self.averages_estimated, "scatter": self.scatter, "points": self.points,
                 "evaluations": self.evaluations}
 
 
@@ -217,7 +226,7 @@ def identify_spectrum(beam: StripParameters, measured: MeasuredSpectrum, reading
     -------
     SpectrumFit
         Each of rho_fluid, viscosity and scale an ``Estimate`` with its 95% interval (from
-        the log); the floor's interval is linear and may reach below 0.
+        the log); the floor's is linear, and [0, its 95% upper limit] where the data do not show it.
     """
     from scipy.optimize import least_squares
 
@@ -251,9 +260,20 @@ def identify_spectrum(beam: StripParameters, measured: MeasuredSpectrum, reading
         model, dS = slopes(theta)
         return _deviance_slope(data, model)[:, None] * dS
 
-    fit = least_squares(residuals, _start(beam, f, data, reading, level), jac=jacobian,
-                        x_scale="jac", xtol=1e-12, ftol=1e-12, gtol=1e-12, max_nfev=200)
-    theta = fit.x
+    def fitted(start: NDArray[np.float64], free: NDArray[np.bool_]) -> tuple[object, NDArray[np.float64]]:
+        """The maximum likelihood over theta[free], the others held at start's."""
+        def full(x: NDArray[np.float64]) -> NDArray[np.float64]:
+            theta = start.copy()
+            theta[free] = x
+            return theta
+
+        fit = least_squares(lambda x: residuals(full(x)), start[free], jac=lambda x: jacobian(full(x))[:, free],
+                            x_scale="jac", xtol=1e-12, ftol=1e-12, gtol=1e-12, max_nfev=200)
+        return fit, full(fit.x)
+
+    fit, theta = fitted(_start(beam, f, data, reading, level), np.ones(4, dtype=bool))
+    if theta[3] < 0:  # the likelihood peaks below B = 0: over B >= 0 (noise adds power) it peaks on the bound
+        fit, theta = fitted(np.append(theta[:3], 0.0), np.array([True, True, True, False]))
     model, dS = slopes(theta)
     estimated = averages is None
     # 1/K is the variance of P/S; the four fitted parameters take four degrees of freedom
@@ -263,12 +283,15 @@ def identify_spectrum(beam: StripParameters, measured: MeasuredSpectrum, reading
     if not fit.success or np.linalg.cond(information) > 1e12:
         raise ParameterError("identify: this spectrum cannot fix rho_fluid, viscosity, scale and floor together "
                              "(their sensitivities are parallel); widen the window around the resonance")
-    spread = 1.96 * np.sqrt(np.diag(np.linalg.inv(information)))
+    sigma = np.sqrt(np.diag(np.linalg.inv(information)))
+    spread = 1.96 * sigma
 
     def estimate(i: int) -> Estimate:
         return Estimate(float(math.exp(theta[i])), float(math.exp(theta[i] - spread[i])),
                         float(math.exp(theta[i] + spread[i])))
 
-    floor = Estimate(float(theta[3] * level), float((theta[3] - spread[3]) * level),
-                     float((theta[3] + spread[3]) * level))
-    return SpectrumFit(estimate(0), estimate(1), estimate(2), floor, k, estimated, f.size, int(fit.nfev))
+    limit = bool(theta[3] <= spread[3])  # the interval would reach the bound B = 0
+    floor = (Estimate(float(theta[3] * level), 0.0, float((theta[3] + 1.645 * sigma[3]) * level)) if limit else
+             Estimate(float(theta[3] * level), float((theta[3] - spread[3]) * level),
+                      float((theta[3] + spread[3]) * level)))
+    return SpectrumFit(estimate(0), estimate(1), estimate(2), floor, k, estimated, f.size, int(fit.nfev), limit)
