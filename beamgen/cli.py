@@ -532,21 +532,27 @@ def run_identify(args: argparse.Namespace) -> int:
 
 
 def print_table(modes, footer: str, paper_table: bool) -> None:
+    """The modes as a text table whose columns are as wide as their widest value (an AFM beam's
+    |omega| of 1e6 rad/s included), right-aligned, one space apart."""
     from .paper.table1 import TABLE1_FEM, TABLE1_PRESENT
 
-    header = (f"{'#':>3} {'n':>3} {'Re omega':>12} {'Im omega':>12} {'|omega|':>10} {'f (Hz)':>9} {'Q':>8} "
-              f"{'kind':>6} {'residual':>9}")
-    if paper_table:
-        header += f" | {'Table 1 Present':>15} {'FEM':>7}"
-    print(header)
+    header = ["#", "n", "Re omega", "Im omega", "|omega|", "f (Hz)", "Q", "kind", "residual"]
+    rows = []
     for i, m in enumerate(modes, start=1):
-        q = f"{m.quality_factor:8.3f}" if math.isfinite(m.quality_factor) else f"{'inf':>8}"
-        index = '-' if m.n is None else str(m.n)
-        line = (f"{i:>3} {index:>3} {m.omega.real:12.4f} {m.omega.imag:12.4f} {abs(m.omega):10.4f} "
-                f"{m.frequency_hz:9.3f} {q} {m.kind or m.provisional_kind:>6} {m.residual:9.1e}")
-        if paper_table and i <= len(TABLE1_PRESENT):
-            line += f" | {TABLE1_PRESENT[i - 1]:15.2f} {TABLE1_FEM[i - 1]:7.2f}"
-        print(line)
+        rows.append([str(i), "-" if m.n is None else str(m.n), f"{m.omega.real:.4f}", f"{m.omega.imag:.4f}",
+                     f"{abs(m.omega):.4f}", f"{m.frequency_hz:.3f}",
+                     f"{m.quality_factor:.3f}" if math.isfinite(m.quality_factor) else "inf",
+                     m.kind or m.provisional_kind, f"{m.residual:.1e}"])
+    if paper_table:
+        header += ["|", "Table 1 Present", "FEM"]
+        rows = [row + (["|", f"{TABLE1_PRESENT[i]:.2f}", f"{TABLE1_FEM[i]:.2f}"] if i < len(TABLE1_PRESENT)
+                       else []) for i, row in enumerate(rows)]
+    # the widths of today's paper case as the least, so that its table reads as it always has
+    widths = [max(least, *(len(row[c]) for row in rows if c < len(row))) if rows else least
+              for c, least in enumerate([3, 3, 12, 12, 10, 9, 8, 6, 9, 1, 15, 7][:len(header)])]
+    widths = [max(w, len(h)) for w, h in zip(widths, header)]
+    for row in [header, *rows]:
+        print(" ".join(value.rjust(w) for value, w in zip(row, widths)))
     print(footer)
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -305,6 +306,23 @@ def test_shapes_in_json(capsys, model, options):
 def test_solve_table(capsys, options):
     code, out, _ = run(capsys, "solve", "--modes", "2", *options, "--paper-table")
     assert code == 0 and "certificate" in out and "Table 1" in out
+
+
+AFM = ["--set=E=169e9", "--set=rho_beam=2330", "--set=width=29e-6", "--set=thickness=2e-6", "--set=length=397e-6",
+       "--set=immersion=397e-6", "--set=rho_fluid=997", "--set=viscosity=8.9e-4"]
+
+
+def test_table_columns_fit_their_values(capsys):
+    """An AFM beam's modes reach |omega| = 1e6 rad/s: every row still splits into its nine
+    columns, and each column's values end where its header does (they ran together)."""
+    code, out, _ = run(capsys, "solve", "--model", "strip", *AFM, "--modes", "5")
+    lines = out.splitlines()[:6]
+    assert code == 0 and max(abs(float(line.split()[4])) for line in lines[1:]) > 1e6
+    ends = [[m.end() for m in re.finditer(r"\S+", line)] for line in lines]
+    assert all(len(e) == 9 for e in ends[1:]) and all(e == ends[1] for e in ends[1:])
+    header = lines[0].replace("f (Hz)", "f_(Hz)").replace("Re omega", "Re_omega").replace("Im omega", "Im_omega")
+    header_ends = [m.end() for m in re.finditer(r"\S+", header)]
+    assert header_ends == ends[1]
 
 
 def test_config_file(tmp_path, capsys):
