@@ -29,6 +29,7 @@ from pathlib import Path
 
 from numpy.linalg import LinAlgError
 
+from .extras import require
 from .parameters import UNITS, BeamInFluid, ParameterError, TankParameters, parameter_class
 from .spectrum import MODELS, Spectrum, solve
 
@@ -164,6 +165,15 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def check_outputs(table: Path | None, plot: Path | None) -> None:
+    """What writing ``table`` (--out: .parquet needs pyarrow) and ``plot`` (--plot: the plot
+    extra) needs, checked before any work."""
+    if plot is not None:
+        require("plot", "--plot")
+    if table is not None and table.suffix == ".parquet":
+        require("pyarrow", "--out *.parquet")
+
+
 def parse_value(name: str, text: str) -> float:
     try:
         value = float(text)
@@ -218,6 +228,8 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError("--n-max applies to --model tank or paper only")
     if args.model != "tank" and (args.basis, args.quadrature, args.verify) != (None, None, None):
         raise UsageError("--basis, --quadrature and --verify/--no-verify apply to --model tank only")
+    if args.model == "fem":
+        require("fem", "--model fem")
     parameters = load_parameters(args.config, args.set, parameter_class(args.model))
     paper_case = TankParameters().to_dict()
     changed = [f"{k}={v:g}" for k, v in parameters.to_dict().items() if v != paper_case.get(k)]
@@ -230,10 +242,7 @@ def run_solve(args: argparse.Namespace) -> int:
                "fem": {"resolution": args.resolution, "target": parse_target(args.target),
                        "beam_shape": args.beam_shape, "count": not args.no_count},
                "strip": {"extrapolate": args.extrapolate, "hydro": args.hydro}}[args.model]
-    try:
-        spectrum = solve(parameters, model=args.model, modes=args.modes, **options)
-    except ImportError as exc:
-        raise UsageError(f"--model {args.model} needs scikit-fem: pip install 'beamgen[fem]' ({exc})") from None
+    spectrum = solve(parameters, model=args.model, modes=args.modes, **options)
     if args.json:
         document = spectrum.to_dict()
         if args.shapes:
@@ -333,13 +342,9 @@ def run_sweep(args: argparse.Namespace) -> int:
     base = load_parameters(args.config, [*args.set, *(f"{r.name}={float(r.values[0])!r}" for r in ranges)],
                            parameter_class(args.model))
     check_corners(base, ranges, args.model)
-    if args.plot is not None:
-        from .figures import check_plotting, sweep_figure
-
-        try:
-            check_plotting()
-        except ImportError as exc:
-            raise UsageError(f"--plot: {exc}") from None
+    check_outputs(args.out, args.plot)
+    if args.scheduler is not None:
+        require("dask", "--scheduler")
     for out in (args.out, args.plot):
         if out is not None and not out.parent.exists():
             raise UsageError(f"cannot write {out}: folder {out.parent} does not exist")
@@ -359,6 +364,8 @@ def run_sweep(args: argparse.Namespace) -> int:
         fixed = {k: v for k, v in base.to_dict().items() if k not in names}
         title = (f"beamgen sweep, model {args.model}; fixed: "
                  + ", ".join(f"{k} = {v:g} {UNITS.get(k, ('',))[0]}" for k, v in fixed.items()))
+        from .figures import sweep_figure
+
         sweep_figure(rows, names, args.plot, "\n".join(textwrap.wrap(title, 100)))
     tally = collections.Counter(r["status"] for r in rows if r["status"] != "ok")
     failures = ", ".join(f"{count} {status}" for status, count in sorted(tally.items())) or "none failed"
@@ -382,13 +389,7 @@ def run_response(args: argparse.Namespace) -> int:
     for out in (args.out, args.plot):
         if out is not None and not out.parent.exists():
             raise UsageError(f"cannot write {out}: folder {out.parent} does not exist")
-    if args.plot is not None:
-        from .figures import check_plotting
-
-        try:
-            check_plotting()
-        except ImportError as exc:
-            raise UsageError(f"--plot: {exc}") from None
+    check_outputs(args.out, args.plot)
     beam = load_parameters(args.config, args.set, parameter_class("strip"))
     found = resonances(beam, args.modes, args.temperature, args.hydro, args.point, args.observable)
     low = args.f_from if args.f_from is not None else found[0].root.frequency_hz / 10
@@ -434,10 +435,8 @@ def run_reproduce(args: argparse.Namespace) -> int:
         raise UsageError(f"--points must be in [2, 10000], got {args.points}")
     if args.out.exists() and not args.out.is_dir():
         raise UsageError(f"--out {args.out} exists and is not a folder")
-    try:
-        written = reproduce(args.out, args.resolution, args.points, args.model)
-    except ImportError as exc:
-        raise UsageError(f"reproduce needs matplotlib for the figures: pip install 'beamgen[plot]' ({exc})") from None
+    require("plot", "reproduce (its figures)")
+    written = reproduce(args.out, args.resolution, args.points, args.model)
     print(f"reproduce: wrote {len(written)} files to {args.out}")
     return 0
 
@@ -557,10 +556,9 @@ def print_table(modes, footer: str, paper_table: bool) -> None:
 
 
 def run_regenerate() -> int:
-    try:
-        from .codegen.regenerate import main as regenerate
-    except ImportError as exc:
-        raise UsageError(f"regenerate needs SymPy and Jinja2: pip install 'beamgen[derive]' ({exc})") from None
+    require("derive", "regenerate")
+    from .codegen.regenerate import main as regenerate
+
     return regenerate()
 
 

@@ -30,13 +30,8 @@ def _pyplot():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError as exc:
-        raise ImportError(f"figures need matplotlib: pip install 'beamgen[plot]' ({exc})") from exc
+        raise ImportError("figures need matplotlib: pip install 'beamgen[plot]'") from exc
     return plt
-
-
-def check_plotting() -> None:
-    """Raise ImportError now, before a long computation, if figures cannot be drawn."""
-    _pyplot()
 
 
 def _axis_label(name: str) -> str:

@@ -2,7 +2,7 @@
 environment that holds only the runtime dependencies (numpy, scipy, mpmath, python-flint, tqdm) and the
 `fem` extra (scikit-fem), it solves every model it ships and sweeps from its own generated
 modules; SymPy and Jinja2 (the `derive` extra) are not there at all, and `beamgen regenerate`
-says which extra it needs."""
+says which extra it needs, as do the commands that need the `plot` and `dask` extras."""
 
 from __future__ import annotations
 
@@ -34,8 +34,11 @@ codes = [main(argv) for argv in (
     ["sweep", "--model", "strip", "--vary", "viscosity=0.5:1:2", "--modes", "1"],
 )]
 regenerate = main(["regenerate"])
+strip_sweep = ["sweep", "--model", "strip", "--vary", "viscosity=0.5:1:2", "--modes", "1"]
+extras = [main(argv) for argv in (["reproduce", "--out", "figures"], [*strip_sweep, "--plot", "sweep.png"],
+                                  [*strip_sweep, "--scheduler", "local"])]
 import beamgen
-print(json.dumps({"codes": codes, "regenerate": regenerate, "package": beamgen.__file__,
+print(json.dumps({"codes": codes, "regenerate": regenerate, "extras": extras, "package": beamgen.__file__,
                   "sympy": "sympy" in sys.modules}))
 """
 
@@ -79,3 +82,9 @@ def test_installed_wheel_solves_every_model_without_the_derive_extra(wheel, tmp_
     assert report["codes"] == [0] * 7 and not report["sympy"]  # the coupled model's exit 0: certified
     assert Path(report["package"]).is_relative_to(target)
     assert report["regenerate"] == 2 and "pip install 'beamgen[derive]'" in done.stderr
+    # without the plot and dask extras: refused before any work, each in one line, not nested
+    assert report["extras"] == [2, 2, 2] and not (tmp_path / "figures").exists()
+    for line in ("reproduce (its figures) needs matplotlib: pip install 'beamgen[plot]'",
+                 "--plot needs matplotlib: pip install 'beamgen[plot]'",
+                 "--scheduler needs Dask and Dask's distributed: pip install 'beamgen[dask]'"):
+        assert f"beamgen: error: {line}\n" in done.stderr
