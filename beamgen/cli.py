@@ -23,18 +23,22 @@ import json
 import math
 import sys
 import textwrap
-import tomllib
 from collections.abc import Sequence
 from pathlib import Path
 
 from numpy.linalg import LinAlgError
 
+from .config import with_config
 from .extras import require
 from .parameters import UNITS, BeamInFluid, ParameterError, TankParameters, parameter_class
 from .spectrum import MODELS, Spectrum, solve
 
 HYDRO_HELP = ("strip: the hydrodynamic function, 2d (Sader's thin blade, default), 3d (Van Eysden & Sader's "
               "plate table) or thick (Brumley, Willcox & Sader's table at thickness/width)")
+
+
+CONFIG_HELP = ("TOML file of parameters (NAME = VALUE, at the top level or in [beam], [fluid], [tank]) and of "
+               "this command's options by their long names (model = \"strip\", modes = 6); the command line wins")
 
 
 def check_temperature(kelvin: float) -> None:
@@ -65,7 +69,7 @@ def build_parser() -> argparse.ArgumentParser:
     solve = commands.add_parser("solve", help="coupled complex frequencies of the paper's case or your own")
     solve.add_argument("--model", default="tank", help="tank (default: the coupled tank model), paper (the paper's "
                                                        "equations as printed), fem or strip")
-    solve.add_argument("--config", type=Path, help="TOML file of parameters (top-level NAME = VALUE)")
+    solve.add_argument("--config", type=Path, help=CONFIG_HELP)
     solve.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
     solve.add_argument("--modes", type=int, help="number of modes, by |omega| (default 24; strip: up to 24, "
                        "as far as its Gamma holds)")
@@ -100,7 +104,7 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--paper-table", action="store_true", help="print the paper's Table 1 beside the modes")
     sweep = commands.add_parser("sweep", help="modes tracked over a grid of parameters")
     sweep.add_argument("--model", default="tank", help="tank (default), paper or strip")
-    sweep.add_argument("--config", type=Path, help="TOML file of parameters (top-level NAME = VALUE)")
+    sweep.add_argument("--config", type=Path, help=CONFIG_HELP)
     sweep.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
     sweep.add_argument("--vary", action="append", default=[], metavar="NAME=START:STOP:COUNT[:log]",
                        help="a range; the grid is their product, continued along the last one")
@@ -122,7 +126,7 @@ def build_parser() -> argparse.ArgumentParser:
                                                     "(strip model)")
     identify.add_argument("--resonance", action="append", default=[], metavar="MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]",
                           help="a measured resonance; default sigmas 1e-4 f and 1e-2 Q")
-    identify.add_argument("--config", type=Path, help="TOML file of the beam's parameters")
+    identify.add_argument("--config", type=Path, help=CONFIG_HELP)
     identify.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a beam parameter")
     identify.add_argument("--spectrum", type=Path, metavar="FILE.csv",
                           help="a measured thermal spectrum of the tip (columns frequency_hz,psd; a header line) "
@@ -138,7 +142,7 @@ def build_parser() -> argparse.ArgumentParser:
     identify.add_argument("--json", action="store_true", help="one JSON object on stdout")
     response = commands.add_parser("response", help="thermal and driven spectra of the strip model, and what f "
                                                     "and Q each definition gives")
-    response.add_argument("--config", type=Path, help="TOML file of parameters (top-level NAME = VALUE)")
+    response.add_argument("--config", type=Path, help=CONFIG_HELP)
     response.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
     response.add_argument("--hydro", default="2d", help=HYDRO_HELP)
     response.add_argument("--modes", type=int, default=2, help="modes whose f and Q are reported (default 2)")
@@ -162,6 +166,7 @@ def build_parser() -> argparse.ArgumentParser:
                            help="viscosities of the sweep: the tank model's beam modes over 0.02-2 Pa s "
                                 "(default 30), the paper model's 10 lowest over 0.01-2 Pa s (default 200)")
     commands.add_parser("regenerate", help="rewrite generated/ from the derivation (needs SymPy)")
+    parser.set_defaults(commands=commands.choices)  # each command's parser, for its --config file
     return parser
 
 
@@ -184,19 +189,9 @@ def parse_value(name: str, text: str) -> float:
     return value
 
 
-def load_parameters(config: Path | None, settings: Sequence[str], kind: type[BeamInFluid] = TankParameters):
-    values: dict[str, float] = {}
-    if config is not None:
-        try:
-            data = tomllib.loads(config.read_text(encoding="utf-8"))
-        except OSError as exc:
-            raise UsageError(f"--config {config}: cannot read ({exc.strerror})") from None
-        except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-            raise UsageError(f"--config {config}: not valid TOML ({exc})") from None
-        for name, value in data.items():
-            if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise UsageError(f"--config {config}: {name} must be a number, got {value!r}")
-            values[name] = float(value)
+def load_parameters(args: argparse.Namespace, settings: Sequence[str], kind: type[BeamInFluid] = TankParameters):
+    """The parameters of --config's file (beamgen.config) overridden by ``settings`` (NAME=VALUE)."""
+    values = dict(getattr(args, "config_parameters", {}))
     for item in settings:
         name, sep, text = item.partition("=")
         if not sep or not name:
@@ -230,7 +225,7 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError("--basis, --quadrature and --verify/--no-verify apply to --model tank only")
     if args.model == "fem":
         require("fem", "--model fem")
-    parameters = load_parameters(args.config, args.set, parameter_class(args.model))
+    parameters = load_parameters(args, args.set, parameter_class(args.model))
     paper_case = TankParameters().to_dict()
     changed = [f"{k}={v:g}" for k, v in parameters.to_dict().items() if v != paper_case.get(k)]
     if args.paper_table and changed:
@@ -339,7 +334,7 @@ def run_sweep(args: argparse.Namespace) -> int:
         raise UsageError(f"--vary names a parameter twice: {', '.join(names)}")
     # the varied values replace the base point's before it is checked (a default immersion
     # longer than a --set length is no objection to a sweep that varies the immersion)
-    base = load_parameters(args.config, [*args.set, *(f"{r.name}={float(r.values[0])!r}" for r in ranges)],
+    base = load_parameters(args, [*args.set, *(f"{r.name}={float(r.values[0])!r}" for r in ranges)],
                            parameter_class(args.model))
     check_corners(base, ranges, args.model)
     check_outputs(args.out, args.plot)
@@ -370,8 +365,14 @@ def run_sweep(args: argparse.Namespace) -> int:
     tally = collections.Counter(r["status"] for r in rows if r["status"] != "ok")
     failures = ", ".join(f"{count} {status}" for status, count in sorted(tally.items())) or "none failed"
     print(f"sweep: {len(rows)} rows ({total} points x {len(rows) // total if total else 0} modes), {failures}"
-          + (f"; wrote {args.out}" if args.out else "") + (f", {args.plot}" if args.plot else ""))
+          + written(args.out, args.plot))
     return 0
+
+
+def written(*paths: Path | None) -> str:
+    """'; wrote A and B' of the files written, or ''."""
+    done = [str(p) for p in paths if p is not None]
+    return f"; wrote {' and '.join(done)}" if done else ""
 
 
 def run_response(args: argparse.Namespace) -> int:
@@ -390,7 +391,7 @@ def run_response(args: argparse.Namespace) -> int:
         if out is not None and not out.parent.exists():
             raise UsageError(f"cannot write {out}: folder {out.parent} does not exist")
     check_outputs(args.out, args.plot)
-    beam = load_parameters(args.config, args.set, parameter_class("strip"))
+    beam = load_parameters(args, args.set, parameter_class("strip"))
     found = resonances(beam, args.modes, args.temperature, args.hydro, args.point, args.observable)
     low = args.f_from if args.f_from is not None else found[0].root.frequency_hz / 10
     high = args.f_to if args.f_to is not None else 2 * found[-1].root.frequency_hz
@@ -419,8 +420,7 @@ def run_response(args: argparse.Namespace) -> int:
             f = "-" if d.frequency_hz is None else f"{d.frequency_hz:.6g}"
             q = "-" if d.quality_factor is None else f"{d.quality_factor:.4g}"
             print(f"{r.mode:>4}  {key:<13} {f:>10} {q:>10}   {label}")
-    print(f"{len(rows)} frequencies {low:.4g}..{high:.4g} Hz" + (f"; wrote {args.out}" if args.out else "")
-          + (f", {args.plot}" if args.plot else ""))
+    print(f"{len(rows)} frequencies {low:.4g}..{high:.4g} Hz" + written(args.out, args.plot))
     return 0
 
 
@@ -489,7 +489,7 @@ def run_identify(args: argparse.Namespace) -> int:
     from .strip.identify import Resonance, identify, relabellings
 
     check_hydro("strip", args.hydro)
-    beam = load_parameters(args.config, args.set, parameter_class("strip"))
+    beam = load_parameters(args, args.set, parameter_class("strip"))
     if args.spectrum is not None:
         return run_identify_spectrum(args, beam)
     if (args.window, args.averages, args.point, args.observable) != (None, None, 0.0, "deflection"):
@@ -564,7 +564,10 @@ def run_regenerate() -> int:
 
 def main(argv: Sequence[str] | None = None) -> int:
     try:
-        args = build_parser().parse_args(argv)
+        words = list(sys.argv[1:] if argv is None else argv)
+        args = build_parser().parse_args(words)
+        if getattr(args, "config", None) is not None:
+            args = with_config(args.commands[args.command], args.command, words[1:], args)
         if args.command == "solve":
             return run_solve(args)
         if args.command == "identify":

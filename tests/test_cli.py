@@ -430,3 +430,11 @@ def test_an_unresolved_contour_is_a_solver_failure_too(monkeypatch, capsys):
     assert main(["solve", "--modes", "1", *COARSE]) == 1
     assert capsys.readouterr().err.strip().splitlines() == ["beamgen: solver failed: contour not resolved: a zero "
                                                             "may lie on it"]
+
+
+def test_a_sweep_plot_alone_is_named_as_written(tmp_path, capsys):
+    """`sweep --plot x.png` without --out printed 'none failed, x.png'."""
+    plot = tmp_path / "x.png"
+    code, out, _ = run(capsys, "sweep", "--model", "strip", "--vary", "viscosity=0.5:1:2", "--modes", "1", "--quiet",
+                       "--plot", str(plot))
+    assert code == 0 and out.strip().endswith(f"none failed; wrote {plot}") and plot.stat().st_size > 0

@@ -203,3 +203,14 @@ def test_progress_bar_only_on_a_terminal_and_not_quiet(monkeypatch, capsys, term
     assert main(SMALL_GRID + (["--quiet"] if quiet else [])) == 0
     err = capsys.readouterr().err
     assert ("4/4" in err and "point" in err) == shown
+
+
+def test_api_rows_hold_plain_python_values():
+    """beamgen.sweep's rows print as plain numbers: no np.float64(...) in them, over an outer
+    and an inner range given as NumPy arrays."""
+    import beamgen
+
+    rows = beamgen.sweep(beamgen.StripParameters(), model="strip", modes=1,
+                         vary={"immersion": np.array([0.005, 0.01]), "viscosity": np.array([0.5, 1.0])})
+    assert len(rows) == 4
+    assert all(type(value) in (float, int, str) for row in rows for value in row.values()), rows[0]
