@@ -102,7 +102,8 @@ def test_slot_tends_to_the_cut_as_the_beam_thins():
 
 def test_one_mode_near_a_target_by_inverse_iteration_is_arpacks():
     """--modes 1 with a target: inverse iteration finds ARPACK's nearest mode (the paper's
-    beam mode near 400 rad/s at 12 cells) to 1e-9, and the count of its disc certifies it."""
+    beam mode near 400 rad/s at 12 cells) to 1e-9, and the count of its disc certifies it;
+    --no-count takes the same path, without the count."""
     from beamgen.fem.eigen import nearest, solve_fem
 
     p = TankParameters()
@@ -112,6 +113,9 @@ def test_one_mode_near_a_target_by_inverse_iteration_is_arpacks():
     arpack = min(nearest(assemble(p, 12), 400j, 6), key=lambda m: abs(m.omega - 400))
     (mode,) = result.modes
     assert abs(mode.omega - arpack.omega) < 1e-9 * abs(arpack.omega) and mode.kind == "beam"
+    # without the count, the same path (ARPACK took over 13 minutes in water at 64 cells)
+    fast = solve_fem(p, 1, 12, 400.0, count=False)
+    assert fast.eigensolver == "inverse iteration" and fast.count is None and fast.modes == result.modes
 
 
 def test_a_disc_that_holds_another_eigenvalue_goes_back_to_arpack(monkeypatch):

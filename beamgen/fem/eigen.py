@@ -233,8 +233,8 @@ def solve_fem(parameters: TankParameters, modes: int, resolution: int = DEFAULT_
     ``beam_shape``: "cut" or "slot" (beamgen.fem.mesh)."""
     pencil = assemble(parameters, resolution, beam_shape)
     sigma = 1j * complex(target)
-    if count and modes == 1 and target != 0:
-        alone = _nearest_alone(pencil, complex(target))
+    if modes == 1 and target != 0:  # with or without the count: ARPACK can take minutes to part the
+        alone = _nearest_alone(pencil, complex(target), count)  # fluid modes crowding the target's distance
         if alone is not None:
             return alone
     wanted = max(DEFLATED, 6 * modes) if count else 2 * modes + 4  # the latter: enough to rank the nearest
@@ -258,14 +258,19 @@ def solve_fem(parameters: TankParameters, modes: int, resolution: int = DEFAULT_
 INVERSE_DISC = 1.5  # the disc of a mode found alone: this times its distance from the target
 
 
-def _nearest_alone(pencil: Pencil, target: complex) -> FemResult | None:
-    """The mode nearest ``target`` by inverse iteration, certified by the count of the disc of
-    INVERSE_DISC times its distance holding it alone; None (ARPACK's turn) where the iteration
-    fails, the mode is not listable, or the count is unresolved or finds another eigenvalue."""
+def _nearest_alone(pencil: Pencil, target: complex, count: bool = True) -> FemResult | None:
+    """The mode nearest ``target`` by inverse iteration, certified (with ``count``) by the count of
+    the disc of INVERSE_DISC times its distance holding it alone; None (ARPACK's turn) where the
+    iteration fails, the mode is not listable, or the count is unresolved or finds another
+    eigenvalue. Without the count the disc just holds the mode, and nothing certifies that no
+    other eigenvalue lies as near."""
     sigma = 1j * target
     mode = inverse_iteration(pencil, sigma)
     if mode is None or not listable(mode):
         return None
+    if not count:
+        return FemResult([mode.as_mode()], target, abs(mode.omega - target) * (1 + GAP), pencil.A.shape[0], 0,
+                         None, "inverse iteration")
     radius = INVERSE_DISC * abs(mode.omega - target)
     _, A, B = scaled(pencil, sigma)
     tally = count_inside(A, B, sigma, radius, np.array([1j * mode.omega]), MAX_POINTS)
