@@ -22,7 +22,6 @@ import collections
 import json
 import math
 import sys
-import textwrap
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -30,7 +29,7 @@ from numpy.linalg import LinAlgError
 
 from .config import with_config
 from .extras import require
-from .parameters import UNITS, BeamInFluid, ParameterError, TankParameters, parameter_class
+from .parameters import BeamInFluid, ParameterError, TankParameters, parameter_class
 from .spectrum import MODELS, Spectrum, solve
 
 HYDRO_HELP = ("strip: the hydrodynamic function, 2d (Sader's thin blade, default), 3d (Van Eysden & Sader's "
@@ -357,11 +356,9 @@ def run_sweep(args: argparse.Namespace) -> int:
         write_table(rows, args.out)
     if args.plot:
         fixed = {k: v for k, v in base.to_dict().items() if k not in names}
-        title = (f"beamgen sweep, model {args.model}; fixed: "
-                 + ", ".join(f"{k} = {v:g} {UNITS.get(k, ('',))[0]}" for k, v in fixed.items()))
-        from .figures import sweep_figure
+        from .figures import caption, sweep_figure
 
-        sweep_figure(rows, names, args.plot, "\n".join(textwrap.wrap(title, 100)))
+        sweep_figure(rows, names, args.plot, caption(f"beamgen sweep, model {args.model}; fixed:", fixed))
     tally = collections.Counter(r["status"] for r in rows if r["status"] != "ok")
     failures = ", ".join(f"{count} {status}" for status, count in sorted(tally.items())) or "none failed"
     print(f"sweep: {len(rows)} rows ({total} points x {len(rows) // total if total else 0} modes), {failures}"
@@ -402,12 +399,11 @@ def run_response(args: argparse.Namespace) -> int:
     if args.out:
         write_table(rows, args.out)
     if args.plot:
-        from .figures import response_figure
+        from .figures import caption, quantity, response_figure
 
-        fixed = ", ".join(f"{k} = {v:g}" for k, v in beam.to_dict().items())
-        title = (f"beamgen response, strip model, Gamma {args.hydro}, T = {args.temperature:g} K, driven at the tip, "
-                 f"{args.observable} read at {args.point:g} m from it; {fixed}")
-        response_figure(rows, found, args.plot, "\n".join(textwrap.wrap(title, 100)), OBSERVABLES[args.observable][1])
+        title = caption(f"beamgen response, strip model, Gamma {args.hydro}, driven at the tip, {args.observable} read "
+                        f"at {quantity(args.point, 'm')} from it;", {"temperature": args.temperature, **beam.to_dict()})
+        response_figure(rows, found, args.plot, title, OBSERVABLES[args.observable][1])
     if args.json:
         print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),
                           "temperature": args.temperature, "point": args.point, "observable": args.observable,
