@@ -101,13 +101,17 @@ def scale_for(values) -> str:
 
 
 def _plain(value: float, _position=None) -> str:
-    return np.format_float_positional(value, precision=6, unique=True, trim="-")
+    """A tick's number as written by hand, 0.02 or 500; 2e-07 out of [1e-4, 1e6)."""
+    if 1e-4 <= abs(value) < 1e6:
+        return np.format_float_positional(value, precision=6, unique=True, trim="-")
+    return f"{value:g}"
 
 
 def style_axis(axis) -> None:
-    """The ticks of a matplotlib ``axis`` (call once its limits are set): on a log axis of less
-    than 3 decades, plain numbers at 1, 2 and 5 a decade (every digit under 0.7 decade) and no
-    labelled minor ticks; over more, powers of ten alone; on a linear axis, no offset."""
+    """The ticks of a matplotlib ``axis`` (call once its limits are set). A log axis of less
+    than 3 decades reads as plain numbers at 1, 2 and 5 a decade (and 3 under 1.5 decades,
+    every digit under 0.7), one of 3-4 decades within [1e-4, 1e6] at 1 and 3; over more,
+    powers of ten; no minor tick is labelled. A linear axis has no offset."""
     from matplotlib import ticker
 
     if axis.get_scale() != "log":
@@ -115,8 +119,9 @@ def style_axis(axis) -> None:
         return
     low, high = sorted(axis.get_view_interval())
     decades = np.log10(high / low) if low > 0 else np.inf
-    if decades < 3:
-        subs = (1.0, 2.0, 5.0) if decades >= 0.7 else tuple(float(k) for k in range(1, 10))
+    if decades < 3 or (decades < 4 and 1e-4 <= low and high <= 1e6):
+        subs = ((1.0, 3.0) if decades >= 3 else (1.0, 2.0, 5.0) if decades >= 1.5 else (1.0, 2.0, 3.0, 5.0)
+                if decades >= 0.7 else tuple(float(k) for k in range(1, 10)))
         axis.set_major_locator(ticker.LogLocator(subs=subs))
         axis.set_major_formatter(ticker.FuncFormatter(_plain))
     else:
@@ -245,8 +250,8 @@ def sweep_figure(rows: list[dict], names: list[str], path: Path, title: str) -> 
                     ax.plot([x_factor * r[inner] for r in faint], [factor * r[column] for r in faint], "x", ms=3,
                             alpha=0.4, color=colour_of[combination])
                 if off:
-                    ax.plot(off, [1.0] * len(off), ls="", marker="^", ms=5, color=colour_of[combination],
-                            transform=top, clip_on=False)
+                    ax.plot(off, [1.0] * len(off), ls="", marker="^", ms=6, mec="k", mew=0.5,
+                            color=colour_of[combination], transform=top, clip_on=False)
                     infinite += off
         ax.set_ylabel(f"{label} ({unit_text(unit)})" if unit else label, fontsize=8)
         ax.set_xscale(scale_for([x_factor * r[inner] for r in rows]))
@@ -257,7 +262,7 @@ def sweep_figure(rows: list[dict], names: list[str], path: Path, title: str) -> 
         handles.append(plt.Line2D([], [], color="k", ls="", marker="x", ms=3, alpha=0.4,
                                   label="Stokes layer unresolved"))
     if infinite:
-        handles.append(plt.Line2D([], [], color="k", ls="", marker="^", ms=5, label=Q_INFINITE))
+        handles.append(plt.Line2D([], [], color="w", mec="k", mew=0.5, ls="", marker="^", ms=6, label=Q_INFINITE))
     axes[0, 0].legend(handles=handles, fontsize=7)
     style(*axes[:, 0])
     if outer:

@@ -376,3 +376,18 @@ def test_coupled_figures_read_well(coupled_run):
     assert [fault for fig in figures.values() for fault in _tick_faults(fig)] == []
     for fig in streamlines:
         _check_colour_bar(fig)
+
+
+def test_si_prefixes_and_scales():
+    """The prefix puts the largest value in [1, 1000) (compound units keep theirs); an axis is
+    logarithmic for positive data spanning more than a factor 10."""
+    from beamgen.figures import quantity, scale_for, si_unit
+
+    assert si_unit("m", [0.0, 0.0306]) == (pytest.approx(1e3), "mm")
+    assert si_unit("m", [2e-4]) == (pytest.approx(1e6), "µm")
+    assert si_unit("Hz", [25.0, 500.0]) == (1.0, "Hz")
+    assert si_unit("kg/m^3", [9450.0]) == (1.0, "kg/m^3")
+    assert [quantity(v, u) for v, u in ((200e9, "Pa"), (1.27e-4, "m"), (0.1, "Pa s"), (965.0, "kg/m^3"))] == [
+        "200 GPa", "127 µm", "100 mPa s", "965 kg/m$^{3}$"]
+    assert [scale_for(v) for v in ([25, 500], [0.1, 0.12], [0.0, 0.03], [-1.0, 100.0])] == [
+        "log", "linear", "linear", "linear"]
