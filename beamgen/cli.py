@@ -82,6 +82,8 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--verify", action=argparse.BooleanOptionalAction,
                        help="tank: each mode's residual recomputed at 30 digits in ball arithmetic "
                             "(verified_residual; on by default, ~0.2 s a mode at the default resolution)")
+    solve.add_argument("--workers", type=int, help="tank: processes that verify the modes (default: the cores, "
+                                                   "from 8 modes on)")
     solve.add_argument("--resolution", type=int, help="fem: cells across the tank width (default 64)")
     solve.add_argument("--beam-shape", help="fem: the wetted beam as a 'cut' (zero thickness, default) or a 'slot' "
                                             "of its thickness")
@@ -220,8 +222,8 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError("--resolution, --target, --beam-shape and --no-count apply to --model fem only")
     if args.n_max is not None and args.model not in ("tank", "paper"):
         raise UsageError("--n-max applies to --model tank or paper only")
-    if args.model != "tank" and (args.basis, args.quadrature, args.verify) != (None, None, None):
-        raise UsageError("--basis, --quadrature and --verify/--no-verify apply to --model tank only")
+    if args.model != "tank" and (args.basis, args.quadrature, args.verify, args.workers) != (None,) * 4:
+        raise UsageError("--basis, --quadrature, --verify/--no-verify and --workers apply to --model tank only")
     if args.model == "fem":
         require("fem", "--model fem")
     parameters = load_parameters(args, args.set, parameter_class(args.model))
@@ -231,7 +233,7 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError(f"--paper-table sets Table 1 beside the paper's case only; these differ: {', '.join(changed)}")
     contour = None if args.contour is None else parse_contour(args.contour)
     options = {"tank": {"contour": contour, "basis": args.basis, "quadrature": args.quadrature, "n_max": args.n_max,
-                        "verify": args.verify is not False},
+                        "verify": args.verify is not False, "workers": args.workers},
                "paper": {"n_max": args.n_max, "contour": contour},
                "fem": {"resolution": args.resolution, "target": parse_target(args.target),
                        "beam_shape": args.beam_shape, "count": not args.no_count},

@@ -10,15 +10,13 @@ from __future__ import annotations
 
 import itertools
 import math
-import os
 from collections.abc import Callable, Iterator, Mapping
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
-from multiprocessing import get_context
 
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .parallel import run_tasks
 from .parameters import BeamInFluid, ParameterError, parameter_class
 from .table import mode_rows
 from .tracking import Tracked
@@ -137,22 +135,11 @@ def sweep_point(model: str, base: BeamInFluid, point: dict[str, float], inner: V
         return mode_rows(point, inner.name, inner.values, empty, np.full(empty.shape, f"failed: {reason}")), []
 
 
-def _call(task: Callable[[], list[float]]) -> list[float]:
-    return task()
-
-
 def verify_rows(rows: list[dict], tasks: list[Task], client=None, workers: int | None = None) -> None:
     """Give every row its ``residual`` (NaN where it has no root or cannot be verified): the
     tasks run in parallel, on the Dask ``client`` where there is one, else in a pool of
     ``workers`` processes (default: the cores), else here (one task or one worker)."""
-    calls = [task for _, task in tasks]
-    if client is not None:
-        results = client.gather(client.map(_call, calls, pure=False))
-    elif len(calls) > 1 and (workers or os.cpu_count() or 1) > 1:
-        with ProcessPoolExecutor(max_workers=workers or os.cpu_count(), mp_context=get_context("spawn")) as pool:
-            results = list(pool.map(_call, calls))
-    else:
-        results = [task() for task in calls]
+    results = run_tasks([task for _, task in tasks], client, workers)
     for row in rows:
         row["residual"] = math.nan
     for (indices, _), values in zip(tasks, results):

@@ -4,7 +4,9 @@
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, field, replace
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -16,7 +18,7 @@ MODELS = {"tank": "the coupled tank model (no slip on both faces, every wavenumb
           "fem": "the finite-element reference (scikit-fem)",
           "strip": "Sader's hydrodynamic-function model of a beam in open fluid"}
 # The options each model accepts beside its parameters (solve's keyword arguments).
-OPTIONS = {"tank": ("contour", "basis", "quadrature", "n_max", "verify"), "paper": ("n_max", "contour"),
+OPTIONS = {"tank": ("contour", "basis", "quadrature", "n_max", "verify", "workers"), "paper": ("n_max", "contour"),
            "fem": ("resolution", "target", "beam_shape", "count"), "strip": ("extrapolate", "hydro")}
 
 
@@ -116,7 +118,8 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         default 200, raised to resolve the Stokes layer over the region searched), ``verify``
         (bool, default True: each mode's ``verified_residual``, sigma_min/sigma_max of T
         recomputed at 30 digits in ball arithmetic by beamgen.tank.precise, NaN where its balls
-        stay too wide; about 0.2 s a mode at the default resolution, more with n_max);
+        stay too wide; about 0.2 s a mode at the default resolution, more with n_max),
+        ``workers`` (processes verifying, default the cores, from PARALLEL_FROM modes on);
         paper: ``n_max`` (int, the largest index searched), ``contour`` (as for tank);
         fem: ``resolution`` (cells across the tank, 4..512, default 64), ``target``
         (complex rad/s, default 0), ``beam_shape`` ("cut" or "slot"), ``count`` (bool,
@@ -224,7 +227,8 @@ def _integer(name: str, value, low: int, high: int, flag: str) -> None:
 
 
 def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | None = None,
-          quadrature: int | None = None, n_max: int | None = None, verify: bool = True) -> Spectrum:
+          quadrature: int | None = None, n_max: int | None = None, verify: bool = True,
+          workers: int | None = None) -> Spectrum:
     from .tank import dry
     from .tank.accuracy import error_estimates
     from .tank.solver import lowest
@@ -254,9 +258,12 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
     if wetted:
         moved = error_estimates(parameters, resolution, np.array([m.omega for m in found]))
         found = [replace(m, error_estimate=float(e)) for m, e in zip(found, moved)]
+    if workers is not None:
+        _integer("workers", workers, 1, 1024, "--workers")
     if verify:
-        found = [replace(m, verified_residual=_verified(operator, m) if wetted
-                         else dry.verified_residual(parameters, m)) for m in found]
+        verified = (_verified_all(parameters, operator, found, workers) if wetted
+                    else [dry.verified_residual(parameters, m) for m in found])
+        found = [replace(m, verified_residual=v) for m, v in zip(found, verified)]
     certificate = _coupled_certificate(boxes, certificates, "rectangle" if contour is not None
                                        else "square holding |omega| <= its side",
                                        operator.passivity_margin() if wetted else None)
@@ -264,6 +271,30 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
     return Spectrum("tank", parameters, found, certificate,
                     _coupled_summary(certificate, certificates, where, found, resolution, verify), settings,
                     certificates)
+
+
+# From this many modes on, the verification runs in processes: spawning them costs about a
+# second, against ~0.2 s a mode at the default resolution (1.8 s in water).
+PARALLEL_FROM = 8
+
+
+def _verified_all(parameters: TankParameters, operator, found: list, workers: int | None) -> list[float]:
+    """Each mode's _verified, in ``workers`` processes (default: the cores) from PARALLEL_FROM
+    modes on, each of them verifying every workers-th mode at the operator's resolution."""
+    from .parallel import run_tasks
+    from .tank.track import residuals
+
+    count = min(workers or os.cpu_count() or 1, len(found)) if len(found) >= PARALLEL_FROM else 1
+    if count == 1:
+        return [_verified(operator, m) for m in found]
+    omegas = [m.omega for m in found]
+    shares = [omegas[i::count] for i in range(count)]
+    results = run_tasks([partial(residuals, parameters, [operator.resolution] * len(share), False, share)
+                         for share in shares], workers=count)
+    verified = [math.nan] * len(found)
+    for i, values in enumerate(results):
+        verified[i::count] = values
+    return verified
 
 
 def _verified(operator, mode) -> float:

@@ -82,6 +82,19 @@ def test_verified_residual_is_rounding_at_a_mode_and_not_beside_it():
     assert precise.residual(operator, mode.omega * (1 + 1e-6)) > 1e-9
 
 
+def test_verification_in_processes_is_the_serial_one():
+    """From PARALLEL_FROM modes on, the modes are verified in processes, each every workers-th
+    mode: the same numbers, in the modes' order, as one process gives."""
+    from beamgen.spectrum import PARALLEL_FROM
+
+    options = {"basis": SMALL.size, "quadrature": SMALL.points, "n_max": SMALL.n_max}
+    serial = solve(TankParameters(), model="tank", modes=PARALLEL_FROM, workers=1, **options)
+    parallel = solve(TankParameters(), model="tank", modes=PARALLEL_FROM, workers=3, **options)
+    assert [m.omega for m in parallel.modes] == [m.omega for m in serial.modes]
+    values = [m.verified_residual for m in serial.modes]
+    assert all(v < 1e-11 for v in values) and [m.verified_residual for m in parallel.modes] == values
+
+
 @pytest.mark.parametrize("position, omega, n", [(None, 237.5 + 27j, 1), (None, 237.5 + 27j, 57),
                                                 (None, 3 + 20j, 4), (0.007, 44.5 + 0.3j, 3)])
 def test_ball_twin_holds_the_mpmath_twins_values(position, omega, n):
