@@ -14,7 +14,8 @@
 7. The coupled tank model's certified 24 modes of the paper's case (beamgen.tank, default
    resolution) against the FEM's certified 24 at 64 cells, with each one's largest deviation
    from the extrapolated FEM (docs/fem_convergence.csv), and the same with every residual
-   verified in ball arithmetic (--verify); and water's first beam mode by both,
+   verified in ball arithmetic (--verify), in processes and in one; each also against the FEM
+   without its count (--no-count, its fastest run); and water's first beam mode by both,
    the FEM at 128 cells, each with its deviation from the FEM's extrapolation
    (docs/coupled_water_fem.csv).
 """
@@ -282,11 +283,17 @@ def bench_coupled() -> list[tuple[str, float]]:
     fem = solve_fem(TankParameters(), 24, resolution=64)
     t_fem = time.perf_counter() - start
     start = time.perf_counter()
+    solve_fem(TankParameters(), 24, resolution=64, count=False)  # the peer's fastest run: --no-count
+    t_fem_fast = time.perf_counter() - start
+    start = time.perf_counter()
     coupled = solve(TankParameters(), model="tank", modes=24, verify=False)
     t_coupled = time.perf_counter() - start
     start = time.perf_counter()
     verified = solve(TankParameters(), model="tank", modes=24, verify=True)
     t_verified = time.perf_counter() - start
+    start = time.perf_counter()
+    solve(TankParameters(), model="tank", modes=24, verify=True, workers=1)
+    t_verified_serial = time.perf_counter() - start
     print(f"coupled with --verify: {t_verified:.1f} s, largest verified residual "
           f"{max(m.verified_residual for m in verified.modes):.1e}")
 
@@ -323,6 +330,10 @@ def bench_coupled() -> list[tuple[str, float]]:
     return [("coupled: FEM, 64 cells, 24 modes certified (time)", 1.0),
             ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem),
             ("coupled: the same, each residual verified at 30 digits (the default)", t_verified / t_fem),
+            ("coupled: FEM, 64 cells, 24 modes without its count (its fastest; time)", 1.0),
+            ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem_fast),
+            ("coupled: the same, verified in processes (the default)", t_verified / t_fem_fast),
+            ("coupled: the same, verified in one process (--workers 1)", t_verified_serial / t_fem_fast),
             ("coupled: water beam mode 1, FEM at 128 cells (time)", 1.0),
             ("coupled: the same by the coupled model, certified and verified", t_water / t_fem_water),
             ("coupled: 2 beam modes x 50 viscosities 1e-3..1 Pa s, certified, seconds", t_sweep)]
