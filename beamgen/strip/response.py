@@ -11,6 +11,7 @@ called "the" resonance frequency and Q, at the tip or at any point of the beam.
   k_B T H(0), the static compliance there, a^3/(3 EI) at a from the clamp, times k_B T
   (Kramers-Kronig; tested).
 * The definitions of f and Q, per mode:
+
   - root: Re(omega)/(2 pi) and Re(omega)/(2 Im(omega)) of the complex root (beamgen solve);
   - thermal peak: the local maximum of S(f) nearest the root, and f over the width at half
     that maximum;
@@ -21,6 +22,7 @@ called "the" resonance frequency and Q, at the tip or at any point of the beam.
   - closed form (fully immersed only): Sader (1998), for Q >> 1: f = f_vac (1 + T Gamma_r(f))^(-1/2),
     T = pi rho b/(4 rho_beam h), and Q = (4 rho_beam h/(pi rho b) + Gamma_r)/Gamma_i at f
     at that f.
+
   A width that does not fall to half on one side is None.
 """
 

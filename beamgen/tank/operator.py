@@ -12,6 +12,7 @@ T = K + j omega G_b, G_b on the xx block (beamgen.tank.beam).
 
 K_ab(y, s) (velocity a of a force b) is the series over n of the tank's Green's function
 (beamgen.derive.tank_green), summed by Kummer's method:
+
 - the steady half-space limit of every term, summed over n >= 1 in closed form (generated
   steady_sum_*), independent of omega. Its log singularity on the diagonal,
   -log|y - s|/(4 pi eta) in the xx and yy blocks (the 2-D Stokeslet), is integrated through
@@ -23,6 +24,7 @@ K_ab(y, s) (velocity a of a force b) is the series over n of the tank's Green's 
   (beamgen.tank.product). So a Stokes layer sqrt(2 nu/|omega|) much thinner than the
   quadrature's spacing, as in water, is integrated as well as a thick one; what grows at low
   viscosity is the series' n_max (:func:`layer_resolution`).
+
 Blocks whose x-weight sin or cos of beta x0 vanishes to rounding for an index are skipped there
 (at the centre: xx keeps the odd n, yy the even n, xy and yx none).
 """
