@@ -2,8 +2,9 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+DOCS_STAMP := $(VENV)/.installed-docs
 
-.PHONY: venv test regenerate bench run clean
+.PHONY: venv test docs regenerate bench run clean
 
 venv: $(STAMP)
 
@@ -21,6 +22,15 @@ test: $(STAMP)
 	# a hash seed other than regenerate's 0: the drift check then also proves the seed does not matter
 	PYTHONHASHSEED=12345 OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q -n auto --dist loadgroup
 
+# The site from docs/ and the docstrings, into docs/_build/html; every warning an error. -E
+# rereads every page: an incremental build would not repeat the warnings of unchanged ones.
+docs: $(DOCS_STAMP)
+	$(BIN)/python -m sphinx -E -W --keep-going -q -b html docs docs/_build/html
+
+$(DOCS_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[test,fem,dask,derive,docs]'
+	touch $(DOCS_STAMP)
+
 regenerate: $(STAMP)
 	PYTHONHASHSEED=0 $(BIN)/python -m beamgen.codegen.regenerate
 
@@ -31,7 +41,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/fem_count.py
 
 clean:
-	rm -rf $(VENV) .pytest_cache
+	rm -rf $(VENV) .pytest_cache docs/_build
 
 run: $(STAMP)
 	$(BIN)/beamgen solve --modes 24 --paper-table --verify
