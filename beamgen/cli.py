@@ -501,7 +501,9 @@ def run_identify(args: argparse.Namespace) -> int:
 
         print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),
                           "rho_fluid": estimate(result.rho_fluid), "viscosity": estimate(result.viscosity),
-                          "chi2": result.chi2, "degrees_of_freedom": result.degrees_of_freedom,
+                          # null where the fit ran off to fluids no mode continues to (chi^2 infinite)
+                          "chi2": result.chi2 if math.isfinite(result.chi2) else None,
+                          "degrees_of_freedom": result.degrees_of_freedom,
                           "probability": result.probability, "fits": result.fits,
                           "resonances": result.resonances, "modes_outside_fit_range": list(result.outside_fit),
                           "relabelled": [{"resonances": [r.text() for r in data], "chi2": fit.chi2}

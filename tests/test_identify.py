@@ -101,6 +101,9 @@ def test_a_misfit_exits_1_in_one_line_with_no_interval(capsys):
     out, err = capsys.readouterr()
     assert out == "" and err.count("\n") == 1
     assert "cannot fit" in err and "--resonance 2:120:50" in err
+    assert main(["identify", "--resonance", "1:120:50", "--json"]) == 1
+    document = json.loads(capsys.readouterr().out)  # strict JSON: no Infinity
+    assert document["fits"] is False and document["chi2"] is None and document["rho_fluid"]["low"] is None
 
 
 def test_a_mode_given_twice_is_refused(capsys):
