@@ -34,12 +34,11 @@ from __future__ import annotations
 import sys
 import time
 
+import ngsolve as ngs
 import numpy as np
 import scipy.sparse as sps
-from scipy.sparse.linalg import LinearOperator, eigs, splu
-
-import ngsolve as ngs
 from netgen.occ import Box, Glue, OCCGeometry, Pnt
+from scipy.sparse.linalg import LinearOperator, eigs, splu
 
 from beamgen.parameters import TankParameters
 
@@ -228,7 +227,8 @@ def step_tank():
 # ----------------------------------------------------------------------------------------------- step 3
 
 def hermite_beam(nodes, EI, m):
-    """Euler-Bernoulli Hermite cubics on ``nodes`` (tip first, clamp last): K, M over (w, w') per node, clamp removed."""
+    """Euler-Bernoulli Hermite cubics on ``nodes`` (tip first, clamp last): K, M over (w, w') per
+    node, clamp removed."""
     n = 2 * len(nodes)
     K, M = np.zeros((n, n)), np.zeros((n, n))
     for e, (a, b) in enumerate(zip(nodes[:-1], nodes[1:])):
@@ -327,9 +327,8 @@ def paddle_pencil(parameters: TankParameters, Lz: float, maxh: float, plate_h=No
         columns.append(np.array(gf.vec.FV().NumPy())[tied_x])
     T = sps.csr_matrix(np.array(columns).T)
     nv = freeV.size
-    P = sps.hstack([sps.csr_matrix((np.ones(nv), (freeV, np.arange(nv))), shape=(nV, nv)),
-                    sps.csr_matrix((np.ones(tied_x.size), (tied_x, np.arange(tied_x.size))), shape=(nV, tied_x.size)) @ T
-                    ]).tocsr()
+    placed = sps.csr_matrix((np.ones(tied_x.size), (tied_x, np.arange(tied_x.size))), shape=(nV, tied_x.size))
+    P = sps.hstack([sps.csr_matrix((np.ones(nv), (freeV, np.arange(nv))), shape=(nV, nv)), placed @ T]).tocsr()
 
     # pressure: one unknown per vertex, two on the plate above the tip
     nvert = mesh.nv
