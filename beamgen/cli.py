@@ -87,6 +87,8 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--resolution", type=int, help="fem: cells across the tank width (default 64)")
     solve.add_argument("--beam-shape", help="fem: the wetted beam as a 'cut' (zero thickness, default) or a 'slot' "
                                             "of its thickness")
+    solve.add_argument("--walls", help="fem: the side walls, 'slip' (u.n = 0, no tangential traction; default, as "
+                                       "in every model) or 'no-slip' (u = 0)")
     solve.add_argument("--target", help="fem: the modes nearest this omega (rad/s, complex allowed: 240+28j); "
                                         "default 0, the lowest |omega|")
     solve.add_argument("--no-count", action="store_true",
@@ -217,9 +219,10 @@ def run_solve(args: argparse.Namespace) -> int:
     check_hydro(args.model, args.hydro)
     if args.contour is not None and args.model not in ("tank", "paper"):
         raise UsageError("--contour applies to --model tank or paper only")
-    if args.model != "fem" and ((args.resolution, args.target, args.beam_shape) != (None, None, None)
+    if args.model != "fem" and ((args.resolution, args.target, args.beam_shape, args.walls) != (None,) * 4
                                 or args.no_count):
-        raise UsageError("--resolution, --target, --beam-shape and --no-count apply to --model fem only")
+        raise UsageError("--resolution, --target, --beam-shape, --walls and --no-count apply to --model fem only "
+                         "(the tank and paper models' series need slip side walls)")
     if args.n_max is not None and args.model not in ("tank", "paper"):
         raise UsageError("--n-max applies to --model tank or paper only")
     if args.model != "tank" and (args.basis, args.quadrature, args.verify, args.workers) != (None,) * 4:
@@ -236,7 +239,7 @@ def run_solve(args: argparse.Namespace) -> int:
                         "verify": args.verify is not False, "workers": args.workers},
                "paper": {"n_max": args.n_max, "contour": contour},
                "fem": {"resolution": args.resolution, "target": parse_target(args.target),
-                       "beam_shape": args.beam_shape, "count": not args.no_count},
+                       "beam_shape": args.beam_shape, "count": not args.no_count, "walls": args.walls or "slip"},
                "strip": {"extrapolate": args.extrapolate, "hydro": args.hydro}}[args.model]
     spectrum = solve(parameters, model=args.model, modes=args.modes, **options)
     if args.json:

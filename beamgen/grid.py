@@ -61,6 +61,8 @@ def check_corners(base: BeamInFluid, ranges: list[Vary], model: str) -> None:
         point = {r.name: float(v) for r, v in zip(ranges, corner)}
         try:
             here = replace(base, **point)
+            if model in ("tank", "paper"):
+                here.check_planar(model)
             if model == "tank" and here.immersion > 0:
                 from .tank.operator import check_wetted
 

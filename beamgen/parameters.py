@@ -31,7 +31,13 @@ UNITS = {
     "tank_depth": ("m", "fluid depth"),
     "position": ("m", "x of the beam axis in the tank"),
     "load_width": ("m", "length turning sigma_xx into a load per unit length (default: width)"),
+    "tank_length": ("m", "tank extent across the beam's width, z (default: width, the 2-D problem)"),
+    "z_position": ("m", "z of the beam's mid-width in the tank (default: centred)"),
 }
+# The parameters of the generated functions, in the order of their arguments after omega and n
+# (beamgen.derive.symbols.TANK_PARAMETERS): the 2-D tank's, which has no third dimension.
+ARGUMENTS = ("E", "rho_beam", "width", "thickness", "length", "rho_fluid", "viscosity", "immersion", "tank_width",
+             "tank_depth", "position", "load_width")
 
 
 @dataclass(frozen=True)
@@ -85,14 +91,19 @@ class TankParameters(BeamInFluid):
     The defaults are the validation case of Abassi et al. (2016), Sec. 3. Beside the shared
     beam and fluid values (``BeamInFluid``): ``tank_width`` (L of the paper), ``tank_depth``,
     ``position`` (x of the beam axis) and ``load_width``, the length turning sigma_xx into a
-    load per unit length in (1) and (31) (None means ``width``; see erratum 1). Invalid values
-    raise ParameterError.
+    load per unit length in (1) and (31) (None means ``width``; see erratum 1); the third
+    dimension: ``tank_length``, the tank's extent across the beam's width (None means ``width``:
+    the beam spans the tank, which is the 2-D problem every model of this class solves) and
+    ``z_position``, the beam's mid-width in it (None: centred). Invalid values raise
+    ParameterError.
     """
 
     tank_width: float = 2.04e-2
     tank_depth: float = 2.04e-2
     position: float = 1.02e-2
     load_width: float | None = None
+    tank_length: float | None = None
+    z_position: float | None = None
 
     POSITIVE: ClassVar[tuple[str, ...]] = BeamInFluid.POSITIVE + ("tank_width", "tank_depth")
 
@@ -107,10 +118,36 @@ class TankParameters(BeamInFluid):
         if not 0 < self.position < self.tank_width:
             raise ParameterError(
                 f"position must be in (0, tank_width) = (0, {self.tank_width}) m, got {self.position}")
+        if self.effective_tank_length < self.width:
+            raise ParameterError(f"tank_length must be >= width = {self.width} m (the beam fits across the tank), "
+                                 f"got {self.tank_length}")
+        low, high = self.width / 2, self.effective_tank_length - self.width / 2
+        if not low <= self.effective_z_position <= high:
+            raise ParameterError(f"z_position must be in [width/2, tank_length - width/2] = [{low}, {high}] m, "
+                                 f"got {self.z_position}")
 
     @property
     def effective_load_width(self) -> float:
         return self.width if self.load_width is None else self.load_width
+
+    @property
+    def effective_tank_length(self) -> float:
+        return self.width if self.tank_length is None else self.tank_length
+
+    @property
+    def effective_z_position(self) -> float:
+        return self.effective_tank_length / 2 if self.z_position is None else self.z_position
+
+    @property
+    def planar(self) -> bool:
+        """Whether the beam spans the tank's length (tank_length = width): the 2-D problem."""
+        return self.effective_tank_length == self.width
+
+    def check_planar(self, model: str) -> None:
+        """ParameterError unless the beam spans the tank, which is all a 2-D ``model`` solves."""
+        if not self.planar:
+            raise ParameterError(f"model {model} is 2-D: the beam spans the tank (tank_length = width = "
+                                 f"{self.width} m), got tank_length = {self.tank_length} m")
 
     @property
     def kinematic_viscosity(self) -> float:
@@ -121,11 +158,12 @@ class TankParameters(BeamInFluid):
         """Positional arguments of the generated functions, after omega and n."""
         d = asdict(self)
         d["load_width"] = self.effective_load_width
-        return tuple(d[name] for name in UNITS)
+        return tuple(d[name] for name in ARGUMENTS)
 
     def to_dict(self) -> dict[str, float]:
         d = asdict(self)
         d["load_width"] = self.effective_load_width
+        d["tank_length"], d["z_position"] = self.effective_tank_length, self.effective_z_position
         return d
 
 

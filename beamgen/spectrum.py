@@ -19,7 +19,7 @@ MODELS = {"tank": "the coupled tank model (no slip on both faces, every wavenumb
           "strip": "Sader's hydrodynamic-function model of a beam in open fluid"}
 # The options each model accepts beside its parameters (solve's keyword arguments).
 OPTIONS = {"tank": ("contour", "basis", "quadrature", "n_max", "verify", "workers"), "paper": ("n_max", "contour"),
-           "fem": ("resolution", "target", "beam_shape", "count"), "strip": ("extrapolate", "hydro")}
+           "fem": ("resolution", "target", "beam_shape", "count", "walls"), "strip": ("extrapolate", "hydro")}
 
 
 @dataclass(frozen=True)
@@ -123,7 +123,8 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         paper: ``n_max`` (int, the largest index searched), ``contour`` (as for tank);
         fem: ``resolution`` (cells across the tank, 4..512, default 64), ``target``
         (complex rad/s, default 0), ``beam_shape`` ("cut" or "slot"), ``count`` (bool,
-        default True); strip: ``extrapolate`` (bool: accept Reynolds numbers outside where Gamma holds,
+        default True), ``walls`` ("slip", the default and the analytic models' side walls, or
+        "no-slip"); strip: ``extrapolate`` (bool: accept Reynolds numbers outside where Gamma holds,
         and extend the 3-D table above its largest Re; beamgen.strip.tables.frozen_ratio),
         ``hydro`` (the hydrodynamic function: "2d", Sader's thin blade, the default; "3d", Van
         Eysden & Sader's plate table at each mode's kappa; "thick", Brumley, Willcox & Sader's
@@ -153,6 +154,8 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
     parameters = kind() if parameters is None else parameters
     if type(parameters) is not kind:
         raise ParameterError(f"model {model} takes {kind.__name__}, got {type(parameters).__name__}")
+    if model != "strip":
+        parameters.check_planar(model)
     if modes is None and model != "strip":
         modes = DEFAULT_MODES
     return {"tank": _tank, "paper": _paper, "fem": _fem, "strip": _strip}[model](parameters, modes, **options)
@@ -414,7 +417,7 @@ def _coupled_summary(certificate: dict, certificates: list, where: str, modes: l
 
 
 def _fem(parameters: TankParameters, modes: int, resolution: int | None = None, target: complex = 0j,
-         beam_shape: str | None = None, count: bool = True) -> Spectrum:
+         beam_shape: str | None = None, count: bool = True, walls: str = "slip") -> Spectrum:
     from .fem.eigen import DEFAULT_RESOLUTION, solve_fem
     from .fem.mesh import BEAMS
 
@@ -428,16 +431,17 @@ def _fem(parameters: TankParameters, modes: int, resolution: int | None = None, 
     target = complex(target)
     if not (math.isfinite(target.real) and math.isfinite(target.imag)):
         raise ParameterError(f"target (--target) must be finite, got {target}")
-    result = solve_fem(parameters, modes, resolution, target, shape, count=count)
+    result = solve_fem(parameters, modes, resolution, target, shape, count=count, walls=walls)
     tally = result.count
     counted = (f"the argument principle counted {tally.counted} ({tally.points} points, "
                f"{'resolved' if tally.resolved else 'UNRESOLVED'})" if tally else "not counted (--no-count)")
-    summary = (f"fem: {result.unknowns} unknowns ({resolution} cells across, beam as a {shape}); in the disc "
+    summary = (f"fem: {result.unknowns} unknowns ({resolution} cells across, beam as a {shape}, {walls} side walls); "
+               f"in the disc "
                f"|omega - {target:g}| < {result.radius:.4g} rad/s {result.found_by} found "
                f"{tally.found if tally else 'the'} eigenvalues (the {len(result.modes)} listed and their mirrors), "
                f"{counted}")
     return Spectrum("fem", parameters, result.modes, result.certificate(), summary,
-                    {"resolution": resolution, "beam_shape": shape}, result)
+                    {"resolution": resolution, "beam_shape": shape, "walls": walls}, result)
 
 
 def _strip(parameters: StripParameters, modes: int | None, extrapolate: bool = False, hydro: str = "2d") -> Spectrum:

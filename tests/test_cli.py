@@ -383,6 +383,14 @@ def test_config_file(tmp_path, capsys):
     (["solve", "--resolution", "16"], "fem"),
     (["solve", "--no-count"], "fem"),
     (["solve", "--model", "fem", "--beam-shape", "round"], "beam-shape"),
+    (["solve", "--walls", "no-slip"], "the tank and paper models' series need slip side walls"),
+    (["solve", "--model", "fem", "--walls", "rough"], "walls"),
+    (["solve", "--set", "tank_length=0.0204"], "model tank is 2-D"),
+    (["solve", "--model", "fem", "--set", "tank_length=0.0204"], "model fem is 2-D"),
+    (["solve", "--model", "paper", "--set", "tank_length=0.0204"], "model paper is 2-D"),
+    (["solve", "--set", "tank_length=0.001"], "tank_length must be >= width"),
+    (["solve", "--set", "z_position=0.001"], "z_position must be in"),
+    (["sweep", "--vary", "tank_length=0.0046:0.0204:3"], "model tank is 2-D"),
     (["solve", "--model", "fem", "--set", "immersion=0.0204"], "immersion"),
     (["solve", "--model", "fem", "--set", "load_width=1"], "load_width"),
     (["solve", "--modes", "0"], "modes"),
@@ -438,3 +446,22 @@ def test_a_sweep_plot_alone_is_named_as_written(tmp_path, capsys):
     code, out, _ = run(capsys, "sweep", "--model", "strip", "--vary", "viscosity=0.5:1:2", "--modes", "1", "--quiet",
                        "--plot", str(plot))
     assert code == 0 and out.strip().endswith(f"none failed; wrote {plot}") and plot.stat().st_size > 0
+
+
+def test_the_third_dimension_defaults_to_the_2d_problem(capsys):
+    """tank_length defaults to width (the beam spans the tank) and z_position to its centre;
+    given so, they change nothing, and the JSON names them."""
+    code, out, _ = run(capsys, "solve", "--model", "paper", "--modes", "1", "--json")
+    plain = json.loads(out)
+    code2, out2, _ = run(capsys, "solve", "--model", "paper", "--modes", "1", "--json", "--set", "tank_length=4.6e-3",
+                         "--set", "z_position=2.3e-3")
+    given = json.loads(out2)
+    assert code == code2 == 0 and plain["parameters"]["tank_length"] == 4.6e-3
+    assert plain["parameters"]["z_position"] == 2.3e-3 and given["modes"] == plain["modes"]
+
+
+def test_fem_no_slip_walls(capsys):
+    code, out, _ = run(capsys, "solve", "--model", "fem", "--resolution", "8", "--modes", "2", "--walls", "no-slip",
+                       "--json")
+    document = json.loads(out)
+    assert code == 0 and document["parameters"]["walls"] == "no-slip" and len(document["modes"]) == 2

@@ -136,3 +136,19 @@ def test_a_disc_that_holds_another_eigenvalue_goes_back_to_arpack(monkeypatch):
     monkeypatch.setattr(eigen, "count_inside", second_in_the_disc)
     result = eigen.solve_fem(TankParameters(), 1, 12, 400.0)
     assert calls[0] == 1 and len(calls) >= 2 and result.eigensolver == "arpack" and result.complete
+
+
+def test_no_slip_side_walls_raise_every_decay_rate_of_the_tank():
+    """The tank alone (immersion 0): its decay rates are the min-max of the viscous dissipation
+    over the kinetic energy, and u = 0 on the side walls is a subspace of u.n = 0 there, so
+    each of the lowest six rises (Courant-Fischer), strictly, as the walls now hold the flow."""
+    slip = np.sort(lowest_omegas(DRY, 8, 6).imag)
+    held = np.sort(np.array([m.omega for m in lowest(assemble(DRY, 8, walls="no-slip"), 6)]).imag)
+    assert np.all(held > slip * (1 + 1e-3)), (slip, held)
+
+
+def test_walls_other_than_slip_or_no_slip_are_refused():
+    from beamgen.parameters import ParameterError
+
+    with pytest.raises(ParameterError, match="walls"):
+        assemble(DRY, 4, walls="rough")

@@ -220,7 +220,7 @@ def disc(raw: list[FemMode], target: complex, modes: int) -> tuple[list[FemMode]
 
 
 def solve_fem(parameters: TankParameters, modes: int, resolution: int = DEFAULT_RESOLUTION,
-              target: complex = 0j, beam_shape: str = "cut", count: bool = True) -> FemResult:
+              target: complex = 0j, beam_shape: str = "cut", count: bool = True, walls: str = "slip") -> FemResult:
     """The ``modes`` modes (Re omega >= 0) nearest ``target`` (rad/s) of the FEM model, and, with
     ``count``, the argument principle's count of the disc holding them.
 
@@ -230,8 +230,8 @@ def solve_fem(parameters: TankParameters, modes: int, resolution: int = DEFAULT_
     ARPACK found on at most FIRST_TRY points, ARPACK is asked once more for four times as many
     eigenvalues (cheaper than more factorisations: deflating them smooths the circle's samples)
     and the count may take up to MAX_POINTS.
-    ``beam_shape``: "cut" or "slot" (beamgen.fem.mesh)."""
-    pencil = assemble(parameters, resolution, beam_shape)
+    ``beam_shape``: "cut" or "slot" (beamgen.fem.mesh); ``walls``: "slip" or "no-slip" (beamgen.fem.model)."""
+    pencil = assemble(parameters, resolution, beam_shape, walls=walls)
     sigma = 1j * complex(target)
     if modes == 1 and target != 0:  # with or without the count: ARPACK can take minutes to part the
         alone = _nearest_alone(pencil, complex(target), count)  # fluid modes crowding the target's distance

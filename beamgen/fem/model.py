@@ -81,6 +81,9 @@ class Pencil:
         return self.prolongation[:, self.velocity_dofs - self.beam_dofs:].count_nonzero() > 0
 
 
+WALLS = ("slip", "no-slip")  # the side walls: u.n = 0 with no tangential traction, or u = 0
+
+
 def check_geometry(parameters: TankParameters) -> None:
     """The finite-element model's own limits on the shared parameters."""
     if parameters.load_width is not None and parameters.load_width != parameters.width:
@@ -108,9 +111,11 @@ def beam_nodes(parameters: TankParameters, resolution: int) -> NDArray[np.float6
     return np.concatenate([wet, dry])
 
 
-def assemble(parameters: TankParameters, resolution: int, beam_shape: str = "cut", bottom: bool = False) -> Pencil:
+def assemble(parameters: TankParameters, resolution: int, beam_shape: str = "cut", bottom: bool = False,
+             walls: str = "slip") -> Pencil:
     """The pencil of the coupled problem, ``resolution`` cells across the tank; ``beam_shape``
-    and ``bottom`` as in :func:`beamgen.fem.mesh.build`."""
+    and ``bottom`` as in :func:`beamgen.fem.mesh.build`; side ``walls`` "slip" (u_x = 0, the
+    tangential traction free, as in the analytic models) or "no-slip" (u = 0)."""
     check_geometry(parameters)
     cut = build(parameters, resolution, beam=beam_shape, bottom=bottom)
     fluid = Basis(cut.mesh, ElementVector(ElementTriP2()), intorder=4)
@@ -127,7 +132,11 @@ def assemble(parameters: TankParameters, resolution: int, beam_shape: str = "cut
     Kb = (asm(_beam_stiffness, beam) * (parameters.E * thickness**3 / 12)).tocsr()[beam_free][:, beam_free]
     Mb = (asm(_beam_mass, beam) * (parameters.rho_beam * thickness)).tocsr()[beam_free][:, beam_free]
 
-    zero = np.union1d(fluid.get_dofs(cut.bottom_facets).all(), fluid.get_dofs(cut.wall_facets).all("u^1"))
+    if walls not in WALLS:
+        raise ParameterError(f"walls (--walls) must be one of {', '.join(WALLS)}, got {walls!r}")
+    on_walls = fluid.get_dofs(cut.wall_facets)
+    zero = np.union1d(fluid.get_dofs(cut.bottom_facets).all(), on_walls.all() if walls == "no-slip" else
+                      on_walls.all("u^1"))
     tied_x = np.setdiff1d(fluid.get_dofs(cut.cut_facets).all("u^1"), zero) if cut.cut_facets.size else np.array([], int)
     tied_y = fluid.get_dofs(cut.cut_facets).all("u^2") if cut.cut_facets.size else np.array([], int)
     fixed = np.union1d(np.union1d(zero, tied_x), tied_y)
