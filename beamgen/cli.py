@@ -29,6 +29,7 @@ from numpy.linalg import LinAlgError
 
 from .config import with_config
 from .extras import require
+from .parallel import default_workers
 from .parameters import BeamInFluid, ParameterError, TankParameters, parameter_class
 from .spectrum import MODELS, Spectrum, solve
 
@@ -236,7 +237,9 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError(f"--paper-table sets Table 1 beside the paper's case only; these differ: {', '.join(changed)}")
     contour = None if args.contour is None else parse_contour(args.contour)
     options = {"tank": {"contour": contour, "basis": args.basis, "quadrature": args.quadrature, "n_max": args.n_max,
-                        "verify": args.verify is not False, "workers": args.workers},
+                        "verify": args.verify is not False,
+                        # the command is a guarded main module, so processes may be spawned from it
+                        "workers": args.workers if args.workers is not None else default_workers()},
                "paper": {"n_max": args.n_max, "contour": contour},
                "fem": {"resolution": args.resolution, "target": parse_target(args.target),
                        "beam_shape": args.beam_shape, "count": not args.no_count, "walls": args.walls or "slip"},
@@ -355,7 +358,8 @@ def run_sweep(args: argparse.Namespace) -> int:
 
     total = math.prod(len(r.values) for r in ranges)
     with tqdm(total=total, unit="point", disable=args.quiet or not sys.stderr.isatty()) as bar:
-        rows = run(args.model, base, ranges, args.modes, args.scheduler, args.workers, bar.update, contour, args.hydro,
+        workers = args.workers if args.workers is not None or args.scheduler else default_workers()
+        rows = run(args.model, base, ranges, args.modes, args.scheduler, workers, bar.update, contour, args.hydro,
                    args.verify)
     if args.out:
         write_table(rows, args.out)

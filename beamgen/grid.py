@@ -140,7 +140,7 @@ def sweep_point(model: str, base: BeamInFluid, point: dict[str, float], inner: V
 def verify_rows(rows: list[dict], tasks: list[Task], client=None, workers: int | None = None) -> None:
     """Give every row its ``residual`` (NaN where it has no root or cannot be verified): the
     tasks run in parallel, on the Dask ``client`` where there is one, else in a pool of
-    ``workers`` processes (default: the cores), else here (one task or one worker)."""
+    ``workers`` processes (beamgen.parallel.run_tasks), else here (one task, or workers 1 or None)."""
     results = run_tasks([task for _, task in tasks], client, workers)
     for row in rows:
         row["residual"] = math.nan
@@ -221,7 +221,9 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
         Modes tracked from the first value of the continuation axis.
     scheduler, workers
         None (in this process), "local" (a Dask LocalCluster of ``workers`` processes) or a
-        running scheduler's "tcp://host:port".
+        running scheduler's "tcp://host:port". With no scheduler, ``workers`` processes verify
+        (default 1, here; a script that asks for more needs an ``if __name__ == "__main__":``
+        guard, as spawned processes import it again).
     verify : bool
         Add a ``residual`` column, each root's residual recomputed in high precision (the
         model's own, as ``beamgen.solve`` reports it), in parallel over the grid's points.

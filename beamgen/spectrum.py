@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import math
-import os
 from dataclasses import dataclass, field, replace
 from functools import partial
 from typing import Any
@@ -119,7 +118,9 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         (bool, default True: each mode's ``verified_residual``, sigma_min/sigma_max of T
         recomputed at 30 digits in ball arithmetic by beamgen.tank.precise, NaN where its balls
         stay too wide; about 0.2 s a mode at the default resolution, more with n_max),
-        ``workers`` (processes verifying, default the cores, from PARALLEL_FROM modes on);
+        ``workers`` (processes verifying, from PARALLEL_FROM modes on; default 1, here: spawned
+        processes import the calling script again, which then needs an
+        ``if __name__ == "__main__":`` guard; ``beamgen solve`` uses the cores);
         paper: ``n_max`` (int, the largest index searched), ``contour`` (as for tank);
         fem: ``resolution`` (cells across the tank, 4..512, default 64), ``target``
         (complex rad/s, default 0), ``beam_shape`` ("cut" or "slot"), ``count`` (bool,
@@ -282,12 +283,12 @@ PARALLEL_FROM = 8
 
 
 def _verified_all(parameters: TankParameters, operator, found: list, workers: int | None) -> list[float]:
-    """Each mode's _verified, in ``workers`` processes (default: the cores) from PARALLEL_FROM
-    modes on, each of them verifying every workers-th mode at the operator's resolution."""
+    """Each mode's _verified, in ``workers`` processes (default 1: here) from PARALLEL_FROM modes
+    on, each of them verifying every workers-th mode at the operator's resolution."""
     from .parallel import run_tasks
     from .tank.track import residuals
 
-    count = min(workers or os.cpu_count() or 1, len(found)) if len(found) >= PARALLEL_FROM else 1
+    count = min(workers or 1, len(found)) if len(found) >= PARALLEL_FROM else 1
     if count == 1:
         return [_verified(operator, m) for m in found]
     omegas = [m.omega for m in found]

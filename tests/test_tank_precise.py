@@ -95,6 +95,20 @@ def test_verification_in_processes_is_the_serial_one():
     assert all(v < 1e-11 for v in values) and [m.verified_residual for m in parallel.modes] == values
 
 
+def test_a_script_without_a_main_guard_solves_with_verification(tmp_path):
+    """beamgen.solve verifies here by default: a plain script (no ``if __name__ ==
+    "__main__":``, which spawned processes would run again) solves 8 modes, verified."""
+    import subprocess
+    import sys
+
+    script = tmp_path / "plain.py"
+    script.write_text("from beamgen import solve\n"
+                      f"s = solve(modes=8, basis={SMALL.size}, quadrature={SMALL.points}, n_max={SMALL.n_max})\n"
+                      "print(sum(m.verified_residual < 1e-11 for m in s.modes))\n")
+    done = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0 and done.stdout.strip() == "8", done.stderr[-2000:]
+
+
 @pytest.mark.parametrize("position, omega, n", [(None, 237.5 + 27j, 1), (None, 237.5 + 27j, 57),
                                                 (None, 3 + 20j, 4), (0.007, 44.5 + 0.3j, 3)])
 def test_ball_twin_holds_the_mpmath_twins_values(position, omega, n):
