@@ -273,6 +273,7 @@ def bench_coupled() -> list[tuple[str, float]]:
     from beamgen.fem.eigen import inverse_iteration, solve_fem
     from beamgen.fem.model import assemble
     from beamgen.grid import sweep
+    from beamgen.parallel import default_workers
     from beamgen.roots import Box
     from beamgen.spectrum import solve
 
@@ -289,7 +290,7 @@ def bench_coupled() -> list[tuple[str, float]]:
     coupled = solve(TankParameters(), model="tank", modes=24, verify=False)
     t_coupled = time.perf_counter() - start
     start = time.perf_counter()
-    verified = solve(TankParameters(), model="tank", modes=24, verify=True)
+    verified = solve(TankParameters(), model="tank", modes=24, verify=True, workers=default_workers())
     t_verified = time.perf_counter() - start
     start = time.perf_counter()
     solve(TankParameters(), model="tank", modes=24, verify=True, workers=1)
@@ -329,10 +330,11 @@ def bench_coupled() -> list[tuple[str, float]]:
     print(f"water sweep: {len(rows)} rows, {sum(r['status'] == 'ok' for r in rows)} certified and resolved")
     return [("coupled: FEM, 64 cells, 24 modes certified (time)", 1.0),
             ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem),
-            ("coupled: the same, each residual verified at 30 digits (the default)", t_verified / t_fem),
+            ("coupled: the same, each residual verified at 30 digits, in processes (the default)",
+             t_verified / t_fem),
             ("coupled: FEM, 64 cells, 24 modes without its count (its fastest; time)", 1.0),
             ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem_fast),
-            ("coupled: the same, verified in processes (the default)", t_verified / t_fem_fast),
+            ("coupled: the same, verified in processes (beamgen solve's default)", t_verified / t_fem_fast),
             ("coupled: the same, verified in one process (--workers 1)", t_verified_serial / t_fem_fast),
             ("coupled: water beam mode 1, FEM at 128 cells (time)", 1.0),
             ("coupled: the same by the coupled model, certified and verified", t_water / t_fem_water),
