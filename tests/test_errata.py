@@ -11,13 +11,14 @@ from conftest import close, evaluate, random_point
 from beamgen import TankModel, TankParameters
 from beamgen.derive import symbols as s
 from beamgen.derive import tank
+from beamgen.parameters import ARGUMENTS
 
 PAPER = TankParameters()
 
 
 def paper_point(omega, n) -> dict:
     """The paper's case (load_width = width), exact decimal inputs, at 40 digits."""
-    values = {getattr(s, k): mpmath.mpf(str(v)) for k, v in PAPER.to_dict().items()}
+    values = {getattr(s, k): mpmath.mpf(str(PAPER.to_dict()[k])) for k in ARGUMENTS}
     p = values | {s.n: n, s.omega: mpmath.mpc(omega), s.A: 1, s.x: values[s.tank_width] * mpmath.mpf("0.3")}
     for sym, expr in s.DERIVED.items():
         p[sym] = evaluate(expr, p)
