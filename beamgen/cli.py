@@ -83,6 +83,9 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--verify", action=argparse.BooleanOptionalAction,
                        help="tank: each mode's residual recomputed at 30 digits in ball arithmetic "
                             "(verified_residual; on by default, ~0.2 s a mode at the default resolution)")
+    solve.add_argument("--tolerance", type=float,
+                       help="tank: the coarsest basis and quadrature (of six, 6 and 32 to 16 and 128) at which every "
+                            "mode's error estimate is at most this, e.g. 1e-4; in place of --basis and --quadrature")
     solve.add_argument("--workers", type=int, help="tank: processes that verify the modes (default: the cores, "
                                                    "from 8 modes on)")
     solve.add_argument("--resolution", type=int, help="fem: cells across the tank width (default 64)")
@@ -226,8 +229,9 @@ def run_solve(args: argparse.Namespace) -> int:
                          "(the tank and paper models' series need slip side walls)")
     if args.n_max is not None and args.model not in ("tank", "paper"):
         raise UsageError("--n-max applies to --model tank or paper only")
-    if args.model != "tank" and (args.basis, args.quadrature, args.verify, args.workers) != (None,) * 4:
-        raise UsageError("--basis, --quadrature, --verify/--no-verify and --workers apply to --model tank only")
+    if args.model != "tank" and (args.basis, args.quadrature, args.verify, args.workers, args.tolerance) != (None,) * 5:
+        raise UsageError("--basis, --quadrature, --tolerance, --verify/--no-verify and --workers apply to --model "
+                         "tank only")
     if args.model == "fem":
         require("fem", "--model fem")
     parameters = load_parameters(args, args.set, parameter_class(args.model))
@@ -237,6 +241,7 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError(f"--paper-table sets Table 1 beside the paper's case only; these differ: {', '.join(changed)}")
     contour = None if args.contour is None else parse_contour(args.contour)
     options = {"tank": {"contour": contour, "basis": args.basis, "quadrature": args.quadrature, "n_max": args.n_max,
+                        "tolerance": args.tolerance,
                         "verify": args.verify is not False,
                         # the command is a guarded main module, so processes may be spawned from it
                         "workers": args.workers if args.workers is not None else default_workers()},

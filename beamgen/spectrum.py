@@ -17,7 +17,8 @@ MODELS = {"tank": "the coupled tank model (no slip on both faces, every wavenumb
           "fem": "the finite-element reference (scikit-fem)",
           "strip": "Sader's hydrodynamic-function model of a beam in open fluid"}
 # The options each model accepts beside its parameters (solve's keyword arguments).
-OPTIONS = {"tank": ("contour", "basis", "quadrature", "n_max", "verify", "workers"), "paper": ("n_max", "contour"),
+OPTIONS = {"tank": ("contour", "basis", "quadrature", "n_max", "verify", "workers", "tolerance"),
+           "paper": ("n_max", "contour"),
            "fem": ("resolution", "target", "beam_shape", "count", "walls"), "strip": ("extrapolate", "hydro")}
 
 
@@ -118,6 +119,9 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         (bool, default True: each mode's ``verified_residual``, sigma_min/sigma_max of T
         recomputed at 30 digits in ball arithmetic by beamgen.tank.precise, NaN where its balls
         stay too wide; about 0.2 s a mode at the default resolution, more with n_max),
+        ``tolerance`` (float: the basis and quadrature chosen, in place of ``basis`` and
+        ``quadrature``, as the first of TOLERANCE_LADDER whose largest error estimate is at most
+        this; an estimate, not a bound),
         ``workers`` (processes verifying, from PARALLEL_FROM modes on; default 1, here: spawned
         processes import the calling script again, which then needs an
         ``if __name__ == "__main__":`` guard; ``beamgen solve`` uses the cores);
@@ -230,13 +234,36 @@ def _integer(name: str, value, low: int, high: int, flag: str) -> None:
         raise ParameterError(f"{name} ({flag}) must be an integer in [{low}, {high}], got {value!r}")
 
 
+# (basis functions, quadrature points) that a tolerance climbs, coarse to fine; n_max follows
+# the region searched as by default. The default resolution is the fourth. Table 1's 24 modes:
+# largest error estimates 4.3e-4, 2.0e-5, 3.8e-6, 2.2e-6, 8.8e-7 and 5.6e-7; certified searches of
+# 2.1, 2.1, 2.4, 2.8, 3.2 and 22 s. At 4 functions a mode finds no partner at the finer one.
+TOLERANCE_LADDER = ((6, 32), (8, 48), (10, 64), (12, 64), (14, 96), (16, 128))
+
+
+@dataclass(frozen=True)
+class _Search:
+    """The coupled model's certified search at one resolution, with each mode's error estimate."""
+
+    operator: Any
+    found: list
+    boxes: list
+    certificates: list
+    where: str
+
+    @property
+    def complete(self) -> bool:
+        return all(c.complete for c in self.certificates)
+
+    @property
+    def worst(self) -> float:
+        return max((m.error_estimate for m in self.found), default=0.0)
+
+
 def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | None = None,
           quadrature: int | None = None, n_max: int | None = None, verify: bool = True,
-          workers: int | None = None) -> Spectrum:
+          workers: int | None = None, tolerance: float | None = None) -> Spectrum:
     from .tank import dry
-    from .tank.accuracy import error_estimates
-    from .tank.solver import lowest
-    from .tank.solver import solve as solve_tank
 
     wetted = parameters.immersion > 0  # else the beam is out of the fluid (beamgen.tank.dry)
     if not wetted and (basis, quadrature, n_max) != (None, None, None):
@@ -245,25 +272,43 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
         raise ParameterError(f"contour {contour.x0:g}:{contour.x1:g}:{contour.y0:g}:{contour.y1:g}: an edge lies on "
                              f"the imaginary axis or passes through 0, where the purely damped modes and q's branch "
                              f"point lie; move it off (e.g. --contour=-1:{contour.x1:g}:-1:{contour.y1:g})")
-    # T, built once for the search and the verification
-    operator = _tank_operator(parameters, modes, contour, basis, quadrature, n_max) if wetted else None
-    resolution = operator.resolution if wetted else None
-    if contour is not None:
-        solution = solve_tank(parameters, contour, resolution, operator=operator)
-        if solution.certificate.counted == 0:
-            raise ParameterError(f"contour {contour.x0:g}:{contour.x1:g}:{contour.y0:g}:{contour.y1:g}: the argument "
-                                 f"principle counts no modes there; widen it")
-        found, boxes, certificates = solution.modes, [contour], [solution.certificate]
-        where = "in the contour"
-    else:
-        lowest_modes = lowest(parameters, modes, resolution, operator=operator)
-        found, boxes, certificates = lowest_modes.modes, lowest_modes.boxes, lowest_modes.certificates
-        where = f"in the square {boxes[0].x0:.4g} <= Re, Im <= {lowest_modes.reach:.4g} rad/s"
-    if wetted:
-        moved = error_estimates(parameters, resolution, np.array([m.omega for m in found]))
-        found = [replace(m, error_estimate=float(e)) for m, e in zip(found, moved)]
     if workers is not None:
         _integer("workers", workers, 1, 1024, "--workers")
+    note = ""
+    if tolerance is not None:
+        if isinstance(tolerance, bool) or not isinstance(tolerance, (int, float)) or not 1e-12 <= tolerance < 1:
+            raise ParameterError(f"tolerance (--tolerance) must be a number in [1e-12, 1), got {tolerance!r}")
+        if (basis, quadrature) != (None, None):
+            raise ParameterError("tolerance chooses basis and quadrature: give one or the other")
+    if tolerance is not None and wetted:
+        for size, points in TOLERANCE_LADDER:
+            search = _tank_search(parameters, modes, contour, size, points, n_max)
+            if search.complete and search.worst <= tolerance:
+                break
+        reached = search.complete and search.worst <= tolerance
+        rung = f"basis {search.operator.resolution.size}, quadrature {search.operator.resolution.points}"
+        note = (f"\ntolerance {tolerance:g}: {rung}, the coarsest of the {len(TOLERANCE_LADDER)} resolutions "
+                f"(TOLERANCE_LADDER) where every mode's error estimate is at most that" if reached else
+                f"\ntolerance {tolerance:g} NOT reached: at the finest resolution ({rung}) the largest error estimate "
+                f"is {search.worst:.1e}")
+    else:
+        search = _tank_search(parameters, modes, contour, basis, quadrature, n_max) if wetted else None
+    if wetted:
+        operator, resolution, found = search.operator, search.operator.resolution, search.found
+        boxes, certificates, where = search.boxes, search.certificates, search.where
+    else:
+        from .tank.solver import lowest
+        from .tank.solver import solve as solve_tank
+
+        operator = resolution = None
+        if contour is not None:
+            solution = solve_tank(parameters, contour, None)
+            _counted_some(solution.certificate.counted, contour)
+            found, boxes, certificates, where = solution.modes, [contour], [solution.certificate], "in the contour"
+        else:
+            lowest_modes = lowest(parameters, modes, None)
+            found, boxes, certificates = lowest_modes.modes, lowest_modes.boxes, lowest_modes.certificates
+            where = f"in the square {boxes[0].x0:.4g} <= Re, Im <= {lowest_modes.reach:.4g} rad/s"
     if verify:
         verified = (_verified_all(parameters, operator, found, workers) if wetted
                     else [dry.verified_residual(parameters, m) for m in found])
@@ -272,9 +317,40 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
                                        else "square holding |omega| <= its side",
                                        operator.passivity_margin() if wetted else None)
     settings = {"basis": resolution.size, "quadrature": resolution.points, "n_max": resolution.n_max} if wetted else {}
+    if tolerance is not None:
+        settings["tolerance"] = tolerance
     return Spectrum("tank", parameters, found, certificate,
-                    _coupled_summary(certificate, certificates, where, found, resolution, verify), settings,
+                    _coupled_summary(certificate, certificates, where, found, resolution, verify) + note, settings,
                     certificates)
+
+
+def _counted_some(counted: int, contour) -> None:
+    if counted == 0:
+        raise ParameterError(f"contour {contour.x0:g}:{contour.x1:g}:{contour.y0:g}:{contour.y1:g}: the argument "
+                             f"principle counts no modes there; widen it")
+
+
+def _tank_search(parameters: TankParameters, modes: int, contour, basis: int | None, quadrature: int | None,
+                 n_max: int | None) -> _Search:
+    """The certified search of the wetted coupled model at its resolution (beamgen.tank.solver),
+    T built once for it and the verification, and each mode's error estimate."""
+    from .tank.accuracy import error_estimates
+    from .tank.solver import lowest
+    from .tank.solver import solve as solve_tank
+
+    operator = _tank_operator(parameters, modes, contour, basis, quadrature, n_max)
+    resolution = operator.resolution
+    if contour is not None:
+        solution = solve_tank(parameters, contour, resolution, operator=operator)
+        _counted_some(solution.certificate.counted, contour)
+        found, boxes, certificates, where = solution.modes, [contour], [solution.certificate], "in the contour"
+    else:
+        lowest_modes = lowest(parameters, modes, resolution, operator=operator)
+        found, boxes, certificates = lowest_modes.modes, lowest_modes.boxes, lowest_modes.certificates
+        where = f"in the square {boxes[0].x0:.4g} <= Re, Im <= {lowest_modes.reach:.4g} rad/s"
+    moved = error_estimates(parameters, resolution, np.array([m.omega for m in found]))
+    found = [replace(m, error_estimate=float(e)) for m, e in zip(found, moved)]
+    return _Search(operator, found, boxes, certificates, where)
 
 
 # From this many modes on, the verification runs in processes: spawning them costs about a

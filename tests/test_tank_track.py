@@ -120,3 +120,26 @@ def test_error_estimates_track_the_distance_to_a_much_finer_resolution():
     moved, ok = batched_newton(lambda w, rows: fine.log_and_dlog(w)[1], roots, 1e-13, 1e-8, 30)
     distance = np.abs(moved / roots - 1)
     assert roots.size == 5 and ok.all() and np.all(estimates < 3 * distance) and np.all(distance < 3 * estimates)
+
+
+def test_a_tolerance_takes_the_coarsest_resolution_that_meets_it():
+    """--tolerance climbs TOLERANCE_LADDER: the resolution it stops at has every error estimate
+    within the tolerance, and the one below it does not; the summary and settings say so."""
+    from beamgen.spectrum import TOLERANCE_LADDER, _tank_search, solve
+
+    tolerance = 1e-5  # the 4 lowest modes' largest estimate: 3.7e-5 at (6, 32), 7.1e-6 at (8, 48)
+    spectrum = solve(TankParameters(), model="tank", modes=4, tolerance=tolerance, verify=False)
+    rung = TOLERANCE_LADDER.index((spectrum.settings["basis"], spectrum.settings["quadrature"]))
+    assert rung > 0 and spectrum.settings["tolerance"] == tolerance and spectrum.complete
+    assert max(m.error_estimate for m in spectrum.modes) <= tolerance
+    below = _tank_search(TankParameters(), 4, None, *TOLERANCE_LADDER[rung - 1], None)
+    assert below.worst > tolerance
+    assert f"tolerance {tolerance:g}: basis {spectrum.settings['basis']}" in spectrum.summary
+
+
+def test_a_tolerance_out_of_reach_is_said(monkeypatch):
+    from beamgen import spectrum
+
+    monkeypatch.setattr(spectrum, "TOLERANCE_LADDER", ((6, 32),))
+    result = spectrum.solve(TankParameters(), model="tank", modes=2, tolerance=1e-9, verify=False)
+    assert "tolerance 1e-09 NOT reached" in result.summary and result.settings["basis"] == 6
