@@ -292,23 +292,9 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
                 f"\ntolerance {tolerance:g} NOT reached: at the finest resolution ({rung}) the largest error estimate "
                 f"is {search.worst:.1e}")
     else:
-        search = _tank_search(parameters, modes, contour, basis, quadrature, n_max) if wetted else None
-    if wetted:
-        operator, resolution, found = search.operator, search.operator.resolution, search.found
-        boxes, certificates, where = search.boxes, search.certificates, search.where
-    else:
-        from .tank.solver import lowest
-        from .tank.solver import solve as solve_tank
-
-        operator = resolution = None
-        if contour is not None:
-            solution = solve_tank(parameters, contour, None)
-            _counted_some(solution.certificate.counted, contour)
-            found, boxes, certificates, where = solution.modes, [contour], [solution.certificate], "in the contour"
-        else:
-            lowest_modes = lowest(parameters, modes, None)
-            found, boxes, certificates = lowest_modes.modes, lowest_modes.boxes, lowest_modes.certificates
-            where = f"in the square {boxes[0].x0:.4g} <= Re, Im <= {lowest_modes.reach:.4g} rad/s"
+        search = _tank_search(parameters, modes, contour, basis, quadrature, n_max)
+    operator, found, boxes, certificates = search.operator, search.found, search.boxes, search.certificates
+    resolution = operator.resolution if wetted else None
     if verify:
         verified = (_verified_all(parameters, operator, found, workers) if wetted
                     else [dry.verified_residual(parameters, m) for m in found])
@@ -320,36 +306,36 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
     if tolerance is not None:
         settings["tolerance"] = tolerance
     return Spectrum("tank", parameters, found, certificate,
-                    _coupled_summary(certificate, certificates, where, found, resolution, verify) + note, settings,
+                    _coupled_summary(certificate, certificates, search.where, found, resolution, verify) + note,
+                    settings,
                     certificates)
-
-
-def _counted_some(counted: int, contour) -> None:
-    if counted == 0:
-        raise ParameterError(f"contour {contour.x0:g}:{contour.x1:g}:{contour.y0:g}:{contour.y1:g}: the argument "
-                             f"principle counts no modes there; widen it")
 
 
 def _tank_search(parameters: TankParameters, modes: int, contour, basis: int | None, quadrature: int | None,
                  n_max: int | None) -> _Search:
-    """The certified search of the wetted coupled model at its resolution (beamgen.tank.solver),
-    T built once for it and the verification, and each mode's error estimate."""
+    """The certified search of the coupled model (beamgen.tank.solver) at its resolution, T
+    built once for it and the verification, and each mode's error estimate; at immersion 0,
+    the closed forms' (beamgen.tank.dry: no operator, no estimate)."""
     from .tank.accuracy import error_estimates
     from .tank.solver import lowest
     from .tank.solver import solve as solve_tank
 
-    operator = _tank_operator(parameters, modes, contour, basis, quadrature, n_max)
-    resolution = operator.resolution
+    wetted = parameters.immersion > 0
+    operator = _tank_operator(parameters, modes, contour, basis, quadrature, n_max) if wetted else None
+    resolution = operator.resolution if wetted else None
     if contour is not None:
         solution = solve_tank(parameters, contour, resolution, operator=operator)
-        _counted_some(solution.certificate.counted, contour)
+        if solution.certificate.counted == 0:
+            raise ParameterError(f"contour {contour.x0:g}:{contour.x1:g}:{contour.y0:g}:{contour.y1:g}: the argument "
+                                 f"principle counts no modes there; widen it")
         found, boxes, certificates, where = solution.modes, [contour], [solution.certificate], "in the contour"
     else:
         lowest_modes = lowest(parameters, modes, resolution, operator=operator)
         found, boxes, certificates = lowest_modes.modes, lowest_modes.boxes, lowest_modes.certificates
         where = f"in the square {boxes[0].x0:.4g} <= Re, Im <= {lowest_modes.reach:.4g} rad/s"
-    moved = error_estimates(parameters, resolution, np.array([m.omega for m in found]))
-    found = [replace(m, error_estimate=float(e)) for m, e in zip(found, moved)]
+    if wetted:
+        moved = error_estimates(parameters, resolution, np.array([m.omega for m in found]))
+        found = [replace(m, error_estimate=float(e)) for m, e in zip(found, moved)]
     return _Search(operator, found, boxes, certificates, where)
 
 
