@@ -214,19 +214,20 @@ def test_sweep_takes_the_hydrodynamic_function():
 
 
 def test_a_sweep_that_leaves_the_table_says_so():
-    """Continued in viscosity up to 4 Pa s, the 397 um beam's mode 1 stays in the 3-D table up
-    to 1.2 Pa s (Sader's Re 4.8e-5 at 1 Pa s, the table's 1e-4 being four times that), each
-    row the mode solved at its point; from 2.2 Pa s its Re lies below the table: those rows are
-    `outside-table`, with no root."""
+    """Continued in viscosity from 0.08 up to 4 Pa s, the 397 um beam's mode 1 stays in the 3-D
+    table up to 1.2 Pa s (Sader's Re 4.8e-5 at 1 Pa s, the table's 1e-4 being four times that),
+    each row the mode solved at its point; from 2.2 Pa s its Re lies below the table: those rows
+    are `outside-table`, with no root. (The grid's upper half: from 1e-3 Pa s the sweep costs
+    20 s more, each 3-D step being slow, and tests nothing more.)"""
     from beamgen import sweep
     from beamgen.strip.model import mode
 
     p = beam(29e-6, 2e-6, 397e-6)
-    rows = sweep(p, model="strip", vary={"viscosity": np.geomspace(1e-3, 4.0, 15)}, modes=1, hydro="3d")
-    assert [r["status"] for r in rows] == ["ok"] * 13 + ["outside-table"] * 2
+    rows = sweep(p, model="strip", vary={"viscosity": np.geomspace(1e-3, 4.0, 15)[8:]}, modes=1, hydro="3d")
+    assert [r["status"] for r in rows] == ["ok"] * 5 + ["outside-table"] * 2
     assert np.isnan(rows[-1]["omega_re"])
-    solved = mode(replace(p, viscosity=rows[12]["viscosity"]), 1, hydro="3d").omega
-    assert abs(complex(rows[12]["omega_re"], rows[12]["omega_im"]) / solved - 1) < 1e-10
+    solved = mode(replace(p, viscosity=rows[4]["viscosity"]), 1, hydro="3d").omega
+    assert abs(complex(rows[4]["omega_re"], rows[4]["omega_im"]) / solved - 1) < 1e-10
 
 
 def test_the_high_re_extension_predicts_the_tables_last_row():
