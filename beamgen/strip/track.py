@@ -37,6 +37,9 @@ class StripPoint:
 
     def __init__(self, model: StripModel, orders: list[int]) -> None:
         self.model, self.orders = model, orders
+        # orders whose continuation from vacuum failed here: it does not depend on the search's
+        # reach, so the tracker's wider retries (SEARCH_GROWTH) would only repeat it
+        self.unreachable: set[int] = set()
 
     def correct(self, guess: NDArray[np.complex128], rows: Rows) -> tuple[NDArray[np.complex128], NDArray[np.str_]]:
         try:
@@ -75,9 +78,12 @@ class StripPoint:
                ) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
         roots, certified = np.full(last.size, np.nan, dtype=complex), np.zeros(last.size, dtype=bool)
         for j, row in enumerate(rows):
+            if self.orders[row] in self.unreachable:
+                continue
             try:
                 (found,) = modes(self.model.parameters, [self.orders[row]], self.model)
             except (ArithmeticError, TableRangeError):
+                self.unreachable.add(self.orders[row])
                 continue
             roots[j], certified[j] = found.omega, found.order_certified
         return roots, certified
