@@ -76,3 +76,19 @@ def test_the_coupled_operator_refuses_a_dry_or_nearly_dry_beam(monkeypatch):
     assert operator.Operator(TankParameters(immersion=1e-6)).passivity_margin() > 0
     assert operator.Operator(TankParameters(immersion=1e-7)).passivity_margin() < 0
     assert 1e-7 < floor < 1e-6
+
+
+def test_the_2d_models_refuse_a_third_dimension_in_the_api_too():
+    """Built directly, as a user of the API may: the paper's model, the coupled tank's operator
+    and the FEM's pencil refuse tank_length != width (they would compute the 2-D problem)."""
+    import pytest
+
+    from beamgen import TankModel, TankParameters
+    from beamgen.fem.model import assemble
+    from beamgen.parameters import ParameterError
+    from beamgen.tank.operator import Operator
+
+    wide = TankParameters(tank_length=2.04e-2)
+    for build in (lambda: TankModel(wide), lambda: Operator(wide), lambda: assemble(wide, 4)):
+        with pytest.raises(ParameterError, match="is 2-D"):
+            build()

@@ -86,6 +86,7 @@ WALLS = ("slip", "no-slip")  # the side walls: u.n = 0 with no tangential tracti
 
 def check_geometry(parameters: TankParameters) -> None:
     """The finite-element model's own limits on the shared parameters."""
+    parameters.check_planar("fem")
     if parameters.load_width is not None and parameters.load_width != parameters.width:
         raise ParameterError("load_width does not apply to the fem model: it is per unit depth, "
                              "which is the analytic model's load_width = width")

@@ -63,6 +63,7 @@ class TankModel:
         about 4 digits, the quasi-static form up to 1e6 about 7; enough to count zeros
         (solver.search_box), not to polish them."""
         self.parameters = parameters or TankParameters()
+        self.parameters.check_planar("paper")
         self.quasi_static_ratio = quasi_static_ratio
         self.mpmath_ratio = mpmath_ratio
         self._module = load("tank")

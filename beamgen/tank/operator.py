@@ -233,6 +233,7 @@ class Operator:
     """T(omega) and dT/domega for one set of parameters at one resolution."""
 
     def __init__(self, parameters: TankParameters, resolution: Resolution = Resolution()) -> None:
+        parameters.check_planar("tank")
         check_wetted(parameters)
         self.parameters, self.resolution = parameters, resolution
         p = parameters
