@@ -274,25 +274,13 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
                              f"point lie; move it off (e.g. --contour=-1:{contour.x1:g}:-1:{contour.y1:g})")
     if workers is not None:
         _integer("workers", workers, 1, 1024, "--workers")
-    note = ""
     if tolerance is not None:
         if isinstance(tolerance, bool) or not isinstance(tolerance, (int, float)) or not 1e-12 <= tolerance < 1:
             raise ParameterError(f"tolerance (--tolerance) must be a number in [1e-12, 1), got {tolerance!r}")
         if (basis, quadrature) != (None, None):
             raise ParameterError("tolerance chooses basis and quadrature: give one or the other")
-    if tolerance is not None and wetted:
-        for size, points in TOLERANCE_LADDER:
-            search = _tank_search(parameters, modes, contour, size, points, n_max)
-            if search.complete and search.worst <= tolerance:
-                break
-        reached = search.complete and search.worst <= tolerance
-        rung = f"basis {search.operator.resolution.size}, quadrature {search.operator.resolution.points}"
-        note = (f"\ntolerance {tolerance:g}: {rung}, the coarsest of the {len(TOLERANCE_LADDER)} resolutions "
-                f"(TOLERANCE_LADDER) where every mode's error estimate is at most that" if reached else
-                f"\ntolerance {tolerance:g} NOT reached: at the finest resolution ({rung}) the largest error estimate "
-                f"is {search.worst:.1e}")
-    else:
-        search = _tank_search(parameters, modes, contour, basis, quadrature, n_max)
+    search, note = (_tank_to_tolerance(parameters, modes, contour, n_max, tolerance) if tolerance is not None and wetted
+                    else (_tank_search(parameters, modes, contour, basis, quadrature, n_max), ""))
     operator, found, boxes, certificates = search.operator, search.found, search.boxes, search.certificates
     resolution = operator.resolution if wetted else None
     if verify:
@@ -307,8 +295,23 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
         settings["tolerance"] = tolerance
     return Spectrum("tank", parameters, found, certificate,
                     _coupled_summary(certificate, certificates, search.where, found, resolution, verify) + note,
-                    settings,
-                    certificates)
+                    settings, certificates)
+
+
+def _tank_to_tolerance(parameters: TankParameters, modes: int, contour, n_max: int | None,
+                       tolerance: float) -> tuple[_Search, str]:
+    """The search at the first rung of TOLERANCE_LADDER that is complete and whose largest error
+    estimate is at most ``tolerance`` (else the last rung's), and a summary line saying which."""
+    for size, points in TOLERANCE_LADDER:
+        search = _tank_search(parameters, modes, contour, size, points, n_max)
+        if search.complete and search.worst <= tolerance:
+            break
+    reached = search.complete and search.worst <= tolerance
+    rung = f"basis {search.operator.resolution.size}, quadrature {search.operator.resolution.points}"
+    return search, (f"\ntolerance {tolerance:g}: {rung}, the coarsest of the {len(TOLERANCE_LADDER)} resolutions "
+                    f"(TOLERANCE_LADDER) where every mode's error estimate is at most that" if reached else
+                    f"\ntolerance {tolerance:g} NOT reached: at the finest resolution ({rung}) the largest error "
+                    f"estimate is {search.worst:.1e}")
 
 
 def _tank_search(parameters: TankParameters, modes: int, contour, basis: int | None, quadrature: int | None,
@@ -345,14 +348,15 @@ PARALLEL_FROM = 8
 
 
 def _verified_all(parameters: TankParameters, operator, found: list, workers: int | None) -> list[float]:
-    """Each mode's _verified, in ``workers`` processes (default 1: here) from PARALLEL_FROM modes
-    on, each of them verifying every workers-th mode at the operator's resolution."""
+    """Each mode's verified residual (beamgen.tank.track.verified_residual), in ``workers``
+    processes (default 1: here) from PARALLEL_FROM modes on, each of them verifying every
+    workers-th mode at the operator's resolution."""
     from .parallel import run_tasks
-    from .tank.track import residuals
+    from .tank.track import residuals, verified_residual
 
     count = min(workers or 1, len(found)) if len(found) >= PARALLEL_FROM else 1
     if count == 1:
-        return [_verified(operator, m) for m in found]
+        return [verified_residual(operator, m.omega) for m in found]
     omegas = [m.omega for m in found]
     shares = [omegas[i::count] for i in range(count)]
     results = run_tasks([partial(residuals, parameters, [operator.resolution] * len(share), False, share)
@@ -361,17 +365,6 @@ def _verified_all(parameters: TankParameters, operator, found: list, workers: in
     for i, values in enumerate(results):
         verified[i::count] = values
     return verified
-
-
-def _verified(operator, mode) -> float:
-    """sigma_min/sigma_max of T recomputed in ball arithmetic at ``mode`` (beamgen.tank.precise),
-    or NaN (not verified) where its balls stay wider than 30 digits allow at every guard."""
-    from .tank import precise
-
-    try:
-        return precise.residual(operator, mode.omega)
-    except precise.PrecisionLost:
-        return math.nan
 
 
 def _on_the_axis(box) -> bool:

@@ -137,18 +137,24 @@ def residuals(parameters: TankParameters, resolutions: list[Resolution], passive
               roots: NDArray[np.complex128]) -> list[float]:
     """Each root's sigma_min/sigma_max of T in ball arithmetic (beamgen.tank.precise) at its
     resolution, the operator built as the track built it; NaN where the balls stay too wide."""
-    from . import precise
-
     operators: dict[Resolution, Operator] = {}
     out = []
     for resolution, root in zip(resolutions, roots):
         if resolution not in operators:
             operators[resolution] = (with_passive_quadrature if passive else Operator)(parameters, resolution)
-        try:
-            out.append(precise.residual(operators[resolution], complex(root)))
-        except precise.PrecisionLost:
-            out.append(math.nan)
+        out.append(verified_residual(operators[resolution], complex(root)))
     return out
+
+
+def verified_residual(operator: Operator, omega: complex) -> float:
+    """sigma_min/sigma_max of T recomputed in ball arithmetic at ``omega`` (beamgen.tank.precise),
+    or NaN (not verified) where its balls stay wider than 30 digits allow at every guard."""
+    from . import precise
+
+    try:
+        return precise.residual(operator, omega)
+    except precise.PrecisionLost:
+        return math.nan
 
 
 def track(parameters: TankParameters, name: str, values: ArrayLike, roots: ArrayLike,
