@@ -446,8 +446,8 @@ def run_reproduce(args: argparse.Namespace) -> int:
     if args.out.exists() and not args.out.is_dir():
         raise UsageError(f"--out {args.out} exists and is not a folder")
     require("plot", "reproduce (its figures)")
-    written = reproduce(args.out, args.resolution, args.points, args.model)
-    print(f"reproduce: wrote {len(written)} files to {args.out}")
+    files = reproduce(args.out, args.resolution, args.points, args.model)
+    print(f"reproduce: wrote {len(files)} files to {args.out}")
     return 0
 
 
