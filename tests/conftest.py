@@ -22,7 +22,7 @@ DPS = 40  # digits for every mpmath check of a closed form
 SYMBOLIC = frozenset({
     "test_beam_derivation.py", "test_codegen.py", "test_errata.py", "test_fluid_derivation.py",
     "test_generated.py", "test_quasi_static.py", "test_rigid_tank.py", "test_safe_system.py",
-    "test_tank_green.py",
+    "test_tank_green.py", "test_plate_green.py",
 })
 PAPER_SPECTRUM = frozenset({"test_complete_spectra.py", "test_figures.py", "test_solver.py"})
 

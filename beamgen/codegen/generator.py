@@ -46,6 +46,8 @@ class ModuleSpec:
     pointwise: tuple[sp.Symbol, ...] = ()
     # the functions of the ball-arithmetic twin (a check's, in Arb), by name; none: no twin
     checked: tuple[str, ...] = ()
+    # what the index input n is, in the module's docstring
+    index_doc: str = "the fluid\nwavenumber index n"
 
 
 @dataclass(frozen=True)
@@ -172,6 +174,7 @@ class ModuleGenerator:
             derived=[(printer.doprint(sym), printer.doprint(expr)) for sym, expr in spec.derived],
             functions=functions,
             indexed=spec.indexed,
+            index_doc=spec.index_doc,
             uses_phi=any("_phi(" in code for f in functions for _, code in (*f.assignments, *f.entries)),
             uses_moment=any("_moment(" in code for f in functions for _, code in (*f.assignments, *f.entries)),
         )

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from ..derive import quasi_static, rigid_tank, strip, tank, tank_green
+from ..derive import plate_green, quasi_static, rigid_tank, strip, tank, tank_green
 from ..derive import symbols as s
 from .generator import (
     ArbModuleGenerator,
@@ -125,6 +125,26 @@ def tank_green_spec() -> ModuleSpec:
     )
 
 
+def plate_green_spec() -> ModuleSpec:
+    """The 3-D plate model's kernel (beamgen.derive.plate_green): per horizontal wavevector the
+    poloidal (2-D) and toroidal reflection systems, free-space parts and steady limits. Its
+    index input is the wavenumber k itself (beta = n, in 1/m), not an index."""
+    functions: list[GeneratedFunction] = []
+    for f in plate_green.kernel_functions():
+        if f.derivative:
+            functions.extend(with_derivative(f.name, f.doc, f.value, extra=f.extra))
+        else:
+            functions.append(GeneratedFunction(f.name, f.doc, f.value, f.extra))
+    return ModuleSpec(
+        name="plate_green",
+        title="3-D plate model: the slip-walled tank's Green's function of one horizontal wavevector.",
+        arguments=s.TANK_PARAMETERS,
+        derived=((s.beta, s.n), *((sym, s.DERIVED[sym]) for sym in (s.nu, s.EI, s.mass))),
+        functions=tuple(functions),
+        index_doc="the horizontal\nwavenumber k as n (1/m)",
+    )
+
+
 def strip_spec() -> ModuleSpec:
     """The strip model's module: its 8x8 matrix, the scaling to the paper's bases, the
     derivatives (Gamma frozen) and the shape rows."""
@@ -174,7 +194,7 @@ def strip_spec() -> ModuleSpec:
 GENERATORS: tuple[type[ModuleGenerator], ...] = (NumpyModuleGenerator, MpmathModuleGenerator, ArbModuleGenerator)
 
 
-SPECS = (tank_spec, tank_green_spec, strip_spec)
+SPECS = (tank_spec, tank_green_spec, plate_green_spec, strip_spec)
 
 
 def render_spec(index: int, template_dir: Path) -> dict[str, tuple[str, dict[str, int]]]:

@@ -1,0 +1,408 @@
+# Generated from templates/mpmath_module.py.jinja by `make regenerate`. Do not edit.
+"""3-D plate model: the slip-walled tank's Green's function of one horizontal wavevector.
+
+High-precision twin of the NumPy module: scalar arguments, mpmath arithmetic at the
+working precision the caller sets (``mpmath.mp.dps``). Matrix-valued functions return
+``mpmath.matrix``, vector-valued ones a list. ``prepare`` forms the inputs every function
+forms first; passed as ``prepared`` to several functions of the same arguments, at the same
+precision, they are not formed again.
+"""
+
+import mpmath
+
+ARGUMENTS = ("omega", "n", "E", "rho_beam", "width", "thickness", "length", "rho_fluid", "viscosity", "immersion", "tank_width", "tank_depth", "position", "load_width", )
+
+
+def _branches(omega, beta, nu, EI, mass):
+    """The same branches as the NumPy module's ``_branches``."""
+    root = mpmath.root(mass / EI, 4) * mpmath.sqrt(omega)
+    Omega = 1j * root if mpmath.im(root) < 0 else root
+    q = mpmath.sqrt(beta**2 + 1j * omega / nu)
+    return Omega, q, Omega / (2 * omega), 1j / (2 * nu * q)
+
+
+def prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width):
+    """The arguments as mpmath numbers and the quantities derived from them."""
+    omega = mpmath.mpc(omega)
+    n = mpmath.mpf(n)
+    E = mpmath.mpf(E)
+    rho_beam = mpmath.mpf(rho_beam)
+    width = mpmath.mpf(width)
+    thickness = mpmath.mpf(thickness)
+    length = mpmath.mpf(length)
+    rho_fluid = mpmath.mpf(rho_fluid)
+    viscosity = mpmath.mpf(viscosity)
+    immersion = mpmath.mpf(immersion)
+    tank_width = mpmath.mpf(tank_width)
+    tank_depth = mpmath.mpf(tank_depth)
+    position = mpmath.mpf(position)
+    load_width = mpmath.mpf(load_width)
+    beta = n
+    nu = viscosity/rho_fluid
+    EI = (mpmath.mpf(1)/mpmath.mpf(12))*E*thickness**3*width
+    mass = rho_beam*thickness*width
+    Omega, q, dOmega, dq = _branches(omega, beta, nu, EI, mass)
+    return (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq)
+
+
+def poloidal_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """M (4x4): tank_green's reflection system at beta = k."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = mpmath.exp(-beta*tank_depth)
+    _c1 = mpmath.exp(-q*tank_depth)
+    _c2 = _c0*beta
+    _c3 = _c1*q
+    _c4 = beta**2
+    _c5 = 2*_c4
+    _c6 = _c4 + q**2
+    out = mpmath.matrix(4, 4)
+    out[0, 0] = 1
+    out[0, 1] = _c0
+    out[0, 2] = 1
+    out[0, 3] = _c1
+    out[1, 0] = -beta
+    out[1, 1] = _c2
+    out[1, 2] = -q
+    out[1, 3] = _c3
+    out[2, 0] = _c0*_c5
+    out[2, 1] = _c5
+    out[2, 2] = _c1*_c6
+    out[2, 3] = _c6
+    out[3, 0] = _c2*_c6
+    out[3, 1] = -_c6*beta
+    out[3, 2] = _c3*_c5
+    out[3, 3] = -_c5*q
+    return out
+
+
+def poloidal_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_matrix)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = q*tank_depth
+    _c1 = mpmath.exp(-_c0)
+    _c2 = _c1*dq
+    _c3 = _c2*tank_depth
+    _c4 = _c0*_c2
+    _c5 = beta**2
+    _c6 = 2*dq
+    _c7 = _c6*q
+    _c8 = _c7*beta
+    out = mpmath.matrix(4, 4)
+    out[0, 3] = -_c3
+    out[1, 2] = -dq
+    out[1, 3] = _c1*dq - _c4
+    out[2, 2] = 2*_c2*q - _c3*(_c5 + q**2)
+    out[2, 3] = _c7
+    out[3, 0] = _c8*mpmath.exp(-beta*tank_depth)
+    out[3, 1] = -_c8
+    out[3, 2] = 2*_c1*_c5*dq - 2*_c4*_c5
+    out[3, 3] = -_c5*_c6
+    return out
+
+
+def poloidal_source(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """S (4x4): minus the free-space part's conditions for a unit force along the wavevector at height source is S @ BASIS(source)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/(viscosity*(-beta + q)*(beta + q))
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
+    _c2 = _c1*beta
+    _c3 = beta**2
+    _c4 = _c1*_c3
+    _c5 = _c0*beta**3
+    _c6 = _c3 + q**2
+    out = mpmath.matrix(4, 4)
+    out[0, 0] = -_c2
+    out[0, 2] = _c2
+    out[1, 0] = -_c4
+    out[1, 2] = _c2*q
+    out[2, 1] = _c5
+    out[2, 3] = -_c2*_c6
+    out[3, 1] = _c4*_c6
+    out[3, 3] = -_c5*q
+    return out
+
+
+def poloidal_source_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_source)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/viscosity
+    _c1 = _c0*dq
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*_c1
+    _c3 = _c2*beta
+    _c4 = beta + q
+    _c5 = 1/_c4
+    _c6 = -beta + q
+    _c7 = _c6**(-2)
+    _c8 = _c5*_c7
+    _c9 = _c3*_c8
+    _c10 = 1/_c6
+    _c11 = _c10/_c4**2
+    _c12 = _c11*_c3
+    _c13 = _c12 + _c9
+    _c14 = beta**2
+    _c15 = _c14*_c2
+    _c16 = _c15*_c8
+    _c17 = _c11*_c15
+    _c18 = _c1*beta**3
+    _c19 = _c18*_c5
+    _c20 = _c19*_c7
+    _c21 = _c11*_c18
+    _c22 = _c14 + q**2
+    out = mpmath.matrix(4, 4)
+    out[0, 0] = _c13
+    out[0, 2] = -_c13
+    out[1, 0] = _c16 + _c17
+    out[1, 2] = (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c10*_c5*beta*dq - _c12*q - _c9*q
+    out[2, 1] = -_c20 - _c21
+    out[2, 3] = -_c1*_c10*_c5*beta*q + _c12*_c22 + _c22*_c9
+    out[3, 1] = _c0*_c10*_c14*_c5*dq*q - _c16*_c22 - _c17*_c22
+    out[3, 3] = -_c10*_c19 + _c20*q + _c21*q
+    return out
+
+
+def poloidal_row(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The along-wavevector velocity of the reflection basis is this times BASIS(y)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = q/beta
+    out = [mpmath.mpc(0)] * 4
+    out[0] = 1
+    out[1] = -1
+    out[2] = _c0
+    out[3] = -_c0
+    return out
+
+
+def poloidal_row_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_row)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = dq/beta
+    out = [mpmath.mpc(0)] * 4
+    out[2] = _c0
+    out[3] = -_c0
+    return out
+
+
+def poloidal_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal response, y below the source: the coefficient of exp(-q |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    return (mpmath.mpf(1)/mpmath.mpf(2))*q/(viscosity*(-beta + q)*(beta + q))
+
+
+def poloidal_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_below_stokes)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/viscosity
+    _c1 = beta + q
+    _c2 = 1/_c1
+    _c3 = -beta + q
+    _c4 = 1/_c3
+    return (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c2*_c4*dq - mpmath.mpf(1)/mpmath.mpf(2)*_c0*_c2*dq*q/_c3**2 - mpmath.mpf(1)/mpmath.mpf(2)*_c0*_c4*dq*q/_c1**2
+
+
+def poloidal_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal response, y below the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 1
+    out[0] = -mpmath.mpf(1)/mpmath.mpf(2)*beta/(viscosity*(-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_below_free)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*beta*dq/viscosity
+    out = [mpmath.mpc(0)] * 1
+    out[0] = _c2/(_c0*_c1**2) + _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal response, y below the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = (mpmath.mpf(1)/mpmath.mpf(4))/viscosity
+    out = [mpmath.mpc(0)] * 2
+    out[0] = _c0/beta
+    out[1] = -_c0
+    return out
+
+
+def poloidal_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal response, y above the source: the coefficient of exp(-q |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    return (mpmath.mpf(1)/mpmath.mpf(2))*q/(viscosity*(-beta + q)*(beta + q))
+
+
+def poloidal_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_above_stokes)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/viscosity
+    _c1 = beta + q
+    _c2 = 1/_c1
+    _c3 = -beta + q
+    _c4 = 1/_c3
+    return (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c2*_c4*dq - mpmath.mpf(1)/mpmath.mpf(2)*_c0*_c2*dq*q/_c3**2 - mpmath.mpf(1)/mpmath.mpf(2)*_c0*_c4*dq*q/_c1**2
+
+
+def poloidal_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal response, y above the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 1
+    out[0] = -mpmath.mpf(1)/mpmath.mpf(2)*beta/(viscosity*(-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_above_free)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*beta*dq/viscosity
+    out = [mpmath.mpc(0)] * 1
+    out[0] = _c2/(_c0*_c1**2) + _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal response, y above the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = (mpmath.mpf(1)/mpmath.mpf(4))/viscosity
+    out = [mpmath.mpc(0)] * 2
+    out[0] = _c0/beta
+    out[1] = -_c0
+    return out
+
+
+def poloidal_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The poloidal steady limit's surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j exp(-k (2 H - y - s)) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/viscosity
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(4))*_c0
+    _c2 = -_c1
+    out = mpmath.matrix(2, 2)
+    out[0, 0] = _c1/beta
+    out[0, 1] = _c2
+    out[1, 0] = _c2
+    out[1, 1] = (mpmath.mpf(1)/mpmath.mpf(2))*_c0*beta
+    return out
+
+
+def toroidal_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """M (2x2): the toroidal conditions on exp(-q y), exp(-q (H - y)); singular at the tank's toroidal modes."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = mpmath.exp(-q*tank_depth)
+    out = mpmath.matrix(2, 2)
+    out[0, 0] = 1
+    out[0, 1] = _c0
+    out[1, 0] = -_c0*q
+    out[1, 1] = q
+    return out
+
+
+def toroidal_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(toroidal_matrix)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = q*tank_depth
+    _c1 = dq*mpmath.exp(-_c0)
+    out = mpmath.matrix(2, 2)
+    out[0, 1] = -_c1*tank_depth
+    out[1, 0] = _c0*_c1 - _c1
+    out[1, 1] = dq
+    return out
+
+
+def toroidal_source(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """S (2x4): minus the free-space part's conditions for a unit force at height source is S @ BASIS(source) (only the q-exponentials enter)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = (mpmath.mpf(1)/mpmath.mpf(2))/viscosity
+    out = mpmath.matrix(2, 4)
+    out[0, 2] = -_c0/q
+    out[1, 3] = _c0
+    return out
+
+
+def toroidal_source_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(toroidal_source)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = mpmath.matrix(2, 4)
+    out[0, 2] = (mpmath.mpf(1)/mpmath.mpf(2))*dq/(q**2*viscosity)
+    return out
+
+
+def toroidal_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The toroidal free-space part: the coefficient of exp(-q |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    return (mpmath.mpf(1)/mpmath.mpf(2))/(q*viscosity)
+
+
+def toroidal_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(toroidal_stokes)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    return -mpmath.mpf(1)/mpmath.mpf(2)*dq/(q**2*viscosity)
+
+
+def toroidal_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The toroidal steady limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 1
+    out[0] = (mpmath.mpf(1)/mpmath.mpf(2))/(beta*viscosity)
+    return out
+
+
+def toroidal_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The toroidal steady limit's surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j exp(-k (2 H - y - s)) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 1
+    out[0] = (mpmath.mpf(1)/mpmath.mpf(2))/(beta*viscosity)
+    return out
