@@ -107,7 +107,7 @@ def test_toroidal_green_meets_its_conditions_and_is_symmetric():
 def test_toroidal_steady_limit_keeps_the_surface_condition():
     below, above = pg.toroidal_steady()
     assert sp.simplify(pg.toroidal_conditions(above)[1]) == 0
-    assert sp.simplify((g.eta * (sp.diff(above, g.y, 2) - pg.k**2 * above))) == 0
+    assert sp.simplify(g.eta * (sp.diff(above, g.y, 2) - pg.k**2 * above)) == 0
 
 
 def test_generated_poloidal_part_is_the_2d_xx_term_without_weights():
