@@ -229,6 +229,52 @@ class _Rules:
                       product.Mirrored(r[:near], immersion, X, Z))
 
 
+def stokes_part(rules: _Rules, coefficients: dict[str, tuple[Array, Array]], q: Array, dq: Array,
+                size: int) -> tuple[Matrix, Matrix]:
+    """The Galerkin matrix of sum_n c_n exp(-q_n |y - s|), c_n given per side of the source
+    (``coefficients``: side -> (c, dc/domega), each like ``q``, (points, indices)), integrated
+    against the basis' correlation (beamgen.tank.product), and its omega-derivative:
+    (points, size, size). Below the source the correlation is the transpose of above's."""
+    separation = rules.separation
+    points = q.shape[0]
+    G, key = separation.exponentials(q.ravel())
+    rows = []
+    for side in SIDES:
+        c, dc = coefficients[side]
+        rows += [c, dc, -c * dq]
+    # three rows per side against the correlation and its r-weighted twin: c_n (the value),
+    # dc_n/domega, and -c_n dq_n/domega (for the twin: d exp(-q r)/dq = -r exp(-q r))
+    summed = np.stack(rows, axis=1) @ G.reshape(q.shape + (-1,))  # (points, 6, nodes' columns)
+    stokes = _real_product(summed.reshape(6 * points, -1), separation.matrix(key)).reshape(points, 6, -1)
+    cells = size * size
+    value = np.zeros((points, size, size), dtype=complex)
+    dvalue = np.zeros_like(value)
+    for k, side in enumerate(SIDES):
+        part = [stokes[:, 3 * k, :cells], stokes[:, 3 * k + 1, :cells] + stokes[:, 3 * k + 2, cells:]]
+        if side == "below":
+            part = [p.reshape(points, size, size).transpose(0, 2, 1).reshape(points, -1) for p in part]
+        value += part[0].reshape(points, size, size)
+        dvalue += part[1].reshape(points, size, size)
+    return value, dvalue
+
+
+def exponential_moments(rules: _Rules, q: Array, dq: Array, steady: Array) -> tuple[Array, Array]:
+    """BASIS(y) = exp(-beta y), exp(-beta (H - y)), exp(-q y), exp(-q (H - y)) against the
+    basis, int phi_i(y) BASIS_e(y) dy, by the end rule: q.shape + (4, size), and its
+    omega-derivative; ``steady`` holds the first two (Operator._steady_moments)."""
+    ends = rules.ends
+    G, key = ends.exponentials(q.ravel())
+    parts = _real_product(G, ends.matrix(key)).reshape(q.shape + (4, -1))
+    up, height, down, depth = (parts[..., j, :] for j in range(4))
+    bottom = np.exp(-q * rules.tip)[..., None]
+    E = np.concatenate([np.broadcast_to(steady, q.shape + steady.shape[-2:]),
+                        np.stack([bottom * up, down], axis=-2)], axis=-2)
+    dE = np.zeros_like(E)
+    dE[..., 2, :] = -dq[..., None] * bottom * height
+    dE[..., 3, :] = -dq[..., None] * depth
+    return E, dE
+
+
 class Operator:
     """T(omega) and dT/domega for one set of parameters at one resolution."""
 
@@ -258,6 +304,11 @@ class Operator:
         self._beam = beam
         self._beam_shapes = rules.projection @ beam.shapes.T  # (size, modes)
         self._margin: float | None = None  # passivity_margin, formed on first use
+
+    @property
+    def rules(self) -> _Rules:
+        """The parts fixed by the basis, the quadrature and the wetted segment (:class:`_Rules`)."""
+        return self._rules
 
     @property
     def blocks(self) -> tuple[str, ...]:
@@ -403,30 +454,17 @@ class Operator:
         basis' correlation (beamgen.tank.product), and the surface images; with the
         omega-derivative. Below the source the correlation is the transpose of above's.
         ``q``: (points, indices); the matrices: (points, size, size)."""
-        separation = self._rules.separation
-        points = q.shape[0]
-        G, key = separation.exponentials(q.ravel())
-        rows = []
+        points, size = q.shape[0], self.resolution.size
+        stokes = {side: (kernel(f"direct_{block}_{side}_stokes"), kernel(f"direct_{block}_{side}_stokes_domega"))
+                  for side in SIDES}
+        value, dvalue = stokes_part(self._rules, stokes, q, dq, size)
+        value = value + self._image[block][None]
         for side in SIDES:
-            c = kernel(f"direct_{block}_{side}_stokes")
-            rows += [c, kernel(f"direct_{block}_{side}_stokes_domega"), -c * dq]
-        # three rows per side against the correlation and its r-weighted twin: c_n (the value),
-        # dc_n/domega, and -c_n dq_n/domega (for the twin: d exp(-q r)/dq = -r exp(-q r))
-        summed = np.stack(rows, axis=1) @ G.reshape(q.shape + (-1,))  # (points, 6, nodes' columns)
-        stokes = _real_product(summed.reshape(6 * points, -1), separation.matrix(key)).reshape(points, 6, -1)
-        size = self.resolution.size
-        cells = size * size
-        value = np.repeat(self._image[block][None], points, axis=0)
-        dvalue = np.zeros_like(value)
-        for k, side in enumerate(SIDES):
             coefficients = np.stack([kernel(f"direct_{block}_{side}_free{d}").reshape(points, -1)
                                      for d in ("", "_domega")], axis=1)
             free = _real_product(coefficients.reshape(2 * points, -1), self._free[(block, side)]).reshape(points, 2, -1)
-            part = [stokes[:, 3 * k, :cells], stokes[:, 3 * k + 1, :cells] + stokes[:, 3 * k + 2, cells:]]
-            if side == "below":
-                part = [p.reshape(points, size, size).transpose(0, 2, 1).reshape(points, -1) for p in part]
-            value += (part[0] + free[:, 0]).reshape(points, size, size)
-            dvalue += (part[1] + free[:, 1]).reshape(points, size, size)
+            value += free[:, 0].reshape(points, size, size)
+            dvalue += free[:, 1].reshape(points, size, size)
         return value, dvalue
 
     def _steady_moments(self, n: NDArray[np.float64]) -> Array:
@@ -441,20 +479,8 @@ class Operator:
         return rules.per_index(("beta", width), n, moments_of)
 
     def _exponential_moments(self, q: Array, dq: Array, steady: Array) -> tuple[Array, Array]:
-        """BASIS(y) = exp(-beta y), exp(-beta (H - y)), exp(-q y), exp(-q (H - y)) against the
-        basis, int phi_i(y) BASIS_e(y) dy, by the end rule: q.shape + (4, size), and its
-        omega-derivative; ``steady`` holds the first two (:meth:`_steady_moments`)."""
-        ends = self._rules.ends
-        G, key = ends.exponentials(q.ravel())
-        parts = _real_product(G, ends.matrix(key)).reshape(q.shape + (4, -1))
-        up, height, down, depth = (parts[..., j, :] for j in range(4))
-        bottom = np.exp(-q * self._tip)[..., None]
-        E = np.concatenate([np.broadcast_to(steady, q.shape + steady.shape[-2:]),
-                            np.stack([bottom * up, down], axis=-2)], axis=-2)
-        dE = np.zeros_like(E)
-        dE[..., 2, :] = -dq[..., None] * bottom * height
-        dE[..., 3, :] = -dq[..., None] * depth
-        return E, dE
+        """:func:`exponential_moments` on this operator's rules."""
+        return exponential_moments(self._rules, q, dq, steady)
 
     def moments(self, omega: complex, n: NDArray[np.float64]) -> Array:
         """int phi_i(y) BASIS_e(y) dy for the indices ``n`` at ``omega``: (n, 4, size)."""
