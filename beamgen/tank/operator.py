@@ -275,6 +275,22 @@ def exponential_moments(rules: _Rules, q: Array, dq: Array, steady: Array) -> tu
     return E, dE
 
 
+def reflected_part(E: Array, dE: Array, row: tuple[Array, Array], matrix: tuple[Array, Array],
+                   source: tuple[Array, Array]) -> tuple[Matrix, Matrix]:
+    """sum_n E^T Q E with Q = diag(row) M^-1 S per point, and its omega-derivative, from the
+    reflection basis' moments E (points, indices, 4, size) and, each with its derivative, the
+    row (points, indices, 4), M and S (points, indices, 4, 4): the Galerkin matrix of the
+    reflections, (points, size, size)."""
+    (R, dR), (M, dM), (S, dS) = (row[0][..., None], row[1][..., None]), matrix, source
+    P = np.linalg.solve(M, S)
+    dP = np.linalg.solve(M, dS - dM @ P)
+    Q, dQ = R * P, dR * P + R * dP
+    QE = Q @ E
+    pairs = "pnei,pnej->pij"  # per point p, summed over the indices n and the basis entries e
+    return (np.einsum(pairs, E, QE, optimize=True),
+            np.einsum(pairs, dE, QE, optimize=True) + np.einsum(pairs, E, Q @ dE + dQ @ E, optimize=True))
+
+
 class Operator:
     """T(omega) and dT/domega for one set of parameters at one resolution."""
 
@@ -324,6 +340,11 @@ class Operator:
     def beam_frequencies(self) -> NDArray[np.float64]:
         """omega_k of the compliance's modal sum: the poles it puts in T."""
         return self._beam.omega_k
+
+    @property
+    def compliance(self) -> Compliance:
+        """The beam's compliance per unit depth (beamgen.tank.beam) at the quadrature's nodes."""
+        return self._beam
 
     @property
     def beam_shapes(self) -> Matrix:
@@ -495,16 +516,9 @@ class Operator:
         ``q``: (points, indices); the matrices: (points, size, size)."""
         a, b = block
         E, dE = self._exponential_moments(q, dq, self._beta_moments[block])
-        M, dM = kernel("reflection_matrix"), kernel("reflection_matrix_domega")
-        R, dR = (kernel(f"reflection_row_{a}{d}")[..., None] for d in ("", "_domega"))
-        S, dS = (kernel(f"reflection_source_{b}{d}") for d in ("", "_domega"))
-        P = np.linalg.solve(M, S)
-        dP = np.linalg.solve(M, dS - dM @ P)
-        Q, dQ = R * P, dR * P + R * dP
-        QE = Q @ E
-        pairs = "pnei,pnej->pij"  # per point p, summed over the indices n and the basis entries e
-        return (np.einsum(pairs, E, QE, optimize=True),
-                np.einsum(pairs, dE, QE, optimize=True) + np.einsum(pairs, E, Q @ dE + dQ @ E, optimize=True))
+        return reflected_part(E, dE, (kernel(f"reflection_row_{a}"), kernel(f"reflection_row_{a}_domega")),
+                              (kernel("reflection_matrix"), kernel("reflection_matrix_domega")),
+                              (kernel(f"reflection_source_{b}"), kernel(f"reflection_source_{b}_domega")))
 
     def _remainder(self, block: str, omega: Array) -> tuple[Matrix, Matrix]:
         """The Galerkin matrix of sum over the block's indices n <= n_max of (term - steady
@@ -516,6 +530,13 @@ class Operator:
         direct, ddirect = self._direct(block, kernel, q, dq)
         reflected, dreflected = self._reflected(block, kernel, q, dq)
         return direct + reflected, ddirect + dreflected
+
+    def fluid_block(self, block: str, omega: Array) -> tuple[Matrix, Matrix]:
+        """The fluid kernel's Galerkin block ``block`` (no beam) and its omega-derivative at
+        each of the points ``omega`` (1-D): the closed-form steady sum plus the remainder,
+        (points, size, size)."""
+        value, dvalue = self._remainder(block, omega)
+        return self._steady[block] + value, dvalue
 
     def matrices(self, omega: ArrayLike) -> tuple[Matrix, Matrix]:
         """T and dT/domega at each of the points ``omega`` (1-D): (points, 2 size, 2 size),
@@ -532,12 +553,12 @@ class Operator:
             for block in self._indices:
                 rows = slice(0, size) if block[0] == "x" else slice(size, 2 * size)
                 cols = slice(0, size) if block[1] == "x" else slice(size, 2 * size)
-                value, dvalue = self._remainder(block, w)
+                value, dvalue = self.fluid_block(block, w)
                 if block == "xx":
                     weight, dweight = self._beam.weights(w[:, None])
                     value = value + (shapes * weight[:, None, :]) @ shapes.T
                     dvalue = dvalue + (shapes * dweight[:, None, :]) @ shapes.T
-                T[part, rows, cols] = self._steady[block] + value
+                T[part, rows, cols] = value
                 dT[part, rows, cols] = dvalue
         return T, dT
 
