@@ -68,16 +68,21 @@ def build_parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     solve = commands.add_parser("solve", help="coupled complex frequencies of the paper's case or your own")
     solve.add_argument("--model", default="tank", help="tank (default: the coupled tank model), paper (the paper's "
-                                                       "equations as printed), fem, fem3d or strip")
+                                                       "equations as printed), fem, fem3d, plate or strip")
     solve.add_argument("--config", type=Path, help=CONFIG_HELP)
     solve.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
     solve.add_argument("--modes", type=int, help="number of modes, by |omega| (default 24; strip: up to 24, "
-                       "as far as its Gamma holds)")
+                       "as far as its Gamma holds; plate: beam modes, default 2)")
     solve.add_argument("--n-max", type=int,
                        help="tank: the last index of the kernel's series (default: 200, or more where the "
                             "Stokes layer needs it); paper: the largest fluid wavenumber index searched "
-                            "(default: see docs/certification.md)")
-    solve.add_argument("--basis", type=int, help="tank: basis functions per force component (default 12)")
+                            "(default: see docs/certification.md); plate: the last x-index kept exactly "
+                            "(default 120, or more where the Stokes layer needs it)")
+    solve.add_argument("--m-max", type=int, help="plate: the last z-mode kept exactly (default 60, or more where the "
+                                                 "Stokes layer needs it)")
+    solve.add_argument("--width-basis", type=int, help="plate: basis functions across the plate's width (default 4)")
+    solve.add_argument("--basis", type=int, help="tank: basis functions per force component (default 12); plate: "
+                                                 "along the wetted length (default 10)")
     solve.add_argument("--quadrature", type=int,
                        help="tank: Gauss-Jacobi points of the kernel's smooth steady part (default 64)")
     solve.add_argument("--verify", action=argparse.BooleanOptionalAction,
@@ -94,7 +99,8 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--grading", type=int, help="fem3d: levels of geometric refinement at the plate's singular "
                                                    "edges, 0-6 (default 4)")
     solve.add_argument("--no-estimate", action="store_true",
-                       help="fem3d: skip each mode's error estimate (its move on a coarser mesh)")
+                       help="fem3d, plate: skip each mode's error estimate (its move on a coarser mesh, or at a "
+                            "finer resolution)")
     solve.add_argument("--beam-shape", help="fem: the wetted beam as a 'cut' (zero thickness, default) or a 'slot' "
                                             "of its thickness")
     solve.add_argument("--walls", help="fem: the side walls, 'slip' (u.n = 0, no tangential traction; default, as "
@@ -105,7 +111,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="fem: skip the argument-principle count of the disc (counted: null); the count costs "
                             "2-7x the solve at the default resolution (docs/fem_count.md)")
     solve.add_argument("--contour", metavar="RE_MIN:RE_MAX:IM_MIN:IM_MAX",
-                       help="tank, paper: every root in this rectangle (rad/s), instead of the lowest --modes")
+                       help="tank, paper, plate: every root in this rectangle (rad/s), instead of the lowest "
+                            "--modes (plate: off the imaginary axis)")
     solve.add_argument("--shapes", type=int, metavar="POINTS",
                        help="tank, paper, strip: add each mode's shape u(s), s from the tip, at POINTS points to "
                             "--json")
@@ -225,24 +232,30 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError(f"--n-max must be >= 1, got {args.n_max}")
     if args.paper_table and args.model not in ("tank", "paper"):
         raise UsageError("--paper-table applies to --model tank or paper only")
-    if args.shapes is not None and (args.model in ("fem", "fem3d") or not args.json or not 2 <= args.shapes <= 10_000):
+    if args.shapes is not None and (args.model in ("fem", "fem3d", "plate") or not args.json
+                                    or not 2 <= args.shapes <= 10_000):
         raise UsageError("--shapes POINTS (2..10000) goes with --json and --model tank, paper or strip")
     if args.extrapolate and args.model != "strip":
         raise UsageError("--extrapolate applies to --model strip only")
     check_hydro(args.model, args.hydro)
-    if args.contour is not None and args.model not in ("tank", "paper"):
-        raise UsageError("--contour applies to --model tank or paper only")
+    if args.contour is not None and args.model not in ("tank", "paper", "plate"):
+        raise UsageError("--contour applies to --model tank, paper or plate only")
     if args.model not in ("fem", "fem3d") and ((args.resolution, args.target, args.beam_shape, args.walls)
                                                != (None,) * 4 or args.no_count):
         raise UsageError("--resolution, --target, --beam-shape, --walls and --no-count apply to --model fem or fem3d "
                          "only (the tank and paper models' series need slip side walls)")
-    if args.model != "fem3d" and ((args.order, args.grading) != (None, None) or args.no_estimate):
-        raise UsageError("--order, --grading and --no-estimate apply to --model fem3d only")
-    if args.n_max is not None and args.model not in ("tank", "paper"):
-        raise UsageError("--n-max applies to --model tank or paper only")
-    if args.model != "tank" and (args.basis, args.quadrature, args.verify, args.workers, args.tolerance) != (None,) * 5:
-        raise UsageError("--basis, --quadrature, --tolerance, --verify/--no-verify and --workers apply to --model "
-                         "tank only")
+    if args.model != "fem3d" and (args.order, args.grading) != (None, None):
+        raise UsageError("--order and --grading apply to --model fem3d only")
+    if args.no_estimate and args.model not in ("fem3d", "plate"):
+        raise UsageError("--no-estimate applies to --model fem3d or plate only")
+    if args.n_max is not None and args.model not in ("tank", "paper", "plate"):
+        raise UsageError("--n-max applies to --model tank, paper or plate only")
+    if args.model != "plate" and (args.m_max, args.width_basis) != (None, None):
+        raise UsageError("--m-max and --width-basis apply to --model plate only")
+    if args.basis is not None and args.model not in ("tank", "plate"):
+        raise UsageError("--basis applies to --model tank or plate only")
+    if args.model != "tank" and (args.quadrature, args.verify, args.workers, args.tolerance) != (None,) * 4:
+        raise UsageError("--quadrature, --tolerance, --verify/--no-verify and --workers apply to --model tank only")
     if args.model in ("fem", "fem3d"):
         require(args.model, f"--model {args.model}")
     parameters = load_parameters(args, args.set, parameter_class(args.model))
@@ -262,6 +275,8 @@ def run_solve(args: argparse.Namespace) -> int:
                "fem3d": {"resolution": args.resolution, "order": args.order, "grading": args.grading,
                          "target": parse_target(args.target), "beam_shape": args.beam_shape,
                          "count": not args.no_count, "walls": args.walls or "slip", "estimate": not args.no_estimate},
+               "plate": {"contour": contour, "basis": args.basis, "width_basis": args.width_basis, "n_max": args.n_max,
+                         "m_max": args.m_max, "estimate": not args.no_estimate},
                "strip": {"extrapolate": args.extrapolate, "hydro": args.hydro}}[args.model]
     spectrum = solve(parameters, model=args.model, modes=args.modes, **options)
     if args.json:

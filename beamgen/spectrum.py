@@ -16,12 +16,14 @@ MODELS = {"tank": "the coupled tank model (no slip on both faces, every wavenumb
           "paper": "the analytic model of Abassi et al. (2016), its equations as printed",
           "fem": "the finite-element reference (scikit-fem)",
           "fem3d": "the 3-D finite-element reference, a beam of finite width in a box tank (NGSolve)",
+          "plate": "the 3-D coupled model of a plate in a slip-walled box tank (its beam modes)",
           "strip": "Sader's hydrodynamic-function model of a beam in open fluid"}
 # The options each model accepts beside its parameters (solve's keyword arguments).
 OPTIONS = {"tank": ("contour", "basis", "quadrature", "n_max", "verify", "workers", "tolerance"),
            "paper": ("n_max", "contour"),
            "fem": ("resolution", "target", "beam_shape", "count", "walls"),
            "fem3d": ("resolution", "order", "grading", "target", "beam_shape", "count", "walls", "estimate"),
+           "plate": ("contour", "basis", "width_basis", "n_max", "m_max", "estimate"),
            "strip": ("extrapolate", "hydro")}
 
 
@@ -138,6 +140,12 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         singular edges, 0..6, default 2), ``target``, ``count`` and ``walls`` as for fem,
         ``beam_shape`` ("cut" or "slot"), ``estimate`` (bool, default True: each mode's move on a
         coarser mesh, its ``error_estimate``);
+        plate: ``contour`` (a Box off the imaginary axis: its beam modes, in place of the ``modes``
+        lowest, default 2, each in a box about its in-vacuo frequency), ``basis`` (functions along
+        the length, 2..32, default 10), ``width_basis`` (across the width, 1..16, default 4),
+        ``n_max`` and ``m_max`` (the series' last x-index and z-mode kept exactly; default 120
+        and 60, raised to cover the Stokes layer), ``estimate`` (bool, default True: each mode's
+        move at a finer resolution);
         strip: ``extrapolate`` (bool: accept Reynolds numbers outside where Gamma holds, and
         extend the 3-D table above its largest Re; beamgen.strip.tables.frozen_ratio),
         ``hydro`` (the hydrodynamic function: "2d", Sader's thin blade, the default; "3d", Van
@@ -168,12 +176,12 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
     parameters = kind() if parameters is None else parameters
     if type(parameters) is not kind:
         raise ParameterError(f"model {model} takes {kind.__name__}, got {type(parameters).__name__}")
-    if model not in ("strip", "fem3d"):
+    if model not in ("strip", "fem3d", "plate"):
         parameters.check_planar(model)
-    if modes is None and model != "strip":
+    if modes is None and model not in ("strip", "plate"):
         modes = DEFAULT_MODES
-    return {"tank": _tank, "paper": _paper, "fem": _fem, "fem3d": _fem3d, "strip": _strip}[model](parameters, modes,
-                                                                                                 **options)
+    return {"tank": _tank, "paper": _paper, "fem": _fem, "fem3d": _fem3d, "plate": _plate,
+            "strip": _strip}[model](parameters, modes, **options)
 
 
 def _index_scope(spectrum) -> str:
@@ -537,6 +545,38 @@ def _fem3d(parameters: TankParameters, modes: int, resolution: int | None = None
     return Spectrum("fem3d", parameters, result.modes, result.certificate(), summary,
                     {"resolution": resolution, "order": order, "grading": grading, "beam_shape": shape,
                      "walls": walls}, result)
+
+
+def _plate(parameters: TankParameters, modes: int | None, contour=None, basis: int | None = None,
+           width_basis: int | None = None, n_max: int | None = None, m_max: int | None = None,
+           estimate: bool = True) -> Spectrum:
+    from .plate.operator import Resolution
+    from .plate.solver import solve as solve_plate
+    from .plate.solver import summary
+
+    if parameters.immersion == 0:
+        raise ParameterError("model plate needs a wetted plate (immersion > 0); at immersion 0 use --model tank")
+    if contour is not None and (modes is not None):
+        raise ParameterError("model plate takes --contour or --modes, not both")
+    modes = 2 if modes is None else modes
+    _integer("modes", modes, 1, 10, "--modes")
+    default = Resolution()
+    for name, value, low, high, flag in (("basis", basis, 2, 32, "--basis"), ("width_basis", width_basis, 1, 16,
+                                         "--width-basis"), ("n_max", n_max, 1, 4000, "--n-max"),
+                                         ("m_max", m_max, 0, 4000, "--m-max")):
+        if value is not None:
+            _integer(name, value, low, high, flag)
+    resolution = Resolution(size=basis or default.size, width_size=width_basis or default.width_size,
+                            n_max=n_max or default.n_max, m_max=default.m_max if m_max is None else m_max)
+    solution = solve_plate(parameters, modes, resolution, [contour] if contour is not None else None, estimate,
+                           cover=(n_max, m_max) == (None, None))
+    certificate = _coupled_certificate(solution.boxes, solution.certificates,
+                                       "rectangle" if contour is not None else "a box about each in-vacuo beam mode",
+                                       None)
+    return Spectrum("plate", parameters, solution.modes, certificate, summary(solution),
+                    {"basis": resolution.size, "width_basis": resolution.width_size,
+                     "n_max": max(r.n_max for r in solution.resolutions),
+                     "m_max": max(r.m_max for r in solution.resolutions)}, solution)
 
 
 def _strip(parameters: StripParameters, modes: int | None, extrapolate: bool = False, hydro: str = "2d") -> Spectrum:

@@ -11,7 +11,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "beamgen"
 MODELS = ("paper", "strip", "fem", "fem3d")
 # The 3-D FEM is the 2-D FEM's pencil (beamgen.fem.model.coupled_pencil, beam_blocks), eigensolvers
 # and count (beamgen.fem.eigen, beamgen.fem.count) on a 3-D assembly.
-BUILT_ON = {"fem3d": ("fem",)}
+BUILT_ON = {"fem3d": ("fem",), "plate": ("tank",)}
 APPLICATION = ("cli", "grid", "figures", "reproduce", "spectrum", "__init__")
 
 

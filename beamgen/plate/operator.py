@@ -1,0 +1,254 @@
+"""The 3-D plate model's operator T(omega) on the wetted rectangle of the plate, in a tensor basis.
+
+The unknown is the force density f_x(y, z) that the plate (the beam's wetted part, centred in x)
+exerts on the fluid: sum c_ai psi_a(z) phi_i(y), phi_i the 2-D model's Jacobi functions along
+the length (beamgen.tank.basis), psi_a across the width (beamgen.plate.width). No slip on both
+faces, tested with the same functions, reads int K f = j omega u(y), u = -int G_b F,
+F(y) = int f dz the load per unit length; so T = K + j omega G_b (psi_0's block alone carries the
+beam: it is the one with int psi dz = 1).
+
+K's kernel is the slip-walled tank's double series (beamgen.derive.plate_green),
+
+    K = sum_n sum_m (2/L) sin^2(alpha_n x0) (eps_m/W) cos(gamma_m z) cos(gamma_m z')
+        [(alpha_n/k)^2 G_p(k) + (gamma_m/k)^2 G_t(k)],   k = sqrt(alpha_n^2 + gamma_m^2),
+
+G_p the 2-D model's xx kernel at beta = k without its weights, G_t the toroidal one. Its parts:
+
+- **m = 0** is the 2-D model's kernel per unit depth over W: beamgen.tank.operator's xx block,
+  with its closed-form steady sum over n (Kummer). With tank_length = width it is all there is,
+  and T is the 2-D model's T over W (psi_0 alone, the 2-D limit).
+- **1 <= m <= m_max, n <= n_max**: each term exactly, its exponentials integrated against the
+  basis by the 2-D model's product rules (tank.operator.stokes_part, reflected_part).
+- **The rest**: the steady limit integrated over the wavevectors (beamgen.plate.tail).
+
+Only a plate centred in x is taken: there f_x decouples from f_y and f_z (the symmetry of the
+beam's modes), which an off-centre plate would need.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..generated_modules import load
+from ..parameters import ParameterError, TankParameters
+from ..tank import product
+from ..tank.operator import Operator as PlanarOperator
+from ..tank.operator import Resolution as PlanarResolution
+from ..tank.operator import check_wetted, exponential_moments, reflected_part, stokes_part
+from . import tail
+from .width import Width
+
+Matrix = NDArray[np.complex128]
+BATCH = 4  # points of T evaluated together: each holds the exponentials of every (n, m) pair
+# the exact series' last wavenumbers over the Stokes layer's (Resolution.covering): beam mode 2
+# in the cube tank moves 6e-3 in Im omega from m_max 60 to 120 (1.3 times the layer's), 5e-4
+# from 120 to 180, 1e-4 from 180 to 240 (docs/plate.md)
+LAYER_TARGET = 4.0
+
+
+@dataclass(frozen=True)
+class Resolution:
+    """The discretisation: functions along the length (``size``) and across the width
+    (``width_size``), the quadrature of the 2-D part's smooth steady sum, the largest indices
+    kept exactly in x and z, and the terms of the cantilever's modal sum."""
+
+    size: int = 10
+    width_size: int = 4
+    points: int = 64
+    n_max: int = 120
+    m_max: int = 60
+    beam_modes: int = 30
+
+    def covering(self, parameters: TankParameters, reach: float) -> Resolution:
+        """This resolution with n_max and m_max raised, where they are short, so that the last
+        wavenumber kept exactly in x and in z is LAYER_TARGET times the Stokes wavenumber
+        sqrt(|omega|/nu) of every |omega| <= ``reach``: below it the tail's steady limit is
+        off by O((k_s/k)^2) (beamgen.plate.tail)."""
+        stokes = math.sqrt(reach / parameters.kinematic_viscosity)
+        n = math.ceil(LAYER_TARGET * stokes * parameters.tank_width / math.pi)
+        m = math.ceil(LAYER_TARGET * stokes * parameters.effective_tank_length / math.pi)
+        return replace(self, n_max=max(self.n_max, n), m_max=max(self.m_max, m))
+
+    @property
+    def planar(self) -> PlanarResolution:
+        """The resolution of the m = 0 part (the 2-D model's operator)."""
+        return PlanarResolution(self.size, self.points, self.n_max, self.beam_modes)
+
+
+def check_centred_in_x(parameters: TankParameters) -> None:
+    """ParameterError unless the plate lies at the tank's mid-width in x (module docstring)."""
+    L = parameters.tank_width
+    if abs(parameters.position - L / 2) > 1e-12 * L:
+        raise ParameterError(f"model plate takes a plate centred in x (position = tank_width/2 = {L / 2:g} m), got "
+                             f"position = {parameters.position:g} m: off centre the force's y- and z-components "
+                             "join, which the model does not yet carry")
+
+
+class Operator:
+    """T(omega) and dT/domega of the plate model for one set of parameters at one resolution."""
+
+    def __init__(self, parameters: TankParameters, resolution: Resolution = Resolution()) -> None:
+        check_centred_in_x(parameters)
+        check_wetted(parameters)
+        self.parameters, self.resolution = parameters, resolution
+        p = parameters
+        self._planar = PlanarOperator(replace(p, tank_length=None, z_position=None), resolution.planar)
+        self._rules = self._planar.rules
+        self._module = load("plate_green")
+        self._arguments = p.as_arguments()
+        self.width = Width.of(p, resolution.width_size)
+        L, W = p.tank_width, p.effective_tank_length
+        n = np.arange(1, resolution.n_max + 1, 2)  # the odd indices: sin(alpha_n L/2) = +-1, the even ones 0
+        self._alpha = n * math.pi / L
+        self._x_weight = 2 / L * np.sin(self._alpha * p.position) ** 2
+        m = self.width.modes(resolution.m_max)
+        self._gamma = m * math.pi / W
+        P = self.width.projections(self._gamma)  # (modes, size)
+        self._pairs = 2 / W * P[:, :, None] * P[:, None, :]  # eps_m/W P_a P_b, m >= 1
+        means = self.width.means()
+        self._mean_pairs = np.outer(means, means)  # int psi_a int psi_b: the beam's and m = 0's z-factor
+        # per z-mode: the wavenumbers of its pairs and the omega-free parts of their terms
+        self._k = np.hypot(self._alpha[None, :], self._gamma[:, None])  # (modes, indices)
+        self._free = {side: self._free_integrals(side) for side in ("above", "below")}
+        self._steady_moments = self._moments_of_k()
+        self._tail = self._series_tail(n, m)
+
+    @property
+    def planar(self) -> PlanarOperator:
+        """The 2-D model's operator, whose xx block is the m = 0 part."""
+        return self._planar
+
+    @property
+    def beam_frequencies(self) -> NDArray[np.float64]:
+        """omega_k of the compliance's modal sum: the poles it puts in T."""
+        return self._planar.beam_frequencies
+
+    @property
+    def unknowns(self) -> int:
+        return self.resolution.size * self.width.size
+
+    def _free_integrals(self, side: str) -> NDArray[np.float64]:
+        """int int_side phi_i phi_j exp(-k |y - s|) for each pair: (modes, indices, size^2)."""
+        rules = self._rules
+        columns = rules.correlation[side]
+        return (product.decay(self._k.ravel(), rules.r) @ columns).reshape(self._k.shape + columns.shape[1:])
+
+    def _moments_of_k(self) -> NDArray[np.float64]:
+        """int phi_i exp(-k y) and int phi_i exp(-k (H - y)) for each pair: (modes, indices, 2, size)."""
+        rules, k = self._rules, self._k.ravel()
+        end = rules.end_basis.T
+        moments = np.stack([np.exp(-k * rules.tip)[:, None] * (product.decay(k, rules.from_tip) @ end),
+                            product.decay(k, rules.from_top) @ end], axis=1)
+        return moments.reshape(self._k.shape + moments.shape[-2:])
+
+    def _series_tail(self, n: NDArray[np.int64], m: NDArray[np.int64]) -> NDArray[np.float64]:
+        """beamgen.plate.tail's steady tail: x-indices from the midpoint past the last odd n kept,
+        z-modes from the midpoint past the last kept (the next with the basis' parity)."""
+        p, W = self.parameters, self.parameters.effective_tank_length
+        alpha_end = (n[-1] + 1) * math.pi / p.tank_width
+        step = self.width.mode_step
+        last = m[-1] if m.size else 0
+        gamma_end = (last + step / 2) * math.pi / W
+        low = min(alpha_end, self._gamma[0] if m.size else alpha_end, gamma_end)
+        high = 2 * tail.REACH * max(alpha_end, gamma_end) * tail.RATIO
+        kernel = tail.SteadyKernel(self._rules, self._module, self._arguments, 0.5 * low, high)
+        return tail.series_tail(kernel, self.width, self._x_weight, self._alpha, alpha_end, self._gamma,
+                                self._pairs, gamma_end)
+
+    def _mode_block(self, row: int, omega: NDArray[np.complex128]) -> tuple[Matrix, Matrix]:
+        """sum over the kept x-indices of the z-mode ``row``'s terms, weights (2/L) sin^2,
+        (alpha/k)^2 and (gamma/k)^2 included: (points, size, size) and its omega-derivative."""
+        size, module, args = self.resolution.size, self._module, self._arguments
+        k = self._k[row][None, :]
+        w = omega[:, None]
+        nu = self.parameters.kinematic_viscosity
+        q = np.sqrt(k**2 + 1j * w / nu)
+        dq = 1j / (2 * nu * q)
+        prepared = module.prepare(w, k, *args)
+
+        def f(name: str) -> NDArray[np.complex128]:
+            return getattr(module, name)(w, k, *args, prepared=prepared)
+
+        along = self._x_weight * (self._alpha / self._k[row]) ** 2
+        across = self._x_weight * (self._gamma[row] / self._k[row]) ** 2
+        stokes = {side: (along * f(f"poloidal_{side}_stokes") + across * f("toroidal_stokes"),
+                         along * f(f"poloidal_{side}_stokes_domega") + across * f("toroidal_stokes_domega"))
+                  for side in ("above", "below")}
+        value, dvalue = stokes_part(self._rules, stokes, q, dq, size)
+        for side in ("above", "below"):
+            c = np.stack([f(f"poloidal_{side}_free")[..., 0], f(f"poloidal_{side}_free_domega")[..., 0]], axis=1)
+            free = (c * along) @ self._free[side][row]  # (points, 2, size^2)
+            value += free[:, 0].reshape(-1, size, size)
+            dvalue += free[:, 1].reshape(-1, size, size)
+        steady = np.broadcast_to(self._steady_moments[row], q.shape + self._steady_moments.shape[-2:])
+        E, dE = exponential_moments(self._rules, q, dq, steady)
+        for weight, row_, matrix, source in self._reflections(f, along, across):
+            weight = weight[:, None]  # per index, against the row's entries
+            part, dpart = reflected_part(E, dE, (weight * row_[0], weight * row_[1]), matrix, source)
+            value += part
+            dvalue += dpart
+        return value, dvalue
+
+    @staticmethod
+    def _reflections(f, along, across):
+        """The poloidal and the toroidal reflections as (weight, row, matrix, source), each of the
+        last three with its omega-derivative; the toroidal 2x2 system embedded in the 4x4 form
+        (its row and source act on the q-exponentials alone)."""
+        poloidal = (along, (f("poloidal_row"), f("poloidal_row_domega")),
+                    (f("poloidal_matrix"), f("poloidal_matrix_domega")),
+                    (f("poloidal_source"), f("poloidal_source_domega")))
+        M, dM = f("toroidal_matrix"), f("toroidal_matrix_domega")
+        S, dS = f("toroidal_source"), f("toroidal_source_domega")
+        shape = M.shape[:-2]
+        M4, dM4 = np.zeros(shape + (4, 4), dtype=complex), np.zeros(shape + (4, 4), dtype=complex)
+        M4[..., 0, 0] = M4[..., 1, 1] = 1
+        M4[..., 2:, 2:], dM4[..., 2:, 2:] = M, dM
+        S4, dS4 = np.zeros_like(M4), np.zeros_like(M4)
+        S4[..., 2:, :], dS4[..., 2:, :] = S, dS
+        row = np.zeros(shape + (4,), dtype=complex)
+        row[..., 2:] = 1
+        toroidal = (across, (row, np.zeros_like(row)), (M4, dM4), (S4, dS4))
+        return poloidal, toroidal
+
+    def matrices(self, omega: ArrayLike) -> tuple[Matrix, Matrix]:
+        """T and dT/domega at each of the points ``omega`` (1-D): (points, N, N), N = width
+        functions x length functions, ordered (a, i)."""
+        omega = np.asarray(omega, dtype=complex).reshape(-1)
+        size, wide = self.resolution.size, self.width.size
+        N = size * wide
+        T = np.zeros((omega.size, N, N), dtype=complex)
+        dT = np.zeros_like(T)
+        planar = self._planar
+        compliance, shapes = planar.compliance, planar.beam_shapes
+        W, b = self.parameters.effective_tank_length, self.parameters.width
+
+        def add(Z: NDArray[np.float64], Y: Matrix, dY: Matrix, part: slice) -> None:
+            T[part] += np.einsum("ab,pij->paibj", Z, Y).reshape(-1, N, N)
+            dT[part] += np.einsum("ab,pij->paibj", Z, dY).reshape(-1, N, N)
+
+        for start in range(0, omega.size, BATCH):
+            part = slice(start, start + BATCH)
+            w = omega[part]
+            fluid, dfluid = planar.fluid_block("xx", w)
+            add(self._mean_pairs / W, fluid, dfluid, part)
+            weight, dweight = compliance.weights(w[:, None])
+            beam = [(shapes * v[:, None, :]) @ shapes.T for v in (weight, dweight)]
+            add(self._mean_pairs / b, *beam, part)
+            for row in range(self._gamma.size):
+                add(self._pairs[row], *self._mode_block(row, w), part)
+            T[part] += self._tail
+        return T, dT
+
+    def matrix(self, omega: complex) -> tuple[Matrix, Matrix]:
+        """T(omega) and dT/domega at one point (:meth:`matrices`)."""
+        T, dT = self.matrices([omega])
+        return T[0], dT[0]
+
+    def smallest_singular_ratio(self, omega: complex) -> float:
+        """sigma_min/sigma_max of T(omega): near rounding at a mode."""
+        singular = np.linalg.svd(self.matrix(omega)[0], compute_uv=False)
+        return float(singular[-1] / singular[0])

@@ -1,0 +1,146 @@
+"""The plate model's series beyond its cut-offs, by its steady limit integrated over wavevectors.
+
+The kernel is a double series over (n, m) (beamgen.plate.operator). Beyond n_max or m_max its
+terms are close to their steady half-space limit (beamgen.derive.plate_green: poloidal and
+toroidal free-space parts with their surface images, the bottom's reflections gone): they
+differ by O((k_s/k)^2), k_s = sqrt(|omega|/nu) the Stokes wavenumber. So the terms left out are
+replaced by that limit, and their sum by an integral over the wavevector (the lattice's spacing
+pi/L and pi/W times the density; the midpoint rule's boundary half a step beyond the last term
+kept). What the integral leaves out:
+
+- the parts of the weights that alternate along the lattice (the images of the plate in the
+  side walls: sin^2(alpha x0) - 1/2 and width.Width.smooth_pairs' rest), whose tails sum to
+  about one term's size;
+- the unsteady remainder O((k_s/k)^2) and the midpoint rule's O(h^2).
+
+The steady Galerkin matrices Y_p(k), Y_t(k) along the length are computed on a geometric grid
+of k by the product rules (beamgen.tank.product) and interpolated in log k; across the width,
+J_a J_b is integrated over its oscillation with 6 Gauss nodes a half period, then by its
+non-oscillating mean 1/(pi x) (DLMF 10.17.3) beyond OSCILLATIONS periods.
+"""
+
+from __future__ import annotations
+
+import math
+from types import ModuleType
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy import interpolate
+
+from ..tank import product
+from ..tank.operator import _Rules
+from .width import Width
+
+Real = NDArray[np.float64]
+GRID_PER_DECADE = 60  # points of the log-k grid of the steady matrices
+REACH = 1e5  # the integrals stop at this many times their lower end (the rest: about 1e-4 of the tail)
+RATIO = 1.5  # geometric panels in k
+OSCILLATIONS = 40  # periods of J_a J_b integrated node by node before its mean takes over
+NODES = 6  # Gauss nodes a panel
+
+
+def steady_matrices(rules: _Rules, module: ModuleType, arguments: tuple, k: Real) -> tuple[Real, Real]:
+    """The steady poloidal and toroidal Galerkin matrices along the length at wavenumbers ``k``,
+    int int phi_i(y) G(y, s) phi_j(s) dy ds for the steady half-space limits: (k, size, size)."""
+    size = rules.end_basis.shape[0]
+    decay = product.decay(k, rules.r)
+    poloidal = np.zeros((k.size, size * size))
+    for side in ("above", "below"):
+        coefficients = getattr(module, f"poloidal_{side}_steady")(0.0, k, *arguments).real  # (k, powers)
+        for power in range(coefficients.shape[-1]):
+            poloidal += coefficients[:, power, None] * ((decay * rules.r**power) @ rules.correlation[side])
+    both = decay @ (rules.correlation["above"] + rules.correlation["below"])
+    toroidal = module.toroidal_steady(0.0, k, *arguments).real[:, 0, None] * both
+    top = rules.from_top
+    image = module.poloidal_image(0.0, k, *arguments).real  # (k, i, j)
+    moments = np.stack([(product.decay(k, top) * top**i) @ rules.end_basis.T for i in range(image.shape[-1])],
+                       axis=1)  # (k, i, size)
+    poloidal = poloidal.reshape(-1, size, size) + np.einsum("kij,kia,kjb->kab", image, moments, moments)
+    toroidal_image = module.toroidal_image(0.0, k, *arguments).real[:, 0]  # a 1x1 matrix is a row
+    toroidal = toroidal.reshape(-1, size, size) + toroidal_image[:, None, None] * np.einsum(
+        "ka,kb->kab", moments[:, 0], moments[:, 0])
+    return poloidal, toroidal
+
+
+class SteadyKernel:
+    """Y_p(k) and Y_t(k) by cubic interpolation in log k of k Y(k) over [low, high]."""
+
+    def __init__(self, rules: _Rules, module: ModuleType, arguments: tuple, low: float, high: float) -> None:
+        decades = math.log10(high / low)
+        self._log_k = np.linspace(math.log(low), math.log(high), max(8, math.ceil(GRID_PER_DECADE * decades)))
+        k = np.exp(self._log_k)
+        poloidal, toroidal = steady_matrices(rules, module, arguments, k)
+        self.size = poloidal.shape[-1]
+        self._splines = tuple(interpolate.CubicSpline(self._log_k, (k[:, None, None] * Y).reshape(k.size, -1))
+                              for Y in (poloidal, toroidal))
+
+    def __call__(self, k: Real) -> tuple[Real, Real]:
+        """(Y_p, Y_t) at ``k``: k.shape + (size, size)."""
+        log_k = np.log(k)
+        return tuple((s(log_k) / k[..., None]).reshape(k.shape + (self.size, self.size)) for s in self._splines)
+
+
+def geometric(low: float) -> tuple[Real, Real]:
+    """Nodes and weights for int_low^inf f, f smooth on the scale of its argument, up to REACH low."""
+    panels = math.ceil(math.log(REACH) / math.log(RATIO))
+    edges = low * RATIO ** np.arange(panels + 1)
+    x, w = np.polynomial.legendre.leggauss(2 * NODES)
+    half = np.diff(edges)[:, None] / 2
+    return ((edges[:-1, None] + half * (x + 1)).ravel(), (half * w).ravel())
+
+
+def across(width: Width, low: float) -> tuple[Real, Real, Real]:
+    """Nodes, weights and smooth pair factors (nodes, size, size) for int_low^inf g(gamma) J_a J_b
+    (width.smooth_pairs) dgamma: node by node over OSCILLATIONS periods 2 pi/b, then the
+    geometric rule with J_a J_b's mean."""
+    x, w = np.polynomial.legendre.leggauss(NODES)
+    step = math.pi / width.width  # half a period
+    edges = low + step * np.arange(2 * OSCILLATIONS + 1)
+    near = (edges[:-1, None] + step / 2 * (x + 1)).ravel()
+    near_w = np.tile(step / 2 * w, edges.size - 1)
+    far, far_w = geometric(edges[-1])
+    a = width.orders
+    mean = 0.5 * np.cos((a[:, None] - a[None, :]) * math.pi / 2) ** 2 / (math.pi * far * width.width / 2)[:, None, None]
+    return (np.concatenate([near, far]), np.concatenate([near_w, far_w]),
+            np.concatenate([width.smooth_pairs(near), mean]))
+
+
+def _kron(Z: Real, Y: Real) -> Real:
+    """The matrix of Z[a, b] Y[i, j] with unknowns ordered (a, i)."""
+    return np.einsum("ab,ij->aibj", Z, Y).reshape(Z.shape[0] * Y.shape[0], -1)
+
+
+def series_tail(kernel: SteadyKernel, width: Width, x_weights: Real, alpha: Real, alpha_end: float,
+                modes: Real, mode_pairs: Real, gamma_end: float) -> Real:
+    """The steady tail of the double series beyond the kept terms (module docstring):
+
+    - kept z-modes (``modes``, their exact pair factors ``mode_pairs``), x-indices beyond
+      ``alpha_end``: (1/pi) int dalpha;
+    - kept x-indices (``alpha``, their weights (2/L) sin^2(alpha x0) ``x_weights``), z-modes
+      beyond ``gamma_end``: (2/pi) int dgamma against the smooth pair factors;
+    - both beyond: (1/pi) int dalpha (2/pi) int dgamma.
+
+    The poloidal part carries (alpha/k)^2, the toroidal (gamma/k)^2 (beamgen.derive.plate_green).
+    A spanning basis meets no mode beyond its own, so only the first applies."""
+    size = kernel.size * width.size
+    tail = np.zeros((size, size))
+    a_nodes, a_weights = geometric(alpha_end)
+
+    def share(al: Real, ga: Real) -> Real:
+        """(alpha/k)^2 Y_p + (gamma/k)^2 Y_t at the wavevectors (al, ga), broadcast."""
+        k = np.hypot(al, ga)
+        Yp, Yt = kernel(k)
+        return ((al / k) ** 2)[..., None, None] * Yp + ((ga / k) ** 2)[..., None, None] * Yt
+
+    for gamma, Z in zip(modes, mode_pairs):
+        Y = np.einsum("n,nij->ij", a_weights / math.pi, share(a_nodes, gamma))
+        tail += _kron(Z, Y)
+    if width.spanning:
+        return tail
+    g_nodes, g_weights, pairs = across(width, gamma_end)
+    for al, wa in [*zip(alpha, x_weights), *zip(a_nodes, a_weights / math.pi)]:
+        tail += np.einsum("g,gij,gab->aibj", wa * 2 / math.pi * g_weights, share(al, g_nodes),
+                          pairs).reshape(size, size)
+    return tail
+

@@ -1,0 +1,138 @@
+"""The 3-D plate model (beamgen.plate): its 2-D limit is the 2-D tank model, its certified search
+in the cube tank finds the beam mode and can fail, and its tail and basis converge."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from beamgen.cli import main
+from beamgen.parameters import ParameterError, TankParameters
+from beamgen.plate import solver
+from beamgen.plate.operator import Operator, Resolution
+from beamgen.plate.width import Width
+from beamgen.roots import Box, Search
+from beamgen.tank.model import CoupledModel
+from beamgen.tank.operator import Operator as TankOperator
+from beamgen.tank.operator import Resolution as TankResolution
+
+CUBE = TankParameters(tank_length=TankParameters().tank_width)
+COARSE = Resolution(size=6, width_size=2, n_max=40, m_max=20)
+
+
+def _newton(operator, omega: complex) -> complex:
+    model = CoupledModel(operator.parameters, operator=operator, cut=True)
+    for _ in range(30):
+        step = 1 / model.log_and_dlog(np.array([omega]))[1][0]
+        omega -= step
+        if abs(step) < 1e-12 * abs(omega):
+            return omega
+    raise AssertionError("Newton did not converge")
+
+
+def test_the_2d_limit_is_the_tank_model_over_its_width():
+    """With tank_length = width the plate spans the tank, only the m = 0 terms live, and T is
+    the 2-D model's F_x block over W, value and derivative, to rounding; more functions across
+    add blocks of their own z-mode that leave the beam modes where they were."""
+    p = TankParameters()
+    plate = Operator(p, Resolution(size=8, width_size=1, n_max=60))
+    tank = TankOperator(p, TankResolution(8, 64, 60))
+    omega = np.array([237.5 + 27.3j, 3088.0 + 90.0j, -40.0 + 3.0j])
+    T, dT = plate.matrices(omega)
+    T2, dT2 = tank.matrices(omega)
+    assert np.abs(T * p.width - T2[:, :8, :8]).max() <= 1e-13 * np.abs(T2).max()
+    assert np.abs(dT * p.width - dT2[:, :8, :8]).max() <= 1e-13 * np.abs(dT2).max()
+    wider = Operator(p, Resolution(size=8, width_size=3, n_max=60))
+    for guess in (237.5 + 27.3j, 3088.0 + 90.0j):
+        reference = _newton(CoupledModel(p, TankResolution(8, 64, 60)).operator, guess)
+        assert abs(_newton(wider, guess) / reference - 1) <= 1e-6
+
+
+def test_the_width_basis_projects_as_its_closed_form():
+    """P_a(gamma) = J_a(gamma b/2) cos(gamma z0 + a pi/2) against a direct quadrature of
+    T_a(t)/sqrt(1 - t^2) cos(gamma z), off centre; int psi_0 dz = 1."""
+    p = replace(CUBE, z_position=0.008)
+    width = Width.of(p, 3)
+    gamma = np.array([0.0, 300.0, 2500.0])
+    theta = (np.arange(4000) + 0.5) * np.pi / 4000  # t = cos(theta): Gauss-Chebyshev
+    z = width.centre + width.width / 2 * np.cos(theta)
+    direct = [[np.pi / 4000 * np.sum(2 / (np.pi * width.width) * np.cos(a * theta) * np.cos(g * z))
+               * width.width / 2 for a in width.orders] for g in gamma]
+    np.testing.assert_allclose(width.projections(gamma), direct, atol=1e-12)
+    assert width.means().tolist() == [1.0, 0.0, 0.0]
+
+
+def test_an_edge_against_a_wall_is_refused():
+    with pytest.raises(ParameterError, match="clear of the tank's walls"):
+        Width.of(replace(CUBE, z_position=CUBE.width / 2 + 1e-6), 3)
+    with pytest.raises(ParameterError, match="centred in x"):
+        Operator(replace(CUBE, position=0.009), COARSE)
+
+
+@pytest.fixture(scope="module")
+def cube_operator() -> Operator:
+    return Operator(CUBE, COARSE)
+
+
+def test_cube_beam_mode_is_certified(cube_operator):
+    """The first beam mode's box counts one zero and finds it, with a residual at rounding, and
+    lies within 1% of the converged plate value (295.13 + 60.26j, docs/plate.md) at this
+    coarse resolution."""
+    box = solver.beam_boxes(CUBE, 1)[0]
+    solution = solver.solve_box(cube_operator, box)
+    assert solution.certificate.complete and solution.certificate.counted == 1
+    (mode,) = solution.modes
+    assert mode.residual <= 1e-12
+    assert abs(mode.omega - (295.13 + 60.26j)) <= 0.01 * 295
+
+
+def test_the_count_sees_the_beam_poles_and_a_lost_zero(cube_operator, monkeypatch):
+    """Left in F, the compliance's pole at the first in-vacuo frequency cancels the mode's zero
+    in the count (0, not 1); and a search that loses the zero it counted is incomplete."""
+    box = solver.beam_boxes(CUBE, 1)[0]
+
+    class Uncancelled:
+        def __init__(self, operator):
+            self.parameters, self.matrices = operator.parameters, operator.matrices
+            self.beam_frequencies = np.array([1e30])
+    member = CoupledModel(CUBE, operator=Uncancelled(cube_operator), cut=True).characteristic().at(None)
+    from beamgen.roots import winding_number
+    assert winding_number(member, box.vertices()).count == 0
+    monkeypatch.setattr(solver, "_located", lambda model, member, box: Search([], 1, [], 0))
+    assert not solver.solve_box(cube_operator, box).certificate.complete
+
+
+def test_a_box_on_the_imaginary_axis_is_refused(cube_operator):
+    with pytest.raises(ParameterError, match="off the imaginary axis"):
+        solver.solve_box(cube_operator, Box(-10, 300, 1, 100))
+
+
+def test_the_tail_carries_what_the_exact_series_leaves():
+    """Doubling m_max from 40 (about the Stokes layer's wavenumber) moves the mode less than a
+    twentieth as far with the tail as without it."""
+    operators = [Operator(CUBE, replace(COARSE, m_max=m)) for m in (40, 80)]
+    with_tail = [_newton(op, 295 + 60j) for op in operators]
+    bare = []
+    for op in operators:
+        op._tail = np.zeros_like(op._tail)
+        bare.append(_newton(op, 295 + 60j))
+    assert abs(with_tail[1] - with_tail[0]) < 0.05 * abs(bare[1] - bare[0])
+
+
+def test_cli_solves_the_cube_and_refuses_bad_input(capsys):
+    argv = ["solve", "--model", "plate", "--set", f"tank_length={CUBE.tank_width}", "--modes", "1", "--basis", "6",
+            "--width-basis", "2", "--n-max", "40", "--m-max", "20"]
+    assert main(argv + ["--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert document["model"] == "plate" and document["certificate"]["complete"]
+    assert document["modes"][0]["error_estimate"] is not None
+    for extra, message in ((["--set", "position=0.009"], "centred in x"),
+                           (["--contour=-10:300:1:100"], "--contour or --modes, not both"),
+                           (["--quadrature", "32"], "apply to --model tank only")):
+        assert main(argv + extra) == 2
+        assert message in capsys.readouterr().err
+    assert main(argv[:5] + ["--contour=-10:300:1:100"]) == 2
+    assert "off the imaginary axis" in capsys.readouterr().err
