@@ -18,7 +18,7 @@ G_p the 2-D model's xx kernel at beta = k without its weights, G_t the toroidal 
   with its closed-form steady sum over n (Kummer). With tank_length = width it is all there is,
   and T is the 2-D model's T over W (psi_0 alone, the 2-D limit).
 - **1 <= m <= m_max, n <= n_max**: each term exactly, its exponentials integrated against the
-  basis by the 2-D model's product rules (tank.operator.stokes_part, reflected_part).
+  basis by the 2-D model's product rules (tank.operator.stokes_part, reflected_sum).
 - **The rest**: the steady limit integrated over the wavevectors (beamgen.plate.tail).
 
 Only a plate centred in x is taken: there f_x decouples from f_y and f_z (the symmetry of the
@@ -38,12 +38,12 @@ from ..parameters import ParameterError, TankParameters
 from ..tank import product
 from ..tank.operator import Operator as PlanarOperator
 from ..tank.operator import Resolution as PlanarResolution
-from ..tank.operator import check_wetted, exponential_moments, reflected_part, stokes_part
+from ..tank.operator import check_wetted, exponential_moments, reflected_sum, reflection_weights, stokes_part
 from . import tail
 from .width import Width
 
 Matrix = NDArray[np.complex128]
-BATCH = 4  # points of T evaluated together: each holds the exponentials of every (n, m) pair
+BATCH = 2  # points of T evaluated together: each holds the exponentials of every (n, m) pair
 # the exact series' last wavenumbers over the Stokes layer's (Resolution.covering): beam mode 2
 # in the cube tank moves 6e-3 in Im omega from m_max 60 to 120 (1.3 times the layer's), 5e-4
 # from 120 to 180, 1e-4 from 180 to 240 (docs/plate.md)
@@ -159,60 +159,63 @@ class Operator:
         return tail.series_tail(kernel, self.width, self._x_weight, self._alpha, alpha_end, self._gamma,
                                 self._pairs, gamma_end)
 
-    def _mode_block(self, row: int, omega: NDArray[np.complex128]) -> tuple[Matrix, Matrix]:
-        """sum over the kept x-indices of the z-mode ``row``'s terms, weights (2/L) sin^2,
-        (alpha/k)^2 and (gamma/k)^2 included: (points, size, size) and its omega-derivative."""
+    def _modes(self, omega: NDArray[np.complex128]) -> tuple[Matrix, Matrix]:
+        """For each kept z-mode, the sum over the kept x-indices of its terms, weights (2/L)
+        sin^2, (alpha/k)^2 and (gamma/k)^2 included: (points, modes, size, size), and the
+        omega-derivative. The points and modes share one evaluation: the product rules and the
+        reflections sum over the last axis alone, so (point, mode) rows are independent."""
         size, module, args = self.resolution.size, self._module, self._arguments
-        k = self._k[row][None, :]
-        w = omega[:, None]
+        points, (modes, indices) = omega.size, self._k.shape
+        w = omega[:, None, None]
         nu = self.parameters.kinematic_viscosity
-        q = np.sqrt(k**2 + 1j * w / nu)
+        q = np.sqrt(self._k**2 + 1j * w / nu)  # (points, modes, indices)
         dq = 1j / (2 * nu * q)
-        prepared = module.prepare(w, k, *args)
+        prepared = module.prepare(w, self._k, *args)
 
         def f(name: str) -> NDArray[np.complex128]:
-            return getattr(module, name)(w, k, *args, prepared=prepared)
+            return getattr(module, name)(w, self._k, *args, prepared=prepared)
 
-        along = self._x_weight * (self._alpha / self._k[row]) ** 2
-        across = self._x_weight * (self._gamma[row] / self._k[row]) ** 2
-        stokes = {side: (along * f(f"poloidal_{side}_stokes") + across * f("toroidal_stokes"),
-                         along * f(f"poloidal_{side}_stokes_domega") + across * f("toroidal_stokes_domega"))
-                  for side in ("above", "below")}
-        value, dvalue = stokes_part(self._rules, stokes, q, dq, size)
+        along = self._x_weight * (self._alpha / self._k) ** 2  # (modes, indices)
+        across = self._x_weight * (self._gamma[:, None] / self._k) ** 2
+
+        def rows(a: NDArray) -> NDArray:  # (points, modes, ...) -> (points * modes, ...)
+            return np.broadcast_to(a, (points, modes, indices) + a.shape[3:]).reshape((points * modes,) + a.shape[2:])
+
+        stokes = {side: tuple(rows(along * f(f"poloidal_{side}_stokes{d}") + across * f(f"toroidal_stokes{d}"))
+                              for d in ("", "_domega")) for side in ("above", "below")}
+        value, dvalue = stokes_part(self._rules, stokes, rows(q), rows(dq), size)
         for side in ("above", "below"):
-            c = np.stack([f(f"poloidal_{side}_free")[..., 0], f(f"poloidal_{side}_free_domega")[..., 0]], axis=1)
-            free = (c * along) @ self._free[side][row]  # (points, 2, size^2)
-            value += free[:, 0].reshape(-1, size, size)
-            dvalue += free[:, 1].reshape(-1, size, size)
-        steady = np.broadcast_to(self._steady_moments[row], q.shape + self._steady_moments.shape[-2:])
+            c = np.stack([f(f"poloidal_{side}_free")[..., 0], f(f"poloidal_{side}_free_domega")[..., 0]], axis=2)
+            free = np.einsum("pmdn,mnc->pmdc", c * along[None, :, None, :], self._free[side])
+            value += free[:, :, 0].reshape(-1, size, size)
+            dvalue += free[:, :, 1].reshape(-1, size, size)
+        steady = np.broadcast_to(self._steady_moments, q.shape + self._steady_moments.shape[-2:])
         E, dE = exponential_moments(self._rules, q, dq, steady)
-        for weight, row_, matrix, source in self._reflections(f, along, across):
-            weight = weight[:, None]  # per index, against the row's entries
-            part, dpart = reflected_part(E, dE, (weight * row_[0], weight * row_[1]), matrix, source)
-            value += part
-            dvalue += dpart
-        return value, dvalue
+        Q, dQ = self._reflection_weights(f, along, across)
+        part, dpart = reflected_sum(rows(E), rows(dE), rows(Q), rows(dQ))
+        shape = (points, modes, size, size)
+        return (value + part).reshape(shape), (dvalue + dpart).reshape(shape)
 
     @staticmethod
-    def _reflections(f, along, across):
-        """The poloidal and the toroidal reflections as (weight, row, matrix, source), each of the
-        last three with its omega-derivative; the toroidal 2x2 system embedded in the 4x4 form
-        (its row and source act on the q-exponentials alone)."""
-        poloidal = (along, (f("poloidal_row"), f("poloidal_row_domega")),
-                    (f("poloidal_matrix"), f("poloidal_matrix_domega")),
-                    (f("poloidal_source"), f("poloidal_source_domega")))
+    def _reflection_weights(f, along: NDArray, across: NDArray) -> tuple[Matrix, Matrix]:
+        """The poloidal reflections' weights (tank.operator.reflection_weights on the generated
+        4x4 system, times (alpha/k)^2 (2/L) sin^2) plus the toroidal ones: its 2x2 system on the
+        q-exponentials, inverted in closed form, its row 1 on both, times (gamma/k)^2 (2/L) sin^2."""
+        weight = along[..., None]
+        Q, dQ = reflection_weights((weight * f("poloidal_row"), weight * f("poloidal_row_domega")),
+                                   (f("poloidal_matrix"), f("poloidal_matrix_domega")),
+                                   (f("poloidal_source"), f("poloidal_source_domega")))
         M, dM = f("toroidal_matrix"), f("toroidal_matrix_domega")
         S, dS = f("toroidal_source"), f("toroidal_source_domega")
-        shape = M.shape[:-2]
-        M4, dM4 = np.zeros(shape + (4, 4), dtype=complex), np.zeros(shape + (4, 4), dtype=complex)
-        M4[..., 0, 0] = M4[..., 1, 1] = 1
-        M4[..., 2:, 2:], dM4[..., 2:, 2:] = M, dM
-        S4, dS4 = np.zeros_like(M4), np.zeros_like(M4)
-        S4[..., 2:, :], dS4[..., 2:, :] = S, dS
-        row = np.zeros(shape + (4,), dtype=complex)
-        row[..., 2:] = 1
-        toroidal = (across, (row, np.zeros_like(row)), (M4, dM4), (S4, dS4))
-        return poloidal, toroidal
+        inverse = np.stack([np.stack([M[..., 1, 1], -M[..., 0, 1]], axis=-1),
+                            np.stack([-M[..., 1, 0], M[..., 0, 0]], axis=-1)], axis=-2)
+        inverse /= (M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0])[..., None, None]
+        P = inverse @ S
+        dP = inverse @ (dS - dM @ P)
+        weight = across[..., None, None]
+        Q = Q + np.concatenate([np.zeros_like(P), weight * P], axis=-2)
+        dQ = dQ + np.concatenate([np.zeros_like(dP), weight * dP], axis=-2)
+        return Q, dQ
 
     def matrices(self, omega: ArrayLike) -> tuple[Matrix, Matrix]:
         """T and dT/domega at each of the points ``omega`` (1-D): (points, N, N), N = width
@@ -238,8 +241,10 @@ class Operator:
             weight, dweight = compliance.weights(w[:, None])
             beam = [(shapes * v[:, None, :]) @ shapes.T for v in (weight, dweight)]
             add(self._mean_pairs / b, *beam, part)
-            for row in range(self._gamma.size):
-                add(self._pairs[row], *self._mode_block(row, w), part)
+            if self._gamma.size:
+                Y, dY = self._modes(w)
+                T[part] += np.einsum("mab,pmij->paibj", self._pairs, Y).reshape(-1, N, N)
+                dT[part] += np.einsum("mab,pmij->paibj", self._pairs, dY).reshape(-1, N, N)
             T[part] += self._tail
         return T, dT
 

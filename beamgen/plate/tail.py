@@ -38,6 +38,7 @@ REACH = 1e5  # the integrals stop at this many times their lower end (the rest: 
 RATIO = 1.5  # geometric panels in k
 OSCILLATIONS = 40  # periods of J_a J_b integrated node by node before its mean takes over
 NODES = 6  # Gauss nodes a panel
+CHUNK = 16  # x-wavenumbers of the tail summed at a time (their steady matrices at every gamma node)
 
 
 def steady_matrices(rules: _Rules, module: ModuleType, arguments: tuple, k: Real) -> tuple[Real, Real]:
@@ -139,8 +140,14 @@ def series_tail(kernel: SteadyKernel, width: Width, x_weights: Real, alpha: Real
     if width.spanning:
         return tail
     g_nodes, g_weights, pairs = across(width, gamma_end)
-    for al, wa in [*zip(alpha, x_weights), *zip(a_nodes, a_weights / math.pi)]:
-        tail += np.einsum("g,gij,gab->aibj", wa * 2 / math.pi * g_weights, share(al, g_nodes),
-                          pairs).reshape(size, size)
-    return tail
+    alphas = np.concatenate([alpha, a_nodes])
+    weights = np.concatenate([x_weights, a_weights / math.pi])[:, None] * (2 / math.pi * g_weights)  # (alpha, gamma)
+    cells = kernel.size**2
+    summed = np.zeros((cells, width.size**2))
+    for rows in np.array_split(np.arange(alphas.size), max(1, alphas.size // CHUNK)):
+        Y = share(alphas[rows, None], g_nodes[None, :]).reshape(rows.size, g_nodes.size, cells)
+        # sum over alpha with the weights, then over gamma against the pair factors: (cells, pairs)
+        summed += np.einsum("ag,agc->gc", weights[rows], Y).T @ pairs.reshape(g_nodes.size, -1)
+    n, m = kernel.size, width.size
+    return tail + summed.reshape(n, n, m, m).transpose(2, 0, 3, 1).reshape(size, size)
 

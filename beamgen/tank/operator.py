@@ -275,16 +275,20 @@ def exponential_moments(rules: _Rules, q: Array, dq: Array, steady: Array) -> tu
     return E, dE
 
 
-def reflected_part(E: Array, dE: Array, row: tuple[Array, Array], matrix: tuple[Array, Array],
-                   source: tuple[Array, Array]) -> tuple[Matrix, Matrix]:
-    """sum_n E^T Q E with Q = diag(row) M^-1 S per point, and its omega-derivative, from the
-    reflection basis' moments E (points, indices, 4, size) and, each with its derivative, the
-    row (points, indices, 4), M and S (points, indices, 4, 4): the Galerkin matrix of the
-    reflections, (points, size, size)."""
+def reflection_weights(row: tuple[Array, Array], matrix: tuple[Array, Array],
+                       source: tuple[Array, Array]) -> tuple[Array, Array]:
+    """Q = diag(row) M^-1 S and its omega-derivative, from the row (..., 4), M and S
+    (..., 4, 4), each with its derivative: the reflections' weights on the basis' moments."""
     (R, dR), (M, dM), (S, dS) = (row[0][..., None], row[1][..., None]), matrix, source
     P = np.linalg.solve(M, S)
     dP = np.linalg.solve(M, dS - dM @ P)
-    Q, dQ = R * P, dR * P + R * dP
+    return R * P, dR * P + R * dP
+
+
+def reflected_sum(E: Array, dE: Array, Q: Array, dQ: Array) -> tuple[Matrix, Matrix]:
+    """sum_n E^T Q E per point, and its omega-derivative, from the reflection basis' moments E
+    (points, indices, 4, size) and the weights Q (points, indices, 4, 4) of
+    :func:`reflection_weights`: the Galerkin matrix of the reflections, (points, size, size)."""
     QE = Q @ E
     pairs = "pnei,pnej->pij"  # per point p, summed over the indices n and the basis entries e
     return (np.einsum(pairs, E, QE, optimize=True),
@@ -516,9 +520,10 @@ class Operator:
         ``q``: (points, indices); the matrices: (points, size, size)."""
         a, b = block
         E, dE = self._exponential_moments(q, dq, self._beta_moments[block])
-        return reflected_part(E, dE, (kernel(f"reflection_row_{a}"), kernel(f"reflection_row_{a}_domega")),
-                              (kernel("reflection_matrix"), kernel("reflection_matrix_domega")),
-                              (kernel(f"reflection_source_{b}"), kernel(f"reflection_source_{b}_domega")))
+        Q, dQ = reflection_weights((kernel(f"reflection_row_{a}"), kernel(f"reflection_row_{a}_domega")),
+                                   (kernel("reflection_matrix"), kernel("reflection_matrix_domega")),
+                                   (kernel(f"reflection_source_{b}"), kernel(f"reflection_source_{b}_domega")))
+        return reflected_sum(E, dE, Q, dQ)
 
     def _remainder(self, block: str, omega: Array) -> tuple[Matrix, Matrix]:
         """The Galerkin matrix of sum over the block's indices n <= n_max of (term - steady
