@@ -123,7 +123,8 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--json", action="store_true", help="one JSON object on stdout")
     solve.add_argument("--paper-table", action="store_true", help="print the paper's Table 1 beside the modes")
     sweep = commands.add_parser("sweep", help="modes tracked over a grid of parameters")
-    sweep.add_argument("--model", default="tank", help="tank (default), paper, strip or fem3d (its beam modes)")
+    sweep.add_argument("--model", default="tank", help="tank (default), paper, strip, fem3d or plate (their beam "
+                                                       "modes)")
     sweep.add_argument("--config", type=Path, help=CONFIG_HELP)
     sweep.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
     sweep.add_argument("--vary", action="append", default=[], metavar="NAME=START:STOP:COUNT[:log]",
@@ -358,8 +359,10 @@ def run_sweep(args: argparse.Namespace) -> int:
     from .grid import Vary, check_corners, run
     from .table import write_table
 
-    if args.model not in ("tank", "paper", "strip", "fem3d"):
-        raise UsageError(f"sweep supports --model tank, paper, strip or fem3d, got {args.model!r}")
+    if args.model not in ("tank", "paper", "strip", "fem3d", "plate"):
+        raise UsageError(f"sweep supports --model tank, paper, strip, fem3d or plate, got {args.model!r}")
+    if args.model == "plate" and args.verify:
+        raise UsageError("sweep --verify does not apply to --model plate: its rows carry each step's certificate")
     mesh = fem3d_mesh(args)
     if args.contour is not None and args.model != "tank":
         raise UsageError("sweep --contour applies to --model tank only")

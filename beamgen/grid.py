@@ -67,10 +67,14 @@ def check_corners(base: BeamInFluid, ranges: list[Vary], model: str) -> None:
                 from .fem3d.mesh import check_geometry
 
                 check_geometry(here)
-            if model == "tank" and here.immersion > 0:
+            if model in ("tank", "plate") and here.immersion > 0:
                 from .tank.operator import check_wetted
 
                 check_wetted(here)
+            if model == "plate":
+                from .plate.operator import check_geometry
+
+                check_geometry(here)
             if model in ("tank", "paper") and here.immersion == 0:
                 raise ParameterError(f"model {model} tracks no mode from or to immersion 0 (" + (
                     "the beam leaves the fluid there, and its modes approach it like 1/log(1/immersion)"
@@ -118,6 +122,13 @@ def _strip_track(parameters, inner: Vary, modes: int, contour=None, hydro: str =
     return track(parameters, inner.name, inner.values, list(range(1, modes + 1)), hydro=hydro, verify=verify)
 
 
+def _plate_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,
+                 resolution=None) -> Tracked:
+    from .plate.track import track
+
+    return track(parameters, inner.name, inner.values, modes)
+
+
 def _fem3d_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,
                  resolution=None) -> Tracked:
     """``resolution``: a beamgen.fem3d.track.Mesh3d (None: its defaults)."""
@@ -127,7 +138,7 @@ def _fem3d_track(parameters, inner: Vary, modes: int, contour=None, hydro: str =
 
 
 TRACKS: dict[str, Callable[..., Tracked]] = {"tank": _tank_track, "paper": _paper_track, "strip": _strip_track,
-                                             "fem3d": _fem3d_track}
+                                             "fem3d": _fem3d_track, "plate": _plate_track}
 # (rows of the point that a task verifies, the task): beamgen.tracking.Point.verification
 Task = tuple[list[int], Callable[[], list[float]]]
 

@@ -23,16 +23,6 @@ CUBE = TankParameters(tank_length=TankParameters().tank_width)
 COARSE = Resolution(size=6, width_size=2, n_max=40, m_max=20)
 
 
-def _newton(operator, omega: complex) -> complex:
-    model = CoupledModel(operator.parameters, operator=operator, cut=True)
-    for _ in range(30):
-        step = 1 / model.log_and_dlog(np.array([omega]))[1][0]
-        omega -= step
-        if abs(step) < 1e-12 * abs(omega):
-            return omega
-    raise AssertionError("Newton did not converge")
-
-
 def test_the_2d_limit_is_the_tank_model_over_its_width():
     """With tank_length = width the plate spans the tank, only the m = 0 terms live, and T is
     the 2-D model's F_x block over W, value and derivative, to rounding; more functions across
@@ -47,8 +37,8 @@ def test_the_2d_limit_is_the_tank_model_over_its_width():
     assert np.abs(dT * p.width - dT2[:, :8, :8]).max() <= 1e-13 * np.abs(dT2).max()
     wider = Operator(p, Resolution(size=8, width_size=3, n_max=60))
     for guess in (237.5 + 27.3j, 3088.0 + 90.0j):
-        reference = _newton(CoupledModel(p, TankResolution(8, 64, 60)).operator, guess)
-        assert abs(_newton(wider, guess) / reference - 1) <= 1e-6
+        reference = solver.newton(CoupledModel(p, TankResolution(8, 64, 60)).operator, guess)
+        assert abs(solver.newton(wider, guess) / reference - 1) <= 1e-6
 
 
 def test_the_width_basis_projects_as_its_closed_form():
@@ -114,11 +104,11 @@ def test_the_tail_carries_what_the_exact_series_leaves():
     """Doubling m_max from 40 (about the Stokes layer's wavenumber) moves the mode less than a
     twentieth as far with the tail as without it."""
     operators = [Operator(CUBE, replace(COARSE, m_max=m)) for m in (40, 80)]
-    with_tail = [_newton(op, 295 + 60j) for op in operators]
+    with_tail = [solver.newton(op, 295 + 60j) for op in operators]
     bare = []
     for op in operators:
         op._tail = np.zeros_like(op._tail)
-        bare.append(_newton(op, 295 + 60j))
+        bare.append(solver.newton(op, 295 + 60j))
     assert abs(with_tail[1] - with_tail[0]) < 0.05 * abs(bare[1] - bare[0])
 
 
@@ -136,3 +126,20 @@ def test_cli_solves_the_cube_and_refuses_bad_input(capsys):
         assert message in capsys.readouterr().err
     assert main(argv[:5] + ["--contour=-10:300:1:100"]) == 2
     assert "off the imaginary axis" in capsys.readouterr().err
+
+
+def test_sweep_tracks_the_beam_mode_and_its_disks_count():
+    """tank_length from 2 to 2.6 widths at a coarse resolution: every step certified, the mode
+    rising towards the cube's; a disk about the mode counts 1, one beside it 0, one that reaches
+    the imaginary axis is not counted (-1)."""
+    from beamgen.plate.track import PlatePoint, track
+
+    base = replace(CUBE, tank_length=2 * CUBE.width)
+    tracked = track(base, "tank_length", np.linspace(2, 2.6, 3) * CUBE.width, 1, COARSE)
+    assert all(s == "ok" for s in tracked.status.ravel())
+    roots = tracked.omega[:, 0]
+    assert roots[0].real < roots[-1].real < 296
+    point = PlatePoint(base, [COARSE])
+    counts = point.count(np.array([roots[0], roots[0] + 40, roots[0]]), np.array([5.0, 5.0, 400.0]),
+                         np.zeros(3, dtype=np.intp))
+    assert counts.tolist() == [1, 0, -1]

@@ -88,12 +88,21 @@ def check_centred_in_x(parameters: TankParameters) -> None:
                              "join, which the model does not yet carry")
 
 
+def check_geometry(parameters: TankParameters) -> None:
+    """ParameterError unless the model takes this plate: wetted, centred in x, its edges clear of
+    the walls or spanning the tank (beamgen.plate.width)."""
+    if parameters.immersion == 0:
+        raise ParameterError("model plate needs a wetted plate (immersion > 0); at immersion 0 use --model tank")
+    check_centred_in_x(parameters)
+    check_wetted(parameters)
+    Width.of(parameters, 1)
+
+
 class Operator:
     """T(omega) and dT/domega of the plate model for one set of parameters at one resolution."""
 
     def __init__(self, parameters: TankParameters, resolution: Resolution = Resolution()) -> None:
-        check_centred_in_x(parameters)
-        check_wetted(parameters)
+        check_geometry(parameters)
         self.parameters, self.resolution = parameters, resolution
         p = parameters
         self._planar = PlanarOperator(replace(p, tank_length=None, z_position=None), resolution.planar)

@@ -58,6 +58,17 @@ def error_estimates(parameters: TankParameters, resolution: Resolution,
     return np.where(ok & near, np.abs(moved / roots - 1), np.inf)
 
 
+def newton(operator: Operator, omega: complex, iterations: int = 40) -> complex:
+    """The zero of F that Newton reaches from ``omega``: a mode without its certificate (the
+    search's polish, alone). ArithmeticError where it does not converge."""
+    model = CoupledModel(operator.parameters, operator=operator, cut=True)
+    root, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], np.array([omega], dtype=complex), 1e-13,
+                              1e-8, iterations)
+    if not ok[0]:
+        raise ArithmeticError(f"Newton did not converge from {omega}")
+    return complex(root[0])
+
+
 def beam_boxes(parameters: TankParameters, count: int) -> list[Box]:
     """The default boxes of the ``count`` lowest beam modes, one about each in-vacuo frequency
     (module constants), which the fluid lowers and damps: disjoint, off the imaginary axis."""
@@ -130,4 +141,4 @@ def summary(solution: PlateSolution) -> str:
             f"certificate {state} in {len(solution.boxes)} box(es) of omega (rad/s): {parts}")
 
 
-__all__ = ["PlateSolution", "beam_boxes", "error_estimates", "finer", "solve", "solve_box", "summary"]
+__all__ = ["PlateSolution", "beam_boxes", "newton", "error_estimates", "finer", "solve", "solve_box", "summary"]

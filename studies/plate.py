@@ -1,0 +1,118 @@
+"""The 3-D plate model (beamgen.plate) against the 3-D FEM and the 2-D models. Findings: docs/plate.md.
+
+    python studies/plate.py limit     # the 2-D limit (tank_length = width) against the 2-D coupled model
+    python studies/plate.py cube      # the cube tank: convergence in each resolution parameter, cost
+    python studies/plate.py map       # docs/three_d.csv's cases (tank_length, immersion) against fem3d
+    python studies/plate.py offcentre # the plate off centre in z, against fem3d's whole tank (a CSV it reads)
+
+Times are wall seconds of one thread (OMP_NUM_THREADS=1) on a shared 2-core machine.
+"""
+
+from __future__ import annotations
+
+import csv
+import sys
+import time
+from dataclasses import replace
+from pathlib import Path
+
+from beamgen.parameters import TankParameters
+from beamgen.plate.operator import Operator, Resolution
+from beamgen.plate.solver import newton, solve
+from beamgen.tank.model import CoupledModel
+from beamgen.tank.operator import Resolution as TankResolution
+
+PAPER = TankParameters()
+CUBE = replace(PAPER, tank_length=PAPER.tank_width)
+DOCS = Path(__file__).resolve().parents[1] / "docs"
+# the 3-D FEM's finest cube values (order 4, 12 elements across, 5 grading levels; docs/three_d.md)
+FEM_CUBE = (295.050 + 60.259j, 3249.514 + 121.040j)
+GUESSES = (295 + 60j, 3249 + 121j)
+
+
+def quality(omega: complex) -> float:
+    return omega.real / (2 * omega.imag)
+
+
+def differences(omega: complex, reference: complex) -> str:
+    return f"{omega.real / reference.real - 1:+.1e} in Re omega, {quality(omega) / quality(reference) - 1:+.1e} in Q"
+
+
+def study_limit() -> None:
+    """tank_length = width: the plate spans the tank, and only m = 0 lives."""
+    for width_size in (1, 3):
+        operator = Operator(PAPER, Resolution(size=12, width_size=width_size, n_max=200))
+        tank = CoupledModel(PAPER, TankResolution(12, 64, 200)).operator
+        for guess in (237.6 + 27.3j, 3088.1 + 89.6j):
+            mine, theirs = newton(operator, guess), newton(tank, guess)
+            print(f"width functions {width_size}: plate {mine:.6f}, tank {theirs:.6f}, |relative| "
+                  f"{abs(mine / theirs - 1):.1e}", flush=True)
+
+
+def study_cube() -> None:
+    """Each resolution parameter moved from a reference (12, 5, 240, 240), and the cost of a mode
+    by Newton from a guess (the operator built, then its zero) at each."""
+    reference = Resolution(size=12, width_size=5, n_max=240, m_max=240)
+    variants = [reference] + [replace(reference, **{name: value}) for name, values in
+                              (("size", (8, 10)), ("width_size", (3, 4)), ("n_max", (120,)), ("m_max", (60, 120, 180)))
+                              for value in values]
+    base = None
+    for resolution in variants:
+        start = time.perf_counter()
+        operator = Operator(CUBE, resolution)
+        modes = [newton(operator, guess) for guess in GUESSES]
+        seconds = time.perf_counter() - start
+        base = base or modes
+        moves = ", ".join(f"mode {k}: {omega:.4f} (move {abs(omega / b - 1):.1e}; against the FEM "
+                          f"{differences(omega, fem)})"
+                          for k, (omega, b, fem) in enumerate(zip(modes, base, FEM_CUBE), 1))
+        print(f"{resolution.size} x {resolution.width_size}, n_max {resolution.n_max}, m_max {resolution.m_max}: "
+              f"{moves}; {seconds:.1f} s", flush=True)
+    start = time.perf_counter()
+    solution = solve(CUBE, 2)
+    print(f"certified default solve, both beam modes with their error estimates: {time.perf_counter() - start:.1f} s; "
+          + "; ".join(f"{m.omega:.4f} (estimate {m.error_estimate:.1e})" for m in solution.modes), flush=True)
+
+
+def study_map() -> None:
+    """docs/three_d.csv's cases (written by studies/three_d.py map, fem3d at order 3, about 1e-3
+    from converged) with the plate model's default, certified."""
+    rows = list(csv.DictReader((DOCS / "three_d.csv").open(encoding="utf-8")))
+    deep = replace(CUBE, tank_depth=PAPER.length)
+    for series, value in dict.fromkeys((r["series"], r["value"]) for r in rows):
+        v = float(value)
+        parameters = (replace(PAPER, tank_length=v * PAPER.width) if series == "tank_length"
+                      else replace(deep, immersion=v * PAPER.length))
+        start = time.perf_counter()
+        solution = solve(parameters, 2, estimate=False)
+        seconds = time.perf_counter() - start
+        for row, mode in zip((r for r in rows if (r["series"], r["value"]) == (series, value)), solution.modes):
+            fem = complex(float(row["fem3d_re"]), float(row["fem3d_im"]))
+            tank = complex(float(row["tank_re"]), float(row["tank_im"]))
+            print(f"{series} = {v:.3g}, beam mode {row['mode']}: plate {mode.omega:.3f}, fem3d {fem:.3f}: "
+                  f"{differences(mode.omega, fem)}; tank {differences(tank, mode.omega)} from the plate; "
+                  f"certified {solution.certificate_complete}; {seconds:.0f} s for both", flush=True)
+
+
+def study_offcentre(path: str = "offcentre.csv") -> None:
+    """The plate off centre in z against fem3d rows (z_position, order, mode, omega_re, omega_im)."""
+    rows = list(csv.DictReader(open(path, encoding="utf-8")))
+    for z in sorted({r["z_position"] for r in rows}):
+        parameters = replace(CUBE, z_position=float(z)) if abs(float(z) - CUBE.tank_width / 2) > 1e-9 else CUBE
+        start = time.perf_counter()
+        solution = solve(parameters, 2)
+        seconds = time.perf_counter() - start
+        for r in (r for r in rows if r["z_position"] == z):
+            mode = solution.modes[int(r["mode"]) - 1]
+            fem = complex(float(r["omega_re"]), float(r["omega_im"]))
+            print(f"z_position {z}, order {r['order']}, beam mode {r['mode']}: plate {mode.omega:.4f} (estimate "
+                  f"{mode.error_estimate:.1e}), fem3d {fem:.4f}: {differences(mode.omega, fem)}; {seconds:.0f} s",
+                  flush=True)
+
+
+STUDIES = {"limit": study_limit, "cube": study_cube, "map": study_map, "offcentre": study_offcentre}
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2 or sys.argv[1] not in STUDIES:
+        raise SystemExit(f"usage: python studies/plate.py {{{'|'.join(STUDIES)}}}")
+    STUDIES[sys.argv[1]](*sys.argv[2:])
