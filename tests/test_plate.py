@@ -102,14 +102,19 @@ def test_a_box_on_the_imaginary_axis_is_refused(cube_operator):
 
 def test_the_tail_carries_what_the_exact_series_leaves():
     """Doubling m_max from 40 (about the Stokes layer's wavenumber) moves the mode less than a
-    twentieth as far with the tail as without it."""
+    twentieth as far with the tail as without it, and less with its first-order part than with
+    its steady limit alone."""
     operators = [Operator(CUBE, replace(COARSE, m_max=m)) for m in (40, 80)]
-    with_tail = [solver.newton(op, 295 + 60j) for op in operators]
-    bare = []
-    for op in operators:
-        op._tail = np.zeros_like(op._tail)
-        bare.append(solver.newton(op, 295 + 60j))
-    assert abs(with_tail[1] - with_tail[0]) < 0.05 * abs(bare[1] - bare[0])
+    moves = []
+    for keep in (2, 1, 0):  # the whole tail, its steady limit alone, none
+        roots = []
+        for op in operators:
+            whole = op._tail.copy()
+            op._tail[keep:] = 0
+            roots.append(solver.newton(op, 295 + 60j))
+            op._tail = whole
+        moves.append(abs(roots[1] - roots[0]))
+    assert moves[0] < moves[1] < 0.05 * moves[2]
 
 
 def test_cli_solves_the_cube_and_refuses_bad_input(capsys):

@@ -35,19 +35,18 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..generated_modules import load
 from ..parameters import ParameterError, TankParameters
-from ..tank import product
 from ..tank.operator import Operator as PlanarOperator
 from ..tank.operator import Resolution as PlanarResolution
-from ..tank.operator import check_wetted, exponential_moments, reflected_sum, reflection_weights, stokes_part
-from . import tail
+from ..tank.operator import check_wetted
+from . import tail, terms
 from .width import Width
 
 Matrix = NDArray[np.complex128]
 BATCH = 2  # points of T evaluated together: each holds the exponentials of every (n, m) pair
-# the exact series' last wavenumbers over the Stokes layer's (Resolution.covering): beam mode 2
-# in the cube tank moves 6e-3 in Im omega from m_max 60 to 120 (1.3 times the layer's), 5e-4
-# from 120 to 180, 1e-4 from 180 to 240 (docs/plate.md)
-LAYER_TARGET = 4.0
+# the exact series' last wavenumbers over the Stokes layer's (Resolution.covering). With the
+# tail's first-order part, beam mode 2 in the cube tank moves under 1e-5 in Im omega from
+# m_max 60 (1.3 times the layer's) to 240, and 1e-4 from n_max 120 to 240 (docs/plate.md)
+LAYER_TARGET = 2.0
 
 
 @dataclass(frozen=True)
@@ -122,8 +121,8 @@ class Operator:
         self._mean_pairs = np.outer(means, means)  # int psi_a int psi_b: the beam's and m = 0's z-factor
         # per z-mode: the wavenumbers of its pairs and the omega-free parts of their terms
         self._k = np.hypot(self._alpha[None, :], self._gamma[:, None])  # (modes, indices)
-        self._free = {side: self._free_integrals(side) for side in ("above", "below")}
-        self._steady_moments = self._moments_of_k()
+        self._free = terms.free_integrals(self._rules, self._k)
+        self._steady_moments = terms.steady_moments(self._rules, self._k)
         self._tail = self._series_tail(n, m)
 
     @property
@@ -140,20 +139,6 @@ class Operator:
     def unknowns(self) -> int:
         return self.resolution.size * self.width.size
 
-    def _free_integrals(self, side: str) -> NDArray[np.float64]:
-        """int int_side phi_i phi_j exp(-k |y - s|) for each pair: (modes, indices, size^2)."""
-        rules = self._rules
-        columns = rules.correlation[side]
-        return (product.decay(self._k.ravel(), rules.r) @ columns).reshape(self._k.shape + columns.shape[1:])
-
-    def _moments_of_k(self) -> NDArray[np.float64]:
-        """int phi_i exp(-k y) and int phi_i exp(-k (H - y)) for each pair: (modes, indices, 2, size)."""
-        rules, k = self._rules, self._k.ravel()
-        end = rules.end_basis.T
-        moments = np.stack([np.exp(-k * rules.tip)[:, None] * (product.decay(k, rules.from_tip) @ end),
-                            product.decay(k, rules.from_top) @ end], axis=1)
-        return moments.reshape(self._k.shape + moments.shape[-2:])
-
     def _series_tail(self, n: NDArray[np.int64], m: NDArray[np.int64]) -> NDArray[np.float64]:
         """beamgen.plate.tail's steady tail: x-indices from the midpoint past the last odd n kept,
         z-modes from the midpoint past the last kept (the next with the basis' parity)."""
@@ -162,69 +147,29 @@ class Operator:
         step = self.width.mode_step
         last = m[-1] if m.size else 0
         gamma_end = (last + step / 2) * math.pi / W
-        low = min(alpha_end, self._gamma[0] if m.size else alpha_end, gamma_end)
+        low = min(alpha_end, gamma_end)
         high = 2 * tail.REACH * max(alpha_end, gamma_end) * tail.RATIO
-        kernel = tail.SteadyKernel(self._rules, self._module, self._arguments, 0.5 * low, high)
+        kernel = tail.SteadyKernel(self._rules, self._module, self._arguments, p.kinematic_viscosity, 0.5 * low, high)
         return tail.series_tail(kernel, self.width, self._x_weight, self._alpha, alpha_end, self._gamma,
                                 self._pairs, gamma_end)
 
     def _modes(self, omega: NDArray[np.complex128]) -> tuple[Matrix, Matrix]:
         """For each kept z-mode, the sum over the kept x-indices of its terms, weights (2/L)
         sin^2, (alpha/k)^2 and (gamma/k)^2 included: (points, modes, size, size), and the
-        omega-derivative. The points and modes share one evaluation: the product rules and the
-        reflections sum over the last axis alone, so (point, mode) rows are independent."""
-        size, module, args = self.resolution.size, self._module, self._arguments
-        points, (modes, indices) = omega.size, self._k.shape
-        w = omega[:, None, None]
-        nu = self.parameters.kinematic_viscosity
-        q = np.sqrt(self._k**2 + 1j * w / nu)  # (points, modes, indices)
-        dq = 1j / (2 * nu * q)
-        prepared = module.prepare(w, self._k, *args)
+        omega-derivative. The points and modes share one evaluation (terms.wavevector_sums)."""
+        points, modes = omega.size, self._k.shape[0]
 
-        def f(name: str) -> NDArray[np.complex128]:
-            return getattr(module, name)(w, self._k, *args, prepared=prepared)
+        def rows(a: NDArray) -> NDArray:  # (modes, indices, ...) -> (points * modes, indices, ...)
+            return np.broadcast_to(a, (points,) + a.shape).reshape((points * modes,) + a.shape[1:])
 
-        along = self._x_weight * (self._alpha / self._k) ** 2  # (modes, indices)
+        along = self._x_weight * (self._alpha / self._k) ** 2
         across = self._x_weight * (self._gamma[:, None] / self._k) ** 2
-
-        def rows(a: NDArray) -> NDArray:  # (points, modes, ...) -> (points * modes, ...)
-            return np.broadcast_to(a, (points, modes, indices) + a.shape[3:]).reshape((points * modes,) + a.shape[2:])
-
-        stokes = {side: tuple(rows(along * f(f"poloidal_{side}_stokes{d}") + across * f(f"toroidal_stokes{d}"))
-                              for d in ("", "_domega")) for side in ("above", "below")}
-        value, dvalue = stokes_part(self._rules, stokes, rows(q), rows(dq), size)
-        for side in ("above", "below"):
-            c = np.stack([f(f"poloidal_{side}_free")[..., 0], f(f"poloidal_{side}_free_domega")[..., 0]], axis=2)
-            free = np.einsum("pmdn,mnc->pmdc", c * along[None, :, None, :], self._free[side])
-            value += free[:, :, 0].reshape(-1, size, size)
-            dvalue += free[:, :, 1].reshape(-1, size, size)
-        steady = np.broadcast_to(self._steady_moments, q.shape + self._steady_moments.shape[-2:])
-        E, dE = exponential_moments(self._rules, q, dq, steady)
-        Q, dQ = self._reflection_weights(f, along, across)
-        part, dpart = reflected_sum(rows(E), rows(dE), rows(Q), rows(dQ))
-        shape = (points, modes, size, size)
-        return (value + part).reshape(shape), (dvalue + dpart).reshape(shape)
-
-    @staticmethod
-    def _reflection_weights(f, along: NDArray, across: NDArray) -> tuple[Matrix, Matrix]:
-        """The poloidal reflections' weights (tank.operator.reflection_weights on the generated
-        4x4 system, times (alpha/k)^2 (2/L) sin^2) plus the toroidal ones: its 2x2 system on the
-        q-exponentials, inverted in closed form, its row 1 on both, times (gamma/k)^2 (2/L) sin^2."""
-        weight = along[..., None]
-        Q, dQ = reflection_weights((weight * f("poloidal_row"), weight * f("poloidal_row_domega")),
-                                   (f("poloidal_matrix"), f("poloidal_matrix_domega")),
-                                   (f("poloidal_source"), f("poloidal_source_domega")))
-        M, dM = f("toroidal_matrix"), f("toroidal_matrix_domega")
-        S, dS = f("toroidal_source"), f("toroidal_source_domega")
-        inverse = np.stack([np.stack([M[..., 1, 1], -M[..., 0, 1]], axis=-1),
-                            np.stack([-M[..., 1, 0], M[..., 0, 0]], axis=-1)], axis=-2)
-        inverse /= (M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0])[..., None, None]
-        P = inverse @ S
-        dP = inverse @ (dS - dM @ P)
-        weight = across[..., None, None]
-        Q = Q + np.concatenate([np.zeros_like(P), weight * P], axis=-2)
-        dQ = dQ + np.concatenate([np.zeros_like(dP), weight * dP], axis=-2)
-        return Q, dQ
+        value, dvalue = terms.wavevector_sums(
+            self._rules, self._module, self._arguments, self.parameters.kinematic_viscosity,
+            np.repeat(omega, modes), rows(self._k), rows(along), rows(across),
+            {side: rows(free) for side, free in self._free.items()}, rows(self._steady_moments))
+        size = self.resolution.size
+        return value.reshape(points, modes, size, size), dvalue.reshape(points, modes, size, size)
 
     def matrices(self, omega: ArrayLike) -> tuple[Matrix, Matrix]:
         """T and dT/domega at each of the points ``omega`` (1-D): (points, N, N), N = width
@@ -254,7 +199,10 @@ class Operator:
                 Y, dY = self._modes(w)
                 T[part] += np.einsum("mab,pmij->paibj", self._pairs, Y).reshape(-1, N, N)
                 dT[part] += np.einsum("mab,pmij->paibj", self._pairs, dY).reshape(-1, N, N)
-            T[part] += self._tail
+            # the tail: its steady limit and its first-order part in eps = j omega/nu
+            eps = 1j * w / self.parameters.kinematic_viscosity
+            T[part] += self._tail[0] + eps[:, None, None] * self._tail[1]
+            dT[part] += 1j / self.parameters.kinematic_viscosity * self._tail[1]
         return T, dT
 
     def matrix(self, omega: complex) -> tuple[Matrix, Matrix]:

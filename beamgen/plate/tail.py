@@ -30,6 +30,7 @@ from scipy import interpolate
 
 from ..tank import product
 from ..tank.operator import _Rules
+from . import terms
 from .width import Width
 
 Real = NDArray[np.float64]
@@ -38,6 +39,7 @@ REACH = 1e5  # the integrals stop at this many times their lower end (the rest: 
 RATIO = 1.5  # geometric panels in k
 OSCILLATIONS = 40  # periods of J_a J_b integrated node by node before its mean takes over
 NODES = 6  # Gauss nodes a panel
+EPSILON = 1e-3  # first_order's step, in eps/k^2
 CHUNK = 16  # x-wavenumbers of the tail summed at a time (their steady matrices at every gamma node)
 
 
@@ -64,22 +66,47 @@ def steady_matrices(rules: _Rules, module: ModuleType, arguments: tuple, k: Real
     return poloidal, toroidal
 
 
-class SteadyKernel:
-    """Y_p(k) and Y_t(k) by cubic interpolation in log k of k Y(k) over [low, high]."""
+def first_order(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, k: Real) -> tuple[Real, Real]:
+    """dY_p/d(eps) and dY_t/d(eps) at eps = j omega/nu = 0, the O(k_s^2/k^2) part of each term
+    beyond its steady limit: central differences of the whole terms (beamgen.plate.terms) at
+    eps = +-EPSILON k^2 (omega = -+j nu eps, both off the tank's modes, which lie at eps of order
+    -k^2 and below), whose bottom reflections are below rounding at the tail's wavenumbers.
+    Their O(EPSILON^2) error is about 1e-6 of the derivative."""
+    eps = EPSILON * k**2
+    rows = np.concatenate([k, k, k, k])[:, None]
+    omega = np.concatenate([-1j * nu * eps, 1j * nu * eps] * 2)
+    ones, zeros = np.ones_like(rows), np.zeros_like(rows)
+    along, across = np.concatenate([ones[:2 * k.size], zeros[:2 * k.size]]), np.concatenate(
+        [zeros[:2 * k.size], ones[:2 * k.size]])
+    value, _ = terms.wavevector_sums(rules, module, arguments, nu, omega, rows, along, across,
+                                     terms.free_integrals(rules, rows), terms.steady_moments(rules, rows))
+    Y = value.real.reshape(4, k.size, *value.shape[-2:])
+    scale = 2 * eps[:, None, None]
+    return (Y[0] - Y[1]) / scale, (Y[2] - Y[3]) / scale
 
-    def __init__(self, rules: _Rules, module: ModuleType, arguments: tuple, low: float, high: float) -> None:
+
+class SteadyKernel:
+    """Y_p(k) and Y_t(k), their steady limits and first-order parts, by cubic interpolation in
+    log k of k Y_0(k) and k^3 Y_1(k) over [low, high]."""
+
+    def __init__(self, rules: _Rules, module: ModuleType, arguments: tuple, nu: float, low: float,
+                 high: float) -> None:
         decades = math.log10(high / low)
-        self._log_k = np.linspace(math.log(low), math.log(high), max(8, math.ceil(GRID_PER_DECADE * decades)))
-        k = np.exp(self._log_k)
+        log_k = np.linspace(math.log(low), math.log(high), max(8, math.ceil(GRID_PER_DECADE * decades)))
+        k = np.exp(log_k)
         poloidal, toroidal = steady_matrices(rules, module, arguments, k)
+        poloidal_1, toroidal_1 = first_order(rules, module, arguments, nu, k)
         self.size = poloidal.shape[-1]
-        self._splines = tuple(interpolate.CubicSpline(self._log_k, (k[:, None, None] * Y).reshape(k.size, -1))
-                              for Y in (poloidal, toroidal))
+        self._splines = tuple(interpolate.CubicSpline(log_k, (k[:, None, None] ** power * Y).reshape(k.size, -1))
+                              for Y, power in ((poloidal, 1), (poloidal_1, 3), (toroidal, 1), (toroidal_1, 3)))
 
     def __call__(self, k: Real) -> tuple[Real, Real]:
-        """(Y_p, Y_t) at ``k``: k.shape + (size, size)."""
+        """(Y_p, Y_t) at ``k``, each k.shape + (2, size, size): its steady limit and its
+        first-order part."""
         log_k = np.log(k)
-        return tuple((s(log_k) / k[..., None]).reshape(k.shape + (self.size, self.size)) for s in self._splines)
+        values = [(s(log_k) / k[..., None] ** power).reshape(k.shape + (self.size, self.size))
+                  for s, power in zip(self._splines, (1, 3, 1, 3))]
+        return np.stack(values[:2], axis=-3), np.stack(values[2:], axis=-3)
 
 
 def geometric(low: float) -> tuple[Real, Real]:
@@ -114,7 +141,8 @@ def _kron(Z: Real, Y: Real) -> Real:
 
 def series_tail(kernel: SteadyKernel, width: Width, x_weights: Real, alpha: Real, alpha_end: float,
                 modes: Real, mode_pairs: Real, gamma_end: float) -> Real:
-    """The steady tail of the double series beyond the kept terms (module docstring):
+    """The tail of the double series beyond the kept terms (module docstring), its steady limit
+    and its first-order part in eps = j omega/nu, (2, N, N):
 
     - kept z-modes (``modes``, their exact pair factors ``mode_pairs``), x-indices beyond
       ``alpha_end``: (1/pi) int dalpha;
@@ -125,29 +153,29 @@ def series_tail(kernel: SteadyKernel, width: Width, x_weights: Real, alpha: Real
     The poloidal part carries (alpha/k)^2, the toroidal (gamma/k)^2 (beamgen.derive.plate_green).
     A spanning basis meets no mode beyond its own, so only the first applies."""
     size = kernel.size * width.size
-    tail = np.zeros((size, size))
+    tail = np.zeros((2, size, size))
     a_nodes, a_weights = geometric(alpha_end)
 
     def share(al: Real, ga: Real) -> Real:
         """(alpha/k)^2 Y_p + (gamma/k)^2 Y_t at the wavevectors (al, ga), broadcast."""
         k = np.hypot(al, ga)
         Yp, Yt = kernel(k)
-        return ((al / k) ** 2)[..., None, None] * Yp + ((ga / k) ** 2)[..., None, None] * Yt
+        return ((al / k) ** 2)[..., None, None, None] * Yp + ((ga / k) ** 2)[..., None, None, None] * Yt
 
     for gamma, Z in zip(modes, mode_pairs):
-        Y = np.einsum("n,nij->ij", a_weights / math.pi, share(a_nodes, gamma))
-        tail += _kron(Z, Y)
+        Y = np.einsum("n,noij->oij", a_weights / math.pi, share(a_nodes, gamma))
+        tail += np.stack([_kron(Z, part) for part in Y])
     if width.spanning:
         return tail
     g_nodes, g_weights, pairs = across(width, gamma_end)
     alphas = np.concatenate([alpha, a_nodes])
     weights = np.concatenate([x_weights, a_weights / math.pi])[:, None] * (2 / math.pi * g_weights)  # (alpha, gamma)
-    cells = kernel.size**2
+    cells = 2 * kernel.size**2  # both orders
     summed = np.zeros((cells, width.size**2))
     for rows in np.array_split(np.arange(alphas.size), max(1, alphas.size // CHUNK)):
         Y = share(alphas[rows, None], g_nodes[None, :]).reshape(rows.size, g_nodes.size, cells)
         # sum over alpha with the weights, then over gamma against the pair factors: (cells, pairs)
         summed += np.einsum("ag,agc->gc", weights[rows], Y).T @ pairs.reshape(g_nodes.size, -1)
     n, m = kernel.size, width.size
-    return tail + summed.reshape(n, n, m, m).transpose(2, 0, 3, 1).reshape(size, size)
+    return tail + summed.reshape(2, n, n, m, m).transpose(0, 3, 1, 4, 2).reshape(2, size, size)
 

@@ -1,0 +1,90 @@
+"""The plate model's series terms along the length: for each horizontal wavevector k, the Galerkin
+matrices of its poloidal and toroidal Green's functions (beamgen.derive.plate_green), their
+exponentials integrated against the length basis by the 2-D model's product rules
+(beamgen.tank.operator.stokes_part, exponential_moments, reflected_sum).
+
+Arrays come in rows, each with its own omega and a set of wavevectors (indices) whose weighted
+terms the row sums: the product rules and the reflections sum over the last axis alone, so rows
+are independent. The operator's rows are (point, z-mode) with the x-indices as indices; the
+tail's are single wavevectors.
+"""
+
+from __future__ import annotations
+
+from types import ModuleType
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..tank import product
+from ..tank.operator import _Rules, exponential_moments, reflected_sum, reflection_weights, stokes_part
+
+Matrix = NDArray[np.complex128]
+SIDES = ("above", "below")
+
+
+def free_integrals(rules: _Rules, k: NDArray[np.float64]) -> dict[str, NDArray[np.float64]]:
+    """int int_side phi_i phi_j exp(-k |y - s|) for each wavenumber: k.shape + (size^2,), per side."""
+    out = {}
+    for side in SIDES:
+        columns = rules.correlation[side]
+        out[side] = (product.decay(k.ravel(), rules.r) @ columns).reshape(k.shape + columns.shape[1:])
+    return out
+
+
+def steady_moments(rules: _Rules, k: NDArray[np.float64]) -> NDArray[np.float64]:
+    """int phi_i exp(-k y) and int phi_i exp(-k (H - y)) for each wavenumber: k.shape + (2, size)."""
+    flat, end = k.ravel(), rules.end_basis.T
+    moments = np.stack([np.exp(-flat * rules.tip)[:, None] * (product.decay(flat, rules.from_tip) @ end),
+                        product.decay(flat, rules.from_top) @ end], axis=1)
+    return moments.reshape(k.shape + moments.shape[-2:])
+
+
+def _reflection_weights(f, along: NDArray, across: NDArray) -> tuple[Matrix, Matrix]:
+    """The poloidal reflections' weights (tank.operator.reflection_weights on the generated 4x4
+    system) times ``along``, plus the toroidal ones times ``across``: its 2x2 system on the
+    q-exponentials, inverted in closed form, its row 1 on both."""
+    weight = along[..., None]
+    Q, dQ = reflection_weights((weight * f("poloidal_row"), weight * f("poloidal_row_domega")),
+                               (f("poloidal_matrix"), f("poloidal_matrix_domega")),
+                               (f("poloidal_source"), f("poloidal_source_domega")))
+    M, dM = f("toroidal_matrix"), f("toroidal_matrix_domega")
+    S, dS = f("toroidal_source"), f("toroidal_source_domega")
+    inverse = np.stack([np.stack([M[..., 1, 1], -M[..., 0, 1]], axis=-1),
+                        np.stack([-M[..., 1, 0], M[..., 0, 0]], axis=-1)], axis=-2)
+    inverse /= (M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0])[..., None, None]
+    P = inverse @ S
+    dP = inverse @ (dS - dM @ P)
+    weight = across[..., None, None]
+    return (Q + np.concatenate([np.zeros_like(P), weight * P], axis=-2),
+            dQ + np.concatenate([np.zeros_like(dP), weight * dP], axis=-2))
+
+
+def wavevector_sums(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, omega: NDArray[np.complex128],
+                    k: NDArray[np.float64], along: NDArray[np.float64], across: NDArray[np.float64],
+                    free: dict[str, NDArray[np.float64]], moments: NDArray[np.float64]) -> tuple[Matrix, Matrix]:
+    """sum over each row's indices of along G_p(k) + across G_t(k) at the row's omega, as Galerkin
+    matrices along the length, and the omega-derivative: (rows, size, size). ``omega``: (rows,);
+    ``k``, ``along``, ``across``: (rows, indices); ``free`` and ``moments``: :func:`free_integrals`
+    and :func:`steady_moments` of ``k``."""
+    size = rules.end_basis.shape[0]
+    w = omega[:, None]
+    q = np.sqrt(k**2 + 1j * w / nu)
+    dq = 1j / (2 * nu * q)
+    prepared = module.prepare(w, k, *arguments)
+
+    def f(name: str) -> NDArray[np.complex128]:
+        return getattr(module, name)(w, k, *arguments, prepared=prepared)
+
+    stokes = {side: tuple(along * f(f"poloidal_{side}_stokes{d}") + across * f(f"toroidal_stokes{d}")
+                          for d in ("", "_domega")) for side in SIDES}
+    value, dvalue = stokes_part(rules, stokes, q, dq, size)
+    for side in SIDES:
+        c = np.stack([f(f"poloidal_{side}_free")[..., 0], f(f"poloidal_{side}_free_domega")[..., 0]], axis=1)
+        part = np.einsum("rdn,rnc->rdc", c * along[:, None, :], free[side])
+        value += part[:, 0].reshape(-1, size, size)
+        dvalue += part[:, 1].reshape(-1, size, size)
+    E, dE = exponential_moments(rules, q, dq, moments)
+    Q, dQ = _reflection_weights(f, along, across)
+    part, dpart = reflected_sum(E, dE, Q, dQ)
+    return value + part, dvalue + dpart
