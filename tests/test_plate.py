@@ -148,3 +148,15 @@ def test_sweep_tracks_the_beam_mode_and_its_disks_count():
     counts = point.count(np.array([roots[0], roots[0] + 40, roots[0]]), np.array([5.0, 5.0, 400.0]),
                          np.zeros(3, dtype=np.intp))
     assert counts.tolist() == [1, 0, -1]
+
+
+def test_no_mode_grows_below_the_real_axis(cube_operator):
+    """The mirror image of beam mode 1's box below the real axis holds no zero of F (a growing
+    mode would be counted there); the same count above it finds the mode."""
+    from beamgen.roots import winding_number
+
+    box = solver.beam_boxes(CUBE, 1)[0]
+    member = CoupledModel(CUBE, operator=cube_operator, cut=True).characteristic().at(None)
+    below = Box(box.x0, box.x1, -box.y1, -1.0)
+    assert winding_number(member, below.vertices()).count == 0
+    assert winding_number(member, Box(box.x0, box.x1, 1.0, box.y1).vertices()).count == 1
