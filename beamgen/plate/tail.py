@@ -34,10 +34,10 @@ from . import terms
 from .width import Width
 
 Real = NDArray[np.float64]
-GRID_PER_DECADE = 60  # points of the log-k grid of the steady matrices
+GRID_PER_DECADE = 30  # points of the log-k grid of the steady matrices (60 moves the modes by 1e-9)
 REACH = 1e5  # the integrals stop at this many times their lower end (the rest: about 1e-4 of the tail)
-RATIO = 1.5  # geometric panels in k
-OSCILLATIONS = 40  # periods of J_a J_b integrated node by node before its mean takes over
+RATIO = 2.0  # geometric panels in k (1.5, with twice the nodes, moves the modes by 1e-9)
+OSCILLATIONS = 40  # periods of J_a J_b integrated node by node before its mean takes over (20: 6e-6)
 NODES = 6  # Gauss nodes a panel
 EPSILON = 1e-3  # first_order's step, in eps/k^2
 CHUNK = 16  # x-wavenumbers of the tail summed at a time (their steady matrices at every gamma node)
@@ -113,7 +113,7 @@ def geometric(low: float) -> tuple[Real, Real]:
     """Nodes and weights for int_low^inf f, f smooth on the scale of its argument, up to REACH low."""
     panels = math.ceil(math.log(REACH) / math.log(RATIO))
     edges = low * RATIO ** np.arange(panels + 1)
-    x, w = np.polynomial.legendre.leggauss(2 * NODES)
+    x, w = np.polynomial.legendre.leggauss(NODES)
     half = np.diff(edges)[:, None] / 2
     return ((edges[:-1, None] + half * (x + 1)).ravel(), (half * w).ravel())
 
