@@ -38,6 +38,7 @@ bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[test,fem,fem3d,dask,derive,bench]'
 	$(BIN)/python benchmarks/run.py
 	OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 $(BIN)/python benchmarks/search_floor.py
+	OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 $(BIN)/python benchmarks/plate_vs_fem3d.py
 	$(BIN)/python benchmarks/fem_study.py
 	$(BIN)/python benchmarks/fem_count.py
 
