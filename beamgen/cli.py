@@ -81,6 +81,8 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--m-max", type=int, help="plate: the last z-mode kept exactly (default 60, or more where the "
                                                  "Stokes layer needs it)")
     solve.add_argument("--width-basis", type=int, help="plate: basis functions across the plate's width (default 4)")
+    solve.add_argument("--container", help="plate: 'tank' (default, the slip-walled box of the parameters) or 'open' "
+                                           "(no side walls: the fluid unbounded across, over the bottom at tank_depth)")
     solve.add_argument("--basis", type=int, help="tank: basis functions per force component (default 12); plate: "
                                                  "along the wetted length (default 10)")
     solve.add_argument("--quadrature", type=int,
@@ -251,8 +253,8 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError("--no-estimate applies to --model fem3d or plate only")
     if args.n_max is not None and args.model not in ("tank", "paper", "plate"):
         raise UsageError("--n-max applies to --model tank, paper or plate only")
-    if args.model != "plate" and (args.m_max, args.width_basis) != (None, None):
-        raise UsageError("--m-max and --width-basis apply to --model plate only")
+    if args.model != "plate" and (args.m_max, args.width_basis, args.container) != (None, None, None):
+        raise UsageError("--m-max, --width-basis and --container apply to --model plate only")
     if args.basis is not None and args.model not in ("tank", "plate"):
         raise UsageError("--basis applies to --model tank or plate only")
     if args.model != "tank" and (args.quadrature, args.verify, args.workers, args.tolerance) != (None,) * 4:
@@ -277,7 +279,8 @@ def run_solve(args: argparse.Namespace) -> int:
                          "target": parse_target(args.target), "beam_shape": args.beam_shape,
                          "count": not args.no_count, "walls": args.walls or "slip", "estimate": not args.no_estimate},
                "plate": {"contour": contour, "basis": args.basis, "width_basis": args.width_basis, "n_max": args.n_max,
-                         "m_max": args.m_max, "estimate": not args.no_estimate},
+                         "m_max": args.m_max, "estimate": not args.no_estimate,
+                         "container": args.container or "tank"},
                "strip": {"extrapolate": args.extrapolate, "hydro": args.hydro}}[args.model]
     spectrum = solve(parameters, model=args.model, modes=args.modes, **options)
     if args.json:

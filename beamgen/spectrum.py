@@ -23,7 +23,7 @@ OPTIONS = {"tank": ("contour", "basis", "quadrature", "n_max", "verify", "worker
            "paper": ("n_max", "contour"),
            "fem": ("resolution", "target", "beam_shape", "count", "walls"),
            "fem3d": ("resolution", "order", "grading", "target", "beam_shape", "count", "walls", "estimate"),
-           "plate": ("contour", "basis", "width_basis", "n_max", "m_max", "estimate"),
+           "plate": ("contour", "basis", "width_basis", "n_max", "m_max", "estimate", "container"),
            "strip": ("extrapolate", "hydro")}
 
 
@@ -145,7 +145,8 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         the length, 2..32, default 10), ``width_basis`` (across the width, 1..16, default 4),
         ``n_max`` and ``m_max`` (the series' last x-index and z-mode kept exactly; default 120
         and 60, raised to cover the Stokes layer), ``estimate`` (bool, default True: each mode's
-        move at a finer resolution);
+        move at a finer resolution), ``container`` ("tank", the default, or "open": no side walls,
+        the tank's position, tank_length and z_position unused);
         strip: ``extrapolate`` (bool: accept Reynolds numbers outside where Gamma holds, and
         extend the 3-D table above its largest Re; beamgen.strip.tables.frozen_ratio),
         ``hydro`` (the hydrodynamic function: "2d", Sader's thin blade, the default; "3d", Van
@@ -549,7 +550,7 @@ def _fem3d(parameters: TankParameters, modes: int, resolution: int | None = None
 
 def _plate(parameters: TankParameters, modes: int | None, contour=None, basis: int | None = None,
            width_basis: int | None = None, n_max: int | None = None, m_max: int | None = None,
-           estimate: bool = True) -> Spectrum:
+           estimate: bool = True, container: str = "tank") -> Spectrum:
     from .plate.operator import Resolution
     from .plate.solver import solve as solve_plate
     from .plate.solver import summary
@@ -568,13 +569,15 @@ def _plate(parameters: TankParameters, modes: int | None, contour=None, basis: i
             _integer(name, value, low, high, flag)
     resolution = Resolution(size=basis or default.size, width_size=width_basis or default.width_size,
                             n_max=n_max or default.n_max, m_max=default.m_max if m_max is None else m_max)
+    if container == "open" and m_max is not None:
+        raise ParameterError("m_max (--m-max) counts a tank's z-modes; open fluid has none (n_max sets its cut-off)")
     solution = solve_plate(parameters, modes, resolution, [contour] if contour is not None else None, estimate,
-                           cover=(n_max, m_max) == (None, None))
+                           cover=(n_max, m_max) == (None, None), container=container)
     certificate = _coupled_certificate(solution.boxes, solution.certificates,
                                        "rectangle" if contour is not None else "a box about each in-vacuo beam mode",
                                        None)
     return Spectrum("plate", parameters, solution.modes, certificate, summary(solution),
-                    {"basis": resolution.size, "width_basis": resolution.width_size,
+                    {"basis": resolution.size, "width_basis": resolution.width_size, "container": container,
                      "n_max": max(r.n_max for r in solution.resolutions),
                      "m_max": max(r.m_max for r in solution.resolutions)}, solution)
 

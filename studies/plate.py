@@ -4,6 +4,7 @@
     python studies/plate.py cube      # the cube tank: convergence in each resolution parameter, cost
     python studies/plate.py map       # docs/three_d.csv's cases (tank_length, immersion) against fem3d
     python studies/plate.py offcentre # the plate off centre in z, against fem3d's whole tank (a CSV it reads)
+    python studies/plate.py open      # fully immersed plates in open fluid, against strip --hydro 3d and fem3d
 
 Times are wall seconds of one thread (OMP_NUM_THREADS=1) on a shared 2-core machine.
 """
@@ -110,7 +111,43 @@ def study_offcentre(path: str = "offcentre.csv") -> None:
                   flush=True)
 
 
-STUDIES = {"limit": study_limit, "cube": study_cube, "map": study_map, "offcentre": study_offcentre}
+def strip_modes(parameters: TankParameters, hydro: str, count: int) -> list[complex]:
+    from beamgen import solve as solve_any
+    from beamgen.parameters import StripParameters
+
+    strip = StripParameters(**{k: getattr(parameters, k) for k in ("E", "rho_beam", "width", "thickness", "length",
+                                                                   "rho_fluid", "viscosity", "immersion")})
+    return [m.omega for m in solve_any(strip, model="strip", modes=count, hydro=hydro, extrapolate=True).modes]
+
+
+def study_open() -> None:
+    """Fully immersed plates (the clamp at the surface) in open fluid over a bottom 10 widths below
+    the tip: the paper's beam (length/width 6.65) and two narrower ones (10, 20), beam modes 1-3,
+    against strip --hydro 3d and 2d; the paper's also in fem3d's tank with walls 4 and 6 widths
+    away (docs/three_d.md's open-fluid runs, order 3)."""
+    for aspect in (PAPER.length / PAPER.width, 10.0, 20.0):
+        width = PAPER.length / aspect
+        parameters = replace(PAPER, width=width, immersion=PAPER.length, tank_depth=PAPER.length + 10 * width)
+        start = time.perf_counter()
+        solution = solve(parameters, 3, container="open")
+        seconds = time.perf_counter() - start
+        strips = {hydro: strip_modes(parameters, hydro, 3) for hydro in ("3d", "2d")}
+        for k, mode in enumerate(solution.modes, start=1):
+            against = "; ".join(f"strip {hydro} {w[k - 1]:.2f}: {differences(w[k - 1], mode.omega)}"
+                                for hydro, w in strips.items())
+            print(f"length/width {aspect:.3g}, beam mode {k}: plate {mode.omega:.3f} (Q {quality(mode.omega):.4f}, "
+                  f"estimate {mode.error_estimate:.1e}); {against}; certified {solution.certificate_complete}, "
+                  f"{seconds:.0f} s", flush=True)
+    for margin in (4.0, 6.0):
+        side = 2 * margin * PAPER.width
+        parameters = replace(PAPER, immersion=PAPER.length, tank_width=side, tank_length=side, position=side / 2,
+                             tank_depth=PAPER.length + margin * PAPER.width)
+        solution = solve(parameters, 2)
+        print(f"the paper's beam, walls {margin:g} widths away (fem3d's tank): "
+              + ", ".join(f"{m.omega:.3f} (Q {quality(m.omega):.4f})" for m in solution.modes), flush=True)
+
+
+STUDIES = {"limit": study_limit, "cube": study_cube, "map": study_map, "offcentre": study_offcentre, "open": study_open}
 
 if __name__ == "__main__":
     if len(sys.argv) < 2 or sys.argv[1] not in STUDIES:

@@ -160,3 +160,22 @@ def test_no_mode_grows_below_the_real_axis(cube_operator):
     below = Box(box.x0, box.x1, -box.y1, -1.0)
     assert winding_number(member, below.vertices()).count == 0
     assert winding_number(member, Box(box.x0, box.x1, 1.0, box.y1).vertices()).count == 1
+
+
+def test_open_fluid_is_the_limit_of_ever_wider_tanks():
+    """A fully immersed plate: in tanks 3 and 6 widths each way from it, then with no side walls
+    (container open, the wavevector integral), beam mode 1 moves less at each step, towards the
+    open value; the open operator refuses an unknown container."""
+    coarse = Resolution(size=6, width_size=2, n_max=30, m_max=30)
+    immersed = replace(CUBE, immersion=CUBE.length, tank_depth=CUBE.length + 6 * CUBE.width)
+    roots = []
+    for margin in (3, 6):
+        side = 2 * margin * CUBE.width
+        tank = replace(immersed, tank_width=side, tank_length=side, position=side / 2)
+        scaled = round(30 * side / CUBE.tank_width)  # the open operator's cut-off wavenumbers
+        roots.append(solver.newton(Operator(tank, replace(coarse, n_max=scaled, m_max=scaled)), 253 + 57j))
+    roots.append(solver.newton(Operator(immersed, coarse, container="open"), 253 + 57j))
+    steps = np.abs(np.diff(roots))
+    assert steps[1] < 0.2 * steps[0] and abs(roots[2] / roots[1] - 1) < 1e-3
+    with pytest.raises(ParameterError, match="container"):
+        Operator(immersed, coarse, container="lake")

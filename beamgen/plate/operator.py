@@ -97,33 +97,80 @@ def check_geometry(parameters: TankParameters) -> None:
     Width.of(parameters, 1)
 
 
-class Operator:
-    """T(omega) and dT/domega of the plate model for one set of parameters at one resolution."""
+CONTAINERS = ("tank", "open")
+GRADED_PANELS = 16  # open_nodes' geometric panels towards 0 (the first 2^-16 of its range)
+OPEN_NODES = 6  # Gauss nodes a panel
 
-    def __init__(self, parameters: TankParameters, resolution: Resolution = Resolution()) -> None:
-        check_geometry(parameters)
-        self.parameters, self.resolution = parameters, resolution
+
+def open_nodes(end: float, period: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Nodes and weights for int_0^end g: geometric panels of ratio 2 towards 0 (the kernel
+    depends on the wavevector's direction there) up to ``period`` (or end/2 where 0), then panels
+    of half ``period`` up to ``end`` (J_a J_b oscillates with period 2 pi/b across the width)."""
+    x, w = np.polynomial.legendre.leggauss(OPEN_NODES)
+    graded_end = min(period, end) if period else end / 2
+    edges = [0.0, *(graded_end * 2.0 ** -np.arange(GRADED_PANELS, -1, -1))]
+    if graded_end < end:
+        step = period / 2 if period else end - graded_end
+        edges += list(np.linspace(graded_end, end, max(1, math.ceil((end - graded_end) / step)) + 1)[1:])
+    edges = np.array(edges)
+    half = np.diff(edges)[:, None] / 2
+    return (edges[:-1, None] + half * (x + 1)).ravel(), (half * w).ravel()
+
+
+class Operator:
+    """T(omega) and dT/domega of the plate model for one set of parameters at one resolution.
+
+    ``container``: "tank", the slip-walled box of the parameters; or "open", no side walls (the
+    fluid unbounded in x and z, under its free surface and over the no-slip bottom at
+    tank_depth below it). Open, the double series becomes an integral over the wavevector: the
+    exact region alpha, gamma <= n_max pi/tank_width (tank_width only sets that scale) by
+    open_nodes' rules, and the tail beyond it as in a tank. The 2-D model's m = 0 part is then
+    not used: the integral has no separate zero mode."""
+
+    def __init__(self, parameters: TankParameters, resolution: Resolution = Resolution(),
+                 container: str = "tank") -> None:
+        if container not in CONTAINERS:
+            raise ParameterError(f"container must be one of {', '.join(CONTAINERS)}, got {container!r}")
+        self.open = container == "open"
+        if self.open:
+            check_wetted(parameters)
+        else:
+            check_geometry(parameters)
+        self.parameters, self.resolution, self.container = parameters, resolution, container
         p = parameters
-        self._planar = PlanarOperator(replace(p, tank_length=None, z_position=None), resolution.planar)
+        planar = replace(p, tank_length=None, z_position=None, position=p.tank_width / 2)
+        self._planar = PlanarOperator(planar, resolution.planar)
         self._rules = self._planar.rules
         self._module = load("plate_green")
         self._arguments = p.as_arguments()
-        self.width = Width.of(p, resolution.width_size)
-        L, W = p.tank_width, p.effective_tank_length
-        n = np.arange(1, resolution.n_max + 1, 2)  # the odd indices: sin(alpha_n L/2) = +-1, the even ones 0
-        self._alpha = n * math.pi / L
-        self._x_weight = 2 / L * np.sin(self._alpha * p.position) ** 2
-        m = self.width.modes(resolution.m_max)
-        self._gamma = m * math.pi / W
-        P = self.width.projections(self._gamma)  # (modes, size)
-        self._pairs = 2 / W * P[:, :, None] * P[:, None, :]  # eps_m/W P_a P_b, m >= 1
+        L = p.tank_width
+        if self.open:
+            self.width = Width(False, np.arange(0, 2 * resolution.width_size, 2), p.width, 0.0, math.inf)
+            alpha_end = gamma_end = resolution.n_max * math.pi / L
+            self._alpha, weights = open_nodes(alpha_end, 0.0)
+            self._x_weight = weights / math.pi
+            self._gamma, weights = open_nodes(gamma_end, 2 * math.pi / p.width)
+            self._pairs = 2 / math.pi * weights[:, None, None] * self.width.smooth_pairs(self._gamma)
+        else:
+            self.width = Width.of(p, resolution.width_size)
+            W = p.effective_tank_length
+            n = np.arange(1, resolution.n_max + 1, 2)  # the odd indices: sin(alpha_n L/2) = +-1, the even ones 0
+            self._alpha = n * math.pi / L
+            self._x_weight = 2 / L * np.sin(self._alpha * p.position) ** 2
+            m = self.width.modes(resolution.m_max)
+            self._gamma = m * math.pi / W
+            P = self.width.projections(self._gamma)  # (modes, size)
+            self._pairs = 2 / W * P[:, :, None] * P[:, None, :]  # eps_m/W P_a P_b, m >= 1
+            alpha_end = (n[-1] + 1) * math.pi / L  # the midpoint past the last odd n kept
+            step = self.width.mode_step  # and past the last z-mode kept, to the next of the basis' parity
+            gamma_end = ((m[-1] if m.size else 0) + step / 2) * math.pi / W
         means = self.width.means()
         self._mean_pairs = np.outer(means, means)  # int psi_a int psi_b: the beam's and m = 0's z-factor
-        # per z-mode: the wavenumbers of its pairs and the omega-free parts of their terms
+        # per z-mode (or gamma node): the wavenumbers of its pairs and the omega-free parts of their terms
         self._k = np.hypot(self._alpha[None, :], self._gamma[:, None])  # (modes, indices)
         self._free = terms.free_integrals(self._rules, self._k)
         self._steady_moments = terms.steady_moments(self._rules, self._k)
-        self._tail = self._series_tail(n, m)
+        self._tail = self._series_tail(alpha_end, gamma_end)
 
     @property
     def planar(self) -> PlanarOperator:
@@ -139,17 +186,12 @@ class Operator:
     def unknowns(self) -> int:
         return self.resolution.size * self.width.size
 
-    def _series_tail(self, n: NDArray[np.int64], m: NDArray[np.int64]) -> NDArray[np.float64]:
-        """beamgen.plate.tail's steady tail: x-indices from the midpoint past the last odd n kept,
-        z-modes from the midpoint past the last kept (the next with the basis' parity)."""
-        p, W = self.parameters, self.parameters.effective_tank_length
-        alpha_end = (n[-1] + 1) * math.pi / p.tank_width
-        step = self.width.mode_step
-        last = m[-1] if m.size else 0
-        gamma_end = (last + step / 2) * math.pi / W
-        low = min(alpha_end, gamma_end)
+    def _series_tail(self, alpha_end: float, gamma_end: float) -> NDArray[np.float64]:
+        """beamgen.plate.tail's tail beyond ``alpha_end`` and ``gamma_end``."""
+        p = self.parameters
         high = 2 * tail.REACH * max(alpha_end, gamma_end) * tail.RATIO
-        kernel = tail.SteadyKernel(self._rules, self._module, self._arguments, p.kinematic_viscosity, 0.5 * low, high)
+        kernel = tail.SteadyKernel(self._rules, self._module, self._arguments, p.kinematic_viscosity,
+                                   0.5 * min(alpha_end, gamma_end), high)
         return tail.series_tail(kernel, self.width, self._x_weight, self._alpha, alpha_end, self._gamma,
                                 self._pairs, gamma_end)
 
@@ -190,8 +232,9 @@ class Operator:
         for start in range(0, omega.size, BATCH):
             part = slice(start, start + BATCH)
             w = omega[part]
-            fluid, dfluid = planar.fluid_block("xx", w)
-            add(self._mean_pairs / W, fluid, dfluid, part)
+            if not self.open:  # the 2-D model's m = 0 part
+                fluid, dfluid = planar.fluid_block("xx", w)
+                add(self._mean_pairs / W, fluid, dfluid, part)
             weight, dweight = compliance.weights(w[:, None])
             beam = [(shapes * v[:, None, :]) @ shapes.T for v in (weight, dweight)]
             add(self._mean_pairs / b, *beam, part)

@@ -28,7 +28,6 @@ from ..tank.certificate import POLISH, Certificate, CoupledMode, Solution, off_a
 from ..tank.model import CoupledModel
 from ..tank.solver import SINGULAR, _located
 from .operator import Operator, Resolution
-from .width import Width
 
 # the error estimate's finer resolution: more functions along and across, more z-modes exactly
 FINER_SIZE, FINER_WIDTH, FINER_MODES = 2, 1, 2
@@ -44,14 +43,14 @@ def finer(resolution: Resolution) -> Resolution:
                    m_max=resolution.m_max * FINER_MODES)
 
 
-def error_estimates(parameters: TankParameters, resolution: Resolution,
-                    roots: NDArray[np.complex128]) -> NDArray[np.float64]:
+def error_estimates(parameters: TankParameters, resolution: Resolution, roots: NDArray[np.complex128],
+                    container: str = "tank") -> NDArray[np.float64]:
     """|omega'/omega - 1| per root, omega' the zero of det T at :func:`finer` that Newton reaches
     from omega; inf where it does not converge or moves more than half the distance to another root."""
     roots = np.asarray(roots, dtype=complex)
     if roots.size == 0:
         return np.zeros(0)
-    model = CoupledModel(parameters, operator=Operator(parameters, finer(resolution)), cut=True)
+    model = CoupledModel(parameters, operator=Operator(parameters, finer(resolution), container), cut=True)
     moved, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], roots, 1e-13, 1e-8, 30)
     gaps = np.abs(roots[:, None] - roots[None, :]) + np.where(np.eye(roots.size, dtype=bool), np.inf, 0)
     near = np.abs(moved - roots) < 0.5 * gaps.min(axis=1)
@@ -85,6 +84,7 @@ class PlateSolution:
     certificates: list[Certificate]
     resolutions: list[Resolution]  # each box's
     unknowns: int
+    container: str = "tank"
 
     @property
     def certificate_complete(self) -> bool:
@@ -109,25 +109,28 @@ def solve_box(operator: Operator, box: Box) -> Solution:
 
 
 def solve(parameters: TankParameters, modes: int = 2, resolution: Resolution = Resolution(),
-          boxes: list[Box] | None = None, estimate: bool = True, cover: bool = True) -> PlateSolution:
+          boxes: list[Box] | None = None, estimate: bool = True, cover: bool = True,
+          container: str = "tank") -> PlateSolution:
     """The beam modes in ``boxes`` (default: :func:`beam_boxes` of the ``modes`` lowest), each
     box certified, each mode with its error estimate (``estimate``). ``cover``: the series of
-    each box's operator raised to its Stokes layer (Resolution.covering)."""
+    each box's operator raised to its Stokes layer (Resolution.covering). ``container``: the
+    tank of the parameters, or "open" fluid (Operator)."""
     boxes = boxes if boxes is not None else beam_boxes(parameters, modes)
     found, certificates, resolutions, operators = [], [], [], {}
     for box in boxes:
         chosen = resolution.covering(parameters, box.reach) if cover else resolution
-        operator = operators.get(chosen) or operators.setdefault(chosen, Operator(parameters, chosen))
+        operator = operators.get(chosen) or operators.setdefault(chosen, Operator(parameters, chosen, container))
         solution = solve_box(operator, box)
         if estimate and solution.modes:
-            estimates = error_estimates(parameters, chosen, np.array([m.omega for m in solution.modes]))
+            estimates = error_estimates(parameters, chosen, np.array([m.omega for m in solution.modes]), container)
             solution = replace(solution, modes=[replace(m, error_estimate=float(e))
                                                 for m, e in zip(solution.modes, estimates)])
         found += solution.modes
         certificates.append(solution.certificate)
         resolutions.append(chosen)
-    unknowns = resolution.size * Width.of(parameters, resolution.width_size).size
-    return PlateSolution(sorted(found, key=lambda m: abs(m.omega)), boxes, certificates, resolutions, unknowns)
+    unknowns = resolution.size * resolution.width_size
+    return PlateSolution(sorted(found, key=lambda m: abs(m.omega)), boxes, certificates, resolutions, unknowns,
+                         container)
 
 
 def summary(solution: PlateSolution) -> str:
@@ -137,7 +140,9 @@ def summary(solution: PlateSolution) -> str:
                       f"m {res.m_max}): counted {c.counted}, found {c.found}"
                       for box, c, res in zip(solution.boxes, solution.certificates, solution.resolutions))
     state = "complete" if solution.certificate_complete else "INCOMPLETE"
-    return (f"plate: {solution.unknowns} unknowns ({r.size} functions along the length x {r.width_size} across); "
+    where = "in open fluid" if solution.container == "open" else "in its tank"
+    return (f"plate {where}: {solution.unknowns} unknowns ({r.size} functions along the length x {r.width_size} "
+            "across); "
             f"certificate {state} in {len(solution.boxes)} box(es) of omega (rad/s): {parts}")
 
 
