@@ -126,7 +126,8 @@ def test_cli_solves_the_cube_and_refuses_bad_input(capsys):
     assert document["modes"][0]["error_estimate"] is not None
     for extra, message in ((["--set", "position=0.009"], "centred in x"),
                            (["--contour=-10:300:1:100"], "--contour or --modes, not both"),
-                           (["--quadrature", "32"], "apply to --model tank only")):
+                           (["--quadrature", "32"], "apply to --model tank only"),
+                           (["--container", "lake"], "container must be one of")):
         assert main(argv + extra) == 2
         assert message in capsys.readouterr().err
     assert main(argv[:5] + ["--contour=-10:300:1:100"]) == 2
