@@ -98,8 +98,8 @@ def check_geometry(parameters: TankParameters) -> None:
 
 
 CONTAINERS = ("tank", "open")
-GRADED_PANELS = 16  # open_nodes' geometric panels towards 0 (the first 2^-16 of its range)
-OPEN_NODES = 6  # Gauss nodes a panel
+GRADED_PANELS = 10  # open_nodes' geometric panels towards 0 (the first 2^-10 of its range; 16 moves the modes by 1e-9)
+OPEN_NODES = 4  # Gauss nodes a panel (6 moves the modes by 1.4e-6)
 
 
 def open_nodes(end: float, period: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
