@@ -52,7 +52,8 @@ def test_the_width_basis_projects_as_its_closed_form():
     direct = [[np.pi / 4000 * np.sum(2 / (np.pi * width.width) * np.cos(a * theta) * np.cos(g * z))
                * width.width / 2 for a in width.orders] for g in gamma]
     np.testing.assert_allclose(width.projections(gamma), direct, atol=1e-12)
-    assert width.means().tolist() == [1.0, 0.0, 0.0]
+    assert width.orders.tolist() == list(range(6))  # off centre: every order, twice as many
+    assert width.means().tolist() == [1.0] + [0.0] * 5
 
 
 def test_an_edge_against_a_wall_is_refused():

@@ -128,7 +128,7 @@ def solve(parameters: TankParameters, modes: int = 2, resolution: Resolution = R
         found += solution.modes
         certificates.append(solution.certificate)
         resolutions.append(chosen)
-    unknowns = resolution.size * resolution.width_size
+    unknowns = max((op.unknowns for op in operators.values()), default=0)
     return PlateSolution(sorted(found, key=lambda m: abs(m.omega)), boxes, certificates, resolutions, unknowns,
                          container)
 

@@ -14,7 +14,7 @@ through its projections P_a(gamma) = int psi_a(z) cos(gamma z) dz.
 
 Both are scaled so that int psi_0 dz = 1 and int psi_a dz = 0 for a >= 1: the beam, which moves
 as a whole across its width, feels psi_0 alone. A plate centred in the tank (z0 = W/2, free) is
-even in z: it keeps the even a and the even m.
+even in z: it keeps the even a and the even m. Off centre it keeps every a, twice as many.
 """
 
 from __future__ import annotations
@@ -57,8 +57,11 @@ class Width:
             raise ParameterError(f"model plate needs the plate's edges clear of the tank's walls (a gap of at least "
                                  f"{MIN_GAP:g} of the width, {MIN_GAP * b:.3g} m) or spanning the tank "
                                  f"(tank_length = width); the gap is {gap:.3g} m")
-        step = 2 if centred(p) else 1
-        return Width(False, np.arange(0, step * size, step), b, z0, W)
+        # centred, the even orders alone; off centre every order, twice as many, so that the
+        # even part is resolved as well as centred (beam mode 2 off centre moved 3.5e-4 from 4 to
+        # 6 orders, and 6e-6 from 6 to 8; docs/plate.md)
+        orders = np.arange(0, 2 * size, 2) if centred(p) else np.arange(2 * size)
+        return Width(False, orders, b, z0, W)
 
     @property
     def size(self) -> int:
