@@ -19,7 +19,11 @@ G_p the 2-D model's xx kernel at beta = k without its weights, G_t the toroidal 
   and T is the 2-D model's T over W (psi_0 alone, the 2-D limit).
 - **1 <= m <= m_max, n <= n_max**: each term exactly, its exponentials integrated against the
   basis by the 2-D model's product rules (tank.operator.stokes_part, reflected_sum).
-- **The rest**: the steady limit integrated over the wavevectors (beamgen.plate.tail).
+- **The rest**: the steady limit and its first-order part in j omega/nu, integrated over the
+  wavevectors (beamgen.plate.tail).
+
+In open fluid (``container="open"``) the sums over n and m become integrals over the wavevector
+(:func:`open_nodes`), and there is no separate m = 0 part.
 
 Only a plate centred in x is taken: there f_x decouples from f_y and f_z (the symmetry of the
 beam's modes), which an off-centre plate would need.
