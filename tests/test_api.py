@@ -35,8 +35,8 @@ def test_solve_is_what_the_cli_prints(capsys, model, options, argv):
 
 @pytest.mark.parametrize("kwargs, words", [
     ({"model": "nope"}, "unknown model"),
-    ({"model": "strip", "n_max": 3}, "n_max applies to model tank or paper only"),
-    ({"model": "paper", "basis": 3}, "basis applies to model tank only"),
+    ({"model": "strip", "n_max": 3}, "n_max applies to model tank or paper or plate only"),
+    ({"model": "paper", "basis": 3}, "basis applies to model tank or plate only"),
     ({"basis": 1}, "basis (--basis) must be an integer in [2, 32]"),
     ({"basis": 8, "quadrature": 10}, "quadrature (--quadrature) must be an integer in [16, 1024]"),
     ({"parameters": TankParameters(immersion=0.0), "n_max": 10}, "at immersion 0 there is none"),
