@@ -1,5 +1,5 @@
 """The plate model against the 3-D FEM, side by side, for beam mode 1 of the paper's beam in the cube
-tank (issue 37). Run: python benchmarks/plate_vs_fem3d.py [--order4] (one BLAS thread, as make test).
+tank. Run: python benchmarks/plate_vs_fem3d.py [--order4] (one BLAS thread, as make test).
 
 - The FEM: inverse iteration near 295+60j in the beam's class, without its count (its fastest
   path), at order 3 (about 1e-3 from its finest mesh) and, with --order4, at order 4 (2.9e-5 from

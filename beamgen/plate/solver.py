@@ -4,7 +4,7 @@ F(omega) = det T(omega) prod_k (1 - omega^2/omega_k^2) (beamgen.tank.model.Coupl
 plate's operator, no tank factors): the compliance's poles omega_k are cancelled, and every other
 singularity of T lies on the imaginary axis (the tank's own modes at each wavevector, poloidal
 and toroidal, are those of self-adjoint Stokes problems, omega = j s, s > 0; q's branch cut is
-there too; the series' tail is free of omega). So in a box that does not meet that axis F is
+there too; the series' tail is linear in omega). So in a box that does not meet that axis F is
 analytic, and the argument principle counts its zeros there: the coupled modes. The count is
 complete when every zero counted is found (tank.solver's location: contour moments, then Beyn,
 then quadrisection).
