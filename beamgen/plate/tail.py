@@ -75,9 +75,8 @@ def first_order(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, 
     eps = EPSILON * k**2
     rows = np.concatenate([k, k, k, k])[:, None]
     omega = np.concatenate([-1j * nu * eps, 1j * nu * eps] * 2)
-    ones, zeros = np.ones_like(rows), np.zeros_like(rows)
-    along, across = np.concatenate([ones[:2 * k.size], zeros[:2 * k.size]]), np.concatenate(
-        [zeros[:2 * k.size], ones[:2 * k.size]])
+    along = np.repeat([1.0, 0.0], 2 * k.size)[:, None]  # the poloidal rows first, then the toroidal
+    across = 1 - along
     value, _ = terms.wavevector_sums(rules, module, arguments, nu, omega, rows, along, across,
                                      terms.free_integrals(rules, rows), terms.steady_moments(rules, rows))
     Y = value.real.reshape(4, k.size, *value.shape[-2:])
