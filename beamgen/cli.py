@@ -81,6 +81,12 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--m-max", type=int, help="plate: the last z-mode kept exactly (default 60, or more where the "
                                                  "Stokes layer needs it)")
     solve.add_argument("--width-basis", type=int, help="plate: basis functions across the plate's width (default 4)")
+    solve.add_argument("--symmetry", help="plate: the class of a centred plate's flows, 'beam' (default: even across "
+                                          "the width, with the beam's modes) or 'odd_z' (odd across it: the fluid's "
+                                          "own modes alone)")
+    solve.add_argument("--lowest", type=int, metavar="K",
+                       help="plate: the K lowest modes by |omega|, fluid and beam, none missing (in place of "
+                            "--modes' boxes about the beam modes)")
     solve.add_argument("--container", help="plate: 'tank' (default, the slip-walled box of the parameters) or 'open' "
                                            "(no side walls: the fluid unbounded across, over the bottom at tank_depth)")
     solve.add_argument("--basis", type=int, help="tank: basis functions per force component (default 12); plate: "
@@ -114,7 +120,7 @@ def build_parser() -> argparse.ArgumentParser:
                             "2-7x the solve at the default resolution (docs/fem_count.md)")
     solve.add_argument("--contour", metavar="RE_MIN:RE_MAX:IM_MIN:IM_MAX",
                        help="tank, paper, plate: every root in this rectangle (rad/s), instead of the lowest "
-                            "--modes (plate: off the imaginary axis)")
+                            "--modes")
     solve.add_argument("--shapes", type=int, metavar="POINTS",
                        help="tank, paper, strip: add each mode's shape u(s), s from the tip, at POINTS points to "
                             "--json")
@@ -253,8 +259,9 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError("--no-estimate applies to --model fem3d or plate only")
     if args.n_max is not None and args.model not in ("tank", "paper", "plate"):
         raise UsageError("--n-max applies to --model tank, paper or plate only")
-    if args.model != "plate" and (args.m_max, args.width_basis, args.container) != (None, None, None):
-        raise UsageError("--m-max, --width-basis and --container apply to --model plate only")
+    if args.model != "plate" and (args.m_max, args.width_basis, args.container, args.symmetry,
+                                  args.lowest) != (None,) * 5:
+        raise UsageError("--m-max, --width-basis, --container, --symmetry and --lowest apply to --model plate only")
     if args.basis is not None and args.model not in ("tank", "plate"):
         raise UsageError("--basis applies to --model tank or plate only")
     if args.model != "tank" and (args.quadrature, args.verify, args.workers, args.tolerance) != (None,) * 4:
@@ -280,7 +287,8 @@ def run_solve(args: argparse.Namespace) -> int:
                          "count": not args.no_count, "walls": args.walls or "slip", "estimate": not args.no_estimate},
                "plate": {"contour": contour, "basis": args.basis, "width_basis": args.width_basis, "n_max": args.n_max,
                          "m_max": args.m_max, "estimate": not args.no_estimate,
-                         "container": args.container or "tank"},
+                         "container": args.container or "tank", "symmetry": args.symmetry or "beam",
+                         "lowest": args.lowest},
                "strip": {"extrapolate": args.extrapolate, "hydro": args.hydro}}[args.model]
     spectrum = solve(parameters, model=args.model, modes=args.modes, **options)
     if args.json:

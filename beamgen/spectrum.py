@@ -23,7 +23,8 @@ OPTIONS = {"tank": ("contour", "basis", "quadrature", "n_max", "verify", "worker
            "paper": ("n_max", "contour"),
            "fem": ("resolution", "target", "beam_shape", "count", "walls"),
            "fem3d": ("resolution", "order", "grading", "target", "beam_shape", "count", "walls", "estimate"),
-           "plate": ("contour", "basis", "width_basis", "n_max", "m_max", "estimate", "container"),
+           "plate": ("contour", "basis", "width_basis", "n_max", "m_max", "estimate", "container", "symmetry",
+                     "lowest"),
            "strip": ("extrapolate", "hydro")}
 
 
@@ -140,8 +141,10 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         singular edges, 0..6, default 2), ``target``, ``count`` and ``walls`` as for fem,
         ``beam_shape`` ("cut" or "slot"), ``estimate`` (bool, default True: each mode's move on a
         coarser mesh, its ``error_estimate``);
-        plate: ``contour`` (a Box off the imaginary axis: its beam modes, in place of the ``modes``
-        lowest, default 2, each in a box about its in-vacuo frequency), ``basis`` (functions along
+        plate: ``contour`` (a Box: every mode in it, in place of the ``modes`` lowest beam modes,
+        default 2, each in a box about its in-vacuo frequency), ``lowest`` (the K lowest modes by
+        |omega|, fluid and beam, none missing, in their place), ``symmetry`` ("beam", the
+        default, or "odd_z": a centred plate's class of flows, beamgen.plate.width), ``basis`` (functions along
         the length, 2..32, default 10), ``width_basis`` (across the width, 1..16, default 4),
         ``n_max`` and ``m_max`` (the series' last x-index and z-mode kept exactly; default 120
         and 60, raised to cover the Stokes layer), ``estimate`` (bool, default True: each mode's
@@ -550,15 +553,22 @@ def _fem3d(parameters: TankParameters, modes: int, resolution: int | None = None
 
 def _plate(parameters: TankParameters, modes: int | None, contour=None, basis: int | None = None,
            width_basis: int | None = None, n_max: int | None = None, m_max: int | None = None,
-           estimate: bool = True, container: str = "tank") -> Spectrum:
+           estimate: bool = True, container: str = "tank", symmetry: str = "beam",
+           lowest: int | None = None) -> Spectrum:
     from .plate.operator import Resolution
+    from .plate.solver import lowest as lowest_modes
     from .plate.solver import solve as solve_plate
     from .plate.solver import summary
 
     if parameters.immersion == 0:
         raise ParameterError("model plate needs a wetted plate (immersion > 0); at immersion 0 use --model tank")
-    if contour is not None and (modes is not None):
-        raise ParameterError("model plate takes --contour or --modes, not both")
+    if sum(x is not None for x in (contour, modes, lowest)) > 1:
+        raise ParameterError("model plate takes one of --contour, --modes and --lowest")
+    if lowest is not None:
+        _integer("lowest", lowest, 1, 50, "--lowest")
+        if container != "tank":
+            raise ParameterError("--lowest searches a tank's fluid modes; open fluid has none (its spectrum is "
+                                 "continuous): use --modes")
     modes = 2 if modes is None else modes
     _integer("modes", modes, 1, 10, "--modes")
     default = Resolution()
@@ -571,14 +581,17 @@ def _plate(parameters: TankParameters, modes: int | None, contour=None, basis: i
                             n_max=n_max or default.n_max, m_max=default.m_max if m_max is None else m_max)
     if container == "open" and m_max is not None:
         raise ParameterError("m_max (--m-max) counts a tank's z-modes; open fluid has none (n_max sets its cut-off)")
-    solution = solve_plate(parameters, modes, resolution, [contour] if contour is not None else None, estimate,
-                           cover=(n_max, m_max) == (None, None), container=container)
-    certificate = _coupled_certificate(solution.boxes, solution.certificates,
-                                       "rectangle" if contour is not None else "a box about each in-vacuo beam mode",
-                                       None)
+    if lowest is not None:
+        solution = lowest_modes(parameters, lowest, resolution, estimate, symmetry)
+        shape = f"the squares -reach/100 <= Re omega, Im omega <= reach of the {lowest} lowest modes"
+    else:
+        solution = solve_plate(parameters, modes, resolution, [contour] if contour is not None else None, estimate,
+                               cover=(n_max, m_max) == (None, None), container=container, symmetry=symmetry)
+        shape = "rectangle" if contour is not None else "a box about each in-vacuo beam mode"
+    certificate = _coupled_certificate(solution.boxes, solution.certificates, shape, None)
     return Spectrum("plate", parameters, solution.modes, certificate, summary(solution),
                     {"basis": resolution.size, "width_basis": resolution.width_size, "container": container,
-                     "n_max": max(r.n_max for r in solution.resolutions),
+                     "symmetry": symmetry, "n_max": max(r.n_max for r in solution.resolutions),
                      "m_max": max(r.m_max for r in solution.resolutions)}, solution)
 
 

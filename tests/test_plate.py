@@ -96,9 +96,90 @@ def test_the_count_sees_the_beam_poles_and_a_lost_zero(cube_operator, monkeypatc
     assert not solver.solve_box(cube_operator, box).certificate.complete
 
 
-def test_a_box_on_the_imaginary_axis_is_refused(cube_operator):
+def test_open_fluid_refuses_a_box_on_the_imaginary_axis():
+    """Open fluid has no fluid modes (its spectrum is continuous on the axis): its search is
+    refused there, and so is the odd class, which would hold nothing else."""
+    immersed = replace(CUBE, immersion=CUBE.length, tank_depth=2 * CUBE.length)
+    operator = Operator(immersed, COARSE, container="open")
     with pytest.raises(ParameterError, match="off the imaginary axis"):
-        solver.solve_box(cube_operator, Box(-10, 300, 1, 100))
+        solver.solve_box(operator, Box(-10, 300, 1, 100))
+    with pytest.raises(ParameterError, match="continuous"):
+        Operator(immersed, COARSE, container="open", symmetry="odd_z")
+
+
+def test_the_2d_limit_fluid_modes_are_the_tank_model_s_fx_class():
+    """With tank_length = width, the plate's 13 lowest modes of the beam class (every one a fluid
+    mode, on the imaginary axis) are the 2-D model's modes among Table 1's 24 where its F_x block
+    is singular, at the same discretisation, to 1e-6 (they agree to 1e-12); the other 11 are F_y
+    modes, which the plate does not carry. Each plate search is certified."""
+    from beamgen.tank.solver import lowest as tank_lowest
+
+    p = TankParameters()
+    size, n_max = 8, 60
+    tank = tank_lowest(p, 24, TankResolution(size, 64, n_max))
+    operator = TankOperator(p, TankResolution(size, 64, n_max))
+
+    def fx_singular(omega: complex) -> bool:
+        s = np.linalg.svd(operator.matrix(omega)[0][:size, :size], compute_uv=False)
+        return s[-1] / s[0] < 1e-8
+
+    fx = [m.omega for m in tank.modes if fx_singular(m.omega)]
+    assert len(fx) == 13
+    plate = solver.lowest(p, 13, Resolution(size=size, width_size=1, n_max=n_max), estimate=False)
+    assert plate.certificate_complete and all(m.kind == "fluid" for m in plate.modes)
+    np.testing.assert_allclose([m.omega for m in plate.modes], fx, rtol=1e-6)
+
+
+@pytest.fixture(scope="module")
+def cube_classes() -> dict[str, Operator]:
+    coarse = Resolution(size=6, width_size=2, n_max=40, m_max=20)
+    return {symmetry: Operator(CUBE, coarse, symmetry=symmetry) for symmetry in ("beam", "odd_z")}
+
+
+def test_cube_fluid_modes_of_both_classes_are_certified(cube_classes):
+    """Between 3 and 7 1/s the cube holds one fluid mode of the beam class and two odd across the
+    width; each box cancels the tank modes of its lowest wavenumbers and counts none beyond them.
+    At this coarse resolution they lie within 0.3% of the FEM's order-4 values (3.82354j,
+    5.16406j, 5.83983j; docs/three_d.md)."""
+    expected = {"beam": [3.82354], "odd_z": [5.16406, 5.83983]}
+    for symmetry, operator in cube_classes.items():
+        solution = solver.solve_box(operator, Box(-0.3, 0.3, 3.0, 7.0))
+        certificate = solution.certificate
+        assert certificate.complete and certificate.n_poles >= 1 and all(c == 0 for _, c in certificate.beyond)
+        assert [m.kind for m in solution.modes] == ["fluid"] * len(expected[symmetry])
+        np.testing.assert_allclose([m.omega.imag for m in solution.modes], expected[symmetry], rtol=3e-3)
+        assert all(abs(m.omega.real) <= 1e-9 for m in solution.modes)
+
+
+def test_a_wavenumber_left_uncancelled_fails_the_certificate(cube_classes, monkeypatch):
+    """With its lowest wavenumber's tank modes left in F, the beam class's box counts the pole
+    against the fluid mode's zero, and the check beyond the cancelled wavenumbers sees the tank
+    modes it left out: the certificate is incomplete."""
+    from beamgen.plate import model
+
+    box = Box(-0.3, 0.3, 1.0, 7.0)
+    operator = cube_classes["beam"]
+    assert solver.solve_box(operator, box).certificate.complete
+    monkeypatch.setattr(solver, "cancelled", lambda op, b: model.cancelled(op, b, keep=0))
+    certificate = solver.solve_box(operator, box).certificate
+    assert certificate.beyond[0][1] > 0 and not certificate.complete
+
+
+@pytest.mark.parametrize("kind", ["poloidal", "toroidal"])
+def test_the_pair_factors_have_no_zero_at_the_origin(kind):
+    """f_p = exp(q H) det M_p/(q omega^2) (its double zero at omega = 0 divided out) and
+    f_t = 2 cosh(q H) count no zero in a small square about omega = 0, at a wavenumber that is no
+    2-D index; f_t's zeros are cosh(q H) = 0, omega = j nu (k^2 + (pi/2H)^2) for the lowest."""
+    from beamgen.plate.model import pair_factor
+    from beamgen.roots import Characteristic, winding_number
+
+    p, k = CUBE, 251.3
+    member = Characteristic(lambda w, _: pair_factor(p, w, k, kind)[0],
+                            lambda w, _: pair_factor(p, w, k, kind)[1]).at(None)
+    assert winding_number(member, Box(-0.5, 0.5, -0.5, 0.5).vertices()).count == 0
+    if kind == "toroidal":
+        s = p.kinematic_viscosity * (k**2 + (np.pi / (2 * p.tank_depth)) ** 2)
+        assert winding_number(member, Box(-0.1, 0.1, 0.99 * s, 1.01 * s).vertices()).count == 1
 
 
 def test_the_tail_carries_what_the_exact_series_leaves():
@@ -126,13 +207,20 @@ def test_cli_solves_the_cube_and_refuses_bad_input(capsys):
     assert document["model"] == "plate" and document["certificate"]["complete"]
     assert document["modes"][0]["error_estimate"] is not None
     for extra, message in ((["--set", "position=0.009"], "centred in x"),
-                           (["--contour=-10:300:1:100"], "--contour or --modes, not both"),
+                           (["--contour=-10:300:1:100"], "one of --contour, --modes and --lowest"),
                            (["--quadrature", "32"], "apply to --model tank only"),
                            (["--container", "lake"], "container must be one of")):
         assert main(argv + extra) == 2
         assert message in capsys.readouterr().err
-    assert main(argv[:5] + ["--contour=-10:300:1:100"]) == 2
+    assert main(argv[:5] + ["--container", "open", "--contour=-10:300:1:100"]) == 2
     assert "off the imaginary axis" in capsys.readouterr().err
+    for extra, message in ((["--symmetry", "odd_x"], "symmetry must be one of"),
+                           (["--symmetry", "odd_z"], "holds no beam mode"),
+                           (["--lowest", "2", "--container", "open"], "open fluid has none")):
+        assert main(argv[:5] + extra) == 2
+        assert message in capsys.readouterr().err
+    assert main(["solve", "--model", "tank", "--lowest", "2"]) == 2
+    assert "apply to --model plate only" in capsys.readouterr().err
 
 
 def test_sweep_tracks_the_beam_mode_and_its_disks_count():

@@ -132,15 +132,19 @@ class Operator:
     not used: the integral has no separate zero mode."""
 
     def __init__(self, parameters: TankParameters, resolution: Resolution = Resolution(),
-                 container: str = "tank") -> None:
+                 container: str = "tank", symmetry: str = "beam") -> None:
         if container not in CONTAINERS:
             raise ParameterError(f"container must be one of {', '.join(CONTAINERS)}, got {container!r}")
         self.open = container == "open"
         if self.open:
             check_wetted(parameters)
+            if symmetry != "beam":
+                raise ParameterError(f"symmetry {symmetry} holds only the fluid's own modes, which open fluid "
+                                     "does not have (its spectrum is continuous)")
         else:
             check_geometry(parameters)
         self.parameters, self.resolution, self.container = parameters, resolution, container
+        self.symmetry = symmetry
         p = parameters
         planar = replace(p, tank_length=None, z_position=None, position=p.tank_width / 2)
         self._planar = PlanarOperator(planar, resolution.planar)
@@ -156,7 +160,7 @@ class Operator:
             self._gamma, weights = open_nodes(gamma_end, 2 * math.pi / p.width)
             self._pairs = 2 / math.pi * weights[:, None, None] * self.width.smooth_pairs(self._gamma)
         else:
-            self.width = Width.of(p, resolution.width_size)
+            self.width = Width.of(p, resolution.width_size, symmetry)
             W = p.effective_tank_length
             n = np.arange(1, resolution.n_max + 1, 2)  # the odd indices: sin(alpha_n L/2) = +-1, the even ones 0
             self._alpha = n * math.pi / L
@@ -189,6 +193,16 @@ class Operator:
     @property
     def unknowns(self) -> int:
         return self.resolution.size * self.width.size
+
+    def wavevectors(self) -> dict[str, NDArray[np.float64]]:
+        """The wavenumber k of every pair of the exact series that enters T, per kind of its tank
+        modes (beamgen.plate.model): "poloidal" for every pair (m = 0's with a basis that has a
+        mean), "toroidal" for m >= 1. Empty in open fluid, which has no series."""
+        if self.open:
+            return {"poloidal": np.zeros(0), "toroidal": np.zeros(0)}
+        planar = self._alpha if np.any(self.width.means()) else np.zeros(0)
+        k = self._k.ravel()
+        return {"poloidal": np.concatenate([planar, k]), "toroidal": k}
 
     def _series_tail(self, alpha_end: float, gamma_end: float) -> NDArray[np.float64]:
         """beamgen.plate.tail's tail beyond ``alpha_end`` and ``gamma_end``."""

@@ -1,16 +1,18 @@
-"""Certified beam modes of the plate model in boxes off the imaginary axis.
+"""Certified modes of the plate model in boxes of the omega plane: the beam's, and the fluid's own.
 
-F(omega) = det T(omega) prod_k (1 - omega^2/omega_k^2) (beamgen.tank.model.CoupledModel on the
-plate's operator, no tank factors): the compliance's poles omega_k are cancelled, and every other
-singularity of T lies on the imaginary axis (the tank's own modes at each wavevector, poloidal
-and toroidal, are those of self-adjoint Stokes problems, omega = j s, s > 0; q's branch cut is
-there too; the series' tail is linear in omega). So in a box that does not meet that axis F is
-analytic, and the argument principle counts its zeros there: the coupled modes. The count is
-complete when every zero counted is found (tank.solver's location: contour moments, then Beyn,
-then quadrisection).
+F(omega) is beamgen.plate.model's: det T(omega) with the compliance's poles omega_k cancelled
+and, in a box that meets the imaginary axis, the tank modes of every wavevector that has some
+there (beamgen.plate.model.cancelled). Off that axis no tank factor is needed: every other
+singularity of T lies on it (the tank's modes are those of self-adjoint Stokes problems,
+omega = j s, s > 0; q's branch cut is there too; the series' tail is linear in omega). The
+argument principle counts F's zeros in the box: the coupled modes. The count is complete when
+every zero counted is found (tank.solver's location: contour moments, then Beyn, then
+quadrisection) and the next two wavenumbers beyond those cancelled hold no tank mode in the box.
+A zero of F where T is regular is a tank mode the plate does not feel, reported apart.
 
-Boxes that meet the imaginary axis (the fluid's own modes) are refused: there the tank factors
-of every (n, m) would have to be cancelled, which this model does not yet do.
+The fluid's own modes lie on the imaginary axis, omega = j s. A centred plate splits them into
+symmetry classes (beamgen.plate.width): "beam", which holds the beam's modes too, and "odd_z".
+The classes odd in x need the force's y- and z-components, which the model does not carry.
 """
 
 from __future__ import annotations
@@ -20,14 +22,15 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from ..mode import on_axes
+from ..mode import AXIS, on_axes
 from ..parameters import ParameterError, TankParameters
 from ..roots import Box, batched_newton, find_roots
 from ..tank.beam import Compliance
 from ..tank.certificate import POLISH, Certificate, CoupledMode, Solution, off_axis
-from ..tank.model import CoupledModel
-from ..tank.solver import SINGULAR, _located
+from ..tank.solver import SINGULAR, _located, corner, first_reach, tiled
+from .model import PlateModel, Poles, cancelled
 from .operator import Operator, Resolution
+from .width import check_symmetry
 
 # the error estimate's finer resolution: more functions along and across, more z-modes exactly
 FINER_SIZE, FINER_WIDTH, FINER_MODES = 2, 1, 2
@@ -43,14 +46,21 @@ def finer(resolution: Resolution) -> Resolution:
                    m_max=resolution.m_max * FINER_MODES)
 
 
-def error_estimates(parameters: TankParameters, resolution: Resolution, roots: NDArray[np.complex128],
-                    container: str = "tank") -> NDArray[np.float64]:
-    """|omega'/omega - 1| per root, omega' the zero of det T at :func:`finer` that Newton reaches
-    from omega; inf where it does not converge or moves more than half the distance to another root."""
+def model_in(operator: Operator, box: Box) -> PlateModel:
+    """F for a search of ``box``: with the tank factors it needs where it meets the imaginary axis."""
+    on_axis = not off_axis(box)
+    return PlateModel(operator, cancelled(operator, box) if on_axis else Poles.none(), cut=not on_axis)
+
+
+def error_estimates(operator: Operator, box: Box, roots: NDArray[np.complex128]) -> NDArray[np.float64]:
+    """|omega'/omega - 1| per root of ``box``, omega' the zero of F at :func:`finer` than the
+    operator's resolution that Newton reaches from omega; inf where it does not converge or moves
+    more than half the distance to another root."""
     roots = np.asarray(roots, dtype=complex)
     if roots.size == 0:
         return np.zeros(0)
-    model = CoupledModel(parameters, operator=Operator(parameters, finer(resolution), container), cut=True)
+    refined = Operator(operator.parameters, finer(operator.resolution), operator.container, operator.symmetry)
+    model = model_in(refined, box)
     moved, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], roots, 1e-13, 1e-8, 30)
     gaps = np.abs(roots[:, None] - roots[None, :]) + np.where(np.eye(roots.size, dtype=bool), np.inf, 0)
     near = np.abs(moved - roots) < 0.5 * gaps.min(axis=1)
@@ -60,7 +70,7 @@ def error_estimates(parameters: TankParameters, resolution: Resolution, roots: N
 def newton(operator: Operator, omega: complex, iterations: int = 40) -> complex:
     """The zero of F that Newton reaches from ``omega``: a mode without its certificate (the
     search's polish, alone). ArithmeticError where it does not converge."""
-    model = CoupledModel(operator.parameters, operator=operator, cut=True)
+    model = PlateModel(operator)
     root, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], np.array([omega], dtype=complex), 1e-13,
                               1e-8, iterations)
     if not ok[0]:
@@ -85,65 +95,100 @@ class PlateSolution:
     resolutions: list[Resolution]  # each box's
     unknowns: int
     container: str = "tank"
+    symmetry: str = "beam"
 
     @property
     def certificate_complete(self) -> bool:
         return all(c.complete for c in self.certificates)
 
 
-def solve_box(operator: Operator, box: Box) -> Solution:
-    """Every mode of the plate model in ``box`` (off the imaginary axis), with the certificate."""
-    if not off_axis(box):
-        raise ParameterError(f"model plate searches boxes off the imaginary axis (its beam modes); the box "
-                             f"{box.x0:g}..{box.x1:g} rad/s meets it")
-    model = CoupledModel(operator.parameters, operator=operator, cut=True)
+def solve_box(operator: Operator, box: Box, estimate: bool = False) -> Solution:
+    """Every mode of the plate model in ``box``, sorted by |omega|, with the certificate (its
+    ``n_poles``: the distinct wavenumbers cancelled; ``beyond``: the next two by rank, with their
+    tank modes in the box); each mode with its error estimate where ``estimate``. The modes come
+    in pairs omega, -conj(omega): those with Re omega < 0 are left out as mirror images."""
+    if operator.open and not off_axis(box):
+        raise ParameterError(f"model plate in open fluid searches boxes off the imaginary axis (its beam modes; "
+                             f"the fluid's spectrum is continuous there); the box {box.x0:g}..{box.x1:g} rad/s "
+                             "meets it")
+    model = model_in(operator, box)
     member = model.characteristic().at(None)
     search = _located(model, member, box) or find_roots(member, box, polish=POLISH)
     found, uncoupled = [], []
     for root in search.roots:
         ratio = operator.smallest_singular_ratio(root)
         (found if ratio <= SINGULAR else uncoupled).append((root, ratio))
-    modes = [CoupledMode(on_axes(root), None, ratio, "beam") for root, ratio in found]
-    certificate = Certificate(search.counted, len(found), 0, (), tuple(r for r, _ in uncoupled), len(search.unresolved))
-    return Solution(sorted(modes, key=lambda m: abs(m.omega)), certificate)
+    modes = [CoupledMode(on_axes(root), None, ratio, "fluid" if root.real < root.imag else "beam")
+             for root, ratio in sorted(found, key=lambda f: abs(f[0])) if root.real >= -AXIS * abs(root)]
+    if estimate and modes:
+        estimates = error_estimates(operator, box, np.array([m.omega for m in modes]))
+        modes = [replace(m, error_estimate=float(e)) for m, e in zip(modes, estimates)]
+    certificate = Certificate(search.counted, len(found), model.poles.cancelled, model.poles.beyond,
+                              tuple(r for r, _ in uncoupled), len(search.unresolved))
+    return Solution(modes, certificate)
+
+
+def _check_boxes(symmetry: str, boxes: list[Box] | None) -> None:
+    check_symmetry(symmetry)
+    if symmetry != "beam" and boxes is None:
+        raise ParameterError(f"symmetry {symmetry} holds no beam mode (the plate holds still in it): search it by "
+                             "a contour (--contour) or its lowest modes (--lowest)")
 
 
 def solve(parameters: TankParameters, modes: int = 2, resolution: Resolution = Resolution(),
           boxes: list[Box] | None = None, estimate: bool = True, cover: bool = True,
-          container: str = "tank") -> PlateSolution:
-    """The beam modes in ``boxes`` (default: :func:`beam_boxes` of the ``modes`` lowest), each
-    box certified, each mode with its error estimate (``estimate``). ``cover``: the series of
+          container: str = "tank", symmetry: str = "beam") -> PlateSolution:
+    """The modes in ``boxes`` (default: :func:`beam_boxes` of the ``modes`` lowest beam modes),
+    each box certified, each mode with its error estimate (``estimate``). ``cover``: the series of
     each box's operator raised to its Stokes layer (Resolution.covering). ``container``: the
-    tank of the parameters, or "open" fluid (Operator)."""
+    tank of the parameters, or "open" fluid; ``symmetry``: the class of a centred plate (Operator)."""
+    _check_boxes(symmetry, boxes)
     boxes = boxes if boxes is not None else beam_boxes(parameters, modes)
-    found, certificates, resolutions, operators = [], [], [], {}
+    found, certificates, operators = [], [], []
     for box in boxes:
         chosen = resolution.covering(parameters, box.reach) if cover else resolution
-        operator = operators.get(chosen) or operators.setdefault(chosen, Operator(parameters, chosen, container))
-        solution = solve_box(operator, box)
-        if estimate and solution.modes:
-            estimates = error_estimates(parameters, chosen, np.array([m.omega for m in solution.modes]), container)
-            solution = replace(solution, modes=[replace(m, error_estimate=float(e))
-                                                for m, e in zip(solution.modes, estimates)])
+        operator = next((op for op in operators if op.resolution == chosen), None)
+        if operator is None:
+            operator = Operator(parameters, chosen, container, symmetry)
+            operators.append(operator)
+        solution = solve_box(operator, box, estimate)
         found += solution.modes
         certificates.append(solution.certificate)
-        resolutions.append(chosen)
-    unknowns = max((op.unknowns for op in operators.values()), default=0)
-    return PlateSolution(sorted(found, key=lambda m: abs(m.omega)), boxes, certificates, resolutions, unknowns,
-                         container)
+    resolutions = [resolution.covering(parameters, box.reach) if cover else resolution for box in boxes]
+    return PlateSolution(sorted(found, key=lambda m: abs(m.omega)), boxes, certificates, resolutions,
+                         max((op.unknowns for op in operators), default=0), container, symmetry)
+
+
+def lowest(parameters: TankParameters, count: int, resolution: Resolution = Resolution(), estimate: bool = True,
+           symmetry: str = "beam") -> PlateSolution:
+    """The ``count`` lowest modes of the symmetry class by |omega|, fluid or beam, none missing and
+    in order: beamgen.tank.solver.tiled's squares from its first reach (the 2-D law of
+    tank.solver.first_reach; the 3-D tank holds more modes below a decay rate, so this is ample),
+    each certified. The series covers the first square's corner (Resolution.covering)."""
+    reach = first_reach(parameters, count)
+    operator = Operator(parameters, resolution.covering(parameters, corner(reach)), "tank", symmetry)
+    found = tiled(lambda box: solve_box(operator, box, estimate), count, reach)
+    return PlateSolution(found.modes, found.boxes, found.certificates, [operator.resolution] * len(found.boxes),
+                         operator.unknowns, "tank", symmetry)
 
 
 def summary(solution: PlateSolution) -> str:
     """The certificate in one line of words."""
     r = solution.resolutions[0] if solution.resolutions else Resolution()
+    def tank_modes(c: Certificate) -> str:
+        plural = "s" if c.n_poles > 1 else ""
+        return (f", the tank modes of the lowest {c.n_poles} wavenumber{plural} cancelled and the next two's "
+                f"counted ({', '.join(str(n) for _, n in c.beyond)})" if c.n_poles else "")
+
     parts = "; ".join(f"{box.x0:.4g}..{box.x1:.4g} x {box.y0:.4g}..{box.y1:.4g} (series to n {res.n_max}, "
-                      f"m {res.m_max}): counted {c.counted}, found {c.found}"
+                      f"m {res.m_max}): counted {c.counted}, found {c.found}{tank_modes(c)}"
                       for box, c, res in zip(solution.boxes, solution.certificates, solution.resolutions))
     state = "complete" if solution.certificate_complete else "INCOMPLETE"
-    where = "in open fluid" if solution.container == "open" else "in its tank"
+    where = "in open fluid" if solution.container == "open" else f"in its tank, class {solution.symmetry}"
     return (f"plate {where}: {solution.unknowns} unknowns ({r.size} functions along the length x {r.width_size} "
             "across); "
             f"certificate {state} in {len(solution.boxes)} box(es) of omega (rad/s): {parts}")
 
 
-__all__ = ["PlateSolution", "beam_boxes", "newton", "error_estimates", "finer", "solve", "solve_box", "summary"]
+__all__ = ["PlateSolution", "beam_boxes", "newton", "error_estimates", "finer", "lowest", "model_in", "solve",
+           "solve_box", "summary"]

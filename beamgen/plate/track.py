@@ -20,9 +20,9 @@ from numpy.typing import ArrayLike, NDArray
 from ..parameters import TankParameters
 from ..roots import batched_newton, circle_counts
 from ..tank.certificate import off_axis
-from ..tank.model import CoupledModel
 from ..tank.track import STEP_MAX_POINTS, STEP_POINTS, TankPoint
 from ..tracking import Rows, Tracked, Tracker, failures, search_box, search_squares
+from .model import PlateModel
 from .operator import Operator, Resolution
 from .solver import solve, solve_box
 
@@ -36,11 +36,10 @@ class PlatePoint(TankPoint):
     def __init__(self, parameters: TankParameters, resolutions: list[Resolution]) -> None:
         super().__init__(parameters, resolutions, passive=False)
 
-    def model(self, row: int) -> CoupledModel:
+    def model(self, row: int) -> PlateModel:
         resolution = self.resolutions[row]
         if resolution not in self._models:
-            self._models[resolution] = CoupledModel(self.parameters, operator=Operator(self.parameters, resolution),
-                                                    cut=True)
+            self._models[resolution] = PlateModel(Operator(self.parameters, resolution))
         return self._models[resolution]
 
     def correct(self, guess: NDArray[np.complex128], rows: Rows) -> tuple[NDArray[np.complex128], NDArray[np.str_]]:

@@ -39,6 +39,18 @@ from .operator import Operator, Resolution, wavenumbers
 Array = NDArray[np.complex128]
 
 
+def reflection_factor(M: Array, dM: Array, q: Array, dq: Array, depth: float, omega: Array, power: int,
+                      cut: bool) -> tuple[Array, Array]:
+    """log f and f'/f of f = exp(q H) det M/(q omega^power), M(omega) a reflection system on the
+    exponentials exp(-q y), exp(-q (H - y)) with dM = dM/domega; with ``cut``, without exp(q H)
+    (for contours off the imaginary axis, the module docstring)."""
+    sign, log_det = np.linalg.slogdet(M)
+    trace = np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
+    growth = 0.0 if cut else 1.0
+    return (np.log(sign) + log_det + growth * q * depth - np.log(q) - power * np.log(omega),
+            trace + growth * dq * depth - dq / q - power / omega)
+
+
 def tank_factor(parameters: TankParameters, omega: ArrayLike, n: ArrayLike, cut: bool = False) -> tuple[Array, Array]:
     """log f_n and f_n'/f_n at omega (not 0) and the indices ``n``, broadcast against each other,
     f_n = exp(q H) det M_n/(q omega^2); with ``cut``, without exp(q H) (for contours off the
@@ -48,11 +60,7 @@ def tank_factor(parameters: TankParameters, omega: ArrayLike, n: ArrayLike, cut:
     q, dq = wavenumbers(p, omega, n)
     M = module.reflection_matrix(omega, n, *p.as_arguments())
     dM = module.reflection_matrix_domega(omega, n, *p.as_arguments())
-    sign, log_det = np.linalg.slogdet(M)
-    trace = np.trace(np.linalg.solve(M, dM), axis1=-2, axis2=-1)
-    growth = 0.0 if cut else 1.0
-    return (np.log(sign) + log_det + growth * q * p.tank_depth - np.log(q) - 2 * np.log(omega),
-            trace + growth * dq * p.tank_depth - dq / q - 2 / omega)
+    return reflection_factor(M, dM, q, dq, p.tank_depth, np.asarray(omega), 2, cut)
 
 
 class CoupledModel:

@@ -11,6 +11,7 @@ The zeros are located by beamgen.tank.locate and polished by Newton on F; quadri
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -143,29 +144,34 @@ class Lowest:
 
 def lowest(parameters: TankParameters, count: int, resolution: Resolution | None = None,
            reach: float | None = None, operator: Operator | None = None) -> Lowest:
-    """The ``count`` lowest modes by |omega|, none missing and in order. The square
-    -reach/100 <= Re omega, Im omega <= reach holds every mode with |omega| <= reach and
-    Re omega >= 0 (the others are their mirror images -conj(omega)), the origin (F has no zero
-    there, beamgen.tank.model) and a strip of the lower half plane, so that a growing root near
-    the real axis is counted, not excluded. Every mode of the square is found (:func:`solve`,
-    certified); when fewer than ``count`` lie within the reach, the reach grows by GROWTH and
-    only the two new strips (above and to the right) are searched. The reach starts at
-    :func:`first_reach`. ``resolution`` None: the default, with n_max covering the first reach
-    (Resolution.covering; the modes beyond it are flagged if the series falls short there) and
-    the quadrature raised until T is passive.
-    ``operator``: as in :func:`solve`."""
+    """The ``count`` lowest modes by |omega|, none missing and in order (:func:`tiled`, each box
+    by :func:`solve`, certified), the reach starting at :func:`first_reach`. ``resolution``
+    None: the default, with n_max covering the first reach (Resolution.covering; the modes
+    beyond it are flagged if the series falls short there) and the quadrature raised until T is
+    passive. ``operator``: as in :func:`solve`."""
     reach = reach or first_reach(parameters, count)
-    margin = reach / 100
-    boxes, certificates, modes = [Box(-margin, reach, -margin, reach)], [], []
     if parameters.immersion > 0:  # at immersion 0 there is no operator (beamgen.tank.dry)
         if resolution is None:
             operator = operator or with_passive_quadrature(parameters, Resolution().covering(parameters,
                                                                                                corner(reach)))
             resolution = operator.resolution
         operator = operator or Operator(parameters, resolution)
+    return tiled(lambda box: solve(parameters, box, resolution, operator=operator), count, reach)
+
+
+def tiled(search: Callable[[Box], Solution], count: int, reach: float) -> Lowest:
+    """The ``count`` lowest modes by |omega| that ``search`` (a certified search of one box)
+    finds, none missing and in order. The square -reach/100 <= Re omega, Im omega <= reach holds
+    every mode with |omega| <= reach and Re omega >= 0 (the others are their mirror images
+    -conj(omega)), the origin (F has no zero there, beamgen.tank.model) and a strip of the lower
+    half plane, so that a growing root near the real axis is counted, not excluded. Every mode of
+    the square is found; when fewer than ``count`` lie within the reach, the reach grows by
+    GROWTH and only the two new strips (above and to the right) are searched."""
+    margin = reach / 100
+    boxes, certificates, modes = [Box(-margin, reach, -margin, reach)], [], []
     for _ in range(ROUNDS):
         for box in boxes[len(certificates):]:
-            solution = solve(parameters, box, resolution, operator=operator)
+            solution = search(box)
             certificates.append(solution.certificate)
             modes += solution.modes
         within = sorted((m for m in modes if abs(m.omega) <= reach), key=lambda m: abs(m.omega))
