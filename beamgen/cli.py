@@ -122,8 +122,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="tank, paper, plate: every root in this rectangle (rad/s), instead of the lowest "
                             "--modes")
     solve.add_argument("--shapes", type=int, metavar="POINTS",
-                       help="tank, paper, strip: add each mode's shape u(s), s from the tip, at POINTS points to "
-                            "--json")
+                       help="tank, paper, plate, strip: add each mode's shape u(s), s from the tip, at POINTS "
+                            "points to --json")
     solve.add_argument("--extrapolate", action="store_true",
                        help="strip: accept modes whose Reynolds number lies outside Sader's fit (1e-6..1e4) or "
                             "a table's rows; with --hydro 3d, extend the table above its largest Re")
@@ -241,9 +241,9 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError(f"--n-max must be >= 1, got {args.n_max}")
     if args.paper_table and args.model not in ("tank", "paper"):
         raise UsageError("--paper-table applies to --model tank or paper only")
-    if args.shapes is not None and (args.model in ("fem", "fem3d", "plate") or not args.json
+    if args.shapes is not None and (args.model in ("fem", "fem3d") or not args.json
                                     or not 2 <= args.shapes <= 10_000):
-        raise UsageError("--shapes POINTS (2..10000) goes with --json and --model tank, paper or strip")
+        raise UsageError("--shapes POINTS (2..10000) goes with --json and --model tank, paper, plate or strip")
     if args.extrapolate and args.model != "strip":
         raise UsageError("--extrapolate applies to --model strip only")
     check_hydro(args.model, args.hydro)
@@ -337,6 +337,20 @@ def mode_shapes(spectrum: Spectrum, points: int) -> list[dict]:
         else:
             operator = Operator(parameters, Resolution(settings["basis"], settings["quadrature"], settings["n_max"]))
             shapes = [deflection(operator, m.omega, points) for m in spectrum.modes]
+        return [{"s": d.s.tolist(), "u_re": d.u.real.tolist(), "u_im": d.u.imag.tolist(), "beam_at_rest": d.at_rest}
+                for d in shapes]
+    if spectrum.model == "plate":
+        from .plate.operator import Operator
+        from .plate.shapes import deflection
+
+        solution, operators = spectrum.native, {}
+        shapes = []
+        for m in spectrum.modes:  # each mode at the resolution of the box that found it
+            resolution = next(r for box, r in zip(solution.boxes, solution.resolutions)
+                              if box.contains(m.omega, 1e-9 * box.size))
+            operator = operators.get(resolution) or operators.setdefault(
+                resolution, Operator(parameters, resolution, solution.container, solution.symmetry))
+            shapes.append(deflection(operator, m.omega, points))
         return [{"s": d.s.tolist(), "u_re": d.u.real.tolist(), "u_im": d.u.imag.tolist(), "beam_at_rest": d.at_rest}
                 for d in shapes]
     entries = []

@@ -35,7 +35,7 @@ class Spectrum:
     Attributes
     ----------
     model : str
-        ``"tank"``, ``"paper"``, ``"fem"`` or ``"strip"``.
+        ``"tank"``, ``"paper"``, ``"fem"``, ``"fem3d"``, ``"plate"`` or ``"strip"``.
     parameters : TankParameters or StripParameters
         Every value used.
     modes : list
@@ -50,7 +50,7 @@ class Spectrum:
         Options reported beside the parameters (fem: ``resolution``, ``beam_shape``).
     native : object
         The model's own result (``beamgen.tank.certificate.Solution``, ``beamgen.paper.solver.Spectrum``,
-        a list of ``StripMode``, a ``FemResult``), for what this type does not carry.
+        a list of ``StripMode``, a ``FemResult``, a ``PlateSolution``), for what this type does not carry.
     """
 
     model: str

@@ -5,6 +5,7 @@
     python studies/plate.py map       # docs/three_d.csv's cases (tank_length, immersion) against fem3d
     python studies/plate.py offcentre # the plate off centre in z, against fem3d's whole tank (a CSV it reads)
     python studies/plate.py open      # fully immersed plates in open fluid, against strip --hydro 3d and fem3d
+    python studies/plate.py fluid     # the fluid's own modes: the 2-D limit's Table 1, the cube's against fem3d
 
 Times are wall seconds of one thread (OMP_NUM_THREADS=1) on a shared 2-core machine.
 """
@@ -19,7 +20,8 @@ from pathlib import Path
 
 from beamgen.parameters import TankParameters
 from beamgen.plate.operator import Operator, Resolution
-from beamgen.plate.solver import newton, solve
+from beamgen.plate.solver import lowest, newton, solve
+from beamgen.roots import Box
 from beamgen.tank.model import CoupledModel
 from beamgen.tank.operator import Resolution as TankResolution
 
@@ -28,6 +30,15 @@ CUBE = replace(PAPER, tank_length=PAPER.tank_width)
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 # the 3-D FEM's finest cube values (order 4, 12 elements across, 5 grading levels; docs/three_d.md)
 FEM_CUBE = (295.050 + 60.259j, 3249.514 + 121.040j)
+# the FEM's slowest fluid modes of the cube at orders 2, 3 and 4 (decay rates, 1/s; docs/three_d.md), by class
+FEM_FLUID = {"beam": ((3.82946,), (3.82434,), (3.82354,)),
+             "odd_z": ((5.16654, 5.84670), (5.16416, 5.84075), (5.16406, 5.83983))}
+
+
+def geometric_limit(values: tuple[float, float, float]) -> float:
+    """The limit of a sequence whose differences shrink geometrically, from its last three terms."""
+    first, second = values[1] - values[0], values[2] - values[1]
+    return values[2] + second * (second / first) / (1 - second / first)
 GUESSES = (295 + 60j, 3249 + 121j)
 
 
@@ -147,7 +158,36 @@ def study_open() -> None:
               + ", ".join(f"{m.omega:.3f} (Q {quality(m.omega):.4f})" for m in solution.modes), flush=True)
 
 
-STUDIES = {"limit": study_limit, "cube": study_cube, "map": study_map, "offcentre": study_offcentre, "open": study_open}
+def study_fluid() -> None:
+    """The 2-D limit's lowest modes of the beam class against the 2-D model's Table 1 (its F_x
+    modes), then the cube's slowest fluid modes of both classes against the FEM at each resolution."""
+    from beamgen.tank.solver import lowest as tank_lowest
+
+    start = time.perf_counter()
+    found = lowest(PAPER, 13, Resolution(width_size=1), estimate=False)
+    table = [m.omega for m in tank_lowest(PAPER, 24).modes]
+    worst = max(min(abs(m.omega / t - 1) for t in table) for m in found.modes)
+    print(f"2-D limit: the plate's 13 lowest (beam class), certified {found.certificate_complete}, each within "
+          f"{worst:.1e} of one of the tank model's 24 (default resolutions), {time.perf_counter() - start:.1f} s")
+    box = Box(-0.3, 0.3, 3.0, 7.0)
+    for resolution in (Resolution(size=8, width_size=3), Resolution(), Resolution(size=12, width_size=5),
+                       Resolution(size=12, width_size=5, m_max=120)):
+        for symmetry, (order2, order3, order4) in FEM_FLUID.items():
+            limits = [geometric_limit(orders) for orders in zip(order2, order3, order4)]
+            start = time.perf_counter()
+            solution = solve(CUBE, resolution=resolution, boxes=[box], symmetry=symmetry,
+                             cover=False)
+            seconds = time.perf_counter() - start
+            rates = [m.omega.imag for m in solution.modes]
+            print(f"{resolution.size} x {resolution.width_size}, m_max {resolution.m_max}, {symmetry}: "
+                  + ", ".join(f"{s:.5f} (FEM order 4 {s / f - 1:+.1e}, order 3 {s / g - 1:+.1e}, extrapolated "
+                              f"{e:.5f} {s / e - 1:+.1e}, estimate {m.error_estimate:.1e})"
+                              for s, f, g, e, m in zip(rates, order4, order3, limits, solution.modes))
+                  + f"; certified {solution.certificate_complete}, {seconds:.1f} s", flush=True)
+
+
+STUDIES = {"limit": study_limit, "cube": study_cube, "map": study_map, "offcentre": study_offcentre, "open": study_open,
+           "fluid": study_fluid}
 
 if __name__ == "__main__":
     if len(sys.argv) < 2 or sys.argv[1] not in STUDIES:

@@ -269,3 +269,36 @@ def test_open_fluid_is_the_limit_of_ever_wider_tanks():
     assert steps[1] < 0.2 * steps[0] and abs(roots[2] / roots[1] - 1) < 1e-3
     with pytest.raises(ParameterError, match="container"):
         Operator(immersed, coarse, container="lake")
+
+
+def test_mode_shapes_are_the_2d_model_s_in_the_limit_and_at_rest_when_odd(cube_classes):
+    """In the 2-D limit the plate's beam mode 1 bends the beam as the 2-D model's does (to 1e-8);
+    in the cube its tip still moves most; a fluid mode odd across the width leaves the beam at
+    rest; and --shapes gives the plate's shapes in its JSON."""
+    from beamgen.plate.shapes import deflection
+    from beamgen.tank.shapes import deflection as tank_deflection
+
+    p = TankParameters()
+    plate = Operator(p, Resolution(size=8, width_size=1, n_max=60))
+    tank = TankOperator(p, TankResolution(8, 64, 60))
+    omega = solver.newton(plate, 237.5 + 27.3j)
+    mine, theirs = deflection(plate, omega, 41), tank_deflection(tank, omega, 41)
+    assert not mine.at_rest and np.abs(mine.u - theirs.u).max() <= 1e-8
+    cube = deflection(cube_classes["beam"], solver.newton(cube_classes["beam"], 295 + 60j), 41)
+    assert np.argmax(np.abs(cube.u)) == 0 and np.abs(cube.u - theirs.u).max() > 1e-4
+    odd = cube_classes["odd_z"]
+    assert deflection(odd, solver.solve_box(odd, Box(-0.3, 0.3, 4.0, 5.5)).modes[0].omega).at_rest
+
+
+def test_cli_gives_the_plate_s_shapes_and_fluid_modes(capsys):
+    argv = ["solve", "--model", "plate", "--set", f"tank_length={CUBE.tank_width}", "--basis", "6",
+            "--width-basis", "2", "--n-max", "40", "--m-max", "20", "--no-estimate", "--json"]
+    assert main(argv + ["--contour=-0.3:0.3:3:6", "--shapes", "5"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    (mode,) = document["modes"]
+    assert mode["kind"] == "fluid" and len(mode["shape"]["s"]) == 5 and not mode["shape"]["beam_at_rest"]
+    assert document["certificate"]["boxes"][0]["cancelled_indices"] >= 1
+    assert main(argv + ["--lowest", "1", "--symmetry", "odd_z"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert document["parameters"]["symmetry"] == "odd_z" and document["certificate"]["complete"]
+    assert 5.1 < document["modes"][0]["omega_im"] < 5.2

@@ -32,11 +32,18 @@ class Deflection:
 
 def deflection(operator: Operator, omega: complex, points: int = 201) -> Deflection:
     """u along the beam, tip to clamp, at ``points`` points, for the mode at ``omega``."""
-    p, size = operator.parameters, operator.resolution.size
     c = null_vector(operator.matrix(omega)[0])
+    return beam_deflection(operator, c[:operator.resolution.size], np.linalg.norm(c), omega, points)
+
+
+def beam_deflection(operator: Operator, force_x: NDArray[np.complex128], norm: float, omega: complex,
+                    points: int) -> Deflection:
+    """u of the module docstring from the coefficients ``force_x`` of the wetted load per unit
+    length (on the operator's Jacobi functions along the length), at rest where they are below
+    AT_REST of ``norm`` (that of the whole null vector)."""
+    p = operator.parameters
     s = np.linspace(0.0, p.length, points)
-    force_x = c[:size]
-    if np.linalg.norm(force_x) <= AT_REST * np.linalg.norm(c):
+    if np.linalg.norm(force_x) <= AT_REST * norm:
         return Deflection(s, np.zeros(points, dtype=complex), True)
     beam = Compliance(p, p.tank_depth - p.immersion + s, operator.resolution.beam_modes)
     projections = force_x @ operator.beam_shapes  # b_k
