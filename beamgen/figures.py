@@ -339,9 +339,15 @@ SPEED_LABEL = r"speed $|\mathrm{Re}\,\mathbf{v}|$ (largest = 1)"
 def _streamlines(ax, x, y, psi, speed, factor: float):
     """Contours of Re psi (the negative ones dashed) over the speed's colour, on x, y (m)
     drawn times ``factor``; the speed's image, for its colour bar."""
-    image = ax.pcolormesh(factor * x, factor * y, speed, shading="gouraud", cmap="Oranges", vmin=0.0, vmax=1.0,
-                          rasterized=True)
-    ax.contour(factor * x, factor * y, np.real(psi), levels=20, colors="0.15", linewidths=0.6)
+    x, y = factor * np.asarray(x), factor * np.asarray(y)
+    # the grid's nodes as the image's pixel centres, bilinearly interpolated: the look of Gouraud
+    # shading at a fraction of its drawing time
+    dx, dy = (x[-1] - x[0]) / (x.size - 1), (y[-1] - y[0]) / (y.size - 1)
+    image = ax.imshow(speed, extent=(x[0] - dx / 2, x[-1] + dx / 2, y[0] - dy / 2, y[-1] + dy / 2), origin="lower",
+                      interpolation="bilinear", cmap="Oranges", vmin=0.0, vmax=1.0)
+    ax.contour(x, y, np.real(psi), levels=20, colors="0.15", linewidths=0.6)
+    ax.set_xlim(x[0], x[-1])
+    ax.set_ylim(y[0], y[-1])
     ax.set_aspect("equal")
     return image
 
@@ -361,8 +367,11 @@ def coupled_streamline_figures(out: Path, parameters: TankParameters,
         chunk = modes[start:start + per_figure]
         columns = 3
         rows = -(-len(chunk) // columns)
+        # fixed margins, not the constrained layout: with 6 panels of ticks it took more than half
+        # of a figure's drawing time
         fig, axes = plt.subplots(rows, columns, figsize=(3.2 * columns + 0.8, 3.3 * rows), squeeze=False,
-                                 layout="constrained")
+                                 gridspec_kw={"left": 0.06, "right": 0.86, "bottom": 0.1 / rows, "top": 1 - 0.22 / rows,
+                                              "wspace": 0.35, "hspace": 0.4})
         for ax, (order, omega, field, shape) in zip(axes.ravel(), chunk):
             image = _streamlines(ax, field.x, field.y, field.psi, _speed(field.vx, field.vy), factor)
             height = p.tank_depth - p.immersion + shape.s
@@ -377,7 +386,7 @@ def coupled_streamline_figures(out: Path, parameters: TankParameters,
             style(ax)
         for ax in axes.ravel()[len(chunk):]:
             ax.set_axis_off()
-        bar = fig.colorbar(image, ax=axes.ravel().tolist(), shrink=0.8)
+        bar = fig.colorbar(image, cax=fig.add_axes((0.89, 0.15, 0.015, 0.7), label="<colorbar>"))
         bar.set_label(SPEED_LABEL, fontsize=7)
         bar.ax.tick_params(labelsize=6)
         fig.suptitle(r"coupled tank model: streamlines (contours of $\mathrm{Re}\,\psi$) and the beam", fontsize=9)
