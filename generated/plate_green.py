@@ -546,3 +546,169 @@ def toroidal_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, v
         out = numpy.zeros(shape + (1,), dtype=numpy.complex128)
     out[..., 0] = (1/2)/(beta*viscosity)
     return out
+
+
+def poloidal_field_basis_x(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The poloidal U of the reflection basis at height y.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, )
+    _c0 = -tank_depth + y
+    _c1 = q/beta
+    _k0 = -beta
+    if out is None:
+        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
+    out[..., 0] = numpy.exp(_k0*y)
+    out[..., 1] = -numpy.exp(_c0*beta)
+    out[..., 2] = _c1*numpy.exp(-q*y)
+    out[..., 3] = -_c1*numpy.exp(_c0*q)
+    return out
+
+
+def poloidal_field_basis_y(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The poloidal C of the reflection basis at height y.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, )
+    _c0 = -tank_depth + y
+    _k0 = -beta
+    if out is None:
+        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
+    out[..., 0] = numpy.exp(_k0*y)
+    out[..., 1] = numpy.exp(_c0*beta)
+    out[..., 2] = numpy.exp(-q*y)
+    out[..., 3] = numpy.exp(_c0*q)
+    return out
+
+
+def toroidal_field_basis(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The toroidal V of its reflection basis at height y.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, )
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = numpy.exp(-q*y)
+    out[..., 1] = numpy.exp(-q*(tank_depth - y))
+    return out
+
+
+def poloidal_field_x_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The poloidal U at height y below a unit force along the wavevector at height source: the free-space part.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = -source + y
+    _c1 = viscosity**(-1.0)
+    _c2 = (beta + q)**(-1.0)
+    _c3 = (-beta + q)**(-1.0)
+    _k0 = (1/2)*_c1
+    _k1 = -1/2*_c1*beta
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c2*_c3*_k0*q*numpy.exp(_c0*q) + _c2*_c3*_k1*numpy.exp(_c0*beta)
+    return out
+
+
+def poloidal_field_y_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The poloidal C at height y below a unit force along the wavevector at height source: the free-space part.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = -source + y
+    _k0 = (1/2)*beta/viscosity
+    _c1 = _k0/((-beta + q)*(beta + q))
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c1*numpy.exp(_c0*beta) - _c1*numpy.exp(_c0*q)
+    return out
+
+
+def toroidal_field_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The toroidal V at height y below a unit force across the wavevector at height source: the free-space part.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _k0 = (1/2)/viscosity
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _k0*numpy.exp(q*(-source + y))/q
+    return out
+
+
+def poloidal_field_x_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The poloidal U at height y above a unit force along the wavevector at height source: the free-space part.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = -source + y
+    _c1 = viscosity**(-1.0)
+    _c2 = (beta + q)**(-1.0)
+    _c3 = (-beta + q)**(-1.0)
+    _k0 = (1/2)*_c1
+    _k1 = -beta
+    _k2 = -1/2*_c1*beta
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c2*_c3*_k0*q*numpy.exp(-_c0*q) + _c2*_c3*_k2*numpy.exp(_c0*_k1)
+    return out
+
+
+def poloidal_field_y_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The poloidal C at height y above a unit force along the wavevector at height source: the free-space part.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = -source + y
+    _k0 = (1/2)*beta/viscosity
+    _c1 = _k0/((-beta + q)*(beta + q))
+    _k1 = -beta
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = -_c1*numpy.exp(_c0*_k1) + _c1*numpy.exp(-_c0*q)
+    return out
+
+
+def toroidal_field_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The toroidal V at height y above a unit force across the wavevector at height source: the free-space part.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _k0 = (1/2)/viscosity
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _k0*numpy.exp(-q*(-source + y))/q
+    return out

@@ -406,3 +406,118 @@ def toroidal_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, v
     out = [mpmath.mpc(0)] * 1
     out[0] = (mpmath.mpf(1)/mpmath.mpf(2))/(beta*viscosity)
     return out
+
+
+def poloidal_field_basis_x(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The poloidal U of the reflection basis at height y."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    y = mpmath.mpf(y)
+    _c0 = -tank_depth + y
+    _c1 = q/beta
+    out = [mpmath.mpc(0)] * 4
+    out[0] = mpmath.exp(-beta*y)
+    out[1] = -mpmath.exp(_c0*beta)
+    out[2] = _c1*mpmath.exp(-q*y)
+    out[3] = -_c1*mpmath.exp(_c0*q)
+    return out
+
+
+def poloidal_field_basis_y(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The poloidal C of the reflection basis at height y."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    y = mpmath.mpf(y)
+    _c0 = -tank_depth + y
+    out = [mpmath.mpc(0)] * 4
+    out[0] = mpmath.exp(-beta*y)
+    out[1] = mpmath.exp(_c0*beta)
+    out[2] = mpmath.exp(-q*y)
+    out[3] = mpmath.exp(_c0*q)
+    return out
+
+
+def toroidal_field_basis(omega, n, y, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The toroidal V of its reflection basis at height y."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    y = mpmath.mpf(y)
+    out = [mpmath.mpc(0)] * 2
+    out[0] = mpmath.exp(-q*y)
+    out[1] = mpmath.exp(-q*(tank_depth - y))
+    return out
+
+
+def poloidal_field_x_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The poloidal U at height y below a unit force along the wavevector at height source: the free-space part."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + y
+    _c1 = 1/viscosity
+    _c2 = 1/(beta + q)
+    _c3 = 1/(-beta + q)
+    return -mpmath.mpf(1)/mpmath.mpf(2)*_c1*_c2*_c3*beta*mpmath.exp(_c0*beta) + (mpmath.mpf(1)/mpmath.mpf(2))*_c1*_c2*_c3*q*mpmath.exp(_c0*q)
+
+
+def poloidal_field_y_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The poloidal C at height y below a unit force along the wavevector at height source: the free-space part."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + y
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*beta/(viscosity*(-beta + q)*(beta + q))
+    return _c1*mpmath.exp(_c0*beta) - _c1*mpmath.exp(_c0*q)
+
+
+def toroidal_field_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The toroidal V at height y below a unit force across the wavevector at height source: the free-space part."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    return (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.exp(q*(-source + y))/(q*viscosity)
+
+
+def poloidal_field_x_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The poloidal U at height y above a unit force along the wavevector at height source: the free-space part."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + y
+    _c1 = 1/viscosity
+    _c2 = 1/(beta + q)
+    _c3 = 1/(-beta + q)
+    return -mpmath.mpf(1)/mpmath.mpf(2)*_c1*_c2*_c3*beta*mpmath.exp(-_c0*beta) + (mpmath.mpf(1)/mpmath.mpf(2))*_c1*_c2*_c3*q*mpmath.exp(-_c0*q)
+
+
+def poloidal_field_y_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The poloidal C at height y above a unit force along the wavevector at height source: the free-space part."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + y
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*beta/(viscosity*(-beta + q)*(beta + q))
+    return _c1*mpmath.exp(-_c0*q) - _c1*mpmath.exp(-_c0*beta)
+
+
+def toroidal_field_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The toroidal V at height y above a unit force across the wavevector at height source: the free-space part."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    return (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.exp(-q*(-source + y))/(q*viscosity)

@@ -302,3 +302,52 @@ def test_cli_gives_the_plate_s_shapes_and_fluid_modes(capsys):
     document = json.loads(capsys.readouterr().out)
     assert document["parameters"]["symmetry"] == "odd_z" and document["certificate"]["complete"]
     assert 5.1 < document["modes"][0]["omega_im"] < 5.2
+
+
+def test_the_flow_is_the_2d_model_s_in_the_limit():
+    """With tank_length = width the plate's flow is the 2-D model's at every z (vx, vy to 1e-10,
+    vz 0): the same series, pair by pair, through the generated field functions."""
+    from beamgen.plate.flow import flow
+    from beamgen.tank.flow import flow as tank_flow
+
+    p = TankParameters()
+    plate = Operator(p, Resolution(size=8, width_size=1, n_max=60))
+    omega = solver.newton(plate, 237.5 + 27.3j)
+    x, y = np.linspace(0, p.tank_width, 9), np.linspace(0.001, p.tank_depth, 7)
+    mine = flow(plate, omega, x, y, [0.001, 0.003])
+    theirs = tank_flow(TankOperator(p, TankResolution(8, 64, 60)), omega, x, y)
+    for z in range(2):
+        assert np.abs(mine.vx[z] - theirs.vx).max() <= 1e-10 and np.abs(mine.vy[z] - theirs.vy).max() <= 1e-10
+    assert np.abs(mine.vz).max() == 0
+
+
+def test_the_cube_s_flow_meets_its_conditions(cube_classes):
+    """Beam mode 1 in the cube: the velocity is zero at the bottom, vy and vz are zero on the
+    plate's plane (its symmetry), the divergence vanishes (central differences,
+    against the velocity's gradient), and on the plate vx follows the beam's deflection to 3%
+    (pointwise: the Galerkin no-slip and the series' 1/n_max near the plate)."""
+    from beamgen.plate.flow import flow
+    from beamgen.plate.shapes import deflection
+
+    p, operator = CUBE, cube_classes["beam"]
+    omega = solver.newton(operator, 295 + 60j)
+    edges = flow(operator, omega, [0.004, p.position, 0.015], [0.0, 0.005, p.tank_depth], [0.003, 0.0131], 60, 30)
+    interior = np.abs(edges.vx[:, 1]).max()
+    assert max(np.abs(v[:, 0]).max() for v in (edges.vx, edges.vy, edges.vz)) <= 1e-9 * interior
+    assert max(np.abs(v[:, :, 1]).max() for v in (edges.vy, edges.vz)) <= 1e-12
+    h, point = 1e-6, np.array([0.005, 0.008, 0.006])
+    grid = [point[i] + h * np.array([-1.0, 0.0, 1.0]) for i in range(3)]
+    f = flow(operator, omega, *grid, 60, 30)
+    derivatives = [(f.vx[1, 1, 2] - f.vx[1, 1, 0]) / (2 * h), (f.vy[1, 2, 1] - f.vy[1, 0, 1]) / (2 * h),
+                   (f.vz[2, 1, 1] - f.vz[0, 1, 1]) / (2 * h)]
+    assert abs(sum(derivatives)) <= 1e-6 * max(abs(d) for d in derivatives)
+    tip = p.tank_depth - p.immersion
+    heights = tip + p.immersion * np.array([0.2, 0.4, 0.6, 0.8])
+    shape = deflection(operator, omega, 2001)
+    u = np.interp(heights - tip, shape.s, shape.u.real) + 1j * np.interp(heights - tip, shape.s, shape.u.imag)
+    on_plate = flow(operator, omega, [p.position], heights, p.effective_z_position + p.width / 2 * np.array([0, 0.5]),
+                    240, 120).vx[:, :, 0]
+    assert np.abs(on_plate / on_plate[0, 1] - u / u[1]).max() <= 0.03
+    with pytest.raises(ParameterError, match="open fluid"):
+        flow(Operator(replace(CUBE, immersion=CUBE.length, tank_depth=2 * CUBE.length), COARSE, "open"), omega,
+             [0.0], [0.0], [0.0])

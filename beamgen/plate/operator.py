@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from types import ModuleType
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -184,6 +185,11 @@ class Operator:
     def planar(self) -> PlanarOperator:
         """The 2-D model's operator, whose xx block is the m = 0 part."""
         return self._planar
+
+    @property
+    def module(self) -> ModuleType:
+        """The generated plate_green module the kernel is evaluated by."""
+        return self._module
 
     @property
     def beam_frequencies(self) -> NDArray[np.float64]:

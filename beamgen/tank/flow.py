@@ -102,9 +102,15 @@ def flow(operator: Operator, omega: complex, x: ArrayLike, y: ArrayLike, n_max: 
     sine, cosine = np.sin(np.outer(beta, x)), np.cos(np.outer(beta, x))  # (n, len(x))
     vx, vy = X.T @ sine, Y.T @ cosine
     psi = -(Y / beta[:, None]).T @ sine
-    size = np.abs(np.concatenate([vx.ravel(), vy.ravel()]))
-    # the first point (vx before vy, in grid order) within TIE of the largest |v|: a symmetric
-    # flow has its largest |v| at mirror points, equal to rounding, and the scaling must not
-    # pick between them by rounding (the flow's sign would then flip from run to run)
-    peak = np.concatenate([vx.ravel(), vy.ravel()])[np.flatnonzero(size >= (1 - TIE) * size.max())[0]]
-    return Flow(x, y, psi / peak, vx / peak, vy / peak)
+    scale = peak(vx, vy)
+    return Flow(x, y, psi / scale, vx / scale, vy / scale)
+
+
+def peak(*components: Array) -> complex:
+    """The velocity component of largest modulus over the grid, taken at the first point (the
+    components in turn, each in grid order) within TIE of the largest: a symmetric flow has its
+    largest |v| at mirror points, equal to rounding, and the scaling must not pick between them
+    by rounding (the flow's sign would then flip from run to run)."""
+    values = np.concatenate([v.ravel() for v in components])
+    size = np.abs(values)
+    return complex(values[np.flatnonzero(size >= (1 - TIE) * size.max())[0]])
