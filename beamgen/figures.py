@@ -465,3 +465,39 @@ def response_figure(rows: list[dict], found: list, path: Path, title: str, unit:
     style(thermal, modulus, phase)
     fig.suptitle(title, fontsize=8)
     return _save(fig, path, 120)
+
+
+def plate_flow_figure(path: Path, parameters: TankParameters, omega: complex, vertical, horizontal,
+                      arrows: int = 15) -> Path:
+    """A plate model's mode in two planes (beamgen.plate.flow.Flow each): ``vertical``, x-y at
+    one z (its first), and ``horizontal``, x-z at one height (its first y). Each panel is the
+    speed |Re v| in the plane (largest 1) with arrows of Re v along it (every ``arrows``-th
+    node), and the plate where it meets the plane."""
+    plt = _pyplot()
+    p = parameters
+    factor, unit = si_unit("m", [p.tank_width, p.tank_depth, p.effective_tank_length])
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.6), layout="constrained")
+    tip = p.tank_depth - p.immersion
+    z0, half = p.effective_z_position, p.width / 2
+    panels = ((vertical.x, vertical.y, vertical.vx[0], vertical.vy[0], "y", ([p.position] * 2, [tip, p.tank_depth]),
+               f"x-y plane at z = {factor * vertical.z[0]:.3g} {unit}"),
+              (horizontal.x, horizontal.z, horizontal.vx[:, 0], horizontal.vz[:, 0], "z",
+               ([p.position] * 2, [z0 - half, z0 + half]), f"x-z plane at y = {factor * horizontal.y[0]:.3g} {unit}"))
+    for ax, (a, b, va, vb, name, plate, title) in zip(axes, panels):
+        speed = _speed(va, vb)
+        A, B = np.meshgrid(factor * a, factor * b)
+        image = ax.pcolormesh(A, B, speed, shading="auto", cmap="Oranges", vmin=0.0, vmax=1.0, rasterized=True)
+        step = max(1, a.size // arrows)
+        ua, ub = np.real(va)[::step, ::step], np.real(vb)[::step, ::step]
+        longest = np.hypot(ua, ub).max() or 1.0  # drawn as 0.9 of the arrows' spacing
+        ax.quiver(A[::step, ::step], B[::step, ::step], ua, ub, color="0.2", scale_units="xy", angles="xy",
+                  scale=longest / (0.9 * factor * (a[step] - a[0])), width=0.003)
+        ax.plot(factor * np.array(plate[0]), factor * np.array(plate[1]), color="k", lw=2.5)
+        ax.set_aspect("equal")
+        ax.set_xlabel(f"$x$ ({unit})")
+        ax.set_ylabel(f"${name}$ ({unit})")
+        ax.set_title(title, fontsize=9)
+        style(ax)
+    fig.colorbar(image, ax=list(axes), shrink=0.8).set_label(SPEED_LABEL, fontsize=8)
+    fig.suptitle(f"plate model: the flow of the mode at {omega_text(omega)}", fontsize=10)
+    return _save(fig, path, 100)

@@ -6,6 +6,7 @@
     python studies/plate.py offcentre # the plate off centre in z, against fem3d's whole tank (a CSV it reads)
     python studies/plate.py open      # fully immersed plates in open fluid, against strip --hydro 3d and fem3d
     python studies/plate.py fluid     # the fluid's own modes: the 2-D limit's Table 1, the cube's against fem3d
+    python studies/plate.py flow      # docs/plate_flow.png: beam mode 1's flow in the cube, in two planes
 
 Times are wall seconds of one thread (OMP_NUM_THREADS=1) on a shared 2-core machine.
 """
@@ -186,8 +187,28 @@ def study_fluid() -> None:
                   + f"; certified {solution.certificate_complete}, {seconds:.1f} s", flush=True)
 
 
+def study_flow() -> None:
+    """Beam mode 1 in the cube: its flow through the plate's mid-width and across the wetted
+    plate half way down, written to docs/plate_flow.png."""
+    import numpy as np
+
+    from beamgen.figures import plate_flow_figure
+    from beamgen.plate.flow import flow
+
+    start = time.perf_counter()
+    operator = Operator(CUBE)
+    omega = newton(operator, GUESSES[0])
+    x, z = np.linspace(0, CUBE.tank_width, 61), np.linspace(0, CUBE.effective_tank_length, 61)
+    y = np.linspace(0, CUBE.tank_depth, 61)
+    middle = CUBE.tank_depth - CUBE.immersion / 2
+    vertical = flow(operator, omega, x, y, [CUBE.effective_z_position])
+    horizontal = flow(operator, omega, x, [middle], z)
+    path = plate_flow_figure(DOCS / "plate_flow.png", CUBE, omega, vertical, horizontal)
+    print(f"{path.name}: beam mode 1 at {omega:.4f}, {time.perf_counter() - start:.1f} s")
+
+
 STUDIES = {"limit": study_limit, "cube": study_cube, "map": study_map, "offcentre": study_offcentre, "open": study_open,
-           "fluid": study_fluid}
+           "fluid": study_fluid, "flow": study_flow}
 
 if __name__ == "__main__":
     if len(sys.argv) < 2 or sys.argv[1] not in STUDIES:
