@@ -129,7 +129,7 @@ def poloidal_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def poloidal_source(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+def poloidal_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """S (4x4): minus the free-space part's conditions for a unit force along the wavevector at height source is S @ BASIS(source).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
@@ -164,8 +164,8 @@ def poloidal_source(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
     return out
 
 
-def poloidal_source_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """d(poloidal_source)/d(omega).
+def poloidal_source_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_source_x)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -218,7 +218,97 @@ def poloidal_source_domega(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def poloidal_row(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+def poloidal_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """S (4x4): minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = 1/(viscosity*(-beta + q)*(beta + q))
+    _c1 = (1/2)*_c0
+    _c2 = beta**2
+    _c3 = _c1*_c2
+    _c4 = _c3/q
+    _c5 = _c2 + q**2
+    _k0 = -beta
+    _k1 = -beta**3
+    if out is None:
+        out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 1] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 3] = 0
+        out[..., 2, 0] = 0
+        out[..., 2, 2] = 0
+        out[..., 3, 0] = 0
+        out[..., 3, 2] = 0
+    out[..., 0, 0] = _c1*_k0
+    out[..., 0, 2] = _c4
+    out[..., 1, 0] = -_c3
+    out[..., 1, 2] = _c3
+    out[..., 2, 1] = _c0*_k1
+    out[..., 2, 3] = _c4*_c5
+    out[..., 3, 1] = -_c3*_c5
+    out[..., 3, 3] = _c0*beta**4
+    return out
+
+
+def poloidal_source_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_source_y)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = _c0**(-1.0)
+    _c2 = -beta + q
+    _c3 = _c1/_c2**2
+    _c4 = (1/2)*_c3
+    _c5 = viscosity**(-1.0)
+    _c6 = _c5*dq
+    _c7 = _c6*beta
+    _c8 = _c2**(-1.0)
+    _c9 = _c8/_c0**2
+    _c10 = (1/2)*_c9
+    _c11 = q**2
+    _c12 = beta**2
+    _c13 = _c12*_c6
+    _c14 = _c1*_c13*_c8
+    _c15 = (1/2)*_c14/_c11
+    _c16 = q**(-1.0)
+    _c17 = _c13*_c4
+    _c18 = _c16*_c17
+    _c19 = _c10*_c13
+    _c20 = _c16*_c19
+    _c21 = _c17 + _c19
+    _c22 = _c6*beta**3
+    _c23 = _c11 + _c12
+    _c24 = _c6*beta**4
+    _k0 = _c12*_c5
+    if out is None:
+        out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 1] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 3] = 0
+        out[..., 2, 0] = 0
+        out[..., 2, 2] = 0
+        out[..., 3, 0] = 0
+        out[..., 3, 2] = 0
+    out[..., 0, 0] = _c10*_c7 + _c4*_c7
+    out[..., 0, 2] = -_c15 - _c18 - _c20
+    out[..., 1, 0] = _c21
+    out[..., 1, 2] = -_c21
+    out[..., 2, 1] = _c22*_c3 + _c22*_c9
+    out[..., 2, 3] = _c1*_c8*_k0*dq - _c15*_c23 - _c18*_c23 - _c20*_c23
+    out[..., 3, 1] = -_c14*q + _c17*_c23 + _c19*_c23
+    out[..., 3, 3] = -_c24*_c3 - _c24*_c9
+    return out
+
+
+def poloidal_row_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The along-wavevector velocity of the reflection basis is this times BASIS(y).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
@@ -234,8 +324,8 @@ def poloidal_row(omega, n, E, rho_beam, width, thickness, length, rho_fluid, vis
     return out
 
 
-def poloidal_row_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """d(poloidal_row)/d(omega).
+def poloidal_row_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_row_x)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -251,8 +341,39 @@ def poloidal_row_domega(omega, n, E, rho_beam, width, thickness, length, rho_flu
     return out
 
 
-def poloidal_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """Poloidal response, y below the source: the coefficient of exp(-q |y - s|).
+def poloidal_row_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The vertical velocity of the reflection basis is this times BASIS(y).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if out is None:
+        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
+    out[..., 0] = 1
+    out[..., 1] = 1
+    out[..., 2] = 1
+    out[..., 3] = 1
+    return out
+
+
+def poloidal_row_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_row_y)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if out is None:
+        out = numpy.zeros(shape + (4,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+        out[..., 1] = 0
+        out[..., 2] = 0
+        out[..., 3] = 0
+    return out
+
+
+def poloidal_xx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xx, y below the source: the coefficient of exp(-q |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -264,8 +385,8 @@ def poloidal_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_f
     return out
 
 
-def poloidal_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """d(poloidal_below_stokes)/d(omega).
+def poloidal_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_xx_below_stokes)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -283,8 +404,8 @@ def poloidal_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length
     return out
 
 
-def poloidal_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """Poloidal response, y below the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|).
+def poloidal_xx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xx, y below the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -296,8 +417,8 @@ def poloidal_below_free(omega, n, E, rho_beam, width, thickness, length, rho_flu
     return out
 
 
-def poloidal_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """d(poloidal_below_free)/d(omega).
+def poloidal_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_xx_below_free)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -312,8 +433,8 @@ def poloidal_below_free_domega(omega, n, E, rho_beam, width, thickness, length, 
     return out
 
 
-def poloidal_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """Poloidal response, y below the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused).
+def poloidal_xx_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xx, y below the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -326,8 +447,8 @@ def poloidal_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_f
     return out
 
 
-def poloidal_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """Poloidal response, y above the source: the coefficient of exp(-q |y - s|).
+def poloidal_xx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xx, y above the source: the coefficient of exp(-q |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -339,8 +460,8 @@ def poloidal_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_f
     return out
 
 
-def poloidal_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """d(poloidal_above_stokes)/d(omega).
+def poloidal_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_xx_above_stokes)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -358,8 +479,8 @@ def poloidal_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length
     return out
 
 
-def poloidal_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """Poloidal response, y above the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|).
+def poloidal_xx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xx, y above the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -371,8 +492,8 @@ def poloidal_above_free(omega, n, E, rho_beam, width, thickness, length, rho_flu
     return out
 
 
-def poloidal_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """d(poloidal_above_free)/d(omega).
+def poloidal_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_xx_above_free)/d(omega).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -387,8 +508,8 @@ def poloidal_above_free_domega(omega, n, E, rho_beam, width, thickness, length, 
     return out
 
 
-def poloidal_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """Poloidal response, y above the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused).
+def poloidal_xx_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xx, y above the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -401,8 +522,8 @@ def poloidal_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_f
     return out
 
 
-def poloidal_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """The poloidal steady limit's surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j exp(-k (2 H - y - s)) (omega unused).
+def poloidal_xx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xx's steady limit's surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j exp(-k (2 H - y - s)) (omega unused).
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -415,6 +536,499 @@ def poloidal_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, v
     out[..., 0, 0] = _c1/beta
     out[..., 0, 1] = _c2
     out[..., 1, 0] = _c2
+    out[..., 1, 1] = (1/2)*_c0*beta
+    return out
+
+
+def poloidal_xy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xy, y below the source: the coefficient of exp(-q |y - s|).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _k0 = (1/2)*beta/viscosity
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _k0/((-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_xy_below_stokes)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _k0 = (1/2)*beta/viscosity
+    _c2 = _k0*dq
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = -_c2/(_c0*_c1**2) - _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_xy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xy, y below the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _k0 = -1/2*beta/viscosity
+    if out is None:
+        out = numpy.zeros(shape + (1,), dtype=numpy.complex128)
+    out[..., 0] = _k0/((-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_xy_below_free)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _k0 = (1/2)*beta/viscosity
+    _c2 = _k0*dq
+    if out is None:
+        out = numpy.zeros(shape + (1,), dtype=numpy.complex128)
+    out[..., 0] = _c2/(_c0*_c1**2) + _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_xy_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xy, y below the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+    out[..., 1] = -(1/4)/viscosity
+    return out
+
+
+def poloidal_xy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xy, y above the source: the coefficient of exp(-q |y - s|).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _k0 = -1/2*beta/viscosity
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _k0/((-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_xy_above_stokes)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _k0 = (1/2)*beta/viscosity
+    _c2 = _k0*dq
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c2/(_c0*_c1**2) + _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_xy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xy, y above the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _k0 = (1/2)*beta/viscosity
+    if out is None:
+        out = numpy.zeros(shape + (1,), dtype=numpy.complex128)
+    out[..., 0] = _k0/((-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_xy_above_free)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _k0 = (1/2)*beta/viscosity
+    _c2 = _k0*dq
+    if out is None:
+        out = numpy.zeros(shape + (1,), dtype=numpy.complex128)
+    out[..., 0] = -_c2/(_c0*_c1**2) - _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_xy_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xy, y above the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+    out[..., 1] = (1/4)/viscosity
+    return out
+
+
+def poloidal_xy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block xy's steady limit's surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j exp(-k (2 H - y - s)) (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = viscosity**(-1.0)
+    _c1 = (1/4)*_c0
+    if out is None:
+        out = numpy.zeros(shape + (2, 2), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 0] = 0
+    out[..., 0, 1] = _c1
+    out[..., 1, 0] = -_c1
+    out[..., 1, 1] = -1/2*_c0*beta
+    return out
+
+
+def poloidal_yx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yx, y below the source: the coefficient of exp(-q |y - s|).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _k0 = -1/2*beta/viscosity
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _k0/((-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_yx_below_stokes)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _k0 = (1/2)*beta/viscosity
+    _c2 = _k0*dq
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c2/(_c0*_c1**2) + _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_yx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yx, y below the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _k0 = (1/2)*beta/viscosity
+    if out is None:
+        out = numpy.zeros(shape + (1,), dtype=numpy.complex128)
+    out[..., 0] = _k0/((-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_yx_below_free)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _k0 = (1/2)*beta/viscosity
+    _c2 = _k0*dq
+    if out is None:
+        out = numpy.zeros(shape + (1,), dtype=numpy.complex128)
+    out[..., 0] = -_c2/(_c0*_c1**2) - _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_yx_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yx, y below the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+    out[..., 1] = (1/4)/viscosity
+    return out
+
+
+def poloidal_yx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yx, y above the source: the coefficient of exp(-q |y - s|).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _k0 = (1/2)*beta/viscosity
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _k0/((-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_yx_above_stokes)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _k0 = (1/2)*beta/viscosity
+    _c2 = _k0*dq
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = -_c2/(_c0*_c1**2) - _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_yx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yx, y above the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _k0 = -1/2*beta/viscosity
+    if out is None:
+        out = numpy.zeros(shape + (1,), dtype=numpy.complex128)
+    out[..., 0] = _k0/((-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_yx_above_free)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _k0 = (1/2)*beta/viscosity
+    _c2 = _k0*dq
+    if out is None:
+        out = numpy.zeros(shape + (1,), dtype=numpy.complex128)
+    out[..., 0] = _c2/(_c0*_c1**2) + _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_yx_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yx, y above the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0] = 0
+    out[..., 1] = -(1/4)/viscosity
+    return out
+
+
+def poloidal_yx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yx's steady limit's surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j exp(-k (2 H - y - s)) (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = viscosity**(-1.0)
+    _c1 = (1/4)*_c0
+    if out is None:
+        out = numpy.zeros(shape + (2, 2), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 0] = 0
+    out[..., 0, 1] = -_c1
+    out[..., 1, 0] = _c1
+    out[..., 1, 1] = -1/2*_c0*beta
+    return out
+
+
+def poloidal_yy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yy, y below the source: the coefficient of exp(-q |y - s|).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _k0 = -1/2*beta**2/viscosity
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _k0/(q*(-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_yy_below_stokes)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta**2
+    _c1 = viscosity**(-1.0)
+    _c2 = beta + q
+    _c3 = _c2**(-1.0)
+    _c4 = -beta + q
+    _c5 = _c4**(-1.0)
+    _k0 = (1/2)*_c0*_c1
+    _c6 = _k0*dq/q
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c3*_c5*_k0*dq/q**2 + _c3*_c6/_c4**2 + _c5*_c6/_c2**2
+    return out
+
+
+def poloidal_yy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yy, y below the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _k0 = (1/2)*beta/viscosity
+    if out is None:
+        out = numpy.zeros(shape + (1,), dtype=numpy.complex128)
+    out[..., 0] = _k0/((-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_yy_below_free)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _k0 = (1/2)*beta/viscosity
+    _c2 = _k0*dq
+    if out is None:
+        out = numpy.zeros(shape + (1,), dtype=numpy.complex128)
+    out[..., 0] = -_c2/(_c0*_c1**2) - _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_yy_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yy, y below the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = (1/4)/viscosity
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _c0/beta
+    out[..., 1] = _c0
+    return out
+
+
+def poloidal_yy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yy, y above the source: the coefficient of exp(-q |y - s|).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _k0 = -1/2*beta**2/viscosity
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _k0/(q*(-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_yy_above_stokes)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta**2
+    _c1 = viscosity**(-1.0)
+    _c2 = beta + q
+    _c3 = _c2**(-1.0)
+    _c4 = -beta + q
+    _c5 = _c4**(-1.0)
+    _k0 = (1/2)*_c0*_c1
+    _c6 = _k0*dq/q
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c3*_c5*_k0*dq/q**2 + _c3*_c6/_c4**2 + _c5*_c6/_c2**2
+    return out
+
+
+def poloidal_yy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yy, y above the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _k0 = (1/2)*beta/viscosity
+    if out is None:
+        out = numpy.zeros(shape + (1,), dtype=numpy.complex128)
+    out[..., 0] = _k0/((-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_yy_above_free)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = beta + q
+    _c1 = -beta + q
+    _k0 = (1/2)*beta/viscosity
+    _c2 = _k0*dq
+    if out is None:
+        out = numpy.zeros(shape + (1,), dtype=numpy.complex128)
+    out[..., 0] = -_c2/(_c0*_c1**2) - _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_yy_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yy, y above the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = (1/4)/viscosity
+    if out is None:
+        out = numpy.zeros(shape + (2,), dtype=numpy.complex128)
+    out[..., 0] = _c0/beta
+    out[..., 1] = _c0
+    return out
+
+
+def poloidal_yy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """Poloidal block yy's steady limit's surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j exp(-k (2 H - y - s)) (omega unused).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = viscosity**(-1.0)
+    _c1 = (1/4)*_c0
+    if out is None:
+        out = numpy.zeros(shape + (2, 2), dtype=numpy.complex128)
+    out[..., 0, 0] = _c1/beta
+    out[..., 0, 1] = _c1
+    out[..., 1, 0] = _c1
     out[..., 1, 1] = (1/2)*_c0*beta
     return out
 

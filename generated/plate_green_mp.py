@@ -104,7 +104,7 @@ def poloidal_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def poloidal_source(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+def poloidal_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """S (4x4): minus the free-space part's conditions for a unit force along the wavevector at height source is S @ BASIS(source)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -128,8 +128,8 @@ def poloidal_source(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
     return out
 
 
-def poloidal_source_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """d(poloidal_source)/d(omega)."""
+def poloidal_source_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_source_x)/d(omega)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -168,7 +168,72 @@ def poloidal_source_domega(omega, n, E, rho_beam, width, thickness, length, rho_
     return out
 
 
-def poloidal_row(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+def poloidal_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """S (4x4): minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/(viscosity*(-beta + q)*(beta + q))
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0
+    _c2 = beta**2
+    _c3 = _c1*_c2
+    _c4 = _c3/q
+    _c5 = _c2 + q**2
+    out = mpmath.matrix(4, 4)
+    out[0, 0] = -_c1*beta
+    out[0, 2] = _c4
+    out[1, 0] = -_c3
+    out[1, 2] = _c3
+    out[2, 1] = -_c0*beta**3
+    out[2, 3] = _c4*_c5
+    out[3, 1] = -_c3*_c5
+    out[3, 3] = _c0*beta**4
+    return out
+
+
+def poloidal_source_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_source_y)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta + q
+    _c1 = 1/_c0
+    _c2 = -beta + q
+    _c3 = _c1/_c2**2
+    _c4 = (mpmath.mpf(1)/mpmath.mpf(2))*_c3
+    _c5 = 1/viscosity
+    _c6 = _c5*dq
+    _c7 = _c6*beta
+    _c8 = 1/_c2
+    _c9 = _c8/_c0**2
+    _c10 = (mpmath.mpf(1)/mpmath.mpf(2))*_c9
+    _c11 = q**2
+    _c12 = beta**2
+    _c13 = _c12*_c6
+    _c14 = _c1*_c13*_c8
+    _c15 = (mpmath.mpf(1)/mpmath.mpf(2))*_c14/_c11
+    _c16 = 1/q
+    _c17 = _c13*_c4
+    _c18 = _c16*_c17
+    _c19 = _c10*_c13
+    _c20 = _c16*_c19
+    _c21 = _c17 + _c19
+    _c22 = _c6*beta**3
+    _c23 = _c11 + _c12
+    _c24 = _c6*beta**4
+    out = mpmath.matrix(4, 4)
+    out[0, 0] = _c10*_c7 + _c4*_c7
+    out[0, 2] = -_c15 - _c18 - _c20
+    out[1, 0] = _c21
+    out[1, 2] = -_c21
+    out[2, 1] = _c22*_c3 + _c22*_c9
+    out[2, 3] = _c1*_c12*_c5*_c8*dq - _c15*_c23 - _c18*_c23 - _c20*_c23
+    out[3, 1] = -_c14*q + _c17*_c23 + _c19*_c23
+    out[3, 3] = -_c24*_c3 - _c24*_c9
+    return out
+
+
+def poloidal_row_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The along-wavevector velocity of the reflection basis is this times BASIS(y)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -182,8 +247,8 @@ def poloidal_row(omega, n, E, rho_beam, width, thickness, length, rho_fluid, vis
     return out
 
 
-def poloidal_row_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """d(poloidal_row)/d(omega)."""
+def poloidal_row_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_row_x)/d(omega)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -194,16 +259,38 @@ def poloidal_row_domega(omega, n, E, rho_beam, width, thickness, length, rho_flu
     return out
 
 
-def poloidal_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """Poloidal response, y below the source: the coefficient of exp(-q |y - s|)."""
+def poloidal_row_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The vertical velocity of the reflection basis is this times BASIS(y)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 4
+    out[0] = 1
+    out[1] = 1
+    out[2] = 1
+    out[3] = 1
+    return out
+
+
+def poloidal_row_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_row_y)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 4
+    return out
+
+
+def poloidal_xx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xx, y below the source: the coefficient of exp(-q |y - s|)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     return (mpmath.mpf(1)/mpmath.mpf(2))*q/(viscosity*(-beta + q)*(beta + q))
 
 
-def poloidal_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """d(poloidal_below_stokes)/d(omega)."""
+def poloidal_xx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_xx_below_stokes)/d(omega)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -215,8 +302,8 @@ def poloidal_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length
     return (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c2*_c4*dq - mpmath.mpf(1)/mpmath.mpf(2)*_c0*_c2*dq*q/_c3**2 - mpmath.mpf(1)/mpmath.mpf(2)*_c0*_c4*dq*q/_c1**2
 
 
-def poloidal_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """Poloidal response, y below the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|)."""
+def poloidal_xx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xx, y below the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -225,8 +312,8 @@ def poloidal_below_free(omega, n, E, rho_beam, width, thickness, length, rho_flu
     return out
 
 
-def poloidal_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """d(poloidal_below_free)/d(omega)."""
+def poloidal_xx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_xx_below_free)/d(omega)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -238,8 +325,8 @@ def poloidal_below_free_domega(omega, n, E, rho_beam, width, thickness, length, 
     return out
 
 
-def poloidal_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """Poloidal response, y below the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused)."""
+def poloidal_xx_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xx, y below the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -250,16 +337,16 @@ def poloidal_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_f
     return out
 
 
-def poloidal_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """Poloidal response, y above the source: the coefficient of exp(-q |y - s|)."""
+def poloidal_xx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xx, y above the source: the coefficient of exp(-q |y - s|)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     return (mpmath.mpf(1)/mpmath.mpf(2))*q/(viscosity*(-beta + q)*(beta + q))
 
 
-def poloidal_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """d(poloidal_above_stokes)/d(omega)."""
+def poloidal_xx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_xx_above_stokes)/d(omega)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -271,8 +358,8 @@ def poloidal_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length
     return (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c2*_c4*dq - mpmath.mpf(1)/mpmath.mpf(2)*_c0*_c2*dq*q/_c3**2 - mpmath.mpf(1)/mpmath.mpf(2)*_c0*_c4*dq*q/_c1**2
 
 
-def poloidal_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """Poloidal response, y above the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|)."""
+def poloidal_xx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xx, y above the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -281,8 +368,8 @@ def poloidal_above_free(omega, n, E, rho_beam, width, thickness, length, rho_flu
     return out
 
 
-def poloidal_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """d(poloidal_above_free)/d(omega)."""
+def poloidal_xx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_xx_above_free)/d(omega)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -294,8 +381,8 @@ def poloidal_above_free_domega(omega, n, E, rho_beam, width, thickness, length, 
     return out
 
 
-def poloidal_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """Poloidal response, y above the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused)."""
+def poloidal_xx_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xx, y above the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -306,8 +393,8 @@ def poloidal_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_f
     return out
 
 
-def poloidal_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """The poloidal steady limit's surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j exp(-k (2 H - y - s)) (omega unused)."""
+def poloidal_xx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xx's steady limit's surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j exp(-k (2 H - y - s)) (omega unused)."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -318,6 +405,373 @@ def poloidal_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, v
     out[0, 0] = _c1/beta
     out[0, 1] = _c2
     out[1, 0] = _c2
+    out[1, 1] = (mpmath.mpf(1)/mpmath.mpf(2))*_c0*beta
+    return out
+
+
+def poloidal_xy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xy, y below the source: the coefficient of exp(-q |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    return (mpmath.mpf(1)/mpmath.mpf(2))*beta/(viscosity*(-beta + q)*(beta + q))
+
+
+def poloidal_xy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_xy_below_stokes)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*beta*dq/viscosity
+    return -_c2/(_c0*_c1**2) - _c2/(_c0**2*_c1)
+
+
+def poloidal_xy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xy, y below the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 1
+    out[0] = -mpmath.mpf(1)/mpmath.mpf(2)*beta/(viscosity*(-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_xy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_xy_below_free)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*beta*dq/viscosity
+    out = [mpmath.mpc(0)] * 1
+    out[0] = _c2/(_c0*_c1**2) + _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_xy_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xy, y below the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 2
+    out[1] = -(mpmath.mpf(1)/mpmath.mpf(4))/viscosity
+    return out
+
+
+def poloidal_xy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xy, y above the source: the coefficient of exp(-q |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    return -mpmath.mpf(1)/mpmath.mpf(2)*beta/(viscosity*(-beta + q)*(beta + q))
+
+
+def poloidal_xy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_xy_above_stokes)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*beta*dq/viscosity
+    return _c2/(_c0*_c1**2) + _c2/(_c0**2*_c1)
+
+
+def poloidal_xy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xy, y above the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 1
+    out[0] = (mpmath.mpf(1)/mpmath.mpf(2))*beta/(viscosity*(-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_xy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_xy_above_free)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*beta*dq/viscosity
+    out = [mpmath.mpc(0)] * 1
+    out[0] = -_c2/(_c0*_c1**2) - _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_xy_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xy, y above the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 2
+    out[1] = (mpmath.mpf(1)/mpmath.mpf(4))/viscosity
+    return out
+
+
+def poloidal_xy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block xy's steady limit's surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j exp(-k (2 H - y - s)) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/viscosity
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(4))*_c0
+    out = mpmath.matrix(2, 2)
+    out[0, 1] = _c1
+    out[1, 0] = -_c1
+    out[1, 1] = -mpmath.mpf(1)/mpmath.mpf(2)*_c0*beta
+    return out
+
+
+def poloidal_yx_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yx, y below the source: the coefficient of exp(-q |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    return -mpmath.mpf(1)/mpmath.mpf(2)*beta/(viscosity*(-beta + q)*(beta + q))
+
+
+def poloidal_yx_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_yx_below_stokes)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*beta*dq/viscosity
+    return _c2/(_c0*_c1**2) + _c2/(_c0**2*_c1)
+
+
+def poloidal_yx_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yx, y below the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 1
+    out[0] = (mpmath.mpf(1)/mpmath.mpf(2))*beta/(viscosity*(-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_yx_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_yx_below_free)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*beta*dq/viscosity
+    out = [mpmath.mpc(0)] * 1
+    out[0] = -_c2/(_c0*_c1**2) - _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_yx_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yx, y below the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 2
+    out[1] = (mpmath.mpf(1)/mpmath.mpf(4))/viscosity
+    return out
+
+
+def poloidal_yx_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yx, y above the source: the coefficient of exp(-q |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    return (mpmath.mpf(1)/mpmath.mpf(2))*beta/(viscosity*(-beta + q)*(beta + q))
+
+
+def poloidal_yx_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_yx_above_stokes)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*beta*dq/viscosity
+    return -_c2/(_c0*_c1**2) - _c2/(_c0**2*_c1)
+
+
+def poloidal_yx_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yx, y above the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 1
+    out[0] = -mpmath.mpf(1)/mpmath.mpf(2)*beta/(viscosity*(-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_yx_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_yx_above_free)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*beta*dq/viscosity
+    out = [mpmath.mpc(0)] * 1
+    out[0] = _c2/(_c0*_c1**2) + _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_yx_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yx, y above the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 2
+    out[1] = -(mpmath.mpf(1)/mpmath.mpf(4))/viscosity
+    return out
+
+
+def poloidal_yx_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yx's steady limit's surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j exp(-k (2 H - y - s)) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/viscosity
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(4))*_c0
+    out = mpmath.matrix(2, 2)
+    out[0, 1] = -_c1
+    out[1, 0] = _c1
+    out[1, 1] = -mpmath.mpf(1)/mpmath.mpf(2)*_c0*beta
+    return out
+
+
+def poloidal_yy_below_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yy, y below the source: the coefficient of exp(-q |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    return -mpmath.mpf(1)/mpmath.mpf(2)*beta**2/(q*viscosity*(-beta + q)*(beta + q))
+
+
+def poloidal_yy_below_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_yy_below_stokes)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta**2
+    _c1 = 1/viscosity
+    _c2 = beta + q
+    _c3 = 1/_c2
+    _c4 = -beta + q
+    _c5 = 1/_c4
+    _c6 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*dq/q
+    return (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c3*_c5*dq/q**2 + _c3*_c6/_c4**2 + _c5*_c6/_c2**2
+
+
+def poloidal_yy_below_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yy, y below the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 1
+    out[0] = (mpmath.mpf(1)/mpmath.mpf(2))*beta/(viscosity*(-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_yy_below_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_yy_below_free)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*beta*dq/viscosity
+    out = [mpmath.mpc(0)] * 1
+    out[0] = -_c2/(_c0*_c1**2) - _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_yy_below_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yy, y below the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = (mpmath.mpf(1)/mpmath.mpf(4))/viscosity
+    out = [mpmath.mpc(0)] * 2
+    out[0] = _c0/beta
+    out[1] = _c0
+    return out
+
+
+def poloidal_yy_above_stokes(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yy, y above the source: the coefficient of exp(-q |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    return -mpmath.mpf(1)/mpmath.mpf(2)*beta**2/(q*viscosity*(-beta + q)*(beta + q))
+
+
+def poloidal_yy_above_stokes_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_yy_above_stokes)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta**2
+    _c1 = 1/viscosity
+    _c2 = beta + q
+    _c3 = 1/_c2
+    _c4 = -beta + q
+    _c5 = 1/_c4
+    _c6 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*dq/q
+    return (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c3*_c5*dq/q**2 + _c3*_c6/_c4**2 + _c5*_c6/_c2**2
+
+
+def poloidal_yy_above_free(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yy, y above the source: entry m is the coefficient of |y - s|^m exp(-k |y - s|)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = [mpmath.mpc(0)] * 1
+    out[0] = (mpmath.mpf(1)/mpmath.mpf(2))*beta/(viscosity*(-beta + q)*(beta + q))
+    return out
+
+
+def poloidal_yy_above_free_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_yy_above_free)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = beta + q
+    _c1 = -beta + q
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*beta*dq/viscosity
+    out = [mpmath.mpc(0)] * 1
+    out[0] = -_c2/(_c0*_c1**2) - _c2/(_c0**2*_c1)
+    return out
+
+
+def poloidal_yy_above_steady(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yy, y above the source, the steady half-space limit: entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = (mpmath.mpf(1)/mpmath.mpf(4))/viscosity
+    out = [mpmath.mpc(0)] * 2
+    out[0] = _c0/beta
+    out[1] = _c0
+    return out
+
+
+def poloidal_yy_image(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """Poloidal block yy's steady limit's surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j exp(-k (2 H - y - s)) (omega unused)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/viscosity
+    _c1 = (mpmath.mpf(1)/mpmath.mpf(4))*_c0
+    out = mpmath.matrix(2, 2)
+    out[0, 0] = _c1/beta
+    out[0, 1] = _c1
+    out[1, 0] = _c1
     out[1, 1] = (mpmath.mpf(1)/mpmath.mpf(2))*_c0*beta
     return out
 

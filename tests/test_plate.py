@@ -60,7 +60,7 @@ def test_an_edge_against_a_wall_is_refused():
     with pytest.raises(ParameterError, match="clear of the tank's walls"):
         Width.of(replace(CUBE, z_position=CUBE.width / 2 + 1e-6), 3)
     with pytest.raises(ParameterError, match="centred in x"):
-        Operator(replace(CUBE, position=0.009), COARSE)
+        Operator(replace(CUBE, position=0.009), COARSE, symmetry="odd_x")
 
 
 @pytest.fixture(scope="module")
@@ -200,21 +200,21 @@ def test_the_tail_carries_what_the_exact_series_leaves():
 
 
 def test_cli_solves_the_cube_and_refuses_bad_input(capsys):
-    argv = ["solve", "--model", "plate", "--set", f"tank_length={CUBE.tank_width}", "--modes", "1", "--basis", "6",
+    argv = ["solve", "--model", "plate", "--set", f"tank_length={CUBE.tank_width}", "--basis", "6",
             "--width-basis", "2", "--n-max", "40", "--m-max", "20"]
-    assert main(argv + ["--json"]) == 0
+    assert main(argv + ["--modes", "1", "--json"]) == 0
     document = json.loads(capsys.readouterr().out)
     assert document["model"] == "plate" and document["certificate"]["complete"]
     assert document["modes"][0]["error_estimate"] is not None
-    for extra, message in ((["--set", "position=0.009"], "centred in x"),
-                           (["--contour=-10:300:1:100"], "one of --contour, --modes and --lowest"),
+    for extra, message in ((["--set", "position=0.009", "--symmetry", "odd_x", "--contour=-1:1:1:5"], "centred in x"),
+                           (["--modes", "1", "--contour=-10:300:1:100"], "one of --contour, --modes and --lowest"),
                            (["--quadrature", "32"], "apply to --model tank only"),
                            (["--container", "lake"], "container must be one of")):
         assert main(argv + extra) == 2
         assert message in capsys.readouterr().err
     assert main(argv[:5] + ["--container", "open", "--contour=-10:300:1:100"]) == 2
     assert "off the imaginary axis" in capsys.readouterr().err
-    for extra, message in ((["--symmetry", "odd_x"], "symmetry must be one of"),
+    for extra, message in ((["--symmetry", "even_x"], "symmetry must be one of"),
                            (["--symmetry", "odd_z"], "holds no beam mode"),
                            (["--lowest", "2", "--container", "open"], "open fluid has none")):
         assert main(argv[:5] + extra) == 2

@@ -1,8 +1,8 @@
 """The plate model's kernel (beamgen.derive.plate_green), proved by back-substitution: the
 double-series ansatz resolved along and across the horizontal wavevector gives the 2-D model's
 equations at beta = k and a scalar toroidal equation; the toroidal Green's function solves it
-with its conditions and is symmetric; the generated poloidal part is the 2-D kernel's xx term
-without its weights."""
+with its conditions and is symmetric; the generated poloidal blocks are the 2-D kernel's terms
+without their weights."""
 
 from __future__ import annotations
 
@@ -55,6 +55,21 @@ def test_a_force_along_x_splits_into_the_two_problems():
     along = _resolved((a * r.x_momentum + c * r.z_momentum) / k)
     across = _resolved((c * r.x_momentum - a * r.z_momentum) / k)
     assert sp.simplify(along.coeff(fx) + a / k) == 0 and sp.simplify(across.coeff(fx) + c / k) == 0
+
+
+def test_forces_along_z_and_y_split_as_the_operator_takes_them():
+    """A force fz along z drives U with (gamma/k) fz and V with -(alpha/k) fz; a force fy along y
+    enters the y-momentum alone, as the 2-D model's vertical force at beta = k (neither U's nor
+    V's equation holds it)."""
+    fz, fy = sp.Symbol("fz"), sp.Symbol("fy")
+    r = pg.momentum_residuals(fz=fz, fy=fy)
+    a, c = pg.alpha, pg.gamma
+    k = sp.sqrt(a**2 + c**2)
+    along = _resolved((a * r.x_momentum + c * r.z_momentum) / k)
+    across = _resolved((c * r.x_momentum - a * r.z_momentum) / k)
+    assert sp.simplify(along.coeff(fz) + c / k) == 0 and sp.simplify(across.coeff(fz) - a / k) == 0
+    assert along.coeff(fy) == 0 and across.coeff(fy) == 0
+    assert sp.simplify(_resolved(r.y_momentum).coeff(fy) + 1) == 0
 
 
 def test_toroidal_free_space_part_has_a_unit_jump():
@@ -110,31 +125,35 @@ def test_toroidal_steady_limit_keeps_the_surface_condition():
     assert sp.simplify(g.eta * (sp.diff(above, g.y, 2) - pg.k**2 * above)) == 0
 
 
-def test_generated_poloidal_part_is_the_2d_xx_term_without_weights():
-    """At beta = alpha_n the plate's poloidal coefficients times (2/L) sin^2(beta x0) are
-    tank_green's xx coefficients, and the reflection systems agree, at random omega."""
+def test_generated_poloidal_blocks_are_the_2d_terms_without_weights():
+    """At beta = alpha_n each poloidal block ab's coefficients times (2/L) w_a w_b (w_x the sine,
+    w_y the cosine of beta x0) are tank_green's block ab, and so are its reflections, at random
+    omega; the reflection systems agree."""
     plate, tank = load("plate_green"), load("tank_green")
     p = TankParameters(position=0.0071)
     args = p.as_arguments()
     omega = np.array([240.0 + 27.0j, -1300.0 + 300.0j])[:, None]
     n = np.array([1.0, 3.0, 40.0])
     beta = n * np.pi / p.tank_width
-    weight = 2 / p.tank_width * np.sin(beta * p.position) ** 2
-    for side in ("below", "above"):
-        for part in ("stokes", "free", "stokes_domega"):
-            mine = getattr(plate, f"poloidal_{side}_{part}")(omega, beta, *args)
-            theirs = getattr(tank, f"direct_xx_{side}_{part}")(omega, n, *args)
-            if part == "free":  # tank's is less its steady limit, whose |y - s| term cancels its own
-                theirs = theirs + getattr(tank, f"direct_xx_{side}_steady")(omega, n, *args)
-                assert np.all(theirs[..., mine.shape[-1]:] == 0)
-                theirs, mine = theirs[..., :mine.shape[-1]], mine * weight[..., None]
-            else:
-                mine = mine * weight
-            np.testing.assert_allclose(mine, theirs, rtol=1e-12)
+    w = {"x": np.sin(beta * p.position), "y": np.cos(beta * p.position)}
+    for a, b in pg.POLOIDAL_BLOCKS:
+        weight = 2 / p.tank_width * w[a] * w[b]
+        for side in ("below", "above"):
+            for part in ("stokes", "free", "stokes_domega"):
+                mine = getattr(plate, f"poloidal_{a}{b}_{side}_{part}")(omega, beta, *args)
+                theirs = getattr(tank, f"direct_{a}{b}_{side}_{part}")(omega, n, *args)
+                if part == "free":  # tank's is less its steady limit, whose |y - s| term cancels its own
+                    theirs = theirs + getattr(tank, f"direct_{a}{b}_{side}_steady")(omega, n, *args)
+                    assert np.all(theirs[..., mine.shape[-1]:] == 0)
+                    theirs, mine = theirs[..., :mine.shape[-1]], mine * weight[..., None]
+                else:
+                    mine = mine * weight
+                np.testing.assert_allclose(mine, theirs, rtol=1e-12, atol=1e-14 * np.abs(theirs).max())
+        mine = (plate.__dict__[f"poloidal_row_{a}"](omega, beta, *args)[..., :, None] * np.linalg.solve(
+            plate.poloidal_matrix(omega, beta, *args), plate.__dict__[f"poloidal_source_{b}"](omega, beta, *args)))
+        theirs = tank.__dict__[f"reflection_row_{a}"](omega, n, *args)[..., :, None] * np.linalg.solve(
+            tank.reflection_matrix(omega, n, *args), tank.__dict__[f"reflection_source_{b}"](omega, n, *args))
+        np.testing.assert_allclose(mine * weight[..., None, None], theirs, rtol=1e-10,
+                                   atol=1e-12 * np.abs(theirs).max())
     np.testing.assert_allclose(plate.poloidal_matrix(omega, beta, *args), tank.reflection_matrix(omega, n, *args),
                                rtol=1e-12)
-    mine = (plate.poloidal_row(omega, beta, *args)[..., :, None] * np.linalg.solve(
-        plate.poloidal_matrix(omega, beta, *args), plate.poloidal_source(omega, beta, *args)))
-    theirs = tank.reflection_row_x(omega, n, *args)[..., :, None] * np.linalg.solve(
-        tank.reflection_matrix(omega, n, *args), tank.reflection_source_x(omega, n, *args))
-    np.testing.assert_allclose(mine * weight[..., None, None], theirs, rtol=1e-10, atol=1e-12 * np.abs(theirs).max())

@@ -19,8 +19,9 @@ wavevector: U = (alpha A + gamma B)/k, V = (gamma A - alpha B)/k (:func:`resolve
   reflection system.
 
 A force density f_x(y, z) on the plate gives A = (alpha/k)^2 U_1 + (gamma/k)^2 V_1 per unit of the
-force's (n, m) amplitude, U_1 and V_1 the two responses: beamgen.plate.operator weights and sums
-them. :func:`momentum_residuals` checks the resolution against the 3-D equations (tested).
+force's (n, m) amplitude, U_1 and V_1 the two responses; f_z (cos sin) puts gamma/k of itself along
+the wavevector and -alpha/k across it; f_y (cos cos) is the 2-D model's vertical force at beta = k,
+poloidal alone. beamgen.plate.operator weights and sums the blocks (:data:`POLOIDAL_BLOCKS`). :func:`momentum_residuals` checks the resolution against the 3-D equations (tested).
 """
 
 from __future__ import annotations
@@ -53,9 +54,10 @@ class Residuals:
     normal: sp.Expr  # sigma_yy per cos cos
 
 
-def momentum_residuals(fx: sp.Expr = sp.Integer(0), fz: sp.Expr = sp.Integer(0)) -> Residuals:
+def momentum_residuals(fx: sp.Expr = sp.Integer(0), fz: sp.Expr = sp.Integer(0),
+                       fy: sp.Expr = sp.Integer(0)) -> Residuals:
     """rho j omega v - (eta lap v - grad p + f) and div v for the ansatz of the module docstring,
-    with a force (fx sin cos, 0, fz cos sin) per unit volume, divided by the trigonometric factors:
+    with a force (fx sin cos, fy cos cos, fz cos sin) per unit volume, divided by the trigonometric factors:
     eta k^2 v is rho j omega v, as in tank_green (k^2 there is j omega/nu = q^2 - beta^2)."""
     x, eta, q = s.x, g.eta, g.q
     stokes = q**2 - alpha**2 - gamma**2  # j omega/nu
@@ -67,7 +69,7 @@ def momentum_residuals(fx: sp.Expr = sp.Integer(0), fz: sp.Expr = sp.Integer(0))
 
     rx = eta * stokes * vx - eta * lap(vx) + sp.diff(p, x) - fx * sx * cz
     rz = eta * stokes * vz - eta * lap(vz) + sp.diff(p, z) - fz * cx * sz
-    ry = eta * stokes * vy - eta * lap(vy) + sp.diff(p, g.y)
+    ry = eta * stokes * vy - eta * lap(vy) + sp.diff(p, g.y) - fy * cx * cz
     div = sp.diff(vx, x) + sp.diff(vy, g.y) + sp.diff(vz, z)
     return Residuals(sp.simplify(rx / (sx * cz)), sp.simplify(rz / (cx * sz)), sp.simplify(ry / (cx * cz)),
                      sp.simplify(div / (cx * cz)),
@@ -139,49 +141,60 @@ def toroidal_steady() -> tuple[sp.Expr, sp.Expr]:
     return toroidal_free_side(-1, k) + image, toroidal_free_side(1, k) + image
 
 
-def poloidal(gamma_: sp.Expr) -> sp.Expr:
-    """The along-wavevector velocity U of a unit force along the wavevector, from the 2-D
-    model's Gamma at beta = k: the xx block of tank_green without its x-weights."""
-    return g._velocity("x", g._force("x", gamma_))
+def poloidal(a: str, b: str, gamma_: sp.Expr) -> sp.Expr:
+    """The poloidal velocity a (x: U along the wavevector, y: C vertical) of a unit force b (x:
+    along the wavevector, y: vertical), from the 2-D model's Gamma at beta = k: the block ab of
+    tank_green without its x-weights."""
+    return g._velocity(a, g._force(b, gamma_))
 
 
 def _separated(expr: sp.Expr, sign: int) -> g.Separated:
     return g.separate(g.bounded(expr), sign)
 
 
+POLOIDAL_BLOCKS = tuple(a + b for a in g.COMPONENTS for b in g.COMPONENTS)  # velocity a of a force b
+
+
 @cache
 def kernel_functions() -> tuple[g.KernelFunction, ...]:
     """What beamgen.plate.operator needs for each wavevector, as coefficients of (omega, k)
-    times known exponentials (tank_green's forms, integrated by the product rules):
-    the poloidal reflection system (tank_green's M, unweighted source and row), the poloidal
-    free-space part whole (its exp(-q |y - s|) and |y - s|^m exp(-k |y - s|) coefficients) and
-    its steady half-space limit (for the series' tail), and the same for the toroidal part."""
+    times known exponentials (tank_green's forms, integrated by the product rules): the
+    poloidal reflection system (tank_green's M, unweighted sources and rows), each poloidal
+    block's free-space part whole (its exp(-q |y - s|) and |y - s|^m exp(-k |y - s|)
+    coefficients) and its steady half-space limit (for the series' tail), and the same for
+    the toroidal part."""
     system = g.reflection_system()
     out = [g.KernelFunction("poloidal_matrix", "M (4x4): tank_green's reflection system at beta = k.",
-                            system.matrix, ()),
-           g.KernelFunction("poloidal_source", "S (4x4): minus the free-space part's conditions for a unit force "
-                            "along the wavevector at height source is S @ BASIS(source).",
-                            sp.Matrix([g.exponential_coefficients(g.bounded(g._force("x", r)), g.source)
-                                       for r in system.rhs]), ()),
-           g.KernelFunction("poloidal_row", "The along-wavevector velocity of the reflection basis is this times "
-                            "BASIS(y).", sp.Matrix([g.exponential_coefficients(
-                                sum(g.bounded(g._velocity("x", e)) for e in g.BASIS), g.y)]), ())]
+                            system.matrix, ())]
+    for b in g.COMPONENTS:
+        out.append(g.KernelFunction(f"poloidal_source_{b}", f"S (4x4): minus the free-space part's conditions for a "
+                                    f"unit force {'along the wavevector' if b == 'x' else 'along y'} at height "
+                                    "source is S @ BASIS(source).",
+                                    sp.Matrix([g.exponential_coefficients(g.bounded(g._force(b, r)), g.source)
+                                               for r in system.rhs]), ()))
+    for a in g.COMPONENTS:
+        out.append(g.KernelFunction(f"poloidal_row_{a}", f"The {'along-wavevector' if a == 'x' else 'vertical'} "
+                                    "velocity of the reflection basis is this times BASIS(y).",
+                                    sp.Matrix([g.exponential_coefficients(
+                                        sum(g.bounded(g._velocity(a, e)) for e in g.BASIS), g.y)]), ()))
     steady = g.steady_half_space()
-    for sign, side in g.SIDES.items():
-        whole = _separated(poloidal(g.free_space_side(sign)), sign)
-        limit = _separated(poloidal(steady[(sign + 1) // 2]), sign)
-        about = f"Poloidal response, y {side} the source"
-        out += [g.KernelFunction(f"poloidal_{side}_stokes", f"{about}: the coefficient of exp(-q |y - s|).",
-                                 whole.stokes, ()),
-                g.KernelFunction(f"poloidal_{side}_free", f"{about}: entry m is the coefficient of "
-                                 "|y - s|^m exp(-k |y - s|).", sp.Matrix([whole.free]), ()),
-                g.KernelFunction(f"poloidal_{side}_steady", f"{about}, the steady half-space limit: entry m is the "
-                                 "coefficient of |y - s|^m exp(-k |y - s|) (omega unused).",
-                                 sp.Matrix([limit.free]), (), derivative=False)]
-        if sign == 1:
-            out.append(g.KernelFunction("poloidal_image", "The poloidal steady limit's surface image: entry (i, j) "
-                                        "is the coefficient of (H - y)^i (H - s)^j exp(-k (2 H - y - s)) (omega "
-                                        "unused).", limit.image, (), derivative=False))
+    for block in POLOIDAL_BLOCKS:
+        for sign, side in g.SIDES.items():
+            whole = _separated(poloidal(*block, g.free_space_side(sign)), sign)
+            limit = _separated(poloidal(*block, steady[(sign + 1) // 2]), sign)
+            about = f"Poloidal block {block}, y {side} the source"
+            out += [g.KernelFunction(f"poloidal_{block}_{side}_stokes", f"{about}: the coefficient of exp(-q |y - s|).",
+                                     whole.stokes, ()),
+                    g.KernelFunction(f"poloidal_{block}_{side}_free", f"{about}: entry m is the coefficient of "
+                                     "|y - s|^m exp(-k |y - s|).", sp.Matrix([whole.free]), ()),
+                    g.KernelFunction(f"poloidal_{block}_{side}_steady", f"{about}, the steady half-space limit: "
+                                     "entry m is the coefficient of |y - s|^m exp(-k |y - s|) (omega unused).",
+                                     sp.Matrix([limit.free]), (), derivative=False)]
+            if sign == 1:
+                out.append(g.KernelFunction(f"poloidal_{block}_image", f"Poloidal block {block}'s steady limit's "
+                                            "surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j "
+                                            "exp(-k (2 H - y - s)) (omega unused).", limit.image, (),
+                                            derivative=False))
     torus = toroidal_system()
     out += [g.KernelFunction("toroidal_matrix", "M (2x2): the toroidal conditions on exp(-q y), exp(-q (H - y)); "
                              "singular at the tank's toroidal modes.", torus.matrix, ()),
@@ -215,7 +228,7 @@ def field_functions() -> tuple[g.KernelFunction, ...]:
     for sign, side in g.SIDES.items():
         out += [g.KernelFunction(f"poloidal_field_{a}_{side}", f"The poloidal {'U' if a == 'x' else 'C'} at height "
                                  f"y {side} a unit force along the wavevector at height source: the free-space part.",
-                                 g.bounded(g._velocity(a, g._force("x", g.free_space_side(sign)))), (g.y, g.source),
+                                 g.bounded(poloidal(a, "x", g.free_space_side(sign))), (g.y, g.source),
                                  derivative=False) for a in g.COMPONENTS]
         out.append(g.KernelFunction(f"toroidal_field_{side}", f"The toroidal V at height y {side} a unit force "
                                     "across the wavevector at height source: the free-space part.",

@@ -53,10 +53,10 @@ class Flow:
     vz: Array
 
 
-def _reflected(f, kind: str, moments: Array) -> Array:
+def _reflected(f, kind: str, source: str, moments: Array) -> Array:
     """The coefficients M^-1 S moments of one kind's reflection basis for the forces whose
     moments int BASIS g ds are ``moments`` (pairs, 4): (pairs, the basis' size)."""
-    rhs = np.einsum("pre,pe->pr", f(f"{kind}_source"), moments)
+    rhs = np.einsum("pre,pe->pr", f(source), moments)
     return np.linalg.solve(f(f"{kind}_matrix"), rhs[..., None])[..., 0]
 
 
@@ -94,7 +94,8 @@ def amplitudes(operator: Operator, omega: complex, c: Array, heights: NDArray[np
         return getattr(module, name)(w, flat, *args, prepared=prepared)
 
     along, across = alpha[None, :] / k, gamma[:, None] / k
-    poloidal, toroidal = _reflected(f, "poloidal", moments), _reflected(f, "toroidal", moments)
+    poloidal = _reflected(f, "poloidal", "poloidal_source_x", moments)
+    toroidal = _reflected(f, "toroidal", "toroidal_source", moments)
     Y, S = np.meshgrid(heights, s, indexing="ij")
     out = {}
     for name, reflected, basis_name in (("poloidal_field_x", poloidal, "poloidal_field_basis_x"),
@@ -123,6 +124,9 @@ def flow(operator: Operator, omega: complex, x: ArrayLike, y: ArrayLike, z: Arra
     Gauss-Jacobi nodes. ParameterError in open fluid, which has no series."""
     if operator.open:
         raise ParameterError("the plate model's flow is summed over a tank's series; open fluid has none")
+    if operator.components != ("x",):
+        raise ParameterError("the plate model's flow is summed for f_x alone (a plate centred in x, classes beam "
+                             "and odd_z)")
     x, y, z = (np.asarray(v, dtype=float).reshape(-1) for v in (x, y, z))
     c = null_vector(operator.matrix(omega)[0])
     resolution = operator.resolution

@@ -1,32 +1,35 @@
 """The 3-D plate model's operator T(omega) on the wetted rectangle of the plate, in a tensor basis.
 
-The unknown is the force density f_x(y, z) that the plate (the beam's wetted part, centred in x)
-exerts on the fluid: sum c_ai psi_a(z) phi_i(y), phi_i the 2-D model's Jacobi functions along
-the length (beamgen.tank.basis), psi_a across the width (beamgen.plate.width). No slip on both
-faces, tested with the same functions, reads int K f = j omega u(y), u = -int G_b F,
-F(y) = int f dz the load per unit length; so T = K + j omega G_b (psi_0's block alone carries the
-beam: it is the one with int psi dz = 1).
+The unknown is the force density f(y, z) that the plate (the beam's wetted part) exerts on the
+fluid: each component c in the class's (beamgen.plate.width.components) is sum c_ai psi_a(z)
+phi_i(y), phi_i the 2-D model's Jacobi functions along the wetted length (beamgen.tank.basis),
+psi_a across the width (beamgen.plate.width, a sine basis for f_z). No slip on both faces, tested
+with the same functions, reads int K f = j omega (u(y), 0, 0), u = -int G_b F, F(y) = int f_x dz
+the load per unit length; so T = K + j omega G_b on f_x's psi_0 block (the one function with
+int psi dz = 1), which alone carries the beam.
 
-K's kernel is the slip-walled tank's double series (beamgen.derive.plate_green),
+K's kernel is the slip-walled tank's double series (beamgen.derive.plate_green): the block of the
+velocity a of a force b is
 
-    K = sum_n sum_m (2/L) sin^2(alpha_n x0) (eps_m/W) cos(gamma_m z) cos(gamma_m z')
-        [(alpha_n/k)^2 G_p(k) + (gamma_m/k)^2 G_t(k)],   k = sqrt(alpha_n^2 + gamma_m^2),
+    K_ab = sum_n sum_m (eps_n/L) f_a f_b (eps_m/W) Proj_a Proj_b [w_p G_p(k) + w_t G_t(k)],
 
-G_p the 2-D model's xx kernel at beta = k without its weights, G_t the toroidal one. Its parts:
+k = sqrt(alpha_n^2 + gamma_m^2), f_x = sin(alpha_n x0), f_y = f_z = cos(alpha_n x0), Proj the
+projections on cos(gamma_m z) (on sin for z), G_p the poloidal block terms.POLOIDAL_BLOCK[a, b]
+(the 2-D model's at beta = k without its weights), G_t the toroidal kernel, w_p and w_t
+terms.shares. Its parts:
 
-- **m = 0** is the 2-D model's kernel per unit depth over W: beamgen.tank.operator's xx block,
-  with its closed-form steady sum over n (Kummer). With tank_length = width it is all there is,
-  and T is the 2-D model's T over W (psi_0 alone, the 2-D limit).
+- **m = 0** is the 2-D model's kernel per unit depth over W: beamgen.tank.operator's blocks,
+  with their closed-form steady sums over n (Kummer). With tank_length = width it is all there
+  is, and T is the 2-D model's T over W (psi_0 alone, the 2-D limit).
 - **1 <= m <= m_max, n <= n_max**: each term exactly, its exponentials integrated against the
   basis by the 2-D model's product rules (tank.operator.stokes_part, reflected_sum).
 - **The rest**: the steady limit and its first-order part in j omega/nu, integrated over the
   wavevectors (beamgen.plate.tail).
 
-In open fluid (``container="open"``) the sums over n and m become integrals over the wavevector
-(:func:`open_nodes`), and there is no separate m = 0 part.
-
-Only a plate centred in x is taken: there f_x decouples from f_y and f_z (the symmetry of the
-beam's modes), which an off-centre plate would need.
+A plate centred in x keeps f_x alone with the odd n, or f_y and f_z with the even n (n = 0
+among them); off centre all three couple over every n. In open fluid (``container="open"``) the
+sums over n and m become integrals over the wavevector (:func:`open_nodes`), f_x alone (the
+plate is a plane of symmetry there), and there is no separate m = 0 part.
 """
 
 from __future__ import annotations
@@ -44,7 +47,7 @@ from ..tank.operator import Operator as PlanarOperator
 from ..tank.operator import Resolution as PlanarResolution
 from ..tank.operator import check_wetted
 from . import tail, terms
-from .width import Width
+from .width import Width, components
 
 Matrix = NDArray[np.complex128]
 BATCH = 2  # points of T evaluated together: each holds the exponentials of every (n, m) pair
@@ -83,23 +86,18 @@ class Resolution:
         return PlanarResolution(self.size, self.points, self.n_max, self.beam_modes)
 
 
-def check_centred_in_x(parameters: TankParameters) -> None:
-    """ParameterError unless the plate lies at the tank's mid-width in x (module docstring)."""
-    L = parameters.tank_width
-    if abs(parameters.position - L / 2) > 1e-12 * L:
-        raise ParameterError(f"model plate takes a plate centred in x (position = tank_width/2 = {L / 2:g} m), got "
-                             f"position = {parameters.position:g} m: off centre the force's y- and z-components "
-                             "join, which the model does not yet carry")
-
-
 def check_geometry(parameters: TankParameters) -> None:
-    """ParameterError unless the model takes this plate: wetted, centred in x, its edges clear of
-    the walls or spanning the tank (beamgen.plate.width)."""
+    """ParameterError unless the model takes this plate: wetted, its edges clear of the walls or
+    spanning the tank (beamgen.plate.width)."""
     if parameters.immersion == 0:
         raise ParameterError("model plate needs a wetted plate (immersion > 0); at immersion 0 use --model tank")
-    check_centred_in_x(parameters)
     check_wetted(parameters)
     Width.of(parameters, 1)
+
+
+def x_factors(component: str, alpha: NDArray[np.float64], x0: float) -> NDArray[np.float64]:
+    """f_c(alpha x0) of the module docstring: the sine for x, the cosine for y and z."""
+    return np.sin(alpha * x0) if component == "x" else np.cos(alpha * x0)
 
 
 CONTAINERS = ("tank", "open")
@@ -130,7 +128,8 @@ class Operator:
     tank_depth below it). Open, the double series becomes an integral over the wavevector: the
     exact region alpha, gamma <= n_max pi/tank_width (tank_width only sets that scale) by
     open_nodes' rules, and the tail beyond it as in a tank. The 2-D model's m = 0 part is then
-    not used: the integral has no separate zero mode."""
+    not used: the integral has no separate zero mode. ``symmetry``: the class of flows
+    (beamgen.plate.width), which sets the force's components and their bases."""
 
     def __init__(self, parameters: TankParameters, resolution: Resolution = Resolution(),
                  container: str = "tank", symmetry: str = "beam") -> None:
@@ -147,35 +146,51 @@ class Operator:
         self.parameters, self.resolution, self.container = parameters, resolution, container
         self.symmetry = symmetry
         p = parameters
-        planar = replace(p, tank_length=None, z_position=None, position=p.tank_width / 2)
+        self.components = ("x",) if self.open else components(p, symmetry)
+        planar = replace(p, tank_length=None, z_position=None, position=p.tank_width / 2 if self.open else p.position)
         self._planar = PlanarOperator(planar, resolution.planar)
         self._rules = self._planar.rules
         self._module = load("plate_green")
         self._arguments = p.as_arguments()
         L = p.tank_width
         if self.open:
-            self.width = Width(False, np.arange(0, 2 * resolution.width_size, 2), p.width, 0.0, math.inf)
+            self.widths = {"x": Width(False, np.arange(0, 2 * resolution.width_size, 2), p.width, 0.0, math.inf)}
             alpha_end = gamma_end = resolution.n_max * math.pi / L
             self._alpha, weights = open_nodes(alpha_end, 0.0)
-            self._x_weight = weights / math.pi
+            x_weights = {("x", "x"): weights / math.pi}
             self._gamma, weights = open_nodes(gamma_end, 2 * math.pi / p.width)
-            self._pairs = 2 / math.pi * weights[:, None, None] * self.width.smooth_pairs(self._gamma)
+            width = self.widths["x"]
+            mode_pairs = {("x", "x"): 2 / math.pi * weights[:, None, None] * width.smooth_pairs(self._gamma)}
+            means = {}
         else:
-            self.width = Width.of(p, resolution.width_size, symmetry)
-            W = p.effective_tank_length
-            n = np.arange(1, resolution.n_max + 1, 2)  # the odd indices: sin(alpha_n L/2) = +-1, the even ones 0
+            self.widths = {c: Width.of(p, resolution.width_size, symmetry, c) for c in self.components}
+            n = np.arange(0, resolution.n_max + 1)
+            if "x" not in self.components:
+                n = n[n % 2 == 0]  # centred, f_y and f_z meet the even n (cos(alpha_n L/2) = +-1), 0 among them
+            elif len(self.components) == 1:
+                n = n[n % 2 == 1]  # and f_x the odd ones
             self._alpha = n * math.pi / L
-            self._x_weight = 2 / L * np.sin(self._alpha * p.position) ** 2
-            m = self.width.modes(resolution.m_max)
+            W = p.effective_tank_length
+            m = np.unique(np.concatenate([w.modes(resolution.m_max) for w in self.widths.values()]))
             self._gamma = m * math.pi / W
-            P = self.width.projections(self._gamma)  # (modes, size)
-            self._pairs = 2 / W * P[:, :, None] * P[:, None, :]  # eps_m/W P_a P_b, m >= 1
-            alpha_end = (n[-1] + 1) * math.pi / L  # the midpoint past the last odd n kept
-            step = self.width.mode_step  # and past the last z-mode kept, to the next of the basis' parity
-            gamma_end = ((m[-1] if m.size else 0) + step / 2) * math.pi / W
-        means = self.width.means()
-        self._mean_pairs = np.outer(means, means)  # int psi_a int psi_b: the beam's and m = 0's z-factor
-        # per z-mode (or gamma node): the wavenumbers of its pairs and the omega-free parts of their terms
+            eps = np.where(n == 0, 1.0, 2.0)
+            x_weights = {(a, b): eps / L * x_factors(a, self._alpha, p.position) * x_factors(b, self._alpha, p.position)
+                         for a in self.components for b in self.components}
+            projections = {c: w.projections(self._gamma) for c, w in self.widths.items()}  # (modes, size)
+            mode_pairs = {(a, b): 2 / W * projections[a][:, :, None] * projections[b][:, None, :]
+                          for a in self.components for b in self.components}
+            # the midpoint past the last n kept, to the next of its parity
+            alpha_end = (n[-1] + (1 if n.size > 1 and n[1] - n[0] == 2 else 0.5)) * math.pi / L
+            step = 2 if m.size > 1 and np.all(m % 2 == m[0] % 2) else next(iter(self.widths.values())).mode_step
+            gamma_end = ((m[-1] if m.size else 0) + step / 2) * math.pi / W  # and past the last z-mode kept
+            means = {c: w.means() for c, w in self.widths.items() if c != "z" and np.any(w.means())}
+        self._means = means  # the components whose basis has a mean, and their means (m = 0 and the beam)
+        self._offsets = np.cumsum([0] + [self.widths[c].size * resolution.size for c in self.components])
+        # the blocks the series holds: velocity a of force b, their x-weights and z-modes' factors
+        self._blocks = [tail.Block(a, b, self.widths[a], self.widths[b], x_weights[a, b],
+                                   float(a == b or {a, b} == {"y", "z"}), mode_pairs[a, b])
+                        for a in self.components for b in self.components
+                        if self.widths[a].size and self.widths[b].size and np.any(np.abs(x_weights[a, b]) > 1e-14)]
         self._k = np.hypot(self._alpha[None, :], self._gamma[:, None])  # (modes, indices)
         self._free = terms.free_integrals(self._rules, self._k)
         self._steady_moments = terms.steady_moments(self._rules, self._k)
@@ -183,7 +198,7 @@ class Operator:
 
     @property
     def planar(self) -> PlanarOperator:
-        """The 2-D model's operator, whose xx block is the m = 0 part."""
+        """The 2-D model's operator, whose blocks are the m = 0 part."""
         return self._planar
 
     @property
@@ -192,80 +207,109 @@ class Operator:
         return self._module
 
     @property
+    def width(self) -> Width:
+        """f_x's basis across the width (the beam's component), or the first component's."""
+        return self.widths.get("x") or self.widths[self.components[0]]
+
+    @property
     def beam_frequencies(self) -> NDArray[np.float64]:
         """omega_k of the compliance's modal sum: the poles it puts in T."""
         return self._planar.beam_frequencies
 
     @property
     def unknowns(self) -> int:
-        return self.resolution.size * self.width.size
+        return int(self._offsets[-1])
+
+    def part(self, component: str) -> slice:
+        """The unknowns of one component of the force, ordered (a, i)."""
+        c = self.components.index(component)
+        return slice(int(self._offsets[c]), int(self._offsets[c + 1]))
 
     def wavevectors(self) -> dict[str, NDArray[np.float64]]:
         """The wavenumber k of every pair of the exact series that enters T, per kind of its tank
-        modes (beamgen.plate.model): "poloidal" for every pair (m = 0's with a basis that has a
-        mean), "toroidal" for m >= 1. Empty in open fluid, which has no series."""
+        modes (beamgen.plate.model): "poloidal" for every pair (m = 0's where a component's basis
+        has a mean, n >= 1), "toroidal" for n, m >= 1 where a horizontal component is. Empty in
+        open fluid, which has no series."""
         if self.open:
             return {"poloidal": np.zeros(0), "toroidal": np.zeros(0)}
-        planar = self._alpha if np.any(self.width.means()) else np.zeros(0)
+        planar = self._alpha[self._alpha > 0] if self._means else np.zeros(0)
         k = self._k.ravel()
-        return {"poloidal": np.concatenate([planar, k]), "toroidal": k}
+        horizontal = {"x", "z"} & set(self.components)
+        toroidal = np.hypot(*np.meshgrid(self._alpha[self._alpha > 0], self._gamma)).ravel() if horizontal else k[:0]
+        return {"poloidal": np.concatenate([planar, k]), "toroidal": toroidal}
 
     def _series_tail(self, alpha_end: float, gamma_end: float) -> NDArray[np.float64]:
-        """beamgen.plate.tail's tail beyond ``alpha_end`` and ``gamma_end``."""
+        """beamgen.plate.tail's tail beyond ``alpha_end`` and ``gamma_end``, every block: (2, N, N)."""
         p = self.parameters
+        kinds = tuple(sorted({terms.POLOIDAL_BLOCK[b.rows, b.columns] for b in self._blocks})) + (tail.TOROIDAL,)
         high = 2 * tail.REACH * max(alpha_end, gamma_end) * tail.RATIO
         kernel = tail.SteadyKernel(self._rules, self._module, self._arguments, p.kinematic_viscosity,
-                                   0.5 * min(alpha_end, gamma_end), high)
-        return tail.series_tail(kernel, self.width, self._x_weight, self._alpha, alpha_end, self._gamma,
-                                self._pairs, gamma_end)
+                                   0.5 * min(alpha_end, gamma_end), high, kinds)
+        out = np.zeros((2, self.unknowns, self.unknowns))
+        for block in self._blocks:
+            out[:, self.part(block.rows), self.part(block.columns)] = tail.series_tail(
+                kernel, block, self._alpha, alpha_end, self._gamma, gamma_end)
+        return out
 
-    def _modes(self, omega: NDArray[np.complex128]) -> tuple[Matrix, Matrix]:
-        """For each kept z-mode, the sum over the kept x-indices of its terms, weights (2/L)
-        sin^2, (alpha/k)^2 and (gamma/k)^2 included: (points, modes, size, size), and the
-        omega-derivative. The points and modes share one evaluation (terms.wavevector_sums)."""
+    def _modes(self, omega: NDArray[np.complex128], block: tail.Block) -> tuple[Matrix, Matrix]:
+        """For each kept z-mode, the sum over the kept x-indices of one block's terms, weights
+        included: (points, modes, size, size), and the omega-derivative. The points and modes
+        share one evaluation (terms.wavevector_sums)."""
         points, modes = omega.size, self._k.shape[0]
 
         def rows(a: NDArray) -> NDArray:  # (modes, indices, ...) -> (points * modes, indices, ...)
             return np.broadcast_to(a, (points,) + a.shape).reshape((points * modes,) + a.shape[1:])
 
-        along = self._x_weight * (self._alpha / self._k) ** 2
-        across = self._x_weight * (self._gamma[:, None] / self._k) ** 2
+        along, across = terms.shares(block.rows, block.columns, self._alpha[None, :], self._gamma[:, None])
         value, dvalue = terms.wavevector_sums(
             self._rules, self._module, self._arguments, self.parameters.kinematic_viscosity,
-            np.repeat(omega, modes), rows(self._k), rows(along), rows(across),
-            {side: rows(free) for side, free in self._free.items()}, rows(self._steady_moments))
+            np.repeat(omega, modes), rows(self._k), rows(block.x_weights * along),
+            None if across is None else rows(block.x_weights * across),
+            {side: rows(free) for side, free in self._free.items()}, rows(self._steady_moments),
+            terms.POLOIDAL_BLOCK[block.rows, block.columns])
         size = self.resolution.size
         return value.reshape(points, modes, size, size), dvalue.reshape(points, modes, size, size)
 
     def matrices(self, omega: ArrayLike) -> tuple[Matrix, Matrix]:
-        """T and dT/domega at each of the points ``omega`` (1-D): (points, N, N), N = width
-        functions x length functions, ordered (a, i)."""
+        """T and dT/domega at each of the points ``omega`` (1-D): (points, N, N), the components
+        in turn (:meth:`part`), each ordered (a, i): width function, length function."""
         omega = np.asarray(omega, dtype=complex).reshape(-1)
-        size, wide = self.resolution.size, self.width.size
-        N = size * wide
+        N = self.unknowns
         T = np.zeros((omega.size, N, N), dtype=complex)
         dT = np.zeros_like(T)
         planar = self._planar
         compliance, shapes = planar.compliance, planar.beam_shapes
         W, b = self.parameters.effective_tank_length, self.parameters.width
 
-        def add(Z: NDArray[np.float64], Y: Matrix, dY: Matrix, part: slice) -> None:
-            T[part] += np.einsum("ab,pij->paibj", Z, Y).reshape(-1, N, N)
-            dT[part] += np.einsum("ab,pij->paibj", Z, dY).reshape(-1, N, N)
+        def add(rows: slice, columns: slice, Z: NDArray[np.float64], Y: Matrix, dY: Matrix, part: slice) -> None:
+            n, m = Z.shape
+            T[part, rows, columns] += np.einsum("ab,pij->paibj", Z, Y).reshape(-1, n * Y.shape[-1], m * Y.shape[-1])
+            dT[part, rows, columns] += np.einsum("ab,pij->paibj", Z, dY).reshape(-1, n * Y.shape[-1], m * Y.shape[-1])
 
         for start in range(0, omega.size, BATCH):
             part = slice(start, start + BATCH)
             w = omega[part]
             if not self.open:  # the 2-D model's m = 0 part
-                fluid, dfluid = planar.fluid_block("xx", w)
-                add(self._mean_pairs / W, fluid, dfluid, part)
-            weight, dweight = compliance.weights(w[:, None])
-            beam = [(shapes * v[:, None, :]) @ shapes.T for v in (weight, dweight)]
-            add(self._mean_pairs / b, *beam, part)
+                for a, mean_a in self._means.items():
+                    for c, mean_c in self._means.items():
+                        if a + c in planar.blocks:
+                            fluid, dfluid = planar.fluid_block(a + c, w)
+                            add(self.part(a), self.part(c), np.outer(mean_a, mean_c) / W, fluid, dfluid, part)
+            if "x" in self.components:
+                weight, dweight = compliance.weights(w[:, None])
+                beam = [(shapes * v[:, None, :]) @ shapes.T for v in (weight, dweight)]
+                means = self.widths["x"].means()
+                add(self.part("x"), self.part("x"), np.outer(means, means) / b, *beam, part)
             if self._gamma.size:
-                Y, dY = self._modes(w)
-                T[part] += np.einsum("mab,pmij->paibj", self._pairs, Y).reshape(-1, N, N)
-                dT[part] += np.einsum("mab,pmij->paibj", self._pairs, dY).reshape(-1, N, N)
+                for block in self._blocks:
+                    Y, dY = self._modes(w, block)
+                    rows, columns = self.part(block.rows), self.part(block.columns)
+                    n, m = block.row_width.size, block.column_width.size
+                    size = self.resolution.size
+                    T[part, rows, columns] += np.einsum("mab,pmij->paibj", block.mode_pairs, Y).reshape(
+                        -1, n * size, m * size)
+                    dT[part, rows, columns] += np.einsum("mab,pmij->paibj", block.mode_pairs, dY).reshape(
+                        -1, n * size, m * size)
             # the tail: its steady limit and its first-order part in eps = j omega/nu
             eps = 1j * w / self.parameters.kinematic_viscosity
             T[part] += self._tail[0] + eps[:, None, None] * self._tail[1]

@@ -22,6 +22,7 @@ non-oscillating mean 1/(pi x) (DLMF 10.17.3) beyond OSCILLATIONS periods.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from types import ModuleType
 
 import numpy as np
@@ -43,69 +44,76 @@ EPSILON = 1e-3  # first_order's step, in eps/k^2
 CHUNK = 16  # x-wavenumbers of the tail summed at a time (their steady matrices at every gamma node)
 
 
-def steady_matrices(rules: _Rules, module: ModuleType, arguments: tuple, k: Real) -> tuple[Real, Real]:
-    """The steady poloidal and toroidal Galerkin matrices along the length at wavenumbers ``k``,
-    int int phi_i(y) G(y, s) phi_j(s) dy ds for the steady half-space limits: (k, size, size)."""
+TOROIDAL = "toroidal"  # the toroidal kernel's key beside the poloidal blocks
+
+
+def steady_matrices(rules: _Rules, module: ModuleType, arguments: tuple, k: Real, kind: str) -> Real:
+    """The steady Galerkin matrix along the length of one kernel at wavenumbers ``k``: a poloidal
+    block (beamgen.derive.plate_green.POLOIDAL_BLOCKS) or TOROIDAL, int int phi_i(y) G(y, s)
+    phi_j(s) dy ds for its steady half-space limit with its surface image: (k, size, size)."""
     size = rules.end_basis.shape[0]
     decay = product.decay(k, rules.r)
-    poloidal = np.zeros((k.size, size * size))
-    for side in ("above", "below"):
-        coefficients = getattr(module, f"poloidal_{side}_steady")(0.0, k, *arguments).real  # (k, powers)
-        for power in range(coefficients.shape[-1]):
-            poloidal += coefficients[:, power, None] * ((decay * rules.r**power) @ rules.correlation[side])
-    both = decay @ (rules.correlation["above"] + rules.correlation["below"])
-    toroidal = module.toroidal_steady(0.0, k, *arguments).real[:, 0, None] * both
     top = rules.from_top
-    image = module.poloidal_image(0.0, k, *arguments).real  # (k, i, j)
+    if kind == TOROIDAL:
+        both = decay @ (rules.correlation["above"] + rules.correlation["below"])
+        value = module.toroidal_steady(0.0, k, *arguments).real[:, 0, None] * both
+        image = module.toroidal_image(0.0, k, *arguments).real[:, 0]  # a 1x1 matrix is a row
+        moment = product.decay(k, top) @ rules.end_basis.T
+        return value.reshape(-1, size, size) + image[:, None, None] * np.einsum("ka,kb->kab", moment, moment)
+    value = np.zeros((k.size, size * size))
+    for side in ("above", "below"):
+        coefficients = getattr(module, f"poloidal_{kind}_{side}_steady")(0.0, k, *arguments).real  # (k, powers)
+        for power in range(coefficients.shape[-1]):
+            value += coefficients[:, power, None] * ((decay * rules.r**power) @ rules.correlation[side])
+    image = getattr(module, f"poloidal_{kind}_image")(0.0, k, *arguments).real  # (k, i, j)
     moments = np.stack([(product.decay(k, top) * top**i) @ rules.end_basis.T for i in range(image.shape[-1])],
                        axis=1)  # (k, i, size)
-    poloidal = poloidal.reshape(-1, size, size) + np.einsum("kij,kia,kjb->kab", image, moments, moments)
-    toroidal_image = module.toroidal_image(0.0, k, *arguments).real[:, 0]  # a 1x1 matrix is a row
-    toroidal = toroidal.reshape(-1, size, size) + toroidal_image[:, None, None] * np.einsum(
-        "ka,kb->kab", moments[:, 0], moments[:, 0])
-    return poloidal, toroidal
+    return value.reshape(-1, size, size) + np.einsum("kij,kia,kjb->kab", image, moments, moments)
 
 
-def first_order(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, k: Real) -> tuple[Real, Real]:
-    """dY_p/d(eps) and dY_t/d(eps) at eps = j omega/nu = 0, the O(k_s^2/k^2) part of each term
-    beyond its steady limit: central differences of the whole terms (beamgen.plate.terms) at
-    eps = +-EPSILON k^2 (omega = -+j nu eps, both off the tank's modes, which lie at eps of order
-    -k^2 and below), whose bottom reflections are below rounding at the tail's wavenumbers.
-    Their O(EPSILON^2) error is about 1e-6 of the derivative."""
+def first_order(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, k: Real,
+                kinds: tuple[str, ...]) -> dict[str, Real]:
+    """dY/d(eps) at eps = j omega/nu = 0 of each kernel of ``kinds`` (as steady_matrices'), the
+    O(k_s^2/k^2) part of each term beyond its steady limit: central differences of the whole
+    terms (beamgen.plate.terms) at eps = +-EPSILON k^2 (omega = -+j nu eps, both off the tank's
+    modes, which lie at eps of order -k^2 and below), whose bottom reflections are below rounding
+    at the tail's wavenumbers. Their O(EPSILON^2) error is about 1e-6 of the derivative."""
     eps = EPSILON * k**2
-    rows = np.concatenate([k, k, k, k])[:, None]
-    omega = np.concatenate([-1j * nu * eps, 1j * nu * eps] * 2)
-    along = np.repeat([1.0, 0.0], 2 * k.size)[:, None]  # the poloidal rows first, then the toroidal
-    across = 1 - along
-    value, _ = terms.wavevector_sums(rules, module, arguments, nu, omega, rows, along, across,
-                                     terms.free_integrals(rules, rows), terms.steady_moments(rules, rows))
-    Y = value.real.reshape(4, k.size, *value.shape[-2:])
-    scale = 2 * eps[:, None, None]
-    return (Y[0] - Y[1]) / scale, (Y[2] - Y[3]) / scale
+    rows = np.concatenate([k, k])[:, None]
+    omega = np.concatenate([-1j * nu * eps, 1j * nu * eps])
+    out = {}
+    for kind in kinds:
+        block, along, across = ("xx", np.zeros_like(rows), np.ones_like(rows)) if kind == TOROIDAL else (
+            kind, np.ones_like(rows), None)
+        value, _ = terms.wavevector_sums(rules, module, arguments, nu, omega, rows, along, across,
+                                         terms.free_integrals(rules, rows), terms.steady_moments(rules, rows), block)
+        Y = value.real.reshape(2, k.size, *value.shape[-2:])
+        out[kind] = (Y[0] - Y[1]) / (2 * eps[:, None, None])
+    return out
 
 
 class SteadyKernel:
-    """Y_p(k) and Y_t(k), their steady limits and first-order parts, by cubic interpolation in
-    log k of k Y_0(k) and k^3 Y_1(k) over [low, high]."""
+    """Each kernel of ``kinds`` at any k in [low, high], its steady limit and first-order part, by
+    cubic interpolation in log k of k Y_0(k) and k^3 Y_1(k)."""
 
     def __init__(self, rules: _Rules, module: ModuleType, arguments: tuple, nu: float, low: float,
-                 high: float) -> None:
+                 high: float, kinds: tuple[str, ...] = ("xx", TOROIDAL)) -> None:
         decades = math.log10(high / low)
         log_k = np.linspace(math.log(low), math.log(high), max(8, math.ceil(GRID_PER_DECADE * decades)))
         k = np.exp(log_k)
-        poloidal, toroidal = steady_matrices(rules, module, arguments, k)
-        poloidal_1, toroidal_1 = first_order(rules, module, arguments, nu, k)
-        self.size = poloidal.shape[-1]
-        self._splines = tuple(interpolate.CubicSpline(log_k, (k[:, None, None] ** power * Y).reshape(k.size, -1))
-                              for Y, power in ((poloidal, 1), (poloidal_1, 3), (toroidal, 1), (toroidal_1, 3)))
+        first = first_order(rules, module, arguments, nu, k, kinds)
+        self.size = rules.end_basis.shape[0]
+        self._splines = {kind: tuple(interpolate.CubicSpline(log_k, (k[:, None, None] ** power * Y).reshape(k.size, -1))
+                                     for Y, power in ((steady_matrices(rules, module, arguments, k, kind), 1),
+                                                      (first[kind], 3)))
+                         for kind in kinds}
 
-    def __call__(self, k: Real) -> tuple[Real, Real]:
-        """(Y_p, Y_t) at ``k``, each k.shape + (2, size, size): its steady limit and its
-        first-order part."""
+    def __call__(self, k: Real, kind: str) -> Real:
+        """One kernel at ``k``: k.shape + (2, size, size), its steady limit and its first-order part."""
         log_k = np.log(k)
         values = [(s(log_k) / k[..., None] ** power).reshape(k.shape + (self.size, self.size))
-                  for s, power in zip(self._splines, (1, 3, 1, 3))]
-        return np.stack(values[:2], axis=-3), np.stack(values[2:], axis=-3)
+                  for s, power in zip(self._splines[kind], (1, 3))]
+        return np.stack(values, axis=-3)
 
 
 def geometric(low: float) -> tuple[Real, Real]:
@@ -117,20 +125,22 @@ def geometric(low: float) -> tuple[Real, Real]:
     return ((edges[:-1, None] + half * (x + 1)).ravel(), (half * w).ravel())
 
 
-def across(width: Width, low: float) -> tuple[Real, Real, Real]:
-    """Nodes, weights and smooth pair factors (nodes, size, size) for int_low^inf g(gamma) J_a J_b
-    (width.smooth_pairs) dgamma: node by node over OSCILLATIONS periods 2 pi/b, then the
-    geometric rule with J_a J_b's mean."""
+def across(rows: Width, columns: Width, low: float) -> tuple[Real, Real, Real]:
+    """Nodes, weights and smooth pair factors (nodes, rows' size, columns' size) for
+    int_low^inf g(gamma) J_a J_b (width.Width.smooth_pairs of the two bases) dgamma: node by node
+    over OSCILLATIONS periods 2 pi/b, then the geometric rule with J_a J_b's mean
+    cos((a - b) pi/2)/(pi x), x = gamma b/2 (DLMF 10.17.3)."""
     x, w = np.polynomial.legendre.leggauss(NODES)
-    step = math.pi / width.width  # half a period
+    step = math.pi / rows.width  # half a period
     edges = low + step * np.arange(2 * OSCILLATIONS + 1)
     near = (edges[:-1, None] + step / 2 * (x + 1)).ravel()
     near_w = np.tile(step / 2 * w, edges.size - 1)
     far, far_w = geometric(edges[-1])
-    a = width.orders
-    mean = 0.5 * np.cos((a[:, None] - a[None, :]) * math.pi / 2) ** 2 / (math.pi * far * width.width / 2)[:, None, None]
+    difference = (rows.orders[:, None] - columns.orders[None, :]) * math.pi / 2
+    mean = (0.5 * np.cos(difference) * np.cos(difference + rows.phase - columns.phase)
+            / (math.pi * far * rows.width / 2)[:, None, None])
     return (np.concatenate([near, far]), np.concatenate([near_w, far_w]),
-            np.concatenate([width.smooth_pairs(near), mean]))
+            np.concatenate([rows.smooth_pairs(near, columns), mean]))
 
 
 def _kron(Z: Real, Y: Real) -> Real:
@@ -138,43 +148,66 @@ def _kron(Z: Real, Y: Real) -> Real:
     return np.einsum("ab,ij->aibj", Z, Y).reshape(Z.shape[0] * Y.shape[0], -1)
 
 
-def series_tail(kernel: SteadyKernel, width: Width, x_weights: Real, alpha: Real, alpha_end: float,
-                modes: Real, mode_pairs: Real, gamma_end: float) -> Real:
-    """The tail of the double series beyond the kept terms (module docstring), its steady limit
-    and its first-order part in eps = j omega/nu, (2, N, N):
+@dataclass(frozen=True)
+class Block:
+    """One block of the kernel, velocity component ``rows`` of force component ``columns``
+    (beamgen.plate.operator), as its tail needs it: their width bases, the kept x-indices'
+    weights f_a f_b eps_n/L (f the sine or cosine of alpha x0) and whether those average to 1
+    along the lattice (sin^2, cos^2) or to 0 (sin cos), and the kept z-modes' exact factors
+    eps_m/W Proj_a Proj_b (modes, rows' size, columns' size)."""
 
-    - kept z-modes (``modes``, their exact pair factors ``mode_pairs``), x-indices beyond
-      ``alpha_end``: (1/pi) int dalpha;
-    - kept x-indices (``alpha``, their weights (2/L) sin^2(alpha x0) ``x_weights``), z-modes
-      beyond ``gamma_end``: (2/pi) int dgamma against the smooth pair factors;
+    rows: str
+    columns: str
+    row_width: Width
+    column_width: Width
+    x_weights: Real
+    x_mean: float
+    mode_pairs: Real
+
+
+def series_tail(kernel: SteadyKernel, block: Block, alpha: Real, alpha_end: float, modes: Real,
+                gamma_end: float) -> Real:
+    """The tail of one block's double series beyond the kept terms (module docstring), its
+    steady limit and its first-order part in eps = j omega/nu, (2, N, M):
+
+    - kept z-modes (``modes``, their exact pair factors), x-indices beyond ``alpha_end``:
+      (1/pi) int dalpha, times the x-weights' mean;
+    - kept x-indices (``alpha``), z-modes beyond ``gamma_end``: (2/pi) int dgamma against the
+      smooth pair factors;
     - both beyond: (1/pi) int dalpha (2/pi) int dgamma.
 
-    The poloidal part carries (alpha/k)^2, the toroidal (gamma/k)^2 (beamgen.derive.plate_green).
-    A spanning basis meets no mode beyond its own, so only the first applies."""
-    size = kernel.size * width.size
-    tail = np.zeros((2, size, size))
+    The poloidal block and the toroidal kernel enter with terms.shares. A spanning basis meets
+    no mode beyond its own, so only the first applies."""
+    a, b = block.rows, block.columns
+    kind = terms.POLOIDAL_BLOCK[a, b]
+    n, m = block.row_width.size, block.column_width.size
+    tail = np.zeros((2, n * kernel.size, m * kernel.size))
+    if not n or not m:
+        return tail
     a_nodes, a_weights = geometric(alpha_end)
 
     def share(al: Real, ga: Real) -> Real:
-        """(alpha/k)^2 Y_p + (gamma/k)^2 Y_t at the wavevectors (al, ga), broadcast."""
+        """The block's kernels at the wavevectors (al, ga), broadcast, with their weights."""
+        along, toroidal = terms.shares(a, b, al, ga)
         k = np.hypot(al, ga)
-        Yp, Yt = kernel(k)
-        return ((al / k) ** 2)[..., None, None, None] * Yp + ((ga / k) ** 2)[..., None, None, None] * Yt
+        value = along[..., None, None, None] * kernel(k, kind)
+        return value if toroidal is None else value + toroidal[..., None, None, None] * kernel(k, TOROIDAL)
 
-    for gamma, Z in zip(modes, mode_pairs):
-        Y = np.einsum("n,noij->oij", a_weights / math.pi, share(a_nodes, gamma))
-        tail += np.stack([_kron(Z, part) for part in Y])
-    if width.spanning:
+    if block.x_mean:
+        for gamma, Z in zip(modes, block.mode_pairs):
+            Y = np.einsum("n,noij->oij", block.x_mean * a_weights / math.pi, share(a_nodes, gamma))
+            tail += np.stack([_kron(Z, part) for part in Y])
+    if block.row_width.spanning:
         return tail
-    g_nodes, g_weights, pairs = across(width, gamma_end)
+    g_nodes, g_weights, pairs = across(block.row_width, block.column_width, gamma_end)
     alphas = np.concatenate([alpha, a_nodes])
-    weights = np.concatenate([x_weights, a_weights / math.pi])[:, None] * (2 / math.pi * g_weights)  # (alpha, gamma)
+    weights = np.concatenate([block.x_weights, block.x_mean * a_weights / math.pi])[:, None] * (
+        2 / math.pi * g_weights)  # (alpha, gamma)
     cells = 2 * kernel.size**2  # both orders
-    summed = np.zeros((cells, width.size**2))
+    summed = np.zeros((cells, n * m))
     for rows in np.array_split(np.arange(alphas.size), max(1, alphas.size // CHUNK)):
         Y = share(alphas[rows, None], g_nodes[None, :]).reshape(rows.size, g_nodes.size, cells)
         # sum over alpha with the weights, then over gamma against the pair factors: (cells, pairs)
         summed += np.einsum("ag,agc->gc", weights[rows], Y).T @ pairs.reshape(g_nodes.size, -1)
-    n, m = kernel.size, width.size
-    return tail + summed.reshape(2, n, n, m, m).transpose(0, 3, 1, 4, 2).reshape(2, size, size)
-
+    size = kernel.size
+    return tail + summed.reshape(2, size, size, n, m).transpose(0, 3, 1, 4, 2).reshape(2, n * size, m * size)

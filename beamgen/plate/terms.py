@@ -21,6 +21,21 @@ from ..tank.operator import _Rules, exponential_moments, reflected_sum, reflecti
 
 Matrix = NDArray[np.complex128]
 SIDES = ("above", "below")
+# the poloidal block of a pair (velocity component, force component) of the plate's force:
+# the horizontal ones act through U (along the wavevector), y through C (beamgen.derive.plate_green)
+POLOIDAL_BLOCK = {(a, b): ("y" if a == "y" else "x") + ("y" if b == "y" else "x") for a in "xyz" for b in "xyz"}
+
+
+def shares(a: str, b: str, alpha: NDArray, gamma: NDArray) -> tuple[NDArray, NDArray | None]:
+    """The weights of G_p (the block POLOIDAL_BLOCK[a, b]) and G_t in the velocity a of a force b
+    at the wavevectors (alpha, gamma): a horizontal component puts (alpha, gamma)/k of itself
+    along the wavevector and (gamma, -alpha)/k across it, y is along C alone
+    (beamgen.derive.plate_green). The toroidal weight is None unless both are horizontal."""
+    k = np.hypot(alpha, gamma)
+    along = {"x": alpha / k, "z": gamma / k, "y": 1.0}
+    across = {"x": gamma / k, "z": -alpha / k}
+    toroidal = across[a] * across[b] if a != "y" and b != "y" else None
+    return along[a] * along[b] * np.ones_like(k), toroidal
 
 
 def free_integrals(rules: _Rules, k: NDArray[np.float64]) -> dict[str, NDArray[np.float64]]:
@@ -40,14 +55,18 @@ def steady_moments(rules: _Rules, k: NDArray[np.float64]) -> NDArray[np.float64]
     return moments.reshape(k.shape + moments.shape[-2:])
 
 
-def _reflection_weights(f, along: NDArray, across: NDArray) -> tuple[Matrix, Matrix]:
-    """The poloidal reflections' weights (tank.operator.reflection_weights on the generated 4x4
-    system) times ``along``, plus the toroidal ones times ``across``: its 2x2 system on the
+def _reflection_weights(f, block: str, along: NDArray, across: NDArray | None) -> tuple[Matrix, Matrix]:
+    """The poloidal block's reflections' weights (tank.operator.reflection_weights on the
+    generated 4x4 system: the row of its velocity, the source of its force) times ``along``,
+    plus, where ``across`` is given, the toroidal ones times it: its 2x2 system on the
     q-exponentials, inverted in closed form, its row 1 on both."""
+    a, b = block
     weight = along[..., None]
-    Q, dQ = reflection_weights((weight * f("poloidal_row"), weight * f("poloidal_row_domega")),
+    Q, dQ = reflection_weights((weight * f(f"poloidal_row_{a}"), weight * f(f"poloidal_row_{a}_domega")),
                                (f("poloidal_matrix"), f("poloidal_matrix_domega")),
-                               (f("poloidal_source"), f("poloidal_source_domega")))
+                               (f(f"poloidal_source_{b}"), f(f"poloidal_source_{b}_domega")))
+    if across is None:
+        return Q, dQ
     M, dM = f("toroidal_matrix"), f("toroidal_matrix_domega")
     S, dS = f("toroidal_source"), f("toroidal_source_domega")
     inverse = np.stack([np.stack([M[..., 1, 1], -M[..., 0, 1]], axis=-1),
@@ -61,12 +80,15 @@ def _reflection_weights(f, along: NDArray, across: NDArray) -> tuple[Matrix, Mat
 
 
 def wavevector_sums(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, omega: NDArray[np.complex128],
-                    k: NDArray[np.float64], along: NDArray[np.float64], across: NDArray[np.float64],
-                    free: dict[str, NDArray[np.float64]], moments: NDArray[np.float64]) -> tuple[Matrix, Matrix]:
-    """sum over each row's indices of along G_p(k) + across G_t(k) at the row's omega, as Galerkin
-    matrices along the length, and the omega-derivative: (rows, size, size). ``omega``: (rows,);
-    ``k``, ``along``, ``across``: (rows, indices); ``free`` and ``moments``: :func:`free_integrals`
-    and :func:`steady_moments` of ``k``."""
+                    k: NDArray[np.float64], along: NDArray[np.float64], across: NDArray[np.float64] | None,
+                    free: dict[str, NDArray[np.float64]], moments: NDArray[np.float64],
+                    block: str = "xx") -> tuple[Matrix, Matrix]:
+    """sum over each row's indices of along G_p(k) + across G_t(k) at the row's omega, G_p the
+    poloidal ``block`` (beamgen.derive.plate_green.POLOIDAL_BLOCKS) and G_t the toroidal kernel
+    (only with the horizontal block "xx"; None: none), as Galerkin matrices along the length,
+    and the omega-derivative: (rows, size, size). ``omega``: (rows,); ``k``, ``along``,
+    ``across``: (rows, indices); ``free`` and ``moments``: :func:`free_integrals` and
+    :func:`steady_moments` of ``k``."""
     size = rules.end_basis.shape[0]
     w = omega[:, None]
     q = np.sqrt(k**2 + 1j * w / nu)
@@ -76,15 +98,19 @@ def wavevector_sums(rules: _Rules, module: ModuleType, arguments: tuple, nu: flo
     def f(name: str) -> NDArray[np.complex128]:
         return getattr(module, name)(w, k, *arguments, prepared=prepared)
 
-    stokes = {side: tuple(along * f(f"poloidal_{side}_stokes{d}") + across * f(f"toroidal_stokes{d}")
-                          for d in ("", "_domega")) for side in SIDES}
-    value, dvalue = stokes_part(rules, stokes, q, dq, size)
+    def stokes(side: str, d: str) -> NDArray[np.complex128]:
+        value = along * f(f"poloidal_{block}_{side}_stokes{d}")
+        return value if across is None else value + across * f(f"toroidal_stokes{d}")
+
+    value, dvalue = stokes_part(rules, {side: (stokes(side, ""), stokes(side, "_domega")) for side in SIDES}, q, dq,
+                                size)
     for side in SIDES:
-        c = np.stack([f(f"poloidal_{side}_free")[..., 0], f(f"poloidal_{side}_free_domega")[..., 0]], axis=1)
+        c = np.stack([f(f"poloidal_{block}_{side}_free")[..., 0], f(f"poloidal_{block}_{side}_free_domega")[..., 0]],
+                     axis=1)
         part = np.einsum("rdn,rnc->rdc", c * along[:, None, :], free[side])
         value += part[:, 0].reshape(-1, size, size)
         dvalue += part[:, 1].reshape(-1, size, size)
     E, dE = exponential_moments(rules, q, dq, moments)
-    Q, dQ = _reflection_weights(f, along, across)
+    Q, dQ = _reflection_weights(f, block, along, across)
     part, dpart = reflected_sum(E, dE, Q, dQ)
     return value + part, dvalue + dpart
