@@ -54,6 +54,17 @@ def test_the_width_basis_projects_as_its_closed_form():
     np.testing.assert_allclose(width.projections(gamma), direct, atol=1e-12)
     assert width.orders.tolist() == list(range(6))  # off centre: every order, twice as many
     assert width.means().tolist() == [1.0] + [0.0] * 5
+    sine = Width.of(p, 3, component="z")  # f_z meets sin(gamma z): S_a = J_a(gamma b/2) sin(gamma z0 + a pi/2)
+    direct = [[np.pi / 4000 * np.sum(2 / (np.pi * width.width) * np.cos(a * theta) * np.sin(g * z))
+               * width.width / 2 for a in sine.orders] for g in gamma]
+    np.testing.assert_allclose(sine.projections(gamma), direct, atol=1e-12)
+    assert not np.any(sine.means())
+    # centred, f_z has the other parity of f_x's and f_y's, and meets the same z-modes
+    classes = {s: {c: Width.of(CUBE, 2, s, c) for c in "xyz"} for s in ("beam", "odd_z")}
+    assert [classes["beam"][c].orders.tolist() for c in "xyz"] == [[0, 2], [0, 2], [1, 3]]
+    assert [classes["odd_z"][c].orders.tolist() for c in "xyz"] == [[1, 3], [1, 3], [0, 2]]
+    for widths in classes.values():
+        assert widths["x"].modes(8).tolist() == widths["z"].modes(8).tolist()
 
 
 def test_an_edge_against_a_wall_is_refused():
@@ -107,11 +118,11 @@ def test_open_fluid_refuses_a_box_on_the_imaginary_axis():
         Operator(immersed, COARSE, container="open", symmetry="odd_z")
 
 
-def test_the_2d_limit_fluid_modes_are_the_tank_model_s_fx_class():
-    """With tank_length = width, the plate's 13 lowest modes of the beam class (every one a fluid
-    mode, on the imaginary axis) are the 2-D model's modes among Table 1's 24 where its F_x block
-    is singular, at the same discretisation, to 1e-6 (they agree to 1e-12); the other 11 are F_y
-    modes, which the plate does not carry. Each plate search is certified."""
+def test_the_2d_limit_gives_table_1_s_24_modes_in_two_classes():
+    """With tank_length = width, the plate's 13 lowest modes of the beam class (f_x) and 11 of
+    the class odd in x (f_y) are the 2-D model's Table 1, its 24 lowest modes, at the same
+    discretisation, to 1e-6 (they agree to 1e-12): the first 13 where its F_x block is singular,
+    the others where its F_y block is. Every mode is a fluid mode and every search certified."""
     from beamgen.tank.solver import lowest as tank_lowest
 
     p = TankParameters()
@@ -119,35 +130,57 @@ def test_the_2d_limit_fluid_modes_are_the_tank_model_s_fx_class():
     tank = tank_lowest(p, 24, TankResolution(size, 64, n_max))
     operator = TankOperator(p, TankResolution(size, 64, n_max))
 
-    def fx_singular(omega: complex) -> bool:
-        s = np.linalg.svd(operator.matrix(omega)[0][:size, :size], compute_uv=False)
+    def singular(omega: complex, block: slice) -> bool:
+        s = np.linalg.svd(operator.matrix(omega)[0][block, block], compute_uv=False)
         return s[-1] / s[0] < 1e-8
 
-    fx = [m.omega for m in tank.modes if fx_singular(m.omega)]
-    assert len(fx) == 13
-    plate = solver.lowest(p, 13, Resolution(size=size, width_size=1, n_max=n_max), estimate=False)
-    assert plate.certificate_complete and all(m.kind == "fluid" for m in plate.modes)
-    np.testing.assert_allclose([m.omega for m in plate.modes], fx, rtol=1e-6)
+    for symmetry, block, count in (("beam", slice(0, size), 13), ("odd_x", slice(size, 2 * size), 11)):
+        expected = [m.omega for m in tank.modes if singular(m.omega, block)]
+        assert len(expected) == count
+        plate = solver.lowest(p, count, Resolution(size=size, width_size=1, n_max=n_max), estimate=False,
+                              symmetry=symmetry)
+        assert plate.certificate_complete and all(m.kind == "fluid" for m in plate.modes)
+        np.testing.assert_allclose([m.omega for m in plate.modes], expected, rtol=1e-6)
+
+
+def test_off_centre_in_x_the_2d_limit_is_the_2d_model_off_centre():
+    """A plate at 0.3 of the tank's width in x couples f_x, f_y and f_z. In the 2-D limit (no f_z
+    function across a spanning plate with one) T is the 2-D model's T off centre over W, both
+    blocks and their coupling, to rounding, and beam modes 1-2 are its modes."""
+    p = TankParameters(position=0.3 * TankParameters().tank_width)
+    plate = Operator(p, Resolution(size=8, width_size=1, n_max=60))
+    assert plate.components == ("x", "y", "z") and plate.unknowns == 16
+    tank = TankOperator(p, TankResolution(8, 64, 60))
+    omega = np.array([233.8 + 28.1j, 3085.7 + 90.6j])
+    T, T2 = plate.matrices(omega)[0], tank.matrices(omega)[0]
+    assert np.abs(T * p.width - T2).max() <= 1e-13 * np.abs(T2).max()
+    assert np.abs(T2[:, :8, 8:]).max() > 1e-3 * np.abs(T2).max()  # the coupling is there
+    for guess in omega:
+        reference = solver.newton(CoupledModel(p, TankResolution(8, 64, 60)).operator, guess)
+        assert abs(solver.newton(plate, guess) / reference - 1) <= 1e-10
 
 
 @pytest.fixture(scope="module")
 def cube_classes() -> dict[str, Operator]:
     coarse = Resolution(size=6, width_size=2, n_max=40, m_max=20)
-    return {symmetry: Operator(CUBE, coarse, symmetry=symmetry) for symmetry in ("beam", "odd_z")}
+    return {symmetry: Operator(CUBE, coarse, symmetry=symmetry) for symmetry in ("beam", "odd_z", "odd_x", "odd_xz")}
 
 
-def test_cube_fluid_modes_of_both_classes_are_certified(cube_classes):
-    """Between 3 and 7 1/s the cube holds one fluid mode of the beam class and two odd across the
-    width; each box cancels the tank modes of its lowest wavenumbers and counts none beyond them.
-    At this coarse resolution they lie within 0.3% of the FEM's order-4 values (3.82354j,
-    5.16406j, 5.83983j; docs/three_d.md)."""
-    expected = {"beam": [3.82354], "odd_z": [5.16406, 5.83983]}
+def test_cube_fluid_modes_of_every_class_are_certified(cube_classes):
+    """The cube's 6 slowest fluid modes, over its four classes: one of the beam class and two odd
+    across the width between 3 and 7 1/s, one odd in x between 8.5 and 10 and one odd in both
+    between 3 and 4.5. Each box cancels the tank modes of its lowest wavenumbers and counts none
+    beyond them. At this coarse resolution they lie within 0.3% of the FEM's order-4 values
+    (docs/three_d.md); the sixth, odd in both at 10.13, is left out of the test for its cost."""
+    expected = {"beam": (3.0, 7.0, [3.82354]), "odd_z": (3.0, 7.0, [5.16406, 5.83983]), "odd_x": (8.5, 10.0, [9.33363]),
+                "odd_xz": (3.0, 4.5, [3.73612])}
     for symmetry, operator in cube_classes.items():
-        solution = solver.solve_box(operator, Box(-0.3, 0.3, 3.0, 7.0))
+        low, high, rates = expected[symmetry]
+        solution = solver.solve_box(operator, Box(-0.3, 0.3, low, high))
         certificate = solution.certificate
         assert certificate.complete and certificate.n_poles >= 1 and all(c == 0 for _, c in certificate.beyond)
-        assert [m.kind for m in solution.modes] == ["fluid"] * len(expected[symmetry])
-        np.testing.assert_allclose([m.omega.imag for m in solution.modes], expected[symmetry], rtol=3e-3)
+        assert [m.kind for m in solution.modes] == ["fluid"] * len(rates)
+        np.testing.assert_allclose([m.omega.imag for m in solution.modes], rates, rtol=3e-3)
         assert all(abs(m.omega.real) <= 1e-9 for m in solution.modes)
 
 
