@@ -81,9 +81,10 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--m-max", type=int, help="plate: the last z-mode kept exactly (default 60, or more where the "
                                                  "Stokes layer needs it)")
     solve.add_argument("--width-basis", type=int, help="plate: basis functions across the plate's width (default 4)")
-    solve.add_argument("--symmetry", help="plate: the class of a centred plate's flows, 'beam' (default: even across "
-                                          "the width, with the beam's modes) or 'odd_z' (odd across it: the fluid's "
-                                          "own modes alone)")
+    solve.add_argument("--symmetry", help="plate: the class of a centred plate's flows, 'beam' (default: f_x even "
+                                          "across the width, with the beam's modes), 'odd_z' (f_x odd across it), "
+                                          "'odd_x' or 'odd_xz' (f_y and f_z, for a plate centred in x): the last "
+                                          "three hold the fluid's own modes alone")
     solve.add_argument("--lowest", type=int, metavar="K",
                        help="plate: the K lowest modes by |omega|, fluid and beam, none missing (in place of "
                             "--modes' boxes about the beam modes)")

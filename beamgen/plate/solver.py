@@ -11,8 +11,8 @@ quadrisection) and the next two wavenumbers beyond those cancelled hold no tank 
 A zero of F where T is regular is a tank mode the plate does not feel, reported apart.
 
 The fluid's own modes lie on the imaginary axis, omega = j s. A centred plate splits them into
-symmetry classes (beamgen.plate.width): "beam", which holds the beam's modes too, and "odd_z".
-The classes odd in x need the force's y- and z-components, which the model does not carry.
+symmetry classes (beamgen.plate.width): "beam", which holds the beam's modes too, "odd_z",
+"odd_x" and "odd_xz", in the last three of which the beam holds still.
 """
 
 from __future__ import annotations
