@@ -21,7 +21,8 @@ wavevector: U = (alpha A + gamma B)/k, V = (gamma A - alpha B)/k (:func:`resolve
 A force density f_x(y, z) on the plate gives A = (alpha/k)^2 U_1 + (gamma/k)^2 V_1 per unit of the
 force's (n, m) amplitude, U_1 and V_1 the two responses; f_z (cos sin) puts gamma/k of itself along
 the wavevector and -alpha/k across it; f_y (cos cos) is the 2-D model's vertical force at beta = k,
-poloidal alone. beamgen.plate.operator weights and sums the blocks (:data:`POLOIDAL_BLOCKS`). :func:`momentum_residuals` checks the resolution against the 3-D equations (tested).
+poloidal alone. beamgen.plate.operator weights and sums the blocks (:data:`POLOIDAL_BLOCKS`).
+:func:`momentum_residuals` checks the resolution against the 3-D equations (tested).
 """
 
 from __future__ import annotations
