@@ -145,7 +145,8 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         default 2, each in a box about its in-vacuo frequency), ``lowest`` (the K lowest modes by
         |omega|, fluid and beam, none missing, in their place), ``symmetry`` ("beam", the
         default, "odd_z", "odd_x" or "odd_xz": a centred plate's class of flows,
-        beamgen.plate.width), ``basis`` (functions along the length, 2..32, default 10), ``width_basis`` (across the width, 1..16, default 4),
+        beamgen.plate.width), ``basis`` (functions along the length, 2..32, default 10),
+        ``width_basis`` (across the width, 1..16, default 4),
         ``n_max`` and ``m_max`` (the series' last x-index and z-mode kept exactly; default 120
         and 60, raised to cover the Stokes layer), ``estimate`` (bool, default True: each mode's
         move at a finer resolution), ``container`` ("tank", the default, or "open": no side walls,
