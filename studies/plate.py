@@ -3,7 +3,7 @@
     python studies/plate.py limit     # the 2-D limit (tank_length = width) against the 2-D coupled model
     python studies/plate.py cube      # the cube tank: convergence in each resolution parameter, cost
     python studies/plate.py map       # docs/three_d.csv's cases (tank_length, immersion) against fem3d
-    python studies/plate.py offcentre # the plate off centre in z, against fem3d's whole tank (a CSV it reads)
+    python studies/plate.py offcentre FILE # the plate off centre in z or x, against fem3d's whole tank (FILE: its runs)
     python studies/plate.py open      # fully immersed plates in open fluid, against strip --hydro 3d and fem3d
     python studies/plate.py fluid     # the fluid's own modes: the 2-D limit's Table 1, the cube's against fem3d
     python studies/plate.py flow      # docs/plate_flow.png: beam mode 1's flow in the cube, in two planes
@@ -33,7 +33,10 @@ DOCS = Path(__file__).resolve().parents[1] / "docs"
 FEM_CUBE = (295.050 + 60.259j, 3249.514 + 121.040j)
 # the FEM's slowest fluid modes of the cube at orders 2, 3 and 4 (decay rates, 1/s; docs/three_d.md), by class
 FEM_FLUID = {"beam": ((3.82946,), (3.82434,), (3.82354,)),
-             "odd_z": ((5.16654, 5.84670), (5.16416, 5.84075), (5.16406, 5.83983))}
+             "odd_z": ((5.16654, 5.84670), (5.16416, 5.84075), (5.16406, 5.83983)),
+             "odd_x": ((9.34313,), (9.33380,), (9.33363,)),
+             "odd_xz": ((3.73962, 10.13661), (3.73643, 10.13060), (3.73612, 10.13033))}
+FLUID_BOXES = {"beam": (3.0, 7.0), "odd_z": (3.0, 7.0), "odd_x": (8.5, 10.0), "odd_xz": (3.0, 11.0)}
 
 
 def geometric_limit(values: tuple[float, float, float]) -> float:
@@ -108,17 +111,20 @@ def study_map() -> None:
 
 
 def study_offcentre(path: str = "offcentre.csv") -> None:
-    """The plate off centre in z against fem3d rows (z_position, order, mode, omega_re, omega_im)."""
+    """The plate off centre, in z or in x, against fem3d rows (z_position or position, order, mode,
+    omega_re, omega_im; the column names the coordinate)."""
     rows = list(csv.DictReader(open(path, encoding="utf-8")))
-    for z in sorted({r["z_position"] for r in rows}):
-        parameters = replace(CUBE, z_position=float(z)) if abs(float(z) - CUBE.tank_width / 2) > 1e-9 else CUBE
+    name = "z_position" if "z_position" in rows[0] else "position"
+    for value in sorted({r[name] for r in rows}):
+        centred = abs(float(value) - CUBE.tank_width / 2) <= 1e-9
+        parameters = CUBE if centred else replace(CUBE, **{name: float(value)})
         start = time.perf_counter()
         solution = solve(parameters, 2)
         seconds = time.perf_counter() - start
-        for r in (r for r in rows if r["z_position"] == z):
+        for r in (r for r in rows if r[name] == value):
             mode = solution.modes[int(r["mode"]) - 1]
             fem = complex(float(r["omega_re"]), float(r["omega_im"]))
-            print(f"z_position {z}, order {r['order']}, beam mode {r['mode']}: plate {mode.omega:.4f} (estimate "
+            print(f"{name} {value}, order {r['order']}, beam mode {r['mode']}: plate {mode.omega:.4f} (estimate "
                   f"{mode.error_estimate:.1e}), fem3d {fem:.4f}: {differences(mode.omega, fem)}; {seconds:.0f} s",
                   flush=True)
 
@@ -160,24 +166,26 @@ def study_open() -> None:
 
 
 def study_fluid() -> None:
-    """The 2-D limit's lowest modes of the beam class against the 2-D model's Table 1 (its F_x
-    modes), then the cube's slowest fluid modes of both classes against the FEM at each resolution."""
+    """The 2-D limit's lowest modes of the classes even and odd in x against the 2-D model's
+    Table 1 (its F_x and F_y modes), then the cube's 6 slowest fluid modes, in their four
+    classes, against the FEM at each resolution."""
     from beamgen.tank.solver import lowest as tank_lowest
 
-    start = time.perf_counter()
-    found = lowest(PAPER, 13, Resolution(width_size=1), estimate=False)
     table = [m.omega for m in tank_lowest(PAPER, 24).modes]
-    worst = max(min(abs(m.omega / t - 1) for t in table) for m in found.modes)
-    print(f"2-D limit: the plate's 13 lowest (beam class), certified {found.certificate_complete}, each within "
-          f"{worst:.1e} of one of the tank model's 24 (default resolutions), {time.perf_counter() - start:.1f} s")
-    box = Box(-0.3, 0.3, 3.0, 7.0)
+    for symmetry, count in (("beam", 13), ("odd_x", 11)):
+        start = time.perf_counter()
+        found = lowest(PAPER, count, Resolution(width_size=1), estimate=False, symmetry=symmetry)
+        worst = max(min(abs(m.omega / t - 1) for t in table) for m in found.modes)
+        print(f"2-D limit: the plate's {count} lowest of class {symmetry}, certified {found.certificate_complete}, "
+              f"each within {worst:.1e} of one of the tank model's 24 (default resolutions), "
+              f"{time.perf_counter() - start:.1f} s", flush=True)
     for resolution in (Resolution(size=8, width_size=3), Resolution(), Resolution(size=12, width_size=5),
                        Resolution(size=12, width_size=5, m_max=120)):
         for symmetry, (order2, order3, order4) in FEM_FLUID.items():
             limits = [geometric_limit(orders) for orders in zip(order2, order3, order4)]
             start = time.perf_counter()
-            solution = solve(CUBE, resolution=resolution, boxes=[box], symmetry=symmetry,
-                             cover=False)
+            solution = solve(CUBE, resolution=resolution, boxes=[Box(-0.3, 0.3, *FLUID_BOXES[symmetry])],
+                             symmetry=symmetry, cover=False)
             seconds = time.perf_counter() - start
             rates = [m.omega.imag for m in solution.modes]
             print(f"{resolution.size} x {resolution.width_size}, m_max {resolution.m_max}, {symmetry}: "
