@@ -251,24 +251,27 @@ class Operator:
                 kernel, block, self._alpha, alpha_end, self._gamma, gamma_end)
         return out
 
-    def _modes(self, omega: NDArray[np.complex128], block: tail.Block) -> tuple[Matrix, Matrix]:
-        """For each kept z-mode, the sum over the kept x-indices of one block's terms, weights
-        included: (points, modes, size, size), and the omega-derivative. The points and modes
-        share one evaluation (terms.wavevector_sums)."""
+    def _modes(self, omega: NDArray[np.complex128]) -> list[tuple[Matrix, Matrix]]:
+        """For each block and each kept z-mode, the sum over the kept x-indices of its terms,
+        weights included: (points, modes, size, size), and the omega-derivative. The points,
+        modes and blocks share one evaluation (terms.wavevector_sums)."""
         points, modes = omega.size, self._k.shape[0]
 
         def rows(a: NDArray) -> NDArray:  # (modes, indices, ...) -> (points * modes, indices, ...)
             return np.broadcast_to(a, (points,) + a.shape).reshape((points * modes,) + a.shape[1:])
 
-        along, across = terms.shares(block.rows, block.columns, self._alpha[None, :], self._gamma[:, None])
-        value, dvalue = terms.wavevector_sums(
-            self._rules, self._module, self._arguments, self.parameters.kinematic_viscosity,
-            np.repeat(omega, modes), rows(self._k), rows(block.x_weights * along),
-            None if across is None else rows(block.x_weights * across),
-            {side: rows(free) for side, free in self._free.items()}, rows(self._steady_moments),
-            terms.POLOIDAL_BLOCK[block.rows, block.columns])
+        weights = []
+        for block in self._blocks:
+            along, across = terms.shares(block.rows, block.columns, self._alpha[None, :], self._gamma[:, None])
+            weights.append((terms.POLOIDAL_BLOCK[block.rows, block.columns], rows(block.x_weights * along),
+                            None if across is None else rows(block.x_weights * across)))
+        sums = terms.wavevector_sums(self._rules, self._module, self._arguments, self.parameters.kinematic_viscosity,
+                                     np.repeat(omega, modes), rows(self._k), weights,
+                                     {side: rows(free) for side, free in self._free.items()},
+                                     rows(self._steady_moments))
         size = self.resolution.size
-        return value.reshape(points, modes, size, size), dvalue.reshape(points, modes, size, size)
+        return [(value.reshape(points, modes, size, size), dvalue.reshape(points, modes, size, size))
+                for value, dvalue in sums]
 
     def matrices(self, omega: ArrayLike) -> tuple[Matrix, Matrix]:
         """T and dT/domega at each of the points ``omega`` (1-D): (points, N, N), the components
@@ -301,8 +304,7 @@ class Operator:
                 means = self.widths["x"].means()
                 add(self.part("x"), self.part("x"), np.outer(means, means) / b, *beam, part)
             if self._gamma.size:
-                for block in self._blocks:
-                    Y, dY = self._modes(w, block)
+                for block, (Y, dY) in zip(self._blocks, self._modes(w)):
                     rows, columns = self.part(block.rows), self.part(block.columns)
                     n, m = block.row_width.size, block.column_width.size
                     size = self.resolution.size

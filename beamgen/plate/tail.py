@@ -81,12 +81,12 @@ def first_order(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, 
     eps = EPSILON * k**2
     rows = np.concatenate([k, k])[:, None]
     omega = np.concatenate([-1j * nu * eps, 1j * nu * eps])
+    weights = [("xx", np.zeros_like(rows), np.ones_like(rows)) if kind == TOROIDAL else (kind, np.ones_like(rows), None)
+               for kind in kinds]
+    sums = terms.wavevector_sums(rules, module, arguments, nu, omega, rows, weights, terms.free_integrals(rules, rows),
+                                 terms.steady_moments(rules, rows))
     out = {}
-    for kind in kinds:
-        block, along, across = ("xx", np.zeros_like(rows), np.ones_like(rows)) if kind == TOROIDAL else (
-            kind, np.ones_like(rows), None)
-        value, _ = terms.wavevector_sums(rules, module, arguments, nu, omega, rows, along, across,
-                                         terms.free_integrals(rules, rows), terms.steady_moments(rules, rows), block)
+    for kind, (value, _) in zip(kinds, sums):
         Y = value.real.reshape(2, k.size, *value.shape[-2:])
         out[kind] = (Y[0] - Y[1]) / (2 * eps[:, None, None])
     return out

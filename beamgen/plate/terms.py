@@ -17,10 +17,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..tank import product
-from ..tank.operator import _Rules, exponential_moments, reflected_sum, reflection_weights, stokes_part
+from ..tank.operator import _Rules, exponential_moments, reflected_sum, stokes_part
 
 Matrix = NDArray[np.complex128]
 SIDES = ("above", "below")
+TOROIDAL = "toroidal"  # the key of the toroidal system among a row's solved sources
 # the poloidal block of a pair (velocity component, force component) of the plate's force:
 # the horizontal ones act through U (along the wavevector), y through C (beamgen.derive.plate_green)
 POLOIDAL_BLOCK = {(a, b): ("y" if a == "y" else "x") + ("y" if b == "y" else "x") for a in "xyz" for b in "xyz"}
@@ -55,62 +56,79 @@ def steady_moments(rules: _Rules, k: NDArray[np.float64]) -> NDArray[np.float64]
     return moments.reshape(k.shape + moments.shape[-2:])
 
 
-def _reflection_weights(f, block: str, along: NDArray, across: NDArray | None) -> tuple[Matrix, Matrix]:
+def _reflection_weights(f, block: str, along: NDArray, across: NDArray | None,
+                        solved: dict) -> tuple[Matrix, Matrix]:
     """The poloidal block's reflections' weights (tank.operator.reflection_weights on the
     generated 4x4 system: the row of its velocity, the source of its force) times ``along``,
     plus, where ``across`` is given, the toroidal ones times it: its 2x2 system on the
-    q-exponentials, inverted in closed form, its row 1 on both."""
+    q-exponentials, inverted in closed form, its row 1 on both. ``solved`` keeps M^-1 S per
+    source (and the toroidal one) for the next block of the same rows."""
     a, b = block
+    if b not in solved:
+        M, dM, S, dS = (f(name) for name in ("poloidal_matrix", "poloidal_matrix_domega", f"poloidal_source_{b}",
+                                             f"poloidal_source_{b}_domega"))
+        P = np.linalg.solve(M, S)
+        solved[b] = (P, np.linalg.solve(M, dS - dM @ P))
+    P, dP = solved[b]
     weight = along[..., None]
-    Q, dQ = reflection_weights((weight * f(f"poloidal_row_{a}"), weight * f(f"poloidal_row_{a}_domega")),
-                               (f("poloidal_matrix"), f("poloidal_matrix_domega")),
-                               (f(f"poloidal_source_{b}"), f(f"poloidal_source_{b}_domega")))
+    R, dR = (weight * f(f"poloidal_row_{a}"))[..., None], (weight * f(f"poloidal_row_{a}_domega"))[..., None]
+    Q, dQ = R * P, dR * P + R * dP
     if across is None:
         return Q, dQ
-    M, dM = f("toroidal_matrix"), f("toroidal_matrix_domega")
-    S, dS = f("toroidal_source"), f("toroidal_source_domega")
-    inverse = np.stack([np.stack([M[..., 1, 1], -M[..., 0, 1]], axis=-1),
-                        np.stack([-M[..., 1, 0], M[..., 0, 0]], axis=-1)], axis=-2)
-    inverse /= (M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0])[..., None, None]
-    P = inverse @ S
-    dP = inverse @ (dS - dM @ P)
+    if TOROIDAL not in solved:
+        M, dM = f("toroidal_matrix"), f("toroidal_matrix_domega")
+        S, dS = f("toroidal_source"), f("toroidal_source_domega")
+        inverse = np.stack([np.stack([M[..., 1, 1], -M[..., 0, 1]], axis=-1),
+                            np.stack([-M[..., 1, 0], M[..., 0, 0]], axis=-1)], axis=-2)
+        inverse /= (M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0])[..., None, None]
+        P = inverse @ S
+        solved[TOROIDAL] = (P, inverse @ (dS - dM @ P))
+    P, dP = solved[TOROIDAL]
     weight = across[..., None, None]
     return (Q + np.concatenate([np.zeros_like(P), weight * P], axis=-2),
             dQ + np.concatenate([np.zeros_like(dP), weight * dP], axis=-2))
 
 
 def wavevector_sums(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, omega: NDArray[np.complex128],
-                    k: NDArray[np.float64], along: NDArray[np.float64], across: NDArray[np.float64] | None,
-                    free: dict[str, NDArray[np.float64]], moments: NDArray[np.float64],
-                    block: str = "xx") -> tuple[Matrix, Matrix]:
-    """sum over each row's indices of along G_p(k) + across G_t(k) at the row's omega, G_p the
-    poloidal ``block`` (beamgen.derive.plate_green.POLOIDAL_BLOCKS) and G_t the toroidal kernel
-    (only with the horizontal block "xx"; None: none), as Galerkin matrices along the length,
-    and the omega-derivative: (rows, size, size). ``omega``: (rows,); ``k``, ``along``,
-    ``across``: (rows, indices); ``free`` and ``moments``: :func:`free_integrals` and
-    :func:`steady_moments` of ``k``."""
+                    k: NDArray[np.float64], weights: list[tuple[str, NDArray[np.float64], NDArray[np.float64] | None]],
+                    free: dict[str, NDArray[np.float64]], moments: NDArray[np.float64]) -> list[tuple[Matrix, Matrix]]:
+    """For each (block, along, across) of ``weights``: the sum over each row's indices of
+    along G_p(k) + across G_t(k) at the row's omega, G_p the poloidal ``block``
+    (beamgen.derive.plate_green.POLOIDAL_BLOCKS) and G_t the toroidal kernel (only with the
+    horizontal block "xx"; across None: none), as Galerkin matrices along the length, and the
+    omega-derivative: (rows, size, size) each. The sums share the generated functions' values,
+    the exponentials and their moments. ``omega``: (rows,); ``k``, ``along``, ``across``: (rows,
+    indices); ``free`` and ``moments``: :func:`free_integrals` and :func:`steady_moments` of ``k``."""
     size = rules.end_basis.shape[0]
     w = omega[:, None]
     q = np.sqrt(k**2 + 1j * w / nu)
     dq = 1j / (2 * nu * q)
     prepared = module.prepare(w, k, *arguments)
+    values: dict[str, NDArray[np.complex128]] = {}
 
     def f(name: str) -> NDArray[np.complex128]:
-        return getattr(module, name)(w, k, *arguments, prepared=prepared)
+        if name not in values:
+            values[name] = getattr(module, name)(w, k, *arguments, prepared=prepared)
+        return values[name]
 
-    def stokes(side: str, d: str) -> NDArray[np.complex128]:
-        value = along * f(f"poloidal_{block}_{side}_stokes{d}")
-        return value if across is None else value + across * f(f"toroidal_stokes{d}")
-
-    value, dvalue = stokes_part(rules, {side: (stokes(side, ""), stokes(side, "_domega")) for side in SIDES}, q, dq,
-                                size)
-    for side in SIDES:
-        c = np.stack([f(f"poloidal_{block}_{side}_free")[..., 0], f(f"poloidal_{block}_{side}_free_domega")[..., 0]],
-                     axis=1)
-        part = np.einsum("rdn,rnc->rdc", c * along[:, None, :], free[side])
-        value += part[:, 0].reshape(-1, size, size)
-        dvalue += part[:, 1].reshape(-1, size, size)
+    exponentials = rules.separation.exponentials(q.ravel())
     E, dE = exponential_moments(rules, q, dq, moments)
-    Q, dQ = _reflection_weights(f, block, along, across)
-    part, dpart = reflected_sum(E, dE, Q, dQ)
-    return value + part, dvalue + dpart
+    solved: dict = {}
+    out = []
+    for block, along, across in weights:
+        def stokes(side: str, d: str) -> NDArray[np.complex128]:
+            value = along * f(f"poloidal_{block}_{side}_stokes{d}")
+            return value if across is None else value + across * f(f"toroidal_stokes{d}")
+
+        value, dvalue = stokes_part(rules, {side: (stokes(side, ""), stokes(side, "_domega")) for side in SIDES}, q,
+                                    dq, size, exponentials)
+        for side in SIDES:
+            name = f"poloidal_{block}_{side}_free"
+            c = np.stack([f(name)[..., 0], f(f"{name}_domega")[..., 0]], axis=1)
+            part = np.einsum("rdn,rnc->rdc", c * along[:, None, :], free[side])
+            value += part[:, 0].reshape(-1, size, size)
+            dvalue += part[:, 1].reshape(-1, size, size)
+        Q, dQ = _reflection_weights(f, block, along, across, solved)
+        part, dpart = reflected_sum(E, dE, Q, dQ)
+        out.append((value + part, dvalue + dpart))
+    return out

@@ -230,14 +230,15 @@ class _Rules:
 
 
 def stokes_part(rules: _Rules, coefficients: dict[str, tuple[Array, Array]], q: Array, dq: Array,
-                size: int) -> tuple[Matrix, Matrix]:
+                size: int, exponentials: tuple | None = None) -> tuple[Matrix, Matrix]:
     """The Galerkin matrix of sum_n c_n exp(-q_n |y - s|), c_n given per side of the source
     (``coefficients``: side -> (c, dc/domega), each like ``q``, (points, indices)), integrated
     against the basis' correlation (beamgen.tank.product), and its omega-derivative:
-    (points, size, size). Below the source the correlation is the transpose of above's."""
+    (points, size, size). Below the source the correlation is the transpose of above's.
+    ``exponentials``: rules.separation.exponentials(q.ravel()), where several sums share q."""
     separation = rules.separation
     points = q.shape[0]
-    G, key = separation.exponentials(q.ravel())
+    G, key = exponentials or separation.exponentials(q.ravel())
     rows = []
     for side in SIDES:
         c, dc = coefficients[side]
