@@ -246,9 +246,9 @@ class Operator:
         kernel = tail.SteadyKernel(self._rules, self._module, self._arguments, p.kinematic_viscosity,
                                    0.5 * min(alpha_end, gamma_end), high, kinds)
         out = np.zeros((2, self.unknowns, self.unknowns))
-        for block in self._blocks:
-            out[:, self.part(block.rows), self.part(block.columns)] = tail.series_tail(
-                kernel, block, self._alpha, alpha_end, self._gamma, gamma_end)
+        for block, part in zip(self._blocks, tail.series_tail(kernel, self._blocks, self._alpha, alpha_end,
+                                                              self._gamma, gamma_end)):
+            out[:, self.part(block.rows), self.part(block.columns)] = part
         return out
 
     def _modes(self, omega: NDArray[np.complex128]) -> list[tuple[Matrix, Matrix]]:

@@ -165,10 +165,10 @@ class Block:
     mode_pairs: Real
 
 
-def series_tail(kernel: SteadyKernel, block: Block, alpha: Real, alpha_end: float, modes: Real,
-                gamma_end: float) -> Real:
-    """The tail of one block's double series beyond the kept terms (module docstring), its
-    steady limit and its first-order part in eps = j omega/nu, (2, N, M):
+def series_tail(kernel: SteadyKernel, blocks: list[Block], alpha: Real, alpha_end: float, modes: Real,
+                gamma_end: float) -> list[Real]:
+    """The tail of each block's double series beyond the kept terms (module docstring), its
+    steady limit and its first-order part in eps = j omega/nu, (2, N, M) each:
 
     - kept z-modes (``modes``, their exact pair factors), x-indices beyond ``alpha_end``:
       (1/pi) int dalpha, times the x-weights' mean;
@@ -176,38 +176,50 @@ def series_tail(kernel: SteadyKernel, block: Block, alpha: Real, alpha_end: floa
       smooth pair factors;
     - both beyond: (1/pi) int dalpha (2/pi) int dgamma.
 
-    The poloidal block and the toroidal kernel enter with terms.shares. A spanning basis meets
-    no mode beyond its own, so only the first applies."""
-    a, b = block.rows, block.columns
-    kind = terms.POLOIDAL_BLOCK[a, b]
-    n, m = block.row_width.size, block.column_width.size
-    tail = np.zeros((2, n * kernel.size, m * kernel.size))
-    if not n or not m:
-        return tail
+    The poloidal block and the toroidal kernel enter with terms.shares; each kernel is
+    interpolated once a wavevector for every block. A spanning basis meets no mode beyond its
+    own, so only the first applies."""
+    size = kernel.size
+    tails = [np.zeros((2, b.row_width.size * size, b.column_width.size * size)) for b in blocks]
+    kinds = {terms.POLOIDAL_BLOCK[b.rows, b.columns] for b in blocks} | {TOROIDAL}
     a_nodes, a_weights = geometric(alpha_end)
 
-    def share(al: Real, ga: Real) -> Real:
-        """The block's kernels at the wavevectors (al, ga), broadcast, with their weights."""
-        along, toroidal = terms.shares(a, b, al, ga)
+    def kernels(al: Real, ga: Real) -> tuple[dict[str, Real], Real]:
         k = np.hypot(al, ga)
-        value = along[..., None, None, None] * kernel(k, kind)
-        return value if toroidal is None else value + toroidal[..., None, None, None] * kernel(k, TOROIDAL)
+        return {kind: kernel(k, kind) for kind in kinds}, k
 
-    if block.x_mean:
-        for gamma, Z in zip(modes, block.mode_pairs):
-            Y = np.einsum("n,noij->oij", block.x_mean * a_weights / math.pi, share(a_nodes, gamma))
-            tail += np.stack([_kron(Z, part) for part in Y])
-    if block.row_width.spanning:
-        return tail
-    g_nodes, g_weights, pairs = across(block.row_width, block.column_width, gamma_end)
+    def share(block: Block, values: dict[str, Real], al: Real, ga: Real) -> Real:
+        """The block's kernels at the wavevectors (al, ga), broadcast, with their weights."""
+        along, toroidal = terms.shares(block.rows, block.columns, al, ga)
+        value = along[..., None, None, None] * values[terms.POLOIDAL_BLOCK[block.rows, block.columns]]
+        return value if toroidal is None else value + toroidal[..., None, None, None] * values[TOROIDAL]
+
+    for m, gamma in enumerate(modes):
+        values, _ = kernels(a_nodes, gamma)
+        for block, tail in zip(blocks, tails):
+            if block.x_mean and block.row_width.size and block.column_width.size:
+                Y = np.einsum("n,noij->oij", block.x_mean * a_weights / math.pi, share(block, values, a_nodes, gamma))
+                tail += np.stack([_kron(block.mode_pairs[m], part) for part in Y])
+    beyond = [(b, t) for b, t in zip(blocks, tails) if not b.row_width.spanning and b.row_width.size
+              and b.column_width.size]
+    if not beyond:
+        return tails
     alphas = np.concatenate([alpha, a_nodes])
-    weights = np.concatenate([block.x_weights, block.x_mean * a_weights / math.pi])[:, None] * (
-        2 / math.pi * g_weights)  # (alpha, gamma)
-    cells = 2 * kernel.size**2  # both orders
-    summed = np.zeros((cells, n * m))
+    cells = 2 * size**2  # both orders
+    sums = []
+    for block, _ in beyond:
+        g_nodes, g_weights, pairs = across(block.row_width, block.column_width, gamma_end)
+        weights = np.concatenate([block.x_weights, block.x_mean * a_weights / math.pi])[:, None] * (
+            2 / math.pi * g_weights)  # (alpha, gamma)
+        sums.append((weights, pairs.reshape(g_nodes.size, -1), np.zeros((cells, pairs[0].size))))
     for rows in np.array_split(np.arange(alphas.size), max(1, alphas.size // CHUNK)):
-        Y = share(alphas[rows, None], g_nodes[None, :]).reshape(rows.size, g_nodes.size, cells)
-        # sum over alpha with the weights, then over gamma against the pair factors: (cells, pairs)
-        summed += np.einsum("ag,agc->gc", weights[rows], Y).T @ pairs.reshape(g_nodes.size, -1)
-    size = kernel.size
-    return tail + summed.reshape(2, size, size, n, m).transpose(0, 3, 1, 4, 2).reshape(2, n * size, m * size)
+        al, ga = alphas[rows, None], g_nodes[None, :]  # every block's gamma nodes are the same
+        values, _ = kernels(al, ga)
+        for (block, _), (weights, pairs, summed) in zip(beyond, sums):
+            Y = share(block, values, al, ga).reshape(rows.size, g_nodes.size, cells)
+            # sum over alpha with the weights, then over gamma against the pair factors: (cells, pairs)
+            summed += np.einsum("ag,agc->gc", weights[rows], Y).T @ pairs
+    for (block, tail), (_, _, summed) in zip(beyond, sums):
+        n, m = block.row_width.size, block.column_width.size
+        tail += summed.reshape(2, size, size, n, m).transpose(0, 3, 1, 4, 2).reshape(2, n * size, m * size)
+    return tails
