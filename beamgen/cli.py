@@ -8,7 +8,7 @@
                      [--observable deflection|slope] [--set NAME=VALUE]... [--hydro H] [--json]
     beamgen response [--set NAME=VALUE]... [--hydro H] [--modes K] [--from HZ --to HZ] [--point S]
                      [--observable deflection|slope] [--temperature T] [--out FILE.csv] [--plot FILE.png] [--json]
-    beamgen reproduce [--model tank|paper] [--out FOLDER] [--resolution N] [--points N]
+    beamgen reproduce [--model tank|paper|plate] [--out FOLDER] [--resolution N] [--points N]
     beamgen regenerate
 
 User errors (bad numbers, unknown names, unreadable files) print one line on stderr and
@@ -194,10 +194,12 @@ def build_parser() -> argparse.ArgumentParser:
     reproduce.add_argument("--out", type=Path, default=Path("paper_comparison"),
                            help="folder (default paper_comparison)")
     reproduce.add_argument("--resolution", type=int, default=64, help="FEM cells across the tank (default 64)")
-    reproduce.add_argument("--model", default="tank", help="tank (the coupled model, default) or paper")
+    reproduce.add_argument("--model", default="tank", help="tank (the coupled model, default), paper, or plate (the "
+                                                        "3-D plate model: its 2-D limit and the cube tank)")
     reproduce.add_argument("--points", type=int, default=None,
-                           help="viscosities of the sweep: the tank model's beam modes over 0.02-2 Pa s "
-                                "(default 30), the paper model's 10 lowest over 0.01-2 Pa s (default 200)")
+                           help="points of the sweep: the tank model's beam modes over 0.02-2 Pa s (default "
+                                "30 viscosities), the paper model's 10 lowest over 0.01-2 Pa s (default 200), "
+                                "the plate's beam mode 1 over tank_length (default 8)")
     commands.add_parser("regenerate", help="rewrite generated/ from the derivation (needs SymPy)")
     parser.set_defaults(commands=commands.choices)  # each command's parser, for its --config file
     return parser
@@ -520,8 +522,8 @@ def run_reproduce(args: argparse.Namespace) -> int:
 
     if not 4 <= args.resolution <= 512:
         raise UsageError(f"--resolution must be in [4, 512], got {args.resolution}")
-    if args.model not in ("tank", "paper"):
-        raise UsageError(f"reproduce supports --model tank or paper, got {args.model!r}")
+    if args.model not in ("tank", "paper", "plate"):
+        raise UsageError(f"reproduce supports --model tank, paper or plate, got {args.model!r}")
     if args.points is not None and not 2 <= args.points <= 10_000:
         raise UsageError(f"--points must be in [2, 10000], got {args.points}")
     if args.out.exists() and not args.out.is_dir():

@@ -124,9 +124,10 @@ def _strip_track(parameters, inner: Vary, modes: int, contour=None, hydro: str =
 
 def _plate_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,
                  resolution=None) -> Tracked:
+    """``resolution``: a beamgen.plate.operator.Resolution (None: the default, raised per mode)."""
     from .plate.track import track
 
-    return track(parameters, inner.name, inner.values, modes)
+    return track(parameters, inner.name, inner.values, modes, resolution)
 
 
 def _fem3d_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,
@@ -257,11 +258,12 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
         in place of the lowest ``modes``; ``modes`` then only shapes a failed point's rows.
     hydro : {"2d", "3d", "thick"}
         strip only: the hydrodynamic function (beamgen.strip.hydrodynamic.HYDRO).
-    resolution : beamgen.tank.operator.Resolution or beamgen.fem3d.track.Mesh3d, optional
+    resolution : a tank.operator or plate.operator Resolution, or a fem3d.track.Mesh3d, optional
         tank: the discretisation at every point (a coarse one for a quick look); default,
         each mode's n_max raised to resolve its Stokes layer and the quadrature until T is passive.
         fem3d: the mesh at every point (default Mesh3d(): order 2, 2 grading levels, about 1e-2
-        from the converged values; docs/three_d.md).
+        from the converged values; docs/three_d.md). plate: its resolution at every point
+        (default: each mode's series raised to its Stokes layer).
 
     Returns
     -------
@@ -288,8 +290,8 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
         raise ParameterError("sweep: vary at least one parameter")
     if contour is not None and model != "tank":
         raise ParameterError("sweep: contour applies to model tank only")
-    if resolution is not None and model not in ("tank", "fem3d"):
-        raise ParameterError("sweep: resolution applies to model tank or fem3d only")
+    if resolution is not None and model not in ("tank", "fem3d", "plate"):
+        raise ParameterError("sweep: resolution applies to model tank, fem3d or plate only")
     if verify and model == "fem3d":
         raise ParameterError("sweep: verify does not apply to model fem3d (its residual is each mode's backward error, "
                              "in double precision)")

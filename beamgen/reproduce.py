@@ -10,11 +10,16 @@ Figures 3-4 plot) with their CSV, and report.md.
 ``--model paper``, the paper's equations as derived: the same table with their roots, Figures
 3-4 as tracked decay rates with their CSV, Figure 2 and a streamline plot (Figures 5-8), and
 report.md with the errata.
+
+``--model plate``, the 3-D plate model: Table 1 in its 2-D limit (tank_length = width), its 24
+lowest modes from the classes even and odd in x; the cube tank's two beam modes and 6 slowest
+fluid modes beside the 3-D FEM's (cube.md, cube.csv); beam mode 1's flow in the cube; its first
+beam mode over tank_length from 1.05 widths to the cube (CSV and figure); and report.md.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -29,6 +34,7 @@ from .figures import (
 from .paper.solver import solve
 from .paper.table1 import ERRATA, TABLE1_FEM, TABLE1_PRESENT
 from .parameters import TankParameters
+from .plate.operator import Resolution as PlateResolution
 from .roots import Box
 from .table import LAYER_UNRESOLVED, VALUED, write_table
 from .tank.operator import Resolution
@@ -39,7 +45,7 @@ MODES = len(TABLE1_PRESENT)
 # are 237.6 + 27.3j and 3088 + 90j rad/s; the Table 1 modes lie on the imaginary axis, Re = 0)
 BEAM_VISCOSITIES = (0.02, 2.0)
 BEAM_BOX = Box(150.0, 3500.0, 1.0, 300.0)
-DEFAULT_POINTS = {"tank": 30, "paper": 200}
+DEFAULT_POINTS = {"tank": 30, "paper": 200, "plate": 8}
 # The streamline figures' grid and series: psi moves by at most 4.4e-4 of its largest value from
 # these to 200 indices and 512 nodes (modes 1, 2, 3, 13, 24; docs/coupled_model.md, "The flow")
 FLOW_GRID, FLOW_INDICES, FLOW_NODES = 41, 100, 256
@@ -87,12 +93,12 @@ def table1(out: Path, resolution: int, model: list[Column]) -> str:
 
 
 def reproduce(out: Path, resolution: int = 64, points: int | None = None, model: str = "tank") -> list[Path]:
-    """Everything into ``out`` for ``model`` ("tank" or "paper"), the FEM at ``resolution`` cells
-    across and the viscosity sweep at ``points`` viscosities (default DEFAULT_POINTS); the list
-    of files written."""
+    """Everything into ``out`` for ``model`` ("tank", "paper" or "plate"), the 2-D FEM at
+    ``resolution`` cells across and the sweep at ``points`` values (viscosities; the plate's
+    tank lengths; default DEFAULT_POINTS); the list of files written."""
     out.mkdir(parents=True, exist_ok=True)
     count = points or DEFAULT_POINTS[model]
-    return (_coupled if model == "tank" else _paper)(out, resolution, count)
+    return {"tank": _coupled, "paper": _paper, "plate": _plate}[model](out, resolution, count)
 
 
 def _coupled(out: Path, resolution: int, points: int) -> list[Path]:
@@ -177,3 +183,78 @@ def _paper(out: Path, resolution: int, points: int) -> list[Path]:
     report += [f"{i}. **{title}.** {text} ({test})." for i, (title, text, test) in enumerate(ERRATA, start=1)]
     (out / "report.md").write_text("\n".join(report) + "\n", encoding="utf-8")
     return [out / "table1.md", out / "table1.csv", *figures, out / "report.md"]
+
+
+# The plate model's resolution for its reproduction: the default (the tests use a coarser one),
+# and its sweep's first tank length in plate widths (gaps under 2% of the width are refused)
+PLATE_RESOLUTION = PlateResolution()
+SWEEP_FROM = 1.05
+
+
+def _plate(out: Path, resolution: int, points: int) -> list[Path]:
+    from .figures import plate_flow_figure
+    from .grid import Vary, run
+    from .plate import reference
+    from .plate.flow import flow
+    from .plate.operator import Operator as PlateOperator
+    from .plate.solver import lowest, solve
+
+    limit = TankParameters()
+    classes = [(m, symmetry) for symmetry, count in (("beam", 13), ("odd_x", 11))
+               for m in lowest(limit, count, replace(PLATE_RESOLUTION, width_size=1), False, symmetry).modes]
+    classes.sort(key=lambda pair: abs(pair[0].omega))
+    markdown = table1(out, resolution, [
+        Column("plate_s", "plate model s (1/s)", [abs(m.omega) for m, _ in classes], "{:.4f}"),
+        Column("class", "class", [symmetry for _, symmetry in classes], "{}")])
+    cube = replace(limit, tank_length=limit.tank_width)
+    rows = []
+    beam = solve(cube, 2, PLATE_RESOLUTION, cover=PLATE_RESOLUTION == PlateResolution())
+    for order, (m, fem) in enumerate(zip(beam.modes, reference.BEAM_MODES), start=1):
+        rows.append({"mode": f"beam {order}", "class": "beam", "plate_re": m.omega.real, "plate_im": m.omega.imag,
+                     "estimate": m.error_estimate, "fem3d_re": fem.real, "fem3d_im": fem.imag})
+    for symmetry, (low, high) in reference.FLUID_BOXES.items():
+        found = solve(cube, resolution=PLATE_RESOLUTION, boxes=[Box(-0.3, 0.3, low, high)], symmetry=symmetry,
+                      cover=False)
+        for m, fem in zip(found.modes, reference.FLUID_MODES[symmetry][-1]):
+            rows.append({"mode": "fluid", "class": symmetry, "plate_re": 0.0, "plate_im": m.omega.imag,
+                         "estimate": m.error_estimate, "fem3d_re": 0.0, "fem3d_im": fem})
+    write_table(rows, out / "cube.csv")
+    lines = ["| mode | class | plate model (rad/s) | its error estimate | 3-D FEM (rad/s) | relative difference |",
+             "|---|---|---|---|---|---|"]
+    for r in rows:
+        mine, theirs = complex(r["plate_re"], r["plate_im"]), complex(r["fem3d_re"], r["fem3d_im"])
+        shown = [f"{w:.4f}" if w.real else f"{w.imag:.5f}j" for w in (mine, theirs)]
+        lines.append(f"| {r['mode']} | {r['class']} | {shown[0]} | {r['estimate']:.1e} | {shown[1]} | "
+                     f"{abs(mine / theirs - 1):.1e} |")
+    cube_table = "\n".join(lines) + "\n"
+    (out / "cube.md").write_text(cube_table, encoding="utf-8")
+    operator = PlateOperator(cube, PLATE_RESOLUTION)
+    omega = beam.modes[0].omega
+    x, z = np.linspace(0, cube.tank_width, FLOW_GRID), np.linspace(0, cube.effective_tank_length, FLOW_GRID)
+    vertical = flow(operator, omega, x, np.linspace(0, cube.tank_depth, FLOW_GRID), [cube.effective_z_position])
+    horizontal = flow(operator, omega, x, [cube.tank_depth - cube.immersion / 2], z)
+    figure = plate_flow_figure(out / "cube_flow_mode1.png", cube, omega, vertical, horizontal)
+    lengths = tuple(np.linspace(SWEEP_FROM * cube.width, cube.tank_width, points))
+    swept = run("plate", replace(cube, tank_length=lengths[0]), [Vary("tank_length", lengths)], 1,
+                resolution=None if PLATE_RESOLUTION == PlateResolution() else PLATE_RESOLUTION)
+    write_table(swept, out / "beam_mode_tank_length.csv")
+    sweep = sweep_figure(swept, ["tank_length"], out / "beam_mode_tank_length.png",
+                         "plate model, paper's beam: beam mode 1 over the tank's length across the beam")
+    report = [
+        "# beamgen's 3-D plate model and Abassi, El Baroudi & Razafimahery (2016)", "",
+        "Regenerated by `beamgen reproduce --model plate` (docs/plate.md).", "",
+        "## Table 1 in the 2-D limit", "",
+        "With tank_length = width the plate spans the tank and the plate model is the 2-D coupled model: "
+        "its 24 lowest modes, from the class even in x (f_x) and the class odd in x (f_y).", "", markdown,
+        "## The cube tank against the 3-D FEM", "",
+        "The paper's beam in a tank 20.4 mm each way: both beam modes (the FEM's finest mesh) and the 6 slowest "
+        "fluid modes in their four symmetry classes (the FEM at order 4), each box certified.", "", cube_table,
+        "Beam mode 1's flow through the plate's mid-width and across it half way down:", "",
+        f"![flow]({figure.name})", "",
+        "## Beam mode 1 over the tank's length", "",
+        f"From {SWEEP_FROM:g} plate widths to the cube, {points} points (`beam_mode_tank_length.csv`).", "",
+        f"![beam mode 1 over tank_length]({sweep.name})",
+    ]
+    (out / "report.md").write_text("\n".join(report) + "\n", encoding="utf-8")
+    return [out / "table1.md", out / "table1.csv", out / "cube.md", out / "cube.csv", figure,
+            out / "beam_mode_tank_length.csv", sweep, out / "report.md"]

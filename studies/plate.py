@@ -20,6 +20,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from beamgen.parameters import TankParameters
+from beamgen.plate import reference
 from beamgen.plate.operator import Operator, Resolution
 from beamgen.plate.solver import lowest, newton, solve
 from beamgen.roots import Box
@@ -29,29 +30,23 @@ from beamgen.tank.operator import Resolution as TankResolution
 PAPER = TankParameters()
 CUBE = replace(PAPER, tank_length=PAPER.tank_width)
 DOCS = Path(__file__).resolve().parents[1] / "docs"
-# the 3-D FEM's finest cube values (order 4, 12 elements across, 5 grading levels; docs/three_d.md)
-FEM_CUBE = (295.050 + 60.259j, 3249.514 + 121.040j)
-# the FEM's slowest fluid modes of the cube at orders 2, 3 and 4 (decay rates, 1/s; docs/three_d.md), by class
-FEM_FLUID = {"beam": ((3.82946,), (3.82434,), (3.82354,)),
-             "odd_z": ((5.16654, 5.84670), (5.16416, 5.84075), (5.16406, 5.83983)),
-             "odd_x": ((9.34313,), (9.33380,), (9.33363,)),
-             "odd_xz": ((3.73962, 10.13661), (3.73643, 10.13060), (3.73612, 10.13033))}
-FLUID_BOXES = {"beam": (3.0, 7.0), "odd_z": (3.0, 7.0), "odd_x": (8.5, 10.0), "odd_xz": (3.0, 11.0)}
+# the 3-D FEM's cube values (docs/three_d.md): beam modes on its finest mesh, fluid modes at orders 2-4
+FEM_CUBE, FEM_FLUID, FLUID_BOXES = reference.BEAM_MODES, reference.FLUID_MODES, reference.FLUID_BOXES
+GUESSES = (295 + 60j, 3249 + 121j)
 
 
 def geometric_limit(values: tuple[float, float, float]) -> float:
     """The limit of a sequence whose differences shrink geometrically, from its last three terms."""
     first, second = values[1] - values[0], values[2] - values[1]
     return values[2] + second * (second / first) / (1 - second / first)
-GUESSES = (295 + 60j, 3249 + 121j)
 
 
 def quality(omega: complex) -> float:
     return omega.real / (2 * omega.imag)
 
 
-def differences(omega: complex, reference: complex) -> str:
-    return f"{omega.real / reference.real - 1:+.1e} in Re omega, {quality(omega) / quality(reference) - 1:+.1e} in Q"
+def differences(omega: complex, other: complex) -> str:
+    return f"{omega.real / other.real - 1:+.1e} in Re omega, {quality(omega) / quality(other) - 1:+.1e} in Q"
 
 
 def study_limit() -> None:

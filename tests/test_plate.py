@@ -384,3 +384,25 @@ def test_the_cube_s_flow_meets_its_conditions(cube_classes):
     with pytest.raises(ParameterError, match="open fluid"):
         flow(Operator(replace(CUBE, immersion=CUBE.length, tank_depth=2 * CUBE.length), COARSE, "open"), omega,
              [0.0], [0.0], [0.0])
+
+
+def test_reproduce_writes_the_plate_s_comparisons(tmp_path, monkeypatch):
+    """`beamgen reproduce --model plate` at a coarse resolution (the default takes about 2
+    minutes): Table 1 of the 2-D limit with 13 modes of the class even in x and 11 odd, the cube's
+    two beam modes and 6 fluid modes in their four classes beside the FEM's, the flow figure, the
+    sweep over tank_length, and report.md."""
+    import csv
+
+    from beamgen import reproduce
+
+    monkeypatch.setattr(reproduce, "PLATE_RESOLUTION", Resolution(size=5, width_size=1, n_max=20, m_max=10))
+    assert main(["reproduce", "--model", "plate", "--out", str(tmp_path), "--resolution", "8", "--points", "2"]) == 0
+    table = list(csv.DictReader(open(tmp_path / "table1.csv", encoding="utf-8")))
+    assert len(table) == 24 and sorted(r["class"] for r in table) == ["beam"] * 13 + ["odd_x"] * 11
+    cube = list(csv.DictReader(open(tmp_path / "cube.csv", encoding="utf-8")))
+    assert [r["class"] for r in cube] == ["beam", "beam", "beam", "odd_z", "odd_z", "odd_x", "odd_xz", "odd_xz"]
+    swept = list(csv.DictReader(open(tmp_path / "beam_mode_tank_length.csv", encoding="utf-8")))
+    assert len(swept) == 2 and all(r["status"] == "ok" for r in swept)
+    assert all((tmp_path / name).stat().st_size > 10_000 for name in ("cube_flow_mode1.png",
+                                                                       "beam_mode_tank_length.png"))
+    assert "## The cube tank against the 3-D FEM" in (tmp_path / "report.md").read_text()
