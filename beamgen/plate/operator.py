@@ -187,9 +187,12 @@ class Operator:
         self._means = means  # the components whose basis has a mean, and their means (m = 0 and the beam)
         self._offsets = np.cumsum([0] + [self.widths[c].size * resolution.size for c in self.components])
         # the blocks the series holds: velocity a of force b, their x-weights and z-modes' factors
+        # the blocks on and above the diagonal: the kernel is reciprocal, K_ba = K_ab^T (tank_green's
+        # symmetry, and the Galerkin matrices' to 1e-9 when each is formed on its own), so those
+        # below are the transposes (:meth:`_place`)
         self._blocks = [tail.Block(a, b, self.widths[a], self.widths[b], x_weights[a, b],
                                    float(a == b or {a, b} == {"y", "z"}), mode_pairs[a, b])
-                        for a in self.components for b in self.components
+                        for i, a in enumerate(self.components) for b in self.components[i:]
                         if self.widths[a].size and self.widths[b].size and np.any(np.abs(x_weights[a, b]) > 1e-14)]
         self._k = np.hypot(self._alpha[None, :], self._gamma[:, None])  # (modes, indices)
         self._free = terms.free_integrals(self._rules, self._k)
@@ -248,8 +251,16 @@ class Operator:
         out = np.zeros((2, self.unknowns, self.unknowns))
         for block, part in zip(self._blocks, tail.series_tail(kernel, self._blocks, self._alpha, alpha_end,
                                                               self._gamma, gamma_end)):
-            out[:, self.part(block.rows), self.part(block.columns)] = part
+            self._place(out, block, part)
         return out
+
+    def _place(self, matrices: NDArray, block: tail.Block, value: NDArray) -> None:
+        """Add one block's value (..., its rows, its columns) into ``matrices`` (..., N, N), and
+        its transpose in the mirror block below the diagonal."""
+        rows, columns = self.part(block.rows), self.part(block.columns)
+        matrices[..., rows, columns] += value
+        if block.rows != block.columns:
+            matrices[..., columns, rows] += np.swapaxes(value, -1, -2)
 
     def _modes(self, omega: NDArray[np.complex128]) -> list[tuple[Matrix, Matrix]]:
         """For each block and each kept z-mode, the sum over the kept x-indices of its terms,
@@ -305,13 +316,11 @@ class Operator:
                 add(self.part("x"), self.part("x"), np.outer(means, means) / b, *beam, part)
             if self._gamma.size:
                 for block, (Y, dY) in zip(self._blocks, self._modes(w)):
-                    rows, columns = self.part(block.rows), self.part(block.columns)
                     n, m = block.row_width.size, block.column_width.size
                     size = self.resolution.size
-                    T[part, rows, columns] += np.einsum("mab,pmij->paibj", block.mode_pairs, Y).reshape(
-                        -1, n * size, m * size)
-                    dT[part, rows, columns] += np.einsum("mab,pmij->paibj", block.mode_pairs, dY).reshape(
-                        -1, n * size, m * size)
+                    for matrices, values in ((T, Y), (dT, dY)):
+                        self._place(matrices[part], block, np.einsum("mab,pmij->paibj", block.mode_pairs,
+                                                                     values).reshape(-1, n * size, m * size))
             # the tail: its steady limit and its first-order part in eps = j omega/nu
             eps = 1j * w / self.parameters.kinematic_viscosity
             T[part] += self._tail[0] + eps[:, None, None] * self._tail[1]
