@@ -91,8 +91,10 @@ def cancelled(operator: Operator, box: Box, keep: int | None = None) -> Poles:
         total = 0
         for kind, ks in pairs.items():
             if np.any(np.abs(ks - k) <= SAME * k):
-                member = Characteristic(lambda w, _, kind=kind: pair_factor(p, w, k, kind)[0],
-                                        lambda w, _, kind=kind: pair_factor(p, w, k, kind)[1]).at(None)
+                def both(w, _, kind=kind):
+                    return pair_factor(p, w, k, kind)
+
+                member = Characteristic(lambda w, _: both(w, _)[0], lambda w, _: both(w, _)[1], both).at(None)
                 total += winding_number(member, vertices).count
         return total
 
