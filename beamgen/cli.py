@@ -143,6 +143,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="tank: track every mode in this rectangle (rad/s) at the first point, in place of "
                             "the lowest --modes")
     sweep.add_argument("--hydro", default="2d", help=HYDRO_HELP)
+    sweep.add_argument("--container", help="plate: 'tank' (default) or 'open' (no side walls, over the bottom at "
+                                           "tank_depth)")
     sweep.add_argument("--resolution", type=int, help="fem3d: elements across the tank (default 8)")
     sweep.add_argument("--order", type=int, help="fem3d: the velocity's polynomial order, 2-4 (default 2)")
     sweep.add_argument("--grading", type=int, help="fem3d: grading levels at the plate's singular edges (default 2)")
@@ -409,7 +411,12 @@ def run_sweep(args: argparse.Namespace) -> int:
     # longer than a --set length is no objection to a sweep that varies the immersion)
     base = load_parameters(args, [*args.set, *(f"{r.name}={float(r.values[0])!r}" for r in ranges)],
                            parameter_class(args.model))
-    check_corners(base, ranges, args.model)
+    if args.container is not None and args.model != "plate":
+        raise UsageError("sweep --container applies to --model plate only")
+    container = args.container or "tank"
+    if container not in ("tank", "open"):
+        raise UsageError(f"--container must be tank or open, got {container!r}")
+    check_corners(base, ranges, args.model, container)
     check_outputs(args.out, args.plot)
     if args.scheduler is not None:
         require("dask", "--scheduler")
@@ -426,7 +433,7 @@ def run_sweep(args: argparse.Namespace) -> int:
     with tqdm(total=total, unit="point", disable=args.quiet or not sys.stderr.isatty()) as bar:
         workers = args.workers if args.workers is not None or args.scheduler else default_workers()
         rows = run(args.model, base, ranges, args.modes, args.scheduler, workers, bar.update, contour, args.hydro,
-                   args.verify, mesh)
+                   args.verify, mesh, container)
     if args.out:
         write_table(rows, args.out)
     if args.plot:

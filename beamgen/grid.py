@@ -51,12 +51,13 @@ class Vary:
         return cls(name, tuple(np.linspace(start, stop, count)))
 
 
-def check_corners(base: BeamInFluid, ranges: list[Vary], model: str) -> None:
+def check_corners(base: BeamInFluid, ranges: list[Vary], model: str, container: str = "tank") -> None:
     """Refuse a grid that leaves the allowed parameter region before anything is solved.
     Every parameter constraint is linear (x > 0, immersion <= length, 0 < position <
     tank_width, ...), so the region is convex and the corners of the box of ranges decide.
     Model tank's immersion has a floor above 0 (beamgen.tank.operator.check_wetted), and
-    models tank and paper track no mode from or to immersion 0."""
+    models tank and paper track no mode from or to immersion 0. Model plate in open fluid
+    (``container``) has no walls to clear."""
     for corner in itertools.product(*[(min(r.values), max(r.values)) for r in ranges]):
         point = {r.name: float(v) for r, v in zip(ranges, corner)}
         try:
@@ -71,7 +72,7 @@ def check_corners(base: BeamInFluid, ranges: list[Vary], model: str) -> None:
                 from .tank.operator import check_wetted
 
                 check_wetted(here)
-            if model == "plate":
+            if model == "plate" and container == "tank":
                 from .plate.operator import check_geometry
 
                 check_geometry(here)
@@ -92,7 +93,7 @@ def outer_points(ranges: list[Vary]) -> Iterator[dict[str, float]]:
 
 
 def _tank_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,
-                resolution=None) -> Tracked:
+                resolution=None, container: str = "tank") -> Tracked:
     from .tank.solver import lowest, solve
     from .tank.track import track
 
@@ -107,7 +108,7 @@ def _tank_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = 
 
 
 def _paper_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,
-                 resolution=None) -> Tracked:
+                 resolution=None, container: str = "tank") -> Tracked:
     from .paper.continuation import track
     from .paper.solver import solve
 
@@ -116,22 +117,23 @@ def _paper_track(parameters, inner: Vary, modes: int, contour=None, hydro: str =
 
 
 def _strip_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,
-                 resolution=None) -> Tracked:
+                 resolution=None, container: str = "tank") -> Tracked:
     from .strip.track import track
 
     return track(parameters, inner.name, inner.values, list(range(1, modes + 1)), hydro=hydro, verify=verify)
 
 
 def _plate_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,
-                 resolution=None) -> Tracked:
-    """``resolution``: a beamgen.plate.operator.Resolution (None: the default, raised per mode)."""
+                 resolution=None, container: str = "tank") -> Tracked:
+    """``resolution``: a beamgen.plate.operator.Resolution (None: the default, raised per mode);
+    ``container``: the tank of the parameters or "open" fluid (beamgen.plate.operator)."""
     from .plate.track import track
 
-    return track(parameters, inner.name, inner.values, modes, resolution)
+    return track(parameters, inner.name, inner.values, modes, resolution, container)
 
 
 def _fem3d_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,
-                 resolution=None) -> Tracked:
+                 resolution=None, container: str = "tank") -> Tracked:
     """``resolution``: a beamgen.fem3d.track.Mesh3d (None: its defaults)."""
     from .fem3d.track import track
 
@@ -146,13 +148,13 @@ Task = tuple[list[int], Callable[[], list[float]]]
 
 def sweep_point(model: str, base: BeamInFluid, point: dict[str, float], inner: Vary, modes: int,
                 contour=None, hydro: str = "2d", verify: bool = False,
-                resolution=None) -> tuple[list[dict], list[Task]]:
+                resolution=None, container: str = "tank") -> tuple[list[dict], list[Task]]:
     """The rows of one outer point, its modes continued along the inner range, and (with
     ``verify``) the tasks that verify their roots; a failure (a bad parameter value, no
     convergence) becomes that point's status, not an exception."""
     try:
         parameters = replace(base, **point, **{inner.name: inner.values[0]})
-        result = TRACKS[model](parameters, inner, modes, contour, hydro, verify, resolution)
+        result = TRACKS[model](parameters, inner, modes, contour, hydro, verify, resolution, container)
         width = result.omega.shape[1]
         tasks = [([i * width + int(k) for k in columns], task) for i, columns, task in result.verifications]
         return mode_rows(point, inner.name, inner.values, result.omega, result.status), tasks
@@ -176,7 +178,7 @@ def verify_rows(rows: list[dict], tasks: list[Task], client=None, workers: int |
 
 def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler: str | None = None,
         workers: int | None = None, progress: Callable[[int], None] | None = None, contour=None,
-        hydro: str = "2d", verify: bool = False, resolution=None) -> list[dict]:
+        hydro: str = "2d", verify: bool = False, resolution=None, container: str = "tank") -> list[dict]:
     """Every row of the grid, in grid order. ``scheduler``: None (in this process), "local"
     (a new Dask LocalCluster of ``workers`` processes) or the address of a running Dask
     scheduler ("tcp://host:port"). One task per outer point; the rows are the same either way.
@@ -197,7 +199,8 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
     if scheduler is None:
         parts = []
         for point in points:
-            parts.append(sweep_point(model, base, point, inner, modes, contour, hydro, verify, resolution))
+            parts.append(sweep_point(model, base, point, inner, modes, contour, hydro, verify, resolution,
+                                     container))
             tick(len(inner.values))
         rows, tasks = gathered(parts)
         if verify:
@@ -213,7 +216,7 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
             futures = client.map(sweep_point, [model] * len(points), [base] * len(points), points,
                                  [inner] * len(points), [modes] * len(points), [contour] * len(points),
                                  [hydro] * len(points), [verify] * len(points), [resolution] * len(points),
-                                 pure=False)
+                                 [container] * len(points), pure=False)
             for _ in as_completed(futures):
                 tick(len(inner.values))
             rows, tasks = gathered(client.gather(futures))
@@ -229,14 +232,14 @@ def run(model: str, base: BeamInFluid, ranges: list[Vary], modes: int, scheduler
 
 def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: Mapping[str, ArrayLike],
           modes: int = 3, scheduler: str | None = None, workers: int | None = None, contour=None,
-          hydro: str = "2d", verify: bool = False, resolution=None) -> list[dict]:
+          hydro: str = "2d", verify: bool = False, resolution=None, container: str = "tank") -> list[dict]:
     """The lowest ``modes`` modes (or those in ``contour``) tracked over a grid of parameters.
 
     Parameters
     ----------
     parameters : TankParameters or StripParameters, optional
         The fixed values (default: the paper's case in the model's parameter class).
-    model : {"tank", "paper", "strip", "fem3d"}
+    model : {"tank", "paper", "strip", "fem3d", "plate"}
         fem3d tracks beam modes 1..``modes`` (beamgen.fem3d.track). Every model's modes are
         followed by the one tracker (beamgen.tracking): a secant
         predictor, the model's corrector, a disk count that certifies each step, no two modes on
@@ -264,6 +267,8 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
         fem3d: the mesh at every point (default Mesh3d(): order 2, 2 grading levels, about 1e-2
         from the converged values; docs/three_d.md). plate: its resolution at every point
         (default: each mode's series raised to its Stokes layer).
+    container : {"tank", "open"}
+        plate only: the tank of the parameters (default) or open fluid, no side walls.
 
     Returns
     -------
@@ -292,12 +297,16 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
         raise ParameterError("sweep: contour applies to model tank only")
     if resolution is not None and model not in ("tank", "fem3d", "plate"):
         raise ParameterError("sweep: resolution applies to model tank, fem3d or plate only")
+    if container != "tank" and model != "plate":
+        raise ParameterError("sweep: container applies to model plate only")
+    if container not in ("tank", "open"):
+        raise ParameterError(f"sweep: container must be tank or open, got {container!r}")
     if verify and model == "fem3d":
         raise ParameterError("sweep: verify does not apply to model fem3d (its residual is each mode's backward error, "
                              "in double precision)")
     from .strip.hydrodynamic import check_hydro
 
     check_hydro(model, hydro)
-    check_corners(base, ranges, model)
+    check_corners(base, ranges, model, container)
     return run(model, base, ranges, modes, scheduler, workers, contour=contour, hydro=hydro, verify=verify,
-               resolution=resolution)
+               resolution=resolution, container=container)

@@ -406,3 +406,24 @@ def test_reproduce_writes_the_plate_s_comparisons(tmp_path, monkeypatch):
     assert all((tmp_path / name).stat().st_size > 10_000 for name in ("cube_flow_mode1.png",
                                                                        "beam_mode_tank_length.png"))
     assert "## The cube tank against the 3-D FEM" in (tmp_path / "report.md").read_text()
+
+
+def test_a_viscosity_sweep_in_open_fluid_follows_independent_solves():
+    """A fully immersed plate in open fluid (container open), beam mode 1 over three viscosities
+    by the tracker: every step certified, each root the one Newton finds alone at its point; the
+    CLI's sweep takes --container for the plate model only."""
+    from beamgen.grid import sweep
+
+    coarse = Resolution(size=5, width_size=1, n_max=20, m_max=20)
+    immersed = replace(CUBE, immersion=CUBE.length, tank_depth=CUBE.length + 6 * CUBE.width)
+    viscosities = [0.1, 0.13, 0.16]
+    rows = sweep(immersed, model="plate", vary={"viscosity": viscosities}, modes=1, resolution=coarse,
+                 container="open")
+    assert [r["status"] for r in rows] == ["ok"] * 3
+    for r, eta in zip(rows, viscosities):
+        alone = solver.newton(Operator(replace(immersed, viscosity=eta), coarse, container="open"),
+                              complex(r["omega_re"], r["omega_im"]))
+        assert abs(complex(r["omega_re"], r["omega_im"]) / alone - 1) <= 1e-8
+    with pytest.raises(ParameterError, match="container applies to model plate only"):
+        sweep(immersed, model="tank", vary={"viscosity": viscosities}, container="open")
+    assert main(["sweep", "--model", "tank", "--container", "open", "--vary", "viscosity=0.1:0.2:2"]) == 2

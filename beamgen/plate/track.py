@@ -33,13 +33,14 @@ class PlatePoint(TankPoint):
     """The plate model at one parameter point: one operator per resolution its modes ask for
     (TankPoint's grouping, the plate's operator and checks)."""
 
-    def __init__(self, parameters: TankParameters, resolutions: list[Resolution]) -> None:
+    def __init__(self, parameters: TankParameters, resolutions: list[Resolution], container: str = "tank") -> None:
         super().__init__(parameters, resolutions, passive=False)
+        self.container = container
 
     def model(self, row: int) -> PlateModel:
         resolution = self.resolutions[row]
         if resolution not in self._models:
-            self._models[resolution] = PlateModel(Operator(self.parameters, resolution))
+            self._models[resolution] = PlateModel(Operator(self.parameters, resolution, self.container))
         return self._models[resolution]
 
     def correct(self, guess: NDArray[np.complex128], rows: Rows) -> tuple[NDArray[np.complex128], NDArray[np.str_]]:
@@ -74,12 +75,14 @@ class PlatePoint(TankPoint):
 
 
 def track(parameters: TankParameters, name: str, values: ArrayLike, modes: int,
-          resolution: Resolution | None = None) -> Tracked:
+          resolution: Resolution | None = None, container: str = "tank") -> Tracked:
     """Beam modes 1..``modes`` (columns, from beamgen.plate.solver's certified boxes at
-    ``values[0]``) continued along ``name``. ``resolution`` None: the default, each mode's series
-    raised at each point to cover REACH times its |omega| at the start."""
+    ``values[0]``) continued along ``name``, in the tank of the parameters or in "open" fluid
+    (``container``). ``resolution`` None: the default, each mode's series raised at each point
+    to cover REACH times its |omega| at the start."""
     first = replace(parameters, **{name: float(np.asarray(values)[0])})
-    start = solve(first, modes, resolution or Resolution(), estimate=False, cover=resolution is None)
+    start = solve(first, modes, resolution or Resolution(), estimate=False, cover=resolution is None,
+                  container=container)
     if not start.certificate_complete or len(start.modes) != modes:
         raise ArithmeticError(f"the first point's {modes} beam modes are not each certified in their box")
     roots = np.array([m.omega for m in start.modes])
@@ -87,7 +90,7 @@ def track(parameters: TankParameters, name: str, values: ArrayLike, modes: int,
 
     def at(value: float) -> PlatePoint:
         here = replace(parameters, **{name: value})
-        return PlatePoint(here, [resolution or Resolution().covering(here, float(r)) for r in reaches])
+        return PlatePoint(here, [resolution or Resolution().covering(here, float(r)) for r in reaches], container)
 
     return Tracker(at).track(values, roots)
 
