@@ -85,11 +85,17 @@ def table1(out: Path, resolution: int, model: list[Column]) -> str:
                Column("paper_fem", "paper FEM (COMSOL)", list(TABLE1_FEM), "{:.2f}")]
     orders = range(min(len(c.values) for c in columns))
     write_table([{"order": i + 1, **{c.name: c.values[i] for c in columns}} for i in orders], out / "table1.csv")
-    lines = ["| order | " + " | ".join(c.title for c in columns) + " |", "|---|" + "---|" * len(columns)]
-    lines += [f"| {i + 1} | " + " | ".join(c.format.format(c.values[i]) for c in columns) + " |" for i in orders]
-    markdown = "\n".join(lines) + ("\n\n" + note if note else "") + "\n"
+    markdown = markdown_table(["order", *(c.title for c in columns)],
+                              [[str(i + 1), *(c.format.format(c.values[i]) for c in columns)] for i in orders])
+    markdown += ("\n" + note + "\n" if note else "")
     (out / "table1.md").write_text(markdown, encoding="utf-8")
     return markdown
+
+
+def markdown_table(header: list[str], rows: list[list[str]]) -> str:
+    """A Markdown table of the cells given, its lines ended."""
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    return "\n".join(lines + ["| " + " | ".join(row) + " |" for row in rows]) + "\n"
 
 
 def reproduce(out: Path, resolution: int = 64, points: int | None = None, model: str = "tank") -> list[Path]:
@@ -219,14 +225,14 @@ def _plate(out: Path, resolution: int, points: int) -> list[Path]:
             rows.append({"mode": "fluid", "class": symmetry, "plate_re": 0.0, "plate_im": m.omega.imag,
                          "estimate": m.error_estimate, "fem3d_re": 0.0, "fem3d_im": fem})
     write_table(rows, out / "cube.csv")
-    lines = ["| mode | class | plate model (rad/s) | its error estimate | 3-D FEM (rad/s) | relative difference |",
-             "|---|---|---|---|---|---|"]
+    cells = []
     for r in rows:
         mine, theirs = complex(r["plate_re"], r["plate_im"]), complex(r["fem3d_re"], r["fem3d_im"])
         shown = [f"{w:.4f}" if w.real else f"{w.imag:.5f}j" for w in (mine, theirs)]
-        lines.append(f"| {r['mode']} | {r['class']} | {shown[0]} | {r['estimate']:.1e} | {shown[1]} | "
-                     f"{abs(mine / theirs - 1):.1e} |")
-    cube_table = "\n".join(lines) + "\n"
+        cells.append([r["mode"], r["class"], shown[0], f"{r['estimate']:.1e}", shown[1],
+                      f"{abs(mine / theirs - 1):.1e}"])
+    cube_table = markdown_table(["mode", "class", "plate model (rad/s)", "its error estimate", "3-D FEM (rad/s)",
+                                 "relative difference"], cells)
     (out / "cube.md").write_text(cube_table, encoding="utf-8")
     operator = PlateOperator(cube, PLATE_RESOLUTION)
     omega = beam.modes[0].omega
