@@ -1216,7 +1216,7 @@ def toroidal_field_basis(omega, n, y, E, rho_beam, width, thickness, length, rho
     return out
 
 
-def poloidal_field_x_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+def poloidal_field_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The poloidal U at height y below a unit force along the wavevector at height source: the free-space part.
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
@@ -1237,7 +1237,28 @@ def poloidal_field_x_below(omega, n, y, source, E, rho_beam, width, thickness, l
     return out
 
 
-def poloidal_field_y_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+def poloidal_field_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The poloidal U at height y below a unit force along y at height source: the free-space part.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = -source + y
+    _c1 = viscosity**(-1.0)
+    _c2 = (beta + q)**(-1.0)
+    _c3 = (-beta + q)**(-1.0)
+    _k0 = (1/2)*_c1*beta
+    _k1 = -1/2*_c1*beta
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c2*_c3*_k0*numpy.exp(_c0*q) + _c2*_c3*_k1*numpy.exp(_c0*beta)
+    return out
+
+
+def poloidal_field_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The poloidal C at height y below a unit force along the wavevector at height source: the free-space part.
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
@@ -1252,6 +1273,27 @@ def poloidal_field_y_below(omega, n, y, source, E, rho_beam, width, thickness, l
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
     out[...] = _c1*numpy.exp(_c0*beta) - _c1*numpy.exp(_c0*q)
+    return out
+
+
+def poloidal_field_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The poloidal C at height y below a unit force along y at height source: the free-space part.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = viscosity**(-1.0)
+    _c1 = (beta + q)**(-1.0)
+    _c2 = (-beta + q)**(-1.0)
+    _c3 = -source + y
+    _k0 = (1/2)*_c0*beta
+    _k1 = -1/2*_c0*beta**2
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c1*_c2*_k0*numpy.exp(_c3*beta) + _c1*_c2*_k1*numpy.exp(_c3*q)/q
     return out
 
 
@@ -1271,7 +1313,7 @@ def toroidal_field_below(omega, n, y, source, E, rho_beam, width, thickness, len
     return out
 
 
-def poloidal_field_x_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+def poloidal_field_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The poloidal U at height y above a unit force along the wavevector at height source: the free-space part.
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
@@ -1293,7 +1335,29 @@ def poloidal_field_x_above(omega, n, y, source, E, rho_beam, width, thickness, l
     return out
 
 
-def poloidal_field_y_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+def poloidal_field_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The poloidal U at height y above a unit force along y at height source: the free-space part.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = viscosity**(-1.0)
+    _c1 = (beta + q)**(-1.0)
+    _c2 = (-beta + q)**(-1.0)
+    _c3 = -source + y
+    _k0 = -beta
+    _k1 = (1/2)*_c0*beta
+    _k2 = -1/2*_c0*beta
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c1*_c2*_k1*numpy.exp(_c3*_k0) + _c1*_c2*_k2*numpy.exp(-_c3*q)
+    return out
+
+
+def poloidal_field_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
     """The poloidal C at height y above a unit force along the wavevector at height source: the free-space part.
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
@@ -1309,6 +1373,28 @@ def poloidal_field_y_above(omega, n, y, source, E, rho_beam, width, thickness, l
     if out is None:
         out = numpy.zeros(shape, dtype=numpy.complex128)
     out[...] = -_c1*numpy.exp(_c0*_k1) + _c1*numpy.exp(-_c0*q)
+    return out
+
+
+def poloidal_field_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """The poloidal C at height y above a unit force along y at height source: the free-space part.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    y = numpy.asarray(y, dtype=numpy.float64)
+    source = numpy.asarray(source, dtype=numpy.float64)
+    shape = numpy.broadcast_shapes(shape, y.shape, source.shape, )
+    _c0 = viscosity**(-1.0)
+    _c1 = (beta + q)**(-1.0)
+    _c2 = (-beta + q)**(-1.0)
+    _c3 = -source + y
+    _k0 = -beta
+    _k1 = (1/2)*_c0*beta
+    _k2 = -1/2*_c0*beta**2
+    if out is None:
+        out = numpy.zeros(shape, dtype=numpy.complex128)
+    out[...] = _c1*_c2*_k1*numpy.exp(_c3*_k0) + _c1*_c2*_k2*numpy.exp(-_c3*q)/q
     return out
 
 

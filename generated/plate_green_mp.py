@@ -905,7 +905,7 @@ def toroidal_field_basis(omega, n, y, E, rho_beam, width, thickness, length, rho
     return out
 
 
-def poloidal_field_x_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+def poloidal_field_xx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The poloidal U at height y below a unit force along the wavevector at height source: the free-space part."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -919,7 +919,21 @@ def poloidal_field_x_below(omega, n, y, source, E, rho_beam, width, thickness, l
     return -mpmath.mpf(1)/mpmath.mpf(2)*_c1*_c2*_c3*beta*mpmath.exp(_c0*beta) + (mpmath.mpf(1)/mpmath.mpf(2))*_c1*_c2*_c3*q*mpmath.exp(_c0*q)
 
 
-def poloidal_field_y_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+def poloidal_field_xy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The poloidal U at height y below a unit force along y at height source: the free-space part."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = -source + y
+    _c1 = 1/viscosity
+    _c2 = 1/(beta + q)
+    _c3 = 1/(-beta + q)
+    return -mpmath.mpf(1)/mpmath.mpf(2)*_c1*_c2*_c3*beta*mpmath.exp(_c0*beta) + (mpmath.mpf(1)/mpmath.mpf(2))*_c1*_c2*_c3*beta*mpmath.exp(_c0*q)
+
+
+def poloidal_field_yx_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The poloidal C at height y below a unit force along the wavevector at height source: the free-space part."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -929,6 +943,20 @@ def poloidal_field_y_below(omega, n, y, source, E, rho_beam, width, thickness, l
     _c0 = -source + y
     _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*beta/(viscosity*(-beta + q)*(beta + q))
     return _c1*mpmath.exp(_c0*beta) - _c1*mpmath.exp(_c0*q)
+
+
+def poloidal_field_yy_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The poloidal C at height y below a unit force along y at height source: the free-space part."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = 1/viscosity
+    _c1 = 1/(beta + q)
+    _c2 = 1/(-beta + q)
+    _c3 = -source + y
+    return -mpmath.mpf(1)/mpmath.mpf(2)*_c0*_c1*_c2*beta**2*mpmath.exp(_c3*q)/q + (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c2*beta*mpmath.exp(_c3*beta)
 
 
 def toroidal_field_below(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
@@ -941,7 +969,7 @@ def toroidal_field_below(omega, n, y, source, E, rho_beam, width, thickness, len
     return (mpmath.mpf(1)/mpmath.mpf(2))*mpmath.exp(q*(-source + y))/(q*viscosity)
 
 
-def poloidal_field_x_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+def poloidal_field_xx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The poloidal U at height y above a unit force along the wavevector at height source: the free-space part."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -955,7 +983,21 @@ def poloidal_field_x_above(omega, n, y, source, E, rho_beam, width, thickness, l
     return -mpmath.mpf(1)/mpmath.mpf(2)*_c1*_c2*_c3*beta*mpmath.exp(-_c0*beta) + (mpmath.mpf(1)/mpmath.mpf(2))*_c1*_c2*_c3*q*mpmath.exp(-_c0*q)
 
 
-def poloidal_field_y_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+def poloidal_field_xy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The poloidal U at height y above a unit force along y at height source: the free-space part."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = 1/viscosity
+    _c1 = 1/(beta + q)
+    _c2 = 1/(-beta + q)
+    _c3 = -source + y
+    return -mpmath.mpf(1)/mpmath.mpf(2)*_c0*_c1*_c2*beta*mpmath.exp(-_c3*q) + (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c2*beta*mpmath.exp(-_c3*beta)
+
+
+def poloidal_field_yx_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
     """The poloidal C at height y above a unit force along the wavevector at height source: the free-space part."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
@@ -965,6 +1007,20 @@ def poloidal_field_y_above(omega, n, y, source, E, rho_beam, width, thickness, l
     _c0 = -source + y
     _c1 = (mpmath.mpf(1)/mpmath.mpf(2))*beta/(viscosity*(-beta + q)*(beta + q))
     return _c1*mpmath.exp(-_c0*q) - _c1*mpmath.exp(-_c0*beta)
+
+
+def poloidal_field_yy_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """The poloidal C at height y above a unit force along y at height source: the free-space part."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    y = mpmath.mpf(y)
+    source = mpmath.mpf(source)
+    _c0 = 1/viscosity
+    _c1 = 1/(beta + q)
+    _c2 = 1/(-beta + q)
+    _c3 = -source + y
+    return -mpmath.mpf(1)/mpmath.mpf(2)*_c0*_c1*_c2*beta**2*mpmath.exp(-_c3*q)/q + (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*_c2*beta*mpmath.exp(-_c3*beta)
 
 
 def toroidal_field_above(omega, n, y, source, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):

@@ -207,3 +207,29 @@ def test_reproduce_writes_the_plate_s_comparisons(tmp_path, monkeypatch):
     assert all((tmp_path / name).stat().st_size > 10_000 for name in ("cube_flow_mode1.png",
                                                                        "beam_mode_tank_length.png"))
     assert "## The cube tank against the 3-D FEM" in (tmp_path / "report.md").read_text()
+
+
+def test_the_flow_of_f_y_and_f_z():
+    """With every component: off centre in x in the 2-D limit the flow is the 2-D model's off
+    centre (vx, vy to 1e-10); in the cube a mode of the class odd in x (f_y and f_z) vanishes at
+    the bottom, its vx vanishes on the plate's plane (its symmetry), and its divergence does."""
+    from beamgen.plate.flow import flow
+    from beamgen.tank.flow import flow as tank_flow
+
+    p = TankParameters(position=0.3 * TankParameters().tank_width)
+    plate = Operator(p, Resolution(size=8, width_size=1, n_max=60))
+    omega = solver.newton(plate, 233.8 + 28.1j)
+    x, y = np.linspace(0, p.tank_width, 9), np.linspace(0.001, p.tank_depth, 7)
+    mine, theirs = flow(plate, omega, x, y, [0.001]), tank_flow(TankOperator(p, TankResolution(8, 64, 60)), omega, x, y)
+    assert np.abs(mine.vx[0] - theirs.vx).max() <= 1e-10 and np.abs(mine.vy[0] - theirs.vy).max() <= 1e-10
+    operator = Operator(CUBE, COARSE, symmetry="odd_x")
+    omega = solver.solve_box(operator, Box(-0.3, 0.3, 8.5, 10.0)).modes[0].omega
+    edges = flow(operator, omega, [0.004, CUBE.position, 0.015], [0.0, 0.005], [0.003, 0.0131], 60, 30)
+    interior = max(np.abs(v[:, 1]).max() for v in (edges.vx, edges.vy, edges.vz))
+    assert max(np.abs(v[:, 0]).max() for v in (edges.vx, edges.vy, edges.vz)) <= 1e-9 * interior
+    assert np.abs(edges.vx[:, :, 1]).max() <= 1e-12 * interior
+    h, point = 1e-6, np.array([0.005, 0.008, 0.006])
+    f = flow(operator, omega, *[point[i] + h * np.array([-1.0, 0.0, 1.0]) for i in range(3)], 60, 30)
+    derivatives = [(f.vx[1, 1, 2] - f.vx[1, 1, 0]) / (2 * h), (f.vy[1, 2, 1] - f.vy[1, 0, 1]) / (2 * h),
+                   (f.vz[2, 1, 1] - f.vz[0, 1, 1]) / (2 * h)]
+    assert abs(sum(derivatives)) <= 1e-6 * max(abs(d) for d in derivatives)

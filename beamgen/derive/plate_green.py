@@ -217,9 +217,10 @@ def kernel_functions() -> tuple[g.KernelFunction, ...]:
 def field_functions() -> tuple[g.KernelFunction, ...]:
     """The velocity amplitudes of one wavevector at any height y (beamgen.plate.flow), as
     tank_green.field_functions without weights: the poloidal U (x) and C (y) of a unit force
-    along the wavevector at height source, and the toroidal V of a unit force across it; each
-    the free-space part on either side of the source, and the reflection basis at y (its
-    coefficients are the kernel's, M^-1 S). Only mode fields need these: no omega-derivative."""
+    along the wavevector (x) or along y at height source (block ab: velocity a, force b), and
+    the toroidal V of a unit force across it; each the free-space part on either side of the
+    source, and the reflection basis at y (its coefficients are the kernel's, M^-1 S). Only mode
+    fields need these: no omega-derivative."""
     out = [g.KernelFunction(f"poloidal_field_basis_{a}", f"The poloidal {'U' if a == 'x' else 'C'} of the "
                             "reflection basis at height y.", sp.Matrix([[g.bounded(g._velocity(a, e))
                                                                           for e in g.BASIS]]), (g.y,),
@@ -227,10 +228,11 @@ def field_functions() -> tuple[g.KernelFunction, ...]:
     out.append(g.KernelFunction("toroidal_field_basis", "The toroidal V of its reflection basis at height y.",
                                 sp.Matrix([TOROIDAL_BASIS]), (g.y,), derivative=False))
     for sign, side in g.SIDES.items():
-        out += [g.KernelFunction(f"poloidal_field_{a}_{side}", f"The poloidal {'U' if a == 'x' else 'C'} at height "
-                                 f"y {side} a unit force along the wavevector at height source: the free-space part.",
-                                 g.bounded(poloidal(a, "x", g.free_space_side(sign))), (g.y, g.source),
-                                 derivative=False) for a in g.COMPONENTS]
+        out += [g.KernelFunction(f"poloidal_field_{a}{b}_{side}", f"The poloidal {'U' if a == 'x' else 'C'} at "
+                                 f"height y {side} a unit force {'along the wavevector' if b == 'x' else 'along y'} "
+                                 "at height source: the free-space part.",
+                                 g.bounded(poloidal(a, b, g.free_space_side(sign))), (g.y, g.source),
+                                 derivative=False) for a in g.COMPONENTS for b in g.COMPONENTS]
         out.append(g.KernelFunction(f"toroidal_field_{side}", f"The toroidal V at height y {side} a unit force "
                                     "across the wavevector at height source: the free-space part.",
                                     toroidal_free_side(sign), (g.y, g.source), derivative=False))

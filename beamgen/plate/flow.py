@@ -1,14 +1,16 @@
 """The fluid's velocity in a mode of the plate model, on a grid of points of the tank.
 
 At a mode, T(omega) c = 0 (beamgen.plate.operator) and c holds the coefficients of the force
-density f_x(y, z) that the plate exerts on the fluid. The velocity anywhere is the tank's
-Green's function applied to f (beamgen.derive.plate_green), pair by pair of the series. For the
-pair (n, m), with the force's amplitude
+density f that the plate exerts on the fluid, each component of its class. The velocity anywhere
+is the tank's Green's function applied to f (beamgen.derive.plate_green), pair by pair of the
+series. For the pair (n, m) each component's amplitude is
 
-    g(s) = (2/L) sin(alpha x0) (eps_m/W) int f(s, z) cos(gamma z) dz,
+    g_c(s) = (eps_n/L) f_c(alpha x0) (eps_m/W) int f_c(s, z) Proj_c(gamma z) dz
 
-the poloidal amplitudes U, C answer the force (alpha/k) g along the wavevector and the toroidal
-V the force (gamma/k) g across it; then A = (alpha U + gamma V)/k, B = (gamma U - alpha V)/k and
+(beamgen.plate.operator's weights). The horizontal ones put (alpha, gamma)/k of themselves along
+the wavevector and (gamma, -alpha)/k across it, g_y is vertical: the poloidal amplitudes U, C
+answer the force along it and g_y, the toroidal V the force across it. Then
+A = (alpha U + gamma V)/k, B = (gamma U - alpha V)/k and
 
     vx = sum sin(alpha x) cos(gamma z) A(y),  vy = sum cos(alpha x) cos(gamma z) C(y),
     vz = sum cos(alpha x) sin(gamma z) B(y).
@@ -34,7 +36,7 @@ from ..tank.basis import CORNER, TIP, basis
 from ..tank.flow import NODES, peak
 from ..tank.operator import exponential_moments
 from . import terms
-from .operator import Operator
+from .operator import Operator, x_factors, x_indices
 
 Array = NDArray[np.complex128]
 
@@ -53,67 +55,82 @@ class Flow:
     vz: Array
 
 
-def _reflected(f, kind: str, source: str, moments: Array) -> Array:
-    """The coefficients M^-1 S moments of one kind's reflection basis for the forces whose
-    moments int BASIS g ds are ``moments`` (pairs, 4): (pairs, the basis' size)."""
-    rhs = np.einsum("pre,pe->pr", f(source), moments)
-    return np.linalg.solve(f(f"{kind}_matrix"), rhs[..., None])[..., 0]
-
-
 def amplitudes(operator: Operator, omega: complex, c: Array, heights: NDArray[np.float64], n_max: int, m_max: int,
                nodes: int = NODES) -> tuple[NDArray[np.float64], NDArray[np.float64], Array, Array, Array]:
-    """alpha_n and gamma_m of the pairs kept (odd n <= n_max, the basis' m <= m_max, m = 0
+    """alpha_n and gamma_m of the pairs kept (the class's n <= n_max, its m <= m_max, m = 0
     first) and the amplitudes A, B, C of the module docstring at ``heights``: each (modes,
-    indices, len(heights))."""
-    p, width, size = operator.parameters, operator.width, operator.resolution.size
+    indices, len(heights)), zero for the pair k = 0 (a uniform vertical force moves nothing)."""
+    p, size = operator.parameters, operator.resolution.size
     module, args, rules = operator.module, p.as_arguments(), operator.planar.rules
     L, W = p.tank_width, p.effective_tank_length
-    alpha = np.arange(1, n_max + 1, 2) * math.pi / L
-    gamma = np.concatenate([[0.0], width.modes(m_max) * math.pi / W])
-    eps = np.where(gamma == 0, 1.0, 2.0)
-    # per pair, the coefficients of g on the length basis: (modes, indices, size)
-    profile = (eps / W)[:, None, None] * (width.projections(gamma) @ c.reshape(width.size, size))[:, None, :]
-    profile = profile * (2 / L * np.sin(alpha * p.position))[None, :, None]
-    k = np.hypot(alpha[None, :], gamma[:, None])
-    shape = k.shape
-    w, flat, coefficients = omega, k.ravel(), profile.reshape(-1, size)
-    t, weights = special.roots_jacobi(nodes, CORNER, TIP)
+    n = x_indices(operator.components, n_max)
+    alpha = n * math.pi / L
+    gamma = np.concatenate([[0.0], np.unique(np.concatenate([w.modes(m_max) for w in operator.widths.values()]))
+                            * math.pi / W])
+    k = np.hypot(alpha[None, :], gamma[:, None])  # (modes, indices)
+    live = k > 0
+    h = {"x": alpha[None, :] / np.where(live, k, 1), "z": gamma[:, None] / np.where(live, k, 1)}  # along
+    t = {"x": h["z"], "z": -h["x"]}  # across the wavevector
+    # per pair and component, the force's amplitude on the length basis: (modes, indices, size)
+    scale = (np.where(gamma == 0, 1.0, 2.0) / W)[:, None] * np.where(n == 0, 1.0, 2.0) / L
+    forces = {}
+    for name in operator.components:
+        width = operator.widths[name]
+        coefficients = width.projections(gamma) @ c[operator.part(name)].reshape(width.size, size)  # (modes, size)
+        forces[name] = (scale * x_factors(name, alpha, p.position))[..., None] * coefficients[:, None, :]
+    zero = np.zeros(k.shape + (size,), dtype=complex)
+    along = sum((h[c_][..., None] * forces[c_] for c_ in forces if c_ != "y"), zero)
+    across = sum((t[c_][..., None] * forces[c_] for c_ in forces if c_ != "y"), zero)
+    vertical = forces.get("y", zero)
+    flat = k[live]
+    w = omega
+    t_nodes, weights = special.roots_jacobi(nodes, CORNER, TIP)
     half = p.immersion / 2
-    s = p.tank_depth - p.immersion + (1 + t) * half
-    at_nodes = coefficients @ (basis(size, t) * weights * half)  # g(s_j) times its node's weight
+    s = p.tank_depth - p.immersion + (1 + t_nodes) * half
+    quadrature = basis(size, t_nodes) * weights * half  # int phi_i g ds at the nodes
     q = np.sqrt(flat**2 + 1j * w / p.kinematic_viscosity)
     E, _ = exponential_moments(rules, q, np.zeros_like(q), terms.steady_moments(rules, flat))
-    moments = np.einsum("pei,pi->pe", E, coefficients)  # int BASIS_e g ds: (pairs, 4)
     prepared = module.prepare(w, flat, *args)
 
     def f(name: str, *extra: NDArray[np.float64]) -> Array:
-        """A generated function at every pair: its extra coordinates (rows of one) broadcast
-        against the pairs (a column)."""
+        """A generated function at every live pair: its extra coordinates (rows of one)
+        broadcast against the pairs (a column)."""
         if extra:
             return getattr(module, name)(w, flat[:, None], *extra, *args)
         return getattr(module, name)(w, flat, *args, prepared=prepared)
 
-    along, across = alpha[None, :] / k, gamma[:, None] / k
-    poloidal = _reflected(f, "poloidal", "poloidal_source_x", moments)
-    toroidal = _reflected(f, "toroidal", "toroidal_source", moments)
+    def moments(force: Array) -> Array:  # int BASIS_e g ds: (pairs, 4)
+        return np.einsum("pei,pi->pe", E, force[live])
+
+    def solved(kind: str, rhs: Array) -> Array:  # M^-1 rhs, the reflection basis' coefficients
+        return np.linalg.solve(f(f"{kind}_matrix"), rhs[..., None])[..., 0]
+
+    rhs = np.einsum("pre,pe->pr", f("poloidal_source_x"), moments(along))
+    rhs += np.einsum("pre,pe->pr", f("poloidal_source_y"), moments(vertical))
+    reflected = {"poloidal": solved("poloidal", rhs),
+                 "toroidal": solved("toroidal", np.einsum("pre,pe->pr", f("toroidal_source"), moments(across)))}
+    nodes_of = {"x": along[live] @ quadrature, "y": vertical[live] @ quadrature, "t": across[live] @ quadrature}
     Y, S = np.meshgrid(heights, s, indexing="ij")
-    out = {}
-    for name, reflected, basis_name in (("poloidal_field_x", poloidal, "poloidal_field_basis_x"),
-                                        ("poloidal_field_y", poloidal, "poloidal_field_basis_y"),
-                                        ("toroidal_field", toroidal, "toroidal_field_basis")):
-        rows = f(basis_name, heights[None, :])  # (pairs, heights, basis)
-        value = np.einsum("phb,pb->ph", rows, reflected)
-        for side, mask in (("above", Y >= S), ("below", Y < S)):
-            if mask.any():
-                grid = np.zeros((flat.size,) + mask.shape, dtype=complex)
-                grid[:, mask] = f(f"{name}_{side}", Y[mask][None, :], S[mask][None, :])
-                value += np.einsum("phj,pj->ph", grid, at_nodes)
-        out[name] = value.reshape(shape + (heights.size,))
-    U = along[..., None] * out["poloidal_field_x"]  # the force along the wavevector is (alpha/k) g
-    C = along[..., None] * out["poloidal_field_y"]
-    V = across[..., None] * out["toroidal_field"]  # and across it (gamma/k) g
-    A = along[..., None] * U + across[..., None] * V
-    B = across[..., None] * U - along[..., None] * V
+
+    def amplitude(basis_name: str, kind: str, parts: tuple[tuple[str, str], ...]) -> Array:
+        """One amplitude at the heights: the reflections' and the free-space parts of the
+        forces ``parts`` (generated function, force), (modes, indices, heights)."""
+        value = np.einsum("phb,pb->ph", f(basis_name, heights[None, :]), reflected[kind])
+        for name, force in parts:
+            for side, mask in (("above", Y >= S), ("below", Y < S)):
+                if mask.any():
+                    grid = np.zeros((flat.size,) + mask.shape, dtype=complex)
+                    grid[:, mask] = f(f"{name}_{side}", Y[mask][None, :], S[mask][None, :])
+                    value += np.einsum("phj,pj->ph", grid, nodes_of[force])
+        out = np.zeros(k.shape + (heights.size,), dtype=complex)
+        out[live] = value
+        return out
+
+    U = amplitude("poloidal_field_basis_x", "poloidal", (("poloidal_field_xx", "x"), ("poloidal_field_xy", "y")))
+    C = amplitude("poloidal_field_basis_y", "poloidal", (("poloidal_field_yx", "x"), ("poloidal_field_yy", "y")))
+    V = amplitude("toroidal_field_basis", "toroidal", (("toroidal_field", "t"),))
+    A = h["x"][..., None] * U + t["x"][..., None] * V
+    B = h["z"][..., None] * U + t["z"][..., None] * V
     return alpha, gamma, A, B, C
 
 
@@ -124,9 +141,6 @@ def flow(operator: Operator, omega: complex, x: ArrayLike, y: ArrayLike, z: Arra
     Gauss-Jacobi nodes. ParameterError in open fluid, which has no series."""
     if operator.open:
         raise ParameterError("the plate model's flow is summed over a tank's series; open fluid has none")
-    if operator.components != ("x",):
-        raise ParameterError("the plate model's flow is summed for f_x alone (a plate centred in x, classes beam "
-                             "and odd_z)")
     x, y, z = (np.asarray(v, dtype=float).reshape(-1) for v in (x, y, z))
     c = null_vector(operator.matrix(omega)[0])
     resolution = operator.resolution

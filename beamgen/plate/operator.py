@@ -95,6 +95,15 @@ def check_geometry(parameters: TankParameters) -> None:
     Width.of(parameters, 1)
 
 
+def x_indices(components: tuple[str, ...], n_max: int) -> NDArray[np.int64]:
+    """The x-indices n <= n_max the components meet: centred in x, f_x the odd n and f_y, f_z the
+    even n (cos(alpha_n L/2) = +-1), 0 among them; off centre, all three every n."""
+    n = np.arange(0, n_max + 1)
+    if "x" not in components:
+        return n[n % 2 == 0]
+    return n[n % 2 == 1] if len(components) == 1 else n
+
+
 def x_factors(component: str, alpha: NDArray[np.float64], x0: float) -> NDArray[np.float64]:
     """f_c(alpha x0) of the module docstring: the sine for x, the cosine for y and z."""
     return np.sin(alpha * x0) if component == "x" else np.cos(alpha * x0)
@@ -164,11 +173,7 @@ class Operator:
             means = {}
         else:
             self.widths = {c: Width.of(p, resolution.width_size, symmetry, c) for c in self.components}
-            n = np.arange(0, resolution.n_max + 1)
-            if "x" not in self.components:
-                n = n[n % 2 == 0]  # centred, f_y and f_z meet the even n (cos(alpha_n L/2) = +-1), 0 among them
-            elif len(self.components) == 1:
-                n = n[n % 2 == 1]  # and f_x the odd ones
+            n = x_indices(self.components, resolution.n_max)
             self._alpha = n * math.pi / L
             W = p.effective_tank_length
             m = np.unique(np.concatenate([w.modes(resolution.m_max) for w in self.widths.values()]))
