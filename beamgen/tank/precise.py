@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 import weakref
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import mpmath
@@ -242,80 +243,119 @@ def _expansion(exact: _Exact, family: str, q: list[acb], digits: int, guard: int
         return _Expansion(split, q, _negligible(digits + guard))
 
 
-def matrix(operator: Operator, omega: complex, digits: int = 30) -> acb_mat:
-    """T(omega) as balls at ``digits`` digits, components (x, y) as in Operator.matrix: each
-    ball narrower than 10**-digits of max |T_ij| (PrecisionLost if no GUARD_DIGITS gives it)."""
+def guarded(evaluate: Callable[[int], acb_mat]) -> acb_mat:
+    """``evaluate(guard)`` at each of GUARD_DIGITS in turn: the first whose balls are narrow
+    enough (PrecisionLost if none)."""
     for guard in GUARD_DIGITS:
         try:
-            return _matrix(operator, omega, digits, guard)
+            return evaluate(guard)
         except PrecisionLost as lost:
             error = lost
     raise error
 
 
-def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_mat:
-    """:func:`matrix` at Arb's working precision digits + guard."""
+def check_narrow(T: acb_mat, omega: complex, digits: int, guard: int) -> None:
+    """PrecisionLost unless every ball of T is narrower than 10**-digits of max |T_ij|."""
+    entries = T.entries()
+    largest = max(abs(e).mid() for e in entries)
+    widest = max(max(e.real.rad(), e.imag.rad()) for e in entries)
+    if widest > largest * arb(10) ** -digits:
+        raise PrecisionLost(f"T at omega = {omega}: a ball of radius {float(widest):.3g} against "
+                            f"max |T_ij| = {float(largest):.3g} at {digits + guard} digits")
+
+
+def matrix(operator: Operator, omega: complex, digits: int = 30) -> acb_mat:
+    """T(omega) as balls at ``digits`` digits, components (x, y) as in Operator.matrix: each
+    ball narrower than 10**-digits of max |T_ij| (PrecisionLost if no GUARD_DIGITS gives it)."""
+    return guarded(lambda guard: _matrix(operator, omega, digits, guard))
+
+
+def exponential_sum(exact: _Exact, q: list[acb], stokes: dict[str, acb_mat], moments: list,
+                    reflections: list[acb_mat], digits: int, guard: int) -> acb_mat:
+    """The Galerkin matrix of the terms in exp(-q_k ...) summed over the indices k: the Stokes
+    terms c_k exp(-q_k |y - s|) against the correlation of each side (``stokes``: side -> the
+    row of c_k), and the reflections E_k^T Q_k E_k (``reflections``: Q_k, 4 x 4), E_k the
+    moments of exp(-beta y), exp(-beta (H - y)) (``moments``: per k its two rows, free of
+    omega), exp(-q y) and exp(-q (H - y)) by the end rule. Within Arb's working precision."""
+    size = exact.beam_shapes.nrows()
+    negligible = _negligible(digits + guard)
+    decays = _expansion(exact, "r", q, digits, guard)  # exp(-q_n r_k), applied to both sides' rows
+    entries = sum((decays.times(side, c) for side, c in stokes.items()), acb_mat(1, size * size))
+    value = acb_mat(size, size, entries.entries())
+    # the end rule's moments of exp(-q (y - tip)) for the indices whose bottom reflection
+    # exp(-q tip) is not negligible, and of exp(-q (H - y)) for all, all indices at once
+    tip = float(exact.parts["tip"])
+    bottoms = [(-qn * exact.tip).exp() for qn in q]
+    felt = [k for k, qn in enumerate(q) if float(qn.real.mid()) * tip <= negligible]
+    ups = (_expansion(exact, "from_tip", [q[k] for k in felt], digits, guard).times("basis").tolist()
+           if felt else [])  # per felt index, its row of moments
+    downs = _expansion(exact, "from_top", q, digits, guard).times("basis").tolist()
+    column = {k: i for i, k in enumerate(felt)}
+    for k, Q in enumerate(reflections):
+        bottom = ([bottoms[k] * x for x in ups[column[k]]] if k in column
+                  else [_small(bottoms[k].abs_upper() * total) for total in exact.end_basis_sums])
+        E = acb_mat([*moments[k], bottom, downs[k]])
+        value += E.transpose() * Q * E
+    return value
+
+
+def fluid_block(operator: Operator, block: str, omega: complex, digits: int, guard: int) -> acb_mat:
+    """The fluid kernel's block ``block`` of T (Operator.fluid_block) as balls, within Arb's
+    working precision (set by the caller): the steady sum and surface image, the direct terms
+    of each index and their reflections."""
     exact = _Exact.of(operator)
-    parts = exact.parts
-    p, size = operator.parameters, operator.resolution.size
+    p = operator.parameters
     module = load("tank_green_arb")
     arguments = p.as_arguments()
-    negligible = _negligible(digits + guard)
+    w = complex(omega)
+    j_omega_over_nu = acb(0, 1) * acb(w) * arb(p.rho_fluid) / arb(p.viscosity)
+    a, b = block
+    ns = [int(n) for n in exact.parts["indices"][block]]
+    inputs = [module.prepare(w, n, *arguments) for n in ns]  # shared by the index's functions
+
+    def coefficients(name: str, k: int):
+        return getattr(module, name)(w, ns[k], *arguments, prepared=inputs[k])
+
+    q = [((arb.pi() * n / arb(p.tank_width)) ** 2 + j_omega_over_nu).sqrt() for n in ns]
+    value = exact.fixed[block]
+    stokes = {}
+    for side in SIDES:
+        stokes[side] = acb_mat([[coefficients(f"direct_{block}_{side}_stokes", k) for k in range(len(ns))]])
+        free = acb_mat([[x for k in range(len(ns)) for x in coefficients(f"direct_{block}_{side}_free", k)]])
+        value = value + acb_mat(value.nrows(), value.ncols(), (free * exact.free[(block, side)]).entries())
+    reflections = []
+    for k in range(len(ns)):
+        row = coefficients(f"reflection_row_{a}", k)
+        P = coefficients("reflection_matrix", k).solve(coefficients(f"reflection_source_{b}", k))
+        reflections.append(acb_mat([[row[i] * P[i, j] for j in range(4)] for i in range(4)]))
+    return value + exponential_sum(exact, q, stokes, exact.beta_moments[block], reflections, digits, guard)
+
+
+def beam_block(operator: Operator, omega: complex) -> acb_mat:
+    """j omega G_b's Galerkin matrix, the cantilever's modal sum (beamgen.tank.beam), as balls."""
+    exact = _Exact.of(operator)
+    W = acb(complex(omega))
+    weights = [acb(0, 1) * W / (exact.modal_mass * (wk ** 2 - W**2)) for wk in exact.beam_frequencies]
+    shapes = exact.beam_shapes
+    weighted = acb_mat([[shapes[i, m] * wm for m, wm in enumerate(weights)] for i in range(shapes.nrows())])
+    return weighted * shapes.transpose()
+
+
+def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_mat:
+    """:func:`matrix` at Arb's working precision digits + guard."""
+    size = operator.resolution.size
     with ctx.workdps(digits + guard):
-        w = complex(omega)
-        j_omega_over_nu = acb(0, 1) * acb(w) * arb(p.rho_fluid) / arb(p.viscosity)
         T = acb_mat(2 * size, 2 * size)
-        for block, indices in parts["indices"].items():
-            a, b = block
-            ns = [int(n) for n in indices]
-            inputs = [module.prepare(w, n, *arguments) for n in ns]  # shared by the index's functions
-
-            def coefficients(name: str, k: int):
-                return getattr(module, name)(w, ns[k], *arguments, prepared=inputs[k])
-
-            q = [((arb.pi() * n / arb(p.tank_width)) ** 2 + j_omega_over_nu).sqrt() for n in ns]
-            value = exact.fixed[block]
-            decays = _expansion(exact, "r", q, digits, guard)  # exp(-q_n r_k), applied to both sides' rows
-            for side in SIDES:
-                c = acb_mat([[coefficients(f"direct_{block}_{side}_stokes", k) for k in range(len(ns))]])
-                free = acb_mat([[x for k in range(len(ns)) for x in coefficients(f"direct_{block}_{side}_free", k)]])
-                entries = decays.times(side, c) + free * exact.free[(block, side)]
-                value = value + acb_mat(size, size, entries.entries())
-            # the end rule's moments of exp(-q (y - tip)) for the indices whose bottom reflection
-            # exp(-q tip) is not negligible, and of exp(-q (H - y)) for all, all indices at once
-            bottoms = [(-qn * exact.tip).exp() for qn in q]
-            felt = [k for k, qn in enumerate(q) if float(qn.real.mid()) * float(parts["tip"]) <= negligible]
-            up = (_expansion(exact, "from_tip", [q[k] for k in felt], digits, guard).times("basis")
-                  if felt else None)  # (felt indices, size)
-            down = _expansion(exact, "from_top", q, digits, guard).times("basis")
-            column = {k: i for i, k in enumerate(felt)}
-            ups = up.tolist() if felt else []  # per felt index, its row of moments
-            downs = down.tolist()
-            for k in range(len(ns)):
-                bottom = ([bottoms[k] * x for x in ups[column[k]]] if k in column
-                          else [_small(bottoms[k].abs_upper() * total) for total in exact.end_basis_sums])
-                E = acb_mat([*exact.beta_moments[block][k], bottom, downs[k]])
-                row = coefficients(f"reflection_row_{a}", k)
-                P = coefficients("reflection_matrix", k).solve(coefficients(f"reflection_source_{b}", k))
-                Q = acb_mat([[row[i] * P[i, j] for j in range(4)] for i in range(4)])
-                value += E.transpose() * Q * E
+        for block in _Exact.of(operator).parts["indices"]:
+            value = fluid_block(operator, block, omega, digits, guard)
             if block == "xx":
-                W = acb(complex(omega))
-                weights = [acb(0, 1) * W / (exact.modal_mass * (wk ** 2 - W**2)) for wk in exact.beam_frequencies]
-                shapes = exact.beam_shapes
-                weighted = acb_mat([[shapes[i, m] * wm for m, wm in enumerate(weights)] for i in range(size)])
-                value += weighted * shapes.transpose()
-            rows = 0 if a == "x" else size
-            cols = 0 if b == "x" else size
+                value += beam_block(operator, omega)
+            rows = 0 if block[0] == "x" else size
+            cols = 0 if block[1] == "x" else size
             for i in range(size):
                 for j in range(size):
                     T[rows + i, cols + j] = value[i, j]
-        entries = T.entries()
-        largest = max(abs(e).mid() for e in entries)
-        widest = max(max(e.real.rad(), e.imag.rad()) for e in entries)
-        if widest > largest * arb(10) ** -digits:
-            raise PrecisionLost(f"T at omega = {omega}: a ball of radius {float(widest):.3g} against "
-                                f"max |T_ij| = {float(largest):.3g} at {digits + guard} digits")
+        check_narrow(T, omega, digits, guard)
     return T
 
 
@@ -330,15 +370,19 @@ def as_mpmath(T: acb_mat) -> mpmath.matrix:
     return out
 
 
-def residual(operator: Operator, omega: complex, digits: int = 30) -> float:
-    """sigma_min/sigma_max of :func:`matrix` at ``omega``: at a mode, the distance to a
-    singular T in units of its size, computed without the double-precision fast path. The
-    squared singular values are the eigenvalues of the Hermitian T^H T of the balls' midpoints,
-    found by Arb's QR iteration at digits + GUARD_DIGITS[0] digits: a ratio is resolved down to
+def singular_ratio(T: acb_mat, digits: int) -> float:
+    """sigma_min/sigma_max of the balls' midpoints: the eigenvalues of the Hermitian T^H T by
+    Arb's QR iteration at digits + GUARD_DIGITS[0] digits, so that a ratio is resolved down to
     about 10**-((digits + GUARD_DIGITS[0])/2 - 3)."""
-    T = matrix(operator, omega, digits)
     size = T.nrows()
     with ctx.workdps(digits + GUARD_DIGITS[0]):
         mid = acb_mat(size, size, [e.mid() for e in T.entries()])
         values = [abs(e.real).mid() for e in (mid.conjugate().transpose() * mid).eig(algorithm="approx")]
         return float((min(values) / max(values)).sqrt())
+
+
+def residual(operator: Operator, omega: complex, digits: int = 30) -> float:
+    """sigma_min/sigma_max of :func:`matrix` at ``omega`` (:func:`singular_ratio`): at a mode,
+    the distance to a singular T in units of its size, computed without the double-precision
+    fast path."""
+    return singular_ratio(matrix(operator, omega, digits), digits)
