@@ -95,8 +95,9 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--quadrature", type=int,
                        help="tank: Gauss-Jacobi points of the kernel's smooth steady part (default 64)")
     solve.add_argument("--verify", action=argparse.BooleanOptionalAction,
-                       help="tank: each mode's residual recomputed at 30 digits in ball arithmetic "
-                            "(verified_residual; on by default, ~0.2 s a mode at the default resolution)")
+                       help="tank and plate: each mode's residual recomputed at 30 digits in ball arithmetic "
+                            "(verified_residual; on by default, ~0.2 s a mode at tank's default resolution, "
+                            "1-2 s at plate's)")
     solve.add_argument("--tolerance", type=float,
                        help="tank: the coarsest basis and quadrature (of six, 6 and 32 to 16 and 128) at which every "
                             "mode's error estimate is at most this, e.g. 1e-4; in place of --basis and --quadrature")
@@ -269,8 +270,10 @@ def run_solve(args: argparse.Namespace) -> int:
         raise UsageError("--m-max, --width-basis, --container, --symmetry and --lowest apply to --model plate only")
     if args.basis is not None and args.model not in ("tank", "plate"):
         raise UsageError("--basis applies to --model tank or plate only")
-    if args.model != "tank" and (args.quadrature, args.verify, args.workers, args.tolerance) != (None,) * 4:
-        raise UsageError("--quadrature, --tolerance, --verify/--no-verify and --workers apply to --model tank only")
+    if args.model != "tank" and (args.quadrature, args.workers, args.tolerance) != (None,) * 3:
+        raise UsageError("--quadrature, --tolerance and --workers apply to --model tank only")
+    if args.model not in ("tank", "plate") and args.verify is not None:
+        raise UsageError("--verify/--no-verify apply to --model tank or plate only")
     if args.model in ("fem", "fem3d"):
         require(args.model, f"--model {args.model}")
     parameters = load_parameters(args, args.set, parameter_class(args.model))
@@ -293,7 +296,7 @@ def run_solve(args: argparse.Namespace) -> int:
                "plate": {"contour": contour, "basis": args.basis, "width_basis": args.width_basis, "n_max": args.n_max,
                          "m_max": args.m_max, "estimate": not args.no_estimate,
                          "container": args.container or "tank", "symmetry": args.symmetry or "beam",
-                         "lowest": args.lowest},
+                         "lowest": args.lowest, "verify": args.verify is not False},
                "strip": {"extrapolate": args.extrapolate, "hydro": args.hydro}}[args.model]
     spectrum = solve(parameters, model=args.model, modes=args.modes, **options)
     if args.json:

@@ -214,25 +214,27 @@ def _plate(out: Path, resolution: int, points: int) -> list[Path]:
         Column("class", "class", [symmetry for _, symmetry in classes], "{}")])
     cube = replace(limit, tank_length=limit.tank_width)
     rows = []
-    beam = solve(cube, 2, PLATE_RESOLUTION, cover=PLATE_RESOLUTION == PlateResolution())
+    beam = solve(cube, 2, PLATE_RESOLUTION, cover=PLATE_RESOLUTION == PlateResolution(), verify=True)
     for order, (m, fem) in enumerate(zip(beam.modes, reference.BEAM_MODES), start=1):
         rows.append({"mode": f"beam {order}", "class": "beam", "plate_re": m.omega.real, "plate_im": m.omega.imag,
-                     "estimate": m.error_estimate, "fem3d_re": fem.real, "fem3d_im": fem.imag})
+                     "estimate": m.error_estimate, "verified_residual": m.verified_residual, "fem3d_re": fem.real,
+                     "fem3d_im": fem.imag})
     for symmetry, (low, high) in reference.FLUID_BOXES.items():
         found = solve(cube, resolution=PLATE_RESOLUTION, boxes=[Box(-0.3, 0.3, low, high)], symmetry=symmetry,
-                      cover=False)
+                      cover=False, verify=True)
         for m, fem in zip(found.modes, reference.FLUID_MODES[symmetry][-1]):
             rows.append({"mode": "fluid", "class": symmetry, "plate_re": 0.0, "plate_im": m.omega.imag,
-                         "estimate": m.error_estimate, "fem3d_re": 0.0, "fem3d_im": fem})
+                         "estimate": m.error_estimate, "verified_residual": m.verified_residual, "fem3d_re": 0.0,
+                         "fem3d_im": fem})
     write_table(rows, out / "cube.csv")
     cells = []
     for r in rows:
         mine, theirs = complex(r["plate_re"], r["plate_im"]), complex(r["fem3d_re"], r["fem3d_im"])
         shown = [f"{w:.4f}" if w.real else f"{w.imag:.5f}j" for w in (mine, theirs)]
-        cells.append([r["mode"], r["class"], shown[0], f"{r['estimate']:.1e}", shown[1],
-                      f"{abs(mine / theirs - 1):.1e}"])
-    cube_table = markdown_table(["mode", "class", "plate model (rad/s)", "its error estimate", "3-D FEM (rad/s)",
-                                 "relative difference"], cells)
+        cells.append([r["mode"], r["class"], shown[0], f"{r['estimate']:.1e}", f"{r['verified_residual']:.1e}",
+                      shown[1], f"{abs(mine / theirs - 1):.1e}"])
+    cube_table = markdown_table(["mode", "class", "plate model (rad/s)", "its error estimate",
+                                 "residual at 30 digits", "3-D FEM (rad/s)", "relative difference"], cells)
     (out / "cube.md").write_text(cube_table, encoding="utf-8")
     operator = PlateOperator(cube, PLATE_RESOLUTION)
     omega = beam.modes[0].omega
@@ -254,7 +256,8 @@ def _plate(out: Path, resolution: int, points: int) -> list[Path]:
         "its 24 lowest modes, from the class even in x (f_x) and the class odd in x (f_y).", "", markdown,
         "## The cube tank against the 3-D FEM", "",
         "The paper's beam in a tank 20.4 mm each way: both beam modes (the FEM's finest mesh) and the 6 slowest "
-        "fluid modes in their four symmetry classes (the FEM at order 4), each box certified.", "", cube_table,
+        "fluid modes in their four symmetry classes (the FEM at order 4), each box certified and each mode's "
+        "residual verified with T recomputed in ball arithmetic.", "", cube_table,
         "Beam mode 1's flow through the plate's mid-width and across it half way down:", "",
         f"![flow]({figure.name})", "",
         "## Beam mode 1 over the tank's length", "",

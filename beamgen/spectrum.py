@@ -24,7 +24,7 @@ OPTIONS = {"tank": ("contour", "basis", "quadrature", "n_max", "verify", "worker
            "fem": ("resolution", "target", "beam_shape", "count", "walls"),
            "fem3d": ("resolution", "order", "grading", "target", "beam_shape", "count", "walls", "estimate"),
            "plate": ("contour", "basis", "width_basis", "n_max", "m_max", "estimate", "container", "symmetry",
-                     "lowest"),
+                     "lowest", "verify"),
            "strip": ("extrapolate", "hydro")}
 
 
@@ -150,7 +150,8 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         ``n_max`` and ``m_max`` (the series' last x-index and z-mode kept exactly; default 120
         and 60, raised to cover the Stokes layer), ``estimate`` (bool, default True: each mode's
         move at a finer resolution), ``container`` ("tank", the default, or "open": no side walls,
-        the tank's position, tank_length and z_position unused);
+        the tank's position, tank_length and z_position unused), ``verify`` (bool, default True:
+        each mode's residual with T recomputed at 30 digits, beamgen.plate.precise, 1-2 s a mode);
         strip: ``extrapolate`` (bool: accept Reynolds numbers outside where Gamma holds, and
         extend the 3-D table above its largest Re; beamgen.strip.tables.frozen_ratio),
         ``hydro`` (the hydrodynamic function: "2d", Sader's thin blade, the default; "3d", Van
@@ -444,6 +445,21 @@ def _coupled_certificate(boxes: list, certificates: list, shape: str, passivity_
     }
 
 
+def _verification(modes: list, verify: bool, what: str) -> str:
+    """The summary's lines on the verified residuals: the largest, and with ``verify`` the modes
+    that could not be verified."""
+    out = ""
+    verified = [m.verified_residual for m in modes if math.isfinite(m.verified_residual)]
+    if verified:
+        out += (f"\nverified: sigma_min/sigma_max of {what} is at most "
+                f"{max(verified):.1e} over {len(verified)} mode{'s' if len(verified) > 1 else ''}")
+    unverified = [i for i, m in enumerate(modes, start=1) if not math.isfinite(m.verified_residual)]
+    if verify and unverified:
+        out += (f"\nNOT VERIFIED at modes {unverified}: T's balls stay wider than 30 digits allow at every "
+                f"guard (verified_residual null)")
+    return out
+
+
 def _coupled_summary(certificate: dict, certificates: list, where: str, modes: list, resolution,
                      verify: bool) -> str:
     """The certificate in words, then the largest error estimate and the passivity margin (or,
@@ -478,16 +494,8 @@ def _coupled_summary(certificate: dict, certificates: list, where: str, modes: l
                     f"eigenvalue {margin:.1e} of the largest)" if margin > 0 else
                     f"\npassivity: NOT SHOWN, the steady tail for n > {resolution.n_max} is not positive definite "
                     f"(smallest eigenvalue {margin:.1e} of the largest)")
-    verified = [m.verified_residual for m in modes if math.isfinite(m.verified_residual)]
-    if verified:
-        what = "T recomputed at 30 digits (no fast path)" if resolution is not None else (
-            "each mode's 2 x 2 or 4 x 4 recomputed at 30 digits")
-        summary += (f"\nverified: sigma_min/sigma_max of {what} is at most "
-                    f"{max(verified):.1e} over {len(verified)} mode{'s' if len(verified) > 1 else ''}")
-    unverified = [i for i, m in enumerate(modes, start=1) if not math.isfinite(m.verified_residual)]
-    if verify and unverified:
-        summary += (f"\nNOT VERIFIED at modes {unverified}: T's balls stay wider than 30 digits allow at every "
-                    f"guard (verified_residual null)")
+    summary += _verification(modes, verify, "T recomputed at 30 digits (no fast path)" if resolution is not None
+                             else "each mode's 2 x 2 or 4 x 4 recomputed at 30 digits")
     thin = [i for i, m in enumerate(modes, start=1) if not m.layer_resolved]
     if thin:
         summary += (f"\nStokes layer under-resolved at modes {thin} (layer_resolution < {LAYER_RESOLVED:g}: expect "
@@ -555,7 +563,7 @@ def _fem3d(parameters: TankParameters, modes: int, resolution: int | None = None
 def _plate(parameters: TankParameters, modes: int | None, contour=None, basis: int | None = None,
            width_basis: int | None = None, n_max: int | None = None, m_max: int | None = None,
            estimate: bool = True, container: str = "tank", symmetry: str = "beam",
-           lowest: int | None = None) -> Spectrum:
+           lowest: int | None = None, verify: bool = True) -> Spectrum:
     from .plate.operator import Resolution
     from .plate.solver import lowest as lowest_modes
     from .plate.solver import solve as solve_plate
@@ -583,14 +591,16 @@ def _plate(parameters: TankParameters, modes: int | None, contour=None, basis: i
     if container == "open" and m_max is not None:
         raise ParameterError("m_max (--m-max) counts a tank's z-modes; open fluid has none (n_max sets its cut-off)")
     if lowest is not None:
-        solution = lowest_modes(parameters, lowest, resolution, estimate, symmetry)
+        solution = lowest_modes(parameters, lowest, resolution, estimate, symmetry, verify)
         shape = f"the squares -reach/100 <= Re omega, Im omega <= reach of the {lowest} lowest modes"
     else:
         solution = solve_plate(parameters, modes, resolution, [contour] if contour is not None else None, estimate,
-                               cover=(n_max, m_max) == (None, None), container=container, symmetry=symmetry)
+                               cover=(n_max, m_max) == (None, None), container=container, symmetry=symmetry,
+                               verify=verify)
         shape = "rectangle" if contour is not None else "a box about each in-vacuo beam mode"
     certificate = _coupled_certificate(solution.boxes, solution.certificates, shape, None)
-    return Spectrum("plate", parameters, solution.modes, certificate, summary(solution),
+    verified = _verification(solution.modes, verify, "T recomputed at 30 digits (no fast path)")
+    return Spectrum("plate", parameters, solution.modes, certificate, summary(solution) + verified,
                     {"basis": resolution.size, "width_basis": resolution.width_size, "container": container,
                      "symmetry": symmetry, "n_max": max(r.n_max for r in solution.resolutions),
                      "m_max": max(r.m_max for r in solution.resolutions)}, solution)

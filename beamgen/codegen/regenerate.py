@@ -142,6 +142,7 @@ def plate_green_spec() -> ModuleSpec:
         derived=((s.beta, s.n), *((sym, s.DERIVED[sym]) for sym in (s.nu, s.EI, s.mass))),
         functions=tuple(functions),
         index_doc="the horizontal\nwavenumber k as n (1/m)",
+        checked=plate_green.CHECKED,
     )
 
 

@@ -154,6 +154,12 @@ def _separated(expr: sp.Expr, sign: int) -> g.Separated:
 
 
 POLOIDAL_BLOCKS = tuple(a + b for a in g.COMPONENTS for b in g.COMPONENTS)  # velocity a of a force b
+# the functions of the ball twin (generated/plate_green_arb.py): those whose values the plate's
+# T takes at each omega (beamgen.plate.precise)
+CHECKED = ("poloidal_matrix", *(f"poloidal_{kind}_{c}" for kind in ("source", "row") for c in g.COMPONENTS),
+           *(f"poloidal_{block}_{side}_{part}" for block in POLOIDAL_BLOCKS for side in g.SIDES.values()
+             for part in ("stokes", "free")),
+           "toroidal_matrix", "toroidal_source", "toroidal_stokes")
 
 
 @cache

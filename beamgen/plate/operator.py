@@ -194,7 +194,7 @@ class Operator:
         # the blocks the series holds: velocity a of force b, their x-weights and z-modes' factors
         # the blocks on and above the diagonal: the kernel is reciprocal, K_ba = K_ab^T (tank_green's
         # symmetry, and the Galerkin matrices' to 1e-9 when each is formed on its own), so those
-        # below are the transposes (:meth:`_place`)
+        # below are the transposes (:meth:`place`)
         self._blocks = [tail.Block(a, b, self.widths[a], self.widths[b], x_weights[a, b],
                                    float(a == b or {a, b} == {"y", "z"}), mode_pairs[a, b])
                         for i, a in enumerate(self.components) for b in self.components[i:]
@@ -233,6 +233,23 @@ class Operator:
         c = self.components.index(component)
         return slice(int(self._offsets[c]), int(self._offsets[c + 1]))
 
+    def parts(self) -> dict:
+        """The omega-free parts T is assembled from, for beamgen.plate.precise: the kernel's
+        blocks (tail.Block), the wavevectors (alpha, gamma, k), the k-exponentials' integrals
+        against the length basis (terms.free_integrals, terms.steady_moments), the components
+        whose basis has a mean, and the tail's two matrices."""
+        return {"blocks": self._blocks, "alpha": self._alpha, "gamma": self._gamma, "k": self._k,
+                "free": self._free, "steady_moments": self._steady_moments, "means": self._means,
+                "tail": self._tail}
+
+    def place(self, matrices: NDArray, block: tail.Block, value: NDArray) -> None:
+        """Add one block's value (..., its rows, its columns) into ``matrices`` (..., N, N), and
+        its transpose in the mirror block below the diagonal."""
+        rows, columns = self.part(block.rows), self.part(block.columns)
+        matrices[..., rows, columns] += value
+        if block.rows != block.columns:
+            matrices[..., columns, rows] += np.swapaxes(value, -1, -2)
+
     def wavevectors(self) -> dict[str, NDArray[np.float64]]:
         """The wavenumber k of every pair of the exact series that enters T, per kind of its tank
         modes (beamgen.plate.model): "poloidal" for every pair (m = 0's where a component's basis
@@ -256,16 +273,8 @@ class Operator:
         out = np.zeros((2, self.unknowns, self.unknowns))
         for block, part in zip(self._blocks, tail.series_tail(kernel, self._blocks, self._alpha, alpha_end,
                                                               self._gamma, gamma_end)):
-            self._place(out, block, part)
+            self.place(out, block, part)
         return out
-
-    def _place(self, matrices: NDArray, block: tail.Block, value: NDArray) -> None:
-        """Add one block's value (..., its rows, its columns) into ``matrices`` (..., N, N), and
-        its transpose in the mirror block below the diagonal."""
-        rows, columns = self.part(block.rows), self.part(block.columns)
-        matrices[..., rows, columns] += value
-        if block.rows != block.columns:
-            matrices[..., columns, rows] += np.swapaxes(value, -1, -2)
 
     def _modes(self, omega: NDArray[np.complex128]) -> list[tuple[Matrix, Matrix]]:
         """For each block and each kept z-mode, the sum over the kept x-indices of its terms,
@@ -324,7 +333,7 @@ class Operator:
                     n, m = block.row_width.size, block.column_width.size
                     size = self.resolution.size
                     for matrices, values in ((T, Y), (dT, dY)):
-                        self._place(matrices[part], block, np.einsum("mab,pmij->paibj", block.mode_pairs,
+                        self.place(matrices[part], block, np.einsum("mab,pmij->paibj", block.mode_pairs,
                                                                      values).reshape(-1, n * size, m * size))
             # the tail: its steady limit and its first-order part in eps = j omega/nu
             eps = 1j * w / self.parameters.kinematic_viscosity

@@ -28,6 +28,7 @@ from ..roots import Box, batched_newton, find_roots
 from ..tank.beam import Compliance
 from ..tank.certificate import POLISH, Certificate, CoupledMode, Solution, off_axis
 from ..tank.solver import SINGULAR, _located, corner, first_reach, tiled
+from . import precise
 from .model import PlateModel, Poles, cancelled
 from .operator import Operator, Resolution
 from .width import check_symmetry
@@ -102,11 +103,13 @@ class PlateSolution:
         return all(c.complete for c in self.certificates)
 
 
-def solve_box(operator: Operator, box: Box, estimate: bool = False) -> Solution:
+def solve_box(operator: Operator, box: Box, estimate: bool = False, verify: bool = False) -> Solution:
     """Every mode of the plate model in ``box``, sorted by |omega|, with the certificate (its
     ``n_poles``: the distinct wavenumbers cancelled; ``beyond``: the next two by rank, with their
-    tank modes in the box); each mode with its error estimate where ``estimate``. The modes come
-    in pairs omega, -conj(omega): those with Re omega < 0 are left out as mirror images."""
+    tank modes in the box); each mode with its error estimate where ``estimate`` and its
+    residual recomputed at 30 digits in ball arithmetic (beamgen.plate.precise) where
+    ``verify``. The modes come in pairs omega, -conj(omega): those with Re omega < 0 are left
+    out as mirror images."""
     if operator.open and not off_axis(box):
         raise ParameterError(f"model plate in open fluid searches boxes off the imaginary axis (its beam modes; "
                              f"the fluid's spectrum is continuous there); the box {box.x0:g}..{box.x1:g} rad/s "
@@ -123,6 +126,8 @@ def solve_box(operator: Operator, box: Box, estimate: bool = False) -> Solution:
     if estimate and modes:
         estimates = error_estimates(operator, box, np.array([m.omega for m in modes]))
         modes = [replace(m, error_estimate=float(e)) for m, e in zip(modes, estimates)]
+    if verify:
+        modes = [replace(m, verified_residual=precise.verified_residual(operator, m.omega)) for m in modes]
     certificate = Certificate(search.counted, len(found), model.poles.cancelled, model.poles.beyond,
                               tuple(r for r, _ in uncoupled), len(search.unresolved))
     return Solution(modes, certificate)
@@ -137,11 +142,12 @@ def _check_boxes(symmetry: str, boxes: list[Box] | None) -> None:
 
 def solve(parameters: TankParameters, modes: int = 2, resolution: Resolution = Resolution(),
           boxes: list[Box] | None = None, estimate: bool = True, cover: bool = True,
-          container: str = "tank", symmetry: str = "beam") -> PlateSolution:
+          container: str = "tank", symmetry: str = "beam", verify: bool = False) -> PlateSolution:
     """The modes in ``boxes`` (default: :func:`beam_boxes` of the ``modes`` lowest beam modes),
     each box certified, each mode with its error estimate (``estimate``). ``cover``: the series of
     each box's operator raised to its Stokes layer (Resolution.covering). ``container``: the
-    tank of the parameters, or "open" fluid; ``symmetry``: the class of a centred plate (Operator)."""
+    tank of the parameters, or "open" fluid; ``symmetry``: the class of a centred plate (Operator);
+    ``verify``: each mode's residual at 30 digits (:func:`solve_box`)."""
     _check_boxes(symmetry, boxes)
     boxes = boxes if boxes is not None else beam_boxes(parameters, modes)
     found, certificates, operators = [], [], []
@@ -151,7 +157,7 @@ def solve(parameters: TankParameters, modes: int = 2, resolution: Resolution = R
         if operator is None:
             operator = Operator(parameters, chosen, container, symmetry)
             operators.append(operator)
-        solution = solve_box(operator, box, estimate)
+        solution = solve_box(operator, box, estimate, verify)
         found += solution.modes
         certificates.append(solution.certificate)
     resolutions = [resolution.covering(parameters, box.reach) if cover else resolution for box in boxes]
@@ -160,14 +166,15 @@ def solve(parameters: TankParameters, modes: int = 2, resolution: Resolution = R
 
 
 def lowest(parameters: TankParameters, count: int, resolution: Resolution = Resolution(), estimate: bool = True,
-           symmetry: str = "beam") -> PlateSolution:
+           symmetry: str = "beam", verify: bool = False) -> PlateSolution:
     """The ``count`` lowest modes of the symmetry class by |omega|, fluid or beam, none missing and
     in order: beamgen.tank.solver.tiled's squares from its first reach (the 2-D law of
     tank.solver.first_reach; the 3-D tank holds more modes below a decay rate, so this is ample),
-    each certified. The series covers the first square's corner (Resolution.covering)."""
+    each certified (and verified: :func:`solve_box`). The series covers the first square's
+    corner (Resolution.covering)."""
     reach = first_reach(parameters, count)
     operator = Operator(parameters, resolution.covering(parameters, corner(reach)), "tank", symmetry)
-    found = tiled(lambda box: solve_box(operator, box, estimate), count, reach)
+    found = tiled(lambda box: solve_box(operator, box, estimate, verify), count, reach)
     return PlateSolution(found.modes, found.boxes, found.certificates, [operator.resolution] * len(found.boxes),
                          operator.unknowns, "tank", symmetry)
 
