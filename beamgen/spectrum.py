@@ -598,7 +598,7 @@ def _plate(parameters: TankParameters, modes: int | None, contour=None, basis: i
                                cover=(n_max, m_max) == (None, None), container=container, symmetry=symmetry,
                                verify=verify)
         shape = "rectangle" if contour is not None else "a box about each in-vacuo beam mode"
-    certificate = _coupled_certificate(solution.boxes, solution.certificates, shape, None)
+    certificate = _coupled_certificate(solution.boxes, solution.certificates, shape, solution.passivity_margin)
     verified = _verification(solution.modes, verify, "T recomputed at 30 digits (no fast path)")
     return Spectrum("plate", parameters, solution.modes, certificate, summary(solution) + verified,
                     {"basis": resolution.size, "width_basis": resolution.width_size, "container": container,

@@ -188,6 +188,23 @@ def test_no_mode_grows_below_the_real_axis(cube_operator):
     assert winding_number(member, Box(box.x0, box.x1, 1.0, box.y1).vertices()).count == 1
 
 
+def test_the_passivity_margin_is_positive_and_can_fail(cube_operator, capsys, monkeypatch):
+    """The series beyond its exact terms is positive definite down to a box's lowest Im omega;
+    its first-order part is negative semi-definite, so the margin falls with depth and turns
+    negative far enough below the axis; a tail that is not positive definite is reported so."""
+    steady, first = cube_operator.steady_tail()
+    assert np.linalg.eigvalsh((first + first.T) / 2).max() <= 1e-12 * np.abs(first).max()
+    margins = [cube_operator.passivity_margin(depth) for depth in (0.0, 100.0, 1e9)]
+    assert margins[0] > 0 and margins[1] < margins[0] and margins[2] < 0
+    argv = ["solve", "--model", "plate", "--set", f"tank_length={CUBE.tank_width}", "--basis", "6", "--width-basis",
+            "2", "--n-max", "40", "--m-max", "20", "--modes", "1", "--no-estimate", "--no-verify"]
+    assert main(argv + ["--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["certificate"]["passivity_margin"] > 0
+    monkeypatch.setattr(Operator, "steady_tail", lambda self: (-steady, first))
+    assert main(argv) == 0
+    assert "NOT SHOWN positive definite" in capsys.readouterr().out
+
+
 def test_open_fluid_is_the_limit_of_ever_wider_tanks():
     """A fully immersed plate: in tanks 3 and 6 widths each way from it, then with no side walls
     (container open, the wavevector integral), beam mode 1 moves less at each step, towards the

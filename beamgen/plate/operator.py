@@ -242,6 +242,34 @@ class Operator:
                 "free": self._free, "steady_moments": self._steady_moments, "means": self._means,
                 "tail": self._tail}
 
+    def steady_tail(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """What T holds beyond its exact terms: the steady matrix, free of omega (the 2-D part's
+        steady sum over n > n_max, tank.operator.Operator.steady_tail, on the width basis'
+        means; plus the series tail's steady limit), and the tail's first-order matrix, which
+        enters T times j omega/nu: (N, N) each."""
+        steady, first = self._tail[0].copy(), self._tail[1]
+        if self._means:
+            planar, size = self._planar.steady_tail(), self.resolution.size
+            rows = {"x": slice(0, size), "y": slice(size, 2 * size)}
+            W = self.parameters.effective_tank_length
+            for a, mean_a in self._means.items():
+                for c, mean_c in self._means.items():
+                    block = planar[rows[a], rows[c]]
+                    steady[self.part(a), self.part(c)] += np.kron(np.outer(mean_a, mean_c) / W, block)
+        return steady, first
+
+    def passivity_margin(self, depth: float = 0.0) -> float:
+        """The smallest eigenvalue of the symmetric part of steady + (depth/nu) first
+        (:meth:`steady_tail`) over its largest in modulus: Re(c^H tail c) at Im omega = -depth,
+        where Re(j omega/nu) = depth/nu. The exact terms are dissipative below the real axis and
+        the beam is lossless (tank.operator.Operator.passivity_margin), so a positive margin at
+        the lowest Im omega of a region keeps T regular in its part below the axis (the first-order
+        matrix is negative semi-definite, so the margin falls with depth)."""
+        steady, first = self.steady_tail()
+        tail = steady + depth / self.parameters.kinematic_viscosity * first
+        values = np.linalg.eigvalsh((tail + tail.T) / 2)
+        return float(values[0] / np.abs(values).max())
+
     def place(self, matrices: NDArray, block: tail.Block, value: NDArray) -> None:
         """Add one block's value (..., its rows, its columns) into ``matrices`` (..., N, N), and
         its transpose in the mirror block below the diagonal."""

@@ -17,6 +17,7 @@ symmetry classes (beamgen.plate.width): "beam", which holds the beam's modes too
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -97,10 +98,16 @@ class PlateSolution:
     unknowns: int
     container: str = "tank"
     symmetry: str = "beam"
+    margins: tuple[float, ...] = ()  # each box's passivity margin down to its lowest Im omega (passivity_margins)
 
     @property
     def certificate_complete(self) -> bool:
         return all(c.complete for c in self.certificates)
+
+    @property
+    def passivity_margin(self) -> float:
+        """The smallest of the boxes' margins (Operator.passivity_margin)."""
+        return min(self.margins, default=math.nan)
 
 
 def solve_box(operator: Operator, box: Box, estimate: bool = False, verify: bool = False) -> Solution:
@@ -150,7 +157,7 @@ def solve(parameters: TankParameters, modes: int = 2, resolution: Resolution = R
     ``verify``: each mode's residual at 30 digits (:func:`solve_box`)."""
     _check_boxes(symmetry, boxes)
     boxes = boxes if boxes is not None else beam_boxes(parameters, modes)
-    found, certificates, operators = [], [], []
+    found, certificates, operators, margins = [], [], [], []
     for box in boxes:
         chosen = resolution.covering(parameters, box.reach) if cover else resolution
         operator = next((op for op in operators if op.resolution == chosen), None)
@@ -160,9 +167,10 @@ def solve(parameters: TankParameters, modes: int = 2, resolution: Resolution = R
         solution = solve_box(operator, box, estimate, verify)
         found += solution.modes
         certificates.append(solution.certificate)
+        margins.append(operator.passivity_margin(max(0.0, -box.y0)))
     resolutions = [resolution.covering(parameters, box.reach) if cover else resolution for box in boxes]
     return PlateSolution(sorted(found, key=lambda m: abs(m.omega)), boxes, certificates, resolutions,
-                         max((op.unknowns for op in operators), default=0), container, symmetry)
+                         max((op.unknowns for op in operators), default=0), container, symmetry, tuple(margins))
 
 
 def lowest(parameters: TankParameters, count: int, resolution: Resolution = Resolution(), estimate: bool = True,
@@ -176,7 +184,8 @@ def lowest(parameters: TankParameters, count: int, resolution: Resolution = Reso
     operator = Operator(parameters, resolution.covering(parameters, corner(reach)), "tank", symmetry)
     found = tiled(lambda box: solve_box(operator, box, estimate, verify), count, reach)
     return PlateSolution(found.modes, found.boxes, found.certificates, [operator.resolution] * len(found.boxes),
-                         operator.unknowns, "tank", symmetry)
+                         operator.unknowns, "tank", symmetry,
+                         tuple(operator.passivity_margin(max(0.0, -box.y0)) for box in found.boxes))
 
 
 def summary(solution: PlateSolution) -> str:
@@ -192,9 +201,13 @@ def summary(solution: PlateSolution) -> str:
                       for box, c, res in zip(solution.boxes, solution.certificates, solution.resolutions))
     state = "complete" if solution.certificate_complete else "INCOMPLETE"
     where = "in open fluid" if solution.container == "open" else f"in its tank, class {solution.symmetry}"
+    margin = solution.passivity_margin
+    passive = (f"positive definite down to each box's lowest Im omega (smallest eigenvalue {margin:.1e} of the largest)"
+               if margin > 0 else f"NOT SHOWN positive definite (smallest eigenvalue {margin:.1e} of the largest)")
     return (f"plate {where}: {solution.unknowns} unknowns ({r.size} functions along the length x {r.width_size} "
             "across); "
-            f"certificate {state} in {len(solution.boxes)} box(es) of omega (rad/s): {parts}")
+            f"certificate {state} in {len(solution.boxes)} box(es) of omega (rad/s): {parts}"
+            f"\npassivity: the series beyond its exact terms is {passive}")
 
 
 __all__ = ["PlateSolution", "beam_boxes", "newton", "error_estimates", "finer", "lowest", "model_in", "solve",
