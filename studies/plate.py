@@ -133,22 +133,44 @@ def strip_modes(parameters: TankParameters, hydro: str, count: int) -> list[comp
     return [m.omega for m in solve_any(strip, model="strip", modes=count, hydro=hydro, extrapolate=True).modes]
 
 
+def continued_strip_modes(parameters: TankParameters, start: list[complex]) -> list[complex]:
+    """strip --hydro 2d's modes with Sader's Gamma continued to the complex omega of the mode
+    (beamgen.strip.hydrodynamic.continued) in place of Gamma(Re omega), each from ``start``."""
+    from beamgen.parameters import StripParameters
+    from beamgen.strip.hydrodynamic import continued
+    from beamgen.strip.model import StripModel, fixed_point
+
+    class Continued(StripModel):
+        def gamma(self, omega, scale=1.0):
+            p = self.parameters
+            return continued(omega, p.rho_fluid, p.viscosity, p.width)
+
+    strip = StripParameters(**{k: getattr(parameters, k) for k in ("E", "rho_beam", "width", "thickness", "length",
+                                                                   "rho_fluid", "viscosity", "immersion")})
+    return [fixed_point(Continued(strip), w)[0] for w in start]
+
+
 def study_open() -> None:
     """Fully immersed plates (the clamp at the surface) in open fluid over a bottom 10 widths below
     the tip: the paper's beam (length/width 6.65) and two narrower ones (10, 20), beam modes 1-3,
     against strip --hydro 3d and 2d; the paper's also in fem3d's tank with walls 4 and 6 widths
-    away (docs/three_d.md's open-fluid runs, order 3)."""
-    for aspect in (PAPER.length / PAPER.width, 10.0, 20.0):
+    away (docs/three_d.md's open-fluid runs, order 3); and length/width 10 in water. Strip's 2-D
+    Gamma also continued to each mode's complex omega (:func:`continued_strip_modes`)."""
+    water = {"rho_fluid": 1000.0, "viscosity": 1e-3}
+    for aspect, fluid in ((PAPER.length / PAPER.width, {}), (10.0, {}), (20.0, {}), (10.0, water)):
         width = PAPER.length / aspect
-        parameters = replace(PAPER, width=width, immersion=PAPER.length, tank_depth=PAPER.length + 10 * width)
+        parameters = replace(PAPER, width=width, immersion=PAPER.length, tank_depth=PAPER.length + 10 * width,
+                             **fluid)
         start = time.perf_counter()
         solution = solve(parameters, 3, container="open")
         seconds = time.perf_counter() - start
         strips = {hydro: strip_modes(parameters, hydro, 3) for hydro in ("3d", "2d")}
+        strips["2d continued"] = continued_strip_modes(parameters, strips["2d"])
         for k, mode in enumerate(solution.modes, start=1):
             against = "; ".join(f"strip {hydro} {w[k - 1]:.2f}: {differences(w[k - 1], mode.omega)}"
                                 for hydro, w in strips.items())
-            print(f"length/width {aspect:.3g}, beam mode {k}: plate {mode.omega:.3f} (Q {quality(mode.omega):.4f}, "
+            print(f"length/width {aspect:.3g}{', water' if fluid else ''}, beam mode {k}: plate {mode.omega:.3f} "
+                  f"(Q {quality(mode.omega):.4f}, "
                   f"estimate {mode.error_estimate:.1e}); {against}; certified {solution.certificate_complete}, "
                   f"{seconds:.0f} s", flush=True)
     for margin in (4.0, 6.0):

@@ -114,6 +114,24 @@ def test_hydrodynamic_function_limits():
     assert reynolds(2.0, 1000.0, 1e-3, 1e-3) == pytest.approx(1000.0 * 2.0 * 1e-6 / 4e-3)
 
 
+def test_the_continued_gamma_is_the_real_one_on_the_axis_and_analytic_off_it():
+    """hydrodynamic.continued: Gamma(Re omega) itself at real omega, from water to Re 1e-3; at
+    complex omega its derivative along the real and the imaginary directions agree (Cauchy-Riemann),
+    and it differs from Gamma(Re omega) by more than 10% at Q = 1.3 (Im omega = 0.4 Re omega)."""
+    from beamgen.strip.hydrodynamic import continued
+
+    for omega, viscosity in ((300.0, 1e-3), (3000.0, 0.1), (20.0, 1.0)):
+        assert continued(omega, 1000.0, viscosity, 1e-3) == pytest.approx(
+            hydrodynamic_function(omega, 1000.0, viscosity, 1e-3), rel=1e-14)
+    args, h = (965.0, 0.1, 2e-3), 1e-3
+    for z in (280 + 110j, 2400 + 370j):
+        along = (continued(z + h, *args) - continued(z - h, *args)) / (2 * h)
+        across = (continued(z + 1j * h, *args) - continued(z - 1j * h, *args)) / (2j * h)
+        assert abs(along - across) <= 1e-6 * abs(along)
+    z = 280 + 110j
+    assert abs(continued(z, *args) / hydrodynamic_function(z.real, *args) - 1) > 0.1
+
+
 @pytest.mark.parametrize("viscosity, k, frequency_bound, q_bound", [(1e-3, 1, 2e-3, 2e-3), (1e-3, 2, 5e-4, 5e-4)])
 def test_full_immersion_agrees_with_sader_closed_forms(viscosity, k, frequency_bound, q_bound):
     """Full immersion in water: omega_R/omega_vac = (1 + pi rho b Gamma_r/(4 rho_beam h))^(-1/2) and

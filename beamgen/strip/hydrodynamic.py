@@ -48,15 +48,17 @@ def reynolds(omega: ArrayLike, rho_fluid: float, viscosity: ArrayLike, width: fl
 
 
 def gamma_circular(re: ArrayLike) -> NDArray[np.complex128]:
-    """Eq. (18), Sader's exp(-i omega t) convention."""
-    root = np.sqrt(1j * np.asarray(re, dtype=float))
+    """Eq. (18), Sader's exp(-i omega t) convention; a complex Re continues it (:func:`continued`)."""
+    root = np.sqrt(1j * np.asarray(re, dtype=complex))
     z = -1j * root  # kve = kv exp(z): the scaling cancels in the ratio and nothing underflows
     return 1 + 4j * kve(1, z) / (root * kve(0, z))
 
 
 def omega_correction(re: ArrayLike) -> NDArray[np.complex128]:
-    """Eq. (21a)-(21b): Omega(Re) = Omega_r + i Omega_i."""
-    tau = np.log10(np.asarray(re, dtype=float))
+    """Eq. (21a)-(21b): Omega(Re) = Omega_r + i Omega_i; at a complex Re, the same rational
+    functions of the complex tau (their continuation off the real axis, where they were fitted)."""
+    re = np.asarray(re)
+    tau = np.log10(re.astype(complex) if np.iscomplexobj(re) else re.astype(float))
 
     def ratio(numerator, denominator):
         return np.polyval(numerator[::-1], tau) / np.polyval(denominator[::-1], tau)
@@ -73,6 +75,15 @@ def hydrodynamic_function(omega: ArrayLike, rho_fluid: float, viscosity: float, 
     """Gamma of a rectangular beam in beamgen's exp(+j omega t) convention, at real omega:
     conj(Gamma_Sader) = Gamma_r - j Gamma_i."""
     return np.conj(gamma_rectangular(reynolds(omega, rho_fluid, viscosity, width)))
+
+
+def continued(omega: ArrayLike, rho_fluid: float, viscosity: float, width: float) -> NDArray[np.complex128]:
+    """:func:`hydrodynamic_function` continued analytically to complex omega: conj(Gamma_Sader(
+    Re(conj omega))), the Schwarz reflection of Sader's function (exp(-i omega t): a decaying mode
+    of beamgen's Im omega > 0 is Sader's conj(omega)). The strip model evaluates Gamma at Re omega
+    instead; at Q of a few the two differ by tens of percent (docs/plate.md, Open fluid)."""
+    re = rho_fluid * np.conj(np.asarray(omega, dtype=complex)) * width**2 / (4 * viscosity)
+    return np.conj(gamma_rectangular(re))
 
 
 def gamma_plate(kappa: ArrayLike, re: ArrayLike) -> NDArray[np.complex128]:
