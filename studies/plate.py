@@ -19,6 +19,8 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
+
 from beamgen.parameters import TankParameters
 from beamgen.plate import reference
 from beamgen.plate.operator import Operator, Resolution
@@ -133,21 +135,25 @@ def strip_modes(parameters: TankParameters, hydro: str, count: int) -> list[comp
     return [m.omega for m in solve_any(strip, model="strip", modes=count, hydro=hydro, extrapolate=True).modes]
 
 
-def continued_strip_modes(parameters: TankParameters, start: list[complex]) -> list[complex]:
-    """strip --hydro 2d's modes with Sader's Gamma continued to the complex omega of the mode
-    (beamgen.strip.hydrodynamic.continued) in place of Gamma(Re omega), each from ``start``."""
+def continued_strip_modes(parameters: TankParameters, hydro: str, start: list[complex]) -> list[complex]:
+    """strip's modes with Gamma continued to the complex omega of the mode, each from ``start``:
+    "2d", Sader's function continued (beamgen.strip.hydrodynamic.continued) in place of
+    Gamma(Re omega); "3d", Van Eysden & Sader's table at Re omega times the 2-D function's
+    continued-to-real ratio there (an estimate: the table itself is known on the real axis only)."""
     from beamgen.parameters import StripParameters
-    from beamgen.strip.hydrodynamic import continued
+    from beamgen.strip.hydrodynamic import continued, hydrodynamic_function
     from beamgen.strip.model import StripModel, fixed_point
 
     class Continued(StripModel):
         def gamma(self, omega, scale=1.0):
             p = self.parameters
-            return continued(omega, p.rho_fluid, p.viscosity, p.width)
+            ratio = (continued(omega, p.rho_fluid, p.viscosity, p.width)
+                     / hydrodynamic_function(np.abs(np.real(omega)), p.rho_fluid, p.viscosity, p.width))
+            return ratio * super().gamma(omega, scale)
 
     strip = StripParameters(**{k: getattr(parameters, k) for k in ("E", "rho_beam", "width", "thickness", "length",
                                                                    "rho_fluid", "viscosity", "immersion")})
-    return [fixed_point(Continued(strip), w)[0] for w in start]
+    return [fixed_point(Continued(strip, hydro, extrapolate=True), w)[0] for w in start]
 
 
 def study_open() -> None:
@@ -165,7 +171,8 @@ def study_open() -> None:
         solution = solve(parameters, 3, container="open")
         seconds = time.perf_counter() - start
         strips = {hydro: strip_modes(parameters, hydro, 3) for hydro in ("3d", "2d")}
-        strips["2d continued"] = continued_strip_modes(parameters, strips["2d"])
+        strips.update({f"{hydro} continued": continued_strip_modes(parameters, hydro, strips[hydro])
+                       for hydro in ("3d", "2d")})
         for k, mode in enumerate(solution.modes, start=1):
             against = "; ".join(f"strip {hydro} {w[k - 1]:.2f}: {differences(w[k - 1], mode.omega)}"
                                 for hydro, w in strips.items())
