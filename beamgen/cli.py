@@ -30,7 +30,7 @@ from numpy.linalg import LinAlgError
 from .config import with_config
 from .extras import require
 from .parallel import default_workers
-from .parameters import BeamInFluid, ParameterError, TankParameters, parameter_class
+from .parameters import CONTAINERS, BeamInFluid, ParameterError, TankParameters, parameter_class
 from .spectrum import MODELS, Spectrum, solve
 
 HYDRO_HELP = ("strip: the hydrodynamic function, 2d (Sader's thin blade, default), 3d (Van Eysden & Sader's "
@@ -88,8 +88,9 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--lowest", type=int, metavar="K",
                        help="plate: the K lowest modes by |omega|, fluid and beam, none missing (in place of "
                             "--modes' boxes about the beam modes)")
-    solve.add_argument("--container", help="plate: 'tank' (default, the slip-walled box of the parameters) or 'open' "
-                                           "(no side walls: the fluid unbounded across, over the bottom at tank_depth)")
+    solve.add_argument("--container", help="plate: 'tank' (default, the slip-walled box of the parameters), 'open' "
+                                           "(no side walls: the fluid unbounded across, over the bottom at tank_depth) "
+                                           "or 'half-space' (open, no bottom)")
     solve.add_argument("--basis", type=int, help="tank: basis functions per force component (default 12); plate: "
                                                  "along the wetted length (default 10)")
     solve.add_argument("--quadrature", type=int,
@@ -144,8 +145,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="tank: track every mode in this rectangle (rad/s) at the first point, in place of "
                             "the lowest --modes")
     sweep.add_argument("--hydro", default="2d", help=HYDRO_HELP)
-    sweep.add_argument("--container", help="plate: 'tank' (default) or 'open' (no side walls, over the bottom at "
-                                           "tank_depth)")
+    sweep.add_argument("--container", help="plate: 'tank' (default), 'open' (no side walls, over the bottom at "
+                                           "tank_depth) or 'half-space' (open, no bottom)")
     sweep.add_argument("--resolution", type=int, help="fem3d: elements across the tank (default 8)")
     sweep.add_argument("--order", type=int, help="fem3d: the velocity's polynomial order, 2-4 (default 2)")
     sweep.add_argument("--grading", type=int, help="fem3d: grading levels at the plate's singular edges (default 2)")
@@ -417,8 +418,8 @@ def run_sweep(args: argparse.Namespace) -> int:
     if args.container is not None and args.model != "plate":
         raise UsageError("sweep --container applies to --model plate only")
     container = args.container or "tank"
-    if container not in ("tank", "open"):
-        raise UsageError(f"--container must be tank or open, got {container!r}")
+    if container not in CONTAINERS:
+        raise UsageError(f"--container must be one of {', '.join(CONTAINERS)}, got {container!r}")
     check_corners(base, ranges, args.model, container)
     check_outputs(args.out, args.plot)
     if args.scheduler is not None:

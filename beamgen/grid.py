@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .parallel import run_tasks
-from .parameters import BeamInFluid, ParameterError, parameter_class
+from .parameters import CONTAINERS, BeamInFluid, ParameterError, parameter_class
 from .table import mode_rows
 from .tracking import Tracked
 
@@ -126,7 +126,7 @@ def _strip_track(parameters, inner: Vary, modes: int, contour=None, hydro: str =
 def _plate_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,
                  resolution=None, container: str = "tank") -> Tracked:
     """``resolution``: a beamgen.plate.operator.Resolution (None: the default, raised per mode);
-    ``container``: the tank of the parameters or "open" fluid (beamgen.plate.operator)."""
+    ``container``: the tank of the parameters, "open" fluid or the "half-space" (beamgen.plate.operator)."""
     from .plate.track import track
 
     return track(parameters, inner.name, inner.values, modes, resolution, container)
@@ -267,8 +267,9 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
         fem3d: the mesh at every point (default Mesh3d(): order 2, 2 grading levels, about 1e-2
         from the converged values; docs/three_d.md). plate: its resolution at every point
         (default: each mode's series raised to its Stokes layer).
-    container : {"tank", "open"}
-        plate only: the tank of the parameters (default) or open fluid, no side walls.
+    container : {"tank", "open", "half-space"}
+        plate only: the tank of the parameters (default), open fluid (no side walls, over the
+        bottom) or the half-space (open, no bottom).
 
     Returns
     -------
@@ -299,8 +300,8 @@ def sweep(parameters: BeamInFluid | None = None, *, model: str = "tank", vary: M
         raise ParameterError("sweep: resolution applies to model tank, fem3d or plate only")
     if container != "tank" and model != "plate":
         raise ParameterError("sweep: container applies to model plate only")
-    if container not in ("tank", "open"):
-        raise ParameterError(f"sweep: container must be tank or open, got {container!r}")
+    if container not in CONTAINERS:
+        raise ParameterError(f"sweep: container must be one of {', '.join(CONTAINERS)}, got {container!r}")
     if verify and model == "fem3d":
         raise ParameterError("sweep: verify does not apply to model fem3d (its residual is each mode's backward error, "
                              "in double precision)")

@@ -38,6 +38,9 @@ UNITS = {
 # (beamgen.derive.symbols.TANK_PARAMETERS): the 2-D tank's, which has no third dimension.
 ARGUMENTS = ("E", "rho_beam", "width", "thickness", "length", "rho_fluid", "viscosity", "immersion", "tank_width",
              "tank_depth", "position", "load_width")
+# The fluid around the plate model's plate (beamgen.plate.operator): the slip-walled tank of the
+# parameters; "open", no side walls, over the no-slip bottom at tank_depth; "half-space", no bottom.
+CONTAINERS = ("tank", "open", "half-space")
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from .parameters import ParameterError, StripParameters, TankParameters, parameter_class
+from .parameters import CONTAINERS, ParameterError, StripParameters, TankParameters, parameter_class
 
 MODELS = {"tank": "the coupled tank model (no slip on both faces, every wavenumber coupled)",
           "paper": "the analytic model of Abassi et al. (2016), its equations as printed",
@@ -149,9 +149,10 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         ``width_basis`` (across the width, 1..16, default 4),
         ``n_max`` and ``m_max`` (the series' last x-index and z-mode kept exactly; default 120
         and 60, raised to cover the Stokes layer), ``estimate`` (bool, default True: each mode's
-        move at a finer resolution), ``container`` ("tank", the default, or "open": no side walls,
-        the tank's position, tank_length and z_position unused), ``verify`` (bool, default True:
-        each mode's residual with T recomputed at 30 digits, beamgen.plate.precise, 1-2 s a mode);
+        move at a finer resolution), ``container`` ("tank", the default; "open": no side walls,
+        the tank's position, tank_length and z_position unused; "half-space": open, no bottom),
+        ``verify`` (bool, default True: each mode's residual with T recomputed at 30 digits,
+        beamgen.plate.precise, 1-2 s a mode);
         strip: ``extrapolate`` (bool: accept Reynolds numbers outside where Gamma holds, and
         extend the 3-D table above its largest Re; beamgen.strip.tables.frozen_ratio),
         ``hydro`` (the hydrodynamic function: "2d", Sader's thin blade, the default; "3d", Van
@@ -588,7 +589,9 @@ def _plate(parameters: TankParameters, modes: int | None, contour=None, basis: i
             _integer(name, value, low, high, flag)
     resolution = Resolution(size=basis or default.size, width_size=width_basis or default.width_size,
                             n_max=n_max or default.n_max, m_max=default.m_max if m_max is None else m_max)
-    if container == "open" and m_max is not None:
+    if container not in CONTAINERS:
+        raise ParameterError(f"container must be one of {', '.join(CONTAINERS)}, got {container!r}")
+    if container != "tank" and m_max is not None:
         raise ParameterError("m_max (--m-max) counts a tank's z-modes; open fluid has none (n_max sets its cut-off)")
     if lowest is not None:
         solution = lowest_modes(parameters, lowest, resolution, estimate, symmetry, verify)

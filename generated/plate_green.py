@@ -130,7 +130,7 @@ def poloidal_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_
 
 
 def poloidal_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """S (4x4): minus the free-space part's conditions for a unit force along the wavevector at height source is S @ BASIS(source).
+    """S (4x4): minus the free-space part's conditions for a unit force along the wavevector at height source is S @ BASIS(source); tank_green's reflection system.
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -219,7 +219,7 @@ def poloidal_source_x_domega(omega, n, E, rho_beam, width, thickness, length, rh
 
 
 def poloidal_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """S (4x4): minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source).
+    """S (4x4): minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source); tank_green's reflection system.
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -305,6 +305,242 @@ def poloidal_source_y_domega(omega, n, E, rho_beam, width, thickness, length, rh
     out[..., 2, 3] = _c1*_c8*_k0*dq - _c15*_c23 - _c18*_c23 - _c20*_c23
     out[..., 3, 1] = -_c14*q + _c17*_c23 + _c19*_c23
     out[..., 3, 3] = -_c24*_c3 - _c24*_c9
+    return out
+
+
+def poloidal_half_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """M (4x4): the half-space's (no bottom) at beta = k.
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = numpy.exp(-beta*tank_depth)
+    _c1 = beta**2
+    _c2 = 2*_c1
+    _k0 = -tank_depth
+    _c3 = numpy.exp(_k0*q)
+    _c4 = _c1 + q**2
+    _c5 = _c2*q
+    _k1 = _c0*beta
+    _k2 = -beta
+    if out is None:
+        out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 1] = 0
+        out[..., 0, 2] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 0] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 3] = 0
+    out[..., 0, 0] = 1
+    out[..., 1, 2] = 1
+    out[..., 2, 0] = _c0*_c2
+    out[..., 2, 1] = _c2
+    out[..., 2, 2] = _c3*_c4
+    out[..., 2, 3] = _c4
+    out[..., 3, 0] = _c4*_k1
+    out[..., 3, 1] = _c4*_k2
+    out[..., 3, 2] = _c3*_c5
+    out[..., 3, 3] = -_c5
+    return out
+
+
+def poloidal_half_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_half_matrix)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = q*tank_depth
+    _c1 = numpy.exp(-_c0)
+    _c2 = 2*dq
+    _c3 = _c2*q
+    _c4 = beta**2
+    _c5 = _c3*beta
+    _c6 = _c2*_c4
+    _k0 = -tank_depth
+    _k1 = 2*_c4
+    if out is None:
+        out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 0] = 0
+        out[..., 0, 1] = 0
+        out[..., 0, 2] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 0] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 2] = 0
+        out[..., 1, 3] = 0
+        out[..., 2, 0] = 0
+        out[..., 2, 1] = 0
+    out[..., 2, 2] = _c1*_c3 + _c1*_k0*dq*(_c4 + q**2)
+    out[..., 2, 3] = _c3
+    out[..., 3, 0] = _c5*numpy.exp(-beta*tank_depth)
+    out[..., 3, 1] = -_c5
+    out[..., 3, 2] = -_c0*_c1*_c6 + _c1*_k1*dq
+    out[..., 3, 3] = -_c6
+    return out
+
+
+def poloidal_half_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """S (4x4): minus the free-space part's conditions for a unit force along the wavevector at height source is S @ BASIS(source); the half-space's (no bottom).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = 1/(viscosity*(-beta + q)*(beta + q))
+    _c1 = _c0*beta**3
+    _c2 = beta**2
+    _c3 = (1/2)*_c0*(_c2 + q**2)
+    _k0 = -beta
+    if out is None:
+        out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 0] = 0
+        out[..., 0, 1] = 0
+        out[..., 0, 2] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 0] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 2] = 0
+        out[..., 1, 3] = 0
+        out[..., 2, 0] = 0
+        out[..., 2, 2] = 0
+        out[..., 3, 0] = 0
+        out[..., 3, 2] = 0
+    out[..., 2, 1] = _c1
+    out[..., 2, 3] = _c3*_k0
+    out[..., 3, 1] = _c2*_c3
+    out[..., 3, 3] = -_c1*q
+    return out
+
+
+def poloidal_half_source_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_half_source_x)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = -beta + q
+    _c1 = _c0**(-2.0)
+    _c2 = beta + q
+    _c3 = _c2**(-1.0)
+    _c4 = viscosity**(-1.0)
+    _c5 = _c4*dq
+    _c6 = _c5*beta**3
+    _c7 = _c3*_c6
+    _c8 = _c1*_c7
+    _c9 = _c0**(-1.0)
+    _c10 = _c9/_c2**2
+    _c11 = _c10*_c6
+    _c12 = _c5*beta
+    _c13 = _c12*_c3
+    _c14 = beta**2
+    _c15 = (1/2)*_c14 + (1/2)*q**2
+    _c16 = _c1*_c15
+    _c17 = _c10*_c15
+    _c18 = _c14*_c5
+    _k0 = _c14*_c4
+    if out is None:
+        out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 0] = 0
+        out[..., 0, 1] = 0
+        out[..., 0, 2] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 0] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 2] = 0
+        out[..., 1, 3] = 0
+        out[..., 2, 0] = 0
+        out[..., 2, 2] = 0
+        out[..., 3, 0] = 0
+        out[..., 3, 2] = 0
+    out[..., 2, 1] = -_c11 - _c8
+    out[..., 2, 3] = _c12*_c17 + _c13*_c16 - _c13*_c9*q
+    out[..., 3, 1] = -_c16*_c18*_c3 - _c17*_c18 + _c3*_c9*_k0*dq*q
+    out[..., 3, 3] = _c11*q - _c7*_c9 + _c8*q
+    return out
+
+
+def poloidal_half_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """S (4x4): minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source); the half-space's (no bottom).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = 1/(viscosity*(-beta + q)*(beta + q))
+    _c1 = beta**2
+    _k0 = (1/2)*_c1
+    _c2 = _c0*_k0*(_c1 + q**2)
+    _k1 = -beta**3
+    if out is None:
+        out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 0] = 0
+        out[..., 0, 1] = 0
+        out[..., 0, 2] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 0] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 2] = 0
+        out[..., 1, 3] = 0
+        out[..., 2, 0] = 0
+        out[..., 2, 2] = 0
+        out[..., 3, 0] = 0
+        out[..., 3, 2] = 0
+    out[..., 2, 1] = _c0*_k1
+    out[..., 2, 3] = _c2/q
+    out[..., 3, 1] = -_c2
+    out[..., 3, 3] = _c0*beta**4
+    return out
+
+
+def poloidal_half_source_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(poloidal_half_source_y)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = viscosity**(-1.0)
+    _c1 = _c0*dq
+    _c2 = _c1*beta**3
+    _c3 = beta + q
+    _c4 = _c3**(-1.0)
+    _c5 = -beta + q
+    _c6 = _c4/_c5**2
+    _c7 = _c5**(-1.0)
+    _c8 = _c7/_c3**2
+    _c9 = beta**2
+    _c10 = q**2
+    _c11 = _c1*_c9
+    _c12 = _c11*_c4*_c7
+    _c13 = (1/2)*_c10 + (1/2)*_c9
+    _c14 = q**(-1.0)
+    _c15 = _c11*_c13
+    _c16 = _c15*_c6
+    _c17 = _c15*_c8
+    _c18 = _c1*beta**4
+    _k0 = _c0*_c9
+    if out is None:
+        out = numpy.zeros(shape + (4, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 0] = 0
+        out[..., 0, 1] = 0
+        out[..., 0, 2] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 0] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 2] = 0
+        out[..., 1, 3] = 0
+        out[..., 2, 0] = 0
+        out[..., 2, 2] = 0
+        out[..., 3, 0] = 0
+        out[..., 3, 2] = 0
+    out[..., 2, 1] = _c2*_c6 + _c2*_c8
+    out[..., 2, 3] = -_c14*_c16 - _c14*_c17 + _c4*_c7*_k0*dq - _c12*_c13/_c10
+    out[..., 3, 1] = -_c12*q + _c16 + _c17
+    out[..., 3, 3] = -_c18*_c6 - _c18*_c8
     return out
 
 
@@ -1070,7 +1306,7 @@ def toroidal_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_
 
 
 def toroidal_source(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
-    """S (2x4): minus the free-space part's conditions for a unit force at height source is S @ BASIS(source) (only the q-exponentials enter).
+    """S (2x4): minus the free-space part's conditions for a unit force at height source is S @ BASIS(source) (only the q-exponentials enter); singular at the tank's toroidal modes.
 
     ``out``: an array of the result's shape to write into (it is overwritten in full).
     ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
@@ -1109,6 +1345,81 @@ def toroidal_source_domega(omega, n, E, rho_beam, width, thickness, length, rho_
         out[..., 1, 2] = 0
         out[..., 1, 3] = 0
     out[..., 0, 2] = _k0*dq/q**2
+    return out
+
+
+def toroidal_half_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """M (2x2): the toroidal conditions on exp(-q y), exp(-q (H - y)); the half-space's (no bottom).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _k0 = -tank_depth
+    if out is None:
+        out = numpy.zeros(shape + (2, 2), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 1] = 0
+    out[..., 0, 0] = 1
+    out[..., 1, 0] = -q*numpy.exp(_k0*q)
+    out[..., 1, 1] = q
+    return out
+
+
+def toroidal_half_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(toroidal_half_matrix)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    _c0 = q*tank_depth
+    _c1 = dq*numpy.exp(-_c0)
+    if out is None:
+        out = numpy.zeros(shape + (2, 2), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 0] = 0
+        out[..., 0, 1] = 0
+    out[..., 1, 0] = _c0*_c1 - _c1
+    out[..., 1, 1] = dq
+    return out
+
+
+def toroidal_half_source(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """S (2x4): minus the free-space part's conditions for a unit force at height source is S @ BASIS(source) (only the q-exponentials enter); the half-space's (no bottom).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if out is None:
+        out = numpy.zeros(shape + (2, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 0] = 0
+        out[..., 0, 1] = 0
+        out[..., 0, 2] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 0] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 2] = 0
+    out[..., 1, 3] = (1/2)/viscosity
+    return out
+
+
+def toroidal_half_source_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, out=None, prepared=None):
+    """d(toroidal_half_source)/d(omega).
+
+    ``out``: an array of the result's shape to write into (it is overwritten in full).
+    ``prepared``: prepare() of the same omega, n and parameters, to skip forming it again."""
+    (shape, omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared if prepared is not None else prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    if out is None:
+        out = numpy.zeros(shape + (2, 4), dtype=numpy.complex128)
+    else:  # the structural zeros, which the entries below leave alone
+        out[..., 0, 0] = 0
+        out[..., 0, 1] = 0
+        out[..., 0, 2] = 0
+        out[..., 0, 3] = 0
+        out[..., 1, 0] = 0
+        out[..., 1, 1] = 0
+        out[..., 1, 2] = 0
+        out[..., 1, 3] = 0
     return out
 
 

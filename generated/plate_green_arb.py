@@ -84,7 +84,7 @@ def poloidal_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
 
 
 def poloidal_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """S (4x4): minus the free-space part's conditions for a unit force along the wavevector at height source is S @ BASIS(source)."""
+    """S (4x4): minus the free-space part's conditions for a unit force along the wavevector at height source is S @ BASIS(source); tank_green's reflection system."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -108,7 +108,7 @@ def poloidal_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid
 
 
 def poloidal_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """S (4x4): minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source)."""
+    """S (4x4): minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source); tank_green's reflection system."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -126,6 +126,64 @@ def poloidal_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid
     out[2, 1] = -_c0*beta**3
     out[2, 3] = _c4*_c5
     out[3, 1] = -_c3*_c5
+    out[3, 3] = _c0*beta**4
+    return out
+
+
+def poloidal_half_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """M (4x4): the half-space's (no bottom) at beta = k."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = acb.exp(-beta*tank_depth)
+    _c1 = beta**2
+    _c2 = 2*_c1
+    _c3 = acb.exp(-q*tank_depth)
+    _c4 = _c1 + q**2
+    _c5 = _c2*q
+    out = acb_mat(4, 4)
+    out[0, 0] = 1
+    out[1, 2] = 1
+    out[2, 0] = _c0*_c2
+    out[2, 1] = _c2
+    out[2, 2] = _c3*_c4
+    out[2, 3] = _c4
+    out[3, 0] = _c0*_c4*beta
+    out[3, 1] = -_c4*beta
+    out[3, 2] = _c3*_c5
+    out[3, 3] = -_c5
+    return out
+
+
+def poloidal_half_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """S (4x4): minus the free-space part's conditions for a unit force along the wavevector at height source is S @ BASIS(source); the half-space's (no bottom)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/(viscosity*(-beta + q)*(beta + q))
+    _c1 = _c0*beta**3
+    _c2 = beta**2
+    _c3 = (acb(1)/2)*_c0*(_c2 + q**2)
+    out = acb_mat(4, 4)
+    out[2, 1] = _c1
+    out[2, 3] = -_c3*beta
+    out[3, 1] = _c2*_c3
+    out[3, 3] = -_c1*q
+    return out
+
+
+def poloidal_half_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """S (4x4): minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source); the half-space's (no bottom)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/(viscosity*(-beta + q)*(beta + q))
+    _c1 = beta**2
+    _c2 = (acb(1)/2)*_c0*_c1*(_c1 + q**2)
+    out = acb_mat(4, 4)
+    out[2, 1] = -_c0*beta**3
+    out[2, 3] = _c2/q
+    out[3, 1] = -_c2
     out[3, 3] = _c0*beta**4
     return out
 
@@ -316,7 +374,7 @@ def toroidal_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
 
 
 def toroidal_source(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """S (2x4): minus the free-space part's conditions for a unit force at height source is S @ BASIS(source) (only the q-exponentials enter)."""
+    """S (2x4): minus the free-space part's conditions for a unit force at height source is S @ BASIS(source) (only the q-exponentials enter); singular at the tank's toroidal modes."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -324,6 +382,28 @@ def toroidal_source(omega, n, E, rho_beam, width, thickness, length, rho_fluid, 
     out = acb_mat(2, 4)
     out[0, 2] = -_c0/q
     out[1, 3] = _c0
+    return out
+
+
+def toroidal_half_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """M (2x2): the toroidal conditions on exp(-q y), exp(-q (H - y)); the half-space's (no bottom)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = acb_mat(2, 2)
+    out[0, 0] = 1
+    out[1, 0] = -q*acb.exp(-q*tank_depth)
+    out[1, 1] = q
+    return out
+
+
+def toroidal_half_source(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """S (2x4): minus the free-space part's conditions for a unit force at height source is S @ BASIS(source) (only the q-exponentials enter); the half-space's (no bottom)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = acb_mat(2, 4)
+    out[1, 3] = (acb(1)/2)/viscosity
     return out
 
 

@@ -105,7 +105,7 @@ def poloidal_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_
 
 
 def poloidal_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """S (4x4): minus the free-space part's conditions for a unit force along the wavevector at height source is S @ BASIS(source)."""
+    """S (4x4): minus the free-space part's conditions for a unit force along the wavevector at height source is S @ BASIS(source); tank_green's reflection system."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -169,7 +169,7 @@ def poloidal_source_x_domega(omega, n, E, rho_beam, width, thickness, length, rh
 
 
 def poloidal_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """S (4x4): minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source)."""
+    """S (4x4): minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source); tank_green's reflection system."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -230,6 +230,150 @@ def poloidal_source_y_domega(omega, n, E, rho_beam, width, thickness, length, rh
     out[2, 3] = _c1*_c12*_c5*_c8*dq - _c15*_c23 - _c18*_c23 - _c20*_c23
     out[3, 1] = -_c14*q + _c17*_c23 + _c19*_c23
     out[3, 3] = -_c24*_c3 - _c24*_c9
+    return out
+
+
+def poloidal_half_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """M (4x4): the half-space's (no bottom) at beta = k."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = mpmath.exp(-beta*tank_depth)
+    _c1 = beta**2
+    _c2 = 2*_c1
+    _c3 = mpmath.exp(-q*tank_depth)
+    _c4 = _c1 + q**2
+    _c5 = _c2*q
+    out = mpmath.matrix(4, 4)
+    out[0, 0] = 1
+    out[1, 2] = 1
+    out[2, 0] = _c0*_c2
+    out[2, 1] = _c2
+    out[2, 2] = _c3*_c4
+    out[2, 3] = _c4
+    out[3, 0] = _c0*_c4*beta
+    out[3, 1] = -_c4*beta
+    out[3, 2] = _c3*_c5
+    out[3, 3] = -_c5
+    return out
+
+
+def poloidal_half_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_half_matrix)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = q*tank_depth
+    _c1 = mpmath.exp(-_c0)
+    _c2 = 2*dq
+    _c3 = _c2*q
+    _c4 = beta**2
+    _c5 = _c3*beta
+    _c6 = _c2*_c4
+    out = mpmath.matrix(4, 4)
+    out[2, 2] = _c1*_c3 - _c1*dq*tank_depth*(_c4 + q**2)
+    out[2, 3] = _c3
+    out[3, 0] = _c5*mpmath.exp(-beta*tank_depth)
+    out[3, 1] = -_c5
+    out[3, 2] = -_c0*_c1*_c6 + 2*_c1*_c4*dq
+    out[3, 3] = -_c6
+    return out
+
+
+def poloidal_half_source_x(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """S (4x4): minus the free-space part's conditions for a unit force along the wavevector at height source is S @ BASIS(source); the half-space's (no bottom)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/(viscosity*(-beta + q)*(beta + q))
+    _c1 = _c0*beta**3
+    _c2 = beta**2
+    _c3 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0*(_c2 + q**2)
+    out = mpmath.matrix(4, 4)
+    out[2, 1] = _c1
+    out[2, 3] = -_c3*beta
+    out[3, 1] = _c2*_c3
+    out[3, 3] = -_c1*q
+    return out
+
+
+def poloidal_half_source_x_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_half_source_x)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = -beta + q
+    _c1 = _c0**(-2)
+    _c2 = beta + q
+    _c3 = 1/_c2
+    _c4 = 1/viscosity
+    _c5 = _c4*dq
+    _c6 = _c5*beta**3
+    _c7 = _c3*_c6
+    _c8 = _c1*_c7
+    _c9 = 1/_c0
+    _c10 = _c9/_c2**2
+    _c11 = _c10*_c6
+    _c12 = _c5*beta
+    _c13 = _c12*_c3
+    _c14 = beta**2
+    _c15 = (mpmath.mpf(1)/mpmath.mpf(2))*_c14 + (mpmath.mpf(1)/mpmath.mpf(2))*q**2
+    _c16 = _c1*_c15
+    _c17 = _c10*_c15
+    _c18 = _c14*_c5
+    out = mpmath.matrix(4, 4)
+    out[2, 1] = -_c11 - _c8
+    out[2, 3] = _c12*_c17 + _c13*_c16 - _c13*_c9*q
+    out[3, 1] = _c14*_c3*_c4*_c9*dq*q - _c16*_c18*_c3 - _c17*_c18
+    out[3, 3] = _c11*q - _c7*_c9 + _c8*q
+    return out
+
+
+def poloidal_half_source_y(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """S (4x4): minus the free-space part's conditions for a unit force along y at height source is S @ BASIS(source); the half-space's (no bottom)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/(viscosity*(-beta + q)*(beta + q))
+    _c1 = beta**2
+    _c2 = (mpmath.mpf(1)/mpmath.mpf(2))*_c0*_c1*(_c1 + q**2)
+    out = mpmath.matrix(4, 4)
+    out[2, 1] = -_c0*beta**3
+    out[2, 3] = _c2/q
+    out[3, 1] = -_c2
+    out[3, 3] = _c0*beta**4
+    return out
+
+
+def poloidal_half_source_y_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(poloidal_half_source_y)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = 1/viscosity
+    _c1 = _c0*dq
+    _c2 = _c1*beta**3
+    _c3 = beta + q
+    _c4 = 1/_c3
+    _c5 = -beta + q
+    _c6 = _c4/_c5**2
+    _c7 = 1/_c5
+    _c8 = _c7/_c3**2
+    _c9 = beta**2
+    _c10 = q**2
+    _c11 = _c1*_c9
+    _c12 = _c11*_c4*_c7
+    _c13 = (mpmath.mpf(1)/mpmath.mpf(2))*_c10 + (mpmath.mpf(1)/mpmath.mpf(2))*_c9
+    _c14 = 1/q
+    _c15 = _c11*_c13
+    _c16 = _c15*_c6
+    _c17 = _c15*_c8
+    _c18 = _c1*beta**4
+    out = mpmath.matrix(4, 4)
+    out[2, 1] = _c2*_c6 + _c2*_c8
+    out[2, 3] = _c0*_c4*_c7*_c9*dq - _c14*_c16 - _c14*_c17 - _c12*_c13/_c10
+    out[3, 1] = -_c12*q + _c16 + _c17
+    out[3, 3] = -_c18*_c6 - _c18*_c8
     return out
 
 
@@ -805,7 +949,7 @@ def toroidal_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_
 
 
 def toroidal_source(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
-    """S (2x4): minus the free-space part's conditions for a unit force at height source is S @ BASIS(source) (only the q-exponentials enter)."""
+    """S (2x4): minus the free-space part's conditions for a unit force at height source is S @ BASIS(source) (only the q-exponentials enter); singular at the tank's toroidal modes."""
     if prepared is None:
         prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
@@ -823,6 +967,50 @@ def toroidal_source_domega(omega, n, E, rho_beam, width, thickness, length, rho_
     (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
     out = mpmath.matrix(2, 4)
     out[0, 2] = (mpmath.mpf(1)/mpmath.mpf(2))*dq/(q**2*viscosity)
+    return out
+
+
+def toroidal_half_matrix(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """M (2x2): the toroidal conditions on exp(-q y), exp(-q (H - y)); the half-space's (no bottom)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = mpmath.matrix(2, 2)
+    out[0, 0] = 1
+    out[1, 0] = -q*mpmath.exp(-q*tank_depth)
+    out[1, 1] = q
+    return out
+
+
+def toroidal_half_matrix_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(toroidal_half_matrix)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    _c0 = q*tank_depth
+    _c1 = dq*mpmath.exp(-_c0)
+    out = mpmath.matrix(2, 2)
+    out[1, 0] = _c0*_c1 - _c1
+    out[1, 1] = dq
+    return out
+
+
+def toroidal_half_source(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """S (2x4): minus the free-space part's conditions for a unit force at height source is S @ BASIS(source) (only the q-exponentials enter); the half-space's (no bottom)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = mpmath.matrix(2, 4)
+    out[1, 3] = (mpmath.mpf(1)/mpmath.mpf(2))/viscosity
+    return out
+
+
+def toroidal_half_source_domega(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, *, prepared=None):
+    """d(toroidal_half_source)/d(omega)."""
+    if prepared is None:
+        prepared = prepare(omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width)
+    (omega, n, E, rho_beam, width, thickness, length, rho_fluid, viscosity, immersion, tank_width, tank_depth, position, load_width, beta, nu, EI, mass, Omega, q, dOmega, dq) = prepared
+    out = mpmath.matrix(2, 4)
     return out
 
 

@@ -224,6 +224,31 @@ def test_open_fluid_is_the_limit_of_ever_wider_tanks():
         Operator(immersed, coarse, container="lake")
 
 
+def test_the_half_space_is_the_limit_of_ever_deeper_bottoms(capsys):
+    """Open fluid over a bottom 5, 10 and 20 widths below the tip: beam mode 1's steps shrink
+    (about 3.5 times a doubling) towards the half-space's (container half-space, no bottom), which
+    does not depend on where tank_depth places the surface; the CLI takes it."""
+    coarse = Resolution(size=6, width_size=2, n_max=20, m_max=10)
+    immersed = replace(CUBE, immersion=CUBE.length, tank_depth=CUBE.length + 2 * CUBE.width)
+    roots = [solver.newton(Operator(replace(immersed, tank_depth=CUBE.length + d * CUBE.width), coarse, "open"),
+                           254 + 57j) for d in (5, 10, 20)]
+    half = [solver.newton(Operator(replace(immersed, tank_depth=CUBE.length + d * CUBE.width), coarse, "half-space"),
+                          254 + 57j) for d in (2, 10)]
+    assert abs(half[1] / half[0] - 1) < 1e-12
+    distances = np.abs(np.array(roots) - half[0])
+    assert distances[1] < 0.4 * distances[0] and distances[2] < 0.4 * distances[1]
+    assert distances[2] < 1e-6 * abs(half[0])
+    argv = ["solve", "--model", "plate", "--set", f"immersion={CUBE.length}", "--set",
+            f"tank_depth={CUBE.length * 1.2}", "--basis", "6", "--width-basis", "2", "--n-max", "20", "--modes", "1",
+            "--no-estimate", "--no-verify", "--json"]
+    assert main(argv + ["--container", "half-space"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert document["parameters"]["container"] == "half-space" and document["certificate"]["complete"]
+    assert abs(complex(document["modes"][0]["omega_re"], document["modes"][0]["omega_im"]) / half[0] - 1) < 1e-9
+    assert main(argv + ["--container", "lake"]) == 2
+    assert "tank, open, half-space" in capsys.readouterr().err
+
+
 def test_cli_gives_the_plate_s_shapes_and_fluid_modes(capsys):
     argv = ["solve", "--model", "plate", "--set", f"tank_length={CUBE.tank_width}", "--basis", "6",
             "--width-basis", "2", "--n-max", "40", "--m-max", "20", "--no-estimate", "--json"]

@@ -34,14 +34,17 @@ SMALL = Resolution(size=6, width_size=2, points=32, n_max=20, m_max=10)
     (CUBE, "tank", "odd_x", 3 + 20j),  # f_y and f_z, near the fluid modes: q nearly imaginary
     (TankParameters(tank_length=CUBE.tank_width, position=0.3 * CUBE.tank_width), "tank", "beam", 295 + 60j),
     (TankParameters(tank_length=CUBE.tank_width, z_position=0.006), "tank", "beam", 295 + 60j),
-    (TankParameters(), "open", "beam", 295 + 60j)])
+    (TankParameters(), "open", "beam", 295 + 60j),
+    (TankParameters(), "half-space", "beam", 295 + 60j)])
 def test_precise_matrix_is_the_fast_paths(parameters, container, symmetry, omega):
     """Centred (f_x alone, or f_y and f_z), off centre in x (all three, nine blocks), off centre
-    in z (every order across the width), and open fluid (the wavevector integral's nodes)."""
+    in z (every order across the width), open fluid (the wavevector integral's nodes) and the
+    half-space (its reflections; its terms grow like 1/k towards k = 0, and the fast path keeps
+    about 12 digits there)."""
     operator = Operator(parameters, SMALL, container, symmetry)
     fast = operator.matrix(omega)[0]
     slow = np.array(as_mpmath(precise.matrix(operator, omega)).tolist(), dtype=complex)
-    assert np.abs(slow - fast).max() <= 1e-12 * np.abs(fast).max()
+    assert np.abs(slow - fast).max() <= (1e-11 if container == "half-space" else 1e-12) * np.abs(fast).max()
 
 
 @pytest.mark.parametrize("omega, k", [(295 + 60j, 154.0), (295 + 60j, 9240.0), (3 + 20j, 307.9)])

@@ -93,6 +93,35 @@ def test_gamma_meets_the_tank_conditions(gammas):
             assert abs(complex(sp.N(condition.subs(values), 30))) <= 1e-20 * size
 
 
+def test_half_space_gamma_meets_the_surface_conditions_and_has_no_growing_part():
+    """beamgen.derive.tank_green.half_space_system (no bottom): at random points, 30 digits, the
+    coefficients of exp(-beta y) and exp(-q y), unbounded as y -> -inf, vanish, and the
+    traction-free surface holds to 1e-20 of the terms' size; plate_green's toroidal twin keeps
+    V'(H) = 0 with no exp(-q y)."""
+    from beamgen.derive import plate_green as pg
+
+    rng = random.Random(23)
+    with mpmath.workdps(30):
+        for _ in range(3):
+            point = _point(rng)
+            values = _numbers(point)
+            system = g.half_space_system()
+            M = mpmath.matrix([[sp.N(e.subs(values), 30) for e in row] for row in system.matrix.tolist()])
+            c = mpmath.lu_solve(M, mpmath.matrix([sp.N(e.subs(values), 30) for e in system.rhs]))
+            assert c[0] == 0 and c[2] == 0 and abs(c[1]) + abs(c[3]) > 0
+            above = g.green(_exact(list(c)))[1]
+            for condition in g.conditions(above)[2:]:
+                size = max(abs(complex(sp.N(t.subs(values), 30))) for t in sp.Add.make_args(sp.expand(condition)))
+                assert abs(complex(sp.N(condition.subs(values), 30))) <= 1e-20 * size
+            torus = pg.toroidal_half_system()
+            M = mpmath.matrix([[sp.N(e.subs(values), 30) for e in row] for row in torus.matrix.tolist()])
+            t = mpmath.lu_solve(M, mpmath.matrix([sp.N(e.subs(values), 30) for e in torus.rhs]))
+            assert t[0] == 0
+            shear = sp.diff(pg.toroidal(_exact(list(t)))[1], g.y).subs(g.y, g.H)
+            scale = abs(complex(sp.N(sp.diff(pg.toroidal_free_side(1), g.y).subs(g.y, g.H).subs(values), 30)))
+            assert abs(complex(sp.N(shear.subs(values), 30))) <= 1e-20 * scale
+
+
 def test_gamma_is_symmetric(gammas):
     """Gamma(y, s) = Gamma(s, y): the tank's Stokes operator is reciprocal."""
     for point, below, _ in gammas:

@@ -124,6 +124,14 @@ def toroidal_system() -> ToroidalSystem:
     return ToroidalSystem(sp.Matrix(rows), sp.Matrix([sp.powsimp(sp.expand(r)) for r in rhs]))
 
 
+@cache
+def toroidal_half_system() -> ToroidalSystem:
+    """:func:`toroidal_system` for a half-space under the surface, no bottom: exp(-q y) grows
+    without bound below, so its coefficient vanishes; the surface's condition is the tank's."""
+    full = toroidal_system()
+    return ToroidalSystem(sp.Matrix([[1, 0], full.matrix.tolist()[1]]), sp.Matrix([0, full.rhs[1]]))
+
+
 def toroidal(coefficients: tuple[sp.Expr, sp.Expr]) -> tuple[sp.Expr, sp.Expr]:
     """The toroidal Green's function below and above the source, given the reflections."""
     reflected = sum(c * b for c, b in zip(coefficients, TOROIDAL_BASIS))
@@ -156,10 +164,11 @@ def _separated(expr: sp.Expr, sign: int) -> g.Separated:
 POLOIDAL_BLOCKS = tuple(a + b for a in g.COMPONENTS for b in g.COMPONENTS)  # velocity a of a force b
 # the functions of the ball twin (generated/plate_green_arb.py): those whose values the plate's
 # T takes at each omega (beamgen.plate.precise)
-CHECKED = ("poloidal_matrix", *(f"poloidal_{kind}_{c}" for kind in ("source", "row") for c in g.COMPONENTS),
+CHECKED = (*(f"{system}_matrix" for system in ("poloidal", "poloidal_half", "toroidal", "toroidal_half")),
+           *(f"poloidal_{kind}_{c}" for kind in ("source", "half_source", "row") for c in g.COMPONENTS),
            *(f"poloidal_{block}_{side}_{part}" for block in POLOIDAL_BLOCKS for side in g.SIDES.values()
              for part in ("stokes", "free")),
-           "toroidal_matrix", "toroidal_source", "toroidal_stokes")
+           "toroidal_source", "toroidal_half_source", "toroidal_stokes")
 
 
 @cache
@@ -170,15 +179,16 @@ def kernel_functions() -> tuple[g.KernelFunction, ...]:
     block's free-space part whole (its exp(-q |y - s|) and |y - s|^m exp(-k |y - s|)
     coefficients) and its steady half-space limit (for the series' tail), and the same for
     the toroidal part."""
-    system = g.reflection_system()
-    out = [g.KernelFunction("poloidal_matrix", "M (4x4): tank_green's reflection system at beta = k.",
-                            system.matrix, ())]
-    for b in g.COMPONENTS:
-        out.append(g.KernelFunction(f"poloidal_source_{b}", f"S (4x4): minus the free-space part's conditions for a "
-                                    f"unit force {'along the wavevector' if b == 'x' else 'along y'} at height "
-                                    "source is S @ BASIS(source).",
-                                    sp.Matrix([g.exponential_coefficients(g.bounded(g._force(b, r)), g.source)
-                                               for r in system.rhs]), ()))
+    out = []
+    for system, prefix, what in ((g.reflection_system(), "poloidal", "tank_green's reflection system"),
+                                 (g.half_space_system(), "poloidal_half", "the half-space's (no bottom)")):
+        out.append(g.KernelFunction(f"{prefix}_matrix", f"M (4x4): {what} at beta = k.", system.matrix, ()))
+        for b in g.COMPONENTS:
+            out.append(g.KernelFunction(f"{prefix}_source_{b}", f"S (4x4): minus the free-space part's conditions "
+                                        f"for a unit force {'along the wavevector' if b == 'x' else 'along y'} at "
+                                        f"height source is S @ BASIS(source); {what}.",
+                                        sp.Matrix([g.exponential_coefficients(g.bounded(g._force(b, r)), g.source)
+                                                   for r in system.rhs]), ()))
     for a in g.COMPONENTS:
         out.append(g.KernelFunction(f"poloidal_row_{a}", f"The {'along-wavevector' if a == 'x' else 'vertical'} "
                                     "velocity of the reflection basis is this times BASIS(y).",
@@ -202,13 +212,16 @@ def kernel_functions() -> tuple[g.KernelFunction, ...]:
                                             "surface image: entry (i, j) is the coefficient of (H - y)^i (H - s)^j "
                                             "exp(-k (2 H - y - s)) (omega unused).", limit.image, (),
                                             derivative=False))
-    torus = toroidal_system()
-    out += [g.KernelFunction("toroidal_matrix", "M (2x2): the toroidal conditions on exp(-q y), exp(-q (H - y)); "
-                             "singular at the tank's toroidal modes.", torus.matrix, ()),
-            g.KernelFunction("toroidal_source", "S (2x4): minus the free-space part's conditions for a unit force at "
-                             "height source is S @ BASIS(source) (only the q-exponentials enter).",
-                             sp.Matrix([g.exponential_coefficients(g.bounded(r), g.source) for r in torus.rhs]), ()),
-            g.KernelFunction("toroidal_stokes", "The toroidal free-space part: the coefficient of exp(-q |y - s|).",
+    for torus, prefix, what in ((toroidal_system(), "toroidal", "singular at the tank's toroidal modes"),
+                                (toroidal_half_system(), "toroidal_half", "the half-space's (no bottom)")):
+        out += [g.KernelFunction(f"{prefix}_matrix", f"M (2x2): the toroidal conditions on exp(-q y), "
+                                 f"exp(-q (H - y)); {what}.", torus.matrix, ()),
+                g.KernelFunction(f"{prefix}_source", "S (2x4): minus the free-space part's conditions for a unit "
+                                 "force at height source is S @ BASIS(source) (only the q-exponentials enter); "
+                                 f"{what}.",
+                                 sp.Matrix([g.exponential_coefficients(g.bounded(r), g.source) for r in torus.rhs]),
+                                 ())]
+    out += [g.KernelFunction("toroidal_stokes", "The toroidal free-space part: the coefficient of exp(-q |y - s|).",
                              _separated(toroidal_free_side(1), 1).stokes, ())]
     limit = _separated(toroidal_steady()[1], 1)
     out += [g.KernelFunction("toroidal_steady", "The toroidal steady limit: entry m is the coefficient of "

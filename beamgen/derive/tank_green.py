@@ -122,6 +122,16 @@ def reflection_system() -> ReflectionSystem:
     return ReflectionSystem(sp.Matrix(rows), sp.Matrix([sp.powsimp(sp.expand(r)) for r in rhs]))
 
 
+@cache
+def half_space_system() -> ReflectionSystem:
+    """:func:`reflection_system` for a half-space under the traction-free surface, no bottom:
+    exp(-beta y) and exp(-q y) grow without bound as y -> -inf, so their coefficients vanish (the
+    first two rows); the surface's two conditions are the tank's."""
+    full = reflection_system()
+    rows = [[1, 0, 0, 0], [0, 0, 1, 0], *full.matrix.tolist()[2:]]
+    return ReflectionSystem(sp.Matrix(rows), sp.Matrix([0, 0, *full.rhs[2:]]))
+
+
 def green(coefficients: tuple[sp.Expr, ...] = COEFFICIENTS) -> tuple[sp.Expr, sp.Expr]:
     """Gamma below and above the source, given the reflection coefficients."""
     reflected = sum(c * b for c, b in zip(coefficients, BASIS))
@@ -368,10 +378,11 @@ def _exponential(term: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
 
 def exponential_coefficients(expr: sp.Expr, v: sp.Symbol) -> list[sp.Expr]:
     """c_e with ``expr`` = sum_e c_e BASIS_e(v) and each c_e free of v (``expr`` in
-    :func:`bounded` form). Raises if a term has another exponential or depends on v otherwise."""
+    :func:`bounded` form; 0 has none). Raises if a term has another exponential or depends on v
+    otherwise."""
     exponents = [sp.expand(_exponential(e.subs(y, v))[0]) for e in BASIS]
     out = [sp.Integer(0)] * len(BASIS)
-    for term in sp.Add.make_args(expr):
+    for term in sp.Add.make_args(expr) if expr != 0 else ():
         exponent, rest = _exponential(term)
         if exponent not in exponents or rest.has(v):
             raise ValueError(f"term {term} is not a coefficient times a basis exponential in {v}")

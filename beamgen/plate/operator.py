@@ -29,7 +29,8 @@ terms.shares. Its parts:
 A plate centred in x keeps f_x alone with the odd n, or f_y and f_z with the even n (n = 0
 among them); off centre all three couple over every n. In open fluid (``container="open"``) the
 sums over n and m become integrals over the wavevector (:func:`open_nodes`), f_x alone (the
-plate is a plane of symmetry there), and there is no separate m = 0 part.
+plate is a plane of symmetry there), and there is no separate m = 0 part; ``"half-space"`` is
+the same with no bottom (the half-space's reflection systems, beamgen.plate.terms.systems).
 """
 
 from __future__ import annotations
@@ -42,7 +43,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..generated_modules import load
-from ..parameters import ParameterError, TankParameters
+from ..parameters import CONTAINERS, ParameterError, TankParameters
 from ..tank.operator import Operator as PlanarOperator
 from ..tank.operator import Resolution as PlanarResolution
 from ..tank.operator import check_wetted
@@ -109,7 +110,6 @@ def x_factors(component: str, alpha: NDArray[np.float64], x0: float) -> NDArray[
     return np.sin(alpha * x0) if component == "x" else np.cos(alpha * x0)
 
 
-CONTAINERS = ("tank", "open")
 GRADED_PANELS = 10  # open_nodes' geometric panels towards 0 (the first 2^-10 of its range; 16 moves the modes by 1e-9)
 OPEN_NODES = 4  # Gauss nodes a panel (6 moves the modes by 1.4e-6)
 
@@ -134,7 +134,8 @@ class Operator:
 
     ``container``: "tank", the slip-walled box of the parameters; or "open", no side walls (the
     fluid unbounded in x and z, under its free surface and over the no-slip bottom at
-    tank_depth below it). Open, the double series becomes an integral over the wavevector: the
+    tank_depth below it); or "half-space", open with no bottom (tank_depth then only places the
+    surface). Open, the double series becomes an integral over the wavevector: the
     exact region alpha, gamma <= n_max pi/tank_width (tank_width only sets that scale) by
     open_nodes' rules, and the tail beyond it as in a tank. The 2-D model's m = 0 part is then
     not used: the integral has no separate zero mode. ``symmetry``: the class of flows
@@ -144,7 +145,8 @@ class Operator:
                  container: str = "tank", symmetry: str = "beam") -> None:
         if container not in CONTAINERS:
             raise ParameterError(f"container must be one of {', '.join(CONTAINERS)}, got {container!r}")
-        self.open = container == "open"
+        self.open = container != "tank"
+        self.half = container == "half-space"
         if self.open:
             check_wetted(parameters)
             if symmetry != "beam":
@@ -321,7 +323,7 @@ class Operator:
         sums = terms.wavevector_sums(self._rules, self._module, self._arguments, self.parameters.kinematic_viscosity,
                                      np.repeat(omega, modes), rows(self._k), weights,
                                      {side: rows(free) for side, free in self._free.items()},
-                                     rows(self._steady_moments))
+                                     rows(self._steady_moments), self.half)
         size = self.resolution.size
         return [(value.reshape(points, modes, size, size), dvalue.reshape(points, modes, size, size))
                 for value, dvalue in sums]

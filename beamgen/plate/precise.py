@@ -117,12 +117,13 @@ def _series(operator: Operator, block: Block, omega: complex, j_omega_over_nu: a
             integrals = _balls(parts["free"][side][m, kept])  # (indices, size^2)
             value += acb_mat(size, size, (free * integrals).entries())
         reflections = []
+        poloidal, toroidal = terms.systems(operator.half)
         for i, (w_p, w_t) in enumerate(shares):
-            P = f("poloidal_matrix", i).solve(f(f"poloidal_source_{b}", i))
+            P = f(f"{poloidal}_matrix", i).solve(f(f"{poloidal}_source_{b}", i))
             R = f(f"poloidal_row_{a}", i)
             Q = acb_mat([[w_p * R[r] * P[r, c] for c in range(4)] for r in range(4)])
             if w_t is not None:
-                P_t = f("toroidal_matrix", i).solve(f("toroidal_source", i))  # (2, 4): on rows 2, 3
+                P_t = f(f"{toroidal}_matrix", i).solve(f(f"{toroidal}_source", i))  # (2, 4): on rows 2, 3
                 for r in range(2):
                     for c in range(4):
                         Q[2 + r, c] += w_t * P_t[r, c]

@@ -153,8 +153,8 @@ def solve(parameters: TankParameters, modes: int = 2, resolution: Resolution = R
     """The modes in ``boxes`` (default: :func:`beam_boxes` of the ``modes`` lowest beam modes),
     each box certified, each mode with its error estimate (``estimate``). ``cover``: the series of
     each box's operator raised to its Stokes layer (Resolution.covering). ``container``: the
-    tank of the parameters, or "open" fluid; ``symmetry``: the class of a centred plate (Operator);
-    ``verify``: each mode's residual at 30 digits (:func:`solve_box`)."""
+    tank of the parameters, "open" fluid or the "half-space" (Operator); ``symmetry``: the class
+    of a centred plate (Operator); ``verify``: each mode's residual at 30 digits (:func:`solve_box`)."""
     _check_boxes(symmetry, boxes)
     boxes = boxes if boxes is not None else beam_boxes(parameters, modes)
     found, certificates, operators, margins = [], [], [], []
@@ -200,7 +200,8 @@ def summary(solution: PlateSolution) -> str:
                       f"m {res.m_max}): counted {c.counted}, found {c.found}{tank_modes(c)}"
                       for box, c, res in zip(solution.boxes, solution.certificates, solution.resolutions))
     state = "complete" if solution.certificate_complete else "INCOMPLETE"
-    where = "in open fluid" if solution.container == "open" else f"in its tank, class {solution.symmetry}"
+    where = {"open": "in open fluid over its bottom", "half-space": "in the half-space under the surface (no bottom)"
+             }.get(solution.container, f"in its tank, class {solution.symmetry}")
     margin = solution.passivity_margin
     passive = (f"positive definite down to each box's lowest Im omega (smallest eigenvalue {margin:.1e} of the largest)"
                if margin > 0 else f"NOT SHOWN positive definite (smallest eigenvalue {margin:.1e} of the largest)")

@@ -56,17 +56,25 @@ def steady_moments(rules: _Rules, k: NDArray[np.float64]) -> NDArray[np.float64]
     return moments.reshape(k.shape + moments.shape[-2:])
 
 
+def systems(half: bool) -> tuple[str, str]:
+    """The generated reflection systems' prefixes, poloidal and toroidal: the tank's (no slip at
+    the bottom) or, ``half``, the half-space's (no bottom: beamgen.derive.tank_green.half_space_system)."""
+    return ("poloidal_half", "toroidal_half") if half else ("poloidal", "toroidal")
+
+
 def _reflection_weights(f, block: str, along: NDArray, across: NDArray | None,
-                        solved: dict) -> tuple[Matrix, Matrix]:
+                        solved: dict, half: bool = False) -> tuple[Matrix, Matrix]:
     """The poloidal block's reflections' weights (tank.operator.reflection_weights on the
     generated 4x4 system: the row of its velocity, the source of its force) times ``along``,
     plus, where ``across`` is given, the toroidal ones times it: its 2x2 system on the
     q-exponentials, inverted in closed form, its row 1 on both. ``solved`` keeps M^-1 S per
-    source (and the toroidal one) for the next block of the same rows."""
+    source (and the toroidal one) for the next block of the same rows. ``half``: the systems
+    of :func:`systems`."""
     a, b = block
+    poloidal, toroidal = systems(half)
     if b not in solved:
-        M, dM, S, dS = (f(name) for name in ("poloidal_matrix", "poloidal_matrix_domega", f"poloidal_source_{b}",
-                                             f"poloidal_source_{b}_domega"))
+        M, dM, S, dS = (f(name) for name in (f"{poloidal}_matrix", f"{poloidal}_matrix_domega",
+                                             f"{poloidal}_source_{b}", f"{poloidal}_source_{b}_domega"))
         P = np.linalg.solve(M, S)
         solved[b] = (P, np.linalg.solve(M, dS - dM @ P))
     P, dP = solved[b]
@@ -76,8 +84,8 @@ def _reflection_weights(f, block: str, along: NDArray, across: NDArray | None,
     if across is None:
         return Q, dQ
     if TOROIDAL not in solved:
-        M, dM = f("toroidal_matrix"), f("toroidal_matrix_domega")
-        S, dS = f("toroidal_source"), f("toroidal_source_domega")
+        M, dM = f(f"{toroidal}_matrix"), f(f"{toroidal}_matrix_domega")
+        S, dS = f(f"{toroidal}_source"), f(f"{toroidal}_source_domega")
         inverse = np.stack([np.stack([M[..., 1, 1], -M[..., 0, 1]], axis=-1),
                             np.stack([-M[..., 1, 0], M[..., 0, 0]], axis=-1)], axis=-2)
         inverse /= (M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0])[..., None, None]
@@ -91,14 +99,16 @@ def _reflection_weights(f, block: str, along: NDArray, across: NDArray | None,
 
 def wavevector_sums(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, omega: NDArray[np.complex128],
                     k: NDArray[np.float64], weights: list[tuple[str, NDArray[np.float64], NDArray[np.float64] | None]],
-                    free: dict[str, NDArray[np.float64]], moments: NDArray[np.float64]) -> list[tuple[Matrix, Matrix]]:
+                    free: dict[str, NDArray[np.float64]], moments: NDArray[np.float64],
+                    half: bool = False) -> list[tuple[Matrix, Matrix]]:
     """For each (block, along, across) of ``weights``: the sum over each row's indices of
     along G_p(k) + across G_t(k) at the row's omega, G_p the poloidal ``block``
     (beamgen.derive.plate_green.POLOIDAL_BLOCKS) and G_t the toroidal kernel (only with the
     horizontal block "xx"; across None: none), as Galerkin matrices along the length, and the
     omega-derivative: (rows, size, size) each. The sums share the generated functions' values,
     the exponentials and their moments. ``omega``: (rows,); ``k``, ``along``, ``across``: (rows,
-    indices); ``free`` and ``moments``: :func:`free_integrals` and :func:`steady_moments` of ``k``."""
+    indices); ``free`` and ``moments``: :func:`free_integrals` and :func:`steady_moments` of ``k``;
+    ``half``: the half-space's reflections in place of the tank's (:func:`systems`)."""
     size = rules.end_basis.shape[0]
     w = omega[:, None]
     q = np.sqrt(k**2 + 1j * w / nu)
@@ -128,7 +138,7 @@ def wavevector_sums(rules: _Rules, module: ModuleType, arguments: tuple, nu: flo
             part = np.einsum("rdn,rnc->rdc", c * along[:, None, :], free[side])
             value += part[:, 0].reshape(-1, size, size)
             dvalue += part[:, 1].reshape(-1, size, size)
-        Q, dQ = _reflection_weights(f, block, along, across, solved)
+        Q, dQ = _reflection_weights(f, block, along, across, solved, half)
         part, dpart = reflected_sum(E, dE, Q, dQ)
         out.append((value + part, dvalue + dpart))
     return out

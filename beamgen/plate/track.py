@@ -77,8 +77,8 @@ class PlatePoint(TankPoint):
 def track(parameters: TankParameters, name: str, values: ArrayLike, modes: int,
           resolution: Resolution | None = None, container: str = "tank") -> Tracked:
     """Beam modes 1..``modes`` (columns, from beamgen.plate.solver's certified boxes at
-    ``values[0]``) continued along ``name``, in the tank of the parameters or in "open" fluid
-    (``container``). ``resolution`` None: the default, each mode's series raised at each point
+    ``values[0]``) continued along ``name``, in the tank of the parameters, in "open" fluid or in
+    the "half-space" (``container``). ``resolution`` None: the default, each mode's series raised at each point
     to cover REACH times its |omega| at the start."""
     first = replace(parameters, **{name: float(np.asarray(values)[0])})
     start = solve(first, modes, resolution or Resolution(), estimate=False, cover=resolution is None,
