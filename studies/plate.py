@@ -5,6 +5,7 @@
     python studies/plate.py map       # docs/three_d.csv's cases (tank_length, immersion) against fem3d
     python studies/plate.py offcentre FILE # the plate off centre in z or x, against fem3d's whole tank (FILE: its runs)
     python studies/plate.py open      # fully immersed plates in open fluid, against strip --hydro 3d and fem3d
+    python studies/plate.py halfspace # the half-space (no bottom) as the limit of ever deeper bottoms
     python studies/plate.py fluid     # the fluid's own modes: the 2-D limit's Table 1, the cube's against fem3d
     python studies/plate.py flow      # docs/plate_flow.png: beam mode 1's flow in the cube, in two planes
 
@@ -189,6 +190,23 @@ def study_open() -> None:
               + ", ".join(f"{m.omega:.3f} (Q {quality(m.omega):.4f})" for m in solution.modes), flush=True)
 
 
+def study_halfspace() -> None:
+    """The paper's beam fully immersed over ever deeper bottoms against the half-space (no
+    bottom), beam mode 1 at 6 x 2 functions and n_max 40; the half-space's surface placed twice."""
+    coarse = Resolution(size=6, width_size=2, n_max=40, m_max=20)
+
+    def immersed(depth: float) -> TankParameters:
+        return replace(PAPER, immersion=PAPER.length, tank_depth=PAPER.length + depth * PAPER.width)
+
+    half = [newton(Operator(immersed(d), coarse, "half-space"), 254 + 57j) for d in (2.0, 10.0)]
+    print(f"half-space: {half[0]:.8f}; with the surface placed 10 widths above the tip in place of 2: "
+          f"{abs(half[1] / half[0] - 1):.1e} apart")
+    for depth in (2.0, 5.0, 10.0, 20.0, 40.0):
+        omega = newton(Operator(immersed(depth), coarse, "open"), 254 + 57j)
+        print(f"bottom {depth:g} widths below the tip: {omega:.8f}, {abs(omega / half[0] - 1):.1e} from the half-space",
+              flush=True)
+
+
 def study_fluid() -> None:
     """The 2-D limit's lowest modes of the classes even and odd in x against the 2-D model's
     Table 1 (its F_x and F_y modes), then the cube's 6 slowest fluid modes, in their four
@@ -240,6 +258,7 @@ def study_flow() -> None:
 
 
 STUDIES = {"limit": study_limit, "cube": study_cube, "map": study_map, "offcentre": study_offcentre, "open": study_open,
+           "halfspace": study_halfspace,
            "fluid": study_fluid, "flow": study_flow}
 
 if __name__ == "__main__":
