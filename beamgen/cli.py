@@ -395,8 +395,6 @@ def run_sweep(args: argparse.Namespace) -> int:
 
     if args.model not in ("tank", "paper", "strip", "fem3d", "plate"):
         raise UsageError(f"sweep supports --model tank, paper, strip, fem3d or plate, got {args.model!r}")
-    if args.model == "plate" and args.verify:
-        raise UsageError("sweep --verify does not apply to --model plate: its rows carry each step's certificate")
     mesh = fem3d_mesh(args)
     if args.contour is not None and args.model != "tank":
         raise UsageError("sweep --contour applies to --model tank only")

@@ -129,7 +129,7 @@ def _plate_track(parameters, inner: Vary, modes: int, contour=None, hydro: str =
     ``container``: the tank of the parameters, "open" fluid or the "half-space" (beamgen.plate.operator)."""
     from .plate.track import track
 
-    return track(parameters, inner.name, inner.values, modes, resolution, container)
+    return track(parameters, inner.name, inner.values, modes, resolution, container, verify)
 
 
 def _fem3d_track(parameters, inner: Vary, modes: int, contour=None, hydro: str = "2d", verify: bool = False,

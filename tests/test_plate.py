@@ -265,16 +265,17 @@ def test_cli_gives_the_plate_s_shapes_and_fluid_modes(capsys):
 
 def test_a_viscosity_sweep_in_open_fluid_follows_independent_solves():
     """A fully immersed plate in open fluid (container open), beam mode 1 over three viscosities
-    by the tracker: every step certified, each root the one Newton finds alone at its point; the
-    CLI's sweep takes --container for the plate model only."""
+    by the tracker: every step certified and verified, each root the one Newton finds alone at its
+    point; the CLI's sweep takes --container for the plate model only."""
     from beamgen.grid import sweep
 
     coarse = Resolution(size=5, width_size=1, n_max=20, m_max=20)
     immersed = replace(CUBE, immersion=CUBE.length, tank_depth=CUBE.length + 6 * CUBE.width)
     viscosities = [0.1, 0.13, 0.16]
     rows = sweep(immersed, model="plate", vary={"viscosity": viscosities}, modes=1, resolution=coarse,
-                 container="open")
+                 container="open", verify=True, workers=1)
     assert [r["status"] for r in rows] == ["ok"] * 3
+    assert all(r["residual"] < 1e-12 for r in rows)  # each row verified in ball arithmetic (plate.precise)
     for r, eta in zip(rows, viscosities):
         alone = solver.newton(Operator(replace(immersed, viscosity=eta), coarse, container="open"),
                               complex(r["omega_re"], r["omega_im"]))

@@ -12,7 +12,9 @@ Stokes layer of REACH times the mode's |omega| at the start.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
+from functools import partial
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -22,6 +24,7 @@ from ..roots import batched_newton, circle_counts
 from ..tank.certificate import off_axis
 from ..tank.track import STEP_MAX_POINTS, STEP_POINTS, TankPoint
 from ..tracking import Rows, Tracked, Tracker, failures, search_box, search_squares
+from . import precise
 from .model import PlateModel
 from .operator import Operator, Resolution
 from .solver import solve, solve_box
@@ -64,6 +67,9 @@ class PlatePoint(TankPoint):
     def check(self, roots: NDArray[np.complex128], rows: Rows) -> NDArray[np.str_]:
         return np.array(["ok"] * roots.size, dtype=str)
 
+    def verification(self, roots: NDArray[np.complex128], rows: Rows) -> Callable[[], list[float]]:
+        return partial(residuals, self.parameters, [self.resolutions[r] for r in rows], self.container, roots)
+
     def search(self, last, reach, rows, taken, move):
         def zeros_in(row: int, box) -> list[complex] | None:
             if not off_axis(box):
@@ -74,12 +80,23 @@ class PlatePoint(TankPoint):
         return search_squares(last, reach, rows, taken, move, zeros_in)
 
 
+def residuals(parameters: TankParameters, resolutions: list[Resolution], container: str,
+              roots: NDArray[np.complex128]) -> list[float]:
+    """Each root's sigma_min/sigma_max of T in ball arithmetic (beamgen.plate.precise) at its
+    resolution, in the container the track ran in; NaN where the balls stay too wide."""
+    operators: dict[Resolution, Operator] = {}
+    for resolution in resolutions:
+        operators.setdefault(resolution, Operator(parameters, resolution, container))
+    return [precise.verified_residual(operators[r], complex(root)) for r, root in zip(resolutions, roots)]
+
+
 def track(parameters: TankParameters, name: str, values: ArrayLike, modes: int,
-          resolution: Resolution | None = None, container: str = "tank") -> Tracked:
+          resolution: Resolution | None = None, container: str = "tank", verify: bool = False) -> Tracked:
     """Beam modes 1..``modes`` (columns, from beamgen.plate.solver's certified boxes at
     ``values[0]``) continued along ``name``, in the tank of the parameters, in "open" fluid or in
     the "half-space" (``container``). ``resolution`` None: the default, each mode's series raised at each point
-    to cover REACH times its |omega| at the start."""
+    to cover REACH times its |omega| at the start. ``verify``: each row's verification task
+    (:func:`residuals`, run by the sweep)."""
     first = replace(parameters, **{name: float(np.asarray(values)[0])})
     start = solve(first, modes, resolution or Resolution(), estimate=False, cover=resolution is None,
                   container=container)
@@ -92,7 +109,7 @@ def track(parameters: TankParameters, name: str, values: ArrayLike, modes: int,
         here = replace(parameters, **{name: value})
         return PlatePoint(here, [resolution or Resolution().covering(here, float(r)) for r in reaches], container)
 
-    return Tracker(at).track(values, roots)
+    return Tracker(at, verify=verify).track(values, roots)
 
 
-__all__ = ["PlatePoint", "track"]
+__all__ = ["PlatePoint", "residuals", "track"]
