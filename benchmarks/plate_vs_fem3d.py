@@ -5,8 +5,9 @@ tank. Run: python benchmarks/plate_vs_fem3d.py [--order4] (one BLAS thread, as m
   path), at order 3 (about 1e-3 from its finest mesh) and, with --order4, at order 4 (2.9e-5 from
   it, 6 GB).
 - The plate model: Newton from the same guess, the operator built (its uncertified path), and the
-  certified search of the mode's box with its error estimate, each at a coarse resolution whose
-  error is about the FEM's at order 3 and at the default.
+  certified search of the mode's box, without and with its error estimate (the FEM's run has
+  neither a count nor an estimate), each at a coarse resolution whose error is about the FEM's at
+  order 3 and at the default.
 
 Every accuracy is the distance to the FEM's finest mesh (docs/three_d.md, 295.050+60.259j); the
 two models differ by 2.8e-4 at their finest.
@@ -44,8 +45,8 @@ def plate_newton(resolution: Resolution) -> complex:
     return newton(Operator(CUBE, resolution), GUESS)
 
 
-def plate_certified(resolution: Resolution) -> complex:
-    solution = solve(CUBE, 1, resolution, cover=False)
+def plate_certified(resolution: Resolution, estimate: bool = True) -> complex:
+    solution = solve(CUBE, 1, resolution, cover=False, estimate=estimate)
     assert solution.certificate_complete
     return solution.modes[0].omega
 
@@ -55,6 +56,7 @@ def main(order4: bool) -> None:
     if order4:
         rows.append(("fem3d order 4, no count", lambda: fem3d(4)))
     rows += [("plate coarse (6 x 2, n 40, m 20), Newton", lambda: plate_newton(COARSE)),
+             ("plate coarse, certified", lambda: plate_certified(COARSE, estimate=False)),
              ("plate coarse, certified with its estimate", lambda: plate_certified(COARSE)),
              ("plate default, Newton", lambda: plate_newton(Resolution())),
              ("plate default, certified with its estimate", lambda: plate_certified(Resolution()))]

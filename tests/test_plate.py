@@ -102,8 +102,8 @@ def test_the_count_sees_the_beam_poles_and_a_lost_zero(cube_operator, monkeypatc
             self.beam_frequencies = np.array([1e30])
     member = CoupledModel(CUBE, operator=Uncancelled(cube_operator), cut=True).characteristic().at(None)
     from beamgen.roots import winding_number
-    assert winding_number(member, box.vertices()).count == 0
-    monkeypatch.setattr(solver, "_located", lambda model, member, box: Search([], 1, [], 0))
+    assert winding_number(member, box.vertices(), solver.PER_EDGE).count == 0
+    monkeypatch.setattr(solver, "_located", lambda model, member, box, per_edge: Search([], 1, [], 0))
     assert not solver.solve_box(cube_operator, box).certificate.complete
 
 

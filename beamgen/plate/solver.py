@@ -40,6 +40,10 @@ FINER_SIZE, FINER_WIDTH, FINER_MODES = 2, 1, 2
 # times it in Re omega and from -BELOW to ABOVE times it in Im omega (the lower strip, where no
 # passive mode lies, is counted too)
 LOW, HIGH, BELOW, ABOVE = 0.3, 1.05, 0.02, 0.5
+# the count's first samples along each edge of a box (roots.winding_numbers refines every step
+# whose phase it does not resolve): in the cube's two beam boxes 8 need no refinement (34
+# evaluations of T, against 65 at the 2-D model's 16), and give the same count and modes
+PER_EDGE = 8
 
 
 def finer(resolution: Resolution) -> Resolution:
@@ -123,7 +127,7 @@ def solve_box(operator: Operator, box: Box, estimate: bool = False, verify: bool
                              "meets it")
     model = model_in(operator, box)
     member = model.characteristic().at(None)
-    search = _located(model, member, box) or find_roots(member, box, polish=POLISH)
+    search = _located(model, member, box, PER_EDGE) or find_roots(member, box, polish=POLISH)
     found, uncoupled = [], []
     for root in search.roots:
         ratio = operator.smallest_singular_ratio(root)

@@ -59,15 +59,16 @@ def _into(box: Box, z: NDArray[np.complex128]) -> NDArray[np.complex128]:
             + 1j * np.clip(z.imag, box.y0 + margin, box.y1 - margin))
 
 
-def _located(model: CoupledModel, member, box: Box) -> Search | None:
+def _located(model: CoupledModel, member, box: Box, per_edge: int = 16) -> Search | None:
     """The box's zeros from its count, each polished by Newton on F from estimates: for up to
     MOMENTS zeros, the count's own contour moments (roots.Winding.zeros, no evaluation more);
     else, or when those do not converge to as many distinct zeros, beamgen.tank.locate's. EXTRA
     more of those are taken than zeros (a zero just outside the box, or near its edge, spoils
     some; in the paper's case a square of side 31.3 1/s with a zero 0.15 above its top got two
     estimates on one zero and none on the lowest mode). None unless the zeros found are as
-    many as counted, so that the caller falls back on quadrisection."""
-    winding = winding_number(member, box.vertices())
+    many as counted, so that the caller falls back on quadrisection. ``per_edge``: the count's
+    first samples along each edge (roots.winding_numbers), before its refinement."""
+    winding = winding_number(member, box.vertices(), per_edge)
     if winding.count == 0:
         return Search([], 0, [], winding.evaluations)
     kept = (_polished(member, box, _into(box, winding.zeros()), winding.count, MOMENT_STEPS)
