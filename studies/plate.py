@@ -4,6 +4,7 @@
     python studies/plate.py cube      # the cube tank: convergence in each resolution parameter, cost
     python studies/plate.py map       # docs/three_d.csv's cases (tank_length, immersion) against fem3d
     python studies/plate.py offcentre FILE # the plate off centre in z or x, against fem3d's whole tank (FILE: its runs)
+    python studies/plate.py immersion [--fem] # immersions 1/6 and 2/3 against fem3d at order 4
     python studies/plate.py open      # fully immersed plates in open fluid, against strip --hydro 3d and fem3d
     python studies/plate.py halfspace # the half-space (no bottom) as the limit of ever deeper bottoms
     python studies/plate.py fluid     # the fluid's own modes: the 2-D limit's Table 1, the cube's against fem3d
@@ -106,6 +107,38 @@ def study_map() -> None:
             print(f"{series} = {v:.3g}, beam mode {row['mode']}: plate {mode.omega:.3f}, fem3d {fem:.3f}: "
                   f"{differences(mode.omega, fem)}; tank {differences(tank, mode.omega)} from the plate; "
                   f"certified {solution.certificate_complete}; {seconds:.0f} s for both", flush=True)
+
+
+def study_immersion(*flags: str) -> None:
+    """Immersions 1/6 and 2/3 of the length (docs/three_d.csv's cube, fluid as deep as the beam is
+    long): the plate model's default against fem3d at order 4 (docs/plate_immersion_fem3d.csv);
+    with --fem, the FEM runs again first (inverse iteration from the order-3 values, no count;
+    about 6 GB and 20-50 s a mode) and prints its rows."""
+    from beamgen.fem3d.solve import solve_fem3d
+
+    deep = replace(CUBE, tank_depth=PAPER.length)
+    path = DOCS / "plate_immersion_fem3d.csv"
+    rows = list(csv.DictReader(path.open(encoding="utf-8")))
+    if "--fem" in flags:
+        order3 = {(r["value"], r["mode"]): complex(float(r["fem3d_re"]), float(r["fem3d_im"]))
+                  for r in csv.DictReader((DOCS / "three_d.csv").open(encoding="utf-8")) if r["series"] == "immersion"}
+        for r in rows:
+            start = time.perf_counter()
+            parameters = replace(deep, immersion=float(r["immersion"]) * PAPER.length)
+            mode = solve_fem3d(parameters, 1, 8, 4, 4, order3[(r["immersion"], r["mode"])], count=False,
+                               symmetries=("beam",), estimate=False).modes[0].omega
+            print(f"{r['immersion']},{r['mode']},4,{mode.real:.4f},{mode.imag:.4f},{time.perf_counter() - start:.0f}",
+                  flush=True)
+    for value in dict.fromkeys(r["immersion"] for r in rows):
+        start = time.perf_counter()
+        solution = solve(replace(deep, immersion=float(value) * PAPER.length), 2)
+        seconds = time.perf_counter() - start
+        for r in (r for r in rows if r["immersion"] == value):
+            mode = solution.modes[int(r["mode"]) - 1]
+            fem = complex(float(r["omega_re"]), float(r["omega_im"]))
+            print(f"immersion {float(value):.3g}, beam mode {r['mode']}: plate {mode.omega:.4f} (estimate "
+                  f"{mode.error_estimate:.1e}), fem3d order 4 {fem:.4f}: {differences(mode.omega, fem)}; plate "
+                  f"certified {solution.certificate_complete}, {seconds:.0f} s for both", flush=True)
 
 
 def study_offcentre(path: str = "offcentre.csv") -> None:
@@ -258,7 +291,7 @@ def study_flow() -> None:
 
 
 STUDIES = {"limit": study_limit, "cube": study_cube, "map": study_map, "offcentre": study_offcentre, "open": study_open,
-           "halfspace": study_halfspace,
+           "halfspace": study_halfspace, "immersion": study_immersion,
            "fluid": study_fluid, "flow": study_flow}
 
 if __name__ == "__main__":
