@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from beamgen.cli import main
-from beamgen.parameters import ParameterError, TankParameters
+from beamgen.parameters import TankParameters
 from beamgen.plate import solver
 from beamgen.plate.operator import Operator, Resolution
 from beamgen.roots import Box
@@ -182,9 +182,50 @@ def test_the_cube_s_flow_meets_its_conditions(cube_classes):
     on_plate = flow(operator, omega, [p.position], heights, p.effective_z_position + p.width / 2 * np.array([0, 0.5]),
                     240, 120).vx[:, :, 0]
     assert np.abs(on_plate / on_plate[0, 1] - u / u[1]).max() <= 0.03
-    with pytest.raises(ParameterError, match="open fluid"):
-        flow(Operator(replace(CUBE, immersion=CUBE.length, tank_depth=2 * CUBE.length), COARSE, "open"), omega,
-             [0.0], [0.0], [0.0])
+
+
+def test_the_flow_in_open_fluid_is_the_limit_of_ever_wider_tanks():
+    """A fully immersed plate, beam mode 1: the flow about it in tanks 3 and 6 widths each way
+    from it, scaled at one point, approaches open fluid's (the wavevector integral) by 7 times a
+    doubling, to 5e-3 at 6 widths; in open fluid it is zero on the bottom and divergence-free,
+    and in the half-space it is not zero there."""
+    from beamgen.plate.flow import flow
+
+    coarse = Resolution(size=6, width_size=2, n_max=30, m_max=30)
+    immersed = replace(CUBE, immersion=CUBE.length, tank_depth=CUBE.length + 6 * CUBE.width)
+    b = CUBE.width
+
+    def about(p: TankParameters, operator: Operator) -> list[np.ndarray]:
+        x = p.position + np.array([-0.6, -0.3, 0.3, 0.6]) * b
+        z = p.effective_z_position + np.array([0.0, 0.3, 0.7]) * b
+        f = flow(operator, solver.newton(operator, 253 + 57j), x, p.tank_depth - p.immersion * np.array([0.5, 0.9]), z)
+        return [v / f.vx[0, 0, 1] for v in (f.vx, f.vy, f.vz)]
+
+    open_fluid = Operator(immersed, coarse, "open")
+    reference = about(immersed, open_fluid)
+    gaps = []
+    for margin in (3, 6):
+        side = 2 * margin * b
+        p = replace(immersed, tank_width=side, tank_length=side, position=side / 2)
+        scaled = round(30 * side / CUBE.tank_width)  # the open operator's cut-off wavenumbers
+        gaps.append(max(np.abs(v - r).max() for v, r in zip(about(p, Operator(p, replace(coarse, n_max=scaled,
+                                                                                           m_max=scaled))), reference)))
+    assert gaps[1] < 0.25 * gaps[0] and gaps[1] < 1e-2
+    omega = solver.newton(open_fluid, 253 + 57j)
+    p = immersed
+    bottom = flow(open_fluid, omega, p.position + b * np.array([0.0, 0.5]), [0.0, p.tank_depth - p.immersion / 2],
+                  [p.effective_z_position])
+    assert max(np.abs(v[:, 0]).max() for v in (bottom.vx, bottom.vy, bottom.vz)) <= 1e-9 * np.abs(bottom.vx).max()
+    h = 1e-7  # the integral's wavenumbers reach 4600 1/m: central differences need h well below 1/k
+    point = np.array([p.position + 0.4 * b, p.tank_depth - 0.7 * p.immersion, p.effective_z_position + 0.3 * b])
+    f = flow(open_fluid, omega, *[point[i] + h * np.array([-1.0, 0.0, 1.0]) for i in range(3)])
+    derivatives = [(f.vx[1, 1, 2] - f.vx[1, 1, 0]) / (2 * h), (f.vy[1, 2, 1] - f.vy[1, 0, 1]) / (2 * h),
+                   (f.vz[2, 1, 1] - f.vz[0, 1, 1]) / (2 * h)]
+    assert abs(sum(derivatives)) <= 1e-6 * max(abs(d) for d in derivatives)
+    half = Operator(immersed, coarse, "half-space")
+    free = flow(half, solver.newton(half, 253 + 57j), [p.position + 0.5 * b], [0.0, p.tank_depth - p.immersion / 2],
+                [p.effective_z_position])
+    assert np.abs(free.vx[0, 0, 0]) > 1e-3 * np.abs(free.vx[0, 1, 0])
 
 
 def test_reproduce_writes_the_plate_s_comparisons(tmp_path, monkeypatch):

@@ -169,9 +169,10 @@ class Operator:
             alpha_end = gamma_end = resolution.n_max * math.pi / L
             self._alpha, weights = open_nodes(alpha_end, 0.0)
             x_weights = {("x", "x"): weights / math.pi}
-            self._gamma, weights = open_nodes(gamma_end, 2 * math.pi / p.width)
+            self._gamma, gamma_weights = open_nodes(gamma_end, 2 * math.pi / p.width)
+            self.open_weights = (weights, gamma_weights)  # the exact region's rules in alpha and gamma
             width = self.widths["x"]
-            mode_pairs = {("x", "x"): 2 / math.pi * weights[:, None, None] * width.smooth_pairs(self._gamma)}
+            mode_pairs = {("x", "x"): 2 / math.pi * gamma_weights[:, None, None] * width.smooth_pairs(self._gamma)}
             means = {}
         else:
             self.widths = {c: Width.of(p, resolution.width_size, symmetry, c) for c in self.components}
