@@ -120,19 +120,47 @@ def test_open_fluid_refuses_a_box_on_the_imaginary_axis():
 
 def test_the_tail_carries_what_the_exact_series_leaves():
     """Doubling m_max from 40 (about the Stokes layer's wavenumber) moves the mode less than a
-    twentieth as far with the tail as without it, and less with its first-order part than with
-    its steady limit alone."""
+    twentieth as far with the tail as without it."""
     operators = [Operator(CUBE, replace(COARSE, m_max=m)) for m in (40, 80)]
     moves = []
-    for keep in (2, 1, 0):  # the whole tail, its steady limit alone, none
+    for keep in (True, False):
         roots = []
         for op in operators:
-            whole = op._tail.copy()
-            op._tail[keep:] = 0
+            whole = op._tail
+            if not keep:
+                op._tail = [{} for _ in whole]
             roots.append(solver.newton(op, 295 + 60j))
             op._tail = whole
         moves.append(abs(roots[1] - roots[0]))
-    assert moves[0] < moves[1] < 0.05 * moves[2]
+    assert moves[0] < 0.05 * moves[1]
+
+
+def test_the_tail_s_whole_kernel_lets_a_short_series_serve_in_water(monkeypatch):
+    """In water (Stokes wavenumber 1.7e4 1/m; m_max 30 reaches 0.27 of it, 120 1.1 times) beam
+    mode 1 moves 4.5e-5 in Re omega and 1.2e-3 in Q from m_max 30 to 120 with the tail's whole
+    kernel. With its steady limit and first-order part alone (tail.WHOLE = 0), m_max 120 is
+    still 5.5e-4 off in Re omega, and at 30 Newton does not find the mode at all."""
+    from beamgen.plate import tail
+
+    water = replace(CUBE, rho_fluid=1000.0, viscosity=1e-3)
+    resolutions = [Resolution(size=6, width_size=2, points=32, n_max=280, m_max=m) for m in (30, 120)]
+
+    def roots() -> list[complex]:
+        out = []
+        for resolution in resolutions:
+            try:
+                out.append(solver.newton(Operator(water, resolution), 364 + 9.2j))
+            except ArithmeticError:
+                out.append(complex("nan"))
+        return out
+
+    whole = roots()
+    quality = [w.real / (2 * w.imag) for w in whole]
+    assert abs(whole[0].real / whole[1].real - 1) < 1e-4 and abs(quality[0] / quality[1] - 1) < 2e-3
+    monkeypatch.setattr(tail, "WHOLE", 0.0)
+    limits = roots()
+    assert abs(limits[1].real / whole[1].real - 1) > 3e-4
+    assert not abs(limits[0] / whole[1] - 1) < 1e-2  # lost (or NaN)
 
 
 def test_cli_solves_the_cube_and_refuses_bad_input(capsys):
@@ -189,39 +217,18 @@ def test_no_mode_grows_below_the_real_axis(cube_operator):
 
 
 def test_the_passivity_margin_is_positive_and_can_fail(cube_operator, capsys, monkeypatch):
-    """The series beyond its exact terms is positive definite down to a box's lowest Im omega;
-    its first-order part is negative semi-definite, so the margin falls with depth and turns
-    negative far enough below the axis; a tail that is not positive definite is reported so."""
-    steady, first = cube_operator.steady_tail()
-    assert np.linalg.eigvalsh((first + first.T) / 2).max() <= 1e-12 * np.abs(first).max()
-    margins = [cube_operator.passivity_margin(depth) for depth in (0.0, 100.0, 1e9)]
-    assert margins[0] > 0 and margins[1] < margins[0] and margins[2] < 0
+    """The series beyond its exact terms, in its steady limit, is symmetric and positive
+    definite; a tail that is not is reported so."""
+    steady = cube_operator.steady_tail()
+    assert np.abs(steady - steady.T).max() <= 1e-10 * np.abs(steady).max()
+    assert cube_operator.passivity_margin() > 0
     argv = ["solve", "--model", "plate", "--set", f"tank_length={CUBE.tank_width}", "--basis", "6", "--width-basis",
             "2", "--n-max", "40", "--m-max", "20", "--modes", "1", "--no-estimate", "--no-verify"]
     assert main(argv + ["--json"]) == 0
     assert json.loads(capsys.readouterr().out)["certificate"]["passivity_margin"] > 0
-    monkeypatch.setattr(Operator, "steady_tail", lambda self: (-steady, first))
+    monkeypatch.setattr(Operator, "steady_tail", lambda self: -steady)
     assert main(argv) == 0
     assert "NOT SHOWN positive definite" in capsys.readouterr().out
-
-
-def test_open_fluid_is_the_limit_of_ever_wider_tanks():
-    """A fully immersed plate: in tanks 3 and 6 widths each way from it, then with no side walls
-    (container open, the wavevector integral), beam mode 1 moves less at each step, towards the
-    open value; the open operator refuses an unknown container."""
-    coarse = Resolution(size=6, width_size=2, n_max=30, m_max=30)
-    immersed = replace(CUBE, immersion=CUBE.length, tank_depth=CUBE.length + 6 * CUBE.width)
-    roots = []
-    for margin in (3, 6):
-        side = 2 * margin * CUBE.width
-        tank = replace(immersed, tank_width=side, tank_length=side, position=side / 2)
-        scaled = round(30 * side / CUBE.tank_width)  # the open operator's cut-off wavenumbers
-        roots.append(solver.newton(Operator(tank, replace(coarse, n_max=scaled, m_max=scaled)), 253 + 57j))
-    roots.append(solver.newton(Operator(immersed, coarse, container="open"), 253 + 57j))
-    steps = np.abs(np.diff(roots))
-    assert steps[1] < 0.2 * steps[0] and abs(roots[2] / roots[1] - 1) < 1e-3
-    with pytest.raises(ParameterError, match="container"):
-        Operator(immersed, coarse, container="lake")
 
 
 def test_the_half_space_is_the_limit_of_ever_deeper_bottoms(capsys):

@@ -23,8 +23,8 @@ terms.shares. Its parts:
   is, and T is the 2-D model's T over W (psi_0 alone, the 2-D limit).
 - **1 <= m <= m_max, n <= n_max**: each term exactly, its exponentials integrated against the
   basis by the 2-D model's product rules (tank.operator.stokes_part, reflected_sum).
-- **The rest**: the steady limit and its first-order part in j omega/nu, integrated over the
-  wavevectors (beamgen.plate.tail).
+- **The rest**: the whole terms integrated over the wavevectors, from the kernels' values at
+  the tail's grid of wavenumbers at each omega (beamgen.plate.tail).
 
 A plate centred in x keeps f_x alone with the odd n, or f_y and f_z with the even n (n = 0
 among them); off centre all three couple over every n. In open fluid (``container="open"``) the
@@ -52,10 +52,13 @@ from .width import Width, components
 
 Matrix = NDArray[np.complex128]
 BATCH = 2  # points of T evaluated together: each holds the exponentials of every (n, m) pair
-# the exact series' last wavenumbers over the Stokes layer's (Resolution.covering). With the
-# tail's first-order part, beam mode 2 in the cube tank moves under 1e-5 in Im omega from
-# m_max 60 (1.3 times the layer's) to 240, and 1e-4 from n_max 120 to 240 (docs/plate.md)
+# the exact series' last wavenumbers over the Stokes layer's (Resolution.covering), in x and in
+# z. In x the m = 0 part is the 2-D model's, whose tail beyond n_max is its steady limit, so the
+# series covers twice the layer's wavenumber; in z the tail takes the whole kernel (beamgen.plate.tail),
+# and once it is enough: in water, beam mode 1 moves 2.4e-4 in Q and mode 2 1.5e-3 against
+# covering twice, at about half the cost (docs/plate.md)
 LAYER_TARGET = 2.0
+LAYER_TARGET_ACROSS = 1.0
 
 
 @dataclass(frozen=True)
@@ -73,12 +76,11 @@ class Resolution:
 
     def covering(self, parameters: TankParameters, reach: float) -> Resolution:
         """This resolution with n_max and m_max raised, where they are short, so that the last
-        wavenumber kept exactly in x and in z is LAYER_TARGET times the Stokes wavenumber
-        sqrt(|omega|/nu) of every |omega| <= ``reach``: below it the tail's steady limit is
-        off by O((k_s/k)^2) (beamgen.plate.tail)."""
+        wavenumber kept exactly in x is LAYER_TARGET times the Stokes wavenumber sqrt(|omega|/nu)
+        of every |omega| <= ``reach``, and in z LAYER_TARGET_ACROSS times it."""
         stokes = math.sqrt(reach / parameters.kinematic_viscosity)
         n = math.ceil(LAYER_TARGET * stokes * parameters.tank_width / math.pi)
-        m = math.ceil(LAYER_TARGET * stokes * parameters.effective_tank_length / math.pi)
+        m = math.ceil(LAYER_TARGET_ACROSS * stokes * parameters.effective_tank_length / math.pi)
         return replace(self, n_max=max(self.n_max, n), m_max=max(self.m_max, m))
 
     @property
@@ -205,7 +207,13 @@ class Operator:
         self._k = np.hypot(self._alpha[None, :], self._gamma[:, None])  # (modes, indices)
         self._free = terms.free_integrals(self._rules, self._k)
         self._steady_moments = terms.steady_moments(self._rules, self._k)
-        self._tail = self._series_tail(alpha_end, gamma_end)
+        self._grid, self._tail = self._series_tail(alpha_end, gamma_end)
+        k = self._grid.k
+        # k Y_0 and k Y_1 of each kernel at the grid: the tail's terms far beyond the Stokes wavenumber
+        first = tail.first_order(self._rules, self._module, self._arguments, p.kinematic_viscosity, k, self.kinds)
+        self._grid_limits = {kind: (k[:, None, None] * tail.steady_matrices(self._rules, self._module,
+                                                                            self._arguments, k, kind),
+                                    k[:, None, None] * first[kind]) for kind in self.kinds}
 
     @property
     def planar(self) -> PlanarOperator:
@@ -240,17 +248,25 @@ class Operator:
         """The omega-free parts T is assembled from, for beamgen.plate.precise: the kernel's
         blocks (tail.Block), the wavevectors (alpha, gamma, k), the k-exponentials' integrals
         against the length basis (terms.free_integrals, terms.steady_moments), the components
-        whose basis has a mean, and the tail's two matrices."""
+        whose basis has a mean, and the tail: each block's weights per kernel
+        (tail.series_tail), its grid's wavenumbers, and k Y_0 and k Y_1 of each kernel there."""
         return {"blocks": self._blocks, "alpha": self._alpha, "gamma": self._gamma, "k": self._k,
                 "free": self._free, "steady_moments": self._steady_moments, "means": self._means,
-                "tail": self._tail}
+                "tail": self._tail, "grid": self._grid.k, "grid_limits": self._grid_limits}
 
-    def steady_tail(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """What T holds beyond its exact terms: the steady matrix, free of omega (the 2-D part's
-        steady sum over n > n_max, tank.operator.Operator.steady_tail, on the width basis'
-        means; plus the series tail's steady limit), and the tail's first-order matrix, which
-        enters T times j omega/nu: (N, N) each."""
-        steady, first = self._tail[0].copy(), self._tail[1]
+    @property
+    def kinds(self) -> tuple[str, ...]:
+        """The kernels the tail takes at its grid: the blocks' poloidal ones, then the toroidal."""
+        return tuple(dict.fromkeys(kind for weights in self._tail for kind in weights))
+
+    def steady_tail(self) -> NDArray[np.float64]:
+        """What T holds beyond its exact terms, at omega -> 0: the 2-D part's steady sum over
+        n > n_max (tank.operator.Operator.steady_tail) on the width basis' means, plus the tail
+        with each kernel's steady half-space limit (tail.steady_matrices) at its grid: (N, N)."""
+        steady = np.zeros((self.unknowns, self.unknowns))
+        for block, weights in zip(self._blocks, self._tail):
+            for kind, Z in weights.items():
+                self.place(steady, block, self._contract(Z, self._grid_limits[kind][0]))
         if self._means:
             planar, size = self._planar.steady_tail(), self.resolution.size
             rows = {"x": slice(0, size), "y": slice(size, 2 * size)}
@@ -259,19 +275,23 @@ class Operator:
                 for c, mean_c in self._means.items():
                     block = planar[rows[a], rows[c]]
                     steady[self.part(a), self.part(c)] += np.kron(np.outer(mean_a, mean_c) / W, block)
-        return steady, first
+        return steady
 
-    def passivity_margin(self, depth: float = 0.0) -> float:
-        """The smallest eigenvalue of the symmetric part of steady + (depth/nu) first
-        (:meth:`steady_tail`) over its largest in modulus: Re(c^H tail c) at Im omega = -depth,
-        where Re(j omega/nu) = depth/nu. The exact terms are dissipative below the real axis and
-        the beam is lossless (tank.operator.Operator.passivity_margin), so a positive margin at
-        the lowest Im omega of a region keeps T regular in its part below the axis (the first-order
-        matrix is negative semi-definite, so the margin falls with depth)."""
-        steady, first = self.steady_tail()
-        tail = steady + depth / self.parameters.kinematic_viscosity * first
-        values = np.linalg.eigvalsh((tail + tail.T) / 2)
+    def passivity_margin(self) -> float:
+        """The smallest eigenvalue of :meth:`steady_tail`'s symmetric part over its largest in
+        modulus. The exact terms (and the tail's, whole terms at its grid) are dissipative below
+        the real axis and the beam is lossless (tank.operator.Operator.passivity_margin), so a
+        positive margin, well above the rules' error, keeps T regular there."""
+        steady = self.steady_tail()
+        values = np.linalg.eigvalsh((steady + steady.T) / 2)
         return float(values[0] / np.abs(values).max())
+
+    @staticmethod
+    def _contract(Z: NDArray[np.float64], Y: NDArray) -> NDArray:
+        """sum_j Z_j (x) Y_j, unknowns ordered (a, i): Z (J, n, m), Y (..., J, size, size) ->
+        (..., n size, m size)."""
+        n, m, size = Z.shape[1], Z.shape[2], Y.shape[-1]
+        return np.einsum("jab,...jik->...aibk", Z, Y).reshape(Y.shape[:-3] + (n * size, m * size))
 
     def place(self, matrices: NDArray, block: tail.Block, value: NDArray) -> None:
         """Add one block's value (..., its rows, its columns) into ``matrices`` (..., N, N), and
@@ -294,18 +314,31 @@ class Operator:
         toroidal = np.hypot(*np.meshgrid(self._alpha[self._alpha > 0], self._gamma)).ravel() if horizontal else k[:0]
         return {"poloidal": np.concatenate([planar, k]), "toroidal": toroidal}
 
-    def _series_tail(self, alpha_end: float, gamma_end: float) -> NDArray[np.float64]:
-        """beamgen.plate.tail's tail beyond ``alpha_end`` and ``gamma_end``, every block: (2, N, N)."""
-        p = self.parameters
-        kinds = tuple(sorted({terms.POLOIDAL_BLOCK[b.rows, b.columns] for b in self._blocks})) + (tail.TOROIDAL,)
-        high = 2 * tail.REACH * max(alpha_end, gamma_end) * tail.RATIO
-        kernel = tail.SteadyKernel(self._rules, self._module, self._arguments, p.kinematic_viscosity,
-                                   0.5 * min(alpha_end, gamma_end), high, kinds)
-        out = np.zeros((2, self.unknowns, self.unknowns))
-        for block, part in zip(self._blocks, tail.series_tail(kernel, self._blocks, self._alpha, alpha_end,
-                                                              self._gamma, gamma_end)):
-            self.place(out, block, part)
-        return out
+    def _series_tail(self, alpha_end: float, gamma_end: float) -> tuple[tail.Grid, list[dict[str, NDArray]]]:
+        """beamgen.plate.tail's grid and each block's weights beyond ``alpha_end`` and ``gamma_end``."""
+        grid = tail.Grid(0.5 * min(alpha_end, gamma_end), 2 * tail.REACH * max(alpha_end, gamma_end) * tail.RATIO)
+        return grid, tail.series_tail(grid, self._blocks, self._alpha, alpha_end, self._gamma, gamma_end)
+
+    def _tail_values(self, omega: NDArray[np.complex128]) -> dict[str, tuple[Matrix, Matrix]]:
+        """k_j Y(k_j) of each kernel the tail takes at its grid, at each of the points ``omega``:
+        (points, J, size, size), and the omega-derivative. The whole terms (tail.kernel_terms) up
+        to tail.WHOLE times each point's Stokes wavenumber, the steady limit and its first-order
+        part beyond."""
+        nu = self.parameters.kinematic_viscosity
+        k = self._grid.k
+        eps = 1j * omega / nu
+        values = {kind: (Y0[None] + eps[:, None, None, None] * Y1[None],
+                         np.broadcast_to(1j / nu * Y1, (omega.size,) + Y1.shape).copy())
+                  for kind, (Y0, Y1) in self._grid_limits.items()}
+        near = k[None, :] < tail.WHOLE * np.sqrt(np.abs(omega) / nu)[:, None]  # (points, J)
+        if near.any():
+            points, nodes = np.nonzero(near)
+            whole = tail.kernel_terms(self._rules, self._module, self._arguments, nu, omega[points], k[nodes],
+                                      self.kinds, self.half)
+            for kind, (value, dvalue) in whole.items():
+                values[kind][0][points, nodes] = k[nodes, None, None] * value
+                values[kind][1][points, nodes] = k[nodes, None, None] * dvalue
+        return values
 
     def _modes(self, omega: NDArray[np.complex128]) -> list[tuple[Matrix, Matrix]]:
         """For each block and each kept z-mode, the sum over the kept x-indices of its terms,
@@ -366,10 +399,13 @@ class Operator:
                     for matrices, values in ((T, Y), (dT, dY)):
                         self.place(matrices[part], block, np.einsum("mab,pmij->paibj", block.mode_pairs,
                                                                      values).reshape(-1, n * size, m * size))
-            # the tail: its steady limit and its first-order part in eps = j omega/nu
-            eps = 1j * w / self.parameters.kinematic_viscosity
-            T[part] += self._tail[0] + eps[:, None, None] * self._tail[1]
-            dT[part] += 1j / self.parameters.kinematic_viscosity * self._tail[1]
+            # the tail: the whole terms, from the kernels at the tail's grid
+            values = self._tail_values(w)
+            for block, weights in zip(self._blocks, self._tail):
+                for kind, Z in weights.items():
+                    Y, dY = values[kind]
+                    self.place(T[part], block, self._contract(Z, Y))
+                    self.place(dT[part], block, self._contract(Z, dY))
         return T, dT
 
     def matrix(self, omega: complex) -> tuple[Matrix, Matrix]:

@@ -31,9 +31,8 @@ from flint import acb, acb_mat, arb, ctx
 from ..generated_modules import load
 from ..tank import precise as planar_precise
 from ..tank.precise import PrecisionLost, _balls, _Exact, check_narrow, guarded, singular_ratio
-from . import terms
+from . import tail, terms
 from .operator import Operator
-from .tail import Block
 
 SIDES = terms.SIDES
 
@@ -81,15 +80,57 @@ def _kron(Z: np.ndarray, Y: acb_mat) -> acb_mat:
     return out
 
 
-def _series(operator: Operator, block: Block, omega: complex, j_omega_over_nu: acb, digits: int,
-            guard: int) -> acb_mat:
-    """One block's sum over the kept z-modes and x-indices (Operator._modes, then the z-modes'
-    width factors), as balls: (its rows, its columns)."""
-    parts, exact = operator.parts(), _Exact.of(operator.planar)
+def _row(operator: Operator, kernel: str, omega: complex, j_omega_over_nu: acb, ks: list[float], along: list[float],
+         across: list[float] | None, free: dict[str, np.ndarray], moments: np.ndarray, digits: int,
+         guard: int) -> acb_mat:
+    """sum over the wavevectors ``ks`` of along G_p(k) + across G_t(k) (terms.wavevector_sums'
+    row), G_p the poloidal block ``kernel`` (a, b) and G_t the toroidal kernel (``across`` None:
+    none), as balls (size, size); ``free`` and ``moments``: terms.free_integrals and
+    steady_moments of ``ks`` (per side (K, size^2); (K, 2, size))."""
+    exact = _Exact.of(operator.planar)
     module = load("plate_green_arb")
     arguments = operator.parameters.as_arguments()
     size = operator.resolution.size
-    a, b = terms.POLOIDAL_BLOCK[block.rows, block.columns]
+    a, b = kernel
+    inputs = [module.prepare(omega, k, *arguments) for k in ks]
+
+    def f(name: str, i: int):
+        return getattr(module, name)(omega, ks[i], *arguments, prepared=inputs[i])
+
+    q = [(arb(k) ** 2 + j_omega_over_nu).sqrt() for k in ks]
+    shares = [(arb(float(along[i])), None if across is None else arb(float(across[i]))) for i in range(len(ks))]
+    stokes, value = {}, acb_mat(size, size)
+    for side in SIDES:
+        row = []
+        for i, (w_p, w_t) in enumerate(shares):
+            c = w_p * f(f"poloidal_{a}{b}_{side}_stokes", i)
+            row.append(c if w_t is None else c + w_t * f("toroidal_stokes", i))
+        stokes[side] = acb_mat([row])
+        coefficients = acb_mat([[w_p * f(f"poloidal_{a}{b}_{side}_free", i)[0] for i, (w_p, _) in enumerate(shares)]])
+        value += acb_mat(size, size, (coefficients * _balls(free[side])).entries())  # free[side]: (indices, size^2)
+    reflections = []
+    poloidal, toroidal = terms.systems(operator.half)
+    for i, (w_p, w_t) in enumerate(shares):
+        P = f(f"{poloidal}_matrix", i).solve(f(f"{poloidal}_source_{b}", i))
+        R = f(f"poloidal_row_{a}", i)
+        Q = acb_mat([[w_p * R[r] * P[r, c] for c in range(4)] for r in range(4)])
+        if w_t is not None:
+            P_t = f(f"{toroidal}_matrix", i).solve(f(f"{toroidal}_source", i))  # (2, 4): on rows 2, 3
+            for r in range(2):
+                for c in range(4):
+                    Q[2 + r, c] += w_t * P_t[r, c]
+        reflections.append(Q)
+    rows = [[[acb(float(x)) for x in row] for row in moments[i]] for i in range(len(ks))]
+    return value + planar_precise.exponential_sum(exact, q, stokes, rows, reflections, digits, guard)
+
+
+def _series(operator: Operator, block: tail.Block, omega: complex, j_omega_over_nu: acb, digits: int,
+            guard: int) -> acb_mat:
+    """One block's sum over the kept z-modes and x-indices (Operator._modes, then the z-modes'
+    width factors), as balls: (its rows, its columns)."""
+    parts = operator.parts()
+    size = operator.resolution.size
+    kernel = terms.POLOIDAL_BLOCK[block.rows, block.columns]
     alpha, gamma, k = parts["alpha"], parts["gamma"], parts["k"]
     out = acb_mat(block.row_width.size * size, block.column_width.size * size)
     for m in range(gamma.size):
@@ -97,40 +138,47 @@ def _series(operator: Operator, block: Block, omega: complex, j_omega_over_nu: a
         along = block.x_weights * along
         across = None if across is None else block.x_weights * across
         kept = [n for n in range(alpha.size) if along[n] or (across is not None and across[n])]
-        if not kept:
-            continue
-        inputs = [module.prepare(omega, float(k[m, n]), *arguments) for n in kept]
+        if kept:
+            free = {side: parts["free"][side][m, kept] for side in SIDES}
+            value = _row(operator, kernel, omega, j_omega_over_nu, [float(k[m, n]) for n in kept], along[kept],
+                         None if across is None else across[kept], free, parts["steady_moments"][m, kept], digits,
+                         guard)
+            out += _kron(block.mode_pairs[m], value)
+    return out
 
-        def f(name: str, i: int):
-            return getattr(module, name)(omega, float(k[m, kept[i]]), *arguments, prepared=inputs[i])
 
-        q = [(arb(float(k[m, n])) ** 2 + j_omega_over_nu).sqrt() for n in kept]
-        shares = [(arb(float(along[n])), None if across is None else arb(float(across[n]))) for n in kept]
-        stokes, value = {}, acb_mat(size, size)
-        for side in SIDES:
-            row = []
-            for i, (w_p, w_t) in enumerate(shares):
-                c = w_p * f(f"poloidal_{a}{b}_{side}_stokes", i)
-                row.append(c if w_t is None else c + w_t * f("toroidal_stokes", i))
-            stokes[side] = acb_mat([row])
-            free = acb_mat([[w_p * f(f"poloidal_{a}{b}_{side}_free", i)[0] for i, (w_p, _) in enumerate(shares)]])
-            integrals = _balls(parts["free"][side][m, kept])  # (indices, size^2)
-            value += acb_mat(size, size, (free * integrals).entries())
-        reflections = []
-        poloidal, toroidal = terms.systems(operator.half)
-        for i, (w_p, w_t) in enumerate(shares):
-            P = f(f"{poloidal}_matrix", i).solve(f(f"{poloidal}_source_{b}", i))
-            R = f(f"poloidal_row_{a}", i)
-            Q = acb_mat([[w_p * R[r] * P[r, c] for c in range(4)] for r in range(4)])
-            if w_t is not None:
-                P_t = f(f"{toroidal}_matrix", i).solve(f(f"{toroidal}_source", i))  # (2, 4): on rows 2, 3
-                for r in range(2):
-                    for c in range(4):
-                        Q[2 + r, c] += w_t * P_t[r, c]
-            reflections.append(Q)
-        moments = [[[acb(float(x)) for x in row] for row in parts["steady_moments"][m, n]] for n in kept]
-        value += planar_precise.exponential_sum(exact, q, stokes, moments, reflections, digits, guard)
-        out += _kron(block.mode_pairs[m], value)
+def _tail(operator: Operator, omega: complex, j_omega_over_nu: acb, digits: int, guard: int) -> list[acb_mat]:
+    """Each block's tail (Operator._tail_values' rule, tail.series_tail's weights), as balls: the
+    whole terms at the grid's wavenumbers below tail.WHOLE times the Stokes wavenumber, the
+    steady limit and its first-order part (omega-free, exact) times the ball j omega/nu above."""
+    parts = operator.parts()
+    k, limits, size = parts["grid"], parts["grid_limits"], operator.resolution.size
+    p = operator.parameters
+    near = k < tail.WHOLE * math.sqrt(abs(omega) / p.kinematic_viscosity)
+    rules = operator.planar.rules
+    values = {}  # kernel -> per near node, k_j Y(k_j) as balls
+    for kind in operator.kinds:
+        toroidal = kind == tail.TOROIDAL
+        node_values = []
+        for j in np.flatnonzero(near):
+            kj = np.array([[k[j]]])
+            free = {side: v[:, 0] for side, v in terms.free_integrals(rules, kj).items()}
+            Y = _row(operator, "xx" if toroidal else kind, omega, j_omega_over_nu, [float(k[j])],
+                     [0.0 if toroidal else 1.0], [1.0] if toroidal else None, free,
+                     terms.steady_moments(rules, kj)[:, 0], digits, guard)
+            node_values.append(arb(float(k[j])) * Y)
+        values[kind] = node_values
+    out = []
+    for block, weights in zip(parts["blocks"], parts["tail"]):
+        value = acb_mat(block.row_width.size * size, block.column_width.size * size)
+        for kind, Z in weights.items():
+            Y0, Y1 = limits[kind]
+            far = ~near
+            value += _balls(Operator._contract(Z[far], Y0[far]).astype(complex))
+            value += j_omega_over_nu * _balls(Operator._contract(Z[far], Y1[far]).astype(complex))
+            for Zj, Yj in zip(Z[near], values[kind]):
+                value += _kron(Zj, Yj)
+        out.append(value)
     return out
 
 
@@ -158,10 +206,8 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
             for block in parts["blocks"]:
                 _add(T, operator.part(block.rows), operator.part(block.columns),
                      _series(operator, block, w, j_omega_over_nu, digits, guard), block.rows != block.columns)
-        steady, first = parts["tail"]
-        for i in range(N):
-            for j in range(N):
-                T[i][j] += acb(float(steady[i, j])) + j_omega_over_nu * acb(float(first[i, j]))
+        for block, value in zip(parts["blocks"], _tail(operator, w, j_omega_over_nu, digits, guard)):
+            _add(T, operator.part(block.rows), operator.part(block.columns), value, block.rows != block.columns)
         out = acb_mat(T)
         check_narrow(out, omega, digits, guard)
     return out

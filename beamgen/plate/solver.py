@@ -102,7 +102,7 @@ class PlateSolution:
     unknowns: int
     container: str = "tank"
     symmetry: str = "beam"
-    margins: tuple[float, ...] = ()  # each box's passivity margin down to its lowest Im omega (passivity_margins)
+    margins: tuple[float, ...] = ()  # each box's operator's passivity margin (Operator.passivity_margin)
 
     @property
     def certificate_complete(self) -> bool:
@@ -171,7 +171,7 @@ def solve(parameters: TankParameters, modes: int = 2, resolution: Resolution = R
         solution = solve_box(operator, box, estimate, verify)
         found += solution.modes
         certificates.append(solution.certificate)
-        margins.append(operator.passivity_margin(max(0.0, -box.y0)))
+        margins.append(operator.passivity_margin())
     resolutions = [resolution.covering(parameters, box.reach) if cover else resolution for box in boxes]
     return PlateSolution(sorted(found, key=lambda m: abs(m.omega)), boxes, certificates, resolutions,
                          max((op.unknowns for op in operators), default=0), container, symmetry, tuple(margins))
@@ -189,7 +189,7 @@ def lowest(parameters: TankParameters, count: int, resolution: Resolution = Reso
     found = tiled(lambda box: solve_box(operator, box, estimate, verify), count, reach)
     return PlateSolution(found.modes, found.boxes, found.certificates, [operator.resolution] * len(found.boxes),
                          operator.unknowns, "tank", symmetry,
-                         tuple(operator.passivity_margin(max(0.0, -box.y0)) for box in found.boxes))
+                         (operator.passivity_margin(),) * len(found.boxes))
 
 
 def summary(solution: PlateSolution) -> str:
@@ -207,12 +207,12 @@ def summary(solution: PlateSolution) -> str:
     where = {"open": "in open fluid over its bottom", "half-space": "in the half-space under the surface (no bottom)"
              }.get(solution.container, f"in its tank, class {solution.symmetry}")
     margin = solution.passivity_margin
-    passive = (f"positive definite down to each box's lowest Im omega (smallest eigenvalue {margin:.1e} of the largest)"
+    passive = (f"positive definite (smallest eigenvalue {margin:.1e} of the largest)"
                if margin > 0 else f"NOT SHOWN positive definite (smallest eigenvalue {margin:.1e} of the largest)")
     return (f"plate {where}: {solution.unknowns} unknowns ({r.size} functions along the length x {r.width_size} "
             "across); "
             f"certificate {state} in {len(solution.boxes)} box(es) of omega (rad/s): {parts}"
-            f"\npassivity: the series beyond its exact terms is {passive}")
+            f"\npassivity: the series beyond its exact terms, in its steady limit, is {passive}")
 
 
 __all__ = ["PlateSolution", "beam_boxes", "newton", "error_estimates", "finer", "lowest", "model_in", "solve",

@@ -1,22 +1,31 @@
-"""The plate model's series beyond its cut-offs, by its steady limit integrated over wavevectors.
+"""The plate model's series beyond its cut-offs, by its whole kernel integrated over wavevectors.
 
 The kernel is a double series over (n, m) (beamgen.plate.operator). Beyond n_max or m_max its
-terms are close to their steady half-space limit (beamgen.derive.plate_green: poloidal and
-toroidal free-space parts with their surface images, the bottom's reflections gone): they
-differ by O((k_s/k)^2), k_s = sqrt(|omega|/nu) the Stokes wavenumber. So the terms left out are
-replaced by that limit, and their sum by an integral over the wavevector (the lattice's spacing
-pi/L and pi/W times the density; the midpoint rule's boundary half a step beyond the last term
-kept). What the integral leaves out:
+terms are smooth functions of the wavenumber k, so their sum becomes an integral over the
+wavevector (the lattice's spacing pi/L and pi/W times the density; the midpoint rule's
+boundary half a step beyond the last term kept). The integrand is the whole unsteady term:
+near the Stokes wavenumber k_s = sqrt(|omega|/nu) it differs from its steady limit by O(1), and
+an expansion about that limit in j omega/nu does not converge there, so a tail of the steady
+limit and its first-order part needed the exact series out to twice k_s (in water, 353 indices
+each way for the paper's beam mode 1, docs/plate.md). Far beyond k_s the whole term and its
+steady limit agree to many digits, which the whole term loses to rounding: above WHOLE k_s
+the tail takes the steady limit and its first-order part (:func:`first_order`) instead.
+
+Each kernel's Galerkin matrix Y(k) along the length is known at the wavenumbers k_j of a
+geometric :class:`Grid` and between them by cubic interpolation of k Y(k) in log k, linear in
+the values: Y(k) = sum_j b_j(k) k_j Y(k_j). So the tail of each block is sum_j Z_j (x) k_j Y(k_j)
+with Z_j (rows' width size by columns') free of omega (:func:`series_tail`), and at each omega
+only the J values Y(k_j, omega) are new (beamgen.plate.operator). The m = 0 part is the 2-D
+model's, whose x-indices beyond n_max are its closed-form steady sum (so the series still covers
+its Stokes layer in x: Resolution.covering). What the integral leaves out:
 
 - the parts of the weights that alternate along the lattice (the images of the plate in the
   side walls: sin^2(alpha x0) - 1/2 and width.Width.smooth_pairs' rest), whose tails sum to
   about one term's size;
-- the unsteady remainder O((k_s/k)^2) and the midpoint rule's O(h^2).
+- the midpoint rule's O(h^2) and the interpolation's error.
 
-The steady Galerkin matrices Y_p(k), Y_t(k) along the length are computed on a geometric grid
-of k by the product rules (beamgen.tank.product) and interpolated in log k; across the width,
-J_a J_b is integrated over its oscillation with 6 Gauss nodes a half period, then by its
-non-oscillating mean 1/(pi x) (DLMF 10.17.3) beyond OSCILLATIONS periods.
+Across the width, J_a J_b is integrated over its oscillation with 6 Gauss nodes a half period,
+then by its non-oscillating mean 1/(pi x) (DLMF 10.17.3) beyond OSCILLATIONS periods.
 """
 
 from __future__ import annotations
@@ -35,13 +44,18 @@ from . import terms
 from .width import Width
 
 Real = NDArray[np.float64]
-GRID_PER_DECADE = 30  # points of the log-k grid of the steady matrices (60 moves the modes by 1e-9)
+GRID_PER_DECADE = 30  # points of the log-k grid a decade (15 moved the steady tail's modes by 1e-8)
 REACH = 1e5  # the integrals stop at this many times their lower end (the rest: about 1e-4 of the tail)
 RATIO = 2.0  # geometric panels in k (1.5, with twice the nodes, moves the modes by 1e-9)
 OSCILLATIONS = 40  # periods of J_a J_b integrated node by node before its mean takes over (20: 6e-6)
 NODES = 6  # Gauss nodes a panel
 EPSILON = 1e-3  # first_order's step, in eps/k^2
-CHUNK = 16  # x-wavenumbers of the tail summed at a time (their steady matrices at every gamma node)
+# the grid's wavenumbers above WHOLE times the Stokes wavenumber take the steady limit and its
+# first-order part in eps = j omega/nu (their rest is (k_s/k)^4, below 1.3e-6 of the term):
+# there the whole term and its steady limit agree to (k_s/k)^2, so the whole term's rounding
+# grows like (k/k_s)^2 (1e-13 at WHOLE)
+WHOLE = 30.0
+CHUNK = 16  # x-wavenumbers of the tail summed at a time (their interpolation weights at every gamma node)
 
 
 TOROIDAL = "toroidal"  # the toroidal kernel's key beside the poloidal blocks
@@ -71,49 +85,51 @@ def steady_matrices(rules: _Rules, module: ModuleType, arguments: tuple, k: Real
     return value.reshape(-1, size, size) + np.einsum("kij,kia,kjb->kab", image, moments, moments)
 
 
+def kernel_terms(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, omega: NDArray[np.complex128],
+                 k: Real, kinds: tuple[str, ...], half: bool = False) -> dict[str, tuple[NDArray, NDArray]]:
+    """The whole term of each kernel of ``kinds`` (a poloidal block or TOROIDAL) at the
+    wavevectors ``k`` (rows, each at its ``omega``), as Galerkin matrices along the length, and
+    the omega-derivative: (rows, size, size) each (terms.wavevector_sums, one wavevector a row;
+    ``half``: the half-space's reflections)."""
+    rows = np.asarray(k, dtype=float)[:, None]
+    weights = [("xx", np.zeros_like(rows), np.ones_like(rows)) if kind == TOROIDAL else (kind, np.ones_like(rows), None)
+               for kind in kinds]
+    sums = terms.wavevector_sums(rules, module, arguments, nu, omega, rows, weights, terms.free_integrals(rules, rows),
+                                 terms.steady_moments(rules, rows), half)
+    return dict(zip(kinds, sums))
+
+
 def first_order(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, k: Real,
                 kinds: tuple[str, ...]) -> dict[str, Real]:
     """dY/d(eps) at eps = j omega/nu = 0 of each kernel of ``kinds`` (as steady_matrices'), the
     O(k_s^2/k^2) part of each term beyond its steady limit: central differences of the whole
-    terms (beamgen.plate.terms) at eps = +-EPSILON k^2 (omega = -+j nu eps, both off the tank's
-    modes, which lie at eps of order -k^2 and below), whose bottom reflections are below rounding
-    at the tail's wavenumbers. Their O(EPSILON^2) error is about 1e-6 of the derivative."""
+    terms at eps = +-EPSILON k^2 (omega = -+j nu eps, both off the tank's modes, which lie at eps
+    of order -k^2 and below), whose bottom reflections are below rounding at the tail's
+    wavenumbers. Their O(EPSILON^2) error is about 1e-6 of the derivative."""
     eps = EPSILON * k**2
-    rows = np.concatenate([k, k])[:, None]
     omega = np.concatenate([-1j * nu * eps, 1j * nu * eps])
-    weights = [("xx", np.zeros_like(rows), np.ones_like(rows)) if kind == TOROIDAL else (kind, np.ones_like(rows), None)
-               for kind in kinds]
-    sums = terms.wavevector_sums(rules, module, arguments, nu, omega, rows, weights, terms.free_integrals(rules, rows),
-                                 terms.steady_moments(rules, rows))
     out = {}
-    for kind, (value, _) in zip(kinds, sums):
+    for kind, (value, _) in kernel_terms(rules, module, arguments, nu, omega, np.concatenate([k, k]), kinds).items():
         Y = value.real.reshape(2, k.size, *value.shape[-2:])
         out[kind] = (Y[0] - Y[1]) / (2 * eps[:, None, None])
     return out
 
 
-class SteadyKernel:
-    """Each kernel of ``kinds`` at any k in [low, high], its steady limit and first-order part, by
-    cubic interpolation in log k of k Y_0(k) and k^3 Y_1(k)."""
+class Grid:
+    """Wavenumbers k_j, geometric from ``low`` to ``high``, GRID_PER_DECADE a decade (at least 8),
+    and the weights b_j(k) of cubic interpolation in log k of k Y(k) at them (Y ~ 1/k at large k):
+    Y(k) = sum_j b_j(k) k_j Y(k_j)."""
 
-    def __init__(self, rules: _Rules, module: ModuleType, arguments: tuple, nu: float, low: float,
-                 high: float, kinds: tuple[str, ...] = ("xx", TOROIDAL)) -> None:
+    def __init__(self, low: float, high: float) -> None:
         decades = math.log10(high / low)
         log_k = np.linspace(math.log(low), math.log(high), max(8, math.ceil(GRID_PER_DECADE * decades)))
-        k = np.exp(log_k)
-        first = first_order(rules, module, arguments, nu, k, kinds)
-        self.size = rules.end_basis.shape[0]
-        self._splines = {kind: tuple(interpolate.CubicSpline(log_k, (k[:, None, None] ** power * Y).reshape(k.size, -1))
-                                     for Y, power in ((steady_matrices(rules, module, arguments, k, kind), 1),
-                                                      (first[kind], 3)))
-                         for kind in kinds}
+        self.k = np.exp(log_k)
+        self._spline = interpolate.CubicSpline(log_k, np.eye(log_k.size))
 
-    def __call__(self, k: Real, kind: str) -> Real:
-        """One kernel at ``k``: k.shape + (2, size, size), its steady limit and its first-order part."""
-        log_k = np.log(k)
-        values = [(s(log_k) / k[..., None] ** power).reshape(k.shape + (self.size, self.size))
-                  for s, power in zip(self._splines[kind], (1, 3))]
-        return np.stack(values, axis=-3)
+    def weights(self, k: Real) -> Real:
+        """b_j(k): k.shape + (J,)."""
+        k = np.asarray(k, dtype=float)
+        return self._spline(np.log(k)) / k[..., None]
 
 
 def geometric(low: float) -> tuple[Real, Real]:
@@ -143,11 +159,6 @@ def across(rows: Width, columns: Width, low: float) -> tuple[Real, Real, Real]:
             np.concatenate([rows.smooth_pairs(near, columns), mean]))
 
 
-def _kron(Z: Real, Y: Real) -> Real:
-    """The matrix of Z[a, b] Y[i, j] with unknowns ordered (a, i)."""
-    return np.einsum("ab,ij->aibj", Z, Y).reshape(Z.shape[0] * Y.shape[0], -1)
-
-
 @dataclass(frozen=True)
 class Block:
     """One block of the kernel, velocity component ``rows`` of force component ``columns``
@@ -165,10 +176,11 @@ class Block:
     mode_pairs: Real
 
 
-def series_tail(kernel: SteadyKernel, blocks: list[Block], alpha: Real, alpha_end: float, modes: Real,
-                gamma_end: float) -> list[Real]:
-    """The tail of each block's double series beyond the kept terms (module docstring), its
-    steady limit and its first-order part in eps = j omega/nu, (2, N, M) each:
+def series_tail(grid: Grid, blocks: list[Block], alpha: Real, alpha_end: float, modes: Real,
+                gamma_end: float) -> list[dict[str, Real]]:
+    """The weights of each block's tail beyond the kept terms (module docstring): per kernel
+    (the block's poloidal one, and TOROIDAL where its components are horizontal), Z (J, the
+    rows' width size, the columns'), so that the tail is sum_j Z_j (x) k_j Y(k_j):
 
     - kept z-modes (``modes``, their exact pair factors), x-indices beyond ``alpha_end``:
       (1/pi) int dalpha, times the x-weights' mean;
@@ -176,50 +188,52 @@ def series_tail(kernel: SteadyKernel, blocks: list[Block], alpha: Real, alpha_en
       smooth pair factors;
     - both beyond: (1/pi) int dalpha (2/pi) int dgamma.
 
-    The poloidal block and the toroidal kernel enter with terms.shares; each kernel is
-    interpolated once a wavevector for every block. A spanning basis meets no mode beyond its
-    own, so only the first applies."""
-    size = kernel.size
-    tails = [np.zeros((2, b.row_width.size * size, b.column_width.size * size)) for b in blocks]
-    kinds = {terms.POLOIDAL_BLOCK[b.rows, b.columns] for b in blocks} | {TOROIDAL}
+    The poloidal block and the toroidal kernel enter with terms.shares. A spanning basis meets
+    no mode beyond its own, so only the first applies."""
+    tails: list[dict[str, Real]] = [{} for _ in blocks]
     a_nodes, a_weights = geometric(alpha_end)
 
-    def kernels(al: Real, ga: Real) -> tuple[dict[str, Real], Real]:
-        k = np.hypot(al, ga)
-        return {kind: kernel(k, kind) for kind in kinds}, k
+    def add(i: int, kind: str, Z: Real) -> None:
+        tails[i][kind] = tails[i][kind] + Z if kind in tails[i] else Z
 
-    def share(block: Block, values: dict[str, Real], al: Real, ga: Real) -> Real:
-        """The block's kernels at the wavevectors (al, ga), broadcast, with their weights."""
+    def shared(block: Block, al: Real, ga: Real, b: Real) -> list[tuple[str, Real]]:
+        """The block's kernels' interpolation weights ``b`` (..., J) at the wavevectors (al, ga),
+        broadcast, times their shares."""
         along, toroidal = terms.shares(block.rows, block.columns, al, ga)
-        value = along[..., None, None, None] * values[terms.POLOIDAL_BLOCK[block.rows, block.columns]]
-        return value if toroidal is None else value + toroidal[..., None, None, None] * values[TOROIDAL]
+        out = [(terms.POLOIDAL_BLOCK[block.rows, block.columns], along[..., None] * b)]
+        return out if toroidal is None else out + [(TOROIDAL, toroidal[..., None] * b)]
 
+    live = [i for i, b in enumerate(blocks) if b.row_width.size and b.column_width.size]
     for m, gamma in enumerate(modes):
-        values, _ = kernels(a_nodes, gamma)
-        for block, tail in zip(blocks, tails):
-            if block.x_mean and block.row_width.size and block.column_width.size:
-                Y = np.einsum("n,noij->oij", block.x_mean * a_weights / math.pi, share(block, values, a_nodes, gamma))
-                tail += np.stack([_kron(block.mode_pairs[m], part) for part in Y])
-    beyond = [(b, t) for b, t in zip(blocks, tails) if not b.row_width.spanning and b.row_width.size
-              and b.column_width.size]
+        b = grid.weights(np.hypot(a_nodes, gamma))  # (nodes, J)
+        for i in (i for i in live if blocks[i].x_mean):
+            block = blocks[i]
+            for kind, weighted in shared(block, a_nodes, gamma, b):
+                c = np.einsum("n,nj->j", block.x_mean * a_weights / math.pi, weighted)
+                add(i, kind, c[:, None, None] * block.mode_pairs[m][None])
+    beyond = [i for i in live if not blocks[i].row_width.spanning]
     if not beyond:
         return tails
     alphas = np.concatenate([alpha, a_nodes])
-    cells = 2 * size**2  # both orders
-    sums = []
-    for block, _ in beyond:
+    rules = {}
+    for i in beyond:
+        block = blocks[i]
         g_nodes, g_weights, pairs = across(block.row_width, block.column_width, gamma_end)
         weights = np.concatenate([block.x_weights, block.x_mean * a_weights / math.pi])[:, None] * (
             2 / math.pi * g_weights)  # (alpha, gamma)
-        sums.append((weights, pairs.reshape(g_nodes.size, -1), np.zeros((cells, pairs[0].size))))
+        rules[i] = (weights, pairs, {})
     for rows in np.array_split(np.arange(alphas.size), max(1, alphas.size // CHUNK)):
         al, ga = alphas[rows, None], g_nodes[None, :]  # every block's gamma nodes are the same
-        values, _ = kernels(al, ga)
-        for (block, _), (weights, pairs, summed) in zip(beyond, sums):
-            Y = share(block, values, al, ga).reshape(rows.size, g_nodes.size, cells)
-            # sum over alpha with the weights, then over gamma against the pair factors: (cells, pairs)
-            summed += np.einsum("ag,agc->gc", weights[rows], Y).T @ pairs
-    for (block, tail), (_, _, summed) in zip(beyond, sums):
-        n, m = block.row_width.size, block.column_width.size
-        tail += summed.reshape(2, size, size, n, m).transpose(0, 3, 1, 4, 2).reshape(2, n * size, m * size)
+        b = grid.weights(np.hypot(al, ga))  # (alpha, gamma, J)
+        for i in beyond:
+            weights, _, summed = rules[i]
+            for kind, weighted in shared(blocks[i], al, ga, b):
+                # sum over alpha with the weights: (gamma, J)
+                part = np.einsum("ag,agj->gj", weights[rows], weighted)
+                summed[kind] = summed[kind] + part if kind in summed else part
+    for i in beyond:
+        _, pairs, summed = rules[i]
+        for kind, part in summed.items():
+            add(i, kind, np.einsum("gj,gab->jab", part, pairs))
     return tails
+
