@@ -209,6 +209,10 @@ class Operator:
         self._steady_moments = terms.steady_moments(self._rules, self._k)
         self._grid, self._tail = self._series_tail(alpha_end, gamma_end)
         k = self._grid.k
+        # the grid's wavenumbers below this take the whole term, those above the steady limit and
+        # its first-order part: tail.WHOLE Stokes wavenumbers where the series covers the layer
+        # in x (Resolution.covering), one split for every omega, so that T stays analytic
+        self._cut = tail.WHOLE / LAYER_TARGET * alpha_end
         # k Y_0 and k Y_1 of each kernel at the grid: the tail's terms far beyond the Stokes wavenumber
         first = tail.first_order(self._rules, self._module, self._arguments, p.kinematic_viscosity, k, self.kinds)
         self._grid_limits = {kind: (k[:, None, None] * tail.steady_matrices(self._rules, self._module,
@@ -249,10 +253,12 @@ class Operator:
         blocks (tail.Block), the wavevectors (alpha, gamma, k), the k-exponentials' integrals
         against the length basis (terms.free_integrals, terms.steady_moments), the components
         whose basis has a mean, and the tail: each block's weights per kernel
-        (tail.series_tail), its grid's wavenumbers, and k Y_0 and k Y_1 of each kernel there."""
+        (tail.series_tail), its grid's wavenumbers, k Y_0 and k Y_1 of each kernel there, and which
+        take the whole term."""
         return {"blocks": self._blocks, "alpha": self._alpha, "gamma": self._gamma, "k": self._k,
                 "free": self._free, "steady_moments": self._steady_moments, "means": self._means,
-                "tail": self._tail, "grid": self._grid.k, "grid_limits": self._grid_limits}
+                "tail": self._tail, "grid": self._grid.k, "grid_limits": self._grid_limits,
+                "near": self._grid.k < self._cut}
 
     @property
     def kinds(self) -> tuple[str, ...]:
@@ -302,35 +308,40 @@ class Operator:
             matrices[..., columns, rows] += np.swapaxes(value, -1, -2)
 
     def wavevectors(self) -> dict[str, NDArray[np.float64]]:
-        """The wavenumber k of every pair of the exact series that enters T, per kind of its tank
-        modes (beamgen.plate.model): "poloidal" for every pair (m = 0's where a component's basis
-        has a mean, n >= 1), "toroidal" for n, m >= 1 where a horizontal component is. Empty in
-        open fluid, which has no series."""
+        """The wavenumber k of every whole term that enters T, per kind of its tank modes
+        (beamgen.plate.model): "poloidal" for every pair of the exact series (m = 0's where a
+        component's basis has a mean, n >= 1), "toroidal" for n, m >= 1 where a horizontal
+        component is; and the tail's grid below its cut, for each kind it takes. Empty in open
+        fluid, which has no series."""
         if self.open:
             return {"poloidal": np.zeros(0), "toroidal": np.zeros(0)}
         planar = self._alpha[self._alpha > 0] if self._means else np.zeros(0)
         k = self._k.ravel()
         horizontal = {"x", "z"} & set(self.components)
         toroidal = np.hypot(*np.meshgrid(self._alpha[self._alpha > 0], self._gamma)).ravel() if horizontal else k[:0]
-        return {"poloidal": np.concatenate([planar, k]), "toroidal": toroidal}
+        grid = self._grid.k[self._grid.k < self._cut]  # the tail's whole terms have their tank modes too
+        kinds = self.kinds
+        return {"poloidal": np.concatenate([planar, k, grid if set(kinds) - {tail.TOROIDAL} else grid[:0]]),
+                "toroidal": np.concatenate([toroidal, grid if tail.TOROIDAL in kinds else grid[:0]])}
 
     def _series_tail(self, alpha_end: float, gamma_end: float) -> tuple[tail.Grid, list[dict[str, NDArray]]]:
         """beamgen.plate.tail's grid and each block's weights beyond ``alpha_end`` and ``gamma_end``."""
-        grid = tail.Grid(0.5 * min(alpha_end, gamma_end), 2 * tail.REACH * max(alpha_end, gamma_end) * tail.RATIO)
+        spanning = all(b.row_width.spanning for b in self._blocks)  # no z-modes beyond the kept ones
+        low = 0.5 * (alpha_end if spanning else min(alpha_end, gamma_end))
+        grid = tail.Grid(low, 2 * tail.REACH * max(alpha_end, gamma_end) * tail.RATIO)
         return grid, tail.series_tail(grid, self._blocks, self._alpha, alpha_end, self._gamma, gamma_end)
 
     def _tail_values(self, omega: NDArray[np.complex128]) -> dict[str, tuple[Matrix, Matrix]]:
         """k_j Y(k_j) of each kernel the tail takes at its grid, at each of the points ``omega``:
-        (points, J, size, size), and the omega-derivative. The whole terms (tail.kernel_terms) up
-        to tail.WHOLE times each point's Stokes wavenumber, the steady limit and its first-order
-        part beyond."""
+        (points, J, size, size), and the omega-derivative. The whole terms (tail.kernel_terms) below
+        the cut (``near``), the steady limit and its first-order part above."""
         nu = self.parameters.kinematic_viscosity
         k = self._grid.k
         eps = 1j * omega / nu
         values = {kind: (Y0[None] + eps[:, None, None, None] * Y1[None],
                          np.broadcast_to(1j / nu * Y1, (omega.size,) + Y1.shape).copy())
                   for kind, (Y0, Y1) in self._grid_limits.items()}
-        near = k[None, :] < tail.WHOLE * np.sqrt(np.abs(omega) / nu)[:, None]  # (points, J)
+        near = np.broadcast_to(k < self._cut, (omega.size, k.size))  # (points, J)
         if near.any():
             points, nodes = np.nonzero(near)
             whole = tail.kernel_terms(self._rules, self._module, self._arguments, nu, omega[points], k[nodes],

@@ -149,12 +149,11 @@ def _series(operator: Operator, block: tail.Block, omega: complex, j_omega_over_
 
 def _tail(operator: Operator, omega: complex, j_omega_over_nu: acb, digits: int, guard: int) -> list[acb_mat]:
     """Each block's tail (Operator._tail_values' rule, tail.series_tail's weights), as balls: the
-    whole terms at the grid's wavenumbers below tail.WHOLE times the Stokes wavenumber, the
-    steady limit and its first-order part (omega-free, exact) times the ball j omega/nu above."""
+    whole terms at the grid's wavenumbers below the operator's cut, the steady limit and its
+    first-order part (omega-free, exact) times the ball j omega/nu above."""
     parts = operator.parts()
     k, limits, size = parts["grid"], parts["grid_limits"], operator.resolution.size
-    p = operator.parameters
-    near = k < tail.WHOLE * math.sqrt(abs(omega) / p.kinematic_viscosity)
+    near = parts["near"]
     rules = operator.planar.rules
     values = {}  # kernel -> per near node, k_j Y(k_j) as balls
     for kind in operator.kinds:

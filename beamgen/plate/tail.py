@@ -8,8 +8,8 @@ near the Stokes wavenumber k_s = sqrt(|omega|/nu) it differs from its steady lim
 an expansion about that limit in j omega/nu does not converge there, so a tail of the steady
 limit and its first-order part needed the exact series out to twice k_s (in water, 353 indices
 each way for the paper's beam mode 1, docs/plate.md). Far beyond k_s the whole term and its
-steady limit agree to many digits, which the whole term loses to rounding: above WHOLE k_s
-the tail takes the steady limit and its first-order part (:func:`first_order`) instead.
+steady limit agree to many digits, which the whole term loses to rounding: above about WHOLE
+k_s the tail takes the steady limit and its first-order part (:func:`first_order`) instead.
 
 Each kernel's Galerkin matrix Y(k) along the length is known at the wavenumbers k_j of a
 geometric :class:`Grid` and between them by cubic interpolation of k Y(k) in log k, linear in
@@ -53,7 +53,8 @@ EPSILON = 1e-3  # first_order's step, in eps/k^2
 # the grid's wavenumbers above WHOLE times the Stokes wavenumber take the steady limit and its
 # first-order part in eps = j omega/nu (their rest is (k_s/k)^4, below 1.3e-6 of the term):
 # there the whole term and its steady limit agree to (k_s/k)^2, so the whole term's rounding
-# grows like (k/k_s)^2 (1e-13 at WHOLE)
+# grows like (k/k_s)^2 (1e-13 at WHOLE). The operator places the cut once, from its series
+# (beamgen.plate.operator), so that T stays analytic in omega
 WHOLE = 30.0
 CHUNK = 16  # x-wavenumbers of the tail summed at a time (their interpolation weights at every gamma node)
 
