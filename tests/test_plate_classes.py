@@ -243,9 +243,7 @@ def test_reproduce_writes_the_plate_s_comparisons(tmp_path, monkeypatch):
     assert len(table) == 24 and sorted(r["class"] for r in table) == ["beam"] * 13 + ["odd_x"] * 11
     cube = list(csv.DictReader(open(tmp_path / "cube.csv", encoding="utf-8")))
     assert [r["class"] for r in cube] == ["beam", "beam", "beam", "odd_z", "odd_z", "odd_x", "odd_xz", "odd_xz"]
-    # the fluid modes' roots carry the fast path's rounding near the axis (the tail's whole terms)
-    assert all(float(r["verified_residual"]) < (1e-13 if r["class"] == "beam" and r["mode"] != "fluid" else 1e-8)
-               for r in cube)
+    assert all(float(r["verified_residual"]) < 1e-12 for r in cube)
     swept = list(csv.DictReader(open(tmp_path / "beam_mode_tank_length.csv", encoding="utf-8")))
     assert len(swept) == 2 and all(r["status"] == "ok" for r in swept)
     assert all((tmp_path / name).stat().st_size > 10_000 for name in ("cube_flow_mode1.png",

@@ -40,14 +40,27 @@ def test_precise_matrix_is_the_fast_paths(parameters, container, symmetry, omega
     """Centred (f_x alone, or f_y and f_z), off centre in x (all three, nine blocks), off centre
     in z (every order across the width), open fluid (the wavevector integral's nodes) and the
     half-space (its reflections; its terms grow like 1/k towards k = 0, and the fast path keeps
-    about 12 digits there). Near the imaginary axis (|omega| 20) the tail's whole terms at 100
-    Stokes wavenumbers lose (k/k_s)^2 of their digits to the cancellation of the free-space
-    part's two exponentials in double precision: 1e-10 there."""
-    operator = Operator(parameters, SMALL, container, symmetry)
+    about 12 digits there). The tail's cut is set from |omega| as a search sets it from its box
+    (Resolution.reaching)."""
+    operator = Operator(parameters, SMALL.reaching(parameters, abs(omega)), container, symmetry)
     fast = operator.matrix(omega)[0]
     slow = np.array(as_mpmath(precise.matrix(operator, omega)).tolist(), dtype=complex)
-    bound = 1e-10 if abs(omega) < 100 else 1e-11 if container == "half-space" else 1e-12
-    assert np.abs(slow - fast).max() <= bound * np.abs(fast).max()
+    assert np.abs(slow - fast).max() <= (1e-11 if container == "half-space" else 1e-12) * np.abs(fast).max()
+
+
+def test_whole_terms_far_beyond_the_stokes_wavenumber_lose_digits():
+    """Why the tail's cut follows the region searched: near the fluid modes (|omega| 20) with
+    the cut at 15 times the last x-wavenumber kept (100 Stokes wavenumbers), the fast path's whole
+    terms lose (k/k_s)^2 of their digits to the free-space part's two exponentials, and T is
+    1e-11 off the balls; with the cut from |omega| (Resolution.reaching) it is not."""
+    omega = 3 + 20j
+    errors = []
+    for resolution in (SMALL, SMALL.reaching(CUBE, abs(omega))):
+        operator = Operator(CUBE, resolution, "tank", "odd_x")
+        fast = operator.matrix(omega)[0]
+        slow = np.array(as_mpmath(precise.matrix(operator, omega)).tolist(), dtype=complex)
+        errors.append(np.abs(slow - fast).max() / np.abs(fast).max())
+    assert errors[0] > 1e-12 > errors[1]
 
 
 @pytest.mark.parametrize("omega, k", [(295 + 60j, 154.0), (295 + 60j, 9240.0), (3 + 20j, 307.9)])

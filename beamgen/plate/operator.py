@@ -73,15 +73,26 @@ class Resolution:
     n_max: int = 120
     m_max: int = 60
     beam_modes: int = 30
+    # the tail's grid takes whole terms below this wavenumber (1/m), the steady limit and its
+    # first-order part above (beamgen.plate.tail); None: tail.WHOLE/LAYER_TARGET times the last
+    # x-wavenumber kept (:meth:`reaching` sets it from the region searched)
+    cut: float | None = None
+
+    def reaching(self, parameters: TankParameters, reach: float) -> Resolution:
+        """This resolution with the tail's cut at tail.WHOLE times the Stokes wavenumber
+        sqrt(reach/nu): whole terms far beyond the Stokes wavenumber of a slow mode lose
+        (k/k_s)^2 of their digits to rounding, which the cut keeps near 1e-13."""
+        return replace(self, cut=tail.WHOLE * math.sqrt(reach / parameters.kinematic_viscosity))
 
     def covering(self, parameters: TankParameters, reach: float) -> Resolution:
         """This resolution with n_max and m_max raised, where they are short, so that the last
         wavenumber kept exactly in x is LAYER_TARGET times the Stokes wavenumber sqrt(|omega|/nu)
-        of every |omega| <= ``reach``, and in z LAYER_TARGET_ACROSS times it."""
+        of every |omega| <= ``reach``, and in z LAYER_TARGET_ACROSS times it; the tail's cut
+        from ``reach`` (:meth:`reaching`)."""
         stokes = math.sqrt(reach / parameters.kinematic_viscosity)
         n = math.ceil(LAYER_TARGET * stokes * parameters.tank_width / math.pi)
         m = math.ceil(LAYER_TARGET_ACROSS * stokes * parameters.effective_tank_length / math.pi)
-        return replace(self, n_max=max(self.n_max, n), m_max=max(self.m_max, m))
+        return replace(self, n_max=max(self.n_max, n), m_max=max(self.m_max, m)).reaching(parameters, reach)
 
     @property
     def planar(self) -> PlanarResolution:
@@ -210,9 +221,8 @@ class Operator:
         self._grid, self._tail = self._series_tail(alpha_end, gamma_end)
         k = self._grid.k
         # the grid's wavenumbers below this take the whole term, those above the steady limit and
-        # its first-order part: tail.WHOLE Stokes wavenumbers where the series covers the layer
-        # in x (Resolution.covering), one split for every omega, so that T stays analytic
-        self._cut = tail.WHOLE / LAYER_TARGET * alpha_end
+        # its first-order part (Resolution.cut), one split for every omega, so that T stays analytic
+        self._cut = tail.WHOLE / LAYER_TARGET * alpha_end if resolution.cut is None else resolution.cut
         # k Y_0 and k Y_1 of each kernel at the grid: the tail's terms far beyond the Stokes wavenumber
         first = tail.first_order(self._rules, self._module, self._arguments, p.kinematic_viscosity, k, self.kinds)
         self._grid_limits = {kind: (k[:, None, None] * tail.steady_matrices(self._rules, self._module,

@@ -156,14 +156,15 @@ def solve(parameters: TankParameters, modes: int = 2, resolution: Resolution = R
           container: str = "tank", symmetry: str = "beam", verify: bool = False) -> PlateSolution:
     """The modes in ``boxes`` (default: :func:`beam_boxes` of the ``modes`` lowest beam modes),
     each box certified, each mode with its error estimate (``estimate``). ``cover``: the series of
-    each box's operator raised to its Stokes layer (Resolution.covering). ``container``: the
+    each box's operator raised to its Stokes layer (Resolution.covering); else only the tail's cut
+    set from the box (Resolution.reaching). ``container``: the
     tank of the parameters, "open" fluid or the "half-space" (Operator); ``symmetry``: the class
     of a centred plate (Operator); ``verify``: each mode's residual at 30 digits (:func:`solve_box`)."""
     _check_boxes(symmetry, boxes)
     boxes = boxes if boxes is not None else beam_boxes(parameters, modes)
     found, certificates, operators, margins = [], [], [], []
     for box in boxes:
-        chosen = resolution.covering(parameters, box.reach) if cover else resolution
+        chosen = (resolution.covering if cover else resolution.reaching)(parameters, box.reach)
         operator = next((op for op in operators if op.resolution == chosen), None)
         if operator is None:
             operator = Operator(parameters, chosen, container, symmetry)
@@ -172,7 +173,7 @@ def solve(parameters: TankParameters, modes: int = 2, resolution: Resolution = R
         found += solution.modes
         certificates.append(solution.certificate)
         margins.append(operator.passivity_margin())
-    resolutions = [resolution.covering(parameters, box.reach) if cover else resolution for box in boxes]
+    resolutions = [(resolution.covering if cover else resolution.reaching)(parameters, box.reach) for box in boxes]
     return PlateSolution(sorted(found, key=lambda m: abs(m.omega)), boxes, certificates, resolutions,
                          max((op.unknowns for op in operators), default=0), container, symmetry, tuple(margins))
 
