@@ -44,7 +44,7 @@ from . import terms
 from .width import Width
 
 Real = NDArray[np.float64]
-GRID_PER_DECADE = 30  # points of the log-k grid a decade (15 moved the steady tail's modes by 1e-8)
+GRID_PER_DECADE = 15  # points of the log-k grid a decade (30 moves beam mode 1 by 9e-8 in oil, its Q by 7e-7 in water)
 REACH = 1e5  # the integrals stop at this many times their lower end (the rest: about 1e-4 of the tail)
 RATIO = 2.0  # geometric panels in k (1.5, with twice the nodes, moves the modes by 1e-9)
 OSCILLATIONS = 40  # periods of J_a J_b integrated node by node before its mean takes over (20: 6e-6)
