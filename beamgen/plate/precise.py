@@ -80,8 +80,8 @@ def _kron(Z: np.ndarray, Y: acb_mat) -> acb_mat:
     return out
 
 
-def _row(operator: Operator, kernel: str, omega: complex, j_omega_over_nu: acb, ks: list[float], along: list[float],
-         across: list[float] | None, free: dict[str, np.ndarray], moments: np.ndarray, digits: int,
+def _row(operator: Operator, kernel: str, omega: complex, j_omega_over_nu: acb, ks: list[float], along: np.ndarray,
+         across: np.ndarray | None, free: dict[str, np.ndarray], moments: np.ndarray, digits: int,
          guard: int) -> acb_mat:
     """sum over the wavevectors ``ks`` of along G_p(k) + across G_t(k) (terms.wavevector_sums'
     row), G_p the poloidal block ``kernel`` (a, b) and G_t the toroidal kernel (``across`` None:
@@ -163,7 +163,7 @@ def _tail(operator: Operator, omega: complex, j_omega_over_nu: acb, digits: int,
             kj = np.array([[k[j]]])
             free = {side: v[:, 0] for side, v in terms.free_integrals(rules, kj).items()}
             Y = _row(operator, "xx" if toroidal else kind, omega, j_omega_over_nu, [float(k[j])],
-                     [0.0 if toroidal else 1.0], [1.0] if toroidal else None, free,
+                     np.array([0.0 if toroidal else 1.0]), np.ones(1) if toroidal else None, free,
                      terms.steady_moments(rules, kj)[:, 0], digits, guard)
             node_values.append(arb(float(k[j])) * Y)
         values[kind] = node_values
@@ -173,8 +173,8 @@ def _tail(operator: Operator, omega: complex, j_omega_over_nu: acb, digits: int,
         for kind, Z in weights.items():
             Y0, Y1 = limits[kind]
             far = ~near
-            value += _balls(Operator._contract(Z[far], Y0[far]).astype(complex))
-            value += j_omega_over_nu * _balls(Operator._contract(Z[far], Y1[far]).astype(complex))
+            value += _balls(Operator._contract(Z[far], Y0[far]))
+            value += j_omega_over_nu * _balls(Operator._contract(Z[far], Y1[far]))
             for Zj, Yj in zip(Z[near], values[kind]):
                 value += _kron(Zj, Yj)
         out.append(value)

@@ -216,7 +216,7 @@ def series_tail(grid: Grid, blocks: list[Block], alpha: Real, alpha_end: float, 
     if not beyond:
         return tails
     alphas = np.concatenate([alpha, a_nodes])
-    rules = {}
+    rules = {}  # per block beyond: its weights (alpha, gamma), its pair factors, its sums per kernel
     for i in beyond:
         block = blocks[i]
         g_nodes, g_weights, pairs = across(block.row_width, block.column_width, gamma_end)
