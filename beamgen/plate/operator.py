@@ -228,6 +228,8 @@ class Operator:
         self._grid_limits = {kind: (k[:, None, None] * tail.steady_matrices(self._rules, self._module,
                                                                             self._arguments, k, kind),
                                     k[:, None, None] * first[kind]) for kind in self.kinds}
+        column = k[:, None]  # the grid's omega-free integrals, for its whole terms at every omega
+        self._grid_integrals = (terms.free_integrals(self._rules, column), terms.steady_moments(self._rules, column))
 
     @property
     def planar(self) -> PlanarOperator:
@@ -354,8 +356,10 @@ class Operator:
         near = np.broadcast_to(k < self._cut, (omega.size, k.size))  # (points, J)
         if near.any():
             points, nodes = np.nonzero(near)
+            free, moments = self._grid_integrals
             whole = tail.kernel_terms(self._rules, self._module, self._arguments, nu, omega[points], k[nodes],
-                                      self.kinds, self.half)
+                                      self.kinds, self.half, ({side: v[nodes] for side, v in free.items()},
+                                                              moments[nodes]))
             for kind, (value, dvalue) in whole.items():
                 values[kind][0][points, nodes] = k[nodes, None, None] * value
                 values[kind][1][points, nodes] = k[nodes, None, None] * dvalue

@@ -87,16 +87,18 @@ def steady_matrices(rules: _Rules, module: ModuleType, arguments: tuple, k: Real
 
 
 def kernel_terms(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, omega: NDArray[np.complex128],
-                 k: Real, kinds: tuple[str, ...], half: bool = False) -> dict[str, tuple[NDArray, NDArray]]:
+                 k: Real, kinds: tuple[str, ...], half: bool = False,
+                 integrals: tuple[dict[str, Real], Real] | None = None) -> dict[str, tuple[NDArray, NDArray]]:
     """The whole term of each kernel of ``kinds`` (a poloidal block or TOROIDAL) at the
     wavevectors ``k`` (rows, each at its ``omega``), as Galerkin matrices along the length, and
     the omega-derivative: (rows, size, size) each (terms.wavevector_sums, one wavevector a row;
-    ``half``: the half-space's reflections)."""
+    ``half``: the half-space's reflections). ``integrals``: terms.free_integrals and
+    steady_moments of ``k`` as a column, where they are at hand (they are free of omega)."""
     rows = np.asarray(k, dtype=float)[:, None]
     weights = [("xx", np.zeros_like(rows), np.ones_like(rows)) if kind == TOROIDAL else (kind, np.ones_like(rows), None)
                for kind in kinds]
-    sums = terms.wavevector_sums(rules, module, arguments, nu, omega, rows, weights, terms.free_integrals(rules, rows),
-                                 terms.steady_moments(rules, rows), half)
+    free, moments = integrals or (terms.free_integrals(rules, rows), terms.steady_moments(rules, rows))
+    sums = terms.wavevector_sums(rules, module, arguments, nu, omega, rows, weights, free, moments, half)
     return dict(zip(kinds, sums))
 
 
