@@ -48,17 +48,18 @@ from ..tank.operator import Operator as PlanarOperator
 from ..tank.operator import Resolution as PlanarResolution
 from ..tank.operator import check_wetted
 from . import tail, terms
-from .width import Width, components
+from .width import SPANNING, Width, components
 
 Matrix = NDArray[np.complex128]
 BATCH = 2  # points of T evaluated together: each holds the exponentials of every (n, m) pair
 # the exact series' last wavenumbers over the Stokes layer's (Resolution.covering), in x and in
-# z. In x the m = 0 part is the 2-D model's, whose tail beyond n_max is its steady limit, so the
-# series covers twice the layer's wavenumber; in z the tail takes the whole kernel (beamgen.plate.tail),
-# and once it is enough: in water, beam mode 1 moves 2.4e-4 in Q and mode 2 1.5e-3 against
-# covering twice, at about half the cost (docs/plate.md)
-LAYER_TARGET = 2.0
-LAYER_TARGET_ACROSS = 1.0
+# z. The tail takes the whole kernel beyond them (beamgen.plate.tail), for m = 0 too, so covering
+# the layer once is enough: in water, beam mode 1 moves 2.9e-7 in Re omega and 3.4e-6 in Q from
+# n_max 278 to 139, and mode 2 2e-8 and 3.9e-6 from 841 to 420 (docs/plate.md). A plate that
+# spans the tank is the 2-D model, whose tail beyond n_max is its steady limit: it keeps that
+# model's rule, twice the layer's wavenumber
+LAYER_TARGET = 1.0
+LAYER_TARGET_2D = 2.0
 
 
 @dataclass(frozen=True)
@@ -74,7 +75,7 @@ class Resolution:
     m_max: int = 60
     beam_modes: int = 30
     # the tail's grid takes whole terms below this wavenumber (1/m), the steady limit and its
-    # first-order part above (beamgen.plate.tail); None: tail.WHOLE/LAYER_TARGET times the last
+    # first-order part above (beamgen.plate.tail); None: tail.WHOLE/LAYER_TARGET_2D times the last
     # x-wavenumber kept (:meth:`reaching` sets it from the region searched)
     cut: float | None = None
 
@@ -86,12 +87,13 @@ class Resolution:
 
     def covering(self, parameters: TankParameters, reach: float) -> Resolution:
         """This resolution with n_max and m_max raised, where they are short, so that the last
-        wavenumber kept exactly in x is LAYER_TARGET times the Stokes wavenumber sqrt(|omega|/nu)
-        of every |omega| <= ``reach``, and in z LAYER_TARGET_ACROSS times it; the tail's cut
-        from ``reach`` (:meth:`reaching`)."""
+        wavenumber kept exactly in x and in z is LAYER_TARGET times the Stokes wavenumber
+        sqrt(|omega|/nu) of every |omega| <= ``reach`` (in x LAYER_TARGET_2D times it where the
+        plate spans the tank); the tail's cut from ``reach`` (:meth:`reaching`)."""
         stokes = math.sqrt(reach / parameters.kinematic_viscosity)
-        n = math.ceil(LAYER_TARGET * stokes * parameters.tank_width / math.pi)
-        m = math.ceil(LAYER_TARGET_ACROSS * stokes * parameters.effective_tank_length / math.pi)
+        spanning = abs(parameters.effective_tank_length - parameters.width) <= SPANNING * parameters.width
+        n = math.ceil((LAYER_TARGET_2D if spanning else LAYER_TARGET) * stokes * parameters.tank_width / math.pi)
+        m = math.ceil(LAYER_TARGET * stokes * parameters.effective_tank_length / math.pi)
         return replace(self, n_max=max(self.n_max, n), m_max=max(self.m_max, m)).reaching(parameters, reach)
 
     @property
@@ -222,7 +224,7 @@ class Operator:
         k = self._grid.k
         # the grid's wavenumbers below this take the whole term, those above the steady limit and
         # its first-order part (Resolution.cut), one split for every omega, so that T stays analytic
-        self._cut = tail.WHOLE / LAYER_TARGET * alpha_end if resolution.cut is None else resolution.cut
+        self._cut = tail.WHOLE / LAYER_TARGET_2D * alpha_end if resolution.cut is None else resolution.cut
         # k Y_0 and k Y_1 of each kernel at the grid: the tail's terms far beyond the Stokes wavenumber
         first = tail.first_order(self._rules, self._module, self._arguments, p.kinematic_viscosity, k, self.kinds)
         self._grid_limits = {kind: (k[:, None, None] * tail.steady_matrices(self._rules, self._module,
@@ -230,6 +232,16 @@ class Operator:
                                     k[:, None, None] * first[kind]) for kind in self.kinds}
         column = k[:, None]  # the grid's omega-free integrals, for its whole terms at every omega
         self._grid_integrals = (terms.free_integrals(self._rules, column), terms.steady_moments(self._rules, column))
+        # m = 0 beyond n_max: the unsteady rest of the 2-D part's terms (tail.planar_tail), the whole
+        # terms by the grid less their steady limits, a constant; not in the 2-D limit, where the
+        # plate is the 2-D model as that model sums itself
+        self._constant = np.zeros((self.unknowns, self.unknowns))
+        if self._means and not all(w.spanning for w in self.widths.values()):
+            planar = tail.planar_tail(self._grid, self._blocks, alpha_end, self._means, p.effective_tank_length)
+            for i, (block, weights) in enumerate(zip(self._blocks, planar)):
+                for kind, Z in weights.items():
+                    self.place(self._constant, block, -self._contract(Z, self._grid_limits[kind][0]))
+                    self._tail[i][kind] = self._tail[i][kind] + Z if kind in self._tail[i] else Z
 
     @property
     def planar(self) -> PlanarOperator:
@@ -265,12 +277,12 @@ class Operator:
         blocks (tail.Block), the wavevectors (alpha, gamma, k), the k-exponentials' integrals
         against the length basis (terms.free_integrals, terms.steady_moments), the components
         whose basis has a mean, and the tail: each block's weights per kernel
-        (tail.series_tail), its grid's wavenumbers, k Y_0 and k Y_1 of each kernel there, and which
-        take the whole term."""
+        (tail.series_tail), its grid's wavenumbers, k Y_0 and k Y_1 of each kernel there, which
+        take the whole term, and the constant that takes the m = 0 part's steady limits back out."""
         return {"blocks": self._blocks, "alpha": self._alpha, "gamma": self._gamma, "k": self._k,
                 "free": self._free, "steady_moments": self._steady_moments, "means": self._means,
                 "tail": self._tail, "grid": self._grid.k, "grid_limits": self._grid_limits,
-                "near": self._grid.k < self._cut}
+                "near": self._grid.k < self._cut, "constant": self._constant}
 
     @property
     def kinds(self) -> tuple[str, ...]:
@@ -281,7 +293,7 @@ class Operator:
         """What T holds beyond its exact terms, at omega -> 0: the 2-D part's steady sum over
         n > n_max (tank.operator.Operator.steady_tail) on the width basis' means, plus the tail
         with each kernel's steady half-space limit (tail.steady_matrices) at its grid: (N, N)."""
-        steady = np.zeros((self.unknowns, self.unknowns))
+        steady = self._constant.copy()
         for block, weights in zip(self._blocks, self._tail):
             for kind, Z in weights.items():
                 self.place(steady, block, self._contract(Z, self._grid_limits[kind][0]))
@@ -425,6 +437,7 @@ class Operator:
                         self.place(matrices[part], block, np.einsum("mab,pmij->paibj", block.mode_pairs,
                                                                      values).reshape(-1, n * size, m * size))
             # the tail: the whole terms, from the kernels at the tail's grid
+            T[part] += self._constant
             values = self._tail_values(w)
             for block, weights in zip(self._blocks, self._tail):
                 for kind, Z in weights.items():

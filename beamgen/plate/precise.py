@@ -13,7 +13,8 @@ the 2-D model, whose pieces it reuses:
   (tank.precise.exponential_sum), a 4 x 4 and a 2 x 2 solve per wavevector; then the z-mode's
   width factors;
 - **the beam**: j omega G_b's modal sum (tank.precise.beam_block) on f_x's mean;
-- **the tail**: its steady matrix plus its first-order one times the ball j omega/nu.
+- **the tail**: the whole terms at the grid's wavenumbers below the cut, the steady limit and its
+  first-order part above, against the weights of beamgen.plate.tail, and its constant.
 
 The omega-free parts (the tail's matrices, the width projections, the x-weights and the shares
 along and across each wavevector, the integrals of exp(-k |y - s|) and exp(-k y), the rules)
@@ -207,7 +208,8 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
                      _series(operator, block, w, j_omega_over_nu, digits, guard), block.rows != block.columns)
         for block, value in zip(parts["blocks"], _tail(operator, w, j_omega_over_nu, digits, guard)):
             _add(T, operator.part(block.rows), operator.part(block.columns), value, block.rows != block.columns)
-        out = acb_mat(T)
+        constant = _balls(parts["constant"])  # omega-free, exact
+        out = acb_mat(T) + constant
         check_narrow(out, omega, digits, guard)
     return out
 

@@ -240,3 +240,22 @@ def series_tail(grid: Grid, blocks: list[Block], alpha: Real, alpha_end: float, 
             add(i, kind, np.einsum("gj,gab->jab", part, pairs))
     return tails
 
+
+
+def planar_tail(grid: Grid, blocks: list[Block], alpha_end: float, means: dict[str, Real],
+                tank_length: float) -> list[dict[str, Real]]:
+    """The weights of the m = 0 part's x-indices beyond ``alpha_end`` (the 2-D model's blocks on
+    the width basis' means ``means``, over W = ``tank_length``), for their terms' unsteady rest,
+    which the 2-D model's closed-form steady sum leaves out: (1/pi) int dalpha of the x-weights'
+    mean times Y(alpha) - Y_0(alpha), the poloidal kernel at gamma = 0. Z (J, the rows' width
+    size, the columns') per block whose two components have means."""
+    a_nodes, a_weights = geometric(alpha_end)
+    c = np.einsum("n,nj->j", a_weights / math.pi, grid.weights(a_nodes))
+    out: list[dict[str, Real]] = []
+    for block in blocks:
+        if block.rows in means and block.columns in means and block.x_mean:
+            Z = block.x_mean * np.outer(means[block.rows], means[block.columns]) / tank_length
+            out.append({terms.POLOIDAL_BLOCK[block.rows, block.columns]: c[:, None, None] * Z[None]})
+        else:
+            out.append({})
+    return out
