@@ -19,8 +19,10 @@ projections on cos(gamma_m z) (on sin for z), G_p the poloidal block terms.POLOI
 terms.shares. Its parts:
 
 - **m = 0** is the 2-D model's kernel per unit depth over W: beamgen.tank.operator's blocks,
-  with their closed-form steady sums over n (Kummer). With tank_length = width it is all there
-  is, and T is the 2-D model's T over W (psi_0 alone, the 2-D limit).
+  with their closed-form steady sums over n (Kummer); their unsteady rest beyond n_max comes with
+  the tail (beamgen.plate.tail.planar_tail), except where the plate spans the tank. With
+  tank_length = width it is all there is, and T is the 2-D model's T over W (psi_0 alone, the
+  2-D limit).
 - **1 <= m <= m_max, n <= n_max**: each term exactly, its exponentials integrated against the
   basis by the 2-D model's product rules (tank.operator.stokes_part, reflected_sum).
 - **The rest**: the whole terms integrated over the wavevectors, from the kernels' values at

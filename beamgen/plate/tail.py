@@ -16,8 +16,9 @@ geometric :class:`Grid` and between them by cubic interpolation of k Y(k) in log
 the values: Y(k) = sum_j b_j(k) k_j Y(k_j). So the tail of each block is sum_j Z_j (x) k_j Y(k_j)
 with Z_j (rows' width size by columns') free of omega (:func:`series_tail`), and at each omega
 only the J values Y(k_j, omega) are new (beamgen.plate.operator). The m = 0 part is the 2-D
-model's, whose x-indices beyond n_max are its closed-form steady sum (so the series still covers
-its Stokes layer in x: Resolution.covering). What the integral leaves out:
+model's, whose x-indices beyond n_max are its closed-form steady sum; their unsteady rest comes
+from the same grid, the whole terms less their steady limits (:func:`planar_tail`). What the
+integral leaves out:
 
 - the parts of the weights that alternate along the lattice (the images of the plate in the
   side walls: sin^2(alpha x0) - 1/2 and width.Width.smooth_pairs' rest), whose tails sum to
