@@ -280,11 +280,13 @@ class Operator:
         against the length basis (terms.free_integrals, terms.steady_moments), the components
         whose basis has a mean, and the tail: each block's weights per kernel
         (tail.series_tail), its grid's wavenumbers, k Y_0 and k Y_1 of each kernel there, which
-        take the whole term, and the constant that takes the m = 0 part's steady limits back out."""
+        take the whole term, the constant that takes the m = 0 part's steady limits back out, and
+        the grid's integrals (terms.free_integrals, steady_moments of its wavenumbers)."""
         return {"blocks": self._blocks, "alpha": self._alpha, "gamma": self._gamma, "k": self._k,
                 "free": self._free, "steady_moments": self._steady_moments, "means": self._means,
                 "tail": self._tail, "grid": self._grid.k, "grid_limits": self._grid_limits,
-                "near": self._grid.k < self._cut, "constant": self._constant}
+                "near": self._grid.k < self._cut, "constant": self._constant,
+                "grid_integrals": self._grid_integrals}
 
     @property
     def kinds(self) -> tuple[str, ...]:

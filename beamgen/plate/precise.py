@@ -155,17 +155,16 @@ def _tail(operator: Operator, omega: complex, j_omega_over_nu: acb, digits: int,
     parts = operator.parts()
     k, limits, size = parts["grid"], parts["grid_limits"], operator.resolution.size
     near = parts["near"]
-    rules = operator.planar.rules
+    grid_free, grid_moments = parts["grid_integrals"]
     values = {}  # kernel -> per near node, k_j Y(k_j) as balls
     for kind in operator.kinds:
         toroidal = kind == tail.TOROIDAL
         node_values = []
         for j in np.flatnonzero(near):
-            kj = np.array([[k[j]]])
-            free = {side: v[:, 0] for side, v in terms.free_integrals(rules, kj).items()}
+            free = {side: v[j] for side, v in grid_free.items()}  # (1, size^2): the node as a row
             Y = _row(operator, "xx" if toroidal else kind, omega, j_omega_over_nu, [float(k[j])],
                      np.array([0.0 if toroidal else 1.0]), np.ones(1) if toroidal else None, free,
-                     terms.steady_moments(rules, kj)[:, 0], digits, guard)
+                     grid_moments[j], digits, guard)
             node_values.append(arb(float(k[j])) * Y)
         values[kind] = node_values
     out = []
