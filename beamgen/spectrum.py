@@ -415,9 +415,9 @@ def _tank_operator(parameters: TankParameters, modes: int, contour, basis: int |
     _integer("basis", resolution.size, 2, 32, "--basis")
     _integer("quadrature", resolution.points, 2 * resolution.size, MAX_POINTS, "--quadrature")
     _integer("n_max", resolution.n_max, 1, 20000, "--n-max")
-    if n_max is None:
-        resolution = resolution.covering(parameters, contour.reach if contour is not None
-                                         else corner(first_reach(parameters, modes)))
+    reach = contour.reach if contour is not None else corner(first_reach(parameters, modes))
+    # n_max covering the region, or the one given with the rest's cut from the region (Resolution.cut)
+    resolution = resolution.covering(parameters, reach) if n_max is None else resolution.reaching(parameters, reach)
     return Operator(parameters, resolution) if quadrature is not None else with_passive_quadrature(
         parameters, resolution)
 

@@ -19,10 +19,9 @@ projections on cos(gamma_m z) (on sin for z), G_p the poloidal block terms.POLOI
 terms.shares. Its parts:
 
 - **m = 0** is the 2-D model's kernel per unit depth over W: beamgen.tank.operator's blocks,
-  with their closed-form steady sums over n (Kummer); their unsteady rest beyond n_max comes with
-  the tail (beamgen.plate.tail.planar_tail), except where the plate spans the tank. With
-  tank_length = width it is all there is, and T is the 2-D model's T over W (psi_0 alone, the
-  2-D limit).
+  with their closed-form steady sums over n (Kummer) and their unsteady rest beyond n_max
+  (beamgen.tank.rest, at the plate's cut). With tank_length = width it is all there is, and T is
+  the 2-D model's T over W (psi_0 alone, the 2-D limit).
 - **1 <= m <= m_max, n <= n_max**: each term exactly, its exponentials integrated against the
   basis by the 2-D model's product rules (tank.operator.stokes_part, reflected_sum).
 - **The rest**: the whole terms integrated over the wavevectors, from the kernels' values at
@@ -46,22 +45,19 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..generated_modules import load
 from ..parameters import CONTAINERS, ParameterError, TankParameters
+from ..tank.operator import WHOLE, check_wetted
 from ..tank.operator import Operator as PlanarOperator
 from ..tank.operator import Resolution as PlanarResolution
-from ..tank.operator import check_wetted
 from . import tail, terms
-from .width import SPANNING, Width, components
+from .width import Width, components
 
 Matrix = NDArray[np.complex128]
 BATCH = 2  # points of T evaluated together: each holds the exponentials of every (n, m) pair
 # the exact series' last wavenumbers over the Stokes layer's (Resolution.covering), in x and in
-# z. The tail takes the whole kernel beyond them (beamgen.plate.tail), for m = 0 too, so covering
-# the layer once is enough: in water, beam mode 1 moves 2.9e-7 in Re omega and 3.4e-6 in Q from
-# n_max 278 to 139, and mode 2 2e-8 and 3.9e-6 from 841 to 420 (docs/plate.md). A plate that
-# spans the tank is the 2-D model, whose tail beyond n_max is its steady limit: it keeps that
-# model's rule, twice the layer's wavenumber
+# z. The tail takes the whole kernel beyond them (beamgen.plate.tail, and beamgen.tank.rest for
+# m = 0), so covering the layer once is enough: in water, beam mode 1 moves 2.9e-7 in Re omega
+# and 3.4e-6 in Q from n_max 278 to 139, and mode 2 2e-8 and 3.9e-6 from 841 to 420 (docs/plate.md)
 LAYER_TARGET = 1.0
-LAYER_TARGET_2D = 2.0
 
 
 @dataclass(frozen=True)
@@ -77,24 +73,22 @@ class Resolution:
     m_max: int = 60
     beam_modes: int = 30
     # the tail's grid takes whole terms below this wavenumber (1/m), the steady limit and its
-    # first-order part above (beamgen.plate.tail); None: tail.WHOLE/LAYER_TARGET_2D times the last
+    # first-order part above (beamgen.plate.tail); None: WHOLE/LAYER_TARGET times the last
     # x-wavenumber kept (:meth:`reaching` sets it from the region searched)
     cut: float | None = None
 
     def reaching(self, parameters: TankParameters, reach: float) -> Resolution:
-        """This resolution with the tail's cut at tail.WHOLE times the Stokes wavenumber
+        """This resolution with the tail's cut at WHOLE times the Stokes wavenumber
         sqrt(reach/nu): whole terms far beyond the Stokes wavenumber of a slow mode lose
         (k/k_s)^2 of their digits to rounding, which the cut keeps near 1e-13."""
-        return replace(self, cut=tail.WHOLE * math.sqrt(reach / parameters.kinematic_viscosity))
+        return replace(self, cut=WHOLE * math.sqrt(reach / parameters.kinematic_viscosity))
 
     def covering(self, parameters: TankParameters, reach: float) -> Resolution:
         """This resolution with n_max and m_max raised, where they are short, so that the last
         wavenumber kept exactly in x and in z is LAYER_TARGET times the Stokes wavenumber
-        sqrt(|omega|/nu) of every |omega| <= ``reach`` (in x LAYER_TARGET_2D times it where the
-        plate spans the tank); the tail's cut from ``reach`` (:meth:`reaching`)."""
+        sqrt(|omega|/nu) of every |omega| <= ``reach``; the tail's cut from ``reach`` (:meth:`reaching`)."""
         stokes = math.sqrt(reach / parameters.kinematic_viscosity)
-        spanning = abs(parameters.effective_tank_length - parameters.width) <= SPANNING * parameters.width
-        n = math.ceil((LAYER_TARGET_2D if spanning else LAYER_TARGET) * stokes * parameters.tank_width / math.pi)
+        n = math.ceil(LAYER_TARGET * stokes * parameters.tank_width / math.pi)
         m = math.ceil(LAYER_TARGET * stokes * parameters.effective_tank_length / math.pi)
         return replace(self, n_max=max(self.n_max, n), m_max=max(self.m_max, m)).reaching(parameters, reach)
 
@@ -176,7 +170,12 @@ class Operator:
         p = parameters
         self.components = ("x",) if self.open else components(p, symmetry)
         planar = replace(p, tank_length=None, z_position=None, position=p.tank_width / 2 if self.open else p.position)
-        self._planar = PlanarOperator(planar, resolution.planar)
+        # the grid's wavenumbers below this take the whole term, those above the steady limit and
+        # its first-order part (Resolution.cut), one split for every omega, so that T stays
+        # analytic; the m = 0 part's rest beyond n_max (beamgen.tank.rest) splits at the same cut
+        self._cut = (WHOLE / LAYER_TARGET * resolution.n_max * math.pi / p.tank_width if resolution.cut is None
+                     else resolution.cut)
+        self._planar = PlanarOperator(planar, replace(resolution.planar, cut=self._cut))
         self._rules = self._planar.rules
         self._module = load("plate_green")
         self._arguments = p.as_arguments()
@@ -224,9 +223,6 @@ class Operator:
         self._steady_moments = terms.steady_moments(self._rules, self._k)
         self._grid, self._tail = self._series_tail(alpha_end, gamma_end)
         k = self._grid.k
-        # the grid's wavenumbers below this take the whole term, those above the steady limit and
-        # its first-order part (Resolution.cut), one split for every omega, so that T stays analytic
-        self._cut = tail.WHOLE / LAYER_TARGET_2D * alpha_end if resolution.cut is None else resolution.cut
         # k Y_0 and k Y_1 of each kernel at the grid: the tail's terms far beyond the Stokes wavenumber
         first = tail.first_order(self._rules, self._module, self._arguments, p.kinematic_viscosity, k, self.kinds)
         self._grid_limits = {kind: (k[:, None, None] * tail.steady_matrices(self._rules, self._module,
@@ -234,16 +230,6 @@ class Operator:
                                     k[:, None, None] * first[kind]) for kind in self.kinds}
         column = k[:, None]  # the grid's omega-free integrals, for its whole terms at every omega
         self._grid_integrals = (terms.free_integrals(self._rules, column), terms.steady_moments(self._rules, column))
-        # m = 0 beyond n_max: the unsteady rest of the 2-D part's terms (tail.planar_tail), the whole
-        # terms by the grid less their steady limits, a constant; not in the 2-D limit, where the
-        # plate is the 2-D model as that model sums itself
-        self._constant = np.zeros((self.unknowns, self.unknowns))
-        if self._means and not all(w.spanning for w in self.widths.values()):
-            planar = tail.planar_tail(self._grid, self._blocks, alpha_end, self._means, p.effective_tank_length)
-            for i, (block, weights) in enumerate(zip(self._blocks, planar)):
-                for kind, Z in weights.items():
-                    self.place(self._constant, block, -self._contract(Z, self._grid_limits[kind][0]))
-                    self._tail[i][kind] = self._tail[i][kind] + Z if kind in self._tail[i] else Z
 
     @property
     def planar(self) -> PlanarOperator:
@@ -280,12 +266,11 @@ class Operator:
         against the length basis (terms.free_integrals, terms.steady_moments), the components
         whose basis has a mean, and the tail: each block's weights per kernel
         (tail.series_tail), its grid's wavenumbers, k Y_0 and k Y_1 of each kernel there, which
-        take the whole term, the constant that takes the m = 0 part's steady limits back out, and
-        the grid's integrals (terms.free_integrals, steady_moments of its wavenumbers)."""
+        take the whole term, and the grid's integrals (terms.free_integrals, steady_moments of its wavenumbers)."""
         return {"blocks": self._blocks, "alpha": self._alpha, "gamma": self._gamma, "k": self._k,
                 "free": self._free, "steady_moments": self._steady_moments, "means": self._means,
                 "tail": self._tail, "grid": self._grid.k, "grid_limits": self._grid_limits,
-                "near": self._grid.k < self._cut, "constant": self._constant,
+                "near": self._grid.k < self._cut,
                 "grid_integrals": self._grid_integrals}
 
     @property
@@ -297,7 +282,7 @@ class Operator:
         """What T holds beyond its exact terms, at omega -> 0: the 2-D part's steady sum over
         n > n_max (tank.operator.Operator.steady_tail) on the width basis' means, plus the tail
         with each kernel's steady half-space limit (tail.steady_matrices) at its grid: (N, N)."""
-        steady = self._constant.copy()
+        steady = np.zeros((self.unknowns, self.unknowns))
         for block, weights in zip(self._blocks, self._tail):
             for kind, Z in weights.items():
                 self.place(steady, block, self._contract(Z, self._grid_limits[kind][0]))
@@ -343,7 +328,9 @@ class Operator:
         fluid, which has no series."""
         if self.open:
             return {"poloidal": np.zeros(0), "toroidal": np.zeros(0)}
-        planar = self._alpha[self._alpha > 0] if self._means else np.zeros(0)
+        # m = 0's indices and its rest's grid (beamgen.tank.rest), as wavenumbers
+        planar = (np.concatenate([self._alpha[self._alpha > 0], self._planar.rest.wavenumbers]) if self._means
+                  else np.zeros(0))
         k = self._k.ravel()
         horizontal = {"x", "z"} & set(self.components)
         toroidal = np.hypot(*np.meshgrid(self._alpha[self._alpha > 0], self._gamma)).ravel() if horizontal else k[:0]
@@ -441,7 +428,6 @@ class Operator:
                         self.place(matrices[part], block, np.einsum("mab,pmij->paibj", block.mode_pairs,
                                                                      values).reshape(-1, n * size, m * size))
             # the tail: the whole terms, from the kernels at the tail's grid
-            T[part] += self._constant
             values = self._tail_values(w)
             for block, weights in zip(self._blocks, self._tail):
                 for kind, Z in weights.items():

@@ -14,7 +14,7 @@ the 2-D model, whose pieces it reuses:
   width factors;
 - **the beam**: j omega G_b's modal sum (tank.precise.beam_block) on f_x's mean;
 - **the tail**: the whole terms at the grid's wavenumbers below the cut, the steady limit and its
-  first-order part above, against the weights of beamgen.plate.tail, and its constant.
+  first-order part above, against the weights of beamgen.plate.tail.
 
 The omega-free parts (the tail's matrices, the width projections, the x-weights and the shares
 along and across each wavevector, the integrals of exp(-k |y - s|) and exp(-k y), the rules)
@@ -29,9 +29,8 @@ import math
 import numpy as np
 from flint import acb, acb_mat, arb, ctx
 
-from ..generated_modules import load
 from ..tank import precise as planar_precise
-from ..tank.precise import PrecisionLost, _balls, _Exact, check_narrow, guarded, singular_ratio
+from ..tank.precise import PrecisionLost, _balls, check_narrow, guarded, singular_ratio
 from . import tail, terms
 from .operator import Operator
 
@@ -81,50 +80,6 @@ def _kron(Z: np.ndarray, Y: acb_mat) -> acb_mat:
     return out
 
 
-def _row(operator: Operator, kernel: str, omega: complex, j_omega_over_nu: acb, ks: list[float], along: np.ndarray,
-         across: np.ndarray | None, free: dict[str, np.ndarray], moments: np.ndarray, digits: int,
-         guard: int) -> acb_mat:
-    """sum over the wavevectors ``ks`` of along G_p(k) + across G_t(k) (terms.wavevector_sums'
-    row), G_p the poloidal block ``kernel`` (a, b) and G_t the toroidal kernel (``across`` None:
-    none), as balls (size, size); ``free`` and ``moments``: terms.free_integrals and
-    steady_moments of ``ks`` (per side (K, size^2); (K, 2, size))."""
-    exact = _Exact.of(operator.planar)
-    module = load("plate_green_arb")
-    arguments = operator.parameters.as_arguments()
-    size = operator.resolution.size
-    a, b = kernel
-    inputs = [module.prepare(omega, k, *arguments) for k in ks]
-
-    def f(name: str, i: int):
-        return getattr(module, name)(omega, ks[i], *arguments, prepared=inputs[i])
-
-    q = [(arb(k) ** 2 + j_omega_over_nu).sqrt() for k in ks]
-    shares = [(arb(float(along[i])), None if across is None else arb(float(across[i]))) for i in range(len(ks))]
-    stokes, value = {}, acb_mat(size, size)
-    for side in SIDES:
-        row = []
-        for i, (w_p, w_t) in enumerate(shares):
-            c = w_p * f(f"poloidal_{a}{b}_{side}_stokes", i)
-            row.append(c if w_t is None else c + w_t * f("toroidal_stokes", i))
-        stokes[side] = acb_mat([row])
-        coefficients = acb_mat([[w_p * f(f"poloidal_{a}{b}_{side}_free", i)[0] for i, (w_p, _) in enumerate(shares)]])
-        value += acb_mat(size, size, (coefficients * _balls(free[side])).entries())  # free[side]: (indices, size^2)
-    reflections = []
-    poloidal, toroidal = terms.systems(operator.half)
-    for i, (w_p, w_t) in enumerate(shares):
-        P = f(f"{poloidal}_matrix", i).solve(f(f"{poloidal}_source_{b}", i))
-        R = f(f"poloidal_row_{a}", i)
-        Q = acb_mat([[w_p * R[r] * P[r, c] for c in range(4)] for r in range(4)])
-        if w_t is not None:
-            P_t = f(f"{toroidal}_matrix", i).solve(f(f"{toroidal}_source", i))  # (2, 4): on rows 2, 3
-            for r in range(2):
-                for c in range(4):
-                    Q[2 + r, c] += w_t * P_t[r, c]
-        reflections.append(Q)
-    rows = [[[acb(float(x)) for x in row] for row in moments[i]] for i in range(len(ks))]
-    return value + planar_precise.exponential_sum(exact, q, stokes, rows, reflections, digits, guard)
-
-
 def _series(operator: Operator, block: tail.Block, omega: complex, j_omega_over_nu: acb, digits: int,
             guard: int) -> acb_mat:
     """One block's sum over the kept z-modes and x-indices (Operator._modes, then the z-modes'
@@ -141,9 +96,10 @@ def _series(operator: Operator, block: tail.Block, omega: complex, j_omega_over_
         kept = [n for n in range(alpha.size) if along[n] or (across is not None and across[n])]
         if kept:
             free = {side: parts["free"][side][m, kept] for side in SIDES}
-            value = _row(operator, kernel, omega, j_omega_over_nu, [float(k[m, n]) for n in kept], along[kept],
-                         None if across is None else across[kept], free, parts["steady_moments"][m, kept], digits,
-                         guard)
+            value = planar_precise.wavevector_row(operator.planar, terms.systems(operator.half), kernel, omega,
+                                                  j_omega_over_nu, [float(k[m, n]) for n in kept], along[kept],
+                                                  None if across is None else across[kept], free,
+                                                  parts["steady_moments"][m, kept], digits, guard)
             out += _kron(block.mode_pairs[m], value)
     return out
 
@@ -162,9 +118,10 @@ def _tail(operator: Operator, omega: complex, j_omega_over_nu: acb, digits: int,
         node_values = []
         for j in np.flatnonzero(near):
             free = {side: v[j] for side, v in grid_free.items()}  # (1, size^2): the node as a row
-            Y = _row(operator, "xx" if toroidal else kind, omega, j_omega_over_nu, [float(k[j])],
-                     np.array([0.0 if toroidal else 1.0]), np.ones(1) if toroidal else None, free,
-                     grid_moments[j], digits, guard)
+            Y = planar_precise.wavevector_row(operator.planar, terms.systems(operator.half),
+                                              "xx" if toroidal else kind, omega, j_omega_over_nu, [float(k[j])],
+                                              np.array([0.0 if toroidal else 1.0]),
+                                              np.ones(1) if toroidal else None, free, grid_moments[j], digits, guard)
             node_values.append(arb(float(k[j])) * Y)
         values[kind] = node_values
     out = []
@@ -207,8 +164,7 @@ def _matrix(operator: Operator, omega: complex, digits: int, guard: int) -> acb_
                      _series(operator, block, w, j_omega_over_nu, digits, guard), block.rows != block.columns)
         for block, value in zip(parts["blocks"], _tail(operator, w, j_omega_over_nu, digits, guard)):
             _add(T, operator.part(block.rows), operator.part(block.columns), value, block.rows != block.columns)
-        constant = _balls(parts["constant"])  # omega-free, exact
-        out = acb_mat(T) + constant
+        out = acb_mat(T)
         check_narrow(out, omega, digits, guard)
     return out
 

@@ -16,9 +16,8 @@ geometric :class:`Grid` and between them by cubic interpolation of k Y(k) in log
 the values: Y(k) = sum_j b_j(k) k_j Y(k_j). So the tail of each block is sum_j Z_j (x) k_j Y(k_j)
 with Z_j (rows' width size by columns') free of omega (:func:`series_tail`), and at each omega
 only the J values Y(k_j, omega) are new (beamgen.plate.operator). The m = 0 part is the 2-D
-model's, whose x-indices beyond n_max are its closed-form steady sum; their unsteady rest comes
-from the same grid, the whole terms less their steady limits (:func:`planar_tail`). What the
-integral leaves out:
+model's, with its own rest beyond n_max on the same rule (beamgen.tank.rest). What the integral
+leaves out:
 
 - the parts of the weights that alternate along the lattice (the images of the plate in the
   side walls: sin^2(alpha x0) - 1/2 and width.Width.smooth_pairs' rest), whose tails sum to
@@ -51,12 +50,6 @@ RATIO = 2.0  # geometric panels in k (1.5, with twice the nodes, moves the modes
 OSCILLATIONS = 40  # periods of J_a J_b integrated node by node before its mean takes over (20: 6e-6)
 NODES = 6  # Gauss nodes a panel
 EPSILON = 1e-3  # first_order's step, in eps/k^2
-# the grid's wavenumbers above WHOLE times the Stokes wavenumber take the steady limit and its
-# first-order part in eps = j omega/nu (their rest is (k_s/k)^4, below 1.3e-6 of the term):
-# there the whole term and its steady limit agree to (k_s/k)^2, so the whole term's rounding
-# grows like (k/k_s)^2 (1e-13 at WHOLE). The operator places the cut once, from its series
-# (beamgen.plate.operator), so that T stays analytic in omega
-WHOLE = 30.0
 CHUNK = 16  # x-wavenumbers of the tail summed at a time (their interpolation weights at every gamma node)
 
 
@@ -240,23 +233,3 @@ def series_tail(grid: Grid, blocks: list[Block], alpha: Real, alpha_end: float, 
         for kind, part in summed.items():
             add(i, kind, np.einsum("gj,gab->jab", part, pairs))
     return tails
-
-
-
-def planar_tail(grid: Grid, blocks: list[Block], alpha_end: float, means: dict[str, Real],
-                tank_length: float) -> list[dict[str, Real]]:
-    """The weights of the m = 0 part's x-indices beyond ``alpha_end`` (the 2-D model's blocks on
-    the width basis' means ``means``, over W = ``tank_length``), for their terms' unsteady rest,
-    which the 2-D model's closed-form steady sum leaves out: (1/pi) int dalpha of the x-weights'
-    mean times Y(alpha) - Y_0(alpha), the poloidal kernel at gamma = 0. Z (J, the rows' width
-    size, the columns') per block whose two components have means."""
-    a_nodes, a_weights = geometric(alpha_end)
-    c = np.einsum("n,nj->j", a_weights / math.pi, grid.weights(a_nodes))
-    out: list[dict[str, Real]] = []
-    for block in blocks:
-        if block.rows in means and block.columns in means and block.x_mean:
-            Z = block.x_mean * np.outer(means[block.rows], means[block.columns]) / tank_length
-            out.append({terms.POLOIDAL_BLOCK[block.rows, block.columns]: c[:, None, None] * Z[None]})
-        else:
-            out.append({})
-    return out

@@ -65,6 +65,12 @@ LOG_SIZE = 14
 # reaches. What each costs in accuracy, for water's two beam modes: studies/coupled_water.py
 LAYER_RESOLVED = 2.0
 LAYER_TARGET = 4.0
+# the rest beyond n_max (beamgen.tank.rest, beamgen.plate.tail) takes whole terms up to WHOLE
+# times the Stokes wavenumber, and their steady limit and first-order part in eps = j omega/nu
+# beyond (their rest is (k_s/k)^4, below 1.3e-6 of the term): there the whole term and its
+# steady limit agree to (k_s/k)^2, so the whole term's rounding grows like (k/k_s)^2 (1e-13 at
+# WHOLE). Each operator places its cut once (Resolution.cut), so that T stays analytic in omega
+WHOLE = 30.0
 MAX_POINTS = 1024  # the most quadrature points with_passive_quadrature takes (and --quadrature accepts)
 # _Rules.per_index keeps this many tables (a few megabytes each in water's longest series),
 # computed this many indices at a time
@@ -100,13 +106,24 @@ class Resolution:
     points: int = 64
     n_max: int = 200
     beam_modes: int = 30
+    # the rest beyond n_max takes whole terms below this wavenumber (1/m), their first-order part
+    # above (beamgen.tank.rest). None: the first-order part everywhere, which is enough where the
+    # series covers the layer several times over; :meth:`reaching` sets it from the region
+    # searched, as the solvers do
+    cut: float | None = None
+
+    def reaching(self, parameters: TankParameters, reach: float) -> Resolution:
+        """This resolution with the rest's cut at WHOLE times the Stokes wavenumber
+        sqrt(reach/nu): a whole term far beyond the Stokes wavenumber of a slow mode loses
+        (k/k_s)^2 of its digits to rounding, which the cut keeps near 1e-13."""
+        return replace(self, cut=WHOLE * math.sqrt(reach / parameters.kinematic_viscosity))
 
     def covering(self, parameters: TankParameters, reach: float) -> Resolution:
         """This resolution with n_max raised, where it is short, to resolve the Stokes layer of
         every |omega| <= ``reach``: layer_resolution(parameters, n_max, reach) >= LAYER_TARGET."""
         needed = math.ceil(LAYER_TARGET * parameters.tank_width / math.pi
                            * math.sqrt(reach / parameters.kinematic_viscosity))
-        return replace(self, n_max=max(self.n_max, needed))
+        return replace(self, n_max=max(self.n_max, needed)).reaching(parameters, reach)
 
 
 def log_integrals(size: int, a: float = CORNER, b: float = TIP) -> NDArray[np.float64]:
@@ -321,6 +338,8 @@ class Operator:
         self._free = {(block, side): self._free_integrals(block, side) for block in self._indices for side in SIDES}
         self._image = {block: self._image_block(block) for block in self._indices}
         self._beta_moments = {block: self._steady_moments(n) for block, n in self._indices.items()}
+        from .rest import Rest  # imported here: beamgen.plate, which the rest's grid comes from, builds on this module
+        self._rest = Rest(rules, p, self._indices, resolution.cut or 0.0)
         beam = Compliance(p, self.y, resolution.beam_modes)
         self._beam = beam
         self._beam_shapes = rules.projection @ beam.shapes.T  # (size, modes)
@@ -330,6 +349,18 @@ class Operator:
     def rules(self) -> _Rules:
         """The parts fixed by the basis, the quadrature and the wetted segment (:class:`_Rules`)."""
         return self._rules
+
+    @property
+    def rest(self):
+        """The series' rest beyond n_max (beamgen.tank.rest.Rest)."""
+        return self._rest
+
+    def tank_indices(self) -> NDArray[np.float64]:
+        """The indices whose terms T holds whole, each with the tank modes of its wavenumber
+        beta = n pi/tank_width as poles, ascending: 1..n_max, then the rest's grid below its cut
+        (fractional). beamgen.tank.model cancels the first of them."""
+        return np.concatenate([np.arange(1.0, self.resolution.n_max + 1),
+                               self._rest.wavenumbers * self.parameters.tank_width / np.pi])
 
     @property
     def blocks(self) -> tuple[str, ...]:
@@ -542,6 +573,9 @@ class Operator:
         each of the points ``omega`` (1-D): the closed-form steady sum plus the remainder,
         (points, size, size)."""
         value, dvalue = self._remainder(block, omega)
+        if block in self._rest.kinds:
+            rest, drest = self._rest.values(omega)[block]
+            value, dvalue = value + rest, dvalue + drest
         return self._steady[block] + value, dvalue
 
     def matrices(self, omega: ArrayLike) -> tuple[Matrix, Matrix]:

@@ -328,7 +328,70 @@ def fluid_block(operator: Operator, block: str, omega: complex, digits: int, gua
         row = coefficients(f"reflection_row_{a}", k)
         P = coefficients("reflection_matrix", k).solve(coefficients(f"reflection_source_{b}", k))
         reflections.append(acb_mat([[row[i] * P[i, j] for j in range(4)] for i in range(4)]))
-    return value + exponential_sum(exact, q, stokes, exact.beta_moments[block], reflections, digits, guard)
+    value += exponential_sum(exact, q, stokes, exact.beta_moments[block], reflections, digits, guard)
+    return value + _rest(operator, block, w, j_omega_over_nu, digits, guard) if block in operator.rest.kinds else value
+
+
+def _rest(operator: Operator, block: str, omega: complex, j_omega_over_nu: acb, digits: int, guard: int) -> acb_mat:
+    """The block's rest beyond n_max (beamgen.tank.rest) as balls: its constant and first-order
+    part (omega-free, exact) and, at the grid's wavenumbers below the cut, the whole terms
+    weighted by c_j k_j (the doubles of the fast path, exact)."""
+    rest = operator.rest
+    value = _balls(rest.constant[block]) + j_omega_over_nu * _balls(rest.first[block])
+    k = rest.wavenumbers
+    if k.size:
+        free, moments = rest.integrals
+        weights = rest.weights[block][rest.near] * k
+        value += wavevector_row(operator, ("poloidal", "toroidal"), block, omega, j_omega_over_nu,
+                                [float(x) for x in k], weights, None, {side: v[:, 0] for side, v in free.items()},
+                                moments[:, 0], digits, guard)
+    return value
+
+
+def wavevector_row(operator: Operator, systems: tuple[str, str], kernel: str, omega: complex, j_omega_over_nu: acb,
+                   ks: list[float], along: np.ndarray, across: np.ndarray | None, free: dict[str, np.ndarray],
+                   moments: np.ndarray, digits: int, guard: int) -> acb_mat:
+    """sum over the wavevectors ``ks`` of along G_p(k) + across G_t(k) (beamgen.plate.terms.wavevector_sums'
+    row) on ``operator``'s rules, G_p the poloidal block ``kernel`` (a, b) and G_t the toroidal
+    kernel (``across`` None: none) of generated/plate_green_arb.py, with the reflection systems
+    ``systems`` (plate.terms.systems), as balls (size, size); ``free`` and ``moments``: the
+    integrals of exp(-k |y - s|) and exp(-k y), exp(-k (H - y)) at ``ks`` (plate.terms.free_integrals,
+    steady_moments: per side (K, size^2); (K, 2, size))."""
+    exact = _Exact.of(operator)
+    module = load("plate_green_arb")
+    arguments = operator.parameters.as_arguments()
+    size = operator.resolution.size
+    a, b = kernel
+    inputs = [module.prepare(omega, k, *arguments) for k in ks]
+
+    def f(name: str, i: int):
+        return getattr(module, name)(omega, ks[i], *arguments, prepared=inputs[i])
+
+    q = [(arb(k) ** 2 + j_omega_over_nu).sqrt() for k in ks]
+    shares = [(arb(float(along[i])), None if across is None else arb(float(across[i]))) for i in range(len(ks))]
+    stokes, value = {}, acb_mat(size, size)
+    for side in SIDES:
+        row = []
+        for i, (w_p, w_t) in enumerate(shares):
+            c = w_p * f(f"poloidal_{a}{b}_{side}_stokes", i)
+            row.append(c if w_t is None else c + w_t * f("toroidal_stokes", i))
+        stokes[side] = acb_mat([row])
+        coefficients = acb_mat([[w_p * f(f"poloidal_{a}{b}_{side}_free", i)[0] for i, (w_p, _) in enumerate(shares)]])
+        value += acb_mat(size, size, (coefficients * _balls(free[side])).entries())  # free[side]: (indices, size^2)
+    reflections = []
+    poloidal, toroidal = systems
+    for i, (w_p, w_t) in enumerate(shares):
+        P = f(f"{poloidal}_matrix", i).solve(f(f"{poloidal}_source_{b}", i))
+        R = f(f"poloidal_row_{a}", i)
+        Q = acb_mat([[w_p * R[r] * P[r, c] for c in range(4)] for r in range(4)])
+        if w_t is not None:
+            P_t = f(f"{toroidal}_matrix", i).solve(f(f"{toroidal}_source", i))  # (2, 4): on rows 2, 3
+            for r in range(2):
+                for c in range(4):
+                    Q[2 + r, c] += w_t * P_t[r, c]
+        reflections.append(Q)
+    rows = [[[acb(float(x)) for x in row] for row in moments[i]] for i in range(len(ks))]
+    return value + exponential_sum(exact, q, stokes, rows, reflections, digits, guard)
 
 
 def beam_block(operator: Operator, omega: complex) -> acb_mat:

@@ -93,8 +93,11 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution | None = 
     if resolution is None:
         operator = operator or with_passive_quadrature(parameters, Resolution().covering(parameters, box.reach))
         resolution = operator.resolution
-    n_poles, beyond = pole_indices(parameters, box, n_poles, resolution.n_max)
-    model = CoupledModel(parameters, resolution, n_poles, cut=off_axis(box), operator=operator)
+    elif operator is None and resolution.cut is None:
+        resolution = resolution.reaching(parameters, box.reach)  # the rest's cut from the box (Resolution.cut)
+    model = CoupledModel(parameters, resolution, cut=off_axis(box), operator=operator)
+    model.n_poles, beyond = pole_indices(parameters, box, n_poles, model.indices)
+    n_poles = model.n_poles
     member = model.characteristic().at(None)
     search = _located(model, member, box) or find_roots(member, box, polish=POLISH)
     found, uncoupled = [], []
@@ -156,6 +159,8 @@ def lowest(parameters: TankParameters, count: int, resolution: Resolution | None
             operator = operator or with_passive_quadrature(parameters, Resolution().covering(parameters,
                                                                                                corner(reach)))
             resolution = operator.resolution
+        elif resolution.cut is None:
+            resolution = resolution.reaching(parameters, corner(reach))
         operator = operator or Operator(parameters, resolution)
     return tiled(lambda box: solve(parameters, box, resolution, operator=operator), count, reach)
 

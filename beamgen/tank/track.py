@@ -56,7 +56,7 @@ def disk_counts(model: CoupledModel, root: NDArray[np.complex128], radii: NDArra
     clear = np.ones(root.size, dtype=bool)
     boxes = [search_box(z, r) for z, r in zip(root, radii)]
     for j, box in enumerate(boxes):
-        cancel[j], beyond = pole_indices(model.parameters, box, last=model.operator.resolution.n_max)
+        cancel[j], beyond = pole_indices(model.parameters, box, indices=model.indices)
         clear[j] = all(count == 0 for _, count in beyond)
     # off the imaginary axis, the tank factors without exp(q H) (beamgen.tank.model), whose
     # steady turn would otherwise make the circles resample many times over (in water, ten)
@@ -92,8 +92,8 @@ class TankPoint:
     def correct(self, guess: NDArray[np.complex128], rows: Rows) -> tuple[NDArray[np.complex128], NDArray[np.str_]]:
         root, converged = np.empty_like(guess), np.zeros(guess.size, dtype=bool)
         for model, entries in self._groups(rows):
-            last = model.operator.resolution.n_max
-            cancel = np.array([pole_indices(self.parameters, search_box(g, NEWTON_BOX * abs(g)), last=last)[0]
+            indices = model.indices
+            cancel = np.array([pole_indices(self.parameters, search_box(g, NEWTON_BOX * abs(g)), indices=indices)[0]
                                for g in guess[entries]])
             root[entries], converged[entries] = batched_newton(
                 lambda w, r: model.log_and_dlog(w, cancel[r])[1], guess[entries], 1e-13, 1e-8, 30)
@@ -174,7 +174,9 @@ def track(parameters: TankParameters, name: str, values: ArrayLike, roots: Array
 
     def at(value: float) -> TankPoint:
         here = replace(parameters, **{name: value})
-        resolutions = [resolution or Resolution().covering(here, float(r)) for r in reaches]
+        resolutions = [Resolution().covering(here, float(r)) if resolution is None
+                       else resolution if resolution.cut is not None else resolution.reaching(here, float(r))
+                       for r in reaches]
         return TankPoint(here, resolutions, resolution is None)
 
     return Tracker(at, verify=verify).track(values, roots)

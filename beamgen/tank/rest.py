@@ -1,0 +1,114 @@
+"""The 2-D model's series beyond n_max: the unsteady rest of its terms, from a grid in the wavenumber.
+
+The operator's series (beamgen.tank.operator) holds every index's steady half-space limit in
+closed form, and the terms less those limits for n <= n_max. The indices beyond n_max still
+differ from their limits by O(1) near the Stokes wavenumber k_s = sqrt(|omega|/nu) and by
+O(k_s^2/k^2) beyond it, so without this rest n_max had to reach several k_s (four, in water
+1046-1540 indices for the paper's two beam modes). Here that rest is
+
+    sum_{n > n_max} w_a w_b (Y(beta_n) - Y_0(beta_n))  ~  (1/pi) int_{alpha_end}^inf (Y - Y_0) d alpha,
+
+Y the Galerkin matrix of one term without its x-weights (the poloidal kernel of
+beamgen.derive.plate_green at gamma = 0, the 2-D model's term at beta = k) and Y_0 its steady
+limit: the midpoint rule over the lattice, whose boundary lies half a step beyond the last
+index kept (a whole step at the centre, where a block keeps every other index), with the
+x-weights 2 w_a w_b/L replaced by their mean over the lattice (1 for xx and yy, 0 for xy and
+yx). The part that alternates along the lattice (the plate's images in the side walls,
+-cos(2 beta x0)) is left out, as in beamgen.plate.tail, whose grid, interpolation and limits
+this uses: the whole term at the grid's wavenumbers below a cut, its first-order part
+(linear in omega) above. The rest is zero at omega = 0, so the steady tail and the passivity
+margin do not change.
+
+The whole terms at the grid's wavenumbers below the cut are those of a tank, with its modes
+(poles of T) on the positive imaginary axis near nu k^2: beamgen.tank.certificate counts them
+in a box.
+"""
+
+from __future__ import annotations
+
+import math
+from types import ModuleType
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..generated_modules import load
+from ..parameters import TankParameters
+from ..plate import tail, terms
+
+Matrix = NDArray[np.complex128]
+BLOCKS = ("xx", "yy")  # the blocks whose x-weights have a mean (sin^2, cos^2); xy and yx average to 0
+
+
+def boundary(n: NDArray[np.float64], width: float) -> float:
+    """The midpoint rule's lower end in alpha for the indices beyond the last of ``n``: half a
+    step past it, a step being 2 where ``n`` keeps every other index (a centred plate)."""
+    step = 2 if n.size > 1 and np.all(np.diff(n) == 2) else 1
+    return (float(n[-1]) + step / 2) * math.pi / width
+
+
+class Rest:
+    """The rest of the module docstring for one operator's blocks: per block, the grid's
+    interpolation weights c_j integrated from its boundary, so that the rest is
+    sum_j c_j k_j (Y(k_j) - Y_0(k_j)); the whole terms below ``cut``, the first-order part above."""
+
+    def __init__(self, rules, parameters: TankParameters, indices: dict[str, NDArray[np.float64]],
+                 cut: float) -> None:
+        self._rules, self._nu = rules, parameters.kinematic_viscosity
+        self._module: ModuleType = load("plate_green")
+        self._arguments = parameters.as_arguments()
+        width = parameters.tank_width
+        ends = {block: boundary(indices[block], width) for block in BLOCKS if block in indices}
+        self.kinds = tuple(ends)
+        self.grid = tail.Grid(min(ends.values()), 2 * tail.REACH * tail.RATIO * max(ends.values()))
+        k = self.grid.k
+        self.weights = {}
+        for block, end in ends.items():
+            nodes, w = tail.geometric(end)
+            self.weights[block] = np.einsum("n,nj->j", w / math.pi, self.grid.weights(nodes))
+        self.near = k < cut
+        steady = {kind: k[:, None, None] * tail.steady_matrices(rules, self._module, self._arguments, k, kind)
+                  for kind in self.kinds}
+        first = tail.first_order(rules, self._module, self._arguments, self._nu, k, self.kinds)
+        far = ~self.near
+        # at every omega: -sum_near c_j k_j Y_0 (the limit the closed-form sum already holds) and
+        # eps sum_far c_j k_j Y_1, eps = j omega/nu
+        self.constant = {kind: -np.einsum("j,jab->ab", self.weights[kind][self.near], steady[kind][self.near])
+                         for kind in self.kinds}
+        self.first = {kind: np.einsum("j,jab->ab", self.weights[kind][far], (k[:, None, None] * first[kind])[far])
+                      for kind in self.kinds}
+        column = k[self.near, None]
+        self.integrals = (terms.free_integrals(rules, column), terms.steady_moments(rules, column))
+        self._last: tuple[bytes, dict[str, tuple[Matrix, Matrix]]] | None = None
+
+    @property
+    def wavenumbers(self) -> NDArray[np.float64]:
+        """The grid's wavenumbers whose whole terms (and their tank modes) enter T."""
+        return self.grid.k[self.near]
+
+    def values(self, omega: NDArray[np.complex128]) -> dict[str, tuple[Matrix, Matrix]]:
+        """Per block of :attr:`kinds`, the rest at each of the points ``omega`` and its
+        omega-derivative: (points, size, size). The blocks share one evaluation of the whole
+        terms, kept for the next block's call at the same points."""
+        key = omega.tobytes()
+        if self._last is not None and self._last[0] == key:
+            return self._last[1]
+        eps = 1j * omega / self._nu
+        out = {kind: (self.constant[kind][None] + eps[:, None, None] * self.first[kind][None],
+                      np.broadcast_to(1j / self._nu * self.first[kind], (omega.size,) + self.first[kind].shape).copy())
+                 for kind in self.kinds}
+        k = self.wavenumbers
+        if k.size:
+            points = np.repeat(np.arange(omega.size), k.size)
+            nodes = np.tile(np.arange(k.size), omega.size)
+            free, moments = self.integrals
+            whole = tail.kernel_terms(self._rules, self._module, self._arguments, self._nu, omega[points], k[nodes],
+                                      self.kinds, False, ({side: v[nodes] for side, v in free.items()},
+                                                          moments[nodes]))
+            for kind, (value, dvalue) in whole.items():
+                c = (self.weights[kind][self.near] * k)[nodes]
+                shape = (omega.size, k.size) + value.shape[-2:]
+                out[kind][0][...] += np.einsum("pj,pjab->pab", c.reshape(omega.size, k.size), value.reshape(shape))
+                out[kind][1][...] += np.einsum("pj,pjab->pab", c.reshape(omega.size, k.size), dvalue.reshape(shape))
+        self._last = (key, out)
+        return out
