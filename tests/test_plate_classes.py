@@ -31,8 +31,9 @@ def test_the_2d_limit_gives_table_1_s_24_modes_in_two_classes():
 
     p = TankParameters()
     size, n_max = 8, 60
-    tank = tank_lowest(p, 24, TankResolution(size, 64, n_max))
-    operator = TankOperator(p, TankResolution(size, 64, n_max))
+    planar = TankResolution(size, 64, n_max).reaching(p, 200.0)  # one cut for the rest beyond n_max
+    tank = tank_lowest(p, 24, planar)
+    operator = TankOperator(p, planar)
 
     def singular(omega: complex, block: slice) -> bool:
         s = np.linalg.svd(operator.matrix(omega)[0][block, block], compute_uv=False)
@@ -41,8 +42,8 @@ def test_the_2d_limit_gives_table_1_s_24_modes_in_two_classes():
     for symmetry, block, count in (("beam", slice(0, size), 13), ("odd_x", slice(size, 2 * size), 11)):
         expected = [m.omega for m in tank.modes if singular(m.omega, block)]
         assert len(expected) == count
-        plate = solver.lowest(p, count, Resolution(size=size, width_size=1, n_max=n_max), estimate=False,
-                              symmetry=symmetry)
+        plate = solver.lowest(p, count, Resolution(size=size, width_size=1, n_max=n_max, cut=planar.cut),
+                              estimate=False, symmetry=symmetry)
         assert plate.certificate_complete and all(m.kind == "fluid" for m in plate.modes)
         np.testing.assert_allclose([m.omega for m in plate.modes], expected, rtol=1e-6)
 

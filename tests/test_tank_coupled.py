@@ -351,23 +351,38 @@ def test_the_hermitian_part_of_T_is_positive_definite_below_the_real_axis():
     assert margin(root) < -1e-3
 
 
-@pytest.mark.parametrize("parameters, resolution", [
-    (PAPER, Resolution(6, 32, 51)), (TankParameters(position=0.007), Resolution(6, 32, 51)),
-    (PAPER, Resolution(4, 8, 15)), (WATER, Resolution())])
-def test_the_steady_tail_is_positive_definite_and_the_rest_of_T_is_dissipative(parameters, resolution):
-    """T = tail + (T - tail): the tail (Operator.steady_tail, free of omega) stands for the
-    indices n > n_max and must be positive definite, which its discretisation is by a margin
-    far above rounding (at the centre, off centre with every block, coarse, in water); it is
-    symmetric to rounding. The rest, the kept indices' exact Green's functions and the beam's
-    lossless compliance, has a Hermitian part >= 0 below the real axis (sampled on the
-    passivity box), so Re(c^H T c) > 0 there for every c."""
-    operator = Operator(parameters, resolution)
+SAMPLES = (-12000.0 - 0.01j, 240.0 - 1.0j, 3000.0 - 3000.0j, 0.0 - 12000.0j, 50.0 - 30.0j)
+
+
+@pytest.mark.parametrize("parameters, resolution, beyond_dissipative", [
+    (PAPER, Resolution(6, 32, 51), True), (TankParameters(position=0.007), Resolution(6, 32, 51), True),
+    (PAPER, Resolution(4, 8, 15), False), (WATER, Resolution(), True)])
+def test_the_steady_tail_is_positive_definite_and_the_rest_of_T_is_dissipative(parameters, resolution,
+                                                                               beyond_dissipative):
+    """T = tail + rest + kept: the tail (Operator.steady_tail, free of omega) is the steady sum
+    over n > n_max and must be positive definite, which its discretisation is by a margin far
+    above rounding (at the centre, off centre with every block, coarse, in water); it is
+    symmetric to rounding. The kept indices' exact Green's functions and the beam's lossless
+    compliance have a Hermitian part >= 0 below the real axis (sampled on the passivity box). The
+    indices beyond n_max as T holds them, tail plus their unsteady rest (beamgen.tank.rest, its
+    cut from the samples' reach), stand for a sum of dissipative terms, and are dissipative too,
+    except in the coarse series: at n_max 15 (layer resolution 0.2 at 12000 1/s) they fall
+    2e-4 of the tail short at -12000 - 0.01j (the rest's grid weights are not all positive)."""
+    operator = Operator(parameters, resolution.reaching(parameters, 2e4))
     tail = operator.steady_tail()
+    size = resolution.size
     assert np.abs(tail - tail.T).max() <= 1e-10 * np.abs(tail).max()
     assert operator.passivity_margin() > 1e-7
-    for omega in (-12000.0 - 0.01j, 240.0 - 1.0j, 3000.0 - 3000.0j, 0.0 - 12000.0j, 50.0 - 30.0j):
-        rest = operator.matrix(omega)[0] - tail
-        assert np.linalg.eigvalsh((rest + rest.conj().T) / 2).min() >= -1e-12 * np.abs(rest).max()
+    short = []
+    for omega in SAMPLES:
+        beyond = tail.astype(complex)
+        for block, (value, _) in operator.rest.values(np.array([omega])).items():
+            part = slice(0, size) if block[0] == "x" else slice(size, 2 * size)
+            beyond[part, part] += value[0]
+        kept = operator.matrix(omega)[0] - beyond
+        assert np.linalg.eigvalsh((kept + kept.conj().T) / 2).min() >= -1e-12 * np.abs(kept).max()
+        short.append(np.linalg.eigvalsh((beyond + beyond.conj().T) / 2).min() / np.abs(tail).max())
+    assert (min(short) >= 0) == beyond_dissipative
 
 
 def test_the_passivity_margin_catches_an_error_in_the_steady_sum():
@@ -410,20 +425,30 @@ def _water_fem(mode: int = 1) -> dict:
 
 
 def test_automatic_series_covers_the_stokes_layer_and_a_short_one_is_flagged():
-    """Resolution.covering raises n_max just to LAYER_TARGET at the reach and never lowers it;
-    glycerine's Table 1 needs no more than the default. With n_max = 100 in water
-    (layer_resolution 0.8 at beam mode 1) the mode is off by more than 5% in Q, and flagged."""
-    reach = 300.0
+    """Resolution.covering raises n_max just to LAYER_TARGET at the reach, never lowers it, and
+    sets the rest's cut from the reach; glycerine's Table 1 needs no more than the default
+    n_max. In water, n_max 100 (layer resolution 0.95 at beam mode 1) is within 5e-4 of the
+    FEM's extrapolated Q with the cut from the region; with the rest's first-order part alone
+    (no cut) it is more than 5% off, and flagged, and so is n_max 25 (0.24) with the cut."""
+    reach = 3000.0
     automatic = Resolution().covering(WATER, reach)
     assert layer_resolution(WATER, automatic.n_max, reach) >= LAYER_TARGET
     assert layer_resolution(WATER, automatic.n_max - 1, reach) < LAYER_TARGET
+    assert automatic.cut == Resolution().reaching(WATER, reach).cut
     assert Resolution(n_max=5000).covering(WATER, reach).n_max == 5000
-    assert Resolution().covering(PAPER, 100.0) == Resolution()
-    fem = _water_fem()["extrapolated"]
-    model = CoupledModel(WATER, Resolution(8, 32, 100))
-    root, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], np.array([263.4 + 3.6j]), 1e-13, 1e-10, 40)
-    assert ok[0] and abs(root[0].real / (2 * root[0].imag) / float(fem["Q"]) - 1) > 0.05
-    assert layer_resolution(WATER, 100, root[0]) < LAYER_RESOLVED
+    assert Resolution().covering(PAPER, 100.0) == Resolution().reaching(PAPER, 100.0)
+    fem = float(_water_fem()["extrapolated"]["Q"])
+    errors, flagged = [], []
+    for resolution in (Resolution(8, 32, 100).reaching(WATER, 400.0), Resolution(8, 32, 100),
+                       Resolution(8, 32, 25).reaching(WATER, 400.0)):
+        model = CoupledModel(WATER, resolution)
+        root, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], np.array([263.4 + 3.6j]), 1e-13, 1e-10,
+                                  40)
+        assert ok[0]
+        errors.append(abs(root[0].real / (2 * root[0].imag) / fem - 1))
+        flagged.append(model.operator.layer_resolution(root[0]) < LAYER_RESOLVED)
+    assert errors[0] < 5e-4 and errors[1] > 0.05 and errors[2] > 0.01
+    assert flagged == [False, True, True]
 
 
 @pytest.mark.parametrize("number, box", [(1, Box(150.0, 400.0, -30.0, 60.0)), (2, Box(3000.0, 3300.0, -30.0, 60.0))])

@@ -44,9 +44,10 @@ def test_both_forms_of_the_tank_factors_count_the_same_off_the_axis():
 def test_lowest_modes_grow_the_square_by_strips_until_enough_lie_within():
     """From a reach of 10 1/s (one mode within) the square grows to 22.5 (three): five boxes,
     every one certified, and the modes those of one search of the whole square."""
-    found = solver.lowest(PAPER, 3, COARSE, reach=10.0)
+    resolution = COARSE.reaching(PAPER, 40.0)  # one operator, the rest's cut for the largest square
+    found = solver.lowest(PAPER, 3, resolution, reach=10.0)
     assert found.certificate_complete and found.reach == pytest.approx(22.5) and len(found.boxes) == 5
-    whole = solver.solve(PAPER, Box(-0.1, 22.5, -0.1, 22.5), COARSE)
+    whole = solver.solve(PAPER, Box(-0.1, 22.5, -0.1, 22.5), resolution)
     assert [m.omega for m in found.modes] == pytest.approx([m.omega for m in whole.modes[:3]], rel=1e-9)
     assert all(abs(m.omega) <= found.reach for m in found.modes)
 
@@ -79,10 +80,10 @@ def test_the_step_certificate_catches_a_jump_to_the_neighbouring_mode():
     assert near.tolist() == [1] and jumped[0] >= 2 and moved[0] >= 2
 
 
-@pytest.mark.parametrize("n_max, status", [(10, "layer-unresolved"), (40, "ok")])
+@pytest.mark.parametrize("n_max, status", [(3, "layer-unresolved"), (40, "ok")])
 def test_the_first_beam_mode_is_continued_in_viscosity_to_an_independent_solve(n_max, status):
-    """Every step certified, the end equal to a search of its own; with n_max = 10 the series
-    stops short of the Stokes layer (layer_resolution about 1 at 0.1 Pa s, 4 with n_max = 40),
+    """Every step certified, the end equal to a search of its own; with n_max = 3 the series
+    stops short of the Stokes layer (layer_resolution 0.3-0.42 over 0.1-0.2 Pa s, 4 with n_max = 40),
     and every point says so."""
     resolution = Resolution(4, 32, n_max)
     start = solver.solve(PAPER, Box(150.0, 400.0, 5.0, 60.0), resolution).modes

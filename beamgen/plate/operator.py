@@ -73,8 +73,9 @@ class Resolution:
     m_max: int = 60
     beam_modes: int = 30
     # the tail's grid takes whole terms below this wavenumber (1/m), the steady limit and its
-    # first-order part above (beamgen.plate.tail); None: WHOLE/LAYER_TARGET times the last
-    # x-wavenumber kept (:meth:`reaching` sets it from the region searched)
+    # first-order part above (beamgen.plate.tail); None: WHOLE/2 times the last x-wavenumber
+    # kept, and none in the m = 0 part's rest (beamgen.tank.operator.Resolution.cut);
+    # :meth:`reaching` sets it from the region searched
     cut: float | None = None
 
     def reaching(self, parameters: TankParameters, reach: float) -> Resolution:
@@ -95,7 +96,7 @@ class Resolution:
     @property
     def planar(self) -> PlanarResolution:
         """The resolution of the m = 0 part (the 2-D model's operator)."""
-        return PlanarResolution(self.size, self.points, self.n_max, self.beam_modes)
+        return PlanarResolution(self.size, self.points, self.n_max, self.beam_modes, self.cut)
 
 
 def check_geometry(parameters: TankParameters) -> None:
@@ -170,12 +171,8 @@ class Operator:
         p = parameters
         self.components = ("x",) if self.open else components(p, symmetry)
         planar = replace(p, tank_length=None, z_position=None, position=p.tank_width / 2 if self.open else p.position)
-        # the grid's wavenumbers below this take the whole term, those above the steady limit and
-        # its first-order part (Resolution.cut), one split for every omega, so that T stays
-        # analytic; the m = 0 part's rest beyond n_max (beamgen.tank.rest) splits at the same cut
-        self._cut = (WHOLE / LAYER_TARGET * resolution.n_max * math.pi / p.tank_width if resolution.cut is None
-                     else resolution.cut)
-        self._planar = PlanarOperator(planar, replace(resolution.planar, cut=self._cut))
+        # the m = 0 part's rest beyond n_max (beamgen.tank.rest) splits at the resolution's cut too
+        self._planar = PlanarOperator(planar, resolution.planar)
         self._rules = self._planar.rules
         self._module = load("plate_green")
         self._arguments = p.as_arguments()
@@ -223,6 +220,10 @@ class Operator:
         self._steady_moments = terms.steady_moments(self._rules, self._k)
         self._grid, self._tail = self._series_tail(alpha_end, gamma_end)
         k = self._grid.k
+        # the grid's wavenumbers below this take the whole term, those above the steady limit and
+        # its first-order part (Resolution.cut), one split for every omega, so that T stays analytic;
+        # without a region, WHOLE/2 times the last x-wavenumber kept (a series covering the layer twice)
+        self._cut = WHOLE / 2 * alpha_end if resolution.cut is None else resolution.cut
         # k Y_0 and k Y_1 of each kernel at the grid: the tail's terms far beyond the Stokes wavenumber
         first = tail.first_order(self._rules, self._module, self._arguments, p.kinematic_viscosity, k, self.kinds)
         self._grid_limits = {kind: (k[:, None, None] * tail.steady_matrices(self._rules, self._module,

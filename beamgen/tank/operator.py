@@ -59,12 +59,17 @@ LOG_BLOCKS = ("xx", "yy")  # the blocks whose kernel has the Stokeslet's log on 
 # the basis' correlation is computed once for this many functions and sliced: the default size
 # and the 2 more of the error estimate (beamgen.tank.accuracy.FINER_BASIS)
 LOG_SIZE = 14
-# The series resolves the Stokes layer when its last wavenumber beta_n_max is several times the
-# layer's sqrt(|omega|/nu): the remainder's terms fall like (k/beta)^2 only beyond it. A mode
-# below LAYER_RESOLVED is flagged; LAYER_TARGET is what an automatic n_max (Resolution.covering)
-# reaches. What each costs in accuracy, for water's two beam modes: studies/coupled_water.py
-LAYER_RESOLVED = 2.0
-LAYER_TARGET = 4.0
+# The Stokes layer's resolution (Operator.layer_resolution): the series' last wavenumber
+# beta_n_max over the layer's sqrt(|omega|/nu). Beyond n_max the rest (beamgen.tank.rest) takes
+# the whole terms up to the cut and their first-order part beyond, so the series needs to reach
+# the layer's wavenumber about once: LAYER_TARGET is what an automatic n_max
+# (Resolution.covering) reaches, and a mode below LAYER_RESOLVED is flagged. In water, beam mode
+# 1 is 6e-5 off in Q at 1 and 1.5e-3 at 0.5, mode 2 3e-5 and 4e-3 (studies/coupled_water.py).
+# The first-order part alone (no whole terms) needs the exact terms to reach EXACT_REACH times
+# further for as much: at layer resolution 2, 1e-3 in Q
+LAYER_RESOLVED = 0.5
+LAYER_TARGET = 1.0
+EXACT_REACH = 8.0
 # the rest beyond n_max (beamgen.tank.rest, beamgen.plate.tail) takes whole terms up to WHOLE
 # times the Stokes wavenumber, and their steady limit and first-order part in eps = j omega/nu
 # beyond (their rest is (k_s/k)^4, below 1.3e-6 of the term): there the whole term and its
@@ -146,8 +151,9 @@ def wavenumbers(parameters: TankParameters, omega: complex, n: NDArray[np.float6
 
 def layer_resolution(parameters: TankParameters, n_max: int, omega: complex) -> float:
     """beta_n_max sqrt(nu/|omega|): the series' last wavenumber over the Stokes layer's. Below
-    LAYER_RESOLVED the terms n > n_max, left out, still differ from their steady limit, and the
-    modes lose accuracy (the exponentials themselves are integrated at any |omega| by the product rules)."""
+    LAYER_RESOLVED the rest beyond n_max (beamgen.tank.rest), an integral over the wavenumber in
+    place of the sum, loses accuracy (the exponentials themselves are integrated at any |omega|
+    by the product rules)."""
     return n_max * math.pi / parameters.tank_width * math.sqrt(parameters.kinematic_viscosity / abs(omega))
 
 
@@ -433,8 +439,12 @@ class Operator:
         return self._margin
 
     def layer_resolution(self, omega: complex) -> float:
-        """:func:`layer_resolution` at this operator's parameters and series."""
-        return layer_resolution(self.parameters, self.resolution.n_max, omega)
+        """:func:`layer_resolution` at this operator's parameters and series, or where its exact
+        terms stop (the series', or the rest's whole terms up to its cut) over EXACT_REACH Stokes
+        wavenumbers, whichever is less: beyond them the rest is its first-order part alone."""
+        series = layer_resolution(self.parameters, self.resolution.n_max, omega)
+        whole = (self.resolution.cut or 0.0) * math.sqrt(self.parameters.kinematic_viscosity / abs(omega))
+        return min(series, max(series, whole) / EXACT_REACH)
 
     def smallest_singular_ratio(self, omega: complex) -> float:
         """sigma_min/sigma_max of T(omega): near rounding at a mode of the coupled model."""

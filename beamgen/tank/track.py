@@ -28,7 +28,7 @@ from ..table import LAYER_UNRESOLVED, NOT_PASSIVE
 from ..tracking import Rows, Tracked, Tracker, failures, search_box, search_squares, with_mirrors
 from .certificate import off_axis, pole_indices
 from .model import CoupledModel
-from .operator import LAYER_RESOLVED, Operator, Resolution, layer_resolution, with_passive_quadrature
+from .operator import LAYER_RESOLVED, Operator, Resolution, with_passive_quadrature
 from .solver import solve
 
 REACH = 1.25  # an automatic resolution covers this times the largest |omega| a track starts from
@@ -111,9 +111,8 @@ class TankPoint:
             if model.operator.passivity_margin() <= 0:
                 status[entries] = NOT_PASSIVE
                 continue
-            n_max = model.operator.resolution.n_max
             for e in entries:
-                if layer_resolution(self.parameters, n_max, roots[e]) < LAYER_RESOLVED:
+                if model.operator.layer_resolution(roots[e]) < LAYER_RESOLVED:
                     status[e] = LAYER_UNRESOLVED
         return status.astype(str)
 
