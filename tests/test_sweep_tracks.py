@@ -18,9 +18,11 @@ from beamgen.roots import Box
 from beamgen.tank import solver
 from beamgen.tank.operator import Resolution
 
-COARSE = Resolution(4, 16, 10)  # resolves the slow fluid modes' Stokes layers, not the beam modes'
-BEAM = Resolution(6, 32, 120)  # beam mode 2's layer too (n_max 100 at 0.05 Pa s)
 PAPER = TankParameters()
+# each with one cut for the rest beyond n_max (Resolution.cut), so that a sweep's points and the
+# searches it is checked against evaluate one T
+COARSE = Resolution(4, 16, 10).reaching(PAPER, 100.0)  # resolves the slow fluid modes' Stokes layers
+BEAM = Resolution(6, 32, 120).reaching(PAPER, 6000.0)  # the beam modes' too
 BEAM_MODES = Box(150.0, 4000.0, 1.0, 400.0)  # beam modes 1 and 2 of the paper's case, and nothing else
 
 

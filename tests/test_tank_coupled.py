@@ -308,16 +308,16 @@ def test_an_operator_does_not_depend_on_the_operators_built_before():
     geometry (a sweep's), in tables that grow as larger n_max are asked for: T is the same to
     the last bit whether its table was made for it or extended past it by an operator of
     another fluid."""
-    from beamgen.tank.operator import _Rules
+    from beamgen.tank.rules import Rules
 
     coarse = (6, 32)
     p = TankParameters(position=0.007)  # off centre: every block, both families of indices
-    _Rules.of.cache_clear()
+    Rules.of.cache_clear()
     alone = Operator(p, Resolution(*coarse, 60)).matrices([300 + 5j, 40 + 80j])
     Operator(replace(p, viscosity=0.3), Resolution(*coarse, 130)).matrix(1.0)
     again = Operator(p, Resolution(*coarse, 60)).matrices([300 + 5j, 40 + 80j])
     assert all(np.array_equal(a, b) for a, b in zip(alone, again))
-    assert _Rules.of.cache_info().hits >= 2 and len(_Rules.of(6, 32, p.immersion, p.tank_depth).tables) >= 3
+    assert Rules.of.cache_info().hits >= 2 and len(Rules.of(6, 32, p.immersion, p.tank_depth).tables) >= 3
 
 
 def test_lower_half_plane_holds_no_zero_even_at_a_coarse_quadrature():

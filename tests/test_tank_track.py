@@ -123,6 +123,17 @@ def test_error_estimates_track_the_distance_to_a_much_finer_resolution():
     assert roots.size == 5 and ok.all() and np.all(estimates < 3 * distance) and np.all(distance < 3 * estimates)
 
 
+def test_an_estimate_that_cannot_be_paired_with_its_finer_mode_is_infinite():
+    """A root is paired with the finer mode Newton reaches from it only if that lies nearer it
+    than half the distance to the next root: a second root put 1e-6 beside the lowest mode
+    (as a coarse pair of modes too close to tell apart would be) leaves neither paired."""
+    resolution = Resolution(6, 32, 25)
+    lowest_root = solver.solve(PAPER, Box(-1.0, 1.0, 1.0, 8.0), resolution).modes[0].omega
+    estimates = error_estimates(PAPER, resolution, np.array([lowest_root, lowest_root * (1 + 1e-6)]))
+    assert np.isinf(estimates).all()
+    assert np.isfinite(error_estimates(PAPER, resolution, np.array([lowest_root]))).all()
+
+
 def test_a_tolerance_takes_the_coarsest_resolution_that_meets_it():
     """--tolerance climbs TOLERANCE_LADDER: the resolution it stops at has every error estimate
     within the tolerance, and the one below it does not; the summary and settings say so."""

@@ -33,7 +33,7 @@ from scipy import special
 from ..linalg import null_vector
 from ..tank.basis import CORNER, TIP, basis
 from ..tank.flow import NODES, peak
-from ..tank.operator import exponential_moments
+from ..tank.rules import exponential_moments
 from . import terms
 from .operator import Operator, x_factors, x_indices
 

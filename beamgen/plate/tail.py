@@ -39,7 +39,7 @@ from numpy.typing import NDArray
 from scipy import interpolate
 
 from ..tank import product
-from ..tank.operator import _Rules
+from ..tank.rules import Rules
 from . import terms
 from .width import Width
 
@@ -56,7 +56,7 @@ CHUNK = 16  # x-wavenumbers of the tail summed at a time (their interpolation we
 TOROIDAL = "toroidal"  # the toroidal kernel's key beside the poloidal blocks
 
 
-def steady_matrices(rules: _Rules, module: ModuleType, arguments: tuple, k: Real, kind: str) -> Real:
+def steady_matrices(rules: Rules, module: ModuleType, arguments: tuple, k: Real, kind: str) -> Real:
     """The steady Galerkin matrix along the length of one kernel at wavenumbers ``k``: a poloidal
     block (beamgen.derive.plate_green.POLOIDAL_BLOCKS) or TOROIDAL, int int phi_i(y) G(y, s)
     phi_j(s) dy ds for its steady half-space limit with its surface image: (k, size, size)."""
@@ -80,7 +80,7 @@ def steady_matrices(rules: _Rules, module: ModuleType, arguments: tuple, k: Real
     return value.reshape(-1, size, size) + np.einsum("kij,kia,kjb->kab", image, moments, moments)
 
 
-def kernel_terms(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, omega: NDArray[np.complex128],
+def kernel_terms(rules: Rules, module: ModuleType, arguments: tuple, nu: float, omega: NDArray[np.complex128],
                  k: Real, kinds: tuple[str, ...], half: bool = False,
                  integrals: tuple[dict[str, Real], Real] | None = None) -> dict[str, tuple[NDArray, NDArray]]:
     """The whole term of each kernel of ``kinds`` (a poloidal block or TOROIDAL) at the
@@ -96,7 +96,7 @@ def kernel_terms(rules: _Rules, module: ModuleType, arguments: tuple, nu: float,
     return dict(zip(kinds, sums))
 
 
-def first_order(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, k: Real,
+def first_order(rules: Rules, module: ModuleType, arguments: tuple, nu: float, k: Real,
                 kinds: tuple[str, ...]) -> dict[str, Real]:
     """dY/d(eps) at eps = j omega/nu = 0 of each kernel of ``kinds`` (as steady_matrices'), the
     O(k_s^2/k^2) part of each term beyond its steady limit: central differences of the whole

@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..tank import product
-from ..tank.operator import _Rules, exponential_moments, reflected_sum, stokes_part
+from ..tank.rules import Rules, exponential_moments, reflected_sum, stokes_part
 
 Matrix = NDArray[np.complex128]
 SIDES = ("above", "below")
@@ -39,7 +39,7 @@ def shares(a: str, b: str, alpha: NDArray, gamma: NDArray) -> tuple[NDArray, NDA
     return along[a] * along[b] * np.ones_like(k), toroidal
 
 
-def free_integrals(rules: _Rules, k: NDArray[np.float64]) -> dict[str, NDArray[np.float64]]:
+def free_integrals(rules: Rules, k: NDArray[np.float64]) -> dict[str, NDArray[np.float64]]:
     """int int_side phi_i phi_j exp(-k |y - s|) for each wavenumber: k.shape + (size^2,), per side."""
     out = {}
     for side in SIDES:
@@ -48,7 +48,7 @@ def free_integrals(rules: _Rules, k: NDArray[np.float64]) -> dict[str, NDArray[n
     return out
 
 
-def steady_moments(rules: _Rules, k: NDArray[np.float64]) -> NDArray[np.float64]:
+def steady_moments(rules: Rules, k: NDArray[np.float64]) -> NDArray[np.float64]:
     """int phi_i exp(-k y) and int phi_i exp(-k (H - y)) for each wavenumber: k.shape + (2, size)."""
     flat, end = k.ravel(), rules.end_basis.T
     moments = np.stack([np.exp(-flat * rules.tip)[:, None] * (product.decay(flat, rules.from_tip) @ end),
@@ -97,7 +97,7 @@ def _reflection_weights(f, block: str, along: NDArray, across: NDArray | None,
             dQ + np.concatenate([np.zeros_like(dP), weight * dP], axis=-2))
 
 
-def wavevector_sums(rules: _Rules, module: ModuleType, arguments: tuple, nu: float, omega: NDArray[np.complex128],
+def wavevector_sums(rules: Rules, module: ModuleType, arguments: tuple, nu: float, omega: NDArray[np.complex128],
                     k: NDArray[np.float64], weights: list[tuple[str, NDArray[np.float64], NDArray[np.float64] | None]],
                     free: dict[str, NDArray[np.float64]], moments: NDArray[np.float64],
                     half: bool = False) -> list[tuple[Matrix, Matrix]]:

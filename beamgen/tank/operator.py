@@ -33,19 +33,30 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from dataclasses import dataclass, replace
 from types import ModuleType
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import special
 
 from ..generated_modules import load
 from ..parameters import ParameterError, TankParameters
 from . import product
-from .basis import CORNER, TIP, basis
+from .basis import CORNER, TIP
 from .beam import Compliance
+from .rest import Rest
+from .rules import (
+    LOG_SIZE,
+    SIDES,
+    Array,
+    Matrix,
+    Rules,
+    exponential_moments,
+    real_product,
+    reflected_sum,
+    reflection_weights,
+    stokes_part,
+)
 
 # The smallest immersion taken, as a fraction of the tank depth. The nodes' heights y are
 # doubles near the depth, so distances along the segment lose depth/immersion in relative
@@ -53,12 +64,8 @@ from .beam import Compliance
 # (passivity_margin; measured in four tanks of width 5-82 mm and depth 20-82 mm)
 MIN_IMMERSION = 2e-5
 COMPONENTS = ("x", "y")
-SIDES = ("above", "below")
 ZERO_WEIGHT = 1e-12  # |w_a w_b| below this: the block's term of that index is zero to rounding
 LOG_BLOCKS = ("xx", "yy")  # the blocks whose kernel has the Stokeslet's log on the diagonal
-# the basis' correlation is computed once for this many functions and sliced: the default size
-# and the 2 more of the error estimate (beamgen.tank.accuracy.FINER_BASIS)
-LOG_SIZE = 14
 # The Stokes layer's resolution (Operator.layer_resolution): the series' last wavenumber
 # beta_n_max over the layer's sqrt(|omega|/nu). Beyond n_max the rest (beamgen.tank.rest) takes
 # the whole terms up to the cut and their first-order part beyond, so the series needs to reach
@@ -77,16 +84,10 @@ EXACT_REACH = 8.0
 # WHOLE). Each operator places its cut once (Resolution.cut), so that T stays analytic in omega
 WHOLE = 30.0
 MAX_POINTS = 1024  # the most quadrature points with_passive_quadrature takes (and --quadrature accepts)
-# _Rules.per_index keeps this many tables (a few megabytes each in water's longest series),
-# computed this many indices at a time
-KEPT_TABLES = 16
-INDEX_CHUNK = 64
 # points of T evaluated together (Operator.matrices): a circle's, or a contour edge's; in water's
 # longest series their exponentials take some tens of megabytes
 BATCH = 16
 
-Matrix = NDArray[np.complex128]
-Array = NDArray[np.complex128]
 
 
 def check_wetted(parameters: TankParameters) -> None:
@@ -157,168 +158,6 @@ def layer_resolution(parameters: TankParameters, n_max: int, omega: complex) -> 
     return n_max * math.pi / parameters.tank_width * math.sqrt(parameters.kinematic_viscosity / abs(omega))
 
 
-def _real_product(values: Array, matrix: NDArray[np.float64]) -> Array:
-    """values @ matrix for a real ``matrix``, as one real product of the stacked real and
-    imaginary parts (numpy would otherwise copy the matrix to complex at every call)."""
-    stacked = np.concatenate([values.real, values.imag]) @ matrix
-    return stacked[:len(values)] + 1j * stacked[len(values):]
-
-
-def _end_operators(rule: product.EndRule, size: int, immersion: float, tip: float, end_basis: NDArray[np.float64],
-                   from_top: NDArray[np.float64]) -> product.Mirrored:
-    """The end rule as a product.Mirrored over its distinct distances d to the nearer end
-    (the two halves share every panel but the last), whose four groups of ``size`` columns
-    are int phi_i(y) g(y) dy for g = exp(-q (y - tip)), y exp(-q (y - tip)),
-    exp(-q (H - y)) and (H - y) exp(-q (H - y)), y the height above the bottom (the last
-    two's q-derivatives)."""
-    half_nodes = rule.tip_nodes
-    distances, index = np.unique(rule.near * immersion / 2, return_inverse=True)
-    B = end_basis
-    up = np.concatenate([B, B * (tip + rule.from_tip * immersion / 2)]).T  # (nodes, 2 size)
-    down = np.concatenate([B, B * from_top]).T
-    X, Y = np.zeros((distances.size, 4 * size)), np.zeros((distances.size, 4 * size))
-    # on the tip's half the near distance is y - tip; on the surface's, H - y
-    np.add.at(X, index[:half_nodes], np.concatenate([up[:half_nodes], np.zeros_like(up[:half_nodes])], axis=1))
-    np.add.at(Y, index[:half_nodes], np.concatenate([np.zeros_like(down[:half_nodes]), down[:half_nodes]], axis=1))
-    np.add.at(Y, index[half_nodes:], np.concatenate([up[half_nodes:], np.zeros_like(up[half_nodes:])], axis=1))
-    np.add.at(X, index[half_nodes:], np.concatenate([np.zeros_like(down[half_nodes:]), down[half_nodes:]], axis=1))
-    return product.Mirrored(distances, immersion, X, Y)
-
-
-@dataclass(frozen=True, eq=False)
-class _Rules:
-    """The parts of an operator fixed by the basis size, the quadrature and the wetted
-    segment alone (free of omega, of the fluid and of the series): the nodes y of the smooth
-    part's quadrature and its projection onto the basis, and the product rules
-    (beamgen.tank.product) sliced to the basis and scaled to the segment. A sweep over the
-    fluid's properties builds them once (:meth:`of` keeps the last four: a solve's resolution
-    and its error estimate's finer one, each with its tables of a few to some 40 megabytes)."""
-
-    y: NDArray[np.float64]  # the quadrature's nodes, heights above the bottom
-    projection: NDArray[np.float64]  # row i: the quadrature of int phi_i(y) g(y) dy at the nodes
-    means: NDArray[np.float64]  # int phi_i dt
-    distance: NDArray[np.float64]  # |y - s| between the nodes, rows y, columns s
-    tip: float  # the tip's height above the bottom
-    end_basis: NDArray[np.float64]  # row i: int phi_i(y) g(y) dy at the end rule's nodes
-    from_top: NDArray[np.float64]  # H - y at the end rule's nodes
-    from_tip: NDArray[np.float64]  # y - tip at the end rule's nodes
-    ends: product.Mirrored  # the end rule's exponentials (_end_operators)
-    r: NDArray[np.float64]  # |y - s| at the correlation's nodes
-    correlation: dict[str, NDArray[np.float64]]  # per side, C_ij(r) flattened along (i, j)
-    separation: product.Mirrored  # the Stokes part's sum over the correlation and its r-weighted twin
-    tables: dict = field(default_factory=dict)  # per_index's tables
-
-    def per_index(self, key: tuple, n: NDArray[np.float64], compute: Callable[[NDArray[np.float64]], Array]) -> Array:
-        """compute(n) for indices ``n`` (1, 2, ..., ascending), taken from a table of
-        compute(1..N) kept under ``key`` and extended when a larger index is asked for: the
-        series' omega- and fluid-free rows, which a sweep's operators share. The table is
-        computed INDEX_CHUNK indices at a time, always the same chunks, so that its values (to
-        the last bit) do not depend on which operators asked before."""
-        last = int(n[-1]) if n.size else 0
-        table = self.tables.get(key)
-        have = 0 if table is None else table.shape[0]
-        if have < last:
-            if table is None and len(self.tables) >= KEPT_TABLES:
-                self.tables.clear()
-            chunks = [compute(np.arange(start + 1.0, start + INDEX_CHUNK + 1))
-                      for start in range(have, last, INDEX_CHUNK)]
-            table = self.tables[key] = np.concatenate(([] if table is None else [table]) + chunks)
-        return table[n.astype(int) - 1]
-
-    @staticmethod
-    @lru_cache(maxsize=4)
-    def of(size: int, points: int, immersion: float, tank_depth: float) -> _Rules:
-        t, weights = special.roots_jacobi(points, CORNER, TIP)
-        half = immersion / 2
-        tip = tank_depth - immersion
-        y = tip + (1 + t) * half
-        projection = basis(size, t) * weights * half
-        Y, S = np.meshgrid(y, y, indexing="ij")
-        rule = product.end_rule(CORNER, TIP)
-        end_basis = basis(size, rule.t) * rule.w * half
-        from_top, from_tip = rule.from_top * half, rule.from_tip * half
-        correlation = product.correlation(max(size, LOG_SIZE), CORNER, TIP)  # sliced: the basis is hierarchical
-        r = correlation.rho * half
-        above = correlation.values[:, :size, :size] * (correlation.w * half**2)[:, None, None]
-        # rows i of y, columns j of s: above (y > s) is C_ij(r); below (y < s) its transpose
-        sides = {"above": above.reshape(r.size, -1), "below": above.transpose(0, 2, 1).reshape(r.size, -1)}
-        # the Stokes part's sum over the correlation, and its r-weighted twin (the q-derivative),
-        # at the rule's first half of nodes and their mirror images immersion - r
-        near, C = correlation.near.size, sides["above"]
-        weighted = C * r[:, None]
-        X, Z = (np.concatenate([C[rows], weighted[rows]], axis=1) for rows in (slice(0, near), slice(near, None)))
-        return _Rules(y, projection, projection.sum(axis=1) / half, np.abs(Y - S), tip, end_basis, from_top,
-                      from_tip, _end_operators(rule, size, immersion, tip, end_basis, from_top), r, sides,
-                      product.Mirrored(r[:near], immersion, X, Z))
-
-
-def stokes_part(rules: _Rules, coefficients: dict[str, tuple[Array, Array]], q: Array, dq: Array,
-                size: int, exponentials: tuple | None = None) -> tuple[Matrix, Matrix]:
-    """The Galerkin matrix of sum_n c_n exp(-q_n |y - s|), c_n given per side of the source
-    (``coefficients``: side -> (c, dc/domega), each like ``q``, (points, indices)), integrated
-    against the basis' correlation (beamgen.tank.product), and its omega-derivative:
-    (points, size, size). Below the source the correlation is the transpose of above's.
-    ``exponentials``: rules.separation.exponentials(q.ravel()), where several sums share q."""
-    separation = rules.separation
-    points = q.shape[0]
-    G, key = exponentials or separation.exponentials(q.ravel())
-    rows = []
-    for side in SIDES:
-        c, dc = coefficients[side]
-        rows += [c, dc, -c * dq]
-    # three rows per side against the correlation and its r-weighted twin: c_n (the value),
-    # dc_n/domega, and -c_n dq_n/domega (for the twin: d exp(-q r)/dq = -r exp(-q r))
-    summed = np.stack(rows, axis=1) @ G.reshape(q.shape + (-1,))  # (points, 6, nodes' columns)
-    stokes = _real_product(summed.reshape(6 * points, -1), separation.matrix(key)).reshape(points, 6, -1)
-    cells = size * size
-    value = np.zeros((points, size, size), dtype=complex)
-    dvalue = np.zeros_like(value)
-    for k, side in enumerate(SIDES):
-        part = [stokes[:, 3 * k, :cells], stokes[:, 3 * k + 1, :cells] + stokes[:, 3 * k + 2, cells:]]
-        if side == "below":
-            part = [p.reshape(points, size, size).transpose(0, 2, 1).reshape(points, -1) for p in part]
-        value += part[0].reshape(points, size, size)
-        dvalue += part[1].reshape(points, size, size)
-    return value, dvalue
-
-
-def exponential_moments(rules: _Rules, q: Array, dq: Array, steady: Array) -> tuple[Array, Array]:
-    """BASIS(y) = exp(-beta y), exp(-beta (H - y)), exp(-q y), exp(-q (H - y)) against the
-    basis, int phi_i(y) BASIS_e(y) dy, by the end rule: q.shape + (4, size), and its
-    omega-derivative; ``steady`` holds the first two (Operator._steady_moments)."""
-    ends = rules.ends
-    G, key = ends.exponentials(q.ravel())
-    parts = _real_product(G, ends.matrix(key)).reshape(q.shape + (4, -1))
-    up, height, down, depth = (parts[..., j, :] for j in range(4))
-    bottom = np.exp(-q * rules.tip)[..., None]
-    E = np.concatenate([np.broadcast_to(steady, q.shape + steady.shape[-2:]),
-                        np.stack([bottom * up, down], axis=-2)], axis=-2)
-    dE = np.zeros_like(E)
-    dE[..., 2, :] = -dq[..., None] * bottom * height
-    dE[..., 3, :] = -dq[..., None] * depth
-    return E, dE
-
-
-def reflection_weights(row: tuple[Array, Array], matrix: tuple[Array, Array],
-                       source: tuple[Array, Array]) -> tuple[Array, Array]:
-    """Q = diag(row) M^-1 S and its omega-derivative, from the row (..., 4), M and S
-    (..., 4, 4), each with its derivative: the reflections' weights on the basis' moments."""
-    (R, dR), (M, dM), (S, dS) = (row[0][..., None], row[1][..., None]), matrix, source
-    P = np.linalg.solve(M, S)
-    dP = np.linalg.solve(M, dS - dM @ P)
-    return R * P, dR * P + R * dP
-
-
-def reflected_sum(E: Array, dE: Array, Q: Array, dQ: Array) -> tuple[Matrix, Matrix]:
-    """sum_n E^T Q E per point, and its omega-derivative, from the reflection basis' moments E
-    (points, indices, 4, size) and the weights Q (points, indices, 4, 4) of
-    :func:`reflection_weights`: the Galerkin matrix of the reflections, (points, size, size)."""
-    QE = Q @ E
-    pairs = "pnei,pnej->pij"  # per point p, summed over the indices n and the basis entries e
-    return (np.einsum(pairs, E, QE, optimize=True),
-            np.einsum(pairs, dE, QE, optimize=True) + np.einsum(pairs, E, Q @ dE + dQ @ E, optimize=True))
-
-
 class Operator:
     """T(omega) and dT/domega for one set of parameters at one resolution."""
 
@@ -329,7 +168,7 @@ class Operator:
         p = parameters
         self._module = load("tank_green")
         self._arguments = p.as_arguments()
-        self._rules = rules = _Rules.of(resolution.size, resolution.points, p.immersion, p.tank_depth)
+        self._rules = rules = Rules.of(resolution.size, resolution.points, p.immersion, p.tank_depth)
         self.y, self._tip = rules.y, rules.tip
         n = np.arange(1, resolution.n_max + 1)
         beta = n * np.pi / p.tank_width
@@ -344,7 +183,6 @@ class Operator:
         self._free = {(block, side): self._free_integrals(block, side) for block in self._indices for side in SIDES}
         self._image = {block: self._image_block(block) for block in self._indices}
         self._beta_moments = {block: self._steady_moments(n) for block, n in self._indices.items()}
-        from .rest import Rest  # imported here: beamgen.plate, which the rest's grid comes from, builds on this module
         self._rest = Rest(rules, p, self._indices, resolution.cut or 0.0)
         beam = Compliance(p, self.y, resolution.beam_modes)
         self._beam = beam
@@ -352,8 +190,8 @@ class Operator:
         self._margin: float | None = None  # passivity_margin, formed on first use
 
     @property
-    def rules(self) -> _Rules:
-        """The parts fixed by the basis, the quadrature and the wetted segment (:class:`_Rules`)."""
+    def rules(self) -> Rules:
+        """The parts fixed by the basis, the quadrature and the wetted segment (:class:`Rules`)."""
         return self._rules
 
     @property
@@ -419,7 +257,7 @@ class Operator:
             value = self._steady[block] + self._image[block]
             for side in SIDES:
                 coefficients = getattr(self._module, f"direct_{block}_{side}_steady")(0.0, n, *self._arguments)
-                terms = _real_product(coefficients.reshape(1, -1), self._free[(block, side)])
+                terms = real_product(coefficients.reshape(1, -1), self._free[(block, side)])
                 value = value - terms.reshape(size, size)
             rows = slice(0, size) if block[0] == "x" else slice(size, 2 * size)
             cols = slice(0, size) if block[1] == "x" else slice(size, 2 * size)
@@ -529,7 +367,7 @@ class Operator:
         for side in SIDES:
             coefficients = np.stack([kernel(f"direct_{block}_{side}_free{d}").reshape(points, -1)
                                      for d in ("", "_domega")], axis=1)
-            free = _real_product(coefficients.reshape(2 * points, -1), self._free[(block, side)]).reshape(points, 2, -1)
+            free = real_product(coefficients.reshape(2 * points, -1), self._free[(block, side)]).reshape(points, 2, -1)
             value += free[:, 0].reshape(points, size, size)
             dvalue += free[:, 1].reshape(points, size, size)
         return value, dvalue

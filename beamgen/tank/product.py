@@ -51,7 +51,7 @@ CUTOFF = 45.0
 TAYLOR_REACH = 0.25
 TAYLOR_TERMS = 14
 # Mirrored keeps the matrices of this many splits (about 1 MB each); an operator's rules serve a
-# whole sweep (beamgen.tank.operator._Rules.of), whose rates meet many splits
+# whole sweep (beamgen.tank.operator.Rules.of), whose rates meet many splits
 KEPT_MATRICES = 32
 CHUNK = 64  # correlation nodes per vectorised batch (memory: CHUNK x 2 (panels + 1) nodes x size, INNER)
 

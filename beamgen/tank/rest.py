@@ -35,6 +35,7 @@ from numpy.typing import NDArray
 from ..generated_modules import load
 from ..parameters import TankParameters
 from ..plate import tail, terms
+from .rules import Rules
 
 Matrix = NDArray[np.complex128]
 BLOCKS = ("xx", "yy")  # the blocks whose x-weights have a mean (sin^2, cos^2); xy and yx average to 0
@@ -52,7 +53,7 @@ class Rest:
     interpolation weights c_j integrated from its boundary, so that the rest is
     sum_j c_j k_j (Y(k_j) - Y_0(k_j)); the whole terms below ``cut``, the first-order part above."""
 
-    def __init__(self, rules, parameters: TankParameters, indices: dict[str, NDArray[np.float64]],
+    def __init__(self, rules: Rules, parameters: TankParameters, indices: dict[str, NDArray[np.float64]],
                  cut: float) -> None:
         self._rules, self._nu = rules, parameters.kinematic_viscosity
         self._module: ModuleType = load("plate_green")
