@@ -405,6 +405,7 @@ def _tank_operator(parameters: TankParameters, modes: int, contour, basis: int |
     """The coupled model's operator for a search: the resolution given, or the default with
     n_max covering the region searched (the Stokes layer resolved there) and the quadrature
     raised until the steady tail is positive definite (passivity)."""
+    from .tank.certificate import off_axis
     from .tank.operator import MAX_POINTS, Operator, Resolution, with_passive_quadrature
     from .tank.solver import corner, first_reach
 
@@ -415,9 +416,14 @@ def _tank_operator(parameters: TankParameters, modes: int, contour, basis: int |
     _integer("basis", resolution.size, 2, 32, "--basis")
     _integer("quadrature", resolution.points, 2 * resolution.size, MAX_POINTS, "--quadrature")
     _integer("n_max", resolution.n_max, 1, 20000, "--n-max")
-    reach = contour.reach if contour is not None else corner(first_reach(parameters, modes))
+    if contour is not None:
+        reach, top = contour.reach, 0.0 if off_axis(contour) else contour.y1
+    else:
+        top = first_reach(parameters, modes)  # the square beamgen.tank.solver.lowest searches first
+        reach = corner(top)
     # n_max covering the region, or the one given with the rest's cut from the region (Resolution.cut)
-    resolution = resolution.covering(parameters, reach) if n_max is None else resolution.reaching(parameters, reach)
+    resolution = (resolution.covering(parameters, reach, top) if n_max is None
+                  else resolution.reaching(parameters, reach))
     return Operator(parameters, resolution) if quadrature is not None else with_passive_quadrature(
         parameters, resolution)
 

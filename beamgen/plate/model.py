@@ -13,8 +13,11 @@ cancelled by known factors,
 each even in q and so entire in omega (beamgen.tank.model: f_p is the 2-D model's tank factor at
 beta = k, its double zero at omega = 0 divided out; f_t has no zero there). These modes are
 those of self-adjoint Stokes problems, omega = j s with s > 0: off the imaginary axis no factor
-is needed (beamgen.plate.solver). The tail beyond the exact series is linear in omega and so
-adds no pole: the modes of its wavevectors lie above the series' reach (Resolution.covering).
+is needed (beamgen.plate.solver). The whole terms beyond the exact series (the tail's grid below
+its cut, and the m = 0 part's rest, beamgen.tank.rest) have tank modes too, at wavenumbers the
+tank does not have, and the coupled model has zeros beside them that are not the tank's: they
+are not cancelled but kept out of a certified box (:func:`rest_modes`); above the cut the tail
+is linear in omega and adds no pole.
 
 Which wavevectors a box needs, :func:`cancelled` finds by counting the zeros of their factors in
 it, as beamgen.tank.certificate.pole_indices does by index: the factors depend on |k| alone, so
@@ -53,6 +56,23 @@ def pair_factor(parameters: TankParameters, omega: ArrayLike, k: ArrayLike, kind
     M = getattr(module, f"{kind}_matrix")(omega, k, *p.as_arguments())
     dM = getattr(module, f"{kind}_matrix_domega")(omega, k, *p.as_arguments())
     return reflection_factor(M, dM, q, dq, p.tank_depth, omega, POWERS[kind], cut)
+
+
+def rest_modes(operator: Operator, box: Box) -> int:
+    """The tank modes in ``box`` of the whole terms beyond the exact series
+    (Operator.rest_wavevectors), zeros of their pair factors: poles of T that F does not cancel;
+    a certified box holds none. 0 off the imaginary axis, where they do not lie."""
+    if box.x0 > 0 or box.x1 < 0:
+        return 0
+    total = 0
+    for kind, ks in operator.rest_wavevectors().items():
+        for k in ks:
+            def both(w, _, k=float(k), kind=kind):
+                return pair_factor(operator.parameters, w, k, kind)
+
+            member = Characteristic(lambda w, _: both(w, _)[0], lambda w, _: both(w, _)[1], both).at(None)
+            total += winding_number(member, box.vertices()).count
+    return total
 
 
 @dataclass(frozen=True)
@@ -134,4 +154,4 @@ class PlateModel(CoupledModel):
         return logs, dlogs
 
 
-__all__ = ["PlateModel", "Poles", "cancelled", "pair_factor"]
+__all__ = ["PlateModel", "Poles", "cancelled", "pair_factor", "rest_modes"]

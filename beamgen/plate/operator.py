@@ -322,23 +322,31 @@ class Operator:
             matrices[..., columns, rows] += np.swapaxes(value, -1, -2)
 
     def wavevectors(self) -> dict[str, NDArray[np.float64]]:
-        """The wavenumber k of every whole term that enters T, per kind of its tank modes
-        (beamgen.plate.model): "poloidal" for every pair of the exact series (m = 0's where a
-        component's basis has a mean, n >= 1), "toroidal" for n, m >= 1 where a horizontal
-        component is; and the tail's grid below its cut, for each kind it takes. Empty in open
+        """The wavenumber k of every term of the exact series, per kind of its tank modes
+        (beamgen.plate.model): "poloidal" for every pair (m = 0's where a component's basis has a
+        mean, n >= 1), "toroidal" for n, m >= 1 where a horizontal component is. Empty in open
         fluid, which has no series."""
         if self.open:
             return {"poloidal": np.zeros(0), "toroidal": np.zeros(0)}
-        # m = 0's indices and its rest's grid (beamgen.tank.rest), as wavenumbers
-        planar = (np.concatenate([self._alpha[self._alpha > 0], self._planar.rest.wavenumbers]) if self._means
-                  else np.zeros(0))
+        planar = self._alpha[self._alpha > 0] if self._means else np.zeros(0)
         k = self._k.ravel()
         horizontal = {"x", "z"} & set(self.components)
         toroidal = np.hypot(*np.meshgrid(self._alpha[self._alpha > 0], self._gamma)).ravel() if horizontal else k[:0]
-        grid = self._grid.k[self._grid.k < self._cut]  # the tail's whole terms have their tank modes too
+        return {"poloidal": np.concatenate([planar, k]), "toroidal": toroidal}
+
+    def rest_wavevectors(self) -> dict[str, NDArray[np.float64]]:
+        """The wavenumbers of the whole terms beyond the exact series, per kind: the tail's grid
+        below its cut (beamgen.plate.tail) for each kind it takes, and the m = 0 part's rest's
+        (beamgen.tank.rest). Their tank modes are poles of T at wavenumbers the tank does not
+        have, with zeros of the coupled model beside them: a certified box holds none
+        (beamgen.plate.model.rest_modes)."""
+        if self.open:
+            return {"poloidal": np.zeros(0), "toroidal": np.zeros(0)}
+        grid = self._grid.k[self._grid.k < self._cut]
         kinds = self.kinds
-        return {"poloidal": np.concatenate([planar, k, grid if set(kinds) - {tail.TOROIDAL} else grid[:0]]),
-                "toroidal": np.concatenate([toroidal, grid if tail.TOROIDAL in kinds else grid[:0]])}
+        planar = self._planar.rest.wavenumbers if self._means else np.zeros(0)
+        return {"poloidal": np.concatenate([planar, grid if set(kinds) - {tail.TOROIDAL} else grid[:0]]),
+                "toroidal": grid if tail.TOROIDAL in kinds else grid[:0]}
 
     def _series_tail(self, alpha_end: float, gamma_end: float) -> tuple[tail.Grid, list[dict[str, NDArray]]]:
         """beamgen.plate.tail's grid and each block's weights beyond ``alpha_end`` and ``gamma_end``."""

@@ -30,7 +30,7 @@ from ..tank.beam import Compliance
 from ..tank.certificate import POLISH, Certificate, CoupledMode, Solution, off_axis
 from ..tank.solver import SINGULAR, _located, corner, first_reach, tiled
 from . import precise
-from .model import PlateModel, Poles, cancelled
+from .model import PlateModel, Poles, cancelled, rest_modes
 from .operator import Operator, Resolution
 from .width import check_symmetry
 
@@ -140,7 +140,7 @@ def solve_box(operator: Operator, box: Box, estimate: bool = False, verify: bool
     if verify:
         modes = [replace(m, verified_residual=precise.verified_residual(operator, m.omega)) for m in modes]
     certificate = Certificate(search.counted, len(found), model.poles.cancelled, model.poles.beyond,
-                              tuple(r for r, _ in uncoupled), len(search.unresolved))
+                              tuple(r for r, _ in uncoupled), len(search.unresolved), rest_modes(operator, box))
     return Solution(modes, certificate)
 
 

@@ -19,36 +19,37 @@ from .operator import LAYER_RESOLVED
 POLISH = 4  # regions with up to this many zeros are polished from their moments (roots.find_roots)
 
 
-LAST = 1000  # the indices a search without an operator's series looks through (beamgen.tank.dry)
-
-
 def pole_indices(parameters: TankParameters, box: Box, n_poles: int | None = None,
-                 indices: NDArray[np.float64] | None = None) -> tuple[int, tuple[tuple[int, int], ...]]:
-    """How many of the ``indices`` whose terms T holds (Operator.tank_indices: 1..n_max, then
-    the rest's grid; default 1..LAST), in ascending order, F cancels: their first N, and (rank,
-    tank modes in the box) for the two after them (none beyond the last, which T does not hold).
-    N starts from the largest n with nu beta_n^2 <= the box's top (where the modes of an index
-    begin for large n; not a bound: in the paper's case index 3's lowest mode lies at
-    20.27 1/s, below nu beta_3^2 = 22.12) and grows until those two hold none. A given
-    ``n_poles`` is taken as it is (a test leaves an index out on purpose)."""
-    sequence = np.arange(1.0, LAST + 1) if indices is None else indices
-
-    def count(rank: int) -> int:
-        if rank > sequence.size:
-            return 0
-        return winding_number(_tank_factor(parameters, float(sequence[rank - 1]), off_axis(box)).at(None),
-                              box.vertices()).count
+                 last: int = 1000) -> tuple[int, tuple[tuple[int, int], ...]]:
+    """The indices 1..N whose tank modes F cancels, and (n, tank modes in the box) for the two
+    indices after N. N starts from the largest n with nu beta_n^2 <= the box's top (where the
+    modes of an index begin for large n; not a bound: in the paper's case index 3's lowest mode
+    lies at 20.27 1/s, below nu beta_3^2 = 22.12) and grows until those two hold none, up to
+    ``last``. A given ``n_poles`` is taken as it is (a test leaves an index out on purpose)."""
+    def count(n: int) -> int:
+        return winding_number(_tank_factor(parameters, n, off_axis(box)).at(None), box.vertices()).count
 
     grow = n_poles is None
     if n_poles is None:
         top = max(box.y1, 0.0)  # the tank's modes lie on the positive imaginary axis
-        start = parameters.tank_width / math.pi * math.sqrt(top / parameters.kinematic_viscosity)
-        n_poles = int(np.searchsorted(sequence, start, side="right"))
+        n_poles = int(math.floor(parameters.tank_width / math.pi * math.sqrt(top / parameters.kinematic_viscosity)))
     beyond = ((n_poles + 1, count(n_poles + 1)), (n_poles + 2, count(n_poles + 2)))
-    while grow and any(c for _, c in beyond) and n_poles < sequence.size:
+    while grow and any(c for _, c in beyond) and n_poles < last:
         n_poles += 1
         beyond = (beyond[1], (n_poles + 2, count(n_poles + 2)))
     return n_poles, beyond
+
+
+def rest_modes(parameters: TankParameters, box: Box, wavenumbers: NDArray[np.float64]) -> int:
+    """The tank modes in ``box`` of the series' rest's nodes (beamgen.tank.rest: the wavenumbers
+    of its whole terms), zeros of their tank factors: poles of T that F does not cancel, and
+    near which the coupled model has zeros that are not the tank's; so a certified box holds
+    none. 0 off the imaginary axis, where they do not lie."""
+    if off_axis(box):
+        return 0
+    indices = np.asarray(wavenumbers, dtype=float) * parameters.tank_width / math.pi
+    return sum(winding_number(_tank_factor(parameters, float(n), False).at(None), box.vertices()).count
+               for n in indices)
 
 
 @dataclass(frozen=True)
@@ -79,15 +80,16 @@ class Certificate:
 
     counted: int
     found: int
-    n_poles: int  # the first n_poles of the operator's tank_indices have their tank modes cancelled in F
-    beyond: tuple[tuple[int, int], ...]  # (rank, its tank modes in the box) for the next two
+    n_poles: int  # indices 1..n_poles have their tank modes cancelled in F
+    beyond: tuple[tuple[int, int], ...]  # (n, tank modes of index n in the box) for the next indices
     uncoupled: tuple[complex, ...]  # zeros of F where T is regular: tank modes the beam does not feel
     unresolved: int
+    rest_modes: int = 0  # tank modes of the series' rest's nodes in the box (:func:`rest_modes`): must be 0
 
     @property
     def complete(self) -> bool:
         return (self.counted == self.found + len(self.uncoupled) and self.unresolved == 0
-                and all(count == 0 for _, count in self.beyond))
+                and all(count == 0 for _, count in self.beyond) and self.rest_modes == 0)
 
 
 @dataclass(frozen=True)

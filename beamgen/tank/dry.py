@@ -40,11 +40,6 @@ class DryModel(CoupledModel):
         self.n_poles, self.cut, self.operator = n_poles, cut, None
         self._omega_k = np.array(frequencies_beyond(reach, p.E, p.width, p.thickness, p.rho_beam, p.length))
 
-    @property
-    def indices(self) -> NDArray[np.float64]:
-        """1..n_poles: with no operator, every index's tank modes are F's poles."""
-        return np.arange(1.0, self.n_poles + 1)
-
     def _coupling(self, w: Array) -> tuple[Array, Array]:
         return np.zeros(w.shape, dtype=complex), np.zeros(w.shape, dtype=complex)
 

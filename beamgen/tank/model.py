@@ -71,14 +71,9 @@ class CoupledModel:
         self.parameters = parameters or TankParameters()
         # an operator already built for these parameters and resolution may be passed in
         self.operator = operator or Operator(self.parameters, resolution)
-        self.n_poles = n_poles  # the first n_poles of :attr:`indices` have their tank modes cancelled
+        self.n_poles = n_poles  # indices 1..n_poles have their tank modes cancelled
         self.cut = cut  # the tank factors without exp(q H): for contours off the imaginary axis
         self._omega_k = self.operator.beam_frequencies
-
-    @property
-    def indices(self) -> NDArray[np.float64]:
-        """The indices whose tank modes T holds as poles, ascending (Operator.tank_indices)."""
-        return self.operator.tank_indices()
 
     def tank_factor(self, omega: ArrayLike, n: ArrayLike) -> tuple[Array, Array]:
         """:func:`tank_factor` for these parameters."""
@@ -96,7 +91,7 @@ class CoupledModel:
         dlogs += np.sum(-2 * w[:, None] / self._omega_k**2 / beam, axis=-1)
         for count in np.unique(cancelled[cancelled > 0]):
             rows = np.flatnonzero(cancelled == count)
-            tank_log, tank_dlog = self.tank_factor(w[rows, None], self.indices[:count])
+            tank_log, tank_dlog = self.tank_factor(w[rows, None], np.arange(1, count + 1))
             logs[rows] += tank_log.sum(axis=-1)
             dlogs[rows] += tank_dlog.sum(axis=-1)
         return logs.reshape(omega.shape), dlogs.reshape(omega.shape)

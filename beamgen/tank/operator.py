@@ -77,6 +77,12 @@ LOG_BLOCKS = ("xx", "yy")  # the blocks whose kernel has the Stokeslet's log on 
 LAYER_RESOLVED = 0.5
 LAYER_TARGET = 1.0
 EXACT_REACH = 8.0
+# The rest's nodes are tank modes of their own (non-integer wavenumbers, beamgen.tank.rest), on
+# the imaginary axis from about nu beta^2 of the first: a region that meets the axis keeps them
+# above it when n_max reaches AXIS_TARGET times the Stokes wavenumber of its top, which then
+# holds every index whose tank modes lie there (an index's lowest lies at 0.9-1 nu beta_n^2;
+# 2, so that the square of beamgen.tank.solver.lowest may grow twice by 1.5)
+AXIS_TARGET = 2.0
 # the rest beyond n_max (beamgen.tank.rest, beamgen.plate.tail) takes whole terms up to WHOLE
 # times the Stokes wavenumber, and their steady limit and first-order part in eps = j omega/nu
 # beyond (their rest is (k_s/k)^4, below 1.3e-6 of the term): there the whole term and its
@@ -124,11 +130,14 @@ class Resolution:
         (k/k_s)^2 of its digits to rounding, which the cut keeps near 1e-13."""
         return replace(self, cut=WHOLE * math.sqrt(reach / parameters.kinematic_viscosity))
 
-    def covering(self, parameters: TankParameters, reach: float) -> Resolution:
+    def covering(self, parameters: TankParameters, reach: float, top: float = 0.0) -> Resolution:
         """This resolution with n_max raised, where it is short, to resolve the Stokes layer of
-        every |omega| <= ``reach``: layer_resolution(parameters, n_max, reach) >= LAYER_TARGET."""
-        needed = math.ceil(LAYER_TARGET * parameters.tank_width / math.pi
-                           * math.sqrt(reach / parameters.kinematic_viscosity))
+        every |omega| <= ``reach`` (layer_resolution(parameters, n_max, reach) >= LAYER_TARGET)
+        and, for a region that meets the imaginary axis up to Im omega = ``top``, to hold every
+        index with tank modes there (layer_resolution at ``top`` >= AXIS_TARGET, which leaves
+        the rest's nodes' tank modes above it); the rest's cut from ``reach``."""
+        stokes = max(LAYER_TARGET * math.sqrt(reach), AXIS_TARGET * math.sqrt(max(top, 0.0)))
+        needed = math.ceil(parameters.tank_width / math.pi * stokes / math.sqrt(parameters.kinematic_viscosity))
         return replace(self, n_max=max(self.n_max, needed)).reaching(parameters, reach)
 
 
@@ -198,13 +207,6 @@ class Operator:
     def rest(self):
         """The series' rest beyond n_max (beamgen.tank.rest.Rest)."""
         return self._rest
-
-    def tank_indices(self) -> NDArray[np.float64]:
-        """The indices whose terms T holds whole, each with the tank modes of its wavenumber
-        beta = n pi/tank_width as poles, ascending: 1..n_max, then the rest's grid below its cut
-        (fractional). beamgen.tank.model cancels the first of them."""
-        return np.concatenate([np.arange(1.0, self.resolution.n_max + 1),
-                               self._rest.wavenumbers * self.parameters.tank_width / np.pi])
 
     @property
     def blocks(self) -> tuple[str, ...]:

@@ -20,8 +20,14 @@ this uses: the whole term at the grid's wavenumbers below a cut, its first-order
 margin do not change.
 
 The whole terms at the grid's wavenumbers below the cut are those of a tank, with its modes
-(poles of T) on the positive imaginary axis near nu k^2: beamgen.tank.certificate counts them
-in a box.
+(poles of T) on the positive imaginary axis from about nu k^2: the tank modes of wavenumbers
+the tank does not have, in place of those of the indices beyond n_max. At each of them the xx
+and the yy rest have residues X X^T and Y Y^T of the mode's shape (X, Y), with no xy part to
+join them as an index's term does, so det T has a double pole there, and the coupled model
+zeros near it that are not the tank's. So they are kept out of the regions searched, not
+cancelled: a region that meets the imaginary axis takes n_max high enough
+(tank.operator.AXIS_TARGET), and beamgen.tank.certificate counts the first nodes' tank modes
+in a box, which must be none. Off the axis they do not enter.
 """
 
 from __future__ import annotations
@@ -61,7 +67,10 @@ class Rest:
         width = parameters.tank_width
         ends = {block: boundary(indices[block], width) for block in BLOCKS if block in indices}
         self.kinds = tuple(ends)
-        self.grid = tail.Grid(min(ends.values()), 2 * tail.REACH * tail.RATIO * max(ends.values()))
+        # from the last block's boundary, so that no node is a kept index (at the centre the xx
+        # block's boundary is an index the yy block keeps); the other block's integral starts up to
+        # one index below it, where the interpolation extends its first interval
+        self.grid = tail.Grid(max(ends.values()), 2 * tail.REACH * tail.RATIO * max(ends.values()))
         k = self.grid.k
         self.weights = {}
         for block, end in ends.items():

@@ -20,13 +20,17 @@ from numpy.typing import NDArray
 from ..mode import AXIS, on_axes
 from ..parameters import TankParameters
 from ..roots import Box, Search, accepted, batched_newton, find_roots, winding_number
-from .certificate import POLISH, Certificate, CoupledMode, Solution, off_axis, pole_indices
+from .certificate import POLISH, Certificate, CoupledMode, Solution, off_axis, pole_indices, rest_modes
 from .dry import solve_dry
 from .locate import estimates
 from .model import CoupledModel
 from .operator import Operator, Resolution, with_passive_quadrature
 
-SINGULAR = 1e-9  # sigma_min/sigma_max of T below this: T is singular there, a mode
+# sigma_min/sigma_max of T below this at a zero of F: T is singular there, a mode; above it the
+# zero is a tank mode the beam does not feel. Newton on F places a zero to about 1e-10 of its
+# |omega| (its log-derivative's rounding), where the ratio is then up to about 1e-9 (the cube's
+# slowest fluid mode of the beam class: 1.3e-9 at the zero found, 9.8e-11 at 1.2e-10 from it)
+SINGULAR = 1e-8
 EXTRA = 4  # contour estimates taken beyond the count (_located)
 # up to this many zeros, Newton starts from the count's contour moments (_located): in water's
 # beam-mode box that saves the 65 evaluations of T of beamgen.tank.locate, 40% of the search
@@ -91,13 +95,13 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution | None = 
     if parameters.immersion == 0:
         return solve_dry(parameters, box, n_poles)
     if resolution is None:
-        operator = operator or with_passive_quadrature(parameters, Resolution().covering(parameters, box.reach))
+        top = 0.0 if off_axis(box) else box.y1  # the tank's modes in the box, on the imaginary axis
+        operator = operator or with_passive_quadrature(parameters, Resolution().covering(parameters, box.reach, top))
         resolution = operator.resolution
     elif operator is None and resolution.cut is None:
         resolution = resolution.reaching(parameters, box.reach)  # the rest's cut from the box (Resolution.cut)
-    model = CoupledModel(parameters, resolution, cut=off_axis(box), operator=operator)
-    model.n_poles, beyond = pole_indices(parameters, box, n_poles, model.indices)
-    n_poles = model.n_poles
+    n_poles, beyond = pole_indices(parameters, box, n_poles, resolution.n_max)
+    model = CoupledModel(parameters, resolution, n_poles, cut=off_axis(box), operator=operator)
     member = model.characteristic().at(None)
     search = _located(model, member, box) or find_roots(member, box, polish=POLISH)
     found, uncoupled = [], []
@@ -109,7 +113,7 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution | None = 
                          model.operator.layer_resolution(root))
              for root, ratio in found if root.real >= -AXIS * abs(root)]
     certificate = Certificate(search.counted, len(found), n_poles, beyond, tuple(r for r, _ in uncoupled),
-                              len(search.unresolved))
+                              len(search.unresolved), rest_modes(parameters, box, model.operator.rest.wavenumbers))
     return Solution(sorted(modes, key=lambda m: abs(m.omega)), certificate)
 
 
@@ -157,7 +161,7 @@ def lowest(parameters: TankParameters, count: int, resolution: Resolution | None
     if parameters.immersion > 0:  # at immersion 0 there is no operator (beamgen.tank.dry)
         if resolution is None:
             operator = operator or with_passive_quadrature(parameters, Resolution().covering(parameters,
-                                                                                               corner(reach)))
+                                                                                               corner(reach), reach))
             resolution = operator.resolution
         elif resolution.cut is None:
             resolution = resolution.reaching(parameters, corner(reach))

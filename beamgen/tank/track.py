@@ -26,7 +26,7 @@ from ..parameters import TankParameters
 from ..roots import Box, batched_newton, circle_counts
 from ..table import LAYER_UNRESOLVED, NOT_PASSIVE
 from ..tracking import Rows, Tracked, Tracker, failures, search_box, search_squares, with_mirrors
-from .certificate import off_axis, pole_indices
+from .certificate import off_axis, pole_indices, rest_modes
 from .model import CoupledModel
 from .operator import LAYER_RESOLVED, Operator, Resolution, with_passive_quadrature
 from .solver import solve
@@ -56,8 +56,9 @@ def disk_counts(model: CoupledModel, root: NDArray[np.complex128], radii: NDArra
     clear = np.ones(root.size, dtype=bool)
     boxes = [search_box(z, r) for z, r in zip(root, radii)]
     for j, box in enumerate(boxes):
-        cancel[j], beyond = pole_indices(model.parameters, box, indices=model.indices)
-        clear[j] = all(count == 0 for _, count in beyond)
+        cancel[j], beyond = pole_indices(model.parameters, box, last=model.operator.resolution.n_max)
+        clear[j] = all(count == 0 for _, count in beyond) and not rest_modes(model.parameters, box,
+                                                                             model.operator.rest.wavenumbers)
     # off the imaginary axis, the tank factors without exp(q H) (beamgen.tank.model), whose
     # steady turn would otherwise make the circles resample many times over (in water, ten)
     cut = all(off_axis(box) for box in boxes)
@@ -92,8 +93,8 @@ class TankPoint:
     def correct(self, guess: NDArray[np.complex128], rows: Rows) -> tuple[NDArray[np.complex128], NDArray[np.str_]]:
         root, converged = np.empty_like(guess), np.zeros(guess.size, dtype=bool)
         for model, entries in self._groups(rows):
-            indices = model.indices
-            cancel = np.array([pole_indices(self.parameters, search_box(g, NEWTON_BOX * abs(g)), indices=indices)[0]
+            last = model.operator.resolution.n_max
+            cancel = np.array([pole_indices(self.parameters, search_box(g, NEWTON_BOX * abs(g)), last=last)[0]
                                for g in guess[entries]])
             root[entries], converged[entries] = batched_newton(
                 lambda w, r: model.log_and_dlog(w, cancel[r])[1], guess[entries], 1e-13, 1e-8, 30)
@@ -173,9 +174,11 @@ def track(parameters: TankParameters, name: str, values: ArrayLike, roots: Array
 
     def at(value: float) -> TankPoint:
         here = replace(parameters, **{name: value})
-        resolutions = [Resolution().covering(here, float(r)) if resolution is None
+        # a root whose Newton square meets the imaginary axis has the tank's modes to clear
+        resolutions = [Resolution().covering(here, float(r), float(r) if abs(z.real) <= NEWTON_BOX * abs(z) else 0.0)
+                       if resolution is None
                        else resolution if resolution.cut is not None else resolution.reaching(here, float(r))
-                       for r in reaches]
+                       for z, r in zip(roots, reaches)]
         return TankPoint(here, resolutions, resolution is None)
 
     return Tracker(at, verify=verify).track(values, roots)
