@@ -109,16 +109,18 @@ class Rest:
                  for kind in self.kinds}
         k = self.wavenumbers
         if k.size:
-            points = np.repeat(np.arange(omega.size), k.size)
-            nodes = np.tile(np.arange(k.size), omega.size)
+            # the nodes as one row's indices, weighted c_j k_j: summed inside the product rules
+            points = omega.size
+            rows = np.broadcast_to(k, (points, k.size))
             free, moments = self.integrals
-            whole = tail.kernel_terms(self._rules, self._module, self._arguments, self._nu, omega[points], k[nodes],
-                                      self.kinds, False, ({side: v[nodes] for side, v in free.items()},
-                                                          moments[nodes]))
-            for kind, (value, dvalue) in whole.items():
-                c = (self.weights[kind][self.near] * k)[nodes]
-                shape = (omega.size, k.size) + value.shape[-2:]
-                out[kind][0][...] += np.einsum("pj,pjab->pab", c.reshape(omega.size, k.size), value.reshape(shape))
-                out[kind][1][...] += np.einsum("pj,pjab->pab", c.reshape(omega.size, k.size), dvalue.reshape(shape))
+            weights = [(kind, np.broadcast_to(self.weights[kind][self.near] * k, rows.shape), None)
+                       for kind in self.kinds]
+            sums = terms.wavevector_sums(self._rules, self._module, self._arguments, self._nu, omega, rows, weights,
+                                         {side: np.broadcast_to(v[:, 0], (points,) + v[:, 0].shape)
+                                          for side, v in free.items()},
+                                         np.broadcast_to(moments[:, 0], (points,) + moments[:, 0].shape))
+            for kind, (value, dvalue) in zip(self.kinds, sums):
+                out[kind][0][...] += value
+                out[kind][1][...] += dvalue
         self._last = (key, out)
         return out
