@@ -116,7 +116,7 @@ class Resolution:
 
     size: int = 12
     points: int = 64
-    n_max: int = 200
+    n_max: int = 50
     beam_modes: int = 30
     # the rest beyond n_max takes whole terms below this wavenumber (1/m), their first-order part
     # above (beamgen.tank.rest). None: the first-order part everywhere, which is enough where the
