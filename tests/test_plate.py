@@ -138,9 +138,9 @@ def test_the_tail_carries_what_the_exact_series_leaves():
 def test_the_tail_s_whole_kernel_lets_a_short_series_serve_in_water(monkeypatch):
     """In water (Stokes wavenumber 1.7e4 1/m; m_max 30 reaches 0.27 of it, 120 1.1 times) beam
     mode 1 moves 4.5e-5 in Re omega and 1.2e-3 in Q from m_max 30 to 120 with the tail's whole
-    kernel. With its steady limit and first-order part alone (operator.WHOLE = 0), m_max 120 is
+    kernel. With its steady limit and first-order part alone (tail.WHOLE = 0), m_max 120 is
     still 5.5e-4 off in Re omega, and at 30 Newton does not find the mode at all."""
-    from beamgen.plate import operator
+    from beamgen.plate import tail
 
     water = replace(CUBE, rho_fluid=1000.0, viscosity=1e-3)
     resolutions = [Resolution(size=6, width_size=2, points=32, n_max=280, m_max=m) for m in (30, 120)]
@@ -157,7 +157,7 @@ def test_the_tail_s_whole_kernel_lets_a_short_series_serve_in_water(monkeypatch)
     whole = roots()
     quality = [w.real / (2 * w.imag) for w in whole]
     assert abs(whole[0].real / whole[1].real - 1) < 1e-4 and abs(quality[0] / quality[1] - 1) < 2e-3
-    monkeypatch.setattr(operator, "WHOLE", 0.0)
+    monkeypatch.setattr(tail, "WHOLE", 0.0)
     limits = roots()
     assert abs(limits[1].real / whole[1].real - 1) > 3e-4
     assert not abs(limits[0] / whole[1] - 1) < 1e-2  # lost (or NaN)

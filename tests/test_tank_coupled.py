@@ -337,8 +337,10 @@ def test_the_hermitian_part_of_T_is_positive_definite_below_the_real_axis():
     singular there. The beam's j omega G_b = sum psi psi^T s/(m l (omega_k^2 + s^2)),
     s = j omega, has a real part >= 0 where Re s > 0; the fluid's Galerkin block (test functions
     equal to the trial ones) is the power put into a viscous fluid. Sampled on the passivity
-    box; and it can fail: at the first beam mode T is singular, so (T + T^H)/2 is not definite."""
-    operator = Operator(PAPER, Resolution(6, 32, 51))
+    box, with the rest's cut from it (Resolution.reaching: beyond the cut the rest is expanded in
+    omega, valid where |omega|/nu is small against k^2); and it can fail: at the first beam
+    mode T is singular, so (T + T^H)/2 is not definite."""
+    operator = Operator(PAPER, Resolution(6, 32, 51).reaching(PAPER, 2e4))
 
     def margin(omega: complex) -> float:
         T = operator.matrix(omega)[0]

@@ -47,7 +47,7 @@ def test_the_rest_is_first_order_in_omega_near_zero_and_its_derivative_is_its_va
     (at a ten-thousandth of it they are wrong: beamgen.tank.rest)."""
     operator = Operator(WATER, Resolution(8, 32, 100).reaching(WATER, 40.0))
     rest = operator.rest
-    assert rest.wavenumbers.size > 10  # whole terms below the cut
+    assert rest.wavenumbers.size > 5  # whole terms below the cut
     small = rest.values(np.array([0.5j, 1j]))
     for value, _ in small.values():
         assert np.abs(value[1] - 2 * value[0]).max() <= 1e-2 * np.abs(value[1]).max()
@@ -64,7 +64,7 @@ def test_the_ball_twin_takes_the_rest_s_whole_terms():
     wavenumber lose (k/k_s)^2 of their digits), and the rest is a part of T the balls would
     miss without them."""
     operator = Operator(WATER, Resolution(4, 32, 15).reaching(WATER, 400.0))
-    assert operator.rest.wavenumbers.size > 10
+    assert operator.rest.wavenumbers.size > 5
     omega = 263.4 + 3.6j
     fast = operator.matrix(omega)[0]
     slow = np.array(precise.as_mpmath(precise.matrix(operator, omega)).tolist(), dtype=complex)

@@ -45,9 +45,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..generated_modules import load
 from ..parameters import CONTAINERS, ParameterError, TankParameters
-from ..tank.operator import WHOLE, check_wetted
 from ..tank.operator import Operator as PlanarOperator
 from ..tank.operator import Resolution as PlanarResolution
+from ..tank.operator import check_wetted
 from . import tail, terms
 from .width import Width, components
 
@@ -73,16 +73,16 @@ class Resolution:
     m_max: int = 60
     beam_modes: int = 30
     # the tail's grid takes whole terms below this wavenumber (1/m), the steady limit and its
-    # first-order part above (beamgen.plate.tail); None: WHOLE/2 times the last x-wavenumber
+    # first-order part above (beamgen.plate.tail); None: tail.WHOLE/2 times the last x-wavenumber
     # kept, and none in the m = 0 part's rest (beamgen.tank.operator.Resolution.cut);
     # :meth:`reaching` sets it from the region searched
     cut: float | None = None
 
     def reaching(self, parameters: TankParameters, reach: float) -> Resolution:
-        """This resolution with the tail's cut at WHOLE times the Stokes wavenumber
+        """This resolution with the tail's cut at tail.WHOLE times the Stokes wavenumber
         sqrt(reach/nu): whole terms far beyond the Stokes wavenumber of a slow mode lose
         (k/k_s)^2 of their digits to rounding, which the cut keeps near 1e-13."""
-        return replace(self, cut=WHOLE * math.sqrt(reach / parameters.kinematic_viscosity))
+        return replace(self, cut=tail.WHOLE * math.sqrt(reach / parameters.kinematic_viscosity))
 
     def covering(self, parameters: TankParameters, reach: float) -> Resolution:
         """This resolution with n_max and m_max raised, where they are short, so that the last
@@ -222,10 +222,12 @@ class Operator:
         k = self._grid.k
         # the grid's wavenumbers below this take the whole term, those above the steady limit and
         # its first-order part (Resolution.cut), one split for every omega, so that T stays analytic;
-        # without a region, WHOLE/2 times the last x-wavenumber kept (a series covering the layer twice)
-        self._cut = WHOLE / 2 * alpha_end if resolution.cut is None else resolution.cut
+        # without a region, tail.WHOLE/2 times the last x-wavenumber kept (a series covering the layer twice)
+        self._cut = tail.WHOLE / 2 * alpha_end if resolution.cut is None else resolution.cut
         # k Y_0 and k Y_1 of each kernel at the grid: the tail's terms far beyond the Stokes wavenumber
-        first = tail.first_order(self._rules, self._module, self._arguments, p.kinematic_viscosity, k, self.kinds)
+        first = {kind: derivatives[0] for kind, derivatives in
+                 tail.expansion(self._rules, self._module, self._arguments, p.kinematic_viscosity, k,
+                                self.kinds).items()}
         self._grid_limits = {kind: (k[:, None, None] * tail.steady_matrices(self._rules, self._module,
                                                                             self._arguments, k, kind),
                                     k[:, None, None] * first[kind]) for kind in self.kinds}

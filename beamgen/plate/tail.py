@@ -49,7 +49,14 @@ REACH = 1e5  # the integrals stop at this many times their lower end (the rest: 
 RATIO = 2.0  # geometric panels in k (1.5, with twice the nodes, moves the modes by 1e-9)
 OSCILLATIONS = 40  # periods of J_a J_b integrated node by node before its mean takes over (20: 6e-6)
 NODES = 6  # Gauss nodes a panel
-EPSILON = 1e-3  # first_order's step, in eps/k^2
+EPSILON = 1e-2  # expansion's step, in eps/k^2
+# the grid's wavenumbers above WHOLE times the Stokes wavenumber take the steady limit and its
+# first-order part in eps = j omega/nu (their rest is (k_s/k)^4, below 1.3e-6 of the term):
+# there the whole term and its steady limit agree to (k_s/k)^2, so the whole term's rounding
+# grows like (k/k_s)^2 (1e-13 at WHOLE). The operator places the cut once, from its series
+# (beamgen.plate.operator), so that T stays analytic in omega; the m = 0 part's rest
+# (beamgen.tank.rest) takes its second-order part too, and splits at the same cut
+WHOLE = 30.0
 CHUNK = 16  # x-wavenumbers of the tail summed at a time (their interpolation weights at every gamma node)
 
 
@@ -96,19 +103,25 @@ def kernel_terms(rules: Rules, module: ModuleType, arguments: tuple, nu: float, 
     return dict(zip(kinds, sums))
 
 
-def first_order(rules: Rules, module: ModuleType, arguments: tuple, nu: float, k: Real,
-                kinds: tuple[str, ...]) -> dict[str, Real]:
-    """dY/d(eps) at eps = j omega/nu = 0 of each kernel of ``kinds`` (as steady_matrices'), the
-    O(k_s^2/k^2) part of each term beyond its steady limit: central differences of the whole
-    terms at eps = +-EPSILON k^2 (omega = -+j nu eps, both off the tank's modes, which lie at eps
-    of order -k^2 and below), whose bottom reflections are below rounding at the tail's
-    wavenumbers. Their O(EPSILON^2) error is about 1e-6 of the derivative."""
-    eps = EPSILON * k**2
-    omega = np.concatenate([-1j * nu * eps, 1j * nu * eps])
+def expansion(rules: Rules, module: ModuleType, arguments: tuple, nu: float, k: Real,
+              kinds: tuple[str, ...]) -> dict[str, tuple[Real, Real]]:
+    """The first two derivatives in eps = j omega/nu at eps = 0 of each kernel of ``kinds`` (as
+    steady_matrices'), Y_1 = dY/d(eps) and Y_2 = (1/2) d^2Y/d(eps)^2: the O(k_s^2/k^2) and
+    O(k_s^4/k^4) parts of each term beyond its steady limit. Central differences of the whole
+    terms at eps = +-e, +-2e, e = EPSILON k^2 (omega = -+j nu eps, off the tank's modes, which lie
+    at eps of order -k^2 and below), whose bottom reflections are below rounding at the tail's
+    wavenumbers. The whole terms lose (k/k_s)^2 = 1/EPSILON of their digits to rounding at these
+    eps, so Y_1 holds to O(e^4) and 1e-14/e, about 1e-8 of it, and Y_2 to O(e^2) and
+    1e-14/e^2, about 1e-4 of it: in T, under 1e-12 of the term beyond the cut."""
+    e = EPSILON * k**2
+    steps = np.concatenate([e, -e, 2 * e, -2 * e])
     out = {}
-    for kind, (value, _) in kernel_terms(rules, module, arguments, nu, omega, np.concatenate([k, k]), kinds).items():
-        Y = value.real.reshape(2, k.size, *value.shape[-2:])
-        out[kind] = (Y[0] - Y[1]) / (2 * eps[:, None, None])
+    for kind, (value, _) in kernel_terms(rules, module, arguments, nu, -1j * nu * steps, np.tile(k, 4),
+                                         kinds).items():
+        plus, minus, plus2, minus2 = value.real.reshape(4, k.size, *value.shape[-2:])
+        d = e[:, None, None]
+        out[kind] = ((8 * (plus - minus) - (plus2 - minus2)) / (12 * d),
+                     ((plus2 + minus2) - (plus + minus)) / (6 * d**2))
     return out
 
 

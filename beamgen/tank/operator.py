@@ -83,12 +83,12 @@ EXACT_REACH = 8.0
 # holds every index whose tank modes lie there (an index's lowest lies at 0.9-1 nu beta_n^2;
 # 2, so that the square of beamgen.tank.solver.lowest may grow twice by 1.5)
 AXIS_TARGET = 2.0
-# the rest beyond n_max (beamgen.tank.rest, beamgen.plate.tail) takes whole terms up to WHOLE
-# times the Stokes wavenumber, and their steady limit and first-order part in eps = j omega/nu
-# beyond (their rest is (k_s/k)^4, below 1.3e-6 of the term): there the whole term and its
-# steady limit agree to (k_s/k)^2, so the whole term's rounding grows like (k/k_s)^2 (1e-13 at
-# WHOLE). Each operator places its cut once (Resolution.cut), so that T stays analytic in omega
-WHOLE = 30.0
+# the rest beyond n_max (beamgen.tank.rest) takes whole terms up to WHOLE times the Stokes
+# wavenumber of the region searched, and their steady limit and first- and second-order parts
+# in eps = j omega/nu beyond (their rest is (k_s/k)^6, 1e-6 of the term at WHOLE): there the
+# whole term and its steady limit agree to (k_s/k)^2, so the whole term's rounding grows like
+# (k/k_s)^2. Each operator places its cut once (Resolution.cut), so that T stays analytic in omega
+WHOLE = 10.0
 MAX_POINTS = 1024  # the most quadrature points with_passive_quadrature takes (and --quadrature accepts)
 # points of T evaluated together (Operator.matrices): a circle's, or a contour edge's; in water's
 # longest series their exponentials take some tens of megabytes

@@ -333,11 +333,12 @@ def fluid_block(operator: Operator, block: str, omega: complex, digits: int, gua
 
 
 def _rest(operator: Operator, block: str, omega: complex, j_omega_over_nu: acb, digits: int, guard: int) -> acb_mat:
-    """The block's rest beyond n_max (beamgen.tank.rest) as balls: its constant and first-order
-    part (omega-free, exact) and, at the grid's wavenumbers below the cut, the whole terms
+    """The block's rest beyond n_max (beamgen.tank.rest) as balls: its constant and its first- and
+    second-order parts (omega-free, exact) and, at the grid's wavenumbers below the cut, the whole terms
     weighted by c_j k_j (the doubles of the fast path, exact)."""
     rest = operator.rest
-    value = _balls(rest.constant[block]) + j_omega_over_nu * _balls(rest.first[block])
+    value = (_balls(rest.constant[block]) + j_omega_over_nu * _balls(rest.first[block])
+             + j_omega_over_nu**2 * _balls(rest.second[block]))
     k = rest.wavenumbers
     if k.size:
         free, moments = rest.integrals

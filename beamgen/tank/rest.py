@@ -3,8 +3,8 @@
 The operator's series (beamgen.tank.operator) holds every index's steady half-space limit in
 closed form, and the terms less those limits for n <= n_max. The indices beyond n_max still
 differ from their limits by O(1) near the Stokes wavenumber k_s = sqrt(|omega|/nu) and by
-O(k_s^2/k^2) beyond it, so without this rest n_max had to reach several k_s (four, in water
-1046-1540 indices for the paper's two beam modes). Here that rest is
+O(k_s^2/k^2) beyond it, so a series without this rest must reach several k_s (four times: in
+water 1046-1540 indices for the paper's two beam modes). Here that rest is
 
     sum_{n > n_max} w_a w_b (Y(beta_n) - Y_0(beta_n))  ~  (1/pi) int_{alpha_end}^inf (Y - Y_0) d alpha,
 
@@ -15,9 +15,10 @@ index kept (a whole step at the centre, where a block keeps every other index), 
 x-weights 2 w_a w_b/L replaced by their mean over the lattice (1 for xx and yy, 0 for xy and
 yx). The part that alternates along the lattice (the plate's images in the side walls,
 -cos(2 beta x0)) is left out, as in beamgen.plate.tail, whose grid, interpolation and limits
-this uses: the whole term at the grid's wavenumbers below a cut, its first-order part
-(linear in omega) above. The rest is zero at omega = 0, so the steady tail and the passivity
-margin do not change.
+this uses: the whole term at the grid's wavenumbers below a cut, its first- and second-order
+parts in eps = j omega/nu above (their rest is (k_s/k)^6, 1e-6 of the term at the cut,
+tank.operator.WHOLE Stokes wavenumbers of the region searched). The rest is zero at omega = 0,
+so the steady tail and the passivity margin do not change.
 
 The whole terms at the grid's wavenumbers below the cut are those of a tank, with its modes
 (poles of T) on the positive imaginary axis from about nu k^2: the tank modes of wavenumbers
@@ -26,8 +27,8 @@ and the yy rest have residues X X^T and Y Y^T of the mode's shape (X, Y), with n
 join them as an index's term does, so det T has a double pole there, and the coupled model
 zeros near it that are not the tank's. So they are kept out of the regions searched, not
 cancelled: a region that meets the imaginary axis takes n_max high enough
-(tank.operator.AXIS_TARGET), and beamgen.tank.certificate counts the first nodes' tank modes
-in a box, which must be none. Off the axis they do not enter.
+(tank.operator.AXIS_TARGET), and beamgen.tank.certificate counts the nodes' tank modes in a
+box, which must be none. Off the axis they do not enter.
 """
 
 from __future__ import annotations
@@ -57,7 +58,7 @@ def boundary(n: NDArray[np.float64], width: float) -> float:
 class Rest:
     """The rest of the module docstring for one operator's blocks: per block, the grid's
     interpolation weights c_j integrated from its boundary, so that the rest is
-    sum_j c_j k_j (Y(k_j) - Y_0(k_j)); the whole terms below ``cut``, the first-order part above."""
+    sum_j c_j k_j (Y(k_j) - Y_0(k_j)); the whole terms below ``cut``, the expansion's two terms above."""
 
     def __init__(self, rules: Rules, parameters: TankParameters, indices: dict[str, NDArray[np.float64]],
                  cut: float) -> None:
@@ -79,14 +80,18 @@ class Rest:
         self.near = k < cut
         steady = {kind: k[:, None, None] * tail.steady_matrices(rules, self._module, self._arguments, k, kind)
                   for kind in self.kinds}
-        first = tail.first_order(rules, self._module, self._arguments, self._nu, k, self.kinds)
+        derivatives = tail.expansion(rules, self._module, self._arguments, self._nu, k, self.kinds)
         far = ~self.near
-        # at every omega: -sum_near c_j k_j Y_0 (the limit the closed-form sum already holds) and
-        # eps sum_far c_j k_j Y_1, eps = j omega/nu
+
+        def beyond(kind: str, Y: NDArray[np.float64]) -> NDArray[np.float64]:
+            return np.einsum("j,jab->ab", self.weights[kind][far], (k[:, None, None] * Y)[far])
+
+        # at every omega: -sum_near c_j k_j Y_0 (the limit the closed-form sum already holds), and
+        # sum_far c_j k_j (eps Y_1 + eps^2 Y_2), eps = j omega/nu
         self.constant = {kind: -np.einsum("j,jab->ab", self.weights[kind][self.near], steady[kind][self.near])
                          for kind in self.kinds}
-        self.first = {kind: np.einsum("j,jab->ab", self.weights[kind][far], (k[:, None, None] * first[kind])[far])
-                      for kind in self.kinds}
+        self.first = {kind: beyond(kind, derivatives[kind][0]) for kind in self.kinds}
+        self.second = {kind: beyond(kind, derivatives[kind][1]) for kind in self.kinds}
         column = k[self.near, None]
         self.integrals = (terms.free_integrals(rules, column), terms.steady_moments(rules, column))
         self._last: tuple[bytes, dict[str, tuple[Matrix, Matrix]]] | None = None
@@ -103,9 +108,9 @@ class Rest:
         key = omega.tobytes()
         if self._last is not None and self._last[0] == key:
             return self._last[1]
-        eps = 1j * omega / self._nu
-        out = {kind: (self.constant[kind][None] + eps[:, None, None] * self.first[kind][None],
-                      np.broadcast_to(1j / self._nu * self.first[kind], (omega.size,) + self.first[kind].shape).copy())
+        eps = (1j * omega / self._nu)[:, None, None]
+        out = {kind: (self.constant[kind][None] + eps * self.first[kind][None] + eps**2 * self.second[kind][None],
+                      1j / self._nu * (self.first[kind][None] + 2 * eps * self.second[kind][None]))
                  for kind in self.kinds}
         k = self.wavenumbers
         if k.size:
