@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field, replace
 from functools import partial
 from typing import Any
@@ -129,7 +130,7 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         ``tolerance`` (float: the basis and quadrature chosen, in place of ``basis`` and
         ``quadrature``, as the first of TOLERANCE_LADDER whose largest error estimate is at most
         this; an estimate, not a bound),
-        ``workers`` (processes verifying, from PARALLEL_FROM modes on; default 1, here: spawned
+        ``workers`` (processes verifying, where that saves more than SPAWN; default 1, here: spawned
         processes import the calling script again, which then needs an
         ``if __name__ == "__main__":`` guard; ``beamgen solve`` uses the cores);
         paper: ``n_max`` (int, the largest index searched), ``contour`` (as for tank);
@@ -367,29 +368,38 @@ def _tank_search(parameters: TankParameters, modes: int, contour, basis: int | N
     return _Search(operator, found, boxes, certificates, where)
 
 
-# From this many modes on, the verification runs in processes: spawning them costs about a
-# second, against ~0.2 s a mode at the default resolution (1.8 s in water).
-PARALLEL_FROM = 8
+# What starting the verification's processes costs, in seconds: each imports beamgen and builds
+# its operator again (two processes verifying one mode each take 0.79 s, one mode here 0.32 s
+# with its operator). The first mode is verified here and timed; the others go to processes
+# only where they would save more than this: at the default resolution a mode takes 0.04 s in
+# the paper's case, so Table 1's 24 stay here.
+SPAWN = 0.5
 
 
 def _verified_all(parameters: TankParameters, operator, found: list, workers: int | None) -> list[float]:
-    """Each mode's verified residual (beamgen.tank.track.verified_residual), in ``workers``
-    processes (default 1: here) from PARALLEL_FROM modes on, each of them verifying every
-    workers-th mode at the operator's resolution."""
+    """Each mode's verified residual (beamgen.tank.track.verified_residual): the first here, and
+    the others in ``workers`` processes (default 1: here), each of them verifying every
+    workers-th mode at the operator's resolution, where the first's time says that saves more
+    than SPAWN."""
     from .parallel import run_tasks
     from .tank.track import residuals, verified_residual
 
-    count = min(workers or 1, len(found)) if len(found) >= PARALLEL_FROM else 1
-    if count == 1:
-        return [verified_residual(operator, m.omega) for m in found]
-    omegas = [m.omega for m in found]
-    shares = [omegas[i::count] for i in range(count)]
+    if not found:
+        return []
+    start = time.perf_counter()
+    verified = [verified_residual(operator, found[0].omega)]
+    each = time.perf_counter() - start
+    others = [m.omega for m in found[1:]]
+    count = min(workers or 1, len(others))
+    if count <= 1 or each * len(others) * (1 - 1 / count) <= SPAWN:
+        return verified + [verified_residual(operator, omega) for omega in others]
+    shares = [others[i::count] for i in range(count)]
     results = run_tasks([partial(residuals, parameters, [operator.resolution] * len(share), False, share)
                          for share in shares], workers=count)
-    verified = [math.nan] * len(found)
+    rest = [math.nan] * len(others)
     for i, values in enumerate(results):
-        verified[i::count] = values
-    return verified
+        rest[i::count] = values
+    return verified + rest
 
 
 def _on_the_axis(box) -> bool:

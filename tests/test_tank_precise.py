@@ -82,14 +82,22 @@ def test_verified_residual_is_rounding_at_a_mode_and_not_beside_it():
     assert precise.residual(operator, mode.omega * (1 + 1e-6)) > 1e-9
 
 
-def test_verification_in_processes_is_the_serial_one():
-    """From PARALLEL_FROM modes on, the modes are verified in processes, each every workers-th
-    mode: the same numbers, in the modes' order, as one process gives."""
-    from beamgen.spectrum import PARALLEL_FROM
+def test_verification_in_processes_is_the_serial_one(monkeypatch):
+    """Where the first mode's time says processes save more than spectrum.SPAWN (here made 0),
+    the others are verified in processes, each every workers-th mode: the same numbers, in the
+    modes' order, as one process gives."""
+    from beamgen import spectrum
 
     options = {"basis": SMALL.size, "quadrature": SMALL.points, "n_max": SMALL.n_max}
-    serial = solve(TankParameters(), model="tank", modes=PARALLEL_FROM, workers=1, **options)
-    parallel = solve(TankParameters(), model="tank", modes=PARALLEL_FROM, workers=3, **options)
+    from beamgen import parallel as pool
+
+    serial = solve(TankParameters(), model="tank", modes=8, workers=1, **options)
+    monkeypatch.setattr(spectrum, "SPAWN", 0.0)
+    spawned, run_tasks = [], pool.run_tasks
+    monkeypatch.setattr(pool, "run_tasks", lambda tasks, client=None, workers=None: spawned.append(workers)
+                        or run_tasks(tasks, client, workers))
+    parallel = solve(TankParameters(), model="tank", modes=8, workers=3, **options)
+    assert spawned == [3]
     assert [m.omega for m in parallel.modes] == [m.omega for m in serial.modes]
     values = [m.verified_residual for m in serial.modes]
     assert all(v < 1e-11 for v in values) and [m.verified_residual for m in parallel.modes] == values
