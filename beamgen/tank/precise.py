@@ -78,6 +78,8 @@ class _Exact:
     beam_shapes: acb_mat
     beam_frequencies: list
     modal_mass: arb
+    rest: dict  # per block of the rest (beamgen.tank.rest): its constant, first- and second-order parts
+    rest_integrals: tuple  # the rest's nodes' integrals: per side (nodes, size^2), and their moments' rows
 
     @classmethod
     def of(cls, operator: Operator) -> _Exact:
@@ -94,12 +96,26 @@ class _Exact:
                        {block: [[[acb(float(x)) for x in row] for row in moments[k]] for k in range(len(moments))]
                         for block, moments in parts["beta_moments"].items()},
                        _balls(parts["beam_shapes"]), [arb(float(w)) for w in parts["beam_frequencies"]],
-                       arb(float(parts["modal_mass"])))
+                       arb(float(parts["modal_mass"])), *_rest_balls(operator))
             _EXACT[operator] = kept
         return kept
 
 
 _EXACT: weakref.WeakKeyDictionary[Operator, _Exact] = weakref.WeakKeyDictionary()
+
+
+def _rest_balls(operator: Operator) -> tuple[dict, tuple]:
+    """The rest's omega-free parts as exact balls (_Exact.rest, rest_integrals)."""
+    rest = operator.rest
+    free, moments = rest.integrals
+    return ({kind: tuple(_balls(part[kind]) for part in (rest.constant, rest.first, rest.second))
+             for kind in rest.kinds},
+            ({side: _balls(v[:, 0]) for side, v in free.items()}, _moment_rows(moments[:, 0])))
+
+
+def _moment_rows(moments: np.ndarray) -> list:
+    """Per wavevector, its rows of moments (2, size) as exact balls."""
+    return [[[acb(float(x)) for x in row] for row in moments[i]] for i in range(len(moments))]
 
 
 def _small(bound: arb) -> acb:
@@ -230,10 +246,11 @@ def _expansion(exact: _Exact, family: str, q: list[acb], digits: int, guard: int
     """:class:`_Expansion` of the distances ``family`` at digits + guard // 2 digits, its cut
     and its remainders at the full working precision's. Half the guard digits serve: the sums
     that cancel are the coefficients' and the 4 x 4 solves', not these; the bound on T's balls
-    checks it. The reach is TAYLOR_REACH / max|q_n| rounded down to a power of 2, so that
-    nearby omegas share the split (made once per operator, reach and precision)."""
+    checks it. The reach is TAYLOR_REACH / max|q_n| rounded down to a power of 4, so that
+    nearby omegas (and the series' indices and the rest's nodes) share the split (made once per
+    operator, reach and precision)."""
     largest = max(float(qn.abs_upper()) for qn in q)
-    reach = 2.0 ** math.floor(math.log2(TAYLOR_REACH / largest))
+    reach = 4.0 ** math.floor(math.log(TAYLOR_REACH / largest, 4))
     with ctx.workdps(digits + guard // 2):
         key = (family, reach, ctx.prec, digits + guard)
         split = exact.splits.get(key)
@@ -336,22 +353,21 @@ def _rest(operator: Operator, block: str, omega: complex, j_omega_over_nu: acb, 
     """The block's rest beyond n_max (beamgen.tank.rest) as balls: its constant and its first- and
     second-order parts (omega-free, exact) and, at the grid's wavenumbers below the cut, the whole terms
     weighted by c_j k_j (the doubles of the fast path, exact)."""
-    rest = operator.rest
-    value = (_balls(rest.constant[block]) + j_omega_over_nu * _balls(rest.first[block])
-             + j_omega_over_nu**2 * _balls(rest.second[block]))
+    rest, exact = operator.rest, _Exact.of(operator)
+    constant, first, second = exact.rest[block]
+    value = constant + j_omega_over_nu * first + j_omega_over_nu**2 * second
     k = rest.wavenumbers
     if k.size:
-        free, moments = rest.integrals
+        free, moments = exact.rest_integrals
         weights = rest.weights[block][rest.near] * k
         value += wavevector_row(operator, ("poloidal", "toroidal"), block, omega, j_omega_over_nu,
-                                [float(x) for x in k], weights, None, {side: v[:, 0] for side, v in free.items()},
-                                moments[:, 0], digits, guard)
+                                [float(x) for x in k], weights, None, free, moments, digits, guard)
     return value
 
 
 def wavevector_row(operator: Operator, systems: tuple[str, str], kernel: str, omega: complex, j_omega_over_nu: acb,
                    ks: list[float], along: np.ndarray, across: np.ndarray | None, free: dict[str, np.ndarray],
-                   moments: np.ndarray, digits: int, guard: int) -> acb_mat:
+                   moments: np.ndarray | list, digits: int, guard: int) -> acb_mat:
     """sum over the wavevectors ``ks`` of along G_p(k) + across G_t(k) (beamgen.plate.terms.wavevector_sums'
     row) on ``operator``'s rules, G_p the poloidal block ``kernel`` (a, b) and G_t the toroidal
     kernel (``across`` None: none) of generated/plate_green_arb.py, with the reflection systems
@@ -378,7 +394,8 @@ def wavevector_row(operator: Operator, systems: tuple[str, str], kernel: str, om
             row.append(c if w_t is None else c + w_t * f("toroidal_stokes", i))
         stokes[side] = acb_mat([row])
         coefficients = acb_mat([[w_p * f(f"poloidal_{a}{b}_{side}_free", i)[0] for i, (w_p, _) in enumerate(shares)]])
-        value += acb_mat(size, size, (coefficients * _balls(free[side])).entries())  # free[side]: (indices, size^2)
+        integrals = free[side] if isinstance(free[side], acb_mat) else _balls(free[side])  # (indices, size^2)
+        value += acb_mat(size, size, (coefficients * integrals).entries())
     reflections = []
     poloidal, toroidal = systems
     for i, (w_p, w_t) in enumerate(shares):
@@ -391,7 +408,7 @@ def wavevector_row(operator: Operator, systems: tuple[str, str], kernel: str, om
                 for c in range(4):
                     Q[2 + r, c] += w_t * P_t[r, c]
         reflections.append(Q)
-    rows = [[[acb(float(x)) for x in row] for row in moments[i]] for i in range(len(ks))]
+    rows = moments if isinstance(moments, list) else _moment_rows(moments)
     return value + exponential_sum(exact, q, stokes, rows, reflections, digits, guard)
 
 

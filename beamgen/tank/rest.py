@@ -34,6 +34,7 @@ box, which must be none. Off the axis they do not enter.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from types import ModuleType
 
 import numpy as np
@@ -53,6 +54,22 @@ def boundary(n: NDArray[np.float64], width: float) -> float:
     step past it, a step being 2 where ``n`` keeps every other index (a centred plate)."""
     step = 2 if n.size > 1 and np.all(np.diff(n) == 2) else 1
     return (float(n[-1]) + step / 2) * math.pi / width
+
+
+def _unit_tables(rules: Rules, module: ModuleType, arguments: tuple, k: NDArray[np.float64],
+                 kinds: tuple[str, ...]) -> dict[str, tuple[NDArray[np.float64], ...]]:
+    """Per kind, Y_0 and the expansion's Y_1, Y_2 (beamgen.plate.tail.steady_matrices,
+    expansion) at the grid ``k`` for a fluid of unit viscosity and density (``arguments``): in
+    a fluid of viscosity eta each is this over eta, eps = j omega rho/eta carrying the rest (the
+    Stokes equations over eta: eps u - Laplacian u + grad(p/eta) = f/eta). Kept among the rules'
+    tables, so that a sweep over the fluid computes them once."""
+    key = ("rest", kinds, arguments, k[0], k.size)
+    table = rules.tables.get(key)
+    if table is None:
+        derivatives = tail.expansion(rules, module, arguments, 1.0, k, kinds)
+        table = rules.tables[key] = {kind: (tail.steady_matrices(rules, module, arguments, k, kind),
+                                            *derivatives[kind]) for kind in kinds}
+    return table
 
 
 class Rest:
@@ -78,9 +95,11 @@ class Rest:
             nodes, w = tail.geometric(end)
             self.weights[block] = np.einsum("n,nj->j", w / math.pi, self.grid.weights(nodes))
         self.near = k < cut
-        steady = {kind: k[:, None, None] * tail.steady_matrices(rules, self._module, self._arguments, k, kind)
-                  for kind in self.kinds}
-        derivatives = tail.expansion(rules, self._module, self._arguments, self._nu, k, self.kinds)
+        unit = _unit_tables(rules, self._module, replace(parameters, rho_fluid=1.0, viscosity=1.0).as_arguments(),
+                            k, self.kinds)
+        steady = {kind: k[:, None, None] * unit[kind][0] / parameters.viscosity for kind in self.kinds}
+        derivatives = {kind: (Y1 / parameters.viscosity, Y2 / parameters.viscosity)
+                       for kind, (_, Y1, Y2) in unit.items()}
         far = ~self.near
 
         def beyond(kind: str, Y: NDArray[np.float64]) -> NDArray[np.float64]:
