@@ -370,26 +370,25 @@ def _tank_search(parameters: TankParameters, modes: int, contour, basis: int | N
 
 # What starting the verification's processes costs, in seconds: each imports beamgen and builds
 # its operator again (two processes verifying one mode each take 0.79 s, one mode here 0.32 s
-# with its operator). The first mode is verified here and timed; the others go to processes
-# only where they would save more than this: at the default resolution a mode takes 0.04 s in
-# the paper's case, so Table 1's 24 stay here.
+# with its operator). The first two modes are verified here, the second timed; the others go to
+# processes only where they would save more than this: at the default resolution a mode takes
+# 0.04 s in the paper's case, so Table 1's 24 stay here.
 SPAWN = 0.5
 
 
 def _verified_all(parameters: TankParameters, operator, found: list, workers: int | None) -> list[float]:
-    """Each mode's verified residual (beamgen.tank.track.verified_residual): the first here, and
-    the others in ``workers`` processes (default 1: here), each of them verifying every
-    workers-th mode at the operator's resolution, where the first's time says that saves more
+    """Each mode's verified residual (beamgen.tank.track.verified_residual): the first two here,
+    and the others in ``workers`` processes (default 1: here), each of them verifying every
+    workers-th mode at the operator's resolution, where the second's time says that saves more
     than SPAWN."""
     from .parallel import run_tasks
     from .tank.track import residuals, verified_residual
 
-    if not found:
-        return []
+    verified = [verified_residual(operator, m.omega) for m in found[:1]]  # its balls' one-time parts made
     start = time.perf_counter()
-    verified = [verified_residual(operator, found[0].omega)]
+    verified += [verified_residual(operator, m.omega) for m in found[1:2]]
     each = time.perf_counter() - start
-    others = [m.omega for m in found[1:]]
+    others = [m.omega for m in found[2:]]
     count = min(workers or 1, len(others))
     if count <= 1 or each * len(others) * (1 - 1 / count) <= SPAWN:
         return verified + [verified_residual(operator, omega) for omega in others]

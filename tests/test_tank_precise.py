@@ -83,7 +83,7 @@ def test_verified_residual_is_rounding_at_a_mode_and_not_beside_it():
 
 
 def test_verification_in_processes_is_the_serial_one(monkeypatch):
-    """Where the first mode's time says processes save more than spectrum.SPAWN (here made 0),
+    """Where the second mode's time says processes save more than spectrum.SPAWN (here made 0),
     the others are verified in processes, each every workers-th mode: the same numbers, in the
     modes' order, as one process gives."""
     from beamgen import spectrum
