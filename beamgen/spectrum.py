@@ -354,7 +354,7 @@ def _tank_search(parameters: TankParameters, modes: int, contour, basis: int | N
     resolution = operator.resolution if wetted else None
     if contour is not None:
         solution = solve_tank(parameters, contour, resolution, operator=operator)
-        if solution.certificate.counted == 0:
+        if solution.certificate.counted == 0 and solution.certificate.complete:
             raise ParameterError(f"contour {contour.x0:g}:{contour.x1:g}:{contour.y0:g}:{contour.y1:g}: the argument "
                                  f"principle counts no modes there; widen it")
         found, boxes, certificates, where = solution.modes, [contour], [solution.certificate], "in the contour"
@@ -440,9 +440,10 @@ def _tank_operator(parameters: TankParameters, modes: int, contour, basis: int |
 def _coupled_certificate(boxes: list, certificates: list, shape: str, passivity_margin: float | None) -> dict:
     """The coupled model's certificate in the JSON contract: the region's bounds, the totals,
     and each box searched with its count, the indices whose beam-less tank modes F cancels
-    there, the next two with their tank modes in the box (0 certifies), and the zeros of F
-    that are tank modes the beam does not feel (and their total, ``uncoupled``: counted is found
-    plus it); and the operator's passivity margin
+    there, the next two with their tank modes in the box (0 certifies), the zeros of F that are
+    tank modes the beam does not feel (and their total, ``uncoupled``: counted is found plus
+    it), and the tank modes of the series' rest in the box (``rest_modes``, 0 certifies:
+    beamgen.tank.certificate.rest_modes); and the operator's passivity margin
     (beamgen.tank.operator.Operator.passivity_margin: positive, T has no zero below the real axis;
     None at immersion 0, where there is no T)."""
     return {
@@ -457,7 +458,8 @@ def _coupled_certificate(boxes: list, certificates: list, shape: str, passivity_
                    "found": c.found, "cancelled_indices": c.n_poles,
                    "beyond": [{"n": n, "tank_modes": k} for n, k in c.beyond],
                    "uncoupled": [{"omega_re": w.real, "omega_im": w.imag} for w in c.uncoupled],
-                   "unresolved": c.unresolved, "complete": c.complete} for b, c in zip(boxes, certificates)],
+                   "rest_modes": c.rest_modes, "unresolved": c.unresolved, "complete": c.complete}
+                  for b, c in zip(boxes, certificates)],
     }
 
 
@@ -487,6 +489,7 @@ def _coupled_summary(certificate: dict, certificates: list, where: str, modes: l
 
     uncoupled = sum(len(c.uncoupled) for c in certificates)
     clear = all(k == 0 for c in certificates for _, k in c.beyond)
+    rest = sum(c.rest_modes for c in certificates)
     summary = (f"certificate: argument principle counted {certificate['counted']} zeros of F, found "
                f"{certificate['found']} modes"
                + (f" and {uncoupled} tank modes the beam does not feel" if uncoupled else "")
@@ -494,6 +497,8 @@ def _coupled_summary(certificate: dict, certificates: list, where: str, modes: l
                + f"{max(c.n_poles for c in certificates)} cancelled"
                + (", the next two hold no tank mode)" if clear else ", a later index holds tank modes it leaves "
                   "uncancelled)")
+               + ("" if not rest else f"; the series' rest holds {rest} tank mode{'s' if rest > 1 else ''} there: "
+                  "raise --n-max")
                + ("" if certificate["complete"] else "; INCOMPLETE"))
     if resolution is None:  # immersion 0 (beamgen.tank.dry)
         summary += ("\nimmersion 0: the beam is out of the fluid; the modes are the cantilever's in vacuo (on the real "

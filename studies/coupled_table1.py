@@ -13,7 +13,7 @@ Then Newton (on det T, from the certified root) at other resolutions, one parame
 time, for four of the modes and for the two beam modes (near 237.6 + 27.3j and
 3088.2 + 89.7j rad/s).
 
-Cost: a few minutes on one core (the certified solve about 25 s, the rest the convergence
+Cost: about 3 s on one core (the certified solve under 1 s, the rest the convergence
 runs). Backs: the Table 1 and convergence figures of docs/coupled_model.md. Run: python studies/coupled_table1.py
 """
 
@@ -39,12 +39,14 @@ PAPER = TankParameters()
 DEFAULT = Resolution()
 
 
-def newton(operator: Operator, z: complex) -> complex:
-    """The zero of det T nearest z, by the project's Newton on (det T)'/det T = tr(T^-1 dT)."""
+def newton(resolution: Resolution, z: complex) -> complex:
+    """The zero of det T nearest z, by the project's Newton on (det T)'/det T = tr(T^-1 dT), the
+    rest's cut from a reach of 1.5 |z| (Resolution.reaching), as a search around z would set it."""
+    operator = Operator(PAPER, resolution.reaching(PAPER, 1.5 * abs(z)))
     def log_derivative(w, rows):
         return np.array([np.trace(np.linalg.solve(*operator.matrix(x))) for x in w])
 
-    roots, converged = batched_newton(log_derivative, np.array([z]), 1e-13, 1e-13, 40)
+    roots, converged = batched_newton(log_derivative, np.array([z]), 1e-13, 1e-11, 40)
     if not converged[0]:
         raise ArithmeticError(f"Newton did not converge from {z}")
     return complex(roots[0])
@@ -74,15 +76,15 @@ def table() -> list[complex]:
 def convergence(roots: list[complex]) -> None:
     picks = {"mode 1": roots[0], "mode 3": roots[2], "mode 13": roots[12], "mode 21": roots[20],
              "beam mode 1": complex(237.6, 27.27), "beam mode 2": complex(3088.2, 89.7)}
-    variants = [("size", [8, 10, 14, 16]), ("points", [32, 48, 96, 144]), ("n_max", [100, 400, 800])]
+    variants = [("size", [8, 10, 14, 16]), ("points", [32, 48, 96, 144]), ("n_max", [25, 100, 200, 800])]
     print("\nRelative change of each root from the default resolution, one parameter varied at a time:")
     print("| parameter | value | " + " | ".join(picks) + " |")
     print("|---|---|" + "---|" * len(picks))
-    reference = {name: newton(Operator(PAPER, DEFAULT), z) for name, z in picks.items()}
+    reference = {name: newton(DEFAULT, z) for name, z in picks.items()}
     for field, values in variants:
         for value in values:
-            operator = Operator(PAPER, replace(DEFAULT, **{field: value}))
-            cells = [f"{abs(newton(operator, z) / reference[name] - 1):.1e}" for name, z in reference.items()]
+            resolution = replace(DEFAULT, **{field: value})
+            cells = [f"{abs(newton(resolution, z) / reference[name] - 1):.1e}" for name, z in reference.items()]
             print(f"| {field} | {value} | " + " | ".join(cells) + " |")
     for name in ("beam mode 1", "beam mode 2"):
         beam = reference[name]

@@ -7,11 +7,11 @@ series' cut-off n_max, measured by layer_resolution = beta_n_max sqrt(nu/|omega|
 the certified default solve give, and in what time; and where does the FEM (cut mesh, rows
 crowded to the bottom as well as to the beam) converge to?
 
-Method: Newton on det T from rough guesses, at sizes 8-14 and at layer_resolution 1-8 (n_max
-from it), against 16 functions at 8; `beamgen.tank.solver.solve` on a box around beam mode 1 at the automatic
-resolution; the FEM's two beam modes by inverse iteration from a shift at 32 to 128 cells
-across (mode 2 to 256), and Richardson's extrapolation from the last three at the order they
-show.
+Method: Newton on det T from rough guesses, the rest's cut from 1.3 |omega|, at sizes 8-14 and
+at layer_resolution 0.5-4 (n_max from it), against 16 functions at 8;
+`beamgen.tank.solver.solve` on a box around beam mode 1 at the automatic resolution; the FEM's
+two beam modes by inverse iteration from a shift at 32 to 128 cells across (mode 2 to 256),
+and Richardson's extrapolation from the last three at the order they show.
 
 Cost: about 25 minutes on one core (the FEM at 256 cells most of it). Backs: LAYER_RESOLVED
 and LAYER_TARGET of beamgen/tank/operator.py and the water section of docs/coupled_model.md.
@@ -48,7 +48,8 @@ FEM_LEVELS = {"beam mode 1": (32, 48, 64, 96, 128), "beam mode 2": (32, 48, 64, 
 
 
 def newton(resolution: Resolution, z: complex) -> complex:
-    model = CoupledModel(WATER, resolution)
+    """Newton on det T from ``z``, the rest's cut from a reach of 1.3 |z| (Resolution.reaching)."""
+    model = CoupledModel(WATER, resolution.reaching(WATER, 1.3 * abs(z)))
     roots, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], np.array([z]), 1e-13, 1e-10, 60)
     if not ok[0]:
         raise ArithmeticError(f"Newton did not converge from {z} at {resolution}")
@@ -71,7 +72,7 @@ def coupled() -> None:
     print("\n| size | layer_resolution | beam mode 1: Re omega error | Q error | beam mode 2: Re omega error "
           "| Q error |")
     print("|---|---|---|---|---|---|")
-    for size, ratio in [(12, 1), (12, 2), (12, 4), (12, 8), (8, 4), (10, 4), (14, 4)]:
+    for size, ratio in [(12, 0.5), (12, 1), (12, 2), (12, 4), (8, 1), (10, 1), (14, 1)]:
         cells = []
         for z in reference.values():
             w = newton(Resolution(size, 64, indices(ratio, z)), z)

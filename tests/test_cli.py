@@ -45,6 +45,7 @@ def test_coupled_json_contract(capsys):
     assert contour["re_min"] == contour["im_min"] < 0 < contour["re_max"] == contour["im_max"]
     assert all(abs(complex(m["omega_re"], m["omega_im"])) <= contour["re_max"] for m in data["modes"])
     assert all(entry["tank_modes"] == 0 for box in cert["boxes"] for entry in box["beyond"])
+    assert all(box["rest_modes"] == 0 for box in cert["boxes"])
 
 
 def test_verification_is_on_by_default_off_on_request_and_says_which_modes_it_could_not_verify(capsys, monkeypatch):

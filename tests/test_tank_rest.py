@@ -120,3 +120,15 @@ def test_a_box_that_holds_a_node_s_tank_modes_is_not_certified_and_the_automatic
     assert not held.certificate_complete and held.certificate.rest_modes >= 1
     automatic = solve(PAPER, box)
     assert automatic.certificate_complete and automatic.certificate.rest_modes == 0
+
+
+def test_the_command_line_says_the_rest_holds_tank_modes_and_exits_1(capsys):
+    """The same box from the command line at n_max 10: the summary names the rest's tank modes
+    and asks for a longer series, and the run is incomplete (exit 1), not an empty contour."""
+    from beamgen.cli import main
+
+    node, mode = _node_mode(Operator(PAPER, COARSE))
+    code = main(["solve", "--basis", "4", "--quadrature", "16", "--n-max", "10", "--no-verify",
+                 f"--contour=-1:1:{mode.imag - 3.0:.4f}:{mode.imag + 3.0:.4f}"])
+    out = capsys.readouterr().out
+    assert code == 1 and "the series' rest holds 1 tank mode there: raise --n-max" in out and "INCOMPLETE" in out
