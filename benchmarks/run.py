@@ -263,7 +263,8 @@ def bench_dask() -> list[tuple[str, float]]:
 
 def bench_coupled() -> list[tuple[str, float]]:
     """Table 1 by the coupled model (`beamgen solve`'s search of the 24 lowest modes, without and
-    with the verified residuals) and by the FEM, each certified, one after the other; then
+    with the verified residuals, after a first solve that builds its tables) and by the FEM,
+    each certified, one after the other; then
     water's first beam mode by the coupled model (certified in its box and verified, as
     `beamgen solve` does) and by the FEM at 128 cells (inverse iteration alone), each
     with its deviation from the FEM's extrapolation (docs/coupled_water_fem.csv); then the
@@ -286,6 +287,9 @@ def bench_coupled() -> list[tuple[str, float]]:
     start = time.perf_counter()
     solve_fem(TankParameters(), 24, resolution=64, count=False)  # the peer's fastest run: --no-count
     t_fem_fast = time.perf_counter() - start
+    # both warm: the FEM's fastest run follows its first; the coupled model's first solve builds its
+    # product rules and the rest's tables (about 0.3 s), kept for the runs after it
+    solve(TankParameters(), model="tank", modes=3, verify=True)
     start = time.perf_counter()
     coupled = solve(TankParameters(), model="tank", modes=24, verify=False)
     t_coupled = time.perf_counter() - start
@@ -295,6 +299,9 @@ def bench_coupled() -> list[tuple[str, float]]:
     start = time.perf_counter()
     solve(TankParameters(), model="tank", modes=24, verify=True, workers=1)
     t_verified_serial = time.perf_counter() - start
+    start = time.perf_counter()
+    tolerant = solve(TankParameters(), model="tank", modes=24, tolerance=5e-4, verify=False)  # the FEM-64's error
+    t_tolerant = time.perf_counter() - start
     print(f"coupled with --verify: {t_verified:.1f} s, largest verified residual "
           f"{max(m.verified_residual for m in verified.modes):.1e}")
 
@@ -303,7 +310,8 @@ def bench_coupled() -> list[tuple[str, float]]:
 
     print(f"coupled: FEM 64 {t_fem:.1f} s, complete {fem.complete}, largest deviation {deviation(fem.modes):.1e}; "
           f"coupled {t_coupled:.1f} s, complete {coupled.complete}, "
-          f"largest deviation {deviation(coupled.modes):.1e}")
+          f"largest deviation {deviation(coupled.modes):.1e}; with --tolerance 5e-4 {t_tolerant:.2f} s, "
+          f"largest deviation {deviation(tolerant.modes):.1e}")
 
     water = TankParameters(viscosity=1e-3, rho_fluid=1000.0)
     extrapolated = next(r for r in csv.DictReader(open(docs / "coupled_water_fem.csv"))
@@ -319,6 +327,9 @@ def bench_coupled() -> list[tuple[str, float]]:
     start = time.perf_counter()
     beam = solve(water, model="tank", contour=Box(150.0, 400.0, -30.0, 60.0))  # verified, as by default
     t_water = time.perf_counter() - start
+    start = time.perf_counter()
+    solve(water, model="tank", contour=Box(150.0, 400.0, -30.0, 60.0), verify=False)
+    t_water_certified = time.perf_counter() - start
     print(f"water beam mode 1: FEM 128 {t_fem_water:.1f} s, {errors(fem_mode.omega)}; coupled {t_water:.1f} s, "
           f"complete {beam.complete}, {errors(beam.modes[0].omega)}")
 
@@ -336,8 +347,10 @@ def bench_coupled() -> list[tuple[str, float]]:
             ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem_fast),
             ("coupled: the same, verified in processes (beamgen solve's default)", t_verified / t_fem_fast),
             ("coupled: the same, verified in one process (--workers 1)", t_verified_serial / t_fem_fast),
+            ("coupled: at the FEM's accuracy, --tolerance 5e-4 --no-verify", t_tolerant / t_fem_fast),
             ("coupled: water beam mode 1, FEM at 128 cells (time)", 1.0),
-            ("coupled: the same by the coupled model, certified and verified", t_water / t_fem_water),
+            ("coupled: the same by the coupled model, certified (--no-verify)", t_water_certified / t_fem_water),
+            ("coupled: the same, certified and verified", t_water / t_fem_water),
             ("coupled: 2 beam modes x 50 viscosities 1e-3..1 Pa s, certified, seconds", t_sweep)]
 
 

@@ -89,15 +89,21 @@ def amplitudes(operator: Operator, omega: complex, c: Array, heights: NDArray[np
     return n, total["x"], total["y"]
 
 
+# The flow's series is summed to at least this index by default: T's series stops sooner where
+# its rest beyond n_max carries the rest (beamgen.tank.rest), but the flow's has no such rest,
+# and its error falls like 1/n_max (the module docstring)
+FLOW_INDICES = 200
+
+
 def flow(operator: Operator, omega: complex, x: ArrayLike, y: ArrayLike, n_max: int | None = None,
          nodes: int = NODES) -> Flow:
     """psi, vx and vy on the grid ``x`` by ``y`` (m) for the mode at ``omega``, the series summed
-    to ``n_max`` (default: the operator's resolution.n_max), the force integrated with ``nodes``
-    Gauss-Jacobi nodes."""
+    to ``n_max`` (default: the operator's resolution.n_max, at least FLOW_INDICES), the force
+    integrated with ``nodes`` Gauss-Jacobi nodes."""
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
     p = operator.parameters
     c = null_vector(operator.matrix(omega)[0])
-    n, X, Y = amplitudes(operator, omega, c, y, n_max or operator.resolution.n_max, nodes)
+    n, X, Y = amplitudes(operator, omega, c, y, n_max or max(operator.resolution.n_max, FLOW_INDICES), nodes)
     beta = n * np.pi / p.tank_width
     sine, cosine = np.sin(np.outer(beta, x)), np.cos(np.outer(beta, x))  # (n, len(x))
     vx, vy = X.T @ sine, Y.T @ cosine
