@@ -150,7 +150,7 @@ def test_the_flow_is_the_2d_model_s_in_the_limit():
     omega = solver.newton(plate, 237.5 + 27.3j)
     x, y = np.linspace(0, p.tank_width, 9), np.linspace(0.001, p.tank_depth, 7)
     mine = flow(plate, omega, x, y, [0.001, 0.003])
-    theirs = tank_flow(TankOperator(p, TankResolution(8, 64, 60)), omega, x, y)
+    theirs = tank_flow(TankOperator(p, TankResolution(8, 64, 60)), omega, x, y, n_max=60)
     for z in range(2):
         assert np.abs(mine.vx[z] - theirs.vx).max() <= 1e-10 and np.abs(mine.vy[z] - theirs.vy).max() <= 1e-10
     assert np.abs(mine.vz).max() == 0
@@ -264,7 +264,8 @@ def test_the_flow_of_f_y_and_f_z():
     plate = Operator(p, Resolution(size=8, width_size=1, n_max=60))
     omega = solver.newton(plate, 233.8 + 28.1j)
     x, y = np.linspace(0, p.tank_width, 9), np.linspace(0.001, p.tank_depth, 7)
-    mine, theirs = flow(plate, omega, x, y, [0.001]), tank_flow(TankOperator(p, TankResolution(8, 64, 60)), omega, x, y)
+    mine = flow(plate, omega, x, y, [0.001])
+    theirs = tank_flow(TankOperator(p, TankResolution(8, 64, 60)), omega, x, y, n_max=60)
     assert np.abs(mine.vx[0] - theirs.vx).max() <= 1e-10 and np.abs(mine.vy[0] - theirs.vy).max() <= 1e-10
     operator = Operator(CUBE, COARSE, symmetry="odd_x")
     omega = solver.solve_box(operator, Box(-0.3, 0.3, 8.5, 10.0)).modes[0].omega
