@@ -45,6 +45,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..generated_modules import load
 from ..parameters import CONTAINERS, ParameterError, TankParameters
+from ..tank.operator import WHOLE as PLANAR_WHOLE
 from ..tank.operator import Operator as PlanarOperator
 from ..tank.operator import Resolution as PlanarResolution
 from ..tank.operator import check_wetted
@@ -95,8 +96,11 @@ class Resolution:
 
     @property
     def planar(self) -> PlanarResolution:
-        """The resolution of the m = 0 part (the 2-D model's operator)."""
-        return PlanarResolution(self.size, self.points, self.n_max, self.beam_modes, self.cut)
+        """The resolution of the m = 0 part (the 2-D model's operator), its rest's cut at the same
+        Stokes wavenumber's multiple as the 2-D model's own (tank.operator.WHOLE, with its
+        second-order part, against the tail's tail.WHOLE)."""
+        cut = None if self.cut is None else self.cut * PLANAR_WHOLE / tail.WHOLE
+        return PlanarResolution(self.size, self.points, self.n_max, self.beam_modes, cut)
 
 
 def check_geometry(parameters: TankParameters) -> None:
