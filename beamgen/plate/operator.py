@@ -229,9 +229,7 @@ class Operator:
         # without a region, tail.WHOLE/2 times the last x-wavenumber kept (a series covering the layer twice)
         self._cut = tail.WHOLE / 2 * alpha_end if resolution.cut is None else resolution.cut
         # k Y_0 and k Y_1 of each kernel at the grid: the tail's terms far beyond the Stokes wavenumber
-        first = {kind: derivatives[0] for kind, derivatives in
-                 tail.expansion(self._rules, self._module, self._arguments, p.kinematic_viscosity, k,
-                                self.kinds).items()}
+        first = tail.first_order(self._rules, self._module, self._arguments, p.kinematic_viscosity, k, self.kinds)
         self._grid_limits = {kind: (k[:, None, None] * tail.steady_matrices(self._rules, self._module,
                                                                             self._arguments, k, kind),
                                     k[:, None, None] * first[kind]) for kind in self.kinds}

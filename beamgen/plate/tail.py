@@ -50,6 +50,7 @@ RATIO = 2.0  # geometric panels in k (1.5, with twice the nodes, moves the modes
 OSCILLATIONS = 40  # periods of J_a J_b integrated node by node before its mean takes over (20: 6e-6)
 NODES = 6  # Gauss nodes a panel
 EPSILON = 1e-2  # expansion's step, in eps/k^2
+FIRST_EPSILON = 1e-3  # first_order's step
 # the grid's wavenumbers above WHOLE times the Stokes wavenumber take the steady limit and its
 # first-order part in eps = j omega/nu (their rest is (k_s/k)^4, below 1.3e-6 of the term):
 # there the whole term and its steady limit agree to (k_s/k)^2, so the whole term's rounding
@@ -101,6 +102,21 @@ def kernel_terms(rules: Rules, module: ModuleType, arguments: tuple, nu: float, 
     free, moments = integrals or (terms.free_integrals(rules, rows), terms.steady_moments(rules, rows))
     sums = terms.wavevector_sums(rules, module, arguments, nu, omega, rows, weights, free, moments, half)
     return dict(zip(kinds, sums))
+
+
+def first_order(rules: Rules, module: ModuleType, arguments: tuple, nu: float, k: Real,
+                kinds: tuple[str, ...]) -> dict[str, Real]:
+    """dY/d(eps) at eps = j omega/nu = 0 of each kernel of ``kinds`` (as steady_matrices'), the
+    O(k_s^2/k^2) part of each term beyond its steady limit, by the central difference of the
+    whole terms at eps = +-FIRST_EPSILON k^2 (as :func:`expansion`'s): its O(FIRST_EPSILON^2)
+    error is about 1e-6 of the derivative, two evaluations where the expansion takes four."""
+    e = FIRST_EPSILON * k**2
+    out = {}
+    for kind, (value, _) in kernel_terms(rules, module, arguments, nu, -1j * nu * np.concatenate([e, -e]),
+                                         np.tile(k, 2), kinds).items():
+        plus, minus = value.real.reshape(2, k.size, *value.shape[-2:])
+        out[kind] = (plus - minus) / (2 * e[:, None, None])
+    return out
 
 
 def expansion(rules: Rules, module: ModuleType, arguments: tuple, nu: float, k: Real,
