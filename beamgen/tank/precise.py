@@ -110,7 +110,7 @@ def _rest_balls(operator: Operator) -> tuple[dict, tuple]:
     free, moments = rest.integrals
     return ({kind: tuple(_balls(part[kind]) for part in (rest.constant, rest.first, rest.second))
              for kind in rest.kinds},
-            ({side: _balls(v[:, 0]) for side, v in free.items()}, _moment_rows(moments[:, 0])))
+            ({side: _balls(v) for side, v in free.items()}, _moment_rows(moments)))
 
 
 def _moment_rows(moments: np.ndarray) -> list:

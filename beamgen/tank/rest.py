@@ -111,8 +111,8 @@ class Rest:
                          for kind in self.kinds}
         self.first = {kind: beyond(kind, derivatives[kind][0]) for kind in self.kinds}
         self.second = {kind: beyond(kind, derivatives[kind][1]) for kind in self.kinds}
-        column = k[self.near, None]
-        self.integrals = (terms.free_integrals(rules, column), terms.steady_moments(rules, column))
+        # the near nodes' integrals of exp(-k |y - s|) per side (nodes, size^2) and moments (nodes, 2, size)
+        self.integrals = (terms.free_integrals(rules, self.wavenumbers), terms.steady_moments(rules, self.wavenumbers))
         self._last: tuple[bytes, dict[str, tuple[Matrix, Matrix]]] | None = None
 
     @property
@@ -140,9 +140,8 @@ class Rest:
             weights = [(kind, np.broadcast_to(self.weights[kind][self.near] * k, rows.shape), None)
                        for kind in self.kinds]
             sums = terms.wavevector_sums(self._rules, self._module, self._arguments, self._nu, omega, rows, weights,
-                                         {side: np.broadcast_to(v[:, 0], (points,) + v[:, 0].shape)
-                                          for side, v in free.items()},
-                                         np.broadcast_to(moments[:, 0], (points,) + moments[:, 0].shape))
+                                         {side: np.broadcast_to(v, (points,) + v.shape) for side, v in free.items()},
+                                         np.broadcast_to(moments, (points,) + moments.shape))
             for kind, (value, dvalue) in zip(self.kinds, sums):
                 out[kind][0][...] += value
                 out[kind][1][...] += dvalue
