@@ -68,12 +68,12 @@ ZERO_WEIGHT = 1e-12  # |w_a w_b| below this: the block's term of that index is z
 LOG_BLOCKS = ("xx", "yy")  # the blocks whose kernel has the Stokeslet's log on the diagonal
 # The Stokes layer's resolution (Operator.layer_resolution): the series' last wavenumber
 # beta_n_max over the layer's sqrt(|omega|/nu). Beyond n_max the rest (beamgen.tank.rest) takes
-# the whole terms up to the cut and their first-order part beyond, so the series needs to reach
+# the whole terms up to the cut and their expansion in omega beyond, so the series needs to reach
 # the layer's wavenumber about once: LAYER_TARGET is what an automatic n_max
 # (Resolution.covering) reaches, and a mode below LAYER_RESOLVED is flagged. In water, beam mode
 # 1 is 6e-5 off in Q at 1 and 1.5e-3 at 0.5, mode 2 3e-5 and 4e-3 (studies/coupled_water.py).
-# The first-order part alone (no whole terms) needs the exact terms to reach EXACT_REACH times
-# further for as much: at layer resolution 2, 1e-3 in Q
+# The expansion alone (no whole terms) needs the exact terms to reach EXACT_REACH times further
+# for as much: at layer resolution 2, 1e-3 in Q
 LAYER_RESOLVED = 0.5
 LAYER_TARGET = 1.0
 EXACT_REACH = 8.0
@@ -93,7 +93,6 @@ MAX_POINTS = 1024  # the most quadrature points with_passive_quadrature takes (a
 # points of T evaluated together (Operator.matrices): a circle's, or a contour edge's; in water's
 # longest series their exponentials take some tens of megabytes
 BATCH = 16
-
 
 
 def check_wetted(parameters: TankParameters) -> None:
@@ -118,16 +117,16 @@ class Resolution:
     points: int = 64
     n_max: int = 50
     beam_modes: int = 30
-    # the rest beyond n_max takes whole terms below this wavenumber (1/m), their first-order part
-    # above (beamgen.tank.rest). None: the first-order part everywhere, which is enough where the
-    # series covers the layer several times over; :meth:`reaching` sets it from the region
-    # searched, as the solvers do
+    # the rest beyond n_max takes whole terms below this wavenumber (1/m), their first- and
+    # second-order parts in omega above (beamgen.tank.rest). None: the expansion everywhere, which
+    # is enough where the series covers the layer several times over; :meth:`reaching` sets it
+    # from the region searched, as the solvers do
     cut: float | None = None
 
     def reaching(self, parameters: TankParameters, reach: float) -> Resolution:
         """This resolution with the rest's cut at WHOLE times the Stokes wavenumber
         sqrt(reach/nu): a whole term far beyond the Stokes wavenumber of a slow mode loses
-        (k/k_s)^2 of its digits to rounding, which the cut keeps near 1e-13."""
+        (k/k_s)^2 of its digits to rounding, which the cut keeps near 1e-14 at the reach."""
         return replace(self, cut=WHOLE * math.sqrt(reach / parameters.kinematic_viscosity))
 
     def covering(self, parameters: TankParameters, reach: float, top: float = 0.0) -> Resolution:

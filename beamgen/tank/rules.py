@@ -85,7 +85,7 @@ class Rules:
     r: NDArray[np.float64]  # |y - s| at the correlation's nodes
     correlation: dict[str, NDArray[np.float64]]  # per side, C_ij(r) flattened along (i, j)
     separation: product.Mirrored  # the Stokes part's sum over the correlation and its r-weighted twin
-    tables: dict = field(default_factory=dict)  # per_index's tables
+    tables: dict = field(default_factory=dict)  # per_index's tables, and beamgen.tank.rest's
 
     def per_index(self, key: tuple, n: NDArray[np.float64], compute: Callable[[NDArray[np.float64]], Array]) -> Array:
         """compute(n) for indices ``n`` (1, 2, ..., ascending), taken from a table of
