@@ -35,6 +35,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..generated_modules import load
 from ..parameters import ParameterError, TankParameters
 from ..roots import Box, Characteristic, winding_number
+from ..tank.certificate import off_axis
 from ..tank.model import CoupledModel, reflection_factor
 from .operator import Operator
 
@@ -62,7 +63,7 @@ def rest_modes(operator: Operator, box: Box) -> int:
     """The tank modes in ``box`` of the whole terms beyond the exact series
     (Operator.rest_wavevectors), zeros of their pair factors: poles of T that F does not cancel;
     a certified box holds none. 0 off the imaginary axis, where they do not lie."""
-    if box.x0 > 0 or box.x1 < 0:
+    if off_axis(box):
         return 0
     total = 0
     for kind, ks in operator.rest_wavevectors().items():

@@ -20,8 +20,8 @@ terms.shares. Its parts:
 
 - **m = 0** is the 2-D model's kernel per unit depth over W: beamgen.tank.operator's blocks,
   with their closed-form steady sums over n (Kummer) and their unsteady rest beyond n_max
-  (beamgen.tank.rest, at the plate's cut). With tank_length = width it is all there is, and T is
-  the 2-D model's T over W (psi_0 alone, the 2-D limit).
+  (beamgen.tank.rest, its cut the plate's scaled to the 2-D model's rule). With tank_length =
+  width it is all there is, and T is the 2-D model's T over W (psi_0 alone, the 2-D limit).
 - **1 <= m <= m_max, n <= n_max**: each term exactly, its exponentials integrated against the
   basis by the 2-D model's product rules (tank.operator.stokes_part, reflected_sum).
 - **The rest**: the whole terms integrated over the wavevectors, from the kernels' values at
@@ -175,7 +175,8 @@ class Operator:
         p = parameters
         self.components = ("x",) if self.open else components(p, symmetry)
         planar = replace(p, tank_length=None, z_position=None, position=p.tank_width / 2 if self.open else p.position)
-        # the m = 0 part's rest beyond n_max (beamgen.tank.rest) splits at the resolution's cut too
+        # the m = 0 part's rest beyond n_max (beamgen.tank.rest) splits at the resolution's cut,
+        # scaled to the 2-D model's multiple of the Stokes wavenumber (Resolution.planar)
         self._planar = PlanarOperator(planar, resolution.planar)
         self._rules = self._planar.rules
         self._module = load("plate_green")
