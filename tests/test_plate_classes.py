@@ -278,3 +278,29 @@ def test_the_flow_of_f_y_and_f_z():
     derivatives = [(f.vx[1, 1, 2] - f.vx[1, 1, 0]) / (2 * h), (f.vy[1, 2, 1] - f.vy[1, 0, 1]) / (2 * h),
                    (f.vz[2, 1, 1] - f.vz[0, 1, 1]) / (2 * h)]
     assert abs(sum(derivatives)) <= 1e-6 * max(abs(d) for d in derivatives)
+
+
+def test_a_box_that_holds_the_tail_grid_s_tank_modes_is_not_certified(cube_classes):
+    """The whole terms beyond the exact series (the tail's grid below its cut, the m = 0 rest's)
+    are tanks at wavenumbers the tank does not have: a box on the imaginary axis around nu k^2 of
+    the lowest of them holds their tank modes (beamgen.plate.model.rest_modes), and the same box
+    off the axis none."""
+    from beamgen.plate.model import rest_modes
+
+    operator = cube_classes["beam"]
+    s = CUBE.kinematic_viscosity * float(operator.rest_wavevectors()["poloidal"].min()) ** 2
+    assert rest_modes(operator, Box(-0.3, 0.3, 0.8 * s, 1.2 * s)) >= 1
+    assert rest_modes(operator, Box(0.3, 1.0, 0.8 * s, 1.2 * s)) == 0
+
+
+def test_the_summary_names_the_tail_grid_s_tank_modes():
+    """A box whose certificate counts tank modes of the whole terms beyond the series is
+    INCOMPLETE, and the summary says where and what to raise."""
+    from beamgen.plate.solver import PlateSolution, summary
+    from beamgen.tank.certificate import Certificate
+
+    certificate = Certificate(1, 1, 0, (), (), 0, rest_modes=2)
+    solution = PlateSolution([], [Box(-0.3, 0.3, 250.0, 300.0)], [certificate], [COARSE], 48, margins=(1e-3,))
+    text = summary(solution)
+    assert not solution.certificate_complete and "INCOMPLETE" in text
+    assert "2 tank modes of the whole terms beyond the series there (raise n_max and m_max)" in text

@@ -198,8 +198,11 @@ def summary(solution: PlateSolution) -> str:
     r = solution.resolutions[0] if solution.resolutions else Resolution()
     def tank_modes(c: Certificate) -> str:
         plural = "s" if c.n_poles > 1 else ""
-        return (f", the tank modes of the lowest {c.n_poles} wavenumber{plural} cancelled and the next two's "
-                f"counted ({', '.join(str(n) for _, n in c.beyond)})" if c.n_poles else "")
+        cancelled = (f", the tank modes of the lowest {c.n_poles} wavenumber{plural} cancelled and the next two's "
+                     f"counted ({', '.join(str(n) for _, n in c.beyond)})" if c.n_poles else "")
+        rest = (f", {c.rest_modes} tank mode{'s' if c.rest_modes > 1 else ''} of the whole terms beyond the "
+                "series there (raise n_max and m_max)" if c.rest_modes else "")
+        return cancelled + rest
 
     parts = "; ".join(f"{box.x0:.4g}..{box.x1:.4g} x {box.y0:.4g}..{box.y1:.4g} (series to n {res.n_max}, "
                       f"m {res.m_max}): counted {c.counted}, found {c.found}{tank_modes(c)}"
