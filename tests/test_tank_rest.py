@@ -5,6 +5,9 @@ out of its box, and which must show where it does not."""
 
 from __future__ import annotations
 
+import math
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -57,20 +60,46 @@ def test_the_rest_is_first_order_in_omega_near_zero_and_its_derivative_is_its_va
         assert np.abs((ahead - behind) / (2 * h) - dvalue).max() <= 1e-6 * np.abs(dvalue).max()
 
 
-def test_the_ball_twin_takes_the_rest_s_whole_terms():
+@pytest.mark.parametrize("position", [None, 0.003])
+def test_the_ball_twin_takes_the_rest_s_whole_terms(position):
     """tank.precise recomputes the rest in balls, its whole terms through the plate's ball twin of
     the kernel at a wavenumber: T agrees with the fast path to rounding where the rest has whole
     terms (the cut from a region of |omega| <= 400: whole terms far beyond the Stokes
-    wavenumber lose (k/k_s)^2 of their digits), and the rest is a part of T the balls would
-    miss without them."""
-    operator = Operator(WATER, Resolution(4, 32, 15).reaching(WATER, 400.0))
-    assert operator.rest.wavenumbers.size > 5
+    wavenumber lose (k/k_s)^2 of their digits), at the centre and off it (every block, the
+    alternating part's node too), and the rest is a part of T the balls would miss without them."""
+    water = WATER if position is None else replace(WATER, position=position)
+    operator = Operator(water, Resolution(4, 32, 15).reaching(water, 400.0))
+    assert operator.rest.wavenumbers.size > 5 and len(operator.rest.kinds) == (2 if position is None else 4)
     omega = 263.4 + 3.6j
     fast = operator.matrix(omega)[0]
     slow = np.array(precise.as_mpmath(precise.matrix(operator, omega)).tolist(), dtype=complex)
     assert np.abs(slow - fast).max() <= 1e-12 * np.abs(fast).max()
-    without = _without_rest(Operator(WATER, Resolution(4, 32, 15).reaching(WATER, 400.0))).matrix(omega)[0]
+    without = _without_rest(Operator(water, Resolution(4, 32, 15).reaching(water, 400.0))).matrix(omega)[0]
     assert np.abs(without - fast).max() > 1e-4 * np.abs(fast).max()
+
+
+@pytest.mark.parametrize("position", [0.007, 0.003])
+def test_off_centre_the_alternating_part_keeps_the_short_series_as_accurate_as_at_the_centre(position, monkeypatch):
+    """Off the centre the x-weights alternate along the lattice (the side walls' images): with
+    their leading term (Abel's summation by parts) beam mode 1 in water at n_max = the Stokes
+    wavenumber (layer resolution 1) lies within 5e-5 in Q of n_max 6 times as long, as at the
+    centre (5.6e-5); with that term taken out, 4.4e-4 off at 7 mm from the wall, 2.0e-3 at 3 mm."""
+    from beamgen.tank import rest
+
+    water = replace(WATER, position=position)
+    z = 263.4 + 3.6j
+    short = math.ceil(water.tank_width / math.pi * math.sqrt(abs(z) / water.kinematic_viscosity))
+
+    def quality(n_max: int) -> float:
+        model = CoupledModel(water, Resolution(8, 32, n_max).reaching(water, 1.3 * abs(z)))
+        roots, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], np.array([z]), 1e-13, 1e-10, 60)
+        assert ok[0]
+        return roots[0].real / (2 * roots[0].imag)
+
+    reference = quality(6 * short)
+    assert abs(quality(short) / reference - 1) < 5e-5
+    monkeypatch.setattr(rest, "ALTERNATING", {block: (0.0, 0.0) for block in rest.ALTERNATING})
+    assert abs(quality(short) / reference - 1) > 3e-4
 
 
 COARSE = Resolution(4, 16, 10).reaching(PAPER, 500.0)  # n_max 10: the rest's whole terms from index 11 up

@@ -359,9 +359,8 @@ def _rest(operator: Operator, block: str, omega: complex, j_omega_over_nu: acb, 
     k = rest.wavenumbers
     if k.size:
         free, moments = exact.rest_integrals
-        weights = rest.weights[block][rest.near] * k
         value += wavevector_row(operator, ("poloidal", "toroidal"), block, omega, j_omega_over_nu,
-                                [float(x) for x in k], weights, None, free, moments, digits, guard)
+                                [float(x) for x in k], rest.node_weights[block], None, free, moments, digits, guard)
     return value
 
 

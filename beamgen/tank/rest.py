@@ -52,8 +52,7 @@ BLOCKS = ("xx", "yy")  # the blocks whose x-weights have a mean (sin^2, cos^2); 
 def boundary(n: NDArray[np.float64], width: float) -> float:
     """The midpoint rule's lower end in alpha for the indices beyond the last of ``n``: half a
     step past it, a step being 2 where ``n`` keeps every other index (a centred plate)."""
-    step = 2 if n.size > 1 and np.all(np.diff(n) == 2) else 1
-    return (float(n[-1]) + step / 2) * math.pi / width
+    return (float(n[-1]) + _step(n) / 2) * math.pi / width
 
 
 def _unit_tables(rules: Rules, module: ModuleType, arguments: tuple, k: NDArray[np.float64],
@@ -72,10 +71,23 @@ def _unit_tables(rules: Rules, module: ModuleType, arguments: tuple, k: NDArray[
     return table
 
 
+def _step(n: NDArray[np.float64]) -> int:
+    """2 where the indices ``n`` are every other one (a block at the centre), else 1."""
+    return 2 if n.size > 1 and np.all(np.diff(n) == 2) else 1
+
+
+# the sign of Re z^n (xx, yy) or the part Im z^n (xy, yx) in each block's x-weight 2 w_a w_b over
+# its mean, z = exp(2 j pi x0/L): 2 sin^2 = 1 - cos, 2 cos^2 = 1 + cos, 2 sin cos = sin
+ALTERNATING = {"xx": (-1.0, 0.0), "yy": (1.0, 0.0), "xy": (0.0, 1.0), "yx": (0.0, 1.0)}
+
+
 class Rest:
     """The rest of the module docstring for one operator's blocks: per block, the grid's
-    interpolation weights c_j integrated from its boundary, so that the rest is
-    sum_j c_j k_j (Y(k_j) - Y_0(k_j)); the whole terms below ``cut``, the expansion's two terms above."""
+    interpolation weights c_j integrated from its boundary, so that the mean part is
+    sum_j c_j k_j (Y(k_j) - Y_0(k_j)), and off the centre the alternating part's leading term
+    at the first index beyond the series (:data:`ALTERNATING`); the whole terms below ``cut``, the
+    expansion's two terms above. ``nodes`` and ``node_weights`` are the whole terms' wavenumbers
+    and each block's weights on them."""
 
     def __init__(self, rules: Rules, parameters: TankParameters, indices: dict[str, NDArray[np.float64]],
                  cut: float) -> None:
@@ -84,41 +96,56 @@ class Rest:
         self._arguments = parameters.as_arguments()
         width = parameters.tank_width
         ends = {block: boundary(indices[block], width) for block in BLOCKS if block in indices}
-        self.kinds = tuple(ends)
         # from the last block's boundary, so that no node is a kept index (at the centre the xx
         # block's boundary is an index the yy block keeps); the other block's integral starts up to
         # one index below it, where the interpolation extends its first interval
         self.grid = tail.Grid(max(ends.values()), 2 * tail.REACH * tail.RATIO * max(ends.values()))
         k = self.grid.k
-        self.weights = {}
+        grid_weights = {}  # per block, c_j k_j at the grid
         for block, end in ends.items():
             nodes, w = tail.geometric(end)
-            self.weights[block] = np.einsum("n,nj->j", w / math.pi, self.grid.weights(nodes))
-        self.near = k < cut
+            grid_weights[block] = k * np.einsum("n,nj->j", w / math.pi, self.grid.weights(nodes))
+        # off the centre the x-weights' part that alternates along the lattice, sum_{n > N} z^n D(n),
+        # by its leading term (Abel's summation by parts) D(N + 1) z^(N + 1)/(1 - z): D changes over
+        # many indices (the Stokes wavenumber's), so the next term is some 1/|1 - z| of that share
+        z = np.exp(2j * math.pi * parameters.position / width)
+        alternating = {}  # per block, (wavenumber, weight)
+        for block, n in indices.items():
+            if _step(n) == 1 and abs(1 - z) > 1e-12:
+                share = z ** (n[-1] + 1) / (1 - z) / width
+                real, imaginary = ALTERNATING[block]
+                alternating[block] = ((n[-1] + 1) * math.pi / width, real * share.real + imaginary * share.imag)
+        self.kinds = tuple(dict.fromkeys([*ends, *alternating]))
+        extra = np.unique([wavenumber for wavenumber, _ in alternating.values()])
+        every = np.concatenate([k, extra])  # the grid, then the alternating parts' wavenumbers
+        weights = {kind: np.zeros(every.size) for kind in self.kinds}
+        for kind, w in grid_weights.items():
+            weights[kind][:k.size] = w
+        for kind, (wavenumber, w) in alternating.items():
+            weights[kind][k.size + int(np.searchsorted(extra, wavenumber))] += w
         unit = _unit_tables(rules, self._module, replace(parameters, rho_fluid=1.0, viscosity=1.0).as_arguments(),
-                            k, self.kinds)
-        steady = {kind: k[:, None, None] * unit[kind][0] / parameters.viscosity for kind in self.kinds}
-        derivatives = {kind: (Y1 / parameters.viscosity, Y2 / parameters.viscosity)
-                       for kind, (_, Y1, Y2) in unit.items()}
-        far = ~self.near
+                            every, self.kinds)
+        near = every < cut
+        far = ~near
 
-        def beyond(kind: str, Y: NDArray[np.float64]) -> NDArray[np.float64]:
-            return np.einsum("j,jab->ab", self.weights[kind][far], (k[:, None, None] * Y)[far])
+        def summed(kind: str, part: int, where: NDArray[np.bool_]) -> NDArray[np.float64]:
+            return np.einsum("j,jab->ab", weights[kind][where], unit[kind][part][where]) / parameters.viscosity
 
-        # at every omega: -sum_near c_j k_j Y_0 (the limit the closed-form sum already holds), and
-        # sum_far c_j k_j (eps Y_1 + eps^2 Y_2), eps = j omega/nu
-        self.constant = {kind: -np.einsum("j,jab->ab", self.weights[kind][self.near], steady[kind][self.near])
-                         for kind in self.kinds}
-        self.first = {kind: beyond(kind, derivatives[kind][0]) for kind in self.kinds}
-        self.second = {kind: beyond(kind, derivatives[kind][1]) for kind in self.kinds}
-        # the near nodes' integrals of exp(-k |y - s|) per side (nodes, size^2) and moments (nodes, 2, size)
-        self.integrals = (terms.free_integrals(rules, self.wavenumbers), terms.steady_moments(rules, self.wavenumbers))
+        # at every omega: -sum_near w_j Y_0 (the limit the closed-form sum already holds), and
+        # sum_far w_j (eps Y_1 + eps^2 Y_2), eps = j omega/nu
+        self.constant = {kind: -summed(kind, 0, near) for kind in self.kinds}
+        self.first = {kind: summed(kind, 1, far) for kind in self.kinds}
+        self.second = {kind: summed(kind, 2, far) for kind in self.kinds}
+        self.nodes = every[near]
+        self.node_weights = {kind: weights[kind][near] for kind in self.kinds}
+        # the nodes' integrals of exp(-k |y - s|) per side (nodes, size^2) and moments (nodes, 2, size)
+        self.integrals = (terms.free_integrals(rules, self.nodes), terms.steady_moments(rules, self.nodes))
         self._last: tuple[bytes, dict[str, tuple[Matrix, Matrix]]] | None = None
 
     @property
     def wavenumbers(self) -> NDArray[np.float64]:
-        """The grid's wavenumbers whose whole terms (and their tank modes) enter T."""
-        return self.grid.k[self.near]
+        """The wavenumbers whose whole terms (and their tank modes) enter T."""
+        return self.nodes
 
     def values(self, omega: NDArray[np.complex128]) -> dict[str, tuple[Matrix, Matrix]]:
         """Per block of :attr:`kinds`, the rest at each of the points ``omega`` and its
@@ -137,8 +164,7 @@ class Rest:
             points = omega.size
             rows = np.broadcast_to(k, (points, k.size))
             free, moments = self.integrals
-            weights = [(kind, np.broadcast_to(self.weights[kind][self.near] * k, rows.shape), None)
-                       for kind in self.kinds]
+            weights = [(kind, np.broadcast_to(self.node_weights[kind], rows.shape), None) for kind in self.kinds]
             sums = terms.wavevector_sums(self._rules, self._module, self._arguments, self._nu, omega, rows, weights,
                                          {side: np.broadcast_to(v, (points,) + v.shape) for side, v in free.items()},
                                          np.broadcast_to(moments, (points,) + moments.shape))
