@@ -13,10 +13,11 @@ beamgen.derive.plate_green at gamma = 0, the 2-D model's term at beta = k) and Y
 limit: the midpoint rule over the lattice, whose boundary lies half a step beyond the last
 index kept (a whole step at the centre, where a block keeps every other index), with the
 x-weights 2 w_a w_b/L replaced by their mean over the lattice (1 for xx and yy, 0 for xy and
-yx). The part that alternates along the lattice (the plate's images in the side walls,
--cos(2 beta x0)) is left out, as in beamgen.plate.tail, whose grid, interpolation and limits
-this uses: the whole term at the grid's wavenumbers below a cut, its first- and second-order
-parts in eps = j omega/nu above (their rest is (k_s/k)^6, 1e-6 of the term at the cut,
+yx); off the centre, the part that alternates along it (the beam's images in the side walls,
+-cos, +cos and sin of 2 beta x0) by its leading term at the first index beyond the series
+(:data:`ALTERNATING`). The grid, interpolation and limits are beamgen.plate.tail's: the whole
+term at the grid's wavenumbers below a cut, its first- and second-order parts in
+eps = j omega/nu above (their rest is (k_s/k)^6, 1e-6 of the term at the cut,
 tank.operator.WHOLE Stokes wavenumbers of the region searched). The rest is zero at omega = 0,
 so the steady tail and the passivity margin do not change.
 
