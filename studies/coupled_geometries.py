@@ -10,7 +10,7 @@ keep it short: the FEM here is the reference, not the subject), extrapolated by 
 the order each mode shows over the three levels. Prints each mode's decay rate (or omega),
 that order and the relative differences.
 
-Cost: about 8 minutes on one core, most of it the FEM at 128 cells.
+Cost: about a minute on one core, most of it the FEM at 128 cells.
 Backs: the off-centre and tank-size rows of docs/coupled_model.md. Run:
 python studies/coupled_geometries.py
 """
