@@ -203,7 +203,7 @@ class Operator:
         return self._rules
 
     @property
-    def rest(self):
+    def rest(self) -> Rest:
         """The series' rest beyond n_max (beamgen.tank.rest.Rest)."""
         return self._rest
 

@@ -87,8 +87,8 @@ class Rest:
     interpolation weights c_j integrated from its boundary, so that the mean part is
     sum_j c_j k_j (Y(k_j) - Y_0(k_j)), and off the centre the alternating part's leading term
     at the first index beyond the series (:data:`ALTERNATING`); the whole terms below ``cut``, the
-    expansion's two terms above. ``nodes`` and ``node_weights`` are the whole terms' wavenumbers
-    and each block's weights on them."""
+    expansion's two terms above. ``wavenumbers`` and ``node_weights`` are the whole terms'
+    wavenumbers (their tank modes poles of T) and each block's weights on them."""
 
     def __init__(self, rules: Rules, parameters: TankParameters, indices: dict[str, NDArray[np.float64]],
                  cut: float) -> None:
@@ -100,12 +100,12 @@ class Rest:
         # from the last block's boundary, so that no node is a kept index (at the centre the xx
         # block's boundary is an index the yy block keeps); the other block's integral starts up to
         # one index below it, where the interpolation extends its first interval
-        self.grid = tail.Grid(max(ends.values()), 2 * tail.REACH * tail.RATIO * max(ends.values()))
-        k = self.grid.k
+        grid = tail.Grid(max(ends.values()), 2 * tail.REACH * tail.RATIO * max(ends.values()))
+        k = grid.k
         grid_weights = {}  # per block, c_j k_j at the grid
         for block, end in ends.items():
             nodes, w = tail.geometric(end)
-            grid_weights[block] = k * np.einsum("n,nj->j", w / math.pi, self.grid.weights(nodes))
+            grid_weights[block] = k * np.einsum("n,nj->j", w / math.pi, grid.weights(nodes))
         # off the centre the x-weights' part that alternates along the lattice, sum_{n > N} z^n D(n),
         # by its leading term (Abel's summation by parts) D(N + 1) z^(N + 1)/(1 - z): D changes over
         # many indices (the Stokes wavenumber's), so the next term is some 1/|1 - z| of that share
@@ -137,16 +137,11 @@ class Rest:
         self.constant = {kind: -summed(kind, 0, near) for kind in self.kinds}
         self.first = {kind: summed(kind, 1, far) for kind in self.kinds}
         self.second = {kind: summed(kind, 2, far) for kind in self.kinds}
-        self.nodes = every[near]
+        self.wavenumbers = every[near]
         self.node_weights = {kind: weights[kind][near] for kind in self.kinds}
         # the nodes' integrals of exp(-k |y - s|) per side (nodes, size^2) and moments (nodes, 2, size)
-        self.integrals = (terms.free_integrals(rules, self.nodes), terms.steady_moments(rules, self.nodes))
+        self.integrals = (terms.free_integrals(rules, self.wavenumbers), terms.steady_moments(rules, self.wavenumbers))
         self._last: tuple[bytes, dict[str, tuple[Matrix, Matrix]]] | None = None
-
-    @property
-    def wavenumbers(self) -> NDArray[np.float64]:
-        """The wavenumbers whose whole terms (and their tank modes) enter T."""
-        return self.nodes
 
     def values(self, omega: NDArray[np.complex128]) -> dict[str, tuple[Matrix, Matrix]]:
         """Per block of :attr:`kinds`, the rest at each of the points ``omega`` and its
