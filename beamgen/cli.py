@@ -96,9 +96,9 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--quadrature", type=int,
                        help="tank: Gauss-Jacobi points of the kernel's smooth steady part (default 64)")
     solve.add_argument("--verify", action=argparse.BooleanOptionalAction,
-                       help="tank and plate: each mode's residual recomputed at 30 digits in ball arithmetic "
-                            "(verified_residual; on by default, ~0.2 s a mode at tank's default resolution, "
-                            "1-2 s at plate's)")
+                       help="tank and plate: each mode's residual recomputed at 20 digits in ball arithmetic "
+                            "(verified_residual; on by default, ~0.03 s a mode at tank's default resolution, "
+                            "about 1 s at plate's)")
     solve.add_argument("--tolerance", type=float,
                        help="tank: the coarsest basis and quadrature (of six, 6 and 32 to 16 and 128) at which every "
                             "mode's error estimate is at most this, e.g. 1e-4; in place of --basis and --quadrature")

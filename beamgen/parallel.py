@@ -1,13 +1,20 @@
-"""Independent tasks, each a callable of no arguments that pickles (a functools.partial of a
-module-level function), run in parallel: on a Dask client, in a pool of processes, or here."""
+"""Independent tasks run in parallel: each a callable of no arguments that pickles (a
+functools.partial of a module-level function), on a Dask client, in a pool of spawned
+processes, or here; or one function over a list, in processes forked from this one, so that
+what this process has built (an operator and its caches) is inherited, not rebuilt."""
 
 from __future__ import annotations
 
 import os
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
-from multiprocessing import get_context
-from typing import Any
+from multiprocessing import get_all_start_methods, get_context
+from typing import Any, TypeVar
+
+State = TypeVar("State")
+Item = TypeVar("Item")
+
+_INHERITED: list = []  # in a forked worker, the state its parent handed it (forked_map)
 
 
 def call(task: Callable[[], Any]) -> Any:
@@ -34,4 +41,26 @@ def run_tasks(tasks: Sequence[Callable[[], Any]], client=None, workers: int | No
     return [task() for task in tasks]
 
 
-__all__ = ["call", "default_workers", "run_tasks"]
+def can_fork() -> bool:
+    """Whether this platform starts processes by forking (POSIX but macOS' default aside, it may)."""
+    return "fork" in get_all_start_methods()
+
+
+def _inherit(state: Any) -> None:
+    _INHERITED[:] = [state]
+
+
+def _apply(function: Callable[[Any, Any], Any], item: Any) -> Any:
+    return function(_INHERITED[0], item)
+
+
+def forked_map(function: Callable[[State, Item], Any], state: State, items: Sequence[Item], workers: int) -> list:
+    """function(state, item) for each item, in order, in ``workers`` processes forked from this
+    one (can_fork must hold): ``state`` reaches them by the fork, not pickled, with the caches it
+    holds; ``function`` (module-level) and the items and results are pickled."""
+    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("fork"), initializer=_inherit,
+                             initargs=(state,)) as pool:
+        return list(pool.map(_apply, [function] * len(items), items))
+
+
+__all__ = ["call", "can_fork", "default_workers", "forked_map", "run_tasks"]

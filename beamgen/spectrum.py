@@ -123,16 +123,18 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         tank: ``contour`` (a ``beamgen.roots.Box``: every mode in it, in place of the lowest
         ``modes``), ``basis`` (functions per force component, 2..32, default 12),
         ``quadrature`` (Gauss-Jacobi points, default 64), ``n_max`` (the series' last index,
-        default 200, raised to resolve the Stokes layer over the region searched), ``verify``
+        default 50, raised to resolve the Stokes layer over the region searched), ``verify``
         (bool, default True: each mode's ``verified_residual``, sigma_min/sigma_max of T
-        recomputed at 30 digits in ball arithmetic by beamgen.tank.precise, NaN where its balls
-        stay too wide; about 0.2 s a mode at the default resolution, more with n_max),
+        recomputed at beamgen.tank.precise.VERIFY_DIGITS (20) digits in ball arithmetic, NaN
+        where its balls stay too wide; about 0.03 s a mode at the default resolution, more with
+        n_max),
         ``tolerance`` (float: the basis and quadrature chosen, in place of ``basis`` and
         ``quadrature``, as the first of TOLERANCE_LADDER whose largest error estimate is at most
         this; an estimate, not a bound),
-        ``workers`` (processes verifying, where that saves more than SPAWN; default 1, here: spawned
-        processes import the calling script again, which then needs an
-        ``if __name__ == "__main__":`` guard; ``beamgen solve`` uses the cores);
+        ``workers`` (processes verifying, where that saves more than starting them; default 1,
+        here: forked where the platform forks, else spawned, and spawned processes import the
+        calling script again, which then needs an ``if __name__ == "__main__":`` guard;
+        ``beamgen solve`` uses the cores);
         paper: ``n_max`` (int, the largest index searched), ``contour`` (as for tank);
         fem: ``resolution`` (cells across the tank, 4..512, default 64), ``target``
         (complex rad/s, default 0), ``beam_shape`` ("cut" or "slot"), ``count`` (bool,
@@ -152,8 +154,8 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         and 60, raised to cover the Stokes layer), ``estimate`` (bool, default True: each mode's
         move at a finer resolution), ``container`` ("tank", the default; "open": no side walls,
         the tank's position, tank_length and z_position unused; "half-space": open, no bottom),
-        ``verify`` (bool, default True: each mode's residual with T recomputed at 30 digits,
-        beamgen.plate.precise, 1-2 s a mode);
+        ``verify`` (bool, default True: each mode's residual with T recomputed at
+        VERIFY_DIGITS digits, beamgen.plate.precise, about 1 s a mode);
         strip: ``extrapolate`` (bool: accept Reynolds numbers outside where Gamma holds, and
         extend the 3-D table above its largest Re; beamgen.strip.tables.frozen_ratio),
         ``hydro`` (the hydrodynamic function: "2d", Sader's thin blade, the default; "3d", Van
@@ -368,20 +370,23 @@ def _tank_search(parameters: TankParameters, modes: int, contour, basis: int | N
     return _Search(operator, found, boxes, certificates, where)
 
 
-# What starting the verification's processes costs, in seconds: each imports beamgen and builds
-# its operator again (two processes verifying one mode each take 0.79 s, one mode here 0.32 s
-# with its operator). The first two modes are verified here, the second timed; the others go to
-# processes only where they would save more than this: at the default resolution a mode takes
-# 0.04 s in the paper's case, so Table 1's 24 stay here.
+# What starting the verification's processes costs, in seconds. Forked (beamgen.parallel.forked_map,
+# where the platform forks), each inherits the operator with its balls' one-time parts: a pool of
+# two takes 7 ms to start and return. Spawned, each imports beamgen and builds its operator again
+# (two processes verifying one mode each take 0.79 s, one mode here 0.32 s with its operator).
+# The first two modes are verified here, the second timed; the others go to processes only where
+# they would save more than this: at the default resolution a mode of the paper's case takes
+# 0.03 s, so Table 1's 22 others are forked on two cores, and stay here where only spawning is.
+FORK = 0.02
 SPAWN = 0.5
 
 
 def _verified_all(parameters: TankParameters, operator, found: list, workers: int | None) -> list[float]:
     """Each mode's verified residual (beamgen.tank.track.verified_residual): the first two here,
-    and the others in ``workers`` processes (default 1: here), each of them verifying every
-    workers-th mode at the operator's resolution, where the second's time says that saves more
-    than SPAWN."""
-    from .parallel import run_tasks
+    and the others in ``workers`` processes (default 1: here), where the second's time says that
+    saves more than starting them (FORK, else SPAWN): forked, each takes the next mode not yet
+    verified; spawned, each every workers-th mode at the operator's resolution."""
+    from .parallel import can_fork, forked_map, run_tasks
     from .tank.track import residuals, verified_residual
 
     verified = [verified_residual(operator, m.omega) for m in found[:1]]  # its balls' one-time parts made
@@ -390,7 +395,10 @@ def _verified_all(parameters: TankParameters, operator, found: list, workers: in
     each = time.perf_counter() - start
     others = [m.omega for m in found[2:]]
     count = min(workers or 1, len(others))
-    if count <= 1 or each * len(others) * (1 - 1 / count) <= SPAWN:
+    saving = each * len(others) * (1 - 1 / count) if count > 1 else 0.0
+    if can_fork() and saving > FORK:
+        return verified + forked_map(verified_residual, operator, others, count)
+    if saving <= SPAWN:
         return verified + [verified_residual(operator, omega) for omega in others]
     shares = [others[i::count] for i in range(count)]
     results = run_tasks([partial(residuals, parameters, [operator.resolution] * len(share), False, share)
@@ -464,17 +472,19 @@ def _coupled_certificate(boxes: list, certificates: list, shape: str, passivity_
 
 
 def _verification(modes: list, verify: bool, what: str) -> str:
-    """The summary's lines on the verified residuals: the largest, and with ``verify`` the modes
-    that could not be verified."""
+    """The summary's lines on the verified residuals: the largest (of ``what``, its ``{digits}``
+    beamgen.tank.precise.VERIFY_DIGITS), and with ``verify`` the modes that could not be verified."""
+    from .tank.precise import VERIFY_DIGITS
+
     out = ""
     verified = [m.verified_residual for m in modes if math.isfinite(m.verified_residual)]
     if verified:
-        out += (f"\nverified: sigma_min/sigma_max of {what} is at most "
+        out += (f"\nverified: sigma_min/sigma_max of {what.format(digits=VERIFY_DIGITS)} is at most "
                 f"{max(verified):.1e} over {len(verified)} mode{'s' if len(verified) > 1 else ''}")
     unverified = [i for i, m in enumerate(modes, start=1) if not math.isfinite(m.verified_residual)]
     if verify and unverified:
-        out += (f"\nNOT VERIFIED at modes {unverified}: T's balls stay wider than 30 digits allow at every "
-                f"guard (verified_residual null)")
+        out += (f"\nNOT VERIFIED at modes {unverified}: T's balls stay wider than {VERIFY_DIGITS} digits allow at "
+                f"every guard (verified_residual null)")
     return out
 
 
@@ -515,7 +525,7 @@ def _coupled_summary(certificate: dict, certificates: list, where: str, modes: l
                     f"eigenvalue {margin:.1e} of the largest)" if margin > 0 else
                     f"\npassivity: NOT SHOWN, the steady tail for n > {resolution.n_max} is not positive definite "
                     f"(smallest eigenvalue {margin:.1e} of the largest)")
-    summary += _verification(modes, verify, "T recomputed at 30 digits (no fast path)" if resolution is not None
+    summary += _verification(modes, verify, "T recomputed at {digits} digits (no fast path)" if resolution is not None
                              else "each mode's 2 x 2 or 4 x 4 recomputed at 30 digits")
     thin = [i for i, m in enumerate(modes, start=1) if not m.layer_resolved]
     if thin:
@@ -622,7 +632,7 @@ def _plate(parameters: TankParameters, modes: int | None, contour=None, basis: i
                                verify=verify)
         shape = "rectangle" if contour is not None else "a box about each in-vacuo beam mode"
     certificate = _coupled_certificate(solution.boxes, solution.certificates, shape, solution.passivity_margin)
-    verified = _verification(solution.modes, verify, "T recomputed at 30 digits (no fast path)")
+    verified = _verification(solution.modes, verify, "T recomputed at {digits} digits (no fast path)")
     return Spectrum("plate", parameters, solution.modes, certificate, summary(solution) + verified,
                     {"basis": resolution.size, "width_basis": resolution.width_size, "container": container,
                      "symmetry": symmetry, "n_max": max(r.n_max for r in solution.resolutions),

@@ -1,4 +1,4 @@
-"""The plate model's T recomputed at 30 digits in ball arithmetic (beamgen.plate.precise): the
+"""The plate model's T recomputed at VERIFY_DIGITS (20) digits in ball arithmetic (beamgen.plate.precise): the
 generated ball twin (generated/plate_green_arb.py) against the mpmath twin, the whole T against
 the double-precision fast path in every arrangement of the force's components, the balls'
 width (which must be able to fail), and the verified residual of a mode (which must too)."""
@@ -81,7 +81,7 @@ def test_ball_twin_holds_the_mpmath_twins_values(omega, k):
 
 def test_balls_too_wide_for_the_digits_are_refused(monkeypatch):
     """Near the fluid modes the sums cancel: without guard digits T's balls are wider than
-    10**-30 of its largest entry, and the verification says so (NaN, not a number it lacks)."""
+    10**-VERIFY_DIGITS of its largest entry, and the verification says so (NaN, not a number it lacks)."""
     operator = Operator(CUBE, SMALL, symmetry="odd_x")
     monkeypatch.setattr(planar_precise, "GUARD_DIGITS", (0,))
     with pytest.raises(planar_precise.PrecisionLost, match="radius"):
@@ -102,7 +102,7 @@ def test_cli_verifies_each_mode_and_says_where_it_cannot(capsys, monkeypatch):
     assert main(argv + ["--json"]) == 0
     assert json.loads(capsys.readouterr().out)["modes"][0]["verified_residual"] < 1e-13
     assert main(argv) == 0
-    assert "verified: sigma_min/sigma_max of T recomputed at 30 digits" in capsys.readouterr().out
+    assert "verified: sigma_min/sigma_max of T recomputed at 20 digits" in capsys.readouterr().out
     assert main(argv + ["--no-verify", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["modes"][0]["verified_residual"] is None
     monkeypatch.setattr(planar_precise, "GUARD_DIGITS", (0,))

@@ -1,4 +1,4 @@
-"""The coupled model's T recomputed at 30 digits in ball arithmetic (beamgen.tank.precise):
+"""The coupled model's T recomputed at VERIFY_DIGITS (20) digits in ball arithmetic (beamgen.tank.precise):
 the generated ball twin's coefficients (generated/tank_green_arb.py) against the mpmath twin,
 the Taylor polynomials with their remainders near the ends of each segment and exponentials
 elsewhere, a 4 x 4 solve per index, against the double-precision fast path (mirror images by
@@ -41,12 +41,16 @@ def test_precise_matrix_is_the_fast_paths(position, omega):
 
 def test_balls_too_wide_for_the_digits_are_refused_and_more_guard_digits_narrow_them(monkeypatch):
     """Near the imaginary axis the node sums cancel about ten digits: without guard digits the
-    balls are wider than 10**-30 of max |T_ij| and refused, with the default guard they pass."""
+    balls are wider than 10**-VERIFY_DIGITS of max |T_ij| and refused, with the default guard they
+    pass; asked for 30 digits, they hold those."""
     operator = Operator(TankParameters(), SMALL)
     omega = 3 + 20j
     T = precise.matrix(operator, omega)
     entries = [T[i, j] for i in range(T.nrows()) for j in range(T.ncols())]
     largest = max(float(abs(e).mid()) for e in entries)
+    assert max(float(max(e.real.rad(), e.imag.rad())) for e in entries) <= 10.0 ** -precise.VERIFY_DIGITS * largest
+    T = precise.matrix(operator, omega, 30)
+    entries = [T[i, j] for i in range(T.nrows()) for j in range(T.ncols())]
     assert max(float(max(e.real.rad(), e.imag.rad())) for e in entries) <= 1e-30 * largest
     monkeypatch.setattr(precise, "GUARD_DIGITS", (0,))
     with pytest.raises(precise.PrecisionLost, match="radius"):
@@ -56,7 +60,7 @@ def test_balls_too_wide_for_the_digits_are_refused_and_more_guard_digits_narrow_
 def test_the_exponentials_left_out_are_held_by_their_balls(monkeypatch):
     """exp(-q d) beyond the cut is a ball about 0 that still holds its value (checked at 60
     digits), the others are the exponentials; with the cut pulled down to Re(q) d = 5 the
-    left-out terms are too large for 30 digits and T is refused at every guard."""
+    left-out terms are too large for VERIFY_DIGITS digits and T is refused at every guard."""
     q = acb(3000.0, 400.0)
     distances = np.array([1e-4, 1e-3, 0.02, 0.05])
     with ctx.workdps(42):
@@ -82,22 +86,30 @@ def test_verified_residual_is_rounding_at_a_mode_and_not_beside_it():
     assert precise.residual(operator, mode.omega * (1 + 1e-6)) > 1e-9
 
 
-def test_verification_in_processes_is_the_serial_one(monkeypatch):
-    """Where the second mode's time says processes save more than spectrum.SPAWN (here made 0),
-    the others are verified in processes, each every workers-th mode: the same numbers, in the
-    modes' order, as one process gives."""
+@pytest.mark.parametrize("fork", [True, False])
+def test_verification_in_processes_is_the_serial_one(monkeypatch, fork):
+    """Where the second mode's time says processes save more than starting them (spectrum.FORK
+    and SPAWN, here made 0), the others are verified in processes: forked where the platform
+    forks (each inheriting the operator), else spawned, each every workers-th mode; either way
+    the same numbers, in the modes' order, as one process gives."""
+    from beamgen import parallel as pool
     from beamgen import spectrum
 
     options = {"basis": SMALL.size, "quadrature": SMALL.points, "n_max": SMALL.n_max}
-    from beamgen import parallel as pool
-
     serial = solve(TankParameters(), model="tank", modes=8, workers=1, **options)
+    monkeypatch.setattr(spectrum, "FORK", 0.0)
     monkeypatch.setattr(spectrum, "SPAWN", 0.0)
-    spawned, run_tasks = [], pool.run_tasks
-    monkeypatch.setattr(pool, "run_tasks", lambda tasks, client=None, workers=None: spawned.append(workers)
+    if not fork:
+        monkeypatch.setattr(pool, "can_fork", lambda: False)
+    elif not pool.can_fork():
+        pytest.skip("this platform does not fork")
+    started, forked_map, run_tasks = [], pool.forked_map, pool.run_tasks
+    monkeypatch.setattr(pool, "forked_map", lambda function, state, items, workers: started.append(("fork", workers))
+                        or forked_map(function, state, items, workers))
+    monkeypatch.setattr(pool, "run_tasks", lambda tasks, client=None, workers=None: started.append(("spawn", workers))
                         or run_tasks(tasks, client, workers))
     parallel = solve(TankParameters(), model="tank", modes=8, workers=3, **options)
-    assert spawned == [3]
+    assert started == [("fork" if fork else "spawn", 3)]
     assert [m.omega for m in parallel.modes] == [m.omega for m in serial.modes]
     values = [m.verified_residual for m in serial.modes]
     assert all(v < 1e-11 for v in values) and [m.verified_residual for m in parallel.modes] == values

@@ -30,20 +30,20 @@ import numpy as np
 from flint import acb, acb_mat, arb, ctx
 
 from ..tank import precise as planar_precise
-from ..tank.precise import PrecisionLost, _balls, check_narrow, guarded, singular_ratio
+from ..tank.precise import VERIFY_DIGITS, PrecisionLost, _balls, check_narrow, guarded, singular_ratio
 from . import tail, terms
 from .operator import Operator
 
 SIDES = terms.SIDES
 
 
-def matrix(operator: Operator, omega: complex, digits: int = 30) -> acb_mat:
+def matrix(operator: Operator, omega: complex, digits: int = VERIFY_DIGITS) -> acb_mat:
     """T(omega) as balls at ``digits`` digits, ordered as Operator.matrices: each ball narrower
     than 10**-digits of max |T_ij| (PrecisionLost if no tank.precise.GUARD_DIGITS gives it)."""
     return guarded(lambda guard: _matrix(operator, omega, digits, guard))
 
 
-def residual(operator: Operator, omega: complex, digits: int = 30) -> float:
+def residual(operator: Operator, omega: complex, digits: int = VERIFY_DIGITS) -> float:
     """sigma_min/sigma_max of :func:`matrix` at ``omega`` (tank.precise.singular_ratio)."""
     return singular_ratio(matrix(operator, omega, digits), digits)
 

@@ -118,7 +118,7 @@ def solve_box(operator: Operator, box: Box, estimate: bool = False, verify: bool
     """Every mode of the plate model in ``box``, sorted by |omega|, with the certificate (its
     ``n_poles``: the distinct wavenumbers cancelled; ``beyond``: the next two by rank, with their
     tank modes in the box); each mode with its error estimate where ``estimate`` and its
-    residual recomputed at 30 digits in ball arithmetic (beamgen.plate.precise) where
+    residual recomputed at tank.precise.VERIFY_DIGITS digits in ball arithmetic (beamgen.plate.precise) where
     ``verify``. The modes come in pairs omega, -conj(omega): those with Re omega < 0 are left
     out as mirror images."""
     if operator.open and not off_axis(box):
@@ -159,7 +159,7 @@ def solve(parameters: TankParameters, modes: int = 2, resolution: Resolution = R
     each box's operator raised to its Stokes layer (Resolution.covering); else only the tail's cut
     set from the box (Resolution.reaching). ``container``: the
     tank of the parameters, "open" fluid or the "half-space" (Operator); ``symmetry``: the class
-    of a centred plate (Operator); ``verify``: each mode's residual at 30 digits (:func:`solve_box`)."""
+    of a centred plate (Operator); ``verify``: each mode's verified residual (:func:`solve_box`)."""
     _check_boxes(symmetry, boxes)
     boxes = boxes if boxes is not None else beam_boxes(parameters, modes)
     found, certificates, operators, margins = [], [], [], []

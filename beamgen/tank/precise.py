@@ -47,6 +47,12 @@ from .operator import SIDES, Operator
 # 10**-digits of max |T_ij|: the sums of a mode near the imaginary axis cancel about ten digits
 GUARD_DIGITS = (12, 30, 60)
 
+# What a verified residual needs: T's balls within 10**-20 of max |T_ij| resolve sigma_min/sigma_max
+# down to about 1e-20 (:func:`singular_ratio`), four orders below the ratio a double-precision
+# root leaves (1e-17 to 1e-12 on Table 1's modes) and twelve below beamgen.tank.certificate's
+# SINGULAR. At 20 digits a mode of the paper's case takes 0.028 s, at 30 digits 0.046 s.
+VERIFY_DIGITS = 20
+
 
 class PrecisionLost(ArithmeticError):
     """An entry of T came out as a ball wider than ``digits`` allow."""
@@ -281,7 +287,7 @@ def check_narrow(T: acb_mat, omega: complex, digits: int, guard: int) -> None:
                             f"max |T_ij| = {float(largest):.3g} at {digits + guard} digits")
 
 
-def matrix(operator: Operator, omega: complex, digits: int = 30) -> acb_mat:
+def matrix(operator: Operator, omega: complex, digits: int = VERIFY_DIGITS) -> acb_mat:
     """T(omega) as balls at ``digits`` digits, components (x, y) as in Operator.matrix: each
     ball narrower than 10**-digits of max |T_ij| (PrecisionLost if no GUARD_DIGITS gives it)."""
     return guarded(lambda guard: _matrix(operator, omega, digits, guard))
@@ -452,16 +458,16 @@ def as_mpmath(T: acb_mat) -> mpmath.matrix:
 
 def singular_ratio(T: acb_mat, digits: int) -> float:
     """sigma_min/sigma_max of the balls' midpoints: the eigenvalues of the Hermitian T^H T by
-    Arb's QR iteration at digits + GUARD_DIGITS[0] digits, so that a ratio is resolved down to
-    about 10**-((digits + GUARD_DIGITS[0])/2 - 3)."""
+    Arb's QR iteration at 2 digits + GUARD_DIGITS[0] digits, so that the squaring costs none of
+    the ``digits`` to which T's balls hold it: a ratio is resolved down to about 10**-digits."""
     size = T.nrows()
-    with ctx.workdps(digits + GUARD_DIGITS[0]):
+    with ctx.workdps(2 * digits + GUARD_DIGITS[0]):
         mid = acb_mat(size, size, [e.mid() for e in T.entries()])
         values = [abs(e.real).mid() for e in (mid.conjugate().transpose() * mid).eig(algorithm="approx")]
         return float((min(values) / max(values)).sqrt())
 
 
-def residual(operator: Operator, omega: complex, digits: int = 30) -> float:
+def residual(operator: Operator, omega: complex, digits: int = VERIFY_DIGITS) -> float:
     """sigma_min/sigma_max of :func:`matrix` at ``omega`` (:func:`singular_ratio`): at a mode,
     the distance to a singular T in units of its size, computed without the double-precision
     fast path."""

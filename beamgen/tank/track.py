@@ -148,7 +148,7 @@ def residuals(parameters: TankParameters, resolutions: list[Resolution], passive
 
 def verified_residual(operator: Operator, omega: complex) -> float:
     """sigma_min/sigma_max of T recomputed in ball arithmetic at ``omega`` (beamgen.tank.precise),
-    or NaN (not verified) where its balls stay wider than 30 digits allow at every guard."""
+    or NaN (not verified) where its balls stay wider than VERIFY_DIGITS allow at every guard."""
     from . import precise
 
     try:
