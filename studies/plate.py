@@ -3,7 +3,8 @@
     python studies/plate.py limit     # the 2-D limit (tank_length = width) against the 2-D coupled model
     python studies/plate.py cube      # the cube tank: convergence in each resolution parameter, cost
     python studies/plate.py map       # docs/three_d.csv's cases (tank_length, immersion) against fem3d
-    python studies/plate.py offcentre FILE # the plate off centre in z or x, against fem3d's whole tank (FILE: its runs)
+    python studies/plate.py offcentre FILE [--fem ORDER [--modes 1,2]] # the plate off centre in z or x, against
+                                      # fem3d's whole tank (FILE: its runs; --fem: run it at ORDER first)
     python studies/plate.py immersion [--fem] # immersions 1/6 and 2/3 against fem3d at order 4
     python studies/plate.py open      # fully immersed plates in open fluid, against strip --hydro 3d and fem3d
     python studies/plate.py halfspace # the half-space (no bottom) as the limit of ever deeper bottoms
@@ -141,11 +142,50 @@ def study_immersion(*flags: str) -> None:
                   f"certified {solution.certificate_complete}, {seconds:.0f} s for both", flush=True)
 
 
-def study_offcentre(path: str = "offcentre.csv") -> None:
+def _fem_offcentre(parameters: TankParameters, order: int, target: complex) -> dict:
+    """fem3d's beam mode nearest ``target`` on the whole tank (8 elements across, 4 grading
+    levels, inverse iteration, no count) at ``order``, with its cost: run in a process of its
+    own, so that its peak memory is its own."""
+    import resource
+
+    from beamgen.fem3d.solve import solve_fem3d
+
+    start = time.perf_counter()
+    result = solve_fem3d(parameters, 1, 8, order, 4, target, count=False, estimate=False)
+    (mode,) = result.modes
+    seconds = time.perf_counter() - start
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e6
+    return {"order": order, "resolution": 8, "grading": 4, "unknowns": result.unknowns,
+            "omega_re": f"{mode.omega.real:.6f}", "omega_im": f"{mode.omega.imag:.6f}",
+            "q": f"{mode.omega.real / (2 * mode.omega.imag):.6f}", "seconds": f"{seconds:.1f}",
+            "wall_s": f"{seconds:.1f}", "peak_gb": f"{peak:.3f}", "peak_rss_gb": f"{peak:.3f}"}
+
+
+def study_offcentre(path: str = "offcentre.csv", *flags: str) -> None:
     """The plate off centre, in z or in x, against fem3d rows (z_position or position, order, mode,
-    omega_re, omega_im; the column names the coordinate)."""
+    omega_re, omega_im; the column names the coordinate). With ``--fem ORDER`` (and ``--modes
+    1,2``, default both), the FEM runs first at ORDER from each position's order-3 row (whole
+    tank, inverse iteration, no count; at order 4 PARDISO keeps its factors out of core where
+    they outgrow memory, beamgen.fem3d.pardiso), each in a process of its own, and its rows are
+    appended to the file."""
+    from concurrent.futures import ProcessPoolExecutor
+
     rows = list(csv.DictReader(open(path, encoding="utf-8")))
     name = "z_position" if "z_position" in rows[0] else "position"
+    if "--fem" in flags:
+        order = int(flags[flags.index("--fem") + 1])
+        modes = flags[flags.index("--modes") + 1].split(",") if "--modes" in flags else ["1", "2"]
+        fields = list(rows[0])
+        for r in [r for r in rows if r["order"] == "3" and r["mode"] in modes]:
+            parameters = replace(CUBE, **{name: float(r[name])})
+            with ProcessPoolExecutor(max_workers=1) as own:
+                run = own.submit(_fem_offcentre, parameters, order,
+                                 complex(float(r["omega_re"]), float(r["omega_im"]))).result()
+            new = {name: r[name], "mode": r["mode"], **run}
+            with open(path, "a", encoding="utf-8", newline="") as out:
+                csv.DictWriter(out, fields, extrasaction="ignore").writerow(new)
+            print(f"{name} {r[name]}, beam mode {r['mode']}, order {order}: {run}", flush=True)
+            rows.append(new)
     for value in sorted({r[name] for r in rows}):
         centred = abs(float(value) - CUBE.tank_width / 2) <= 1e-9
         parameters = CUBE if centred else replace(CUBE, **{name: float(value)})

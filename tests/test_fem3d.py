@@ -4,6 +4,7 @@ only; the converged runs are studies/three_d.py's."""
 
 from __future__ import annotations
 
+import os
 from dataclasses import replace
 
 import numpy as np
@@ -213,3 +214,48 @@ def test_a_bad_sweep_is_one_line_and_exit_2(capsys, argv, message):
     assert main(["sweep", *argv, "--vary", "viscosity=0.1:0.2:2", "--quiet"]) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1
+
+
+OUT_OF_CORE = """
+import sys
+import numpy as np, scipy.sparse as sps
+from beamgen.fem3d.pardiso import ComplexSymmetricLU
+m = 30  # a 3-D Laplacian, shifted and made complex: factors of about 50-70 MB
+one, step = sps.identity(m), sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], (m, m))
+laplacian = sps.kron(sps.kron(step, one), one) + sps.kron(sps.kron(one, step), one) + sps.kron(sps.kron(one, one), step)
+A = (laplacian * (1 + 0.3j) - 0.5 * sps.identity(m ** 3)).tocsc()
+b = np.random.default_rng(1).standard_normal(m ** 3) + 0j
+x = ComplexSymmetricLU(A).solve(b)
+print(np.abs(A @ x - b).max() / np.abs(b).max())
+"""
+
+
+@pytest.mark.parametrize("limit_mb, on_disc", [(60, True), (2000, False)])
+def test_pardiso_moves_its_factors_to_disc_beyond_the_limit_and_solves_alike(tmp_path, limit_mb, on_disc):
+    """Beyond MKL_PARDISO_OOC_MAX_CORE_SIZE PARDISO keeps its factors in files in
+    MKL_PARDISO_OOC_PATH (here kept after, MKL_PARDISO_OOC_KEEP_FILE 0, to be seen), and solves as
+    in core; under it, no file is written."""
+    import subprocess
+    import sys
+
+    from beamgen.fem3d.pardiso import library
+
+    if library() is None:
+        pytest.skip("the mkl wheel is not installed here (it is on x86-64, with the fem3d extra)")
+    env = dict(os.environ, MKL_PARDISO_OOC_MAX_CORE_SIZE=str(limit_mb), MKL_PARDISO_OOC_PATH=str(tmp_path),
+               MKL_PARDISO_OOC_KEEP_FILE="0", MKL_NUM_THREADS="1")
+    done = subprocess.run([sys.executable, "-W", "ignore", "-c", OUT_OF_CORE], env=env, capture_output=True,
+                          text=True, check=True)
+    assert float(done.stdout) < 1e-12
+    assert bool(list(tmp_path.glob("mkl_pardiso_*.bin"))) == on_disc
+
+
+def test_out_of_core_defaults_fill_only_what_is_unset(monkeypatch):
+    from beamgen.fem3d import pardiso
+
+    monkeypatch.delenv("MKL_PARDISO_OOC_PATH", raising=False)
+    monkeypatch.setenv("MKL_PARDISO_OOC_MAX_CORE_SIZE", "1234")
+    settings = pardiso.out_of_core_settings()
+    assert settings["MKL_PARDISO_OOC_MAX_CORE_SIZE"] == "1234" and os.path.isdir(settings["MKL_PARDISO_OOC_PATH"])
+    monkeypatch.delenv("MKL_PARDISO_OOC_MAX_CORE_SIZE")
+    assert int(pardiso.out_of_core_settings()["MKL_PARDISO_OOC_MAX_CORE_SIZE"]) > 100

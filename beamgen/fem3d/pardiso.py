@@ -9,12 +9,23 @@ PARDISO for complex matrices installably (pypardiso is real only, pydiso builds 
 headers), so this is the binding, of the routine and parameters documented in Intel's oneMKL
 Developer Reference ("pardiso", "pardiso iparm Parameter"). The library is the ``mkl`` wheel's
 libmkl_rt, in its default 32-bit integer interface.
+
+Where the factors would not fit in memory, PARDISO keeps them on disc (its out-of-core mode,
+iparm[59] = 1: in core while the factors need less than MKL_PARDISO_OOC_MAX_CORE_SIZE MB).
+Unless the caller has set them, :func:`out_of_core_settings` sets that size to OOC_SHARE of
+this machine's memory, and the files' place (MKL_PARDISO_OOC_PATH, a folder that must exist,
+where PARDISO writes files of fixed names) to a folder of this process' own under the system's
+temporary directory, removed at exit (Intel's "How to use Intel MKL OOC PARDISO").
 """
 
 from __future__ import annotations
 
+import atexit
 import ctypes
 import importlib.metadata
+import os
+import shutil
+import tempfile
 from functools import cache
 
 import numpy as np
@@ -24,6 +35,8 @@ from numpy.typing import NDArray
 COMPLEX_SYMMETRIC = 6  # PARDISO's mtype
 ANALYSE_FACTOR, SOLVE, RELEASE = 12, 33, -1  # its phases
 _INT = ctypes.c_int32
+# The share of physical memory the factors may take in core before PARDISO moves them to disc.
+OOC_SHARE = 0.6
 
 
 @cache
@@ -52,7 +65,28 @@ def _parameters() -> NDArray[np.int32]:
     iparm[12] = 1  # weighted matching, advised for symmetric indefinite matrices
     iparm[20] = 1  # 1x1 and 2x2 Bunch-Kaufman pivots
     iparm[34] = 1  # 0-based indices
+    iparm[59] = 1  # out of core where the factors exceed MKL_PARDISO_OOC_MAX_CORE_SIZE
     return iparm
+
+
+@cache
+def _own_folder() -> str:
+    """A temporary folder for this process' out-of-core files, removed at exit."""
+    folder = tempfile.mkdtemp(prefix="beamgen_pardiso_")
+    atexit.register(shutil.rmtree, folder, True)
+    return folder
+
+
+def out_of_core_settings() -> dict[str, str]:
+    """PARDISO's out-of-core environment, each variable the caller has not set given its
+    default here (in os.environ, where MKL reads it): the in-core limit OOC_SHARE of the
+    physical memory (in MB), and the files in a folder of this process' own (PARDISO deletes
+    them when a factorisation is released, unless MKL_PARDISO_OOC_KEEP_FILE is 0)."""
+    memory_mb = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") // 2**20
+    os.environ.setdefault("MKL_PARDISO_OOC_MAX_CORE_SIZE", str(int(OOC_SHARE * memory_mb)))
+    if "MKL_PARDISO_OOC_PATH" not in os.environ:
+        os.environ["MKL_PARDISO_OOC_PATH"] = _own_folder()
+    return {name: os.environ[name] for name in ("MKL_PARDISO_OOC_MAX_CORE_SIZE", "MKL_PARDISO_OOC_PATH")}
 
 
 class ComplexSymmetricLU:
@@ -77,6 +111,7 @@ class ComplexSymmetricLU:
         self.n = n
         self.handle = (ctypes.c_void_p * 64)()
         self.iparm = _parameters()
+        out_of_core_settings()
         self._call(ANALYSE_FACTOR, np.zeros(n, complex), np.zeros(n, complex))
 
     def _call(self, phase: int, b: NDArray[np.complex128], x: NDArray[np.complex128]) -> None:
@@ -102,4 +137,4 @@ class ComplexSymmetricLU:
             self._call(RELEASE, dummy, dummy)
 
 
-__all__ = ["ComplexSymmetricLU", "library"]
+__all__ = ["ComplexSymmetricLU", "OOC_SHARE", "library", "out_of_core_settings"]
