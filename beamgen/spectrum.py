@@ -474,14 +474,16 @@ def _coupled_certificate(boxes: list, certificates: list, shape: str, passivity_
 def _verification(modes: list, verify: bool, what: str) -> str:
     """The summary's lines on the verified residuals: the largest (of ``what``, its ``{digits}``
     beamgen.tank.precise.VERIFY_DIGITS), and with ``verify`` the modes that could not be verified."""
-    from .tank.precise import VERIFY_DIGITS
-
     out = ""
     verified = [m.verified_residual for m in modes if math.isfinite(m.verified_residual)]
+    unverified = [i for i, m in enumerate(modes, start=1) if not math.isfinite(m.verified_residual)]
+    if not verified and not (verify and unverified):
+        return out
+    from .tank.precise import VERIFY_DIGITS  # Arb's binding: imported where a residual was verified
+
     if verified:
         out += (f"\nverified: sigma_min/sigma_max of {what.format(digits=VERIFY_DIGITS)} is at most "
                 f"{max(verified):.1e} over {len(verified)} mode{'s' if len(verified) > 1 else ''}")
-    unverified = [i for i, m in enumerate(modes, start=1) if not math.isfinite(m.verified_residual)]
     if verify and unverified:
         out += (f"\nNOT VERIFIED at modes {unverified}: T's balls stay wider than {VERIFY_DIGITS} digits allow at "
                 f"every guard (verified_residual null)")
