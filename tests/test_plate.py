@@ -290,3 +290,23 @@ def test_a_viscosity_sweep_in_open_fluid_follows_independent_solves():
     with pytest.raises(ParameterError, match="container applies to model plate only"):
         sweep(immersed, model="tank", vary={"viscosity": viscosities}, container="open")
     assert main(["sweep", "--model", "tank", "--container", "open", "--vary", "viscosity=0.1:0.2:2"]) == 2
+
+
+@pytest.mark.parametrize("kind", ["poloidal", "toroidal"])
+def test_the_pair_factors_at_q_zero_are_their_mean_about_it(kind, monkeypatch):
+    """At q = 0 (omega = j nu k^2, the wavevector (1, 2)) each kind's reflection system is singular
+    and its factor entire: pair_factor takes the mean of two points about it (tank.model.MERGED),
+    which equals the mean over a circle about it (the mean value property) to 1e-7; without it
+    (MERGED 0) the point is refused."""
+    from beamgen.plate.model import pair_factor
+    from beamgen.tank import model
+
+    k = np.hypot(np.pi / CUBE.tank_width, 2 * np.pi / CUBE.tank_length)
+    at = 1j * CUBE.kinematic_viscosity * k**2
+    circle = at + 1e-3 * abs(at) * np.exp(2j * np.pi * np.arange(16) / 16)
+    mean = np.mean(pair_factor(CUBE, circle, k, kind)[1])
+    log, dlog = pair_factor(CUBE, at, k, kind)
+    assert np.isfinite(log) and abs(dlog - mean) < 1e-7 * abs(mean)
+    monkeypatch.setattr(model, "MERGED", 0.0)
+    with pytest.raises(np.linalg.LinAlgError):
+        pair_factor(CUBE, at, k, kind)

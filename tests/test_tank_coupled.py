@@ -484,3 +484,27 @@ def test_a_shallow_beam_tends_to_the_cantilever_like_one_over_log_immersion():
     slope = (1 / distance[1] - 1 / distance[0]) / np.log(3.0)
     predicted = p.rho_beam * p.thickness * p.length * vacuum / (4 * np.pi * p.viscosity)
     assert 0.98 * predicted < slope < predicted and 0.8 < distance[1] / distance[0] < 0.9
+
+
+@pytest.mark.parametrize("n", [1.0, 3.0])
+def test_the_tank_factor_at_q_zero_is_its_mean_about_it_and_a_contour_through_it_counts(n, monkeypatch):
+    """f_n is entire where q = 0 (omega = j nu beta_n^2), but M_n is singular there and f_n'/f_n
+    loses 1e-16 beta^2/|q^2| of itself beside it. tank_factor takes the mean of two points about
+    it (model.MERGED): f_n'/f_n there equals its mean over a circle about the point (the mean
+    value property) to 1e-7, a box edge through the point counts the box's tank modes as the
+    edge just above does, and without the mean (MERGED 0) that count fails on the singular M_n."""
+    from beamgen.tank import model
+
+    nu = PAPER.kinematic_viscosity
+    at = 1j * nu * (n * np.pi / PAPER.tank_width) ** 2
+    circle = at + 1e-3 * abs(at) * np.exp(2j * np.pi * np.arange(16) / 16)
+    mean = np.mean(model.tank_factor(PAPER, circle, n)[1])
+    log, dlog = model.tank_factor(PAPER, at, n)
+    assert np.isfinite(log) and abs(dlog - mean) < 1e-7 * abs(mean)
+    factor = certificate._tank_factor(PAPER, n, False).at(None)
+    through = winding_number(factor, Box(-1.0, 1.0, 0.5, at.imag).vertices()).count
+    above = winding_number(factor, Box(-1.0, 1.0, 0.5, at.imag * (1 + 1e-4)).vertices()).count
+    assert through == above
+    monkeypatch.setattr(model, "MERGED", 0.0)
+    with pytest.raises(np.linalg.LinAlgError):
+        winding_number(factor, Box(-1.0, 1.0, 0.5, at.imag).vertices())

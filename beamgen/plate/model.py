@@ -36,7 +36,7 @@ from ..generated_modules import load
 from ..parameters import ParameterError, TankParameters
 from ..roots import Box, Characteristic, winding_number
 from ..tank.certificate import off_axis
-from ..tank.model import CoupledModel, reflection_factor
+from ..tank.model import CoupledModel, about_q_zero, reflection_factor
 from .operator import Operator
 
 Array = NDArray[np.complex128]
@@ -48,10 +48,15 @@ SAME = 1e-10  # wavenumbers within this relative distance are one (their pairs s
 def pair_factor(parameters: TankParameters, omega: ArrayLike, k: ArrayLike, kind: str,
                 cut: bool = False) -> tuple[Array, Array]:
     """log f and f'/f of one kind's factor (module docstring) at omega (not 0) and the wavenumbers
-    ``k``, broadcast; with ``cut``, without exp(q H)."""
-    p, module = parameters, load("plate_green")
-    omega = np.asarray(omega, dtype=complex)
+    ``k``, broadcast; with ``cut``, without exp(q H). Near q = 0, tank.model.about_q_zero."""
     k = np.asarray(k, dtype=float)
+    return about_q_zero(lambda w, wavenumber: _pair_factor(parameters, w, wavenumber, kind, cut), omega, k, k**2,
+                        parameters.kinematic_viscosity)
+
+
+def _pair_factor(parameters: TankParameters, omega: Array, k: NDArray[np.float64], kind: str,
+                 cut: bool) -> tuple[Array, Array]:
+    p, module = parameters, load("plate_green")
     q = np.sqrt(k**2 + 1j * omega / p.kinematic_viscosity)
     dq = 1j / (2 * p.kinematic_viscosity * q)
     M = getattr(module, f"{kind}_matrix")(omega, k, *p.as_arguments())

@@ -28,6 +28,8 @@ that is absent): the solver tells them apart by the smallest singular value of T
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -51,16 +53,49 @@ def reflection_factor(M: Array, dM: Array, q: Array, dq: Array, depth: float, om
             trace + growth * dq * depth - dq / q - power / omega)
 
 
+# Within MERGED of q = 0 (|q^2| < MERGED k^2, about omega = j nu k^2 on the imaginary axis) the
+# exponentials exp(+-q y) of a reflection system merge: f'/f, evaluated as it is, loses some
+# 1e-16 k^2/|q^2| of itself (3.6e-3 at |q^2| = 1e-10 k^2), and M is singular at q = 0. The
+# factors are entire there (the module docstring), so their values come from the mean of those at
+# q^2 -+ 2j MERGED k^2, both at least MERGED out: exact to O((MERGED k^2/|q^2 - q_mode^2|)^2).
+MERGED = 1e-6
+
+
+def about_q_zero(evaluate: Callable[[Array, NDArray], tuple[Array, Array]], omega: ArrayLike, index: ArrayLike,
+                 k2: ArrayLike, nu: float) -> tuple[Array, Array]:
+    """``evaluate(omega, index)`` (log f and f'/f of a reflection factor at wavenumber^2 ``k2``,
+    broadcast against omega and ``index``), but within MERGED of q = 0 the mean of two points
+    about it, the log on the branch of the first."""
+    omega, index, k2 = np.broadcast_arrays(np.asarray(omega, dtype=complex), np.asarray(index, dtype=float),
+                                           np.asarray(k2, dtype=float))
+    near = np.abs(k2 + 1j * omega / nu) < MERGED * k2
+    if not near.any():
+        return evaluate(omega, index)
+    shift = np.where(near, 2 * MERGED * nu * k2, 0.0)  # q^2 moves by -+2j MERGED k^2
+    log, dlog = (np.array(v, dtype=complex) for v in evaluate(omega + shift, index))  # near: moved to one side
+    log_below, dlog_below = evaluate(omega[near] - shift[near], index[near])
+    step = log_below - log[near]
+    step.imag = (step.imag + np.pi) % (2 * np.pi) - np.pi  # the same branch of log f on both sides
+    log[near] += step / 2
+    dlog[near] = (dlog[near] + dlog_below) / 2
+    return log[()], dlog[()]
+
+
 def tank_factor(parameters: TankParameters, omega: ArrayLike, n: ArrayLike, cut: bool = False) -> tuple[Array, Array]:
     """log f_n and f_n'/f_n at omega (not 0) and the indices ``n``, broadcast against each other,
     f_n = exp(q H) det M_n/(q omega^2); with ``cut``, without exp(q H) (for contours off the
-    imaginary axis, the module docstring)."""
-    p, module = parameters, load("tank_green")
+    imaginary axis, the module docstring). Near q = 0, :func:`about_q_zero`."""
     n = np.asarray(n, dtype=float)
+    return about_q_zero(lambda w, index: _tank_factor(parameters, w, index, cut), omega, n,
+                        (n * np.pi / parameters.tank_width) ** 2, parameters.kinematic_viscosity)
+
+
+def _tank_factor(parameters: TankParameters, omega: Array, n: NDArray[np.float64], cut: bool) -> tuple[Array, Array]:
+    p, module = parameters, load("tank_green")
     q, dq = wavenumbers(p, omega, n)
     M = module.reflection_matrix(omega, n, *p.as_arguments())
     dM = module.reflection_matrix_domega(omega, n, *p.as_arguments())
-    return reflection_factor(M, dM, q, dq, p.tank_depth, np.asarray(omega), 2, cut)
+    return reflection_factor(M, dM, q, dq, p.tank_depth, omega, 2, cut)
 
 
 class CoupledModel:
