@@ -341,7 +341,7 @@ def bench_coupled() -> list[tuple[str, float]]:
     print(f"water sweep: {len(rows)} rows, {sum(r['status'] == 'ok' for r in rows)} certified and resolved")
     return [("coupled: FEM, 64 cells, 24 modes certified (time)", 1.0),
             ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem),
-            ("coupled: the same, each residual verified at 30 digits, in processes (the default)",
+            ("coupled: the same, each residual verified in ball arithmetic, in processes (the default)",
              t_verified / t_fem),
             ("coupled: FEM, 64 cells, 24 modes without its count (its fastest; time)", 1.0),
             ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem_fast),
