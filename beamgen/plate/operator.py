@@ -53,7 +53,11 @@ from . import tail, terms
 from .width import Width, components
 
 Matrix = NDArray[np.complex128]
-BATCH = 2  # points of T evaluated together: each holds the exponentials of every (n, m) pair
+# Points of T evaluated together: each holds the exponentials of every (n, m) pair kept, and
+# batches of about PAIR_POINTS pairs in all ran fastest (in the cube, one thread: 200 pairs 2.3 ms
+# a point at 5 points against 2.7 ms at 2; 1,800 pairs, the default, 17 ms at 1 against 22 ms at 2)
+PAIR_POINTS = 1000
+MAX_BATCH = 8
 # the exact series' last wavenumbers over the Stokes layer's (Resolution.covering), in x and in
 # z. The tail takes the whole kernel beyond them (beamgen.plate.tail, and beamgen.tank.rest for
 # m = 0), so covering the layer once is enough: in water, beam mode 1 moves 2.9e-7 in Re omega
@@ -420,8 +424,9 @@ class Operator:
             T[part, rows, columns] += np.einsum("ab,pij->paibj", Z, Y).reshape(-1, n * Y.shape[-1], m * Y.shape[-1])
             dT[part, rows, columns] += np.einsum("ab,pij->paibj", Z, dY).reshape(-1, n * Y.shape[-1], m * Y.shape[-1])
 
-        for start in range(0, omega.size, BATCH):
-            part = slice(start, start + BATCH)
+        batch = max(1, min(MAX_BATCH, round(PAIR_POINTS / max(self._k.size, 1))))
+        for start in range(0, omega.size, batch):
+            part = slice(start, start + batch)
             w = omega[part]
             if not self.open:  # the 2-D model's m = 0 part
                 for a, mean_a in self._means.items():
