@@ -7,7 +7,8 @@ tank. Run: python benchmarks/plate_vs_fem3d.py [--order4] (one BLAS thread, as m
 - The plate model: Newton from the same guess, the operator built (its uncertified path), and the
   certified search of the mode's box, without and with its error estimate (the FEM's run has
   neither a count nor an estimate), each at a coarse resolution whose error is about the FEM's at
-  order 3 and at the default.
+  order 3 and at the default. The searches after the Newton run take its operator's series tail
+  (free of the fluid, kept by beamgen.plate.operator); one coarse search builds it again.
 
 Every accuracy is the distance to the FEM's finest mesh (docs/three_d.md, 295.050+60.259j); the
 two models differ by 2.8e-4 at their finest.
@@ -21,6 +22,7 @@ from dataclasses import replace
 
 from beamgen.fem3d.solve import solve_fem3d
 from beamgen.parameters import TankParameters
+from beamgen.plate import operator as operator_module
 from beamgen.plate.operator import Operator, Resolution
 from beamgen.plate.solver import beam_boxes, newton, solve
 
@@ -45,7 +47,11 @@ def plate_newton(resolution: Resolution) -> complex:
     return newton(Operator(CUBE, resolution), GUESS)
 
 
-def plate_certified(resolution: Resolution, estimate: bool = True) -> complex:
+def plate_certified(resolution: Resolution, estimate: bool = True, cold: bool = False) -> complex:
+    """The certified search; after the Newton run, whose operator's series tail (free of the
+    fluid) is kept for it, or with ``cold`` without it, as for a geometry met first."""
+    if cold:
+        operator_module._TAILS.clear()
     solution = solve(CUBE, 1, resolution, cover=False, estimate=estimate)
     assert solution.certificate_complete
     return solution.modes[0].omega
@@ -57,6 +63,7 @@ def main(order4: bool) -> None:
         rows.append(("fem3d order 4, no count", lambda: fem3d(4)))
     rows += [("plate coarse (6 x 2, n 40, m 20), Newton", lambda: plate_newton(COARSE)),
              ("plate coarse, certified", lambda: plate_certified(COARSE, estimate=False)),
+             ("plate coarse, certified, its series tail built again", lambda: plate_certified(COARSE, False, True)),
              ("plate coarse, certified with its estimate", lambda: plate_certified(COARSE)),
              ("plate default, Newton", lambda: plate_newton(Resolution())),
              ("plate default, certified with its estimate", lambda: plate_certified(Resolution()))]
@@ -64,7 +71,7 @@ def main(order4: bool) -> None:
     base = results[0][2]
     print(f"beam mode 1 in the cube tank; box {beam_boxes(CUBE, 1)[0]}; ratios against {results[0][0]}")
     for name, omega, seconds in results:
-        print(f"  {name:46s} {omega:.4f}  from the FEM's finest {abs(omega / FINEST - 1):.1e}  "
+        print(f"  {name:54s} {omega:.4f}  from the FEM's finest {abs(omega / FINEST - 1):.1e}  "
               f"{seconds:6.1f} s  ratio {seconds / base:.3f}")
 
 

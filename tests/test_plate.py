@@ -310,3 +310,22 @@ def test_the_pair_factors_at_q_zero_are_their_mean_about_it(kind, monkeypatch):
     monkeypatch.setattr(model, "MERGED", 0.0)
     with pytest.raises(np.linalg.LinAlgError):
         pair_factor(CUBE, at, k, kind)
+
+
+def test_the_series_tail_is_kept_for_another_fluid_and_built_again_for_another_geometry():
+    """The tail's weights are free of the fluid: an operator for water in the cube takes the oil
+    operator's (the same objects), and its T is the one it has with the tail built afresh; a
+    longer tank builds its own."""
+    from beamgen.plate import operator as plate_operator
+
+    resolution = Resolution(size=4, width_size=2, n_max=20, m_max=10)
+    oil = Operator(CUBE, resolution)
+    water = replace(CUBE, viscosity=1e-3, rho_fluid=1000.0)
+    kept = Operator(water, resolution)
+    assert kept._tail is oil._tail
+    plate_operator._TAILS.clear()
+    fresh = Operator(water, resolution)
+    assert fresh._tail is not oil._tail
+    assert np.array_equal(kept.matrices([300 + 20j])[0], fresh.matrices([300 + 20j])[0])
+    longer = Operator(replace(CUBE, tank_length=2 * CUBE.tank_length), resolution)
+    assert longer._tail is not fresh._tail

@@ -58,6 +58,9 @@ Matrix = NDArray[np.complex128]
 # a point at 5 points against 2.7 ms at 2; 1,800 pairs, the default, 17 ms at 1 against 22 ms at 2)
 PAIR_POINTS = 1000
 MAX_BATCH = 8
+# the series tails kept (Operator._series_tail), the oldest dropped first
+TAILS_KEPT = 8
+_TAILS: dict[tuple, tuple[tail.Grid, list[dict[str, NDArray]]]] = {}
 # the exact series' last wavenumbers over the Stokes layer's (Resolution.covering), in x and in
 # z. The tail takes the whole kernel beyond them (beamgen.plate.tail, and beamgen.tank.rest for
 # m = 0), so covering the layer once is enough: in water, beam mode 1 moves 2.9e-7 in Re omega
@@ -358,11 +361,19 @@ class Operator:
                 "toroidal": grid if tail.TOROIDAL in kinds else grid[:0]}
 
     def _series_tail(self, alpha_end: float, gamma_end: float) -> tuple[tail.Grid, list[dict[str, NDArray]]]:
-        """beamgen.plate.tail's grid and each block's weights beyond ``alpha_end`` and ``gamma_end``."""
-        spanning = all(b.row_width.spanning for b in self._blocks)  # no z-modes beyond the kept ones
-        low = 0.5 * (alpha_end if spanning else min(alpha_end, gamma_end))
-        grid = tail.Grid(low, 2 * tail.REACH * max(alpha_end, gamma_end) * tail.RATIO)
-        return grid, tail.series_tail(grid, self._blocks, self._alpha, alpha_end, self._gamma, gamma_end)
+        """beamgen.plate.tail's grid and each block's weights beyond ``alpha_end`` and ``gamma_end``:
+        free of the fluid, so kept for the next operator of the same geometry and resolution
+        (TAILS_KEPT of them: a sweep over the fluid, a search after a Newton run)."""
+        key = (replace(self.parameters, rho_fluid=1.0, viscosity=1.0), replace(self.resolution, cut=None),
+               self.container, self.symmetry)
+        if key not in _TAILS:
+            spanning = all(b.row_width.spanning for b in self._blocks)  # no z-modes beyond the kept ones
+            low = 0.5 * (alpha_end if spanning else min(alpha_end, gamma_end))
+            grid = tail.Grid(low, 2 * tail.REACH * max(alpha_end, gamma_end) * tail.RATIO)
+            if len(_TAILS) >= TAILS_KEPT:
+                _TAILS.pop(next(iter(_TAILS)))
+            _TAILS[key] = grid, tail.series_tail(grid, self._blocks, self._alpha, alpha_end, self._gamma, gamma_end)
+        return _TAILS[key]
 
     def _tail_values(self, omega: NDArray[np.complex128]) -> dict[str, tuple[Matrix, Matrix]]:
         """k_j Y(k_j) of each kernel the tail takes at its grid, at each of the points ``omega``:
