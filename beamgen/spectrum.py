@@ -128,7 +128,7 @@ def solve(parameters: TankParameters | StripParameters | None = None, *, model: 
         recomputed at beamgen.tank.precise.VERIFY_DIGITS (20) digits in ball arithmetic, NaN
         where its balls stay too wide; about 0.03 s a mode at the default resolution, more with
         n_max),
-        ``tolerance`` (float: the basis and quadrature chosen, in place of ``basis`` and
+        ``tolerance`` (float: the basis, quadrature and series chosen, in place of ``basis`` and
         ``quadrature``, as the first of TOLERANCE_LADDER whose largest error estimate is at most
         this; an estimate, not a bound),
         ``workers`` (processes verifying, where that saves more than starting them; default 1,
@@ -262,11 +262,14 @@ def _integer(name: str, value, low: int, high: int, flag: str) -> None:
         raise ParameterError(f"{name} ({flag}) must be an integer in [{low}, {high}], got {value!r}")
 
 
-# (basis functions, quadrature points) that a tolerance climbs, coarse to fine; n_max follows
-# the region searched as by default. The default resolution is the fourth. Table 1's 24 modes:
-# largest error estimates 4.3e-4, 2.0e-5, 3.8e-6, 2.2e-6, 8.8e-7 and 5.6e-7; certified searches of
-# 2.1, 2.1, 2.4, 2.8, 3.2 and 22 s. At 4 functions a mode finds no partner at the finer one.
-TOLERANCE_LADDER = ((6, 32), (8, 48), (10, 64), (12, 64), (14, 96), (16, 128))
+# (basis functions, quadrature points, series) that a tolerance climbs, coarse to fine: n_max
+# starts from the series and is raised to cover the region searched, as by default (the rest
+# beyond it carries the layer on; the estimate doubles it). The default resolution is the
+# fourth. Table 1's 24 modes: largest error estimates 4.4e-4, 2.3e-5, 3.8e-6, 2.3e-6, 8.9e-7 and
+# 4.0e-7; certified searches with their estimates of 0.30, 0.40, 0.43, 0.64, 0.76 and 4.2 s (one
+# thread). With n_max 50 on every rung the first three took 0.32, 0.68 and 1.26 s, their modes
+# 1.9e-5, 3.2e-6 and 4.1e-7 from these. At 4 functions a mode finds no partner at the finer one.
+TOLERANCE_LADDER = ((6, 32, 12), (8, 48, 20), (10, 64, 30), (12, 64, 50), (14, 96, 50), (16, 128, 50))
 
 
 @dataclass(frozen=True)
@@ -329,13 +332,15 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
 def _tank_to_tolerance(parameters: TankParameters, modes: int, contour, n_max: int | None,
                        tolerance: float) -> tuple[_Search, str]:
     """The search at the first rung of TOLERANCE_LADDER that is complete and whose largest error
-    estimate is at most ``tolerance`` (else the last rung's), and a summary line saying which."""
-    for size, points in TOLERANCE_LADDER:
-        search = _tank_search(parameters, modes, contour, size, points, n_max)
+    estimate is at most ``tolerance`` (else the last rung's), and a summary line saying which.
+    A given ``n_max`` serves every rung."""
+    for size, points, series in TOLERANCE_LADDER:
+        search = _tank_search(parameters, modes, contour, size, points, n_max, series)
         if search.complete and search.worst <= tolerance:
             break
     reached = search.complete and search.worst <= tolerance
-    rung = f"basis {search.operator.resolution.size}, quadrature {search.operator.resolution.points}"
+    chosen = search.operator.resolution
+    rung = f"basis {chosen.size}, quadrature {chosen.points}, n_max {chosen.n_max}"
     return search, (f"\ntolerance {tolerance:g}: {rung}, the coarsest of the {len(TOLERANCE_LADDER)} resolutions "
                     f"(TOLERANCE_LADDER) where every mode's error estimate is at most that" if reached else
                     f"\ntolerance {tolerance:g} NOT reached: at the finest resolution ({rung}) the largest error "
@@ -343,7 +348,7 @@ def _tank_to_tolerance(parameters: TankParameters, modes: int, contour, n_max: i
 
 
 def _tank_search(parameters: TankParameters, modes: int, contour, basis: int | None, quadrature: int | None,
-                 n_max: int | None) -> _Search:
+                 n_max: int | None, series: int | None = None) -> _Search:
     """The certified search of the coupled model (beamgen.tank.solver) at its resolution, T
     built once for it and the verification, and each mode's error estimate; at immersion 0,
     the closed forms' (beamgen.tank.dry: no operator, no estimate)."""
@@ -352,7 +357,7 @@ def _tank_search(parameters: TankParameters, modes: int, contour, basis: int | N
     from .tank.solver import solve as solve_tank
 
     wetted = parameters.immersion > 0
-    operator = _tank_operator(parameters, modes, contour, basis, quadrature, n_max) if wetted else None
+    operator = _tank_operator(parameters, modes, contour, basis, quadrature, n_max, series) if wetted else None
     resolution = operator.resolution if wetted else None
     if contour is not None:
         solution = solve_tank(parameters, contour, resolution, operator=operator)
@@ -418,10 +423,11 @@ def _on_the_axis(box) -> bool:
 
 
 def _tank_operator(parameters: TankParameters, modes: int, contour, basis: int | None, quadrature: int | None,
-                   n_max: int | None):
+                   n_max: int | None, series: int | None = None):
     """The coupled model's operator for a search: the resolution given, or the default with
-    n_max covering the region searched (the Stokes layer resolved there) and the quadrature
-    raised until the steady tail is positive definite (passivity)."""
+    n_max (from ``series``, else the default's) raised to cover the region searched (the Stokes
+    layer resolved there) and the quadrature raised until the steady tail is positive definite
+    (passivity)."""
     from .tank.certificate import off_axis
     from .tank.operator import MAX_POINTS, Operator, Resolution, with_passive_quadrature
     from .tank.solver import corner, first_reach
@@ -429,7 +435,7 @@ def _tank_operator(parameters: TankParameters, modes: int, contour, basis: int |
     default = Resolution()
     resolution = Resolution(default.size if basis is None else basis,
                             default.points if quadrature is None else quadrature,
-                            default.n_max if n_max is None else n_max)
+                            (series or default.n_max) if n_max is None else n_max)
     _integer("basis", resolution.size, 2, 32, "--basis")
     _integer("quadrature", resolution.points, 2 * resolution.size, MAX_POINTS, "--quadrature")
     _integer("n_max", resolution.n_max, 1, 20000, "--n-max")

@@ -141,10 +141,12 @@ def test_a_tolerance_takes_the_coarsest_resolution_that_meets_it():
 
     tolerance = 1e-5  # the 4 lowest modes' largest estimate: 3.7e-5 at (6, 32), 7.1e-6 at (8, 48)
     spectrum = solve(TankParameters(), model="tank", modes=4, tolerance=tolerance, verify=False)
-    rung = TOLERANCE_LADDER.index((spectrum.settings["basis"], spectrum.settings["quadrature"]))
+    rung = [r[:2] for r in TOLERANCE_LADDER].index((spectrum.settings["basis"], spectrum.settings["quadrature"]))
     assert rung > 0 and spectrum.settings["tolerance"] == tolerance and spectrum.complete
     assert max(m.error_estimate for m in spectrum.modes) <= tolerance
-    below = _tank_search(TankParameters(), 4, None, *TOLERANCE_LADDER[rung - 1], None)
+    assert spectrum.settings["n_max"] >= TOLERANCE_LADDER[rung][2]  # the rung's series, raised to cover the layer
+    size, points, series = TOLERANCE_LADDER[rung - 1]
+    below = _tank_search(TankParameters(), 4, None, size, points, None, series)
     assert below.worst > tolerance
     assert f"tolerance {tolerance:g}: basis {spectrum.settings['basis']}" in spectrum.summary
 
@@ -152,6 +154,6 @@ def test_a_tolerance_takes_the_coarsest_resolution_that_meets_it():
 def test_a_tolerance_out_of_reach_is_said(monkeypatch):
     from beamgen import spectrum
 
-    monkeypatch.setattr(spectrum, "TOLERANCE_LADDER", ((6, 32),))
+    monkeypatch.setattr(spectrum, "TOLERANCE_LADDER", ((6, 32, 12),))
     result = spectrum.solve(TankParameters(), model="tank", modes=2, tolerance=1e-9, verify=False)
     assert "tolerance 1e-09 NOT reached" in result.summary and result.settings["basis"] == 6
