@@ -100,8 +100,9 @@ def build_parser() -> argparse.ArgumentParser:
                             "(verified_residual; on by default, ~0.03 s a mode at tank's default resolution, "
                             "about 1 s at plate's)")
     solve.add_argument("--tolerance", type=float,
-                       help="tank: the coarsest basis and quadrature (of six, 6 and 32 to 16 and 128) at which every "
-                            "mode's error estimate is at most this, e.g. 1e-4; in place of --basis and --quadrature")
+                       help="tank: the coarsest basis, quadrature and series (of six, 6, 32 and n_max 12 to 16, 128 "
+                            "and 50) at which every mode's error estimate is at most this, e.g. 1e-4; in place of "
+                            "--basis and --quadrature")
     solve.add_argument("--workers", type=int, help="tank: processes that verify the modes (default: the cores, "
                                                    "from 8 modes on)")
     solve.add_argument("--resolution", type=int, help="fem: cells across the tank width (default 64); fem3d: "
