@@ -7,8 +7,9 @@ tank. Run: python benchmarks/plate_vs_fem3d.py [--order4] (one BLAS thread, as m
 - The plate model: Newton from the same guess, the operator built (its uncertified path), and the
   certified search of the mode's box, without and with its error estimate (the FEM's run has
   neither a count nor an estimate), each at a coarse resolution whose error is about the FEM's at
-  order 3 and at the default. The searches after the Newton run take its operator's series tail
-  (free of the fluid, kept by beamgen.plate.operator); one coarse search builds it again.
+  order 3 and at the default. The searches after the Newton run take its operator's fluid-free
+  parts (the series tail and the grid's tables, kept by beamgen.plate.operator); one coarse
+  search builds them again.
 
 Every accuracy is the distance to the FEM's finest mesh (docs/three_d.md, 295.050+60.259j); the
 two models differ by 2.8e-4 at their finest.
@@ -48,8 +49,8 @@ def plate_newton(resolution: Resolution) -> complex:
 
 
 def plate_certified(resolution: Resolution, estimate: bool = True, cold: bool = False) -> complex:
-    """The certified search; after the Newton run, whose operator's series tail (free of the
-    fluid) is kept for it, or with ``cold`` without it, as for a geometry met first."""
+    """The certified search; after the Newton run, whose operator's fluid-free parts are kept
+    for it, or with ``cold`` without them, as for a geometry met first."""
     if cold:
         operator_module._TAILS.clear()
     solution = solve(CUBE, 1, resolution, cover=False, estimate=estimate)
@@ -63,7 +64,8 @@ def main(order4: bool) -> None:
         rows.append(("fem3d order 4, no count", lambda: fem3d(4)))
     rows += [("plate coarse (6 x 2, n 40, m 20), Newton", lambda: plate_newton(COARSE)),
              ("plate coarse, certified", lambda: plate_certified(COARSE, estimate=False)),
-             ("plate coarse, certified, its series tail built again", lambda: plate_certified(COARSE, False, True)),
+             ("plate coarse, certified, its fluid-free parts built again",
+              lambda: plate_certified(COARSE, False, True)),
              ("plate coarse, certified with its estimate", lambda: plate_certified(COARSE)),
              ("plate default, Newton", lambda: plate_newton(Resolution())),
              ("plate default, certified with its estimate", lambda: plate_certified(Resolution()))]

@@ -312,17 +312,28 @@ def test_the_pair_factors_at_q_zero_are_their_mean_about_it(kind, monkeypatch):
         pair_factor(CUBE, at, k, kind)
 
 
-def test_the_series_tail_is_kept_for_another_fluid_and_built_again_for_another_geometry():
-    """The tail's weights are free of the fluid: an operator for water in the cube takes the oil
-    operator's (the same objects), and its T is the one it has with the tail built afresh; a
-    longer tank builds its own."""
+def test_the_fluid_free_parts_are_kept_for_another_fluid_and_built_again_for_another_geometry():
+    """The tail's weights and the grid's integrals are free of the fluid, and its limits a unit
+    fluid's over the viscosity: an operator for water in the cube takes the oil operator's (the
+    same objects), its limits are water's own (tail.first_order and steady_matrices with water's
+    arguments: the steady one to 1e-12, the first-order one within its central difference's
+    rounding), and its T is the one it has with all built afresh; a longer tank builds
+    its own."""
     from beamgen.plate import operator as plate_operator
+    from beamgen.plate import tail
 
     resolution = Resolution(size=4, width_size=2, n_max=20, m_max=10)
     oil = Operator(CUBE, resolution)
     water = replace(CUBE, viscosity=1e-3, rho_fluid=1000.0)
     kept = Operator(water, resolution)
-    assert kept._tail is oil._tail
+    assert kept._tail is oil._tail and kept._grid_integrals is oil._grid_integrals
+    k, arguments = kept._grid.k, water.as_arguments()
+    first = tail.first_order(kept._rules, kept._module, arguments, water.kinematic_viscosity, k, kept.kinds)
+    for kind, (Y0, Y1) in kept._grid_limits.items():
+        steady = k[:, None, None] * tail.steady_matrices(kept._rules, kept._module, arguments, k, kind)
+        assert np.abs(Y0 - steady).max() <= 1e-12 * np.abs(steady).max()
+        # the central difference's rounding differs between the two fluids: within its 1e-6
+        assert np.abs(Y1 - k[:, None, None] * first[kind]).max() <= 1e-5 * np.abs(Y1).max()
     plate_operator._TAILS.clear()
     fresh = Operator(water, resolution)
     assert fresh._tail is not oil._tail

@@ -39,6 +39,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 from types import ModuleType
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -58,9 +59,24 @@ Matrix = NDArray[np.complex128]
 # a point at 5 points against 2.7 ms at 2; 1,800 pairs, the default, 17 ms at 1 against 22 ms at 2)
 PAIR_POINTS = 1000
 MAX_BATCH = 8
-# the series tails kept (Operator._series_tail), the oldest dropped first
+# the fluid-free parts kept (Operator._fluidless), the oldest dropped first
 TAILS_KEPT = 8
-_TAILS: dict[tuple, tuple[tail.Grid, list[dict[str, NDArray]]]] = {}
+
+
+class _Fluidless(NamedTuple):
+    """An operator's parts free of the fluid: the kept wavevectors' integrals (terms.free_integrals,
+    steady_moments), the tail's grid and weights (tail.series_tail), a unit fluid's k Y_0 and
+    k Y_1 of each kernel at the grid, and the grid's integrals."""
+
+    free: dict[str, NDArray]
+    steady_moments: NDArray
+    grid: tail.Grid
+    tail: list[dict[str, NDArray]]
+    unit_limits: dict[str, tuple[NDArray, NDArray]]
+    grid_integrals: tuple[dict[str, NDArray], NDArray]
+
+
+_TAILS: dict[tuple, _Fluidless] = {}
 # the exact series' last wavenumbers over the Stokes layer's (Resolution.covering), in x and in
 # z. The tail takes the whole kernel beyond them (beamgen.plate.tail, and beamgen.tank.rest for
 # m = 0), so covering the layer once is enough: in water, beam mode 1 moves 2.9e-7 in Re omega
@@ -228,21 +244,17 @@ class Operator:
                         for i, a in enumerate(self.components) for b in self.components[i:]
                         if self.widths[a].size and self.widths[b].size and np.any(np.abs(x_weights[a, b]) > 1e-14)]
         self._k = np.hypot(self._alpha[None, :], self._gamma[:, None])  # (modes, indices)
-        self._free = terms.free_integrals(self._rules, self._k)
-        self._steady_moments = terms.steady_moments(self._rules, self._k)
-        self._grid, self._tail = self._series_tail(alpha_end, gamma_end)
-        k = self._grid.k
+        fluidless = self._fluidless(alpha_end, gamma_end)
+        self._free, self._steady_moments = fluidless.free, fluidless.steady_moments
+        self._grid, self._tail, self._grid_integrals = fluidless.grid, fluidless.tail, fluidless.grid_integrals
         # the grid's wavenumbers below this take the whole term, those above the steady limit and
         # its first-order part (Resolution.cut), one split for every omega, so that T stays analytic;
         # without a region, tail.WHOLE/2 times the last x-wavenumber kept (a series covering the layer twice)
         self._cut = tail.WHOLE / 2 * alpha_end if resolution.cut is None else resolution.cut
-        # k Y_0 and k Y_1 of each kernel at the grid: the tail's terms far beyond the Stokes wavenumber
-        first = tail.first_order(self._rules, self._module, self._arguments, p.kinematic_viscosity, k, self.kinds)
-        self._grid_limits = {kind: (k[:, None, None] * tail.steady_matrices(self._rules, self._module,
-                                                                            self._arguments, k, kind),
-                                    k[:, None, None] * first[kind]) for kind in self.kinds}
-        column = k[:, None]  # the grid's omega-free integrals, for its whole terms at every omega
-        self._grid_integrals = (terms.free_integrals(self._rules, column), terms.steady_moments(self._rules, column))
+        # k Y_0 and k Y_1 of each kernel at the grid: the tail's terms far beyond the Stokes wavenumber,
+        # a unit fluid's over the viscosity (the kernels at a given j omega/nu go as 1/eta)
+        self._grid_limits = {kind: (Y0 / p.viscosity, Y1 / p.viscosity)
+                             for kind, (Y0, Y1) in fluidless.unit_limits.items()}
 
     @property
     def planar(self) -> PlanarOperator:
@@ -360,19 +372,29 @@ class Operator:
         return {"poloidal": np.concatenate([planar, grid if set(kinds) - {tail.TOROIDAL} else grid[:0]]),
                 "toroidal": grid if tail.TOROIDAL in kinds else grid[:0]}
 
-    def _series_tail(self, alpha_end: float, gamma_end: float) -> tuple[tail.Grid, list[dict[str, NDArray]]]:
-        """beamgen.plate.tail's grid and each block's weights beyond ``alpha_end`` and ``gamma_end``:
-        free of the fluid, so kept for the next operator of the same geometry and resolution
-        (TAILS_KEPT of them: a sweep over the fluid, a search after a Newton run)."""
+    def _fluidless(self, alpha_end: float, gamma_end: float) -> _Fluidless:
+        """What the operator holds that is free of the fluid (:class:`_Fluidless`), kept for the
+        next operator of the same geometry and resolution (TAILS_KEPT of them: a sweep over the
+        fluid, a search after a Newton run). The series tail's weights run beyond ``alpha_end``
+        and ``gamma_end`` (beamgen.plate.tail)."""
         key = (replace(self.parameters, rho_fluid=1.0, viscosity=1.0), replace(self.resolution, cut=None),
                self.container, self.symmetry)
         if key not in _TAILS:
             spanning = all(b.row_width.spanning for b in self._blocks)  # no z-modes beyond the kept ones
             low = 0.5 * (alpha_end if spanning else min(alpha_end, gamma_end))
             grid = tail.Grid(low, 2 * tail.REACH * max(alpha_end, gamma_end) * tail.RATIO)
+            weights = tail.series_tail(grid, self._blocks, self._alpha, alpha_end, self._gamma, gamma_end)
+            kinds = tuple(dict.fromkeys(kind for block in weights for kind in block))  # as :attr:`kinds`
+            k, unit = grid.k, key[0].as_arguments()
+            first = tail.first_order(self._rules, self._module, unit, 1.0, k, kinds)
+            limits = {kind: (k[:, None, None] * tail.steady_matrices(self._rules, self._module, unit, k, kind),
+                             k[:, None, None] * first[kind]) for kind in kinds}
+            column = k[:, None]  # the grid's omega-free integrals, for its whole terms at every omega
             if len(_TAILS) >= TAILS_KEPT:
                 _TAILS.pop(next(iter(_TAILS)))
-            _TAILS[key] = grid, tail.series_tail(grid, self._blocks, self._alpha, alpha_end, self._gamma, gamma_end)
+            _TAILS[key] = _Fluidless(
+                terms.free_integrals(self._rules, self._k), terms.steady_moments(self._rules, self._k), grid, weights,
+                limits, (terms.free_integrals(self._rules, column), terms.steady_moments(self._rules, column)))
         return _TAILS[key]
 
     def _tail_values(self, omega: NDArray[np.complex128]) -> dict[str, tuple[Matrix, Matrix]]:
