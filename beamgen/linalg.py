@@ -14,6 +14,13 @@ def null_vector(matrix: NDArray[np.complex128]) -> NDArray[np.complex128]:
     return vh[-1].conj() / scale
 
 
+def singular_ratios(matrices: NDArray[np.complex128]) -> NDArray[np.float64]:
+    """sigma_min/sigma_max of each matrix of a stack (..., n, n): at a zero of det, its distance
+    to a singular matrix in units of its size."""
+    singular = np.linalg.svd(matrices, compute_uv=False)
+    return singular[..., -1] / singular[..., 0]
+
+
 def trace_solve(M: NDArray[np.complex128], dM: NDArray[np.complex128]) -> NDArray[np.complex128]:
     """tr(M^{-1} dM) over a stack; an exactly singular M (omega exactly at a root) gives inf."""
     flat_M, flat_dM = M.reshape(-1, *M.shape[-2:]), dM.reshape(-1, *dM.shape[-2:])

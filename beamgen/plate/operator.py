@@ -492,8 +492,3 @@ class Operator:
         """T(omega) and dT/domega at one point (:meth:`matrices`)."""
         T, dT = self.matrices([omega])
         return T[0], dT[0]
-
-    def smallest_singular_ratio(self, omega: complex) -> float:
-        """sigma_min/sigma_max of T(omega): near rounding at a mode."""
-        singular = np.linalg.svd(self.matrix(omega)[0], compute_uv=False)
-        return float(singular[-1] / singular[0])

@@ -23,6 +23,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import NDArray
 
+from ..linalg import singular_ratios
 from ..mode import AXIS, on_axes
 from ..parameters import ParameterError, TankParameters
 from ..roots import Box, batched_newton, find_roots
@@ -129,9 +130,9 @@ def solve_box(operator: Operator, box: Box, estimate: bool = False, verify: bool
     member = model.characteristic().at(None)
     search = _located(model, member, box, PER_EDGE) or find_roots(member, box, polish=POLISH)
     found, uncoupled = [], []
-    for root in search.roots:
-        ratio = operator.smallest_singular_ratio(root)
-        (found if ratio <= SINGULAR else uncoupled).append((root, ratio))
+    ratios = singular_ratios(operator.matrices(search.roots)[0]) if search.roots else []
+    for root, ratio in zip(search.roots, ratios):
+        (found if ratio <= SINGULAR else uncoupled).append((root, float(ratio)))
     modes = [CoupledMode(on_axes(root), None, ratio, "fluid" if root.real < root.imag else "beam")
              for root, ratio in sorted(found, key=lambda f: abs(f[0])) if root.real >= -AXIS * abs(root)]
     if estimate and modes:

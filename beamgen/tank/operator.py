@@ -285,11 +285,6 @@ class Operator:
         whole = (self.resolution.cut or 0.0) * math.sqrt(self.parameters.kinematic_viscosity / abs(omega))
         return min(series, max(series, whole) / EXACT_REACH)
 
-    def smallest_singular_ratio(self, omega: complex) -> float:
-        """sigma_min/sigma_max of T(omega): near rounding at a mode of the coupled model."""
-        singular = np.linalg.svd(self.matrix(omega)[0], compute_uv=False)
-        return float(singular[-1] / singular[0])
-
     def _project(self, kernel: Matrix) -> Matrix:
         return self._rules.projection @ kernel @ self._rules.projection.T
 

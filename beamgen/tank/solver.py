@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..linalg import singular_ratios
 from ..mode import AXIS, on_axes
 from ..parameters import TankParameters
 from ..roots import Box, Search, accepted, batched_newton, find_roots, winding_number
@@ -105,9 +106,9 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution | None = 
     member = model.characteristic().at(None)
     search = _located(model, member, box) or find_roots(member, box, polish=POLISH)
     found, uncoupled = [], []
-    for root in search.roots:
-        ratio = model.operator.smallest_singular_ratio(root)
-        (found if ratio <= SINGULAR else uncoupled).append((root, ratio))
+    ratios = singular_ratios(model.operator.matrices(search.roots)[0]) if search.roots else []
+    for root, ratio in zip(search.roots, ratios):
+        (found if ratio <= SINGULAR else uncoupled).append((root, float(ratio)))
     # the modes come in pairs omega, -conj(omega): those with Re omega < 0 are mirror images
     modes = [CoupledMode(on_axes(root), None, ratio, "fluid" if root.real < root.imag else "beam",
                          model.operator.layer_resolution(root))
