@@ -73,7 +73,7 @@ def main(order4: bool) -> None:
     base = results[0][2]
     print(f"beam mode 1 in the cube tank; box {beam_boxes(CUBE, 1)[0]}; ratios against {results[0][0]}")
     for name, omega, seconds in results:
-        print(f"  {name:54s} {omega:.4f}  from the FEM's finest {abs(omega / FINEST - 1):.1e}  "
+        print(f"  {name:58s} {omega:.4f}  from the FEM's finest {abs(omega / FINEST - 1):.1e}  "
               f"{seconds:6.1f} s  ratio {seconds / base:.3f}")
 
 

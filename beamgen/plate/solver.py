@@ -42,9 +42,11 @@ FINER_SIZE, FINER_WIDTH, FINER_MODES = 2, 1, 2
 # passive mode lies, is counted too)
 LOW, HIGH, BELOW, ABOVE = 0.3, 1.05, 0.02, 0.5
 # the count's first samples along each edge of a box (roots.winding_numbers refines every step
-# whose phase it does not resolve): in the cube's two beam boxes 8 need no refinement (34
-# evaluations of T, against 65 at the 2-D model's 16), and give the same count and modes
-PER_EDGE = 8
+# whose phase it does not resolve): in the cube's beam box at the coarse resolution, 25 and 8
+# more evaluations of T where 8 took 33 and 6 more (the 2-D model's 16, 65); at the default the
+# two beam boxes take 46 and 75 where 8 took 47 and 78. The same counts and modes either way,
+# the fluid classes' too (studies/plate.py fluid, 28.4 s against 31.1 s)
+PER_EDGE = 6
 
 
 def finer(resolution: Resolution) -> Resolution:
