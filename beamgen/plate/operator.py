@@ -59,17 +59,15 @@ Matrix = NDArray[np.complex128]
 # a point at 5 points against 2.7 ms at 2; 1,800 pairs, the default, 17 ms at 1 against 22 ms at 2)
 PAIR_POINTS = 1000
 MAX_BATCH = 8
-# the fluid-free parts kept (Operator._fluidless), the oldest dropped first
+# the tails' fluid-free parts kept (Operator._fluidless), the oldest dropped first
 TAILS_KEPT = 8
 
 
 class _Fluidless(NamedTuple):
-    """An operator's parts free of the fluid: the kept wavevectors' integrals (terms.free_integrals,
-    steady_moments), the tail's grid and weights (tail.series_tail), a unit fluid's k Y_0 and
-    k Y_1 of each kernel at the grid, and the grid's integrals."""
+    """The tail's parts free of the fluid, under a megabyte: its grid and weights
+    (tail.series_tail), a unit fluid's k Y_0 and k Y_1 of each kernel at the grid, and the grid's
+    integrals (terms.free_integrals, steady_moments)."""
 
-    free: dict[str, NDArray]
-    steady_moments: NDArray
     grid: tail.Grid
     tail: list[dict[str, NDArray]]
     unit_limits: dict[str, tuple[NDArray, NDArray]]
@@ -244,8 +242,9 @@ class Operator:
                         for i, a in enumerate(self.components) for b in self.components[i:]
                         if self.widths[a].size and self.widths[b].size and np.any(np.abs(x_weights[a, b]) > 1e-14)]
         self._k = np.hypot(self._alpha[None, :], self._gamma[:, None])  # (modes, indices)
+        self._free = terms.free_integrals(self._rules, self._k)
+        self._steady_moments = terms.steady_moments(self._rules, self._k)
         fluidless = self._fluidless(alpha_end, gamma_end)
-        self._free, self._steady_moments = fluidless.free, fluidless.steady_moments
         self._grid, self._tail, self._grid_integrals = fluidless.grid, fluidless.tail, fluidless.grid_integrals
         # the grid's wavenumbers below this take the whole term, those above the steady limit and
         # its first-order part (Resolution.cut), one split for every omega, so that T stays analytic;
@@ -373,10 +372,10 @@ class Operator:
                 "toroidal": grid if tail.TOROIDAL in kinds else grid[:0]}
 
     def _fluidless(self, alpha_end: float, gamma_end: float) -> _Fluidless:
-        """What the operator holds that is free of the fluid (:class:`_Fluidless`), kept for the
-        next operator of the same geometry and resolution (TAILS_KEPT of them: a sweep over the
-        fluid, a search after a Newton run). The series tail's weights run beyond ``alpha_end``
-        and ``gamma_end`` (beamgen.plate.tail)."""
+        """The tail's parts free of the fluid (:class:`_Fluidless`), kept for the next operator
+        of the same geometry and resolution (TAILS_KEPT of them: a search after a Newton run, a
+        sweep over the fluid whose series stays the same). The series tail's weights run beyond
+        ``alpha_end`` and ``gamma_end`` (beamgen.plate.tail)."""
         key = (replace(self.parameters, rho_fluid=1.0, viscosity=1.0), replace(self.resolution, cut=None),
                self.container, self.symmetry)
         if key not in _TAILS:
@@ -392,9 +391,8 @@ class Operator:
             column = k[:, None]  # the grid's omega-free integrals, for its whole terms at every omega
             if len(_TAILS) >= TAILS_KEPT:
                 _TAILS.pop(next(iter(_TAILS)))
-            _TAILS[key] = _Fluidless(
-                terms.free_integrals(self._rules, self._k), terms.steady_moments(self._rules, self._k), grid, weights,
-                limits, (terms.free_integrals(self._rules, column), terms.steady_moments(self._rules, column)))
+            _TAILS[key] = _Fluidless(grid, weights, limits, (terms.free_integrals(self._rules, column),
+                                                             terms.steady_moments(self._rules, column)))
         return _TAILS[key]
 
     def _tail_values(self, omega: NDArray[np.complex128]) -> dict[str, tuple[Matrix, Matrix]]:
