@@ -23,13 +23,12 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from ..linalg import singular_ratios
 from ..mode import AXIS, on_axes
 from ..parameters import ParameterError, TankParameters
 from ..roots import Box, batched_newton, find_roots
 from ..tank.beam import Compliance
 from ..tank.certificate import POLISH, Certificate, CoupledMode, Solution, off_axis
-from ..tank.solver import SINGULAR, _located, corner, first_reach, tiled
+from ..tank.solver import _located, corner, first_reach, split_by_ratio, tiled
 from . import precise
 from .model import PlateModel, Poles, cancelled, rest_modes
 from .operator import Operator, Resolution
@@ -131,10 +130,7 @@ def solve_box(operator: Operator, box: Box, estimate: bool = False, verify: bool
     model = model_in(operator, box)
     member = model.characteristic().at(None)
     search = _located(model, member, box, PER_EDGE) or find_roots(member, box, polish=POLISH)
-    found, uncoupled = [], []
-    ratios = singular_ratios(operator.matrices(search.roots)[0]) if search.roots else []
-    for root, ratio in zip(search.roots, ratios):
-        (found if ratio <= SINGULAR else uncoupled).append((root, float(ratio)))
+    found, uncoupled = split_by_ratio(operator, search.roots)
     modes = [CoupledMode(on_axes(root), None, ratio, "fluid" if root.real < root.imag else "beam")
              for root, ratio in sorted(found, key=lambda f: abs(f[0])) if root.real >= -AXIS * abs(root)]
     if estimate and modes:

@@ -13,9 +13,10 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from ..linalg import singular_ratios
 from ..mode import AXIS, on_axes
@@ -105,10 +106,7 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution | None = 
     model = CoupledModel(parameters, resolution, n_poles, cut=off_axis(box), operator=operator)
     member = model.characteristic().at(None)
     search = _located(model, member, box) or find_roots(member, box, polish=POLISH)
-    found, uncoupled = [], []
-    ratios = singular_ratios(model.operator.matrices(search.roots)[0]) if search.roots else []
-    for root, ratio in zip(search.roots, ratios):
-        (found if ratio <= SINGULAR else uncoupled).append((root, float(ratio)))
+    found, uncoupled = split_by_ratio(model.operator, search.roots)
     # the modes come in pairs omega, -conj(omega): those with Re omega < 0 are mirror images
     modes = [CoupledMode(on_axes(root), None, ratio, "fluid" if root.real < root.imag else "beam",
                          model.operator.layer_resolution(root))
@@ -116,6 +114,25 @@ def solve(parameters: TankParameters, box: Box, resolution: Resolution | None = 
     certificate = Certificate(search.counted, len(found), n_poles, beyond, tuple(r for r, _ in uncoupled),
                               len(search.unresolved), rest_modes(parameters, box, model.operator.rest.wavenumbers))
     return Solution(sorted(modes, key=lambda m: abs(m.omega)), certificate)
+
+
+class Matrices(Protocol):
+    """What :func:`split_by_ratio` needs of an operator (the tank's or the plate's): T and dT/domega
+    at points."""
+
+    def matrices(self, omega: ArrayLike) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]: ...
+
+
+def split_by_ratio(operator: Matrices, roots: list[complex]) -> tuple[list[tuple[complex, float]],
+                                                                        list[tuple[complex, float]]]:
+    """The zeros of F where T is singular (sigma_min/sigma_max <= SINGULAR: the coupled modes)
+    and those where it is not (tank modes the beam does not feel), each with its ratio, from one
+    batch of T at all of them."""
+    ratios = singular_ratios(operator.matrices(roots)[0]) if roots else []
+    found, uncoupled = [], []
+    for root, ratio in zip(roots, ratios):
+        (found if ratio <= SINGULAR else uncoupled).append((root, float(ratio)))
+    return found, uncoupled
 
 
 def first_reach(parameters: TankParameters, count: int) -> float:
