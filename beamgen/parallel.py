@@ -6,6 +6,7 @@ what this process has built (an operator and its caches) is inherited, not rebui
 from __future__ import annotations
 
 import os
+import sys
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_all_start_methods, get_context
@@ -42,8 +43,9 @@ def run_tasks(tasks: Sequence[Callable[[], Any]], client=None, workers: int | No
 
 
 def can_fork() -> bool:
-    """Whether this platform starts processes by forking (POSIX but macOS' default aside, it may)."""
-    return "fork" in get_all_start_methods()
+    """Whether processes may be forked here: on Linux. macOS offers fork but its system libraries
+    do not survive it (Python spawns there by default since 3.8); Windows has none."""
+    return sys.platform.startswith("linux") and "fork" in get_all_start_methods()
 
 
 def _inherit(state: Any) -> None:
