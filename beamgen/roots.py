@@ -113,26 +113,45 @@ class Box:
                 Box(self.x0, xm, ym, self.y1), Box(xm, self.x1, ym, self.y1)]
 
 
+def power_sum(points: Array, logs: Array, dlogs: Array, centre: complex, k: int) -> complex:
+    """(1/2 pi j) contour integral of (z - centre)^k f'/f dz over the closed sampled path:
+    the sum of (z_i - centre)^k over the zeros inside (less the poles'). By parts, g = (z - c)^k:
+    it is g(start) (L_end - L_start)/(2 pi j) - (1/2 pi j) contour integral of g'(z) L(z) dz,
+    L = log f continuous along the path (``logs``, unwrapped). Each step's integral of
+    h = g' L is the trapezoidal rule with its Hermite end correction, dz^2/12 (h'(a) - h'(b)),
+    h' = g'' L + g' f'/f: fourth order in the step. Near a zero L varies like log(z - z_0),
+    smoother than f'/f's 1/(z - z_0). In the cube tank in water, beam mode 2's box (its count's
+    33 points, the plate at 6 x 2 functions, n = m = 150) gets its mean within 1.8 rad/s of the
+    mode, where the trapezoidal rule on (z - c) f'/f put it 99 off; beam mode 1's within 0.03
+    where that put it 11 off."""
+    z, step = points - centre, np.diff(points)
+    L = logs - logs[0]
+    g1 = k * z ** (k - 1)
+    g2 = k * (k - 1) * z ** (k - 2) if k > 1 else np.zeros_like(z)
+    h, dh = g1 * L, g2 * L + g1 * dlogs
+    integral = np.sum(0.5 * (h[1:] + h[:-1]) * step + step**2 / 12 * (dh[:-1] - dh[1:]))
+    return complex(z[0] ** k * L[-1] / (2j * np.pi) - integral / (2j * np.pi))
+
+
 @dataclass
 class Winding:
     """Result of tracking arg f around a closed polygon."""
 
     count: int
     points: Array  # the closed sample path, last point = first point
-    mean_zero: complex  # mean of the zeros inside (trapezoidal first moment)
+    mean_zero: complex  # mean of the zeros inside (first moment, :func:`power_sum`)
     evaluations: int
     dlogs: Array | None = None  # f'/f at ``points``
+    logs: Array | None = None  # log f at ``points``, continuous along the path
 
     def zeros(self) -> Array:
         """Estimates of the zeros inside: the roots of the polynomial whose power sums about the
-        mean, p_k = (1/2 pi j) contour integral of (z - mean)^k f'/f dz (trapezoidal), are the
-        zeros' (Newton's identities; Delves and Lyness 1967). Starting points for Newton, good
-        for a few zeros: the power sums lose digits as the count grows."""
-        if self.count <= 1 or self.dlogs is None:
+        mean, p_k (:func:`power_sum`), are the zeros' (Newton's identities; Delves and Lyness
+        1967). Starting points for Newton, good for a few zeros: the power sums lose digits as
+        the count grows."""
+        if self.count <= 1 or self.dlogs is None or self.logs is None:
             return np.array([self.mean_zero] * self.count, dtype=complex)
-        z, step = self.points - self.mean_zero, np.diff(self.points)
-        power = [0.5 * np.sum(((z**k * self.dlogs)[1:] + (z**k * self.dlogs)[:-1]) * step) / (2j * np.pi)
-                 for k in range(1, self.count + 1)]
+        power = [power_sum(self.points, self.logs, self.dlogs, self.mean_zero, k) for k in range(1, self.count + 1)]
         elementary = [1.0 + 0j]
         for k in range(1, self.count + 1):
             elementary.append(sum((-1) ** (i - 1) * elementary[k - i] * power[i - 1] for i in range(1, k + 1)) / k)
@@ -196,13 +215,13 @@ def _winding(vertices: list[complex], path: Array, logs: Array, dlogs: Array, ph
     count = int(round(total))
     if abs(total - count) > 0.1:
         return ContourError(f"winding number {total:.3f} is not close to an integer")
-    # Mean of the zeros: c + (1/2 pi j) contour integral of (z - c) f'/f dz, c the centroid of
-    # the vertices, so that quadrature error scales with the region's size, not with |c|.
+    # log f continuous along the path, from the resolved changes of its phase
+    continuous = logs[0] + np.concatenate([[0.0], np.cumsum(np.diff(logs).real + 1j * phase)])
+    # Mean of the zeros: c + (sum of z_i - c)/count, c the centroid of the vertices, so that the
+    # quadrature's error scales with the region's size, not with |c|
     centre = complex(np.mean(vertices))
-    zf = (path - centre) * dlogs
-    moment = 0.5 * np.sum((zf[1:] + zf[:-1]) * np.diff(path)) / (2j * np.pi)
-    mean = centre + moment / count if count else centre
-    return Winding(count, path, complex(mean), evaluations, dlogs)
+    mean = centre + power_sum(path, continuous, dlogs, centre, 1) / count if count else centre
+    return Winding(count, path, complex(mean), evaluations, dlogs, continuous)
 
 
 RowFunction = Callable[[Array, NDArray[np.intp]], tuple[Array, Array]]

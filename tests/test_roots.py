@@ -79,6 +79,33 @@ def test_moments_locate_a_few_zeros_and_polishing_from_them_saves_evaluations():
     assert polished.evaluations < plain.evaluations / 2
 
 
+def test_power_sums_by_parts_hold_a_zero_near_the_edge_where_the_trapezoidal_rule_does_not():
+    """One zero 2% of the side from the bottom edge of a wide box, on the count's own sparse
+    path: the mean from log f by parts (roots.power_sum, Hermite-corrected) lies within 1e-3 of
+    the side of it, where the trapezoidal rule on (z - c) f'/f (the estimate before) lies 0.5%
+    or more off; on two zeros' path (26 points) the second power sum is within 1e-3 of
+    sum (z_i - c)^2, where the trapezoidal rule is 1e-2 or more off."""
+    from beamgen.roots import power_sum
+
+    box = Box(0.0, 10.0, 0.0, 6.0)
+    zero = 6.3 + 0.2j
+    winding = winding_number(Polynomial([zero]), box.vertices(), per_edge=6)
+    assert winding.count == 1
+    assert abs(winding.mean_zero - zero) < 1e-3 * box.size
+    z, path = winding.points - 5.0, winding.points
+    zf = z * winding.dlogs
+    trapezoid = 5.0 + 0.5 * np.sum((zf[1:] + zf[:-1]) * np.diff(path)) / (2j * np.pi)
+    assert abs(trapezoid - zero) > 5e-3 * box.size
+    pair = [2.0 + 3.0j, 7.5 + 1.0j]
+    two = winding_number(Polynomial(pair), box.vertices(), per_edge=6)
+    centre = 4.0 + 2.0j
+    exact = sum((r - centre) ** 2 for r in pair)
+    assert abs(power_sum(two.points, two.logs, two.dlogs, centre, 2) - exact) < 1e-3 * abs(exact)
+    g = (two.points - centre) ** 2 * two.dlogs
+    trapezoid = 0.5 * np.sum((g[1:] + g[:-1]) * np.diff(two.points)) / (2j * np.pi)
+    assert abs(trapezoid - exact) > 1e-2 * abs(exact)
+
+
 def test_a_double_zero_is_not_taken_for_two_when_polishing():
     """Both Newton runs land on the one double zero: not distinct, so the region is split and
     finally reported unresolved, as without polishing."""
