@@ -376,15 +376,15 @@ class Operator:
         of the same geometry and resolution (TAILS_KEPT of them: a search after a Newton run, a
         sweep over the fluid whose series stays the same). The series tail's weights run beyond
         ``alpha_end`` and ``gamma_end`` (beamgen.plate.tail)."""
-        key = (replace(self.parameters, rho_fluid=1.0, viscosity=1.0), replace(self.resolution, cut=None),
-               self.container, self.symmetry)
+        unit_fluid = replace(self.parameters, rho_fluid=1.0, viscosity=1.0)
+        key = (unit_fluid, replace(self.resolution, cut=None), self.container, self.symmetry)
         if key not in _TAILS:
             spanning = all(b.row_width.spanning for b in self._blocks)  # no z-modes beyond the kept ones
             low = 0.5 * (alpha_end if spanning else min(alpha_end, gamma_end))
             grid = tail.Grid(low, 2 * tail.REACH * max(alpha_end, gamma_end) * tail.RATIO)
             weights = tail.series_tail(grid, self._blocks, self._alpha, alpha_end, self._gamma, gamma_end)
             kinds = tuple(dict.fromkeys(kind for block in weights for kind in block))  # as :attr:`kinds`
-            k, unit = grid.k, key[0].as_arguments()
+            k, unit = grid.k, unit_fluid.as_arguments()
             first = tail.first_order(self._rules, self._module, unit, 1.0, k, kinds)
             limits = {kind: (k[:, None, None] * tail.steady_matrices(self._rules, self._module, unit, k, kind),
                              k[:, None, None] * first[kind]) for kind in kinds}
