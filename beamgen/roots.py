@@ -353,19 +353,28 @@ def newton(function: LogAnalytic, guesses: Array, box: Box, iterations: int = 40
 # this fraction of the one before ends the entry: the tank model's contour guesses converge in
 # two steps, and running on to the iteration limit would cost 40 evaluations of T each
 STALL = 0.75
+# the quadratic forecast of batched_newton's next step, s^3/s_prev^2, is trusted once the step
+# before was below this (relative): Newton is then in its quadratic regime for zeros more than
+# 1% of |z| apart (s_prev under a tenth of the gap)
+FORECAST_FROM = 1e-3
 
 
 def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z: Array, tolerance: float,
                    accept: float, iterations: int, floor: float = 0.0,
-                   inside: Callable[[Array], NDArray[np.bool_]] | None = None) -> tuple[Array, NDArray[np.bool_]]:
+                   inside: Callable[[Array], NDArray[np.bool_]] | None = None,
+                   forecast: bool = False) -> tuple[Array, NDArray[np.bool_]]:
     """Newton z <- z - f/f' on every entry at once, ``log_derivative(z[rows], rows)`` giving
     f'/f there: the one Newton of the project (roots of the tank and strip models, their
     continuations, :func:`newton` in the contour search).
 
     Steps are measured relative to max(|z|, ``floor``). An entry is done when its step falls
-    below ``tolerance``, or when f'/f is infinite (z is a zero to working precision); it stops
-    when its step is below ``accept`` and no shorter than STALL times the one before (the steps
-    have reached f's rounding noise, where Newton no longer converges); it fails when its step
+    below ``tolerance`` (with ``forecast``, also when the next one would by quadratic
+    convergence: s^3/s_prev^2 from this step s and the one before, once s_prev is below
+    FORECAST_FROM, the error left after s; that saves the last step, which is down at the
+    noise, where a caller needs the root to tolerance, not to its last digit), or when f'/f
+    is infinite (z is a zero to working precision); it stops when its step is below ``accept``
+    and no shorter than STALL times the one before (the steps have reached f's rounding noise,
+    where Newton no longer converges); it fails when its step
     is not finite or when an iterate leaves ``inside`` (a predicate on z). Returns, per entry,
     the iterate (the last if done, else the one after the smallest step) and whether it
     converged: done, or not failed with a smallest step below ``accept`` (the caller's
@@ -390,7 +399,8 @@ def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z
         rows, step, moved = rows[ok], step[ok], moved[ok]
         z[rows] = moved
         relative = np.abs(step) / np.maximum(np.abs(moved), floor)
-        done[rows] = relative <= tolerance
+        trusted = forecast & (previous[rows] <= FORECAST_FROM)
+        done[rows] = (relative <= tolerance) | (trusted & (relative**3 <= tolerance * previous[rows]**2))
         stalled[rows] = (relative <= accept) & (relative >= STALL * previous[rows])
         previous[rows] = relative
         smaller = relative < best_step[rows]

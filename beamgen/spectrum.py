@@ -269,7 +269,8 @@ def _integer(name: str, value, low: int, high: int, flag: str) -> None:
 # 4.0e-7; certified searches with their estimates of 0.30, 0.40, 0.43, 0.64, 0.76 and 4.2 s (one
 # thread). With n_max 50 on every rung the first three took 0.32, 0.68 and 1.26 s, their modes
 # 1.9e-5, 3.2e-6 and 4.1e-7 from these. At 4 functions a mode finds no partner at the finer one.
-TOLERANCE_LADDER = ((6, 32, 12), (8, 48, 20), (10, 64, 30), (12, 64, 50), (14, 96, 50), (16, 128, 50))
+TOLERANCE_LADDER = ((6, 32, 12, 4.0, 8), (8, 48, 20, 4.0, 8), (10, 64, 30, 10.0, 15), (12, 64, 50, 10.0, 15),
+                    (14, 96, 50, 10.0, 15), (16, 128, 50, 10.0, 15))
 
 
 @dataclass(frozen=True)
@@ -334,8 +335,8 @@ def _tank_to_tolerance(parameters: TankParameters, modes: int, contour, n_max: i
     """The search at the first rung of TOLERANCE_LADDER that is complete and whose largest error
     estimate is at most ``tolerance`` (else the last rung's), and a summary line saying which.
     A given ``n_max`` serves every rung."""
-    for size, points, series in TOLERANCE_LADDER:
-        search = _tank_search(parameters, modes, contour, size, points, n_max, series)
+    for size, points, series, whole, per_decade in TOLERANCE_LADDER:
+        search = _tank_search(parameters, modes, contour, size, points, n_max, (series, whole, per_decade))
         if search.complete and search.worst <= tolerance:
             break
     reached = search.complete and search.worst <= tolerance
@@ -348,7 +349,7 @@ def _tank_to_tolerance(parameters: TankParameters, modes: int, contour, n_max: i
 
 
 def _tank_search(parameters: TankParameters, modes: int, contour, basis: int | None, quadrature: int | None,
-                 n_max: int | None, series: int | None = None) -> _Search:
+                 n_max: int | None, series: tuple[int, float, int] | None = None) -> _Search:
     """The certified search of the coupled model (beamgen.tank.solver) at its resolution, T
     built once for it and the verification, and each mode's error estimate; at immersion 0,
     the closed forms' (beamgen.tank.dry: no operator, no estimate)."""
@@ -423,19 +424,20 @@ def _on_the_axis(box) -> bool:
 
 
 def _tank_operator(parameters: TankParameters, modes: int, contour, basis: int | None, quadrature: int | None,
-                   n_max: int | None, series: int | None = None):
+                   n_max: int | None, series: tuple[int, float, int] | None = None):
     """The coupled model's operator for a search: the resolution given, or the default with
-    n_max (from ``series``, else the default's) raised to cover the region searched (the Stokes
-    layer resolved there) and the quadrature raised until the steady tail is positive definite
-    (passivity)."""
+    n_max (from ``series``' first entry, else the default's) raised to cover the region searched
+    (the Stokes layer resolved there) and the quadrature raised until the steady tail is positive
+    definite (passivity). ``series``: a rung's (n_max, Resolution.whole, Resolution.per_decade)."""
     from .tank.certificate import off_axis
     from .tank.operator import MAX_POINTS, Operator, Resolution, with_passive_quadrature
     from .tank.solver import corner, first_reach
 
     default = Resolution()
+    start, whole, per_decade = series or (default.n_max, default.whole, default.per_decade)
     resolution = Resolution(default.size if basis is None else basis,
                             default.points if quadrature is None else quadrature,
-                            (series or default.n_max) if n_max is None else n_max)
+                            start if n_max is None else n_max, whole=whole, per_decade=per_decade)
     _integer("basis", resolution.size, 2, 32, "--basis")
     _integer("quadrature", resolution.points, 2 * resolution.size, MAX_POINTS, "--quadrature")
     _integer("n_max", resolution.n_max, 1, 20000, "--n-max")

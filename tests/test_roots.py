@@ -203,6 +203,28 @@ def test_newton_stops_where_its_steps_reach_the_noise():
     assert len(calls) <= 8
 
 
+def test_newton_with_its_forecast_saves_the_last_step_and_not_where_the_steps_are_far():
+    """exp(z) - exp(z0) has a simple zero at z0: Newton from 0.01 off converges quadratically, and
+    the forecast s^3/s_prev^2 stops it a step earlier at the same root to 1e-14. From 0.5 off
+    the first step is beyond FORECAST_FROM, so its ratio to the second forecasts nothing."""
+    zero = 1.0 + 2.0j
+    calls = {True: [], False: []}
+
+    def run(start: complex, forecast: bool):
+        def dlog(z, rows):
+            calls[forecast].append(z.size)
+            return np.exp(z) / (np.exp(z) - np.exp(zero))
+        return batched_newton(dlog, np.array([start]), 1e-14, 1e-8, 40, forecast=forecast)
+
+    plain, quick = run(zero + 0.01, False), run(zero + 0.01, True)
+    assert plain[1][0] and quick[1][0] and abs(quick[0][0] - zero) < 1e-14 * abs(zero)
+    assert len(calls[True]) == len(calls[False]) - 1
+    calls = {True: [], False: []}
+    slow = batched_newton(lambda z, rows: (calls[True].append(1), np.exp(z) / (np.exp(z) - np.exp(zero)))[1],
+                          np.array([zero + 0.5]), 1e-14, 1e-8, 40, forecast=True)
+    assert slow[1][0] and abs(slow[0][0] - zero) < 1e-14 * abs(zero) and len(calls[True]) >= 4
+
+
 def test_newton_runs_on_at_a_double_zero():
     """At a double zero Newton's steps halve each time: that is convergence, not noise, and
     the entry runs until its step is below the tolerance."""

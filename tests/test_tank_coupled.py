@@ -28,6 +28,8 @@ from beamgen.tank.model import CoupledModel
 from beamgen.tank.operator import (
     LAYER_RESOLVED,
     LAYER_TARGET,
+    MAX_BATCH,
+    MIN_BATCH,
     Operator,
     Resolution,
     layer_resolution,
@@ -301,6 +303,18 @@ def test_a_single_zero_starts_from_the_contour_moments_and_falls_back_on_beyn(mo
     second = solver.solve(PAPER, box, COARSE)
     assert second.certificate.complete and calls == [1 + solver.EXTRA]
     assert abs(second.modes[0].omega - first.modes[0].omega) < 1e-9 * abs(first.modes[0].omega)
+
+
+def test_a_batch_of_points_is_the_points_one_at_a_time():
+    """T at more points than a batch holds (Operator.batch) is T at each alone, to rounding."""
+    operator = Operator(PAPER, Resolution(6, 32, 14).reaching(PAPER, 150.0))
+    assert MIN_BATCH < operator.batch <= MAX_BATCH
+    z = np.linspace(1.0, 140.0, operator.batch + 5) + 30j
+    together = operator.matrices(z)
+    for i in (0, operator.batch - 1, operator.batch + 4):
+        alone = operator.matrix(z[i])
+        for a, b in zip(together, alone):
+            assert np.abs(a[i] - b).max() <= 1e-13 * np.abs(b).max()
 
 
 def test_an_operator_does_not_depend_on_the_operators_built_before():

@@ -11,8 +11,8 @@ import pytest
 
 from beamgen.parameters import TankParameters
 from beamgen.roots import Box, batched_newton, winding_number
-from beamgen.tank import certificate, solver
-from beamgen.tank.accuracy import error_estimates
+from beamgen.tank import accuracy, certificate, solver
+from beamgen.tank.accuracy import error_estimates, finer
 from beamgen.tank.model import CoupledModel
 from beamgen.tank.operator import Operator, Resolution
 from beamgen.tank.track import TankPoint, track
@@ -134,6 +134,32 @@ def test_an_estimate_that_cannot_be_paired_with_its_finer_mode_is_infinite():
     assert np.isfinite(error_estimates(PAPER, resolution, np.array([lowest_root]))).all()
 
 
+def test_the_finer_resolution_refines_a_coarse_rest_up_to_the_default_and_keeps_the_default():
+    coarse = Resolution(6, 32, 12, cut=300.0, whole=4.0, per_decade=8)
+    refined = finer(coarse)
+    assert (refined.size, refined.points, refined.n_max) == (8, 48, 24)
+    assert (refined.whole, refined.cut, refined.per_decade) == (8.0, 600.0, 15)
+    default = Resolution(cut=300.0)
+    assert (finer(default).whole, finer(default).cut, finer(default).per_decade) == (default.whole, 300.0, 15)
+
+
+def test_the_estimate_holds_the_move_of_a_coarse_rest(monkeypatch):
+    """With the basis, quadrature and series held, the estimate is the mode's move when the
+    rest alone is refined: in water at n_max 100, a grid of 8 points a decade moves beam mode 1
+    by about 1e-5 from the default's 15, and its cut at 4 Stokes wavenumbers in place of 8."""
+    water = TankParameters(viscosity=1e-3, rho_fluid=1000.0)
+    coarse = Resolution(8, 32, 100, whole=4.0, per_decade=8).reaching(water, 4000.0)
+    model = CoupledModel(water, coarse)
+    root, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], np.array([263.4 + 3.6j]), 1e-13, 1e-10, 40)
+    refined = CoupledModel(water, replace(coarse, whole=8.0, cut=2 * coarse.cut, per_decade=15))
+    moved, _ = batched_newton(lambda w, rows: refined.log_and_dlog(w)[1], root, 1e-13, 1e-10, 40)
+    for name, value in (("FINER_BASIS", 0), ("FINER_POINTS", 1.0), ("FINER_INDICES", 1)):
+        monkeypatch.setattr(accuracy, name, value)
+    estimate = error_estimates(water, coarse, root)[0]
+    assert ok[0] and 3e-6 < estimate < 1e-4
+    assert estimate == pytest.approx(abs(moved[0] / root[0] - 1), rel=1e-3)
+
+
 def test_a_tolerance_takes_the_coarsest_resolution_that_meets_it():
     """--tolerance climbs TOLERANCE_LADDER: the resolution it stops at has every error estimate
     within the tolerance, and the one below it does not; the summary and settings say so."""
@@ -145,8 +171,8 @@ def test_a_tolerance_takes_the_coarsest_resolution_that_meets_it():
     assert rung > 0 and spectrum.settings["tolerance"] == tolerance and spectrum.complete
     assert max(m.error_estimate for m in spectrum.modes) <= tolerance
     assert spectrum.settings["n_max"] >= TOLERANCE_LADDER[rung][2]  # the rung's series, raised to cover the layer
-    size, points, series = TOLERANCE_LADDER[rung - 1]
-    below = _tank_search(TankParameters(), 4, None, size, points, None, series)
+    size, points, *series = TOLERANCE_LADDER[rung - 1]
+    below = _tank_search(TankParameters(), 4, None, size, points, None, tuple(series))
     assert below.worst > tolerance
     assert f"tolerance {tolerance:g}: basis {spectrum.settings['basis']}" in spectrum.summary
 
@@ -154,6 +180,6 @@ def test_a_tolerance_takes_the_coarsest_resolution_that_meets_it():
 def test_a_tolerance_out_of_reach_is_said(monkeypatch):
     from beamgen import spectrum
 
-    monkeypatch.setattr(spectrum, "TOLERANCE_LADDER", ((6, 32, 12),))
+    monkeypatch.setattr(spectrum, "TOLERANCE_LADDER", ((6, 32, 12, 4.0, 8),))
     result = spectrum.solve(TankParameters(), model="tank", modes=2, tolerance=1e-9, verify=False)
     assert "tolerance 1e-09 NOT reached" in result.summary and result.settings["basis"] == 6

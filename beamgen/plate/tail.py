@@ -142,13 +142,13 @@ def expansion(rules: Rules, module: ModuleType, arguments: tuple, nu: float, k: 
 
 
 class Grid:
-    """Wavenumbers k_j, geometric from ``low`` to ``high``, GRID_PER_DECADE a decade (at least 8),
+    """Wavenumbers k_j, geometric from ``low`` to ``high``, ``per_decade`` a decade (at least 8),
     and the weights b_j(k) of cubic interpolation in log k of k Y(k) at them (Y ~ 1/k at large k):
     Y(k) = sum_j b_j(k) k_j Y(k_j)."""
 
-    def __init__(self, low: float, high: float) -> None:
+    def __init__(self, low: float, high: float, per_decade: int = GRID_PER_DECADE) -> None:
         decades = math.log10(high / low)
-        log_k = np.linspace(math.log(low), math.log(high), max(8, math.ceil(GRID_PER_DECADE * decades)))
+        log_k = np.linspace(math.log(low), math.log(high), max(8, math.ceil(per_decade * decades)))
         self.k = np.exp(log_k)
         self._spline = interpolate.CubicSpline(log_k, np.eye(log_k.size))
 

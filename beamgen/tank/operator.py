@@ -41,6 +41,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..generated_modules import load
 from ..parameters import ParameterError, TankParameters
+from ..plate import tail
 from . import product
 from .basis import CORNER, TIP
 from .beam import Compliance
@@ -90,9 +91,15 @@ AXIS_TARGET = 2.0
 # (k/k_s)^2. Each operator places its cut once (Resolution.cut), so that T stays analytic in omega
 WHOLE = 10.0
 MAX_POINTS = 1024  # the most quadrature points with_passive_quadrature takes (and --quadrature accepts)
-# points of T evaluated together (Operator.matrices): a circle's, or a contour edge's; in water's
-# longest series their exponentials take some tens of megabytes
-BATCH = 16
+# points of T evaluated together (Operator.matrices): BATCH_TERMS over the terms a point takes
+# (its largest block's indices and the rest's whole terms), between MIN_BATCH and MAX_BATCH. One
+# call costs about 1.5 ms beside its points, and a large batch's arrays outgrow the caches: one
+# thread's time a point at batches of 16, 32, 64 and 128 was 0.24, 0.19, 0.17 and 0.17 ms at 6
+# functions and n_max 14, 0.45, 0.40, 0.38 and 0.39 ms at the default, and in water at n_max 400
+# 2.4, 2.6, 2.6 and 3.6 ms (there the exponentials take some tens of megabytes)
+BATCH_TERMS = 2048
+MIN_BATCH = 16
+MAX_BATCH = 128
 
 
 def check_wetted(parameters: TankParameters) -> None:
@@ -122,12 +129,17 @@ class Resolution:
     # is enough where the series covers the layer several times over; :meth:`reaching` sets it
     # from the region searched, as the solvers do
     cut: float | None = None
+    # the cut that :meth:`reaching` places, in Stokes wavenumbers of the reach, and the rest's grid
+    # points a decade in the wavenumber (beamgen.plate.tail.Grid); coarser than the defaults, the
+    # rest is cheaper and its error larger (spectrum.TOLERANCE_LADDER's coarse rungs)
+    whole: float = WHOLE
+    per_decade: int = tail.GRID_PER_DECADE
 
     def reaching(self, parameters: TankParameters, reach: float) -> Resolution:
-        """This resolution with the rest's cut at WHOLE times the Stokes wavenumber
+        """This resolution with the rest's cut at :attr:`whole` times the Stokes wavenumber
         sqrt(reach/nu): a whole term far beyond the Stokes wavenumber of a slow mode loses
-        (k/k_s)^2 of its digits to rounding, which the cut keeps near 1e-14 at the reach."""
-        return replace(self, cut=WHOLE * math.sqrt(reach / parameters.kinematic_viscosity))
+        (k/k_s)^2 of its digits to rounding, which the default WHOLE keeps near 1e-14 at the reach."""
+        return replace(self, cut=self.whole * math.sqrt(reach / parameters.kinematic_viscosity))
 
     def covering(self, parameters: TankParameters, reach: float, top: float = 0.0) -> Resolution:
         """This resolution with n_max raised, where it is short, to resolve the Stokes layer of
@@ -191,7 +203,7 @@ class Operator:
         self._free = {(block, side): self._free_integrals(block, side) for block in self._indices for side in SIDES}
         self._image = {block: self._image_block(block) for block in self._indices}
         self._beta_moments = {block: self._steady_moments(n) for block, n in self._indices.items()}
-        self._rest = Rest(rules, p, self._indices, resolution.cut or 0.0)
+        self._rest = Rest(rules, p, self._indices, resolution.cut or 0.0, resolution.per_decade)
         beam = Compliance(p, self.y, resolution.beam_modes)
         self._beam = beam
         self._beam_shapes = rules.projection @ beam.shapes.T  # (size, modes)
@@ -422,17 +434,24 @@ class Operator:
             value, dvalue = value + rest, dvalue + drest
         return self._steady[block] + value, dvalue
 
+    @property
+    def batch(self) -> int:
+        """The points of T evaluated together (BATCH_TERMS)."""
+        terms = max(n.size for n in self._indices.values()) + self._rest.wavenumbers.size
+        return min(MAX_BATCH, max(MIN_BATCH, BATCH_TERMS // terms))
+
     def matrices(self, omega: ArrayLike) -> tuple[Matrix, Matrix]:
         """T and dT/domega at each of the points ``omega`` (1-D): (points, 2 size, 2 size),
-        components (x, y) in that order, each ``size`` rows. BATCH points at a time share
+        components (x, y) in that order, each ``size`` rows. :attr:`batch` points at a time share
         every step, so a batch costs much less than its points one at a time."""
         omega = np.asarray(omega, dtype=complex).reshape(-1)
         size = self.resolution.size
         T = np.zeros((omega.size, 2 * size, 2 * size), dtype=complex)
         dT = np.zeros_like(T)
         shapes = self._beam_shapes
-        for start in range(0, omega.size, BATCH):
-            part = slice(start, start + BATCH)
+        batch = self.batch
+        for start in range(0, omega.size, batch):
+            part = slice(start, start + batch)
             w = omega[part]
             for block in self._indices:
                 rows = slice(0, size) if block[0] == "x" else slice(size, 2 * size)

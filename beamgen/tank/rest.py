@@ -91,7 +91,7 @@ class Rest:
     wavenumbers (their tank modes poles of T) and each block's weights on them."""
 
     def __init__(self, rules: Rules, parameters: TankParameters, indices: dict[str, NDArray[np.float64]],
-                 cut: float) -> None:
+                 cut: float, per_decade: int = tail.GRID_PER_DECADE) -> None:
         self._rules, self._nu = rules, parameters.kinematic_viscosity
         self._module: ModuleType = load("plate_green")
         self._arguments = parameters.as_arguments()
@@ -100,7 +100,7 @@ class Rest:
         # from the last block's boundary, so that no node is a kept index (at the centre the xx
         # block's boundary is an index the yy block keeps); the other block's integral starts up to
         # one index below it, where the interpolation extends its first interval
-        grid = tail.Grid(max(ends.values()), 2 * tail.REACH * tail.RATIO * max(ends.values()))
+        grid = tail.Grid(max(ends.values()), 2 * tail.REACH * tail.RATIO * max(ends.values()), per_decade)
         k = grid.k
         grid_weights = {}  # per block, c_j k_j at the grid
         for block, end in ends.items():

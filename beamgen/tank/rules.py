@@ -193,6 +193,11 @@ def reflected_sum(E: Array, dE: Array, Q: Array, dQ: Array) -> tuple[Matrix, Mat
     (points, indices, 4, size) and the weights Q (points, indices, 4, 4) of
     :func:`reflection_weights`: the Galerkin matrix of the reflections, (points, size, size)."""
     QE = Q @ E
-    pairs = "pnei,pnej->pij"  # per point p, summed over the indices n and the basis entries e
-    return (np.einsum(pairs, E, QE, optimize=True),
-            np.einsum(pairs, dE, QE, optimize=True) + np.einsum(pairs, E, Q @ dE + dQ @ E, optimize=True))
+    return _pairs(E, QE), _pairs(dE, QE) + _pairs(E, Q @ dE + dQ @ E)
+
+
+def _pairs(A: Array, B: Array) -> Matrix:
+    """sum over n and e of A[p, n, e, i] B[p, n, e, j]: one batched product over the stacked
+    (n, e), where einsum's path search cost more than the sum at a few points."""
+    points = A.shape[0]
+    return np.swapaxes(A.reshape(points, -1, A.shape[-1]), 1, 2) @ B.reshape(points, -1, B.shape[-1])

@@ -47,7 +47,7 @@ def _polished(member, box: Box, guesses, count: int, iterations: int = 40) -> li
     inside the box, or None unless they are ``count`` (roots.accepted)."""
     roots, converged = batched_newton(lambda z, rows: member.dlog_f(z), np.asarray(guesses, dtype=complex), 1e-14,
                                       1e-8, iterations, floor=box.size,
-                                      inside=lambda z: box.contains(z, 0.05 * box.size))
+                                      inside=lambda z: box.contains(z, 0.05 * box.size), forecast=True)
     distinct: list[complex] = []
     for root in (complex(r) for r, ok in zip(roots, converged) if ok):
         if box.contains(root) and all(abs(root - other) > 1e-8 * box.size for other in distinct):
