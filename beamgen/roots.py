@@ -359,7 +359,8 @@ STALL = 0.75
 FORECAST_FROM = 1e-3
 
 
-def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z: Array, tolerance: float,
+def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z: Array,
+                   tolerance: float | NDArray[np.float64],
                    accept: float, iterations: int, floor: float = 0.0,
                    inside: Callable[[Array], NDArray[np.bool_]] | None = None,
                    forecast: bool = False) -> tuple[Array, NDArray[np.bool_]]:
@@ -368,7 +369,7 @@ def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z
     continuations, :func:`newton` in the contour search).
 
     Steps are measured relative to max(|z|, ``floor``). An entry is done when its step falls
-    below ``tolerance`` (with ``forecast``, also when the next one would by quadratic
+    below ``tolerance`` (a number, or one per entry; with ``forecast``, also when the next one would by quadratic
     convergence: s^3/s_prev^2 from this step s and the one before, once s_prev is below
     FORECAST_FROM, the error left after s; that saves the last step, which is down at the
     noise, where a caller needs the root to tolerance, not to its last digit), or when f'/f
@@ -384,6 +385,7 @@ def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z
     failed = ~np.isfinite(z)
     best, best_step = z.copy(), np.full(z.shape, np.inf)
     previous = np.full(z.shape, np.inf)
+    tolerances = np.broadcast_to(np.asarray(tolerance, dtype=float), z.shape)
     for _ in range(iterations):
         rows = np.flatnonzero(~(done | failed | stalled))
         if rows.size == 0:
@@ -400,12 +402,27 @@ def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z
         z[rows] = moved
         relative = np.abs(step) / np.maximum(np.abs(moved), floor)
         trusted = forecast & (previous[rows] <= FORECAST_FROM)
-        done[rows] = (relative <= tolerance) | (trusted & (relative**3 <= tolerance * previous[rows]**2))
+        limit = tolerances[rows]
+        done[rows] = (relative <= limit) | (trusted & (relative**3 <= limit * previous[rows]**2))
         stalled[rows] = (relative <= accept) & (relative >= STALL * previous[rows])
         previous[rows] = relative
         smaller = relative < best_step[rows]
         best[rows[smaller]], best_step[rows[smaller]] = moved[smaller], relative[smaller]
     return np.where(done | failed, z, best), ~failed & (done | (best_step <= accept))
+
+
+def moved_zeros(log_derivative: Callable[[Array, NDArray[np.intp] | None], Array], z: Array, share: float,
+                iterations: int = 30) -> tuple[Array, NDArray[np.bool_]]:
+    """The zeros that Newton reaches from ``z`` where only the distance moved matters (an error
+    estimate's): after a first step, :func:`batched_newton` runs on until a step is below
+    ``share`` of that first one (or 1e-13 relative), so the distance is known to about that
+    share. Returns the zeros and whether each converged."""
+    z = np.array(z, dtype=complex, ndmin=1)
+    with np.errstate(all="ignore"):
+        d = log_derivative(z, None)
+        first = z - np.where(np.isinf(d), 0, 1 / d)
+        tolerance = np.nan_to_num(share * np.abs(first - z) / np.abs(z), nan=0.0)
+    return batched_newton(log_derivative, first, np.maximum(tolerance, 1e-13), 1e-8, iterations - 1, forecast=True)
 
 
 def find_roots(function: LogAnalytic, box: Box, min_size: float | None = None, depth: int = 0,

@@ -5,7 +5,16 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from beamgen.roots import Box, ContourError, batched_newton, circle_counts, find_roots, winding_number, winding_numbers
+from beamgen.roots import (
+    Box,
+    ContourError,
+    batched_newton,
+    circle_counts,
+    find_roots,
+    moved_zeros,
+    winding_number,
+    winding_numbers,
+)
 
 
 class Polynomial:
@@ -223,6 +232,17 @@ def test_newton_with_its_forecast_saves_the_last_step_and_not_where_the_steps_ar
     slow = batched_newton(lambda z, rows: (calls[True].append(1), np.exp(z) / (np.exp(z) - np.exp(zero)))[1],
                           np.array([zero + 0.5]), 1e-14, 1e-8, 40, forecast=True)
     assert slow[1][0] and abs(slow[0][0] - zero) < 1e-14 * abs(zero) and len(calls[True]) >= 4
+
+
+def test_moved_zeros_know_the_distance_moved_to_their_share():
+    """From 0.1 off a simple zero, the distance moved is the true one to the share asked for,
+    and a share of 0 runs Newton to 1e-13."""
+    zero = 1.0 + 2.0j
+    dlog = lambda z, rows: np.exp(z) / (np.exp(z) - np.exp(zero))  # noqa: E731
+    start = np.array([zero * (1 + 1e-1)])  # the first step alone is 5% short
+    for share in (1e-2, 0.0):
+        moved, ok = moved_zeros(dlog, start, share)
+        assert ok[0] and abs(abs(moved[0] - start[0]) / abs(zero - start[0]) - 1) <= max(share, 1e-9)
 
 
 def test_newton_runs_on_at_a_double_zero():

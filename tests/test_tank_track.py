@@ -123,6 +123,22 @@ def test_error_estimates_track_the_distance_to_a_much_finer_resolution():
     assert roots.size == 5 and ok.all() and np.all(estimates < 3 * distance) and np.all(distance < 3 * estimates)
 
 
+def test_the_estimate_stops_newton_at_a_share_of_its_move(monkeypatch):
+    """Newton on the finer resolution stops at ESTIMATE_SHARE of its first step: the estimates
+    of the five lowest modes at (6, 32, 25) are those of a Newton run to 1e-13, to 1%, from
+    fewer evaluations of T."""
+    resolution = Resolution(6, 32, 25)
+    roots = np.array([m.omega for m in solver.solve(PAPER, Box(-1.0, 1.0, 1.0, 26.0), resolution).modes])
+    points = []
+    original = CoupledModel.log_and_dlog
+    monkeypatch.setattr(CoupledModel, "log_and_dlog", lambda self, w: (points.append(np.size(w)), original(self, w))[1])
+    quick, evaluations = error_estimates(PAPER, resolution, roots), sum(points)
+    monkeypatch.setattr(accuracy, "ESTIMATE_SHARE", 0.0)
+    points.clear()
+    full = error_estimates(PAPER, resolution, roots)
+    assert np.all(np.abs(quick / full - 1) < 1e-2) and evaluations < sum(points)
+
+
 def test_an_estimate_that_cannot_be_paired_with_its_finer_mode_is_infinite():
     """A root is paired with the finer mode Newton reaches from it only if that lies nearer it
     than half the distance to the next root: a second root put 1e-6 beside the lowest mode

@@ -25,7 +25,8 @@ from numpy.typing import NDArray
 
 from ..mode import AXIS, on_axes
 from ..parameters import ParameterError, TankParameters
-from ..roots import Box, batched_newton, find_roots
+from ..roots import Box, batched_newton, find_roots, moved_zeros
+from ..tank.accuracy import ESTIMATE_SHARE
 from ..tank.beam import Compliance
 from ..tank.certificate import POLISH, Certificate, CoupledMode, Solution, off_axis
 from ..tank.solver import _located, corner, first_reach, split_by_ratio, tiled
@@ -62,14 +63,15 @@ def model_in(operator: Operator, box: Box) -> PlateModel:
 
 def error_estimates(operator: Operator, box: Box, roots: NDArray[np.complex128]) -> NDArray[np.float64]:
     """|omega'/omega - 1| per root of ``box``, omega' the zero of F at :func:`finer` than the
-    operator's resolution that Newton reaches from omega; inf where it does not converge or moves
+    operator's resolution that Newton reaches from omega (to the 2-D model's ESTIMATE_SHARE of
+    its first step, beamgen.tank.accuracy); inf where it does not converge or moves
     more than half the distance to another root."""
     roots = np.asarray(roots, dtype=complex)
     if roots.size == 0:
         return np.zeros(0)
     refined = Operator(operator.parameters, finer(operator.resolution), operator.container, operator.symmetry)
     model = model_in(refined, box)
-    moved, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], roots, 1e-13, 1e-8, 30)
+    moved, ok = moved_zeros(lambda w, rows: model.log_and_dlog(w)[1], roots, ESTIMATE_SHARE)
     gaps = np.abs(roots[:, None] - roots[None, :]) + np.where(np.eye(roots.size, dtype=bool), np.inf, 0)
     near = np.abs(moved - roots) < 0.5 * gaps.min(axis=1)
     return np.where(ok & near, np.abs(moved / roots - 1), np.inf)

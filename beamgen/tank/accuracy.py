@@ -14,7 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..parameters import TankParameters
-from ..roots import batched_newton
+from ..roots import moved_zeros
 from .model import CoupledModel
 from .operator import WHOLE, Resolution
 
@@ -22,6 +22,9 @@ FINER_BASIS = 2
 FINER_POINTS = 1.5
 FINER_INDICES = 2
 FINER_REST = 2
+# the estimate's Newton stops at a step below this share of its first, the move it measures
+# (roots.moved_zeros): the estimate is then known to about that share
+ESTIMATE_SHARE = 1e-2
 
 
 def _toward(value: float, default: float) -> float:
@@ -41,15 +44,14 @@ def finer(resolution: Resolution) -> Resolution:
 def error_estimates(parameters: TankParameters, resolution: Resolution,
                     roots: NDArray[np.complex128]) -> NDArray[np.float64]:
     """|omega' / omega - 1| per root, omega' the zero of det T at :func:`finer` that Newton
-    reaches from omega; inf where it does not converge, or lands nearer another of the roots
-    (or a root's mirror image -conj(omega)) than half their distance: the coarse mode is then
-    too far from converged to be paired with a finer one."""
+    reaches from omega (to ESTIMATE_SHARE of its first step); inf where it does not converge,
+    or lands nearer another of the roots (or a root's mirror image -conj(omega)) than half their
+    distance: the coarse mode is then too far from converged to be paired with a finer one."""
     roots = np.asarray(roots, dtype=complex)
     if roots.size == 0:
         return np.zeros(0)
     model = CoupledModel(parameters, finer(resolution))
-    moved, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], roots, 1e-13, 1e-8, 30,
-                               forecast=True)
+    moved, ok = moved_zeros(lambda w, rows: model.log_and_dlog(w)[1], roots, ESTIMATE_SHARE)
     others = np.concatenate([roots, -roots.conj()])
     gaps = np.abs(roots[:, None] - others[None, :])
     gaps[gaps <= 1e-9 * np.abs(roots)[:, None]] = np.inf  # the root itself (and its mirror on the axis)
