@@ -262,13 +262,16 @@ def _integer(name: str, value, low: int, high: int, flag: str) -> None:
         raise ParameterError(f"{name} ({flag}) must be an integer in [{low}, {high}], got {value!r}")
 
 
-# (basis functions, quadrature points, series) that a tolerance climbs, coarse to fine: n_max
-# starts from the series and is raised to cover the region searched, as by default (the rest
-# beyond it carries the layer on; the estimate doubles it). The default resolution is the
-# fourth. Table 1's 24 modes: largest error estimates 4.4e-4, 2.3e-5, 3.8e-6, 2.3e-6, 8.9e-7 and
-# 4.0e-7; certified searches with their estimates of 0.30, 0.40, 0.43, 0.64, 0.76 and 4.2 s (one
-# thread). With n_max 50 on every rung the first three took 0.32, 0.68 and 1.26 s, their modes
-# 1.9e-5, 3.2e-6 and 4.1e-7 from these. At 4 functions a mode finds no partner at the finer one.
+# (basis functions, quadrature points, series, Resolution.whole, Resolution.per_decade) that a
+# tolerance climbs, coarse to fine: n_max starts from the series and is raised to cover the region
+# searched, as by default (the rest beyond it carries the layer on; the estimate doubles it, and
+# refines a coarse rest's cut and grid up to the default's). The default resolution is the
+# fourth. Table 1's 24 modes: largest error estimates 4.4e-4, 2.6e-5, 3.8e-6, 2.3e-6, 8.9e-7 and
+# 4.0e-7; certified searches with their estimates of 0.10, 0.13, 0.21, 0.31, 0.35 and 2.4 s (one
+# thread, a second run). The first two rungs' coarse rest moves their modes by under 1e-6 (in
+# water at n_max 100, 1.1e-5); at the default rest they took 0.15 and 0.24 s. With n_max 50 on
+# every rung the first three took 0.32, 0.68 and 1.26 s, their modes 1.9e-5, 3.2e-6 and 4.1e-7
+# from these. At 4 functions a mode finds no partner at the finer one.
 TOLERANCE_LADDER = ((6, 32, 12, 4.0, 8), (8, 48, 20, 4.0, 8), (10, 64, 30, 10.0, 15), (12, 64, 50, 10.0, 15),
                     (14, 96, 50, 10.0, 15), (16, 128, 50, 10.0, 15))
 

@@ -299,8 +299,12 @@ def bench_coupled() -> list[tuple[str, float]]:
     start = time.perf_counter()
     solve(TankParameters(), model="tank", modes=24, verify=True, workers=1)
     t_verified_serial = time.perf_counter() - start
+    # at the FEM-64's error: the first run builds its rungs' product rules and tables, the second keeps them
     start = time.perf_counter()
-    tolerant = solve(TankParameters(), model="tank", modes=24, tolerance=5e-4, verify=False)  # the FEM-64's error
+    solve(TankParameters(), model="tank", modes=24, tolerance=5e-4, verify=False)
+    t_tolerant_first = time.perf_counter() - start
+    start = time.perf_counter()
+    tolerant = solve(TankParameters(), model="tank", modes=24, tolerance=5e-4, verify=False)
     t_tolerant = time.perf_counter() - start
     print(f"coupled with --verify: {t_verified:.1f} s, largest verified residual "
           f"{max(m.verified_residual for m in verified.modes):.1e}")
@@ -310,7 +314,8 @@ def bench_coupled() -> list[tuple[str, float]]:
 
     print(f"coupled: FEM 64 {t_fem:.1f} s, complete {fem.complete}, largest deviation {deviation(fem.modes):.1e}; "
           f"coupled {t_coupled:.1f} s, complete {coupled.complete}, "
-          f"largest deviation {deviation(coupled.modes):.1e}; with --tolerance 5e-4 {t_tolerant:.2f} s, "
+          f"largest deviation {deviation(coupled.modes):.1e}; with --tolerance 5e-4 {t_tolerant_first:.3f} s and "
+          f"again {t_tolerant:.3f} s, "
           f"largest deviation {deviation(tolerant.modes):.1e}")
 
     water = TankParameters(viscosity=1e-3, rho_fluid=1000.0)
@@ -347,7 +352,8 @@ def bench_coupled() -> list[tuple[str, float]]:
             ("coupled: coupled tank model, 24 modes certified", t_coupled / t_fem_fast),
             ("coupled: the same, verified in processes (beamgen solve's default)", t_verified / t_fem_fast),
             ("coupled: the same, verified in one process (--workers 1)", t_verified_serial / t_fem_fast),
-            ("coupled: at the FEM's accuracy, --tolerance 5e-4 --no-verify", t_tolerant / t_fem_fast),
+            ("coupled: at the FEM's accuracy, --tolerance 5e-4 --no-verify, a second run", t_tolerant / t_fem_fast),
+            ("coupled: the same, its first run (the rungs' rules built)", t_tolerant_first / t_fem_fast),
             ("coupled: water beam mode 1, FEM at 128 cells (time)", 1.0),
             ("coupled: the same by the coupled model, certified (--no-verify)", t_water_certified / t_fem_water),
             ("coupled: the same, certified and verified", t_water / t_fem_water),
