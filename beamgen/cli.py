@@ -48,7 +48,10 @@ def check_temperature(kelvin: float) -> None:
 
 def check_hydro(model: str, hydro: str) -> None:
     """beamgen.strip.hydrodynamic.check_hydro, imported when a command needs it (it loads SciPy's
-    interpolation, which the other commands do not)."""
+    interpolation and the strip's tables, which the other commands do not); the default "2d"
+    for another model needs neither."""
+    if hydro == "2d" and model != "strip":
+        return
     from .strip.hydrodynamic import check_hydro as check
 
     check(model, hydro)
