@@ -348,7 +348,9 @@ def mode_shapes(spectrum: Spectrum, points: int) -> list[dict]:
         if parameters.immersion == 0:  # the beam out of the fluid: the cantilever's shapes, or at rest
             shapes = [dry.deflection(parameters, m, points) for m in spectrum.modes]
         else:
-            operator = Operator(parameters, Resolution(settings["basis"], settings["quadrature"], settings["n_max"]))
+            operator = Operator(parameters, Resolution(settings["basis"], settings["quadrature"], settings["n_max"],
+                                                       cut=settings["rest_cut"],
+                                                       per_decade=settings["rest_per_decade"]))
             shapes = [deflection(operator, m.omega, points) for m in spectrum.modes]
         return [{"s": d.s.tolist(), "u_re": d.u.real.tolist(), "u_im": d.u.imag.tolist(), "beam_at_rest": d.at_rest}
                 for d in shapes]

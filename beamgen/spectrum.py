@@ -325,7 +325,8 @@ def _tank(parameters: TankParameters, modes: int, contour=None, basis: int | Non
     certificate = _coupled_certificate(boxes, certificates, "rectangle" if contour is not None
                                        else "square holding |omega| <= its side",
                                        operator.passivity_margin() if wetted else None)
-    settings = {"basis": resolution.size, "quadrature": resolution.points, "n_max": resolution.n_max} if wetted else {}
+    settings = {"basis": resolution.size, "quadrature": resolution.points, "n_max": resolution.n_max,
+                "rest_cut": resolution.cut, "rest_per_decade": resolution.per_decade} if wetted else {}
     if tolerance is not None:
         settings["tolerance"] = tolerance
     return Spectrum("tank", parameters, found, certificate,

@@ -292,6 +292,29 @@ def test_user_contour_of_the_coupled_model(capsys):
     assert cert["contour"] == {"shape": "rectangle", "re_min": 150.0, "re_max": 400.0, "im_min": 5.0, "im_max": 60.0}
 
 
+def test_the_coupled_shapes_come_from_the_operator_searched(capsys):
+    """--shapes builds T again from the JSON's parameters, the rest's cut and grid among them:
+    the mode is a zero of that T (sigma_min/sigma_max far below SINGULAR). In water the T
+    without its cut (the rest's expansion at every node) leaves 1e-6 there."""
+    from beamgen.linalg import singular_ratios
+    from beamgen.parameters import TankParameters
+    from beamgen.tank.operator import Operator, Resolution
+    from beamgen.tank.solver import SINGULAR
+
+    water = ("--set", "viscosity=1e-3", "--set", "rho_fluid=1000")
+    code, out, _ = run(capsys, "solve", "--contour=150:400:1:60", *water, "--basis", "6", "--quadrature", "32",
+                       "--no-verify", "--shapes", "11", "--json")
+    data = json.loads(out)
+    used = data["parameters"]
+    parameters = TankParameters(**{name: used[name] for name in TankParameters().to_dict()})
+    omega = complex(data["modes"][0]["omega_re"], data["modes"][0]["omega_im"])
+    resolution = Resolution(used["basis"], used["quadrature"], used["n_max"])
+    searched = Resolution(used["basis"], used["quadrature"], used["n_max"], cut=used["rest_cut"],
+                          per_decade=used["rest_per_decade"])
+    ratio = {r: singular_ratios(Operator(parameters, r).matrices([omega])[0])[0] for r in (resolution, searched)}
+    assert code == 0 and ratio[searched] < 1e-3 * SINGULAR < SINGULAR < ratio[resolution]
+
+
 @pytest.mark.parametrize("model, options", [("paper", ("--set", "immersion=0")), ("tank", COARSE),
                                             ("strip", ("--set", "immersion=0.0102"))])
 def test_shapes_in_json(capsys, model, options):
