@@ -82,7 +82,7 @@ def newton(operator: Operator, omega: complex, iterations: int = 40) -> complex:
     search's polish, alone). ArithmeticError where it does not converge."""
     model = PlateModel(operator)
     root, ok = batched_newton(lambda w, rows: model.log_and_dlog(w)[1], np.array([omega], dtype=complex), 1e-13,
-                              1e-8, iterations)
+                              1e-8, iterations, forecast=True)
     if not ok[0]:
         raise ArithmeticError(f"Newton did not converge from {omega}")
     return complex(root[0])

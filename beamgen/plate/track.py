@@ -50,7 +50,7 @@ class PlatePoint(TankPoint):
         root, converged = np.empty_like(guess), np.zeros(guess.size, dtype=bool)
         for model, entries in self._groups(rows):
             root[entries], converged[entries] = batched_newton(lambda w, r: model.log_and_dlog(w)[1], guess[entries],
-                                                               1e-13, 1e-8, 30)
+                                                               1e-13, 1e-8, 30, forecast=True)
         return root, failures(converged)
 
     def count(self, centres: NDArray[np.complex128], radii: NDArray[np.float64], rows: Rows) -> NDArray[np.int64]:

@@ -97,7 +97,7 @@ class TankPoint:
             cancel = np.array([pole_indices(self.parameters, search_box(g, NEWTON_BOX * abs(g)), last=last)[0]
                                for g in guess[entries]])
             root[entries], converged[entries] = batched_newton(
-                lambda w, r: model.log_and_dlog(w, cancel[r])[1], guess[entries], 1e-13, 1e-8, 30)
+                lambda w, r: model.log_and_dlog(w, cancel[r])[1], guess[entries], 1e-13, 1e-8, 30, forecast=True)
         return root, failures(converged)
 
     def count(self, centres: NDArray[np.complex128], radii: NDArray[np.float64], rows: Rows) -> NDArray[np.int64]:
