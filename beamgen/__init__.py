@@ -1,11 +1,12 @@
 """beamgen: vibration of a cantilever partially immersed in a viscous fluid.
 
 The public API: parameters, :func:`solve` (every model, one :class:`Spectrum`),
-:func:`sweep`, :func:`identify` (from resonances) and :func:`identify_spectrum` (from a thermal
-spectrum), the strip model's spectra (:func:`thermal_psd`, :func:`strip_response`,
-:func:`resonance_definitions`) and the mode shapes. The runtime imports numpy, scipy and
-mpmath only; SymPy and Jinja2 (the ``derive`` extra) are needed to regenerate. The names
-are imported on first use, so that ``import beamgen`` (and the CLI) stays light.
+:func:`sweep`, :func:`identify` (from resonances, the strip model), :func:`identify_tank` (the
+same by the coupled tank model) and :func:`identify_spectrum` (from a thermal spectrum), the
+strip model's spectra (:func:`thermal_psd`, :func:`strip_response`, :func:`resonance_definitions`)
+and the mode shapes. The runtime imports numpy, scipy and mpmath only; SymPy and Jinja2 (the
+``derive`` extra) are needed to regenerate. The names are imported on first use, so that
+``import beamgen`` (and the CLI) stays light.
 """
 
 from importlib import import_module
@@ -14,13 +15,14 @@ from importlib import import_module
 _PUBLIC = {
     "MeasuredSpectrum": ("beamgen.strip.spectrum_fit", "MeasuredSpectrum"),
     "ParameterError": ("beamgen.parameters", "ParameterError"),
-    "Resonance": ("beamgen.strip.identify", "Resonance"),
+    "Resonance": ("beamgen.fluid_fit", "Resonance"),
     "Spectrum": ("beamgen.spectrum", "Spectrum"),
     "StripParameters": ("beamgen.parameters", "StripParameters"),
     "TankModel": ("beamgen.paper.model", "TankModel"),
     "TankParameters": ("beamgen.parameters", "TankParameters"),
     "identify": ("beamgen.strip.identify", "identify"),
     "identify_spectrum": ("beamgen.strip.spectrum_fit", "identify_spectrum"),
+    "identify_tank": ("beamgen.tank.identify", "identify"),
     "resonance_definitions": ("beamgen.strip.response", "resonances"),
     "mode_shape": ("beamgen.paper.shapes", "mode_shape"),
     "solve": ("beamgen.spectrum", "solve"),

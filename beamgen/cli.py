@@ -164,7 +164,10 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--verify", action="store_true", help="a residual column: each root's residual recomputed "
                        "in high precision, in parallel over the grid's points")
     identify = commands.add_parser("identify", help="fluid density and viscosity from measured resonances "
-                                                    "(strip model)")
+                                                    "(strip model, or the coupled tank model)")
+    identify.add_argument("--model", default="strip", choices=("strip", "tank"),
+                          help="strip (default: the beam in open fluid) or tank (the coupled tank model: the beam "
+                               "in its tank, mode k the beam mode about its k-th frequency in vacuo)")
     identify.add_argument("--resonance", action="append", default=[], metavar="MODE:FREQUENCY_HZ:Q[:SIGMA_F:SIGMA_Q]",
                           help="a measured resonance; default sigmas 1e-4 f and 1e-2 Q")
     identify.add_argument("--config", type=Path, help=CONFIG_HELP)
@@ -593,11 +596,50 @@ def run_identify_spectrum(args: argparse.Namespace, beam) -> int:
     return 0
 
 
+def run_identify_tank(args: argparse.Namespace, parameters) -> int:
+    from .fluid_fit import Resonance
+    from .tank.identify import identify
+
+    if args.spectrum is not None or (args.window, args.averages, args.point, args.observable) != (
+            None, None, 0.0, "deflection"):
+        raise UsageError("--spectrum, --window, --averages, --point and --observable go with --model strip")
+    result = identify(parameters, [Resonance.parse(text) for text in args.resonance])
+    if args.json:
+        def estimate(e) -> dict:  # no interval where the model does not fit
+            return e.to_dict() if result.fits else {"value": e.value, "low": None, "high": None}
+
+        print(json.dumps({"model": "tank", "parameters": parameters.to_dict(), "rho_fluid": estimate(result.rho_fluid),
+                          "viscosity": estimate(result.viscosity),
+                          "chi2": result.chi2 if math.isfinite(result.chi2) else None,
+                          "degrees_of_freedom": result.degrees_of_freedom, "probability": result.probability,
+                          "fits": result.fits, "resonances": result.resonances,
+                          "certificate": result.certificate or None}, indent=2))
+        return 0 if result.fits else 1
+    if not result.fits:
+        print(f"beamgen: the tank model cannot fit these resonances: chi^2 = {result.chi2:.3g} over "
+              f"{result.degrees_of_freedom} degrees of freedom (probability {result.probability:.2g})", file=sys.stderr)
+        return 1
+    for name, e, unit in (("rho_fluid", result.rho_fluid, "kg/m^3"), ("viscosity", result.viscosity, "Pa s")):
+        print(f"{name:>10} = {e.value:.6g} {unit}   95% interval [{e.low:.6g}, {e.high:.6g}]")
+    print(f"misfit chi^2 = {result.chi2:.3g} over {result.degrees_of_freedom} degrees of freedom "
+          f"(probability {result.probability:.2g}; coupled tank model)")
+    for mode in result.certificate["modes"]:
+        omega = complex(mode["omega_re"], mode["omega_im"])
+        box = mode["box"]
+        print(f"mode {mode['mode']}: {omega.real / (2 * math.pi):.6g} Hz, Q {omega.real / (2 * omega.imag):.5g} at the "
+              f"estimate; certified: the argument principle counted {mode['counted']} zero(s) of F, found "
+              f"{mode['found']}, in {box['re_min']:.4g}:{box['re_max']:.4g}:{box['im_min']:.4g}:{box['im_max']:.4g}, "
+              f"one beam mode")
+    return 0
+
+
 def run_identify(args: argparse.Namespace) -> int:
     from .strip.identify import Resonance, identify, relabellings
 
-    check_hydro("strip", args.hydro)
-    beam = load_parameters(args, args.set, parameter_class("strip"))
+    check_hydro(args.model, args.hydro)
+    beam = load_parameters(args, args.set, parameter_class(args.model))
+    if args.model == "tank":
+        return run_identify_tank(args, beam)
     if args.spectrum is not None:
         return run_identify_spectrum(args, beam)
     if (args.window, args.averages, args.point, args.observable) != (None, None, 0.0, "deflection"):

@@ -27,7 +27,7 @@ from ..mode import AXIS, on_axes
 from ..parameters import ParameterError, TankParameters
 from ..roots import Box, batched_newton, find_roots, moved_zeros
 from ..tank.accuracy import ESTIMATE_SHARE
-from ..tank.beam import Compliance
+from ..tank.beam import beam_boxes
 from ..tank.certificate import POLISH, Certificate, CoupledMode, Solution, off_axis
 from ..tank.solver import _located, corner, first_reach, split_by_ratio, tiled
 from . import precise
@@ -37,10 +37,6 @@ from .width import check_symmetry
 
 # the error estimate's finer resolution: more functions along and across, more z-modes exactly
 FINER_SIZE, FINER_WIDTH, FINER_MODES = 2, 1, 2
-# the default boxes of the beam modes: around each in-vacuo frequency omega_k, from LOW to HIGH
-# times it in Re omega and from -BELOW to ABOVE times it in Im omega (the lower strip, where no
-# passive mode lies, is counted too)
-LOW, HIGH, BELOW, ABOVE = 0.3, 1.05, 0.02, 0.5
 # the count's first samples along each edge of a box (roots.winding_numbers refines every step
 # whose phase it does not resolve): in the cube's beam box at the coarse resolution, 25 and 8
 # more evaluations of T where 8 took 33 and 6 more (the 2-D model's 16, 65); at the default the
@@ -86,13 +82,6 @@ def newton(operator: Operator, omega: complex, iterations: int = 40) -> complex:
     if not ok[0]:
         raise ArithmeticError(f"Newton did not converge from {omega}")
     return complex(root[0])
-
-
-def beam_boxes(parameters: TankParameters, count: int) -> list[Box]:
-    """The default boxes of the ``count`` lowest beam modes, one about each in-vacuo frequency
-    (module constants), which the fluid lowers and damps: disjoint, off the imaginary axis."""
-    omega = Compliance(parameters, np.zeros(1), count).omega_k
-    return [Box(LOW * w, HIGH * w, -BELOW * w, ABOVE * w) for w in omega]
 
 
 @dataclass(frozen=True)

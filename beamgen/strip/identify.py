@@ -15,24 +15,10 @@ from itertools import combinations
 
 import numpy as np
 
-from ..fluid_fit import (
-    DEFAULT_SIGMA_F,
-    DEFAULT_SIGMA_Q,
-    FIT_PROBABILITY,
-    Data,
-    Estimate,
-    Identification,
-    Resonance,
-    check_resonances,
-    fitted,
-    unfitted,
-)
+from ..fluid_fit import Data, Identification, Resonance, check_resonances, fitted, unfitted
 from ..parameters import ParameterError
 from .hydrodynamic import fit_range, reynolds
 from .model import StripModel, StripParameters, settle, starting_points
-
-__all__ = ["DEFAULT_SIGMA_F", "DEFAULT_SIGMA_Q", "FIT_PROBABILITY", "Estimate", "Identification", "Resonance",
-           "identify", "relabellings"]
 
 # Start grid: densities 500..2000 kg/m^3, viscosities 1e-4..10 Pa s.
 START_RHO = np.geomspace(500.0, 2000.0, 4)
@@ -72,7 +58,7 @@ def identify(beam: StripParameters, resonances: list[Resonance], hydro: str = "2
     ----------
     beam : StripParameters
         The beam and its immersion; its rho_fluid and viscosity are ignored.
-    resonances : list of Resonance
+    resonances : list of beamgen.fluid_fit.Resonance
         Mode order, f (Hz), Q and their standard deviations; two or more numbers in all.
     hydro : {"2d", "3d", "thick"}
         The hydrodynamic function of the forward model (beamgen.strip.hydrodynamic.HYDRO).

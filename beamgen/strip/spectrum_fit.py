@@ -32,8 +32,8 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from ..fluid_fit import Estimate
 from ..parameters import ParameterError, StripParameters
-from .identify import Estimate
 from .response import thermal_psd
 from .tables import TableRangeError
 

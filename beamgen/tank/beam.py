@@ -14,6 +14,12 @@ from numpy.typing import NDArray
 
 from ..cantilever import eigenvalue
 from ..parameters import TankParameters
+from ..roots import Box
+
+# the default boxes of the beam modes (the plate's search, the tank's identify): around each
+# in-vacuo frequency omega_k, from LOW to HIGH times it in Re omega and from -BELOW to ABOVE times
+# it in Im omega (the lower strip, where no passive mode lies, is counted too)
+LOW, HIGH, BELOW, ABOVE = 0.3, 1.05, 0.02, 0.5
 
 
 class Compliance:
@@ -38,3 +44,10 @@ class Compliance:
         j omega G_b(y, s) = sum_k weight_k psi_k(y) psi_k(s); and their omega-derivatives."""
         gap = self.omega_k**2 - omega**2
         return 1j * omega / (self.modal_mass * gap), 1j * (self.omega_k**2 + omega**2) / (self.modal_mass * gap**2)
+
+
+def beam_boxes(parameters: TankParameters, count: int) -> list[Box]:
+    """The default boxes of the ``count`` lowest beam modes, one about each in-vacuo frequency
+    (module constants), which the fluid lowers and damps: disjoint, off the imaginary axis."""
+    omega = Compliance(parameters, np.zeros(1), count).omega_k
+    return [Box(LOW * w, HIGH * w, -BELOW * w, ABOVE * w) for w in omega]
