@@ -166,14 +166,16 @@ class Data:
 
 
 def fitted(residual: Callable[[NDArray[np.float64]], NDArray[np.float64]], start: NDArray[np.float64],
-           resonances: int) -> tuple[Identification, NDArray[np.float64]]:
+           resonances: int, diff_step: float = 1e-6) -> tuple[Identification, NDArray[np.float64]]:
     """The weighted least-squares fit of the module docstring from ``start`` (log rho, log eta):
-    the identification (without the model's own entries) and the optimum p. ArithmeticError
+    the identification (without the model's own entries) and the optimum p. The Jacobian is
+    the forward difference at ``diff_step`` of each |p| (scipy's), whose noise is the forward
+    model's over that step. ArithmeticError
     where the forward model failed during the fit; ParameterError where the data cannot fix both
     properties (parallel sensitivities, an interval wider than a factor e^5)."""
     from scipy.optimize import least_squares  # here: importing it costs a second, and only this needs it
 
-    fit = least_squares(residual, start, x_scale=1.0, diff_step=1e-6, xtol=1e-12, ftol=1e-12, gtol=1e-12)
+    fit = least_squares(residual, start, x_scale=1.0, diff_step=diff_step, xtol=1e-12, ftol=1e-12, gtol=1e-12)
     J = fit.jac
     singular = np.linalg.svd(J, compute_uv=False)
     if singular[-1] <= 1e-8 * singular[0]:

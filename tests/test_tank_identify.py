@@ -46,8 +46,8 @@ def test_two_beam_modes_give_back_a_viscous_fluid_each_certified_at_the_estimate
 def test_water_from_beam_mode_1_alone():
     """One resonance fixes both properties (no degree of freedom left): water's beam mode 1 gives
     back 1000 kg/m^3 to 1e-5 and 1e-3 Pa s to 1e-3 (the data's resolution and the fit's differ:
-    each covers its own fluid's layer). From the grid's weighted misfit the start was 794 kg/m^3
-    and 0.1 Pa s, from which the fit ran off (beamgen.tank.identify._start)."""
+    each covers its own fluid's layer). The grid's best by the weighted misfit would be 794 kg/m^3
+    at 0.1 Pa s, from which the fit runs off (beamgen.tank.identify._start)."""
     water = replace(PAPER, rho_fluid=1000.0, viscosity=1e-3)
     result = tank_identify.identify(PAPER, measured(water, 1))
     assert abs(result.rho_fluid.value / 1000.0 - 1) < 1e-5 and abs(result.viscosity.value / 1e-3 - 1) < 1e-3

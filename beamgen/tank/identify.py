@@ -44,6 +44,11 @@ ROUNDS = 3  # the fit at most this many times, each at the resolution its last e
 # each datum's weighted misfit at a trial fluid the modes do not continue to (the path halved
 # HALVINGS times without a root that stays in its box): least squares then takes a shorter step
 PENALTY = 1e8
+# the Jacobian's step in log rho and log eta, of each |p|: Newton on det T places a mode to about
+# 1e-9 of |omega|, so at 1e-6 Q's difference (its Im omega 1/(2Q) of Re, 1/70 in water) carried
+# percents of noise, and the intervals moved by 10% with the BLAS threads; at 1e-4 the noise is
+# under 1e-6 of it and the truncation about 1e-4
+DIFF_STEP = 1e-4
 
 
 def _beam_modes(parameters: TankParameters, boxes: list[Box], resolution: Resolution | None = None) -> list[dict]:
@@ -180,7 +185,7 @@ def identify(parameters: TankParameters, resonances: list[Resonance]) -> Identif
                 return np.full(data.values.size, PENALTY)
 
         with np.errstate(all="ignore"):
-            result, p = fitted(residual, p, len(resonances))
+            result, p = fitted(residual, p, len(resonances), DIFF_STEP)
         if not math.isfinite(result.chi2) or result.chi2 >= PENALTY:
             return unfitted(trials[-1], len(resonances))
         forward(p)
