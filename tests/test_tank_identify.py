@@ -54,6 +54,17 @@ def test_water_from_beam_mode_1_alone():
     assert result.fits and result.degrees_of_freedom == 0
 
 
+def test_modes_of_two_fluids_do_not_fit_and_the_command_says_so(capsys):
+    """Beam mode 1 of 1260 kg/m^3 at 0.3 Pa s with beam mode 2 of water: no fluid gives both,
+    chi^2 lies far beyond its distribution's tail, and `identify` exits 1 with one line."""
+    viscous = measured(replace(PAPER, rho_fluid=1260.0, viscosity=0.3), 1)
+    water = measured(replace(PAPER, rho_fluid=1000.0, viscosity=1e-3), 2)[1:]
+    assert main(["identify", "--model", "tank", *(f"--resonance={r.text()}" for r in viscous + water)]) == 1
+    err = capsys.readouterr().err
+    assert "the tank model cannot fit these resonances" in err
+    assert float(err.split("chi^2 = ")[1].split()[0]) > 100
+
+
 def test_a_box_that_holds_another_beam_mode_at_the_estimate_is_refused(monkeypatch):
     """The certificate breaks on purpose: at the estimate (the searches at the fit's resolution)
     each box reports a second beam mode beside the one fitted, and identify refuses."""
