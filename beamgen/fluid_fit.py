@@ -39,7 +39,8 @@ FIT_PROBABILITY = 1e-3
 
 @dataclass(frozen=True)
 class Resonance:
-    """One measured resonance, the data of :func:`identify`.
+    """One measured resonance, the data of the identify functions (beamgen.strip.identify,
+    beamgen.tank.identify).
 
     Parameters
     ----------
@@ -169,10 +170,10 @@ def fitted(residual: Callable[[NDArray[np.float64]], NDArray[np.float64]], start
            resonances: int, diff_step: float = 1e-6) -> tuple[Identification, NDArray[np.float64]]:
     """The weighted least-squares fit of the module docstring from ``start`` (log rho, log eta):
     the identification (without the model's own entries) and the optimum p. The Jacobian is
-    the forward difference at ``diff_step`` of each |p| (scipy's), whose noise is the forward
-    model's over that step. ArithmeticError
-    where the forward model failed during the fit; ParameterError where the data cannot fix both
-    properties (parallel sensitivities, an interval wider than a factor e^5)."""
+    the forward difference at ``diff_step`` of each |p| (scipy's), as noisy as the forward
+    model over that step. ArithmeticError where the forward model failed during the fit;
+    ParameterError where the data cannot fix both properties (parallel sensitivities, an
+    interval wider than a factor e^5)."""
     from scipy.optimize import least_squares  # here: importing it costs a second, and only this needs it
 
     fit = least_squares(residual, start, x_scale=1.0, diff_step=diff_step, xtol=1e-12, ftol=1e-12, gtol=1e-12)

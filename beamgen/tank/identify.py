@@ -6,8 +6,7 @@ Mode k is the beam mode of the k-th box about the beam's in-vacuo frequencies
 at each density the modes are found by the certified search of their boxes at START_FROM Pa s,
 then continued along the viscosity both ways by Newton. The fit continues each mode by Newton
 on det T from the trial before (:class:`_Forward`, the path halved where a root jumps), at one
-resolution,
-the default covering the modes' Stokes layers at the fluid it starts from
+resolution, the default covering the modes' Stokes layers at the fluid it starts from
 (Resolution.covering); where the estimate's layers need more, the fit is run again from there
 at theirs. At the estimate each box is searched again, certified at the fit's resolution: it
 must hold one beam mode, the one fitted, else the identification is refused.
@@ -31,8 +30,8 @@ from .solver import solve
 from .track import REACH
 
 # Start grid: the strip's densities, and viscosities from water to 1 Pa s, where the paper's
-# beam's modes stay underdamped (Q of beam mode 1 about 1 at 1 Pa s); each density's tracks
-# start at START_FROM, the paper's oil, where the series is short
+# beam's modes stay underdamped (Q of beam mode 1 about 1 at 1 Pa s); each density's modes are
+# searched at START_FROM, the paper's oil, where the series is short, and continued from there
 START_RHO = np.geomspace(500.0, 2000.0, 4)
 START_ETA = np.geomspace(1e-3, 1.0, 7)
 START_FROM = 0.1
@@ -44,10 +43,10 @@ ROUNDS = 3  # the fit at most this many times, each at the resolution its last e
 # each datum's weighted misfit at a trial fluid the modes do not continue to (the path halved
 # HALVINGS times without a root that stays in its box): least squares then takes a shorter step
 PENALTY = 1e8
-# the Jacobian's step in log rho and log eta, of each |p|: Newton on det T places a mode to about
-# 1e-9 of |omega|, so at 1e-6 Q's difference (its Im omega 1/(2Q) of Re, 1/70 in water) carried
-# percents of noise, and the intervals moved by 10% with the BLAS threads; at 1e-4 the noise is
-# under 1e-6 of it and the truncation about 1e-4
+# the Jacobian's step in log rho and log eta, of each |p|. Water's beam mode 1 moves by some
+# 1e-9 of |omega| from one fluid to the next at steps of 1e-6 beyond what is smooth, and Q (Im
+# omega 1/70 of Re) magnifies it: there dQ/dlog(eta) came out -16.83 at 1e-6, against -16.58 at
+# 1e-5 and -16.56 at 1e-4, and the intervals moved by 10% between runs; at 1e-4 they agree to 3e-6
 DIFF_STEP = 1e-4
 
 
