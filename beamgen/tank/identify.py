@@ -43,9 +43,9 @@ ROUNDS = 3  # the fit at most this many times, each at the resolution its last e
 # each datum's weighted misfit at a trial fluid the modes do not continue to (the path halved
 # HALVINGS times without a root that stays in its box): least squares then takes a shorter step
 PENALTY = 1e8
-# the Jacobian's step in log rho and log eta, of each |p|. Water's beam mode 1 moves by some
-# 1e-9 of |omega| from one fluid to the next at steps of 1e-6 beyond what is smooth, and Q (Im
-# omega 1/70 of Re) magnifies it: there dQ/dlog(eta) came out -16.83 at 1e-6, against -16.58 at
+# the Jacobian's step in log rho and log eta, of each |p|. From one fluid to the next water's
+# beam mode 1 carries T's rounding, some 1e-9 of |omega| (at a fixed fluid Newton repeats it to
+# 1e-12), and Q (Im omega 1/70 of Re) magnifies it: there dQ/dlog(eta) came out -16.83 at 1e-6, against -16.58 at
 # 1e-5 and -16.56 at 1e-4, and the intervals moved by 10% between runs; at 1e-4 they agree to 3e-6
 DIFF_STEP = 1e-4
 
