@@ -596,6 +596,32 @@ def run_identify_spectrum(args: argparse.Namespace, beam) -> int:
     return 0
 
 
+def fit_entries(result) -> dict:
+    """The JSON entries of an identification (beamgen.fluid_fit.Identification) common to the
+    models: the estimates (no interval where the model does not fit), chi^2 (null where the fit
+    ran off to fluids no mode continues to), its degrees of freedom and probability."""
+    def estimate(e) -> dict:
+        return e.to_dict() if result.fits else {"value": e.value, "low": None, "high": None}
+
+    return {"rho_fluid": estimate(result.rho_fluid), "viscosity": estimate(result.viscosity),
+            "chi2": result.chi2 if math.isfinite(result.chi2) else None,
+            "degrees_of_freedom": result.degrees_of_freedom, "probability": result.probability,
+            "fits": result.fits, "resonances": result.resonances}
+
+
+def misfit_text(result, note: str = "") -> str:
+    """chi^2 over its degrees of freedom and its probability, ``note`` inside the parentheses."""
+    return (f"chi^2 = {result.chi2:.3g} over {result.degrees_of_freedom} degrees of freedom "
+            f"(probability {result.probability:.2g}{note})")
+
+
+def print_fit(result, model: str) -> None:
+    """The estimates with their intervals, and the misfit."""
+    for name, e, unit in (("rho_fluid", result.rho_fluid, "kg/m^3"), ("viscosity", result.viscosity, "Pa s")):
+        print(f"{name:>10} = {e.value:.6g} {unit}   95% interval [{e.low:.6g}, {e.high:.6g}]")
+    print(f"misfit {misfit_text(result, '; ' + model)}")
+
+
 def run_identify_tank(args: argparse.Namespace, parameters) -> int:
     from .fluid_fit import Resonance
     from .tank.identify import identify
@@ -605,24 +631,13 @@ def run_identify_tank(args: argparse.Namespace, parameters) -> int:
         raise UsageError("--spectrum, --window, --averages, --point and --observable go with --model strip")
     result = identify(parameters, [Resonance.parse(text) for text in args.resonance])
     if args.json:
-        def estimate(e) -> dict:  # no interval where the model does not fit
-            return e.to_dict() if result.fits else {"value": e.value, "low": None, "high": None}
-
-        print(json.dumps({"model": "tank", "parameters": parameters.to_dict(), "rho_fluid": estimate(result.rho_fluid),
-                          "viscosity": estimate(result.viscosity),
-                          "chi2": result.chi2 if math.isfinite(result.chi2) else None,
-                          "degrees_of_freedom": result.degrees_of_freedom, "probability": result.probability,
-                          "fits": result.fits, "resonances": result.resonances,
+        print(json.dumps({"model": "tank", "parameters": parameters.to_dict(), **fit_entries(result),
                           "certificate": result.certificate or None}, indent=2))
         return 0 if result.fits else 1
     if not result.fits:
-        print(f"beamgen: the tank model cannot fit these resonances: chi^2 = {result.chi2:.3g} over "
-              f"{result.degrees_of_freedom} degrees of freedom (probability {result.probability:.2g})", file=sys.stderr)
+        print(f"beamgen: the tank model cannot fit these resonances: {misfit_text(result)}", file=sys.stderr)
         return 1
-    for name, e, unit in (("rho_fluid", result.rho_fluid, "kg/m^3"), ("viscosity", result.viscosity, "Pa s")):
-        print(f"{name:>10} = {e.value:.6g} {unit}   95% interval [{e.low:.6g}, {e.high:.6g}]")
-    print(f"misfit chi^2 = {result.chi2:.3g} over {result.degrees_of_freedom} degrees of freedom "
-          f"(probability {result.probability:.2g}; coupled tank model)")
+    print_fit(result, "coupled tank model")
     for mode in result.certificate["modes"]:
         omega = complex(mode["omega_re"], mode["omega_im"])
         box = mode["box"]
@@ -648,16 +663,8 @@ def run_identify(args: argparse.Namespace) -> int:
     result = identify(beam, resonances, args.hydro)
     others = [] if result.fits else relabellings(beam, resonances, args.hydro)
     if args.json:
-        def estimate(e) -> dict:  # no interval where the model does not fit
-            return e.to_dict() if result.fits else {"value": e.value, "low": None, "high": None}
-
-        print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(),
-                          "rho_fluid": estimate(result.rho_fluid), "viscosity": estimate(result.viscosity),
-                          # null where the fit ran off to fluids no mode continues to (chi^2 infinite)
-                          "chi2": result.chi2 if math.isfinite(result.chi2) else None,
-                          "degrees_of_freedom": result.degrees_of_freedom,
-                          "probability": result.probability, "fits": result.fits,
-                          "resonances": result.resonances, "modes_outside_fit_range": list(result.outside_fit),
+        print(json.dumps({"model": "strip", "hydro": args.hydro, "parameters": beam.to_dict(), **fit_entries(result),
+                          "modes_outside_fit_range": list(result.outside_fit),
                           "relabelled": [{"resonances": [r.text() for r in data], "chi2": fit.chi2}
                                          for data, fit in others]}, indent=2))
         return 0 if result.fits else 1
@@ -665,14 +672,9 @@ def run_identify(args: argparse.Namespace) -> int:
         hint = (f"; numbered by frequency as {', '.join(str(r.k) for r in others[0][0])} they fit "
                 f"(chi^2 = {others[0][1].chi2:.3g}): " + " ".join(f"--resonance {r.text()}" for r in others[0][0])
                 if others else "; no other numbering of these modes fits either")
-        print(f"beamgen: the strip model cannot fit these resonances: chi^2 = {result.chi2:.3g} over "
-              f"{result.degrees_of_freedom} degrees of freedom (probability {result.probability:.2g}){hint}",
-              file=sys.stderr)
+        print(f"beamgen: the strip model cannot fit these resonances: {misfit_text(result)}{hint}", file=sys.stderr)
         return 1
-    for name, e, unit in (("rho_fluid", result.rho_fluid, "kg/m^3"), ("viscosity", result.viscosity, "Pa s")):
-        print(f"{name:>10} = {e.value:.6g} {unit}   95% interval [{e.low:.6g}, {e.high:.6g}]")
-    print(f"misfit chi^2 = {result.chi2:.3g} over {result.degrees_of_freedom} degrees of freedom "
-          f"(probability {result.probability:.2g}; strip model)")
+    print_fit(result, "strip model")
     if result.outside_fit:
         from .strip.hydrodynamic import fit_range
 
