@@ -160,12 +160,20 @@ def identify(parameters: TankParameters, resonances: list[Resonance]) -> Identif
     ------
     ParameterError
         As beamgen.fluid_fit (no resonance, a mode twice, a dry beam, data that cannot fix both
-        properties), or where a box at the estimate does not hold one beam mode.
+        properties), where a resonance's frequency lies outside its mode's box, or where a box at
+        the estimate does not hold one beam mode.
     """
     check_resonances(resonances, parameters.immersion)
     data = Data.of(resonances)
     boxes = beam_boxes(parameters, max(data.orders))
     boxes = [boxes[k - 1] for k in data.orders]
+    for r in resonances:
+        box = boxes[data.orders.index(r.k)]
+        if not box.x0 <= 2 * math.pi * r.frequency_hz <= box.x1:
+            raise ParameterError(f"mode {r.k} at {r.frequency_hz:.6g} Hz lies outside its box, "
+                                 f"{box.x0 / (2 * math.pi):.4g}-{box.x1 / (2 * math.pi):.4g} Hz (0.3-1.05 of its "
+                                 f"frequency in vacuo): the tank model numbers the beam modes by those; "
+                                 f"is it another mode?")
     try:
         p, roots = _start(parameters, boxes, data)
     except ArithmeticError as error:

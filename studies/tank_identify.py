@@ -1,0 +1,71 @@
+"""Are the tank model's identification intervals right under noise?
+
+Question: beamgen.tank.identify gives 95% intervals for rho_fluid and viscosity from the
+covariance (J^T W J)^-1 at the optimum. With Gaussian noise on the data at the stated deviations,
+do they hold the true fluid about 95% of the time, and does chi^2 follow its distribution
+(mean 2N - 2 for N resonances)?
+
+Method: the model's own beam modes 1 and 2 (their boxes' certified search at the default
+resolution) for two fluids, water (1000 kg/m^3, 1e-3 Pa s) and a viscous one (1260 kg/m^3,
+0.3 Pa s); DRAWS draws of noise at sigma_f = 1e-4 f and sigma_Q = 1e-2 Q (the defaults), each
+identified. Reported per fluid: how often each interval holds the truth, the estimates' scatter
+against the intervals' half-widths / 1.96, and chi^2's mean.
+
+Cost: about 2-4 s a draw on one core; 2 x 20 draws about 2.5 minutes. Backs: the intervals of
+docs/coupled_model.md (The fluid from resonances).
+Run: python studies/tank_identify.py [DRAWS [FLUID ...]]
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from dataclasses import replace
+
+import numpy as np
+
+from beamgen.fluid_fit import Resonance
+from beamgen.parameters import TankParameters
+from beamgen.spectrum import solve
+from beamgen.tank.beam import beam_boxes
+from beamgen.tank.identify import identify
+
+PAPER = TankParameters()
+FLUIDS = {"water": (1000.0, 1e-3), "viscous": (1260.0, 0.3)}
+
+
+def modes(fluid: TankParameters) -> list[tuple[float, float]]:
+    """(f, Q) of beam modes 1 and 2 from their boxes' certified search."""
+    out = []
+    for box in beam_boxes(fluid, 2):
+        (beam,) = [m for m in solve(fluid, model="tank", contour=box, verify=False).modes if m.kind == "beam"]
+        out.append((beam.frequency_hz, beam.quality_factor))
+    return out
+
+
+def main(draws: int, names: list[str]) -> None:
+    for name in names:
+        rho, eta = FLUIDS[name]
+        exact = modes(replace(PAPER, rho_fluid=rho, viscosity=eta))
+        held, estimates, widths, chi2 = np.zeros(2), [], [], []
+        start = time.perf_counter()
+        for seed in range(draws):
+            rng = np.random.default_rng(seed)
+            data = [Resonance(k, f * (1 + 1e-4 * rng.standard_normal()), q * (1 + 1e-2 * rng.standard_normal()),
+                              1e-4 * f, 1e-2 * q) for k, (f, q) in enumerate(exact, start=1)]
+            result = identify(PAPER, data)
+            for i, (e, truth) in enumerate(((result.rho_fluid, rho), (result.viscosity, eta))):
+                held[i] += e.low <= truth <= e.high
+            estimates.append([np.log(result.rho_fluid.value / rho), np.log(result.viscosity.value / eta)])
+            widths.append([np.log(result.rho_fluid.high / result.rho_fluid.value) / 1.96,
+                           np.log(result.viscosity.high / result.viscosity.value) / 1.96])
+            chi2.append(result.chi2)
+        spent = time.perf_counter() - start
+        scatter, stated = np.std(estimates, axis=0), np.mean(widths, axis=0)
+        print(f"{name}: {draws} draws, {spent / draws:.1f} s each; intervals hold rho {held[0]:.0f}/{draws}, "
+              f"eta {held[1]:.0f}/{draws}; scatter of log rho {scatter[0]:.2e} against stated {stated[0]:.2e}, "
+              f"of log eta {scatter[1]:.2e} against {stated[1]:.2e}; mean chi^2 {np.mean(chi2):.2f} (expected 2)")
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 20, sys.argv[2:] or list(FLUIDS))
