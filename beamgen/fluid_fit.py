@@ -130,11 +130,11 @@ class Identification:
         return self.probability >= FIT_PROBABILITY
 
 
-def check_resonances(resonances: list[Resonance], immersion: float) -> None:
-    """ParameterError unless there is a resonance, no mode twice, and the beam is wetted."""
+def check_resonances(resonances: list[Resonance], immersion: float, other: str = "") -> None:
+    """ParameterError unless there is a resonance, no mode twice, and the beam is wetted;
+    ``other``: what the model takes in their place, for the message."""
     if not resonances:
-        raise ParameterError("identify needs at least one --resonance MODE:FREQUENCY_HZ:Q, or a thermal "
-                             "spectrum, --spectrum FILE.csv")
+        raise ParameterError(f"identify needs at least one --resonance MODE:FREQUENCY_HZ:Q{other}")
     repeated = sorted(k for k, count in Counter(r.k for r in resonances).items() if count > 1)
     if repeated:
         raise ParameterError(f"mode {repeated[0]} is given twice: one --resonance a mode (for repeated "

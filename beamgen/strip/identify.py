@@ -76,7 +76,7 @@ def identify(beam: StripParameters, resonances: list[Resonance], hydro: str = "2
         Where the data cannot fix both properties (a dry beam, parallel sensitivities, an
         interval wider than a factor e^5).
     """
-    check_resonances(resonances, beam.immersion)
+    check_resonances(resonances, beam.immersion, ", or a thermal spectrum, --spectrum FILE.csv")
     data = Data.of(resonances)
     forward = _Forward(beam, data.orders, hydro)
     trials: list[np.ndarray] = []
