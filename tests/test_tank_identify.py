@@ -41,6 +41,7 @@ def test_two_beam_modes_give_back_a_viscous_fluid_each_certified_at_the_estimate
     assert result.fits and result.chi2 < 1e-6 and result.certificate["layers_covered"]
     modes = result.certificate["modes"]
     assert [m["mode"] for m in modes] == [1, 2] and all(m["counted"] == m["found"] >= 1 for m in modes)
+    assert all(m["verified_residual"] < 1e-10 for m in modes)  # each root's T singular, in ball arithmetic
 
 
 def test_water_from_beam_mode_1_alone():

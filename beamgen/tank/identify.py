@@ -27,7 +27,7 @@ from .beam import beam_boxes
 from .model import CoupledModel
 from .operator import Resolution
 from .solver import solve
-from .track import REACH
+from .track import REACH, residuals
 
 # Start grid: the strip's densities, and viscosities from water to 1 Pa s, where the paper's
 # beam's modes stay underdamped (Q of beam mode 1 about 1 at 1 Pa s); each density's modes are
@@ -152,7 +152,8 @@ def identify(parameters: TankParameters, resonances: list[Resonance]) -> Identif
         ``rho_fluid`` and ``viscosity`` with their 95% intervals, ``chi2``, and ``certificate``:
         per mode its ``box`` (re_min, re_max, im_min, im_max), the certified search's
         ``counted`` and ``found`` there at the estimate, the beam mode's ``omega_re`` and
-        ``omega_im``; the fit's ``resolution`` (basis, quadrature, n_max), and
+        ``omega_im`` and its ``verified_residual`` (sigma_min/sigma_max of T at 20 digits, NaN
+        where its balls stay too wide); the fit's ``resolution`` (basis, quadrature, n_max), and
         ``layers_covered``: whether it covers the estimate's Stokes layers (Resolution.covering;
         else the last of ROUNDS fits asked for more).
 
@@ -208,9 +209,11 @@ def identify(parameters: TankParameters, resonances: list[Resonance]) -> Identif
 def _certificate(estimate: TankParameters, boxes: list[Box], resolution: Resolution, orders: list[int],
                  roots: NDArray[np.complex128]) -> dict:
     """Each box searched, certified, at the estimate and the fit's resolution: it must be
-    complete and hold one beam mode, the fitted root (to 1e-8 of |omega|)."""
+    complete and hold one beam mode, the fitted root (to 1e-8 of |omega|), whose residual is
+    then verified in ball arithmetic (beamgen.tank.track.residuals)."""
     modes = []
-    for k, found, root in zip(orders, _beam_modes(estimate, boxes, resolution), roots):
+    verified = residuals(estimate, [resolution] * len(roots), False, roots)
+    for k, found, root, residual in zip(orders, _beam_modes(estimate, boxes, resolution), roots, verified):
         box = found["box"]
         if not (found["complete"] and len(found["beam"]) == 1 and abs(found["beam"][0] - root) <= 1e-8 * abs(root)):
             raise ParameterError(f"at the estimate, mode {k}'s box {box.x0:.4g}:{box.x1:.4g}:{box.y0:.4g}:{box.y1:.4g}"
@@ -218,6 +221,6 @@ def _certificate(estimate: TankParameters, boxes: list[Box], resolution: Resolut
                                  f"{found['found']} found), not the one fitted, {root:.6g}")
         modes.append({"mode": k, "box": {"re_min": box.x0, "re_max": box.x1, "im_min": box.y0, "im_max": box.y1},
                       "counted": found["counted"], "found": found["found"], "omega_re": root.real,
-                      "omega_im": root.imag})
+                      "omega_im": root.imag, "verified_residual": residual})
     return {"modes": modes, "resolution": {"basis": resolution.size, "quadrature": resolution.points,
                                            "n_max": resolution.n_max}}
