@@ -644,7 +644,8 @@ def run_identify_tank(args: argparse.Namespace, parameters) -> int:
         print(f"mode {mode['mode']}: {omega.real / (2 * math.pi):.6g} Hz, Q {omega.real / (2 * omega.imag):.5g} at the "
               f"estimate; certified: the argument principle counted {mode['counted']} zero(s) of F, found "
               f"{mode['found']}, in {box['re_min']:.4g}:{box['re_max']:.4g}:{box['im_min']:.4g}:{box['im_max']:.4g}, "
-              f"one beam mode; verified residual {mode['verified_residual']:.1e}")
+              f"one beam mode; " + ("not verified (its balls stay too wide)" if mode["verified_residual"] is None
+                                    else f"verified residual {mode['verified_residual']:.1e}"))
     return 0
 
 

@@ -152,7 +152,7 @@ def identify(parameters: TankParameters, resonances: list[Resonance]) -> Identif
         ``rho_fluid`` and ``viscosity`` with their 95% intervals, ``chi2``, and ``certificate``:
         per mode its ``box`` (re_min, re_max, im_min, im_max), the certified search's
         ``counted`` and ``found`` there at the estimate, the beam mode's ``omega_re`` and
-        ``omega_im`` and its ``verified_residual`` (sigma_min/sigma_max of T at 20 digits, NaN
+        ``omega_im`` and its ``verified_residual`` (sigma_min/sigma_max of T at 20 digits, None
         where its balls stay too wide); the fit's ``resolution`` (basis, quadrature, n_max), and
         ``layers_covered``: whether it covers the estimate's Stokes layers (Resolution.covering;
         else the last of ROUNDS fits asked for more).
@@ -221,6 +221,6 @@ def _certificate(estimate: TankParameters, boxes: list[Box], resolution: Resolut
                                  f"{found['found']} found), not the one fitted, {root:.6g}")
         modes.append({"mode": k, "box": {"re_min": box.x0, "re_max": box.x1, "im_min": box.y0, "im_max": box.y1},
                       "counted": found["counted"], "found": found["found"], "omega_re": root.real,
-                      "omega_im": root.imag, "verified_residual": residual})
+                      "omega_im": root.imag, "verified_residual": residual if math.isfinite(residual) else None})
     return {"modes": modes, "resolution": {"basis": resolution.size, "quadrature": resolution.points,
                                            "n_max": resolution.n_max}}
