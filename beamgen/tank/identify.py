@@ -104,7 +104,7 @@ def _start(base: TankParameters, boxes: list[Box], data: Data) -> tuple[NDArray[
     ways, at a resolution covering the grid's thinnest layers. Best by the relative misfits,
     sum log^2(model/data) of f and Q alike: on a grid this coarse the weighted misfit, its f
     known a hundred times better than its Q, picks the density that fits f at any viscosity
-    (water's beam mode 1 alone: 794 kg/m^3 and 0.1 Pa s, from which the fit ran off).
+    (water's beam mode 1 alone: 794 kg/m^3 at 0.1 Pa s, from which the fit runs off).
     ArithmeticError where no grid fluid has every mode."""
     down, up = START_ETA[START_ETA <= START_FROM][::-1], START_ETA[START_ETA >= START_FROM]
     best, best_misfit, best_roots = None, math.inf, None
