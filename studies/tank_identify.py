@@ -11,9 +11,12 @@ resolution) for two fluids, water (1000 kg/m^3, 1e-3 Pa s) and a viscous one (12
 identified. Reported per fluid: how often each interval holds the truth, the estimates' scatter
 against the intervals' half-widths / 1.96, and chi^2's mean.
 
-Cost: about 2-4 s a draw on one core; 2 x 20 draws about 2.5 minutes. Backs: the intervals of
-docs/coupled_model.md (The fluid from resonances).
-Run: python studies/tank_identify.py [DRAWS [FLUID ...]]
+With ``exact``: the noise-free round trips of the docs' table instead (ROUND_TRIPS: each
+fluid from the given modes, the error of each estimate and the time).
+
+Cost: about 2-4 s a draw on one core; 2 x 20 draws about 2.5 minutes; ``exact`` about 20 s.
+Backs: the round trips and the intervals of docs/coupled_model.md (The fluid from resonances).
+Run: python studies/tank_identify.py [DRAWS [FLUID ...]] | exact
 """
 
 from __future__ import annotations
@@ -32,6 +35,9 @@ from beamgen.tank.identify import identify
 
 PAPER = TankParameters()
 FLUIDS = {"water": (1000.0, 1e-3), "viscous": (1260.0, 0.3)}
+# (rho, eta, the modes given) of the noise-free round trips
+ROUND_TRIPS = [(1260.0, 0.3, (1, 2)), (600.0, 0.5, (1, 2)), (1000.0, 1e-2, (1, 2)), (1000.0, 1e-3, (1, 2)),
+               (1000.0, 1e-3, (1,)), (1500.0, 3e-3, (1,))]
 
 
 def modes(fluid: TankParameters) -> list[tuple[float, float]]:
@@ -41,6 +47,17 @@ def modes(fluid: TankParameters) -> list[tuple[float, float]]:
         (beam,) = [m for m in solve(fluid, model="tank", contour=box, verify=False).modes if m.kind == "beam"]
         out.append((beam.frequency_hz, beam.quality_factor))
     return out
+
+
+def round_trips() -> None:
+    for rho, eta, given in ROUND_TRIPS:
+        exact = modes(replace(PAPER, rho_fluid=rho, viscosity=eta))
+        data = [Resonance(k, f, q, 1e-4 * f, 1e-2 * q) for k, (f, q) in enumerate(exact, start=1) if k in given]
+        start = time.perf_counter()
+        result = identify(PAPER, data)
+        print(f"{rho:g} kg/m^3, {eta:g} Pa s, modes {list(given)}: rho {abs(result.rho_fluid.value / rho - 1):.1e}, "
+              f"eta {abs(result.viscosity.value / eta - 1):.1e}, fits {result.fits}, "
+              f"{time.perf_counter() - start:.1f} s")
 
 
 def main(draws: int, names: list[str]) -> None:
@@ -68,4 +85,7 @@ def main(draws: int, names: list[str]) -> None:
 
 
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 20, sys.argv[2:] or list(FLUIDS))
+    if sys.argv[1:] == ["exact"]:
+        round_trips()
+    else:
+        main(int(sys.argv[1]) if len(sys.argv) > 1 else 20, sys.argv[2:] or list(FLUIDS))
