@@ -369,13 +369,13 @@ def batched_newton(log_derivative: Callable[[Array, NDArray[np.intp]], Array], z
     continuations, :func:`newton` in the contour search).
 
     Steps are measured relative to max(|z|, ``floor``). An entry is done when its step falls
-    below ``tolerance`` (a number, or one per entry; with ``forecast``, also when the next one would by quadratic
-    convergence: s^3/s_prev^2 from this step s and the one before, once s_prev is below
-    FORECAST_FROM, the error left after s; that saves the last step, which is down at the
-    noise, where a caller needs the root to tolerance, not to its last digit), or when f'/f
-    is infinite (z is a zero to working precision); it stops when its step is below ``accept``
-    and no shorter than STALL times the one before (the steps have reached f's rounding noise,
-    where Newton no longer converges); it fails when its step
+    below ``tolerance`` (a number, or one per entry), or, with ``forecast``, when the next one
+    would by quadratic convergence: s^3/s_prev^2 from this step s and the one before, once
+    s_prev is below FORECAST_FROM, the error left after s. That saves the last step, which is
+    down at the noise, where a caller needs the root to the tolerance, not to its last digit.
+    It is done too when f'/f is infinite (z is a zero to working precision). It stops when its
+    step is below ``accept`` and no shorter than STALL times the one before (the steps have
+    reached f's rounding noise, where Newton no longer converges); it fails when its step
     is not finite or when an iterate leaves ``inside`` (a predicate on z). Returns, per entry,
     the iterate (the last if done, else the one after the smallest step) and whether it
     converged: done, or not failed with a smallest step below ``accept`` (the caller's

@@ -93,7 +93,7 @@ WHOLE = 10.0
 MAX_POINTS = 1024  # the most quadrature points with_passive_quadrature takes (and --quadrature accepts)
 # points of T evaluated together (Operator.matrices): BATCH_TERMS over the terms a point takes
 # (its largest block's indices and the rest's whole terms), between MIN_BATCH and MAX_BATCH. One
-# call costs about 1.5 ms beside its points, and a large batch's arrays outgrow the caches: one
+# call costs about 1.3 ms beside its points, and a large batch's arrays outgrow the caches: one
 # thread's time a point at batches of 16, 32, 64 and 128 was 0.24, 0.19, 0.17 and 0.17 ms at 6
 # functions and n_max 14, 0.45, 0.40, 0.38 and 0.39 ms at the default, and in water at n_max 400
 # 2.4, 2.6, 2.6 and 3.6 ms (there the exponentials take some tens of megabytes)
