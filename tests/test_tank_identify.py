@@ -55,6 +55,23 @@ def test_water_from_beam_mode_1_alone():
     assert result.fits and result.degrees_of_freedom == 0
 
 
+def test_a_fluid_thinner_than_the_start_grid_is_fitted_again_at_its_own_layer():
+    """800 kg/m^3 at 3e-4 Pa s lies below the start grid's water: the first fit's series covers
+    the start's Stokes layer, not the estimate's, so the fit runs again at the estimate's; the
+    certificate's series covers it, and the fluid comes back to 1e-5 and 1e-3."""
+    from beamgen.tank.operator import Resolution
+    from beamgen.tank.track import REACH
+
+    thin = replace(PAPER, rho_fluid=800.0, viscosity=3e-4)
+    result = tank_identify.identify(PAPER, measured(thin, 1))
+    (mode,) = result.certificate["modes"]
+    needed = Resolution().covering(thin, REACH * abs(complex(mode["omega_re"], mode["omega_im"]))).n_max
+    start_layer = Resolution().covering(replace(thin, viscosity=1e-3), REACH * abs(complex(mode["omega_re"],
+                                                                                              mode["omega_im"]))).n_max
+    assert start_layer < needed <= result.certificate["resolution"]["n_max"] and result.certificate["layers_covered"]
+    assert abs(result.rho_fluid.value / 800.0 - 1) < 1e-5 and abs(result.viscosity.value / 3e-4 - 1) < 1e-3
+
+
 def test_modes_of_two_fluids_do_not_fit_and_the_command_says_so(capsys):
     """Beam mode 1 of 1260 kg/m^3 at 0.3 Pa s with beam mode 2 of water: no fluid gives both,
     chi^2 lies far beyond its distribution's tail, and `identify` exits 1 with one line."""
