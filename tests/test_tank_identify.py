@@ -113,7 +113,7 @@ def test_identify_model_tank_on_the_command_line(capsys):
     assert mode["mode"] == 1 and mode["counted"] == mode["found"] >= 1
     assert np.isclose(complex(mode["omega_re"], mode["omega_im"]).real / (2 * np.pi), data.frequency_hz, rtol=1e-6)
     assert main(["identify", "--model", "tank", "--resonance", f"2:{data.frequency_hz}:{data.quality_factor}"]) == 2
-    assert "lies outside its box" in capsys.readouterr().err  # mode 1's frequency given as mode 2's
+    assert "lies in the box of mode 1" in capsys.readouterr().err  # mode 1's frequency given as mode 2's
     for extra in (["--spectrum", "x.csv"], ["--hydro", "3d"]):
         assert main(["identify", "--model", "tank", "--resonance", data.text(), *extra]) == 2
         assert "beamgen: error:" in capsys.readouterr().err

@@ -40,6 +40,7 @@ START_FROM = 0.1
 JUMP = 0.2
 HALVINGS = 8
 ROUNDS = 3  # the fit at most this many times, each at the resolution its last estimate asks
+NEIGHBOURS = 3  # the boxes beyond the highest mode given that a misnumbered resonance is looked up in
 # each datum's weighted misfit at a trial fluid the modes do not continue to (the path halved
 # HALVINGS times without a root that stays in its box): least squares then takes a shorter step
 PENALTY = 1e8
@@ -166,15 +167,16 @@ def identify(parameters: TankParameters, resonances: list[Resonance]) -> Identif
     """
     check_resonances(resonances, parameters.immersion)
     data = Data.of(resonances)
-    boxes = beam_boxes(parameters, max(data.orders))
-    boxes = [boxes[k - 1] for k in data.orders]
+    every = beam_boxes(parameters, max(data.orders) + NEIGHBOURS)
+    boxes = [every[k - 1] for k in data.orders]
     for r in resonances:
-        box = boxes[data.orders.index(r.k)]
-        if not box.x0 <= 2 * math.pi * r.frequency_hz <= box.x1:
+        box, omega = every[r.k - 1], 2 * math.pi * r.frequency_hz
+        if not box.x0 <= omega <= box.x1:
+            holders = [k for k, other in enumerate(every, start=1) if other.x0 <= omega <= other.x1]
+            where = f"it lies in the box of mode {holders[0]}" if holders else "it lies in no mode's box"
             raise ParameterError(f"mode {r.k} at {r.frequency_hz:.6g} Hz lies outside its box, "
                                  f"{box.x0 / (2 * math.pi):.4g}-{box.x1 / (2 * math.pi):.4g} Hz (0.3-1.05 of its "
-                                 f"frequency in vacuo): the tank model numbers the beam modes by those; "
-                                 f"is it another mode?")
+                                 f"frequency in vacuo; the tank model numbers the beam modes by those): {where}")
     try:
         p, roots = _start(parameters, boxes, data)
     except ArithmeticError as error:
