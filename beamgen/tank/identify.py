@@ -51,6 +51,12 @@ PENALTY = 1e8
 DIFF_STEP = 1e-4
 
 
+def _series(fluid: TankParameters, roots: NDArray[np.complex128]) -> Resolution:
+    """The default resolution covering the Stokes layers of ``roots`` in ``fluid`` (REACH times
+    their largest |omega|, as the tracker covers its modes)."""
+    return Resolution().covering(fluid, REACH * float(np.abs(roots).max()))
+
+
 def _beam_modes(parameters: TankParameters, boxes: list[Box], resolution: Resolution | None = None) -> list[dict]:
     """Per box, the certified search's count, the zeros found and its beam modes (kind "beam")."""
     out = []
@@ -115,8 +121,7 @@ def _start(base: TankParameters, boxes: list[Box], data: Data) -> tuple[NDArray[
         if not all(f["complete"] and len(f["beam"]) == 1 for f in found):
             continue
         roots = np.array([f["beam"][0] for f in found])
-        resolution = Resolution().covering(replace(here, viscosity=float(START_ETA.min())),
-                                           REACH * float(np.abs(roots).max()))
+        resolution = _series(replace(here, viscosity=float(START_ETA.min())), roots)
         for values in (down, up):
             forward = _Forward(base, boxes, resolution, np.log([rho, START_FROM]), roots)
             for eta in values:
@@ -183,7 +188,7 @@ def identify(parameters: TankParameters, resonances: list[Resonance]) -> Identif
         raise ParameterError(f"identify by the tank model: {error}") from None
     for _ in range(ROUNDS):
         fluid = replace(parameters, rho_fluid=float(math.exp(p[0])), viscosity=float(math.exp(p[1])))
-        resolution = Resolution().covering(fluid, REACH * float(np.abs(roots).max()))
+        resolution = _series(fluid, roots)
         forward = _Forward(parameters, boxes, resolution, p, roots)
         trials: list[NDArray[np.float64]] = []
 
@@ -201,7 +206,7 @@ def identify(parameters: TankParameters, resonances: list[Resonance]) -> Identif
         forward(p)
         roots = forward.roots
         estimate = replace(parameters, rho_fluid=result.rho_fluid.value, viscosity=result.viscosity.value)
-        covered = Resolution().covering(estimate, REACH * float(np.abs(roots).max())).n_max <= resolution.n_max
+        covered = _series(estimate, roots).n_max <= resolution.n_max
         if covered:
             break
     certificate = _certificate(estimate, boxes, resolution, data.orders, roots)
